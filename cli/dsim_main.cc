@@ -1,0 +1,238 @@
+// dsim: the user's command-line tool. Subcommands:
+//   dsim run    --scene F --steps N [--out states.jsonl] [--json]   single-process reference run
+//   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
+// Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
+// --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
+// with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
+// step, with its summary.
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/json_util.h"
+#include "sim_node/scene.h"
+#include "sim_node/state_io.h"
+#include "sim_node/world.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 1;
+
+struct CommonOptions {
+  int domain = 0;
+  std::string qos;
+  std::string security;
+};
+
+struct RunOptions {
+  std::string scene;
+  int64_t steps = 0;
+  std::string out;
+  bool json = false;
+};
+
+struct ModesOptions {
+  std::string scene;
+  int object = 0;
+  bool json = false;
+};
+
+struct Summary {
+  double mean = 0, min = INFINITY, max = -INFINITY;
+  int64_t n = 0;
+  void Add(double v) {
+    mean += (v - mean) / static_cast<double>(++n);
+    min = std::min(min, v);
+    max = std::max(max, v);
+  }
+  nlohmann::json ToJson() const { return {{"mean", mean}, {"min", n ? min : 0.0}, {"max", n ? max : 0.0}}; }
+};
+
+int Run(const RunOptions& opt) {
+  dsim::SceneConfig scene = dsim::LoadSceneFile(opt.scene);
+  std::unique_ptr<std::ofstream> out;
+  if (!opt.out.empty()) {
+    out = std::make_unique<std::ofstream>(opt.out);
+    if (!*out) {
+      std::fprintf(stderr, "dsim run: cannot write %s\n", opt.out.c_str());
+      return kExitFailure;
+    }
+  }
+  dsim::World world(scene);
+  const double e0 = world.TotalEnergy();
+  if (out) *out << dsim::StateLine(world) << '\n';
+  Summary contacts, floor, dyn, col, con, points;
+  const auto t0 = std::chrono::steady_clock::now();
+  int64_t done = 0;
+  for (; done < opt.steps && !g_stop; ++done) {
+    world.Step();
+    const auto& s = world.last_stats();
+    contacts.Add(s.contact_pairs);
+    floor.Add(s.floor_contacts);
+    points.Add(s.contact_points);
+    dyn.Add(s.dynamics_s);
+    col.Add(s.collision_s);
+    con.Add(s.constraints_s);
+    if (out) *out << dsim::StateLine(world) << '\n';
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (out) {
+    out->flush();
+    if (!*out) {
+      std::fprintf(stderr, "dsim run: writing %s failed\n", opt.out.c_str());
+      return kExitFailure;
+    }
+  }
+  int active = 0, out_of_bounds = 0, nonfinite = 0;
+  for (int i = 0; i < world.body_count(); ++i) {
+    switch (world.body(i).status) {
+      case dsim::BodyStatus::kActive: ++active; break;
+      case dsim::BodyStatus::kOutOfBounds: ++out_of_bounds; break;
+      case dsim::BodyStatus::kNonFinite: ++nonfinite; break;
+    }
+  }
+  const auto& w = world.warnings();
+  nlohmann::json j = {
+      {"scene", opt.scene},
+      {"objects", world.body_count()},
+      {"constraints", world.constraint_count()},
+      {"steps", done},
+      {"interrupted", done < opt.steps},
+      {"dt", world.dt()},
+      {"sim_time_s", world.time()},
+      {"wall_s", wall},
+      {"steps_per_s", done > 0 ? static_cast<double>(done) / wall : 0.0},
+      {"contacts_per_step", contacts.ToJson()},
+      {"floor_contacts_per_step", floor.ToJson()},
+      {"contact_points_per_step", points.ToJson()},
+      {"time_per_step_ms", {{"dynamics", dyn.mean * 1e3}, {"collision", col.mean * 1e3}, {"constraints", con.mean * 1e3}}},
+      {"energy_j", {{"initial", e0}, {"final", world.TotalEnergy()}}},
+      {"status", {{"active", active}, {"out_of_bounds", out_of_bounds}, {"non_finite", nonfinite}}},
+      {"warnings", {{"nonfinite_states", w.nonfinite_states}, {"out_of_bounds", w.out_of_bounds},
+                    {"newton_failures", w.newton_failures}, {"stiffness_clamped", w.stiffness_clamped}}},
+  };
+  if (!opt.out.empty()) j["out"] = opt.out;
+  if (opt.json) {
+    std::cout << dsim::DumpJsonLine(j) << std::endl;
+  } else {
+    std::printf("dsim run: %s\n", opt.scene.c_str());
+    std::printf("  %d objects, %d constraints, %lld steps of %.4g s (sim time %.3f s)%s\n",
+                world.body_count(), world.constraint_count(), static_cast<long long>(done), world.dt(),
+                world.time(), done < opt.steps ? ", interrupted" : "");
+    std::printf("  wall time %.3f s: %.0f steps/s\n", wall, done > 0 ? done / wall : 0.0);
+    std::printf("  per step: dynamics %.4f ms, collision %.4f ms, constraints %.4f ms\n", dyn.mean * 1e3,
+                col.mean * 1e3, con.mean * 1e3);
+    std::printf("  contacting pairs per step: mean %.1f (min %.0f, max %.0f); objects on the floor: mean %.1f\n",
+                contacts.mean, contacts.n ? contacts.min : 0, contacts.n ? contacts.max : 0, floor.mean);
+    std::printf("  energy: %.6g J -> %.6g J\n", e0, world.TotalEnergy());
+    std::printf("  objects: %d active, %d out of bounds, %d non-finite (recovered)\n", active, out_of_bounds, nonfinite);
+    if (!opt.out.empty()) std::printf("  states: %s\n", opt.out.c_str());
+  }
+  return 0;
+}
+
+int Modes(const ModesOptions& opt) {
+  const dsim::SceneConfig scene = dsim::LoadSceneFile(opt.scene);
+  const int index = scene.IndexOf(opt.object);
+  if (index < 0) {
+    std::fprintf(stderr, "dsim modes: %s has no object %d\n", opt.scene.c_str(), opt.object);
+    return kExitBadInput;
+  }
+  const dsim::ObjectModel model(scene.objects[index].description);
+  const auto& basis = model.basis();
+  const int kept = basis.rigid_modes + model.mode_count();
+  std::vector<double> hz;
+  for (int k = 0; k < kept; ++k) hz.push_back(std::sqrt(std::max(0.0, basis.eigenvalues(k))) / (2 * M_PI));
+  nlohmann::json j = {{"object", opt.object},
+                      {"frequencies_hz", hz},
+                      {"rigid_modes", basis.rigid_modes},
+                      {"orthonormality_residual", basis.orthonormality_residual},
+                      {"stiffness_residual", basis.stiffness_residual},
+                      {"deformation_modes", model.mode_count()},
+                      {"mass_kg", model.mass()},
+                      {"vertices", model.vertex_count()},
+                      {"triangles", model.mesh().triangles.size()}};
+  if (opt.json) {
+    std::cout << dsim::DumpJsonLine(j) << std::endl;
+    return 0;
+  }
+  std::printf("object %d: mass %.4g kg, %d vertices, %zu triangles\n", opt.object, model.mass(),
+              model.vertex_count(), model.mesh().triangles.size());
+  std::printf("  %d rigid modes, %d deformation modes kept\n", basis.rigid_modes, model.mode_count());
+  for (int k = 0; k < kept; ++k) {
+    std::printf("  mode %2d  %12.6g Hz%s\n", k + 1, hz[k], k < basis.rigid_modes ? "  (rigid)" : "");
+  }
+  std::printf("  orthonormality residual max|Phi^T M Phi - I| = %.3g\n", basis.orthonormality_residual);
+  return 0;
+}
+
+void AddCommon(CLI::App& app, CommonOptions& c) {
+  app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", c.qos, "Fast DDS XML QoS profiles file")->check(CLI::ExistingFile);
+  app.add_option("--security", c.security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dsim: distributed, interactive physical simulation (command-line tool)"};
+  app.require_subcommand(1);
+  CommonOptions common;
+  AddCommon(app, common);
+
+  RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "single-process reference run of a scene");
+  run_cmd->add_option("--scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--steps", run.steps, "number of steps")->required()->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
+  run_cmd->add_option("--out", run.out, "write per-step states (JSON lines)");
+  run_cmd->add_flag("--json", run.json, "print the summary as one JSON object on stdout");
+
+  ModesOptions modes;
+  CLI::App* modes_cmd = app.add_subcommand("modes", "modal frequencies and checks of one object");
+  modes_cmd->add_option("--scene", modes.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  modes_cmd->add_option("--object", modes.object, "object id")->required();
+  modes_cmd->add_flag("--json", modes.json, "print JSON on stdout");
+
+  for (CLI::App* sub : {run_cmd, modes_cmd}) {
+    sub->fallthrough();  // --domain etc. after the subcommand
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "dsim: %s (see dsim --help)\n", e.what());
+    return kExitBadInput;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  try {
+    if (*run_cmd) return Run(run);
+    if (*modes_cmd) return Modes(modes);
+  } catch (const dsim::SceneError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitBadInput;
+}

@@ -1,0 +1,37 @@
+# DDS types: one .idl per type, compiled by fastddsgen at build time into the build tree
+# (generated code is never committed). Consumers include "ModalState.h" etc.
+set(DSIM_IDL_TYPES ObjectSpec ModalState)
+set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
+file(MAKE_DIRECTORY ${gen_dir})
+set(gen_sources)
+set(gen_headers)
+foreach(type ${DSIM_IDL_TYPES})
+  set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${type}.idl)
+  set(outs ${gen_dir}/${type}.cxx ${gen_dir}/${type}.h
+           ${gen_dir}/${type}PubSubTypes.cxx ${gen_dir}/${type}PubSubTypes.h)
+  add_custom_command(OUTPUT ${outs}
+    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${idl}
+    DEPENDS ${idl}
+    COMMENT "fastddsgen ${type}.idl"
+    VERBATIM)
+  list(APPEND gen_sources ${gen_dir}/${type}.cxx ${gen_dir}/${type}PubSubTypes.cxx)
+  list(APPEND gen_headers ${gen_dir}/${type}.h ${gen_dir}/${type}PubSubTypes.h)
+endforeach()
+
+add_library(dsim_idl ${gen_sources} ${gen_headers})
+add_library(dsim::idl ALIAS dsim_idl)
+set_target_properties(dsim_idl PROPERTIES EXPORT_NAME idl)
+target_compile_features(dsim_idl PUBLIC cxx_std_17)
+target_include_directories(dsim_idl PUBLIC
+  $<BUILD_INTERFACE:${gen_dir}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl>)
+target_link_libraries(dsim_idl PUBLIC fastrtps fastcdr)
+install(TARGETS dsim_idl EXPORT dsimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${gen_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl)
+foreach(type ${DSIM_IDL_TYPES})
+  install(FILES ${type}.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim/idl)
+endforeach()
+
+dsim_add_test(NAME idl_test SOURCES test/modal_state_size_test.cc LIBS dsim::idl)

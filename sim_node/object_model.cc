@@ -1,0 +1,238 @@
+#include "sim_node/object_model.h"
+
+#include <cmath>
+#include <string>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+#include "common/check.h"
+#include "sim_node/hex27_element.h"
+
+namespace dsim {
+namespace {
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+void ValidateObjectDescription(const ObjectDescription& d) {
+  const auto& s = d.shape;
+  for (int i = 0; i < 3; ++i) {
+    DSIM_THROW_UNLESS(std::isfinite(s.size[i]) && s.size[i] > 0,
+                      "shape.size[" + std::to_string(i) + "] must be > 0 m, got " + Num(s.size[i]));
+  }
+  for (double e : {s.e1, s.e2}) {
+    DSIM_THROW_UNLESS(e >= SuperquadricShape::kMinExponent && e <= SuperquadricShape::kMaxExponent,
+                      "shape.exponents must be in [" + Num(SuperquadricShape::kMinExponent) +
+                          ", " + Num(SuperquadricShape::kMaxExponent) + "], got " + Num(e));
+  }
+  const auto& m = d.material;
+  DSIM_THROW_UNLESS(std::isfinite(m.density) && m.density > 0,
+                    "material.density must be > 0 kg/m^3, got " + Num(m.density));
+  DSIM_THROW_UNLESS(std::isfinite(m.youngs_modulus) && m.youngs_modulus > 0,
+                    "material.youngs_modulus must be > 0 Pa, got " + Num(m.youngs_modulus));
+  DSIM_THROW_UNLESS(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5,
+                    "material.poisson_ratio must be in [0, 0.5), got " + Num(m.poisson_ratio));
+  DSIM_THROW_UNLESS(std::isfinite(m.rayleigh_alpha) && m.rayleigh_alpha >= 0 &&
+                        std::isfinite(m.rayleigh_beta) && m.rayleigh_beta >= 0,
+                    "material.damping [alpha, beta] must be >= 0, got [" + Num(m.rayleigh_alpha) +
+                        ", " + Num(m.rayleigh_beta) + "]");
+  DSIM_THROW_UNLESS(d.modes >= 0 && d.modes <= ObjectDescription::kMaxModes,
+                    "modes must be in 0.." + std::to_string(ObjectDescription::kMaxModes) +
+                        " (one 27-node element has 75 deformation modes), got " +
+                        std::to_string(d.modes));
+  DSIM_THROW_UNLESS(d.mesh_vertices >= 8 && d.mesh_vertices <= 100000,
+                    "mesh.vertices must be in 8..100000, got " + std::to_string(d.mesh_vertices));
+  MeshResolutionFor(d.mesh_vertices);  // throws with its own message
+  DSIM_THROW_UNLESS(d.spike_count >= 0 && d.spike_count <= d.mesh_vertices,
+                    "spikes.count must be in 0..mesh.vertices, got " + std::to_string(d.spike_count));
+  DSIM_THROW_UNLESS(std::isfinite(d.spike_height) && d.spike_height >= 0 &&
+                        d.spike_height <= 2.0 * s.size.maxCoeff(),
+                    "spikes.height must be in [0, 2 max(size)] m, got " + Num(d.spike_height));
+}
+
+ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
+  ValidateObjectDescription(d);
+  const double volume = SuperquadricVolume(d.shape);
+  mass_ = d.material.density * volume;
+  inertia_ = SuperquadricPrincipalInertia(d.shape, d.material.density);
+  mesh_ = SampleSuperquadric(d.shape, d.mesh_vertices, d.spike_count, d.spike_height);
+  const int V = vertex_count();
+  rest_vertices_.resize(3, V);
+  for (int v = 0; v < V; ++v) rest_vertices_.col(v) = mesh_.vertices[v];
+  half_extents_ = rest_vertices_.cwiseAbs().rowwise().maxCoeff().cwiseMax(d.shape.size);
+  bounding_radius_ = rest_vertices_.colwise().norm().maxCoeff();
+  double area = 0;
+  for (const auto& t : mesh_.triangles) {
+    area += 0.5 * (mesh_.vertices[t[1]] - mesh_.vertices[t[0]])
+                      .cross(mesh_.vertices[t[2]] - mesh_.vertices[t[0]])
+                      .norm();
+  }
+  sample_spacing_ = std::sqrt(area / V);
+
+  // The element spans the bounding box; its material is smeared so that its mass is the
+  // superquadric's (density and modulus both scaled by the volume fraction, which keeps
+  // the frequencies those of the material: omega ~ sqrt(E / rho) / L).
+  const double fraction = volume / (8.0 * half_extents_.prod());
+  const Hex27Element element(half_extents_, d.material.density * fraction,
+                             d.material.youngs_modulus * fraction, d.material.poisson_ratio);
+  basis_ = ComputeModalBasis(element.mass(), element.stiffness());
+  DSIM_DEMAND(basis_.rigid_modes == 6);
+  const int m = d.modes;
+  node_modes_ = basis_.vectors.middleCols(6, m);
+  omega_ = basis_.eigenvalues.segment(6, m).cwiseMax(0.0).cwiseSqrt();
+  damping_ = (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
+
+  vertex_modes_.resize(3 * V, m);
+  double N[27];
+  for (int v = 0; v < V; ++v) {
+    Hex27Element::ShapeFunctions(rest_vertices_.col(v).cwiseQuotient(half_extents_), N);
+    for (int k = 0; k < m; ++k) {
+      for (int a = 0; a < 3; ++a) {
+        double s = 0;
+        for (int n = 0; n < 27; ++n) s += N[n] * node_modes_(3 * n + a, k);
+        vertex_modes_(3 * v + a, k) = s;
+      }
+    }
+  }
+
+  // Affine part of each mode: least squares of u_k(r) ~ A_k r + c_k over the element box
+  // with 3x3x3 Gauss points (exact: u is triquadratic, u r_j at most cubic per axis).
+  mode_affine_.setZero(9, m);
+  mode_offset_.setZero(3, m);
+  const double gp[3] = {-std::sqrt(0.6), 0.0, std::sqrt(0.6)};
+  const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  Eigen::Vector3d r2 = Eigen::Vector3d::Zero();
+  double wsum = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b)
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::Vector3d xi(gp[a], gp[b], gp[c]);
+        const Eigen::Vector3d r = xi.cwiseProduct(half_extents_);
+        const double w = gw[a] * gw[b] * gw[c];
+        Hex27Element::ShapeFunctions(xi, N);
+        wsum += w;
+        r2 += w * r.cwiseAbs2();
+        for (int k = 0; k < m; ++k) {
+          Eigen::Vector3d u = Eigen::Vector3d::Zero();
+          for (int n = 0; n < 27; ++n) u += N[n] * node_modes_.block<3, 1>(3 * n, k);
+          mode_offset_.col(k) += w * u;
+          for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 3; ++i) mode_affine_(i + 3 * j, k) += w * u(i) * r(j);
+        }
+      }
+  for (int k = 0; k < m; ++k) {
+    mode_offset_.col(k) /= wsum;
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) mode_affine_(i + 3 * j, k) /= r2(j);
+  }
+}
+
+void ObjectModel::ModeMatrixAt(const Eigen::Vector3d& r, Eigen::Matrix3Xd* W) const {
+  const int m = mode_count();
+  W->setZero(3, m);
+  if (m == 0) return;
+  double N[27];
+  Hex27Element::ShapeFunctions(r.cwiseQuotient(half_extents_), N);
+  for (int n = 0; n < 27; ++n) {
+    if (N[n] == 0.0) continue;
+    *W += N[n] * node_modes_.middleRows<3>(3 * n);
+  }
+}
+
+double ObjectModel::PointInverseMass(const Eigen::Vector3d& r) const {
+  Eigen::Matrix3Xd W;
+  ModeMatrixAt(r, &W);
+  Eigen::Matrix3d S;
+  S << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  Eigen::Matrix3d inv_mass = Eigen::Matrix3d::Identity() / mass_ +
+                             S.transpose() * inertia_.cwiseInverse().asDiagonal() * S;
+  if (W.cols() > 0) inv_mass += W * W.transpose();
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inv_mass, Eigen::EigenvaluesOnly)
+      .eigenvalues()
+      .maxCoeff();
+}
+
+void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) const {
+  const int m = mode_count();
+  DSIM_DEMAND(q.size() == m);
+  f->zero = (m == 0) || q.isZero(0.0);
+  if (f->zero) {
+    f->nodal.setZero();
+    f->affine.setZero();
+    f->offset.setZero();
+    f->affine_inverse.setIdentity();
+    f->nonaffine_bound = 0;
+    return;
+  }
+  const Eigen::VectorXd U = node_modes_ * q;
+  for (int n = 0; n < 27; ++n) f->nodal.row(n) = U.segment<3>(3 * n).transpose();
+  const Eigen::VectorXd A = mode_affine_ * q;
+  f->affine = Eigen::Map<const Eigen::Matrix3d>(A.data());
+  f->offset = mode_offset_ * q;
+  f->affine_inverse = (Eigen::Matrix3d::Identity() + f->affine).inverse();
+  // The non-affine residual is the triquadratic interpolant of its nodal values; the
+  // Lebesgue constant of 3-point Lagrange interpolation is 1.25 per axis, 1.25^3 in 3D.
+  double max_residual = 0;
+  for (int n = 0; n < 27; ++n) {
+    const Eigen::Vector3d xn = Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(half_extents_);
+    const Eigen::Vector3d res = f->nodal.row(n).transpose() - f->affine * xn - f->offset;
+    max_residual = std::max(max_residual, res.norm());
+  }
+  f->nonaffine_bound = 1.953125 * max_residual;
+}
+
+Eigen::Vector3d ObjectModel::Displacement(const DeformationField& f, const Eigen::Vector3d& r,
+                                          Eigen::Matrix3d* J) const {
+  if (f.zero) {
+    if (J) J->setZero();
+    return Eigen::Vector3d::Zero();
+  }
+  double N[27], dN[27][3];
+  Hex27Element::ShapeFunctionsAndDerivatives(r.cwiseQuotient(half_extents_), N, dN);
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  if (J) J->setZero();
+  for (int n = 0; n < 27; ++n) {
+    const Eigen::Vector3d Un = f.nodal.row(n).transpose();
+    u += N[n] * Un;
+    if (J) {
+      const Eigen::Vector3d g(dN[n][0] / half_extents_.x(), dN[n][1] / half_extents_.y(),
+                              dN[n][2] / half_extents_.z());
+      *J += Un * g.transpose();
+    }
+  }
+  return u;
+}
+
+bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vector3d& p,
+                                    Eigen::Vector3d* r, Eigen::Matrix3d* jacobian) const {
+  if (f.zero) {
+    *r = p;
+    if (jacobian) jacobian->setIdentity();
+    return true;
+  }
+  *r = f.affine_inverse * (p - f.offset);
+  const double tol = kInverseTolerance * half_extents_.maxCoeff();
+  Eigen::Matrix3d J;
+  for (int it = 0; it < kMaxNewtonIterations; ++it) {
+    const Eigen::Vector3d u = Displacement(f, *r, &J);
+    J.diagonal().array() += 1.0;
+    const Eigen::Vector3d residual = *r + u - p;
+    if (residual.norm() <= tol) {
+      if (jacobian) *jacobian = J;
+      return true;
+    }
+    *r -= J.partialPivLu().solve(residual);
+  }
+  Displacement(f, *r, &J);
+  J.diagonal().array() += 1.0;
+  if (jacobian) *jacobian = J;
+  return (*r + Displacement(f, *r) - p).norm() <= 1e3 * tol;
+}
+
+}  // namespace dsim

@@ -1,0 +1,498 @@
+#include "sim_node/world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+
+#include "common/check.h"
+#include "sim_node/broadphase.h"
+
+namespace dsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+bool SameModel(const ObjectDescription& a, const ObjectDescription& b) {
+  return a.shape.size == b.shape.size && a.shape.e1 == b.shape.e1 && a.shape.e2 == b.shape.e2 &&
+         a.material.density == b.material.density &&
+         a.material.youngs_modulus == b.material.youngs_modulus &&
+         a.material.poisson_ratio == b.material.poisson_ratio &&
+         a.material.rayleigh_alpha == b.material.rayleigh_alpha &&
+         a.material.rayleigh_beta == b.material.rayleigh_beta && a.modes == b.modes &&
+         a.mesh_vertices == b.mesh_vertices && a.spike_count == b.spike_count &&
+         a.spike_height == b.spike_height;
+}
+
+Eigen::Quaterniond ExpMap(const Eigen::Vector3d& rotation_vector) {
+  const double angle = rotation_vector.norm();
+  if (angle < 1e-300) return Eigen::Quaterniond::Identity();
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
+}
+
+bool StateFinite(const ObjectState& s) {
+  return s.p_WB.allFinite() && s.q_WB.coeffs().allFinite() && s.v_WB.allFinite() &&
+         s.w_WB.allFinite() && s.modes.allFinite() && s.mode_rates.allFinite();
+}
+
+// Angular velocity in W from angular momentum L_W at rotation R (principal inertia I).
+Eigen::Vector3d OmegaFromMomentum(const Eigen::Matrix3d& R, const Eigen::Vector3d& I,
+                                  const Eigen::Vector3d& L) {
+  return R * (R.transpose() * L).cwiseQuotient(I);
+}
+
+Eigen::Vector3d MomentumFromOmega(const Eigen::Matrix3d& R, const Eigen::Vector3d& I,
+                                  const Eigen::Vector3d& w) {
+  return R * (R.transpose() * w).cwiseProduct(I);
+}
+
+}  // namespace
+
+const char* ToString(BodyStatus s) {
+  switch (s) {
+    case BodyStatus::kActive: return "active";
+    case BodyStatus::kOutOfBounds: return "out_of_bounds";
+    case BodyStatus::kNonFinite: return "non_finite";
+  }
+  return "unknown";
+}
+
+World::World(const SceneConfig& scene) : scene_(scene) {
+  ValidateScene(scene_);
+  std::vector<std::shared_ptr<const ObjectModel>> models;
+  bodies_.reserve(scene_.objects.size());
+  for (const auto& o : scene_.objects) {
+    std::shared_ptr<const ObjectModel> model;
+    for (const auto& m : models) {
+      if (SameModel(m->description(), o.description)) model = m;
+    }
+    if (!model) {
+      model = std::make_shared<const ObjectModel>(o.description);
+      models.push_back(model);
+    }
+    Body b;
+    b.id = o.description.id;
+    b.model = model;
+    b.state.p_WB = o.position;
+    b.state.q_WB = o.orientation.normalized();
+    b.state.v_WB = o.velocity;
+    b.state.w_WB = o.angular_velocity;
+    const int m = model->mode_count();
+    b.state.modes = Eigen::VectorXd::Zero(m);
+    b.state.mode_rates = Eigen::VectorXd::Zero(m);
+    b.modal_load = Eigen::VectorXd::Zero(m);
+    for (int k = 0; k < m; ++k) {
+      b.mode_steps.emplace_back(model->omega()(k), model->modal_damping()(k), scene_.dt);
+    }
+    if (o.description.fixed) {
+      b.state.v_WB.setZero();
+      b.state.w_WB.setZero();
+    }
+    bodies_.push_back(std::move(b));
+  }
+  for (const auto& c : scene_.constraints) {
+    Constraint k;
+    k.config = c;
+    k.a = IndexOf(c.a);
+    k.b = c.type == ConstraintType::kPointToPoint ? IndexOf(c.b) : -1;
+    DSIM_DEMAND(k.a >= 0 && (c.type == ConstraintType::kPointPosition || k.b >= 0));
+    // Effective mass of the constraint's relative motion (both points' compliances).
+    double inv_m = bodies_[k.a].model->fixed() ? 0.0 : bodies_[k.a].model->PointInverseMass(c.point_a);
+    if (k.b >= 0 && !bodies_[k.b].model->fixed()) inv_m += bodies_[k.b].model->PointInverseMass(c.point_b);
+    if (inv_m <= 0) inv_m = 1e-300;
+    const double m_eff = 1.0 / inv_m;
+    // Explicit stability (velocity Verlet with the spring and dashpot evaluated at the step
+    // ends): k dt^2 / m_eff <= kMaxSpringNumber, c dt / m_eff <= kMaxDampingNumber.
+    const double h = scene_.dt;
+    const double k_max = kMaxSpringNumber * m_eff / (h * h);
+    if (k.config.stiffness > k_max) {
+      k.config.stiffness = k_max;
+      ++warnings_.stiffness_clamped;
+    }
+    k.damping = c.damping >= 0 ? c.damping : c.damping_ratio * 2.0 * std::sqrt(k.config.stiffness * m_eff);
+    const double c_max = kMaxDampingNumber * m_eff / h;
+    if (k.damping > c_max) {
+      k.damping = c_max;
+      ++warnings_.stiffness_clamped;
+    }
+    constraints_.push_back(k);
+  }
+  broadphase_ = std::make_unique<Broadphase>(body_count());
+  for (auto& b : bodies_) UpdateDerived(b);
+  ComputeLoads();
+}
+
+World::~World() = default;
+
+int World::IndexOf(int object_id) const {
+  for (int i = 0; i < body_count(); ++i) {
+    if (bodies_[i].id == object_id) return i;
+  }
+  return -1;
+}
+
+void World::SetState(int index, const ObjectState& state) {
+  Body& b = bodies_[index];
+  DSIM_DEMAND(state.modes.size() == b.model->mode_count() &&
+              state.mode_rates.size() == b.model->mode_count());
+  b.state = state;
+  b.state.q_WB.normalize();
+  UpdateDerived(b);
+}
+
+bool World::DeleteConstraint(int i) {
+  DSIM_THROW_UNLESS(i >= 0 && i < constraint_count(),
+                    "unknown constraint " + std::to_string(i) + "; constraints are 0.." +
+                        std::to_string(constraint_count() - 1));
+  if (!constraints_[i].active) return false;
+  constraints_[i].active = false;
+  return true;
+}
+
+void World::UpdateDerived(Body& b) {
+  const ObjectModel& m = *b.model;
+  b.R_WB = b.state.q_WB.toRotationMatrix();
+  m.ComputeField(b.state.modes, &b.field);
+  if (b.field.zero) {
+    b.world_vertices = (b.R_WB * m.rest_vertices()).colwise() + b.state.p_WB;
+  } else {
+    Eigen::VectorXd d = m.vertex_modes() * b.state.modes;
+    Eigen::Map<const Eigen::Matrix3Xd> D(d.data(), 3, m.vertex_count());
+    b.world_vertices = (b.R_WB * (m.rest_vertices() + D)).colwise() + b.state.p_WB;
+  }
+  b.box_min = b.world_vertices.rowwise().minCoeff();
+  b.box_max = b.world_vertices.rowwise().maxCoeff();
+}
+
+Eigen::Vector3d World::WorldPoint(int index, const Eigen::Vector3d& r) const {
+  const Body& b = bodies_[index];
+  return b.R_WB * (r + b.model->Displacement(b.field, r)) + b.state.p_WB;
+}
+
+Eigen::Vector3d World::WorldPointVelocity(int index, const Eigen::Vector3d& r) const {
+  const Body& b = bodies_[index];
+  const Eigen::Vector3d X = WorldPoint(index, r);
+  Eigen::Vector3d v = b.state.v_WB + b.state.w_WB.cross(X - b.state.p_WB);
+  if (b.model->mode_count() > 0) {
+    Eigen::Matrix3Xd W;
+    b.model->ModeMatrixAt(r, &W);
+    v += b.R_WB * (W * b.state.mode_rates);
+  }
+  return v;
+}
+
+double World::InsideOutsideAt(int index, const Eigen::Vector3d& X, Eigen::Vector3d* r_out,
+                              Eigen::Vector3d* grad_W) const {
+  const Body& b = bodies_[index];
+  const Eigen::Vector3d p = b.R_WB.transpose() * (X - b.state.p_WB);
+  Eigen::Vector3d r;
+  Eigen::Matrix3d J;
+  if (!b.model->InvertDeformation(b.field, p, &r, &J)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  Eigen::Vector3d g;
+  const double G = RadialInsideOutside(b.model->shape(), r, &g);
+  if (r_out) *r_out = r;
+  if (grad_W) *grad_W = b.R_WB * (J.transpose().partialPivLu().solve(g));
+  return G;
+}
+
+void World::Step() {
+  const double h = scene_.dt;
+  const auto t0 = Clock::now();
+  for (auto& b : bodies_) {
+    if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
+    const ObjectModel& m = *b.model;
+    const ObjectState previous = b.state;
+    ObjectState& s = b.state;
+    const Eigen::Vector3d& I = m.principal_inertia();
+    // Half kick with the loads of the current configuration.
+    s.v_WB += (b.force / m.mass() + scene_.gravity) * (0.5 * h);
+    Eigen::Vector3d L = MomentumFromOmega(b.R_WB, I, s.w_WB) + b.torque * (0.5 * h);
+    // Drift. Rotation: implicit midpoint on the torque-free flow with L_W held.
+    s.p_WB += s.v_WB * h;
+    Eigen::Vector3d w = OmegaFromMomentum(b.R_WB, I, L);
+    for (int it = 0; it < 3; ++it) {
+      const Eigen::Quaterniond q_mid = ExpMap(w * (0.5 * h)) * s.q_WB;
+      w = OmegaFromMomentum(q_mid.toRotationMatrix(), I, L);
+    }
+    s.q_WB = (ExpMap(w * h) * s.q_WB).normalized();
+    s.w_WB = OmegaFromMomentum(s.q_WB.toRotationMatrix(), I, L);
+    for (int k = 0; k < m.mode_count(); ++k) {
+      b.mode_steps[k].Advance(b.modal_load(k), &s.modes(k), &s.mode_rates(k));
+    }
+    if (!StateFinite(s)) {
+      b.state = previous;
+      b.state.v_WB.setZero();
+      b.state.w_WB.setZero();
+      b.state.mode_rates.setZero();
+      b.status = BodyStatus::kNonFinite;
+      ++warnings_.nonfinite_states;
+    } else if (scene_.has_bounds && ((s.p_WB.array() < scene_.bounds_min.array()).any() ||
+                                     (s.p_WB.array() > scene_.bounds_max.array()).any())) {
+      b.status = BodyStatus::kOutOfBounds;
+      ++warnings_.out_of_bounds;
+    }
+    UpdateDerived(b);
+  }
+  ++step_;
+  const auto t1 = Clock::now();
+  ComputeLoads();
+  const auto t2 = Clock::now();
+  for (auto& b : bodies_) {
+    if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
+    const ObjectModel& m = *b.model;
+    b.state.v_WB += (b.force / m.mass() + scene_.gravity) * (0.5 * h);
+    const Eigen::Vector3d L =
+        MomentumFromOmega(b.R_WB, m.principal_inertia(), b.state.w_WB) + b.torque * (0.5 * h);
+    b.state.w_WB = OmegaFromMomentum(b.R_WB, m.principal_inertia(), L);
+    if (!StateFinite(b.state)) {
+      b.state.v_WB.setZero();
+      b.state.w_WB.setZero();
+      b.state.mode_rates.setZero();
+      b.status = BodyStatus::kNonFinite;
+      ++warnings_.nonfinite_states;
+    }
+  }
+  stats_.dynamics_s = Seconds(t0, t1) + Seconds(t2, Clock::now());
+}
+
+void World::ApplyLoad(Body& b, const Eigen::Vector3d& X, const Eigen::Vector3d& F,
+                      const Eigen::Matrix3Xd& W) {
+  b.force += F;
+  b.torque += (X - b.state.p_WB).cross(F);
+  if (W.cols() > 0) b.modal_load.noalias() += W.transpose() * (b.R_WB.transpose() * F);
+}
+
+double World::PointStiffness(const Body& sampled, const Body* other, double m_eff) {
+  const double Ea = sampled.model->description().material.youngs_modulus;
+  double E = Ea;
+  if (other) {
+    const double Eb = other->model->description().material.youngs_modulus;
+    E = Ea * Eb / (Ea + Eb);
+  }
+  double k = scene_.contact.stiffness_scale * E * sampled.model->sample_spacing();
+  // Stability of the explicit contact load, per point (many points may act at once).
+  const double k_max = kMaxContactSpringNumber * m_eff / (scene_.dt * scene_.dt);
+  if (k > k_max) {
+    k = k_max;
+    ++warnings_.stiffness_clamped;
+  }
+  return k;
+}
+
+void World::CollideOneWay(int ia, int ib, bool* touching) {
+  Body& A = bodies_[ia];
+  Body& B = bodies_[ib];
+  const ObjectModel& mA = *A.model;
+  const ObjectModel& mB = *B.model;
+  const bool a_moves = !mA.fixed(), b_moves = !mB.fixed();
+  const double m_eff = a_moves && b_moves ? mA.mass() * mB.mass() / (mA.mass() + mB.mass())
+                                          : (a_moves ? mA.mass() : mB.mass());
+  double k = -1, c = 0;
+  const auto& cc = scene_.contact;
+  const double slack = 0.5 * mB.sample_spacing() + 1e-9;
+  const Eigen::Vector3d lo = B.box_min.array() - slack, hi = B.box_max.array() + slack;
+  const Eigen::Vector3d& a = mB.shape().size;
+  const double reject = B.field.affine_inverse.norm() * B.field.nonaffine_bound + 1e-9;
+  Eigen::Matrix3Xd WB;
+  for (int v = 0; v < mA.vertex_count(); ++v) {
+    const Eigen::Vector3d X = A.world_vertices.col(v);
+    if ((X.array() < lo.array()).any() || (X.array() > hi.array()).any()) continue;
+    const Eigen::Vector3d p = B.R_WB.transpose() * (X - B.state.p_WB);
+    const Eigen::Vector3d r0 = B.field.zero ? p : Eigen::Vector3d(B.field.affine_inverse * (p - B.field.offset));
+    if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
+    Eigen::Vector3d r = r0;
+    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+    if (!B.field.zero && !mB.InvertDeformation(B.field, p, &r, &J)) {
+      ++warnings_.newton_failures;
+      continue;
+    }
+    Eigen::Vector3d g;
+    const double G = RadialInsideOutside(mB.shape(), r, &g);
+    if (G >= 1.0) continue;
+    Eigen::Vector3d grad = B.R_WB * (B.field.zero ? g : Eigen::Vector3d(J.transpose().partialPivLu().solve(g)));
+    const double gn = grad.norm();
+    if (!(gn > 0)) continue;
+    const Eigen::Vector3d n = grad / gn;
+    const double depth = std::min((1.0 - G) / gn, a.minCoeff());
+    if (k < 0) {
+      k = PointStiffness(A, &B, m_eff);
+      c = cc.damping_ratio * std::sqrt(k * m_eff);
+    }
+    // Relative velocity of the two material points at X.
+    Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
+    if (mA.mode_count() > 0) {
+      vA += A.R_WB * (mA.vertex_modes().middleRows(3 * v, 3) * A.state.mode_rates);
+    }
+    Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
+    if (mB.mode_count() > 0) {
+      mB.ModeMatrixAt(r, &WB);
+      vB += B.R_WB * (WB * B.state.mode_rates);
+    }
+    const Eigen::Vector3d rel = vA - vB;
+    const double vn = rel.dot(n);
+    const double fn = std::max(0.0, k * depth - c * vn);
+    const Eigen::Vector3d vt = rel - vn * n;
+    const Eigen::Vector3d F =
+        fn * n - (cc.friction * fn / std::max(vt.norm(), cc.slip_velocity)) * vt;
+    *touching = true;
+    ++stats_.contact_points;
+    if (A.owned) {
+      ++A.contact_points;
+      A.force += F;
+      A.torque += (X - A.state.p_WB).cross(F);
+      if (mA.mode_count() > 0) {
+        A.modal_load.noalias() +=
+            mA.vertex_modes().middleRows(3 * v, 3).transpose() * (A.R_WB.transpose() * F);
+      }
+    }
+    if (B.owned) {
+      ++B.contact_points;
+      if (mB.mode_count() > 0 && WB.cols() == 0) mB.ModeMatrixAt(r, &WB);
+      ApplyLoad(B, X, -F, WB);
+    }
+    WB.resize(3, 0);
+  }
+}
+
+void World::CollidePair(int ia, int ib) {
+  bool touching = false;
+  CollideOneWay(ia, ib, &touching);
+  CollideOneWay(ib, ia, &touching);
+  if (touching) ++stats_.contact_pairs;
+}
+
+void World::FloorContacts(int i) {
+  Body& A = bodies_[i];
+  const ObjectModel& m = *A.model;
+  if (A.box_min.z() >= scene_.floor_height) return;
+  const auto& cc = scene_.contact;
+  const double k = PointStiffness(A, nullptr, m.mass());
+  const double c = cc.damping_ratio * std::sqrt(k * m.mass());
+  const Eigen::Vector3d n(0, 0, 1);
+  bool touching = false;
+  for (int v = 0; v < m.vertex_count(); ++v) {
+    const Eigen::Vector3d X = A.world_vertices.col(v);
+    const double depth = scene_.floor_height - X.z();
+    if (depth <= 0) continue;
+    Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
+    if (m.mode_count() > 0) vel += A.R_WB * (m.vertex_modes().middleRows(3 * v, 3) * A.state.mode_rates);
+    const double vn = vel.dot(n);
+    const double fn = std::max(0.0, k * depth - c * vn);
+    const Eigen::Vector3d vt = vel - vn * n;
+    const Eigen::Vector3d F = fn * n - (cc.friction * fn / std::max(vt.norm(), cc.slip_velocity)) * vt;
+    A.force += F;
+    A.torque += (X - A.state.p_WB).cross(F);
+    if (m.mode_count() > 0) {
+      A.modal_load.noalias() += m.vertex_modes().middleRows(3 * v, 3).transpose() * (A.R_WB.transpose() * F);
+    }
+    ++A.contact_points;
+    ++stats_.contact_points;
+    touching = true;
+  }
+  if (touching) ++stats_.floor_contacts;
+}
+
+void World::ConstraintLoads() {
+  Eigen::Matrix3Xd Wa, Wb;
+  for (auto& k : constraints_) {
+    if (k.active && k.config.delete_at_step >= 0 && step_ >= k.config.delete_at_step) k.active = false;
+    if (!k.active) continue;
+    Body& A = bodies_[k.a];
+    if (A.status != BodyStatus::kActive) continue;
+    const Eigen::Vector3d Xa = WorldPoint(k.a, k.config.point_a);
+    const Eigen::Vector3d va = WorldPointVelocity(k.a, k.config.point_a);
+    Eigen::Vector3d gap, rate;
+    Eigen::Vector3d Xb;
+    if (k.b < 0) {
+      gap = Xa - k.config.target;
+      rate = va;
+    } else {
+      if (bodies_[k.b].status != BodyStatus::kActive) continue;
+      Xb = WorldPoint(k.b, k.config.point_b);
+      gap = Xa - Xb;
+      rate = va - WorldPointVelocity(k.b, k.config.point_b);
+    }
+    const Eigen::Vector3d F = -k.config.stiffness * gap - k.damping * rate;
+    if (A.owned && !A.model->fixed()) {
+      A.model->ModeMatrixAt(k.config.point_a, &Wa);
+      ApplyLoad(A, Xa, F, Wa);
+    }
+    if (k.b >= 0) {
+      Body& B = bodies_[k.b];
+      if (B.owned && !B.model->fixed()) {
+        B.model->ModeMatrixAt(k.config.point_b, &Wb);
+        ApplyLoad(B, Xb, -F, Wb);
+      }
+    }
+  }
+}
+
+void World::ComputeLoads() {
+  const auto t0 = Clock::now();
+  stats_.candidate_pairs = stats_.contact_pairs = stats_.floor_contacts = stats_.contact_points = 0;
+  for (auto& b : bodies_) {
+    b.force.setZero();
+    b.torque.setZero();
+    b.modal_load.setZero();
+    b.contact_points = 0;
+  }
+  for (int i = 0; i < body_count(); ++i) {
+    const Body& b = bodies_[i];
+    const double pad = 0.5 * b.model->sample_spacing();
+    broadphase_->SetBox(i, b.box_min.array() - pad, b.box_max.array() + pad);
+  }
+  broadphase_->Pairs(&pairs_);
+  for (const auto& [i, j] : pairs_) {
+    const Body& a = bodies_[i];
+    const Body& b = bodies_[j];
+    if (a.status != BodyStatus::kActive || b.status != BodyStatus::kActive) continue;
+    if (a.model->fixed() && b.model->fixed()) continue;
+    if (!a.owned && !b.owned) continue;
+    ++stats_.candidate_pairs;
+    CollidePair(i, j);
+  }
+  if (scene_.has_floor) {
+    for (int i = 0; i < body_count(); ++i) {
+      const Body& b = bodies_[i];
+      if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) FloorContacts(i);
+    }
+  }
+  const auto t1 = Clock::now();
+  ConstraintLoads();
+  stats_.collision_s = Seconds(t0, t1);
+  stats_.constraints_s = Seconds(t1, Clock::now());
+}
+
+double World::TotalEnergy() const {
+  double e = 0;
+  for (const auto& b : bodies_) {
+    if (b.status != BodyStatus::kActive || b.model->fixed()) continue;
+    const ObjectModel& m = *b.model;
+    const auto& s = b.state;
+    e += 0.5 * m.mass() * s.v_WB.squaredNorm();
+    e += 0.5 * s.w_WB.dot(MomentumFromOmega(b.R_WB, m.principal_inertia(), s.w_WB));
+    e -= m.mass() * scene_.gravity.dot(s.p_WB);
+    for (int k = 0; k < m.mode_count(); ++k) {
+      e += 0.5 * (s.mode_rates(k) * s.mode_rates(k) + m.omega()(k) * m.omega()(k) * s.modes(k) * s.modes(k));
+    }
+  }
+  for (int i = 0; i < constraint_count(); ++i) {
+    const auto& k = constraints_[i];
+    if (!k.active) continue;
+    const Eigen::Vector3d Xa = WorldPoint(k.a, k.config.point_a);
+    const Eigen::Vector3d gap = k.b < 0 ? Eigen::Vector3d(Xa - k.config.target)
+                                        : Eigen::Vector3d(Xa - WorldPoint(k.b, k.config.point_b));
+    e += 0.5 * k.config.stiffness * gap.squaredNorm();
+  }
+  return e;
+}
+
+}  // namespace dsim
