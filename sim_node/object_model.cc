@@ -1,6 +1,7 @@
 #include "sim_node/object_model.h"
 
 #include <cmath>
+#include <algorithm>
 #include <string>
 
 #include <Eigen/Dense>
@@ -16,6 +17,32 @@ std::string Num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
+}
+
+void SplitClusters(const Eigen::Matrix3Xd& points, std::vector<int> indices,
+                   std::vector<VertexCluster>* out) {
+  if (static_cast<int>(indices.size()) <= ObjectModel::kMaxClusterSize) {
+    VertexCluster c;
+    for (int i : indices) c.center += points.col(i);
+    c.center /= static_cast<double>(indices.size());
+    for (int i : indices) c.radius = std::max(c.radius, (points.col(i) - c.center).norm());
+    c.vertices = std::move(indices);
+    out->push_back(std::move(c));
+    return;
+  }
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (int i : indices) {
+    lo = lo.cwiseMin(points.col(i));
+    hi = hi.cwiseMax(points.col(i));
+  }
+  int axis;
+  (hi - lo).maxCoeff(&axis);
+  std::sort(indices.begin(), indices.end(), [&](int a, int b) {
+    return points(axis, a) < points(axis, b) || (points(axis, a) == points(axis, b) && a < b);
+  });
+  const auto mid = indices.begin() + static_cast<long>(indices.size() / 2);
+  SplitClusters(points, std::vector<int>(indices.begin(), mid), out);
+  SplitClusters(points, std::vector<int>(mid, indices.end()), out);
 }
 
 }  // namespace
@@ -67,6 +94,9 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   for (int v = 0; v < V; ++v) rest_vertices_.col(v) = mesh_.vertices[v];
   half_extents_ = rest_vertices_.cwiseAbs().rowwise().maxCoeff().cwiseMax(d.shape.size);
   bounding_radius_ = rest_vertices_.colwise().norm().maxCoeff();
+  std::vector<int> all(V);
+  for (int v = 0; v < V; ++v) all[v] = v;
+  SplitClusters(rest_vertices_, std::move(all), &clusters_);
   double area = 0;
   for (const auto& t : mesh_.triangles) {
     area += 0.5 * (mesh_.vertices[t[1]] - mesh_.vertices[t[0]])
@@ -187,26 +217,73 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
   f->nonaffine_bound = 1.953125 * max_residual;
 }
 
+namespace {
+
+// 1D quadratic Lagrange values and derivatives at x (natural) with derivative scale 1/h.
+inline void Lagrange(double x, double inv_h, double L[3], double dL[3]) {
+  L[0] = 0.5 * x * (x - 1.0);
+  L[1] = 1.0 - x * x;
+  L[2] = 0.5 * x * (x + 1.0);
+  dL[0] = (x - 0.5) * inv_h;
+  dL[1] = -2.0 * x * inv_h;
+  dL[2] = (x + 0.5) * inv_h;
+}
+
+}  // namespace
+
 Eigen::Vector3d ObjectModel::Displacement(const DeformationField& f, const Eigen::Vector3d& r,
                                           Eigen::Matrix3d* J) const {
   if (f.zero) {
     if (J) J->setZero();
     return Eigen::Vector3d::Zero();
   }
-  double N[27], dN[27][3];
-  Hex27Element::ShapeFunctionsAndDerivatives(r.cwiseQuotient(half_extents_), N, dN);
-  Eigen::Vector3d u = Eigen::Vector3d::Zero();
-  if (J) J->setZero();
-  for (int n = 0; n < 27; ++n) {
-    const Eigen::Vector3d Un = f.nodal.row(n).transpose();
-    u += N[n] * Un;
-    if (J) {
-      const Eigen::Vector3d g(dN[n][0] / half_extents_.x(), dN[n][1] / half_extents_.y(),
-                              dN[n][2] / half_extents_.z());
-      *J += Un * g.transpose();
+  // Separable contraction over i (x), then j (y), then k (z): node n = i + 3 j + 9 k.
+  double Lx[3], Ly[3], Lz[3], dx[3], dy[3], dz[3];
+  Lagrange(r.x() / half_extents_.x(), 1.0 / half_extents_.x(), Lx, dx);
+  Lagrange(r.y() / half_extents_.y(), 1.0 / half_extents_.y(), Ly, dy);
+  Lagrange(r.z() / half_extents_.z(), 1.0 / half_extents_.z(), Lz, dz);
+  const double* U = f.nodal.data();  // column-major 27 x 3: U[n + 27 a]
+  double u[3] = {0, 0, 0}, ux[3] = {0, 0, 0}, uy[3] = {0, 0, 0}, uz[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    double t2[3] = {0, 0, 0}, d2x[3] = {0, 0, 0}, d2y[3] = {0, 0, 0};
+    for (int j = 0; j < 3; ++j) {
+      const int base = 3 * j + 9 * k;
+      for (int a = 0; a < 3; ++a) {
+        const double* c = U + 27 * a + base;
+        const double t1 = Lx[0] * c[0] + Lx[1] * c[1] + Lx[2] * c[2];
+        const double d1 = dx[0] * c[0] + dx[1] * c[1] + dx[2] * c[2];
+        t2[a] += Ly[j] * t1;
+        d2x[a] += Ly[j] * d1;
+        d2y[a] += dy[j] * t1;
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      u[a] += Lz[k] * t2[a];
+      ux[a] += Lz[k] * d2x[a];
+      uy[a] += Lz[k] * d2y[a];
+      uz[a] += dz[k] * t2[a];
     }
   }
-  return u;
+  if (J) {
+    *J << ux[0], uy[0], uz[0], ux[1], uy[1], uz[1], ux[2], uy[2], uz[2];
+  }
+  return {u[0], u[1], u[2]};
+}
+
+Eigen::Vector3d ObjectModel::Interpolate(const Eigen::Matrix<double, 27, 3>& values,
+                                         const Eigen::Vector3d& r) const {
+  double N[27];
+  Hex27Element::ShapeFunctions(r.cwiseQuotient(half_extents_), N);
+  const Eigen::Map<const Eigen::Matrix<double, 27, 1>> Nv(N);
+  return values.transpose() * Nv;
+}
+
+void ObjectModel::Scatter(const Eigen::Vector3d& r, const Eigen::Vector3d& f,
+                          Eigen::Matrix<double, 27, 3>* nodal) const {
+  double N[27];
+  Hex27Element::ShapeFunctions(r.cwiseQuotient(half_extents_), N);
+  const Eigen::Map<const Eigen::Matrix<double, 27, 1>> Nv(N);
+  nodal->noalias() += Nv * f.transpose();
 }
 
 bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vector3d& p,
@@ -217,7 +294,8 @@ bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vect
     return true;
   }
   *r = f.affine_inverse * (p - f.offset);
-  const double tol = kInverseTolerance * half_extents_.maxCoeff();
+  const double size = half_extents_.maxCoeff();
+  const double tol = kInverseTolerance * size;
   Eigen::Matrix3d J;
   for (int it = 0; it < kMaxNewtonIterations; ++it) {
     const Eigen::Vector3d u = Displacement(f, *r, &J);
@@ -227,7 +305,14 @@ bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vect
       if (jacobian) *jacobian = J;
       return true;
     }
-    *r -= J.partialPivLu().solve(residual);
+    const Eigen::Vector3d step = J.inverse() * residual;
+    *r -= step;
+    // Quadratic convergence: after a step this small the next residual is far below tol
+    // (|u''| |step|^2 with |u''| <= |u| / h^2), so the extra evaluation is skipped.
+    if (step.norm() <= kQuadraticStep * size && f.nonaffine_bound <= size) {
+      if (jacobian) *jacobian = J;
+      return true;
+    }
   }
   Displacement(f, *r, &J);
   J.diagonal().array() += 1.0;

@@ -39,6 +39,14 @@ struct ObjectDescription {
   static constexpr int kMaxModes = 75;  // 81 dofs of one element - 6 rigid modes
 };
 
+// A group of nearby surface samples with its rest bounding sphere (B frame), the leaf level of
+// the per-object sample hierarchy used to reject whole groups in the narrowphase.
+struct VertexCluster {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // m
+  double radius = 0;                                 // m
+  std::vector<int> vertices;
+};
+
 // Per-object nodal field of the current modal amplitudes, with the affine part of the
 // deformation (least-squares u ~ A r + c over the element, the scale/shear of eq. 2.12 that
 // a 4x4 display matrix can draw) and a bound on the rest.
@@ -73,6 +81,10 @@ class ObjectModel {
   // Mean distance between neighbouring surface samples (m): sqrt(area / vertices).
   double sample_spacing() const { return sample_spacing_; }
 
+  // Clusters of at most kMaxClusterSize vertices by recursive median split.
+  const std::vector<VertexCluster>& clusters() const { return clusters_; }
+  static constexpr int kMaxClusterSize = 16;
+
   int mode_count() const { return static_cast<int>(omega_.size()); }
   const Eigen::VectorXd& omega() const { return omega_; }           // rad/s, ascending
   const Eigen::VectorXd& modal_damping() const { return damping_; }  // alpha + beta omega^2 (1/s)
@@ -98,6 +110,14 @@ class ObjectModel {
   Eigen::Vector3d Displacement(const DeformationField& field, const Eigen::Vector3d& r,
                                Eigen::Matrix3d* jacobian = nullptr) const;
 
+  // Interpolates any nodal field (27 x 3, e.g. nodal velocities) at material point r:
+  // sum_n N_n(r / h) values_n, and can scatter a point value back: nodal_n += N_n(r / h) f
+  // (the consistent nodal load of a force f at r).
+  Eigen::Vector3d Interpolate(const Eigen::Matrix<double, 27, 3>& values,
+                              const Eigen::Vector3d& r) const;
+  void Scatter(const Eigen::Vector3d& r, const Eigen::Vector3d& f,
+               Eigen::Matrix<double, 27, 3>* nodal) const;
+
   // Solves r + u(r) = p for the material point r (body frame): the affine part in closed
   // form, then Newton iterations (eq. 2.11). Returns false when it does not converge to
   // kInverseTolerance in kMaxNewtonIterations; *r then holds the last iterate.
@@ -105,7 +125,8 @@ class ObjectModel {
                          Eigen::Vector3d* r, Eigen::Matrix3d* jacobian) const;
 
   static constexpr int kMaxNewtonIterations = 8;
-  static constexpr double kInverseTolerance = 1e-12;  // relative to the element size
+  static constexpr double kInverseTolerance = 1e-10;  // residual, relative to the element size
+  static constexpr double kQuadraticStep = 1e-5;      // Newton step accepted as converged
 
  private:
   ObjectDescription description_;
@@ -121,6 +142,7 @@ class ObjectModel {
   Eigen::VectorXd damping_;
   Eigen::MatrixXd node_modes_;
   Eigen::MatrixXd vertex_modes_;
+  std::vector<VertexCluster> clusters_;
   Eigen::MatrixXd mode_affine_;  // 9 x m, A_k column-major
   Eigen::MatrixXd mode_offset_;  // 3 x m
 };

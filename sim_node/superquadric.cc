@@ -87,6 +87,10 @@ double RadialInsideOutside(const SuperquadricShape& s, const Eigen::Vector3d& r,
   return G;
 }
 
+double RadialInsideOutsideLipschitz(const SuperquadricShape& s) {
+  return s.size.cwiseInverse().norm();
+}
+
 double SuperquadricVolume(const SuperquadricShape& s) {
   const double e1 = s.e1, e2 = s.e2;
   return 2.0 * s.size.prod() * e1 * e2 * Beta(e1 / 2.0 + 1.0, e1) * Beta(e2 / 2.0, e2 / 2.0);

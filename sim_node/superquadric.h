@@ -30,6 +30,11 @@ double InsideOutside(const SuperquadricShape& shape, const Eigen::Vector3d& r);
 double RadialInsideOutside(const SuperquadricShape& shape, const Eigen::Vector3d& r,
                            Eigen::Vector3d* grad_G);
 
+// Lipschitz constant of G (1/m): |G(x) - G(y)| <= L |x - y|. For exponents <= 2 the solid is
+// convex and contains the octahedron |x|/a1 + |y|/a2 + |z|/a3 <= 1, whose inradius is
+// 1 / sqrt(sum 1/a_i^2); G is its gauge function, so L = sqrt(sum 1/a_i^2).
+double RadialInsideOutsideLipschitz(const SuperquadricShape& shape);
+
 // Volume (m^3) and principal moments of inertia about the centre of mass for a solid of
 // uniform `density` (kg m^2), in closed form with beta functions (Jaklic, Leonardis and
 // Solina, "Segmentation and Recovery of Superquadrics", 2000, sec. 2.5).

@@ -161,10 +161,16 @@ void World::UpdateDerived(Body& b) {
   m.ComputeField(b.state.modes, &b.field);
   if (b.field.zero) {
     b.world_vertices = (b.R_WB * m.rest_vertices()).colwise() + b.state.p_WB;
+    b.max_vertex_displacement = 0;
   } else {
     Eigen::VectorXd d = m.vertex_modes() * b.state.modes;
     Eigen::Map<const Eigen::Matrix3Xd> D(d.data(), 3, m.vertex_count());
     b.world_vertices = (b.R_WB * (m.rest_vertices() + D)).colwise() + b.state.p_WB;
+    b.max_vertex_displacement = D.colwise().norm().maxCoeff();
+  }
+  if (m.mode_count() > 0) {
+    const Eigen::VectorXd Ud = m.node_modes() * b.state.mode_rates;
+    for (int n = 0; n < 27; ++n) b.nodal_rate.row(n) = Ud.segment<3>(3 * n).transpose();
   }
   b.box_min = b.world_vertices.rowwise().minCoeff();
   b.box_max = b.world_vertices.rowwise().maxCoeff();
@@ -300,9 +306,18 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
   const double slack = 0.5 * mB.sample_spacing() + 1e-9;
   const Eigen::Vector3d lo = B.box_min.array() - slack, hi = B.box_max.array() + slack;
   const Eigen::Vector3d& a = mB.shape().size;
+  // |r - r0| <= reject for the exact material point r of the affine estimate r0, so
+  // G(r) >= G(r0) - L reject: most candidates are rejected without Newton iterations.
   const double reject = B.field.affine_inverse.norm() * B.field.nonaffine_bound + 1e-9;
-  Eigen::Matrix3Xd WB;
-  for (int v = 0; v < mA.vertex_count(); ++v) {
+  const double G_margin = 1.0 + RadialInsideOutsideLipschitz(mB.shape()) * reject;
+  for (const VertexCluster& cluster : mA.clusters()) {
+    // Whole cluster outside B's box? Sphere (rest sphere moved rigidly, grown by the largest
+    // vertex displacement) against the box.
+    const Eigen::Vector3d center = A.R_WB * cluster.center + A.state.p_WB;
+    const double rad = cluster.radius + A.max_vertex_displacement;
+    const Eigen::Vector3d gap = (lo - center).cwiseMax(center - hi).cwiseMax(0.0);
+    if (gap.squaredNorm() > rad * rad) continue;
+  for (const int v : cluster.vertices) {
     const Eigen::Vector3d X = A.world_vertices.col(v);
     if ((X.array() < lo.array()).any() || (X.array() > hi.array()).any()) continue;
     const Eigen::Vector3d p = B.R_WB.transpose() * (X - B.state.p_WB);
@@ -310,6 +325,7 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
     Eigen::Vector3d r = r0;
     Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+    if (!B.field.zero && RadialInsideOutside(mB.shape(), r0, nullptr) >= G_margin) continue;
     if (!B.field.zero && !mB.InvertDeformation(B.field, p, &r, &J)) {
       ++warnings_.newton_failures;
       continue;
@@ -317,7 +333,7 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     Eigen::Vector3d g;
     const double G = RadialInsideOutside(mB.shape(), r, &g);
     if (G >= 1.0) continue;
-    Eigen::Vector3d grad = B.R_WB * (B.field.zero ? g : Eigen::Vector3d(J.transpose().partialPivLu().solve(g)));
+    Eigen::Vector3d grad = B.R_WB * (B.field.zero ? g : Eigen::Vector3d(J.transpose().inverse() * g));
     const double gn = grad.norm();
     if (!(gn > 0)) continue;
     const Eigen::Vector3d n = grad / gn;
@@ -328,14 +344,9 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     }
     // Relative velocity of the two material points at X.
     Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-    if (mA.mode_count() > 0) {
-      vA += A.R_WB * (mA.vertex_modes().middleRows(3 * v, 3) * A.state.mode_rates);
-    }
+    if (mA.mode_count() > 0) vA += A.R_WB * mA.Interpolate(A.nodal_rate, mA.rest_vertices().col(v));
     Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
-    if (mB.mode_count() > 0) {
-      mB.ModeMatrixAt(r, &WB);
-      vB += B.R_WB * (WB * B.state.mode_rates);
-    }
+    if (mB.mode_count() > 0) vB += B.R_WB * mB.Interpolate(B.nodal_rate, r);
     const Eigen::Vector3d rel = vA - vB;
     const double vn = rel.dot(n);
     const double fn = std::max(0.0, k * depth - c * vn);
@@ -348,17 +359,15 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
       ++A.contact_points;
       A.force += F;
       A.torque += (X - A.state.p_WB).cross(F);
-      if (mA.mode_count() > 0) {
-        A.modal_load.noalias() +=
-            mA.vertex_modes().middleRows(3 * v, 3).transpose() * (A.R_WB.transpose() * F);
-      }
+      if (mA.mode_count() > 0) mA.Scatter(mA.rest_vertices().col(v), A.R_WB.transpose() * F, &A.nodal_load);
     }
     if (B.owned) {
       ++B.contact_points;
-      if (mB.mode_count() > 0 && WB.cols() == 0) mB.ModeMatrixAt(r, &WB);
-      ApplyLoad(B, X, -F, WB);
+      B.force -= F;
+      B.torque -= (X - B.state.p_WB).cross(F);
+      if (mB.mode_count() > 0) mB.Scatter(r, -(B.R_WB.transpose() * F), &B.nodal_load);
     }
-    WB.resize(3, 0);
+  }
   }
 }
 
@@ -383,16 +392,14 @@ void World::FloorContacts(int i) {
     const double depth = scene_.floor_height - X.z();
     if (depth <= 0) continue;
     Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-    if (m.mode_count() > 0) vel += A.R_WB * (m.vertex_modes().middleRows(3 * v, 3) * A.state.mode_rates);
+    if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
     const double vn = vel.dot(n);
     const double fn = std::max(0.0, k * depth - c * vn);
     const Eigen::Vector3d vt = vel - vn * n;
     const Eigen::Vector3d F = fn * n - (cc.friction * fn / std::max(vt.norm(), cc.slip_velocity)) * vt;
     A.force += F;
     A.torque += (X - A.state.p_WB).cross(F);
-    if (m.mode_count() > 0) {
-      A.modal_load.noalias() += m.vertex_modes().middleRows(3 * v, 3).transpose() * (A.R_WB.transpose() * F);
-    }
+    if (m.mode_count() > 0) m.Scatter(m.rest_vertices().col(v), A.R_WB.transpose() * F, &A.nodal_load);
     ++A.contact_points;
     ++stats_.contact_points;
     touching = true;
@@ -442,6 +449,7 @@ void World::ComputeLoads() {
     b.force.setZero();
     b.torque.setZero();
     b.modal_load.setZero();
+    b.nodal_load.setZero();
     b.contact_points = 0;
   }
   for (int i = 0; i < body_count(); ++i) {
@@ -464,6 +472,12 @@ void World::ComputeLoads() {
       const Body& b = bodies_[i];
       if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) FloorContacts(i);
     }
+  }
+  for (auto& b : bodies_) {
+    if (b.model->mode_count() == 0 || b.nodal_load.isZero(0.0)) continue;
+    const Eigen::Matrix<double, 3, 27> by_node = b.nodal_load.transpose();  // dof 3 n + a
+    b.modal_load.noalias() +=
+        b.model->node_modes().transpose() * Eigen::Map<const Eigen::Matrix<double, 81, 1>>(by_node.data());
   }
   const auto t1 = Clock::now();
   ConstraintLoads();

@@ -54,10 +54,15 @@ struct Body {
   DeformationField field;
   Eigen::Matrix3Xd world_vertices;  // 3 x V (m)
   Eigen::Vector3d box_min, box_max;  // world AABB of the vertices (m)
+  double max_vertex_displacement = 0;  // max |u| over the vertices this step (m)
   // Loads at the current step (W frame; modal loads in modal coordinates).
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   Eigen::VectorXd modal_load;
+  // Nodal velocity field of the modes (27 x 3, m/s, B frame) and the nodal loads gathered
+  // during a load pass (N, B frame), projected onto the modes at its end.
+  Eigen::Matrix<double, 27, 3> nodal_rate = Eigen::Matrix<double, 27, 3>::Zero();
+  Eigen::Matrix<double, 27, 3> nodal_load = Eigen::Matrix<double, 27, 3>::Zero();
   std::vector<DampedOscillatorStep> mode_steps;
   int contact_points = 0;  // this step
 };
