@@ -5,6 +5,7 @@
 # Joint stiffnesses are as high as the explicit step allows for each joint's effective mass.
 dt: 0.001
 gravity: [0, 0, -9.81]
+drag: {linear: 0.5, angular: 0.5}
 floor: {height: 0.0}
 bounds: {min: [-5, -5, -1], max: [5, 5, 5]}
 objects:

@@ -2,9 +2,11 @@
 # energy constraints between neighbours (thesis fig. 2-9), hanging from its two top corners.
 # It first comes to rest as a sagging net; at step 1500 twelve constraints are deleted (the two
 # middle columns of horizontal links, rows 2-5, and four vertical links) and it falls into its
-# second rest state. Each object: 26 vertices, 48 triangles, 6 deformation modes.
+# second rest state. Each object: 26 vertices, 48 triangles, 6 deformation modes. Air drag
+# lets the swinging chains come to rest.
 dt: 0.002
 gravity: [0, 0, -9.81]
+drag: {linear: 0.5, angular: 0.5}
 floor: {height: 0.0}
 bounds: {min: [-5, -5, -1], max: [5, 5, 5]}
 objects:

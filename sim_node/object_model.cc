@@ -131,6 +131,10 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
     }
   }
 
+  for (int v = 0; v < V; ++v) {
+    surface_inverse_mass_ = std::max(surface_inverse_mass_, PointInverseMass(rest_vertices_.col(v)));
+  }
+
   // Affine part of each mode: least squares of u_k(r) ~ A_k r + c_k over the element box
   // with 3x3x3 Gauss points (exact: u is triquadratic, u r_j at most cubic per axis).
   mode_affine_.setZero(9, m);

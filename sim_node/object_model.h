@@ -103,6 +103,9 @@ class ObjectModel {
   // Explicit penalty and constraint springs are stable while k dt^2 * this stays small.
   double PointInverseMass(const Eigen::Vector3d& r) const;
 
+  // The largest PointInverseMass over the surface samples (1/kg).
+  double surface_inverse_mass() const { return surface_inverse_mass_; }
+
   // The nodal field and affine part for amplitudes q (size mode_count()).
   void ComputeField(const Eigen::VectorXd& q, DeformationField* field) const;
 
@@ -143,6 +146,7 @@ class ObjectModel {
   Eigen::MatrixXd node_modes_;
   Eigen::MatrixXd vertex_modes_;
   std::vector<VertexCluster> clusters_;
+  double surface_inverse_mass_ = 0;
   Eigen::MatrixXd mode_affine_;  // 9 x m, A_k column-major
   Eigen::MatrixXd mode_offset_;  // 3 x m
 };

@@ -92,14 +92,15 @@ class Parser {
 
 ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
   std::string where = "objects[" + std::to_string(index) + "]";
-  p.CheckKeys(n, where,
-              {"id", "name", "shape", "material", "modes", "mesh", "spikes", "position",
-               "orientation", "velocity", "angular_velocity", "fixed"});
+  if (!n.IsMap()) p.Fail(where, "must be a mapping");
   ObjectConfig o;
   const int64_t id = p.Integer(p.Require(n, "id", where), where, "id");
   if (id < 1 || id > 0x7fffffff) p.Fail(where, "id must be in 1..2147483647, got " + std::to_string(id));
   o.description.id = static_cast<int>(id);
   where += " (id " + std::to_string(id) + ")";
+  p.CheckKeys(n, where,
+              {"id", "name", "shape", "material", "modes", "mesh", "spikes", "position",
+               "orientation", "velocity", "angular_velocity", "fixed"});
   if (n["name"]) o.name = n["name"].as<std::string>();
 
   const YAML::Node shape = p.Require(n, "shape", where);
@@ -204,6 +205,7 @@ void ValidateScene(const SceneConfig& s) {
   if (!(c.damping_ratio >= 0)) p.Fail("contact", "damping_ratio must be >= 0");
   if (!(c.friction >= 0)) p.Fail("contact", "friction must be >= 0");
   if (!(c.slip_velocity > 0)) p.Fail("contact", "slip_velocity must be > 0");
+  if (!(s.drag.linear >= 0) || !(s.drag.angular >= 0)) p.Fail("drag", "linear and angular must be >= 0 (1/s)");
   if (s.objects.empty()) p.Fail("objects", "the scene has no objects");
   std::set<int> ids;
   for (size_t i = 0; i < s.objects.size(); ++i) {
@@ -260,7 +262,7 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
   SceneConfig s;
   s.source = source;
   try {
-    p.CheckKeys(root, "", {"dt", "gravity", "floor", "bounds", "contact", "objects", "constraints", "sensors", "name", "description"});
+    p.CheckKeys(root, "", {"dt", "gravity", "floor", "bounds", "contact", "drag", "objects", "constraints", "sensors", "name", "description"});
     if (root["dt"]) s.dt = p.Scalar(root["dt"], "", "dt");
     if (root["gravity"]) s.gravity = p.Vector<3>(root["gravity"], "", "gravity");
     if (const YAML::Node f = root["floor"]) {
@@ -280,6 +282,11 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
       if (c["damping_ratio"]) s.contact.damping_ratio = p.Scalar(c["damping_ratio"], "contact", "damping_ratio");
       if (c["friction"]) s.contact.friction = p.Scalar(c["friction"], "contact", "friction");
       if (c["slip_velocity"]) s.contact.slip_velocity = p.Scalar(c["slip_velocity"], "contact", "slip_velocity");
+    }
+    if (const YAML::Node d = root["drag"]) {
+      p.CheckKeys(d, "drag", {"linear", "angular"});
+      if (d["linear"]) s.drag.linear = p.Scalar(d["linear"], "drag", "linear");
+      if (d["angular"]) s.drag.angular = p.Scalar(d["angular"], "drag", "angular");
     }
     const YAML::Node objects = p.Require(root, "objects", "");
     if (!objects.IsSequence()) p.Fail("objects", "must be a list");

@@ -58,6 +58,13 @@ struct ContactConfig {
   double slip_velocity = 0.01;   // m/s, below which friction is proportional to slip
 };
 
+// Velocity damping of the rigid motion, like air drag (1/s): dv/dt = -linear v,
+// dw/dt = -angular w. Applied exactly (exponential decay) in each half kick. Default none.
+struct DragConfig {
+  double linear = 0.0;
+  double angular = 0.0;
+};
+
 struct SceneConfig {
   std::string source = "<memory>";  // file the scene came from, for messages
   double dt = 0.002;                // s
@@ -68,6 +75,7 @@ struct SceneConfig {
   Eigen::Vector3d bounds_min{-10, -10, -1};
   Eigen::Vector3d bounds_max{10, 10, 10};
   ContactConfig contact;
+  DragConfig drag;
   std::vector<ObjectConfig> objects;
   std::vector<ConstraintConfig> constraints;
   std::vector<SensorConfig> sensors;

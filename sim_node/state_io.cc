@@ -30,6 +30,16 @@ std::string StateLine(const World& world) {
       if (k) out += ',';
       AppendJsonNumber(out, qv[k]);
     }
+    out += "],\"velocity\":[";
+    for (int k = 0; k < 3; ++k) {
+      if (k) out += ',';
+      AppendJsonNumber(out, b.state.v_WB[k]);
+    }
+    out += "],\"angular_velocity\":[";
+    for (int k = 0; k < 3; ++k) {
+      if (k) out += ',';
+      AppendJsonNumber(out, b.state.w_WB[k]);
+    }
     out += "],\"modes\":[";
     for (int k = 0; k < b.state.modes.size(); ++k) {
       if (k) out += ',';

@@ -211,6 +211,8 @@ double World::InsideOutsideAt(int index, const Eigen::Vector3d& X, Eigen::Vector
 
 void World::Step() {
   const double h = scene_.dt;
+  const double linear_decay = std::exp(-0.5 * h * scene_.drag.linear);
+  const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
   const auto t0 = Clock::now();
   for (auto& b : bodies_) {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
@@ -219,8 +221,8 @@ void World::Step() {
     ObjectState& s = b.state;
     const Eigen::Vector3d& I = m.principal_inertia();
     // Half kick with the loads of the current configuration.
-    s.v_WB += (b.force / m.mass() + scene_.gravity) * (0.5 * h);
-    Eigen::Vector3d L = MomentumFromOmega(b.R_WB, I, s.w_WB) + b.torque * (0.5 * h);
+    s.v_WB = linear_decay * s.v_WB + (b.force / m.mass() + scene_.gravity) * (0.5 * h);
+    Eigen::Vector3d L = angular_decay * MomentumFromOmega(b.R_WB, I, s.w_WB) + b.torque * (0.5 * h);
     // Drift. Rotation: implicit midpoint on the torque-free flow with L_W held.
     s.p_WB += s.v_WB * h;
     Eigen::Vector3d w = OmegaFromMomentum(b.R_WB, I, L);
@@ -254,9 +256,9 @@ void World::Step() {
   for (auto& b : bodies_) {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
     const ObjectModel& m = *b.model;
-    b.state.v_WB += (b.force / m.mass() + scene_.gravity) * (0.5 * h);
-    const Eigen::Vector3d L =
-        MomentumFromOmega(b.R_WB, m.principal_inertia(), b.state.w_WB) + b.torque * (0.5 * h);
+    b.state.v_WB = linear_decay * b.state.v_WB + (b.force / m.mass() + scene_.gravity) * (0.5 * h);
+    const Eigen::Vector3d L = angular_decay * MomentumFromOmega(b.R_WB, m.principal_inertia(), b.state.w_WB) +
+                              b.torque * (0.5 * h);
     b.state.w_WB = OmegaFromMomentum(b.R_WB, m.principal_inertia(), L);
     if (!StateFinite(b.state)) {
       b.state.v_WB.setZero();
@@ -303,6 +305,7 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
                                           : (a_moves ? mA.mass() : mB.mass());
   double k = -1, c = 0;
   const auto& cc = scene_.contact;
+  patch_.clear();
   const double slack = 0.5 * mB.sample_spacing() + 1e-9;
   const Eigen::Vector3d lo = B.box_min.array() - slack, hi = B.box_max.array() + slack;
   const Eigen::Vector3d& a = mB.shape().size;
@@ -348,27 +351,43 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
     if (mB.mode_count() > 0) vB += B.R_WB * mB.Interpolate(B.nodal_rate, r);
     const Eigen::Vector3d rel = vA - vB;
-    const double vn = rel.dot(n);
-    const double fn = std::max(0.0, k * depth - c * vn);
-    const Eigen::Vector3d vt = rel - vn * n;
-    const Eigen::Vector3d F =
-        fn * n - (cc.friction * fn / std::max(vt.norm(), cc.slip_velocity)) * vt;
-    *touching = true;
+    const double fn = std::max(0.0, k * depth - c * rel.dot(n));
+    patch_.push_back({X, n, rel, r, v, fn});
+  }
+  }
+  if (patch_.empty()) return;
+  *touching = true;
+  const double inv_m = (a_moves ? mA.surface_inverse_mass() : 0.0) + (b_moves ? mB.surface_inverse_mass() : 0.0);
+  ApplyPatch(A, &B, inv_m);
+}
+
+void World::ApplyPatch(Body& A, Body* B, double inverse_mass) {
+  const auto& cc = scene_.contact;
+  double total_fn = 0;
+  for (const auto& p : patch_) total_fn += p.fn;
+  // Viscous coefficient of the sliding branch: friction * total_fn / slip; keep
+  // coefficient * dt * inverse_mass <= kMaxDampingNumber.
+  const double slip = std::max(cc.slip_velocity,
+                               cc.friction * total_fn * scene_.dt * inverse_mass / kMaxDampingNumber);
+  const ObjectModel& mA = *A.model;
+  for (const auto& p : patch_) {
+    const Eigen::Vector3d vt = p.rel - p.rel.dot(p.n) * p.n;
+    const Eigen::Vector3d F = p.fn * p.n - (cc.friction * p.fn / std::max(vt.norm(), slip)) * vt;
     ++stats_.contact_points;
     if (A.owned) {
       ++A.contact_points;
       A.force += F;
-      A.torque += (X - A.state.p_WB).cross(F);
-      if (mA.mode_count() > 0) mA.Scatter(mA.rest_vertices().col(v), A.R_WB.transpose() * F, &A.nodal_load);
+      A.torque += (p.X - A.state.p_WB).cross(F);
+      if (mA.mode_count() > 0) mA.Scatter(mA.rest_vertices().col(p.vertex), A.R_WB.transpose() * F, &A.nodal_load);
     }
-    if (B.owned) {
-      ++B.contact_points;
-      B.force -= F;
-      B.torque -= (X - B.state.p_WB).cross(F);
-      if (mB.mode_count() > 0) mB.Scatter(r, -(B.R_WB.transpose() * F), &B.nodal_load);
+    if (B && B->owned) {
+      ++B->contact_points;
+      B->force -= F;
+      B->torque -= (p.X - B->state.p_WB).cross(F);
+      if (B->model->mode_count() > 0) B->model->Scatter(p.r_other, -(B->R_WB.transpose() * F), &B->nodal_load);
     }
   }
-  }
+  patch_.clear();
 }
 
 void World::CollidePair(int ia, int ib) {
@@ -386,25 +405,19 @@ void World::FloorContacts(int i) {
   const double k = PointStiffness(A, nullptr, m.mass());
   const double c = cc.damping_ratio * std::sqrt(k * m.mass());
   const Eigen::Vector3d n(0, 0, 1);
-  bool touching = false;
+  patch_.clear();
   for (int v = 0; v < m.vertex_count(); ++v) {
     const Eigen::Vector3d X = A.world_vertices.col(v);
     const double depth = scene_.floor_height - X.z();
     if (depth <= 0) continue;
     Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
     if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
-    const double vn = vel.dot(n);
-    const double fn = std::max(0.0, k * depth - c * vn);
-    const Eigen::Vector3d vt = vel - vn * n;
-    const Eigen::Vector3d F = fn * n - (cc.friction * fn / std::max(vt.norm(), cc.slip_velocity)) * vt;
-    A.force += F;
-    A.torque += (X - A.state.p_WB).cross(F);
-    if (m.mode_count() > 0) m.Scatter(m.rest_vertices().col(v), A.R_WB.transpose() * F, &A.nodal_load);
-    ++A.contact_points;
-    ++stats_.contact_points;
-    touching = true;
+    const double fn = std::max(0.0, k * depth - c * vel.dot(n));
+    patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
   }
-  if (touching) ++stats_.floor_contacts;
+  if (patch_.empty()) return;
+  ++stats_.floor_contacts;
+  ApplyPatch(A, nullptr, m.surface_inverse_mass());
 }
 
 void World::ConstraintLoads() {

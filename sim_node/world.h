@@ -157,6 +157,17 @@ class World {
   void FloorContacts(int i);
   void ConstraintLoads();
   double PointStiffness(const Body& sampled, const Body* other, double m_eff);
+  // A penetrating sample of one contact patch, before friction.
+  struct ContactPoint {
+    Eigen::Vector3d X, n, rel, r_other;
+    int vertex;
+    double fn;
+  };
+  // Applies the normal and friction forces of one patch (sampled body a against b, or the
+  // floor when b is null). Friction is regularised Coulomb; its slip velocity grows with the
+  // patch's total normal force so that the viscous branch stays within the explicit limit.
+  void ApplyPatch(Body& a, Body* b, double inverse_mass);
+  std::vector<ContactPoint> patch_;
 
   SceneConfig scene_;
   std::vector<Body> bodies_;
