@@ -1,1 +1,5 @@
-
+# Benchmark programs: they print figures (JSON) and fail only when they cannot run.
+add_executable(physics_bench physics_bench.cc)
+target_compile_options(physics_bench PRIVATE ${DSIM_WARNINGS})
+target_compile_definitions(physics_bench PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(physics_bench PRIVATE dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -94,6 +94,21 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   for (int v = 0; v < V; ++v) rest_vertices_.col(v) = mesh_.vertices[v];
   half_extents_ = rest_vertices_.cwiseAbs().rowwise().maxCoeff().cwiseMax(d.shape.size);
   bounding_radius_ = rest_vertices_.colwise().norm().maxCoeff();
+  if (d.shape.e1 >= 1.0 && d.shape.e2 >= 1.0) {
+    implicit_radius_ = d.shape.size.maxCoeff();  // inside the ellipsoid of the same axes
+  } else {
+    // Boxy shapes: the farthest surface point, on a fine parametric grid, with the
+    // grid's first-order error as margin; never beyond the box corner.
+    double r = 0;
+    const int n = 256;
+    for (int i = 0; i <= n; ++i) {
+      for (int j = 0; j < 2 * n; ++j) {
+        const double eta = -M_PI / 2 + M_PI * i / n, omega = -M_PI + M_PI * j / n;
+        r = std::max(r, SuperquadricSurfacePoint(d.shape, eta, omega).norm());
+      }
+    }
+    implicit_radius_ = std::min(d.shape.size.norm(), r * (1.0 + 4.0 * M_PI / n));
+  }
   std::vector<int> all(V);
   for (int v = 0; v < V; ++v) all[v] = v;
   SplitClusters(rest_vertices_, std::move(all), &clusters_);
@@ -202,6 +217,7 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
     f->offset.setZero();
     f->affine_inverse.setIdentity();
     f->nonaffine_bound = 0;
+    f->displacement_bound = 0;
     return;
   }
   const Eigen::VectorXd U = node_modes_ * q;
@@ -219,6 +235,7 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
     max_residual = std::max(max_residual, res.norm());
   }
   f->nonaffine_bound = 1.953125 * max_residual;
+  f->displacement_bound = 1.953125 * f->nodal.rowwise().norm().maxCoeff();
 }
 
 namespace {

@@ -56,6 +56,7 @@ struct DeformationField {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // c (m)
   Eigen::Matrix3d affine_inverse = Eigen::Matrix3d::Identity();  // (I + A)^-1
   double nonaffine_bound = 0.0;  // max |u(r) - A r - c| over the element (m), an upper bound
+  double displacement_bound = 0.0;  // max |u(r)| over the element (m), an upper bound
   bool zero = true;              // all amplitudes are 0
 };
 
@@ -78,6 +79,9 @@ class ObjectModel {
   const Eigen::Matrix3Xd& rest_vertices() const { return rest_vertices_; }
   const Eigen::Vector3d& element_half_extents() const { return half_extents_; }
   double bounding_radius() const { return bounding_radius_; }   // max |rest vertex| (m)
+  // Radius of a ball about the centre that contains the undeformed superquadric solid (the
+  // region where the inside-outside function is < 1), spikes excluded (m).
+  double implicit_radius() const { return implicit_radius_; }
   // Mean distance between neighbouring surface samples (m): sqrt(area / vertices).
   double sample_spacing() const { return sample_spacing_; }
 
@@ -139,6 +143,7 @@ class ObjectModel {
   Eigen::Matrix3Xd rest_vertices_;
   Eigen::Vector3d half_extents_;
   double bounding_radius_ = 0;
+  double implicit_radius_ = 0;
   double sample_spacing_ = 0;
   ModalBasis basis_;
   Eigen::VectorXd omega_;

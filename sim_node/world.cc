@@ -166,7 +166,7 @@ void World::UpdateDerived(Body& b) {
     Eigen::VectorXd d = m.vertex_modes() * b.state.modes;
     Eigen::Map<const Eigen::Matrix3Xd> D(d.data(), 3, m.vertex_count());
     b.world_vertices = (b.R_WB * (m.rest_vertices() + D)).colwise() + b.state.p_WB;
-    b.max_vertex_displacement = D.colwise().norm().maxCoeff();
+    b.max_vertex_displacement = b.field.displacement_bound;
   }
   if (m.mode_count() > 0) {
     const Eigen::VectorXd Ud = m.node_modes() * b.state.mode_rates;
@@ -313,6 +313,10 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
   // G(r) >= G(r0) - L reject: most candidates are rejected without Newton iterations.
   const double reject = B.field.affine_inverse.norm() * B.field.nonaffine_bound + 1e-9;
   const double G_margin = 1.0 + RadialInsideOutsideLipschitz(mB.shape()) * reject;
+  // Every point inside B is within R of B's centre.
+  const double R = mB.implicit_radius() + B.field.displacement_bound + 1e-9;
+  const double R2 = R * R;
+  if ((A.state.p_WB - B.state.p_WB).norm() > R + mA.bounding_radius() + A.max_vertex_displacement) return;
   for (const VertexCluster& cluster : mA.clusters()) {
     // Whole cluster outside B's box? Sphere (rest sphere moved rigidly, grown by the largest
     // vertex displacement) against the box.
@@ -320,10 +324,13 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     const double rad = cluster.radius + A.max_vertex_displacement;
     const Eigen::Vector3d gap = (lo - center).cwiseMax(center - hi).cwiseMax(0.0);
     if (gap.squaredNorm() > rad * rad) continue;
+    if ((center - B.state.p_WB).norm() > rad + R) continue;
   for (const int v : cluster.vertices) {
     const Eigen::Vector3d X = A.world_vertices.col(v);
+    const Eigen::Vector3d d = X - B.state.p_WB;
+    if (d.squaredNorm() > R2) continue;
     if ((X.array() < lo.array()).any() || (X.array() > hi.array()).any()) continue;
-    const Eigen::Vector3d p = B.R_WB.transpose() * (X - B.state.p_WB);
+    const Eigen::Vector3d p = B.R_WB.transpose() * d;
     const Eigen::Vector3d r0 = B.field.zero ? p : Eigen::Vector3d(B.field.affine_inverse * (p - B.field.offset));
     if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
     Eigen::Vector3d r = r0;
@@ -406,7 +413,10 @@ void World::FloorContacts(int i) {
   const double c = cc.damping_ratio * std::sqrt(k * m.mass());
   const Eigen::Vector3d n(0, 0, 1);
   patch_.clear();
-  for (int v = 0; v < m.vertex_count(); ++v) {
+  for (const VertexCluster& cluster : m.clusters()) {
+    const double center_z = A.R_WB.row(2).dot(cluster.center) + A.state.p_WB.z();
+    if (center_z - cluster.radius - A.max_vertex_displacement > scene_.floor_height) continue;
+  for (const int v : cluster.vertices) {
     const Eigen::Vector3d X = A.world_vertices.col(v);
     const double depth = scene_.floor_height - X.z();
     if (depth <= 0) continue;
@@ -414,6 +424,7 @@ void World::FloorContacts(int i) {
     if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
     const double fn = std::max(0.0, k * depth - c * vel.dot(n));
     patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
+  }
   }
   if (patch_.empty()) return;
   ++stats_.floor_contacts;

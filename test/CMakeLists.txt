@@ -1,1 +1,20 @@
+# Tests that run the project's processes and scripts (multi-process tests live here).
+add_library(dsim_test_util STATIC process_util.cc process_util.h)
+target_include_directories(dsim_test_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(dsim_test_util PUBLIC
+  DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
+dsim_add_test(NAME dsim_cli_test SOURCES dsim_cli_test.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(dsim_cli_test dsim)
+
+# The installed package: cmake --install into a scratch prefix, then configure, build and
+# run a small consumer project that uses find_package(dsim).
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DDSIM_BUILD=${CMAKE_BINARY_DIR}
+    -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+    -DWORK=${CMAKE_BINARY_DIR}/test_tmp/package_consumer
+    -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bench_25.yaml
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600)

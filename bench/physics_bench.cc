@@ -1,0 +1,156 @@
+// Physics benchmark (not a test): prints one JSON object on stdout.
+//  - bench_25 (the thesis's 25-object experiment) for --steps steps, --repeats times: steps per
+//    second and the split dynamics / collision / constraints (medians over repeats).
+//  - Cost growth at constant density: 25, 100, 400 and 1000 objects (generated piles of the
+//    bench's object, same spacing), time per object per step and steps per second.
+// Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
+// Exits non-zero only when it cannot run (e.g. the scene is missing).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/json_util.h"
+#include "sim_node/scene.h"
+#include "sim_node/world.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct RunFigures {
+  double steps_per_s = 0, dynamics_ms = 0, collision_ms = 0, constraints_ms = 0, contacts = 0, wall_s = 0;
+};
+
+RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
+  dsim::World world(scene);
+  std::vector<double> dyn, col, con;
+  double contacts = 0;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) {
+    world.Step();
+    const auto& s = world.last_stats();
+    dyn.push_back(s.dynamics_s);
+    col.push_back(s.collision_s);
+    con.push_back(s.constraints_s);
+    contacts += s.contact_pairs;
+  }
+  RunFigures f;
+  f.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  f.steps_per_s = steps / f.wall_s;
+  double sd = 0, sc = 0, sk = 0;
+  for (int i = 0; i < steps; ++i) {
+    sd += dyn[i];
+    sc += col[i];
+    sk += con[i];
+  }
+  f.dynamics_ms = 1e3 * sd / steps;
+  f.collision_ms = 1e3 * sc / steps;
+  f.constraints_ms = 1e3 * sk / steps;
+  f.contacts = contacts / steps;
+  return f;
+}
+
+// n bench-like objects (radius 0.1, 12 modes, 182 vertices) in a pile two layers high on the
+// floor: a square grid at 0.198 m (neighbours touch) and a second layer in the hollows, so that
+// the number of neighbours per object, and hence the work per object, does not depend on n.
+dsim::SceneConfig Pile(int n, const dsim::ObjectConfig& prototype) {
+  dsim::SceneConfig s;
+  s.source = "pile_" + std::to_string(n);
+  s.has_floor = true;
+  s.has_bounds = true;
+  s.bounds_min = {-100, -100, -1};
+  s.bounds_max = {100, 100, 10};
+  const int base = (2 * n + 2) / 3;  // two thirds in the base layer
+  const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(base))));
+  const double spacing = 0.198, r = 0.1;
+  int id = 1;
+  for (int k = 0; k < base && id <= n; ++k, ++id) {
+    dsim::ObjectConfig o = prototype;
+    o.description.id = id;
+    o.position = {spacing * (k % side), spacing * (k / side), r};
+    s.objects.push_back(o);
+  }
+  for (int k = 0; id <= n; ++k, ++id) {
+    dsim::ObjectConfig o = prototype;
+    o.description.id = id;
+    const int cols = std::max(side - 1, 1);
+    o.position = {spacing * (k % cols + 0.5), spacing * (k / cols + 0.5), r + 0.16};
+    o.velocity = {0, 0, -0.3};
+    s.objects.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dsim physics benchmark: prints JSON"};
+  std::string scene_path = std::string(DSIM_SOURCE_DIR) + "/scenes/bench_25.yaml";
+  int steps = 500, repeats = 5, scaling_steps = 200;
+  std::vector<int> sizes = {25, 100, 400, 1000};
+  app.add_option("--scene", scene_path, "the benchmark scene")->check(CLI::ExistingFile);
+  app.add_option("--steps", steps, "steps per run")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "runs of the scene (medians are quoted)")->check(CLI::PositiveNumber);
+  app.add_option("--scaling-steps", scaling_steps, "steps per scaling run")->check(CLI::PositiveNumber);
+  app.add_option("--sizes", sizes, "object counts of the scaling runs");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const dsim::SceneConfig scene = dsim::LoadSceneFile(scene_path);
+    std::vector<double> sps, dyn, col, con, contacts;
+    for (int r = 0; r < repeats; ++r) {
+      const RunFigures f = RunScene(scene, steps);
+      sps.push_back(f.steps_per_s);
+      dyn.push_back(f.dynamics_ms);
+      col.push_back(f.collision_ms);
+      con.push_back(f.constraints_ms);
+      contacts.push_back(f.contacts);
+    }
+    nlohmann::json out;
+    out["bench_25"] = {{"scene", scene_path},
+                       {"objects", scene.objects.size()},
+                       {"steps", steps},
+                       {"repeats", repeats},
+                       {"steps_per_s_median", Median(sps)},
+                       {"steps_per_s_min", *std::min_element(sps.begin(), sps.end())},
+                       {"steps_per_s_max", *std::max_element(sps.begin(), sps.end())},
+                       {"ms_per_step_median", {{"dynamics", Median(dyn)}, {"collision", Median(col)}, {"constraints", Median(con)}}},
+                       {"contacting_pairs_per_step", Median(contacts)},
+                       {"target_steps_per_s", 5000}};
+    dsim::ObjectConfig prototype = scene.objects.front();
+    prototype.velocity.setZero();
+    nlohmann::json scaling = nlohmann::json::array();
+    double per_object_at_first = 0;
+    for (int n : sizes) {
+      const RunFigures f = RunScene(Pile(n, prototype), scaling_steps);
+      const double us_per_object = 1e6 / (f.steps_per_s * n);
+      if (per_object_at_first == 0) per_object_at_first = us_per_object;
+      scaling.push_back({{"objects", n},
+                         {"steps_per_s", f.steps_per_s},
+                         {"us_per_object_step", us_per_object},
+                         {"ratio_to_smallest", us_per_object / per_object_at_first},
+                         {"contacting_pairs_per_object", f.contacts / n},
+                         {"ms_per_step", {{"dynamics", f.dynamics_ms}, {"collision", f.collision_ms}, {"constraints", f.constraints_ms}}}});
+    }
+    out["scaling"] = scaling;
+    out["targets"] = {{"ratio_at_1000_max", 2.0}, {"steps_per_s_at_1000_min", 120}};
+    std::cout << dsim::DumpJsonLine(out) << std::endl;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "physics_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,37 @@
+# Sourced by the launch scripts: paths and the build step they share.
+# DSIM_BUILD_DIR: the build tree (default build/ in the repository); binaries in $DSIM_BUILD_DIR/bin.
+# DSIM_SKIP_INSTALL=1: do not run install_deps.sh (packages already present).
+DSIM_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+DSIM_BUILD_DIR=${DSIM_BUILD_DIR:-$DSIM_ROOT/build}
+DSIM_BIN=$DSIM_BUILD_DIR/bin
+DSIM_JOBS=${DSIM_JOBS:-$(nproc)}
+
+dsim_install_deps() {
+  if [ "${DSIM_SKIP_INSTALL:-0}" != "1" ]; then
+    bash "$DSIM_ROOT/launch_scripts/install_deps.sh"
+  fi
+}
+
+dsim_configure() {
+  local generator=()
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  if [ ! -f "$DSIM_BUILD_DIR/CMakeCache.txt" ]; then
+    cmake -S "$DSIM_ROOT" -B "$DSIM_BUILD_DIR" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+  fi
+}
+
+dsim_build() {
+  dsim_configure "$@"
+  cmake --build "$DSIM_BUILD_DIR" -j "$DSIM_JOBS"
+}
+
+# Builds only when one of the named binaries is missing.
+dsim_ensure_binaries() {
+  for b in "$@"; do
+    if [ ! -x "$DSIM_BIN/$b" ]; then
+      dsim_install_deps
+      dsim_build
+      return
+    fi
+  done
+}

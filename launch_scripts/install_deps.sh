@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian (bookworm) package dsim needs to build, test and run.
+# Idempotent: apt-get only adds what is missing. Runs as root, or through sudo.
+set -euo pipefail
+packages=(
+  # toolchain
+  build-essential cmake ninja-build ccache pkg-config git
+  # DDS: Fast DDS 2.9, its IDL compiler (needs a Java runtime, pulled in) and tools
+  libfastrtps-dev fastddsgen fastdds-tools
+  # physics
+  libeigen3-dev libfcl-dev
+  # configuration, command lines, logging, JSON
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # procps (ps, pkill) and util-linux (taskset) for the launch scripts
+  procps util-linux
+)
+if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+$sudo apt-get update
+$sudo apt-get install -y --no-install-recommends "${packages[@]}"

@@ -1,0 +1,133 @@
+// The dsim tool as a user runs it: real processes, files and exit codes.
+#include <signal.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test/process_util.h"
+
+namespace dsim::test {
+namespace {
+
+const std::string kBench = Source("scenes/bench_25.yaml");
+
+int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(DsimCli, RunWritesOneStateLinePerStepInTheDocumentedFormat) {
+  const std::string dir = TempDir("cli_run");
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "20", "--out", dir + "/s.jsonl", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);  // stdout holds only the JSON
+  EXPECT_EQ(summary["steps"], 20);
+  EXPECT_EQ(summary["objects"], 25);
+  EXPECT_GE(summary["contacts_per_step"]["mean"].get<double>(), 20.0);
+  const auto lines = ReadLines(dir + "/s.jsonl");
+  ASSERT_EQ(lines.size(), 21u);  // the initial state and 20 steps
+  for (size_t s = 0; s < lines.size(); ++s) {
+    const auto j = nlohmann::json::parse(lines[s]);
+    EXPECT_EQ(j["step"].get<int>(), static_cast<int>(s));
+    EXPECT_NEAR(j["t"].get<double>(), 0.002 * s, 1e-15);
+    ASSERT_EQ(j["objects"].size(), 25u);
+    for (const auto& o : j["objects"]) {
+      EXPECT_EQ(o["position"].size(), 3u);
+      ASSERT_EQ(o["orientation"].size(), 4u);
+      double n2 = 0;
+      for (double q : o["orientation"]) n2 += q * q;
+      EXPECT_NEAR(n2, 1.0, 1e-12);
+      EXPECT_EQ(o["modes"].size(), 12u);
+    }
+    EXPECT_TRUE(j["contacts"].is_number_integer());
+  }
+}
+
+TEST(DsimCli, TwoRunsOfOneSceneAreIdentical) {
+  const std::string dir = TempDir("cli_det");
+  for (const char* name : {"/a.jsonl", "/b.jsonl"}) {
+    ASSERT_EQ(RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "50", "--out", dir + name, "--json"}).exit_code, 0);
+  }
+  EXPECT_EQ(ReadFile(dir + "/a.jsonl"), ReadFile(dir + "/b.jsonl"));
+}
+
+TEST(DsimCli, ModesJsonListsRigidModesFirst) {
+  const auto r = RunProcess({Bin("dsim"), "modes", "--scene", kBench, "--object", "1", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["object"], 1);
+  EXPECT_EQ(j["rigid_modes"], 6);
+  const auto& f = j["frequencies_hz"];
+  ASSERT_EQ(f.size(), 18u);
+  for (int k = 0; k < 6; ++k) EXPECT_LT(f[k].get<double>(), 1e-3 * f[6].get<double>());
+  for (int k = 7; k < 18; ++k) EXPECT_GE(f[k].get<double>(), f[k - 1].get<double>());
+  EXPECT_LT(j["orthonormality_residual"].get<double>(), 1e-9);
+}
+
+TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
+  const std::string dir = TempDir("cli_bad");
+  {
+    std::ofstream(dir + "/bad.yaml") << "objects:\n  - id: 1\n    shape: {size: [0.1, -1, 0.1], exponents: [1, 1]}\n    position: [0, 0, 1]\n";
+  }
+  const std::vector<std::vector<std::string>> cases = {
+      {Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"},
+      {Bin("dsim"), "run", "--scene", dir + "/missing.yaml", "--steps", "5"},
+      {Bin("dsim"), "run", "--scene", kBench, "--steps", "-3"},
+      {Bin("dsim"), "run", "--scene", kBench, "--steps", "5", "--no-such-flag"},
+      {Bin("dsim"), "modes", "--scene", kBench, "--object", "99"},
+      {Bin("dsim"), "frobnicate"},
+      {Bin("dsim"), "run", "--scene", kBench, "--steps", "5", "--domain", "999"},
+  };
+  for (const auto& argv : cases) {
+    const auto r = RunProcess(argv);
+    EXPECT_EQ(r.exit_code, 2) << argv[1] << " " << argv.back() << ": " << r.err;
+    EXPECT_EQ(Lines(r.err), 1) << r.err;
+    EXPECT_EQ(r.signal, 0);
+  }
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"});
+  EXPECT_NE(r.err.find("bad.yaml: objects[0] (id 1): shape.size[1] must be > 0 m, got -1"), std::string::npos) << r.err;
+}
+
+TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "2", "--domain", "7", "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto h = RunProcess({Bin("dsim"), "--help"});
+  EXPECT_EQ(h.exit_code, 0);
+  EXPECT_NE(h.out.find("run"), std::string::npos);
+}
+
+TEST(DsimCli, SigtermStopsARunCleanlyWithItsSummary) {
+  const std::string dir = TempDir("cli_term");
+  Child child({Bin("dsim"), "run", "--scene", kBench, "--steps", "100000000", "--out", dir + "/s.jsonl", "--json"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (!std::filesystem::exists(dir + "/s.jsonl") || std::filesystem::file_size(dir + "/s.jsonl") < 100000)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  child.Signal(SIGTERM);
+  const auto r = child.Wait(30);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  const auto lines = ReadLines(dir + "/s.jsonl");
+  EXPECT_EQ(static_cast<int64_t>(lines.size()), j["steps"].get<int64_t>() + 1);
+  EXPECT_NO_THROW(nlohmann::json::parse(lines.back()));  // the last line is complete
+}
+
+TEST(DemoScript, RunsTheDemoAndPrintsTheSummary) {
+  const std::string dir = TempDir("demo");
+  const std::string cmd = "DSIM_SKIP_INSTALL=1 DSIM_BUILD_DIR=" + std::string(DSIM_BINARY_DIR) +
+                          " DSIM_DEMO_OUT=" + dir + " bash " + Source("launch_scripts/demo.sh") +
+                          " --steps 40 > " + dir + "/log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const std::string log = ReadFile(dir + "/log");
+  EXPECT_NE(log.find("25 objects, 13 constraints, 40 steps"), std::string::npos) << log;
+  EXPECT_NE(log.find("6 rigid modes, 12 deformation modes kept"), std::string::npos) << log;
+  EXPECT_EQ(ReadLines(dir + "/states.jsonl").size(), 41u);
+}
+
+}  // namespace
+}  // namespace dsim::test
