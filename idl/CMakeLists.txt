@@ -1,6 +1,6 @@
 # DDS types: one .idl per type, compiled by fastddsgen at build time into the build tree
 # (generated code is never committed). Consumers include "ModalState.h" etc.
-set(DSIM_IDL_TYPES ObjectSpec ModalState)
+set(DSIM_IDL_TYPES ObjectSpec ModalState NodeTiming Ownership Command)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${gen_dir})
 set(gen_sources)
@@ -35,3 +35,4 @@ foreach(type ${DSIM_IDL_TYPES})
 endforeach()
 
 dsim_add_test(NAME idl_test SOURCES test/modal_state_size_test.cc LIBS dsim::idl)
+install(FILES dsim_qos.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)

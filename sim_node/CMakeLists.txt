@@ -16,3 +16,16 @@ dsim_add_test(NAME physics_test
     test/object_model_test.cc test/modal_integrator_test.cc test/scene_test.cc
     test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc
   LIBS dsim::physics fcl)
+
+# DDS glue of the physics: wire conversions, the participant seam and the node.
+dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
+  SOURCES dds/participant.cc dds/wire.cc dds/sim_node.cc
+  HEADERS dds/participant.h dds/wire.h dds/sim_node.h
+  PUBLIC_LIBS dsim::physics dsim::idl
+  PRIVATE_LIBS spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_definitions(dsim_sim_dds PRIVATE
+  DSIM_QOS_SOURCE="${PROJECT_SOURCE_DIR}/idl/dsim_qos.xml"
+  DSIM_QOS_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/dsim/dsim_qos.xml")
+
+dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc
+  LIBS dsim::sim_dds CLI11::CLI11 spdlog::spdlog)

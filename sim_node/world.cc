@@ -210,6 +210,11 @@ double World::InsideOutsideAt(int index, const Eigen::Vector3d& X, Eigen::Vector
 }
 
 void World::Step() {
+  Predict();
+  Correct();
+}
+
+void World::Predict() {
   const double h = scene_.dt;
   const double linear_decay = std::exp(-0.5 * h * scene_.drag.linear);
   const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
@@ -250,7 +255,13 @@ void World::Step() {
     UpdateDerived(b);
   }
   ++step_;
-  const auto t1 = Clock::now();
+  predict_s_ = Seconds(t0, Clock::now());
+}
+
+void World::Correct() {
+  const double h = scene_.dt;
+  const double linear_decay = std::exp(-0.5 * h * scene_.drag.linear);
+  const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
   ComputeLoads();
   const auto t2 = Clock::now();
   for (auto& b : bodies_) {
@@ -268,7 +279,7 @@ void World::Step() {
       ++warnings_.nonfinite_states;
     }
   }
-  stats_.dynamics_s = Seconds(t0, t1) + Seconds(t2, Clock::now());
+  stats_.dynamics_s = predict_s_ + Seconds(t2, Clock::now());
 }
 
 void World::ApplyLoad(Body& b, const Eigen::Vector3d& X, const Eigen::Vector3d& F,

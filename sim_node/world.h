@@ -93,9 +93,19 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
+  // One step: Predict() then Correct().
   void Step();
+  // The two halves of a step, for nodes that exchange states in between: Predict() does the
+  // first half kick and the drift of the owned bodies and advances step() (positions, modes
+  // and half-step velocities are then those of the new step: what peers need); Correct()
+  // computes the loads at the new configuration (after SetState of the remote bodies) and
+  // does the second half kick.
+  void Predict();
+  void Correct();
 
   int64_t step() const { return step_; }
+  // Sets the step counter (a node joining a running world starts at the world's step).
+  void SetStep(int64_t step) { step_ = step; }
   double time() const { return static_cast<double>(step_) * scene_.dt; }
   double dt() const { return scene_.dt; }
   const SceneConfig& scene() const { return scene_; }
@@ -175,6 +185,7 @@ class World {
   std::unique_ptr<Broadphase> broadphase_;
   std::vector<std::pair<int, int>> pairs_;
   int64_t step_ = 0;
+  double predict_s_ = 0;
   StepStats stats_;
   WorldWarnings warnings_;
 };

@@ -1,0 +1,113 @@
+#include "sim_node/dds/participant.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <set>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/log/StdoutErrConsumer.hpp>
+
+namespace dsim::dds {
+
+using eprosima::fastdds::dds::DomainParticipantFactory;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+void Check(ReturnCode_t rc, const std::string& what) {
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(what + " failed: DDS return code " + std::to_string(rc()));
+  }
+}
+
+std::string ResolveQosFile(const std::string& path) {
+  std::string chosen = path;
+  if (chosen.empty()) {
+    if (const char* env = std::getenv("DSIM_QOS_FILE"); env && *env) {
+      chosen = env;
+    } else if (std::filesystem::exists(DSIM_QOS_INSTALLED)) {
+      chosen = DSIM_QOS_INSTALLED;
+    } else {
+      chosen = DSIM_QOS_SOURCE;
+    }
+  }
+  if (!std::filesystem::exists(chosen)) throw DdsError("QoS profiles file " + chosen + " does not exist");
+  return chosen;
+}
+
+void ValidateDomain(int domain) {
+  if (domain < 0 || domain > 232) {
+    throw DdsError("--domain " + std::to_string(domain) + " is out of range; DDS domain ids are 0..232");
+  }
+}
+
+Participant::Participant(int domain, const std::string& name, const std::string& qos_file,
+                         eprosima::fastdds::dds::DomainParticipantListener* listener) {
+  ValidateDomain(domain);
+  static std::once_flag log_once;
+  std::call_once(log_once, [] {
+    // Fast DDS logs to stdout by default; dsim's stdout is for data (JSON), logs go to stderr.
+    using eprosima::fastdds::dds::Log;
+    auto consumer = std::make_unique<eprosima::fastdds::dds::StdoutErrConsumer>();
+    consumer->stderr_threshold(Log::Kind::Info);
+    Log::ClearConsumers();
+    Log::RegisterConsumer(std::move(consumer));
+    Log::SetVerbosity(Log::Kind::Warning);
+  });
+  auto* factory = DomainParticipantFactory::get_instance();
+  {
+    static std::mutex mutex;
+    static std::set<std::string> loaded;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!loaded.count(qos_file)) {
+      if (factory->load_XML_profiles_file(qos_file) != ReturnCode_t::RETCODE_OK) {
+        throw DdsError("cannot load QoS profiles from " + qos_file);
+      }
+      loaded.insert(qos_file);
+    }
+  }
+  eprosima::fastdds::dds::DomainParticipantQos pqos;
+  Check(factory->get_participant_qos_from_profile(qos::kParticipant, pqos),
+        std::string("QoS profile ") + qos::kParticipant + " in " + qos_file);
+  pqos.name(name);
+  participant_ = factory->create_participant(domain, pqos, listener,
+                                             eprosima::fastdds::dds::StatusMask::none());
+  if (!participant_) throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");
+  publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("creating the publisher or subscriber failed");
+}
+
+Participant::~Participant() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+eprosima::fastdds::dds::Topic* Participant::CreateTopic(const std::string& name,
+                                                        eprosima::fastdds::dds::TypeSupport type) {
+  Check(type.register_type(participant_), "registering type " + type.get_type_name());
+  auto* topic = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw DdsError("creating topic " + name + " failed");
+  topics_[name] = topic;
+  return topic;
+}
+
+eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& profile,
+                                                              eprosima::fastdds::dds::DataWriterListener* l) {
+  auto* w = publisher_->create_datawriter_with_profile(topic, profile, l);
+  if (!w) throw DdsError("creating a writer on " + topic->get_name() + " with QoS profile " + profile + " failed");
+  return w;
+}
+
+eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
+                                                              const std::string& profile,
+                                                              eprosima::fastdds::dds::DataReaderListener* l) {
+  auto* r = subscriber_->create_datareader_with_profile(topic, profile, l);
+  if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
+  return r;
+}
+
+}  // namespace dsim::dds

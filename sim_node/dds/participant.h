@@ -1,0 +1,86 @@
+#pragma once
+// The one seam between dsim and Fast DDS (as rclcpp's throw_from_rcl_error): a participant
+// that owns every entity it creates (RAII), QoS taken from the XML profiles by intent name,
+// and every null entity or failed return code turned into a DdsError with what failed.
+// Include only from .cc files: Fast DDS headers stay out of the physics and hot headers.
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace dsim::dds {
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws DdsError("<what> failed: <code>") unless rc is OK.
+void Check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
+
+// QoS profile names (idl/dsim_qos.xml), by intent.
+namespace qos {
+inline constexpr const char* kParticipant = "dsim.participant";
+inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
+inline constexpr const char* kNodeTiming = "dsim.node_timing";
+inline constexpr const char* kEventLog = "dsim.event_log";        // Ownership
+inline constexpr const char* kCommand = "dsim.command";
+}  // namespace qos
+
+// The profiles file to use: `path` if given, else $DSIM_QOS_FILE, else the installed file,
+// else the source tree's. Throws DdsError if the chosen file does not exist.
+std::string ResolveQosFile(const std::string& path);
+
+// Valid DDS domain ids for the default port mapping: 0..232.
+void ValidateDomain(int domain);
+
+class Participant {
+ public:
+  // Loads the profiles (once per file per process) and creates the participant on `domain`
+  // with the participant profile; `name` identifies it to peers (e.g. "sim_node.2").
+  Participant(int domain, const std::string& name, const std::string& qos_file,
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  eprosima::fastdds::dds::DomainParticipant* get() const { return participant_; }
+
+  // The topic `name` of type T (a fastddsgen PubSubType), created on first use.
+  template <class PubSubType>
+  eprosima::fastdds::dds::Topic* GetTopic(const std::string& name) {
+    auto it = topics_.find(name);
+    if (it != topics_.end()) return it->second;
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    return CreateTopic(name, type);
+  }
+
+  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
+                                                   const std::string& profile,
+                                                   eprosima::fastdds::dds::DataWriterListener* l = nullptr);
+  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
+                                                   const std::string& profile,
+                                                   eprosima::fastdds::dds::DataReaderListener* l = nullptr);
+
+ private:
+  eprosima::fastdds::dds::Topic* CreateTopic(const std::string& name,
+                                             eprosima::fastdds::dds::TypeSupport type);
+
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+}  // namespace dsim::dds

@@ -1,0 +1,770 @@
+#include "sim_node/dds/sim_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "common/json_util.h"
+#include "sim_node/dds/participant.h"
+#include "sim_node/dds/wire.h"
+#include "sim_node/scene.h"
+#include "sim_node/world.h"
+
+namespace dsim {
+
+using Clock = std::chrono::steady_clock;
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::DataWriter;
+using eprosima::fastdds::dds::InstanceHandle_t;
+using eprosima::fastdds::dds::SampleInfo;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Wakes the main loop when data or liveliness changes arrive; records lost writers.
+class Wake : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(DataReader*) override { Notify(); }
+  void on_liveliness_changed(DataReader*, const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (s.not_alive_count_change > 0) lost_.push_back(s.last_publication_handle);
+      if (s.alive_count_change > 0) revived_.push_back(s.last_publication_handle);
+    }
+    Notify();
+  }
+  void on_subscription_matched(DataReader*, const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    if (s.current_count_change < 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      lost_.push_back(s.last_publication_handle);
+    }
+    Notify();
+  }
+  void Notify() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      dirty_ = true;
+    }
+    cv_.notify_all();
+  }
+  void WaitFor(double seconds) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return dirty_; });
+    dirty_ = false;
+  }
+  void TakeLiveliness(std::vector<InstanceHandle_t>* lost, std::vector<InstanceHandle_t>* revived) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lost->swap(lost_);
+    revived->swap(revived_);
+    lost_.clear();
+    revived_.clear();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool dirty_ = false;
+  std::vector<InstanceHandle_t> lost_, revived_;
+};
+
+struct Peer {
+  uint64_t step = 0;
+  double smoothed_iter_s = 0;
+  uint32_t objects = 0;
+  bool alive = true;
+  bool leaving = false;
+  bool seen = false;
+  InstanceHandle_t writer;
+};
+
+// The ownership of one object as this node knows it.
+struct Claim {
+  uint32_t owner = 0;
+  uint32_t epoch = 0;
+};
+
+// The latest accepted ModalState of a remote object.
+struct RemoteState {
+  bool valid = false;
+  uint64_t step = 0;
+  uint32_t epoch = 0;
+  ObjectState state;
+};
+
+// A hand-over to this node whose state is ahead of this node's step.
+struct Pending {
+  uint64_t step;
+  uint32_t epoch;
+  ObjectState state;
+};
+
+}  // namespace
+
+OwnSpec ParseOwn(const std::string& text) {
+  OwnSpec o;
+  if (text.empty()) return o;
+  if (text == "all") {
+    o.kind = OwnSpec::kAll;
+    return o;
+  }
+  if (text == "none") {
+    o.kind = OwnSpec::kNone;
+    return o;
+  }
+  o.kind = OwnSpec::kList;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 1 || v > 0x7fffffff) {
+      throw std::invalid_argument("--own: '" + item + "' is not an object id; use all, none or ids like 1,4,7");
+    }
+    o.ids.push_back(static_cast<int>(v));
+  }
+  return o;
+}
+
+struct SimNode::Impl {
+  SimNodeOptions opt;
+  SceneConfig scene;
+  std::unique_ptr<World> world;
+  std::atomic<bool> stop{false};
+  const uint32_t me;
+
+  std::unique_ptr<dds::Participant> participant;
+  Wake wake;
+  DataWriter* spec_w = nullptr;
+  DataWriter* state_w = nullptr;
+  DataWriter* timing_w = nullptr;
+  DataWriter* own_w = nullptr;
+  DataReader* state_r = nullptr;
+  DataReader* timing_r = nullptr;
+  DataReader* own_r = nullptr;
+
+  std::map<uint32_t, Peer> peers;
+  std::map<InstanceHandle_t, uint32_t> writer_to_node;
+  std::vector<Claim> claims;           // per body index
+  std::vector<RemoteState> remote;     // per body index
+  std::map<int, Pending> pending;      // body index -> hand-over to apply later
+  std::map<std::string, int64_t> rejected;
+  int64_t states_received = 0;
+  int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
+  uint64_t bytes_sent = 0;
+  double smoothed_iter_s = 0;
+  double last_iter_s = 0, last_wait_s = 0;
+  int fixed_publish_period = 1;
+  std::ofstream metrics;
+  Clock::time_point start_time;
+  Clock::time_point last_timing_publish;
+
+  explicit Impl(const SimNodeOptions& o) : opt(o), me(static_cast<uint32_t>(o.node_id)) {}
+
+  // ---- configuration --------------------------------------------------------------------
+  void Configure() {
+    if (opt.node_id < 1 || opt.node_id > 255) throw std::invalid_argument("--node-id must be in 1..255");
+    if (opt.nodes < 1 || opt.nodes > 255) throw std::invalid_argument("--nodes must be in 1..255");
+    if (opt.async_bound < 1) throw std::invalid_argument("--async-bound must be >= 1");
+    if (opt.rate_hz < 0 || !std::isfinite(opt.rate_hz)) throw std::invalid_argument("--rate must be >= 0");
+    scene = LoadSceneFile(opt.scene_path);
+    if (opt.dt > 0) {
+      scene.dt = opt.dt;
+      ValidateScene(scene);
+    }
+    world = std::make_unique<World>(scene);
+    const int n = world->body_count();
+    claims.resize(n);
+    remote.resize(n);
+    fixed_publish_period = std::max(1, static_cast<int>(std::floor(0.5 / scene.dt)));
+    const OwnSpec own = ParseOwn(opt.own);
+    std::set<int> listed(own.ids.begin(), own.ids.end());
+    for (int id : listed) {
+      if (world->IndexOf(id) < 0) {
+        throw std::invalid_argument("--own: unknown object id " + std::to_string(id) + " in " + opt.scene_path);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      // Default partition: objects in scene order, spread evenly (contiguous blocks) over
+      // nodes 1..--nodes; every node computes the same.
+      uint32_t owner = static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * opt.nodes) / n);
+      switch (own.kind) {
+        case OwnSpec::kSpread: break;
+        case OwnSpec::kAll: owner = me; break;
+        case OwnSpec::kNone: owner = owner == me ? 0 : owner; break;
+        case OwnSpec::kList: owner = listed.count(world->body(i).id) ? me : (owner == me ? 0 : owner); break;
+      }
+      claims[i] = {owner, owner ? 1u : 0u};
+      world->SetOwned(i, owner == me);
+    }
+    if (!opt.metrics_path.empty()) {
+      metrics.open(opt.metrics_path);
+      if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
+    }
+    const std::string qos = dds::ResolveQosFile(opt.qos_file);
+    participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos);
+    auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec");
+    auto* state_t = participant->GetTopic<ModalStatePubSubType>("ModalState");
+    auto* timing_t = participant->GetTopic<NodeTimingPubSubType>("NodeTiming");
+    auto* own_t = participant->GetTopic<OwnershipPubSubType>("Ownership");
+    spec_w = participant->CreateWriter(spec_t, dds::qos::kStateStream);
+    state_w = participant->CreateWriter(state_t, dds::qos::kStateStream);
+    timing_w = participant->CreateWriter(timing_t, dds::qos::kNodeTiming);
+    own_w = participant->CreateWriter(own_t, dds::qos::kEventLog);
+    state_r = participant->CreateReader(state_t, dds::qos::kStateStream, &wake);
+    timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
+    own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
+  }
+
+  bool Owns(int i) const { return claims[i].owner == me; }
+
+  // Samples of this participant's own writers also reach its readers; skip them.
+  bool FromMe(const SampleInfo& info) const {
+    return info.sample_identity.writer_guid().guidPrefix == participant->get()->guid().guidPrefix;
+  }
+
+  // ---- publishing -----------------------------------------------------------------------
+  void PublishSpec(int i) {
+    ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
+    spec.object_id(static_cast<uint32_t>(world->body(i).id));
+    spec_w->write(&spec);
+    bytes_sent += 4 + ObjectSpec::getCdrSerializedSize(spec);
+  }
+
+  void PublishState(int i) {
+    ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
+    state_w->write(&m);
+    bytes_sent += 4 + ModalState::getCdrSerializedSize(m);
+  }
+
+  void PublishOwnedStates(bool all) {
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (!Owns(i)) continue;
+      const bool fixed = world->body(i).model->fixed() || world->body(i).status != BodyStatus::kActive;
+      if (all || !fixed || world->step() % fixed_publish_period == 0) PublishState(i);
+    }
+  }
+
+  int OwnedCount() const {
+    int n = 0;
+    for (int i = 0; i < world->body_count(); ++i) n += Owns(i);
+    return n;
+  }
+
+  void PublishTiming(bool leaving = false) {
+    NodeTiming t;
+    t.node_id(me);
+    t.step(static_cast<uint64_t>(world->step()));
+    t.iter_s(last_iter_s);
+    t.smoothed_iter_s(smoothed_iter_s);
+    t.wait_s(last_wait_s);
+    t.objects(static_cast<uint32_t>(OwnedCount()));
+    t.cost_s(last_iter_s);
+    t.leaving(leaving);
+    timing_w->write(&t);
+    bytes_sent += 4 + NodeTiming::getCdrSerializedSize(t);
+    last_timing_publish = Clock::now();
+  }
+
+  void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch) {
+    Ownership o = dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
+    own_w->write(&o);
+    bytes_sent += 4 + Ownership::getCdrSerializedSize(o);
+  }
+
+  void Reject(const std::string& kind, const std::string& detail) {
+    if (rejected[kind]++ == 0) spdlog::warn("sim_node {}: rejected {} ({}); further ones are counted", me, kind, detail);
+  }
+
+  // ---- receiving ------------------------------------------------------------------------
+  void Take(uint32_t object_owner_new, int i, uint32_t epoch) {
+    // Ownership of body i moved to object_owner_new with `epoch`.
+    const bool was_mine = Owns(i);
+    claims[i] = {object_owner_new, epoch};
+    if (was_mine && object_owner_new != me) {
+      world->SetOwned(i, false);
+      ++released;
+      spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me,
+                   world->body(i).id, object_owner_new, epoch);
+    }
+  }
+
+  void ProcessStates() {
+    ModalState m;
+    SampleInfo info;
+    while (state_r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || FromMe(info)) continue;
+      const int i = world->IndexOf(static_cast<int>(m.object_id()));
+      if (i < 0) {
+        Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
+        continue;
+      }
+      if (m.owner_node() == me) {
+        Reject("ModalState.wrong_owner", "a state in this node's name from another participant");
+        continue;
+      }
+      Claim& c = claims[i];
+      if (m.epoch() < c.epoch) {
+        Reject("ModalState.stale_epoch", "object " + std::to_string(m.object_id()));
+        continue;
+      }
+      if (m.epoch() == c.epoch && m.owner_node() != c.owner) {
+        Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
+                                              std::to_string(m.owner_node()));
+        continue;
+      }
+      ++states_received;
+      RemoteState candidate;
+      candidate.state = world->body(i).state;
+      const std::string why = dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
+      if (!why.empty()) {
+        Reject("ModalState.invalid", why);
+        continue;
+      }
+      if (m.epoch() > c.epoch) Take(m.owner_node(), i, m.epoch());
+      RemoteState& r = remote[i];
+      if (r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) continue;
+      candidate.valid = true;
+      candidate.step = m.step();
+      candidate.epoch = m.epoch();
+      r = std::move(candidate);
+    }
+  }
+
+  void ProcessTimings() {
+    NodeTiming t;
+    SampleInfo info;
+    while (timing_r->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || FromMe(info)) continue;
+      const std::string why = dds::ValidateNodeTiming(t);
+      if (!why.empty()) {
+        Reject("NodeTiming.invalid", why);
+        continue;
+      }
+      if (t.node_id() == me) {
+        Reject("NodeTiming.duplicate_node_id", "another participant publishes as node " + std::to_string(me));
+        continue;
+      }
+      Peer& p = peers[t.node_id()];
+      if (!p.alive && !t.leaving()) {
+        spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me, t.node_id());
+      }
+      p.seen = true;
+      p.alive = true;
+      p.step = std::max(p.step, t.step());
+      p.smoothed_iter_s = t.smoothed_iter_s();
+      p.objects = t.objects();
+      p.leaving = p.leaving || t.leaving();
+      p.writer = info.publication_handle;
+      writer_to_node[info.publication_handle] = t.node_id();
+    }
+  }
+
+  void ApplyHandOver(int i, const Pending& h) {
+    ObjectState s = h.state;
+    const int64_t now = world->step();
+    if (static_cast<int64_t>(h.step) < now) {
+      Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
+      skipped_steps += now - static_cast<int64_t>(h.step);
+    }
+    world->SetState(i, s);
+    claims[i] = {me, h.epoch};
+    world->SetOwned(i, true);
+    remote[i].valid = false;
+    ++taken_over;
+    PublishSpec(i);
+    PublishState(i);
+  }
+
+  void ProcessOwnership() {
+    Ownership o;
+    SampleInfo info;
+    while (own_r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || FromMe(info)) continue;
+      const int i = world->IndexOf(static_cast<int>(o.object_id()));
+      if (i < 0) {
+        Reject("Ownership.unknown_object", "object " + std::to_string(o.object_id()));
+        continue;
+      }
+      if (o.epoch() <= claims[i].epoch) continue;  // stale or already known (our own too)
+      if (o.kind() != OWNERSHIP_HANDOVER && o.kind() != OWNERSHIP_ADOPT) continue;
+      ObjectState s = world->body(i).state;
+      const std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &s);
+      if (!why.empty()) {
+        Reject("Ownership.invalid", why);
+        continue;
+      }
+      if (o.to_node() == me) {
+        if (o.kind() == OWNERSHIP_ADOPT) continue;  // an adoption in our name we did not make
+        Pending h{o.step(), o.epoch(), s};
+        if (static_cast<int64_t>(o.step()) > world->step()) {
+          pending[i] = h;  // taken when this node reaches that step
+          claims[i] = {me, o.epoch()};
+        } else {
+          ApplyHandOver(i, h);
+        }
+        spdlog::info("sim_node {}: node {} hands over object {} at step {}", me, o.from_node(), o.object_id(), o.step());
+      } else {
+        Take(o.to_node(), i, o.epoch());
+        RemoteState& r = remote[i];
+        r.valid = true;
+        r.step = o.step();
+        r.epoch = o.epoch();
+        r.state = s;
+      }
+    }
+  }
+
+  void ProcessLiveliness() {
+    std::vector<InstanceHandle_t> lost, revived;
+    wake.TakeLiveliness(&lost, &revived);
+    for (const auto& h : lost) {
+      auto it = writer_to_node.find(h);
+      if (it == writer_to_node.end()) continue;
+      Peer& p = peers[it->second];
+      if (!p.alive) continue;
+      p.alive = false;
+      spdlog::warn("sim_node {}: node {} is gone (liveliness lost){}", me, it->second, p.leaving ? " after leaving" : "");
+      AdoptFrom(it->second);
+    }
+    (void)revived;  // a revived node learns from epochs that its objects were adopted
+  }
+
+  void ProcessIncoming() {
+    ProcessTimings();
+    ProcessOwnership();
+    ProcessStates();
+    ProcessLiveliness();
+    for (auto it = pending.begin(); it != pending.end();) {
+      if (static_cast<int64_t>(it->second.step) <= world->step()) {
+        ApplyHandOver(it->first, it->second);
+        it = pending.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  std::vector<uint32_t> LiveNodes(bool include_me) const {
+    std::vector<uint32_t> out;
+    if (include_me) out.push_back(me);
+    for (const auto& [id, p] : peers) {
+      if (p.seen && p.alive && !p.leaving) out.push_back(id);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+  // Crash adoption: every survivor computes the same assignment from the same table.
+  void AdoptFrom(uint32_t dead) {
+    const std::vector<uint32_t> survivors = LiveNodes(!stop);
+    if (survivors.empty()) return;
+    int k = 0;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (claims[i].owner != dead) continue;
+      const uint32_t adopter = survivors[k++ % survivors.size()];
+      const uint32_t epoch = claims[i].epoch + 1;
+      if (adopter != me) {
+        claims[i] = {adopter, epoch};
+        continue;
+      }
+      ObjectState s = world->body(i).state;
+      if (remote[i].valid) {
+        s = remote[i].state;
+        Extrapolate(&s, static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt);
+      }
+      world->SetState(i, s);
+      claims[i] = {me, epoch};
+      world->SetOwned(i, true);
+      remote[i].valid = false;
+      ++adopted;
+      PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
+      PublishSpec(i);
+      PublishState(i);
+      spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id, dead, epoch);
+    }
+  }
+
+  // Ballistic extrapolation of a remote state over dt_s seconds (modes held).
+  static void Extrapolate(ObjectState* s, double dt_s) {
+    if (dt_s <= 0) return;
+    s->p_WB += s->v_WB * dt_s;
+    const double angle = s->w_WB.norm() * dt_s;
+    if (angle > 0) {
+      s->q_WB = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, s->w_WB.normalized())) * s->q_WB).normalized();
+    }
+  }
+
+  void ApplyRemoteStates() {
+    const int64_t now = world->step();
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i) || !remote[i].valid) continue;
+      ObjectState s = remote[i].state;
+      Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(remote[i].step)) * scene.dt);
+      world->SetState(i, s);
+    }
+  }
+
+  // ---- pacing ----------------------------------------------------------------------------
+  uint64_t SlowestPeerStep() const {
+    uint64_t slowest = UINT64_MAX;
+    for (const auto& [id, p] : peers) {
+      if (p.seen && p.alive && !p.leaving) slowest = std::min(slowest, p.step);
+    }
+    return slowest;
+  }
+
+  bool GateOpen() const {
+    const uint64_t slowest = SlowestPeerStep();
+    if (slowest == UINT64_MAX) return true;
+    const int64_t bound = opt.sync ? 1 : opt.async_bound;
+    return static_cast<int64_t>(world->step()) + 1 - static_cast<int64_t>(slowest) <= bound;
+  }
+
+  // Sync: every remote moving object has its state of exactly this step (or its owner is
+  // gone, leaving or unknown).
+  bool HaveAllRemoteStates() const {
+    const uint64_t now = static_cast<uint64_t>(world->step());
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i) || world->body(i).model->fixed()) continue;
+      const uint32_t owner = claims[i].owner;
+      auto it = peers.find(owner);
+      if (owner == 0 || it == peers.end() || !it->second.alive || it->second.leaving) continue;
+      if (!remote[i].valid || remote[i].step < now) return false;
+    }
+    return true;
+  }
+
+  void WaitStep(double* waited) {
+    const auto t0 = Clock::now();
+    wake.WaitFor(0.002);
+    ProcessIncoming();
+    if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1) PublishTiming();
+    *waited += Since(t0);
+  }
+
+  void StartUp() {
+    start_time = Clock::now();
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) PublishSpec(i);
+    }
+    PublishOwnedStates(true);
+    PublishTiming();
+    // A node that owns nothing joins whatever world is running. A node of the initial
+    // partition waits for the other nodes of the partition; if it finds the world already
+    // well past its start (a restarted node), it joins instead of claiming objects.
+    const bool joiner = OwnedCount() == 0;
+    std::set<uint32_t> expected;
+    for (const auto& c : claims) {
+      if (c.owner != 0 && c.owner != me) expected.insert(c.owner);
+    }
+    const uint64_t started_well_past = 2 * static_cast<uint64_t>(opt.async_bound) + 4;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(opt.startup_timeout_s);
+    bool running_world = false;
+    double waited = 0;
+    while (!stop) {
+      ProcessIncoming();
+      std::vector<uint32_t> missing;
+      for (uint32_t n : expected) {
+        auto it = peers.find(n);
+        if (it == peers.end() || !it->second.seen) missing.push_back(n);
+      }
+      for (const auto& [id, p] : peers) {
+        running_world = running_world || (p.seen && p.step > (joiner ? 0 : started_well_past));
+      }
+      if (running_world || (!joiner && missing.empty())) break;
+      if (joiner && !peers.empty() && Since(start_time) > 2.0) break;  // a world at step 0
+      if (Clock::now() > deadline) {
+        if (joiner) throw dds::DdsError("no running world found within " + std::to_string(opt.startup_timeout_s) +
+                                        " s on domain " + std::to_string(opt.domain));
+        std::string list;
+        for (uint32_t n : missing) list += (list.empty() ? "" : ", ") + std::to_string(n);
+        throw dds::DdsError("peers " + list + " did not appear within " + std::to_string(opt.startup_timeout_s) +
+                            " s on domain " + std::to_string(opt.domain));
+      }
+      WaitStep(&waited);
+    }
+    if (running_world || joiner) JoinRunningWorld();
+  }
+
+  void JoinRunningWorld() {
+    // A node joining a running world starts with no objects (the balancer may give it
+    // some) at the slowest live node's step, from the latest published states.
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) {
+        claims[i] = {0, 0};
+        world->SetOwned(i, false);
+      }
+    }
+    const auto deadline = Clock::now() + std::chrono::seconds(10);
+    double waited = 0;
+    while (!stop && Clock::now() < deadline) {
+      ProcessIncoming();
+      bool all = true;
+      for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote[i].valid);
+      if (all) break;
+      WaitStep(&waited);
+    }
+    const uint64_t slowest = SlowestPeerStep();
+    world->SetStep(static_cast<int64_t>(slowest == UINT64_MAX ? 0 : slowest));
+    ApplyRemoteStates();
+    spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
+    PublishTiming();
+  }
+
+  // ---- leaving ---------------------------------------------------------------------------
+  void Leave() {
+    ProcessIncoming();
+    const std::vector<uint32_t> targets = LiveNodes(false);
+    int k = 0;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (!Owns(i)) continue;
+      if (!targets.empty()) {
+        const uint32_t to = targets[k++ % targets.size()];
+        const uint32_t epoch = claims[i].epoch + 1;
+        PublishOwnership(i, OWNERSHIP_HANDOVER, me, to, epoch);
+        claims[i] = {to, epoch};
+        ++handed_over;
+      }
+      ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
+      state_w->unregister_instance(&m, eprosima::fastdds::dds::HANDLE_NIL);
+      world->SetOwned(i, false);
+    }
+    PublishTiming(true);
+    own_w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
+    timing_w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
+    if (handed_over) spdlog::info("sim_node {}: handed {} objects over to nodes {}", me, handed_over, targets.size());
+  }
+
+  // ---- metrics ---------------------------------------------------------------------------
+  void WriteMetrics(int64_t step, double iter_s, double wait_s) {
+    if (!metrics.is_open()) return;
+    std::string line = "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
+    AppendJsonNumber(line, Since(start_time), 9);
+    line += ",\"iter_s\":";
+    AppendJsonNumber(line, iter_s, 6);
+    line += ",\"smoothed_iter_s\":";
+    AppendJsonNumber(line, smoothed_iter_s, 6);
+    line += ",\"wait_s\":";
+    AppendJsonNumber(line, wait_s, 6);
+    line += ",\"objects\":" + std::to_string(OwnedCount());
+    line += ",\"bytes_sent\":" + std::to_string(bytes_sent);
+    line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
+    line += ",\"owned_ids\":[";
+    bool first = true;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (!Owns(i) || pending.count(i)) continue;
+      line += (first ? "" : ",") + std::to_string(world->body(i).id);
+      first = false;
+    }
+    line += "]}\n";
+    metrics << line;
+  }
+
+  void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s) {
+    if (!metrics.is_open()) return;
+    nlohmann::json j;
+    j["summary"] = true;
+    j["node"] = me;
+    j["steps"] = steps_done;
+    j["final_step"] = world->step();
+    j["wall_s"] = Since(start_time);
+    j["mean_iter_s"] = steps_done ? total_iter_s / steps_done : 0.0;
+    j["wait_fraction"] = (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
+    j["bytes_sent"] = bytes_sent;
+    j["rejected"] = rejected;
+    j["adopted"] = adopted;
+    j["handed_over"] = handed_over;
+    j["taken_over"] = taken_over;
+    j["released"] = released;
+    j["skipped_steps"] = skipped_steps;
+    int seen = 0;
+    for (const auto& r : remote) seen += r.valid;
+    j["remote_states_held"] = seen;
+    j["states_received"] = states_received;
+    nlohmann::json states = nlohmann::json::array();
+    for (int i = 0; i < world->body_count(); ++i) {
+      const auto& b = world->body(i);
+      const bool mine = Owns(i) || handed_over_ids.count(b.id);
+      if (!mine) continue;
+      states.push_back({{"id", b.id},
+                        {"position", {b.state.p_WB.x(), b.state.p_WB.y(), b.state.p_WB.z()}},
+                        {"orientation", {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
+    }
+    j["final_states"] = states;
+    metrics << DumpJsonLine(j) << "\n";
+    metrics.flush();
+  }
+  std::set<int> handed_over_ids;
+
+  // ---- the loop --------------------------------------------------------------------------
+  int Run() {
+    StartUp();
+    int64_t done = 0;
+    double total_iter = 0, total_wait = 0;
+    const auto pace_start = Clock::now();
+    while (!stop && (opt.steps < 0 || done < opt.steps)) {
+      double waited = 0;
+      ProcessIncoming();
+      while (!stop && !GateOpen()) WaitStep(&waited);
+      if (stop) break;
+      const auto t0 = Clock::now();
+      world->Predict();
+      ProcessIncoming();  // hand-overs due at this step
+      PublishOwnedStates(false);
+      double compute = Since(t0);
+      if (opt.sync) {
+        while (!stop && !HaveAllRemoteStates()) WaitStep(&waited);
+      } else {
+        ProcessIncoming();
+      }
+      const auto t1 = Clock::now();
+      ApplyRemoteStates();
+      world->Correct();
+      compute += Since(t1);
+      last_iter_s = compute;
+      last_wait_s = waited;
+      smoothed_iter_s = done == 0 ? compute : (1 - opt.smoothing) * smoothed_iter_s + opt.smoothing * compute;
+      PublishTiming();
+      ++done;
+      total_iter += compute;
+      total_wait += waited;
+      WriteMetrics(world->step(), compute, waited);
+      if (opt.rate_hz > 0) {
+        std::this_thread::sleep_until(pace_start + std::chrono::duration_cast<Clock::duration>(
+                                                       std::chrono::duration<double>(done / opt.rate_hz)));
+      }
+    }
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) handed_over_ids.insert(world->body(i).id);
+    }
+    Leave();
+    WriteSummary(done, total_iter, total_wait);
+    spdlog::info("sim_node {}: stopped at step {} after {} steps", me, world->step(), done);
+    return 0;
+  }
+};
+
+SimNode::SimNode(const SimNodeOptions& options) : impl_(std::make_unique<Impl>(options)) { impl_->Configure(); }
+SimNode::~SimNode() = default;
+int SimNode::Run() { return impl_->Run(); }
+void SimNode::Stop() { impl_->stop = true; }
+
+}  // namespace dsim

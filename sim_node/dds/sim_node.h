@@ -1,0 +1,74 @@
+#pragma once
+// The sim_node process as a class (configure in the constructor, Run(), Stop()), so that
+// tests can also run several nodes in one binary.
+//
+// Each node simulates the objects it owns and sees every other object as a moving obstacle
+// from its latest ModalState, extrapolated to the node's step (thesis chapter 2). Per step:
+//   1. bounded asynchrony gate (section 2.3): start step s+1 only while
+//      s+1 - (slowest live peer's published step) <= B; sync mode is B = 1 plus states of
+//      exactly step s+1 from every peer (lock-step);
+//   2. World::Predict() (own objects to s+1) and publish their ModalState;
+//   3. (sync) wait for every remote object's state at s+1; set remote states, extrapolated;
+//   4. World::Correct() (contacts with everything, forces on own objects only); publish
+//      NodeTiming and write the metrics record.
+// Ownership: the initial partition is computed alike by every node; a node that leaves
+// (SIGTERM, --steps reached) hands its objects to the live peers over Ownership with their
+// full-precision state; a node whose NodeTiming liveliness lapses (1 s lease) or whose
+// participant disappears is dead and its objects are adopted from their last ModalState by
+// the rule every survivor computes alike (its objects in id order, round-robin over the
+// survivors in node-id order). Epochs order claims: a state or claim with a lower epoch than
+// the known one is stale and rejected; a node that sees a higher epoch for an object it owns
+// lets it go.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dsim {
+
+struct SimNodeOptions {
+  int node_id = 0;               // 1..255
+  std::string scene_path;
+  int nodes = 1;                 // nodes of the initial partition
+  std::string own;               // "" (even spread over 1..nodes), "all", "none", "1,4,7"
+  bool sync = false;             // lock-step baseline
+  int async_bound = 2;           // B
+  int64_t steps = -1;            // stop after this many own steps (-1: until stopped)
+  double dt = 0;                 // 0: the scene's
+  double rate_hz = 0;            // pace to this many steps per second (0: as fast as possible)
+  std::string metrics_path;      // JSON lines, one per iteration and a summary
+  int domain = 0;
+  std::string qos_file;          // "" : the shipped profiles
+  double startup_timeout_s = 30;  // how long to wait for the expected peers
+  double smoothing = 0.2;        // weight of the newest iter_s in smoothed_iter_s
+};
+
+class SimNode {
+ public:
+  // Loads and validates the scene and creates the DDS entities. Throws std::invalid_argument
+  // (bad options), SceneError (bad scene) or dds::DdsError.
+  explicit SimNode(const SimNodeOptions& options);
+  ~SimNode();
+  SimNode(const SimNode&) = delete;
+  SimNode& operator=(const SimNode&) = delete;
+
+  // Runs until --steps or Stop(), then leaves the world. Returns the process exit code.
+  int Run();
+  // Asks Run() to stop after the current step (thread- and signal-safe).
+  void Stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Parses --own: "", "all", "none" or a comma-separated list of ids. Throws
+// std::invalid_argument naming the bad entry.
+struct OwnSpec {
+  enum Kind { kSpread, kAll, kNone, kList } kind = kSpread;
+  std::vector<int> ids;
+};
+OwnSpec ParseOwn(const std::string& text);
+
+}  // namespace dsim

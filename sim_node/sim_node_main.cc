@@ -1,0 +1,83 @@
+// sim_node: owns and simulates objects of a shared world, publishes their state and its
+// timing over DDS (see sim_node/dds/sim_node.h and the README).
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "sim_node/dds/participant.h"
+#include "sim_node/dds/sim_node.h"
+#include "sim_node/scene.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("sim_node"));
+  CLI::App app{"sim_node: simulates its objects of a shared world over DDS"};
+  dsim::SimNodeOptions o;
+  std::string mode = "async", balance = "off", balance_rule = "thesis", security;
+  int64_t balance_start = 0;
+  app.add_option("--node-id", o.node_id, "this node's id (1..255)")->required()->check(CLI::Range(1, 255));
+  app.add_option("--scene", o.scene_path, "scene file (YAML), the same on every node")->required()->check(CLI::ExistingFile);
+  app.add_option("--nodes", o.nodes, "nodes of the initial partition")->check(CLI::Range(1, 255));
+  app.add_option("--own", o.own, "objects owned at the start: all, none or ids 1,4,7 (default: even spread)");
+  app.add_option("--mode", mode, "async (bounded asynchrony) or sync (lock-step)")->check(CLI::IsMember({"async", "sync"}));
+  app.add_option("--async-bound", o.async_bound, "B: steps ahead of the slowest live peer")->check(CLI::Range(1, 1000));
+  app.add_option("--steps", o.steps, "stop after this many steps, then leave the world")->check(CLI::NonNegativeNumber);
+  app.add_option("--dt", o.dt, "time step (s), default the scene's")->check(CLI::PositiveNumber);
+  app.add_option("--rate", o.rate_hz, "steps per second (default: as fast as possible)")->check(CLI::NonNegativeNumber);
+  app.add_option("--balance", balance, "agoric load balancing on|off")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--balance-start", balance_start, "step at which balancing starts")->check(CLI::NonNegativeNumber);
+  app.add_option("--balance-rule", balance_rule, "balancing rule")->check(CLI::IsMember({"thesis"}));
+  app.add_option("--metrics", o.metrics_path, "JSON lines: one record per iteration and a summary");
+  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->check(CLI::ExistingFile);
+  app.add_option("--security", security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
+  app.add_option("--startup-timeout", o.startup_timeout_s, "seconds to wait for the initial peers")->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "sim_node: %s (see sim_node --help)\n", e.what());
+    return 2;
+  }
+  o.sync = mode == "sync";
+  if (balance == "on") {
+    std::fprintf(stderr, "sim_node: --balance on is not available in this build\n");
+    return 2;
+  }
+  if (!security.empty()) {
+    std::fprintf(stderr, "sim_node: --security is not available in this build\n");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  try {
+    dsim::SimNode node(o);
+    std::thread watcher([&] {
+      while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      node.Stop();
+    });
+    const int rc = node.Run();
+    g_stop = true;
+    watcher.join();
+    return rc;
+  } catch (const dsim::SceneError& e) {
+    std::fprintf(stderr, "sim_node: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sim_node: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_node: %s\n", e.what());
+    return 1;
+  }
+}
