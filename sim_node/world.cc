@@ -363,11 +363,11 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
       k = PointStiffness(A, &B, m_eff);
       c = cc.damping_ratio * std::sqrt(k * m_eff);
     }
-    // Relative velocity of the two material points at X.
-    Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-    if (mA.mode_count() > 0) vA += A.R_WB * mA.Interpolate(A.nodal_rate, mA.rest_vertices().col(v));
-    Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
-    if (mB.mode_count() > 0) vB += B.R_WB * mB.Interpolate(B.nodal_rate, r);
+    // Relative velocity at X of the two rigid motions. The modal rates are left out: they
+    // are not part of the shared state (ModalState), so a node computes the same contact
+    // force for a pair whether the other object is its own or a peer's.
+    const Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
+    const Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
     const Eigen::Vector3d rel = vA - vB;
     const double fn = std::max(0.0, k * depth - c * rel.dot(n));
     patch_.push_back({X, n, rel, r, v, fn});
@@ -450,7 +450,8 @@ void World::ConstraintLoads() {
     Body& A = bodies_[k.a];
     if (A.status != BodyStatus::kActive) continue;
     const Eigen::Vector3d Xa = WorldPoint(k.a, k.config.point_a);
-    const Eigen::Vector3d va = WorldPointVelocity(k.a, k.config.point_a);
+    // Gap rate from the rigid motions only (the modal rates are not shared between nodes).
+    const Eigen::Vector3d va = A.state.v_WB + A.state.w_WB.cross(Xa - A.state.p_WB);
     Eigen::Vector3d gap, rate;
     Eigen::Vector3d Xb;
     if (k.b < 0) {
@@ -460,7 +461,8 @@ void World::ConstraintLoads() {
       if (bodies_[k.b].status != BodyStatus::kActive) continue;
       Xb = WorldPoint(k.b, k.config.point_b);
       gap = Xa - Xb;
-      rate = va - WorldPointVelocity(k.b, k.config.point_b);
+      const Body& B = bodies_[k.b];
+      rate = va - (B.state.v_WB + B.state.w_WB.cross(Xb - B.state.p_WB));
     }
     const Eigen::Vector3d F = -k.config.stiffness * gap - k.damping * rate;
     if (A.owned && !A.model->fixed()) {

@@ -18,3 +18,7 @@ add_test(NAME package_consumer
     -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bench_25.yaml
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600)
+
+dsim_add_test(NAME distributed_test SOURCES distributed_test.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(distributed_test sim_node dsim)

@@ -166,11 +166,12 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;     // per body index
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
-  int64_t states_received = 0;
+  int64_t states_received = 0, stale_dropped = 0;
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   uint64_t bytes_sent = 0;
   double smoothed_iter_s = 0;
   double last_iter_s = 0, last_wait_s = 0;
+  int64_t completed_step = 0;  // the last step whose Correct() is done
   int fixed_publish_period = 1;
   std::ofstream metrics;
   Clock::time_point start_time;
@@ -271,7 +272,7 @@ struct SimNode::Impl {
   void PublishTiming(bool leaving = false) {
     NodeTiming t;
     t.node_id(me);
-    t.step(static_cast<uint64_t>(world->step()));
+    t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
     t.iter_s(last_iter_s);
     t.smoothed_iter_s(smoothed_iter_s);
     t.wait_s(last_wait_s);
@@ -322,7 +323,7 @@ struct SimNode::Impl {
       }
       Claim& c = claims[i];
       if (m.epoch() < c.epoch) {
-        Reject("ModalState.stale_epoch", "object " + std::to_string(m.object_id()));
+        ++stale_dropped;  // a state sent before an ownership change we already know: normal
         continue;
       }
       if (m.epoch() == c.epoch && m.owner_node() != c.owner) {
@@ -413,14 +414,9 @@ struct SimNode::Impl {
       }
       if (o.to_node() == me) {
         if (o.kind() == OWNERSHIP_ADOPT) continue;  // an adoption in our name we did not make
-        Pending h{o.step(), o.epoch(), s};
-        if (static_cast<int64_t>(o.step()) > world->step()) {
-          pending[i] = h;  // taken when this node reaches that step
-          claims[i] = {me, o.epoch()};
-        } else {
-          ApplyHandOver(i, h);
-        }
-        spdlog::info("sim_node {}: node {} hands over object {} at step {}", me, o.from_node(), o.object_id(), o.step());
+        // Installed between steps (ApplyPendingHandOvers), never in the middle of one.
+        pending[i] = Pending{o.step(), o.epoch(), s};
+        spdlog::info("sim_node {}: node {} hands over object {} after step {}", me, o.from_node(), o.object_id(), o.step());
       } else {
         Take(o.to_node(), i, o.epoch());
         RemoteState& r = remote[i];
@@ -452,9 +448,15 @@ struct SimNode::Impl {
     ProcessOwnership();
     ProcessStates();
     ProcessLiveliness();
+  }
+
+  // Hand-overs carry the state after the sender's step h; the receiver integrates the object
+  // from step h+1 on. Called between steps only. A receiver already past h extrapolates the
+  // state to its step (counted as skipped steps); one still before h waits.
+  void ApplyPendingHandOvers() {
     for (auto it = pending.begin(); it != pending.end();) {
       if (static_cast<int64_t>(it->second.step) <= world->step()) {
-        ApplyHandOver(it->first, it->second);
+        if (it->second.epoch > claims[it->first].epoch) ApplyHandOver(it->first, it->second);
         it = pending.erase(it);
       } else {
         ++it;
@@ -472,14 +474,15 @@ struct SimNode::Impl {
     return out;
   }
 
-  // Crash adoption: every survivor computes the same assignment from the same table.
+  // Crash adoption: the adopter of object o is survivors[o mod n], survivors in node-id
+  // order. It depends only on the object and the survivor set, not on the order in which a
+  // survivor learns of the others' adoptions, so every survivor computes the same.
   void AdoptFrom(uint32_t dead) {
     const std::vector<uint32_t> survivors = LiveNodes(!stop);
     if (survivors.empty()) return;
-    int k = 0;
     for (int i = 0; i < world->body_count(); ++i) {
       if (claims[i].owner != dead) continue;
-      const uint32_t adopter = survivors[k++ % survivors.size()];
+      const uint32_t adopter = survivors[static_cast<size_t>(world->body(i).id) % survivors.size()];
       const uint32_t epoch = claims[i].epoch + 1;
       if (adopter != me) {
         claims[i] = {adopter, epoch};
@@ -624,6 +627,7 @@ struct SimNode::Impl {
     }
     const uint64_t slowest = SlowestPeerStep();
     world->SetStep(static_cast<int64_t>(slowest == UINT64_MAX ? 0 : slowest));
+    completed_step = world->step();
     ApplyRemoteStates();
     spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
     PublishTiming();
@@ -650,7 +654,7 @@ struct SimNode::Impl {
     PublishTiming(true);
     own_w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(2, 0));
     timing_w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(1, 0));
-    if (handed_over) spdlog::info("sim_node {}: handed {} objects over to nodes {}", me, handed_over, targets.size());
+    if (handed_over) spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, handed_over, targets.size());
   }
 
   // ---- metrics ---------------------------------------------------------------------------
@@ -658,6 +662,8 @@ struct SimNode::Impl {
     if (!metrics.is_open()) return;
     std::string line = "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
     AppendJsonNumber(line, Since(start_time), 9);
+    line += ",\"time_unix_s\":";
+    AppendJsonNumber(line, std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(), 16);
     line += ",\"iter_s\":";
     AppendJsonNumber(line, iter_s, 6);
     line += ",\"smoothed_iter_s\":";
@@ -670,7 +676,7 @@ struct SimNode::Impl {
     line += ",\"owned_ids\":[";
     bool first = true;
     for (int i = 0; i < world->body_count(); ++i) {
-      if (!Owns(i) || pending.count(i)) continue;
+      if (!Owns(i)) continue;
       line += (first ? "" : ",") + std::to_string(world->body(i).id);
       first = false;
     }
@@ -699,6 +705,7 @@ struct SimNode::Impl {
     for (const auto& r : remote) seen += r.valid;
     j["remote_states_held"] = seen;
     j["states_received"] = states_received;
+    j["stale_dropped"] = stale_dropped;
     nlohmann::json states = nlohmann::json::array();
     for (int i = 0; i < world->body_count(); ++i) {
       const auto& b = world->body(i);
@@ -723,11 +730,12 @@ struct SimNode::Impl {
     while (!stop && (opt.steps < 0 || done < opt.steps)) {
       double waited = 0;
       ProcessIncoming();
+      ApplyPendingHandOvers();
       while (!stop && !GateOpen()) WaitStep(&waited);
       if (stop) break;
+      ApplyPendingHandOvers();
       const auto t0 = Clock::now();
       world->Predict();
-      ProcessIncoming();  // hand-overs due at this step
       PublishOwnedStates(false);
       double compute = Since(t0);
       if (opt.sync) {
@@ -738,6 +746,7 @@ struct SimNode::Impl {
       const auto t1 = Clock::now();
       ApplyRemoteStates();
       world->Correct();
+      completed_step = world->step();
       compute += Since(t1);
       last_iter_s = compute;
       last_wait_s = waited;

@@ -15,8 +15,8 @@
 // (SIGTERM, --steps reached) hands its objects to the live peers over Ownership with their
 // full-precision state; a node whose NodeTiming liveliness lapses (1 s lease) or whose
 // participant disappears is dead and its objects are adopted from their last ModalState by
-// the rule every survivor computes alike (its objects in id order, round-robin over the
-// survivors in node-id order). Epochs order claims: a state or claim with a lower epoch than
+// the rule every survivor computes alike (object o goes to survivors[o mod n], survivors in
+// node-id order). Epochs order claims: a state or claim with a lower epoch than
 // the known one is stale and rejected; a node that sees a higher epoch for an object it owns
 // lets it go.
 #include <atomic>

@@ -1,0 +1,291 @@
+// Scripted multi-process tests of the distributed simulation: real sim_node processes on
+// loopback, each test on its own DDS domain, every process reaped.
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test/process_util.h"
+
+namespace dsim::test {
+namespace {
+
+using nlohmann::json;
+
+const std::string kBench = Source("scenes/bench_25.yaml");
+
+int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
+
+std::vector<std::string> NodeArgs(int id, int nodes, const std::string& metrics, int64_t steps,
+                                  const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", std::to_string(nodes),
+                                "--scene", kBench, "--domain", std::to_string(Domain()), "--metrics", metrics};
+  if (steps >= 0) {
+    a.push_back("--steps");
+    a.push_back(std::to_string(steps));
+  }
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+struct Metrics {
+  std::vector<json> records;  // per iteration
+  json summary;
+};
+
+Metrics ReadMetrics(const std::string& path) {
+  Metrics m;
+  for (const auto& line : ReadLines(path)) {
+    json j = json::parse(line);
+    if (j.value("summary", false)) {
+      m.summary = j;
+    } else {
+      m.records.push_back(j);
+    }
+  }
+  return m;
+}
+
+// Runs the children to completion (all must exit 0).
+void WaitAll(std::vector<std::unique_ptr<Child>>& children, double timeout_s) {
+  for (auto& c : children) {
+    const ProcessResult r = c->Wait(timeout_s);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+}
+
+// step -> object id -> number of nodes that integrated it at that step.
+std::map<int64_t, std::map<int, int>> Owners(const std::vector<Metrics>& nodes) {
+  std::map<int64_t, std::map<int, int>> owners;
+  for (const auto& m : nodes) {
+    for (const auto& r : m.records) {
+      for (int id : r["owned_ids"]) ++owners[r["step"].get<int64_t>()][id];
+    }
+  }
+  return owners;
+}
+
+// Final positions of the reference run (dsim run) after `steps` steps.
+std::map<int, std::vector<double>> Reference(const std::string& dir, int steps, double* max_speed) {
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", std::to_string(steps), "--out",
+                             dir + "/ref.jsonl", "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto lines = ReadLines(dir + "/ref.jsonl");
+  std::map<int, std::vector<double>> out;
+  *max_speed = 0;
+  for (const auto& line : lines) {
+    const json j = json::parse(line);
+    for (const auto& o : j["objects"]) {
+      const auto v = o["velocity"].get<std::vector<double>>();
+      *max_speed = std::max(*max_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+      if (j["step"] == steps) out[o["id"]] = o["position"].get<std::vector<double>>();
+    }
+  }
+  return out;
+}
+
+double MaxDeviation(const std::vector<Metrics>& nodes, const std::map<int, std::vector<double>>& ref) {
+  double worst = 0;
+  int count = 0;
+  for (const auto& m : nodes) {
+    for (const auto& s : m.summary["final_states"]) {
+      const auto p = s["position"].get<std::vector<double>>();
+      const auto& q = ref.at(s["id"].get<int>());
+      worst = std::max(worst, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 25);
+  return worst;
+}
+
+TEST(Distributed, ThreeNodesOwnEveryObjectExactlyOnceAndSeeAllStates) {
+  const std::string dir = TempDir("three");
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 3; ++k) nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 200)));
+  WaitAll(nodes, 120);
+  std::vector<Metrics> m;
+  for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
+  const auto owners = Owners(m);
+  ASSERT_EQ(owners.size(), 200u);
+  for (const auto& [step, ids] : owners) {
+    ASSERT_EQ(ids.size(), 25u) << "step " << step;
+    for (const auto& [id, n] : ids) ASSERT_EQ(n, 1) << "object " << id << " at step " << step;
+  }
+  for (const auto& node : m) {
+    const int owned = static_cast<int>(node.records.back()["owned_ids"].size());
+    EXPECT_EQ(node.summary["remote_states_held"].get<int>(), 25 - owned);  // every state reached it
+    EXPECT_TRUE(node.summary["rejected"].empty()) << node.summary.dump();
+    EXPECT_GT(node.summary["bytes_sent"].get<int64_t>(), 0);
+  }
+}
+
+// Lock-step reproduces the single-process trajectory to the precision of the wire: remote
+// positions travel as float32 (rounding <= 3e-8 m at |x| <= 0.5 m), modal rates not at all,
+// and contact and constraint forces depend only on shared quantities. After 50 steps the
+// rounding of 50 exchanges has not been amplified beyond a few times its size.
+TEST(Distributed, SyncModeReproducesTheReferenceRun) {
+  const std::string dir = TempDir("sync");
+  double vmax = 0;
+  const auto ref = Reference(dir, 50, &vmax);
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 50, {"--mode", "sync"})));
+  }
+  WaitAll(nodes, 120);
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2")};
+  EXPECT_LT(MaxDeviation(m, ref), 1e-6);
+}
+
+// Bounded asynchrony delays what a node knows of its peers by at most B steps; trajectories
+// then differ from the reference by about what an object travels in B steps.
+TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
+  const std::string dir = TempDir("async");
+  double vmax = 0;
+  const auto ref = Reference(dir, 500, &vmax);
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 3; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 500, {"--async-bound", "2"})));
+  }
+  WaitAll(nodes, 180);
+  std::vector<Metrics> m;
+  for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
+  const double bound = vmax * 2 * 0.002;
+  EXPECT_LT(MaxDeviation(m, ref), bound) << "v_max " << vmax;
+  // No node ever ran more than B steps ahead of the slowest: the owners table is complete
+  // at every step.
+  for (const auto& [step, ids] : Owners(m)) EXPECT_EQ(ids.size(), 25u) << step;
+}
+
+// Waits until the metrics file has at least `lines` records.
+void WaitForRecords(const std::string& path, size_t lines, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL() << path << " did not reach " << lines << " records";
+}
+
+TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
+  const std::string dir = TempDir("term");
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 600, {"--rate", "200"})));
+  }
+  auto leaver = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
+  WaitForRecords(dir + "/m3", 150, 60);
+  leaver->Signal(SIGTERM);
+  const ProcessResult r3 = leaver->Wait(30);
+  EXPECT_EQ(r3.exit_code, 0) << r3.err;
+  WaitAll(nodes, 120);
+  const Metrics m3 = ReadMetrics(dir + "/m3");
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2"), m3};
+  EXPECT_EQ(m3.summary["handed_over"].get<int>(), 8);
+  EXPECT_EQ(m[0].summary["taken_over"].get<int>() + m[1].summary["taken_over"].get<int>(), 8);
+  // Never doubled; after the hand-over every object is owned again, until the end.
+  const int64_t last3 = m3.records.back()["step"];
+  for (const auto& [step, ids] : Owners(m)) {
+    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+    if (step <= last3 || step > last3 + 10) {
+      EXPECT_EQ(ids.size(), 25u) << "step " << step;
+    }
+  }
+}
+
+TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
+  const std::string dir = TempDir("kill");
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, {"--rate", "200"})));
+  }
+  auto victim = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
+  WaitForRecords(dir + "/m3", 150, 60);
+  const double killed_at =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  victim->Signal(SIGKILL);
+  victim->Wait(10);
+  WaitAll(nodes, 120);
+  const Metrics m3 = ReadMetrics(dir + "/m3");
+  std::set<int> victims;
+  for (int id : m3.records.back()["owned_ids"]) victims.insert(id);
+  ASSERT_GE(victims.size(), 7u);  // its last record may be cut short by the kill
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2")};
+  EXPECT_EQ(m[0].summary["adopted"].get<int>() + m[1].summary["adopted"].get<int>(), 8);
+  for (const auto& node : m) EXPECT_TRUE(node.summary["rejected"].empty()) << node.summary.dump();
+  // The first record at which the survivors own all 25 again, in wall-clock time.
+  double recovered_at = 0;
+  std::map<double, std::set<int>> by_time;
+  for (const auto& node : m) {
+    for (const auto& r : node.records) {
+      double t = r["time_unix_s"];
+      if (t < killed_at) continue;
+      std::set<int> owned;
+      for (int id : r["owned_ids"]) owned.insert(id);
+      for (const auto& other : m) {
+        if (&other == &node) continue;
+        for (const auto& r2 : other.records) {
+          if (r2["step"] == r["step"]) for (int id : r2["owned_ids"]) owned.insert(id);
+        }
+      }
+      if (owned.size() == 25u && (recovered_at == 0 || t < recovered_at)) recovered_at = t;
+    }
+  }
+  ASSERT_GT(recovered_at, 0) << "the victim's objects were never adopted";
+  EXPECT_LT(recovered_at - killed_at, 2.0);  // lease 1 s
+  for (const auto& [step, ids] : Owners(m)) {
+    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+  }
+}
+
+TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
+  const std::string dir = TempDir("join");
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 700, {"--rate", "200"})));
+  }
+  WaitForRecords(dir + "/m1", 200, 60);
+  auto joiner = std::make_unique<Child>(NodeArgs(3, 2, dir + "/m3", 200, {"--own", "none", "--rate", "200"}));
+  const ProcessResult rj = joiner->Wait(60);
+  EXPECT_EQ(rj.exit_code, 0) << rj.err;
+  WaitAll(nodes, 120);
+  const Metrics m3 = ReadMetrics(dir + "/m3");
+  ASSERT_FALSE(m3.records.empty());
+  EXPECT_GE(m3.records.front()["step"].get<int64_t>(), 200);
+  EXPECT_EQ(m3.summary["remote_states_held"].get<int>(), 25);  // every object's latest state
+  EXPECT_TRUE(m3.summary["rejected"].empty()) << m3.summary.dump();
+  // The running nodes kept every object owned throughout.
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2")};
+  for (const auto& [step, ids] : Owners(m)) {
+    if (step < 700) {
+      EXPECT_EQ(ids.size(), 25u) << step;
+    }
+  }
+}
+
+TEST(Distributed, SimNodeRejectsBadOptionsWithOneLine) {
+  const std::vector<std::vector<std::string>> cases = {
+      {Bin("sim_node"), "--scene", kBench},
+      {Bin("sim_node"), "--node-id", "0", "--scene", kBench},
+      {Bin("sim_node"), "--node-id", "1", "--scene", kBench, "--own", "1,x"},
+      {Bin("sim_node"), "--node-id", "1", "--scene", kBench, "--own", "99"},
+      {Bin("sim_node"), "--node-id", "1", "--scene", kBench, "--mode", "sideways"},
+      {Bin("sim_node"), "--node-id", "1", "--scene", "/nonexistent.yaml"},
+  };
+  for (const auto& argv : cases) {
+    const auto r = RunProcess(argv);
+    EXPECT_EQ(r.exit_code, 2) << argv.back() << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace dsim::test
