@@ -1,6 +1,7 @@
 // dsim: the user's command-line tool. Subcommands:
 //   dsim run    --scene F --steps N [--out states.jsonl] [--json]   single-process reference run
 //   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
+//   dsim echo   TOPIC [--count N] [--timeout S]                     samples of a topic, JSON lines
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -18,7 +19,9 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/echo_command.h"
 #include "common/json_util.h"
+#include "sim_node/dds/participant.h"
 #include "sim_node/scene.h"
 #include "sim_node/state_io.h"
 #include "sim_node/world.h"
@@ -206,7 +209,13 @@ int main(int argc, char** argv) {
   modes_cmd->add_option("--object", modes.object, "object id")->required();
   modes_cmd->add_flag("--json", modes.json, "print JSON on stdout");
 
-  for (CLI::App* sub : {run_cmd, modes_cmd}) {
+  dsim::EchoOptions echo;
+  CLI::App* echo_cmd = app.add_subcommand("echo", "print the samples of a topic as JSON lines");
+  echo_cmd->add_option("topic", echo.topic, "topic name")->required()->check(CLI::IsMember(dsim::EchoTopics()));
+  echo_cmd->add_option("--count", echo.count, "stop after N samples")->check(CLI::NonNegativeNumber);
+  echo_cmd->add_option("--timeout", echo.timeout_s, "give up after S seconds")->check(CLI::NonNegativeNumber);
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -224,12 +233,20 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return Run(run);
     if (*modes_cmd) return Modes(modes);
+    if (*echo_cmd) {
+      echo.domain = common.domain;
+      echo.qos_file = common.qos;
+      return dsim::RunEcho(echo, g_stop);
+    }
   } catch (const dsim::SceneError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
+  } catch (const dsim::dds::DdsError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitFailure;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitFailure;

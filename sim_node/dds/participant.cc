@@ -52,7 +52,10 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     consumer->stderr_threshold(Log::Kind::Info);
     Log::ClearConsumers();
     Log::RegisterConsumer(std::move(consumer));
-    Log::SetVerbosity(Log::Kind::Warning);
+    // DSIM_DDS_LOG=warning|info shows more of Fast DDS's own log.
+    const char* level = std::getenv("DSIM_DDS_LOG");
+    const std::string l = level ? level : "";
+    Log::SetVerbosity(l == "info" ? Log::Kind::Info : l == "warning" ? Log::Kind::Warning : Log::Kind::Error);
   });
   auto* factory = DomainParticipantFactory::get_instance();
   {

@@ -1,0 +1,91 @@
+#include "cli/echo_command.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "common/json_util.h"
+#include "sim_node/dds/participant.h"
+#include "sim_node/dds/wire_json.h"
+
+namespace dsim {
+namespace {
+
+class Notify : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      ready_ = true;
+    }
+    cv_.notify_all();
+  }
+  void Wait(double s) {
+    std::unique_lock<std::mutex> l(m_);
+    cv_.wait_for(l, std::chrono::duration<double>(s), [&] { return ready_; });
+    ready_ = false;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool ready_ = false;
+};
+
+template <class T, class PubSub>
+int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<bool>& stop) {
+  dds::Participant p(o.domain, "dsim.echo", dds::ResolveQosFile(o.qos_file));
+  Notify notify;
+  auto* reader = p.CreateReader(p.GetTopic<PubSub>(o.topic), profile, &notify);
+  int64_t printed = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  T sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  while (!stop && (o.count <= 0 || printed < o.count)) {
+    if (o.timeout_s > 0 && std::chrono::steady_clock::now() > deadline) break;
+    notify.Wait(0.05);
+    while ((o.count <= 0 || printed < o.count) &&
+           reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::cout << DumpJsonLine(dds::ToJson(sample)) << '\n';
+      ++printed;
+    }
+    std::cout.flush();
+  }
+  if (o.count > 0 && printed < o.count) {
+    std::fprintf(stderr, "dsim echo: %lld of %lld samples of %s before the timeout\n",
+                 static_cast<long long>(printed), static_cast<long long>(o.count), o.topic.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+const std::vector<std::string>& EchoTopics() {
+  static const std::vector<std::string> topics = {"ObjectSpec", "ModalState", "NodeTiming", "Ownership", "Command"};
+  return topics;
+}
+
+int RunEcho(const EchoOptions& o, const std::atomic<bool>& stop) {
+  if (o.topic == "ObjectSpec") return Echo<ObjectSpec, ObjectSpecPubSubType>(o, dds::qos::kStateStream, stop);
+  if (o.topic == "ModalState") return Echo<ModalState, ModalStatePubSubType>(o, dds::qos::kStateStream, stop);
+  if (o.topic == "NodeTiming") return Echo<NodeTiming, NodeTimingPubSubType>(o, dds::qos::kNodeTiming, stop);
+  if (o.topic == "Ownership") return Echo<Ownership, OwnershipPubSubType>(o, dds::qos::kEventLog, stop);
+  if (o.topic == "Command") return Echo<Command, CommandPubSubType>(o, dds::qos::kCommand, stop);
+  throw std::invalid_argument("unknown topic " + o.topic);
+}
+
+}  // namespace dsim
