@@ -1,3 +1,3 @@
-dsim_add_executable(NAME dsim SOURCES dsim_main.cc echo_command.cc echo_command.h
+dsim_add_executable(NAME dsim SOURCES dsim_main.cc echo_command.cc echo_command.h command_command.cc command_command.h
   LIBS dsim::physics dsim::sim_dds dsim::common CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 target_include_directories(dsim PRIVATE ${PROJECT_SOURCE_DIR})

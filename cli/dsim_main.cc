@@ -2,6 +2,7 @@
 //   dsim run    --scene F --steps N [--out states.jsonl] [--json]   single-process reference run
 //   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
 //   dsim echo   TOPIC [--count N] [--timeout S]                     samples of a topic, JSON lines
+//   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...  steer a running world
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -19,6 +20,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "cli/command_command.h"
 #include "cli/echo_command.h"
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
@@ -105,6 +107,7 @@ int Run(const RunOptions& opt) {
       case dsim::BodyStatus::kActive: ++active; break;
       case dsim::BodyStatus::kOutOfBounds: ++out_of_bounds; break;
       case dsim::BodyStatus::kNonFinite: ++nonfinite; break;
+      case dsim::BodyStatus::kRemoved: break;
     }
   }
   const auto& w = world.warnings();
@@ -215,7 +218,20 @@ int main(int argc, char** argv) {
   echo_cmd->add_option("--count", echo.count, "stop after N samples")->check(CLI::NonNegativeNumber);
   echo_cmd->add_option("--timeout", echo.timeout_s, "give up after S seconds")->check(CLI::NonNegativeNumber);
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd}) {
+  dsim::CommandOptions command;
+  CLI::App* command_cmd = app.add_subcommand("command", "steer a running world: publish one Command");
+  command_cmd->add_option("kind", command.kind, "apply-force, delete-constraint, pause, resume, remove-object")
+      ->required()
+      ->check(CLI::IsMember(dsim::CommandKinds()));
+  command_cmd->add_option("--object", command.object, "object id");
+  command_cmd->add_option("--constraint", command.constraint, "constraint index in the scene (0-based)");
+  command_cmd->add_option("--force", command.force, "force in the world frame (N): x,y,z")->delimiter(',')->expected(3);
+  command_cmd->add_option("--point", command.point, "point of application, body frame (m): x,y,z")->delimiter(',')->expected(3);
+  command_cmd->add_option("--duration", command.duration_s, "seconds of sim time the force acts")->check(CLI::Range(0.0, 3600.0));
+  command_cmd->add_option("--step", command.step, "apply at this step (default: on receipt)")->check(CLI::NonNegativeNumber);
+  command_cmd->add_option("--timeout", command.timeout_s, "seconds to wait for the nodes")->check(CLI::PositiveNumber);
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -233,6 +249,11 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return Run(run);
     if (*modes_cmd) return Modes(modes);
+    if (*command_cmd) {
+      command.domain = common.domain;
+      command.qos_file = common.qos;
+      return dsim::RunCommand(command);
+    }
     if (*echo_cmd) {
       echo.domain = common.domain;
       echo.qos_file = common.qos;

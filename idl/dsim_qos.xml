@@ -20,8 +20,26 @@
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <!-- Shared memory with 4 MiB segments (the default 512 KiB overflows when a reader lags
+         behind a few steps of 25+ objects), and UDP for other hosts. -->
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>dsim_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>4194304</segment_size>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>dsim_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
     <participant profile_name="dsim.participant" is_default_profile="true">
       <rtps>
+        <userTransports>
+          <transport_id>dsim_shm</transport_id>
+          <transport_id>dsim_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <leaseDuration><sec>1</sec><nanosec>0</nanosec></leaseDuration>
@@ -31,7 +49,10 @@
       </rtps>
     </participant>
 
+    <!-- Writers announce what they sent every 20 ms (Fast DDS's default is 3 s), so that a
+         sample lost in a transport is repaired within a step or two, not seconds later. -->
     <data_writer profile_name="dsim.state_stream">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
@@ -46,13 +67,16 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
       </qos>
     </data_writer>
+    <!-- Readers keep 8 per object: with several writers on one instance (a migration, or a
+         foreign participant) a depth of 1 would let one writer's sample overwrite another's
+         before it is taken. -->
     <data_reader profile_name="dsim.state_stream">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>100000</max_samples>
-          <max_instances>100000</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
+          <max_samples>80000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -63,6 +87,7 @@
     </data_reader>
 
     <data_writer profile_name="dsim.node_timing">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>
@@ -101,6 +126,7 @@
     </data_reader>
 
     <data_writer profile_name="dsim.event_log">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>
@@ -132,6 +158,7 @@
     </data_reader>
 
     <data_writer profile_name="dsim.command">
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
         <resourceLimitsQos>

@@ -59,6 +59,7 @@ const char* ToString(BodyStatus s) {
     case BodyStatus::kActive: return "active";
     case BodyStatus::kOutOfBounds: return "out_of_bounds";
     case BodyStatus::kNonFinite: return "non_finite";
+    case BodyStatus::kRemoved: return "removed";
   }
   return "unknown";
 }
@@ -144,6 +145,19 @@ void World::SetState(int index, const ObjectState& state) {
   b.state = state;
   b.state.q_WB.normalize();
   UpdateDerived(b);
+}
+
+void World::AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B, int64_t until_step) {
+  DSIM_THROW_UNLESS(index >= 0 && index < body_count(), "unknown body index " + std::to_string(index));
+  DSIM_THROW_UNLESS(F_W.allFinite() && r_B.allFinite(), "external force and point must be finite");
+  external_.push_back({index, F_W, r_B, until_step});
+}
+
+void World::RemoveBody(int index) {
+  DSIM_THROW_UNLESS(index >= 0 && index < body_count(), "unknown body index " + std::to_string(index));
+  bodies_[index].status = BodyStatus::kRemoved;
+  bodies_[index].state.v_WB.setZero();
+  bodies_[index].state.w_WB.setZero();
 }
 
 bool World::DeleteConstraint(int i) {
@@ -515,6 +529,19 @@ void World::ComputeLoads() {
     const Eigen::Matrix<double, 3, 27> by_node = b.nodal_load.transpose();  // dof 3 n + a
     b.modal_load.noalias() +=
         b.model->node_modes().transpose() * Eigen::Map<const Eigen::Matrix<double, 81, 1>>(by_node.data());
+  }
+  for (auto it = external_.begin(); it != external_.end();) {
+    if (it->until_step < step_) {
+      it = external_.erase(it);
+      continue;
+    }
+    Body& b = bodies_[it->index];
+    if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) {
+      Eigen::Matrix3Xd W;
+      b.model->ModeMatrixAt(it->r_B, &W);
+      ApplyLoad(b, WorldPoint(it->index, it->r_B), it->F_W, W);
+    }
+    ++it;
   }
   const auto t1 = Clock::now();
   ConstraintLoads();

@@ -40,7 +40,7 @@ struct ObjectState {
   Eigen::VectorXd mode_rates;                                      // dq_k/dt
 };
 
-enum class BodyStatus { kActive, kOutOfBounds, kNonFinite };
+enum class BodyStatus { kActive, kOutOfBounds, kNonFinite, kRemoved };
 const char* ToString(BodyStatus s);
 
 struct Body {
@@ -120,6 +120,12 @@ class World {
   // recomputes its derived quantities.
   void SetState(int index, const ObjectState& state);
 
+  // An external force F (N, world frame) on body point r (B frame) for the steps up to and
+  // including until_step (as by an operator's Command). Applied while the body is owned.
+  void AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B, int64_t until_step);
+  // Takes a body out of the world for good (Command): it no longer moves or collides.
+  void RemoveBody(int index);
+
   int constraint_count() const { return static_cast<int>(constraints_.size()); }
   bool constraint_active(int i) const { return constraints_[i].active; }
   // Deletes constraint i (as by Command); returns false if it was already deleted.
@@ -151,6 +157,13 @@ class World {
                          Eigen::Vector3d* grad_W = nullptr) const;
 
  private:
+  struct ExternalForce {
+    int index;
+    Eigen::Vector3d F_W, r_B;
+    int64_t until_step;
+  };
+  std::vector<ExternalForce> external_;
+
   struct Constraint {
     ConstraintConfig config;
     int a = -1, b = -1;

@@ -22,3 +22,7 @@ set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600)
 dsim_add_test(NAME distributed_test SOURCES distributed_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(distributed_test sim_node dsim)
+
+dsim_add_test(NAME foreign_input_test SOURCES foreign_input_test.cc
+  LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(foreign_input_test sim_node dsim)

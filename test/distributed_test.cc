@@ -143,6 +143,7 @@ TEST(Distributed, SyncModeReproducesTheReferenceRun) {
   WaitAll(nodes, 120);
   const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2")};
   EXPECT_LT(MaxDeviation(m, ref), 1e-6);
+  for (const auto& node : m) EXPECT_EQ(node.summary["sync_timeouts"], 0);
 }
 
 // Bounded asynchrony delays what a node knows of its peers by at most B steps; trajectories

@@ -159,6 +159,11 @@ struct SimNode::Impl {
   DataReader* state_r = nullptr;
   DataReader* timing_r = nullptr;
   DataReader* own_r = nullptr;
+  DataReader* cmd_r = nullptr;
+  bool paused = false;
+  std::map<std::string, int64_t> commands_applied;
+  std::set<std::pair<std::string, uint64_t>> seen_commands;  // (writer, command_id)
+  std::vector<Command> scheduled;                              // commands for a later step
 
   std::map<uint32_t, Peer> peers;
   std::map<InstanceHandle_t, uint32_t> writer_to_node;
@@ -166,7 +171,8 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;     // per body index
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
-  int64_t states_received = 0, stale_dropped = 0;
+  int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0;
+  static constexpr double kSyncTimeoutS = 1.0;
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   uint64_t bytes_sent = 0;
   double smoothed_iter_s = 0;
@@ -232,6 +238,7 @@ struct SimNode::Impl {
     state_r = participant->CreateReader(state_t, dds::qos::kStateStream, &wake);
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
     own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
+    cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
   }
 
   bool Owns(int i) const { return claims[i].owner == me; }
@@ -258,7 +265,8 @@ struct SimNode::Impl {
   void PublishOwnedStates(bool all) {
     for (int i = 0; i < world->body_count(); ++i) {
       if (!Owns(i)) continue;
-      const bool fixed = world->body(i).model->fixed() || world->body(i).status != BodyStatus::kActive;
+      if (world->body(i).status == BodyStatus::kRemoved) continue;
+      const bool fixed = world->body(i).model->fixed();
       if (all || !fixed || world->step() % fixed_publish_period == 0) PublishState(i);
     }
   }
@@ -325,6 +333,14 @@ struct SimNode::Impl {
       if (m.epoch() < c.epoch) {
         ++stale_dropped;  // a state sent before an ownership change we already know: normal
         continue;
+      }
+      if (m.epoch() > c.epoch) {
+        auto peer = peers.find(m.owner_node());
+        if (peer == peers.end() || !peer->second.seen) {
+          Reject("ModalState.unknown_owner", "object " + std::to_string(m.object_id()) + " claimed by unknown node " +
+                                                 std::to_string(m.owner_node()));
+          continue;
+        }
       }
       if (m.epoch() == c.epoch && m.owner_node() != c.owner) {
         Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
@@ -428,6 +444,105 @@ struct SimNode::Impl {
     }
   }
 
+  // Commands: validated, then applied at their step (0: at once) by every node; object
+  // commands act where the object is owned.
+  void ProcessCommands() {
+    Command c;
+    SampleInfo info;
+    while (cmd_r->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::ostringstream writer;
+      writer << info.sample_identity.writer_guid();
+      if (!seen_commands.insert({writer.str(), c.command_id()}).second) continue;  // duplicate
+      const std::string why = ValidateCommand(c);
+      if (!why.empty()) {
+        Reject("Command.invalid", why);
+        continue;
+      }
+      if (c.step() > static_cast<uint64_t>(world->step())) {
+        scheduled.push_back(c);
+      } else {
+        ApplyCommand(c);
+      }
+    }
+    for (auto it = scheduled.begin(); it != scheduled.end();) {
+      if (it->step() <= static_cast<uint64_t>(world->step())) {
+        ApplyCommand(*it);
+        it = scheduled.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  std::string ValidateCommand(const Command& c) const {
+    auto finite = [](const auto& a) {
+      for (double v : a) {
+        if (!std::isfinite(v)) return false;
+      }
+      return true;
+    };
+    switch (c.kind()) {
+      case COMMAND_APPLY_FORCE:
+        if (world->IndexOf(static_cast<int>(c.object_id())) < 0) return "unknown object " + std::to_string(c.object_id());
+        if (!finite(c.force()) || !finite(c.point()) || !std::isfinite(c.duration_s()) || c.duration_s() < 0 ||
+            c.duration_s() > 3600) {
+          return "apply_force needs finite force and point and a duration in [0, 3600] s";
+        }
+        return "";
+      case COMMAND_REMOVE_OBJECT:
+        if (world->IndexOf(static_cast<int>(c.object_id())) < 0) return "unknown object " + std::to_string(c.object_id());
+        return "";
+      case COMMAND_DELETE_CONSTRAINT:
+        if (c.constraint() >= static_cast<uint32_t>(world->constraint_count())) {
+          return "unknown constraint " + std::to_string(c.constraint()) + "; the scene has " +
+                 std::to_string(world->constraint_count());
+        }
+        return "";
+      case COMMAND_PAUSE:
+      case COMMAND_RESUME:
+        return "";
+      default:
+        return "unknown command kind " + std::to_string(c.kind());
+    }
+  }
+
+  void ApplyCommand(const Command& c) {
+    switch (c.kind()) {
+      case COMMAND_APPLY_FORCE: {
+        const int i = world->IndexOf(static_cast<int>(c.object_id()));
+        const int64_t steps = std::max<int64_t>(1, std::llround(c.duration_s() / scene.dt));
+        world->AddExternalForce(i, {c.force()[0], c.force()[1], c.force()[2]}, {c.point()[0], c.point()[1], c.point()[2]},
+                                world->step() + steps);
+        ++commands_applied["apply_force"];
+        break;
+      }
+      case COMMAND_REMOVE_OBJECT: {
+        const int i = world->IndexOf(static_cast<int>(c.object_id()));
+        if (Owns(i)) {
+          ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
+          state_w->dispose(&m, eprosima::fastdds::dds::HANDLE_NIL);
+        }
+        world->RemoveBody(i);
+        ++commands_applied["remove_object"];
+        break;
+      }
+      case COMMAND_DELETE_CONSTRAINT:
+        world->DeleteConstraint(static_cast<int>(c.constraint()));
+        ++commands_applied["delete_constraint"];
+        break;
+      case COMMAND_PAUSE:
+        paused = true;
+        ++commands_applied["pause"];
+        break;
+      case COMMAND_RESUME:
+        paused = false;
+        ++commands_applied["resume"];
+        break;
+    }
+    spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
+  }
+
   void ProcessLiveliness() {
     std::vector<InstanceHandle_t> lost, revived;
     wake.TakeLiveliness(&lost, &revived);
@@ -447,6 +562,7 @@ struct SimNode::Impl {
     ProcessTimings();
     ProcessOwnership();
     ProcessStates();
+    ProcessCommands();
     ProcessLiveliness();
   }
 
@@ -546,7 +662,7 @@ struct SimNode::Impl {
   bool HaveAllRemoteStates() const {
     const uint64_t now = static_cast<uint64_t>(world->step());
     for (int i = 0; i < world->body_count(); ++i) {
-      if (Owns(i) || world->body(i).model->fixed()) continue;
+      if (Owns(i) || world->body(i).model->fixed() || world->body(i).status == BodyStatus::kRemoved) continue;
       const uint32_t owner = claims[i].owner;
       auto it = peers.find(owner);
       if (owner == 0 || it == peers.end() || !it->second.alive || it->second.leaving) continue;
@@ -701,11 +817,13 @@ struct SimNode::Impl {
     j["taken_over"] = taken_over;
     j["released"] = released;
     j["skipped_steps"] = skipped_steps;
+    j["commands_applied"] = commands_applied;
     int seen = 0;
     for (const auto& r : remote) seen += r.valid;
     j["remote_states_held"] = seen;
     j["states_received"] = states_received;
     j["stale_dropped"] = stale_dropped;
+    j["sync_timeouts"] = sync_timeouts;
     nlohmann::json states = nlohmann::json::array();
     for (int i = 0; i < world->body_count(); ++i) {
       const auto& b = world->body(i);
@@ -731,7 +849,7 @@ struct SimNode::Impl {
       double waited = 0;
       ProcessIncoming();
       ApplyPendingHandOvers();
-      while (!stop && !GateOpen()) WaitStep(&waited);
+      while (!stop && (paused || !GateOpen())) WaitStep(&waited);
       if (stop) break;
       ApplyPendingHandOvers();
       const auto t0 = Clock::now();
@@ -739,7 +857,16 @@ struct SimNode::Impl {
       PublishOwnedStates(false);
       double compute = Since(t0);
       if (opt.sync) {
-        while (!stop && !HaveAllRemoteStates()) WaitStep(&waited);
+        // Lock-step, but never a deadlock on a lost sample: after one lease the step goes
+        // on with the latest states (extrapolated) and the timeout is counted.
+        const auto sync_start = Clock::now();
+        while (!stop && !HaveAllRemoteStates()) {
+          if (Since(sync_start) > kSyncTimeoutS) {
+            if (sync_timeouts++ == 0) spdlog::warn("sim_node {}: lock-step wait timed out at step {}", me, world->step());
+            break;
+          }
+          WaitStep(&waited);
+        }
       } else {
         ProcessIncoming();
       }

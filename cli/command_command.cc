@@ -1,0 +1,70 @@
+#include "cli/command_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <thread>
+
+#include <CommandPubSubTypes.h>
+
+#include "sim_node/dds/participant.h"
+
+namespace dsim {
+
+const std::vector<std::string>& CommandKinds() {
+  static const std::vector<std::string> kinds = {"apply-force", "delete-constraint", "pause", "resume", "remove-object"};
+  return kinds;
+}
+
+int RunCommand(const CommandOptions& o) {
+  Command c;
+  std::random_device rd;
+  c.command_id((static_cast<uint64_t>(rd()) << 32) | rd());
+  if (o.kind == "apply-force") {
+    c.kind(COMMAND_APPLY_FORCE);
+  } else if (o.kind == "delete-constraint") {
+    c.kind(COMMAND_DELETE_CONSTRAINT);
+  } else if (o.kind == "pause") {
+    c.kind(COMMAND_PAUSE);
+  } else if (o.kind == "resume") {
+    c.kind(COMMAND_RESUME);
+  } else {
+    c.kind(COMMAND_REMOVE_OBJECT);
+  }
+  if ((o.kind == "apply-force" || o.kind == "remove-object") && o.object < 1) {
+    throw std::invalid_argument(o.kind + " needs --object ID");
+  }
+  if (o.kind == "delete-constraint" && o.constraint < 0) throw std::invalid_argument("delete-constraint needs --constraint I");
+  if (o.force.size() != 3 || o.point.size() != 3) throw std::invalid_argument("--force and --point take x,y,z");
+  c.object_id(static_cast<uint32_t>(std::max(o.object, 0)));
+  c.constraint(static_cast<uint32_t>(std::max(o.constraint, 0)));
+  c.force({o.force[0], o.force[1], o.force[2]});
+  c.point({o.point[0], o.point[1], o.point[2]});
+  c.duration_s(o.duration_s);
+  c.step(static_cast<uint64_t>(o.step));
+  dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file));
+  auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
+  // Wait for the nodes' readers (discovery), then publish and wait for acknowledgement.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  while (true) {
+    writer->get_publication_matched_status(status);
+    if (status.current_count > 0) break;
+    if (std::chrono::steady_clock::now() > deadline) {
+      std::fprintf(stderr, "dsim command: no sim_node on domain %d within %.1f s\n", o.domain, o.timeout_s);
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the other nodes match too
+  writer->write(&c);
+  writer->get_publication_matched_status(status);
+  const bool acked = writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==
+                     eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  std::printf("{\"command_id\":%llu,\"kind\":\"%s\",\"readers\":%d,\"acknowledged\":%s}\n",
+              static_cast<unsigned long long>(c.command_id()), o.kind.c_str(), status.current_count,
+              acked ? "true" : "false");
+  return acked ? 0 : 1;
+}
+
+}  // namespace dsim

@@ -1,0 +1,187 @@
+// A foreign participant publishes malformed and unauthorised samples into a running world:
+// each kind is rejected and counted by the nodes, never applied, and the run stays correct.
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sim_node/dds/participant.h"
+#include "test/process_util.h"
+
+namespace dsim::test {
+namespace {
+
+using nlohmann::json;
+const std::string kBench = Source("scenes/bench_25.yaml");
+int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
+
+json Summary(const std::string& path) {
+  for (const auto& line : ReadLines(path)) {
+    json j = json::parse(line);
+    if (j.value("summary", false)) return j;
+  }
+  return {};
+}
+
+void WaitForRecords(const std::string& path, size_t lines) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL() << path << " did not reach " << lines << " records";
+}
+
+template <class Writer>
+void WaitMatched(Writer* w, int readers) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  eprosima::fastdds::dds::PublicationMatchedStatus st;
+  while (std::chrono::steady_clock::now() < deadline) {
+    w->get_publication_matched_status(st);
+    if (st.current_count >= readers) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL() << "writer did not match " << readers << " readers";
+}
+
+ModalState State(uint32_t object, uint32_t owner, uint32_t epoch, uint64_t step) {
+  ModalState m;
+  m.object_id(object);
+  m.owner_node(owner);
+  m.epoch(epoch);
+  m.step(step);
+  m.p_WB({0.f, 0.f, 0.5f});
+  m.q_WB({1.f, 0.f, 0.f, 0.f});
+  return m;
+}
+
+TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
+  const std::string dir = TempDir("foreign");
+  const int steps = 400;
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
+        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--mode", "sync", "--steps",
+        std::to_string(steps), "--rate", "150", "--domain", std::to_string(Domain()), "--metrics",
+        dir + "/m" + std::to_string(k)}));
+  }
+  {
+    dds::Participant p(Domain(), "intruder", dds::ResolveQosFile(""));
+    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), dds::qos::kStateStream);
+    auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
+    auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
+    WaitMatched(states, 2);
+    WaitMatched(commands, 2);
+    WaitForRecords(dir + "/m1", 60);
+    // Object 20 belongs to node 2 (objects 14..25), object 3 to node 1.
+    ModalState nan_state = State(20, 2, 1, 100);
+    nan_state.p_WB()[0] = std::numeric_limits<float>::quiet_NaN();
+    states->write(&nan_state);                   // invalid contents, from "node 2"
+    ModalState forged = State(20, 1, 1, 100);
+    states->write(&forged);                       // node 2's object in node 1's name
+    ModalState unknown = State(999, 2, 1, 100);
+    states->write(&unknown);                      // no such object
+    ModalState hijack = State(3, 9, 7, 100);
+    states->write(&hijack);                       // a higher epoch from a node nobody knows
+    ModalState bad_quat = State(20, 2, 1, 100);
+    bad_quat.q_WB({2.f, 0.f, 0.f, 0.f});
+    states->write(&bad_quat);
+    NodeTiming t;
+    t.node_id(5);
+    t.iter_s(std::numeric_limits<double>::infinity());
+    timing->write(&t);
+    Command c;
+    c.command_id(1);
+    c.kind(COMMAND_APPLY_FORCE);
+    c.object_id(4242);
+    commands->write(&c);
+    Command c2;
+    c2.command_id(2);
+    c2.kind(COMMAND_APPLY_FORCE);
+    c2.object_id(5);
+    c2.force({std::nan(""), 0.0, 0.0});
+    commands->write(&c2);
+    Command c3;
+    c3.command_id(3);
+    c3.kind(77);
+    commands->write(&c3);
+    states->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    commands->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  }
+  for (auto& n : nodes) {
+    const auto r = n->Wait(120);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
+  const json& rej1 = s1["rejected"];
+  EXPECT_GE(rej1.value("ModalState.invalid", 0), 2) << s1.dump();        // NaN, quaternion
+  EXPECT_GE(rej1.value("ModalState.wrong_owner", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("ModalState.unknown_object", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("ModalState.unknown_owner", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("NodeTiming.invalid", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("Command.invalid", 0), 3) << s1.dump();
+  EXPECT_GE(s2["rejected"].value("Command.invalid", 0), 3) << s2.dump();
+  // Nothing was applied: no ownership moved, no command ran, every state stayed finite.
+  for (const json& s : {s1, s2}) {
+    EXPECT_EQ(s["released"], 0);
+    EXPECT_EQ(s["sync_timeouts"], 0);  // no sample of the real owner was lost
+    EXPECT_TRUE(s["commands_applied"].empty());
+    for (const auto& st : s["final_states"]) {
+      for (double v : st["position"]) EXPECT_TRUE(std::isfinite(v));
+    }
+  }
+  EXPECT_EQ(s1["final_states"].size() + s2["final_states"].size(), 25u);
+}
+
+TEST(Commands, OperatorSteersARunningWorld) {
+  const std::string dir = TempDir("commands");
+  const std::string scene = Source("scenes/human_figure.yaml");
+  Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps", "2500", "--rate", "800",
+              "--domain", std::to_string(Domain()), "--metrics", dir + "/m1"});
+  WaitForRecords(dir + "/m1", 100);
+  auto command = [&](std::vector<std::string> args) {
+    std::vector<std::string> argv = {Bin("dsim"), "command"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.push_back("--domain");
+    argv.push_back(std::to_string(Domain()));
+    const auto r = RunProcess(argv);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return json::parse(r.out);
+  };
+  EXPECT_TRUE(command({"delete-constraint", "--constraint", "9"})["acknowledged"].get<bool>());  // the head's hook
+  command({"apply-force", "--object", "2", "--force", "0,30,0", "--duration", "0.2"});
+  command({"pause"});
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const size_t paused_at = ReadLines(dir + "/m1").size();
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  EXPECT_EQ(ReadLines(dir + "/m1").size(), paused_at);  // no steps while paused
+  command({"resume"});
+  const auto bad = RunProcess({Bin("dsim"), "command", "apply-force", "--domain", std::to_string(Domain())});
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;  // needs --object
+  const auto r = node.Wait(60);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const json s = Summary(dir + "/m1");
+  EXPECT_EQ(s["commands_applied"]["delete_constraint"], 1);
+  EXPECT_EQ(s["commands_applied"]["apply_force"], 1);
+  EXPECT_EQ(s["commands_applied"]["pause"], 1);
+  EXPECT_EQ(s["commands_applied"]["resume"], 1);
+  // Without its hook the figure fell: the head is far below where it hung (2.0 m).
+  for (const auto& st : s["final_states"]) {
+    if (st["id"] == 1) {
+      EXPECT_LT(st["position"][2].get<double>(), 1.5);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dsim::test
