@@ -42,7 +42,7 @@ int RunCommand(const CommandOptions& o) {
   c.point({o.point[0], o.point[1], o.point[2]});
   c.duration_s(o.duration_s);
   c.step(static_cast<uint64_t>(o.step));
-  dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file));
+  dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
   // Wait for the nodes' readers (discovery), then publish and wait for acknowledgement.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);

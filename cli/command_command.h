@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim_node/dds/participant.h"
+
 namespace dsim {
 
 struct CommandOptions {
@@ -18,6 +20,7 @@ struct CommandOptions {
   double timeout_s = 10;
   int domain = 0;
   std::string qos_file;
+  dds::DiscoveryOptions discovery;
 };
 
 const std::vector<std::string>& CommandKinds();

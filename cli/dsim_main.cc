@@ -40,6 +40,8 @@ struct CommonOptions {
   int domain = 0;
   std::string qos;
   std::string security;
+  std::string peers;
+  std::string discovery_server;
 };
 
 struct RunOptions {
@@ -189,6 +191,8 @@ void AddCommon(CLI::App& app, CommonOptions& c) {
   app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", c.qos, "Fast DDS XML QoS profiles file")->check(CLI::ExistingFile);
   app.add_option("--security", c.security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
+  app.add_option("--peers", c.peers, "unicast peers for networks without multicast: IPv4,IPv4,...");
+  app.add_option("--discovery-server", c.discovery_server, "Fast DDS discovery server IP:PORT");
 }
 
 }  // namespace
@@ -252,11 +256,15 @@ int main(int argc, char** argv) {
     if (*command_cmd) {
       command.domain = common.domain;
       command.qos_file = common.qos;
+      command.discovery = {common.peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(common.peers),
+                           common.discovery_server};
       return dsim::RunCommand(command);
     }
     if (*echo_cmd) {
       echo.domain = common.domain;
       echo.qos_file = common.qos;
+      echo.discovery = {common.peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(common.peers),
+                        common.discovery_server};
       return dsim::RunEcho(echo, g_stop);
     }
   } catch (const dsim::SceneError& e) {

@@ -46,7 +46,7 @@ class Notify : public eprosima::fastdds::dds::DataReaderListener {
 
 template <class T, class PubSub>
 int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<bool>& stop) {
-  dds::Participant p(o.domain, "dsim.echo", dds::ResolveQosFile(o.qos_file));
+  dds::Participant p(o.domain, "dsim.echo", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   Notify notify;
   auto* reader = p.CreateReader(p.GetTopic<PubSub>(o.topic), profile, &notify);
   int64_t printed = 0;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sim_node/dds/participant.h"
+
 namespace dsim {
 
 struct EchoOptions {
@@ -13,6 +15,7 @@ struct EchoOptions {
   double timeout_s = 0;    // give up after this long (0: never); exit 1 if --count not reached
   int domain = 0;
   std::string qos_file;
+  dds::DiscoveryOptions discovery;
 };
 
 const std::vector<std::string>& EchoTopics();

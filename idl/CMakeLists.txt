@@ -36,3 +36,12 @@ endforeach()
 
 dsim_add_test(NAME idl_test SOURCES test/modal_state_size_test.cc LIBS dsim::idl)
 install(FILES dsim_qos.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
+
+# A UDP-only variant of the profiles (no shared memory): every sample crosses the UDP
+# transport, as tests across network namespaces, packet captures and fault injection need.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/dsim_qos.xml qos_xml)
+string(REPLACE "          <transport_id>dsim_shm</transport_id>\n" "" qos_udp_xml "${qos_xml}")
+string(REPLACE "<profiles>" "<profiles>\n    <!-- dsim_qos_udp.xml: generated from dsim_qos.xml without shared memory. -->" qos_udp_xml "${qos_udp_xml}")
+file(WRITE ${CMAKE_BINARY_DIR}/share/dsim_qos_udp.xml "${qos_udp_xml}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS dsim_qos.xml)
+install(FILES ${CMAKE_BINARY_DIR}/share/dsim_qos_udp.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)

@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # procps (ps, pkill) and util-linux (taskset) for the launch scripts
   procps util-linux
+  # network namespaces for the multi-host test, the discovery server
+  iproute2
 )
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive

@@ -40,6 +40,9 @@ int main(int argc, char** argv) {
   app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
   app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->check(CLI::ExistingFile);
   app.add_option("--security", security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
+  std::string peers;
+  app.add_option("--peers", peers, "unicast peers for networks without multicast: IPv4,IPv4,...");
+  app.add_option("--discovery-server", o.discovery_server, "Fast DDS discovery server IP:PORT");
   app.add_option("--startup-timeout", o.startup_timeout_s, "seconds to wait for the initial peers")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
@@ -50,6 +53,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.sync = mode == "sync";
+  try {
+    if (!peers.empty()) o.peers = dsim::dds::ParsePeers(peers);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sim_node: %s\n", e.what());
+    return 2;
+  }
   if (balance == "on") {
     std::fprintf(stderr, "sim_node: --balance on is not available in this build\n");
     return 2;
@@ -62,14 +71,21 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   try {
     dsim::SimNode node(o);
+    // Forwards SIGINT/SIGTERM (a flag set by the handler) to the node; joined on every path.
+    std::atomic<bool> done{false};
     std::thread watcher([&] {
-      while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      node.Stop();
+      while (!g_stop && !done) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (g_stop) node.Stop();
     });
-    const int rc = node.Run();
-    g_stop = true;
-    watcher.join();
-    return rc;
+    struct Join {
+      std::atomic<bool>& done;
+      std::thread& t;
+      ~Join() {
+        done = true;
+        t.join();
+      }
+    } join{done, watcher};
+    return node.Run();
   } catch (const dsim::SceneError& e) {
     std::fprintf(stderr, "sim_node: %s\n", e.what());
     return 2;

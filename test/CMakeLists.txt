@@ -26,3 +26,7 @@ add_dependencies(distributed_test sim_node dsim)
 dsim_add_test(NAME foreign_input_test SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)
+
+dsim_add_test(NAME multihost_test SOURCES multihost_test.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(multihost_test sim_node)

@@ -8,11 +8,16 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
+#include <fastrtps/utils/IPLocator.h>
 
 namespace dsim::dds {
 
 using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+constexpr uint32_t kPeerParticipantIds = 16;  // participants per host and domain reached via --peers
+}  // namespace
 
 void Check(ReturnCode_t rc, const std::string& what) {
   if (rc != ReturnCode_t::RETCODE_OK) {
@@ -41,8 +46,25 @@ void ValidateDomain(int domain) {
   }
 }
 
+std::vector<std::string> ParsePeers(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= text.size() && !text.empty()) {
+    const size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!eprosima::fastrtps::rtps::IPLocator::isIPv4(item)) {
+      throw DdsError("--peers: '" + item + "' is not an IPv4 address");
+    }
+    out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
 Participant::Participant(int domain, const std::string& name, const std::string& qos_file,
-                         eprosima::fastdds::dds::DomainParticipantListener* listener) {
+                         eprosima::fastdds::dds::DomainParticipantListener* listener,
+                         const DiscoveryOptions& discovery) {
   ValidateDomain(domain);
   static std::once_flag log_once;
   std::call_once(log_once, [] {
@@ -73,6 +95,26 @@ Participant::Participant(int domain, const std::string& name, const std::string&
   Check(factory->get_participant_qos_from_profile(qos::kParticipant, pqos),
         std::string("QoS profile ") + qos::kParticipant + " in " + qos_file);
   pqos.name(name);
+  // Unicast initial peers: the metatraffic unicast ports of the first participants of each
+  // peer host on this domain (RTPS port mapping).
+  for (const auto& address : discovery.peers) {
+    const auto& ports = pqos.wire_protocol().port;
+    for (uint32_t id = 0; id < kPeerParticipantIds; ++id) {
+      eprosima::fastrtps::rtps::Locator_t locator;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(locator, address);
+      locator.port = ports.getUnicastPort(static_cast<uint32_t>(domain), id);
+      pqos.wire_protocol().builtin.initialPeersList.push_back(locator);
+    }
+  }
+  if (!discovery.discovery_server.empty()) {
+    // Fast DDS makes SIMPLE-discovery participants clients of the servers listed here.
+    const auto colon = discovery.discovery_server.rfind(':');
+    if (colon == std::string::npos ||
+        !eprosima::fastrtps::rtps::IPLocator::isIPv4(discovery.discovery_server.substr(0, colon))) {
+      throw DdsError("--discovery-server must be IP:PORT, got '" + discovery.discovery_server + "'");
+    }
+    ::setenv("ROS_DISCOVERY_SERVER", discovery.discovery_server.c_str(), 1);
+  }
   participant_ = factory->create_participant(domain, pqos, listener,
                                              eprosima::fastdds::dds::StatusMask::none());
   if (!participant_) throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");

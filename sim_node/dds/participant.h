@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -45,12 +46,25 @@ std::string ResolveQosFile(const std::string& path);
 // Valid DDS domain ids for the default port mapping: 0..232.
 void ValidateDomain(int domain);
 
+// How a participant finds its peers beyond multicast discovery on the local network.
+struct DiscoveryOptions {
+  // Unicast addresses (IPv4) of hosts to announce to, for networks without multicast.
+  std::vector<std::string> peers;
+  // "IP:PORT" of a Fast DDS discovery server (fast-discovery-server); the participant
+  // becomes its client.
+  std::string discovery_server;
+};
+
+// Parses "10.0.0.1,10.0.0.2"; throws DdsError naming a bad address.
+std::vector<std::string> ParsePeers(const std::string& text);
+
 class Participant {
  public:
   // Loads the profiles (once per file per process) and creates the participant on `domain`
   // with the participant profile; `name` identifies it to peers (e.g. "sim_node.2").
   Participant(int domain, const std::string& name, const std::string& qos_file,
-              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
+              eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
+              const DiscoveryOptions& discovery = {});
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;

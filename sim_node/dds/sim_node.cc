@@ -226,7 +226,8 @@ struct SimNode::Impl {
       if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
     }
     const std::string qos = dds::ResolveQosFile(opt.qos_file);
-    participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos);
+    dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server};
+    participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos, nullptr, discovery);
     auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec");
     auto* state_t = participant->GetTopic<ModalStatePubSubType>("ModalState");
     auto* timing_t = participant->GetTopic<NodeTimingPubSubType>("NodeTiming");

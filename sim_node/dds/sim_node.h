@@ -40,6 +40,8 @@ struct SimNodeOptions {
   std::string metrics_path;      // JSON lines, one per iteration and a summary
   int domain = 0;
   std::string qos_file;          // "" : the shipped profiles
+  std::vector<std::string> peers;      // unicast peers (IPv4) for networks without multicast
+  std::string discovery_server;        // IP:PORT of a Fast DDS discovery server
   double startup_timeout_s = 30;  // how long to wait for the expected peers
   double smoothing = 0.2;        // weight of the newest iter_s in smoothed_iter_s
 };
