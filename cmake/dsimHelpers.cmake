@@ -31,10 +31,11 @@ function(dsim_add_executable)
   install(TARGETS ${ARG_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-# dsim_add_test(NAME <target> SOURCES ... LIBS ... [LABELS ...]): one GoogleTest binary,
-# its cases registered with CTest through gtest_discover_tests.
+# dsim_add_test(NAME <target> SOURCES ... LIBS ... [LABELS ...] [LOCK name]): one GoogleTest
+# binary, its cases registered with CTest through gtest_discover_tests. Tests sharing a LOCK
+# never run at the same time (multi-process tests that load the CPUs with several nodes).
 function(dsim_add_test)
-  cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "NAME;LOCK" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT DSIM_BUILD_TESTS)
     return()
   endif()
@@ -48,5 +49,9 @@ function(dsim_add_test)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})
   endif()
-  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  set(props LABELS "${labels}")
+  if(ARG_LOCK)
+    list(APPEND props RESOURCE_LOCK ${ARG_LOCK})
+  endif()
+  gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()

@@ -19,14 +19,14 @@ add_test(NAME package_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600)
 
-dsim_add_test(NAME distributed_test SOURCES distributed_test.cc
+dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(distributed_test sim_node dsim)
 
-dsim_add_test(NAME foreign_input_test SOURCES foreign_input_test.cc
+dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)
 
-dsim_add_test(NAME multihost_test SOURCES multihost_test.cc
+dsim_add_test(NAME multihost_test LOCK sim_nodes SOURCES multihost_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(multihost_test sim_node)

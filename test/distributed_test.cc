@@ -146,8 +146,10 @@ TEST(Distributed, SyncModeReproducesTheReferenceRun) {
   for (const auto& node : m) EXPECT_EQ(node.summary["sync_timeouts"], 0);
 }
 
-// Bounded asynchrony delays what a node knows of its peers by at most B steps; trajectories
-// then differ from the reference by about what an object travels in B steps.
+// Bounded asynchrony delays what a node knows of its peers by at most B steps, and for a
+// cross-node pair each side sees the other up to B steps late: the two trajectories of a
+// contact are then out of step by up to 2 B dt, and positions differ from the reference by at
+// most what an object travels in that time (v_max 2 B dt, v_max from the reference run).
 TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   const std::string dir = TempDir("async");
   double vmax = 0;
@@ -159,7 +161,7 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   WaitAll(nodes, 180);
   std::vector<Metrics> m;
   for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
-  const double bound = vmax * 2 * 0.002;
+  const double bound = vmax * 2 * 2 * 0.002;
   EXPECT_LT(MaxDeviation(m, ref), bound) << "v_max " << vmax;
   // No node ever ran more than B steps ahead of the slowest: the owners table is complete
   // at every step.

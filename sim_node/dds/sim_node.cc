@@ -87,6 +87,8 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
 };
 
 struct Peer {
+  Clock::time_point last_heard;   // last NodeTiming sample
+  bool suspect = false;           // DDS reported its liveliness lost
   uint64_t step = 0;
   double smoothed_iter_s = 0;
   uint32_t objects = 0;
@@ -173,6 +175,7 @@ struct SimNode::Impl {
   std::map<std::string, int64_t> rejected;
   int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0;
   static constexpr double kSyncTimeoutS = 1.0;
+  static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   uint64_t bytes_sent = 0;
   double smoothed_iter_s = 0;
@@ -386,6 +389,8 @@ struct SimNode::Impl {
       }
       p.seen = true;
       p.alive = true;
+      p.suspect = false;
+      p.last_heard = Clock::now();
       p.step = std::max(p.step, t.step());
       p.smoothed_iter_s = t.smoothed_iter_s();
       p.objects = t.objects();
@@ -544,17 +549,28 @@ struct SimNode::Impl {
     spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
   }
 
+  // A peer is dead when DDS reports its liveliness lost (1 s lease) and it has indeed not
+  // been heard from for a lease, or when it has been silent for two leases (it publishes its
+  // NodeTiming at least every 100 ms while alive). The cross-check keeps a misattributed or
+  // spurious event from killing a live peer.
   void ProcessLiveliness() {
     std::vector<InstanceHandle_t> lost, revived;
     wake.TakeLiveliness(&lost, &revived);
     for (const auto& h : lost) {
       auto it = writer_to_node.find(h);
-      if (it == writer_to_node.end()) continue;
-      Peer& p = peers[it->second];
-      if (!p.alive) continue;
-      p.alive = false;
-      spdlog::warn("sim_node {}: node {} is gone (liveliness lost){}", me, it->second, p.leaving ? " after leaving" : "");
-      AdoptFrom(it->second);
+      if (it != writer_to_node.end()) peers[it->second].suspect = true;
+    }
+    for (auto& [id, p] : peers) {
+      if (!p.seen || !p.alive) continue;
+      const double silent = Since(p.last_heard);
+      if ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) {
+        p.alive = false;
+        p.suspect = false;
+        spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}", me, id, silent, p.leaving ? " after leaving" : "");
+        AdoptFrom(id);
+      } else if (p.suspect && silent <= kLeaseS) {
+        // heard from since: keep it under watch, it is declared dead only once silent
+      }
     }
     (void)revived;  // a revived node learns from epochs that its objects were adopted
   }
