@@ -17,6 +17,8 @@ packages=(
   procps util-linux
   # network namespaces for the multi-host test, the discovery server
   iproute2
+  # JSON on the command line for the benchmark scripts
+  jq
 )
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive

@@ -59,17 +59,21 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
     }
     Notify();
   }
+  // Cheap when the main loop is busy: only a waiting loop is woken (a notify per sample of
+  // hundreds of objects per step would cost milliseconds).
   void Notify() {
-    {
+    dirty_.store(true);
+    if (waiting_.load()) {
       std::lock_guard<std::mutex> lock(mutex_);
-      dirty_ = true;
+      cv_.notify_all();
     }
-    cv_.notify_all();
   }
   void WaitFor(double seconds) {
     std::unique_lock<std::mutex> lock(mutex_);
-    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return dirty_; });
-    dirty_ = false;
+    waiting_.store(true);
+    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return dirty_.load(); });
+    waiting_.store(false);
+    dirty_.store(false);
   }
   void TakeLiveliness(std::vector<InstanceHandle_t>* lost, std::vector<InstanceHandle_t>* revived) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -82,7 +86,7 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
  private:
   std::mutex mutex_;
   std::condition_variable cv_;
-  bool dirty_ = false;
+  std::atomic<bool> dirty_{false}, waiting_{false};
   std::vector<InstanceHandle_t> lost_, revived_;
 };
 
@@ -239,7 +243,10 @@ struct SimNode::Impl {
     state_w = participant->CreateWriter(state_t, dds::qos::kStateStream);
     timing_w = participant->CreateWriter(timing_t, dds::qos::kNodeTiming);
     own_w = participant->CreateWriter(own_t, dds::qos::kEventLog);
-    state_r = participant->CreateReader(state_t, dds::qos::kStateStream, &wake);
+    // No listener on the state stream: a listener call per sample costs ~10 us in Fast DDS
+    // 2.9, milliseconds per step for hundreds of objects. States are polled; waits on them
+    // use a short timeout.
+    state_r = participant->CreateReader(state_t, dds::qos::kStateStream, nullptr);
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
     own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
     cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
@@ -688,9 +695,9 @@ struct SimNode::Impl {
     return true;
   }
 
-  void WaitStep(double* waited) {
+  void WaitStep(double* waited, double timeout_s = 0.002) {
     const auto t0 = Clock::now();
-    wake.WaitFor(0.002);
+    wake.WaitFor(timeout_s);
     ProcessIncoming();
     if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1) PublishTiming();
     *waited += Since(t0);
@@ -882,7 +889,7 @@ struct SimNode::Impl {
             if (sync_timeouts++ == 0) spdlog::warn("sim_node {}: lock-step wait timed out at step {}", me, world->step());
             break;
           }
-          WaitStep(&waited);
+          WaitStep(&waited, 0.0003);
         }
       } else {
         ProcessIncoming();
