@@ -248,6 +248,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dsim: %s (see dsim --help)\n", e.what());
     return kExitBadInput;
   }
+  if (!common.security.empty()) {
+    std::fprintf(stderr, "dsim: --security is not available in this build\n");
+    return kExitBadInput;
+  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   try {
