@@ -1,6 +1,7 @@
 # Tests that run the project's processes and scripts (multi-process tests live here).
 add_library(dsim_test_util STATIC process_util.cc process_util.h)
 target_include_directories(dsim_test_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dsim_test_util PUBLIC GTest::gtest)
 target_compile_definitions(dsim_test_util PUBLIC
   DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 

@@ -168,15 +168,6 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   for (const auto& [step, ids] : Owners(m)) EXPECT_EQ(ids.size(), 25u) << step;
 }
 
-// Waits until the metrics file has at least `lines` records.
-void WaitForRecords(const std::string& path, size_t lines, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  FAIL() << path << " did not reach " << lines << " records";
-}
 
 TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
   const std::string dir = TempDir("term");
@@ -185,7 +176,7 @@ TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
     nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 600, {"--rate", "200"})));
   }
   auto leaver = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
-  WaitForRecords(dir + "/m3", 150, 60);
+  WaitForLines(dir + "/m3", 150, 60);
   leaver->Signal(SIGTERM);
   const ProcessResult r3 = leaver->Wait(30);
   EXPECT_EQ(r3.exit_code, 0) << r3.err;
@@ -211,7 +202,7 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
     nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, {"--rate", "200"})));
   }
   auto victim = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
-  WaitForRecords(dir + "/m3", 150, 60);
+  WaitForLines(dir + "/m3", 150, 60);
   const double killed_at =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
   victim->Signal(SIGKILL);
@@ -255,7 +246,7 @@ TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 700, {"--rate", "200"})));
   }
-  WaitForRecords(dir + "/m1", 200, 60);
+  WaitForLines(dir + "/m1", 200, 60);
   auto joiner = std::make_unique<Child>(NodeArgs(3, 2, dir + "/m3", 200, {"--own", "none", "--rate", "200"}));
   const ProcessResult rj = joiner->Wait(60);
   EXPECT_EQ(rj.exit_code, 0) << rj.err;

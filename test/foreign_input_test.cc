@@ -33,14 +33,6 @@ json Summary(const std::string& path) {
   return {};
 }
 
-void WaitForRecords(const std::string& path, size_t lines) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  FAIL() << path << " did not reach " << lines << " records";
-}
 
 template <class Writer>
 void WaitMatched(Writer* w, int readers) {
@@ -82,7 +74,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
-    WaitForRecords(dir + "/m1", 60);
+    WaitForLines(dir + "/m1", 60);
     // Object 20 belongs to node 2 (objects 14..25), object 3 to node 1.
     ModalState nan_state = State(20, 2, 1, 100);
     nan_state.p_WB()[0] = std::numeric_limits<float>::quiet_NaN();
@@ -148,7 +140,7 @@ TEST(Commands, OperatorSteersARunningWorld) {
   const std::string scene = Source("scenes/human_figure.yaml");
   Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps", "2500", "--rate", "800",
               "--domain", std::to_string(Domain()), "--metrics", dir + "/m1"});
-  WaitForRecords(dir + "/m1", 100);
+  WaitForLines(dir + "/m1", 100);
   auto command = [&](std::vector<std::string> args) {
     std::vector<std::string> argv = {Bin("dsim"), "command"};
     argv.insert(argv.end(), args.begin(), args.end());

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include <gtest/gtest.h>
+
 namespace dsim::test {
 namespace {
 
@@ -48,6 +50,15 @@ std::string ReadFile(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+void WaitForLines(const std::string& path, size_t lines, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ADD_FAILURE() << path << " did not reach " << lines << " lines within " << timeout_s << " s";
 }
 
 std::vector<std::string> ReadLines(const std::string& path) {

@@ -38,6 +38,8 @@ class Child {
 };
 
 std::string ReadFile(const std::string& path);
+// Waits until the file at `path` has at least `lines` lines; fails the test otherwise.
+void WaitForLines(const std::string& path, size_t lines, double timeout_s = 60);
 std::vector<std::string> ReadLines(const std::string& path);
 // A fresh directory under the build tree's test area.
 std::string TempDir(const std::string& name);
