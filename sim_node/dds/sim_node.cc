@@ -178,7 +178,7 @@ struct SimNode::Impl {
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
   int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0;
-  static constexpr double kSyncTimeoutS = 1.0;
+  static constexpr double kSyncTimeoutS = 3.0;  // far beyond a step; only a lost sample waits this long
   static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   uint64_t bytes_sent = 0;
@@ -881,7 +881,7 @@ struct SimNode::Impl {
       PublishOwnedStates(false);
       double compute = Since(t0);
       if (opt.sync) {
-        // Lock-step, but never a deadlock on a lost sample: after one lease the step goes
+        // Lock-step, but never a deadlock on a lost sample: after kSyncTimeoutS the step goes
         // on with the latest states (extrapolated) and the timeout is counted.
         const auto sync_start = Clock::now();
         while (!stop && !HaveAllRemoteStates()) {
