@@ -46,8 +46,8 @@ class Notify : public eprosima::fastdds::dds::DataReaderListener {
 
 template <class T, class PubSub>
 int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<bool>& stop) {
+  Notify notify;  // declared first: it must outlive the participant whose reader calls it
   dds::Participant p(o.domain, "dsim.echo", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
-  Notify notify;
   auto* reader = p.CreateReader(p.GetTopic<PubSub>(o.topic), profile, &notify);
   int64_t printed = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);

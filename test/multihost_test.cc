@@ -20,8 +20,15 @@ using nlohmann::json;
 
 class Hosts : public ::testing::Test {
  protected:
+  // Whether /run/netns is a mount point (ip netns add makes it one).
+  static bool NetnsMounted() {
+    const std::string mounts = ReadFile("/proc/self/mountinfo");
+    return mounts.find(" /run/netns ") != std::string::npos || mounts.find(" /var/run/netns ") != std::string::npos;
+  }
+
   void SetUp() override {
     if (::geteuid() != 0) GTEST_SKIP() << "needs root for ip netns";
+    netns_was_mounted_ = NetnsMounted();
     const int tag = static_cast<int>(::getpid() % 100000);
     ns_a_ = "dsim" + std::to_string(tag) + "a";
     ns_b_ = "dsim" + std::to_string(tag) + "b";
@@ -44,6 +51,11 @@ class Hosts : public ::testing::Test {
   void TearDown() override {
     if (ns_a_.empty()) return;
     std::system(("ip netns del " + ns_a_ + " 2>/dev/null; ip netns del " + ns_b_ + " 2>/dev/null").c_str());
+    // Leave the mount table as it was: undo the /run/netns mount that ip netns add made, if
+    // it was not there before and no namespace is left in it.
+    if (!netns_was_mounted_ && NetnsMounted()) {
+      std::system("[ -z \"$(ls -A /run/netns 2>/dev/null)\" ] && umount /run/netns 2>/dev/null");
+    }
   }
 
   std::vector<std::string> InNs(const std::string& ns, std::vector<std::string> argv) {
@@ -87,6 +99,7 @@ class Hosts : public ::testing::Test {
 
   std::string ns_a_, ns_b_, addr_a_, addr_b_;
   bool created_ = false;
+  bool netns_was_mounted_ = false;
 };
 
 TEST_F(Hosts, NodesFindEachOtherThroughUnicastPeers) {

@@ -191,6 +191,9 @@ struct SimNode::Impl {
   Clock::time_point last_timing_publish;
 
   explicit Impl(const SimNodeOptions& o) : opt(o), me(static_cast<uint32_t>(o.node_id)) {}
+  // The participant (and its readers, whose listener is `wake`) goes first: DDS threads may
+  // still call the listener while peers leave at the same moment.
+  ~Impl() { participant.reset(); }
 
   // ---- configuration --------------------------------------------------------------------
   void Configure() {
