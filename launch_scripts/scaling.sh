@@ -44,6 +44,7 @@ for scene in $scenes; do
          steps_per_s: ($steps / ($t1 - $t0)),
          wait_fraction: ($s | sort_by(.node) | map(.wait_fraction)),
          mean_iter_ms: ($s | sort_by(.node) | map(.mean_iter_s * 1000)),
+         sync_timeouts: ($s | map(.sync_timeouts) | add),
          bytes_per_object_update: (($s | map(.bytes_sent) | add) / ($steps * ($r | map(.objects) | add) / $steps))}')
       echo "$line"
       results+=("$line")
