@@ -12,6 +12,7 @@
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -72,6 +73,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), dds::qos::kStateStream);
     auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
     auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
+    auto* ownership = p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);
+    WaitMatched(ownership, 2);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
     WaitForLines(dir + "/m1", 60);
@@ -107,6 +110,16 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     c3.command_id(3);
     c3.kind(77);
     commands->write(&c3);
+    Ownership grab;  // a hand-over of node 1's object 3 "from" a node that does not own it
+    grab.object_id(3);
+    grab.kind(OWNERSHIP_HANDOVER);
+    grab.from_node(7);
+    grab.to_node(2);
+    grab.epoch(9);
+    grab.mode_count(12);
+    grab.q_WB({1.0, 0.0, 0.0, 0.0});
+    ownership->write(&grab);
+    ownership->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
     states->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
     commands->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
   }
@@ -123,6 +136,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   EXPECT_GE(rej1.value("NodeTiming.invalid", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("Command.invalid", 0), 3) << s1.dump();
   EXPECT_GE(s2["rejected"].value("Command.invalid", 0), 3) << s2.dump();
+  EXPECT_GE(s2["rejected"].value("Ownership.not_the_owner", 0), 1) << s2.dump();
+  EXPECT_EQ(s2["taken_over"], 0);
   // Nothing was applied: no ownership moved, no command ran, every state stayed finite.
   for (const json& s : {s1, s2}) {
     EXPECT_EQ(s["released"], 0);

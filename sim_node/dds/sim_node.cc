@@ -438,6 +438,15 @@ struct SimNode::Impl {
       }
       if (o.epoch() <= claims[i].epoch) continue;  // stale or already known (our own too)
       if (o.kind() != OWNERSHIP_HANDOVER && o.kind() != OWNERSHIP_ADOPT) continue;
+      // A hand-over comes from the object's current owner; an adoption names a known node
+      // and takes the object from its owner. Claims from anyone else are refused.
+      auto known = [&](uint32_t n) { return n == me || (peers.count(n) && peers.at(n).seen); };
+      const bool from_owner = o.from_node() == claims[i].owner;
+      if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node()))) {
+        Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
+                                               std::to_string(o.from_node()) + " to " + std::to_string(o.to_node()));
+        continue;
+      }
       ObjectState s = world->body(i).state;
       const std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &s);
       if (!why.empty()) {
