@@ -91,6 +91,7 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
 };
 
 struct Peer {
+  std::string participant;        // GUID prefix of the node's participant (from NodeTiming)
   Clock::time_point last_heard;   // last NodeTiming sample
   bool suspect = false;           // DDS reported its liveliness lost
   uint64_t step = 0;
@@ -262,6 +263,18 @@ struct SimNode::Impl {
     return info.sample_identity.writer_guid().guidPrefix == participant->get()->guid().guidPrefix;
   }
 
+  static std::string ParticipantOf(const SampleInfo& info) {
+    std::ostringstream os;
+    os << info.sample_identity.writer_guid().guidPrefix;
+    return os.str();
+  }
+
+  // Whether the sample was written by the participant that publishes node n's NodeTiming.
+  bool FromNode(const SampleInfo& info, uint32_t n) const {
+    auto it = peers.find(n);
+    return it != peers.end() && it->second.seen && it->second.participant == ParticipantOf(info);
+  }
+
   // ---- publishing -----------------------------------------------------------------------
   void PublishSpec(int i) {
     ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
@@ -356,7 +369,10 @@ struct SimNode::Impl {
           continue;
         }
       }
-      if (m.epoch() == c.epoch && m.owner_node() != c.owner) {
+      const bool owner_conflict = m.epoch() == c.epoch && m.owner_node() != c.owner;
+      // Two nodes claiming one object with the same epoch (both adopted it while they could
+      // not hear each other): the lower node id keeps it, on every node alike.
+      if (owner_conflict && !(c.owner == me && m.owner_node() < me)) {
         Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
                                               std::to_string(m.owner_node()));
         continue;
@@ -369,7 +385,17 @@ struct SimNode::Impl {
         Reject("ModalState.invalid", why);
         continue;
       }
-      if (m.epoch() > c.epoch) Take(m.owner_node(), i, m.epoch());
+      // The owner's participant is known from its NodeTiming (its very first states may come
+      // before that): a state from another participant in its name is refused, and a state
+      // that would move ownership needs the owner to be known.
+      auto owner_peer = peers.find(m.owner_node());
+      const bool owner_known = owner_peer != peers.end() && owner_peer->second.seen;
+      if ((owner_known && !FromNode(info, m.owner_node())) || ((m.epoch() > c.epoch || owner_conflict) && !owner_known)) {
+        Reject("ModalState.wrong_participant", "object " + std::to_string(m.object_id()) + " in the name of node " +
+                                                   std::to_string(m.owner_node()) + " from another participant");
+        continue;
+      }
+      if (m.epoch() > c.epoch || owner_conflict) Take(m.owner_node(), i, m.epoch());
       RemoteState& r = remote[i];
       if (r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) continue;
       candidate.valid = true;
@@ -394,6 +420,15 @@ struct SimNode::Impl {
         continue;
       }
       Peer& p = peers[t.node_id()];
+      const std::string who = ParticipantOf(info);
+      if (p.seen && p.participant != who) {
+        if (p.alive && Since(p.last_heard) < kLeaseS) {
+          Reject("NodeTiming.duplicate_node_id", "two participants publish as node " + std::to_string(t.node_id()));
+          continue;
+        }
+        spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
+      }
+      p.participant = who;
       if (!p.alive && !t.leaving()) {
         spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me, t.node_id());
       }
@@ -442,7 +477,9 @@ struct SimNode::Impl {
       // and takes the object from its owner. Claims from anyone else are refused.
       auto known = [&](uint32_t n) { return n == me || (peers.count(n) && peers.at(n).seen); };
       const bool from_owner = o.from_node() == claims[i].owner;
-      if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node()))) {
+      const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
+      if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
+          !FromNode(info, claimant)) {
         Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
                                                std::to_string(o.from_node()) + " to " + std::to_string(o.to_node()));
         continue;
