@@ -195,18 +195,6 @@ Eigen::Vector3d World::WorldPoint(int index, const Eigen::Vector3d& r) const {
   return b.R_WB * (r + b.model->Displacement(b.field, r)) + b.state.p_WB;
 }
 
-Eigen::Vector3d World::WorldPointVelocity(int index, const Eigen::Vector3d& r) const {
-  const Body& b = bodies_[index];
-  const Eigen::Vector3d X = WorldPoint(index, r);
-  Eigen::Vector3d v = b.state.v_WB + b.state.w_WB.cross(X - b.state.p_WB);
-  if (b.model->mode_count() > 0) {
-    Eigen::Matrix3Xd W;
-    b.model->ModeMatrixAt(r, &W);
-    v += b.R_WB * (W * b.state.mode_rates);
-  }
-  return v;
-}
-
 double World::InsideOutsideAt(int index, const Eigen::Vector3d& X, Eigen::Vector3d* r_out,
                               Eigen::Vector3d* grad_W) const {
   const Body& b = bodies_[index];

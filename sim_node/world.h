@@ -146,8 +146,6 @@ class World {
 
   // World position of body point r (B frame, undeformed coordinates) including deformation.
   Eigen::Vector3d WorldPoint(int index, const Eigen::Vector3d& r) const;
-  // World velocity of that material point.
-  Eigen::Vector3d WorldPointVelocity(int index, const Eigen::Vector3d& r) const;
 
   // Signed inside-outside test of world point X against body i (exact for the deformed
   // shape, eq. 2.11): returns G (< 1 inside, 1 on the surface) and, when wanted, the

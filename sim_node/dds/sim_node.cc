@@ -48,7 +48,6 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (s.not_alive_count_change > 0) lost_.push_back(s.last_publication_handle);
-      if (s.alive_count_change > 0) revived_.push_back(s.last_publication_handle);
     }
     Notify();
   }
@@ -75,19 +74,18 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
     waiting_.store(false);
     dirty_.store(false);
   }
-  void TakeLiveliness(std::vector<InstanceHandle_t>* lost, std::vector<InstanceHandle_t>* revived) {
+  std::vector<InstanceHandle_t> TakeLost() {
     std::lock_guard<std::mutex> lock(mutex_);
-    lost->swap(lost_);
-    revived->swap(revived_);
-    lost_.clear();
-    revived_.clear();
+    std::vector<InstanceHandle_t> out;
+    out.swap(lost_);
+    return out;
   }
 
  private:
   std::mutex mutex_;
   std::condition_variable cv_;
   std::atomic<bool> dirty_{false}, waiting_{false};
-  std::vector<InstanceHandle_t> lost_, revived_;
+  std::vector<InstanceHandle_t> lost_;
 };
 
 struct Peer {
@@ -452,11 +450,17 @@ struct SimNode::Impl {
       Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
       skipped_steps += now - static_cast<int64_t>(h.step);
     }
+    TakeOwnership(i, s, h.epoch);
+    ++taken_over;
+  }
+
+  // This node owns body i from now on, with state s: it integrates it, stops treating it as
+  // remote and announces its model and state under the new epoch.
+  void TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
     world->SetState(i, s);
-    claims[i] = {me, h.epoch};
+    claims[i] = {me, epoch};
     world->SetOwned(i, true);
     remote[i].valid = false;
-    ++taken_over;
     PublishSpec(i);
     PublishState(i);
   }
@@ -610,8 +614,9 @@ struct SimNode::Impl {
   // NodeTiming at least every 100 ms while alive). The cross-check keeps a misattributed or
   // spurious event from killing a live peer.
   void ProcessLiveliness() {
-    std::vector<InstanceHandle_t> lost, revived;
-    wake.TakeLiveliness(&lost, &revived);
+    // A node that comes back after being declared dead learns from the epochs that its
+    // objects were adopted; only losses matter here.
+    const std::vector<InstanceHandle_t> lost = wake.TakeLost();
     for (const auto& h : lost) {
       auto it = writer_to_node.find(h);
       if (it != writer_to_node.end()) peers[it->second].suspect = true;
@@ -624,11 +629,8 @@ struct SimNode::Impl {
         p.suspect = false;
         spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}", me, id, silent, p.leaving ? " after leaving" : "");
         AdoptFrom(id);
-      } else if (p.suspect && silent <= kLeaseS) {
-        // heard from since: keep it under watch, it is declared dead only once silent
       }
     }
-    (void)revived;  // a revived node learns from epochs that its objects were adopted
   }
 
   void ProcessIncoming() {
@@ -682,14 +684,9 @@ struct SimNode::Impl {
         s = remote[i].state;
         Extrapolate(&s, static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt);
       }
-      world->SetState(i, s);
-      claims[i] = {me, epoch};
-      world->SetOwned(i, true);
-      remote[i].valid = false;
+      TakeOwnership(i, s, epoch);
       ++adopted;
       PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
-      PublishSpec(i);
-      PublishState(i);
       spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id, dead, epoch);
     }
   }
@@ -873,7 +870,20 @@ struct SimNode::Impl {
     metrics << line;
   }
 
-  void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s) {
+  // The objects this node owns, with their states (for the summary; taken before leaving).
+  nlohmann::json OwnedStates() const {
+    nlohmann::json states = nlohmann::json::array();
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (!Owns(i)) continue;
+      const auto& b = world->body(i);
+      states.push_back({{"id", b.id},
+                        {"position", {b.state.p_WB.x(), b.state.p_WB.y(), b.state.p_WB.z()}},
+                        {"orientation", {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
+    }
+    return states;
+  }
+
+  void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s, const nlohmann::json& final_states) {
     if (!metrics.is_open()) return;
     nlohmann::json j;
     j["summary"] = true;
@@ -897,20 +907,10 @@ struct SimNode::Impl {
     j["states_received"] = states_received;
     j["stale_dropped"] = stale_dropped;
     j["sync_timeouts"] = sync_timeouts;
-    nlohmann::json states = nlohmann::json::array();
-    for (int i = 0; i < world->body_count(); ++i) {
-      const auto& b = world->body(i);
-      const bool mine = Owns(i) || handed_over_ids.count(b.id);
-      if (!mine) continue;
-      states.push_back({{"id", b.id},
-                        {"position", {b.state.p_WB.x(), b.state.p_WB.y(), b.state.p_WB.z()}},
-                        {"orientation", {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
-    }
-    j["final_states"] = states;
+    j["final_states"] = final_states;
     metrics << DumpJsonLine(j) << "\n";
     metrics.flush();
   }
-  std::set<int> handed_over_ids;
 
   // ---- the loop --------------------------------------------------------------------------
   int Run() {
@@ -961,11 +961,9 @@ struct SimNode::Impl {
                                                        std::chrono::duration<double>(done / opt.rate_hz)));
       }
     }
-    for (int i = 0; i < world->body_count(); ++i) {
-      if (Owns(i)) handed_over_ids.insert(world->body(i).id);
-    }
+    const nlohmann::json final_states = OwnedStates();
     Leave();
-    WriteSummary(done, total_iter, total_wait);
+    WriteSummary(done, total_iter, total_wait, final_states);
     spdlog::info("sim_node {}: stopped at step {} after {} steps", me, world->step(), done);
     return 0;
   }
