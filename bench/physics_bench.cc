@@ -1,6 +1,8 @@
 // Physics benchmark (not a test): prints one JSON object on stdout.
 //  - bench_25 (the thesis's 25-object experiment) for --steps steps, --repeats times: steps per
 //    second and the split dynamics / collision / constraints (medians over repeats).
+//  - The partition ceiling: the physics speedup that sim_node's default split of bench_400
+//    over 2, 3, 4 nodes allows (per-node physics time with remote states given, no DDS).
 //  - Cost growth at constant density: 25, 100, 400 and 1000 objects (generated piles of the
 //    bench's object, same spacing), time per object per step and steps per second.
 // Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -95,6 +98,50 @@ dsim::SceneConfig Pile(int n, const dsim::ObjectConfig& prototype) {
   return s;
 }
 
+// The physics ceiling of splitting a scene over `nodes` nodes as sim_node's default partition
+// does (contiguous blocks of scene order): each node's world owns its block and, every step,
+// takes the other objects' states from a reference run, as from the wire (no DDS here). Returns
+// {reference ms/step, per-node ms/step, ceiling = reference / slowest node}.
+nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int steps) {
+  dsim::World reference(scene);
+  std::vector<std::unique_ptr<dsim::World>> worlds;
+  const int n = static_cast<int>(scene.objects.size());
+  for (int k = 1; k <= nodes; ++k) {
+    worlds.push_back(std::make_unique<dsim::World>(scene));
+    for (int i = 0; i < n; ++i) worlds.back()->SetOwned(i, 1 + (static_cast<int64_t>(i) * nodes) / n == k);
+  }
+  double ref_s = 0;
+  std::vector<double> node_s(nodes, 0.0);
+  for (int step = 0; step < steps; ++step) {
+    auto t0 = Clock::now();
+    reference.Step();
+    ref_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    for (int k = 0; k < nodes; ++k) {
+      dsim::World& w = *worlds[k];
+      t0 = Clock::now();
+      w.Predict();
+      for (int i = 0; i < n; ++i) {
+        if (!w.body(i).owned) w.SetState(i, reference.body(i).state);
+      }
+      w.Correct();
+      node_s[k] += std::chrono::duration<double>(Clock::now() - t0).count();
+      // Keep the node's own objects on the reference trajectory too, so that every node
+      // sees the same world as the reference at every step.
+      for (int i = 0; i < n; ++i) {
+        if (w.body(i).owned) w.SetState(i, reference.body(i).state);
+      }
+    }
+  }
+  nlohmann::json per_node = nlohmann::json::array();
+  double slowest = 0;
+  for (double t : node_s) {
+    per_node.push_back(1e3 * t / steps);
+    slowest = std::max(slowest, t);
+  }
+  return {{"scene", scene.source}, {"nodes", nodes}, {"steps", steps}, {"reference_ms_per_step", 1e3 * ref_s / steps},
+          {"node_ms_per_step", per_node}, {"ceiling_speedup", ref_s / slowest}};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,6 +154,12 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "runs of the scene (medians are quoted)")->check(CLI::PositiveNumber);
   app.add_option("--scaling-steps", scaling_steps, "steps per scaling run")->check(CLI::PositiveNumber);
   app.add_option("--sizes", sizes, "object counts of the scaling runs");
+  std::string partition_scene = std::string(DSIM_SOURCE_DIR) + "/scenes/bench_400.yaml";
+  std::vector<int> partition_nodes = {2, 3, 4};
+  int partition_steps = 100;
+  app.add_option("--partition-scene", partition_scene, "scene of the partition ceiling")->check(CLI::ExistingFile);
+  app.add_option("--partition-nodes", partition_nodes, "node counts of the partition ceiling");
+  app.add_option("--partition-steps", partition_steps, "steps of the partition ceiling")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     const dsim::SceneConfig scene = dsim::LoadSceneFile(scene_path);
@@ -147,6 +200,10 @@ int main(int argc, char** argv) {
     }
     out["scaling"] = scaling;
     out["targets"] = {{"ratio_at_1000_max", 2.0}, {"steps_per_s_at_1000_min", 120}};
+    const dsim::SceneConfig split_scene = dsim::LoadSceneFile(partition_scene);
+    nlohmann::json partition = nlohmann::json::array();
+    for (int nodes : partition_nodes) partition.push_back(PartitionCeiling(split_scene, nodes, partition_steps));
+    out["partition_ceiling"] = partition;
     std::cout << dsim::DumpJsonLine(out) << std::endl;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "physics_bench: %s\n", e.what());

@@ -10,7 +10,16 @@
   - ObjectSpec, ModalState: reliable + transient-local + keep-last 1. A late joiner (another
     sim_node, a renderer, `dsim echo`) gets every object's model and its latest state at once;
     Fast DDS sends transient-local history only to reliable readers. keep-last 1: only the
-    newest state of an object matters, a slow reader never holds back a fast writer.
+    newest state of an object matters, a slow reader never holds back a fast writer. The
+    writer publishes asynchronously: write() queues the sample and Fast DDS's sending thread
+    packs the samples of a step into a few RTPS messages instead of one message (and one
+    wake-up of every reader) per object.
+  - dsim.state_live: the ModalState reader of a running sim_node, best-effort + volatile. A
+    moving object's state comes every step, so a lost one is replaced by the next instead of
+    being repaired; it spares the reliable protocol's per-sample bookkeeping (in Fast DDS 2.9
+    several system calls per sample on the reader side, most of a node's DDS time with
+    hundreds of objects). A node joins with a dsim.state_stream reader (the latest state of
+    every object at once, fixed ones included) and drops it once it runs.
   Resource limits are explicit: Fast DDS's defaults allow only 10 instances (objects). Ownership
   keeps up to 64 claims per object for late joiners (only the newest epoch matters).
   - NodeTiming: reliable + volatile + keep-last 1, automatic liveliness with a 1 s lease: the
@@ -65,6 +74,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
       </qos>
     </data_writer>
     <!-- Readers keep 8 per object: with several writers on one instance (a migration, or a
@@ -83,6 +93,22 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+    </data_reader>
+
+    <data_reader profile_name="dsim.state_live">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>80000</max_samples>
+          <max_instances>10000</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
       </qos>
     </data_reader>
 

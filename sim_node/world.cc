@@ -95,6 +95,10 @@ World::World(const SceneConfig& scene) : scene_(scene) {
       b.state.v_WB.setZero();
       b.state.w_WB.setZero();
     }
+    const Eigen::Vector3d lo = model->rest_vertices().rowwise().minCoeff(), hi = model->rest_vertices().rowwise().maxCoeff();
+    b.rest_center = 0.5 * (lo + hi);
+    b.rest_half = 0.5 * (hi - lo);
+    index_of_[b.id] = static_cast<int>(bodies_.size());
     bodies_.push_back(std::move(b));
   }
   for (const auto& c : scene_.constraints) {
@@ -132,10 +136,8 @@ World::World(const SceneConfig& scene) : scene_(scene) {
 World::~World() = default;
 
 int World::IndexOf(int object_id) const {
-  for (int i = 0; i < body_count(); ++i) {
-    if (bodies_[i].id == object_id) return i;
-  }
-  return -1;
+  const auto it = index_of_.find(object_id);
+  return it == index_of_.end() ? -1 : it->second;
 }
 
 void World::SetState(int index, const ObjectState& state) {
@@ -169,10 +171,33 @@ bool World::DeleteConstraint(int i) {
   return true;
 }
 
+void World::SetOwned(int index, bool owned) {
+  Body& b = bodies_[index];
+  b.owned = owned;
+  UpdateDerived(b);
+}
+
 void World::UpdateDerived(Body& b) {
   const ObjectModel& m = *b.model;
   b.R_WB = b.state.q_WB.toRotationMatrix();
   m.ComputeField(b.state.modes, &b.field);
+  b.vertices_current = false;
+  if (b.owned) {
+    UpdateVertices(b);
+  } else {
+    const Eigen::Vector3d c = b.R_WB * b.rest_center + b.state.p_WB;
+    const Eigen::Vector3d h =
+        b.R_WB.cwiseAbs() * b.rest_half + Eigen::Vector3d::Constant(b.field.zero ? 0.0 : b.field.displacement_bound);
+    b.box_min = c - h;
+    b.box_max = c + h;
+    b.max_vertex_displacement = b.field.zero ? 0.0 : b.field.displacement_bound;
+  }
+}
+
+void World::UpdateVertices(Body& b) {
+  if (b.vertices_current) return;
+  const ObjectModel& m = *b.model;
+  b.vertices_current = true;
   if (b.field.zero) {
     b.world_vertices = (b.R_WB * m.rest_vertices()).colwise() + b.state.p_WB;
     b.max_vertex_displacement = 0;
@@ -504,6 +529,8 @@ void World::ComputeLoads() {
     if (a.model->fixed() && b.model->fixed()) continue;
     if (!a.owned && !b.owned) continue;
     ++stats_.candidate_pairs;
+    UpdateVertices(bodies_[i]);
+    UpdateVertices(bodies_[j]);
     CollidePair(i, j);
   }
   if (scene_.has_floor) {

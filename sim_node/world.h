@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <utility>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,11 +50,16 @@ struct Body {
   ObjectState state;
   BodyStatus status = BodyStatus::kActive;
   bool owned = true;
-  // Derived from the state at the current step.
+  // Derived from the state at the current step. A body that this world does not own (a
+  // remote object, moved by SetState) gets its vertices only when a contact test needs them
+  // (World::UpdateVertices); until then world_vertices is stale and the box is a bound of the
+  // rotated rest box grown by the displacement bound.
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
   DeformationField field;
+  bool vertices_current = false;
   Eigen::Matrix3Xd world_vertices;  // 3 x V (m)
-  Eigen::Vector3d box_min, box_max;  // world AABB of the vertices (m)
+  Eigen::Vector3d box_min, box_max;  // world AABB of the vertices, or a bound of it (m)
+  Eigen::Vector3d rest_center, rest_half;  // the rest vertices' AABB, B frame (m)
   double max_vertex_displacement = 0;  // max |u| over the vertices this step (m)
   // Loads at the current step (W frame; modal loads in modal coordinates).
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
@@ -115,7 +121,9 @@ class World {
   int IndexOf(int object_id) const;  // -1 if unknown
 
   // Ownership: only owned bodies are integrated and receive loads.
-  void SetOwned(int index, bool owned) { bodies_[index].owned = owned; }
+  void SetOwned(int index, bool owned);
+  // Brings a body's world_vertices (and exact box) up to date with its state.
+  void UpdateVertices(int index) { UpdateVertices(bodies_[index]); }
   // Replaces the state of a body (e.g. a remote body's latest received state) and
   // recomputes its derived quantities.
   void SetState(int index, const ObjectState& state);
@@ -170,6 +178,7 @@ class World {
   };
 
   void UpdateDerived(Body& b);
+  void UpdateVertices(Body& b);
   void ComputeLoads();
   void ApplyLoad(Body& b, const Eigen::Vector3d& X, const Eigen::Vector3d& F,
                  const Eigen::Matrix3Xd& W);
@@ -191,6 +200,7 @@ class World {
   std::vector<ContactPoint> patch_;
 
   SceneConfig scene_;
+  std::unordered_map<int, int> index_of_;  // object id -> body index
   std::vector<Body> bodies_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<Broadphase> broadphase_;

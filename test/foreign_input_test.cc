@@ -70,7 +70,11 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   }
   {
     dds::Participant p(Domain(), "intruder", dds::ResolveQosFile(""));
-    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), dds::qos::kStateStream);
+    // Synchronous writes: the samples below share instances, and an asynchronous keep-last 1
+    // writer would replace one with the next before sending it.
+    auto state_qos = p.WriterQos(dds::qos::kStateStream);
+    state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
+    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), state_qos);
     auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
     auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
     auto* ownership = p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);

@@ -147,12 +147,30 @@ eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds:
   return w;
 }
 
+eprosima::fastdds::dds::DataWriterQos Participant::WriterQos(const std::string& profile) const {
+  eprosima::fastdds::dds::DataWriterQos qos;
+  Check(publisher_->get_datawriter_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  return qos;
+}
+
+eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
+                                                              const eprosima::fastdds::dds::DataWriterQos& qos) {
+  auto* w = publisher_->create_datawriter(topic, qos);
+  if (!w) throw DdsError("creating a writer on " + topic->get_name() + " failed (QoS rejected)");
+  return w;
+}
+
 eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
                                                               const std::string& profile,
                                                               eprosima::fastdds::dds::DataReaderListener* l) {
   auto* r = subscriber_->create_datareader_with_profile(topic, profile, l);
   if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
   return r;
+}
+
+void Participant::DeleteReader(eprosima::fastdds::dds::DataReader* reader) {
+  if (reader && subscriber_->delete_datareader(reader) != ReturnCode_t::RETCODE_OK)
+    throw DdsError("deleting a reader on " + reader->get_topicdescription()->get_name() + " failed");
 }
 
 }  // namespace dsim::dds

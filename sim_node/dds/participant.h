@@ -34,6 +34,7 @@ void Check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 namespace qos {
 inline constexpr const char* kParticipant = "dsim.participant";
 inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
+inline constexpr const char* kStateLive = "dsim.state_live";      // a running node's ModalState reader
 inline constexpr const char* kNodeTiming = "dsim.node_timing";
 inline constexpr const char* kEventLog = "dsim.event_log";        // Ownership
 inline constexpr const char* kCommand = "dsim.command";
@@ -83,9 +84,15 @@ class Participant {
   eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
                                                    const std::string& profile,
                                                    eprosima::fastdds::dds::DataWriterListener* l = nullptr);
+  // A profile's writer QoS, to adjust before CreateWriter(topic, qos).
+  eprosima::fastdds::dds::DataWriterQos WriterQos(const std::string& profile) const;
+  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
+                                                   const eprosima::fastdds::dds::DataWriterQos& qos);
   eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
                                                    const std::string& profile,
                                                    eprosima::fastdds::dds::DataReaderListener* l = nullptr);
+  // Deletes a reader made by CreateReader (its unread samples are lost).
+  void DeleteReader(eprosima::fastdds::dds::DataReader* reader);
 
  private:
   eprosima::fastdds::dds::Topic* CreateTopic(const std::string& name,

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
@@ -34,9 +35,12 @@ using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 using eprosima::fastdds::dds::InstanceHandle_t;
 using eprosima::fastdds::dds::SampleInfo;
+using eprosima::fastdds::dds::SampleInfoSeq;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
+
+FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -161,7 +165,8 @@ struct SimNode::Impl {
   DataWriter* state_w = nullptr;
   DataWriter* timing_w = nullptr;
   DataWriter* own_w = nullptr;
-  DataReader* state_r = nullptr;
+  DataReader* state_r = nullptr;  // reliable, transient-local: joining; deleted once running
+  DataReader* live_r = nullptr;   // best-effort: the running node's state stream
   DataReader* timing_r = nullptr;
   DataReader* own_r = nullptr;
   DataReader* cmd_r = nullptr;
@@ -249,6 +254,7 @@ struct SimNode::Impl {
     // 2.9, milliseconds per step for hundreds of objects. States are polled; waits on them
     // use a short timeout.
     state_r = participant->CreateReader(state_t, dds::qos::kStateStream, nullptr);
+    live_r = participant->CreateReader(state_t, dds::qos::kStateLive, nullptr);
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
     own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
     cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
@@ -340,67 +346,86 @@ struct SimNode::Impl {
     }
   }
 
+  // Once the node runs it reads states best-effort only (see dsim.state_live in the profiles).
+  void DropJoinReader() {
+    ProcessStates();
+    participant->DeleteReader(state_r);
+    state_r = nullptr;
+  }
+
   void ProcessStates() {
-    ModalState m;
-    SampleInfo info;
-    while (state_r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || FromMe(info)) continue;
-      const int i = world->IndexOf(static_cast<int>(m.object_id()));
-      if (i < 0) {
-        Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
-        continue;
+    if (state_r) ProcessStates(state_r);
+    ProcessStates(live_r);
+  }
+
+  void ProcessStates(DataReader* reader) {
+    // Taken in batches: one lock of the reader's history per batch, not per sample.
+    ModalStateSeq data;
+    SampleInfoSeq infos;
+    while (reader->take(data, infos, 512) == ReturnCode_t::RETCODE_OK) {
+      for (ModalStateSeq::size_type k = 0; k < data.length(); ++k) {
+        if (infos[k].valid_data && !FromMe(infos[k])) HandleState(data[k], infos[k]);
       }
-      if (m.owner_node() == me) {
-        Reject("ModalState.wrong_owner", "a state in this node's name from another participant");
-        continue;
-      }
-      Claim& c = claims[i];
-      if (m.epoch() < c.epoch) {
-        ++stale_dropped;  // a state sent before an ownership change we already know: normal
-        continue;
-      }
-      if (m.epoch() > c.epoch) {
-        auto peer = peers.find(m.owner_node());
-        if (peer == peers.end() || !peer->second.seen) {
-          Reject("ModalState.unknown_owner", "object " + std::to_string(m.object_id()) + " claimed by unknown node " +
-                                                 std::to_string(m.owner_node()));
-          continue;
-        }
-      }
-      const bool owner_conflict = m.epoch() == c.epoch && m.owner_node() != c.owner;
-      // Two nodes claiming one object with the same epoch (both adopted it while they could
-      // not hear each other): the lower node id keeps it, on every node alike.
-      if (owner_conflict && !(c.owner == me && m.owner_node() < me)) {
-        Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
-                                              std::to_string(m.owner_node()));
-        continue;
-      }
-      ++states_received;
-      RemoteState candidate;
-      candidate.state = world->body(i).state;
-      const std::string why = dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
-      if (!why.empty()) {
-        Reject("ModalState.invalid", why);
-        continue;
-      }
-      // The owner's participant is known from its NodeTiming (its very first states may come
-      // before that): a state from another participant in its name is refused, and a state
-      // that would move ownership needs the owner to be known.
-      auto owner_peer = peers.find(m.owner_node());
-      const bool owner_known = owner_peer != peers.end() && owner_peer->second.seen;
-      if ((owner_known && !FromNode(info, m.owner_node())) || ((m.epoch() > c.epoch || owner_conflict) && !owner_known)) {
-        Reject("ModalState.wrong_participant", "object " + std::to_string(m.object_id()) + " in the name of node " +
-                                                   std::to_string(m.owner_node()) + " from another participant");
-        continue;
-      }
-      if (m.epoch() > c.epoch || owner_conflict) Take(m.owner_node(), i, m.epoch());
-      RemoteState& r = remote[i];
-      if (r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) continue;
-      candidate.valid = true;
-      candidate.step = m.step();
-      candidate.epoch = m.epoch();
-      r = std::move(candidate);
+      reader->return_loan(data, infos);
     }
+  }
+
+  void HandleState(const ModalState& m, const SampleInfo& info) {
+    const int i = world->IndexOf(static_cast<int>(m.object_id()));
+    if (i < 0) {
+      Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
+      return;
+    }
+    if (m.owner_node() == me) {
+      Reject("ModalState.wrong_owner", "a state in this node's name from another participant");
+      return;
+    }
+    Claim& c = claims[i];
+    if (m.epoch() < c.epoch) {
+      ++stale_dropped;  // a state sent before an ownership change we already know: normal
+      return;
+    }
+    if (m.epoch() > c.epoch) {
+      auto peer = peers.find(m.owner_node());
+      if (peer == peers.end() || !peer->second.seen) {
+        Reject("ModalState.unknown_owner", "object " + std::to_string(m.object_id()) + " claimed by unknown node " +
+                                               std::to_string(m.owner_node()));
+        return;
+      }
+    }
+    const bool owner_conflict = m.epoch() == c.epoch && m.owner_node() != c.owner;
+    // Two nodes claiming one object with the same epoch (both adopted it while they could
+    // not hear each other): the lower node id keeps it, on every node alike.
+    if (owner_conflict && !(c.owner == me && m.owner_node() < me)) {
+      Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
+                                            std::to_string(m.owner_node()));
+      return;
+    }
+    ++states_received;
+    RemoteState candidate;
+    candidate.state = world->body(i).state;
+    const std::string why = dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
+    if (!why.empty()) {
+      Reject("ModalState.invalid", why);
+      return;
+    }
+    // The owner's participant is known from its NodeTiming (its very first states may come
+    // before that): a state from another participant in its name is refused, and a state
+    // that would move ownership needs the owner to be known.
+    auto owner_peer = peers.find(m.owner_node());
+    const bool owner_known = owner_peer != peers.end() && owner_peer->second.seen;
+    if ((owner_known && !FromNode(info, m.owner_node())) || ((m.epoch() > c.epoch || owner_conflict) && !owner_known)) {
+      Reject("ModalState.wrong_participant", "object " + std::to_string(m.object_id()) + " in the name of node " +
+                                                 std::to_string(m.owner_node()) + " from another participant");
+      return;
+    }
+    if (m.epoch() > c.epoch || owner_conflict) Take(m.owner_node(), i, m.epoch());
+    RemoteState& r = remote[i];
+    if (r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) return;
+    candidate.valid = true;
+    candidate.step = m.step();
+    candidate.epoch = m.epoch();
+    r = std::move(candidate);
   }
 
   void ProcessTimings() {
@@ -915,6 +940,7 @@ struct SimNode::Impl {
   // ---- the loop --------------------------------------------------------------------------
   int Run() {
     StartUp();
+    DropJoinReader();
     int64_t done = 0;
     double total_iter = 0, total_wait = 0;
     const auto pace_start = Clock::now();
