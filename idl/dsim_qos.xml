@@ -24,6 +24,11 @@
   keeps up to 64 claims per object for late joiners (only the newest epoch matters).
   - NodeTiming: reliable + volatile + keep-last 1, automatic liveliness with a 1 s lease: the
     latest progress of each node; the reader's liveliness change is the crash signal.
+  - SensorSample, PredictedPose: dsim.sensor_stream, best-effort + volatile + keep-last: a
+    tracker sample or a prediction that comes late is worth nothing, the next one replaces
+    it; a retransmission would only add latency. Synchronous publishing, for the lowest delay.
+  - PredictionEvent: dsim.event_log (reliable, keep-all): every alarm must reach the consumers
+    that may have to cancel what they scheduled.
   - Ownership, Command: reliable + transient-local (Ownership) / volatile (Command) +
     keep-all: every offer, hand-over and command must arrive, in order.
 -->
@@ -104,6 +109,35 @@
           <max_instances>10000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <data_writer profile_name="dsim.sensor_stream">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="dsim.sensor_stream">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>16384</max_samples>
+          <max_instances>1024</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -9,6 +9,8 @@ packages=(
   libfastrtps-dev fastddsgen fastdds-tools
   # physics
   libeigen3-dev libfcl-dev
+  # prediction: noise calibration
+  libceres-dev
   # configuration, command lines, logging, JSON
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   # tests and benchmarks

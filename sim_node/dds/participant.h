@@ -36,6 +36,7 @@ inline constexpr const char* kParticipant = "dsim.participant";
 inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
 inline constexpr const char* kStateLive = "dsim.state_live";      // a running node's ModalState reader
 inline constexpr const char* kNodeTiming = "dsim.node_timing";
+inline constexpr const char* kSensorStream = "dsim.sensor_stream";  // SensorSample, PredictedPose
 inline constexpr const char* kEventLog = "dsim.event_log";        // Ownership
 inline constexpr const char* kCommand = "dsim.command";
 }  // namespace qos

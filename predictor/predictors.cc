@@ -1,0 +1,420 @@
+#include "predictor/predictors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace dsim::predictor {
+namespace {
+
+// hold: the last sample.
+class Hold : public TranslationPredictor {
+ public:
+  void Reset() override { n_ = 0; }
+  void Add(double, const Eigen::Vector3d& y, std::vector<Alarm>*) override {
+    last_ = y;
+    ++n_;
+  }
+  bool ready() const override { return n_ > 0; }
+  Prediction Predict(double) const override {
+    Prediction p;
+    p.position = last_;
+    p.model = kCodeHold;
+    return p;
+  }
+
+ private:
+  Eigen::Vector3d last_ = Eigen::Vector3d::Zero();
+  int n_ = 0;
+};
+
+// constant_velocity: the line through the last two samples.
+class ConstantVelocity : public TranslationPredictor {
+ public:
+  void Reset() override { n_ = 0; }
+  void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override {
+    if (n_ > 0) v_ = (y - y_) / (t - t_);
+    t_ = t;
+    y_ = y;
+    ++n_;
+  }
+  bool ready() const override { return n_ > 0; }
+  Prediction Predict(double lead) const override {
+    Prediction p;
+    p.velocity = n_ > 1 ? v_ : Eigen::Vector3d::Zero();
+    p.position = y_ + lead * p.velocity;
+    p.model = kCodeConstantVelocity;
+    return p;
+  }
+
+ private:
+  double t_ = 0;
+  Eigen::Vector3d y_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero();
+  int n_ = 0;
+};
+
+// smooth_velocity (the thesis's "commonly used" method): the least-squares line through the
+// last `window` samples, evaluated at t + lead (their mean plus the line's velocity times the
+// time from their mean time).
+class SmoothVelocity : public TranslationPredictor {
+ public:
+  explicit SmoothVelocity(int window) : window_(window) {
+    if (window < 2) throw std::invalid_argument("smooth_velocity needs a window of at least 2 samples");
+  }
+  void Reset() override { t_.clear(), y_.clear(); }
+  void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override {
+    t_.push_back(t);
+    y_.push_back(y);
+    if (static_cast<int>(t_.size()) > window_) {
+      t_.pop_front();
+      y_.pop_front();
+    }
+  }
+  bool ready() const override { return !t_.empty(); }
+  Prediction Predict(double lead) const override {
+    Prediction p;
+    p.model = kCodeSmoothVelocity;
+    const double n = static_cast<double>(t_.size());
+    double tm = 0;
+    Eigen::Vector3d ym = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < t_.size(); ++i) {
+      tm += t_[i] / n;
+      ym += y_[i] / n;
+    }
+    double stt = 0;
+    Eigen::Vector3d sty = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < t_.size(); ++i) {
+      stt += (t_[i] - tm) * (t_[i] - tm);
+      sty += (t_[i] - tm) * (y_[i] - ym);
+    }
+    p.velocity = stt > 0 ? Eigen::Vector3d(sty / stt) : Eigen::Vector3d::Zero();
+    p.position = ym + (t_.back() + lead - tm) * p.velocity;
+    return p;
+  }
+
+ private:
+  int window_;
+  std::deque<double> t_;
+  std::deque<Eigen::Vector3d> y_;
+};
+
+// desp: LaViola's double exponential smoothing predictor (2003). Sp = a y + (1-a) Sp',
+// Sp2 = a Sp + (1-a) Sp2'; p(t + tau) = (2 + a tau/(1-a)) Sp - (1 + a tau/(1-a)) Sp2 with tau
+// in sample periods (the running mean interval, for trackers that jitter).
+class Desp : public TranslationPredictor {
+ public:
+  explicit Desp(double alpha) : a_(alpha) {
+    if (!(alpha > 0 && alpha < 1)) throw std::invalid_argument("desp alpha must be in (0, 1)");
+  }
+  void Reset() override { n_ = 0; }
+  void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override {
+    if (n_ == 0) {
+      s1_ = s2_ = y;
+    } else {
+      const double dt = t - t_;
+      period_ = n_ == 1 ? dt : 0.9 * period_ + 0.1 * dt;
+      s1_ = a_ * y + (1 - a_) * s1_;
+      s2_ = a_ * s1_ + (1 - a_) * s2_;
+    }
+    t_ = t;
+    ++n_;
+  }
+  bool ready() const override { return n_ > 0; }
+  Prediction Predict(double lead) const override {
+    Prediction p;
+    p.model = kCodeDesp;
+    const double tau = n_ > 1 && period_ > 0 ? lead / period_ : 0.0;
+    const double k = a_ * tau / (1 - a_);
+    p.position = (2 + k) * s1_ - (1 + k) * s2_;
+    p.velocity = n_ > 1 && period_ > 0 ? Eigen::Vector3d(a_ / (1 - a_) * (s1_ - s2_) / period_) : Eigen::Vector3d::Zero();
+    return p;
+  }
+
+ private:
+  double a_;
+  double t_ = 0, period_ = 0;
+  Eigen::Vector3d s1_ = Eigen::Vector3d::Zero(), s2_ = Eigen::Vector3d::Zero();
+  int64_t n_ = 0;
+};
+
+Prediction FromKinematic(const KinematicPrediction& k, uint32_t code) {
+  Prediction p;
+  p.position = k.position;
+  p.velocity = k.velocity;
+  p.position_covariance = k.position_covariance;
+  p.model = code;
+  return p;
+}
+
+// kalman: the constant-acceleration filter.
+class Kalman : public TranslationPredictor {
+ public:
+  explicit Kalman(const KinematicNoise& noise) : f_(3, noise) {}
+  void Reset() override { f_.Reset(); }
+  void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override { f_.Update(t, y); }
+  bool ready() const override { return f_.initialized(); }
+  Prediction Predict(double lead) const override { return FromKinematic(f_.Predict(lead), kCodeKalman); }
+
+ private:
+  KinematicFilter f_;
+};
+
+// multiple_model: constant position, velocity and acceleration filters in parallel (thesis
+// eqs. 3.25-3.28). Each sample scores every member by the likelihood of its lead-delayed
+// innovation: the member's posterior of (at least) detection_lead ago, propagated to now,
+// against the sample, with the innovation covariance S (eq. 3.27 writes R). Scores decay by
+// `forgetting` per sample; the winner changes when a challenger leads by `switch_margin`.
+class Bank : public TranslationPredictor {
+ public:
+  explicit Bank(const PredictorConfig& c) : config_(c) {
+    members_.push_back({KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, {}, 0.0});
+    members_.push_back({KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, {}, 0.0});
+    members_.push_back({KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, {}, 0.0});
+    Reset();
+  }
+  void Reset() override {
+    for (auto& m : members_) {
+      m.filter.Reset();
+      m.history.clear();
+      m.score = 0;
+    }
+    winner_ = 2;
+    outlier_ = false;
+    scored_ = 0;
+  }
+  void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
+    const double L = config_.bank_detection_lead;
+    bool scored = false;
+    double winner_nis = 0;
+    for (size_t i = 0; i < members_.size(); ++i) {
+      Member& m = members_[i];
+      // The newest posterior at least L old.
+      const Snapshot* s = nullptr;
+      for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
+        if (it->filter.time() <= t - L) {
+          s = &*it;
+          break;
+        }
+      }
+      if (s) {
+        const Innovation in = s->filter.Innovate(t, y);
+        m.score = config_.bank_forgetting * m.score + in.log_likelihood;
+        if (static_cast<int>(i) == winner_) winner_nis = in.nis;
+        scored = true;
+      }
+      m.filter.Update(t, y);
+      m.history.push_back({m.filter});
+      // Keep what the next samples may need: everything newer than t - L, and one older.
+      while (m.history.size() > 2 && m.history[1].filter.time() <= t - L) m.history.pop_front();
+    }
+    if (!scored) return;
+    ++scored_;
+    int best = winner_;
+    for (int i = 0; i < static_cast<int>(members_.size()); ++i) {
+      if (members_[i].score > members_[best].score) best = i;
+    }
+    if (best != winner_ && members_[best].score > members_[winner_].score + config_.bank_switch_margin) {
+      if (alarms) alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code, winner_nis, L});
+      winner_ = best;
+    }
+    const bool outlier = winner_nis > config_.bank_outlier_nis;
+    if (outlier && !outlier_ && alarms)
+      alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, L});
+    outlier_ = outlier;
+  }
+  bool ready() const override { return members_[0].filter.initialized(); }
+  Prediction Predict(double lead) const override {
+    if (!config_.bank_mix || scored_ == 0) return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
+    // Weights: softmax of the scores.
+    double top = -std::numeric_limits<double>::infinity();
+    for (const auto& m : members_) top = std::max(top, m.score);
+    double sum = 0;
+    std::vector<double> w(members_.size());
+    for (size_t i = 0; i < members_.size(); ++i) sum += (w[i] = std::exp(members_[i].score - top));
+    Prediction p;
+    p.model = members_[winner_].code;
+    std::vector<KinematicPrediction> k(members_.size());
+    for (size_t i = 0; i < members_.size(); ++i) {
+      k[i] = members_[i].filter.Predict(lead);
+      w[i] /= sum;
+      p.position += w[i] * k[i].position;
+      p.velocity += w[i] * k[i].velocity;
+    }
+    // Mixture covariance: the members' covariances plus the spread of their means.
+    for (size_t i = 0; i < members_.size(); ++i) {
+      const Eigen::Vector3d d = k[i].position - p.position;
+      p.position_covariance += w[i] * (k[i].position_covariance + d * d.transpose());
+    }
+    return p;
+  }
+
+ private:
+  struct Snapshot {
+    KinematicFilter filter;
+  };
+  struct Member {
+    KinematicFilter filter;
+    uint32_t code;
+    std::deque<Snapshot> history;
+    double score = 0;
+  };
+  PredictorConfig config_;
+  std::vector<Member> members_;
+  int winner_ = 2;
+  bool outlier_ = false;
+  int64_t scored_ = 0;
+};
+
+}  // namespace
+
+const char* ModelName(Model m) {
+  switch (m) {
+    case Model::kHold: return "hold";
+    case Model::kConstantVelocity: return "constant_velocity";
+    case Model::kSmoothVelocity: return "smooth_velocity";
+    case Model::kDesp: return "desp";
+    case Model::kKalman: return "kalman";
+    case Model::kMultipleModel: return "multiple_model";
+  }
+  return "?";
+}
+
+const std::vector<Model>& AllModels() {
+  static const std::vector<Model> all = {Model::kKalman, Model::kMultipleModel, Model::kHold,
+                                         Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp};
+  return all;
+}
+
+Model ParseModel(const std::string& name) {
+  for (Model m : AllModels()) {
+    if (name == ModelName(m)) return m;
+  }
+  throw std::invalid_argument("unknown model '" + name +
+                              "' (kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold)");
+}
+
+std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, const PredictorConfig& c) {
+  switch (model) {
+    case Model::kHold: return std::make_unique<Hold>();
+    case Model::kConstantVelocity: return std::make_unique<ConstantVelocity>();
+    case Model::kSmoothVelocity: return std::make_unique<SmoothVelocity>(c.smooth_window);
+    case Model::kDesp: return std::make_unique<Desp>(c.desp_alpha);
+    case Model::kKalman: return std::make_unique<Kalman>(c.noise.constant_acceleration);
+    case Model::kMultipleModel: return std::make_unique<Bank>(c);
+  }
+  throw std::invalid_argument("unknown model");
+}
+
+// ---- orientation --------------------------------------------------------------------------
+
+Eigen::Quaterniond QuaternionExp(const Eigen::Vector3d& v) {
+  const double angle = v.norm();
+  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  const Eigen::Vector3d axis = v / angle;
+  const double s = std::sin(0.5 * angle);
+  return Eigen::Quaterniond(std::cos(0.5 * angle), s * axis.x(), s * axis.y(), s * axis.z());
+}
+
+Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q_in) {
+  Eigen::Quaterniond q = q_in.normalized();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // the shorter way round
+  const Eigen::Vector3d u = q.vec();
+  const double s = u.norm();
+  if (s < 1e-12) return 2.0 * u;
+  return 2.0 * std::atan2(s, q.w()) * u / s;
+}
+
+OrientationFilter::OrientationFilter(const KinematicNoise& noise) : filter_(3, noise) {}
+
+void OrientationFilter::Update(double t, const Eigen::Quaterniond& q) {
+  if (!filter_.initialized()) {
+    reference_ = q.normalized();
+    filter_.Initialize(t, Eigen::Vector3d::Zero());
+    return;
+  }
+  // The measurement: the body-frame rotation from the reference to q.
+  filter_.Update(t, QuaternionLog(reference_.conjugate() * q));
+  // Re-linearise: fold the estimated rotation into the reference.
+  const KinematicPrediction now = filter_.Predict(0.0);
+  reference_ = (reference_ * QuaternionExp(now.position)).normalized();
+  filter_.ShiftPosition(now.position);
+}
+
+Eigen::Quaterniond OrientationFilter::Predict(double lead) const {
+  if (!filter_.initialized()) return reference_;
+  return (reference_ * QuaternionExp(filter_.Predict(lead).position)).normalized();
+}
+
+Eigen::Vector3d OrientationFilter::angular_velocity() const { return filter_.Predict(0.0).velocity; }
+
+// ---- the sensor front end -----------------------------------------------------------------
+
+SensorPredictor::SensorPredictor(Model model, const PredictorConfig& config)
+    : model_(model), translation_(MakeTranslationPredictor(model, config)), orientation_(config.noise.orientation) {}
+
+void SensorPredictor::Restart(double t, std::vector<Alarm>* alarms) {
+  translation_->Reset();
+  orientation_.Reset();
+  if (alarms) alarms->push_back({Alarm::kReset, t, 0, 0, 0, 0});
+}
+
+bool SensorPredictor::Add(double t, const Eigen::Vector3d& p, const Eigen::Quaterniond* q, std::vector<Alarm>* alarms) {
+  if (!std::isfinite(t) || !p.allFinite() || (q && !q->coeffs().allFinite())) {
+    ++stats_.non_finite;
+    return false;
+  }
+  if (have_sample_ && t <= last_t_) {
+    ++stats_.non_increasing;
+    return false;
+  }
+  if (have_sample_) {
+    const double dt = t - last_t_;
+    if (dt > max_gap_s) {
+      ++stats_.gaps;
+      Restart(t, alarms);
+    } else if ((p - last_p_).norm() > max_speed * dt) {
+      ++stats_.jumps;
+      Restart(t, alarms);
+    }
+  }
+  translation_->Add(t, p, alarms);
+  if (q) {
+    const double n = q->norm();
+    if (std::abs(n - 1.0) > 1e-2) {
+      ++stats_.bad_quaternion;
+    } else {
+      last_q_ = q->normalized();
+      if (model_ == Model::kHold) {
+        if (!orientation_.initialized()) orientation_.Update(t, last_q_);
+      } else {
+        orientation_.Update(t, last_q_);
+      }
+    }
+  }
+  have_sample_ = true;
+  last_t_ = t;
+  last_p_ = p;
+  ++stats_.accepted;
+  return true;
+}
+
+Prediction SensorPredictor::Predict(double lead) const {
+  Prediction p = translation_->Predict(lead);
+  // A filter driven far off by input it could not reject still never emits NaN: fall back
+  // to the last sample.
+  if (!p.position.allFinite() || !p.velocity.allFinite() || !p.position_covariance.allFinite()) {
+    p.position = last_p_;
+    p.velocity.setZero();
+    p.position_covariance.setZero();
+  }
+  return p;
+}
+
+Eigen::Quaterniond SensorPredictor::PredictOrientation(double lead) const {
+  if (model_ == Model::kHold || !orientation_.initialized()) return last_q_;
+  const Eigen::Quaterniond q = orientation_.Predict(lead);
+  return q.coeffs().allFinite() ? q : last_q_;
+}
+
+}  // namespace dsim::predictor

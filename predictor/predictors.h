@@ -1,0 +1,143 @@
+// Lead-time predictors of a tracked sensor (thesis chapter 3) behind one interface: the
+// Kalman filter, the multiple-model bank (section 3.3) and the baselines the thesis compares
+// against (fig. 3-3) plus LaViola's double exponential smoothing predictor (2003).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "predictor/kalman.h"
+#include "predictor/noise_model.h"
+
+namespace dsim::predictor {
+
+enum class Model { kHold, kConstantVelocity, kSmoothVelocity, kDesp, kKalman, kMultipleModel };
+
+// "hold", "constant_velocity", "smooth_velocity", "desp", "kalman", "multiple_model".
+const char* ModelName(Model m);
+// Throws std::invalid_argument naming the choices.
+Model ParseModel(const std::string& name);
+const std::vector<Model>& AllModels();
+
+// Codes of the models on the wire (PredictedPose.model; idl/PredictedPose.idl).
+enum ModelCode : uint32_t {
+  kCodeHold = 0, kCodeConstantVelocity = 1, kCodeSmoothVelocity = 2, kCodeDesp = 3, kCodeKalman = 4,
+  kCodeBankConstantPosition = 10, kCodeBankConstantVelocity = 11, kCodeBankConstantAcceleration = 12,
+};
+
+struct Prediction {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d position_covariance = Eigen::Matrix3d::Zero();  // zero where a model has none
+  uint32_t model = 0;  // ModelCode
+};
+
+// The predictor's alarms (PredictionEvent kinds).
+struct Alarm {
+  enum Kind : uint32_t { kModelSwitch = 1, kInnovationOutlier = 2, kReset = 3 };
+  Kind kind = kReset;
+  double t = 0;             // sample time that raised it (s)
+  uint32_t from_model = 0;  // ModelCode
+  uint32_t to_model = 0;
+  double nis = 0;
+  double lead = 0;
+};
+
+// Parameters of the fixed baselines and the bank. Defaults are those of `dsim predict-eval`
+// (DESIGN.md): smooth_velocity over 4 samples, DESP alpha 0.5.
+struct PredictorConfig {
+  NoiseModel noise;                   // the Kalman filter and the bank members
+  int smooth_window = 4;
+  double desp_alpha = 0.5;
+  // Multiple-model bank (section 3.3.2).
+  double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation scores (3.28)
+  double bank_forgetting = 0.9;             // per sample: score = f * score + log-likelihood
+  double bank_switch_margin = 2.0;          // nats a challenger must lead by to take over
+  double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %
+  bool bank_mix = true;                     // mix members by weight (else the winner's alone)
+};
+
+// A position predictor fed with valid samples (finite, time increasing).
+class TranslationPredictor {
+ public:
+  virtual ~TranslationPredictor() = default;
+  virtual void Reset() = 0;
+  virtual void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) = 0;
+  virtual bool ready() const = 0;
+  // The position at (latest sample time + lead).
+  virtual Prediction Predict(double lead) const = 0;
+};
+
+std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, const PredictorConfig& config);
+
+// Orientation (section 3.2): a unit quaternion reference and a constant-acceleration filter of
+// the body-frame rotation vector relative to it (rotation vector, angular velocity, angular
+// acceleration), re-linearised after every sample: the reference absorbs the estimated
+// rotation and the filter's rotation vector restarts at zero. Quaternions here are Eigen's
+// (w, x, y, z) with the standard exp map q = (cos(|v|/2), sin(|v|/2) v/|v|); the thesis's
+// eqs. 3.21-3.22 swap sin and cos.
+class OrientationFilter {
+ public:
+  explicit OrientationFilter(const KinematicNoise& noise);
+  void Reset() { filter_.Reset(); }
+  bool initialized() const { return filter_.initialized(); }
+  void Update(double t, const Eigen::Quaterniond& q);
+  Eigen::Quaterniond Predict(double lead) const;
+  Eigen::Vector3d angular_velocity() const;  // body frame, rad/s
+
+ private:
+  KinematicFilter filter_;
+  Eigen::Quaterniond reference_ = Eigen::Quaterniond::Identity();
+};
+
+Eigen::Quaterniond QuaternionExp(const Eigen::Vector3d& v);
+Eigen::Vector3d QuaternionLog(const Eigen::Quaterniond& q);  // rotation vector of |angle| <= pi
+
+// Counts of what a SensorPredictor made of its input.
+struct InputStats {
+  int64_t accepted = 0;
+  int64_t non_finite = 0;      // NaN or infinite time, position or orientation: dropped
+  int64_t non_increasing = 0;  // time not after the previous sample: dropped
+  int64_t bad_quaternion = 0;  // orientation far from unit norm: orientation dropped
+  int64_t gaps = 0;            // interval above max_gap_s: the predictor restarted
+  int64_t jumps = 0;           // speed above max_speed: the predictor restarted at the new place
+};
+
+// The front end of one sensor: validates samples, restarts on gaps and jumps, and predicts
+// position (by the chosen model) and orientation. Never returns a non-finite prediction.
+class SensorPredictor {
+ public:
+  SensorPredictor(Model model, const PredictorConfig& config);
+  double max_gap_s = 0.25;   // a longer drop-out restarts the filters (s)
+  double max_speed = 30.0;   // a faster apparent motion is a jump, not motion (m/s)
+
+  // False if the sample was dropped (counted in stats()).
+  bool Add(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond* orientation, std::vector<Alarm>* alarms);
+  bool ready() const { return have_sample_ && translation_->ready(); }
+  Prediction Predict(double lead) const;
+  bool has_orientation() const { return orientation_.initialized(); }
+  Eigen::Quaterniond PredictOrientation(double lead) const;
+  double last_time() const { return last_t_; }
+  const InputStats& stats() const { return stats_; }
+  Model model() const { return model_; }
+
+ private:
+  void Restart(double t, std::vector<Alarm>* alarms);
+
+  Model model_;
+  std::unique_ptr<TranslationPredictor> translation_;
+  OrientationFilter orientation_;
+  bool have_sample_ = false;
+  double last_t_ = 0;
+  Eigen::Vector3d last_p_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond last_q_ = Eigen::Quaterniond::Identity();
+  InputStats stats_;
+};
+
+}  // namespace dsim::predictor

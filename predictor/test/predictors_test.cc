@@ -1,0 +1,169 @@
+#include "predictor/predictors.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "predictor/evaluate.h"
+#include "predictor/synthetic.h"
+
+namespace dsim::predictor {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double AngleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  return QuaternionLog(a.conjugate() * b).norm();
+}
+
+TEST(Orientation, ExpAndLogAreInverseAndUseTheHalfAngle) {
+  const Eigen::Vector3d v(0.3, -1.2, 0.7);
+  EXPECT_LT((QuaternionLog(QuaternionExp(v)) - v).norm(), 1e-12);
+  const Eigen::Quaterniond q = QuaternionExp(Eigen::Vector3d(0, 0, kPi / 2));
+  EXPECT_NEAR(q.w(), std::cos(kPi / 4), 1e-15);  // cos of half the angle in w (eqs. 3.21-3.22 swap them)
+  EXPECT_NEAR(q.z(), std::sin(kPi / 4), 1e-15);
+  EXPECT_LT(AngleBetween(q, Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()))), 1e-12);
+}
+
+// q(t) = q0 exp(w t) with a constant body-frame rate: the re-linearised filter's rotation
+// vector moves at constant velocity, which it tracks exactly.
+TEST(Orientation, ConstantAngularVelocityIsPredictedExactly) {
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Vector3d w(1.5, -0.7, 3.0);  // rad/s, body frame
+  auto at = [&](double t) { return q0 * QuaternionExp(w * t); };
+  KinematicNoise noise;
+  noise.q.setConstant(100);
+  noise.r.setConstant(1e-6);
+  OrientationFilter f(noise);
+  double t = 0;
+  for (int k = 0; k < 400; ++k, t += 0.01) f.Update(t, at(t));
+  t -= 0.01;
+  for (double lead : {0.0, 1.0 / 30, 1.0 / 15, 1.0 / 10}) EXPECT_LT(AngleBetween(f.Predict(lead), at(t + lead)), 1e-8) << lead;
+  EXPECT_LT((f.angular_velocity() - w).norm(), 1e-6);
+}
+
+TEST(Baselines, EachIsExactOnTheMotionItAssumes) {
+  PredictorConfig c;
+  std::vector<Alarm> alarms;
+  const Eigen::Vector3d p0(0.2, 0.1, 1.0), v(1.0, -2.0, 0.5);
+  for (Model m : {Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp}) {
+    auto p = MakeTranslationPredictor(m, c);
+    for (int k = 0; k < 200; ++k) p->Add(k / 100.0, p0 + v * (k / 100.0), &alarms);
+    EXPECT_LT((p->Predict(1.0 / 15).position - (p0 + v * (1.99 + 1.0 / 15))).norm(), 1e-9) << ModelName(m);
+  }
+  auto hold = MakeTranslationPredictor(Model::kHold, c);
+  hold->Add(0, p0, &alarms);
+  hold->Add(0.01, p0 + v, &alarms);
+  EXPECT_EQ(hold->Predict(0.1).position, p0 + v);
+}
+
+// Still, then a straight line, then a tight circle: the bank's winner follows the dynamics,
+// announcing each change.
+TEST(MultipleModel, PicksTheModelThatFitsAndRaisesASwitchWhenItChanges) {
+  PredictorConfig c;
+  c.noise.constant_position = {Eigen::Vector3d::Constant(1e-6), Eigen::Vector3d::Constant(2.5e-7)};
+  c.noise.constant_velocity = {Eigen::Vector3d::Constant(1e-2), Eigen::Vector3d::Constant(2.5e-7)};
+  c.noise.constant_acceleration = {Eigen::Vector3d::Constant(50), Eigen::Vector3d::Constant(2.5e-7)};
+  SensorPredictor p(Model::kMultipleModel, c);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0, 5e-4);
+  std::vector<Alarm> alarms;
+  std::vector<std::pair<double, uint32_t>> switches;
+  uint32_t winner_at_end[3] = {0, 0, 0};
+  const Eigen::Vector3d start(0, 0, 1);
+  const double rate = 120;
+  for (int k = 0; k < 6 * rate; ++k) {
+    const double t = k / rate;
+    Eigen::Vector3d y;
+    if (t < 2) {
+      y = start;
+    } else if (t < 4) {
+      y = start + Eigen::Vector3d(1.0, 0.5, 0) * (t - 2);
+    } else {
+      const Eigen::Vector3d c0 = start + Eigen::Vector3d(2.0, 1.0, 0);
+      const double w = 2 * kPi * 2.0 * (t - 4);  // 2 Hz, 0.1 m: 16 m/s^2 centripetal
+      y = c0 + 0.1 * Eigen::Vector3d(std::sin(w), 1 - std::cos(w), 0) * 1.0;
+    }
+    y += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    alarms.clear();
+    ASSERT_TRUE(p.Add(t, y, nullptr, &alarms));
+    for (const Alarm& a : alarms) {
+      if (a.kind == Alarm::kModelSwitch) switches.push_back({t, a.to_model});
+    }
+    if (k == 2 * rate - 1) winner_at_end[0] = p.Predict(0).model;
+    if (k == 4 * rate - 1) winner_at_end[1] = p.Predict(0).model;
+    if (k == 6 * rate - 1) winner_at_end[2] = p.Predict(0).model;
+  }
+  EXPECT_EQ(winner_at_end[0], kCodeBankConstantPosition);
+  EXPECT_EQ(winner_at_end[1], kCodeBankConstantVelocity);
+  EXPECT_EQ(winner_at_end[2], kCodeBankConstantAcceleration);
+  auto switched_to = [&](uint32_t code, double from, double to) {
+    for (const auto& [t, m] : switches) {
+      if (m == code && t >= from && t <= to) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(switched_to(kCodeBankConstantVelocity, 2.0, 2.3));
+  EXPECT_TRUE(switched_to(kCodeBankConstantAcceleration, 4.0, 4.3));
+}
+
+TEST(SensorPredictor, BadInputIsCountedAndNeverMakesANaN) {
+  PredictorConfig c;
+  for (Model m : AllModels()) {
+    SensorPredictor p(m, c);
+    std::vector<Alarm> alarms;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_TRUE(p.Add(0.00, {0, 0, 1}, nullptr, &alarms));
+    EXPECT_TRUE(p.Add(0.01, {0.01, 0, 1}, nullptr, &alarms));
+    EXPECT_FALSE(p.Add(0.02, {nan, 0, 1}, nullptr, &alarms));
+    EXPECT_FALSE(p.Add(std::numeric_limits<double>::infinity(), {0, 0, 1}, nullptr, &alarms));
+    EXPECT_FALSE(p.Add(0.01, {0.02, 0, 1}, nullptr, &alarms));   // not after the previous
+    EXPECT_FALSE(p.Add(0.005, {0.02, 0, 1}, nullptr, &alarms));  // earlier still
+    EXPECT_TRUE(p.Add(1.50, {0.02, 0, 1}, nullptr, &alarms));    // after a 1.5 s drop-out
+    EXPECT_TRUE(p.Add(1.51, {5.0, 0, 1}, nullptr, &alarms));     // 500 m/s: a jump
+    EXPECT_TRUE(p.Add(1.52, {5.01, 0, 1}, nullptr, &alarms));
+    const Eigen::Quaterniond bad(2, 0, 0, 0);
+    EXPECT_TRUE(p.Add(1.53, {5.02, 0, 1}, &bad, &alarms));
+    EXPECT_EQ(p.stats().non_finite, 2) << ModelName(m);
+    EXPECT_EQ(p.stats().non_increasing, 2) << ModelName(m);
+    EXPECT_EQ(p.stats().gaps, 1) << ModelName(m);
+    EXPECT_EQ(p.stats().jumps, 1) << ModelName(m);
+    EXPECT_EQ(p.stats().bad_quaternion, 1) << ModelName(m);
+    int resets = 0;
+    for (const Alarm& a : alarms) resets += a.kind == Alarm::kReset;
+    EXPECT_EQ(resets, 2) << ModelName(m);
+    for (double lead : {0.0, 1.0 / 30, 1.0}) {
+      const Prediction pr = p.Predict(lead);
+      EXPECT_TRUE(pr.position.allFinite() && pr.velocity.allFinite() && pr.position_covariance.allFinite()) << ModelName(m);
+      // Restarted at the new place (moving at 1 m/s since).
+      if (lead < 0.1) EXPECT_LT((pr.position - Eigen::Vector3d(5.02, 0, 1)).norm(), 0.1) << ModelName(m);
+    }
+  }
+}
+
+// The evaluation is causal and scores against the trace itself: on a noise-free circle the
+// predictors' errors follow their models' known biases (hold: the chord, |dp| ~ v lead).
+TEST(Evaluate, ScoresEveryModelAgainstTheTraceAtEveryLead) {
+  SyntheticOptions o;
+  o.name = "circle";
+  o.noise_m = 0;
+  o.duration_s = 5;
+  const SyntheticTrace s = MakeSynthetic(o);
+  EvalOptions e;
+  const EvalResult r = Evaluate(s.trace, e);
+  ASSERT_EQ(r.models.size(), AllModels().size());
+  for (const ModelScore& m : r.models) {
+    ASSERT_EQ(m.rms_m.size(), 3u);
+    for (size_t k = 0; k < 3; ++k) EXPECT_GT(m.count[k], 500) << ModelName(m.model);
+    // Errors grow with the lead.
+    EXPECT_LT(m.rms_m[0], m.rms_m[2]) << ModelName(m.model);
+  }
+  // hold on a 0.2 m circle at 1 Hz: the chord 2 r sin(pi f lead).
+  const double chord = 2 * 0.2 * std::sin(kPi * 1.0 / 30);
+  EXPECT_NEAR(r.models[2].rms_m[0], chord, 0.02 * chord);
+}
+
+}  // namespace
+}  // namespace dsim::predictor
