@@ -3,6 +3,8 @@
 //   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
 //   dsim echo   TOPIC [--count N] [--timeout S]                     samples of a topic, JSON lines
 //   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...  steer a running world
+//   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every predictor
+//   dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors' noise model
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -22,6 +24,9 @@
 
 #include "cli/command_command.h"
 #include "cli/echo_command.h"
+#include "cli/predict_commands.h"
+#include "predictor/noise_model.h"
+#include "predictor/trace.h"
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/scene.h"
@@ -235,7 +240,23 @@ int main(int argc, char** argv) {
   command_cmd->add_option("--step", command.step, "apply at this step (default: on receipt)")->check(CLI::NonNegativeNumber);
   command_cmd->add_option("--timeout", command.timeout_s, "seconds to wait for the nodes")->check(CLI::PositiveNumber);
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd}) {
+  dsim::PredictEvalOptions eval;
+  CLI::App* eval_cmd = app.add_subcommand("predict-eval", "offline accuracy of every predictor on a trace");
+  eval_cmd->add_option("--trace", eval.trace, "trace CSV (t,x,y,z[,qw,qx,qy,qz])")->required()->check(CLI::ExistingFile);
+  eval_cmd->add_option("--leads", eval.leads, "lead times (s), comma-separated")->delimiter(',')->check(CLI::Range(0.0, 2.0));
+  eval_cmd->add_flag("--json", eval.json, "print one JSON object on stdout");
+  eval_cmd->add_option("--dump", eval.dump_dir, "write DIR/<model>.csv with t,lead,x,y,z");
+  eval_cmd->add_option("--noise", eval.noise_file, "noise model (default: the shipped one)")->check(CLI::ExistingFile);
+  eval_cmd->add_option("--decimate", eval.decimate_hz, "thin the trace to this rate first (Hz)")->check(CLI::PositiveNumber);
+
+  dsim::CalibrateOptions calib;
+  CLI::App* calib_cmd = app.add_subcommand("calibrate", "fit the predictors' noise model to a trace");
+  calib_cmd->add_option("--trace", calib.trace, "trace CSV")->required()->check(CLI::ExistingFile);
+  calib_cmd->add_option("--lead", calib.lead, "refit q for the prediction error at this lead (s)")->check(CLI::Range(0.0, 2.0));
+  calib_cmd->add_option("--out", calib.out, "write the noise model (YAML) here");
+  calib_cmd->add_flag("--json", calib.json, "print the fits as JSON on stdout");
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -257,6 +278,8 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return Run(run);
     if (*modes_cmd) return Modes(modes);
+    if (*eval_cmd) return dsim::RunPredictEval(eval);
+    if (*calib_cmd) return dsim::RunCalibrate(calib);
     if (*command_cmd) {
       command.domain = common.domain;
       command.qos_file = common.qos;
@@ -271,6 +294,12 @@ int main(int argc, char** argv) {
                         common.discovery_server};
       return dsim::RunEcho(echo, g_stop);
     }
+  } catch (const dsim::predictor::TraceError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dsim::predictor::NoiseModelError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
   } catch (const dsim::SceneError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;

@@ -13,11 +13,15 @@
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
+#include <PredictedPosePubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
+#include <SensorSamplePubSubTypes.h>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
+#include "predictor/dds/predictor_wire.h"
 #include "sim_node/dds/wire_json.h"
 
 namespace dsim {
@@ -75,7 +79,8 @@ int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<boo
 }  // namespace
 
 const std::vector<std::string>& EchoTopics() {
-  static const std::vector<std::string> topics = {"ObjectSpec", "ModalState", "NodeTiming", "Ownership", "Command"};
+  static const std::vector<std::string> topics = {"ObjectSpec", "ModalState", "NodeTiming", "Ownership", "Command",
+                                                  "SensorSample", "PredictedPose", "PredictionEvent"};
   return topics;
 }
 
@@ -85,6 +90,9 @@ int RunEcho(const EchoOptions& o, const std::atomic<bool>& stop) {
   if (o.topic == "NodeTiming") return Echo<NodeTiming, NodeTimingPubSubType>(o, dds::qos::kNodeTiming, stop);
   if (o.topic == "Ownership") return Echo<Ownership, OwnershipPubSubType>(o, dds::qos::kEventLog, stop);
   if (o.topic == "Command") return Echo<Command, CommandPubSubType>(o, dds::qos::kCommand, stop);
+  if (o.topic == "SensorSample") return Echo<SensorSample, SensorSamplePubSubType>(o, dds::qos::kSensorStream, stop);
+  if (o.topic == "PredictedPose") return Echo<PredictedPose, PredictedPosePubSubType>(o, dds::qos::kSensorStream, stop);
+  if (o.topic == "PredictionEvent") return Echo<PredictionEvent, PredictionEventPubSubType>(o, dds::qos::kEventLog, stop);
   throw std::invalid_argument("unknown topic " + o.topic);
 }
 

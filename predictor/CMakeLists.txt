@@ -19,3 +19,14 @@ install(FILES default_noise.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
 dsim_add_test(NAME predictor_test
   SOURCES test/kalman_test.cc test/predictors_test.cc test/trace_test.cc test/calibrate_test.cc
   LIBS dsim::predictor)
+
+# DDS glue and processes: sensor_source -> SensorSample -> predictor_node -> PredictedPose,
+# PredictionEvent.
+dsim_add_library(NAME dsim_predictor_dds ALIAS predictor_dds
+  SOURCES dds/predictor_wire.cc
+  HEADERS dds/predictor_wire.h
+  PUBLIC_LIBS dsim::predictor dsim::sim_dds dsim::idl nlohmann_json::nlohmann_json)
+dsim_add_executable(NAME predictor_node SOURCES dds/predictor_node_main.cc
+  LIBS dsim::predictor_dds CLI11::CLI11 spdlog::spdlog)
+dsim_add_executable(NAME sensor_source SOURCES dds/sensor_source_main.cc
+  LIBS dsim::predictor_dds CLI11::CLI11 spdlog::spdlog)

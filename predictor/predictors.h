@@ -57,7 +57,7 @@ struct PredictorConfig {
   double desp_alpha = 0.5;
   // Multiple-model bank (section 3.3.2).
   double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation scores (3.28)
-  double bank_forgetting = 0.9;             // per sample: score = f * score + log-likelihood
+  double bank_forgetting = 0.97;             // per sample: score = f * score + log-likelihood
   double bank_switch_margin = 2.0;          // nats a challenger must lead by to take over
   double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %
   bool bank_mix = true;                     // mix members by weight (else the winner's alone)

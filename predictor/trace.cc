@@ -115,7 +115,7 @@ Trace ParseTraceCsv(const std::string& text, const std::string& source) {
     }
     if (!trace.samples.empty() && s.t <= trace.samples.back().t) {
       std::ostringstream msg;
-      msg << std::setprecision(17) << where << ": t = " << s.t << " does not increase (previous " << trace.samples.back().t
+      msg << std::setprecision(12) << where << ": t = " << s.t << " does not increase (previous " << trace.samples.back().t
           << ")";
       throw TraceError(msg.str());
     }

@@ -31,3 +31,7 @@ add_dependencies(foreign_input_test sim_node dsim)
 dsim_add_test(NAME multihost_test LOCK sim_nodes SOURCES multihost_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(multihost_test sim_node)
+
+dsim_add_test(NAME predictor_pipeline_test SOURCES predictor_pipeline_test.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(predictor_pipeline_test predictor_node sensor_source dsim)

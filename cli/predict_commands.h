@@ -1,0 +1,29 @@
+#pragma once
+// dsim predict-eval --trace F [--leads L1,L2,..] [--json] [--dump DIR] [--noise FILE] [--decimate HZ]
+//   every predictor replayed causally on a trace; RMS position error per lead.
+// dsim calibrate --trace F [--lead L] [--out FILE] [--json]
+//   fits the predictors' noise model to a trace (Ceres) and writes it as YAML.
+#include <string>
+#include <vector>
+
+namespace dsim {
+
+struct PredictEvalOptions {
+  std::string trace;
+  std::vector<double> leads = {1.0 / 30, 1.0 / 15, 1.0 / 10};
+  bool json = false;
+  std::string dump_dir;
+  std::string noise_file;
+  double decimate_hz = 0;
+};
+int RunPredictEval(const PredictEvalOptions& o);
+
+struct CalibrateOptions {
+  std::string trace;
+  double lead = 0;
+  std::string out;
+  bool json = false;
+};
+int RunCalibrate(const CalibrateOptions& o);
+
+}  // namespace dsim

@@ -1,0 +1,171 @@
+// predictor_node --sensor-id S [--leads 0.0333,0.0667] [--model kalman|multiple_model|...]
+//                [--noise FILE] [--domain N] [--qos FILE] [--stats FILE]
+// Subscribes to SensorSample, predicts sensor S's pose each lead ahead of every sample and
+// publishes PredictedPose (one instance per lead) and the predictor's PredictionEvents.
+// Bad samples from the network are dropped, counted and logged once per kind.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+
+#include <CLI/CLI.hpp>
+#include <PredictedPosePubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
+#include <SensorSamplePubSubTypes.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "common/json_util.h"
+#include "predictor/dds/predictor_wire.h"
+#include "predictor/noise_model.h"
+#include "predictor/predictors.h"
+#include "sim_node/dds/participant.h"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+
+class Wake : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      ready_ = true;
+    }
+    cv_.notify_one();
+  }
+  void Wait(double s) {
+    std::unique_lock<std::mutex> l(m_);
+    cv_.wait_for(l, std::chrono::duration<double>(s), [&] { return ready_; });
+    ready_ = false;
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool ready_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"predictor_node: Kalman-filtered poses of a tracked sensor, predicted a lead time ahead"};
+  uint32_t sensor_id = 0;
+  std::vector<double> leads = {1.0 / 30, 1.0 / 15};
+  std::string model_name = "multiple_model", noise_file, qos, security, peers, discovery_server, stats_file;
+  int domain = 0;
+  double max_gap = 0.25;
+  app.add_option("--sensor-id", sensor_id, "the sensor to predict")->required();
+  app.add_option("--leads", leads, "lead times (s), comma-separated")->delimiter(',')->check(CLI::Range(0.0, 2.0));
+  app.add_option("--model", model_name, "kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold");
+  app.add_option("--noise", noise_file, "noise model (YAML from dsim calibrate); default: the shipped one")->check(CLI::ExistingFile);
+  app.add_option("--max-gap", max_gap, "a longer drop-out restarts the filters (s)")->check(CLI::PositiveNumber);
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos, "Fast DDS XML profiles (default: the shipped file)");
+  app.add_option("--security", security, "DDS Security directory");
+  app.add_option("--peers", peers, "unicast peers, comma-separated IPv4 addresses");
+  app.add_option("--discovery-server", discovery_server, "Fast DDS discovery server IP:PORT");
+  app.add_option("--stats", stats_file, "write the input and output counts (JSON) here at exit");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "predictor_node: %s (see --help)\n", e.what());
+    return 2;
+  }
+  if (!security.empty()) {
+    std::fprintf(stderr, "predictor_node: --security is not available in this build\n");
+    return 2;
+  }
+  if (leads.empty()) {
+    std::fprintf(stderr, "predictor_node: --leads needs at least one lead\n");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  namespace pr = dsim::predictor;
+  try {
+    pr::PredictorConfig config;
+    config.noise = noise_file.empty() ? pr::DefaultNoiseModel() : pr::LoadNoiseModel(noise_file);
+    const pr::Model model = pr::ParseModel(model_name);
+    pr::SensorPredictor predictor(model, config);
+    predictor.max_gap_s = max_gap;
+
+    Wake wake;  // outlives the participant whose reader calls it
+    dsim::dds::DiscoveryOptions discovery{peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(peers),
+                                          discovery_server};
+    dsim::dds::Participant p(domain, "predictor_node." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(qos),
+                             nullptr, discovery);
+    auto* reader = p.CreateReader(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream, &wake);
+    auto* pose_w = p.CreateWriter(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"), dsim::dds::qos::kSensorStream);
+    auto* event_w = p.CreateWriter(p.GetTopic<dsim::PredictionEventPubSubType>("PredictionEvent"), dsim::dds::qos::kEventLog);
+    spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", sensor_id, pr::ModelName(model),
+                 config.noise.source, leads.size(), domain);
+
+    std::map<std::string, int64_t> rejected;
+    int64_t poses = 0, events = 0, samples = 0;
+    uint64_t event_id = 0;
+    std::vector<pr::Alarm> alarms;
+    dsim::SensorSample s;
+    eprosima::fastdds::dds::SampleInfo info;
+    auto reject = [&](const std::string& why) {
+      if (rejected[why]++ == 0) spdlog::warn("predictor_node {}: dropped a sample: {} (counted from now on)", sensor_id, why);
+    };
+    while (!g_stop) {
+      wake.Wait(0.1);
+      while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data || s.sensor_id() != sensor_id) continue;
+        ++samples;
+        const std::string why = dsim::dds::ValidateSensorSample(s);
+        if (!why.empty()) {
+          reject(why);
+          continue;
+        }
+        const Eigen::Vector3d pos(s.position()[0], s.position()[1], s.position()[2]);
+        const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2], s.orientation()[3]);
+        alarms.clear();
+        const pr::InputStats before = predictor.stats();
+        if (!predictor.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &alarms)) {
+          reject(predictor.stats().non_increasing > before.non_increasing ? "time not after the previous sample" : "non-finite");
+          continue;
+        }
+        for (const pr::Alarm& a : alarms) {
+          dsim::PredictionEvent e = dsim::dds::ToPredictionEvent(sensor_id, ++event_id, a);
+          event_w->write(&e);
+          ++events;
+        }
+        if (!predictor.ready()) continue;
+        for (double lead : leads) {
+          const pr::Prediction pred = predictor.Predict(lead);
+          const Eigen::Quaterniond qp = predictor.PredictOrientation(lead);
+          dsim::PredictedPose out = dsim::dds::ToPredictedPose(sensor_id, lead, s.t_ns(), s.sample_number(), pred,
+                                                               predictor.has_orientation() ? &qp : nullptr);
+          pose_w->write(&out);
+          ++poses;
+        }
+      }
+    }
+    const pr::InputStats& st = predictor.stats();
+    nlohmann::json j = {{"sensor_id", sensor_id}, {"model", pr::ModelName(model)}, {"samples", samples},
+                        {"accepted", st.accepted}, {"gaps", st.gaps}, {"jumps", st.jumps},
+                        {"bad_quaternion", st.bad_quaternion}, {"rejected", rejected}, {"poses_published", poses},
+                        {"events_published", events}};
+    spdlog::info("predictor_node {}: stopped: {}", sensor_id, dsim::DumpJsonLine(j));
+    if (!stats_file.empty()) {
+      std::ofstream out(stats_file);
+      out << dsim::DumpJsonLine(j) << "\n";
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "predictor_node: %s\n", e.what());
+    return dynamic_cast<const dsim::dds::DdsError*>(&e) ? 1 : 2;
+  }
+  return 0;
+}

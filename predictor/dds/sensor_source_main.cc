@@ -1,0 +1,144 @@
+// sensor_source --sensor-id S (--trace FILE.csv | --synthetic drum|circle|random_jerk)
+//               [--seed N] [--duration S] [--rate HZ] [--loop] [--wait-subscribers N]
+//               [--write-trace FILE]
+// Plays a recorded trace (DESIGN.md format) or a synthetic motion onto SensorSample in real
+// time: sample k goes out at start + (t_k - t_0) and carries that instant (ns of
+// CLOCK_REALTIME). --rate: the synthetic motion's sample rate, or at most that many samples
+// per second of a trace. A malformed trace is refused with file:line and the reason.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <SensorSamplePubSubTypes.h>
+#include <spdlog/spdlog.h>
+
+#include "predictor/dds/predictor_wire.h"
+#include "predictor/synthetic.h"
+#include "predictor/trace.h"
+#include "sim_node/dds/participant.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void OnSignal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sensor_source: plays a tracker trace or a synthetic motion onto SensorSample"};
+  uint32_t sensor_id = 0;
+  std::string trace_file, synthetic, qos, security, peers, discovery_server;
+  uint64_t seed = 1;
+  double duration = 30, rate = 0, drum_height = 0.8, noise = 0.0005;
+  bool loop = false;
+  std::string write_trace;
+  int domain = 0, wait_subscribers = 0;
+  app.add_option("--sensor-id", sensor_id, "sensor id of the samples")->required();
+  auto* t_opt = app.add_option("--trace", trace_file, "trace CSV (t,x,y,z[,qw,qx,qy,qz])");
+  auto* s_opt = app.add_option("--synthetic", synthetic, "drum, circle or random_jerk")
+                    ->check(CLI::IsMember({"drum", "circle", "random_jerk"}));
+  t_opt->excludes(s_opt);
+  app.add_option("--seed", seed, "synthetic: random seed");
+  app.add_option("--duration", duration, "synthetic: seconds of motion")->check(CLI::PositiveNumber);
+  app.add_option("--noise", noise, "synthetic: measurement noise, standard deviation (m)")->check(CLI::NonNegativeNumber);
+  app.add_option("--drum-height", drum_height, "synthetic drum: height of the drum head (m)");
+  app.add_option("--rate", rate, "samples per second (synthetic, default 120; trace: at most)")->check(CLI::PositiveNumber);
+  app.add_flag("--loop", loop, "start over at the end, until stopped");
+  app.add_option("--write-trace", write_trace, "write the samples as a trace CSV to this file and exit (no DDS)");
+  app.add_option("--wait-subscribers", wait_subscribers, "wait (up to 10 s) for this many matched readers first")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
+  app.add_option("--qos", qos, "Fast DDS XML profiles (default: the shipped file)");
+  app.add_option("--security", security, "DDS Security directory");
+  app.add_option("--peers", peers, "unicast peers, comma-separated IPv4 addresses");
+  app.add_option("--discovery-server", discovery_server, "Fast DDS discovery server IP:PORT");
+  try {
+    app.parse(argc, argv);
+    if (trace_file.empty() && synthetic.empty()) throw CLI::ValidationError("one of --trace or --synthetic is required");
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "sensor_source: %s (see --help)\n", e.what());
+    return 2;
+  }
+  if (!security.empty()) {
+    std::fprintf(stderr, "sensor_source: --security is not available in this build\n");
+    return 2;
+  }
+  std::signal(SIGINT, OnSignal);
+  std::signal(SIGTERM, OnSignal);
+  namespace pr = dsim::predictor;
+  try {
+    pr::Trace trace;
+    if (!trace_file.empty()) {
+      trace = pr::LoadTraceCsv(trace_file);
+      if (rate > 0) trace = pr::Decimate(trace, rate);
+    } else {
+      pr::SyntheticOptions o;
+      o.name = synthetic;
+      o.seed = seed;
+      o.duration_s = duration;
+      o.rate_hz = rate > 0 ? rate : 120;
+      o.noise_m = noise;
+      o.drum_height = drum_height;
+      trace = pr::MakeSynthetic(o).trace;
+    }
+    if (!write_trace.empty()) {
+      pr::SaveTraceCsv(trace, write_trace);
+      spdlog::info("sensor_source: wrote {} samples to {}", trace.samples.size(), write_trace);
+      return 0;
+    }
+    dsim::dds::DiscoveryOptions discovery{peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(peers),
+                                          discovery_server};
+    dsim::dds::Participant p(domain, "sensor_source." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(qos), nullptr,
+                             discovery);
+    auto* writer = p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream);
+    if (wait_subscribers > 0) {
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      eprosima::fastdds::dds::PublicationMatchedStatus st;
+      while (!g_stop && std::chrono::steady_clock::now() < deadline) {
+        writer->get_publication_matched_status(st);
+        if (st.current_count >= wait_subscribers) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      if (st.current_count < wait_subscribers) throw dsim::dds::DdsError("no " + std::to_string(wait_subscribers) + " subscribers within 10 s");
+    }
+    spdlog::info("sensor_source {}: {} samples ({:.1f} s at {:.1f} Hz) from {}", sensor_id, trace.samples.size(),
+                 trace.duration(), trace.mean_rate(), trace.source);
+    uint64_t sequence = 0;
+    const double period = trace.mean_rate() > 0 ? 1.0 / trace.mean_rate() : 0.01;
+    const int64_t start_ns = dsim::dds::RealtimeNowNs();
+    const auto start = std::chrono::steady_clock::now();
+    double offset = 0;  // seconds of trace time before this pass
+    dsim::SensorSample m;
+    m.sensor_id(sensor_id);
+    do {
+      const double t0 = trace.samples.front().t;
+      for (const auto& s : trace.samples) {
+        if (g_stop) break;
+        const double when = offset + (s.t - t0);
+        std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                  std::chrono::duration<double>(when)));
+        m.t_ns(start_ns + dsim::dds::ToNs(when));
+        m.sample_number(++sequence);
+        m.position({s.position.x(), s.position.y(), s.position.z()});
+        m.has_orientation(trace.has_orientation);
+        m.orientation({s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()});
+        writer->write(&m);
+      }
+      offset += trace.duration() + period;
+    } while (loop && !g_stop);
+    spdlog::info("sensor_source {}: sent {} samples", sensor_id, sequence);
+  } catch (const pr::TraceError& e) {
+    std::fprintf(stderr, "sensor_source: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sensor_source: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sensor_source: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
