@@ -29,6 +29,7 @@
 #include "predictor/trace.h"
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
+#include "sim_node/dds/process_flags.h"
 #include "sim_node/scene.h"
 #include "sim_node/state_io.h"
 #include "sim_node/world.h"
@@ -41,13 +42,6 @@ extern "C" void OnSignal(int) { g_stop = true; }
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 1;
 
-struct CommonOptions {
-  int domain = 0;
-  std::string qos;
-  std::string security;
-  std::string peers;
-  std::string discovery_server;
-};
 
 struct RunOptions {
   std::string scene;
@@ -192,21 +186,14 @@ int Modes(const ModesOptions& opt) {
   return 0;
 }
 
-void AddCommon(CLI::App& app, CommonOptions& c) {
-  app.add_option("--domain", c.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--qos", c.qos, "Fast DDS XML QoS profiles file")->check(CLI::ExistingFile);
-  app.add_option("--security", c.security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
-  app.add_option("--peers", c.peers, "unicast peers for networks without multicast: IPv4,IPv4,...");
-  app.add_option("--discovery-server", c.discovery_server, "Fast DDS discovery server IP:PORT");
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"dsim: distributed, interactive physical simulation (command-line tool)"};
   app.require_subcommand(1);
-  CommonOptions common;
-  AddCommon(app, common);
+  dsim::dds::ProcessFlags common;
+  dsim::dds::AddProcessFlags(app, common);
 
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "single-process reference run of a scene");
@@ -269,8 +256,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dsim: %s (see dsim --help)\n", e.what());
     return kExitBadInput;
   }
-  if (!common.security.empty()) {
-    std::fprintf(stderr, "dsim: --security is not available in this build\n");
+  if (const std::string refusal = dsim::dds::SecurityRefusal(common, "dsim"); !refusal.empty()) {
+    std::fprintf(stderr, "%s\n", refusal.c_str());
     return kExitBadInput;
   }
   std::signal(SIGINT, OnSignal);
@@ -283,15 +270,13 @@ int main(int argc, char** argv) {
     if (*command_cmd) {
       command.domain = common.domain;
       command.qos_file = common.qos;
-      command.discovery = {common.peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(common.peers),
-                           common.discovery_server};
+      command.discovery = common.discovery();
       return dsim::RunCommand(command);
     }
     if (*echo_cmd) {
       echo.domain = common.domain;
       echo.qos_file = common.qos;
-      echo.discovery = {common.peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(common.peers),
-                        common.discovery_server};
+      echo.discovery = common.discovery();
       return dsim::RunEcho(echo, g_stop);
     }
   } catch (const dsim::predictor::TraceError& e) {

@@ -27,30 +27,9 @@
 namespace dsim {
 namespace {
 
-class Notify : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      ready_ = true;
-    }
-    cv_.notify_all();
-  }
-  void Wait(double s) {
-    std::unique_lock<std::mutex> l(m_);
-    cv_.wait_for(l, std::chrono::duration<double>(s), [&] { return ready_; });
-    ready_ = false;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool ready_ = false;
-};
-
 template <class T, class PubSub>
 int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<bool>& stop) {
-  Notify notify;  // declared first: it must outlive the participant whose reader calls it
+  dds::DataAvailable notify;  // declared first: it must outlive the participant whose reader calls it
   dds::Participant p(o.domain, "dsim.echo", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   auto* reader = p.CreateReader(p.GetTopic<PubSub>(o.topic), profile, &notify);
   int64_t printed = 0;

@@ -9,7 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "sim_node/dds/participant.h"
+#include "sim_node/dds/process_flags.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/scene.h"
 
@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("sim_node"));
   CLI::App app{"sim_node: simulates its objects of a shared world over DDS"};
   dsim::SimNodeOptions o;
-  std::string mode = "async", balance = "off", balance_rule = "thesis", security;
+  std::string mode = "async", balance = "off", balance_rule = "thesis";
   int64_t balance_start = 0;
   app.add_option("--node-id", o.node_id, "this node's id (1..255)")->required()->check(CLI::Range(1, 255));
   app.add_option("--scene", o.scene_path, "scene file (YAML), the same on every node")->required()->check(CLI::ExistingFile);
@@ -37,12 +37,8 @@ int main(int argc, char** argv) {
   app.add_option("--balance-start", balance_start, "step at which balancing starts")->check(CLI::NonNegativeNumber);
   app.add_option("--balance-rule", balance_rule, "balancing rule")->check(CLI::IsMember({"thesis"}));
   app.add_option("--metrics", o.metrics_path, "JSON lines: one record per iteration and a summary");
-  app.add_option("--domain", o.domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--qos", o.qos_file, "Fast DDS XML QoS profiles")->check(CLI::ExistingFile);
-  app.add_option("--security", security, "DDS Security identities directory")->check(CLI::ExistingDirectory);
-  std::string peers;
-  app.add_option("--peers", peers, "unicast peers for networks without multicast: IPv4,IPv4,...");
-  app.add_option("--discovery-server", o.discovery_server, "Fast DDS discovery server IP:PORT");
+  dsim::dds::ProcessFlags dds_flags;
+  dsim::dds::AddProcessFlags(app, dds_flags);
   app.add_option("--startup-timeout", o.startup_timeout_s, "seconds to wait for the initial peers")->check(CLI::PositiveNumber);
   try {
     app.parse(argc, argv);
@@ -53,8 +49,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   o.sync = mode == "sync";
+  o.domain = dds_flags.domain;
+  o.qos_file = dds_flags.qos;
   try {
-    if (!peers.empty()) o.peers = dsim::dds::ParsePeers(peers);
+    const dsim::dds::DiscoveryOptions discovery = dds_flags.discovery();
+    o.peers = discovery.peers;
+    o.discovery_server = discovery.discovery_server;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_node: %s\n", e.what());
     return 2;
@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sim_node: --balance on is not available in this build\n");
     return 2;
   }
-  if (!security.empty()) {
-    std::fprintf(stderr, "sim_node: --security is not available in this build\n");
+  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "sim_node"); !refusal.empty()) {
+    std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }
   std::signal(SIGINT, OnSignal);

@@ -25,33 +25,12 @@
 #include "predictor/dds/predictor_wire.h"
 #include "predictor/noise_model.h"
 #include "predictor/predictors.h"
-#include "sim_node/dds/participant.h"
+#include "sim_node/dds/process_flags.h"
 
 namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop = true; }
-
-class Wake : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    {
-      std::lock_guard<std::mutex> l(m_);
-      ready_ = true;
-    }
-    cv_.notify_one();
-  }
-  void Wait(double s) {
-    std::unique_lock<std::mutex> l(m_);
-    cv_.wait_for(l, std::chrono::duration<double>(s), [&] { return ready_; });
-    ready_ = false;
-  }
-
- private:
-  std::mutex m_;
-  std::condition_variable cv_;
-  bool ready_ = false;
-};
 
 }  // namespace
 
@@ -59,19 +38,15 @@ int main(int argc, char** argv) {
   CLI::App app{"predictor_node: Kalman-filtered poses of a tracked sensor, predicted a lead time ahead"};
   uint32_t sensor_id = 0;
   std::vector<double> leads = {1.0 / 30, 1.0 / 15};
-  std::string model_name = "multiple_model", noise_file, qos, security, peers, discovery_server, stats_file;
-  int domain = 0;
+  std::string model_name = "multiple_model", noise_file, stats_file;
   double max_gap = 0.25;
   app.add_option("--sensor-id", sensor_id, "the sensor to predict")->required();
   app.add_option("--leads", leads, "lead times (s), comma-separated")->delimiter(',')->check(CLI::Range(0.0, 2.0));
   app.add_option("--model", model_name, "kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold");
   app.add_option("--noise", noise_file, "noise model (YAML from dsim calibrate); default: the shipped one")->check(CLI::ExistingFile);
   app.add_option("--max-gap", max_gap, "a longer drop-out restarts the filters (s)")->check(CLI::PositiveNumber);
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--qos", qos, "Fast DDS XML profiles (default: the shipped file)");
-  app.add_option("--security", security, "DDS Security directory");
-  app.add_option("--peers", peers, "unicast peers, comma-separated IPv4 addresses");
-  app.add_option("--discovery-server", discovery_server, "Fast DDS discovery server IP:PORT");
+  dsim::dds::ProcessFlags dds_flags;
+  dsim::dds::AddProcessFlags(app, dds_flags);
   app.add_option("--stats", stats_file, "write the input and output counts (JSON) here at exit");
   try {
     app.parse(argc, argv);
@@ -81,8 +56,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "predictor_node: %s (see --help)\n", e.what());
     return 2;
   }
-  if (!security.empty()) {
-    std::fprintf(stderr, "predictor_node: --security is not available in this build\n");
+  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "predictor_node"); !refusal.empty()) {
+    std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }
   if (leads.empty()) {
@@ -99,16 +74,14 @@ int main(int argc, char** argv) {
     pr::SensorPredictor predictor(model, config);
     predictor.max_gap_s = max_gap;
 
-    Wake wake;  // outlives the participant whose reader calls it
-    dsim::dds::DiscoveryOptions discovery{peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(peers),
-                                          discovery_server};
-    dsim::dds::Participant p(domain, "predictor_node." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(qos),
-                             nullptr, discovery);
+    dsim::dds::DataAvailable wake;  // outlives the participant whose reader calls it
+    dsim::dds::Participant p(dds_flags.domain, "predictor_node." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(dds_flags.qos),
+                             nullptr, dds_flags.discovery());
     auto* reader = p.CreateReader(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream, &wake);
     auto* pose_w = p.CreateWriter(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"), dsim::dds::qos::kSensorStream);
     auto* event_w = p.CreateWriter(p.GetTopic<dsim::PredictionEventPubSubType>("PredictionEvent"), dsim::dds::qos::kEventLog);
     spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", sensor_id, pr::ModelName(model),
-                 config.noise.source, leads.size(), domain);
+                 config.noise.source, leads.size(), dds_flags.domain);
 
     std::map<std::string, int64_t> rejected;
     int64_t poses = 0, events = 0, samples = 0;

@@ -18,7 +18,7 @@
 #include "predictor/dds/predictor_wire.h"
 #include "predictor/synthetic.h"
 #include "predictor/trace.h"
-#include "sim_node/dds/participant.h"
+#include "sim_node/dds/process_flags.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -28,12 +28,12 @@ extern "C" void OnSignal(int) { g_stop = true; }
 int main(int argc, char** argv) {
   CLI::App app{"sensor_source: plays a tracker trace or a synthetic motion onto SensorSample"};
   uint32_t sensor_id = 0;
-  std::string trace_file, synthetic, qos, security, peers, discovery_server;
+  std::string trace_file, synthetic;
   uint64_t seed = 1;
   double duration = 30, rate = 0, drum_height = 0.8, noise = 0.0005;
   bool loop = false;
   std::string write_trace;
-  int domain = 0, wait_subscribers = 0;
+  int wait_subscribers = 0;
   app.add_option("--sensor-id", sensor_id, "sensor id of the samples")->required();
   auto* t_opt = app.add_option("--trace", trace_file, "trace CSV (t,x,y,z[,qw,qx,qy,qz])");
   auto* s_opt = app.add_option("--synthetic", synthetic, "drum, circle or random_jerk")
@@ -48,11 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--write-trace", write_trace, "write the samples as a trace CSV to this file and exit (no DDS)");
   app.add_option("--wait-subscribers", wait_subscribers, "wait (up to 10 s) for this many matched readers first")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("--qos", qos, "Fast DDS XML profiles (default: the shipped file)");
-  app.add_option("--security", security, "DDS Security directory");
-  app.add_option("--peers", peers, "unicast peers, comma-separated IPv4 addresses");
-  app.add_option("--discovery-server", discovery_server, "Fast DDS discovery server IP:PORT");
+  dsim::dds::ProcessFlags dds_flags;
+  dsim::dds::AddProcessFlags(app, dds_flags);
   try {
     app.parse(argc, argv);
     if (trace_file.empty() && synthetic.empty()) throw CLI::ValidationError("one of --trace or --synthetic is required");
@@ -62,8 +59,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sensor_source: %s (see --help)\n", e.what());
     return 2;
   }
-  if (!security.empty()) {
-    std::fprintf(stderr, "sensor_source: --security is not available in this build\n");
+  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "sensor_source"); !refusal.empty()) {
+    std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }
   std::signal(SIGINT, OnSignal);
@@ -89,10 +86,8 @@ int main(int argc, char** argv) {
       spdlog::info("sensor_source: wrote {} samples to {}", trace.samples.size(), write_trace);
       return 0;
     }
-    dsim::dds::DiscoveryOptions discovery{peers.empty() ? std::vector<std::string>{} : dsim::dds::ParsePeers(peers),
-                                          discovery_server};
-    dsim::dds::Participant p(domain, "sensor_source." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(qos), nullptr,
-                             discovery);
+    dsim::dds::Participant p(dds_flags.domain, "sensor_source." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(dds_flags.qos), nullptr,
+                             dds_flags.discovery());
     auto* writer = p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream);
     if (wait_subscribers > 0) {
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);

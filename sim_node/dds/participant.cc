@@ -1,5 +1,7 @@
 #include "sim_node/dds/participant.h"
 
+#include <chrono>
+
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -166,6 +168,20 @@ eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds:
   auto* r = subscriber_->create_datareader_with_profile(topic, profile, l);
   if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
   return r;
+}
+
+void DataAvailable::on_data_available(eprosima::fastdds::dds::DataReader*) {
+  {
+    std::lock_guard<std::mutex> l(m_);
+    ready_ = true;
+  }
+  cv_.notify_all();
+}
+
+void DataAvailable::Wait(double timeout_s) {
+  std::unique_lock<std::mutex> l(m_);
+  cv_.wait_for(l, std::chrono::duration<double>(timeout_s), [&] { return ready_; });
+  ready_ = false;
 }
 
 void Participant::DeleteReader(eprosima::fastdds::dds::DataReader* reader) {

@@ -3,8 +3,10 @@
 // that owns every entity it creates (RAII), QoS taken from the XML profiles by intent name,
 // and every null entity or failed return code turned into a DdsError with what failed.
 // Include only from .cc files: Fast DDS headers stay out of the physics and hot headers.
+#include <condition_variable>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,6 +61,20 @@ struct DiscoveryOptions {
 
 // Parses "10.0.0.1,10.0.0.2"; throws DdsError naming a bad address.
 std::vector<std::string> ParsePeers(const std::string& text);
+
+// A reader listener that only wakes a polling loop: on_data_available does no work in Fast
+// DDS's thread; the loop calls Wait and then takes the samples itself.
+class DataAvailable : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override;
+  // Returns when data arrived since the last call, or after timeout_s.
+  void Wait(double timeout_s);
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool ready_ = false;
+};
 
 class Participant {
  public:
