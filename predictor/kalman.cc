@@ -22,6 +22,25 @@ constexpr double kLog2Pi = 1.8378770664093453;
 constexpr double kInitialVelocitySigma = 3.0;       // m/s
 constexpr double kInitialAccelerationSigma = 30.0;  // m/s^2
 
+// The observed blocks of a covariance P (H picks each axis's position): S = H P H' + R and,
+// if wanted, P H'.
+void ObservedBlocks(const KMatrix& P, int order, const Eigen::Vector3d& r, Eigen::Matrix3d* S, KGain* PHt) {
+  if (PHt) PHt->resize(P.rows(), 3);
+  for (int a = 0; a < 3; ++a) {
+    if (PHt) PHt->col(a) = P.col(a * order);
+    for (int b = 0; b < 3; ++b) (*S)(a, b) = P(a * order, b * order);
+    (*S)(a, a) += r(a);
+  }
+}
+
+// The normalised innovation squared and the log-likelihood of in->gamma under in->S.
+void Score(const Eigen::LLT<Eigen::Matrix3d>& llt, Innovation* in) {
+  in->nis = in->gamma.dot(llt.solve(in->gamma));
+  const Eigen::Matrix3d L = llt.matrixL();
+  const double log_det = 2.0 * (std::log(L(0, 0)) + std::log(L(1, 1)) + std::log(L(2, 2)));
+  in->log_likelihood = -0.5 * (in->nis + log_det + 3 * kLog2Pi);
+}
+
 }  // namespace
 
 KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode, double nominal_dt)
@@ -77,28 +96,27 @@ void KinematicFilter::Initialize(double t, const Eigen::Vector3d& y) {
   initialized_ = true;
 }
 
-void KinematicFilter::Propagate(double t, KVector* x, KMatrix* P) const {
-  const double dt = t - t_;
+void KinematicFilter::Propagate(double t, KVector* x, KMatrix* P) const { PropagateFrom(t_, x_, P_, t, x, P); }
+
+void KinematicFilter::PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t, KVector* x,
+                                    KMatrix* P) const {
+  const double dt = t - t_from;
   const KMatrix F = Transition(dt);
-  *x = F * x_;
-  if (P) *P = F * P_ * F.transpose() + ProcessNoise(dt);
+  *x = F * x_from;
+  if (P) *P = F * P_from * F.transpose() + ProcessNoise(dt);
 }
 
-Innovation KinematicFilter::Innovate(double t, const Eigen::Vector3d& y) const {
+Innovation KinematicFilter::Innovate(double t, const Eigen::Vector3d& y) const { return InnovateFrom(t_, x_, P_, t, y); }
+
+Innovation KinematicFilter::InnovateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t,
+                                         const Eigen::Vector3d& y) const {
   KVector x;
   KMatrix P;
-  Propagate(t, &x, &P);
+  PropagateFrom(t_from, x_from, P_from, t, &x, &P);
   Innovation in;
-  for (int a = 0; a < 3; ++a) {
-    in.gamma(a) = y(a) - x(Index(a, 0));
-    for (int b = 0; b < 3; ++b) in.S(a, b) = P(Index(a, 0), Index(b, 0));
-    in.S(a, a) += noise_.r(a);
-  }
-  const Eigen::LLT<Eigen::Matrix3d> llt(in.S);
-  in.nis = in.gamma.dot(llt.solve(in.gamma));
-  const Eigen::Matrix3d L = llt.matrixL();
-  const double log_det = 2.0 * (std::log(L(0, 0)) + std::log(L(1, 1)) + std::log(L(2, 2)));
-  in.log_likelihood = -0.5 * (in.nis + log_det + 3 * kLog2Pi);
+  for (int a = 0; a < 3; ++a) in.gamma(a) = y(a) - x(Index(a, 0));
+  ObservedBlocks(P, order_, noise_.r, &in.S, nullptr);
+  Score(Eigen::LLT<Eigen::Matrix3d>(in.S), &in);
   return in;
 }
 
@@ -111,26 +129,16 @@ Innovation KinematicFilter::Update(double t, const Eigen::Vector3d& y) {
   const KMatrix F = Transition(dt);
   const KVector x_prior = F * x_;
   Innovation in;
+  for (int a = 0; a < 3; ++a) in.gamma(a) = y(a) - x_prior(Index(a, 0));
   if (mode_ == CovarianceMode::kSteadyState) {
-    const KMatrix& P = steady_.prior;
-    for (int a = 0; a < 3; ++a) {
-      in.gamma(a) = y(a) - x_prior(Index(a, 0));
-      for (int b = 0; b < 3; ++b) in.S(a, b) = P(Index(a, 0), Index(b, 0));
-      in.S(a, a) += noise_.r(a);
-    }
+    ObservedBlocks(steady_.prior, order_, noise_.r, &in.S, nullptr);
     x_ = x_prior + steady_.gain * in.gamma;
     P_ = steady_.posterior;
+    Score(Eigen::LLT<Eigen::Matrix3d>(in.S), &in);
   } else {
     const KMatrix P = F * P_ * F.transpose() + ProcessNoise(dt);
-    KGain PHt(dim(), 3);  // P H'
-    for (int a = 0; a < 3; ++a) {
-      in.gamma(a) = y(a) - x_prior(Index(a, 0));
-      PHt.col(a) = P.col(Index(a, 0));
-    }
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) in.S(a, b) = P(Index(a, 0), Index(b, 0));
-      in.S(a, a) += noise_.r(a);
-    }
+    KGain PHt;  // P H'
+    ObservedBlocks(P, order_, noise_.r, &in.S, &PHt);
     const Eigen::LLT<Eigen::Matrix3d> llt(in.S);
     const KGain K = llt.solve(PHt.transpose()).transpose();  // P H' S^-1
     x_ = x_prior + K * in.gamma;
@@ -139,11 +147,8 @@ Innovation KinematicFilter::Update(double t, const Eigen::Vector3d& y) {
     for (int a = 0; a < 3; ++a) IKH.col(Index(a, 0)) -= K.col(a);
     P_ = IKH * P * IKH.transpose() + K * noise_.r.asDiagonal() * K.transpose();
     P_ = 0.5 * (P_ + P_.transpose());
+    Score(llt, &in);
   }
-  const Eigen::LLT<Eigen::Matrix3d> llt(in.S);
-  in.nis = in.gamma.dot(llt.solve(in.gamma));
-  const Eigen::Matrix3d L = llt.matrixL();
-  in.log_likelihood = -0.5 * (in.nis + 2.0 * (std::log(L(0, 0)) + std::log(L(1, 1)) + std::log(L(2, 2))) + 3 * kLog2Pi);
   t_ = t;
   return in;
 }
@@ -172,14 +177,10 @@ SteadyState KinematicFilter::SolveDare(int order, const KinematicNoise& noise, d
   const int n = f.dim();
   KMatrix P = Q + KMatrix::Identity(n, n);
   SteadyState s;
+  Eigen::Matrix3d S;
+  KGain PHt;
   for (s.iterations = 1; s.iterations <= 1000000; ++s.iterations) {
-    Eigen::Matrix3d S;
-    KGain PHt(n, 3);
-    for (int a = 0; a < 3; ++a) {
-      PHt.col(a) = P.col(a * order);
-      for (int b = 0; b < 3; ++b) S(a, b) = P(a * order, b * order);
-      S(a, a) += noise.r(a);
-    }
+    ObservedBlocks(P, order, noise.r, &S, &PHt);
     const KGain K = S.llt().solve(PHt.transpose()).transpose();
     KMatrix Pp = P - K * PHt.transpose();  // (I - K H) P
     Pp = 0.5 * (Pp + Pp.transpose());
@@ -190,13 +191,7 @@ SteadyState KinematicFilter::SolveDare(int order, const KinematicNoise& noise, d
     if (change < 1e-14) break;
   }
   s.prior = P;
-  Eigen::Matrix3d S;
-  KGain PHt(n, 3);
-  for (int a = 0; a < 3; ++a) {
-    PHt.col(a) = P.col(a * order);
-    for (int b = 0; b < 3; ++b) S(a, b) = P(a * order, b * order);
-    S(a, a) += noise.r(a);
-  }
+  ObservedBlocks(P, order, noise.r, &S, &PHt);
   s.gain = S.llt().solve(PHt.transpose()).transpose();
   s.posterior = P - s.gain * PHt.transpose();
   s.posterior = 0.5 * (s.posterior + s.posterior.transpose());

@@ -78,6 +78,9 @@ class KinematicFilter {
   void Propagate(double t, KVector* x, KMatrix* P) const;
   // The innovation of a measurement y at time t against the propagated posterior.
   Innovation Innovate(double t, const Eigen::Vector3d& y) const;
+  // The same from an earlier posterior (x, P at t_from) of this filter, as the multiple-model
+  // bank keeps them for its lead-delayed innovations.
+  Innovation InnovateFrom(double t_from, const KVector& x, const KMatrix& P, double t, const Eigen::Vector3d& y) const;
   // Propagates to t and corrects with y; returns the innovation (initialises on first use).
   Innovation Update(double t, const Eigen::Vector3d& y);
   // Prediction `lead` seconds after the latest sample, from the posterior.
@@ -91,6 +94,7 @@ class KinematicFilter {
 
  private:
   int Index(int axis, int derivative) const { return axis * order_ + derivative; }
+  void PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t, KVector* x, KMatrix* P) const;
 
   int order_;
   KinematicNoise noise_;

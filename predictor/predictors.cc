@@ -192,21 +192,21 @@ class Bank : public TranslationPredictor {
       // The newest posterior at least L old.
       const Snapshot* s = nullptr;
       for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
-        if (it->filter.time() <= t - L) {
+        if (it->t <= t - L) {
           s = &*it;
           break;
         }
       }
       if (s) {
-        const Innovation in = s->filter.Innovate(t, y);
+        const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
         m.score = config_.bank_forgetting * m.score + in.log_likelihood;
         if (static_cast<int>(i) == winner_) winner_nis = in.nis;
         scored = true;
       }
       m.filter.Update(t, y);
-      m.history.push_back({m.filter});
+      m.history.push_back({m.filter.time(), m.filter.state(), m.filter.covariance()});
       // Keep what the next samples may need: everything newer than t - L, and one older.
-      while (m.history.size() > 2 && m.history[1].filter.time() <= t - L) m.history.pop_front();
+      while (m.history.size() > 2 && m.history[1].t <= t - L) m.history.pop_front();
     }
     if (!scored) return;
     ++scored_;
@@ -250,8 +250,10 @@ class Bank : public TranslationPredictor {
   }
 
  private:
-  struct Snapshot {
-    KinematicFilter filter;
+  struct Snapshot {  // a member's posterior
+    double t;
+    KVector x;
+    KMatrix P;
   };
   struct Member {
     KinematicFilter filter;

@@ -138,7 +138,9 @@ TEST(SensorPredictor, BadInputIsCountedAndNeverMakesANaN) {
       const Prediction pr = p.Predict(lead);
       EXPECT_TRUE(pr.position.allFinite() && pr.velocity.allFinite() && pr.position_covariance.allFinite()) << ModelName(m);
       // Restarted at the new place (moving at 1 m/s since).
-      if (lead < 0.1) EXPECT_LT((pr.position - Eigen::Vector3d(5.02, 0, 1)).norm(), 0.1) << ModelName(m);
+      if (lead < 0.1) {
+        EXPECT_LT((pr.position - Eigen::Vector3d(5.02, 0, 1)).norm(), 0.1) << ModelName(m);
+      }
     }
   }
 }
