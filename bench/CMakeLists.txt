@@ -9,3 +9,7 @@ if(benchmark_FOUND)
   target_compile_options(predictor_bench PRIVATE ${DSIM_WARNINGS})
   target_link_libraries(predictor_bench PRIVATE dsim::predictor benchmark::benchmark)
 endif()
+
+add_executable(pose_latency pose_latency.cc)
+target_compile_options(pose_latency PRIVATE ${DSIM_WARNINGS})
+target_link_libraries(pose_latency PRIVATE dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)

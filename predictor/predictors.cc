@@ -218,10 +218,13 @@ class Bank : public TranslationPredictor {
       if (alarms) alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code, winner_nis, L});
       winner_ = best;
     }
-    const bool outlier = winner_nis > config_.bank_outlier_nis;
-    if (outlier && !outlier_ && alarms)
-      alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, L});
-    outlier_ = outlier;
+    // One alarm per excursion: raised above bank_outlier_nis, re-armed below bank_rearm_nis.
+    if (!outlier_ && winner_nis > config_.bank_outlier_nis) {
+      if (alarms) alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, L});
+      outlier_ = true;
+    } else if (outlier_ && winner_nis < config_.bank_rearm_nis) {
+      outlier_ = false;
+    }
   }
   bool ready() const override { return members_[0].filter.initialized(); }
   Prediction Predict(double lead) const override {

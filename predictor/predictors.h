@@ -59,7 +59,8 @@ struct PredictorConfig {
   double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation scores (3.28)
   double bank_forgetting = 0.97;             // per sample: score = f * score + log-likelihood
   double bank_switch_margin = 2.0;          // nats a challenger must lead by to take over
-  double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %
+  double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %: an innovation outlier
+  double bank_rearm_nis = 2.37;             // chi-square 3 dof, 50 %: the next outlier may alarm again
   bool bank_mix = true;                     // mix members by weight (else the winner's alone)
 };
 

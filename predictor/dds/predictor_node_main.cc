@@ -5,18 +5,18 @@
 // Bad samples from the network are dropped, counted and logged once per kind.
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <mutex>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <PredictedPosePubSubTypes.h>
 #include <PredictionEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 #include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -32,9 +32,72 @@ namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop = true; }
 
+// The per-sample work, run in Fast DDS's receive thread as each sample arrives (no hand-off
+// to another thread: the latency of a prediction is what matters here).
+class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  Pipeline(uint32_t sensor_id, std::vector<double> leads, dsim::predictor::SensorPredictor* predictor)
+      : sensor_id_(sensor_id), leads_(std::move(leads)), predictor_(*predictor) {}
+  eprosima::fastdds::dds::DataWriter* pose_w = nullptr;
+  eprosima::fastdds::dds::DataWriter* event_w = nullptr;
+  std::map<std::string, int64_t> rejected;
+  int64_t poses = 0, events = 0, samples = 0;
+
+  void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    namespace pr = dsim::predictor;
+    dsim::SensorSample s;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || s.sensor_id() != sensor_id_) continue;
+      ++samples;
+      const std::string why = dsim::dds::ValidateSensorSample(s);
+      if (!why.empty()) {
+        Reject(why);
+        continue;
+      }
+      const Eigen::Vector3d pos(s.position()[0], s.position()[1], s.position()[2]);
+      const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2], s.orientation()[3]);
+      alarms_.clear();
+      const pr::InputStats before = predictor_.stats();
+      if (!predictor_.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &alarms_)) {
+        Reject(predictor_.stats().non_increasing > before.non_increasing ? "time not after the previous sample" : "non-finite");
+        continue;
+      }
+      // The poses first: an alarm is about them, and a consumer needs them soonest.
+      if (predictor_.ready()) {
+        for (double lead : leads_) {
+          const pr::Prediction pred = predictor_.Predict(lead);
+          const Eigen::Quaterniond qp = predictor_.PredictOrientation(lead);
+          dsim::PredictedPose out = dsim::dds::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
+                                                               predictor_.has_orientation() ? &qp : nullptr);
+          pose_w->write(&out);
+          ++poses;
+        }
+      }
+      for (const pr::Alarm& a : alarms_) {
+        dsim::PredictionEvent e = dsim::dds::ToPredictionEvent(sensor_id_, ++event_id_, a);
+        event_w->write(&e);
+        ++events;
+      }
+    }
+  }
+
+ private:
+  void Reject(const std::string& why) {
+    if (rejected[why]++ == 0) spdlog::warn("predictor_node {}: dropped a sample: {} (counted from now on)", sensor_id_, why);
+  }
+
+  uint32_t sensor_id_;
+  std::vector<double> leads_;
+  dsim::predictor::SensorPredictor& predictor_;
+  std::vector<dsim::predictor::Alarm> alarms_;
+  uint64_t event_id_ = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("predictor_node"));
   CLI::App app{"predictor_node: Kalman-filtered poses of a tracked sensor, predicted a lead time ahead"};
   uint32_t sensor_id = 0;
   std::vector<double> leads = {1.0 / 30, 1.0 / 15};
@@ -74,63 +137,22 @@ int main(int argc, char** argv) {
     pr::SensorPredictor predictor(model, config);
     predictor.max_gap_s = max_gap;
 
-    dsim::dds::DataAvailable wake;  // outlives the participant whose reader calls it
-    dsim::dds::Participant p(dds_flags.domain, "predictor_node." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(dds_flags.qos),
-                             nullptr, dds_flags.discovery());
-    auto* reader = p.CreateReader(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream, &wake);
-    auto* pose_w = p.CreateWriter(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"), dsim::dds::qos::kSensorStream);
-    auto* event_w = p.CreateWriter(p.GetTopic<dsim::PredictionEventPubSubType>("PredictionEvent"), dsim::dds::qos::kEventLog);
-    spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", sensor_id, pr::ModelName(model),
-                 config.noise.source, leads.size(), dds_flags.domain);
-
-    std::map<std::string, int64_t> rejected;
-    int64_t poses = 0, events = 0, samples = 0;
-    uint64_t event_id = 0;
-    std::vector<pr::Alarm> alarms;
-    dsim::SensorSample s;
-    eprosima::fastdds::dds::SampleInfo info;
-    auto reject = [&](const std::string& why) {
-      if (rejected[why]++ == 0) spdlog::warn("predictor_node {}: dropped a sample: {} (counted from now on)", sensor_id, why);
-    };
-    while (!g_stop) {
-      wake.Wait(0.1);
-      while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-        if (!info.valid_data || s.sensor_id() != sensor_id) continue;
-        ++samples;
-        const std::string why = dsim::dds::ValidateSensorSample(s);
-        if (!why.empty()) {
-          reject(why);
-          continue;
-        }
-        const Eigen::Vector3d pos(s.position()[0], s.position()[1], s.position()[2]);
-        const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2], s.orientation()[3]);
-        alarms.clear();
-        const pr::InputStats before = predictor.stats();
-        if (!predictor.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &alarms)) {
-          reject(predictor.stats().non_increasing > before.non_increasing ? "time not after the previous sample" : "non-finite");
-          continue;
-        }
-        for (const pr::Alarm& a : alarms) {
-          dsim::PredictionEvent e = dsim::dds::ToPredictionEvent(sensor_id, ++event_id, a);
-          event_w->write(&e);
-          ++events;
-        }
-        if (!predictor.ready()) continue;
-        for (double lead : leads) {
-          const pr::Prediction pred = predictor.Predict(lead);
-          const Eigen::Quaterniond qp = predictor.PredictOrientation(lead);
-          dsim::PredictedPose out = dsim::dds::ToPredictedPose(sensor_id, lead, s.t_ns(), s.sample_number(), pred,
-                                                               predictor.has_orientation() ? &qp : nullptr);
-          pose_w->write(&out);
-          ++poses;
-        }
-      }
-    }
+    Pipeline pipeline(sensor_id, leads, &predictor);  // outlives the participant whose reader calls it
+    {
+      dsim::dds::Participant p(dds_flags.domain, "predictor_node." + std::to_string(sensor_id),
+                               dsim::dds::ResolveQosFile(dds_flags.qos), nullptr, dds_flags.discovery());
+      pipeline.pose_w = p.CreateWriter(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"), dsim::dds::qos::kSensorStream);
+      pipeline.event_w = p.CreateWriter(p.GetTopic<dsim::PredictionEventPubSubType>("PredictionEvent"), dsim::dds::qos::kEventLog);
+      p.CreateReader(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream, &pipeline);
+      spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", sensor_id, pr::ModelName(model),
+                   config.noise.source, leads.size(), dds_flags.domain);
+      while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }  // the participant, and with it the receive thread, is gone before the counts are read
     const pr::InputStats& st = predictor.stats();
-    nlohmann::json j = {{"sensor_id", sensor_id}, {"model", pr::ModelName(model)}, {"samples", samples},
+    nlohmann::json j = {{"sensor_id", sensor_id}, {"model", pr::ModelName(model)}, {"samples", pipeline.samples},
                         {"accepted", st.accepted}, {"gaps", st.gaps}, {"jumps", st.jumps},
-                        {"bad_quaternion", st.bad_quaternion}, {"rejected", rejected}, {"poses_published", poses},
-                        {"events_published", events}};
+                        {"bad_quaternion", st.bad_quaternion}, {"rejected", pipeline.rejected},
+                        {"poses_published", pipeline.poses}, {"events_published", pipeline.events}};
     spdlog::info("predictor_node {}: stopped: {}", sensor_id, dsim::DumpJsonLine(j));
     if (!stats_file.empty()) {
       std::ofstream out(stats_file);

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 #include <SensorSamplePubSubTypes.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "predictor/dds/predictor_wire.h"
@@ -26,6 +27,7 @@ extern "C" void OnSignal(int) { g_stop = true; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("sensor_source"));
   CLI::App app{"sensor_source: plays a tracker trace or a synthetic motion onto SensorSample"};
   uint32_t sensor_id = 0;
   std::string trace_file, synthetic;

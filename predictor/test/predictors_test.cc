@@ -109,6 +109,36 @@ TEST(MultipleModel, PicksTheModelThatFitsAndRaisesASwitchWhenItChanges) {
   EXPECT_TRUE(switched_to(kCodeBankConstantAcceleration, 4.0, 4.3));
 }
 
+// A sensor that moves 2 cm at once (and stays): the lead-delayed innovations are off while
+// predictions from before the move, and then from the filters' transient after it, come due
+// (about two leads); the alarms fall in that window, a few per move, and none while still.
+TEST(MultipleModel, OutlierAlarmsComeOnlyAroundAMoveAndDoNotChatter) {
+  PredictorConfig c;
+  SensorPredictor p(Model::kMultipleModel, c);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> noise(0, 3e-4);
+  std::vector<Alarm> alarms;
+  int near_first = 0, near_second = 0, elsewhere = 0;
+  const double window = 2 * c.bank_detection_lead + 0.05;
+  for (int k = 0; k < 3 * 120; ++k) {
+    const double t = k / 120.0;
+    const double x = (t >= 1.0 ? 0.02 : 0.0) + (t >= 2.0 ? 0.02 : 0.0);
+    alarms.clear();
+    ASSERT_TRUE(p.Add(t, Eigen::Vector3d(x + noise(rng), noise(rng), 1.0 + noise(rng)), nullptr, &alarms));
+    for (const Alarm& a : alarms) {
+      if (a.kind != Alarm::kInnovationOutlier) continue;
+      if (t >= 1.0 && t < 1.0 + window) ++near_first;
+      else if (t >= 2.0 && t < 2.0 + window) ++near_second;
+      else ++elsewhere;
+    }
+  }
+  EXPECT_GE(near_first, 1);
+  EXPECT_LE(near_first, 2);
+  EXPECT_GE(near_second, 1);
+  EXPECT_LE(near_second, 2);
+  EXPECT_EQ(elsewhere, 0);
+}
+
 TEST(SensorPredictor, BadInputIsCountedAndNeverMakesANaN) {
   PredictorConfig c;
   for (Model m : AllModels()) {
