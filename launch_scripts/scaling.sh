@@ -4,11 +4,14 @@
 # Each node is pinned to a core (taskset, node k on core (k-1) mod nproc) so that the figures
 # say what the cores did; more nodes than cores oversubscribe them.
 # Usage: launch_scripts/scaling.sh [--steps N] [--max-nodes M] [--scenes "a.yaml b.yaml"] [--domain D]
+#                                  [--delay MEAN_MS,JITTER_MS]
+# --delay: every node's messages leave MEAN +- JITTER ms late (DSIM_INJECT_DELAY: a delaying
+# UDP transport; shared memory, data sharing and intra-process delivery off).
 # Prints one JSON object per run on stdout ({"scene","mode","nodes","elapsed_s","steps_per_s",
 # "wait_fraction":[per node],"bytes_per_object_update"}) and a summary line with the speedups.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-steps=500 max_nodes=4 domain=${DSIM_DOMAIN:-61}
+steps=500 max_nodes=4 domain=${DSIM_DOMAIN:-61} delay=""
 scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -16,7 +19,8 @@ while [ $# -gt 0 ]; do
     --max-nodes) max_nodes=$2; shift 2 ;;
     --scenes) scenes=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    --delay) delay=$2; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "scaling.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -31,20 +35,21 @@ for scene in $scenes; do
     for n in $(seq 1 "$max_nodes"); do
       pids=()
       for k in $(seq 1 "$n"); do
-        taskset -c $(( (k - 1) % cores )) "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
+        DSIM_INJECT_DELAY="$delay" taskset -c $(( (k - 1) % cores )) "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
           --mode "$mode" --steps "$steps" --domain "$domain" --metrics "$work/m$k.jsonl" 2> "$work/e$k.log" &
         pids+=($!)
       done
       for p in "${pids[@]}"; do wait "$p" || { echo "scaling.sh: a node failed:" >&2; cat "$work"/e*.log >&2; exit 1; }; done
       # Elapsed: from the first step record of any node to the last one of any node.
-      line=$(cat "$work"/m*.jsonl | jq -s -c --arg scene "$(basename "$scene" .yaml)" --arg mode "$mode" --argjson n "$n" --argjson steps "$steps" '
+      line=$(cat "$work"/m*.jsonl | jq -s -c --arg scene "$(basename "$scene" .yaml)" --arg mode "$mode" --arg delay "$delay" --argjson n "$n" --argjson steps "$steps" '
         (map(select(.summary != true))) as $r | (map(select(.summary == true))) as $s |
         ($r | map(.time_unix_s) | min) as $t0 | ($r | map(.time_unix_s) | max) as $t1 |
-        {scene: $scene, mode: $mode, nodes: $n, steps: $steps, elapsed_s: ($t1 - $t0),
+        {scene: $scene, mode: $mode, nodes: $n, delay_ms: $delay, steps: $steps, elapsed_s: ($t1 - $t0),
          steps_per_s: ($steps / ($t1 - $t0)),
          wait_fraction: ($s | sort_by(.node) | map(.wait_fraction)),
          mean_iter_ms: ($s | sort_by(.node) | map(.mean_iter_s * 1000)),
          sync_timeouts: ($s | map(.sync_timeouts) | add),
+         delayed_messages: ($s | map(.delayed_messages) | add),
          bytes_per_object_update: (($s | map(.bytes_sent) | add) / ($steps * ($r | map(.objects) | add) / $steps))}')
       echo "$line"
       results+=("$line")
@@ -56,4 +61,7 @@ done
 printf '%s\n' "${results[@]}" | jq -s -c '
   group_by(.scene) | map({scene: .[0].scene,
     speedup: (. as $g | ($g | map(select(.nodes == 1 and .mode == "async")) | .[0].elapsed_s) as $base |
-      $g | map({mode, nodes, speedup: ($base / .elapsed_s)}))}) | {summary: .}'
+      $g | map({mode, nodes, speedup: ($base / .elapsed_s)})),
+    async_over_sync: (. as $g | $g | map(select(.mode == "async")) | map(. as $a |
+      {nodes: $a.nodes, ratio: (($g | map(select(.mode == "sync" and .nodes == $a.nodes)) | .[0].elapsed_s) / $a.elapsed_s)}))})
+  | {summary: ., delay_ms: "'"$delay"'"}'

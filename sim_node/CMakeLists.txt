@@ -19,8 +19,8 @@ dsim_add_test(NAME physics_test
 
 # DDS glue of the physics: wire conversions, the participant seam and the node.
 dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
-  SOURCES dds/participant.cc dds/wire.cc dds/wire_json.cc dds/sim_node.cc
-  HEADERS dds/participant.h dds/wire.h dds/wire_json.h dds/sim_node.h
+  SOURCES dds/participant.cc dds/fault_injection.cc dds/wire.cc dds/wire_json.cc dds/sim_node.cc
+  HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
   PUBLIC_LIBS dsim::physics dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS spdlog::spdlog)
 target_compile_definitions(dsim_sim_dds PRIVATE

@@ -281,5 +281,38 @@ TEST(Distributed, SimNodeRejectsBadOptionsWithOneLine) {
   }
 }
 
+// DSIM_INJECT_DELAY delays every message in the transport: in lock-step, step s+1 waits for
+// every peer's step s, which comes at least the delay after it was sent, so N steps take at
+// least N delays; the nodes count the messages they delayed and still finish together.
+TEST(Distributed, InjectedDelaySlowsLockStepByAtLeastTheDelayPerStep) {
+  const std::string dir = TempDir("delay");
+  const int steps = 60;
+  const double delay_s = 0.005;
+  ::setenv("DSIM_INJECT_DELAY", "5,0", 1);
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), steps, {"--mode", "sync"})));
+  }
+  ::unsetenv("DSIM_INJECT_DELAY");
+  WaitAll(nodes, 120);
+  for (int k = 1; k <= 2; ++k) {
+    const Metrics m = ReadMetrics(dir + "/m" + std::to_string(k));
+    ASSERT_EQ(m.records.size(), static_cast<size_t>(steps));
+    EXPECT_GT(m.summary["delayed_messages"].get<int64_t>(), steps) << m.summary.dump();
+    EXPECT_EQ(m.summary["sync_timeouts"], 0);
+    const double elapsed = m.records.back()["wall_s"].get<double>() - m.records.front()["wall_s"].get<double>();
+    EXPECT_GE(elapsed, (steps - 1) * delay_s) << "node " << k;
+  }
+}
+
+TEST(Distributed, WithoutInjectionNothingIsDelayed) {
+  const std::string dir = TempDir("nodelay");
+  std::vector<std::unique_ptr<Child>> nodes;
+  nodes.push_back(std::make_unique<Child>(NodeArgs(1, 1, dir + "/m1", 20)));
+  WaitAll(nodes, 60);
+  EXPECT_EQ(ReadMetrics(dir + "/m1").summary["delayed_messages"], 0);
+}
+
 }  // namespace
 }  // namespace dsim::test

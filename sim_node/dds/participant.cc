@@ -11,6 +11,9 @@
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
+
+#include "sim_node/dds/fault_injection.h"
 
 namespace dsim::dds {
 
@@ -117,6 +120,20 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     }
     ::setenv("ROS_DISCOVERY_SERVER", discovery.discovery_server.c_str(), 1);
   }
+  const FaultInjection injection = FaultInjectionFromEnvironment();
+  if (injection.active()) {
+    // Every sample through the delaying UDP transport: no shared memory, no data sharing
+    // (CreateWriter / CreateReader), no intra-process shortcut.
+    static std::once_flag intraprocess_off;
+    std::call_once(intraprocess_off, [] {
+      eprosima::fastrtps::LibrarySettingsAttributes settings;
+      settings.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+      eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
+    });
+    pqos.transport().use_builtin_transports = false;
+    pqos.transport().user_transports = {MakeDelayTransport(injection)};
+    injected_ = true;
+  }
   participant_ = factory->create_participant(domain, pqos, listener,
                                              eprosima::fastdds::dds::StatusMask::none());
   if (!participant_) throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");
@@ -144,7 +161,9 @@ eprosima::fastdds::dds::Topic* Participant::CreateTopic(const std::string& name,
 eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
                                                               const std::string& profile,
                                                               eprosima::fastdds::dds::DataWriterListener* l) {
-  auto* w = publisher_->create_datawriter_with_profile(topic, profile, l);
+  eprosima::fastdds::dds::DataWriterQos qos = WriterQos(profile);
+  if (injected_) qos.data_sharing().off();
+  auto* w = publisher_->create_datawriter(topic, qos, l);
   if (!w) throw DdsError("creating a writer on " + topic->get_name() + " with QoS profile " + profile + " failed");
   return w;
 }
@@ -157,7 +176,9 @@ eprosima::fastdds::dds::DataWriterQos Participant::WriterQos(const std::string& 
 
 eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
                                                               const eprosima::fastdds::dds::DataWriterQos& qos) {
-  auto* w = publisher_->create_datawriter(topic, qos);
+  eprosima::fastdds::dds::DataWriterQos q = qos;
+  if (injected_) q.data_sharing().off();
+  auto* w = publisher_->create_datawriter(topic, q);
   if (!w) throw DdsError("creating a writer on " + topic->get_name() + " failed (QoS rejected)");
   return w;
 }
@@ -165,7 +186,10 @@ eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds:
 eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
                                                               const std::string& profile,
                                                               eprosima::fastdds::dds::DataReaderListener* l) {
-  auto* r = subscriber_->create_datareader_with_profile(topic, profile, l);
+  eprosima::fastdds::dds::DataReaderQos qos;
+  Check(subscriber_->get_datareader_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  if (injected_) qos.data_sharing().off();
+  auto* r = subscriber_->create_datareader(topic, qos, l);
   if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
   return r;
 }

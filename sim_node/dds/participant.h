@@ -119,6 +119,7 @@ class Participant {
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  bool injected_ = false;  // fault injection (DSIM_INJECT_DELAY) is on: no data sharing
 };
 
 }  // namespace dsim::dds

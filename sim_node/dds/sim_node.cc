@@ -23,6 +23,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
+#include "sim_node/dds/fault_injection.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/wire.h"
 #include "sim_node/scene.h"
@@ -932,6 +933,7 @@ struct SimNode::Impl {
     j["states_received"] = states_received;
     j["stale_dropped"] = stale_dropped;
     j["sync_timeouts"] = sync_timeouts;
+    j["delayed_messages"] = dds::DelayedMessages();  // by DSIM_INJECT_DELAY, counted where delayed
     j["final_states"] = final_states;
     metrics << DumpJsonLine(j) << "\n";
     metrics.flush();

@@ -1,0 +1,201 @@
+#include "sim_node/dds/fault_injection.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/common/LocatorList.hpp>
+#include <fastdds/rtps/network/SenderResource.h>
+
+#include "sim_node/dds/participant.h"
+
+namespace dsim::dds {
+namespace {
+
+namespace rtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::rtps::Locator_t;
+using eprosima::fastrtps::rtps::LocatorList_t;
+using eprosima::fastrtps::rtps::Locators;
+using eprosima::fastrtps::rtps::LocatorsIterator;
+using eprosima::fastrtps::rtps::octet;
+using eprosima::fastrtps::rtps::SenderResource;
+using Clock = std::chrono::steady_clock;
+
+std::atomic<uint64_t> g_delayed{0};
+
+class DelayTransport;
+
+// Wraps a low-level sender resource: a send queues the message on the transport; the
+// transport's thread sends it through the low-level resource when it is due. A resource that
+// goes away first takes its queued messages with it.
+class DelaySender : public SenderResource {
+ public:
+  DelaySender(DelayTransport* transport, std::unique_ptr<SenderResource> low);
+  ~DelaySender() override;
+  bool SendNow(const std::vector<octet>& data, const LocatorList_t& to);
+  void add_locators_to_list(LocatorList_t& locators) const override { low_->add_locators_to_list(locators); }
+
+ private:
+  DelayTransport* transport_;
+  std::unique_ptr<SenderResource> low_;
+};
+
+struct DelayDescriptor : public rtps::ChainingTransportDescriptor {
+  DelayDescriptor(std::shared_ptr<rtps::TransportDescriptorInterface> low, const FaultInjection& f)
+      : rtps::ChainingTransportDescriptor(std::move(low)), injection(f) {}
+  rtps::TransportInterface* create_transport() const override;
+  FaultInjection injection;
+};
+
+class DelayTransport : public rtps::ChainingTransport {
+ public:
+  explicit DelayTransport(const DelayDescriptor& d)
+      : rtps::ChainingTransport(d), descriptor_(d), rng_(std::random_device{}()), thread_([this] { Run(); }) {}
+  ~DelayTransport() override {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+  rtps::TransportDescriptorInterface* get_configuration() override { return &descriptor_; }
+
+  bool OpenOutputChannel(rtps::SendResourceList& list, const Locator_t& locator) override {
+    const size_t first = list.size();
+    if (!low_level_transport_->OpenOutputChannel(list, locator)) return false;
+    for (size_t i = first; i < list.size(); ++i) list[i].reset(new DelaySender(this, std::move(list[i])));
+    return true;
+  }
+
+  // Not used: every sender resource of this transport is a DelaySender.
+  bool send(SenderResource* low, const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end,
+            const Clock::time_point& timeout) override {
+    return low->send(data, size, begin, end, timeout);
+  }
+
+  void receive(rtps::TransportReceiverInterface* next, const octet* data, uint32_t size, const Locator_t& local,
+               const Locator_t& remote) override {
+    next->OnDataReceived(data, size, local, remote);
+  }
+
+  bool Enqueue(DelaySender* sender, const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end) {
+    Packet p;
+    p.sender = sender;
+    p.data.assign(data, data + size);
+    for (; *begin != *end; ++(*begin)) p.to.push_back(**begin);
+    {
+      std::lock_guard<std::mutex> l(m_);
+      const FaultInjection& f = descriptor_.injection;
+      std::uniform_real_distribution<double> u(f.delay_mean_s - f.delay_jitter_s, f.delay_mean_s + f.delay_jitter_s);
+      const double delay = std::max(0.0, u(rng_));
+      queue_.emplace(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay)),
+                     std::move(p));
+    }
+    ++g_delayed;
+    cv_.notify_one();
+    return true;
+  }
+
+  void Forget(DelaySender* sender) {
+    std::lock_guard<std::mutex> l(m_);
+    for (auto it = queue_.begin(); it != queue_.end();) it = it->second.sender == sender ? queue_.erase(it) : std::next(it);
+  }
+
+ private:
+  struct Packet {
+    DelaySender* sender = nullptr;
+    std::vector<octet> data;
+    LocatorList_t to;
+  };
+
+  void Run() {
+    std::unique_lock<std::mutex> l(m_);
+    while (!stop_) {
+      if (queue_.empty()) {
+        cv_.wait(l);
+        continue;
+      }
+      const auto due = queue_.begin()->first;
+      if (Clock::now() < due) {
+        cv_.wait_until(l, due);
+        continue;
+      }
+      // Sent under the lock, so that a sender resource cannot go away meanwhile (Forget).
+      Packet p = std::move(queue_.begin()->second);
+      queue_.erase(queue_.begin());
+      p.sender->SendNow(p.data, p.to);
+    }
+  }
+
+  DelayDescriptor descriptor_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::multimap<Clock::time_point, Packet> queue_;
+  std::mt19937_64 rng_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
+DelaySender::DelaySender(DelayTransport* transport, std::unique_ptr<SenderResource> low)
+    : SenderResource(low->kind()), transport_(transport), low_(std::move(low)) {
+  send_lambda_ = [this](const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end,
+                        const Clock::time_point&) { return transport_->Enqueue(this, data, size, begin, end); };
+}
+
+DelaySender::~DelaySender() { transport_->Forget(this); }
+
+bool DelaySender::SendNow(const std::vector<octet>& data, const LocatorList_t& to) {
+  Locators begin(to.begin()), end(to.end());
+  return low_->send(data.data(), static_cast<uint32_t>(data.size()), &begin, &end,
+                    Clock::now() + std::chrono::milliseconds(100));
+}
+
+rtps::TransportInterface* DelayDescriptor::create_transport() const { return new DelayTransport(*this); }
+
+}  // namespace
+
+FaultInjection ParseFaultInjection(const std::string& delay) {
+  FaultInjection f;
+  if (delay.empty()) return f;
+  const auto comma = delay.find(',');
+  try {
+    size_t used = 0;
+    const std::string mean = delay.substr(0, comma);
+    f.delay_mean_s = 1e-3 * std::stod(mean, &used);
+    if (used != mean.size()) throw std::invalid_argument(mean);
+    if (comma != std::string::npos) {
+      const std::string jitter = delay.substr(comma + 1);
+      f.delay_jitter_s = 1e-3 * std::stod(jitter, &used);
+      if (used != jitter.size()) throw std::invalid_argument(jitter);
+    }
+  } catch (const std::exception&) {
+    throw DdsError("DSIM_INJECT_DELAY must be MEAN_MS[,JITTER_MS], got '" + delay + "'");
+  }
+  if (!(f.delay_mean_s >= 0 && f.delay_jitter_s >= 0 && f.delay_jitter_s <= f.delay_mean_s && f.delay_mean_s <= 10.0))
+    throw DdsError("DSIM_INJECT_DELAY: need 0 <= JITTER <= MEAN <= 10000 ms, got '" + delay + "'");
+  return f;
+}
+
+FaultInjection FaultInjectionFromEnvironment() {
+  const char* delay = std::getenv("DSIM_INJECT_DELAY");
+  return ParseFaultInjection(delay ? delay : "");
+}
+
+std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f) {
+  return std::make_shared<DelayDescriptor>(std::make_shared<rtps::UDPv4TransportDescriptor>(), f);
+}
+
+uint64_t DelayedMessages() { return g_delayed.load(); }
+
+}  // namespace dsim::dds

@@ -1,0 +1,34 @@
+#pragma once
+// Fault injection in the transport (the kernel's netem is not available): a per-message
+// delivery delay with jitter on every UDP message a participant sends, switched on per process
+// by the environment, for benchmarks and fault tests:
+//   DSIM_INJECT_DELAY="MEAN_MS,JITTER_MS"   each message leaves MEAN +- JITTER ms (uniform) late
+// A participant created with injection on uses UDPv4 only, with intra-process delivery and
+// data sharing off, so that every sample crosses the transport being tested.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace eprosima::fastdds::rtps {
+struct TransportDescriptorInterface;
+}
+
+namespace dsim::dds {
+
+struct FaultInjection {
+  double delay_mean_s = 0;
+  double delay_jitter_s = 0;
+  bool active() const { return delay_mean_s > 0 || delay_jitter_s > 0; }
+};
+
+// From DSIM_INJECT_DELAY; throws DdsError naming the variable if it is malformed.
+FaultInjection FaultInjectionFromEnvironment();
+FaultInjection ParseFaultInjection(const std::string& delay);
+
+// A UDPv4 transport whose sends go through a delay queue (its own thread).
+std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f);
+
+// Messages delayed so far in this process, counted where they are delayed.
+uint64_t DelayedMessages();
+
+}  // namespace dsim::dds
