@@ -8,11 +8,14 @@
 #include <CommandPubSubTypes.h>
 
 #include "sim_node/dds/participant.h"
+#include "sim_node/dds/wire.h"
+#include "sim_node/scene.h"
 
 namespace dsim {
 
 const std::vector<std::string>& CommandKinds() {
-  static const std::vector<std::string> kinds = {"apply-force", "delete-constraint", "pause", "resume", "remove-object"};
+  static const std::vector<std::string> kinds = {"apply-force", "delete-constraint", "pause", "resume", "remove-object",
+                                                 "add-object"};
   return kinds;
 }
 
@@ -28,10 +31,12 @@ int RunCommand(const CommandOptions& o) {
     c.kind(COMMAND_PAUSE);
   } else if (o.kind == "resume") {
     c.kind(COMMAND_RESUME);
+  } else if (o.kind == "add-object") {
+    c.kind(COMMAND_ADD_OBJECT);
   } else {
     c.kind(COMMAND_REMOVE_OBJECT);
   }
-  if ((o.kind == "apply-force" || o.kind == "remove-object") && o.object < 1) {
+  if ((o.kind == "apply-force" || o.kind == "remove-object" || o.kind == "add-object") && o.object < 1) {
     throw std::invalid_argument(o.kind + " needs --object ID");
   }
   if (o.kind == "delete-constraint" && o.constraint < 0) throw std::invalid_argument("delete-constraint needs --constraint I");
@@ -42,6 +47,22 @@ int RunCommand(const CommandOptions& o) {
   c.point({o.point[0], o.point[1], o.point[2]});
   c.duration_s(o.duration_s);
   c.step(static_cast<uint64_t>(o.step));
+  c.orientation({1.0, 0.0, 0.0, 0.0});
+  if (o.kind == "add-object") {
+    // The new object as a scene file describes it (model and initial state), validated there.
+    if (o.scene.empty()) throw std::invalid_argument("add-object needs --scene FILE with the object");
+    const SceneConfig scene = LoadSceneFile(o.scene);
+    const int i = scene.IndexOf(o.object);
+    if (i < 0) throw std::invalid_argument(o.scene + " has no object " + std::to_string(o.object));
+    const ObjectConfig& obj = scene.objects[static_cast<size_t>(i)];
+    ObjectSpec spec = dds::ToObjectSpec(obj.description);
+    spec.object_id(static_cast<uint32_t>(o.object));
+    c.spec(spec);
+    c.position({obj.position.x(), obj.position.y(), obj.position.z()});
+    c.orientation({obj.orientation.w(), obj.orientation.x(), obj.orientation.y(), obj.orientation.z()});
+    c.velocity({obj.velocity.x(), obj.velocity.y(), obj.velocity.z()});
+    c.owner_node(static_cast<uint32_t>(o.owner));
+  }
   dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
   // Wait for the nodes' readers (discovery), then publish and wait for acknowledgement.

@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
 
   dsim::CommandOptions command;
   CLI::App* command_cmd = app.add_subcommand("command", "steer a running world: publish one Command");
-  command_cmd->add_option("kind", command.kind, "apply-force, delete-constraint, pause, resume, remove-object")
+  command_cmd->add_option("kind", command.kind, "apply-force, delete-constraint, pause, resume, remove-object, add-object")
       ->required()
       ->check(CLI::IsMember(dsim::CommandKinds()));
   command_cmd->add_option("--object", command.object, "object id");
@@ -225,6 +225,9 @@ int main(int argc, char** argv) {
   command_cmd->add_option("--point", command.point, "point of application, body frame (m): x,y,z")->delimiter(',')->expected(3);
   command_cmd->add_option("--duration", command.duration_s, "seconds of sim time the force acts")->check(CLI::Range(0.0, 3600.0));
   command_cmd->add_option("--step", command.step, "apply at this step (default: on receipt)")->check(CLI::NonNegativeNumber);
+  command_cmd->add_option("--scene", command.scene, "add-object: scene file describing the object")->check(CLI::ExistingFile);
+  command_cmd->add_option("--owner", command.owner, "add-object: node id that simulates it (default: the lowest live one)")
+      ->check(CLI::NonNegativeNumber);
   command_cmd->add_option("--timeout", command.timeout_s, "seconds to wait for the nodes")->check(CLI::PositiveNumber);
 
   dsim::PredictEvalOptions eval;

@@ -10,8 +10,8 @@ foreach(type ${DSIM_IDL_TYPES})
   set(outs ${gen_dir}/${type}.cxx ${gen_dir}/${type}.h
            ${gen_dir}/${type}PubSubTypes.cxx ${gen_dir}/${type}PubSubTypes.h)
   add_custom_command(OUTPUT ${outs}
-    COMMAND ${FASTDDSGEN} -replace -d ${gen_dir} ${idl}
-    DEPENDS ${idl}
+    COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
+    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/ObjectSpec.idl
     COMMENT "fastddsgen ${type}.idl"
     VERBATIM)
   list(APPEND gen_sources ${gen_dir}/${type}.cxx ${gen_dir}/${type}PubSubTypes.cxx)

@@ -51,6 +51,12 @@ Broadphase::Broadphase(int n) : impl_(std::make_unique<Impl>()) {
 
 Broadphase::~Broadphase() = default;
 
+void Broadphase::Add() {
+  impl_->objects.push_back(std::make_unique<BoxObject>(impl_->geometry, static_cast<int>(impl_->objects.size())));
+  impl_->objects.back()->SetBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  if (impl_->registered) impl_->manager.registerObject(impl_->objects.back().get());
+}
+
 void Broadphase::SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
   impl_->objects[i]->SetBox(min, max);
 }

@@ -17,6 +17,9 @@ class Broadphase {
   Broadphase(const Broadphase&) = delete;
   Broadphase& operator=(const Broadphase&) = delete;
 
+  // Adds an object (index = the previous count); its box must be set before the next Pairs().
+  void Add();
+
   // Sets the box of object i (world frame, m). Call for every object, then Pairs().
   void SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 

@@ -66,40 +66,10 @@ const char* ToString(BodyStatus s) {
 
 World::World(const SceneConfig& scene) : scene_(scene) {
   ValidateScene(scene_);
-  std::vector<std::shared_ptr<const ObjectModel>> models;
   bodies_.reserve(scene_.objects.size());
   for (const auto& o : scene_.objects) {
-    std::shared_ptr<const ObjectModel> model;
-    for (const auto& m : models) {
-      if (SameModel(m->description(), o.description)) model = m;
-    }
-    if (!model) {
-      model = std::make_shared<const ObjectModel>(o.description);
-      models.push_back(model);
-    }
-    Body b;
-    b.id = o.description.id;
-    b.model = model;
-    b.state.p_WB = o.position;
-    b.state.q_WB = o.orientation.normalized();
-    b.state.v_WB = o.velocity;
-    b.state.w_WB = o.angular_velocity;
-    const int m = model->mode_count();
-    b.state.modes = Eigen::VectorXd::Zero(m);
-    b.state.mode_rates = Eigen::VectorXd::Zero(m);
-    b.modal_load = Eigen::VectorXd::Zero(m);
-    for (int k = 0; k < m; ++k) {
-      b.mode_steps.emplace_back(model->omega()(k), model->modal_damping()(k), scene_.dt);
-    }
-    if (o.description.fixed) {
-      b.state.v_WB.setZero();
-      b.state.w_WB.setZero();
-    }
-    const Eigen::Vector3d lo = model->rest_vertices().rowwise().minCoeff(), hi = model->rest_vertices().rowwise().maxCoeff();
-    b.rest_center = 0.5 * (lo + hi);
-    b.rest_half = 0.5 * (hi - lo);
-    index_of_[b.id] = static_cast<int>(bodies_.size());
-    bodies_.push_back(std::move(b));
+    index_of_[o.description.id] = static_cast<int>(bodies_.size());
+    bodies_.push_back(MakeBody(o));
   }
   for (const auto& c : scene_.constraints) {
     Constraint k;
@@ -131,6 +101,57 @@ World::World(const SceneConfig& scene) : scene_(scene) {
   broadphase_ = std::make_unique<Broadphase>(body_count());
   for (auto& b : bodies_) UpdateDerived(b);
   ComputeLoads();
+}
+
+// A body at the object's initial state, sharing the model of a body with an equal description.
+Body World::MakeBody(const ObjectConfig& o) {
+  std::shared_ptr<const ObjectModel> model;
+  for (const auto& m : models_) {
+    if (SameModel(m->description(), o.description)) model = m;
+  }
+  if (!model) {
+    model = std::make_shared<const ObjectModel>(o.description);
+    models_.push_back(model);
+  }
+  Body b;
+  b.id = o.description.id;
+  b.model = model;
+  b.state.p_WB = o.position;
+  b.state.q_WB = o.orientation.normalized();
+  b.state.v_WB = o.velocity;
+  b.state.w_WB = o.angular_velocity;
+  const int m = model->mode_count();
+  b.state.modes = Eigen::VectorXd::Zero(m);
+  b.state.mode_rates = Eigen::VectorXd::Zero(m);
+  b.modal_load = Eigen::VectorXd::Zero(m);
+  for (int k = 0; k < m; ++k) {
+    b.mode_steps.emplace_back(model->omega()(k), model->modal_damping()(k), scene_.dt);
+  }
+  if (o.description.fixed) {
+    b.state.v_WB.setZero();
+    b.state.w_WB.setZero();
+  }
+  const Eigen::Vector3d lo = model->rest_vertices().rowwise().minCoeff(), hi = model->rest_vertices().rowwise().maxCoeff();
+  b.rest_center = 0.5 * (lo + hi);
+  b.rest_half = 0.5 * (hi - lo);
+  return b;
+}
+
+int World::AddBody(const ObjectConfig& o) {
+  DSIM_THROW_UNLESS(o.description.id >= 1, "object ids are >= 1, got " + std::to_string(o.description.id));
+  DSIM_THROW_UNLESS(IndexOf(o.description.id) < 0, "object " + std::to_string(o.description.id) + " exists already");
+  SceneConfig one = scene_;
+  one.objects = {o};
+  one.constraints.clear();
+  one.sensors.clear();
+  ValidateScene(one);  // the object's own checks (description, finite state, inside the bounds)
+  const int i = body_count();
+  index_of_[o.description.id] = i;
+  bodies_.push_back(MakeBody(o));
+  scene_.objects.push_back(o);
+  broadphase_->Add();
+  UpdateDerived(bodies_.back());
+  return i;
 }
 
 World::~World() = default;

@@ -120,6 +120,10 @@ class World {
   const Body& body(int index) const { return bodies_[index]; }
   int IndexOf(int object_id) const;  // -1 if unknown
 
+  // Adds an object to the running world (an operator's add-object command); returns its
+  // index. Throws SceneError or std::invalid_argument for an invalid one or a taken id.
+  int AddBody(const ObjectConfig& object);
+
   // Ownership: only owned bodies are integrated and receive loads.
   void SetOwned(int index, bool owned);
   // Brings a body's world_vertices (and exact box) up to date with its state.
@@ -177,6 +181,7 @@ class World {
     double damping = 0;
   };
 
+  Body MakeBody(const ObjectConfig& o);
   void UpdateDerived(Body& b);
   void UpdateVertices(Body& b);
   void ComputeLoads();
@@ -201,6 +206,7 @@ class World {
 
   SceneConfig scene_;
   std::unordered_map<int, int> index_of_;  // object id -> body index
+  std::vector<std::shared_ptr<const ObjectModel>> models_;  // shared by bodies with equal descriptions
   std::vector<Body> bodies_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<Broadphase> broadphase_;

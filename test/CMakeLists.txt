@@ -18,7 +18,8 @@ add_test(NAME package_consumer
     -DWORK=${CMAKE_BINARY_DIR}/test_tmp/package_consumer
     -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bench_25.yaml
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
-set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600)
+# Not beside the multi-process timing tests: compiling loads both cores.
+set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600 RESOURCE_LOCK sim_nodes)
 
 dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
@@ -32,6 +33,6 @@ dsim_add_test(NAME multihost_test LOCK sim_nodes SOURCES multihost_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(multihost_test sim_node)
 
-dsim_add_test(NAME predictor_pipeline_test SOURCES predictor_pipeline_test.cc
+dsim_add_test(NAME predictor_pipeline_test LOCK sim_nodes SOURCES predictor_pipeline_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(predictor_pipeline_test predictor_node sensor_source dsim)

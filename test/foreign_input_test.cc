@@ -13,6 +13,8 @@
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
+#include <fstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -114,6 +116,19 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     c3.command_id(3);
     c3.kind(77);
     commands->write(&c3);
+    Command c4;  // an object that exists already
+    c4.command_id(4);
+    c4.kind(COMMAND_ADD_OBJECT);
+    c4.spec().object_id(3);
+    c4.orientation({1.0, 0.0, 0.0, 0.0});
+    commands->write(&c4);
+    Command c5;  // a new one with a nonsense model
+    c5.command_id(5);
+    c5.kind(COMMAND_ADD_OBJECT);
+    c5.spec().object_id(500);
+    c5.spec().size({-1.0, 0.1, 0.1});
+    c5.orientation({1.0, 0.0, 0.0, 0.0});
+    commands->write(&c5);
     Ownership grab;  // a hand-over of node 1's object 3 "from" a node that does not own it
     grab.object_id(3);
     grab.kind(OWNERSHIP_HANDOVER);
@@ -138,8 +153,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   EXPECT_GE(rej1.value("ModalState.unknown_object", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_owner", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("NodeTiming.invalid", 0), 1) << s1.dump();
-  EXPECT_GE(rej1.value("Command.invalid", 0), 3) << s1.dump();
-  EXPECT_GE(s2["rejected"].value("Command.invalid", 0), 3) << s2.dump();
+  EXPECT_GE(rej1.value("Command.invalid", 0), 5) << s1.dump();
+  EXPECT_GE(s2["rejected"].value("Command.invalid", 0), 5) << s2.dump();
   EXPECT_GE(s2["rejected"].value("Ownership.not_the_owner", 0), 1) << s2.dump();
   EXPECT_EQ(s2["taken_over"], 0);
   // Nothing was applied: no ownership moved, no command ran, every state stayed finite.
@@ -192,6 +207,65 @@ TEST(Commands, OperatorSteersARunningWorld) {
       EXPECT_LT(st["position"][2].get<double>(), 1.5);
     }
   }
+}
+
+// An operator adds an object to a running 2-node world: both nodes add it at the named step,
+// the named owner simulates it (it falls onto the pile) and the other sees its states.
+TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
+  const std::string dir = TempDir("add");
+  const std::string extra = dir + "/extra.yaml";
+  std::ofstream(extra) << "dt: 0.002\nobjects:\n"
+                          "  - {id: 100, shape: {size: [0.08, 0.08, 0.08], exponents: [1, 1]},\n"
+                          "     material: {density: 1000, youngs_modulus: 2.0e5, poisson_ratio: 0.3},\n"
+                          "     modes: 12, position: [0, 0, 1.0]}\n";
+  const int steps = 700, add_at = 300;
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
+        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--steps",
+        std::to_string(steps), "--rate", "250", "--domain", std::to_string(Domain()), "--metrics",
+        dir + "/m" + std::to_string(k)}));
+  }
+  WaitForLines(dir + "/m1", 50);
+  const auto r = RunProcess({Bin("dsim"), "command", "add-object", "--scene", extra, "--object", "100", "--owner", "2",
+                             "--step", std::to_string(add_at), "--domain", std::to_string(Domain())});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (auto& n : nodes) {
+    const auto done = n->Wait(60);
+    EXPECT_EQ(done.exit_code, 0) << done.err;
+  }
+  const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
+  EXPECT_EQ(s1["commands_applied"]["add_object"], 1);
+  EXPECT_EQ(s2["commands_applied"]["add_object"], 1);
+  // Node 2 integrates it from the step it was added on, node 1 never.
+  int first = -1, last = -1;
+  for (const auto& line : ReadLines(dir + "/m2")) {
+    const json j = json::parse(line);
+    if (j.value("summary", false)) continue;
+    for (int id : j["owned_ids"]) {
+      if (id != 100) continue;
+      if (first < 0) first = j["step"];
+      last = j["step"];
+    }
+  }
+  EXPECT_EQ(first, add_at + 1);
+  EXPECT_EQ(last, steps);
+  for (const auto& line : ReadLines(dir + "/m1")) {
+    const json j = json::parse(line);
+    if (j.value("summary", false)) continue;
+    for (int id : j["owned_ids"]) EXPECT_NE(id, 100);
+  }
+  // Node 1 holds its published states besides those of node 2's other 12 objects.
+  EXPECT_EQ(s1["remote_states_held"], 13);
+  // It fell from 1.0 m onto the pile (whose objects' tops are at about 0.2 m) and rests there.
+  bool found = false;
+  for (const auto& st : s2["final_states"]) {
+    if (st["id"] != 100) continue;
+    found = true;
+    EXPECT_LT(st["position"][2].get<double>(), 0.5);
+    EXPECT_GT(st["position"][2].get<double>(), 0.08);
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -66,13 +66,14 @@ class Hosts : public ::testing::Test {
 
   std::vector<std::string> Node(int id, const std::string& metrics, std::vector<std::string> extra) {
     std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "2", "--scene",
-                                  Source("scenes/bench_25.yaml"), "--steps", "150", "--domain", "3", "--qos",
+                                  Source("scenes/bench_25.yaml"), "--steps", "150", "--rate", "200", "--domain", "3", "--qos",
                                   std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml", "--metrics", metrics};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
 
-  // Both nodes ran, each object had one owner at every step, every state crossed over.
+  // Both nodes ran, each object had one owner at every step, every state crossed over. (Paced:
+  // a writer that runs ahead of its sending thread replaces an unsent state by the newer one.)
   void CheckWorld(const std::string& dir) {
     std::map<int64_t, std::map<int, int>> owners;
     for (int k = 1; k <= 2; ++k) {

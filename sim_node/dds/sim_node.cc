@@ -103,6 +103,7 @@ struct Peer {
   bool alive = true;
   bool leaving = false;
   bool seen = false;
+  bool live_states = false;       // a state of its has come through the live (best-effort) reader
   InstanceHandle_t writer;
 };
 
@@ -172,6 +173,7 @@ struct SimNode::Impl {
   DataReader* own_r = nullptr;
   DataReader* cmd_r = nullptr;
   bool paused = false;
+  std::vector<Command> pending_adds;  // add-object commands due, applied at the step boundary
   std::map<std::string, int64_t> commands_applied;
   std::set<std::pair<std::string, uint64_t>> seen_commands;  // (writer, command_id)
   std::vector<Command> scheduled;                              // commands for a later step
@@ -347,8 +349,15 @@ struct SimNode::Impl {
     }
   }
 
-  // Once the node runs it reads states best-effort only (see dsim.state_live in the profiles).
-  void DropJoinReader() {
+  // Once the node runs it reads states best-effort only (see dsim.state_live in the profiles):
+  // the joining reader goes once every live peer that owns objects has been heard through the
+  // live reader (discovery matches the two readers at different times, through a discovery
+  // server hundreds of milliseconds apart; until then the joining reader carries the states).
+  void MaybeDropJoinReader() {
+    if (!state_r) return;
+    for (const auto& [id, p] : peers) {
+      if (p.seen && p.alive && !p.leaving && p.objects > 0 && !p.live_states) return;
+    }
     ProcessStates();
     participant->DeleteReader(state_r);
     state_r = nullptr;
@@ -365,7 +374,12 @@ struct SimNode::Impl {
     SampleInfoSeq infos;
     while (reader->take(data, infos, 512) == ReturnCode_t::RETCODE_OK) {
       for (ModalStateSeq::size_type k = 0; k < data.length(); ++k) {
-        if (infos[k].valid_data && !FromMe(infos[k])) HandleState(data[k], infos[k]);
+        if (!infos[k].valid_data || FromMe(infos[k])) continue;
+        if (reader == live_r) {
+          auto p = peers.find(data[k].owner_node());
+          if (p != peers.end() && FromNode(infos[k], p->first)) p->second.live_states = true;
+        }
+        HandleState(data[k], infos[k]);
       }
       reader->return_loan(data, infos);
     }
@@ -594,9 +608,70 @@ struct SimNode::Impl {
       case COMMAND_PAUSE:
       case COMMAND_RESUME:
         return "";
+      case COMMAND_ADD_OBJECT: {
+        if (c.spec().object_id() < 1 || world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0)
+          return "add_object needs a new object id >= 1, got " + std::to_string(c.spec().object_id());
+        ObjectDescription d;
+        const std::string why = dds::FromObjectSpec(c.spec(), &d);
+        if (!why.empty()) return "add_object: " + why;
+        if (!finite(c.position()) || !finite(c.orientation()) || !finite(c.velocity()))
+          return "add_object needs a finite position, orientation and velocity";
+        const Eigen::Quaterniond q(c.orientation()[0], c.orientation()[1], c.orientation()[2], c.orientation()[3]);
+        if (std::abs(q.norm() - 1.0) > 1e-3) return "add_object needs a unit orientation quaternion";
+        if (c.owner_node() != 0 && c.owner_node() != me) {
+          auto p = peers.find(c.owner_node());
+          if (p == peers.end() || !p->second.seen || !p->second.alive) return "add_object: owner node " + std::to_string(c.owner_node()) + " is not a live node";
+        }
+        return "";
+      }
       default:
         return "unknown command kind " + std::to_string(c.kind());
     }
+  }
+
+  // Objects join between steps, never between a step's two halves.
+  void ApplyPendingAdds() {
+    for (const Command& c : pending_adds) {
+      if (AddObject(c)) {
+        ++commands_applied["add_object"];
+        spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
+      }
+    }
+    pending_adds.clear();
+  }
+
+  // Every node adds the object alike; its owner (named, or the lowest live node id) simulates
+  // it from this step on and publishes its spec and states.
+  bool AddObject(const Command& c) {
+    ObjectConfig o;
+    dds::FromObjectSpec(c.spec(), &o.description);  // validated in ValidateCommand
+    o.description.id = static_cast<int>(c.spec().object_id());
+    o.position = {c.position()[0], c.position()[1], c.position()[2]};
+    o.orientation = Eigen::Quaterniond(c.orientation()[0], c.orientation()[1], c.orientation()[2], c.orientation()[3]);
+    o.velocity = {c.velocity()[0], c.velocity()[1], c.velocity()[2]};
+    uint32_t owner = c.owner_node();
+    if (owner == 0) {
+      owner = me;
+      for (const auto& [id, p] : peers) {
+        if (p.seen && p.alive && !p.leaving) owner = std::min(owner, id);
+      }
+    }
+    int i = -1;
+    try {
+      i = world->AddBody(o);
+    } catch (const std::exception& e) {
+      Reject("Command.invalid", std::string("add_object: ") + e.what());
+      return false;
+    }
+    claims.push_back({owner, 1});
+    remote.emplace_back();
+    world->SetOwned(i, owner == me);
+    if (owner == me) {
+      PublishSpec(i);
+      PublishState(i);
+    }
+    spdlog::info("sim_node {}: object {} added, owned by node {}", me, o.description.id, owner);
+    return true;
   }
 
   void ApplyCommand(const Command& c) {
@@ -631,6 +706,9 @@ struct SimNode::Impl {
         paused = false;
         ++commands_applied["resume"];
         break;
+      case COMMAND_ADD_OBJECT:
+        pending_adds.push_back(c);  // at the next step boundary (ApplyPendingAdds)
+        return;
     }
     spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
   }
@@ -942,7 +1020,6 @@ struct SimNode::Impl {
   // ---- the loop --------------------------------------------------------------------------
   int Run() {
     StartUp();
-    DropJoinReader();
     int64_t done = 0;
     double total_iter = 0, total_wait = 0;
     const auto pace_start = Clock::now();
@@ -953,6 +1030,8 @@ struct SimNode::Impl {
       while (!stop && (paused || !GateOpen())) WaitStep(&waited);
       if (stop) break;
       ApplyPendingHandOvers();
+      ApplyPendingAdds();
+      MaybeDropJoinReader();
       const auto t0 = Clock::now();
       world->Predict();
       PublishOwnedStates(false);

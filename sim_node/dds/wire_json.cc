@@ -46,7 +46,9 @@ nlohmann::json ToJson(const Ownership& s) {
 nlohmann::json ToJson(const Command& s) {
   return {{"command_id", s.command_id()}, {"kind", s.kind()}, {"object_id", s.object_id()},
           {"constraint", s.constraint()}, {"force", Arr(s.force())}, {"point", Arr(s.point())},
-          {"duration_s", s.duration_s()}, {"step", s.step()}};
+          {"duration_s", s.duration_s()}, {"step", s.step()}, {"spec", ToJson(s.spec())},
+          {"position", Arr(s.position())}, {"orientation", Arr(s.orientation())}, {"velocity", Arr(s.velocity())},
+          {"owner_node", s.owner_node()}};
 }
 
 }  // namespace dsim::dds
