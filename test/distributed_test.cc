@@ -195,13 +195,17 @@ TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
   }
 }
 
+// Over UDP: with Fast DDS 2.9's shared-memory transport, a participant killed in the middle of
+// a send can leave its peers blocked in the transport for seconds (measured: about one run in
+// ten stalls a survivor 2-4 s, long enough for the other survivor to declare it dead too).
 TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   const std::string dir = TempDir("kill");
+  const std::vector<std::string> udp = {"--rate", "200", "--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, {"--rate", "200"})));
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, udp)));
   }
-  auto victim = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
+  auto victim = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, udp));
   WaitForLines(dir + "/m3", 150, 60);
   const double killed_at =
       std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
