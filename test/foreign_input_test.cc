@@ -218,7 +218,7 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
                           "  - {id: 100, shape: {size: [0.08, 0.08, 0.08], exponents: [1, 1]},\n"
                           "     material: {density: 1000, youngs_modulus: 2.0e5, poisson_ratio: 0.3},\n"
                           "     modes: 12, position: [0, 0, 1.0]}\n";
-  const int steps = 700, add_at = 300;
+  const int steps = 1200, add_at = 300;
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
@@ -230,10 +230,20 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
   const auto r = RunProcess({Bin("dsim"), "command", "add-object", "--scene", extra, "--object", "100", "--owner", "2",
                              "--step", std::to_string(add_at), "--domain", std::to_string(Domain())});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // A node that joins after the object was added learns it from its owner (its ObjectSpec is
+  // transient-local) and holds its state besides the scene's.
+  WaitForLines(dir + "/m2", add_at + 100);
+  Child late({Bin("sim_node"), "--node-id", "3", "--nodes", "2", "--own", "none", "--scene", kBench, "--steps", "100",
+              "--rate", "250", "--domain", std::to_string(Domain()), "--metrics", dir + "/m3"});
+  const auto late_done = late.Wait(60);
+  EXPECT_EQ(late_done.exit_code, 0) << late_done.err;
   for (auto& n : nodes) {
     const auto done = n->Wait(60);
     EXPECT_EQ(done.exit_code, 0) << done.err;
   }
+  const json s3 = Summary(dir + "/m3");
+  EXPECT_EQ(s3["remote_states_held"], 26);
+  EXPECT_FALSE(s3["rejected"].contains("ModalState.unknown_object")) << s3["rejected"].dump();
   const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
   EXPECT_EQ(s1["commands_applied"]["add_object"], 1);
   EXPECT_EQ(s2["commands_applied"]["add_object"], 1);

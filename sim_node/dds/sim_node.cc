@@ -42,6 +42,7 @@ using eprosima::fastrtps::types::ReturnCode_t;
 namespace {
 
 FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
+FASTDDS_SEQUENCE(ObjectSpecSeq, ObjectSpec);
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -121,6 +122,14 @@ struct RemoteState {
   ObjectState state;
 };
 
+// The latest state of an object this node does not have yet (added to the running world
+// while this node was not there), held until its ObjectSpec is known.
+struct Arrival {
+  ModalState state;
+  SampleInfo info;
+  Clock::time_point first_seen;
+};
+
 // A hand-over to this node whose state is ahead of this node's step.
 struct Pending {
   uint64_t step;
@@ -167,6 +176,7 @@ struct SimNode::Impl {
   DataWriter* state_w = nullptr;
   DataWriter* timing_w = nullptr;
   DataWriter* own_w = nullptr;
+  DataReader* spec_r = nullptr;   // reliable, transient-local: objects added to a running world
   DataReader* state_r = nullptr;  // reliable, transient-local: joining; deleted once running
   DataReader* live_r = nullptr;   // best-effort: the running node's state stream
   DataReader* timing_r = nullptr;
@@ -184,6 +194,12 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;     // per body index
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
+  // Objects added to the world while this node was not there: their specs (from their
+  // owners, transient-local) and latest states, joined at a step boundary. Bounded, so that
+  // a foreign participant cannot grow them without end.
+  std::map<uint32_t, ObjectSpec> spec_of;
+  std::map<uint32_t, Arrival> arriving;
+  static constexpr size_t kMaxArriving = 4096;
   int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0;
   static constexpr double kSyncTimeoutS = 3.0;  // far beyond a step; only a lost sample waits this long
   static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
@@ -256,6 +272,7 @@ struct SimNode::Impl {
     // No listener on the state stream: a listener call per sample costs ~10 us in Fast DDS
     // 2.9, milliseconds per step for hundreds of objects. States are polled; waits on them
     // use a short timeout.
+    spec_r = participant->CreateReader(spec_t, dds::qos::kStateStream, nullptr);
     state_r = participant->CreateReader(state_t, dds::qos::kStateStream, nullptr);
     live_r = participant->CreateReader(state_t, dds::qos::kStateLive, nullptr);
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
@@ -388,7 +405,22 @@ struct SimNode::Impl {
   void HandleState(const ModalState& m, const SampleInfo& info) {
     const int i = world->IndexOf(static_cast<int>(m.object_id()));
     if (i < 0) {
-      Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
+      // An object of a live peer that this node does not have: one added to the running world
+      // before this node joined. It joins at a step boundary once its spec is known.
+      auto owner = peers.find(m.owner_node());
+      const bool owner_known = owner != peers.end() && owner->second.seen;
+      const bool from_peer = m.owner_node() != me && (!owner_known || FromNode(info, m.owner_node()));
+      auto a = arriving.find(m.object_id());
+      if (!from_peer || (a == arriving.end() && arriving.size() >= kMaxArriving)) {
+        Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
+        return;
+      }
+      if (a == arriving.end()) {
+        a = arriving.emplace(m.object_id(), Arrival{m, info, Clock::now()}).first;
+      } else if (m.step() >= a->second.state.step()) {
+        a->second.state = m;
+        a->second.info = info;
+      }
       return;
     }
     if (m.owner_node() == me) {
@@ -656,6 +688,7 @@ struct SimNode::Impl {
         if (p.seen && p.alive && !p.leaving) owner = std::min(owner, id);
       }
     }
+    if (world->IndexOf(o.description.id) >= 0) return true;  // it reached this node through its owner first
     int i = -1;
     try {
       i = world->AddBody(o);
@@ -737,9 +770,84 @@ struct SimNode::Impl {
     }
   }
 
+  void ProcessSpecs() {
+    ObjectSpecSeq data;
+    SampleInfoSeq infos;
+    while (spec_r->take(data, infos, 256) == ReturnCode_t::RETCODE_OK) {
+      for (ObjectSpecSeq::size_type k = 0; k < data.length(); ++k) {
+        if (!infos[k].valid_data || FromMe(infos[k])) continue;
+        const ObjectSpec& spec = data[k];
+        if (world->IndexOf(static_cast<int>(spec.object_id())) >= 0) continue;  // known (the scene, a command)
+        ObjectDescription d;
+        const std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+        if (!why.empty()) {
+          Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
+          continue;
+        }
+        if (spec_of.size() < kMaxArriving || spec_of.count(spec.object_id())) spec_of[spec.object_id()] = spec;
+      }
+      spec_r->return_loan(data, infos);
+    }
+  }
+
+  bool AddCommandDue(uint32_t id) const {
+    auto names = [id](const Command& c) { return c.kind() == COMMAND_ADD_OBJECT && c.spec().object_id() == id; };
+    return std::any_of(pending_adds.begin(), pending_adds.end(), names) ||
+           std::any_of(scheduled.begin(), scheduled.end(), names);
+  }
+
+  // Between steps: objects of live peers that this node did not have join the world, as
+  // remote objects at their owner's latest state. A state whose spec never comes is rejected.
+  void ApplyArrivals() {
+    for (auto it = arriving.begin(); it != arriving.end();) {
+      const uint32_t id = it->first;
+      if (world->IndexOf(static_cast<int>(id)) >= 0) {  // added meanwhile by a command
+        HandleState(it->second.state, it->second.info);
+        it = arriving.erase(it);
+        continue;
+      }
+      auto spec = spec_of.find(id);
+      auto owner = peers.find(it->second.state.owner_node());
+      const bool owner_known = owner != peers.end() && owner->second.seen;
+      if (spec == spec_of.end() || !owner_known || AddCommandDue(id)) {
+        if (std::chrono::duration<double>(Clock::now() - it->second.first_seen).count() > 2 * kLeaseS) {
+          Reject("ModalState.unknown_object", "object " + std::to_string(id) + " (no ObjectSpec or owner for it)");
+          it = arriving.erase(it);
+        } else {
+          ++it;
+        }
+        continue;
+      }
+      const ModalState& m = it->second.state;
+      ObjectConfig o;
+      dds::FromObjectSpec(spec->second, &o.description);  // validated in ProcessSpecs
+      o.description.id = static_cast<int>(id);
+      o.position = {m.p_WB()[0], m.p_WB()[1], m.p_WB()[2]};
+      o.orientation = Eigen::Quaterniond(m.q_WB()[0], m.q_WB()[1], m.q_WB()[2], m.q_WB()[3]).normalized();
+      o.velocity = {m.v_WB()[0], m.v_WB()[1], m.v_WB()[2]};
+      spec_of.erase(spec);
+      int i = -1;
+      try {
+        i = world->AddBody(o);
+      } catch (const std::exception& e) {
+        Reject("ObjectSpec.invalid", "object " + std::to_string(id) + ": " + e.what());
+        it = arriving.erase(it);
+        continue;
+      }
+      claims.push_back({0, 0});
+      remote.emplace_back();
+      world->SetOwned(i, false);
+      HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
+      spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id, claims[i].owner,
+                   world->step());
+      it = arriving.erase(it);
+    }
+  }
+
   void ProcessIncoming() {
     ProcessTimings();
     ProcessOwnership();
+    ProcessSpecs();
     ProcessStates();
     ProcessCommands();
     ProcessLiveliness();
@@ -910,6 +1018,7 @@ struct SimNode::Impl {
     double waited = 0;
     while (!stop && Clock::now() < deadline) {
       ProcessIncoming();
+      ApplyArrivals();
       bool all = true;
       for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote[i].valid);
       if (all) break;
@@ -1031,6 +1140,7 @@ struct SimNode::Impl {
       if (stop) break;
       ApplyPendingHandOvers();
       ApplyPendingAdds();
+      ApplyArrivals();
       MaybeDropJoinReader();
       const auto t0 = Clock::now();
       world->Predict();
