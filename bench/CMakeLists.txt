@@ -13,3 +13,8 @@ endif()
 add_executable(pose_latency pose_latency.cc)
 target_compile_options(pose_latency PRIVATE ${DSIM_WARNINGS})
 target_link_libraries(pose_latency PRIVATE dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(render_bench render_bench.cc)
+target_compile_options(render_bench PRIVATE ${DSIM_WARNINGS})
+target_compile_definitions(render_bench PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(render_bench PRIVATE dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 //   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...  steer a running world
 //   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every predictor
 //   dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors' noise model
+//   dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a reference run
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -27,6 +28,8 @@
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
 #include "predictor/trace.h"
+#include "render_node/offline.h"
+#include "render_node/render_flags.h"
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/process_flags.h"
@@ -246,7 +249,18 @@ int main(int argc, char** argv) {
   calib_cmd->add_option("--out", calib.out, "write the noise model (YAML) here");
   calib_cmd->add_flag("--json", calib.json, "print the fits as JSON on stdout");
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd}) {
+  dsim::render::OfflineOptions render;
+  dsim::render::PictureFlags picture;
+  bool render_json = false;
+  CLI::App* render_cmd = app.add_subcommand("render", "frames of a reference run (dsim run --out), one per 1/F s of sim time");
+  render_cmd->add_option("--states", render.states_path, "states file (JSON lines of dsim run --out)")->required()->check(CLI::ExistingFile);
+  render_cmd->add_option("--scene", render.scene_path, "the run's scene file")->required()->check(CLI::ExistingFile);
+  render_cmd->add_option("--out", render.out_dir, "directory for frame_000001.png, ...")->required();
+  render_cmd->add_option("--fps", render.fps, "frames per second of sim time")->check(CLI::Range(0.001, 10000.0));
+  render_cmd->add_flag("--json", render_json, "print the summary as one JSON object on stdout");
+  picture.Add(*render_cmd);
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -270,6 +284,20 @@ int main(int argc, char** argv) {
     if (*modes_cmd) return Modes(modes);
     if (*eval_cmd) return dsim::RunPredictEval(eval);
     if (*calib_cmd) return dsim::RunCalibrate(calib);
+    if (*render_cmd) {
+      picture.Apply(&render.render);
+      render.camera_from_scene = !picture.camera_given();
+      const dsim::render::OfflineResult r = dsim::render::RenderStatesFile(render);
+      const nlohmann::json j = {{"frames", r.frames}, {"first_t", r.first_t}, {"last_t", r.last_t}, {"fps", render.fps},
+                                {"wall_s", r.wall_s}, {"out", render.out_dir},
+                                {"frame_time_ms", {{"p50", r.frame_time_p50_ms}, {"p99", r.frame_time_p99_ms}}}};
+      if (render_json) {
+        std::cout << dsim::DumpJsonLine(j) << std::endl;
+      } else {
+        std::fprintf(stderr, "dsim render: %d frames of %.4g..%.4g s in %s\n", r.frames, r.first_t, r.last_t, render.out_dir.c_str());
+      }
+      return 0;
+    }
     if (*command_cmd) {
       command.domain = common.domain;
       command.qos_file = common.qos;
@@ -288,6 +316,9 @@ int main(int argc, char** argv) {
   } catch (const dsim::predictor::NoiseModelError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
+  } catch (const dsim::render::RenderError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitFailure;
   } catch (const dsim::SceneError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;

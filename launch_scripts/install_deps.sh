@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libfcl-dev
   # prediction: noise calibration
   libceres-dev
+  # rendering: OSMesa off-screen GL (llvmpipe) and PNG frames
+  libosmesa6-dev libpng-dev
   # configuration, command lines, logging, JSON
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
   # tests and benchmarks

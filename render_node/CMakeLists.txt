@@ -12,3 +12,12 @@ dsim_add_library(NAME dsim_render ALIAS render
 dsim_add_test(NAME render_test
   SOURCES test/renderer_test.cc
   LIBS dsim::render dsim::physics)
+
+# DDS glue: the render_node process.
+dsim_add_library(NAME dsim_render_dds ALIAS render_dds
+  SOURCES dds/render_node.cc
+  HEADERS dds/render_node.h
+  PUBLIC_LIBS dsim::render
+  PRIVATE_LIBS dsim::sim_dds dsim::physics dsim::idl spdlog::spdlog nlohmann_json::nlohmann_json)
+dsim_add_executable(NAME render_node SOURCES dds/render_node_main.cc
+  LIBS dsim::render_dds dsim::sim_dds CLI11::CLI11 spdlog::spdlog)

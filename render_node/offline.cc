@@ -26,13 +26,13 @@ struct StateLineData {
 
 Eigen::VectorXd ReadNumbers(const nlohmann::json& a, size_t n, const std::string& what, const std::string& where) {
   if (!a.is_array() || (n != SIZE_MAX && a.size() != n)) {
-    throw std::runtime_error(where + ": " + what + " must be an array of " + (n == SIZE_MAX ? "numbers" : std::to_string(n) + " numbers"));
+    throw std::invalid_argument(where + ": " + what + " must be an array of " + (n == SIZE_MAX ? "numbers" : std::to_string(n) + " numbers"));
   }
   Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
   for (size_t k = 0; k < a.size(); ++k) {
-    if (!a[k].is_number()) throw std::runtime_error(where + ": " + what + "[" + std::to_string(k) + "] is not a number");
+    if (!a[k].is_number()) throw std::invalid_argument(where + ": " + what + "[" + std::to_string(k) + "] is not a number");
     v[static_cast<Eigen::Index>(k)] = a[k].get<double>();
-    if (!std::isfinite(v[static_cast<Eigen::Index>(k)])) throw std::runtime_error(where + ": " + what + " is not finite");
+    if (!std::isfinite(v[static_cast<Eigen::Index>(k)])) throw std::invalid_argument(where + ": " + what + " is not finite");
   }
   return v;
 }
@@ -54,7 +54,7 @@ double Percentile(std::vector<double> samples, double p) {
 
 OfflineResult RenderStatesFile(const OfflineOptions& options) {
   if (!(options.fps > 0) || !std::isfinite(options.fps) || options.fps > 10000) {
-    throw std::runtime_error("--fps must be in (0, 10000], got " + std::to_string(options.fps));
+    throw std::invalid_argument("--fps must be in (0, 10000], got " + std::to_string(options.fps));
   }
   const SceneConfig scene = LoadSceneFile(options.scene_path);
   const World world(scene);  // the models, exactly as the physics derives them
@@ -62,11 +62,11 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
   for (int i = 0; i < world.body_count(); ++i) index_of[world.body(i).id] = i;
 
   std::ifstream in(options.states_path);
-  if (!in) throw std::runtime_error("cannot read --states " + options.states_path);
+  if (!in) throw std::invalid_argument("cannot read --states " + options.states_path);
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec || !std::filesystem::is_directory(options.out_dir)) {
-    throw std::runtime_error("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
+    throw std::invalid_argument("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
   }
 
   RenderOptions ro = options.render;
@@ -91,23 +91,23 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
     try {
       j = nlohmann::json::parse(text);
     } catch (const std::exception& e) {
-      throw std::runtime_error(where + ": not a JSON line (" + std::string(e.what()) + ")");
+      throw std::invalid_argument(where + ": not a JSON line (" + std::string(e.what()) + ")");
     }
     if (!j.is_object() || !j.contains("t") || !j["t"].is_number() || !j.contains("objects") || !j["objects"].is_array()) {
-      throw std::runtime_error(where + ": a state line needs \"t\" (s) and \"objects\" (see docs/file_formats.md)");
+      throw std::invalid_argument(where + ": a state line needs \"t\" (s) and \"objects\" (see docs/file_formats.md)");
     }
     StateLineData s;
     s.t = j["t"].get<double>();
     s.line = line_no;
-    if (!std::isfinite(s.t)) throw std::runtime_error(where + ": t is not finite");
+    if (!std::isfinite(s.t)) throw std::invalid_argument(where + ": t is not finite");
     for (const auto& o : j["objects"]) {
       if (!o.is_object() || !o.contains("id") || !o["id"].is_number_integer()) {
-        throw std::runtime_error(where + ": every object needs an integer \"id\"");
+        throw std::invalid_argument(where + ": every object needs an integer \"id\"");
       }
       const int id = o["id"].get<int>();
       auto it = index_of.find(id);
       if (it == index_of.end()) {
-        throw std::runtime_error(where + ": object " + std::to_string(id) + " is not in the scene " + options.scene_path);
+        throw std::invalid_argument(where + ": object " + std::to_string(id) + " is not in the scene " + options.scene_path);
       }
       const std::string status = o.contains("status") && o["status"].is_string() ? o["status"].get<std::string>() : "active";
       if (status != "active") continue;  // removed, out of bounds or non-finite: not drawn
@@ -117,7 +117,7 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
       d.model = b.model;
       d.p_WB = ReadNumbers(o.value("position", nlohmann::json()), 3, what + "position", where);
       const Eigen::VectorXd q = ReadNumbers(o.value("orientation", nlohmann::json()), 4, what + "orientation", where);
-      if (std::abs(q.norm() - 1.0) > 1e-3) throw std::runtime_error(where + ": " + what + "orientation is not a unit quaternion");
+      if (std::abs(q.norm() - 1.0) > 1e-3) throw std::invalid_argument(where + ": " + what + "orientation is not a unit quaternion");
       d.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
       d.modes = o.contains("modes") ? ReadNumbers(o["modes"], static_cast<size_t>(b.model->mode_count()), what + "modes", where)
                                     : Eigen::VectorXd::Zero(b.model->mode_count());
@@ -153,7 +153,7 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
       result.first_t = next.t;
       target = next.t;
     } else if (next.t < current.t) {
-      throw std::runtime_error(options.states_path + ":" + std::to_string(line_no) + ": time goes backwards (" +
+      throw std::invalid_argument(options.states_path + ":" + std::to_string(line_no) + ": time goes backwards (" +
                                std::to_string(next.t) + " s after " + std::to_string(current.t) + " s)");
     }
     // Frames whose time lies before this line show the latest line before it.
@@ -164,7 +164,7 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
     current = std::move(next);
     have = true;
   }
-  if (!have) throw std::runtime_error(options.states_path + " holds no states");
+  if (!have) throw std::invalid_argument(options.states_path + " holds no states");
   result.last_t = current.t;
   while (target <= current.t + eps) {
     emit(current);

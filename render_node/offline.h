@@ -27,9 +27,10 @@ struct OfflineResult {
   double frame_time_p50_ms = 0, frame_time_p99_ms = 0;  // render + PNG write
 };
 
-// Throws std::runtime_error (RenderError, SceneError, ...) with the file and line for a bad
+// Throws std::invalid_argument (or SceneError) with the file and line for a bad
 // scene, states file (malformed JSON, unknown object ids, wrong mode counts, non-finite
-// values, time going backwards) or output directory; frames already written stay.
+// values, time going backwards) or output directory, RenderError when rendering fails;
+// frames already written stay.
 OfflineResult RenderStatesFile(const OfflineOptions& options);
 
 // The frame file name of DESIGN.md: frame_000001.png for k = 1.

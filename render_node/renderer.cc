@@ -6,7 +6,10 @@
 #include <GL/glext.h>
 #include <png.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csetjmp>
+#include <cstring>
 #include <cstdio>
 #include <unordered_map>
 
@@ -52,6 +55,14 @@ Eigen::Matrix4d Projection(const Camera& c, double aspect) {
     p(3, 2) = -1;
   }
   return p;
+}
+
+// The world size of one pixel (m) at point p_W: the view height at p's depth over the image
+// height (orthographic: the view height over the image height).
+double PixelSizeAt(const Camera& c, int height_px, const Eigen::Vector3d& p_W) {
+  if (c.ortho_height_m > 0) return c.ortho_height_m / height_px;
+  const double depth = std::max(c.near_m, (p_W - c.eye).dot((c.target - c.eye).normalized()));
+  return 2 * depth * std::tan(c.fov_y_deg * kPi / 360.0) / height_px;
 }
 
 // Area-weighted vertex normals of a deformed mesh, oriented like the rest normals.
@@ -143,21 +154,48 @@ Eigen::Matrix4d DisplayMatrix(const ObjectModel& model, const Eigen::Vector3d& p
 
 // ---- PNG ----------------------------------------------------------------------------------
 
+namespace {
+// libpng reports errors by longjmp: nothing here lives across the setjmp but libpng's own.
+bool EncodePng(FILE* file, int width, int height, png_bytep* rows) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, info ? &info : nullptr);
+    return false;
+  }
+  png_init_io(png, file);
+  // Fast compression: a frame of a live run must be written within its frame time (level 1
+  // with the Sub filter is several times faster than the default, for files about 1.4x larger).
+  png_set_compression_level(png, 1);
+  png_set_filter(png, 0, PNG_FILTER_SUB);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+}  // namespace
+
 void WritePng(const Image& image, const std::string& path) {
   if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
     throw RenderError("cannot write " + path + ": the image is empty or its buffer has the wrong size");
   }
-  png_image png{};
-  png.version = PNG_IMAGE_VERSION;
-  png.width = static_cast<png_uint_32>(image.width);
-  png.height = static_cast<png_uint_32>(image.height);
-  png.format = PNG_FORMAT_RGBA;
   // Written beside the target and renamed, so that a reader never sees half a frame.
   const std::string tmp = path + ".part";
-  if (!png_image_write_to_file(&png, tmp.c_str(), 0, image.rgba.data(), 0, nullptr)) {
-    const std::string why = png.message;
+  FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (!file) throw RenderError("cannot write " + path + ": " + std::strerror(errno));
+  std::vector<png_bytep> rows(static_cast<size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    rows[static_cast<size_t>(y)] = const_cast<png_bytep>(image.rgba.data() + static_cast<size_t>(y) * image.width * 4);
+  }
+  const bool ok = EncodePng(file, image.width, image.height, rows.data());
+  const bool closed = std::fclose(file) == 0;
+  if (!ok || !closed) {
     std::remove(tmp.c_str());
-    throw RenderError("cannot write " + path + ": " + why);
+    throw RenderError("cannot write " + path + (ok ? ": " + std::string(std::strerror(errno)) : ": libpng failed"));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
@@ -195,7 +233,6 @@ struct Renderer::Impl {
   std::vector<uint8_t> buffer;
   int width = 0, height = 0;
   std::unordered_map<const ObjectModel*, Mesh> meshes;
-  GLuint dynamic_vbo = 0;
   GLuint floor_list = 0;
   std::vector<float> scratch;
   Eigen::Matrix3Xd X, N;
@@ -243,13 +280,17 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, mesh.indices, GL_UNSIGNED_INT, reinterpret_cast<const void*>(0));
   }
 
-  // Uploads X, N (interleaved) into the per-frame buffer and draws them with the mesh's indices.
+  // Draws X, N (interleaved) with the mesh's indices from client memory, which GL copies during
+  // the draw. (Re-specifying one buffer object per object was half as fast on llvmpipe
+  // whenever static and per-vertex objects were mixed in a frame.)
   void DrawDynamic(const Mesh& mesh, RenderStats* stats) {
     Interleave(X, N, &scratch);
-    glBindBuffer(GL_ARRAY_BUFFER, dynamic_vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scratch.size() * sizeof(float)), scratch.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);  // client arrays: GL copies them during the draw
+    glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), scratch.data());
+    glNormalPointer(GL_FLOAT, 6 * sizeof(float), scratch.data() + 3);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ibo);
+    glDrawElements(GL_TRIANGLES, mesh.indices, GL_UNSIGNED_INT, reinterpret_cast<const void*>(0));
     stats->vertices_uploaded += X.cols();
-    DrawArrays(dynamic_vbo, mesh);
   }
 
   void BuildFloor(const RenderOptions& o) {
@@ -310,7 +351,6 @@ Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std:
   glLightfv(GL_LIGHT0, GL_SPECULAR, none);
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_NORMAL_ARRAY);
-  glGenBuffers(1, &g.dynamic_vbo);
   g.BuildFloor(options);
   if (glGetError() != GL_NO_ERROR) throw RenderError("OpenGL set-up failed in the OSMesa context");
 }
@@ -366,7 +406,8 @@ void Renderer::Render(const Frame& frame) {
     double nonaffine = 0;
     const Eigen::Matrix4d M = DisplayMatrix(model, o.p_WB, o.q_WB, q, &nonaffine);
     const bool per_vertex = options_.path == DeformPath::kPerVertex ||
-                            (options_.path == DeformPath::kAuto && nonaffine > options_.nonaffine_tolerance_m);
+                            (options_.path == DeformPath::kAuto &&
+                             nonaffine > options_.nonaffine_tolerance_px * PixelSizeAt(options_.camera, g.height, o.p_WB));
     glPushMatrix();
     if (per_vertex) {
       Eigen::Matrix4d rigid = Eigen::Matrix4d::Identity();

@@ -8,7 +8,8 @@
 // where A, c are the least-squares affine fit of the modal displacement u(r) (ObjectModel).
 // Higher modes that no 4x4 matrix expresses (bending, twisting) are applied per vertex on
 // the CPU, X = R_WB (r + u(r)) + p_WB with normals recomputed from the deformed triangles,
-// for the objects whose non-affine displacement exceeds a tolerance: a bent object looks bent.
+// for the objects whose non-affine displacement would show (a fraction of a pixel at their
+// distance): a bent object looks bent.
 //
 // Units: metres, world frame W (z up), quaternions w x y z. Images are RGBA, 8 bits per
 // channel, top row first. The renderer owns an OSMesa context (llvmpipe on a machine
@@ -73,7 +74,7 @@ struct Color {
 Color PaletteColor(int k);
 
 // Where higher modes are drawn: automatically per vertex where the non-affine part of the
-// displacement exceeds RenderOptions::nonaffine_tolerance_m, always by the matrix alone
+// displacement exceeds RenderOptions::nonaffine_tolerance_px, always by the matrix alone
 // (affine part only), or always per vertex.
 enum class DeformPath { kAuto, kMatrix, kPerVertex };
 
@@ -85,9 +86,10 @@ struct RenderOptions {
   double floor_height_m = 0.0;
   double floor_half_extent_m = 10.0;  // the floor is a checkerboard square of this half size
   DeformPath path = DeformPath::kAuto;
-  // Non-affine displacement (m, an upper bound over the element) below which the matrix path
-  // is exact enough: a tenth of a millimetre is far below a pixel at any useful distance.
-  double nonaffine_tolerance_m = 1e-4;
+  // Non-affine displacement (an upper bound over the element) below which the matrix path
+  // draws the object exactly enough, in pixels at the object's distance from the camera: a
+  // quarter pixel cannot be seen, so the per-vertex work is spent only where it shows.
+  double nonaffine_tolerance_px = 0.25;
   // The thesis's foil: every vertex of every object transformed on the CPU and uploaded each
   // frame instead of one matrix per object (for the benchmark that measures the difference).
   bool reupload_every_vertex = false;

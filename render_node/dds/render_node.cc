@@ -1,0 +1,370 @@
+#include "render_node/dds/render_node.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <ModalStatePubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <PredictedPosePubSubTypes.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "common/json_util.h"
+#include "render_node/offline.h"
+#include "sim_node/dds/participant.h"
+#include "sim_node/dds/wire.h"
+#include "sim_node/object_model.h"
+
+namespace dsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::SampleInfo;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
+
+int64_t RealtimeNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+int64_t SourceNs(const SampleInfo& info) {
+  return static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL + info.source_timestamp.nanosec();
+}
+
+// A model depends on the description without its id: equal descriptions share one.
+std::string ModelKey(const ObjectDescription& d) {
+  std::ostringstream os;
+  os.precision(17);
+  os << d.shape.size.transpose() << ' ' << d.shape.e1 << ' ' << d.shape.e2 << ' ' << d.material.density << ' '
+     << d.material.youngs_modulus << ' ' << d.material.poisson_ratio << ' ' << d.material.rayleigh_alpha << ' '
+     << d.material.rayleigh_beta << ' ' << d.modes << ' ' << d.mesh_vertices << ' ' << d.spike_count << ' '
+     << d.spike_height << ' ' << d.fixed;
+  return os.str();
+}
+
+struct Object {
+  std::shared_ptr<const ObjectModel> model;
+  bool has_state = false;
+  uint32_t owner = 0, epoch = 0;
+  uint64_t step = 0;
+  int64_t source_ns = 0;
+  ObjectState state;
+};
+
+struct Sensor {
+  int64_t target_ns = 0;  // the time the pose is predicted for
+  int64_t received_ns = 0;
+  uint32_t lead_us = 0;
+  Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+  bool has_orientation = false;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+};
+
+}  // namespace
+
+struct RenderNode::Impl {
+  RenderNodeOptions opt;
+  std::atomic<bool> stop{false};
+  std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<dds::Participant> participant;
+  DataReader* spec_r = nullptr;
+  DataReader* state_r = nullptr;  // reliable, transient-local: the world as it is when we join
+  DataReader* live_r = nullptr;   // best-effort: the running stream
+  DataReader* pose_r = nullptr;
+  std::map<uint32_t, Object> objects;
+  std::map<std::string, std::shared_ptr<const ObjectModel>> models;
+  std::map<uint32_t, Sensor> sensors;
+  std::map<std::string, int64_t> rejected;
+  int64_t states_received = 0, states_before_spec = 0, poses_received = 0;
+  Clock::time_point first_live;
+  bool camera_set = false;
+
+  void Reject(const std::string& kind, const std::string& detail) {
+    if (rejected[kind]++ == 0) spdlog::warn("render_node: rejected {} ({}); further ones are counted", kind, detail);
+  }
+
+  void ProcessSpecs() {
+    ObjectSpec spec;
+    SampleInfo info;
+    while (spec_r->take_next_sample(&spec, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      ObjectDescription d;
+      const std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+      if (!why.empty()) {
+        Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
+        continue;
+      }
+      d.id = static_cast<int>(spec.object_id());
+      const std::string key = ModelKey(d);
+      auto m = models.find(key);
+      if (m == models.end()) {
+        try {
+          m = models.emplace(key, std::make_shared<const ObjectModel>(d)).first;
+        } catch (const std::exception& e) {
+          Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + e.what());
+          continue;
+        }
+      }
+      Object& o = objects[spec.object_id()];
+      if (o.model != m->second) {
+        o.model = m->second;
+        o.has_state = false;  // a state for another model's mode count is not this one's
+      }
+    }
+  }
+
+  void ProcessStates(DataReader* reader) {
+    ModalStateSeq data;
+    eprosima::fastdds::dds::SampleInfoSeq infos;
+    while (reader->take(data, infos, 512) == ReturnCode_t::RETCODE_OK) {
+      for (ModalStateSeq::size_type k = 0; k < data.length(); ++k) {
+        if (!infos[k].valid_data) continue;
+        if (reader == live_r && first_live == Clock::time_point()) first_live = Clock::now();
+        HandleState(data[k], infos[k]);
+      }
+      reader->return_loan(data, infos);
+    }
+  }
+
+  void HandleState(const ModalState& m, const SampleInfo& info) {
+    auto it = objects.find(m.object_id());
+    if (it == objects.end() || !it->second.model) {
+      // Its spec (transient-local) may still be on its way; states come every step.
+      ++states_before_spec;
+      return;
+    }
+    Object& o = it->second;
+    if (o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step))) return;  // older
+    ObjectState s;
+    s.modes = Eigen::VectorXd::Zero(o.model->mode_count());
+    const std::string why = dds::FromModalState(m, o.model->mode_count(), &s);
+    if (!why.empty()) {
+      Reject("ModalState.invalid", "object " + std::to_string(m.object_id()) + ": " + why);
+      return;
+    }
+    ++states_received;
+    o.state = std::move(s);
+    o.has_state = true;
+    o.owner = m.owner_node();
+    o.epoch = m.epoch();
+    o.step = m.step();
+    o.source_ns = SourceNs(info);
+  }
+
+  void ProcessPoses() {
+    PredictedPose p;
+    SampleInfo info;
+    while (pose_r->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      bool finite = std::isfinite(static_cast<double>(p.target_t_ns()));
+      for (double x : p.position()) finite = finite && std::isfinite(x);
+      for (double x : p.velocity()) finite = finite && std::isfinite(x);
+      for (double x : p.orientation()) finite = finite && std::isfinite(x);
+      if (!finite) {
+        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": non-finite value");
+        continue;
+      }
+      const auto& q = p.orientation();
+      if (p.has_orientation() && std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) > 1e-3) {
+        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": orientation is not a unit quaternion");
+        continue;
+      }
+      ++poses_received;
+      Sensor& s = sensors[p.sensor_id()];
+      const double lead_s = p.lead_us() * 1e-6;
+      const bool closer = std::abs(lead_s - opt.lead_s) < std::abs(s.lead_us * 1e-6 - opt.lead_s) || s.lead_us == p.lead_us();
+      if (s.received_ns != 0 && !closer) continue;  // another lead is nearer the one we render at
+      if (s.received_ns != 0 && s.lead_us == p.lead_us() && p.target_t_ns() < s.target_ns) continue;
+      s.lead_us = p.lead_us();
+      s.target_ns = p.target_t_ns();
+      s.received_ns = RealtimeNs();
+      s.p = {p.position()[0], p.position()[1], p.position()[2]};
+      s.v = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
+      s.has_orientation = p.has_orientation();
+      s.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
+    }
+  }
+
+  void ProcessIncoming() {
+    ProcessSpecs();
+    if (state_r) {
+      ProcessStates(state_r);
+      // Once the live stream has flowed for a while, the joining reader has done its work.
+      if (first_live != Clock::time_point() && Clock::now() - first_live > std::chrono::seconds(2)) {
+        ProcessStates(state_r);
+        participant->DeleteReader(state_r);
+        state_r = nullptr;
+      }
+    }
+    ProcessStates(live_r);
+    ProcessPoses();
+  }
+
+  // The world at realtime `at_ns`: every object's latest state moved ballistically from
+  // when it was published, by at most kMaxExtrapolationS.
+  render::Frame BuildFrame(int64_t at_ns) {
+    render::Frame f;
+    for (const auto& [id, o] : objects) {
+      if (!o.model || !o.has_state) continue;
+      const double dt = std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS);
+      render::DrawObject d;
+      d.model = o.model;
+      d.p_WB = o.state.p_WB + o.state.v_WB * dt;
+      const double angle = o.state.w_WB.norm() * dt;
+      d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, o.state.w_WB.normalized())) * o.state.q_WB
+                         : o.state.q_WB;
+      d.q_WB.normalize();
+      d.modes = o.state.modes;
+      d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1 : static_cast<int>(id));
+      f.objects.push_back(std::move(d));
+    }
+    for (auto it = sensors.begin(); it != sensors.end();) {
+      const Sensor& s = it->second;
+      if (RealtimeNs() - s.received_ns > 1000000000LL) {  // a sensor silent for a second is gone
+        it = sensors.erase(it);
+        continue;
+      }
+      const double dt = std::clamp((at_ns - s.target_ns) * 1e-9, -kMaxExtrapolationS, kMaxExtrapolationS);
+      render::Marker m;
+      m.p_W = s.p + s.v * dt;
+      m.has_orientation = s.has_orientation;
+      m.q_W = s.q;
+      f.markers.push_back(m);
+      ++it;
+    }
+    return f;
+  }
+
+  void MaybeFrameCamera(const render::Frame& f) {
+    if (camera_set || opt.camera_given || f.objects.empty()) return;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+    for (const auto& d : f.objects) {
+      const double r = d.model->bounding_radius();
+      lo = lo.cwiseMin(d.p_WB - Eigen::Vector3d::Constant(r));
+      hi = hi.cwiseMax(d.p_WB + Eigen::Vector3d::Constant(r));
+    }
+    if (opt.render.floor) lo.z() = std::min(lo.z(), opt.render.floor_height_m);
+    renderer->SetCamera(render::Camera::Framing(lo, hi, static_cast<double>(opt.render.width) / opt.render.height));
+    camera_set = true;
+  }
+
+  void AssembleVideo(int64_t frames) {
+    if (opt.video_path.empty() || frames == 0) return;
+    const std::string pattern = (std::filesystem::path(opt.out_dir) / "frame_%06d.png").string();
+    const std::string rate = std::to_string(opt.fps);
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execlp("ffmpeg", "ffmpeg", "-loglevel", "error", "-y", "-framerate", rate.c_str(), "-i", pattern.c_str(),
+             "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", opt.video_path.c_str(),
+             static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) < 0) {
+      spdlog::warn("render_node: could not run ffmpeg; the frames are in {}", opt.out_dir);
+    } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+      spdlog::warn("render_node: ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in {}",
+                   opt.out_dir);
+    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      spdlog::warn("render_node: ffmpeg failed to assemble {}; the frames are in {}", opt.video_path, opt.out_dir);
+    } else {
+      spdlog::info("render_node: video {}", opt.video_path);
+    }
+  }
+};
+
+RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& g = *impl_;
+  g.opt = options;
+  if (options.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
+  if (!(options.fps > 0 && options.fps <= 1000)) throw std::invalid_argument("--fps must be in (0, 1000]");
+  if (!(options.lead_s >= 0 && options.lead_s <= 1.0)) throw std::invalid_argument("--lead must be in [0, 1] s");
+  if (options.frames == 0 || options.frames < -1) throw std::invalid_argument("--frames must be >= 1");
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec || !std::filesystem::is_directory(options.out_dir)) {
+    throw std::invalid_argument("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
+  }
+  g.renderer = std::make_unique<render::Renderer>(options.render);
+  dds::DiscoveryOptions discovery{options.peers, options.discovery_server};
+  g.participant = std::make_unique<dds::Participant>(options.domain, "render_node", dds::ResolveQosFile(options.qos_file),
+                                                     nullptr, discovery);
+  auto* state_t = g.participant->GetTopic<ModalStatePubSubType>("ModalState");
+  g.spec_r = g.participant->CreateReader(g.participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
+  g.state_r = g.participant->CreateReader(state_t, dds::qos::kStateStream);
+  g.live_r = g.participant->CreateReader(state_t, dds::qos::kStateLive);
+  g.pose_r = g.participant->CreateReader(g.participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                                         dds::qos::kSensorStream);
+}
+
+RenderNode::~RenderNode() = default;
+
+void RenderNode::Stop() { impl_->stop = true; }
+
+int RenderNode::Run() {
+  Impl& g = *impl_;
+  std::vector<double> frame_ms;
+  int64_t frames = 0, late = 0;
+  const auto start = Clock::now();
+  const auto period = std::chrono::duration<double>(1.0 / g.opt.fps);
+  spdlog::info("render_node: {}x{} at {} fps, lead {} s, frames to {}", g.opt.render.width, g.opt.render.height, g.opt.fps,
+               g.opt.lead_s, g.opt.out_dir);
+  while (!g.stop && (g.opt.frames < 0 || frames < g.opt.frames)) {
+    const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(frames));
+    while (!g.stop && Clock::now() < due) {
+      g.ProcessIncoming();
+      std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(2), due - Clock::now()));
+    }
+    if (g.stop) break;
+    const auto t0 = Clock::now();
+    g.ProcessIncoming();
+    const render::Frame f = g.BuildFrame(RealtimeNs() + static_cast<int64_t>(g.opt.lead_s * 1e9));
+    g.MaybeFrameCamera(f);
+    g.renderer->Render(f);
+    render::WritePng(g.renderer->Capture(), (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
+    const auto t1 = Clock::now();
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    if (t1 > due + std::chrono::duration_cast<Clock::duration>(period)) ++late;
+  }
+  const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  int drawn = 0;
+  for (const auto& [id, o] : g.objects) drawn += o.model && o.has_state;
+  nlohmann::json stats = {
+      {"frames", frames},
+      {"fps", wall_s > 0 ? frames / wall_s : 0.0},
+      {"fps_target", g.opt.fps},
+      {"frame_time_ms", {{"p50", render::Percentile(frame_ms, 50)}, {"p99", render::Percentile(frame_ms, 99)}}},
+      {"late_frames", late},
+      {"width", g.opt.render.width},
+      {"height", g.opt.render.height},
+      {"lead_s", g.opt.lead_s},
+      {"objects", drawn},
+      {"sensors", g.sensors.size()},
+      {"meshes_uploaded", g.renderer->stats().meshes_uploaded},
+      {"states_received", g.states_received},
+      {"states_before_spec", g.states_before_spec},
+      {"poses_received", g.poses_received},
+      {"rejected", g.rejected},
+  };
+  const std::string path = (std::filesystem::path(g.opt.out_dir) / "stats.json").string();
+  std::ofstream(path) << DumpJsonLine(stats) << "\n";
+  spdlog::info("render_node: {} frames ({} late), {} objects; stats in {}", frames, late, drawn, path);
+  g.AssembleVideo(frames);
+  return 0;
+}
+
+}  // namespace dsim
