@@ -138,7 +138,7 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
   };
 
   const double period = 1.0 / options.fps;
-  const double eps = 1e-9;
+  const double eps = 1e-6 * period;  // a millionth of a frame: the rounding of t and of --fps
   std::string text;
   int64_t line_no = 0;
   bool have = false;
