@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(idl)
+add_subdirectory(balancer)
 add_subdirectory(sim_node)
 add_subdirectory(predictor)
 add_subdirectory(render_node)

@@ -18,3 +18,7 @@ add_executable(render_bench render_bench.cc)
 target_compile_options(render_bench PRIVATE ${DSIM_WARNINGS})
 target_compile_definitions(render_bench PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(render_bench PRIVATE dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+add_executable(balance_sim balance_sim.cc)
+target_compile_options(balance_sim PRIVATE ${DSIM_WARNINGS})
+target_link_libraries(balance_sim PRIVATE dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)

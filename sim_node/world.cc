@@ -267,8 +267,10 @@ void World::Predict() {
   const double linear_decay = std::exp(-0.5 * h * scene_.drag.linear);
   const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
   const auto t0 = Clock::now();
+  for (auto& b : bodies_) b.cost_s = 0;
   for (auto& b : bodies_) {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
+    const auto tb = Clock::now();
     const ObjectModel& m = *b.model;
     const ObjectState previous = b.state;
     ObjectState& s = b.state;
@@ -301,6 +303,7 @@ void World::Predict() {
       ++warnings_.out_of_bounds;
     }
     UpdateDerived(b);
+    b.cost_s += Seconds(tb, Clock::now());
   }
   ++step_;
   predict_s_ = Seconds(t0, Clock::now());
@@ -550,14 +553,23 @@ void World::ComputeLoads() {
     if (a.model->fixed() && b.model->fixed()) continue;
     if (!a.owned && !b.owned) continue;
     ++stats_.candidate_pairs;
+    const auto tp = Clock::now();
     UpdateVertices(bodies_[i]);
     UpdateVertices(bodies_[j]);
     CollidePair(i, j);
+    const double pair_s = Seconds(tp, Clock::now());
+    const double share = a.owned && b.owned ? 0.5 : 1.0;
+    if (a.owned) bodies_[i].cost_s += share * pair_s;
+    if (b.owned) bodies_[j].cost_s += share * pair_s;
   }
   if (scene_.has_floor) {
     for (int i = 0; i < body_count(); ++i) {
       const Body& b = bodies_[i];
-      if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) FloorContacts(i);
+      if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) {
+        const auto tf = Clock::now();
+        FloorContacts(i);
+        bodies_[i].cost_s += Seconds(tf, Clock::now());
+      }
     }
   }
   for (auto& b : bodies_) {

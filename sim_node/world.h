@@ -71,6 +71,11 @@ struct Body {
   Eigen::Matrix<double, 27, 3> nodal_load = Eigen::Matrix<double, 27, 3>::Zero();
   std::vector<DampedOscillatorStep> mode_steps;
   int contact_points = 0;  // this step
+  // Measured compute time of this body in the last step (s, wall clock): its integration and
+  // vertex update, its floor contacts and its share of the pair tests (a pair of two owned
+  // bodies splits its time, a pair with a remote body is this body's). The load balancer's
+  // cost model: objects are weighed by what they cost, not counted.
+  double cost_s = 0;
 };
 
 struct StepStats {

@@ -1,0 +1,206 @@
+#include "balancer/offload_rule.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace dsim::balancer {
+namespace {
+
+double Average(const std::vector<NodeLoad>& nodes) {
+  double sum = 0;
+  for (const auto& n : nodes) sum += n.iter_s;
+  return nodes.empty() ? 0 : sum / static_cast<double>(nodes.size());
+}
+
+const NodeLoad* Find(const std::vector<NodeLoad>& nodes, uint32_t id) {
+  for (const auto& n : nodes) {
+    if (n.node == id) return &n;
+  }
+  return nullptr;
+}
+
+// Costs with unmeasured (zero) entries replaced by the mean of the measured ones.
+std::vector<ObjectCost> Filled(const std::vector<ObjectCost>& mine) {
+  double sum = 0;
+  int measured = 0;
+  for (const auto& o : mine) {
+    if (o.cost_s > 0 && std::isfinite(o.cost_s)) {
+      sum += o.cost_s;
+      ++measured;
+    }
+  }
+  const double mean = measured ? sum / measured : 1.0;
+  std::vector<ObjectCost> out = mine;
+  for (auto& o : out) {
+    if (!(o.cost_s > 0) || !std::isfinite(o.cost_s)) o.cost_s = mean;
+  }
+  return out;
+}
+
+}  // namespace
+
+Rule ParseRule(const std::string& name) {
+  if (name == "thesis") return Rule::kThesis;
+  if (name == "spread") return Rule::kSpread;
+  throw std::invalid_argument("--balance-rule must be thesis or spread, got '" + name + "'");
+}
+
+const char* RuleName(Rule r) { return r == Rule::kThesis ? "thesis" : "spread"; }
+
+void BalancerConfig::Validate() const {
+  if (!(dead_band >= 0 && dead_band < 1)) throw std::invalid_argument("balancer dead_band must be in [0, 1)");
+  if (cooldown_steps < 0) throw std::invalid_argument("balancer cooldown_steps must be >= 0");
+  if (!(spread_gain > 0 && spread_gain <= 1)) throw std::invalid_argument("balancer spread_gain must be in (0, 1]");
+  if (!(accept_slack >= 0)) throw std::invalid_argument("balancer accept_slack must be >= 0");
+  if (max_objects_per_offer < 1) throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
+}
+
+double ThesisFraction(double T_i, double T_avg, int n_nodes) {
+  if (!(T_i > T_avg) || !(T_i > 0)) return 0;
+  return (T_i - T_avg) / (T_i * std::max(n_nodes - 2, 1));
+}
+
+std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s, int max_objects,
+                               double* chosen_cost_s) {
+  std::vector<ObjectCost> sorted = mine;
+  std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
+    return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
+  });
+  const size_t limit = std::min(mine.empty() ? 0 : mine.size() - 1, static_cast<size_t>(std::max(0, max_objects)));
+  std::vector<int> out;
+  std::vector<bool> taken(sorted.size(), false);
+  double sum = 0;
+  // Largest first, every object that still fits under the target ...
+  for (size_t k = 0; k < sorted.size() && out.size() < limit; ++k) {
+    if (sum + sorted[k].cost_s <= target_s) {
+      out.push_back(sorted[k].id);
+      sum += sorted[k].cost_s;
+      taken[k] = true;
+    }
+  }
+  // ... then the one object that brings the sum nearest the target, if any does.
+  int best = -1;
+  for (size_t k = 0; k < sorted.size() && out.size() < limit; ++k) {
+    if (taken[k]) continue;
+    const double gap = std::abs(sum + sorted[k].cost_s - target_s);
+    if (gap < std::abs(sum - target_s) && (best < 0 || gap < std::abs(sum + sorted[static_cast<size_t>(best)].cost_s - target_s))) {
+      best = static_cast<int>(k);
+    }
+  }
+  if (best >= 0) {
+    out.push_back(sorted[static_cast<size_t>(best)].id);
+    sum += sorted[static_cast<size_t>(best)].cost_s;
+  }
+  if (chosen_cost_s) *chosen_cost_s = sum;
+  return out;
+}
+
+double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s) {
+  if (from.mean_object_cost_s > 0 && to.mean_object_cost_s > 0) return cost_s * to.mean_object_cost_s / from.mean_object_cost_s;
+  return cost_s;
+}
+
+double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const BalancerConfig& config) {
+  const NodeLoad* self = Find(nodes, me);
+  if (!self) return 0;
+  const double deficit = Average(nodes) - self->iter_s;
+  return deficit > 0 ? deficit * (1 + config.accept_slack) : 0;
+}
+
+std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, const std::vector<ObjectCost>& mine_in,
+                             const BalancerConfig& config) {
+  std::vector<Transfer> out;
+  const NodeLoad* self = Find(nodes, me);
+  if (!self || nodes.size() < 2 || mine_in.size() < 2) return out;
+  const double T_avg = Average(nodes);
+  if (!(self->iter_s > (1 + config.dead_band) * T_avg)) return out;
+  const std::vector<ObjectCost> mine = Filled(mine_in);
+  const double total_cost = std::accumulate(mine.begin(), mine.end(), 0.0,
+                                            [](double s, const ObjectCost& o) { return s + o.cost_s; });
+
+  if (config.rule == Rule::kThesis) {
+    const NodeLoad* lowest = nullptr;
+    for (const auto& n : nodes) {
+      if (n.node == me || !n.can_receive) continue;
+      if (!lowest || n.iter_s < lowest->iter_s || (n.iter_s == lowest->iter_s && n.node < lowest->node)) lowest = &n;
+    }
+    if (!lowest || !(lowest->iter_s < T_avg)) return out;
+    Transfer t;
+    t.to = lowest->node;
+    t.target_s = ThesisFraction(self->iter_s, T_avg, static_cast<int>(nodes.size())) * total_cost;
+    t.objects = ChooseObjects(mine, t.target_s, config.max_objects_per_offer, &t.cost_s);
+    if (!t.objects.empty()) out.push_back(std::move(t));
+    return out;
+  }
+
+  // Spread: the transport plan every node computes alike.
+  struct Side {
+    uint32_t node;
+    double amount;
+  };
+  std::vector<Side> senders, receivers;
+  for (const auto& n : nodes) {
+    if (n.iter_s > (1 + config.dead_band) * T_avg) senders.push_back({n.node, n.iter_s - T_avg});
+    if (n.can_receive && n.iter_s < T_avg) receivers.push_back({n.node, T_avg - n.iter_s});
+  }
+  auto larger = [](const Side& a, const Side& b) { return a.amount != b.amount ? a.amount > b.amount : a.node < b.node; };
+  std::sort(senders.begin(), senders.end(), larger);
+  std::sort(receivers.begin(), receivers.end(), larger);
+  std::vector<Side> plan;  // this node's (receiver, seconds of its own time)
+  size_t j = 0;
+  for (auto& s : senders) {
+    while (s.amount > 0 && j < receivers.size()) {
+      const double a = std::min(s.amount, receivers[j].amount);
+      if (s.node == me) plan.push_back({receivers[j].node, a});
+      s.amount -= a;
+      receivers[j].amount -= a;
+      if (receivers[j].amount <= 0) ++j;
+    }
+  }
+  // Seconds of this node's iteration to cost of its objects (the rest is overhead that does
+  // not move with them).
+  const double cost_per_s = self->iter_s > 0 ? std::min(1.0, total_cost / self->iter_s) : 1.0;
+  for (auto& p : plan) p.amount *= config.spread_gain;  // seconds of the receiver's time
+  // Whole objects, largest first, each to the planned receiver with the most room left, when
+  // that room is at least half the object (rounding to the nearest object, not down).
+  std::vector<ObjectCost> sorted = mine;
+  std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
+    return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
+  });
+  std::map<uint32_t, Transfer> by_receiver;
+  std::map<uint32_t, double> receiver_T;  // expected after the objects planned so far
+  for (const auto& p : plan) receiver_T[p.node] = Find(nodes, p.node)->iter_s;
+  double my_T = self->iter_s;
+  size_t given = 0;
+  for (const auto& o : sorted) {
+    if (given + 1 >= mine.size() || plan.empty()) break;  // a node keeps at least one object
+    auto best = std::max_element(plan.begin(), plan.end(), [](const Side& a, const Side& b) {
+      return a.amount != b.amount ? a.amount < b.amount : a.node > b.node;
+    });
+    const double there = CostOn(*self, *Find(nodes, best->node), o.cost_s);
+    const double here = o.cost_s / cost_per_s;  // with its share of the overhead
+    if (best->amount < 0.5 * there) continue;
+    if (receiver_T[best->node] + there >= my_T - here) continue;  // no improvement: it would only swap roles
+    Transfer& t = by_receiver[best->node];
+    if (static_cast<int>(t.objects.size()) >= config.max_objects_per_offer) continue;
+    t.to = best->node;
+    t.objects.push_back(o.id);
+    t.cost_s += o.cost_s;
+    best->amount -= there;
+    receiver_T[best->node] += there;
+    my_T -= here;
+    ++given;
+  }
+  for (auto& [node, t] : by_receiver) {
+    for (const auto& p : plan) {
+      if (p.node == node) t.target_s = t.cost_s + p.amount;
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace dsim::balancer

@@ -1,0 +1,106 @@
+#pragma once
+// The agoric offload rule (thesis sections 2.0.3, 2.4, 2.5.2): no central scheduler; every
+// node applies one local rule to the iteration times of all live nodes, which it observes on
+// the NodeTiming topic, and decides alone what to give away. Pure: no DDS, no clocks.
+//
+// Thesis rule (eqs. 2.31, 2.32): a node i with T_i > T_avg offloads the fraction
+//   W_i = (T_i - T_avg) / (T_i * max(N - 2, 1))
+// of its work, only to the node with the lowest T. The divisor N - 2 keeps the many
+// above-average nodes of a round from all piling onto the one below-average node ("do
+// something simple now, and again later if need be").
+//
+// Spread rule (ours, `--balance-rule spread`): every node computes the same transport plan
+// from the same timings: the excesses T_i - T_avg of the nodes above the average are matched,
+// largest first, to the deficits T_avg - T_j of the nodes below it, largest first, so each
+// sender may serve several receivers and each receiver several senders in one round, and no
+// receiver is planned more than its deficit. Whole objects go, largest first, to the planned
+// receiver with the most room left (in the receiver's time, CostOn), and only when the move
+// leaves the receiver below the sender. A sender sheds `spread_gain` of its planned
+// amounts (less than 1: the one-round delay of the timings and unequal node speeds must not
+// make it overshoot). A receiver's acceptance cap (AcceptCap) bounds what it takes per round
+// whatever the senders planned. Where the N - 2 divisor makes the thesis rule take ~4N
+// rounds, the plan balances in a few rounds at any N (bench/balance_sim).
+//
+// Both rules then choose the objects whose measured costs best match the amount (ChooseObjects).
+// Parameters that keep it from oscillating are in BalancerConfig, each with its reason.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dsim::balancer {
+
+enum class Rule { kThesis, kSpread };
+Rule ParseRule(const std::string& name);  // "thesis" or "spread"; throws std::invalid_argument
+const char* RuleName(Rule r);
+
+struct BalancerConfig {
+  Rule rule = Rule::kThesis;
+  // A node offers work only while T_i > (1 + dead_band) T_avg, and receives only while
+  // T_j < T_avg. Timings on a shared machine jitter by several percent from step to step;
+  // without a dead band that noise alone would move objects back and forth.
+  double dead_band = 0.08;
+  // Steps a node waits after it sent or received objects before it offers again: the
+  // smoothed iteration times must first show the move (the smoothing restarts at a
+  // migration; a few iterations give a usable average), or the same excess is shed twice.
+  int64_t cooldown_steps = 6;
+  // Spread rule: fraction of the planned amount a sender sheds per round.
+  double spread_gain = 0.8;
+  // Receiver cap: a node accepts per round at most (T_avg - T_j) * (1 + accept_slack) of
+  // offered cost (and at least one object when it is below the average), so that several
+  // senders picking the same receiver cannot overload it.
+  double accept_slack = 0.25;
+  // At most this many objects in one offer (a hand-over costs a reliable message each).
+  int max_objects_per_offer = 64;
+
+  // Throws std::invalid_argument naming the parameter.
+  void Validate() const;
+};
+
+// A live node's load as every node sees it (from its NodeTiming).
+struct NodeLoad {
+  uint32_t node = 0;
+  double iter_s = 0;       // smoothed iteration time T (s)
+  int objects = 0;         // objects it owns
+  bool can_receive = true; // false while it is leaving
+  // Its measured cost per owned object (s): with like objects, the ratio of two nodes' values
+  // estimates their relative speed, so that an object that costs c on node i is expected to
+  // cost c * mean_j / mean_i on node j. 0: unknown (taken as equal speed).
+  double mean_object_cost_s = 0;
+};
+
+// The expected cost on node `to` of an object that costs cost_s on node `from`.
+double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s);
+
+// One owned object and its measured cost per step (s).
+struct ObjectCost {
+  int id = 0;
+  double cost_s = 0;
+};
+
+// An offer to make this round: these objects to node `to`.
+struct Transfer {
+  uint32_t to = 0;
+  std::vector<int> objects;
+  double cost_s = 0;      // their measured cost
+  double target_s = 0;    // the amount the rule asked for
+};
+
+// The offers node `me` makes this round under the rule (empty when it is within the dead band,
+// alone, or owns nothing). `nodes` holds every live node including `me`.
+std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, const std::vector<ObjectCost>& mine,
+                             const BalancerConfig& config);
+
+// The thesis's W_i (fraction of node i's work to shed), 0 when i is not above the average.
+double ThesisFraction(double T_i, double T_avg, int n_nodes);
+
+// The objects whose summed cost best matches target_s: largest first, every object that still
+// fits under the target, then the one object that brings the sum nearest the target; never
+// all of `mine` (a node keeps at least one object), at most max_objects.
+std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s, int max_objects,
+                               double* chosen_cost_s = nullptr);
+
+// How much cost (s of node `me`'s own time, see CostOn) node `me` accepts this round: its
+// deficit T_avg - T_me times (1 + accept_slack); 0 when it is not below the average.
+double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const BalancerConfig& config);
+
+}  // namespace dsim::balancer

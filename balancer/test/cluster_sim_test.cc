@@ -1,0 +1,55 @@
+#include "balancer/cluster_sim.h"
+
+#include <gtest/gtest.h>
+
+namespace dsim::balancer {
+namespace {
+
+TEST(ClusterSim, ThreeNodesAllOnOneBalanceWithinTenRounds) {
+  // The thesis's experiment (fig. 2-6) in the simulated cluster: 30 like objects on node 1 of
+  // 3 equal nodes; the thesis reports balance in 5-10 iterations.
+  ClusterScenario s;
+  s.nodes = 3;
+  s.work.assign(30, 1e-3);
+  s.owner.assign(30, 0);
+  s.rounds = 60;
+  for (Rule r : {Rule::kThesis, Rule::kSpread}) {
+    BalancerConfig c;
+    c.rule = r;
+    const ClusterResult res = SimulateCluster(s, c);
+    EXPECT_GE(res.rounds_to_balance, 0) << RuleName(r);
+    EXPECT_LE(res.rounds_to_balance, 10) << RuleName(r);
+    EXPECT_EQ(res.moved_after_balance, 0) << RuleName(r);
+  }
+}
+
+TEST(ClusterSim, ShedsAnOutsideLoadAndRebalancesAfterIt) {
+  ClusterScenario s;
+  s.nodes = 3;
+  s.work.assign(30, 1e-3);
+  s.owner = std::vector<int>(30, 0);
+  for (int o = 0; o < 30; ++o) s.owner[static_cast<size_t>(o)] = o % 3;
+  s.loaded_node = 1;
+  s.load = 1.0;  // node 2 at half speed
+  s.load_from = 20;
+  s.load_until = 60;
+  s.rounds = 100;
+  BalancerConfig c;
+  const ClusterResult res = SimulateCluster(s, c);
+  EXPECT_LT(res.objects_per_node[59][1], 10);   // shed during the load
+  EXPECT_LT(res.spread[59], 0.25);
+  EXPECT_LT(res.final_spread, 0.25);            // and balanced again after it
+}
+
+TEST(ClusterSim, SpreadRuleBalancesManyNodesFasterThanTheThesisRule) {
+  BalancerConfig thesis, spread;
+  spread.rule = Rule::kSpread;
+  ClusterScenario s = ClusterScenario::AllOnOne(16, 10, 3);
+  s.rounds = 200;
+  const ClusterResult a = SimulateCluster(s, thesis), b = SimulateCluster(s, spread);
+  ASSERT_GE(b.rounds_to_balance, 0);
+  EXPECT_TRUE(a.rounds_to_balance < 0 || b.rounds_to_balance < a.rounds_to_balance);
+}
+
+}  // namespace
+}  // namespace dsim::balancer

@@ -1,0 +1,158 @@
+#include "balancer/offload_rule.h"
+
+#include <numeric>
+#include <set>
+
+#include <gtest/gtest.h>
+
+namespace dsim::balancer {
+namespace {
+
+std::vector<ObjectCost> Costs(std::vector<double> c) {
+  std::vector<ObjectCost> out;
+  for (size_t k = 0; k < c.size(); ++k) out.push_back({static_cast<int>(k + 1), c[k]});
+  return out;
+}
+
+std::vector<NodeLoad> Loads(std::vector<double> T) {
+  std::vector<NodeLoad> out;
+  for (size_t k = 0; k < T.size(); ++k) out.push_back({static_cast<uint32_t>(k + 1), T[k], 10, true, 0});
+  return out;
+}
+
+TEST(ThesisRule, FractionIsEq2_31) {
+  // T = (3, 1, 1): T_avg = 5/3, W_1 = (3 - 5/3) / (3 * max(3 - 2, 1)) = 4/9.
+  EXPECT_NEAR(ThesisFraction(3, 5.0 / 3, 3), 4.0 / 9, 1e-12);
+  // N = 2: the divisor is 1, W = (3 - 2) / 3.
+  EXPECT_NEAR(ThesisFraction(3, 2, 2), 1.0 / 3, 1e-12);
+  EXPECT_EQ(ThesisFraction(1, 2, 3), 0.0);  // below the average: nothing
+  EXPECT_EQ(ThesisFraction(0, 0, 3), 0.0);
+}
+
+TEST(ThesisRule, OffloadsOnlyToTheLowestNodeTheFractionOfItsCost) {
+  BalancerConfig c;
+  const auto t = Decide(1, Loads({3, 1.2, 1}), Costs(std::vector<double>(30, 0.1)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 3u);  // the lowest T
+  // W = (3 - 5.2/3) / 3 of 3.0 s of object cost, in whole 0.1 s objects.
+  const double target = (3 - 5.2 / 3) / 3 * 3.0;
+  EXPECT_NEAR(t[0].target_s, target, 1e-12);
+  EXPECT_NEAR(t[0].cost_s, target, 0.05 + 1e-12);
+}
+
+TEST(ThesisRule, ManyAboveOneBelowDoNotOverloadIt) {
+  // Four nodes at 2 s and one at 0.5 s: T_avg = 1.7. Each above-average node sheds
+  // (2 - 1.7) / 3 s, so the one receiver gets 0.4 s in all and stays below the average,
+  // where without the N - 2 divisor it would get 1.2 s and end at the average at best.
+  BalancerConfig c;
+  const auto loads = Loads({2, 2, 2, 2, 0.5});
+  double to_receiver = 0;
+  for (uint32_t n = 1; n <= 4; ++n) {
+    const auto t = Decide(n, loads, Costs(std::vector<double>(200, 0.01)), c);
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_EQ(t[0].to, 5u);
+    to_receiver += t[0].cost_s;
+  }
+  EXPECT_NEAR(to_receiver, 4 * 0.1, 4 * 0.005 + 1e-9);
+  EXPECT_LT(0.5 + to_receiver, 1.7);
+  EXPECT_TRUE(Decide(5, loads, Costs({0.1, 0.1}), c).empty());
+}
+
+TEST(Rules, EqualTimingsDeadBandAndNodesWithoutObjectsMoveNothing) {
+  for (Rule r : {Rule::kThesis, Rule::kSpread}) {
+    BalancerConfig c;
+    c.rule = r;
+    EXPECT_TRUE(Decide(1, Loads({1, 1, 1}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
+    // 5 % above the average: within the 8 % dead band.
+    EXPECT_TRUE(Decide(1, Loads({1.075, 0.975, 0.95}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
+    // A node with no objects offers nothing, and is a receiver for the others.
+    EXPECT_TRUE(Decide(3, Loads({2, 1, 0}), {}, c).empty()) << RuleName(r);
+    const auto t = Decide(1, Loads({2, 1, 0}), Costs(std::vector<double>(20, 0.1)), c);
+    ASSERT_FALSE(t.empty()) << RuleName(r);
+    EXPECT_EQ(t[0].to, 3u) << RuleName(r);
+    // Alone, or with one object, nothing moves.
+    EXPECT_TRUE(Decide(1, Loads({2}), Costs({0.1, 0.2}), c).empty()) << RuleName(r);
+    EXPECT_TRUE(Decide(1, Loads({2, 0.5}), Costs({0.1}), c).empty()) << RuleName(r);
+  }
+}
+
+TEST(Rules, ALeavingNodeReceivesNothing) {
+  BalancerConfig c;
+  auto loads = Loads({2, 1, 0.5});
+  loads[2].can_receive = false;
+  const auto t = Decide(1, loads, Costs(std::vector<double>(20, 0.1)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 2u);
+}
+
+TEST(SpreadRule, ServesSeveralReceiversWithinTheirDeficits) {
+  // T = (4, 1, 1, 2): T_avg = 2; node 1's excess of 2 s is planned as 1 s to each of nodes 2
+  // and 3, shed with the gain 0.8.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const auto t = Decide(1, Loads({4, 1, 1, 2}), Costs(std::vector<double>(40, 0.1)), c);
+  ASSERT_EQ(t.size(), 2u);
+  std::set<uint32_t> to{t[0].to, t[1].to};
+  EXPECT_EQ(to, (std::set<uint32_t>{2, 3}));
+  for (const auto& x : t) {
+    EXPECT_LE(x.cost_s, 1.0 + 0.05);  // never more than a receiver's deficit
+    EXPECT_NEAR(x.cost_s, 0.8, 0.05 + 1e-9);
+  }
+  // Node 4 is at the average: it neither sends nor is planned anything.
+  EXPECT_TRUE(Decide(4, Loads({4, 1, 1, 2}), Costs(std::vector<double>(20, 0.1)), c).empty());
+}
+
+TEST(SpreadRule, AMoveMustLeaveTheReceiverBelowTheSender) {
+  // Two nodes, one heavy object each way would only swap the roles: nothing moves.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  EXPECT_TRUE(Decide(1, Loads({1.3, 1.0}), Costs({1.0, 0.3}), c).empty());
+}
+
+TEST(ChooseObjects, MatchesTheTargetAndKeepsOneObject) {
+  double cost = 0;
+  auto ids = ChooseObjects(Costs({5, 3, 2, 1}), 4, 64, &cost);
+  EXPECT_DOUBLE_EQ(cost, 4);  // 3 + 1
+  EXPECT_EQ(ids, (std::vector<int>{2, 4}));
+  ids = ChooseObjects(Costs({5, 3, 2, 1}), 100, 64, &cost);
+  EXPECT_EQ(ids.size(), 3u);  // never the last object
+  ids = ChooseObjects(Costs({5, 3}), 0.5, 64, &cost);
+  EXPECT_TRUE(ids.empty());  // nothing comes nearer 0.5 than nothing
+  ids = ChooseObjects(Costs(std::vector<double>(10, 1)), 8, 3, &cost);
+  EXPECT_EQ(ids.size(), 3u);  // the offer size cap
+  ids = ChooseObjects(Costs({2, 2, 2}), 2.9, 64, &cost);
+  EXPECT_DOUBLE_EQ(cost, 2);  // 2 is nearer 2.9 than 4
+}
+
+TEST(AcceptCap, IsTheDeficitWithSlack) {
+  BalancerConfig c;
+  EXPECT_NEAR(AcceptCap(2, Loads({3, 1, 2}), c), (2 - 1) * 1.25, 1e-12);
+  EXPECT_EQ(AcceptCap(1, Loads({3, 1, 2}), c), 0.0);
+  EXPECT_EQ(AcceptCap(9, Loads({3, 1, 2}), c), 0.0);
+}
+
+TEST(CostOn, ScalesByTheRelativeCostPerObject) {
+  NodeLoad slow{1, 2, 10, true, 0.2}, fast{2, 1, 10, true, 0.1}, unknown{3, 0, 0, true, 0};
+  EXPECT_DOUBLE_EQ(CostOn(slow, fast, 0.4), 0.2);
+  EXPECT_DOUBLE_EQ(CostOn(slow, unknown, 0.4), 0.4);
+}
+
+TEST(Config, ParsesRulesAndRejectsBadParameters) {
+  EXPECT_EQ(ParseRule("thesis"), Rule::kThesis);
+  EXPECT_EQ(ParseRule("spread"), Rule::kSpread);
+  try {
+    ParseRule("magic");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("thesis or spread"), std::string::npos);
+  }
+  BalancerConfig c;
+  c.dead_band = -1;
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+  c = BalancerConfig();
+  c.spread_gain = 0;
+  EXPECT_THROW(c.Validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dsim::balancer

@@ -1,0 +1,56 @@
+// balance_sim [--nodes 3,4,8,16,32,64] [--per-node 10] [--seeds 5] [--rounds 400]
+// Both offload rules on the simulated cluster (balancer/cluster_sim.h) for every N and both
+// scenarios of the many-node study: (a) objects assigned at random, (b) all on one node.
+// Prints one JSON object: per rule, scenario and N, the median over seeds of the rounds until
+// the slowest node stays within 10 % of the average, the objects moved, and the objects moved
+// after balance (oscillation). Exits non-zero only when it cannot run.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "balancer/cluster_sim.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"balance_sim: the offload rules on a simulated cluster of N nodes"};
+  std::vector<int> sizes = {3, 4, 8, 16, 32, 64};
+  int per_node = 10, seeds = 5, rounds = 400;
+  app.add_option("--nodes", sizes, "cluster sizes")->delimiter(',')->check(CLI::Range(2, 4096));
+  app.add_option("--per-node", per_node, "objects per node")->check(CLI::PositiveNumber);
+  app.add_option("--seeds", seeds, "scenarios per size (medians are reported)")->check(CLI::PositiveNumber);
+  app.add_option("--rounds", rounds, "rounds per run")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  namespace b = dsim::balancer;
+  nlohmann::json out = nlohmann::json::object();
+  auto median = [](std::vector<int> v) {
+    std::sort(v.begin(), v.end(), [](int x, int y) { return (x < 0 ? 1 << 30 : x) < (y < 0 ? 1 << 30 : y); });
+    return v[v.size() / 2];
+  };
+  for (b::Rule rule : {b::Rule::kThesis, b::Rule::kSpread}) {
+    b::BalancerConfig config;
+    config.rule = rule;
+    for (const char* scenario : {"random", "all_on_one"}) {
+      for (int n : sizes) {
+        std::vector<int> to_balance, moved, after;
+        for (int seed = 1; seed <= seeds; ++seed) {
+          b::ClusterScenario s = std::string(scenario) == "random" ? b::ClusterScenario::Random(n, per_node, seed)
+                                                                   : b::ClusterScenario::AllOnOne(n, per_node, seed);
+          s.rounds = rounds;
+          const b::ClusterResult r = b::SimulateCluster(s, config);
+          to_balance.push_back(r.rounds_to_balance);
+          moved.push_back(r.objects_moved);
+          after.push_back(r.moved_after_balance);
+        }
+        out[b::RuleName(rule)][scenario][std::to_string(n)] = {{"rounds_to_balance", median(to_balance)},
+                                                               {"objects_moved", median(moved)},
+                                                               {"moved_after_balance", median(after)},
+                                                               {"rounds_to_balance_all", to_balance}};
+      }
+    }
+  }
+  out["note"] = "rounds_to_balance -1: not within 10 % by the end of the run";
+  std::cout << out.dump() << std::endl;
+  return 0;
+}
