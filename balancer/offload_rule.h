@@ -36,13 +36,15 @@ const char* RuleName(Rule r);
 struct BalancerConfig {
   Rule rule = Rule::kThesis;
   // A node offers work only while T_i > (1 + dead_band) T_avg, and receives only while
-  // T_j < T_avg. Timings on a shared machine jitter by several percent from step to step;
-  // without a dead band that noise alone would move objects back and forth.
-  double dead_band = 0.08;
-  // Steps a node waits after it sent or received objects before it offers again: the
-  // smoothed iteration times must first show the move (the smoothing restarts at a
-  // migration; a few iterations give a usable average), or the same excess is shed twice.
-  int64_t cooldown_steps = 6;
+  // T_j < T_avg. Smoothed timings on a shared machine still jitter by several percent;
+  // without a dead band that noise alone would move objects back and forth. (It stays below
+  // the 25 % balance target, so a balanced world is left alone.)
+  double dead_band = 0.10;
+  // Steps a node waits after it sent or received objects before it offers or accepts again:
+  // the smoothed iteration times must first show the move (sim_node restarts its average at a
+  // migration; ten iterations make a mean that the scheduling noise of a shared machine does
+  // not dominate), or the same excess is shed twice.
+  int64_t cooldown_steps = 10;
   // Spread rule: fraction of the planned amount a sender sheds per round.
   double spread_gain = 0.8;
   // Receiver cap: a node accepts per round at most (T_avg - T_j) * (1 + accept_slack) of

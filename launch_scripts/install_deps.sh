@@ -21,8 +21,8 @@ packages=(
   procps util-linux
   # network namespaces for the multi-host test, the discovery server
   iproute2
-  # JSON on the command line for the benchmark scripts
-  jq
+  # JSON on the command line for the benchmark scripts; the balance experiment's report and plots
+  jq python3 gnuplot-nox
 )
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive

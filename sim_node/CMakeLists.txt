@@ -22,7 +22,7 @@ dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
   SOURCES dds/participant.cc dds/fault_injection.cc dds/wire.cc dds/wire_json.cc dds/sim_node.cc
   HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
   PUBLIC_LIBS dsim::physics dsim::idl nlohmann_json::nlohmann_json
-  PRIVATE_LIBS spdlog::spdlog)
+  PRIVATE_LIBS dsim::balancer spdlog::spdlog)
 target_compile_definitions(dsim_sim_dds PRIVATE
   DSIM_QOS_SOURCE="${PROJECT_SOURCE_DIR}/idl/dsim_qos.xml"
   DSIM_QOS_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/dsim/dsim_qos.xml")

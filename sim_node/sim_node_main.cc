@@ -35,7 +35,12 @@ int main(int argc, char** argv) {
   app.add_option("--rate", o.rate_hz, "steps per second (default: as fast as possible)")->check(CLI::NonNegativeNumber);
   app.add_option("--balance", balance, "agoric load balancing on|off")->check(CLI::IsMember({"on", "off"}));
   app.add_option("--balance-start", balance_start, "step at which balancing starts")->check(CLI::NonNegativeNumber);
-  app.add_option("--balance-rule", balance_rule, "balancing rule")->check(CLI::IsMember({"thesis"}));
+  app.add_option("--balance-rule", balance_rule, "balancing rule: thesis (eq. 2.31/2.32) or spread")
+      ->check(CLI::IsMember({"thesis", "spread"}));
+  app.add_option("--balance-dead-band", o.balance_dead_band,
+                 "offer work only above (1 + this) x the average iteration time")->check(CLI::Range(0.0, 0.99));
+  app.add_option("--balance-cooldown", o.balance_cooldown, "steps between a migration and the next offer")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--metrics", o.metrics_path, "JSON lines: one record per iteration and a summary");
   dsim::dds::ProcessFlags dds_flags;
   dsim::dds::AddProcessFlags(app, dds_flags);
@@ -59,10 +64,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sim_node: %s\n", e.what());
     return 2;
   }
-  if (balance == "on") {
-    std::fprintf(stderr, "sim_node: --balance on is not available in this build\n");
-    return 2;
-  }
+  o.balance = balance == "on";
+  o.balance_start = balance_start;
+  o.balance_rule = balance_rule;
   if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "sim_node"); !refusal.empty()) {
     std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;

@@ -40,3 +40,7 @@ add_dependencies(predictor_pipeline_test predictor_node sensor_source dsim)
 dsim_add_test(NAME render_node_test LOCK sim_nodes SOURCES render_node_test.cc
   LIBS dsim_test_util dsim::render dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(render_node_test render_node sim_node dsim)
+
+dsim_add_test(NAME scripts_test LOCK sim_nodes SOURCES scripts_test.cc
+  LIBS dsim_test_util dsim::render nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(scripts_test sim_node dsim)

@@ -320,3 +320,87 @@ TEST(Distributed, WithoutInjectionNothingIsDelayed) {
 
 }  // namespace
 }  // namespace dsim::test
+
+namespace dsim::test {
+namespace {
+
+// The load-leveling experiment in small (thesis 2.5.2): all 30 objects of balance_30 start on
+// node 1 of 3; from step 20 the offload rule migrates objects over Ownership. Every object
+// is integrated by exactly one node at every step, none is skipped (a hand-over's receiver
+// waits for it), node 1 sheds work to both others, and the count stays 30.
+void CheckBalancing(const std::string& rule) {
+  const std::string dir = TempDir("balance_" + rule);
+  const std::string scene = Source("scenes/balance_30.yaml");
+  const int steps = 260, start = 20;
+  std::vector<std::unique_ptr<Child>> nodes;
+  auto args = [&](int id, const std::vector<std::string>& extra) {
+    std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "1", "--scene", scene,
+                                  "--steps", std::to_string(steps), "--rate", "100", "--balance", "on",
+                                  "--balance-start", std::to_string(start), "--balance-rule", rule, "--domain",
+                                  std::to_string(Domain()), "--metrics", dir + "/m" + std::to_string(id)};
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  nodes.push_back(std::make_unique<Child>(args(2, {"--own", "none"})));
+  nodes.push_back(std::make_unique<Child>(args(3, {"--own", "none"})));
+  nodes.push_back(std::make_unique<Child>(args(1, {})));
+  WaitAll(nodes, 90);
+  std::vector<Metrics> m;
+  for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
+  // Steps at which every node ran, before the first one left at the end.
+  int64_t first = 0, last = 1 << 30;
+  for (const auto& n : m) {
+    ASSERT_FALSE(n.records.empty());
+    first = std::max(first, n.records.front()["step"].get<int64_t>());
+    last = std::min(last, n.records.back()["step"].get<int64_t>());
+  }
+  ASSERT_LT(first + 100, last);
+  const auto owners = Owners(m);
+  for (int64_t s = first; s <= last; ++s) {
+    const auto& o = owners.at(s);
+    EXPECT_EQ(o.size(), 30u) << "step " << s;
+    for (const auto& [id, count] : o) EXPECT_EQ(count, 1) << "object " << id << " at step " << s;
+  }
+  int64_t migrated = 0;
+  for (const auto& n : m) {
+    // (No skipped step while all ran: checked above step by step. The summary's skipped_steps
+    // may count the final hand-overs of the nodes that leave at --steps to peers already ahead.)
+    EXPECT_TRUE(n.summary["rejected"].empty()) << n.summary["rejected"].dump();
+    EXPECT_EQ(n.summary["balance_rule"], rule);
+    migrated += n.summary["migrations_in"].get<int64_t>();
+  }
+  EXPECT_GT(m[0].summary["migrations_out"].get<int64_t>(), 0);
+  // Every node works once the rule has run: node 1 no longer holds everything.
+  const auto& at_end = m[0].records[static_cast<size_t>(last - m[0].records.front()["step"].get<int64_t>())];
+  ASSERT_EQ(at_end["step"], last);
+  EXPECT_LT(at_end["owned_ids"].size(), 30u);
+  for (size_t k = 1; k < 3; ++k) {
+    bool worked = false;
+    for (const auto& r : m[k].records) worked = worked || !r["owned_ids"].empty();
+    EXPECT_TRUE(worked) << "node " << k + 1 << " never received an object";
+  }
+  // Hand-overs counted on both sides alike: every one sent by step s - 10 was received by
+  // step s (a hand-over takes a few steps), and none received that was not sent.
+  auto at = [&](const Metrics& n, int64_t step, const char* key) {
+    for (const auto& r : n.records) {
+      if (r["step"] == step) return r[key].get<int64_t>();
+    }
+    ADD_FAILURE() << "no record of step " << step;
+    return int64_t{0};
+  };
+  int64_t out_before = 0, out_at = 0, in_at = 0;
+  for (const auto& n : m) {
+    out_before += at(n, last - 10, "migrations_out");
+    out_at += at(n, last, "migrations_out");
+    in_at += at(n, last, "migrations_in");
+  }
+  EXPECT_GT(migrated, 0);
+  EXPECT_LE(out_before, in_at);
+  EXPECT_LE(in_at, out_at);
+}
+
+TEST(Balancing, ThesisRuleMigratesObjectsWithoutDuplicatesOrGaps) { CheckBalancing("thesis"); }
+TEST(Balancing, SpreadRuleMigratesObjectsWithoutDuplicatesOrGaps) { CheckBalancing("spread"); }
+
+}  // namespace
+}  // namespace dsim::test

@@ -63,7 +63,7 @@ TEST(Rules, EqualTimingsDeadBandAndNodesWithoutObjectsMoveNothing) {
     BalancerConfig c;
     c.rule = r;
     EXPECT_TRUE(Decide(1, Loads({1, 1, 1}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
-    // 5 % above the average: within the 8 % dead band.
+    // 7.5 % above the average: within the 10 % dead band.
     EXPECT_TRUE(Decide(1, Loads({1.075, 0.975, 0.95}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
     // A node with no objects offers nothing, and is a receiver for the others.
     EXPECT_TRUE(Decide(3, Loads({2, 1, 0}), {}, c).empty()) << RuleName(r);

@@ -22,6 +22,7 @@
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "balancer/offload_rule.h"
 #include "common/json_util.h"
 #include "sim_node/dds/fault_injection.h"
 #include "sim_node/dds/participant.h"
@@ -101,6 +102,7 @@ struct Peer {
   uint64_t step = 0;
   double smoothed_iter_s = 0;
   uint32_t objects = 0;
+  double cost_s = 0;              // measured cost of its objects per step
   bool alive = true;
   bool leaving = false;
   bool seen = false;
@@ -194,6 +196,29 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;     // per body index
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
+  // Load balancing (thesis 2.4; balancer/offload_rule.h) and migration over Ownership.
+  balancer::BalancerConfig balance;
+  struct OfferOut {
+    uint32_t to = 0;
+    uint64_t step = 0;  // hand-over after this step (or later, if this node is behind)
+    Clock::time_point sent;
+    bool accepted = false;
+  };
+  struct ExpectedIn {
+    uint32_t from = 0;
+    uint64_t step = 0;
+    Clock::time_point since;
+  };
+  std::map<int, OfferOut> offers_out;    // body index -> this node's offer
+  std::map<int, ExpectedIn> expected_in;  // body index -> accepted; its hand-over is due
+  int64_t cooldown_until = 0;            // no offers or accepts before this step
+  bool running = false;                  // past start-up (joined the world's step)
+  double accepted_cost_s = 0;            // accepted since the cool-down ended (receiver cap)
+  std::vector<double> cost_ema;          // per body index: smoothed measured cost (s)
+  bool restart_smoothing = false;        // the owned set changed: restart smoothed_iter_s
+  int64_t smoothed_samples = 0;          // iterations in smoothed_iter_s since its restart
+  int64_t migrations_in = 0, migrations_out = 0, offers_sent = 0, offers_refused = 0, offers_declined = 0;
+  static constexpr double kOfferTimeoutS = 2.0;
   // Objects added to the world while this node was not there: their specs (from their
   // owners, transient-local) and latest states, joined at a step boundary. Bounded, so that
   // a foreign participant cannot grow them without end.
@@ -254,6 +279,12 @@ struct SimNode::Impl {
       claims[i] = {owner, owner ? 1u : 0u};
       world->SetOwned(i, owner == me);
     }
+    balance.rule = balancer::ParseRule(opt.balance_rule);
+    balance.dead_band = opt.balance_dead_band;
+    balance.cooldown_steps = opt.balance_cooldown;
+    balance.Validate();
+    if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
+    cost_ema.assign(n, 0.0);
     if (!opt.metrics_path.empty()) {
       metrics.open(opt.metrics_path);
       if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
@@ -322,6 +353,15 @@ struct SimNode::Impl {
     }
   }
 
+  // The measured cost of the owned objects per step (s), as the balancer weighs them.
+  double OwnedCost() const {
+    double c = 0;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) c += cost_ema[static_cast<size_t>(i)];
+    }
+    return c;
+  }
+
   int OwnedCount() const {
     int n = 0;
     for (int i = 0; i < world->body_count(); ++i) n += Owns(i);
@@ -336,7 +376,7 @@ struct SimNode::Impl {
     t.smoothed_iter_s(smoothed_iter_s);
     t.wait_s(last_wait_s);
     t.objects(static_cast<uint32_t>(OwnedCount()));
-    t.cost_s(last_iter_s);
+    t.cost_s(OwnedCost());
     t.leaving(leaving);
     timing_w->write(&t);
     bytes_sent += 4 + NodeTiming::getCdrSerializedSize(t);
@@ -360,6 +400,8 @@ struct SimNode::Impl {
     claims[i] = {object_owner_new, epoch};
     if (was_mine && object_owner_new != me) {
       world->SetOwned(i, false);
+      offers_out.erase(i);
+      restart_smoothing = true;
       ++released;
       spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me,
                    world->body(i).id, object_owner_new, epoch);
@@ -509,6 +551,7 @@ struct SimNode::Impl {
       p.step = std::max(p.step, t.step());
       p.smoothed_iter_s = t.smoothed_iter_s();
       p.objects = t.objects();
+      p.cost_s = t.cost_s();
       p.leaving = p.leaving || t.leaving();
       p.writer = info.publication_handle;
       writer_to_node[info.publication_handle] = t.node_id();
@@ -522,6 +565,10 @@ struct SimNode::Impl {
       Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
       skipped_steps += now - static_cast<int64_t>(h.step);
     }
+    if (expected_in.count(i)) {
+      ++migrations_in;
+      cooldown_until = std::max(cooldown_until, now + balance.cooldown_steps);
+    }
     TakeOwnership(i, s, h.epoch);
     ++taken_over;
   }
@@ -529,12 +576,173 @@ struct SimNode::Impl {
   // This node owns body i from now on, with state s: it integrates it, stops treating it as
   // remote and announces its model and state under the new epoch.
   void TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
+    restart_smoothing = true;
+    cost_ema[static_cast<size_t>(i)] = 0;
+    expected_in.erase(i);
     world->SetState(i, s);
     claims[i] = {me, epoch};
     world->SetOwned(i, true);
     remote[i].valid = false;
     PublishSpec(i);
     PublishState(i);
+  }
+
+  // ---- migration ------------------------------------------------------------------------
+  void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step, double cost_s) {
+    Ownership o;
+    o.object_id(static_cast<uint32_t>(world->body(i).id));
+    o.kind(kind);
+    o.from_node(from);
+    o.to_node(to);
+    o.epoch(claims[i].epoch);
+    o.step(step);
+    o.q_WB({1, 0, 0, 0});
+    o.mode_count(static_cast<uint32_t>(world->body(i).model->mode_count()));
+    o.cost_s(cost_s);
+    own_w->write(&o);
+    bytes_sent += 4 + Ownership::getCdrSerializedSize(o);
+  }
+
+  std::vector<balancer::NodeLoad> Loads() const {
+    std::vector<balancer::NodeLoad> v;
+    const int n = OwnedCount();
+    v.push_back({me, smoothed_iter_s, n, !stop, n ? OwnedCost() / n : 0.0});
+    for (const auto& [id, p] : peers) {
+      if (!p.seen || !p.alive || p.leaving) continue;
+      v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true, p.objects ? p.cost_s / p.objects : 0.0});
+    }
+    return v;
+  }
+
+  bool InCooldown() const { return world->step() < cooldown_until; }
+
+  // An offer to this node, or the answer to one of ours. Offers are checked like claims: from
+  // the object's owner (its participant), for the epoch we know.
+  void HandleNegotiation(const Ownership& o, const SampleInfo& info, int i) {
+    if (o.kind() == OWNERSHIP_OFFER) {
+      // Not for us, or an old offer from the history a joining node receives: ignored.
+      if (o.to_node() != me || !running || o.step() < static_cast<uint64_t>(world->step())) return;
+      const bool valid = o.from_node() == claims[i].owner && o.epoch() == claims[i].epoch && FromNode(info, o.from_node()) &&
+                         std::isfinite(o.cost_s()) && o.cost_s() >= 0;
+      if (!valid) {
+        Reject("Ownership.not_the_owner", "offer of object " + std::to_string(o.object_id()) + " from node " +
+                                              std::to_string(o.from_node()));
+        return;
+      }
+      // The receiver's cap (AcceptCap): what it takes in one cool-down window, in its own time.
+      bool accept = opt.balance && !stop && !InCooldown() && !expected_in.count(i);
+      if (accept) {
+        const auto loads = Loads();
+        const double cap = balancer::AcceptCap(me, loads, balance);
+        const balancer::NodeLoad* from = nullptr;
+        for (const auto& l : loads) {
+          if (l.node == o.from_node()) from = &l;
+        }
+        const double c = from ? balancer::CostOn(*from, loads.front(), o.cost_s()) : o.cost_s();
+        accept = from && (accepted_cost_s + c <= cap || (accepted_cost_s == 0 && c <= 1.5 * cap));
+        if (accept) accepted_cost_s += c;
+      }
+      if (accept) {
+        expected_in[i] = {o.from_node(), o.step(), Clock::now()};
+        PublishNegotiation(i, OWNERSHIP_ACCEPT, o.from_node(), me, o.step(), o.cost_s());
+      } else {
+        ++offers_declined;
+        PublishNegotiation(i, OWNERSHIP_REFUSE, o.from_node(), me, o.step(), o.cost_s());
+      }
+      return;
+    }
+    // ACCEPT / REFUSE of our offer.
+    auto it = offers_out.find(i);
+    if (o.from_node() != me || it == offers_out.end() || it->second.to != o.to_node() || !FromNode(info, o.to_node())) return;
+    if (o.kind() == OWNERSHIP_REFUSE) {
+      ++offers_refused;
+      offers_out.erase(it);
+    } else {
+      it->second.accepted = true;
+    }
+  }
+
+  // Between steps: hand over the accepted objects whose hand-over step has come; forget
+  // offers that went unanswered and expectations whose sender is gone.
+  void ApplyMigrations() {
+    const uint64_t now = static_cast<uint64_t>(world->step());
+    for (auto it = offers_out.begin(); it != offers_out.end();) {
+      const int i = it->first;
+      const OfferOut& off = it->second;
+      auto peer = peers.find(off.to);
+      const bool receiver_live = peer != peers.end() && peer->second.alive && !peer->second.leaving;
+      if (!Owns(i) || !receiver_live || (!off.accepted && Since(off.sent) > kOfferTimeoutS)) {
+        it = offers_out.erase(it);
+        continue;
+      }
+      if (off.accepted && now >= off.step) {
+        const uint32_t epoch = claims[i].epoch + 1;
+        PublishOwnership(i, OWNERSHIP_HANDOVER, me, off.to, epoch);
+        claims[i] = {off.to, epoch};
+        ModalState m = dds::ToModalState(world->body(i), me, epoch, now);
+        state_w->unregister_instance(&m, eprosima::fastdds::dds::HANDLE_NIL);
+        world->SetOwned(i, false);
+        restart_smoothing = true;
+        ++migrations_out;
+        cooldown_until = std::max(cooldown_until, static_cast<int64_t>(now) + balance.cooldown_steps);
+        spdlog::info("sim_node {}: migrated object {} to node {} after step {}", me, world->body(i).id, off.to, now);
+        it = offers_out.erase(it);
+        continue;
+      }
+      ++it;
+    }
+    for (auto it = expected_in.begin(); it != expected_in.end();) {
+      auto peer = peers.find(it->second.from);
+      const bool sender_live = peer != peers.end() && peer->second.alive;
+      if (!sender_live || claims[it->first].owner != it->second.from || Since(it->second.since) > 3 * kOfferTimeoutS) {
+        it = expected_in.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (offers_out.empty() && expected_in.empty() && !InCooldown()) accepted_cost_s = 0;
+  }
+
+  // An accepted hand-over due after step H holds this node at H until it has come (or the
+  // sender is gone), so the object is never without an integrating node for a step.
+  bool AwaitingHandOver() const {
+    const uint64_t now = static_cast<uint64_t>(world->step());
+    for (const auto& [i, e] : expected_in) {
+      if (now >= e.step && !pending.count(i)) return true;
+    }
+    return false;
+  }
+
+  // Once per step from --balance-start on, outside the cool-down and with no migration under
+  // way: the rule's offers.
+  void MaybeOffer() {
+    if (!opt.balance || stop || world->step() < opt.balance_start || InCooldown() || !offers_out.empty() ||
+        !expected_in.empty() || !pending.empty()) {
+      return;
+    }
+    std::vector<balancer::ObjectCost> mine;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i) && world->body(i).status == BodyStatus::kActive) mine.push_back({i, cost_ema[static_cast<size_t>(i)]});
+    }
+    const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
+    for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
+      spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me, t.objects.size(),
+                   t.cost_s * 1e3, t.to, hand_over_at);
+      for (int i : t.objects) {
+        offers_out[i] = {t.to, hand_over_at, Clock::now(), false};
+        PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at, cost_ema[static_cast<size_t>(i)]);
+        ++offers_sent;
+      }
+    }
+  }
+
+  void UpdateCosts() {
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (!Owns(i)) continue;
+      double& c = cost_ema[static_cast<size_t>(i)];
+      const double now = world->body(i).cost_s;
+      c = c == 0 ? now : (1 - opt.smoothing) * c + opt.smoothing * now;
+    }
   }
 
   void ProcessOwnership() {
@@ -545,6 +753,10 @@ struct SimNode::Impl {
       const int i = world->IndexOf(static_cast<int>(o.object_id()));
       if (i < 0) {
         Reject("Ownership.unknown_object", "object " + std::to_string(o.object_id()));
+        continue;
+      }
+      if (o.kind() == OWNERSHIP_OFFER || o.kind() == OWNERSHIP_ACCEPT || o.kind() == OWNERSHIP_REFUSE) {
+        HandleNegotiation(o, info, i);
         continue;
       }
       if (o.epoch() <= claims[i].epoch) continue;  // stale or already known (our own too)
@@ -698,6 +910,7 @@ struct SimNode::Impl {
     }
     claims.push_back({owner, 1});
     remote.emplace_back();
+    cost_ema.push_back(0.0);
     world->SetOwned(i, owner == me);
     if (owner == me) {
       PublishSpec(i);
@@ -836,6 +1049,7 @@ struct SimNode::Impl {
       }
       claims.push_back({0, 0});
       remote.emplace_back();
+      cost_ema.push_back(0.0);
       world->SetOwned(i, false);
       HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
       spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id, claims[i].owner,
@@ -1070,6 +1284,10 @@ struct SimNode::Impl {
     line += ",\"wait_s\":";
     AppendJsonNumber(line, wait_s, 6);
     line += ",\"objects\":" + std::to_string(OwnedCount());
+    line += ",\"cost_s\":";
+    AppendJsonNumber(line, OwnedCost(), 6);
+    line += ",\"migrations_in\":" + std::to_string(migrations_in);
+    line += ",\"migrations_out\":" + std::to_string(migrations_out);
     line += ",\"bytes_sent\":" + std::to_string(bytes_sent);
     line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
     line += ",\"owned_ids\":[";
@@ -1113,6 +1331,12 @@ struct SimNode::Impl {
     j["taken_over"] = taken_over;
     j["released"] = released;
     j["skipped_steps"] = skipped_steps;
+    j["migrations_in"] = migrations_in;
+    j["migrations_out"] = migrations_out;
+    j["offers_sent"] = offers_sent;
+    j["offers_refused"] = offers_refused;     // by the receivers of this node's offers
+    j["offers_declined"] = offers_declined;   // offers to this node it did not take
+    j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
     j["commands_applied"] = commands_applied;
     int seen = 0;
     for (const auto& r : remote) seen += r.valid;
@@ -1129,14 +1353,19 @@ struct SimNode::Impl {
   // ---- the loop --------------------------------------------------------------------------
   int Run() {
     StartUp();
+    running = true;
     int64_t done = 0;
     double total_iter = 0, total_wait = 0;
     const auto pace_start = Clock::now();
     while (!stop && (opt.steps < 0 || done < opt.steps)) {
       double waited = 0;
       ProcessIncoming();
+      ApplyMigrations();
       ApplyPendingHandOvers();
-      while (!stop && (paused || !GateOpen())) WaitStep(&waited);
+      while (!stop && (paused || !GateOpen() || AwaitingHandOver())) {
+        WaitStep(&waited);
+        ApplyMigrations();
+      }
       if (stop) break;
       ApplyPendingHandOvers();
       ApplyPendingAdds();
@@ -1167,12 +1396,20 @@ struct SimNode::Impl {
       compute += Since(t1);
       last_iter_s = compute;
       last_wait_s = waited;
-      smoothed_iter_s = done == 0 ? compute : (1 - opt.smoothing) * smoothed_iter_s + opt.smoothing * compute;
+      // The average restarts when the owned set changed (the old one no longer describes the
+      // work) and is a plain mean of the samples since, until there are 1 / smoothing of them.
+      if (done == 0 || restart_smoothing) smoothed_samples = 0;
+      ++smoothed_samples;
+      const double weight = std::max(opt.smoothing, 1.0 / static_cast<double>(smoothed_samples));
+      smoothed_iter_s = (1 - weight) * smoothed_iter_s + weight * compute;
+      restart_smoothing = false;
+      UpdateCosts();
       PublishTiming();
       ++done;
       total_iter += compute;
       total_wait += waited;
       WriteMetrics(world->step(), compute, waited);
+      MaybeOffer();
       if (opt.rate_hz > 0) {
         std::this_thread::sleep_until(pace_start + std::chrono::duration_cast<Clock::duration>(
                                                        std::chrono::duration<double>(done / opt.rate_hz)));

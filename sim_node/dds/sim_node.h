@@ -19,6 +19,12 @@
 // node-id order). Epochs order claims: a state or claim with a lower epoch than
 // the known one is stale and rejected; a node that sees a higher epoch for an object it owns
 // lets it go.
+// Migration (--balance on): the sender offers objects (OFFER, with the hand-over step
+// H = its step + B + 2 and their measured cost); the receiver accepts within its cap or
+// refuses; an accepting receiver does not start step H + 1 before the hand-over has come; the
+// sender hands over (HANDOVER, full-precision state) after completing step max(H, its step),
+// and the receiver integrates the object from the next step: never two owners for a step,
+// no step skipped. If either side dies meanwhile, crash adoption takes the object.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -44,6 +50,13 @@ struct SimNodeOptions {
   std::string discovery_server;        // IP:PORT of a Fast DDS discovery server
   double startup_timeout_s = 30;  // how long to wait for the expected peers
   double smoothing = 0.2;        // weight of the newest iter_s in smoothed_iter_s
+  // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
+  // applies the rule to the NodeTimings it sees and migrates objects over Ownership.
+  bool balance = false;
+  int64_t balance_start = 0;
+  std::string balance_rule = "thesis";  // thesis | spread
+  double balance_dead_band = 0.10;      // BalancerConfig::dead_band
+  int64_t balance_cooldown = 10;        // BalancerConfig::cooldown_steps
 };
 
 class SimNode {
