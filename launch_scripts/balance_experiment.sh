@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The load-leveling experiment of thesis section 2.5.2 (figs. 2-6, 2-7): 3 sim_nodes on
 # scenes/balance_30.yaml, all 30 objects on node 1 at the start, the offload rule switched on
-# at step 50; an outside CPU load (a busy process pinned to node 1's core) from step 150 to 350.
+# at step 50; an outside CPU load (two busy processes pinned to node 1's core) from step 150 to 350.
 # Node 1 runs alone on core 0, nodes 2 and 3 share core 1 (taskset), so the outside load slows
 # node 1 only and the shared core makes nodes 2 and 3 the slower machines.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (smoothed iteration
@@ -38,7 +38,7 @@ core_b=$(( cores > 1 ? 1 : 0 ))
 pids=()
 busy=""
 cleanup() {
-  [ -n "$busy" ] && kill "$busy" 2>/dev/null || true
+  [ -n "$busy" ] && { pkill -P "$busy" 2>/dev/null; kill "$busy" 2>/dev/null; } || true
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
 }
@@ -55,11 +55,13 @@ pids+=($!)
 step_of_node1() { tail -n 1 "$out/m1.jsonl" 2>/dev/null | sed -n 's/.*"step":\([0-9]*\).*/\1/p'; }
 if [ "$load" = 1 ]; then
   until [ "$(step_of_node1)" != "" ] && [ "$(step_of_node1)" -ge "$load_from" ]; do sleep 0.01; done
-  taskset -c 0 sh -c 'while :; do :; done' &
+  # Two busy processes: node 1 keeps a third of its core (alone, it would keep half, as nodes 2
+  # and 3 do on theirs).
+  taskset -c 0 sh -c 'sh -c "while :; do :; done" & while :; do :; done' &
   busy=$!
   echo "balance_experiment: outside load on core 0 (node 1) from step $(step_of_node1)" >&2
   until [ "$(step_of_node1)" -ge "$load_until" ]; do sleep 0.01; done
-  kill "$busy"; wait "$busy" 2>/dev/null || true; busy=""
+  pkill -P "$busy" 2>/dev/null || true; kill "$busy"; wait "$busy" 2>/dev/null || true; busy=""
   echo "balance_experiment: outside load stopped at step $(step_of_node1)" >&2
 fi
 for p in "${pids[@]}"; do wait "$p"; done

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -216,7 +217,8 @@ struct SimNode::Impl {
   double accepted_cost_s = 0;            // accepted since the cool-down ended (receiver cap)
   std::vector<double> cost_ema;          // per body index: smoothed measured cost (s)
   bool restart_smoothing = false;        // the owned set changed: restart smoothed_iter_s
-  int64_t smoothed_samples = 0;          // iterations in smoothed_iter_s since its restart
+  std::deque<double> recent_iter_s;      // the iterations smoothed_iter_s is the median of
+  static constexpr size_t kTimingWindow = 9;
   int64_t migrations_in = 0, migrations_out = 0, offers_sent = 0, offers_refused = 0, offers_declined = 0;
   static constexpr double kOfferTimeoutS = 2.0;
   // Objects added to the world while this node was not there: their specs (from their
@@ -1396,12 +1398,16 @@ struct SimNode::Impl {
       compute += Since(t1);
       last_iter_s = compute;
       last_wait_s = waited;
-      // The average restarts when the owned set changed (the old one no longer describes the
-      // work) and is a plain mean of the samples since, until there are 1 / smoothing of them.
-      if (done == 0 || restart_smoothing) smoothed_samples = 0;
-      ++smoothed_samples;
-      const double weight = std::max(opt.smoothing, 1.0 / static_cast<double>(smoothed_samples));
-      smoothed_iter_s = (1 - weight) * smoothed_iter_s + weight * compute;
+      // The median of the last kTimingWindow iterations: a process sharing a core is preempted
+      // now and then, and one such iteration must not look like a slower machine (an outside
+      // load that lasts shows in every sample). It restarts when the owned set changed: the old
+      // samples no longer describe the work.
+      if (done == 0 || restart_smoothing) recent_iter_s.clear();
+      recent_iter_s.push_back(compute);
+      if (recent_iter_s.size() > kTimingWindow) recent_iter_s.pop_front();
+      std::vector<double> sorted(recent_iter_s.begin(), recent_iter_s.end());
+      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+      smoothed_iter_s = sorted[sorted.size() / 2];
       restart_smoothing = false;
       UpdateCosts();
       PublishTiming();

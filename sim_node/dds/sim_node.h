@@ -49,7 +49,7 @@ struct SimNodeOptions {
   std::vector<std::string> peers;      // unicast peers (IPv4) for networks without multicast
   std::string discovery_server;        // IP:PORT of a Fast DDS discovery server
   double startup_timeout_s = 30;  // how long to wait for the expected peers
-  double smoothing = 0.2;        // weight of the newest iter_s in smoothed_iter_s
+  double smoothing = 0.2;        // weight of the newest sample in each object's smoothed cost
   // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
   // applies the rule to the NodeTimings it sees and migrates objects over Ownership.
   bool balance = false;
