@@ -6,6 +6,7 @@
 //   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every predictor
 //   dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors' noise model
 //   dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a reference run
+//   dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on time, false, missed
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -249,6 +250,15 @@ int main(int argc, char** argv) {
   calib_cmd->add_option("--out", calib.out, "write the noise model (YAML) here");
   calib_cmd->add_flag("--json", calib.json, "print the fits as JSON on stdout");
 
+  dsim::HitEvalCommandOptions hit;
+  CLI::App* hit_cmd = app.add_subcommand("musicworld-eval", "drum sounds scheduled ahead: on time, false, missed, per method");
+  hit_cmd->add_option("--trace", hit.trace, "trace CSV, z up")->required()->check(CLI::ExistingFile);
+  hit_cmd->add_option("--drum-height", hit.drum_height, "height of the flat drum head (m)");
+  hit_cmd->add_option("--lead", hit.lead, "sound pipeline lead (s)")->check(CLI::Range(0.001, 1.0));
+  hit_cmd->add_option("--noise", hit.noise_file, "noise model (default: the shipped one)")->check(CLI::ExistingFile);
+  hit_cmd->add_option("--dump", hit.dump_dir, "write DIR/trace.csv, hits.csv and <method>.csv (the sounds)");
+  hit_cmd->add_flag("--json", hit.json, "print one JSON object on stdout");
+
   dsim::render::OfflineOptions render;
   dsim::render::PictureFlags picture;
   bool render_json = false;
@@ -260,7 +270,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--json", render_json, "print the summary as one JSON object on stdout");
   picture.Add(*render_cmd);
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd}) {
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -284,6 +294,7 @@ int main(int argc, char** argv) {
     if (*modes_cmd) return Modes(modes);
     if (*eval_cmd) return dsim::RunPredictEval(eval);
     if (*calib_cmd) return dsim::RunCalibrate(calib);
+    if (*hit_cmd) return dsim::RunHitEval(hit);
     if (*render_cmd) {
       picture.Apply(&render.render);
       render.camera_from_scene = !picture.camera_given();

@@ -1,6 +1,8 @@
 #include "cli/predict_commands.h"
 
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +11,7 @@
 #include "common/json_util.h"
 #include "predictor/calibrate.h"
 #include "predictor/evaluate.h"
+#include "predictor/hit_eval.h"
 #include "predictor/noise_model.h"
 #include "predictor/trace.h"
 
@@ -78,6 +81,63 @@ int RunCalibrate(const CalibrateOptions& o) {
   for (const pr::AxisFit& f : r.fits) {
     if (!f.converged)
       std::fprintf(stderr, "dsim calibrate: warning: the fit of order %d, axis %d stopped before converging\n", f.order, f.axis);
+  }
+  return 0;
+}
+
+int RunHitEval(const HitEvalCommandOptions& o) {
+  namespace pr = predictor;
+  if (!std::isfinite(o.drum_height)) throw std::invalid_argument("--drum-height must be finite");
+  const pr::Trace trace = pr::LoadTraceCsv(o.trace);
+  pr::PredictorConfig config;
+  config.noise = o.noise_file.empty() ? pr::DefaultNoiseModel() : pr::LoadNoiseModel(o.noise_file);
+  pr::HitEvalOptions options;
+  options.lead_s = o.lead;
+  options.drum_height = o.drum_height;
+  const std::vector<double> hits = pr::TrueHits(trace, o.drum_height);
+  nlohmann::json methods = nlohmann::json::object();
+  if (!o.dump_dir.empty()) {
+    std::filesystem::create_directories(o.dump_dir);
+    std::ofstream truth(std::filesystem::path(o.dump_dir) / "hits.csv");
+    truth << "t\n";
+    for (double t : hits) truth << t << "\n";
+    std::ofstream z(std::filesystem::path(o.dump_dir) / "trace.csv");
+    z << "t,z\n";
+    for (const auto& s : trace.samples) z << s.t << "," << s.position.z() << "\n";
+  }
+  for (pr::HitMethod m : pr::AllHitMethods()) {
+    const auto sounds = pr::ScheduleSounds(trace, m, config, options);
+    const pr::HitScore r = pr::ScoreSounds(sounds, hits, options);
+    methods[pr::HitMethodName(m)] = {{"hits_true", r.hits_true},
+                                     {"hits_on_time", r.hits_on_time},
+                                     {"false_hits", r.false_hits},
+                                     {"missed", r.missed},
+                                     {"sounds", r.sounds},
+                                     {"cancelled", r.cancelled},
+                                     {"timing_error_ms_mean", r.timing_error_ms_mean},
+                                     {"timing_error_ms_p95", r.timing_error_ms_p95}};
+    if (!o.dump_dir.empty()) {
+      std::ofstream out(std::filesystem::path(o.dump_dir) / (std::string(pr::HitMethodName(m)) + ".csv"));
+      out << "decided_t,t,velocity,cancelled,cancelled_t\n";
+      for (const auto& snd : sounds) {
+        out << snd.decided_t << "," << snd.t << "," << snd.velocity << "," << snd.cancelled << "," << snd.cancelled_t << "\n";
+      }
+    }
+  }
+  const nlohmann::json j = {{"lead_s", o.lead}, {"drum_height", o.drum_height}, {"trace", o.trace},
+                            {"methods", methods}};
+  if (o.json) {
+    std::cout << DumpJsonLine(j) << std::endl;
+    return 0;
+  }
+  std::printf("%s: %zu true hits on a head at %.3f m, sounds %.4f s ahead\n", o.trace.c_str(), hits.size(), o.drum_height,
+              o.lead);
+  std::printf("%-16s %8s %8s %8s %8s %10s %10s\n", "method", "on time", "false", "missed", "cancelled", "err mean", "err p95");
+  for (pr::HitMethod m : pr::AllHitMethods()) {
+    const auto& r = methods[pr::HitMethodName(m)];
+    std::printf("%-16s %8d %8d %8d %8d %8.1f ms %7.1f ms\n", pr::HitMethodName(m), r["hits_on_time"].get<int>(),
+                r["false_hits"].get<int>(), r["missed"].get<int>(), r["cancelled"].get<int>(),
+                r["timing_error_ms_mean"].get<double>(), r["timing_error_ms_p95"].get<double>());
   }
   return 0;
 }

@@ -26,4 +26,17 @@ struct CalibrateOptions {
 };
 int RunCalibrate(const CalibrateOptions& o);
 
+// dsim musicworld-eval --trace F [--drum-height H] [--lead L] [--json] [--dump DIR]
+//   sounds of drum hits scheduled by raw, smooth_velocity, kalman and kalman_cancel against the
+//   trace's own contacts with a flat head at H (predictor/hit_eval.h).
+struct HitEvalCommandOptions {
+  std::string trace;
+  double drum_height = 0.8;
+  double lead = 1.0 / 15;
+  bool json = false;
+  std::string dump_dir;
+  std::string noise_file;
+};
+int RunHitEval(const HitEvalCommandOptions& o);
+
 }  // namespace dsim

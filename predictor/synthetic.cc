@@ -15,8 +15,9 @@ double SmoothStep(double u) { return u * u * (3 - 2 * u); }
 
 // A drummer: strokes from the top of a swing down to a drum head and back. A hit rebounds off
 // the head (z = h + A |cos(pi u)|: the velocity reverses at impact, as a stick's does); a feint
-// stops just above it (z = h + d + (A - d) cos^2(pi u): zero velocity at the bottom). Between
-// strokes the hand moves from one drum to the next.
+// stops just above it (z = h + d + (A - d) cos^2(pi u): zero velocity at the bottom). The
+// upswing rises to the next stroke's height, so the motion is continuous. Between strokes the
+// hand moves from one drum to the next.
 void Drum(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) {
   const double drums[4][2] = {{0.0, 0.0}, {0.35, 0.1}, {-0.3, 0.15}, {0.1, 0.4}};
   std::uniform_real_distribution<double> amp(0.12, 0.3), dur(0.22, 0.45), feint_depth(0.01, 0.03), unit(0, 1);
@@ -25,16 +26,18 @@ void Drum(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) 
   int from = 0;
   const double period = 1.0 / o.rate_hz;
   double next_sample = 0;
+  double A = amp(rng);  // the height this stroke starts from
   while (t0 < o.duration_s) {
-    const double A = amp(rng), T = dur(rng);
+    const double T = dur(rng), A_next = amp(rng);  // the upswing rises to the next stroke's start
     const bool feint = unit(rng) < 0.15;
     const double d = feint ? feint_depth(rng) : 0.0;
     const int to = unit(rng) < 0.5 ? from : pick(rng);
-    if (!feint) out->hit_times.push_back(t0 + 0.5 * T);
+    if (!feint && t0 + 0.5 * T < o.duration_s) out->hit_times.push_back(t0 + 0.5 * T);
     for (; next_sample < t0 + T && next_sample < o.duration_s; next_sample += period) {
       const double u = (next_sample - t0) / T;
-      const double z = feint ? o.drum_height + d + (A - d) * std::pow(std::cos(kPi * u), 2)
-                             : o.drum_height + A * std::abs(std::cos(kPi * u));
+      const double a = u < 0.5 ? A : A_next;
+      const double z = feint ? o.drum_height + d + (a - d) * std::pow(std::cos(kPi * u), 2)
+                             : o.drum_height + a * std::abs(std::cos(kPi * u));
       const double s = SmoothStep(std::min(1.0, std::max(0.0, (u - 0.5) * 2)));  // move after the bottom
       TraceSample p;
       p.t = next_sample;
@@ -44,6 +47,7 @@ void Drum(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) 
     }
     t0 += T;
     from = to;
+    A = A_next;
   }
 }
 

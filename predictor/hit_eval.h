@@ -1,0 +1,80 @@
+#pragma once
+// Sound scheduled ahead of a drum hit, and cancelled when the prediction was wrong (thesis
+// sections 3.3-3.4, figs. 3-1 and 3-4 to 3-6), evaluated offline on a trace against a flat
+// drum head at height H (z up).
+//
+// Definitions (fixed, so that methods compare alike):
+// - True hits: the trace's own contacts with H: a stick rebounds at the head, so a contact
+//   is a lowest sample whose V apex (the fall and rebound lines through the two samples on
+//   each side, extended) lies at or below H + 4 mm; the apex is the contact time. Samples
+//   below H (a trace whose head is not where the tip turns) are contacts too.
+// - Pipeline: a decision made from the samples up to t takes effect at t + lead. A method
+//   that sees, at sample t_k, its position predicted for t_k + lead cross H downwards (from
+//   above at t_{k-1} + lead) schedules a sound at the interpolated crossing time, but not
+//   before t_k + lead. `raw` has no prediction: it sees a contact in the samples (as the true
+//   hits are found) two samples after the lowest one, and sounds at that time + lead. A method re-arms once its prediction is back above
+//   H + kRearmHeight.
+// - Cancellation (`kalman_cancel`): the Kalman schedule, and beside it the multiple-model
+//   bank. When the Kalman prediction takes a contact back (rises above H + kRearmHeight again)
+//   before the samples have shown any contact since the sound was decided, an unreleased
+//   sound (released 5 ms before its time) is cancelled if the bank agrees: it raised an alarm
+//   (model switch, innovation outlier) since the sound was scheduled, or it predicts the stick
+//   above H at the sound's time. A cancel message is not subject to the rendering pipeline's
+//   delay: it only has to arrive before the release.
+// - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
+//   of it; the other sounds are false hits; the timing error is |sound - true contact|;
+//   a hit is on time when that error is at most 10 ms.
+#include <string>
+#include <vector>
+
+#include "predictor/predictors.h"
+#include "predictor/trace.h"
+
+namespace dsim::predictor {
+
+struct HitEvalOptions {
+  double lead_s = 1.0 / 15;
+  double drum_height = 0.8;     // m
+  double release_s = 0.005;     // a sound is released this long before its time
+  double match_window_s = 0.05;
+  double on_time_s = 0.010;
+  static constexpr double kRearmHeight = 0.005;  // m above the head
+  // A contact: a lowest sample within kSearchHeight of the head whose V apex (fall and
+  // rebound lines extended) lies within kContactTolerance of it (a feint stops 1-3 cm above).
+  static constexpr double kSearchHeight = 0.03;      // m
+  static constexpr double kContactTolerance = 0.004;  // m
+};
+
+enum class HitMethod { kRaw, kSmoothVelocity, kKalman, kKalmanCancel };
+const char* HitMethodName(HitMethod m);
+const std::vector<HitMethod>& AllHitMethods();
+
+struct ScheduledSound {
+  double decided_t = 0;     // sample time of the decision (s)
+  double t = 0;             // scheduled time (s)
+  double velocity = 0;      // predicted downward speed at the head (m/s, > 0)
+  bool cancelled = false;
+  double cancelled_t = 0;
+  bool alarmed = false;     // the bank raised an alarm after it was scheduled, before its release
+};
+
+struct HitScore {
+  int hits_true = 0;
+  int hits_on_time = 0;
+  int false_hits = 0;
+  int missed = 0;
+  int sounds = 0;           // sounded (not cancelled)
+  int cancelled = 0;
+  double timing_error_ms_mean = 0;
+  double timing_error_ms_p95 = 0;
+};
+
+std::vector<double> TrueHits(const Trace& trace, double drum_height);
+
+std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method, const PredictorConfig& config,
+                                           const HitEvalOptions& options);
+
+HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds, const std::vector<double>& true_hits,
+                     const HitEvalOptions& options);
+
+}  // namespace dsim::predictor

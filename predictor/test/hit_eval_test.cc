@@ -1,0 +1,113 @@
+#include "predictor/hit_eval.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "predictor/noise_model.h"
+#include "predictor/synthetic.h"
+
+namespace dsim::predictor {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Trace Stroke(double h, double feint_depth, double rate = 120) {
+  // One stroke of 0.4 s from 0.25 m above the head: a hit (|cos|) or a feint (cos^2 to d above).
+  Trace t;
+  for (int k = 0; k * (1.0 / rate) < 0.4; ++k) {
+    const double s = k / rate, u = s / 0.4;
+    TraceSample p;
+    p.t = s;
+    const double z = feint_depth > 0 ? h + feint_depth + (0.25 - feint_depth) * std::pow(std::cos(kPi * u), 2)
+                                     : h + 0.25 * std::abs(std::cos(kPi * u));
+    p.position = {0, 0, z};
+    t.samples.push_back(p);
+  }
+  return t;
+}
+
+TEST(TrueHits, FindsTheContactsOfARebound) {
+  // At 120 Hz and about 2 m/s no sample lies on the head; the V apex finds the contact.
+  const auto hits = TrueHits(Stroke(0.8, 0), 0.8);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_NEAR(hits[0], 0.2, 1e-3);
+  // A feint that stops 1 cm above the head is no hit.
+  EXPECT_TRUE(TrueHits(Stroke(0.8, 0.01), 0.8).empty());
+  // The synthetic drummer's own contact times, through measurement noise.
+  SyntheticOptions o;
+  o.duration_s = 20;
+  const SyntheticTrace s = MakeSynthetic(o);
+  const auto found = TrueHits(s.trace, o.drum_height);
+  ASSERT_EQ(found.size(), s.hit_times.size());
+  for (size_t k = 0; k < found.size(); ++k) EXPECT_NEAR(found[k], s.hit_times[k], 0.002) << k;
+}
+
+TEST(ScoreSounds, MatchesTheFirstSoundWithinTheWindowAndCountsTheRest) {
+  HitEvalOptions o;
+  std::vector<ScheduledSound> sounds(4);
+  sounds[0].t = 1.004;  // on time (4 ms)
+  sounds[1].t = 1.02;   // a second sound for the same hit: false
+  sounds[2].t = 2.2;    // far from any hit: false
+  sounds[3].t = 3.0;
+  sounds[3].cancelled = true;  // cancelled: not sounded, so hit 3.0 is missed
+  const HitScore r = ScoreSounds(sounds, {1.0, 3.0}, o);
+  EXPECT_EQ(r.hits_true, 2);
+  EXPECT_EQ(r.hits_on_time, 1);
+  EXPECT_EQ(r.false_hits, 2);
+  EXPECT_EQ(r.missed, 1);
+  EXPECT_EQ(r.sounds, 3);
+  EXPECT_EQ(r.cancelled, 1);
+  EXPECT_NEAR(r.timing_error_ms_mean, 4.0, 1e-9);
+  // A sound 30 ms off is matched (within 50 ms) but not on time (10 ms).
+  sounds = {ScheduledSound{}};
+  sounds[0].t = 1.03;
+  const HitScore late = ScoreSounds(sounds, {1.0}, o);
+  EXPECT_EQ(late.missed, 0);
+  EXPECT_EQ(late.hits_on_time, 0);
+  EXPECT_NEAR(late.timing_error_ms_mean, 30.0, 1e-9);
+}
+
+TEST(ScheduleSounds, RawLagsByThePipelineAndPredictionsDoNot) {
+  SyntheticOptions so;
+  so.duration_s = 20;
+  so.seed = 7;
+  const SyntheticTrace s = MakeSynthetic(so);
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  HitEvalOptions o;
+  o.lead_s = 0.03;  // short enough for raw's late sounds to fall in the match window
+  const auto hits = TrueHits(s.trace, so.drum_height);
+  const HitScore raw = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kRaw, c, o), hits, o);
+  // Raw sounds the lead after it sees the contact, two samples after the lowest one.
+  EXPECT_GT(raw.timing_error_ms_mean, 1e3 * o.lead_s);
+  EXPECT_LT(raw.timing_error_ms_mean, 1e3 * (o.lead_s + 3.0 / so.rate_hz));
+  const HitScore kalman = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalman, c, o), hits, o);
+  EXPECT_LT(kalman.timing_error_ms_mean, raw.timing_error_ms_mean / 2);
+}
+
+TEST(ScheduleSounds, CancellationOnlyBeforeTheReleaseAndNeverForRawOrKalman) {
+  SyntheticOptions so;
+  so.duration_s = 30;
+  so.seed = 3;
+  const SyntheticTrace s = MakeSynthetic(so);
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  HitEvalOptions o;
+  for (HitMethod m : {HitMethod::kRaw, HitMethod::kSmoothVelocity, HitMethod::kKalman}) {
+    for (const auto& snd : ScheduleSounds(s.trace, m, c, o)) EXPECT_FALSE(snd.cancelled) << HitMethodName(m);
+  }
+  const auto with_cancel = ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o);
+  const auto without = ScheduleSounds(s.trace, HitMethod::kKalman, c, o);
+  ASSERT_EQ(with_cancel.size(), without.size());  // the same schedule, some of it cancelled
+  for (size_t k = 0; k < with_cancel.size(); ++k) {
+    EXPECT_DOUBLE_EQ(with_cancel[k].t, without[k].t);
+    EXPECT_GE(with_cancel[k].t, with_cancel[k].decided_t + o.lead_s - 1e-12);  // the pipeline delay
+    if (with_cancel[k].cancelled) {
+      EXPECT_LE(with_cancel[k].cancelled_t, with_cancel[k].t - o.release_s + 1e-12);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dsim::predictor
