@@ -15,6 +15,7 @@
 #include <OwnershipPubSubTypes.h>
 #include <PredictedPosePubSubTypes.h>
 #include <PredictionEventPubSubTypes.h>
+#include <SoundEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -59,7 +60,7 @@ int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<boo
 
 const std::vector<std::string>& EchoTopics() {
   static const std::vector<std::string> topics = {"ObjectSpec", "ModalState", "NodeTiming", "Ownership", "Command",
-                                                  "SensorSample", "PredictedPose", "PredictionEvent"};
+                                                  "SensorSample", "PredictedPose", "PredictionEvent", "SoundEvent"};
   return topics;
 }
 
@@ -72,6 +73,7 @@ int RunEcho(const EchoOptions& o, const std::atomic<bool>& stop) {
   if (o.topic == "SensorSample") return Echo<SensorSample, SensorSamplePubSubType>(o, dds::qos::kSensorStream, stop);
   if (o.topic == "PredictedPose") return Echo<PredictedPose, PredictedPosePubSubType>(o, dds::qos::kSensorStream, stop);
   if (o.topic == "PredictionEvent") return Echo<PredictionEvent, PredictionEventPubSubType>(o, dds::qos::kEventLog, stop);
+  if (o.topic == "SoundEvent") return Echo<SoundEvent, SoundEventPubSubType>(o, dds::qos::kEventLog, stop);
   throw std::invalid_argument("unknown topic " + o.topic);
 }
 

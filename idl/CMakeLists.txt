@@ -1,6 +1,6 @@
 # DDS types: one .idl per type, compiled by fastddsgen at build time into the build tree
 # (generated code is never committed). Consumers include "ModalState.h" etc.
-set(DSIM_IDL_TYPES ObjectSpec ModalState NodeTiming Ownership Command SensorSample PredictedPose PredictionEvent)
+set(DSIM_IDL_TYPES ObjectSpec ModalState NodeTiming Ownership Command SensorSample PredictedPose PredictionEvent SoundEvent)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${gen_dir})
 set(gen_sources)

@@ -100,7 +100,7 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
   where += " (id " + std::to_string(id) + ")";
   p.CheckKeys(n, where,
               {"id", "name", "shape", "material", "modes", "mesh", "spikes", "position",
-               "orientation", "velocity", "angular_velocity", "fixed"});
+               "orientation", "velocity", "angular_velocity", "fixed", "instrument"});
   if (n["name"]) o.name = n["name"].as<std::string>();
 
   const YAML::Node shape = p.Require(n, "shape", where);
@@ -145,6 +145,12 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
   if (n["velocity"]) o.velocity = p.Vector<3>(n["velocity"], where, "velocity");
   if (n["angular_velocity"]) o.angular_velocity = p.Vector<3>(n["angular_velocity"], where, "angular_velocity");
   if (n["fixed"]) o.description.fixed = p.Bool(n["fixed"], where, "fixed");
+  if (const YAML::Node inst = n["instrument"]) {
+    o.instrument = inst.as<std::string>("");
+    if (o.instrument != "snare" && o.instrument != "tom" && o.instrument != "cymbal" && o.instrument != "bell") {
+      p.Fail(where + ": instrument", "must be snare, tom, cymbal or bell, got '" + o.instrument + "'");
+    }
+  }
   try {
     ValidateObjectDescription(o.description);
   } catch (const std::invalid_argument& ex) {

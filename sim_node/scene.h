@@ -15,6 +15,9 @@ namespace dsim {
 
 struct ObjectConfig {
   ObjectDescription description;
+  // MusicWorld: the instrument this object sounds as when a tracked stick strikes it
+  // (snare, tom, cymbal, bell), "" for none.
+  std::string instrument;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();                 // p_WB (m)
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();    // q_WB (unit)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                 // v_WB (m/s)

@@ -42,5 +42,5 @@ dsim_add_test(NAME render_node_test LOCK sim_nodes SOURCES render_node_test.cc
 add_dependencies(render_node_test render_node sim_node dsim)
 
 dsim_add_test(NAME scripts_test LOCK sim_nodes SOURCES scripts_test.cc
-  LIBS dsim_test_util dsim::render nlohmann_json::nlohmann_json LABELS integration)
-add_dependencies(scripts_test sim_node dsim)
+  LIBS dsim_test_util dsim::render dsim::predictor dsim::sound nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(scripts_test sim_node dsim predictor_node sensor_source render_node sound_node)

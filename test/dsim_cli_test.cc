@@ -117,17 +117,5 @@ TEST(DsimCli, SigtermStopsARunCleanlyWithItsSummary) {
   EXPECT_NO_THROW(nlohmann::json::parse(lines.back()));  // the last line is complete
 }
 
-TEST(DemoScript, RunsTheDemoAndPrintsTheSummary) {
-  const std::string dir = TempDir("demo");
-  const std::string cmd = "DSIM_SKIP_INSTALL=1 DSIM_BUILD_DIR=" + std::string(DSIM_BINARY_DIR) +
-                          " DSIM_DEMO_OUT=" + dir + " bash " + Source("launch_scripts/demo.sh") +
-                          " --steps 40 > " + dir + "/log 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
-  const std::string log = ReadFile(dir + "/log");
-  EXPECT_NE(log.find("25 objects, 13 constraints, 40 steps"), std::string::npos) << log;
-  EXPECT_NE(log.find("6 rigid modes, 12 deformation modes kept"), std::string::npos) << log;
-  EXPECT_EQ(ReadLines(dir + "/states.jsonl").size(), 41u);
-}
-
 }  // namespace
 }  // namespace dsim::test

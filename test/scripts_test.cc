@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "predictor/synthetic.h"
 #include "render_node/renderer.h"
+#include "sound/synth.h"
 #include "test/process_util.h"
 
 namespace dsim::test {
@@ -50,6 +52,44 @@ TEST(RenderExamples, MakesThePicturesOfTheThesisExamples) {
     EXPECT_EQ(img.width, 480) << name;
     EXPECT_EQ(img.height, 360) << name;
   }
+}
+
+TEST(DemoScript, RunsMusicWorldAndPrintsWhereEverythingIs) {
+  // Two synthetic drummers for 4 s through predictor_node, two sim_nodes, render_node and
+  // sound_node: the drums sound for most of the drummers' true hits.
+  const std::string dir = TempDir("demo");
+  const int seconds = 4;
+  const std::string cmd = Env() + "DSIM_DEMO_OUT=" + dir + " bash " + Source("launch_scripts/demo.sh") + " --seconds " +
+                          std::to_string(seconds) + " --domain " + std::to_string(10 + ::getpid() % 211) + " > " + dir +
+                          "/log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const std::string log = ReadFile(dir + "/log");
+  EXPECT_NE(log.find("demo: audio " + dir + "/drums.wav"), std::string::npos) << log;
+  EXPECT_NE(log.find("frames in " + dir + "/frames"), std::string::npos) << log;
+  int hits = 0;
+  for (int k = 1; k <= 2; ++k) {
+    predictor::SyntheticOptions o;
+    o.seed = static_cast<uint64_t>(k * 3 - 1);  // as demo.sh starts them
+    o.duration_s = seconds;
+    hits += static_cast<int>(predictor::MakeSynthetic(o).hit_times.size());
+  }
+  int played = 0;
+  for (const auto& line : ReadLines(dir + "/sounds.jsonl")) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["event"] != "played") continue;
+    ++played;
+    EXPECT_GE(j["strike_velocity"].get<double>(), 0.0);
+    EXPECT_TRUE(j["sensor_id"] == 1 || j["sensor_id"] == 2);
+  }
+  EXPECT_GE(played, hits / 2) << "true hits " << hits;
+  EXPECT_LE(played, 2 * hits);
+  const sound::Timeline wav = sound::ReadWav(dir + "/drums.wav");
+  EXPECT_GE(wav.duration(), seconds);
+  EXPECT_GT(wav.Rms(0, wav.duration()), 0.0);
+  const auto stats = nlohmann::json::parse(ReadFile(dir + "/frames/stats.json"));
+  EXPECT_EQ(stats["frames"], seconds * 30);
+  EXPECT_EQ(stats["objects"], 6);
+  EXPECT_EQ(stats["sensors"], 2);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -36,8 +37,11 @@ extern "C" void OnSignal(int) { g_stop = true; }
 // to another thread: the latency of a prediction is what matters here).
 class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  Pipeline(uint32_t sensor_id, std::vector<double> leads, dsim::predictor::SensorPredictor* predictor)
-      : sensor_id_(sensor_id), leads_(std::move(leads)), predictor_(*predictor) {}
+  // `bank`, if given, runs beside `predictor` on the same samples and raises the alarms (the
+  // multiple-model detection of wrong predictions for a model that has none of its own).
+  Pipeline(uint32_t sensor_id, std::vector<double> leads, dsim::predictor::SensorPredictor* predictor,
+           dsim::predictor::SensorPredictor* bank = nullptr)
+      : sensor_id_(sensor_id), leads_(std::move(leads)), predictor_(*predictor), bank_(bank) {}
   eprosima::fastdds::dds::DataWriter* pose_w = nullptr;
   eprosima::fastdds::dds::DataWriter* event_w = nullptr;
   std::map<std::string, int64_t> rejected;
@@ -59,7 +63,14 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2], s.orientation()[3]);
       alarms_.clear();
       const pr::InputStats before = predictor_.stats();
-      if (!predictor_.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &alarms_)) {
+      if (bank_) {
+        std::vector<pr::Alarm> own;  // the model's own (restarts) are not published when a bank alarms
+        if (!predictor_.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &own)) {
+          Reject(predictor_.stats().non_increasing > before.non_increasing ? "time not after the previous sample" : "non-finite");
+          continue;
+        }
+        bank_->Add(dsim::dds::FromNs(s.t_ns()), pos, nullptr, &alarms_);
+      } else if (!predictor_.Add(dsim::dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, &alarms_)) {
         Reject(predictor_.stats().non_increasing > before.non_increasing ? "time not after the previous sample" : "non-finite");
         continue;
       }
@@ -90,6 +101,7 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   uint32_t sensor_id_;
   std::vector<double> leads_;
   dsim::predictor::SensorPredictor& predictor_;
+  dsim::predictor::SensorPredictor* bank_;
   std::vector<dsim::predictor::Alarm> alarms_;
   uint64_t event_id_ = 0;
 };
@@ -108,6 +120,10 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_name, "kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold");
   app.add_option("--noise", noise_file, "noise model (YAML from dsim calibrate); default: the shipped one")->check(CLI::ExistingFile);
   app.add_option("--max-gap", max_gap, "a longer drop-out restarts the filters (s)")->check(CLI::PositiveNumber);
+  std::string alarms = "bank";
+  app.add_option("--alarms", alarms,
+                 "PredictionEvents from a multiple-model bank run beside the model (bank, default) or from the model itself")
+      ->check(CLI::IsMember({"bank", "model"}));
   dsim::dds::ProcessFlags dds_flags;
   dsim::dds::AddProcessFlags(app, dds_flags);
   app.add_option("--stats", stats_file, "write the input and output counts (JSON) here at exit");
@@ -137,7 +153,12 @@ int main(int argc, char** argv) {
     pr::SensorPredictor predictor(model, config);
     predictor.max_gap_s = max_gap;
 
-    Pipeline pipeline(sensor_id, leads, &predictor);  // outlives the participant whose reader calls it
+    std::unique_ptr<pr::SensorPredictor> bank;
+    if (alarms == "bank" && model != pr::Model::kMultipleModel) {
+      bank = std::make_unique<pr::SensorPredictor>(pr::Model::kMultipleModel, config);
+      bank->max_gap_s = max_gap;
+    }
+    Pipeline pipeline(sensor_id, leads, &predictor, bank.get());  // outlives the participant whose reader calls it
     {
       dsim::dds::Participant p(dds_flags.domain, "predictor_node." + std::to_string(sensor_id),
                                dsim::dds::ResolveQosFile(dds_flags.qos), nullptr, dds_flags.discovery());

@@ -17,6 +17,9 @@
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
+#include <PredictedPosePubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
+#include <SoundEventPubSubTypes.h>
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
@@ -197,6 +200,29 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;     // per body index
   std::map<int, Pending> pending;      // body index -> hand-over to apply later
   std::map<std::string, int64_t> rejected;
+  // MusicWorld (thesis 3.3-3.4): sticks bound to tracked sensors follow their predicted poses;
+  // a stick tip predicted (lead ~1/15 s) to enter an instrument this node owns schedules a
+  // SoundEvent for the predicted time, cancelled on a PredictionEvent when the prediction no
+  // longer reaches the instrument by then.
+  struct SensorPoses {
+    PredictedPose render, sound;  // leads nearest 1/30 s and 1/15 s
+    bool has_render = false, has_sound = false;
+  };
+  struct PendingSound {
+    SoundEvent event;
+    int body = -1;
+  };
+  std::map<uint32_t, int> stick_of;          // sensor id -> stick body index
+  std::map<int, uint32_t> instrument_of;     // body index -> INSTRUMENT_*
+  std::map<uint32_t, SensorPoses> poses;
+  std::set<std::pair<uint32_t, int>> tip_inside;  // (sensor, instrument body): entered, not yet left
+  std::map<uint64_t, PendingSound> sounds_pending;  // until their release
+  uint64_t sound_seq = 0;
+  int64_t sounds_scheduled = 0, sounds_cancelled = 0;
+  DataReader* pose_r = nullptr;
+  DataReader* alarm_r = nullptr;
+  DataWriter* sound_w = nullptr;
+  static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15, kSoundReleaseS = 0.005;
   // Load balancing (thesis 2.4; balancer/offload_rule.h) and migration over Ownership.
   balancer::BalancerConfig balance;
   struct OfferOut {
@@ -311,6 +337,26 @@ struct SimNode::Impl {
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
     own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
     cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
+    ConfigureMusic();
+  }
+
+  void ConfigureMusic() {
+    for (const auto& o : scene.objects) {
+      if (o.instrument.empty()) continue;
+      const uint32_t code = o.instrument == "snare" ? INSTRUMENT_SNARE
+                            : o.instrument == "tom" ? INSTRUMENT_TOM
+                            : o.instrument == "cymbal" ? INSTRUMENT_CYMBAL
+                                                       : INSTRUMENT_BELL;
+      instrument_of[world->IndexOf(o.description.id)] = code;
+    }
+    for (const auto& k : scene.sensors) stick_of[static_cast<uint32_t>(k.id)] = world->IndexOf(k.object);
+    if (stick_of.empty()) return;
+    pose_r = participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                                       dds::qos::kSensorStream, &wake);
+    if (instrument_of.empty()) return;
+    alarm_r = participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
+                                        dds::qos::kEventLog, &wake);
+    sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
   }
 
   bool Owns(int i) const { return claims[i].owner == me; }
@@ -351,7 +397,7 @@ struct SimNode::Impl {
       if (!Owns(i)) continue;
       if (world->body(i).status == BodyStatus::kRemoved) continue;
       const bool fixed = world->body(i).model->fixed();
-      if (all || !fixed || world->step() % fixed_publish_period == 0) PublishState(i);
+      if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) PublishState(i);
     }
   }
 
@@ -362,6 +408,13 @@ struct SimNode::Impl {
       if (Owns(i)) c += cost_ema[static_cast<size_t>(i)];
     }
     return c;
+  }
+
+  bool IsStick(int i) const {
+    for (const auto& [sensor, body] : stick_of) {
+      if (body == i) return true;
+    }
+    return false;
   }
 
   int OwnedCount() const {
@@ -1067,6 +1120,140 @@ struct SimNode::Impl {
     ProcessStates();
     ProcessCommands();
     ProcessLiveliness();
+    ProcessPoses();
+  }
+
+  static int64_t RealtimeNs() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+
+  static bool FinitePose(const PredictedPose& p) {
+    bool ok = true;
+    for (double x : p.position()) ok = ok && std::isfinite(x);
+    for (double x : p.velocity()) ok = ok && std::isfinite(x);
+    for (double x : p.orientation()) ok = ok && std::isfinite(x);
+    const auto& q = p.orientation();
+    if (p.has_orientation()) ok = ok && std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) < 1e-3;
+    return ok;
+  }
+
+  void ProcessPoses() {
+    if (!pose_r) return;
+    PredictedPose p;
+    SampleInfo info;
+    while (pose_r->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || !stick_of.count(p.sensor_id())) continue;
+      if (!FinitePose(p)) {
+        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()));
+        continue;
+      }
+      SensorPoses& s = poses[p.sensor_id()];
+      const double lead = p.lead_us() * 1e-6;
+      auto nearer = [&](const PredictedPose& held, bool has, double target) {
+        return !has || held.lead_us() == p.lead_us() || std::abs(lead - target) < std::abs(held.lead_us() * 1e-6 - target);
+      };
+      if (nearer(s.render, s.has_render, kRenderLeadS)) {
+        s.render = p;
+        s.has_render = true;
+      }
+      if (nearer(s.sound, s.has_sound, kSoundLeadS)) {
+        s.sound = p;
+        s.has_sound = true;
+        DetectStrikes(p.sensor_id(), p);
+      }
+    }
+    if (!alarm_r) return;
+    PredictionEvent e;
+    while (alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data) CheckCancellations(e.sensor_id());
+    }
+    // Released sounds can no longer be cancelled.
+    const int64_t now = RealtimeNs();
+    for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
+      if (now >= it->second.event.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9)) {
+        it = sounds_pending.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // The tip predicted at p (position at p.target_t_ns) against the instruments this node owns.
+  void DetectStrikes(uint32_t sensor, const PredictedPose& p) {
+    if (!sound_w) return;
+    const Eigen::Vector3d tip(p.position()[0], p.position()[1], p.position()[2]);
+    const Eigen::Vector3d v(p.velocity()[0], p.velocity()[1], p.velocity()[2]);
+    for (const auto& [body, code] : instrument_of) {
+      if (!Owns(body)) continue;
+      Eigen::Vector3d grad;
+      const double G = world->InsideOutsideAt(body, tip, nullptr, &grad);
+      const auto key = std::make_pair(sensor, body);
+      if (G < 1.0 && !tip_inside.count(key)) {
+        tip_inside.insert(key);
+        SoundEvent e;
+        e.event_id((static_cast<uint64_t>(me) << 40) | ++sound_seq);
+        e.kind(SOUND_SCHEDULED);
+        e.node_id(me);
+        e.sensor_id(sensor);
+        e.object_id(static_cast<uint32_t>(world->body(body).id));
+        e.instrument(code);
+        e.scheduled_t_ns(p.target_t_ns());
+        const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
+        e.strike_velocity(std::max(0.0, -v.dot(n)));
+        sound_w->write(&e);
+        sounds_pending[e.event_id()] = {e, body};
+        ++sounds_scheduled;
+      } else if (G > 1.1) {
+        tip_inside.erase(key);  // left it: the next entry is a new strike
+      }
+    }
+  }
+
+  // An alarm of the predictor for `sensor`: an unreleased sound whose stick, by the latest
+  // prediction moved to the sound's time, no longer reaches its instrument is cancelled.
+  void CheckCancellations(uint32_t sensor) {
+    auto ps = poses.find(sensor);
+    if (ps == poses.end() || !ps->second.has_sound) return;
+    const PredictedPose& p = ps->second.sound;
+    const int64_t now = RealtimeNs();
+    for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
+      SoundEvent& e = it->second.event;
+      if (e.sensor_id() != sensor || now >= e.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9)) {
+        ++it;
+        continue;
+      }
+      const double dt = (e.scheduled_t_ns() - p.target_t_ns()) * 1e-9;
+      const Eigen::Vector3d at(p.position()[0] + p.velocity()[0] * dt, p.position()[1] + p.velocity()[1] * dt,
+                               p.position()[2] + p.velocity()[2] * dt);
+      if (world->InsideOutsideAt(it->second.body, at) > 1.0) {
+        e.kind(SOUND_CANCELLED);
+        sound_w->write(&e);
+        ++sounds_cancelled;
+        it = sounds_pending.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // Sticks this node owns follow their sensors' poses predicted for rendering (kinematic:
+  // fixed bodies whose state is set, not integrated).
+  void MoveSticks() {
+    const int64_t now = RealtimeNs();
+    for (const auto& [sensor, body] : stick_of) {
+      auto ps = poses.find(sensor);
+      if (!Owns(body) || ps == poses.end() || !ps->second.has_render) continue;
+      const PredictedPose& p = ps->second.render;
+      const double dt = std::clamp((now - p.target_t_ns()) * 1e-9, -0.2, 0.2);
+      ObjectState st = world->body(body).state;
+      st.p_WB = {p.position()[0] + p.velocity()[0] * dt, p.position()[1] + p.velocity()[1] * dt,
+                 p.position()[2] + p.velocity()[2] * dt};
+      st.v_WB = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
+      if (p.has_orientation()) {
+        st.q_WB = Eigen::Quaterniond(p.orientation()[0], p.orientation()[1], p.orientation()[2], p.orientation()[3]).normalized();
+      }
+      world->SetState(body, st);
+    }
   }
 
   // Hand-overs carry the state after the sender's step h; the receiver integrates the object
@@ -1339,6 +1526,8 @@ struct SimNode::Impl {
     j["offers_refused"] = offers_refused;     // by the receivers of this node's offers
     j["offers_declined"] = offers_declined;   // offers to this node it did not take
     j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
+    j["sounds_scheduled"] = sounds_scheduled;
+    j["sounds_cancelled"] = sounds_cancelled;
     j["commands_applied"] = commands_applied;
     int seen = 0;
     for (const auto& r : remote) seen += r.valid;
@@ -1373,6 +1562,7 @@ struct SimNode::Impl {
       ApplyPendingAdds();
       ApplyArrivals();
       MaybeDropJoinReader();
+      MoveSticks();
       const auto t0 = Clock::now();
       world->Predict();
       PublishOwnedStates(false);

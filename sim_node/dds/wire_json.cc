@@ -51,4 +51,11 @@ nlohmann::json ToJson(const Command& s) {
           {"owner_node", s.owner_node()}};
 }
 
+nlohmann::json ToJson(const SoundEvent& s) {
+  return nlohmann::json({{"event_id", s.event_id()}, {"kind", s.kind() == SOUND_CANCELLED ? "cancelled" : "scheduled"},
+                            {"node_id", s.node_id()}, {"sensor_id", s.sensor_id()}, {"object_id", s.object_id()},
+                            {"instrument", s.instrument()}, {"scheduled_t_ns", s.scheduled_t_ns()},
+                            {"strike_velocity", s.strike_velocity()}});
+}
+
 }  // namespace dsim::dds

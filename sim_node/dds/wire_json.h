@@ -8,6 +8,7 @@
 #include <NodeTiming.h>
 #include <ObjectSpec.h>
 #include <Ownership.h>
+#include <SoundEvent.h>
 
 namespace dsim::dds {
 
@@ -16,5 +17,6 @@ nlohmann::json ToJson(const ModalState& s);
 nlohmann::json ToJson(const NodeTiming& s);
 nlohmann::json ToJson(const Ownership& s);
 nlohmann::json ToJson(const Command& s);
+nlohmann::json ToJson(const SoundEvent& s);
 
 }  // namespace dsim::dds

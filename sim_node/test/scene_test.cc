@@ -102,6 +102,18 @@ TEST(Scene, ErrorsNameTheFileTheObjectAndTheField) {
             "bad.yaml: constraints[1]: stiffness must be finite, got .nan");
 }
 
+TEST(Scene, UnknownInstrumentsAreRefused) {
+  const std::string yaml =
+      "objects:\n  - {id: 1, shape: {size: [0.1, 0.1, 0.1], exponents: [1, 1]}, position: [0, 0, 1], instrument: kazoo}\n";
+  try {
+    ParseScene(yaml, "kit.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("instrument: must be snare, tom, cymbal or bell, got 'kazoo'"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Scene, SyntaxErrorsGiveTheLine) {
   const std::string msg = ErrorOf("dt: 0.002\nobjects:\n  - id: 1\n   shape: [");
   EXPECT_EQ(msg.rfind("bad.yaml:4:", 0), 0u) << msg;

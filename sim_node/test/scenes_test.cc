@@ -21,9 +21,28 @@ int Count(const SceneConfig& s, ConstraintType t) {
 }
 
 TEST(Scenes, AllShippedScenesLoad) {
-  for (const char* name : {"human_figure", "lattice_5x5", "spiked_squash", "bench_25", "balance_30"}) {
+  for (const char* name : {"human_figure", "lattice_5x5", "spiked_squash", "bench_25", "balance_30", "musicworld"}) {
     EXPECT_NO_THROW(Load(name)) << name;
   }
+}
+
+TEST(Scenes, MusicWorldHeadsLieWhereTheDrummerStrikes) {
+  // The synthetic drummer strikes at z = 0.8 m over (0, 0), (0.35, 0.1), (-0.3, 0.15), (0.1, 0.4).
+  const SceneConfig s = Load("musicworld");
+  const World w(s);
+  const double xy[4][2] = {{0.0, 0.0}, {0.35, 0.1}, {-0.3, 0.15}, {0.1, 0.4}};
+  int instruments = 0;
+  for (int i = 0; i < w.body_count(); ++i) {
+    if (s.objects[static_cast<size_t>(i)].instrument.empty()) continue;
+    ++instruments;
+    EXPECT_TRUE(s.objects[static_cast<size_t>(i)].description.fixed);
+    const double x = xy[instruments - 1][0], y = xy[instruments - 1][1];
+    EXPECT_LT(w.InsideOutsideAt(i, {x, y, 0.795}), 1.0) << i;   // just below the head: inside
+    EXPECT_GT(w.InsideOutsideAt(i, {x, y, 0.81}), 1.0) << i;    // 1 cm above: outside
+  }
+  EXPECT_EQ(instruments, 4);
+  ASSERT_EQ(s.sensors.size(), 2u);
+  for (const auto& k : s.sensors) EXPECT_TRUE(s.objects[static_cast<size_t>(s.IndexOf(k.object))].description.fixed);
 }
 
 TEST(Scenes, Bench25IsTheThesisExperiment) {

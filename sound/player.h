@@ -1,0 +1,60 @@
+#pragma once
+// What sound_node does with SoundEvents, apart from DDS and clocks (times are given): a
+// scheduled sound is released kReleaseS before its time and then played into the timeline
+// (t = 0 at the player's start); a cancellation that arrives before the release silences it,
+// one that arrives later is too late (logged, the sound stays). Sounds scheduled before the
+// player's start, or more than kMaxAheadS ahead, are refused.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sound/synth.h"
+
+namespace dsim::sound {
+
+struct SoundRequest {
+  uint64_t event_id = 0;
+  uint32_t sensor_id = 0, object_id = 0, node_id = 0;
+  Instrument instrument = Instrument::kSnare;
+  int64_t scheduled_ns = 0;  // CLOCK_REALTIME
+  double strike_velocity = 0;
+};
+
+class Player {
+ public:
+  static constexpr double kReleaseS = 0.005;
+  static constexpr double kMaxAheadS = 10.0;
+
+  Player(int64_t start_ns, int rate_hz = 44100);
+  // Returns "" or why the request is refused.
+  std::string Schedule(const SoundRequest& r, int64_t now_ns);
+  // A cancellation of event_id at now_ns.
+  void Cancel(uint64_t event_id, int64_t now_ns);
+  // Releases and plays what is due by now_ns.
+  void Advance(int64_t now_ns);
+
+  const Timeline& timeline() const { return timeline_; }
+  Timeline& timeline() { return timeline_; }
+  // One JSON object per played, cancelled or too-late event, in order.
+  const std::vector<nlohmann::json>& log() const { return log_; }
+  int played() const { return played_; }
+  int cancelled() const { return cancelled_; }
+  int too_late() const { return too_late_; }
+
+ private:
+  struct Pending {
+    SoundRequest request;
+    bool released = false;
+  };
+  int64_t start_ns_;
+  Timeline timeline_;
+  std::map<uint64_t, Pending> pending_;
+  std::map<uint64_t, bool> done_;  // event id -> played (true) or cancelled (false)
+  std::vector<nlohmann::json> log_;
+  int played_ = 0, cancelled_ = 0, too_late_ = 0;
+};
+
+}  // namespace dsim::sound

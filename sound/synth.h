@@ -1,0 +1,49 @@
+#pragma once
+// The drum kit's own synthesis (no DDS): each strike is a short physically-shaped note added
+// into a mono 16-bit PCM timeline, and the timeline is written as a WAV file.
+//   snare:  a 190 Hz membrane mode with an exponential decay (tau 80 ms) plus a band of noise
+//           (the snares, tau 60 ms);
+//   tom:    a 110 Hz membrane mode whose pitch falls 15 % over the note (tau 180 ms);
+//   cymbal: noise through a first-order high-pass (3 kHz), tau 600 ms;
+//   bell:   inharmonic partials 1, 2.76, 5.40, 8.93 x 880 Hz (a free bar's modes), tau 900 ms.
+// Loudness follows the strike speed: amplitude = min(1, v / kFullStrikeSpeed).
+// Deterministic: the noise is seeded per strike from its time.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dsim::sound {
+
+enum class Instrument { kSnare = 1, kTom = 2, kCymbal = 3, kBell = 4 };
+// "snare", "tom", "cymbal", "bell"; throws std::invalid_argument otherwise.
+Instrument ParseInstrument(const std::string& name);
+const char* InstrumentName(Instrument i);
+bool ValidInstrumentCode(uint32_t code);
+
+inline constexpr double kFullStrikeSpeed = 4.0;  // m/s: a full-volume stroke
+
+class Timeline {
+ public:
+  explicit Timeline(int rate_hz = 44100);
+  int rate() const { return rate_; }
+  // Adds a strike starting at t_s (s from the start of the timeline, >= 0).
+  void AddStrike(double t_s, Instrument instrument, double strike_velocity);
+  // Extends the timeline with silence to at least duration_s.
+  void ExtendTo(double duration_s);
+  double duration() const { return static_cast<double>(samples_.size()) / rate_; }
+  const std::vector<float>& samples() const { return samples_; }
+  std::vector<float>& mutable_samples() { return samples_; }
+  // Root mean square of the samples in [t0, t1) (s).
+  double Rms(double t0, double t1) const;
+
+ private:
+  int rate_;
+  std::vector<float> samples_;
+};
+
+// 16-bit PCM mono, clipped to [-1, 1]. Throws std::runtime_error naming the file on failure.
+void WriteWav(const std::string& path, const Timeline& timeline);
+// Reads a file written by WriteWav (16-bit PCM mono); throws std::runtime_error otherwise.
+Timeline ReadWav(const std::string& path);
+
+}  // namespace dsim::sound
