@@ -72,7 +72,6 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   double previous_t = 0, previous_z = 0;
   std::vector<Alarm> alarms, bank_alarms;
   std::deque<TraceSample> raw;
-  double last_contact_seen = -1e300;
   for (const TraceSample& s : trace.samples) {
     alarms.clear();
     bank_alarms.clear();
@@ -88,7 +87,6 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       contact_seen = zl <= raw[1].position.z() && zl < raw[3].position.z() && zl <= h + HitEvalOptions::kSearchHeight &&
                      VApex(raw[0], raw[1], raw[3], raw[4], &t, &apex) && apex <= h + HitEvalOptions::kContactTolerance;
     }
-    if (contact_seen) last_contact_seen = s.t;
     if (method == HitMethod::kRaw) {
       // Sounds a pipeline delay after the contact is seen.
       if (contact_seen) {
@@ -106,9 +104,16 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       z = p.position.z();
       vz = p.velocity.z();
     }
+    // As sim_node does: on an alarm of the bank, an unreleased sound is cancelled when the
+    // latest prediction (for t + lead), moved on by its velocity to the sound's time, no longer
+    // reaches the head.
     if (bank && bank->Add(s.t, s.position, nullptr, &bank_alarms) && !bank_alarms.empty()) {
       for (ScheduledSound& snd : sounds) {
-        if (!snd.cancelled && s.t <= snd.t - o.release_s) snd.alarmed = true;
+        if (snd.cancelled || s.t > snd.t - o.release_s) continue;
+        if (z + vz * (snd.t - t_eff) > h) {
+          snd.cancelled = true;
+          snd.cancelled_t = s.t;
+        }
       }
     }
     if (have_previous) {
@@ -122,19 +127,6 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         armed = false;
       } else if (!armed && z > h + HitEvalOptions::kRearmHeight) {
         armed = true;
-        // The prediction took its contact back before any contact was seen in the samples.
-        // With the bank beside it, an unreleased sound is cancelled when the bank agrees: it
-        // raised an alarm since the sound was scheduled, or it too sees the stick above the
-        // head at the sound's time.
-        if (bank) {
-          for (ScheduledSound& snd : sounds) {
-            if (!snd.cancelled && s.t <= snd.t - o.release_s && last_contact_seen < snd.decided_t &&
-                (snd.alarmed || (bank->ready() && bank->Predict(snd.t - s.t).position.z() > h))) {
-              snd.cancelled = true;
-              snd.cancelled_t = s.t;
-            }
-          }
-        }
       }
     }
     previous_t = t_eff;

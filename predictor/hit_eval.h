@@ -14,13 +14,12 @@
 //   before t_k + lead. `raw` has no prediction: it sees a contact in the samples (as the true
 //   hits are found) two samples after the lowest one, and sounds at that time + lead. A method re-arms once its prediction is back above
 //   H + kRearmHeight.
-// - Cancellation (`kalman_cancel`): the Kalman schedule, and beside it the multiple-model
-//   bank. When the Kalman prediction takes a contact back (rises above H + kRearmHeight again)
-//   before the samples have shown any contact since the sound was decided, an unreleased
-//   sound (released 5 ms before its time) is cancelled if the bank agrees: it raised an alarm
-//   (model switch, innovation outlier) since the sound was scheduled, or it predicts the stick
-//   above H at the sound's time. A cancel message is not subject to the rendering pipeline's
-//   delay: it only has to arrive before the release.
+// - Cancellation (`kalman_cancel`), as sim_node does it live: the Kalman schedule, and beside
+//   it the multiple-model bank. When the bank raises an alarm (model switch, innovation
+//   outlier) at sample t_j, every sound not yet released (released 5 ms before its time) is
+//   cancelled if the latest Kalman prediction (for t_j + lead), moved on by its velocity to the
+//   sound's time, no longer reaches the head. A cancel message is not subject to the
+//   rendering pipeline's delay: it only has to arrive before the release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;
 //   a hit is on time when that error is at most 10 ms.
@@ -55,7 +54,6 @@ struct ScheduledSound {
   double velocity = 0;      // predicted downward speed at the head (m/s, > 0)
   bool cancelled = false;
   double cancelled_t = 0;
-  bool alarmed = false;     // the bank raised an alarm after it was scheduled, before its release
 };
 
 struct HitScore {
