@@ -257,6 +257,8 @@ struct SimNode::Impl {
   static constexpr double kSyncTimeoutS = 3.0;  // far beyond a step; only a lost sample waits this long
   static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
+  int64_t freezes_survived = 0;                  // times this process found it had not run for a lease
+  Clock::time_point last_liveliness_check;
   uint64_t bytes_sent = 0;
   double smoothed_iter_s = 0;
   double last_iter_s = 0, last_wait_s = 0;
@@ -1021,6 +1023,24 @@ struct SimNode::Impl {
   void ProcessLiveliness() {
     // A node that comes back after being declared dead learns from the epochs that its
     // objects were adopted; only losses matter here.
+    //
+    // This process itself may have been frozen (SIGSTOP, a stalled machine): then it heard
+    // nothing because it did not run, not because the others died. It gives every peer a
+    // fresh lease instead of adopting the whole world; they prove themselves alive within it.
+    const auto now = Clock::now();
+    const bool was_frozen = last_liveliness_check != Clock::time_point() &&
+                            std::chrono::duration<double>(now - last_liveliness_check).count() > kLeaseS;
+    last_liveliness_check = now;
+    if (was_frozen) {
+      spdlog::warn("sim_node {}: did not run for more than a lease; peers get a fresh lease", me);
+      wake.TakeLost();
+      for (auto& [id, p] : peers) {
+        p.last_heard = now;
+        p.suspect = false;
+      }
+      ++freezes_survived;
+      return;
+    }
     const std::vector<InstanceHandle_t> lost = wake.TakeLost();
     for (const auto& h : lost) {
       auto it = writer_to_node.find(h);
@@ -1519,6 +1539,7 @@ struct SimNode::Impl {
     j["handed_over"] = handed_over;
     j["taken_over"] = taken_over;
     j["released"] = released;
+    j["freezes"] = freezes_survived;
     j["skipped_steps"] = skipped_steps;
     j["migrations_in"] = migrations_in;
     j["migrations_out"] = migrations_out;
