@@ -342,12 +342,42 @@ TEST(Distributed, InjectedDelaySlowsLockStepByAtLeastTheDelayPerStep) {
   }
 }
 
+// DSIM_INJECT_LOSS drops 10 % of the data messages in the transport: reliable topics resend,
+// the running nodes extrapolate over lost states, and every object keeps exactly one owner.
+TEST(Distributed, InjectedLossDropsDataButNoObjectIsLostOrDoubled) {
+  const std::string dir = TempDir("loss");
+  const int steps = 400;
+  ::setenv("DSIM_INJECT_LOSS", "10", 1);
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 3; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), steps, {"--rate", "200"})));
+  }
+  ::unsetenv("DSIM_INJECT_LOSS");
+  WaitAll(nodes, 120);
+  std::vector<Metrics> m;
+  for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
+  for (const auto& n : m) {
+    EXPECT_GT(n.summary["dropped_messages"].get<int64_t>(), 0) << n.summary.dump();
+    EXPECT_EQ(n.summary["adopted"], 0);  // a lost NodeTiming must not look like a death
+    EXPECT_TRUE(n.summary["rejected"].empty()) << n.summary.dump();
+  }
+  const auto owners = Owners(m);
+  int64_t last = steps;
+  for (const auto& n : m) last = std::min(last, n.records.back()["step"].get<int64_t>());
+  for (const auto& [step, ids] : owners) {
+    if (step > last) continue;  // the nodes leave one after another at the end
+    EXPECT_EQ(ids.size(), 25u) << "step " << step;
+    for (const auto& [id, count] : ids) EXPECT_EQ(count, 1) << "object " << id << " at step " << step;
+  }
+}
+
 TEST(Distributed, WithoutInjectionNothingIsDelayed) {
   const std::string dir = TempDir("nodelay");
   std::vector<std::unique_ptr<Child>> nodes;
   nodes.push_back(std::make_unique<Child>(NodeArgs(1, 1, dir + "/m1", 20)));
   WaitAll(nodes, 60);
   EXPECT_EQ(ReadMetrics(dir + "/m1").summary["delayed_messages"], 0);
+  EXPECT_EQ(ReadMetrics(dir + "/m1").summary["dropped_messages"], 0);
 }
 
 }  // namespace

@@ -31,6 +31,7 @@ using eprosima::fastrtps::rtps::SenderResource;
 using Clock = std::chrono::steady_clock;
 
 std::atomic<uint64_t> g_delayed{0};
+std::atomic<uint64_t> g_dropped{0};
 
 class DelayTransport;
 
@@ -92,11 +93,18 @@ class DelayTransport : public rtps::ChainingTransport {
   bool Enqueue(DelaySender* sender, const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end) {
     Packet p;
     p.sender = sender;
+    const FaultInjection& f = descriptor_.injection;
+    if (f.loss > 0 && CarriesData(data, size)) {
+      std::lock_guard<std::mutex> l(m_);
+      if (std::uniform_real_distribution<double>(0, 1)(rng_) < f.loss) {
+        ++g_dropped;
+        return true;  // lost on the way, as far as the sender can tell
+      }
+    }
     p.data.assign(data, data + size);
     for (; *begin != *end; ++(*begin)) p.to.push_back(**begin);
     {
       std::lock_guard<std::mutex> l(m_);
-      const FaultInjection& f = descriptor_.injection;
       std::uniform_real_distribution<double> u(f.delay_mean_s - f.delay_jitter_s, f.delay_mean_s + f.delay_jitter_s);
       const double delay = std::max(0.0, u(rng_));
       queue_.emplace(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay)),
@@ -165,8 +173,33 @@ rtps::TransportInterface* DelayDescriptor::create_transport() const { return new
 
 }  // namespace
 
-FaultInjection ParseFaultInjection(const std::string& delay) {
+bool CarriesData(const uint8_t* m, uint32_t size) {
+  // RTPS header (20 bytes), then submessages: id, flags (bit 0: little endian), length.
+  constexpr uint8_t kData = 0x15, kDataFrag = 0x16;
+  uint32_t at = 20;
+  while (at + 4 <= size) {
+    const uint8_t id = m[at];
+    const bool little = m[at + 1] & 1;
+    const uint32_t length = little ? (m[at + 2] | (m[at + 3] << 8)) : ((m[at + 2] << 8) | m[at + 3]);
+    if (id == kData || id == kDataFrag) return true;
+    if (length == 0) return false;  // the last submessage runs to the end
+    at += 4 + length;
+  }
+  return false;
+}
+
+FaultInjection ParseFaultInjection(const std::string& delay, const std::string& loss) {
   FaultInjection f;
+  if (!loss.empty()) {
+    try {
+      size_t used = 0;
+      f.loss = 0.01 * std::stod(loss, &used);
+      if (used != loss.size()) throw std::invalid_argument(loss);
+    } catch (const std::exception&) {
+      throw DdsError("DSIM_INJECT_LOSS must be a percentage, got '" + loss + "'");
+    }
+    if (!(f.loss >= 0 && f.loss < 1)) throw DdsError("DSIM_INJECT_LOSS must be in [0, 100), got '" + loss + "'");
+  }
   if (delay.empty()) return f;
   const auto comma = delay.find(',');
   try {
@@ -189,7 +222,8 @@ FaultInjection ParseFaultInjection(const std::string& delay) {
 
 FaultInjection FaultInjectionFromEnvironment() {
   const char* delay = std::getenv("DSIM_INJECT_DELAY");
-  return ParseFaultInjection(delay ? delay : "");
+  const char* loss = std::getenv("DSIM_INJECT_LOSS");
+  return ParseFaultInjection(delay ? delay : "", loss ? loss : "");
 }
 
 std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f) {
@@ -197,5 +231,6 @@ std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const Fau
 }
 
 uint64_t DelayedMessages() { return g_delayed.load(); }
+uint64_t DroppedMessages() { return g_dropped.load(); }
 
 }  // namespace dsim::dds

@@ -1557,6 +1557,7 @@ struct SimNode::Impl {
     j["stale_dropped"] = stale_dropped;
     j["sync_timeouts"] = sync_timeouts;
     j["delayed_messages"] = dds::DelayedMessages();  // by DSIM_INJECT_DELAY, counted where delayed
+    j["dropped_messages"] = dds::DroppedMessages();  // by DSIM_INJECT_LOSS, counted where dropped
     j["final_states"] = final_states;
     metrics << DumpJsonLine(j) << "\n";
     metrics.flush();
