@@ -25,6 +25,11 @@
 // sender hands over (HANDOVER, full-precision state) after completing step max(H, its step),
 // and the receiver integrates the object from the next step: never two owners for a step,
 // no step skipped. If either side dies meanwhile, crash adoption takes the object.
+// MusicWorld (a scene with `sensors` and `instrument`s): the owner of a stick bound to a sensor
+// moves it to the sensor's pose predicted 1/30 s ahead each step; the owner of an instrument
+// publishes a SoundEvent when a stick tip predicted 1/15 s ahead enters it, and its
+// cancellation when a PredictionEvent comes before the release and the prediction no longer
+// reaches the instrument at the sound's time.
 #include <atomic>
 #include <cstdint>
 #include <memory>
