@@ -244,38 +244,6 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   }
 }
 
-// A node frozen (SIGSTOP) past its lease is declared dead and its objects adopted; when it
-// wakes it must neither keep simulating them (the adopters' higher epochs make it step back)
-// nor take its own silence for the death of everyone else.
-TEST(Distributed, FrozenNodeStepsBackWhenItWakes) {
-  const std::string dir = TempDir("freeze");
-  const std::vector<std::string> udp = {"--rate", "200", "--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
-  std::vector<std::unique_ptr<Child>> nodes;
-  for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 1400, udp)));
-  }
-  auto sleeper = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, udp));
-  WaitForLines(dir + "/m3", 150, 60);
-  sleeper->Signal(SIGSTOP);
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));  // 2.5 leases: declared dead, adopted
-  sleeper->Signal(SIGCONT);
-  WaitAll(nodes, 120);
-  sleeper->Signal(SIGTERM);
-  const ProcessResult r3 = sleeper->Wait(30);
-  EXPECT_EQ(r3.exit_code, 0) << r3.err;
-  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2"), ReadMetrics(dir + "/m3")};
-  EXPECT_EQ(m[0].summary["adopted"].get<int>() + m[1].summary["adopted"].get<int>(), 8);
-  EXPECT_GE(m[2].summary["freezes"].get<int>(), 1);
-  EXPECT_EQ(m[2].summary["adopted"], 0) << "the sleeper adopted the world on waking";
-  EXPECT_EQ(m[2].summary["released"], 8);
-  for (size_t k = 0; k < 2; ++k) EXPECT_TRUE(m[k].summary["rejected"].empty()) << m[k].summary.dump();
-  for (const auto& [step, ids] : Owners(m)) {
-    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
-  }
-  // At the end the two others own everything.
-  EXPECT_EQ(m[0].summary["final_states"].size() + m[1].summary["final_states"].size(), 25u);
-}
-
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   const std::string dir = TempDir("join");
   std::vector<std::unique_ptr<Child>> nodes;

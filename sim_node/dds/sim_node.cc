@@ -111,8 +111,6 @@ struct Peer {
   bool leaving = false;
   bool seen = false;
   bool live_states = false;       // a state of its has come through the live (best-effort) reader
-  bool heard_since_wake = true;   // false from this node's own freeze until the peer's next NodeTiming
-  bool states_since_wake = true;  // ... and until a state it owns has come since
   InstanceHandle_t writer;
 };
 
@@ -261,8 +259,9 @@ struct SimNode::Impl {
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   int64_t freezes_survived = 0;                  // times this process found it had not run for a lease
   Clock::time_point last_liveliness_check;
-  Clock::time_point wake_grace_until;            // peers not heard since a freeze are not judged before
+  Clock::time_point wake_grace_until;            // no peer is judged before this, after a freeze
   static constexpr double kWakeGraceS = 5.0;
+
   uint64_t bytes_sent = 0;
   double smoothed_iter_s = 0;
   double last_iter_s = 0, last_wait_s = 0;
@@ -552,7 +551,6 @@ struct SimNode::Impl {
       return;
     }
     ++states_received;
-    if (auto o = peers.find(m.owner_node()); o != peers.end()) o->second.states_since_wake = true;
     RemoteState candidate;
     candidate.state = world->body(i).state;
     const std::string why = dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
@@ -609,7 +607,6 @@ struct SimNode::Impl {
       p.seen = true;
       p.alive = true;
       p.suspect = false;
-      p.heard_since_wake = true;
       p.last_heard = Clock::now();
       p.step = std::max(p.step, t.step());
       p.smoothed_iter_s = t.smoothed_iter_s();
@@ -679,16 +676,6 @@ struct SimNode::Impl {
 
   bool InCooldown() const { return world->step() < cooldown_until; }
 
-  // After a freeze, this node simulates nothing until it has heard every live peer again and
-  // seen their current states: its objects may have been adopted meanwhile, and the adopters'
-  // epochs must make it step back before it integrates another step (never a duplicate).
-  bool WakeHold() const {
-    if (Clock::now() >= wake_grace_until) return false;
-    for (const auto& [id, p] : peers) {
-      if (p.seen && p.alive && !p.leaving && (!p.heard_since_wake || !p.states_since_wake)) return true;
-    }
-    return false;
-  }
 
   // An offer to this node, or the answer to one of ours. Offers are checked like claims: from
   // the object's owner (its participant), for the epoch we know.
@@ -1044,8 +1031,8 @@ struct SimNode::Impl {
     // This process itself may have been frozen (SIGSTOP, a stalled machine): then it heard
     // nothing because it did not run, not because the others died. Its peers dropped its
     // participant meanwhile (1 s participant lease) and it drops theirs on waking, so they
-    // must discover each other again first: a peer not heard since the wake is not judged
-    // until kWakeGraceS have passed, instead of the whole world being adopted.
+    // must discover each other again first, with liveliness lost and regained on the way: no
+    // peer is judged until kWakeGraceS have passed, instead of the whole world being adopted.
     const auto now = Clock::now();
     const bool was_frozen = last_liveliness_check != Clock::time_point() &&
                             std::chrono::duration<double>(now - last_liveliness_check).count() > kLeaseS;
@@ -1056,8 +1043,6 @@ struct SimNode::Impl {
       for (auto& [id, p] : peers) {
         p.last_heard = now;
         p.suspect = false;
-        p.heard_since_wake = false;
-        p.states_since_wake = p.objects == 0;
       }
       wake_grace_until = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWakeGraceS));
       ++freezes_survived;
@@ -1070,7 +1055,7 @@ struct SimNode::Impl {
     }
     for (auto& [id, p] : peers) {
       if (!p.seen || !p.alive) continue;
-      if (!p.heard_since_wake && now < wake_grace_until) continue;
+      if (now < wake_grace_until) continue;  // rediscovery after a freeze churns matches and liveliness
       const double silent = Since(p.last_heard);
       if ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) {
         p.alive = false;
@@ -1598,7 +1583,7 @@ struct SimNode::Impl {
       ProcessIncoming();
       ApplyMigrations();
       ApplyPendingHandOvers();
-      while (!stop && (paused || !GateOpen() || AwaitingHandOver() || WakeHold())) {
+      while (!stop && (paused || !GateOpen() || AwaitingHandOver())) {
         WaitStep(&waited);
         ApplyMigrations();
       }
