@@ -683,6 +683,13 @@ struct SimNode::Impl {
     if (o.kind() == OWNERSHIP_OFFER) {
       // Not for us, or an old offer from the history a joining node receives: ignored.
       if (o.to_node() != me || !running || o.step() < static_cast<uint64_t>(world->step())) return;
+      if (o.epoch() != claims[i].epoch && FromNode(info, o.from_node())) {
+        // Offered under an epoch this node does not know yet (a hand-over still on its way)
+        // or no longer: declined, not an error.
+        ++offers_declined;
+        PublishNegotiation(i, OWNERSHIP_REFUSE, o.from_node(), me, o.step(), 0.0);
+        return;
+      }
       const bool valid = o.from_node() == claims[i].owner && o.epoch() == claims[i].epoch && FromNode(info, o.from_node()) &&
                          std::isfinite(o.cost_s()) && o.cost_s() >= 0;
       if (!valid) {
@@ -825,7 +832,9 @@ struct SimNode::Impl {
       // A hand-over comes from the object's current owner; an adoption names a known node
       // and takes the object from its owner. Claims from anyone else are refused.
       auto known = [&](uint32_t n) { return n == me || (peers.count(n) && peers.at(n).seen); };
-      const bool from_owner = o.from_node() == claims[i].owner;
+      // From the owner this node knows, or two or more epochs ahead of it: then the claimant
+      // held the epoch in between (a chain of hand-overs whose first link is still on its way).
+      const bool from_owner = o.from_node() == claims[i].owner || o.epoch() > claims[i].epoch + 1;
       const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
       if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
           !FromNode(info, claimant)) {
