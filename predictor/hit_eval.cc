@@ -1,5 +1,7 @@
 #include "predictor/hit_eval.h"
 
+#include "common/stats.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -170,9 +172,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds, const std::vecto
     double sum = 0;
     for (double e : errors_ms) sum += e;
     r.timing_error_ms_mean = sum / static_cast<double>(errors_ms.size());
-    std::sort(errors_ms.begin(), errors_ms.end());
-    const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(errors_ms.size())));
-    r.timing_error_ms_p95 = errors_ms[std::min(errors_ms.size() - 1, rank == 0 ? 0 : rank - 1)];
+    r.timing_error_ms_p95 = Percentile(errors_ms, 95);
   }
   return r;
 }

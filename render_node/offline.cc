@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/stats.h"
 #include "sim_node/scene.h"
 #include "sim_node/world.h"
 
@@ -43,13 +44,6 @@ std::string FrameName(int k) {
   char name[32];
   std::snprintf(name, sizeof(name), "frame_%06d.png", k);
   return name;
-}
-
-double Percentile(std::vector<double> samples, double p) {
-  if (samples.empty()) return 0;
-  std::sort(samples.begin(), samples.end());
-  const size_t rank = static_cast<size_t>(std::ceil(p / 100.0 * static_cast<double>(samples.size())));
-  return samples[std::min(samples.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
 OfflineResult RenderStatesFile(const OfflineOptions& options) {

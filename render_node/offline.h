@@ -36,7 +36,4 @@ OfflineResult RenderStatesFile(const OfflineOptions& options);
 // The frame file name of DESIGN.md: frame_000001.png for k = 1.
 std::string FrameName(int k);
 
-// Median and 99th percentile (nearest rank) of samples; 0 for none.
-double Percentile(std::vector<double> samples, double p);
-
 }  // namespace dsim::render

@@ -1,5 +1,7 @@
 #include "predictor/dds/predictor_wire.h"
 
+#include "common/realtime.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -19,9 +21,7 @@ nlohmann::json Array(const A& a) {
 
 int64_t ToNs(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e9)); }
 double FromNs(int64_t t_ns) { return static_cast<double>(t_ns) * 1e-9; }
-int64_t RealtimeNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+int64_t RealtimeNowNs() { return dsim::RealtimeNowNs(); }
 
 std::string ValidateSensorSample(const SensorSample& s) {
   for (double v : s.position()) {

@@ -22,6 +22,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
+#include "common/realtime.h"
+#include "common/stats.h"
 #include "render_node/offline.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/wire.h"
@@ -36,10 +38,6 @@ using eprosima::fastdds::dds::SampleInfo;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
-
-int64_t RealtimeNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 int64_t SourceNs(const SampleInfo& info) {
   return static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL + info.source_timestamp.nanosec();
@@ -191,7 +189,7 @@ struct RenderNode::Impl {
       if (s.received_ns != 0 && s.lead_us == p.lead_us() && p.target_t_ns() < s.target_ns) continue;
       s.lead_us = p.lead_us();
       s.target_ns = p.target_t_ns();
-      s.received_ns = RealtimeNs();
+      s.received_ns = RealtimeNowNs();
       s.p = {p.position()[0], p.position()[1], p.position()[2]};
       s.v = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
       s.has_orientation = p.has_orientation();
@@ -234,7 +232,7 @@ struct RenderNode::Impl {
     }
     for (auto it = sensors.begin(); it != sensors.end();) {
       const Sensor& s = it->second;
-      if (RealtimeNs() - s.received_ns > 1000000000LL) {  // a sensor silent for a second is gone
+      if (RealtimeNowNs() - s.received_ns > 1000000000LL) {  // a sensor silent for a second is gone
         it = sensors.erase(it);
         continue;
       }
@@ -332,7 +330,7 @@ int RenderNode::Run() {
     if (g.stop) break;
     const auto t0 = Clock::now();
     g.ProcessIncoming();
-    const render::Frame f = g.BuildFrame(RealtimeNs() + static_cast<int64_t>(g.opt.lead_s * 1e9));
+    const render::Frame f = g.BuildFrame(RealtimeNowNs() + static_cast<int64_t>(g.opt.lead_s * 1e9));
     g.MaybeFrameCamera(f);
     g.renderer->Render(f);
     render::WritePng(g.renderer->Capture(), (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
@@ -347,7 +345,7 @@ int RenderNode::Run() {
       {"frames", frames},
       {"fps", wall_s > 0 ? frames / wall_s : 0.0},
       {"fps_target", g.opt.fps},
-      {"frame_time_ms", {{"p50", render::Percentile(frame_ms, 50)}, {"p99", render::Percentile(frame_ms, 99)}}},
+      {"frame_time_ms", {{"p50", Percentile(frame_ms, 50)}, {"p99", Percentile(frame_ms, 99)}}},
       {"late_frames", late},
       {"width", g.opt.render.width},
       {"height", g.opt.render.height},

@@ -28,6 +28,7 @@
 
 #include "balancer/offload_rule.h"
 #include "common/json_util.h"
+#include "common/realtime.h"
 #include "sim_node/dds/fault_injection.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/wire.h"
@@ -1160,10 +1161,6 @@ struct SimNode::Impl {
     ProcessPoses();
   }
 
-  static int64_t RealtimeNs() {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  }
-
   static bool FinitePose(const PredictedPose& p) {
     bool ok = true;
     for (double x : p.position()) ok = ok && std::isfinite(x);
@@ -1205,7 +1202,7 @@ struct SimNode::Impl {
       if (info.valid_data) CheckCancellations(e.sensor_id());
     }
     // Released sounds can no longer be cancelled.
-    const int64_t now = RealtimeNs();
+    const int64_t now = RealtimeNowNs();
     for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
       if (now >= it->second.event.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9)) {
         it = sounds_pending.erase(it);
@@ -1252,7 +1249,7 @@ struct SimNode::Impl {
     auto ps = poses.find(sensor);
     if (ps == poses.end() || !ps->second.has_sound) return;
     const PredictedPose& p = ps->second.sound;
-    const int64_t now = RealtimeNs();
+    const int64_t now = RealtimeNowNs();
     for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
       SoundEvent& e = it->second.event;
       if (e.sensor_id() != sensor || now >= e.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9)) {
@@ -1276,7 +1273,7 @@ struct SimNode::Impl {
   // Sticks this node owns follow their sensors' poses predicted for rendering (kinematic:
   // fixed bodies whose state is set, not integrated).
   void MoveSticks() {
-    const int64_t now = RealtimeNs();
+    const int64_t now = RealtimeNowNs();
     for (const auto& [sensor, body] : stick_of) {
       auto ps = poses.find(sensor);
       if (!Owns(body) || ps == poses.end() || !ps->second.has_render) continue;

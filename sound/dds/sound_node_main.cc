@@ -20,6 +20,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
+#include "common/realtime.h"
 #include "sim_node/dds/process_flags.h"
 #include "sound/player.h"
 
@@ -27,10 +28,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop = true; }
-
-int64_t RealtimeNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -64,7 +61,7 @@ int main(int argc, char** argv) {
       std::ofstream probe(out);
       if (!probe) throw std::invalid_argument("cannot write --out " + out);
     }
-    const int64_t start = RealtimeNs();
+    const int64_t start = dsim::RealtimeNowNs();
     dsim::sound::Player player(start);
     std::map<std::string, int64_t> rejected;
     auto reject = [&](const std::string& why) {
@@ -81,7 +78,7 @@ int main(int argc, char** argv) {
         eprosima::fastdds::dds::SampleInfo info;
         while (reader->take_next_sample(&e, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
           if (!info.valid_data) continue;
-          const int64_t now = RealtimeNs();
+          const int64_t now = dsim::RealtimeNowNs();
           if (e.kind() == dsim::SOUND_CANCELLED) {
             player.Cancel(e.event_id(), now);
             continue;
@@ -100,12 +97,12 @@ int main(int argc, char** argv) {
                                                   now);
           if (!why.empty()) reject(why);
         }
-        player.Advance(RealtimeNs());
+        player.Advance(dsim::RealtimeNowNs());
         std::this_thread::sleep_for(std::chrono::microseconds(500));
       }
     }
-    player.Advance(RealtimeNs());
-    player.timeline().ExtendTo(std::max(duration, (RealtimeNs() - start) * 1e-9));
+    player.Advance(dsim::RealtimeNowNs());
+    player.timeline().ExtendTo(std::max(duration, (dsim::RealtimeNowNs() - start) * 1e-9));
     dsim::sound::WriteWav(out, player.timeline());
     if (!log_path.empty()) {
       std::ofstream log(log_path);
