@@ -24,6 +24,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/dsimSanitizers.cmake)
 include(cmake/dsimDependencies.cmake)
 include(cmake/dsimHelpers.cmake)
 
@@ -45,6 +46,12 @@ if(DSIM_BUILD_BENCHMARKS)
 endif()
 if(DSIM_BUILD_TESTS)
   add_subdirectory(test)
+endif()
+if(DSIM_BUILD_TESTS OR DSIM_FUZZ)
+  if(NOT DSIM_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(test/fuzz)
 endif()
 
 # Package config so that a user's tool can find_package(dsim) and link dsim::physics etc.

@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command_command.h"
+#include "cli/check_command.h"
 #include "cli/echo_command.h"
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
@@ -270,7 +271,19 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--json", render_json, "print the summary as one JSON object on stdout");
   picture.Add(*render_cmd);
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd}) {
+  dsim::CheckOptions check;
+  CLI::App* check_cmd = app.add_subcommand("check", "watch a running world: one owner per object, none lost, no bad state");
+  check_cmd->add_option("--scene", check.scene, "the world's scene file")->required()->check(CLI::ExistingFile);
+  check_cmd->add_option("--duration", check.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  check_cmd->add_option("--max-gap", check.max_gap_s, "an object unpublished this long (s) is lost")->check(CLI::PositiveNumber);
+  check_cmd->add_option("--stale-grace", check.stale_grace_s, "in-flight allowance for superseded states (s)")
+      ->check(CLI::NonNegativeNumber);
+  check_cmd->add_option("--start-timeout", check.start_timeout_s, "fail if no state arrives within S seconds")
+      ->check(CLI::PositiveNumber);
+  check_cmd->add_flag("--json", check.json, "print the report as one JSON line on stdout");
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -314,6 +327,12 @@ int main(int argc, char** argv) {
       command.qos_file = common.qos;
       command.discovery = common.discovery();
       return dsim::RunCommand(command);
+    }
+    if (*check_cmd) {
+      check.domain = common.domain;
+      check.qos_file = common.qos;
+      check.discovery = common.discovery();
+      return dsim::RunCheck(check, g_stop);
     }
     if (*echo_cmd) {
       echo.domain = common.domain;

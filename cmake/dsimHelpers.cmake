@@ -1,7 +1,12 @@
 # dsim_add_library(NAME <target> ALIAS <alias> SOURCES ... HEADERS ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...])
 # A library target with warnings on, the repository root as include root, an alias
 # dsim::<alias>, and install rules for it and its headers.
-set(DSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wnon-virtual-dtor)
+set(DSIM_WARNINGS -Wall -Wextra -Wpedantic -Wnon-virtual-dtor)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND DSIM_WARNINGS -Wshadow=local)
+else()
+  list(APPEND DSIM_WARNINGS -Wshadow-uncaptured-local)
+endif()
 
 function(dsim_add_library)
   cmake_parse_arguments(ARG "" "NAME;ALIAS" "SOURCES;HEADERS;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
@@ -28,6 +33,7 @@ function(dsim_add_executable)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_compile_options(${ARG_NAME} PRIVATE ${DSIM_WARNINGS})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS})
+  dsim_link_sanitizer_options(${ARG_NAME})
   install(TARGETS ${ARG_NAME} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
@@ -42,6 +48,7 @@ function(dsim_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   target_compile_options(${ARG_NAME} PRIVATE ${DSIM_WARNINGS})
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  dsim_link_sanitizer_options(${ARG_NAME})
   set_target_properties(${ARG_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(${ARG_NAME} PRIVATE
     DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")

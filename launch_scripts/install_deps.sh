@@ -3,8 +3,8 @@
 # Idempotent: apt-get only adds what is missing. Runs as root, or through sudo.
 set -euo pipefail
 packages=(
-  # toolchain
-  build-essential cmake ninja-build ccache pkg-config git
+  # toolchain; clang and its libFuzzer / sanitizer runtimes for the fuzz targets
+  build-essential cmake ninja-build ccache pkg-config git clang libclang-rt-14-dev
   # DDS: Fast DDS 2.9, its IDL compiler (needs a Java runtime, pulled in) and tools
   libfastrtps-dev fastddsgen fastdds-tools
   # physics

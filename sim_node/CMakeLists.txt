@@ -3,10 +3,10 @@
 dsim_add_library(NAME dsim_physics ALIAS physics
   SOURCES
     superquadric.cc hex27_element.cc modal_basis.cc object_model.cc modal_integrator.cc
-    broadphase.cc scene.cc world.cc state_io.cc
+    broadphase.cc scene.cc world.cc state_io.cc world_checker.cc
   HEADERS
     superquadric.h hex27_element.h modal_basis.h object_model.h modal_integrator.h
-    broadphase.h scene.h world.h state_io.h
+    broadphase.h scene.h world.h state_io.h world_checker.h
   PUBLIC_LIBS Eigen3::Eigen dsim::common
   PRIVATE_LIBS fcl yaml-cpp)
 
@@ -14,7 +14,7 @@ dsim_add_test(NAME physics_test
   SOURCES
     test/superquadric_test.cc test/hex27_element_test.cc test/modal_basis_test.cc
     test/object_model_test.cc test/modal_integrator_test.cc test/scene_test.cc
-    test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc
+    test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc test/world_checker_test.cc
   LIBS dsim::physics fcl)
 
 # DDS glue of the physics: wire conversions, the participant seam and the node.
@@ -29,3 +29,5 @@ target_compile_definitions(dsim_sim_dds PRIVATE
 
 dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc
   LIBS dsim::sim_dds CLI11::CLI11 spdlog::spdlog)
+
+dsim_add_test(NAME sim_dds_test SOURCES dds/test/fault_injection_test.cc LIBS dsim::sim_dds)

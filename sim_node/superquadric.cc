@@ -137,7 +137,8 @@ std::array<int, 2> MeshResolutionFor(int vertex_count) {
 
 SurfaceMesh SampleSuperquadric(const SuperquadricShape& s, int vertex_count, int spike_count,
                                double spike_height) {
-  const auto [rings, segments] = MeshResolutionFor(vertex_count);
+  const std::array<int, 2> resolution = MeshResolutionFor(vertex_count);
+  const int rings = resolution[0], segments = resolution[1];  // plain locals: lambdas capture them
   SurfaceMesh mesh;
   mesh.vertices.reserve(vertex_count);
   mesh.vertices.push_back(SuperquadricSurfacePoint(s, -kPi / 2, 0.0));  // south pole

@@ -11,12 +11,18 @@ add_dependencies(dsim_cli_test dsim)
 
 # The installed package: cmake --install into a scratch prefix, then configure, build and
 # run a small consumer project that uses find_package(dsim).
+set(consumer_flags "")
+if(DSIM_SANITIZE)
+  set(consumer_flags "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=${DSIM_SANITIZE}")
+endif()
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND}
     -DDSIM_BUILD=${CMAKE_BINARY_DIR}
     -DCONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
     -DWORK=${CMAKE_BINARY_DIR}/test_tmp/package_consumer
     -DSCENE=${PROJECT_SOURCE_DIR}/scenes/bench_25.yaml
+    -DSANITIZER_FLAGS=${consumer_flags}
+    -DSANITIZER_DIR=${PROJECT_SOURCE_DIR}/tools/sanitizers
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
 # Not beside the multi-process timing tests: compiling loads both cores.
 set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600 RESOURCE_LOCK sim_nodes)

@@ -244,6 +244,46 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   }
 }
 
+TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicates) {
+  // Node 2 is frozen (SIGSTOP) for 2.5 s, past its 1 s lease: nodes 1 and 3 declare it dead and
+  // adopt its objects under a new epoch. On waking it must publish nothing of what it owned
+  // (dsim check sees no state of a superseded epoch written after the adoption) and join the
+  // running world again with no objects. Over UDP, as the kill test: Fast DDS 2.9's shared
+  // memory transport can keep a stopped process's peers from rediscovering it (README).
+  const std::string dir = TempDir("freeze");
+  const std::vector<std::string> udp = {"--rate", "250", "--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
+  const std::string domain = std::to_string(Domain());
+  Child check({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k : {1, 3}) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 2400, udp)));
+  }
+  auto frozen = std::make_unique<Child>(NodeArgs(2, 3, dir + "/m2", 1600, udp));
+  WaitForLines(dir + "/m2", 300, 60);
+  frozen->Signal(SIGSTOP);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  frozen->Signal(SIGCONT);
+  const ProcessResult r2 = frozen->Wait(60);
+  EXPECT_EQ(r2.exit_code, 0) << r2.err;
+  WaitAll(nodes, 60);
+  const ProcessResult rc = check.Wait(30);
+  ASSERT_EQ(rc.exit_code, 0) << rc.out << rc.err;
+  const json report = json::parse(rc.out);
+  EXPECT_EQ(report["objects_duplicated"], 0) << report.dump();
+  EXPECT_EQ(report["objects_lost"], 0) << report.dump();
+  EXPECT_EQ(report["adoption_s"]["count"], 8) << report.dump();  // node 2's share of 25
+  const Metrics m2 = ReadMetrics(dir + "/m2");
+  EXPECT_EQ(m2.summary["freezes"], 1);
+  EXPECT_EQ(m2.summary["adopted"], 0);
+  EXPECT_TRUE(m2.summary["rejected"].empty()) << m2.summary.dump();
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), m2, ReadMetrics(dir + "/m3")};
+  EXPECT_EQ(m[0].summary["adopted"].get<int>() + m[2].summary["adopted"].get<int>(), 8);
+  // Never two integrating nodes for one object at one step.
+  for (const auto& [step, ids] : Owners(m)) {
+    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+  }
+}
+
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   const std::string dir = TempDir("join");
   std::vector<std::unique_ptr<Child>> nodes;

@@ -11,6 +11,7 @@
 
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
 #include <fstream>
@@ -80,6 +81,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
     auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
     auto* ownership = p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);
+    auto* specs = p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
     WaitMatched(ownership, 2);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
@@ -97,6 +99,17 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     ModalState bad_quat = State(20, 2, 1, 100);
     bad_quat.q_WB({2.f, 0.f, 0.f, 0.f});
     states->write(&bad_quat);
+    ModalState stale = State(3, 1, 0, 100);  // an epoch older than the one the world is at
+    stale.p_WB({50.f, 50.f, 50.f});
+    states->write(&stale);
+    ObjectSpec huge;  // a new object with more modes than an element has, and a negative size
+    huge.object_id(600);
+    huge.size({0.1, -0.1, 0.1});
+    huge.exponents({1.0, 1.0});
+    huge.mode_count(200);
+    specs->write(&huge);
+    ModalState of_huge = State(600, 2, 1, 100);  // its state: the object never joins
+    states->write(&of_huge);
     NodeTiming t;
     t.node_id(5);
     t.iter_s(std::numeric_limits<double>::infinity());
@@ -153,6 +166,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   EXPECT_GE(rej1.value("ModalState.unknown_object", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_owner", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("NodeTiming.invalid", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("ObjectSpec.invalid", 0), 1) << s1.dump();
+  EXPECT_GE(s2["stale_dropped"].get<int>(), 1) << s2.dump();  // node 1 refuses it as in its name
   EXPECT_GE(rej1.value("Command.invalid", 0), 5) << s1.dump();
   EXPECT_GE(s2["rejected"].value("Command.invalid", 0), 5) << s2.dump();
   EXPECT_GE(s2["rejected"].value("Ownership.not_the_owner", 0), 1) << s2.dump();
@@ -167,6 +182,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     }
   }
   EXPECT_EQ(s1["final_states"].size() + s2["final_states"].size(), 25u);
+  EXPECT_EQ(s1["remote_states_held"].get<int>() + s2["remote_states_held"].get<int>(), 25);  // object 600 never joined
 }
 
 TEST(Commands, OperatorSteersARunningWorld) {

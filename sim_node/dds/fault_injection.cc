@@ -174,14 +174,20 @@ rtps::TransportInterface* DelayDescriptor::create_transport() const { return new
 }  // namespace
 
 bool CarriesData(const uint8_t* m, uint32_t size) {
-  // RTPS header (20 bytes), then submessages: id, flags (bit 0: little endian), length.
+  // RTPS header (20 bytes), then submessages: id, flags (bit 0: little endian), length. A
+  // DATA or DATA_FRAG submessage has extraFlags and octetsToInlineQos (4 bytes), readerId (4)
+  // and writerId (4) after its header; the last byte of an entity id is its kind, and the
+  // kinds with both top bits set are the built-in (discovery) endpoints.
   constexpr uint8_t kData = 0x15, kDataFrag = 0x16;
   uint32_t at = 20;
   while (at + 4 <= size) {
     const uint8_t id = m[at];
     const bool little = m[at + 1] & 1;
     const uint32_t length = little ? (m[at + 2] | (m[at + 3] << 8)) : ((m[at + 2] << 8) | m[at + 3]);
-    if (id == kData || id == kDataFrag) return true;
+    if ((id == kData || id == kDataFrag) && at + 16 <= size) {
+      const uint8_t writer_kind = m[at + 15];
+      if ((writer_kind & 0xc0) != 0xc0) return true;
+    }
     if (length == 0) return false;  // the last submessage runs to the end
     at += 4 + length;
   }

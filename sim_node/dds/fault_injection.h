@@ -3,8 +3,9 @@
 // delivery delay with jitter on every UDP message a participant sends, switched on per process
 // by the environment, for benchmarks and fault tests:
 //   DSIM_INJECT_DELAY="MEAN_MS,JITTER_MS"   each message leaves MEAN +- JITTER ms (uniform) late
-//   DSIM_INJECT_LOSS="PERCENT"              each message that carries data (an RTPS DATA or
-//                                           DATA_FRAG submessage) is dropped with this chance
+//   DSIM_INJECT_LOSS="PERCENT"              each message that carries data of a topic (an RTPS
+//                                           DATA or DATA_FRAG submessage of a user writer) is
+//                                           dropped with this chance; discovery traffic is not
 // A participant created with injection on uses UDPv4 only, with intra-process delivery and
 // data sharing off, so that every sample crosses the transport being tested.
 #include <cstdint>
@@ -36,7 +37,8 @@ std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface> MakeDelay
 uint64_t DelayedMessages();
 uint64_t DroppedMessages();
 
-// Whether an RTPS message carries a DATA or DATA_FRAG submessage.
+// Whether an RTPS message carries a DATA or DATA_FRAG submessage of a user (not built-in
+// discovery) writer.
 bool CarriesData(const uint8_t* message, uint32_t size);
 
 }  // namespace dsim::dds

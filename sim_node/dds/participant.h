@@ -21,6 +21,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastcdr/exceptions/Exception.h>
 
 namespace dsim::dds {
 
@@ -76,6 +77,22 @@ class DataAvailable : public eprosima::fastdds::dds::DataReaderListener {
   bool ready_ = false;
 };
 
+// The type support fastddsgen generates catches only a payload that is too short: one with a
+// bad encapsulation header (or any other decoding error) throws out of the DataReader into the
+// process. Every topic is registered through this guard, which turns any decoding error into
+// a refused sample (found by test/fuzz/fuzz_wire).
+template <class PubSubType>
+class GuardedType : public PubSubType {
+ public:
+  bool deserialize(eprosima::fastrtps::rtps::SerializedPayload_t* payload, void* data) override {
+    try {
+      return PubSubType::deserialize(payload, data);
+    } catch (const eprosima::fastcdr::exception::Exception&) {
+      return false;
+    }
+  }
+};
+
 class Participant {
  public:
   // Loads the profiles (once per file per process) and creates the participant on `domain`
@@ -94,7 +111,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* GetTopic(const std::string& name) {
     auto it = topics_.find(name);
     if (it != topics_.end()) return it->second;
-    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    eprosima::fastdds::dds::TypeSupport type(new GuardedType<PubSubType>());
     return CreateTopic(name, type);
   }
 

@@ -113,6 +113,11 @@ struct Peer {
   bool seen = false;
   bool live_states = false;       // a state of its has come through the live (best-effort) reader
   InstanceHandle_t writer;
+  // After a freeze of this node: the step of the peer's latest NodeTiming written late enough
+  // to tell whether it declared this node dead (-1: none yet; see MaybeEndSilence).
+  int64_t step_after_wake = -1;
+  int64_t last_written_ns = 0;    // CLOCK_REALTIME when it wrote its latest NodeTiming
+  bool heard_after_wake = true;   // a NodeTiming written after this node's last freeze came
 };
 
 // The ownership of one object as this node knows it.
@@ -126,6 +131,7 @@ struct RemoteState {
   bool valid = false;
   uint64_t step = 0;
   uint32_t epoch = 0;
+  int64_t written_ns = 0;  // CLOCK_REALTIME when its owner wrote it (the sample's source time)
   ObjectState state;
 };
 
@@ -253,17 +259,40 @@ struct SimNode::Impl {
   // a foreign participant cannot grow them without end.
   std::map<uint32_t, ObjectSpec> spec_of;
   std::map<uint32_t, Arrival> arriving;
+  std::map<int, Arrival> held_states;  // body index -> newest state of an owner not known yet
+  static constexpr double kHoldS = 2.0;
   static constexpr size_t kMaxArriving = 4096;
-  int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0;
+  int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0, ownership_history_skipped = 0;
   static constexpr double kSyncTimeoutS = 3.0;  // far beyond a step; only a lost sample waits this long
   static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   int64_t freezes_survived = 0;                  // times this process found it had not run for a lease
-  Clock::time_point last_liveliness_check;
+  int64_t orphans_adopted = 0;
+  static constexpr double kAdoptEvidenceS = 3.0;  // a crash adoption needs a state this recent
+  static constexpr double kOrphanS = 2.5;         // > two leases: the crash adoption comes first
+  static constexpr int64_t kOrphanSteps = 50;
+  static constexpr uint32_t kOrphanEpochJump = 1024;
+  // An adopter starts from the last state moved ballistically for at most this long: over a
+  // longer gap a straight line (no gravity, no contacts) ends up inside other objects.
+  static constexpr double kMaxExtrapolationS = 0.25;
+  Clock::time_point orphan_watch_from;            // no orphan is judged before kOrphanS after this
+  Clock::time_point last_state_heard;             // the last remote state accepted
+  Clock::time_point last_ran;                    // the last time this process saw itself running
   Clock::time_point wake_grace_until;            // no peer is judged before this, after a freeze
   static constexpr double kWakeGraceS = 5.0;
+  // After a freeze this node publishes nothing (it is silent) until its peers have declared
+  // it dead and adopted its objects (DESIGN.md: epochs), then it joins the running world anew.
+  bool silent = false;
+  bool joining = false;                          // in JoinRunningWorld, or a joiner starting up
+  Clock::time_point silence_deadline;            // give up waiting for the adoptions
+  Clock::time_point woke_at;                     // the end of the last freeze
+  int64_t decide_after_ns = 0;                   // CLOCK_REALTIME: peers' timings from then on decide
+  int64_t woke_ns = 0;                           // CLOCK_REALTIME of woke_at
+  static constexpr double kSilenceUnheardS = 10;  // longest silence while no peer is heard again
+  int64_t silenced_states = 0;                   // owned states not published while silent
 
   uint64_t bytes_sent = 0;
+  Clock::time_point last_metrics_flush;
   double smoothed_iter_s = 0;
   double last_iter_s = 0, last_wait_s = 0;
   int64_t completed_step = 0;  // the last step whose Correct() is done
@@ -386,6 +415,7 @@ struct SimNode::Impl {
 
   // ---- publishing -----------------------------------------------------------------------
   void PublishSpec(int i) {
+    if (Frozen()) return;
     ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
     spec.object_id(static_cast<uint32_t>(world->body(i).id));
     spec_w->write(&spec);
@@ -393,6 +423,10 @@ struct SimNode::Impl {
   }
 
   void PublishState(int i) {
+    if (Frozen()) {
+      ++silenced_states;
+      return;
+    }
     ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
     state_w->write(&m);
     bytes_sent += 4 + ModalState::getCdrSerializedSize(m);
@@ -430,6 +464,9 @@ struct SimNode::Impl {
   }
 
   void PublishTiming(bool leaving = false) {
+    // A joining node is not part of the world yet: a timing of its step 0 would hold the
+    // running nodes back (bounded asynchrony) while it waits for their states.
+    if (Frozen() || joining) return;
     NodeTiming t;
     t.node_id(me);
     t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
@@ -445,6 +482,7 @@ struct SimNode::Impl {
   }
 
   void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch) {
+    if (Frozen()) return;
     Ownership o = dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
     own_w->write(&o);
     bytes_sent += 4 + Ownership::getCdrSerializedSize(o);
@@ -452,6 +490,18 @@ struct SimNode::Impl {
 
   void Reject(const std::string& kind, const std::string& detail) {
     if (rejected[kind]++ == 0) spdlog::warn("sim_node {}: rejected {} ({}); further ones are counted", me, kind, detail);
+  }
+
+  // The state this node handed over is the latest the world has of the object until its new
+  // owner publishes: if that owner dies at once, it is what the adopter starts from (and the
+  // evidence that the object lived there).
+  void RememberHandedOver(int i, uint32_t epoch) {
+    RemoteState& r = remote[i];
+    r.valid = true;
+    r.step = static_cast<uint64_t>(world->step());
+    r.epoch = epoch;
+    r.written_ns = RealtimeNowNs();
+    r.state = world->body(i).state;
   }
 
   // ---- receiving ------------------------------------------------------------------------
@@ -486,6 +536,25 @@ struct SimNode::Impl {
   void ProcessStates() {
     if (state_r) ProcessStates(state_r);
     ProcessStates(live_r);
+    RetryHeldStates();
+  }
+
+  // States held for an owner not known yet: handled once it is, refused after kHoldS.
+  void RetryHeldStates() {
+    for (auto it = held_states.begin(); it != held_states.end();) {
+      auto peer = peers.find(it->second.state.owner_node());
+      if (peer != peers.end() && peer->second.seen) {
+        const Arrival a = it->second;
+        it = held_states.erase(it);
+        HandleState(a.state, a.info);
+      } else if (Since(it->second.first_seen) > kHoldS) {
+        Reject("ModalState.unknown_owner", "object " + std::to_string(it->second.state.object_id()) +
+                                               " claimed by unknown node " + std::to_string(it->second.state.owner_node()));
+        it = held_states.erase(it);
+      } else {
+        ++it;
+      }
+    }
   }
 
   void ProcessStates(DataReader* reader) {
@@ -538,8 +607,16 @@ struct SimNode::Impl {
     if (m.epoch() > c.epoch) {
       auto peer = peers.find(m.owner_node());
       if (peer == peers.end() || !peer->second.seen) {
-        Reject("ModalState.unknown_owner", "object " + std::to_string(m.object_id()) + " claimed by unknown node " +
-                                               std::to_string(m.owner_node()));
+        // A node whose NodeTiming has not come yet (discovery matches the topics at different
+        // times; a joining node gets the states' history at once). The newest such state per
+        // object waits for it a while (RetryHeldStates): a transient-local history is sent once.
+        auto h = held_states.find(i);
+        if (h == held_states.end()) {
+          held_states.emplace(i, Arrival{m, info, Clock::now()});
+        } else if (std::make_pair(m.epoch(), m.step()) >= std::make_pair(h->second.state.epoch(), h->second.state.step())) {
+          h->second.state = m;
+          h->second.info = info;
+        }
         return;
       }
     }
@@ -575,7 +652,9 @@ struct SimNode::Impl {
     candidate.valid = true;
     candidate.step = m.step();
     candidate.epoch = m.epoch();
+    candidate.written_ns = info.source_timestamp.to_ns();
     r = std::move(candidate);
+    last_state_heard = Clock::now();
   }
 
   void ProcessTimings() {
@@ -614,6 +693,10 @@ struct SimNode::Impl {
       p.objects = t.objects();
       p.cost_s = t.cost_s();
       p.leaving = p.leaving || t.leaving();
+      const int64_t written = info.source_timestamp.to_ns();
+      if (silent && written >= decide_after_ns) p.step_after_wake = static_cast<int64_t>(t.step());
+      p.last_written_ns = std::max(p.last_written_ns, written);
+      if (written >= woke_ns) p.heard_after_wake = true;  // not one that waited in the socket
       p.writer = info.publication_handle;
       writer_to_node[info.publication_handle] = t.node_id();
     }
@@ -650,6 +733,7 @@ struct SimNode::Impl {
 
   // ---- migration ------------------------------------------------------------------------
   void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step, double cost_s) {
+    if (Frozen()) return;
     Ownership o;
     o.object_id(static_cast<uint32_t>(world->body(i).id));
     o.kind(kind);
@@ -699,7 +783,7 @@ struct SimNode::Impl {
         return;
       }
       // The receiver's cap (AcceptCap): what it takes in one cool-down window, in its own time.
-      bool accept = opt.balance && !stop && !InCooldown() && !expected_in.count(i);
+      bool accept = opt.balance && !stop && !silent && !InCooldown() && !expected_in.count(i);
       if (accept) {
         const auto loads = Loads();
         const double cap = balancer::AcceptCap(me, loads, balance);
@@ -748,6 +832,7 @@ struct SimNode::Impl {
         const uint32_t epoch = claims[i].epoch + 1;
         PublishOwnership(i, OWNERSHIP_HANDOVER, me, off.to, epoch);
         claims[i] = {off.to, epoch};
+        RememberHandedOver(i, epoch);
         ModalState m = dds::ToModalState(world->body(i), me, epoch, now);
         state_w->unregister_instance(&m, eprosima::fastdds::dds::HANDLE_NIL);
         world->SetOwned(i, false);
@@ -839,6 +924,11 @@ struct SimNode::Impl {
       const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
       if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
           !FromNode(info, claimant)) {
+        if (!running) {
+          // The history a joining node receives: moves it learns from the states instead.
+          ++ownership_history_skipped;
+          continue;
+        }
         Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
                                                std::to_string(o.from_node()) + " to " + std::to_string(o.to_node()));
         continue;
@@ -860,6 +950,7 @@ struct SimNode::Impl {
         r.valid = true;
         r.step = o.step();
         r.epoch = o.epoch();
+        r.written_ns = info.source_timestamp.to_ns();
         r.state = s;
       }
     }
@@ -1017,10 +1108,12 @@ struct SimNode::Impl {
         break;
       case COMMAND_PAUSE:
         paused = true;
+        orphan_watch_from = Clock::now();
         ++commands_applied["pause"];
         break;
       case COMMAND_RESUME:
         paused = false;
+        orphan_watch_from = Clock::now();
         ++commands_applied["resume"];
         break;
       case COMMAND_ADD_OBJECT:
@@ -1028,6 +1121,100 @@ struct SimNode::Impl {
         return;
     }
     spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
+  }
+
+  // Whether this node is silent after a freeze. Called before anything is published (and on
+  // every liveliness check), so that a node that has not run for more than a lease notices
+  // it before it writes a single sample: its peers may have declared it dead meanwhile.
+  bool Frozen() {
+    const auto now = Clock::now();
+    if (last_ran != Clock::time_point() && std::chrono::duration<double>(now - last_ran).count() > kLeaseS) {
+      OnWake(last_ran, now);
+    }
+    last_ran = now;
+    return silent;
+  }
+
+  // This process did not run from froze_at to now (SIGSTOP, a stalled machine). Its peers
+  // stopped hearing it: after two leases of silence each declares it dead and adopts its
+  // objects under a new epoch. Whether or not that has happened yet, it is made to happen:
+  // the node stays silent (publishes no state, timing or ownership) until every object it
+  // owned has been superseded by a newer epoch, then joins the running world as a new
+  // joiner. So it never simulates an object adopted while it slept, and never publishes a
+  // duplicate as current. Its peers rediscover it meanwhile, with liveliness lost and
+  // regained on the way: no peer is judged until kWakeGraceS have passed.
+  void OnWake(Clock::time_point froze_at, Clock::time_point now) {
+    const double slept = std::chrono::duration<double>(now - froze_at).count();
+    if (!running) return;  // starting up: discovery and the joining wait may block for a while
+    ++freezes_survived;
+    wake.TakeLost();
+    bool have_peers = false;
+    for (auto& [id, p] : peers) {
+      p.last_heard = now;
+      p.suspect = false;
+      have_peers = have_peers || (p.seen && p.alive && !p.leaving);
+    }
+    wake_grace_until = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWakeGraceS));
+    woke_at = now;
+    woke_ns = RealtimeNowNs();
+    for (auto& [id, p] : peers) p.heard_after_wake = false;
+    if (!have_peers) {
+      spdlog::warn("sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me, slept);
+      return;
+    }
+    silent = true;
+    offers_out.clear();
+    // Every peer that hears nothing declares this node dead within two leases counted from
+    // froze_at. A peer's NodeTiming written half a second after that tells which it did: a
+    // peer that declared it dead runs ahead of it, one that did not waits for it (bounded
+    // asynchrony). Timings that waited in the socket while this process was stopped are older.
+    const auto declared_by = froze_at + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(2 * kLeaseS + 0.5));
+    const auto decide_after = std::max(now, declared_by);
+    decide_after_ns = RealtimeNowNs() + std::chrono::duration_cast<std::chrono::nanoseconds>(decide_after - now).count();
+    for (auto& [id, p] : peers) p.step_after_wake = -1;
+    silence_deadline = decide_after + std::chrono::seconds(2);
+    spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted", me, slept,
+                 OwnedCount());
+  }
+
+  // Ends the silence after a freeze. Its objects were adopted when a newer epoch of each has
+  // come, or when a peer's late timing shows it ran ahead (it declared this node dead, and
+  // the survivors adopt all of a dead node's objects): then this node gives up what it owned
+  // and joins anew. When every peer's late timing shows it waited instead, nobody declared
+  // it dead and it goes on with its objects. A node that hears no late timing (its peers all
+  // gone, or not rediscovered) goes on after kSilenceUnheardS.
+  void MaybeEndSilence() {
+    if (!silent) return;
+    const int owned = OwnedCount();
+    bool declared_dead = owned == 0, all_waited = true, any_heard = false;
+    const int64_t bound = opt.sync ? 1 : opt.async_bound;
+    for (const auto& [id, p] : peers) {
+      if (!p.seen || p.leaving) continue;
+      if (p.step_after_wake < 0) {
+        all_waited = false;
+        continue;
+      }
+      any_heard = true;
+      if (p.step_after_wake > completed_step + bound) declared_dead = true;
+    }
+    if (declared_dead) {
+      spdlog::info("sim_node {}: its objects were adopted while it did not run; it joins anew", me);
+      silent = false;
+      for (int i = 0; i < world->body_count(); ++i) {
+        if (Owns(i)) remote[i].valid = false;  // the adopter's state replaces it
+      }
+      JoinRunningWorld();
+      return;
+    }
+    const bool heard_enough = any_heard && (all_waited || Clock::now() > silence_deadline);
+    if (!heard_enough && Since(woke_at) < kSilenceUnheardS) return;
+    silent = false;
+    if (heard_enough) {
+      spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me, owned);
+    } else {
+      spdlog::warn("sim_node {}: heard no peer for {:.0f} s after a freeze; it goes on with its {} objects", me,
+                   kSilenceUnheardS, owned);
+    }
   }
 
   // A peer is dead when DDS reports its liveliness lost (1 s lease) and it has indeed not
@@ -1043,29 +1230,25 @@ struct SimNode::Impl {
     // participant meanwhile (1 s participant lease) and it drops theirs on waking, so they
     // must discover each other again first, with liveliness lost and regained on the way: no
     // peer is judged until kWakeGraceS have passed, instead of the whole world being adopted.
+    // A silent node judges no one: it is the one that was gone.
+    if (Frozen()) return;
     const auto now = Clock::now();
-    const bool was_frozen = last_liveliness_check != Clock::time_point() &&
-                            std::chrono::duration<double>(now - last_liveliness_check).count() > kLeaseS;
-    last_liveliness_check = now;
-    if (was_frozen) {
-      spdlog::warn("sim_node {}: did not run for more than a lease; peers get a fresh lease", me);
-      wake.TakeLost();
-      for (auto& [id, p] : peers) {
-        p.last_heard = now;
-        p.suspect = false;
-      }
-      wake_grace_until = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWakeGraceS));
-      ++freezes_survived;
-      return;
-    }
     const std::vector<InstanceHandle_t> lost = wake.TakeLost();
     for (const auto& h : lost) {
       auto it = writer_to_node.find(h);
       if (it != writer_to_node.end()) peers[it->second].suspect = true;
     }
+    // After a freeze, a node that has heard no peer again is the one cut off: it judges no one
+    // until it hears someone (or kSilenceUnheardS have passed).
+    bool heard_since_wake = woke_at == Clock::time_point();
+    for (const auto& [id, p] : peers) heard_since_wake = heard_since_wake || (p.seen && p.heard_after_wake);
+    if (!heard_since_wake && Since(woke_at) < kSilenceUnheardS) return;
     for (auto& [id, p] : peers) {
       if (!p.seen || !p.alive) continue;
       if (now < wake_grace_until) continue;  // rediscovery after a freeze churns matches and liveliness
+      // A peer not heard again since the freeze may just not be rediscovered yet (that took
+      // more than 5 s here at times): the others judge it; this node does only much later.
+      if (!p.heard_after_wake && Since(woke_at) < kSilenceUnheardS) continue;
       const double silent = Since(p.last_heard);
       if ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) {
         p.alive = false;
@@ -1074,6 +1257,7 @@ struct SimNode::Impl {
         AdoptFrom(id);
       }
     }
+    AdoptOrphans();
   }
 
   void ProcessSpecs() {
@@ -1318,7 +1502,9 @@ struct SimNode::Impl {
   // order. It depends only on the object and the survivor set, not on the order in which a
   // survivor learns of the others' adoptions, so every survivor computes the same.
   void AdoptFrom(uint32_t dead) {
-    const std::vector<uint32_t> survivors = LiveNodes(!stop);
+    // A node that is leaving, or not yet part of the world (starting, joining: its peers do
+    // not count it among the survivors), adopts nothing; it only learns who does.
+    const std::vector<uint32_t> survivors = LiveNodes(!stop && running && !joining);
     if (survivors.empty()) return;
     for (int i = 0; i < world->body_count(); ++i) {
       if (claims[i].owner != dead) continue;
@@ -1328,15 +1514,59 @@ struct SimNode::Impl {
         claims[i] = {adopter, epoch};
         continue;
       }
+      // Only what the dead node was seen to simulate lately: a claim this node holds from an
+      // old history (a node that joined meanwhile) may be out of date; a real orphan among
+      // such objects is taken up by AdoptOrphans.
+      const bool seen_lately = remote[i].valid && remote[i].epoch == claims[i].epoch &&
+                               RealtimeNowNs() - remote[i].written_ns < static_cast<int64_t>(kAdoptEvidenceS * 1e9);
+      if (!seen_lately) {
+        spdlog::info("sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
+                     world->body(i).id, dead);
+        continue;
+      }
       ObjectState s = world->body(i).state;
       if (remote[i].valid) {
         s = remote[i].state;
-        Extrapolate(&s, static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt);
+        Extrapolate(&s, std::min(static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt,
+                                 kMaxExtrapolationS));
       }
       TakeOwnership(i, s, epoch);
       ++adopted;
       PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
       spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id, dead, epoch);
+    }
+  }
+
+  // An object that nobody has published for kOrphanS while this node advanced well past its
+  // last state (so the world is not stalled, and a live owner would be within the asynchrony
+  // bound): its owner died in a way the survivors did not agree on (a hand-over to a node that
+  // died at once, a node that joined in the middle of an adoption). The lowest live node
+  // adopts it, under an epoch kOrphanEpochJump ahead of any it knows, so that the adoption
+  // supersedes claims it may not have heard of; its states then make every node agree.
+  void AdoptOrphans() {
+    if (!running || paused || silent || joining || stop || Since(orphan_watch_from) < kOrphanS) return;
+    // A node that hears no state at all is deaf (cut off, rediscovering): the world is not.
+    if (Since(last_state_heard) > 0.5) return;
+    const std::vector<uint32_t> live = LiveNodes(true);
+    if (live.empty() || *std::min_element(live.begin(), live.end()) != me) return;
+    const int64_t now_ns = RealtimeNowNs();
+    const int64_t bound = opt.sync ? 1 : opt.async_bound;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i) || world->body(i).status == BodyStatus::kRemoved || !remote[i].valid) continue;
+      const bool fixed = world->body(i).model->fixed();
+      const double age = static_cast<double>(now_ns - remote[i].written_ns) * 1e-9;
+      const int64_t behind = completed_step - static_cast<int64_t>(remote[i].step);
+      const int64_t steps_allowed = bound + (fixed ? fixed_publish_period : 0) + kOrphanSteps;
+      if (age < kOrphanS + (fixed ? 1.0 : 0.0) || behind < steps_allowed) continue;
+      const uint32_t from = claims[i].owner;
+      const uint32_t epoch = std::max(claims[i].epoch, remote[i].epoch) + kOrphanEpochJump;
+      ObjectState st = remote[i].state;
+      Extrapolate(&st, std::min(static_cast<double>(behind) * scene.dt, kMaxExtrapolationS));
+      spdlog::warn("sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan", me,
+                   world->body(i).id, from, claims[i].epoch, age);
+      TakeOwnership(i, st, epoch);
+      ++orphans_adopted;
+      PublishOwnership(i, OWNERSHIP_ADOPT, from, me, epoch);
     }
   }
 
@@ -1361,10 +1591,15 @@ struct SimNode::Impl {
   }
 
   // ---- pacing ----------------------------------------------------------------------------
+  // The slowest live peer's step. A peer not heard for a lease holds no one back: its step is
+  // stale (it is dead and about to be declared so, or this node, just woken from a freeze,
+  // has not rediscovered it yet), and waiting on it would stall every node that waits on
+  // this one.
   uint64_t SlowestPeerStep() const {
     uint64_t slowest = UINT64_MAX;
     for (const auto& [id, p] : peers) {
-      if (p.seen && p.alive && !p.leaving) slowest = std::min(slowest, p.step);
+      const bool fresh = Since(p.last_heard) <= kLeaseS && p.heard_after_wake;
+      if (p.seen && p.alive && !p.leaving && fresh) slowest = std::min(slowest, p.step);
     }
     return slowest;
   }
@@ -1403,12 +1638,13 @@ struct SimNode::Impl {
     for (int i = 0; i < world->body_count(); ++i) {
       if (Owns(i)) PublishSpec(i);
     }
-    PublishOwnedStates(true);
-    PublishTiming();
     // A node that owns nothing joins whatever world is running. A node of the initial
     // partition waits for the other nodes of the partition; if it finds the world already
     // well past its start (a restarted node), it joins instead of claiming objects.
     const bool joiner = OwnedCount() == 0;
+    joining = joiner;
+    PublishOwnedStates(true);
+    PublishTiming();
     std::set<uint32_t> expected;
     for (const auto& c : claims) {
       if (c.owner != 0 && c.owner != me) expected.insert(c.owner);
@@ -1445,6 +1681,7 @@ struct SimNode::Impl {
   void JoinRunningWorld() {
     // A node joining a running world starts with no objects (the balancer may give it
     // some) at the slowest live node's step, from the latest published states.
+    joining = true;
     for (int i = 0; i < world->body_count(); ++i) {
       if (Owns(i)) {
         claims[i] = {0, 0};
@@ -1466,6 +1703,8 @@ struct SimNode::Impl {
     completed_step = world->step();
     ApplyRemoteStates();
     spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
+    joining = false;
+    orphan_watch_from = Clock::now();
     PublishTiming();
   }
 
@@ -1513,6 +1752,13 @@ struct SimNode::Impl {
     line += ",\"migrations_out\":" + std::to_string(migrations_out);
     line += ",\"bytes_sent\":" + std::to_string(bytes_sent);
     line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
+    // Running totals, so that the last record of a killed node still tells what it saw.
+    int64_t rejected_total = 0;
+    for (const auto& [kind, n] : rejected) rejected_total += n;
+    line += ",\"rejected_total\":" + std::to_string(rejected_total);
+    line += ",\"dropped_messages\":" + std::to_string(dds::DroppedMessages());
+    line += ",\"delayed_messages\":" + std::to_string(dds::DelayedMessages());
+    line += ",\"freezes\":" + std::to_string(freezes_survived);
     line += ",\"owned_ids\":[";
     bool first = true;
     for (int i = 0; i < world->body_count(); ++i) {
@@ -1522,6 +1768,10 @@ struct SimNode::Impl {
     }
     line += "]}\n";
     metrics << line;
+    if (Since(last_metrics_flush) > 0.5) {
+      metrics.flush();
+      last_metrics_flush = Clock::now();
+    }
   }
 
   // The objects this node owns, with their states (for the summary; taken before leaving).
@@ -1554,6 +1804,8 @@ struct SimNode::Impl {
     j["taken_over"] = taken_over;
     j["released"] = released;
     j["freezes"] = freezes_survived;
+    j["orphans_adopted"] = orphans_adopted;
+    j["silenced_states"] = silenced_states;
     j["skipped_steps"] = skipped_steps;
     j["migrations_in"] = migrations_in;
     j["migrations_out"] = migrations_out;
@@ -1569,6 +1821,7 @@ struct SimNode::Impl {
     j["remote_states_held"] = seen;
     j["states_received"] = states_received;
     j["stale_dropped"] = stale_dropped;
+    j["ownership_history_skipped"] = ownership_history_skipped;
     j["sync_timeouts"] = sync_timeouts;
     j["delayed_messages"] = dds::DelayedMessages();  // by DSIM_INJECT_DELAY, counted where delayed
     j["dropped_messages"] = dds::DroppedMessages();  // by DSIM_INJECT_LOSS, counted where dropped
@@ -1581,17 +1834,22 @@ struct SimNode::Impl {
   int Run() {
     StartUp();
     running = true;
+    orphan_watch_from = Clock::now();
     int64_t done = 0;
     double total_iter = 0, total_wait = 0;
     const auto pace_start = Clock::now();
     while (!stop && (opt.steps < 0 || done < opt.steps)) {
       double waited = 0;
       ProcessIncoming();
-      ApplyMigrations();
-      ApplyPendingHandOvers();
-      while (!stop && (paused || !GateOpen() || AwaitingHandOver())) {
-        WaitStep(&waited);
+      MaybeEndSilence();
+      if (!silent) {
         ApplyMigrations();
+        ApplyPendingHandOvers();
+      }
+      while (!stop && (silent || paused || !GateOpen() || AwaitingHandOver())) {
+        WaitStep(&waited);
+        MaybeEndSilence();
+        if (!silent) ApplyMigrations();
       }
       if (stop) break;
       ApplyPendingHandOvers();

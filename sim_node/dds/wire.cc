@@ -158,7 +158,7 @@ std::string FromOwnership(const Ownership& o, int mode_count, ObjectState* st) {
 std::string ValidateNodeTiming(const NodeTiming& t) {
   if (t.node_id() == 0) return "node_id 0";
   if (!std::isfinite(t.iter_s()) || !std::isfinite(t.smoothed_iter_s()) || !std::isfinite(t.wait_s()) ||
-      !std::isfinite(t.cost_s()) || t.iter_s() < 0 || t.smoothed_iter_s() < 0 || t.wait_s() < 0) {
+      !std::isfinite(t.cost_s()) || t.iter_s() < 0 || t.smoothed_iter_s() < 0 || t.wait_s() < 0 || t.cost_s() < 0) {
     return "non-finite or negative time";
   }
   return "";
