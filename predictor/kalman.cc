@@ -44,7 +44,7 @@ void Score(const Eigen::LLT<Eigen::Matrix3d>& llt, Innovation* in) {
 }  // namespace
 
 KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode, double nominal_dt)
-    : order_(order), noise_(noise), mode_(mode), nominal_dt_(nominal_dt) {
+    : order_(order), noise_(noise), mode_(mode) {
   if (order < 1 || order > 3) throw std::invalid_argument("kinematic filter order must be 1, 2 or 3, not " + std::to_string(order));
   if (!(noise.q.array() > 0).all() || !(noise.r.array() > 0).all() || !noise.q.allFinite() || !noise.r.allFinite())
     throw std::invalid_argument("kinematic filter noise q and r must be positive and finite");

@@ -99,7 +99,6 @@ class KinematicFilter {
   int order_;
   KinematicNoise noise_;
   CovarianceMode mode_;
-  double nominal_dt_;
   SteadyState steady_;
   bool initialized_ = false;
   double t_ = 0;

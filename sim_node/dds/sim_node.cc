@@ -116,7 +116,6 @@ struct Peer {
   // After a freeze of this node: the step of the peer's latest NodeTiming written late enough
   // to tell whether it declared this node dead (-1: none yet; see MaybeEndSilence).
   int64_t step_after_wake = -1;
-  int64_t last_written_ns = 0;    // CLOCK_REALTIME when it wrote its latest NodeTiming
   bool heard_after_wake = true;   // a NodeTiming written after this node's last freeze came
 };
 
@@ -695,7 +694,6 @@ struct SimNode::Impl {
       p.leaving = p.leaving || t.leaving();
       const int64_t written = info.source_timestamp.to_ns();
       if (silent && written >= decide_after_ns) p.step_after_wake = static_cast<int64_t>(t.step());
-      p.last_written_ns = std::max(p.last_written_ns, written);
       if (written >= woke_ns) p.heard_after_wake = true;  // not one that waited in the socket
       p.writer = info.publication_handle;
       writer_to_node[info.publication_handle] = t.node_id();
@@ -1137,11 +1135,10 @@ struct SimNode::Impl {
 
   // This process did not run from froze_at to now (SIGSTOP, a stalled machine). Its peers
   // stopped hearing it: after two leases of silence each declares it dead and adopts its
-  // objects under a new epoch. Whether or not that has happened yet, it is made to happen:
-  // the node stays silent (publishes no state, timing or ownership) until every object it
-  // owned has been superseded by a newer epoch, then joins the running world as a new
-  // joiner. So it never simulates an object adopted while it slept, and never publishes a
-  // duplicate as current. Its peers rediscover it meanwhile, with liveliness lost and
+  // objects under a new epoch. The node stays silent (publishes no state, timing or
+  // ownership) until it knows whether that happened (MaybeEndSilence): if so it joins the
+  // running world as a new joiner, else it goes on. So it never simulates an object adopted
+  // while it slept, and never publishes a duplicate as current. Its peers rediscover it meanwhile, with liveliness lost and
   // regained on the way: no peer is judged until kWakeGraceS have passed.
   void OnWake(Clock::time_point froze_at, Clock::time_point now) {
     const double slept = std::chrono::duration<double>(now - froze_at).count();
