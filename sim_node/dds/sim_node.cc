@@ -258,6 +258,7 @@ struct SimNode::Impl {
   // a foreign participant cannot grow them without end.
   std::map<uint32_t, ObjectSpec> spec_of;
   std::map<uint32_t, Arrival> arriving;
+  std::set<uint32_t> arrived_ids;      // objects that joined through their owner's state and spec
   std::map<int, Arrival> held_states;  // body index -> newest state of an owner not known yet
   static constexpr double kHoldS = 2.0;
   static constexpr size_t kMaxArriving = 4096;
@@ -1013,7 +1014,10 @@ struct SimNode::Impl {
       case COMMAND_RESUME:
         return "";
       case COMMAND_ADD_OBJECT: {
-        if (c.spec().object_id() < 1 || world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0)
+        // An object that reached this node from its owner before the command did is this
+        // command's object, not a clash.
+        const bool arrived = arrived_ids.count(c.spec().object_id()) > 0;
+        if (c.spec().object_id() < 1 || (world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0 && !arrived))
           return "add_object needs a new object id >= 1, got " + std::to_string(c.spec().object_id());
         ObjectDescription d;
         const std::string why = dds::FromObjectSpec(c.spec(), &d);
@@ -1328,6 +1332,7 @@ struct SimNode::Impl {
       HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
       spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id, claims[i].owner,
                    world->step());
+      arrived_ids.insert(id);
       it = arriving.erase(it);
     }
   }
