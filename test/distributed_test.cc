@@ -274,6 +274,7 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   EXPECT_EQ(report["adoption_s"]["count"], 8) << report.dump();  // node 2's share of 25
   const Metrics m2 = ReadMetrics(dir + "/m2");
   EXPECT_EQ(m2.summary["freezes"], 1);
+  EXPECT_EQ(m2.summary["rejoins"], 1);  // declared dead: it joined anew, with a new participant
   EXPECT_EQ(m2.summary["adopted"], 0);
   EXPECT_TRUE(m2.summary["rejected"].empty()) << m2.summary.dump();
   const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), m2, ReadMetrics(dir + "/m3")};

@@ -241,7 +241,11 @@ struct SimNode::Impl {
     uint32_t from = 0;
     uint64_t step = 0;
     Clock::time_point since;
+    Clock::time_point due_since;  // when this node reached the hand-over step (unset before)
   };
+  // The longest a node waits at the hand-over step for an accepted hand-over: the sender
+  // hands over at that step, and one that is gone is declared so within two leases.
+  static constexpr double kHandOverWaitS = 2.0;
   std::map<int, OfferOut> offers_out;    // body index -> this node's offer
   std::map<int, ExpectedIn> expected_in;  // body index -> accepted; its hand-over is due
   int64_t cooldown_until = 0;            // no offers or accepts before this step
@@ -267,8 +271,9 @@ struct SimNode::Impl {
   static constexpr double kLeaseS = 1.0;  // the NodeTiming liveliness lease of the profiles
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   int64_t freezes_survived = 0;                  // times this process found it had not run for a lease
+  int64_t rejoins = 0;                           // of them, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
-  static constexpr double kAdoptEvidenceS = 3.0;  // a crash adoption needs a state this recent
+  static constexpr double kAdoptEvidenceS = 3.0;  // a crash adoption needs a state this close to the end
   static constexpr double kOrphanS = 2.5;         // > two leases: the crash adoption comes first
   static constexpr int64_t kOrphanSteps = 50;
   static constexpr uint32_t kOrphanEpochJump = 1024;
@@ -352,6 +357,13 @@ struct SimNode::Impl {
       metrics.open(opt.metrics_path);
       if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
     }
+    ConfigureMusic();
+    OpenDds();
+  }
+
+  // The participant and every reader and writer of this node. Called again, with a new
+  // participant, when the node joins anew after a freeze (RejoinAfterFreeze).
+  void OpenDds() {
     const std::string qos = dds::ResolveQosFile(opt.qos_file);
     dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server};
     participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos, nullptr, discovery);
@@ -372,7 +384,13 @@ struct SimNode::Impl {
     timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
     own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
     cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
-    ConfigureMusic();
+    if (stick_of.empty()) return;
+    pose_r = participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                                       dds::qos::kSensorStream, &wake);
+    if (instrument_of.empty()) return;
+    alarm_r = participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
+                                        dds::qos::kEventLog, &wake);
+    sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
   }
 
   void ConfigureMusic() {
@@ -385,13 +403,6 @@ struct SimNode::Impl {
       instrument_of[world->IndexOf(o.description.id)] = code;
     }
     for (const auto& k : scene.sensors) stick_of[static_cast<uint32_t>(k.id)] = world->IndexOf(k.object);
-    if (stick_of.empty()) return;
-    pose_r = participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
-                                       dds::qos::kSensorStream, &wake);
-    if (instrument_of.empty()) return;
-    alarm_r = participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
-                                        dds::qos::kEventLog, &wake);
-    sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
   }
 
   bool Owns(int i) const { return claims[i].owner == me; }
@@ -766,7 +777,7 @@ struct SimNode::Impl {
   void HandleNegotiation(const Ownership& o, const SampleInfo& info, int i) {
     if (o.kind() == OWNERSHIP_OFFER) {
       // Not for us, or an old offer from the history a joining node receives: ignored.
-      if (o.to_node() != me || !running || o.step() < static_cast<uint64_t>(world->step())) return;
+      if (o.to_node() != me || !running || joining || o.step() < static_cast<uint64_t>(world->step())) return;
       if (o.epoch() != claims[i].epoch && FromNode(info, o.from_node())) {
         // Offered under an epoch this node does not know yet (a hand-over still on its way)
         // or no longer: declined, not an error.
@@ -795,7 +806,7 @@ struct SimNode::Impl {
         if (accept) accepted_cost_s += c;
       }
       if (accept) {
-        expected_in[i] = {o.from_node(), o.step(), Clock::now()};
+        expected_in[i] = {o.from_node(), o.step(), Clock::now(), Clock::time_point()};
         PublishNegotiation(i, OWNERSHIP_ACCEPT, o.from_node(), me, o.step(), o.cost_s());
       } else {
         ++offers_declined;
@@ -847,7 +858,14 @@ struct SimNode::Impl {
     for (auto it = expected_in.begin(); it != expected_in.end();) {
       auto peer = peers.find(it->second.from);
       const bool sender_live = peer != peers.end() && peer->second.alive;
-      if (!sender_live || claims[it->first].owner != it->second.from || Since(it->second.since) > 3 * kOfferTimeoutS) {
+      ExpectedIn& e = it->second;
+      if (now >= e.step && e.due_since == Clock::time_point()) e.due_since = Clock::now();
+      const bool overdue = e.due_since != Clock::time_point() && Since(e.due_since) > kHandOverWaitS;
+      if (overdue && sender_live && claims[it->first].owner == e.from) {
+        spdlog::warn("sim_node {}: the hand-over of object {} from node {} due after step {} did not come; not waiting for it",
+                     me, world->body(it->first).id, e.from, e.step);
+      }
+      if (!sender_live || claims[it->first].owner != e.from || overdue) {
         it = expected_in.erase(it);
       } else {
         ++it;
@@ -923,7 +941,7 @@ struct SimNode::Impl {
       const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
       if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
           !FromNode(info, claimant)) {
-        if (!running) {
+        if (!running || joining) {
           // The history a joining node receives: moves it learns from the states instead.
           ++ownership_history_skipped;
           continue;
@@ -1204,7 +1222,7 @@ struct SimNode::Impl {
       for (int i = 0; i < world->body_count(); ++i) {
         if (Owns(i)) remote[i].valid = false;  // the adopter's state replaces it
       }
-      JoinRunningWorld();
+      RejoinAfterFreeze();
       return;
     }
     const bool heard_enough = any_heard && (all_waited || Clock::now() > silence_deadline);
@@ -1216,6 +1234,32 @@ struct SimNode::Impl {
       spdlog::warn("sim_node {}: heard no peer for {:.0f} s after a freeze; it goes on with its {} objects", me,
                    kSilenceUnheardS, owned);
     }
+  }
+
+  // Joins anew after a freeze its peers took for a death, with a new participant. The peers
+  // removed the old one when its lease ran out, and an endpoint of a participant that comes
+  // back under the same GUID is not always matched again: the side that did not expire the
+  // other keeps what it had acknowledged, the other never gets it again, and states of some
+  // peers stopped coming for good. A new participant is a new node to every peer, as a
+  // restarted process is. Migrations under way before the freeze are void: the peers that
+  // declared this node dead dropped them (an accepted hand-over would hold it back forever).
+  void RejoinAfterFreeze() {
+    offers_out.clear();
+    expected_in.clear();
+    pending.clear();
+    accepted_cost_s = 0;
+    spec_w = state_w = timing_w = own_w = sound_w = nullptr;
+    spec_r = state_r = live_r = timing_r = own_r = cmd_r = pose_r = alarm_r = nullptr;
+    participant.reset();
+    writer_to_node.clear();
+    for (auto& [id, p] : peers) {
+      p.live_states = false;
+      p.heard_after_wake = false;
+    }
+    OpenDds();
+    wake.TakeLost();
+    ++rejoins;
+    JoinRunningWorld();
   }
 
   // A peer is dead when DDS reports its liveliness lost (1 s lease) and it has indeed not
@@ -1508,6 +1552,8 @@ struct SimNode::Impl {
     // not count it among the survivors), adopts nothing; it only learns who does.
     const std::vector<uint32_t> survivors = LiveNodes(!stop && running && !joining);
     if (survivors.empty()) return;
+    // When the dead node was last heard (its timings; a stalled world publishes no states).
+    const int64_t last_heard_ns = RealtimeNowNs() - static_cast<int64_t>(Since(peers[dead].last_heard) * 1e9);
     for (int i = 0; i < world->body_count(); ++i) {
       if (claims[i].owner != dead) continue;
       const uint32_t adopter = survivors[static_cast<size_t>(world->body(i).id) % survivors.size()];
@@ -1516,11 +1562,12 @@ struct SimNode::Impl {
         claims[i] = {adopter, epoch};
         continue;
       }
-      // Only what the dead node was seen to simulate lately: a claim this node holds from an
-      // old history (a node that joined meanwhile) may be out of date; a real orphan among
-      // such objects is taken up by AdoptOrphans.
+      // Only what the dead node was seen to simulate lately (a state of it within
+      // kAdoptEvidenceS of its last timing): a claim this node holds from an old history (a
+      // node that joined meanwhile) may be out of date; a real orphan among such objects is
+      // taken up by AdoptOrphans.
       const bool seen_lately = remote[i].valid && remote[i].epoch == claims[i].epoch &&
-                               RealtimeNowNs() - remote[i].written_ns < static_cast<int64_t>(kAdoptEvidenceS * 1e9);
+                               last_heard_ns - remote[i].written_ns < static_cast<int64_t>(kAdoptEvidenceS * 1e9);
       if (!seen_lately) {
         spdlog::info("sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
                      world->body(i).id, dead);
@@ -1686,7 +1733,9 @@ struct SimNode::Impl {
     joining = true;
     for (int i = 0; i < world->body_count(); ++i) {
       if (Owns(i)) {
-        claims[i] = {0, 0};
+        // Owner unknown, epoch kept: an old claim in the history a new participant receives
+        // (a hand-over to this node before a freeze) is then no news; the owner's states tell.
+        claims[i] = {0, claims[i].epoch};
         world->SetOwned(i, false);
       }
     }
@@ -1695,13 +1744,15 @@ struct SimNode::Impl {
     while (!stop && Clock::now() < deadline) {
       ProcessIncoming();
       ApplyArrivals();
-      bool all = true;
+      // Every object's state, and the step of the world from a live peer's timing (after a
+      // freeze the old timings do not count: SlowestPeerStep).
+      bool all = LiveNodes(false).empty() || SlowestPeerStep() != UINT64_MAX;
       for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote[i].valid);
       if (all) break;
       WaitStep(&waited);
     }
     const uint64_t slowest = SlowestPeerStep();
-    world->SetStep(static_cast<int64_t>(slowest == UINT64_MAX ? 0 : slowest));
+    world->SetStep(slowest == UINT64_MAX ? world->step() : static_cast<int64_t>(slowest));
     completed_step = world->step();
     ApplyRemoteStates();
     spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
@@ -1806,6 +1857,7 @@ struct SimNode::Impl {
     j["taken_over"] = taken_over;
     j["released"] = released;
     j["freezes"] = freezes_survived;
+    j["rejoins"] = rejoins;
     j["orphans_adopted"] = orphans_adopted;
     j["silenced_states"] = silenced_states;
     j["skipped_steps"] = skipped_steps;
