@@ -50,3 +50,10 @@ add_dependencies(render_node_test render_node sim_node dsim)
 dsim_add_test(NAME scripts_test LOCK sim_nodes SOURCES scripts_test.cc
   LIBS dsim_test_util dsim::render dsim::predictor dsim::sound nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(scripts_test sim_node dsim predictor_node sensor_source render_node sound_node)
+
+# The 2-minute soak (launch_scripts/soak.sh: kills, freezes, 10 % loss and 2 +- 1 ms delay on
+# 4 nodes, dsim check watching): alone, as its faults are timed and it loads both cores.
+add_test(NAME soak_two_minutes
+  COMMAND bash ${PROJECT_SOURCE_DIR}/launch_scripts/soak.sh --minutes 2 --out ${CMAKE_BINARY_DIR}/test_tmp/soak)
+set_tests_properties(soak_two_minutes PROPERTIES LABELS "integration;soak" TIMEOUT 300 RUN_SERIAL TRUE
+  ENVIRONMENT "DSIM_BUILD_DIR=${CMAKE_BINARY_DIR};DSIM_SKIP_INSTALL=1")
