@@ -1,24 +1,18 @@
-# Benchmark programs: they print figures (JSON) and fail only when they cannot run.
-add_executable(physics_bench physics_bench.cc)
-target_compile_options(physics_bench PRIVATE ${DSIM_WARNINGS})
-target_compile_definitions(physics_bench PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(physics_bench PRIVATE dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Benchmark programs: they print figures (JSON) and fail only when they cannot run. Not
+# installed; in a sanitized build they get the sanitizers' options as every program does.
+function(dsim_add_bench name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cc)
+  target_compile_options(${name} PRIVATE ${DSIM_WARNINGS})
+  target_compile_definitions(${name} PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  dsim_link_sanitizer_options(${name})
+endfunction()
 
+dsim_add_bench(physics_bench LIBS dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(benchmark_FOUND)
-  add_executable(predictor_bench predictor_bench.cc)
-  target_compile_options(predictor_bench PRIVATE ${DSIM_WARNINGS})
-  target_link_libraries(predictor_bench PRIVATE dsim::predictor benchmark::benchmark)
+  dsim_add_bench(predictor_bench LIBS dsim::predictor benchmark::benchmark)
 endif()
-
-add_executable(pose_latency pose_latency.cc)
-target_compile_options(pose_latency PRIVATE ${DSIM_WARNINGS})
-target_link_libraries(pose_latency PRIVATE dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
-
-add_executable(render_bench render_bench.cc)
-target_compile_options(render_bench PRIVATE ${DSIM_WARNINGS})
-target_compile_definitions(render_bench PRIVATE DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(render_bench PRIVATE dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
-
-add_executable(balance_sim balance_sim.cc)
-target_compile_options(balance_sim PRIVATE ${DSIM_WARNINGS})
-target_link_libraries(balance_sim PRIVATE dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)
+dsim_add_bench(pose_latency LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
+dsim_add_bench(render_bench LIBS dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
+dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)

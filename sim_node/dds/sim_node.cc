@@ -1171,12 +1171,12 @@ struct SimNode::Impl {
     for (auto& [id, p] : peers) {
       p.last_heard = now;
       p.suspect = false;
+      p.heard_after_wake = false;
       have_peers = have_peers || (p.seen && p.alive && !p.leaving);
     }
     wake_grace_until = now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kWakeGraceS));
     woke_at = now;
     woke_ns = RealtimeNowNs();
-    for (auto& [id, p] : peers) p.heard_after_wake = false;
     if (!have_peers) {
       spdlog::warn("sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me, slept);
       return;

@@ -52,6 +52,14 @@ void CheckState(const dsim::ObjectState& s, int modes) {
   if (s.modes.size() != modes || !s.modes.allFinite()) std::abort();
 }
 
+// The receiver's view of an object with `modes` modes, before a sample updates it.
+dsim::ObjectState ZeroState(int modes) {
+  dsim::ObjectState s;
+  s.modes = Eigen::VectorXd::Zero(modes);
+  s.mode_rates = Eigen::VectorXd::Zero(modes);
+  return s;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -64,9 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 0: {
       ModalState m;
       if (!Deserialize<ModalStatePubSubType>(data, size, &m)) return 0;
-      dsim::ObjectState s;
-      s.modes = Eigen::VectorXd::Zero(modes);
-      s.mode_rates = Eigen::VectorXd::Zero(modes);
+      dsim::ObjectState s = ZeroState(modes);
       if (dsim::dds::FromModalState(m, modes, &s).empty()) CheckState(s, modes);
       break;
     }
@@ -86,9 +92,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 2: {
       Ownership o;
       if (!Deserialize<OwnershipPubSubType>(data, size, &o)) return 0;
-      dsim::ObjectState s;
-      s.modes = Eigen::VectorXd::Zero(modes);
-      s.mode_rates = Eigen::VectorXd::Zero(modes);
+      dsim::ObjectState s = ZeroState(modes);
       if (dsim::dds::FromOwnership(o, modes, &s).empty()) {
         CheckState(s, modes);
         if (s.mode_rates.size() != s.modes.size() || !s.mode_rates.allFinite()) std::abort();
