@@ -7,6 +7,8 @@
 //   dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors' noise model
 //   dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a reference run
 //   dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on time, false, missed
+//   dsim check --scene F [--duration S] [--json]                      a running world's invariants
+//   dsim status [--duration S] [--watch] [--json]                     the live nodes, like a top
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -27,6 +29,7 @@
 #include "cli/command_command.h"
 #include "cli/check_command.h"
 #include "cli/echo_command.h"
+#include "cli/status_command.h"
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
 #include "predictor/trace.h"
@@ -283,7 +286,16 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   check_cmd->add_flag("--json", check.json, "print the report as one JSON line on stdout");
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd}) {
+  dsim::StatusOptions status;
+  CLI::App* status_cmd = app.add_subcommand("status", "the live nodes: step, iteration time, objects, lag behind the slowest");
+  status_cmd->add_option("--duration", status.duration_s, "listen S seconds (default 1.5; with --watch: until stopped)")
+      ->check(CLI::NonNegativeNumber);
+  status_cmd->add_flag("--watch", status.watch, "print again every --interval seconds");
+  status_cmd->add_option("--interval", status.interval_s, "seconds between prints with --watch")->check(CLI::Range(0.05, 3600.0));
+  status_cmd->add_flag("--json", status.json, "print each table as one JSON line on stdout");
+
+  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd,
+                        status_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -333,6 +345,12 @@ int main(int argc, char** argv) {
       check.qos_file = common.qos;
       check.discovery = common.discovery();
       return dsim::RunCheck(check, g_stop);
+    }
+    if (*status_cmd) {
+      status.domain = common.domain;
+      status.qos_file = common.qos;
+      status.discovery = common.discovery();
+      return dsim::RunStatus(status, g_stop);
     }
     if (*echo_cmd) {
       echo.domain = common.domain;

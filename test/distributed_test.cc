@@ -285,6 +285,36 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   }
 }
 
+// dsim status lists the running nodes from their timings: both nodes live, all 25 objects
+// owned by them, each at most the asynchrony bound B = 2 steps ahead of the slower one.
+TEST(Distributed, StatusListsTheLiveNodesWithinTheAsynchronyBound) {
+  const std::string dir = TempDir("status");
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 1500, {"--rate", "200"})));
+  }
+  WaitForLines(dir + "/m1", 100, 60);
+  const auto r = RunProcess({Bin("dsim"), "status", "--json", "--duration", "1.5", "--domain", std::to_string(Domain())});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["live_nodes"], 2) << j.dump();
+  EXPECT_EQ(j["objects"], 25) << j.dump();
+  ASSERT_EQ(j["nodes"].size(), 2u);
+  for (const auto& n : j["nodes"]) {
+    EXPECT_TRUE(n["live"].get<bool>());
+    EXPECT_GE(n["step"].get<int64_t>(), 100);
+    EXPECT_LE(n["lag_steps"].get<int64_t>(), 2) << j.dump();
+    EXPECT_GT(n["smoothed_iter_s"].get<double>(), 0);
+  }
+  EXPECT_LE(j["fastest_step"].get<int64_t>() - j["slowest_step"].get<int64_t>(), 2);
+  for (auto& n : nodes) n->Signal(SIGTERM);
+  WaitAll(nodes, 60);
+  // Nobody left: a clear failure, not an empty table.
+  const auto none = RunProcess({Bin("dsim"), "status", "--duration", "0.5", "--domain", std::to_string(Domain())});
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("no node heard"), std::string::npos) << none.err;
+}
+
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   const std::string dir = TempDir("join");
   std::vector<std::unique_ptr<Child>> nodes;
