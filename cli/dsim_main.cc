@@ -9,6 +9,9 @@
 //   dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on time, false, missed
 //   dsim check --scene F [--duration S] [--json]                      a running world's invariants
 //   dsim status [--duration S] [--watch] [--json]                     the live nodes, like a top
+//   dsim record --out run.db [--topics T,..] [--duration S]           every sample into SQLite
+//   dsim replay run.db [--rate X] [--topics T,..]                     republish a recording
+//   dsim info run.db [--json]                                         what a recording holds
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -29,6 +32,8 @@
 #include "cli/command_command.h"
 #include "cli/check_command.h"
 #include "cli/echo_command.h"
+#include "cli/record_commands.h"
+#include "cli/record_store.h"
 #include "cli/status_command.h"
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
@@ -294,8 +299,30 @@ int main(int argc, char** argv) {
   status_cmd->add_option("--interval", status.interval_s, "seconds between prints with --watch")->check(CLI::Range(0.05, 3600.0));
   status_cmd->add_flag("--json", status.json, "print each table as one JSON line on stdout");
 
+  dsim::RecordOptions record;
+  CLI::App* record_cmd = app.add_subcommand("record", "store every sample of the topics in an SQLite recording");
+  record_cmd->add_option("--out", record.out, "recording file to create (SQLite)")->required();
+  record_cmd->add_option("--topics", record.topics, "topics, comma-separated (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(dsim::EchoTopics()));
+  record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  dsim::ReplayOptions replay;
+  CLI::App* replay_cmd = app.add_subcommand("replay", "republish a recording with its original timing");
+  replay_cmd->add_option("file", replay.file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
+  replay_cmd->add_option("--rate", replay.rate, "speed-up factor (default 1)")->check(CLI::Range(0.001, 1000.0));
+  replay_cmd->add_option("--topics", replay.topics, "only these topics, comma-separated")
+      ->delimiter(',')
+      ->check(CLI::IsMember(dsim::EchoTopics()));
+  replay_cmd->add_flag("--json", replay.json, "print the summary as one JSON line on stdout");
+  std::string info_file;
+  bool info_json = false;
+  CLI::App* info_cmd = app.add_subcommand("info", "what a recording holds, per topic");
+  info_cmd->add_option("file", info_file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
+  info_cmd->add_flag("--json", info_json, "print it as one JSON line on stdout");
+
   for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd,
-                        status_cmd}) {
+                        status_cmd, record_cmd, replay_cmd, info_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -346,6 +373,19 @@ int main(int argc, char** argv) {
       check.discovery = common.discovery();
       return dsim::RunCheck(check, g_stop);
     }
+    if (*info_cmd) return dsim::RunInfo(info_file, info_json);
+    if (*record_cmd) {
+      record.domain = common.domain;
+      record.qos_file = common.qos;
+      record.discovery = common.discovery();
+      return dsim::RunRecord(record, g_stop);
+    }
+    if (*replay_cmd) {
+      replay.domain = common.domain;
+      replay.qos_file = common.qos;
+      replay.discovery = common.discovery();
+      return dsim::RunReplay(replay, g_stop);
+    }
     if (*status_cmd) {
       status.domain = common.domain;
       status.qos_file = common.qos;
@@ -362,6 +402,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
   } catch (const dsim::predictor::NoiseModelError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dsim::RecordError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
   } catch (const dsim::render::RenderError& e) {

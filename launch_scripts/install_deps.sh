@@ -13,8 +13,8 @@ packages=(
   libceres-dev
   # rendering: OSMesa off-screen GL (llvmpipe) and PNG frames
   libosmesa6-dev libpng-dev
-  # configuration, command lines, logging, JSON
-  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev
+  # configuration, command lines, logging, JSON; SQLite for dsim record
+  libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # procps (ps, pkill) and util-linux (taskset) for the launch scripts

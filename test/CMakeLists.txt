@@ -27,8 +27,8 @@ add_test(NAME package_consumer
 # Not beside the multi-process timing tests: compiling loads both cores.
 set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600 RESOURCE_LOCK sim_nodes)
 
-dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
-  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc ${PROJECT_SOURCE_DIR}/cli/record_store.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
 add_dependencies(distributed_test sim_node dsim)
 
 dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc

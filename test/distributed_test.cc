@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/record_store.h"
 #include "test/process_util.h"
 
 namespace dsim::test {
@@ -313,6 +314,68 @@ TEST(Distributed, StatusListsTheLiveNodesWithinTheAsynchronyBound) {
   const auto none = RunProcess({Bin("dsim"), "status", "--duration", "0.5", "--domain", std::to_string(Domain())});
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.err.find("no node heard"), std::string::npos) << none.err;
+}
+
+// dsim record stores a 2-node run; dsim replay republishes it on another domain with its
+// timing, where a second recorder receives the very same samples (byte for byte) in about
+// the recorded span divided by the rate.
+TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
+  const std::string dir = TempDir("record");
+  const std::string d1 = std::to_string(Domain()), d2 = std::to_string(Domain() + 1);
+  const std::string topics = "ObjectSpec,ModalState,NodeTiming";
+  Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", topics, "--domain", d1});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
+  }
+  WaitAll(nodes, 60);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  rec.Signal(SIGTERM);
+  ASSERT_EQ(rec.Wait(30).exit_code, 0);
+
+  const auto info = RunProcess({Bin("dsim"), "info", dir + "/run.db", "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const json j = json::parse(info.out);
+  const json& states = j["topics"]["ModalState"];
+  // 25 objects, each published by its owner at every one of 300 steps (reliable, and the
+  // recorder keeps up to 1000 samples per object between two polls); a state written before
+  // the recorder's reader matched that writer reaches it only if it is the latest (history).
+  EXPECT_GE(states["messages"].get<int>(), 25 * 300 * 98 / 100) << j.dump();
+  EXPECT_EQ(states["writers"], 2) << j.dump();
+  EXPECT_EQ(j["topics"]["NodeTiming"]["writers"], 2) << j.dump();
+  EXPECT_GE(j["topics"]["ObjectSpec"]["messages"].get<int>(), 25) << j.dump();
+  const double span = states["duration_s"].get<double>();
+  EXPECT_GT(span, 2.5) << j.dump();  // 300 steps at 100 Hz
+  EXPECT_LT(span, 8.0) << j.dump();
+
+  Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", d2});
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", "2", "--json", "--domain", d2});
+  ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  const json r = json::parse(replay.out);
+  EXPECT_EQ(r["sent"], j["messages"]);
+  EXPECT_NEAR(r["wall_s"].get<double>(), (j["duration_s"].get<double>()) / 2, 0.5) << r.dump();
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  rec2.Signal(SIGTERM);
+  ASSERT_EQ(rec2.Wait(30).exit_code, 0);
+
+  auto payloads = [](const std::string& path) {
+    std::multiset<std::vector<uint8_t>> out;
+    dsim::RecordReader(path).ForEach({"ModalState"}, [&](const dsim::RecordedMessage& m) {
+      out.insert(m.data);
+      return true;
+    });
+    return out;
+  };
+  const auto original = payloads(dir + "/run.db"), replayed = payloads(dir + "/replayed.db");
+  EXPECT_EQ(replayed.size(), original.size());
+  EXPECT_TRUE(replayed == original) << "the replayed states differ from the recorded ones";
+
+  // A file that is not a recording: one line, exit 2.
+  const auto bad = RunProcess({Bin("dsim"), "replay", kBench, "--domain", d2});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("not a dsim recording"), std::string::npos) << bad.err;
 }
 
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {

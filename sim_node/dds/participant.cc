@@ -186,11 +186,26 @@ eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds:
 eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
                                                               const std::string& profile,
                                                               eprosima::fastdds::dds::DataReaderListener* l) {
-  eprosima::fastdds::dds::DataReaderQos qos;
-  Check(subscriber_->get_datareader_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  eprosima::fastdds::dds::DataReaderQos qos = ReaderQos(profile);
   if (injected_) qos.data_sharing().off();
   auto* r = subscriber_->create_datareader(topic, qos, l);
   if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
+  return r;
+}
+
+eprosima::fastdds::dds::DataReaderQos Participant::ReaderQos(const std::string& profile) const {
+  eprosima::fastdds::dds::DataReaderQos qos;
+  Check(subscriber_->get_datareader_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  return qos;
+}
+
+eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
+                                                              const eprosima::fastdds::dds::DataReaderQos& qos,
+                                                              eprosima::fastdds::dds::DataReaderListener* l) {
+  eprosima::fastdds::dds::DataReaderQos q = qos;
+  if (injected_) q.data_sharing().off();
+  auto* r = subscriber_->create_datareader(topic, q, l);
+  if (!r) throw DdsError("creating a reader on " + topic->get_name() + " failed (QoS rejected)");
   return r;
 }
 

@@ -125,6 +125,11 @@ class Participant {
   eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
                                                    const std::string& profile,
                                                    eprosima::fastdds::dds::DataReaderListener* l = nullptr);
+  // A profile's reader QoS, to adjust before CreateReader(topic, qos).
+  eprosima::fastdds::dds::DataReaderQos ReaderQos(const std::string& profile) const;
+  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
+                                                   const eprosima::fastdds::dds::DataReaderQos& qos,
+                                                   eprosima::fastdds::dds::DataReaderListener* l = nullptr);
   // Deletes a reader made by CreateReader (its unread samples are lost).
   void DeleteReader(eprosima::fastdds::dds::DataReader* reader);
 
