@@ -3,9 +3,12 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <set>
 #include <thread>
 
 #include <CommandPubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/wire.h"
@@ -65,19 +68,42 @@ int RunCommand(const CommandOptions& o) {
   }
   dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
-  // Wait for the nodes' readers (discovery), then publish and wait for acknowledgement.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.timeout_s);
+  auto* timing = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
+  // Commands are volatile: a node whose reader has not matched yet would never get this one.
+  // Wait until the writer has matched a reader for every node heard on NodeTiming (each
+  // sim_node has one) and that has held for a moment (discovery, and with DDS Security the
+  // handshakes, reach the nodes one by one), then publish and wait for acknowledgement.
+  const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration<double>(o.timeout_s);
   eprosima::fastdds::dds::PublicationMatchedStatus status;
+  std::set<uint32_t> nodes;
+  int last_matched = -1;
+  size_t last_nodes = 0;
+  auto stable_since = start;
+  // Authentication handshakes take longer than plain discovery, one peer after the other.
+  const auto settle = std::chrono::milliseconds(o.discovery.identity_dir.empty() ? 300 : 1500);
   while (true) {
+    NodeTiming t;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (timing->take_next_sample(&t, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (info.valid_data && !t.leaving()) nodes.insert(t.node_id());
+    }
     writer->get_publication_matched_status(status);
-    if (status.current_count > 0) break;
-    if (std::chrono::steady_clock::now() > deadline) {
+    const auto now = std::chrono::steady_clock::now();
+    if (status.current_count != last_matched || nodes.size() != last_nodes) {
+      last_matched = status.current_count;
+      last_nodes = nodes.size();
+      stable_since = now;
+    }
+    const bool all = status.current_count > 0 && static_cast<size_t>(status.current_count) >= nodes.size();
+    if (all && now - stable_since > settle) break;
+    if (now > deadline) {
+      if (status.current_count > 0) break;  // the nodes there are
       std::fprintf(stderr, "dsim command: no sim_node on domain %d within %.1f s\n", o.domain, o.timeout_s);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the other nodes match too
   writer->write(&c);
   writer->get_publication_matched_status(status);
   const bool acked = writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==

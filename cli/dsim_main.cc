@@ -335,7 +335,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dsim: %s (see dsim --help)\n", e.what());
     return kExitBadInput;
   }
-  if (const std::string refusal = dsim::dds::SecurityRefusal(common, "dsim"); !refusal.empty()) {
+  // The identity of the subcommand's role (launch_scripts/make_certs.sh): an operator may
+  // publish Command, a replay republishes any topic, every other subcommand only subscribes.
+  const std::string role = *command_cmd ? "operator" : *replay_cmd ? "replay" : "viewer";
+  if (const std::string refusal = dsim::dds::UseSecurity(common, "dsim", role); !refusal.empty()) {
     std::fprintf(stderr, "%s\n", refusal.c_str());
     return kExitBadInput;
   }

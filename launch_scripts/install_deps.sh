@@ -17,8 +17,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # procps (ps, pkill) and util-linux (taskset) for the launch scripts
-  procps util-linux
+  # procps (ps, pkill) and util-linux (taskset) for the launch scripts; openssl for make_certs.sh
+  procps util-linux openssl
   # network namespaces for the multi-host test, the discovery server
   iproute2
   # JSON on the command line for the benchmark scripts; the balance experiment's report and plots

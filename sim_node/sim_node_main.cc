@@ -56,10 +56,15 @@ int main(int argc, char** argv) {
   o.sync = mode == "sync";
   o.domain = dds_flags.domain;
   o.qos_file = dds_flags.qos;
+  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "sim_node", "sim_node", o.node_id); !refusal.empty()) {
+    std::fprintf(stderr, "%s\n", refusal.c_str());
+    return 2;
+  }
   try {
     const dsim::dds::DiscoveryOptions discovery = dds_flags.discovery();
     o.peers = discovery.peers;
     o.discovery_server = discovery.discovery_server;
+    o.identity_dir = discovery.identity_dir;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "sim_node: %s\n", e.what());
     return 2;
@@ -67,10 +72,6 @@ int main(int argc, char** argv) {
   o.balance = balance == "on";
   o.balance_start = balance_start;
   o.balance_rule = balance_rule;
-  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "sim_node"); !refusal.empty()) {
-    std::fprintf(stderr, "%s\n", refusal.c_str());
-    return 2;
-  }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   try {

@@ -35,6 +35,10 @@ dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)
 
+dsim_add_test(NAME security_test LOCK sim_nodes SOURCES security_test.cc ${PROJECT_SOURCE_DIR}/cli/record_store.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
+add_dependencies(security_test sim_node dsim)
+
 dsim_add_test(NAME multihost_test LOCK sim_nodes SOURCES multihost_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(multihost_test sim_node)

@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "predictor_node: %s (see --help)\n", e.what());
     return 2;
   }
-  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "predictor_node"); !refusal.empty()) {
+  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "predictor_node", "predictor_node"); !refusal.empty()) {
     std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "sensor_source: %s (see --help)\n", e.what());
     return 2;
   }
-  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "sensor_source"); !refusal.empty()) {
+  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "sensor_source", "sensor_source"); !refusal.empty()) {
     std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }

@@ -298,7 +298,7 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
     throw std::invalid_argument("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
   }
   g.renderer = std::make_unique<render::Renderer>(options.render);
-  dds::DiscoveryOptions discovery{options.peers, options.discovery_server};
+  dds::DiscoveryOptions discovery{options.peers, options.discovery_server, options.identity_dir};
   g.participant = std::make_unique<dds::Participant>(options.domain, "render_node", dds::ResolveQosFile(options.qos_file),
                                                      nullptr, discovery);
   auto* state_t = g.participant->GetTopic<ModalStatePubSubType>("ModalState");

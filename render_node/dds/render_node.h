@@ -34,6 +34,7 @@ struct RenderNodeOptions {
   std::string qos_file;
   std::vector<std::string> peers;
   std::string discovery_server;
+  std::string identity_dir;  // DDS Security identity (dds::IdentityDir); empty: not secured
 };
 
 class RenderNode {

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "render_node: %s (see --help)\n", e.what());
     return 2;
   }
-  if (const std::string refusal = dsim::dds::SecurityRefusal(dds_flags, "render_node"); !refusal.empty()) {
+  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "render_node", "render_node"); !refusal.empty()) {
     std::fprintf(stderr, "%s\n", refusal.c_str());
     return 2;
   }
@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     const auto discovery = dds_flags.discovery();
     o.peers = discovery.peers;
     o.discovery_server = discovery.discovery_server;
+    o.identity_dir = discovery.identity_dir;
     dsim::RenderNode node(o);
     g_node = &node;
     std::signal(SIGINT, OnSignal);

@@ -1,5 +1,7 @@
 #include "sim_node/dds/participant.h"
 
+#include <unistd.h>
+
 #include <chrono>
 
 #include <cstdlib>
@@ -67,6 +69,22 @@ std::vector<std::string> ParsePeers(const std::string& text) {
   return out;
 }
 
+namespace {
+constexpr const char* kIdentityFiles[] = {"cert.pem", "key.pem", "ca.pem", "governance.p7s", "permissions.p7s"};
+}  // namespace
+
+std::string IdentityDir(const std::string& security_dir, const std::string& role, int node_id) {
+  const std::string name = node_id > 0 ? role + "_" + std::to_string(node_id) : role;
+  const std::string dir = security_dir + "/" + name;
+  for (const char* f : kIdentityFiles) {
+    if (::access((dir + "/" + f).c_str(), R_OK) != 0) {
+      throw DdsError("--security " + security_dir + ": no identity " + name + " (" + dir + "/" + f +
+                     " missing; launch_scripts/make_certs.sh creates them)");
+    }
+  }
+  return dir;
+}
+
 Participant::Participant(int domain, const std::string& name, const std::string& qos_file,
                          eprosima::fastdds::dds::DomainParticipantListener* listener,
                          const DiscoveryOptions& discovery) {
@@ -119,6 +137,21 @@ Participant::Participant(int domain, const std::string& name, const std::string&
       throw DdsError("--discovery-server must be IP:PORT, got '" + discovery.discovery_server + "'");
     }
     ::setenv("ROS_DISCOVERY_SERVER", discovery.discovery_server.c_str(), 1);
+  }
+  if (!discovery.identity_dir.empty()) {
+    // Fast DDS's built-in security plugins (DDS Security 1.1): PKI-DH authentication against
+    // the CA, access control by the signed governance and permissions, AES-GCM-GMAC crypto.
+    const std::string d = "file://" + discovery.identity_dir + "/";
+    auto& props = pqos.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", d + "ca.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", d + "cert.pem");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", d + "key.pem");
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", d + "ca.pem");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", d + "governance.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", d + "permissions.p7s");
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   }
   const FaultInjection injection = FaultInjectionFromEnvironment();
   if (injection.active()) {

@@ -58,7 +58,14 @@ struct DiscoveryOptions {
   // "IP:PORT" of a Fast DDS discovery server (fast-discovery-server); the participant
   // becomes its client.
   std::string discovery_server;
+  // DDS Security: a directory with this participant's identity (cert.pem, key.pem, ca.pem,
+  // governance.p7s, permissions.p7s; launch_scripts/make_certs.sh). Empty: not secured.
+  std::string identity_dir;
 };
+
+// The identity of a process of `role` under a --security directory: DIR/<role>_<node_id>/
+// when node_id > 0, else DIR/<role>/. Throws DdsError naming what is missing.
+std::string IdentityDir(const std::string& security_dir, const std::string& role, int node_id);
 
 // Parses "10.0.0.1,10.0.0.2"; throws DdsError naming a bad address.
 std::vector<std::string> ParsePeers(const std::string& text);

@@ -17,10 +17,11 @@ struct ProcessFlags {
   std::string security;
   std::string peers;
   std::string discovery_server;
+  std::string identity;  // set by UseSecurity: this process's identity directory under --security
 
   // Throws DdsError for a peer that is not an IPv4 address.
   DiscoveryOptions discovery() const {
-    return {peers.empty() ? std::vector<std::string>{} : ParsePeers(peers), discovery_server};
+    return {peers.empty() ? std::vector<std::string>{} : ParsePeers(peers), discovery_server, identity};
   }
 };
 
@@ -32,9 +33,16 @@ inline void AddProcessFlags(CLI::App& app, ProcessFlags& f) {
   app.add_option("--discovery-server", f.discovery_server, "Fast DDS discovery server IP:PORT");
 }
 
-// The one-line refusal of --security while DDS Security is not built in ("" if not given).
-inline std::string SecurityRefusal(const ProcessFlags& f, const std::string& process) {
-  return f.security.empty() ? "" : process + ": --security is not available in this build";
+// With --security DIR: this process's identity (IdentityDir: DIR/<role>_<node-id>/ or
+// DIR/<role>/), which discovery() then carries. Returns "" or the one-line refusal.
+inline std::string UseSecurity(ProcessFlags& f, const std::string& process, const std::string& role, int node_id = 0) {
+  if (f.security.empty()) return "";
+  try {
+    f.identity = IdentityDir(f.security, role, node_id);
+  } catch (const DdsError& e) {
+    return process + ": " + e.what();
+  }
+  return "";
 }
 
 }  // namespace dsim::dds

@@ -365,7 +365,7 @@ struct SimNode::Impl {
   // participant, when the node joins anew after a freeze (RejoinAfterFreeze).
   void OpenDds() {
     const std::string qos = dds::ResolveQosFile(opt.qos_file);
-    dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server};
+    dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server, opt.identity_dir};
     participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos, nullptr, discovery);
     auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec");
     auto* state_t = participant->GetTopic<ModalStatePubSubType>("ModalState");

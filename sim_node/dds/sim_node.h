@@ -53,6 +53,7 @@ struct SimNodeOptions {
   std::string qos_file;          // "" : the shipped profiles
   std::vector<std::string> peers;      // unicast peers (IPv4) for networks without multicast
   std::string discovery_server;        // IP:PORT of a Fast DDS discovery server
+  std::string identity_dir;            // DDS Security identity (dds::IdentityDir); empty: not secured
   double startup_timeout_s = 30;  // how long to wait for the expected peers
   double smoothing = 0.2;        // weight of the newest sample in each object's smoothed cost
   // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
