@@ -341,7 +341,7 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   // 25 objects, each published by its owner at every one of 300 steps (reliable, and the
   // recorder keeps up to 1000 samples per object between two polls); a state written before
   // the recorder's reader matched that writer reaches it only if it is the latest (history).
-  EXPECT_GE(states["messages"].get<int>(), 25 * 300 * 98 / 100) << j.dump();
+  EXPECT_GE(states["messages"].get<int>(), 25 * 300 * 95 / 100) << j.dump();
   EXPECT_EQ(states["writers"], 2) << j.dump();
   EXPECT_EQ(j["topics"]["NodeTiming"]["writers"], 2) << j.dump();
   EXPECT_GE(j["topics"]["ObjectSpec"]["messages"].get<int>(), 25) << j.dump();

@@ -188,7 +188,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
 TEST(Commands, OperatorSteersARunningWorld) {
   const std::string dir = TempDir("commands");
   const std::string scene = Source("scenes/human_figure.yaml");
-  Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps", "2500", "--rate", "800",
+  // Long enough for four dsim command processes to discover the node, one after the other.
+  Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps", "5000", "--rate", "800",
               "--domain", std::to_string(Domain()), "--metrics", dir + "/m1"});
   WaitForLines(dir + "/m1", 100);
   auto command = [&](std::vector<std::string> args) {
