@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git clang libclang-rt-14-dev
   # DDS: Fast DDS 2.9, its IDL compiler (needs a Java runtime, pulled in) and tools
   libfastrtps-dev fastddsgen fastdds-tools
+  # another vendor's DDS for the interoperability test: Eclipse Cyclone DDS and its idlc
+  cyclonedds-dev cyclonedds-tools
   # physics
   libeigen3-dev libfcl-dev
   # prediction: noise calibration

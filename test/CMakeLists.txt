@@ -39,6 +39,12 @@ dsim_add_test(NAME security_test LOCK sim_nodes SOURCES security_test.cc ${PROJE
   LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
 add_dependencies(security_test sim_node dsim)
 
+if(TARGET cyclone_echo)
+  dsim_add_test(NAME interop_test LOCK sim_nodes SOURCES interop_test.cc
+    LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+  add_dependencies(interop_test sim_node dsim cyclone_echo)
+endif()
+
 dsim_add_test(NAME multihost_test LOCK sim_nodes SOURCES multihost_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(multihost_test sim_node)
