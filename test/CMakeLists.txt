@@ -29,7 +29,7 @@ set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600 
 
 dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc ${PROJECT_SOURCE_DIR}/cli/record_store.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
-add_dependencies(distributed_test sim_node dsim)
+add_dependencies(distributed_test sim_node dsim render_node)
 
 dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)

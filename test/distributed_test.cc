@@ -378,6 +378,57 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   EXPECT_NE(bad.err.find("not a dsim recording"), std::string::npos) << bad.err;
 }
 
+// render_node --sim-dt draws frames at instants of sim time: a live run and two replays of
+// its recording at different speeds give the same pictures, byte for byte (the first frames,
+// whose states the late subscribers got only as history, aside).
+TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
+  const std::string dir = TempDir("simtime");
+  const std::string d1 = std::to_string(Domain()), d2 = std::to_string(Domain() + 1);
+  const int frames = 14;  // 30 fps of sim time: 14 frames = 0.43 s = 217 steps of 2 ms
+  auto render = [&](const std::string& out, const std::string& domain) {
+    return std::make_unique<Child>(std::vector<std::string>{
+        Bin("render_node"), "--out", out, "--sim-dt", "0.002", "--fps", "30", "--frames", std::to_string(frames),
+        "--width", "160", "--height", "120", "--camera-eye", "0,-2.5,1.5", "--camera-target", "0,0,0.2",
+        "--domain", domain});
+  };
+  Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", "ObjectSpec,ModalState", "--domain", d1});
+  auto live = render(dir + "/live", d1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 2; ++k) {
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
+  }
+  WaitAll(nodes, 60);
+  ASSERT_EQ(live->Wait(30).exit_code, 0);
+  rec.Signal(SIGTERM);
+  ASSERT_EQ(rec.Wait(30).exit_code, 0);
+  for (const auto& [name, rate] : {std::pair<std::string, std::string>{"replay1", "1"}, {"replay3", "3"}}) {
+    auto r = render(dir + "/" + name, d2);
+    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", rate, "--domain", d2});
+    ASSERT_EQ(replay.exit_code, 0) << replay.err;
+    ASSERT_EQ(r->Wait(30).exit_code, 0);
+  }
+  for (const std::string name : {"live", "replay1", "replay3"}) {
+    const json stats = json::parse(ReadFile(dir + "/" + name + "/stats.json"));
+    EXPECT_EQ(stats["frames"], frames) << name;
+    EXPECT_EQ(stats["incomplete_frames"], 0) << name << " " << stats.dump();
+  }
+  int compared = 0;
+  for (int n = 4; n <= frames; ++n) {
+    char file[32];
+    std::snprintf(file, sizeof file, "/frame_%06d.png", n);
+    const std::string live_png = ReadFile(dir + "/live" + file);
+    ASSERT_FALSE(live_png.empty()) << file;
+    EXPECT_TRUE(ReadFile(dir + "/replay1" + file) == live_png) << "replay at rate 1 differs from the live run at " << file;
+    EXPECT_TRUE(ReadFile(dir + "/replay3" + file) == live_png) << "replay at rate 3 differs from the live run at " << file;
+    ++compared;
+  }
+  EXPECT_EQ(compared, frames - 3);
+  // The world moved: the last frame is not the first one compared.
+  EXPECT_FALSE(ReadFile(dir + "/live/frame_000004.png") == ReadFile(dir + "/live/frame_000014.png"));
+}
+
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   const std::string dir = TempDir("join");
   std::vector<std::unique_ptr<Child>> nodes;

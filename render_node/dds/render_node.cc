@@ -61,6 +61,7 @@ struct Object {
   uint64_t step = 0;
   int64_t source_ns = 0;
   ObjectState state;
+  std::map<uint64_t, ObjectState> history;  // sim-time rendering: recent states by step
 };
 
 struct Sensor {
@@ -146,7 +147,8 @@ struct RenderNode::Impl {
       return;
     }
     Object& o = it->second;
-    if (o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step))) return;  // older
+    const bool older = o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step));
+    if (older && opt.sim_dt <= 0) return;
     ObjectState s;
     s.modes = Eigen::VectorXd::Zero(o.model->mode_count());
     const std::string why = dds::FromModalState(m, o.model->mode_count(), &s);
@@ -155,6 +157,12 @@ struct RenderNode::Impl {
       return;
     }
     ++states_received;
+    if (opt.sim_dt > 0) {
+      // Every step's state, for the frame of that step (a state delivered late still counts).
+      o.history[m.step()] = s;
+      while (o.history.size() > kHistorySteps) o.history.erase(o.history.begin());
+      if (older) return;
+    }
     o.state = std::move(s);
     o.has_state = true;
     o.owner = m.owner_node();
@@ -201,15 +209,62 @@ struct RenderNode::Impl {
     ProcessSpecs();
     if (state_r) {
       ProcessStates(state_r);
-      // Once the live stream has flowed for a while, the joining reader has done its work.
-      if (first_live != Clock::time_point() && Clock::now() - first_live > std::chrono::seconds(2)) {
+      // Once the live stream has flowed for a while, the joining reader has done its work
+      // (on sim time it is the only one: every step's state counts).
+      if (opt.sim_dt <= 0 && first_live != Clock::time_point() && Clock::now() - first_live > std::chrono::seconds(2)) {
         ProcessStates(state_r);
         participant->DeleteReader(state_r);
         state_r = nullptr;
       }
     }
-    ProcessStates(live_r);
+    if (live_r) ProcessStates(live_r);
     ProcessPoses();
+  }
+
+  static constexpr size_t kHistorySteps = 4096;
+
+  // Sim-time rendering: whether every object with a state has been published up to `step`
+  // (fixed objects are published twice a second and do not move: their latest state does).
+  bool PublishedUpTo(uint64_t step) const {
+    bool any = false;
+    for (const auto& [id, o] : objects) {
+      if (!o.model || !o.has_state) continue;
+      any = true;
+      if (!o.model->fixed() && o.step < step) return false;
+    }
+    return any;
+  }
+
+  // The world at sim step `step`: each object's state of the greatest step not after it
+  // (moved ballistically over the steps in between), or its earliest one.
+  render::Frame BuildSimFrame(uint64_t step) {
+    render::Frame f;
+    for (const auto& [id, o] : objects) {
+      if (!o.model || !o.has_state) continue;
+      const ObjectState* s = &o.state;
+      double dt = 0;
+      if (!o.history.empty()) {
+        auto it = o.history.upper_bound(step);
+        if (it != o.history.begin()) --it;
+        s = &it->second;
+        dt = it->first < step && !o.model->fixed() ? static_cast<double>(step - it->first) * opt.sim_dt : 0.0;
+      }
+      f.objects.push_back(Draw(id, o, *s, std::min(dt, kMaxExtrapolationS)));
+    }
+    AddMarkers(&f, RealtimeNowNs() + static_cast<int64_t>(opt.lead_s * 1e9));
+    return f;
+  }
+
+  render::DrawObject Draw(uint32_t id, const Object& o, const ObjectState& s, double dt) const {
+    render::DrawObject d;
+    d.model = o.model;
+    d.p_WB = s.p_WB + s.v_WB * dt;
+    const double angle = s.w_WB.norm() * dt;
+    d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.w_WB.normalized())) * s.q_WB : s.q_WB;
+    d.q_WB.normalize();
+    d.modes = s.modes;
+    d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1 : static_cast<int>(id));
+    return d;
   }
 
   // The world at realtime `at_ns`: every object's latest state moved ballistically from
@@ -218,18 +273,15 @@ struct RenderNode::Impl {
     render::Frame f;
     for (const auto& [id, o] : objects) {
       if (!o.model || !o.has_state) continue;
-      const double dt = std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS);
-      render::DrawObject d;
-      d.model = o.model;
-      d.p_WB = o.state.p_WB + o.state.v_WB * dt;
-      const double angle = o.state.w_WB.norm() * dt;
-      d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, o.state.w_WB.normalized())) * o.state.q_WB
-                         : o.state.q_WB;
-      d.q_WB.normalize();
-      d.modes = o.state.modes;
-      d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1 : static_cast<int>(id));
-      f.objects.push_back(std::move(d));
+      f.objects.push_back(Draw(id, o, o.state, std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS)));
     }
+    AddMarkers(&f, at_ns);
+    return f;
+  }
+
+  // Each sensor at its prediction closest to the lead, moved to realtime `at_ns`.
+  void AddMarkers(render::Frame* frame, int64_t at_ns) {
+    render::Frame& f = *frame;
     for (auto it = sensors.begin(); it != sensors.end();) {
       const Sensor& s = it->second;
       if (RealtimeNowNs() - s.received_ns > 1000000000LL) {  // a sensor silent for a second is gone
@@ -244,7 +296,6 @@ struct RenderNode::Impl {
       f.markers.push_back(m);
       ++it;
     }
-    return f;
   }
 
   void MaybeFrameCamera(const render::Frame& f) {
@@ -303,8 +354,18 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
                                                      nullptr, discovery);
   auto* state_t = g.participant->GetTopic<ModalStatePubSubType>("ModalState");
   g.spec_r = g.participant->CreateReader(g.participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
-  g.state_r = g.participant->CreateReader(state_t, dds::qos::kStateStream);
-  g.live_r = g.participant->CreateReader(state_t, dds::qos::kStateLive);
+  if (options.sim_dt > 0) {
+    // Reliable, and room for every state between two polls: a frame needs its step's states.
+    auto qos = g.participant->ReaderQos(dds::qos::kStateStream);
+    qos.history().depth = 1000;
+    qos.resource_limits().max_samples_per_instance = 1000;
+    qos.resource_limits().max_instances = 4096;
+    qos.resource_limits().max_samples = 1000 * 4096;
+    g.state_r = g.participant->CreateReader(state_t, qos);
+  } else {
+    g.state_r = g.participant->CreateReader(state_t, dds::qos::kStateStream);
+    g.live_r = g.participant->CreateReader(state_t, dds::qos::kStateLive);
+  }
   g.pose_r = g.participant->CreateReader(g.participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
                                          dds::qos::kSensorStream);
 }
@@ -321,7 +382,26 @@ int RenderNode::Run() {
   const auto period = std::chrono::duration<double>(1.0 / g.opt.fps);
   spdlog::info("render_node: {}x{} at {} fps, lead {} s, frames to {}", g.opt.render.width, g.opt.render.height, g.opt.fps,
                g.opt.lead_s, g.opt.out_dir);
-  while (!g.stop && (g.opt.frames < 0 || frames < g.opt.frames)) {
+  int64_t incomplete = 0;  // sim time: frames drawn after kSimWaitS without every object's state
+  while (!g.stop && g.opt.sim_dt > 0 && (g.opt.frames < 0 || frames < g.opt.frames)) {
+    const uint64_t step = static_cast<uint64_t>(std::llround(static_cast<double>(frames) / (g.opt.fps * g.opt.sim_dt)));
+    const auto wait_from = Clock::now();
+    bool complete = false;
+    while (!g.stop && !(complete = g.PublishedUpTo(step))) {
+      if (Clock::now() - wait_from > std::chrono::duration<double>(kSimWaitS) && g.states_received > 0) break;
+      g.ProcessIncoming();
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (g.stop) break;
+    incomplete += !complete;
+    const auto t0 = Clock::now();
+    const render::Frame f = g.BuildSimFrame(step);
+    g.MaybeFrameCamera(f);
+    g.renderer->Render(f);
+    render::WritePng(g.renderer->Capture(), (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  while (!g.stop && g.opt.sim_dt <= 0 && (g.opt.frames < 0 || frames < g.opt.frames)) {
     const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(frames));
     while (!g.stop && Clock::now() < due) {
       g.ProcessIncoming();
@@ -347,6 +427,8 @@ int RenderNode::Run() {
       {"fps_target", g.opt.fps},
       {"frame_time_ms", {{"p50", Percentile(frame_ms, 50)}, {"p99", Percentile(frame_ms, 99)}}},
       {"late_frames", late},
+      {"sim_dt", g.opt.sim_dt},
+      {"incomplete_frames", incomplete},
       {"width", g.opt.render.width},
       {"height", g.opt.render.height},
       {"lead_s", g.opt.lead_s},

@@ -8,7 +8,8 @@
 // (ballistic, modes held; at most kMaxExtrapolationS), each sensor's prediction closest to
 // the lead, moved by its predicted velocity to the same instant. Frames are written as
 // OUT/frame_000001.png, ... at --fps frames per second of wall-clock time; a frame that ends
-// after the next one is due is late (counted; the schedule is kept). At the end OUT/stats.json
+// after the next one is due is late (counted; the schedule is kept); with sim_dt the frames
+// are on sim time instead (RenderNodeOptions::sim_dt). At the end OUT/stats.json
 // holds frames, fps, frame time p50/p99, late frames and what was rejected from the wire.
 //
 // Everything from the network is validated (dds::FromObjectSpec, FromModalState, finite and
@@ -27,7 +28,13 @@ struct RenderNodeOptions {
   bool camera_given = false;       // else the objects seen at the first frame are framed
   double lead_s = 1.0 / 30;        // render the world this far ahead of now
   int64_t frames = -1;             // stop after this many frames (-1: until stopped)
-  double fps = 30;                 // frames per second of wall-clock time
+  double fps = 30;                 // frames per second of wall-clock time (of sim time with sim_dt)
+  // > 0: render on sim time, for replays (dsim replay) and reproducible pictures: frame n
+  // shows the world at sim time (n - 1) / fps, i.e. step round((n - 1) / (fps * sim_dt)) of a
+  // world whose step is sim_dt (its scene's dt), drawn once every object has been published
+  // up to that step, each from its state of the greatest step not after it. The same states
+  // then give the same frames however fast they came. Sensor markers stay on wall-clock time.
+  double sim_dt = 0;
   bool color_by_owner = true;      // else by object id
   std::string video_path;          // assemble the frames with ffmpeg when it is present
   int domain = 0;
@@ -51,6 +58,9 @@ class RenderNode {
   void Stop();  // thread- and signal-safe
 
   static constexpr double kMaxExtrapolationS = 0.5;
+  // On sim time, the longest wait for every object to reach a frame's step; then the frame is
+  // drawn with what there is (counted as incomplete: an owner died, or the stream ended).
+  static constexpr double kSimWaitS = 2.0;
 
  private:
   struct Impl;

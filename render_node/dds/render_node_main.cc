@@ -29,7 +29,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out_dir, "directory for frame_000001.png, ... and stats.json")->required();
   app.add_option("--lead", o.lead_s, "render the world this far ahead of now (s)")->check(CLI::Range(0.0, 1.0));
   app.add_option("--frames", o.frames, "stop after this many frames")->check(CLI::PositiveNumber);
-  app.add_option("--fps", o.fps, "frames per second of wall-clock time")->check(CLI::Range(0.001, 1000.0));
+  app.add_option("--fps", o.fps, "frames per second of wall-clock time (of sim time with --sim-dt)")
+      ->check(CLI::Range(0.001, 1000.0));
+  app.add_option("--sim-dt", o.sim_dt, "render on sim time: the world's step (its scene's dt, s); for replays")
+      ->check(CLI::Range(1e-6, 10.0));
   app.add_option("--video", o.video_path, "assemble the frames into this video with ffmpeg (when installed)");
   app.add_option("--color-by", color_by, "colour objects by owning node or by object id")
       ->check(CLI::IsMember({"owner", "object"}));
