@@ -55,7 +55,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
   std::map<std::string, int64_t> rejected;  // samples that do not validate, by reason
   std::set<uint32_t> nodes_seen;
   const double started = Seconds(RealtimeNowNs());
-  double first_state_t = -1, last_tick = 0;
+  double first_state_t = -1, last_tick = 0, last_progress = started;
   ModalState m;
   Ownership own;
   NodeTiming timing;
@@ -104,6 +104,13 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
     if (checker && now - last_tick > 0.05) {
       checker->Tick(now);
       last_tick = now;
+    }
+    if (checker && now - last_progress >= 10) {  // a long watch shows that it is alive
+      last_progress = now;
+      const WorldCheckReport& r = checker->report();
+      std::fprintf(stderr, "dsim check: %.0f s, %lld states from %zu nodes, %zu lost, %zu duplicated so far\n",
+                   now - started, static_cast<long long>(r.states_checked), nodes_seen.size(), r.lost.size(),
+                   r.duplicated.size());
     }
   }
   if (!checker) {
