@@ -344,6 +344,13 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
+  // The subcommands that join the domain get its flags.
+  auto with_dds = [&common](auto& options) -> auto& {
+    options.domain = common.domain;
+    options.qos_file = common.qos;
+    options.discovery = common.discovery();
+    return options;
+  };
   try {
     if (*run_cmd) return Run(run);
     if (*modes_cmd) return Modes(modes);
@@ -364,43 +371,13 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
-    if (*command_cmd) {
-      command.domain = common.domain;
-      command.qos_file = common.qos;
-      command.discovery = common.discovery();
-      return dsim::RunCommand(command);
-    }
-    if (*check_cmd) {
-      check.domain = common.domain;
-      check.qos_file = common.qos;
-      check.discovery = common.discovery();
-      return dsim::RunCheck(check, g_stop);
-    }
+    if (*command_cmd) return dsim::RunCommand(with_dds(command));
+    if (*check_cmd) return dsim::RunCheck(with_dds(check), g_stop);
     if (*info_cmd) return dsim::RunInfo(info_file, info_json);
-    if (*record_cmd) {
-      record.domain = common.domain;
-      record.qos_file = common.qos;
-      record.discovery = common.discovery();
-      return dsim::RunRecord(record, g_stop);
-    }
-    if (*replay_cmd) {
-      replay.domain = common.domain;
-      replay.qos_file = common.qos;
-      replay.discovery = common.discovery();
-      return dsim::RunReplay(replay, g_stop);
-    }
-    if (*status_cmd) {
-      status.domain = common.domain;
-      status.qos_file = common.qos;
-      status.discovery = common.discovery();
-      return dsim::RunStatus(status, g_stop);
-    }
-    if (*echo_cmd) {
-      echo.domain = common.domain;
-      echo.qos_file = common.qos;
-      echo.discovery = common.discovery();
-      return dsim::RunEcho(echo, g_stop);
-    }
+    if (*record_cmd) return dsim::RunRecord(with_dds(record), g_stop);
+    if (*replay_cmd) return dsim::RunReplay(with_dds(replay), g_stop);
+    if (*status_cmd) return dsim::RunStatus(with_dds(status), g_stop);
+    if (*echo_cmd) return dsim::RunEcho(with_dds(echo), g_stop);
   } catch (const dsim::predictor::TraceError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
