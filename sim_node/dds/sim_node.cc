@@ -103,6 +103,7 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
 struct Peer {
   std::string participant;        // GUID prefix of the node's participant (from NodeTiming)
   Clock::time_point last_heard;   // last NodeTiming sample
+  Clock::time_point first_heard;  // first NodeTiming since it (re)appeared: joined, restarted, revived
   bool suspect = false;           // DDS reported its liveliness lost
   uint64_t step = 0;
   double smoothed_iter_s = 0;
@@ -274,6 +275,8 @@ struct SimNode::Impl {
   int64_t rejoins = 0;                           // of them, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
   static constexpr double kAdoptEvidenceS = 3.0;  // a crash adoption needs a state this close to the end
+  static constexpr double kEstablishedS = 1.0;    // a node this long in the world adopts (Survivors)
+  Clock::time_point joined_at;                    // when this node last became part of the world
   static constexpr double kOrphanS = 2.5;         // > two leases: the crash adoption comes first
   static constexpr int64_t kOrphanSteps = 50;
   static constexpr uint32_t kOrphanEpochJump = 1024;
@@ -691,6 +694,7 @@ struct SimNode::Impl {
         }
         spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
       }
+      if (!p.seen || !p.alive || p.participant != who) p.first_heard = Clock::now();
       p.participant = who;
       if (!p.alive && !t.leaving()) {
         spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me, t.node_id());
@@ -1544,13 +1548,34 @@ struct SimNode::Impl {
     return out;
   }
 
+  // The survivors of `dead` that adopt its objects: the live nodes that were already part of
+  // the world kEstablishedS before `dead` was last heard. Every survivor must compute the
+  // same list, and the moment each declares the death differs by up to a lease (liveliness
+  // lost, or two leases of silence); a node that joined in between would be counted by some
+  // and not by others, and two of them would adopt one object under one epoch. What each
+  // heard of the dead node last, and when it first heard the others, differ by the network's
+  // delay only. Falls back to every live node when none is that old (a world just started).
+  std::vector<uint32_t> Survivors(uint32_t dead) const {
+    const auto cutoff = peers.at(dead).last_heard - std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(kEstablishedS));
+    const bool me_in = !stop && running && !joining;
+    std::vector<uint32_t> out;
+    if (me_in && joined_at <= cutoff) out.push_back(me);
+    for (const auto& [id, p] : peers) {
+      if (id != dead && p.seen && p.alive && !p.leaving && p.first_heard <= cutoff) out.push_back(id);
+    }
+    if (out.empty()) return LiveNodes(me_in);
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
   // Crash adoption: the adopter of object o is survivors[o mod n], survivors in node-id
   // order. It depends only on the object and the survivor set, not on the order in which a
   // survivor learns of the others' adoptions, so every survivor computes the same.
   void AdoptFrom(uint32_t dead) {
     // A node that is leaving, or not yet part of the world (starting, joining: its peers do
     // not count it among the survivors), adopts nothing; it only learns who does.
-    const std::vector<uint32_t> survivors = LiveNodes(!stop && running && !joining);
+    const std::vector<uint32_t> survivors = Survivors(dead);
     if (survivors.empty()) return;
     // When the dead node was last heard (its timings; a stalled world publishes no states).
     const int64_t last_heard_ns = RealtimeNowNs() - static_cast<int64_t>(Since(peers[dead].last_heard) * 1e9);
@@ -1694,6 +1719,9 @@ struct SimNode::Impl {
     joining = joiner;
     PublishOwnedStates(true);
     PublishTiming();
+    // A node of the initial partition is part of the world from its first timing on, as its
+    // peers see it (Survivors); a joiner from when it has joined.
+    if (!joiner) joined_at = Clock::now();
     std::set<uint32_t> expected;
     for (const auto& c : claims) {
       if (c.owner != 0 && c.owner != me) expected.insert(c.owner);
@@ -1757,6 +1785,7 @@ struct SimNode::Impl {
     ApplyRemoteStates();
     spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
     joining = false;
+    joined_at = Clock::now();
     orphan_watch_from = Clock::now();
     PublishTiming();
   }
