@@ -5,6 +5,8 @@ dsim_add_executable(NAME dsim SOURCES dsim_main.cc echo_command.cc echo_command.
     SQLite::SQLite3)
 target_include_directories(dsim PRIVATE ${PROJECT_SOURCE_DIR})
 
-dsim_add_test(NAME cli_test SOURCES test/world_status_test.cc test/record_store_test.cc world_status.cc record_store.cc
-  LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
-target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+if(DSIM_BUILD_TESTS)
+  dsim_add_test(NAME cli_test SOURCES test/world_status_test.cc test/record_store_test.cc world_status.cc record_store.cc
+    LIBS nlohmann_json::nlohmann_json SQLite::SQLite3)
+  target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+endif()
