@@ -40,7 +40,9 @@ std::string Text(sqlite3_stmt* s, int col) {
 }  // namespace
 
 RecordWriter::RecordWriter(const std::string& path, const std::map<std::string, std::string>& metadata) {
-  std::remove(path.c_str());
+  // A new recording: an old file of that name goes, with the write-ahead log and journal an
+  // interrupted run may have left beside it (SQLite would replay them into the new file).
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path + suffix).c_str());
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
