@@ -694,7 +694,9 @@ struct SimNode::Impl {
         }
         spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
       }
-      if (!p.seen || !p.alive || p.participant != who) p.first_heard = Clock::now();
+      // Heard while this node was still starting: it was in the world before this one (or
+      // with it, in the initial partition), as far as any node can tell.
+      if (!p.seen || !p.alive || p.participant != who) p.first_heard = running ? Clock::now() : Clock::time_point::min();
       p.participant = who;
       if (!p.alive && !t.leaving()) {
         spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me, t.node_id());
@@ -1553,8 +1555,10 @@ struct SimNode::Impl {
   // same list, and the moment each declares the death differs by up to a lease (liveliness
   // lost, or two leases of silence); a node that joined in between would be counted by some
   // and not by others, and two of them would adopt one object under one epoch. What each
-  // heard of the dead node last, and when it first heard the others, differ by the network's
-  // delay only. Falls back to every live node when none is that old (a world just started).
+  // heard of the dead node last, and when it first heard a node that joined a running world,
+  // differ by the network's delay only; the nodes a node found when it started count as there
+  // from the beginning (so do the nodes of the initial partition for each other). Falls back
+  // to every live node when none qualifies.
   std::vector<uint32_t> Survivors(uint32_t dead) const {
     const auto cutoff = peers.at(dead).last_heard - std::chrono::duration_cast<Clock::duration>(
                                                         std::chrono::duration<double>(kEstablishedS));
@@ -1719,9 +1723,9 @@ struct SimNode::Impl {
     joining = joiner;
     PublishOwnedStates(true);
     PublishTiming();
-    // A node of the initial partition is part of the world from its first timing on, as its
-    // peers see it (Survivors); a joiner from when it has joined.
-    if (!joiner) joined_at = Clock::now();
+    // A node of the initial partition is part of the world from the start, as its peers (all
+    // starting too) see it (Survivors); a joiner from when it has joined.
+    if (!joiner) joined_at = Clock::time_point::min();
     std::set<uint32_t> expected;
     for (const auto& c : claims) {
       if (c.owner != 0 && c.owner != me) expected.insert(c.owner);
