@@ -344,7 +344,10 @@ struct SimNode::Impl {
       switch (own.kind) {
         case OwnSpec::kSpread: break;
         case OwnSpec::kAll: owner = me; break;
-        case OwnSpec::kNone: owner = owner == me ? 0 : owner; break;
+        // A node that owns nothing joins a running world: who owns what there, it learns from
+        // the states (its --nodes need not be the world's; a guessed owner under epoch 1 would
+        // make it refuse the real owner's states as a claim on the same epoch).
+        case OwnSpec::kNone: owner = 0; break;
         case OwnSpec::kList: owner = listed.count(world->body(i).id) ? me : (owner == me ? 0 : owner); break;
       }
       claims[i] = {owner, owner ? 1u : 0u};
