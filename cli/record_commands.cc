@@ -24,6 +24,7 @@
 #include "cli/echo_command.h"
 #include "cli/record_store.h"
 #include "common/json_util.h"
+#include "common/realtime.h"
 
 namespace dsim {
 namespace {
@@ -32,10 +33,6 @@ using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::DataWriter;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 using eprosima::fastrtps::types::ReturnCode_t;
-
-int64_t RealtimeNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& g) {
   std::ostringstream os;
@@ -87,7 +84,7 @@ class TypedTopicIo : public TopicIo {
       if (!type_.serialize(&sample, &payload)) continue;
       RecordedMessage m;
       m.topic = name_;
-      m.timestamp_ns = RealtimeNs();
+      m.timestamp_ns = RealtimeNowNs();
       m.source_timestamp_ns = info.source_timestamp.to_ns();
       m.writer = GuidText(info.sample_identity.writer_guid());
       m.data.assign(payload.data, payload.data + payload.length);
@@ -151,7 +148,7 @@ std::vector<std::string> TopicsOrAll(const std::vector<std::string>& topics) {
 
 int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
   const std::vector<std::string> names = TopicsOrAll(o.topics);
-  RecordWriter out(o.out, {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNs())}});
+  RecordWriter out(o.out, {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNowNs())}});
   dds::DataAvailable notify;  // declared before the participant, whose readers call it
   dds::Participant p(o.domain, "dsim.record", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   std::vector<std::unique_ptr<TopicIo>> topics;
