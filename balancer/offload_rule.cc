@@ -55,6 +55,7 @@ void BalancerConfig::Validate() const {
   if (cooldown_steps < 0) throw std::invalid_argument("balancer cooldown_steps must be >= 0");
   if (!(spread_gain > 0 && spread_gain <= 1)) throw std::invalid_argument("balancer spread_gain must be in (0, 1]");
   if (!(accept_slack >= 0)) throw std::invalid_argument("balancer accept_slack must be >= 0");
+  if (!(cost_error >= 1)) throw std::invalid_argument("balancer cost_error must be >= 1");
   if (max_objects_per_offer < 1) throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
 }
 
@@ -107,7 +108,10 @@ double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const Balancer
   const NodeLoad* self = Find(nodes, me);
   if (!self) return 0;
   const double deficit = Average(nodes) - self->iter_s;
-  return deficit > 0 ? deficit * (1 + config.accept_slack) : 0;
+  if (!(deficit > 0)) return 0;
+  // What the sender may plan (Decide): the deficit with slack, or up to half the dead band
+  // above the average.
+  return std::max(deficit * (1 + config.accept_slack), deficit + 0.5 * config.dead_band * Average(nodes));
 }
 
 std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, const std::vector<ObjectCost>& mine_in,
@@ -144,17 +148,21 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
   std::vector<Side> senders, receivers;
   for (const auto& n : nodes) {
     if (n.iter_s > (1 + config.dead_band) * T_avg) senders.push_back({n.node, n.iter_s - T_avg});
-    if (n.can_receive && n.iter_s < T_avg) receivers.push_back({n.node, T_avg - n.iter_s});
+    // A receiver's room: its deficit and half the dead band above the average (AcceptCap),
+    // which is what lets a deficit of half an object still take one.
+    if (n.can_receive && n.iter_s < T_avg) receivers.push_back({n.node, T_avg - n.iter_s + 0.5 * config.dead_band * T_avg});
   }
   auto larger = [](const Side& a, const Side& b) { return a.amount != b.amount ? a.amount > b.amount : a.node < b.node; };
   std::sort(senders.begin(), senders.end(), larger);
   std::sort(receivers.begin(), receivers.end(), larger);
   std::vector<Side> plan;  // this node's (receiver, seconds of its own time)
+  std::map<uint32_t, double> others_to;  // what the other senders are planned to send there
   size_t j = 0;
   for (auto& s : senders) {
     while (s.amount > 0 && j < receivers.size()) {
       const double a = std::min(s.amount, receivers[j].amount);
       if (s.node == me) plan.push_back({receivers[j].node, a});
+      else others_to[receivers[j].node] += a * config.spread_gain;
       s.amount -= a;
       receivers[j].amount -= a;
       if (receivers[j].amount <= 0) ++j;
@@ -164,8 +172,13 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
   // not move with them).
   const double cost_per_s = self->iter_s > 0 ? std::min(1.0, total_cost / self->iter_s) : 1.0;
   for (auto& p : plan) p.amount *= config.spread_gain;  // seconds of the receiver's time
-  // Whole objects, largest first, each to the planned receiver with the most room left, when
-  // that room is at least half the object (rounding to the nearest object, not down).
+  // Whole objects, largest first. Each goes to the planned receiver with the most room left
+  // among those that can take it: the room is at least half the object (rounding to the
+  // nearest object, not down), or at least a quarter of it and the receiver ends no more
+  // than half the dead band above the average (objects are coarse: on a slow node one object can be a fifth
+  // of its time, and rounding down would leave a heavily loaded sender shedding one object a
+  // round; half the dead band keeps the receiver from becoming a sender). A move must also
+  // leave the receiver below the sender.
   std::vector<ObjectCost> sorted = mine;
   std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
     return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
@@ -173,26 +186,45 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
   std::map<uint32_t, Transfer> by_receiver;
   std::map<uint32_t, double> receiver_T;  // expected after the objects planned so far
   for (const auto& p : plan) receiver_T[p.node] = Find(nodes, p.node)->iter_s;
+  const double near_limit = (1 + 0.5 * config.dead_band) * T_avg;
+  const bool marginal = self->iter_s < (1 + 1.5 * config.dead_band) * T_avg;
   double my_T = self->iter_s;
   size_t given = 0;
   for (const auto& o : sorted) {
     if (given + 1 >= mine.size() || plan.empty()) break;  // a node keeps at least one object
-    auto best = std::max_element(plan.begin(), plan.end(), [](const Side& a, const Side& b) {
-      return a.amount != b.amount ? a.amount < b.amount : a.node > b.node;
-    });
-    const double there = CostOn(*self, *Find(nodes, best->node), o.cost_s);
     const double here = o.cost_s / cost_per_s;  // with its share of the overhead
-    if (best->amount < 0.5 * there) continue;
-    if (receiver_T[best->node] + there >= my_T - here) continue;  // no improvement: it would only swap roles
+    Side* best = nullptr;
+    double best_there = 0;
+    for (auto& p : plan) {
+      const double there = CostOn(*self, *Find(nodes, p.node), o.cost_s);
+      const double after = receiver_T[p.node] + there;
+      const double after_all = after + others_to[p.node];  // with the other senders' shares
+      const bool rounds_to_it = p.amount >= 0.5 * there;
+      const bool stays_near = p.amount >= 0.25 * there && after_all <= near_limit;
+      if (!rounds_to_it && !stays_near) continue;
+      // A sender barely past the dead band (timing noise can put it there) moves only what
+      // keeps the receiver within the dead band even if the object costs cost_error times
+      // the estimate there: otherwise the noise alone makes receivers into senders.
+      if (marginal && after_all + (config.cost_error - 1) * there > (1 + config.dead_band) * T_avg) continue;
+      if (after >= my_T - here) continue;  // no improvement: it would only swap roles
+      if (static_cast<int>(by_receiver[p.node].objects.size()) >= config.max_objects_per_offer) continue;
+      if (!best || p.amount > best->amount || (p.amount == best->amount && p.node < best->node)) {
+        best = &p;
+        best_there = there;
+      }
+    }
+    if (!best) continue;
     Transfer& t = by_receiver[best->node];
-    if (static_cast<int>(t.objects.size()) >= config.max_objects_per_offer) continue;
     t.to = best->node;
     t.objects.push_back(o.id);
     t.cost_s += o.cost_s;
-    best->amount -= there;
-    receiver_T[best->node] += there;
+    best->amount -= best_there;
+    receiver_T[best->node] += best_there;
     my_T -= here;
     ++given;
+  }
+  for (auto it = by_receiver.begin(); it != by_receiver.end();) {
+    it = it->second.objects.empty() ? by_receiver.erase(it) : std::next(it);
   }
   for (auto& [node, t] : by_receiver) {
     for (const auto& p : plan) {

@@ -11,11 +11,12 @@
 //
 // Spread rule (ours, `--balance-rule spread`): every node computes the same transport plan
 // from the same timings: the excesses T_i - T_avg of the nodes above the average are matched,
-// largest first, to the deficits T_avg - T_j of the nodes below it, largest first, so each
-// sender may serve several receivers and each receiver several senders in one round, and no
-// receiver is planned more than its deficit. Whole objects go, largest first, to the planned
-// receiver with the most room left (in the receiver's time, CostOn), and only when the move
-// leaves the receiver below the sender. A sender sheds `spread_gain` of its planned
+// largest first, to the rooms of the nodes below it (the deficit T_avg - T_j plus half the
+// dead band), largest first, so each sender may serve several receivers and each receiver
+// several senders in one round, and no receiver is planned more than its room. Whole objects go, largest first, to the planned
+// receiver with the most room left (in the receiver's time, CostOn), rounded to the nearest
+// object (or up, while the receiver ends within half the dead band above the average), and
+// only when the move leaves the receiver below the sender. A sender sheds `spread_gain` of its planned
 // amounts (less than 1: the one-round delay of the timings and unequal node speeds must not
 // make it overshoot). A receiver's acceptance cap (AcceptCap) bounds what it takes per round
 // whatever the senders planned. Where the N - 2 divisor makes the thesis rule take ~4N
@@ -51,6 +52,12 @@ struct BalancerConfig {
   // offered cost (and at least one object when it is below the average), so that several
   // senders picking the same receiver cannot overload it.
   double accept_slack = 0.25;
+  // Spread rule: how many times its estimate (CostOn) an object may cost on its receiver. The
+  // estimate scales by the two nodes' mean object costs, which mix their speeds with the
+  // sizes of the objects they hold, and was seen off by up to 1.7x in the simulated
+  // cluster. A sender within 1.5 dead bands of the average moves an object only if the
+  // receiver stays within the dead band even then.
+  double cost_error = 2.0;
   // At most this many objects in one offer (a hand-over costs a reliable message each).
   int max_objects_per_offer = 64;
 

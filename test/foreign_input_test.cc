@@ -235,7 +235,10 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
                           "  - {id: 100, shape: {size: [0.08, 0.08, 0.08], exponents: [1, 1]},\n"
                           "     material: {density: 1000, youngs_modulus: 2.0e5, poisson_ratio: 0.3},\n"
                           "     modes: 12, position: [0, 0, 1.0]}\n";
-  const int steps = 1200, add_at = 300;
+  // The command names a step about 2.6 s ahead (at 250 Hz, from the 50th step): time for the
+  // command tool to discover the world on a loaded machine. (A command for a step already
+  // past is applied at once, which this test would see as a late first step.)
+  const int steps = 1400, add_at = 700;
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(std::vector<std::string>{

@@ -51,5 +51,22 @@ TEST(ClusterSim, SpreadRuleBalancesManyNodesFasterThanTheThesisRule) {
   EXPECT_TRUE(a.rounds_to_balance < 0 || b.rounds_to_balance < a.rounds_to_balance);
 }
 
+TEST(ClusterSim, SpreadRuleBalancesSixtyFourNodesAndStaysBalanced) {
+  // 640 objects at random on 64 nodes of speeds in [0.5, 1.5] with 2 % timing noise: whole
+  // objects of about a tenth of a node's time can be placed within the 10 % tolerance, and
+  // once there the dead band keeps all but a few of them still.
+  BalancerConfig spread;
+  spread.rule = Rule::kSpread;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    ClusterScenario s = ClusterScenario::Random(64, 10, seed);
+    s.rounds = 200;
+    const ClusterResult r = SimulateCluster(s, spread);
+    ASSERT_GE(r.rounds_to_balance, 0) << "seed " << seed;
+    EXPECT_LE(r.rounds_to_balance, 30) << "seed " << seed;
+    EXPECT_LT(r.moved_after_balance, 640 / 20) << "seed " << seed;  // under 5 % of the objects
+    EXPECT_LE(r.final_spread, 0.10) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace dsim::balancer

@@ -1,6 +1,7 @@
 #include "balancer/offload_rule.h"
 
 #include <numeric>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -85,19 +86,21 @@ TEST(Rules, ALeavingNodeReceivesNothing) {
   EXPECT_EQ(t[0].to, 2u);
 }
 
-TEST(SpreadRule, ServesSeveralReceiversWithinTheirDeficits) {
-  // T = (4, 1, 1, 2): T_avg = 2; node 1's excess of 2 s is planned as 1 s to each of nodes 2
-  // and 3, shed with the gain 0.8.
+TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
+  // T = (4, 1, 1, 2): T_avg = 2. A receiver's room is its deficit 1 plus half the dead band
+  // of the average (0.05 x 2): 1.1. Node 1's excess of 2 s is planned largest room first, ties
+  // by node id: 1.1 to node 2 and the remaining 0.9 to node 3, shed with the gain 0.8 in
+  // objects of 0.1 s: 0.88 and 0.72, each rounded to whole objects.
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const auto t = Decide(1, Loads({4, 1, 1, 2}), Costs(std::vector<double>(40, 0.1)), c);
   ASSERT_EQ(t.size(), 2u);
-  std::set<uint32_t> to{t[0].to, t[1].to};
-  EXPECT_EQ(to, (std::set<uint32_t>{2, 3}));
-  for (const auto& x : t) {
-    EXPECT_LE(x.cost_s, 1.0 + 0.05);  // never more than a receiver's deficit
-    EXPECT_NEAR(x.cost_s, 0.8, 0.05 + 1e-9);
-  }
+  std::map<uint32_t, double> cost;
+  for (const auto& x : t) cost[x.to] = x.cost_s;
+  ASSERT_EQ(cost.size(), 2u);
+  EXPECT_NEAR(cost[2], 0.88, 0.05 + 1e-9);
+  EXPECT_NEAR(cost[3], 0.72, 0.05 + 1e-9);
+  for (const auto& [to, x] : cost) EXPECT_LE(x, 1.1 + 1e-9) << "node " << to;  // never more than a room
   // Node 4 is at the average: it neither sends nor is planned anything.
   EXPECT_TRUE(Decide(4, Loads({4, 1, 1, 2}), Costs(std::vector<double>(20, 0.1)), c).empty());
 }
