@@ -161,16 +161,36 @@ class Kalman : public TranslationPredictor {
 };
 
 // multiple_model: constant position, velocity and acceleration filters in parallel (thesis
-// eqs. 3.25-3.28). Each sample scores every member by the likelihood of its lead-delayed
-// innovation: the member's posterior of (at least) detection_lead ago, propagated to now,
-// against the sample, with the innovation covariance S (eq. 3.27 writes R). Scores decay by
-// `forgetting` per sample; the winner changes when a challenger leads by `switch_margin`.
+// eqs. 3.25-3.28), and a manoeuvre member: a constant-velocity filter whose process noise is
+// bank_maneuver_q_scale times the fitted one, for motion far faster than the noise model was
+// fitted on (drum strokes against hand-held motion).
+//
+// Every sample innovates each member from its posterior of (at least) a lead ago, propagated
+// to now: the lead-delayed innovation of eq. 3.28, whose covariance is S (eq. 3.27 writes R).
+// - Detection, at bank_detection_lead, among the thesis's three models: each scores the
+//   log-likelihood of its innovation, decaying by `forgetting` per sample; the winner changes
+//   when a challenger leads by `switch_margin` (a model-switch alarm), and an innovation of the
+//   winner far outside S is an outlier alarm.
+// - Prediction, at each of bank_score_leads: each member's squared innovation, decaying alike,
+//   is its recent squared error at that lead; a prediction at lead l mixes all members with
+//   weights proportional to 1 / error^bank_error_power at the scored lead nearest to l. Which
+//   model predicts best depends on how far ahead (section 3.3.1), and the likelihood is a poor
+//   judge of it: a member with a wide S (the manoeuvre member) is rarely surprised, yet its
+//   mean is not the most accurate.
 class Bank : public TranslationPredictor {
  public:
   explicit Bank(const PredictorConfig& c) : config_(c) {
-    members_.push_back({KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, {}, 0.0});
-    members_.push_back({KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, {}, 0.0});
-    members_.push_back({KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, {}, 0.0});
+    members_.push_back(Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true, {}, 0.0, {}});
+    members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true, {}, 0.0, {}});
+    members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, true, {}, 0.0, {}});
+    if (c.bank_maneuver_q_scale > 0) {
+      KinematicNoise agile = c.noise.constant_velocity;
+      agile.q *= c.bank_maneuver_q_scale;
+      members_.push_back(Member{KinematicFilter(2, agile), kCodeBankManeuver, false, {}, 0.0, {}});
+    }
+    leads_ = c.bank_score_leads;
+    if (leads_.empty()) leads_.push_back(c.bank_detection_lead);
+    max_lead_ = std::max(c.bank_detection_lead, *std::max_element(leads_.begin(), leads_.end()));
     Reset();
   }
   void Reset() override {
@@ -178,76 +198,84 @@ class Bank : public TranslationPredictor {
       m.filter.Reset();
       m.history.clear();
       m.score = 0;
+      m.sq_error.assign(leads_.size(), 0.0);
     }
     winner_ = 2;
     outlier_ = false;
-    scored_ = 0;
+    scored_.assign(leads_.size(), 0);
   }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
-    const double L = config_.bank_detection_lead;
-    bool scored = false;
+    bool detected = false;
     double winner_nis = 0;
     for (size_t i = 0; i < members_.size(); ++i) {
       Member& m = members_[i];
-      // The newest posterior at least L old.
-      const Snapshot* s = nullptr;
-      for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
-        if (it->t <= t - L) {
-          s = &*it;
-          break;
-        }
+      for (size_t k = 0; k < leads_.size(); ++k) {
+        const Snapshot* s = Before(m, t - leads_[k]);
+        if (!s) continue;
+        const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
+        m.sq_error[k] = config_.bank_forgetting * m.sq_error[k] + in.gamma.squaredNorm();
+        if (i == 0) ++scored_[k];
       }
-      if (s) {
+      if (const Snapshot* s = m.alarms ? Before(m, t - config_.bank_detection_lead) : nullptr) {
         const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
         m.score = config_.bank_forgetting * m.score + in.log_likelihood;
         if (static_cast<int>(i) == winner_) winner_nis = in.nis;
-        scored = true;
+        detected = true;
       }
       m.filter.Update(t, y);
       m.history.push_back({m.filter.time(), m.filter.state(), m.filter.covariance()});
-      // Keep what the next samples may need: everything newer than t - L, and one older.
-      while (m.history.size() > 2 && m.history[1].t <= t - L) m.history.pop_front();
+      // Keep what the next samples may need: everything newer than t - the longest lead, and
+      // one older.
+      while (m.history.size() > 2 && m.history[1].t <= t - max_lead_) m.history.pop_front();
     }
-    if (!scored) return;
-    ++scored_;
+    if (!detected) return;
     int best = winner_;
     for (int i = 0; i < static_cast<int>(members_.size()); ++i) {
-      if (members_[i].score > members_[best].score) best = i;
+      if (members_[i].alarms && members_[i].score > members_[best].score) best = i;
     }
     if (best != winner_ && members_[best].score > members_[winner_].score + config_.bank_switch_margin) {
-      if (alarms) alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code, winner_nis, L});
+      if (alarms) alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code, winner_nis, config_.bank_detection_lead});
       winner_ = best;
     }
     // One alarm per excursion: raised above bank_outlier_nis, re-armed below bank_rearm_nis.
     if (!outlier_ && winner_nis > config_.bank_outlier_nis) {
-      if (alarms) alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, L});
+      if (alarms) alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, config_.bank_detection_lead});
       outlier_ = true;
     } else if (outlier_ && winner_nis < config_.bank_rearm_nis) {
       outlier_ = false;
     }
   }
   bool ready() const override { return members_[0].filter.initialized(); }
+  // p.model: the member of least recent error at that lead (before any is scored, the
+  // detection winner).
   Prediction Predict(double lead) const override {
-    if (!config_.bank_mix || scored_ == 0) return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
-    // Weights: softmax of the scores.
-    double top = -std::numeric_limits<double>::infinity();
-    for (const auto& m : members_) top = std::max(top, m.score);
+    const size_t k = NearestLead(lead);
+    if (scored_[k] == 0) return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
+    size_t top = 0;
+    for (size_t i = 1; i < members_.size(); ++i) {
+      if (members_[i].sq_error[k] < members_[top].sq_error[k]) top = i;
+    }
+    if (!config_.bank_mix) return FromKinematic(members_[top].filter.Predict(lead), members_[top].code);
+    // Weights (e_top / e_i)^power: 1 for the best member, in (0, 1] for the others.
+    constexpr double kTiny = 1e-300;  // errors of exactly zero (noise-free input) weigh alike
     double sum = 0;
     std::vector<double> w(members_.size());
-    for (size_t i = 0; i < members_.size(); ++i) sum += (w[i] = std::exp(members_[i].score - top));
-    Prediction p;
-    p.model = members_[winner_].code;
-    std::vector<KinematicPrediction> k(members_.size());
     for (size_t i = 0; i < members_.size(); ++i) {
-      k[i] = members_[i].filter.Predict(lead);
+      sum += (w[i] = std::pow((members_[top].sq_error[k] + kTiny) / (members_[i].sq_error[k] + kTiny), config_.bank_error_power));
+    }
+    Prediction p;
+    p.model = members_[top].code;
+    std::vector<KinematicPrediction> kp(members_.size());
+    for (size_t i = 0; i < members_.size(); ++i) {
+      kp[i] = members_[i].filter.Predict(lead);
       w[i] /= sum;
-      p.position += w[i] * k[i].position;
-      p.velocity += w[i] * k[i].velocity;
+      p.position += w[i] * kp[i].position;
+      p.velocity += w[i] * kp[i].velocity;
     }
     // Mixture covariance: the members' covariances plus the spread of their means.
     for (size_t i = 0; i < members_.size(); ++i) {
-      const Eigen::Vector3d d = k[i].position - p.position;
-      p.position_covariance += w[i] * (k[i].position_covariance + d * d.transpose());
+      const Eigen::Vector3d d = kp[i].position - p.position;
+      p.position_covariance += w[i] * (kp[i].position_covariance + d * d.transpose());
     }
     return p;
   }
@@ -260,15 +288,39 @@ class Bank : public TranslationPredictor {
   };
   struct Member {
     KinematicFilter filter;
-    uint32_t code;
+    uint32_t code = 0;
+    bool alarms = false;             // one of the thesis's models, whose switches raise alarms
     std::deque<Snapshot> history;
-    double score = 0;
+    double score = 0;                // log-likelihood at the detection lead
+    std::vector<double> sq_error;    // per scored lead
   };
+  // The newest posterior of m at or before t.
+  static const Snapshot* Before(const Member& m, double t) {
+    for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
+      if (it->t <= t) return &*it;
+    }
+    return nullptr;
+  }
+  // The scored lead nearest to `lead` by ratio (leads at or below 0 take the shortest).
+  size_t NearestLead(double lead) const {
+    size_t best = 0;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < leads_.size(); ++k) {
+      const double d = lead > 0 ? std::abs(std::log(lead / leads_[k])) : leads_[k];
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    return best;
+  }
   PredictorConfig config_;
   std::vector<Member> members_;
+  std::vector<double> leads_;
+  double max_lead_ = 0;
   int winner_ = 2;
   bool outlier_ = false;
-  int64_t scored_ = 0;
+  std::vector<int64_t> scored_;  // per scored lead: samples scored since the reset
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ const std::vector<Model>& AllModels();
 enum ModelCode : uint32_t {
   kCodeHold = 0, kCodeConstantVelocity = 1, kCodeSmoothVelocity = 2, kCodeDesp = 3, kCodeKalman = 4,
   kCodeBankConstantPosition = 10, kCodeBankConstantVelocity = 11, kCodeBankConstantAcceleration = 12,
+  kCodeBankManeuver = 13,
 };
 
 struct Prediction {
@@ -56,12 +57,24 @@ struct PredictorConfig {
   int smooth_window = 4;
   double desp_alpha = 0.5;
   // Multiple-model bank (section 3.3.2).
-  double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation scores (3.28)
-  double bank_forgetting = 0.97;             // per sample: score = f * score + log-likelihood
+  double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation raises alarms (3.28)
+  // s: the leads at which each member's recent squared error is kept; a prediction mixes the
+  // members by their errors at the nearest of these (rendering 1/30 s, sound 1/15 s, 1/10 s).
+  std::vector<double> bank_score_leads = {1.0 / 30.0, 1.0 / 15.0, 1.0 / 10.0};
+  // Mixing weights proportional to 1 / error^power. 1 is Bates and Granger's inverse-MSE
+  // combination; 2 leans harder on the best member, which on drum strokes and on hand-held
+  // motion alike (predict-eval) lowers the error at every lead.
+  double bank_error_power = 2.0;
+  // Process noise of the manoeuvre member: the fitted constant-velocity q times this (0: no
+  // such member). Hand-held motion fits q ~ 0.06 m^2/s^3, a velocity change of ~0.02 m/s per
+  // sample at 120 Hz; a drum stroke changes velocity by ~0.5-1 m/s per sample near the head,
+  // which q x 1000 (sqrt(q dt) ~ 0.7 m/s) covers.
+  double bank_maneuver_q_scale = 1000;
+  double bank_forgetting = 0.97;             // per sample: score = f * score + log-likelihood (and errors alike)
   double bank_switch_margin = 2.0;          // nats a challenger must lead by to take over
   double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %: an innovation outlier
   double bank_rearm_nis = 2.37;             // chi-square 3 dof, 50 %: the next outlier may alarm again
-  bool bank_mix = true;                     // mix members by weight (else the winner's alone)
+  bool bank_mix = true;                     // mix members by weight (else the one of least recent error alone)
 };
 
 // A position predictor fed with valid samples (finite, time increasing).

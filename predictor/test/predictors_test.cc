@@ -3,10 +3,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "predictor/evaluate.h"
+#include "predictor/noise_model.h"
 #include "predictor/synthetic.h"
 
 namespace dsim::predictor {
@@ -195,6 +197,44 @@ TEST(Evaluate, ScoresEveryModelAgainstTheTraceAtEveryLead) {
   // hold on a 0.2 m circle at 1 Hz: the chord 2 r sin(pi f lead).
   const double chord = 2 * 0.2 * std::sin(kPi * 1.0 / 30);
   EXPECT_NEAR(r.models[2].rms_m[0], chord, 0.02 * chord);
+}
+
+// With the noise model fitted on hand-held motion (the shipped default), the bank predicts
+// drum strokes, which that model does not fit, within 10 % of the best fixed baseline at
+// every lead (its manoeuvre member), and smooth motion as well as the Kalman filter (its
+// fitted members): one predictor for both.
+TEST(MultipleModel, PredictsDrumStrokesAndSmoothMotionAtEveryLead) {
+  auto rms = [](const EvalResult& r, Model m) {
+    for (const ModelScore& s : r.models) {
+      if (s.model == m) return s.rms_m;
+    }
+    return std::vector<double>{};
+  };
+  for (const char* motion : {"drum", "circle"}) {
+    SyntheticOptions o;
+    o.name = motion;
+    o.seed = 11;
+    o.duration_s = 20;
+    o.noise_m = 5e-4;
+    const SyntheticTrace s = MakeSynthetic(o);
+    EvalOptions e;
+    e.config.noise = DefaultNoiseModel();
+    const EvalResult r = Evaluate(s.trace, e);
+    const auto mm = rms(r, Model::kMultipleModel), kalman = rms(r, Model::kKalman);
+    for (size_t k = 0; k < r.leads.size(); ++k) {
+      double best = std::numeric_limits<double>::infinity();
+      for (Model b : {Model::kHold, Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp}) best = std::min(best, rms(r, b)[k]);
+      EXPECT_LE(mm[k], 1.10 * best) << motion << " lead " << r.leads[k];
+      EXPECT_LE(mm[k], 1.10 * kalman[k]) << motion << " lead " << r.leads[k];
+    }
+    if (std::string(motion) == "drum") {
+      // Without the manoeuvre member the fitted models lag each stroke.
+      e.config.bank_maneuver_q_scale = 0;
+      e.models = {Model::kMultipleModel, Model::kConstantVelocity};
+      const EvalResult r0 = Evaluate(s.trace, e);
+      EXPECT_GT(rms(r0, Model::kMultipleModel)[0], 1.2 * rms(r0, Model::kConstantVelocity)[0]);
+    }
+  }
 }
 
 }  // namespace
