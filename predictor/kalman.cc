@@ -41,6 +41,37 @@ void Score(const Eigen::LLT<Eigen::Matrix3d>& llt, Innovation* in) {
   in->log_likelihood = -0.5 * (in->nis + log_det + 3 * kLog2Pi);
 }
 
+// The filter's axes are independent (block-diagonal F and Q, diagonal R, a diagonal start), so
+// its covariance stays block-diagonal, one order x order block per axis, and every step works
+// on those blocks alone: a 9-state update is three 3-state ones.
+using AxisMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+
+AxisMatrix AxisTransition(int order, double dt) {
+  AxisMatrix F = AxisMatrix::Identity(order, order);
+  if (order > 1) F(0, 1) = dt;
+  if (order > 2) {
+    F(1, 2) = dt;
+    F(0, 2) = 0.5 * dt * dt;
+  }
+  return F;
+}
+
+// White noise of density q on derivative N-1 (N = order), integrated over dt:
+// Q_ij = q dt^(2N-1-i-j) / ((2N-1-i-j) (N-1-i)! (N-1-j)!).
+AxisMatrix AxisNoise(int N, double q, double dt) {
+  double power[6] = {1, dt, dt * dt, 0, 0, 0};
+  for (int k = 3; k < 6; ++k) power[k] = power[k - 1] * dt;
+  static constexpr double kFactorial[3] = {1, 1, 2};
+  AxisMatrix Q(N, N);
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
+      const int p = 2 * N - 1 - i - j;
+      Q(i, j) = q * power[p] / (p * kFactorial[N - 1 - i] * kFactorial[N - 1 - j]);
+    }
+  }
+  return Q;
+}
+
 }  // namespace
 
 KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode, double nominal_dt)
@@ -101,9 +132,15 @@ void KinematicFilter::Propagate(double t, KVector* x, KMatrix* P) const { Propag
 void KinematicFilter::PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t, KVector* x,
                                     KMatrix* P) const {
   const double dt = t - t_from;
-  const KMatrix F = Transition(dt);
-  *x = F * x_from;
-  if (P) *P = F * P_from * F.transpose() + ProcessNoise(dt);
+  const AxisMatrix F = AxisTransition(order_, dt);
+  const int n = order_;
+  x->resize(dim());
+  if (P) P->setZero(dim(), dim());
+  for (int a = 0; a < 3; ++a) {
+    const int o = Index(a, 0);
+    x->segment(o, n) = F * x_from.segment(o, n);
+    if (P) P->block(o, o, n, n) = F * P_from.block(o, o, n, n) * F.transpose() + AxisNoise(n, noise_.q(a), dt);
+  }
 }
 
 Innovation KinematicFilter::Innovate(double t, const Eigen::Vector3d& y) const { return InnovateFrom(t_, x_, P_, t, y); }
@@ -126,28 +163,42 @@ Innovation KinematicFilter::Update(double t, const Eigen::Vector3d& y) {
     return {};
   }
   const double dt = t - t_;
-  const KMatrix F = Transition(dt);
-  const KVector x_prior = F * x_;
+  const int n = order_;
+  const AxisMatrix F = AxisTransition(n, dt);
   Innovation in;
-  for (int a = 0; a < 3; ++a) in.gamma(a) = y(a) - x_prior(Index(a, 0));
+  in.S.setZero();
   if (mode_ == CovarianceMode::kSteadyState) {
+    KVector x_prior(dim());
+    for (int a = 0; a < 3; ++a) x_prior.segment(Index(a, 0), n) = F * x_.segment(Index(a, 0), n);
+    for (int a = 0; a < 3; ++a) in.gamma(a) = y(a) - x_prior(Index(a, 0));
     ObservedBlocks(steady_.prior, order_, noise_.r, &in.S, nullptr);
     x_ = x_prior + steady_.gain * in.gamma;
     P_ = steady_.posterior;
     Score(Eigen::LLT<Eigen::Matrix3d>(in.S), &in);
   } else {
-    const KMatrix P = F * P_ * F.transpose() + ProcessNoise(dt);
-    KGain PHt;  // P H'
-    ObservedBlocks(P, order_, noise_.r, &in.S, &PHt);
-    const Eigen::LLT<Eigen::Matrix3d> llt(in.S);
-    const KGain K = llt.solve(PHt.transpose()).transpose();  // P H' S^-1
-    x_ = x_prior + K * in.gamma;
-    // Joseph form: (I - K H) P (I - K H)' + K R K', symmetric and positive by construction.
-    KMatrix IKH = KMatrix::Identity(dim(), dim());
-    for (int a = 0; a < 3; ++a) IKH.col(Index(a, 0)) -= K.col(a);
-    P_ = IKH * P * IKH.transpose() + K * noise_.r.asDiagonal() * K.transpose();
-    P_ = 0.5 * (P_ + P_.transpose());
-    Score(llt, &in);
+    // Per axis: prior, scalar innovation variance, gain, and the Joseph form
+    // (I - K H) P (I - K H)' + K r K', symmetric and positive by construction.
+    for (int a = 0; a < 3; ++a) {
+      const int o = Index(a, 0);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> xp = F * x_.segment(o, n);
+      const AxisMatrix P = F * P_.block(o, o, n, n) * F.transpose() + AxisNoise(n, noise_.q(a), dt);
+      const double S = P(0, 0) + noise_.r(a);
+      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> K = P.col(0) / S;
+      in.gamma(a) = y(a) - xp(0);
+      in.S(a, a) = S;
+      x_.segment(o, n) = xp + K * in.gamma(a);
+      AxisMatrix IKH = AxisMatrix::Identity(n, n);
+      IKH.col(0) -= K;
+      AxisMatrix Pn = IKH * P * IKH.transpose() + noise_.r(a) * K * K.transpose();
+      P_.block(o, o, n, n) = 0.5 * (Pn + Pn.transpose());
+    }
+    in.nis = 0;
+    double log_det = 0;
+    for (int a = 0; a < 3; ++a) {
+      in.nis += in.gamma(a) * in.gamma(a) / in.S(a, a);
+      log_det += std::log(in.S(a, a));
+    }
+    in.log_likelihood = -0.5 * (in.nis + log_det + 3 * kLog2Pi);
   }
   t_ = t;
   return in;
@@ -156,13 +207,16 @@ Innovation KinematicFilter::Update(double t, const Eigen::Vector3d& y) {
 KinematicPrediction KinematicFilter::Predict(double lead) const {
   KinematicPrediction out;
   if (!initialized_) return out;
-  KVector x;
-  KMatrix P;
-  Propagate(t_ + lead, &x, &P);
+  // Position and velocity, and the position variance f0' P f0 + Q_00 (f0: F's first row).
+  const AxisMatrix F = AxisTransition(order_, lead);
+  const int n = order_;
   for (int a = 0; a < 3; ++a) {
-    out.position(a) = x(Index(a, 0));
-    out.velocity(a) = order_ > 1 ? x(Index(a, 1)) : 0.0;
-    for (int b = 0; b < 3; ++b) out.position_covariance(a, b) = P(Index(a, 0), Index(b, 0));
+    const int o = Index(a, 0);
+    const auto xa = x_.segment(o, n);
+    out.position(a) = F.row(0).dot(xa);
+    out.velocity(a) = n > 1 ? F.row(1).dot(xa) : 0.0;
+    out.position_covariance(a, a) =
+        F.row(0) * P_.block(o, o, n, n) * F.row(0).transpose() + AxisNoise(n, noise_.q(a), lead)(0, 0);
   }
   return out;
 }
