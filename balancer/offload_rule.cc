@@ -174,11 +174,11 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
   for (auto& p : plan) p.amount *= config.spread_gain;  // seconds of the receiver's time
   // Whole objects, largest first. Each goes to the planned receiver with the most room left
   // among those that can take it: the room is at least half the object (rounding to the
-  // nearest object, not down), or at least a quarter of it and the receiver ends no more
-  // than half the dead band above the average (objects are coarse: on a slow node one object can be a fifth
-  // of its time, and rounding down would leave a heavily loaded sender shedding one object a
-  // round; half the dead band keeps the receiver from becoming a sender). A move must also
-  // leave the receiver below the sender.
+  // nearest object, not down), or at least a quarter of it and the receiver, with the other
+  // senders' shares, ends no more than half the dead band above the average. Objects are
+  // coarse (on a slow node one object can be a fifth of its time): rounding down would leave
+  // a heavily loaded sender shedding one object a round, and half the dead band keeps the
+  // receiver from becoming a sender. A move must also leave the receiver below the sender.
   std::vector<ObjectCost> sorted = mine;
   std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
     return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;

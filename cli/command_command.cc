@@ -1,5 +1,6 @@
 #include "cli/command_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -77,6 +78,7 @@ int RunCommand(const CommandOptions& o) {
   const auto deadline = start + std::chrono::duration<double>(o.timeout_s);
   eprosima::fastdds::dds::PublicationMatchedStatus status;
   std::set<uint32_t> nodes;
+  uint64_t latest_step = 0;  // the furthest step a node has reported
   int last_matched = -1;
   size_t last_nodes = 0;
   auto stable_since = start;
@@ -86,7 +88,10 @@ int RunCommand(const CommandOptions& o) {
     NodeTiming t;
     eprosima::fastdds::dds::SampleInfo info;
     while (timing->take_next_sample(&t, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && !t.leaving()) nodes.insert(t.node_id());
+      if (info.valid_data && !t.leaving()) {
+        nodes.insert(t.node_id());
+        latest_step = std::max(latest_step, t.step());
+      }
     }
     writer->get_publication_matched_status(status);
     const auto now = std::chrono::steady_clock::now();
@@ -105,6 +110,10 @@ int RunCommand(const CommandOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   writer->write(&c);
+  if (o.step > 0 && latest_step >= static_cast<uint64_t>(o.step)) {
+    std::fprintf(stderr, "dsim command: a node was already at step %llu, past --step %lld: the nodes apply it on receipt\n",
+                 static_cast<unsigned long long>(latest_step), static_cast<long long>(o.step));
+  }
   writer->get_publication_matched_status(status);
   const bool acked = writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==
                      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;

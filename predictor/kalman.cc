@@ -10,12 +10,6 @@
 namespace dsim::predictor {
 namespace {
 
-double Factorial(int n) {
-  double f = 1;
-  for (int i = 2; i <= n; ++i) f *= i;
-  return f;
-}
-
 constexpr double kLog2Pi = 1.8378770664093453;
 // Initial spread of the unobserved derivatives: a tracked hand moves at up to a few m/s and
 // accelerates at up to some tens of m/s^2.
@@ -89,27 +83,13 @@ KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, Covaria
 
 KMatrix KinematicFilter::Transition(double dt) const {
   KMatrix F = KMatrix::Zero(dim(), dim());
-  for (int a = 0; a < 3; ++a) {
-    for (int i = 0; i < order_; ++i) {
-      for (int j = i; j < order_; ++j) F(Index(a, i), Index(a, j)) = std::pow(dt, j - i) / Factorial(j - i);
-    }
-  }
+  for (int a = 0; a < 3; ++a) F.block(Index(a, 0), Index(a, 0), order_, order_) = AxisTransition(order_, dt);
   return F;
 }
 
 KMatrix KinematicFilter::ProcessNoise(double dt) const {
-  // White noise of density q on derivative N-1 (N = order), integrated over dt:
-  // Q_ij = q dt^(2N-1-i-j) / ((2N-1-i-j) (N-1-i)! (N-1-j)!).
   KMatrix Q = KMatrix::Zero(dim(), dim());
-  const int N = order_;
-  for (int a = 0; a < 3; ++a) {
-    for (int i = 0; i < N; ++i) {
-      for (int j = 0; j < N; ++j) {
-        const int p = 2 * N - 1 - i - j;
-        Q(Index(a, i), Index(a, j)) = noise_.q(a) * std::pow(dt, p) / (p * Factorial(N - 1 - i) * Factorial(N - 1 - j));
-      }
-    }
-  }
+  for (int a = 0; a < 3; ++a) Q.block(Index(a, 0), Index(a, 0), order_, order_) = AxisNoise(order_, noise_.q(a), dt);
   return Q;
 }
 

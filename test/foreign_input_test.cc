@@ -209,6 +209,10 @@ TEST(Commands, OperatorSteersARunningWorld) {
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
   EXPECT_EQ(ReadLines(dir + "/m1").size(), paused_at);  // no steps while paused
   command({"resume"});
+  // A command for a step the world has passed is applied on receipt, and the tool says so.
+  const auto late = RunProcess({Bin("dsim"), "command", "resume", "--step", "1", "--domain", std::to_string(Domain())});
+  EXPECT_EQ(late.exit_code, 0) << late.err;
+  EXPECT_NE(late.err.find("past --step 1"), std::string::npos) << late.err;
   const auto bad = RunProcess({Bin("dsim"), "command", "apply-force", "--domain", std::to_string(Domain())});
   EXPECT_EQ(bad.exit_code, 2) << bad.out;  // needs --object
   const auto r = node.Wait(60);
@@ -217,7 +221,7 @@ TEST(Commands, OperatorSteersARunningWorld) {
   EXPECT_EQ(s["commands_applied"]["delete_constraint"], 1);
   EXPECT_EQ(s["commands_applied"]["apply_force"], 1);
   EXPECT_EQ(s["commands_applied"]["pause"], 1);
-  EXPECT_EQ(s["commands_applied"]["resume"], 1);
+  EXPECT_EQ(s["commands_applied"]["resume"], 2);
   // Without its hook the figure fell: the head is far below where it hung (2.0 m).
   for (const auto& st : s["final_states"]) {
     if (st["id"] == 1) {
