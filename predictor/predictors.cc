@@ -180,6 +180,12 @@ class Kalman : public TranslationPredictor {
 class Bank : public TranslationPredictor {
  public:
   explicit Bank(const PredictorConfig& c) : config_(c) {
+    for (double l : c.bank_score_leads) {
+      if (!(l > 0) || !std::isfinite(l)) throw std::invalid_argument("bank score leads must be positive and finite");
+    }
+    if (!(c.bank_detection_lead > 0) || !std::isfinite(c.bank_detection_lead)) throw std::invalid_argument("bank detection lead must be positive and finite");
+    if (!(c.bank_error_power > 0) || !std::isfinite(c.bank_error_power)) throw std::invalid_argument("bank error power must be positive and finite");
+    if (!(c.bank_maneuver_q_scale >= 0) || !std::isfinite(c.bank_maneuver_q_scale)) throw std::invalid_argument("bank manoeuvre q scale must be >= 0 and finite");
     members_.push_back(Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, true, {}, 0.0, {}});

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -235,6 +236,18 @@ TEST(MultipleModel, PredictsDrumStrokesAndSmoothMotionAtEveryLead) {
       EXPECT_GT(rms(r0, Model::kMultipleModel)[0], 1.2 * rms(r0, Model::kConstantVelocity)[0]);
     }
   }
+}
+
+TEST(MultipleModel, RefusesABadConfiguration) {
+  auto make = [](auto change) {
+    PredictorConfig c;
+    change(c);
+    return SensorPredictor(Model::kMultipleModel, c);
+  };
+  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_score_leads = {1.0 / 30, 0.0}; }), std::invalid_argument);
+  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_error_power = -1; }), std::invalid_argument);
+  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }), std::invalid_argument);
+  EXPECT_NO_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = 0; }));
 }
 
 }  // namespace
