@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
@@ -51,6 +52,13 @@ FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
 FASTDDS_SEQUENCE(ObjectSpecSeq, ObjectSpec);
 
 double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// CPU time of the calling thread (s): the physics runs on the main thread alone.
+double ThreadCpuS() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Wakes the main loop when data or liveliness changes arrive; records lost writers.
 class Wake : public eprosima::fastdds::dds::DataReaderListener {
@@ -254,8 +262,12 @@ struct SimNode::Impl {
   double accepted_cost_s = 0;            // accepted since the cool-down ended (receiver cap)
   std::vector<double> cost_ema;          // per body index: smoothed measured cost (s)
   bool restart_smoothing = false;        // the owned set changed: restart smoothed_iter_s
-  std::deque<double> recent_iter_s;      // the iterations smoothed_iter_s is the median of
+  std::deque<double> recent_iter_s;      // CPU times of the iterations smoothed_iter_s is made of
   static constexpr size_t kTimingWindow = 9;
+  // This node's share of its core: the wall time over the CPU time of the last kShareWindow
+  // iterations' compute (1 on a core of its own, 2 sharing it with one busy process).
+  std::deque<std::pair<double, double>> recent_share;  // (wall, cpu) per iteration
+  static constexpr size_t kShareWindow = 16;
   int64_t migrations_in = 0, migrations_out = 0, offers_sent = 0, offers_refused = 0, offers_declined = 0;
   static constexpr double kOfferTimeoutS = 2.0;
   // Objects added to the world while this node was not there: their specs (from their
@@ -1948,9 +1960,11 @@ struct SimNode::Impl {
       MaybeDropJoinReader();
       MoveSticks();
       const auto t0 = Clock::now();
+      const double cpu0 = ThreadCpuS();
       world->Predict();
       PublishOwnedStates(false);
       double compute = Since(t0);
+      double cpu = ThreadCpuS() - cpu0;
       if (opt.sync) {
         // Lock-step, but never a deadlock on a lost sample: after kSyncTimeoutS the step goes
         // on with the latest states (extrapolated) and the timeout is counted.
@@ -1966,22 +1980,34 @@ struct SimNode::Impl {
         ProcessIncoming();
       }
       const auto t1 = Clock::now();
+      const double cpu1 = ThreadCpuS();
       ApplyRemoteStates();
       world->Correct();
       completed_step = world->step();
       compute += Since(t1);
+      cpu += ThreadCpuS() - cpu1;
       last_iter_s = compute;
       last_wait_s = waited;
-      // The median of the last kTimingWindow iterations: a process sharing a core is preempted
-      // now and then, and one such iteration must not look like a slower machine (an outside
-      // load that lasts shows in every sample). It restarts when the owned set changed: the old
-      // samples no longer describe the work.
+      // The balancer's T: the median CPU time of the last kTimingWindow iterations times this
+      // node's share of its core. A process sharing a core is preempted now and then, in the
+      // middle of an iteration or not, so single wall times scatter (by tens of ms on 2 cores);
+      // the CPU time measures the work alone and restarts when the owned set changed (the old
+      // samples no longer describe it), and the share, averaged over kShareWindow iterations,
+      // shows a slower machine or an outside load that lasts.
       if (done == 0 || restart_smoothing) recent_iter_s.clear();
-      recent_iter_s.push_back(compute);
+      recent_iter_s.push_back(cpu);
       if (recent_iter_s.size() > kTimingWindow) recent_iter_s.pop_front();
+      recent_share.emplace_back(compute, cpu);
+      if (recent_share.size() > kShareWindow) recent_share.pop_front();
+      double wall_sum = 0, cpu_sum = 0;
+      for (const auto& [w, c] : recent_share) {
+        wall_sum += w;
+        cpu_sum += c;
+      }
+      const double share = cpu_sum > 1e-6 ? std::max(1.0, wall_sum / cpu_sum) : 1.0;
       std::vector<double> sorted(recent_iter_s.begin(), recent_iter_s.end());
       std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-      smoothed_iter_s = sorted[sorted.size() / 2];
+      smoothed_iter_s = sorted[sorted.size() / 2] * share;
       restart_smoothing = false;
       UpdateCosts();
       PublishTiming();
