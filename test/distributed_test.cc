@@ -379,12 +379,14 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
 }
 
 // render_node --sim-dt draws frames at instants of sim time: a live run and two replays of
-// its recording at different speeds give the same pictures, byte for byte (the first frames,
-// whose states the late subscribers got only as history, aside).
+// its recording at different speeds give the same pictures, byte for byte. The first 6 frames
+// (1 s of wall time at --rate 100) are left aside: the nodes start stepping at once, and a
+// subscriber still matching them, which takes longer on a loaded machine, got those states
+// only as history.
 TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
   const std::string dir = TempDir("simtime");
   const std::string d1 = std::to_string(Domain()), d2 = std::to_string(Domain() + 1);
-  const int frames = 14;  // 30 fps of sim time: 14 frames = 0.43 s = 217 steps of 2 ms
+  const int frames = 16;  // 30 fps of sim time: 16 frames = 0.5 s = 250 steps of 2 ms
   auto render = [&](const std::string& out, const std::string& domain) {
     return std::make_unique<Child>(std::vector<std::string>{
         Bin("render_node"), "--out", out, "--sim-dt", "0.002", "--fps", "30", "--frames", std::to_string(frames),
@@ -415,7 +417,8 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
     EXPECT_EQ(stats["incomplete_frames"], 0) << name << " " << stats.dump();
   }
   int compared = 0;
-  for (int n = 4; n <= frames; ++n) {
+  const int first_compared = 7;
+  for (int n = first_compared; n <= frames; ++n) {
     char file[32];
     std::snprintf(file, sizeof file, "/frame_%06d.png", n);
     const std::string live_png = ReadFile(dir + "/live" + file);
@@ -424,9 +427,9 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
     EXPECT_TRUE(ReadFile(dir + "/replay3" + file) == live_png) << "replay at rate 3 differs from the live run at " << file;
     ++compared;
   }
-  EXPECT_EQ(compared, frames - 3);
+  EXPECT_EQ(compared, frames - first_compared + 1);
   // The world moved: the last frame is not the first one compared.
-  EXPECT_FALSE(ReadFile(dir + "/live/frame_000004.png") == ReadFile(dir + "/live/frame_000014.png"));
+  EXPECT_FALSE(ReadFile(dir + "/live/frame_000007.png") == ReadFile(dir + "/live/frame_000016.png"));
 }
 
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {

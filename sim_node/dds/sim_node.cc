@@ -452,11 +452,14 @@ struct SimNode::Impl {
   }
 
   void PublishState(int i) {
+    ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
+    // Checked after the conversion, right before the write: a freeze that falls between the
+    // check and the write lets one state through after the wake, and the conversion of 75
+    // modes is most of the time spent here.
     if (Frozen()) {
       ++silenced_states;
       return;
     }
-    ModalState m = dds::ToModalState(world->body(i), me, claims[i].epoch, static_cast<uint64_t>(world->step()));
     state_w->write(&m);
     bytes_sent += 4 + ModalState::getCdrSerializedSize(m);
   }
