@@ -207,7 +207,8 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
       // the estimate there: otherwise the noise alone makes receivers into senders.
       if (marginal && after_all + (config.cost_error - 1) * there > (1 + config.dead_band) * T_avg) continue;
       if (after >= my_T - here) continue;  // no improvement: it would only swap roles
-      if (static_cast<int>(by_receiver[p.node].objects.size()) >= config.max_objects_per_offer) continue;
+      const auto planned = by_receiver.find(p.node);
+      if (planned != by_receiver.end() && static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer) continue;
       if (!best || p.amount > best->amount || (p.amount == best->amount && p.node < best->node)) {
         best = &p;
         best_there = there;
@@ -222,9 +223,6 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
     receiver_T[best->node] += best_there;
     my_T -= here;
     ++given;
-  }
-  for (auto it = by_receiver.begin(); it != by_receiver.end();) {
-    it = it->second.objects.empty() ? by_receiver.erase(it) : std::next(it);
   }
   for (auto& [node, t] : by_receiver) {
     for (const auto& p : plan) {

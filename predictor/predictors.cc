@@ -197,6 +197,9 @@ class Bank : public TranslationPredictor {
     leads_ = c.bank_score_leads;
     if (leads_.empty()) leads_.push_back(c.bank_detection_lead);
     max_lead_ = std::max(c.bank_detection_lead, *std::max_element(leads_.begin(), leads_.end()));
+    for (size_t k = 0; k < leads_.size(); ++k) {
+      if (leads_[k] == c.bank_detection_lead) detection_k_ = static_cast<int>(k);
+    }
     Reset();
   }
   void Reset() override {
@@ -215,18 +218,21 @@ class Bank : public TranslationPredictor {
     double winner_nis = 0;
     for (size_t i = 0; i < members_.size(); ++i) {
       Member& m = members_[i];
+      auto detect = [&](const Innovation& in) {
+        m.score = config_.bank_forgetting * m.score + in.log_likelihood;
+        if (static_cast<int>(i) == winner_) winner_nis = in.nis;
+        detected = true;
+      };
       for (size_t k = 0; k < leads_.size(); ++k) {
         const Snapshot* s = Before(m, t - leads_[k]);
         if (!s) continue;
         const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
         m.sq_error[k] = config_.bank_forgetting * m.sq_error[k] + in.gamma.squaredNorm();
         if (i == 0) ++scored_[k];
+        if (m.alarms && static_cast<int>(k) == detection_k_) detect(in);  // the same innovation
       }
-      if (const Snapshot* s = m.alarms ? Before(m, t - config_.bank_detection_lead) : nullptr) {
-        const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
-        m.score = config_.bank_forgetting * m.score + in.log_likelihood;
-        if (static_cast<int>(i) == winner_) winner_nis = in.nis;
-        detected = true;
+      if (m.alarms && detection_k_ < 0) {
+        if (const Snapshot* s = Before(m, t - config_.bank_detection_lead)) detect(m.filter.InnovateFrom(s->t, s->x, s->P, t, y));
       }
       m.filter.Update(t, y);
       m.history.push_back({m.filter.time(), m.filter.state(), m.filter.covariance()});
@@ -324,6 +330,7 @@ class Bank : public TranslationPredictor {
   std::vector<Member> members_;
   std::vector<double> leads_;
   double max_lead_ = 0;
+  int detection_k_ = -1;  // the scored lead that is the detection lead, if one is
   int winner_ = 2;
   bool outlier_ = false;
   std::vector<int64_t> scored_;  // per scored lead: samples scored since the reset
