@@ -3,7 +3,7 @@
 # drummers (sensor_source, sensors 1 and 2), a predictor_node per sensor (Kalman poses 1/30 s
 # and 1/15 s ahead, the multiple-model bank's alarms), two sim_nodes sharing scenes/musicworld.yaml
 # (the sticks follow the 1/30 s predictions; a stick tip predicted 1/15 s ahead inside a drum
-# schedules its sound, cancelled on an alarm when the prediction no longer reaches it),
+# schedules its sound, cancelled on a braking alarm or when the prediction no longer reaches it),
 # render_node (frames, and a video when ffmpeg is installed) and sound_node (the WAV).
 # Prints where the frames, the video and the WAV are, and a summary.
 # Usage: launch_scripts/demo.sh [--seconds S (default 10)] [--domain N]

@@ -106,18 +106,6 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       z = p.position.z();
       vz = p.velocity.z();
     }
-    // As sim_node does: on an alarm of the bank, an unreleased sound is cancelled when the
-    // latest prediction (for t + lead), moved on by its velocity to the sound's time, no longer
-    // reaches the head.
-    if (bank && bank->Add(s.t, s.position, nullptr, &bank_alarms) && !bank_alarms.empty()) {
-      for (ScheduledSound& snd : sounds) {
-        if (snd.cancelled || s.t > snd.t - o.release_s) continue;
-        if (z + vz * (snd.t - t_eff) > h) {
-          snd.cancelled = true;
-          snd.cancelled_t = s.t;
-        }
-      }
-    }
     if (have_previous) {
       if (armed && previous_z > h && z <= h) {
         ScheduledSound snd;
@@ -129,6 +117,22 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         armed = false;
       } else if (!armed && z > h + HitEvalOptions::kRearmHeight) {
         armed = true;
+      }
+    }
+    // Then, as sim_node does (the poses of a sample arrive before its alarms): on a braking alarm of the bank, every unreleased sound is cancelled
+    // (the stick is being stopped: the prediction that scheduled it carried the motion on); on
+    // another alarm, an unreleased sound is cancelled when the latest prediction (for t +
+    // lead), moved on by its velocity, does not reach the head even by the sound's time plus
+    // the match window (a sound scheduled early for a hit that comes is kept).
+    if (bank && bank->Add(s.t, s.position, nullptr, &bank_alarms) && !bank_alarms.empty()) {
+      bool braking = false;
+      for (const Alarm& a : bank_alarms) braking = braking || a.kind == Alarm::kBraking;
+      for (ScheduledSound& snd : sounds) {
+        if (snd.cancelled || s.t > snd.t - o.release_s) continue;
+        if (braking || z + vz * (snd.t + o.match_window_s - t_eff) > h) {
+          snd.cancelled = true;
+          snd.cancelled_t = s.t;
+        }
       }
     }
     previous_t = t_eff;

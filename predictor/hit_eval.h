@@ -15,10 +15,12 @@
 //   hits are found) two samples after the lowest one, and sounds at that time + lead. A method re-arms once its prediction is back above
 //   H + kRearmHeight.
 // - Cancellation (`kalman_cancel`), as sim_node does it live: the Kalman schedule, and beside
-//   it the multiple-model bank. When the bank raises an alarm (model switch, innovation
-//   outlier) at sample t_j, every sound not yet released (released 5 ms before its time) is
-//   cancelled if the latest Kalman prediction (for t_j + lead), moved on by its velocity to the
-//   sound's time, no longer reaches the head. A cancel message is not subject to the
+//   it the multiple-model bank. A braking alarm of the bank at sample t_j cancels every sound
+//   not yet released (released 5 ms before its time). Another alarm (model switch, innovation
+//   outlier) cancels an unreleased sound if the latest Kalman prediction (for t_j + lead),
+//   moved on by its velocity, does not reach the head even by the sound's time plus the match
+//   window. The alarms of a sample act after its own prediction has scheduled (the poses of a
+//   sample reach sim_node before its alarms). A cancel message is not subject to the
 //   rendering pipeline's delay: it only has to arrive before the release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;

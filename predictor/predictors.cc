@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+
+#include <Eigen/Cholesky>
 
 namespace dsim::predictor {
 namespace {
@@ -189,6 +193,9 @@ class Bank : public TranslationPredictor {
     members_.push_back(Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, true, {}, 0.0, {}});
+    if (!(c.bank_brake_samples == 0 || c.bank_brake_samples >= 4)) throw std::invalid_argument("bank brake samples must be 0 (off) or at least 4");
+    if (!(c.bank_brake_accel > 0) || !std::isfinite(c.bank_brake_accel)) throw std::invalid_argument("bank brake acceleration must be positive and finite");
+    if (!(c.bank_brake_min_speed >= 0) || !std::isfinite(c.bank_brake_min_speed)) throw std::invalid_argument("bank brake minimum speed must be >= 0 and finite");
     if (c.bank_maneuver_q_scale > 0) {
       KinematicNoise agile = c.noise.constant_velocity;
       agile.q *= c.bank_maneuver_q_scale;
@@ -212,6 +219,7 @@ class Bank : public TranslationPredictor {
     winner_ = 2;
     outlier_ = false;
     scored_.assign(leads_.size(), 0);
+    recent_.clear();
   }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
     bool detected = false;
@@ -239,6 +247,13 @@ class Bank : public TranslationPredictor {
       // Keep what the next samples may need: everything newer than t - the longest lead, and
       // one older.
       while (m.history.size() > 2 && m.history[1].t <= t - max_lead_) m.history.pop_front();
+    }
+    if (config_.bank_brake_samples > 0) {
+      recent_.emplace_back(t, y);
+      while (static_cast<int>(recent_.size()) > config_.bank_brake_samples) recent_.pop_front();
+      if (static_cast<int>(recent_.size()) == config_.bank_brake_samples && Braking() && alarms) {
+        alarms->push_back({Alarm::kBraking, t, members_[winner_].code, members_[winner_].code, 0.0, 0.0});
+      }
     }
     if (!detected) return;
     int best = winner_;
@@ -306,6 +321,27 @@ class Bank : public TranslationPredictor {
     double score = 0;                // log-likelihood at the detection lead
     std::vector<double> sq_error;    // per scored lead
   };
+  // The short-memory model: z(s) = p + v s + a s^2 / 2 (s = time before the latest sample)
+  // fitted to the recent samples by least squares; braking when the fitted deceleration along
+  // v exceeds the threshold at a speed above the minimum.
+  bool Braking() const {
+    Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d AtB = Eigen::Matrix3d::Zero();  // rows: p, v, a; columns: axes
+    const double t0 = recent_.back().first;
+    for (const auto& [t, y] : recent_) {
+      const double d = t - t0;
+      const Eigen::Vector3d row(1.0, d, 0.5 * d * d);
+      AtA += row * row.transpose();
+      AtB += row * y.transpose();
+    }
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(AtA);
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
+    const Eigen::Matrix3d x = ldlt.solve(AtB);
+    const Eigen::Vector3d v = x.row(1).transpose(), a = x.row(2).transpose();
+    const double speed = v.norm();
+    if (!std::isfinite(speed) || !(speed > config_.bank_brake_min_speed)) return false;
+    return -a.dot(v) / speed > config_.bank_brake_accel;
+  }
   // The newest posterior of m at or before t.
   static const Snapshot* Before(const Member& m, double t) {
     for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
@@ -334,6 +370,7 @@ class Bank : public TranslationPredictor {
   int winner_ = 2;
   bool outlier_ = false;
   std::vector<int64_t> scored_;  // per scored lead: samples scored since the reset
+  std::deque<std::pair<double, Eigen::Vector3d>> recent_;  // the last bank_brake_samples samples
 };
 
 }  // namespace

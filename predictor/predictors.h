@@ -41,7 +41,7 @@ struct Prediction {
 
 // The predictor's alarms (PredictionEvent kinds).
 struct Alarm {
-  enum Kind : uint32_t { kModelSwitch = 1, kInnovationOutlier = 2, kReset = 3 };
+  enum Kind : uint32_t { kModelSwitch = 1, kInnovationOutlier = 2, kReset = 3, kBraking = 4 };
   Kind kind = kReset;
   double t = 0;             // sample time that raised it (s)
   uint32_t from_model = 0;  // ModelCode
@@ -75,6 +75,20 @@ struct PredictorConfig {
   double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %: an innovation outlier
   double bank_rearm_nis = 2.37;             // chi-square 3 dof, 50 %: the next outlier may alarm again
   bool bank_mix = true;                     // mix members by weight (else the one of least recent error alone)
+  // Braking (the feint of section 3.3.1: a stick stopped just short of the head). The bank's
+  // short-memory model is a constant acceleration fitted to the last bank_brake_samples
+  // samples by least squares: unlike the filters, whose acceleration lags a stroke by tens of
+  // milliseconds, it follows the hand that stops the stick within a few samples. A sample
+  // whose fitted deceleration along the motion exceeds bank_brake_accel, at a speed above
+  // bank_brake_min_speed, raises a braking alarm: predictions that carried the motion on are
+  // wrong. A stroke that hits is not braked (it is at its fastest at the head); a feint
+  // stopping 1-3 cm above it brakes at 10-120 m/s^2 over its last centimetres.
+  // - 5 samples (33 ms at 120 Hz): at 0.5 mm of noise the fit's acceleration has a standard
+  //   deviation of 3.9 m/s^2, so 8 m/s^2 is ~2 sigma; a longer window lags the braking, a
+  //   shorter one is noisier (both cancel fewer feints or more hits on the drummer's traces).
+  int bank_brake_samples = 5;               // 0: no braking alarms
+  double bank_brake_accel = 8.0;            // m/s^2
+  double bank_brake_min_speed = 0.2;        // m/s
 };
 
 // A position predictor fed with valid samples (finite, time increasing).

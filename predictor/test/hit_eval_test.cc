@@ -1,6 +1,7 @@
 #include "predictor/hit_eval.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +108,67 @@ TEST(ScheduleSounds, CancellationOnlyBeforeTheReleaseAndNeverForRawOrKalman) {
       EXPECT_LE(with_cancel[k].cancelled_t, with_cancel[k].t - o.release_s + 1e-12);
     }
   }
+}
+
+// The bank's braking alarm (PredictorConfig::bank_brake_*): a feint is braked well before its
+// bottom, early enough to cancel a sound before its release; a hit is not braked before it
+// strikes (its speed is greatest at the head).
+TEST(Bank, BrakingAlarmsComeForAFeintAndNotBeforeAHit) {
+  // A stroke of the drummer's middling size (sensor_source --synthetic drum: 0.12-0.3 m, 0.22-
+  // 0.45 s): from 0.2 m above the head, bottom at 0.15 s of 0.3 s.
+  const double h = 0.8, A = 0.2, T = 0.3, contact = T / 2;
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0, 0.0005);  // the drummer's default noise
+  for (int trial = 0; trial < 20; ++trial) {
+    for (double depth : {0.0, 0.01, 0.03}) {
+      SensorPredictor bank(Model::kMultipleModel, c);
+      double first = -1;
+      for (int k = 0; k / 120.0 < T; ++k) {
+        const double t = k / 120.0, u = t / T;
+        const double z = depth > 0 ? h + depth + (A - depth) * std::pow(std::cos(kPi * u), 2) : h + A * std::abs(std::cos(kPi * u));
+        const Eigen::Vector3d y = Eigen::Vector3d(0, 0, z) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        std::vector<Alarm> alarms;
+        ASSERT_TRUE(bank.Add(t, y, nullptr, &alarms));
+        for (const Alarm& a : alarms) {
+          if (a.kind == Alarm::kBraking && first < 0) first = a.t;
+        }
+      }
+      if (depth == 0) {
+        EXPECT_TRUE(first < 0 || first > contact) << "a hit braked at " << first << " s";
+      } else {
+        // Braking starts at u = 0.25; the alarm leaves at least 2 samples before the bottom,
+        // the time a sound decided a lead ahead has before its release.
+        EXPECT_GT(first, T / 4) << "depth " << depth;
+        EXPECT_LT(first, contact - 2.0 / 120) << "depth " << depth;
+      }
+    }
+  }
+}
+
+// On generated drummers (seeds not shipped), the cancellation removes most of the false hits
+// that the Kalman schedule alone sounds (most are feints), and misses at most one more hit.
+TEST(ScheduleSounds, CancellationRemovesMostFalseHitsAndKeepsTheHits) {
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  HitEvalOptions o;
+  int kalman_false = 0, cancel_false = 0;
+  for (uint64_t seed : {11, 12, 13}) {
+    SyntheticOptions so;
+    so.duration_s = 30;
+    so.seed = seed;
+    const SyntheticTrace s = MakeSynthetic(so);
+    const auto hits = TrueHits(s.trace, so.drum_height);
+    const HitScore kalman = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalman, c, o), hits, o);
+    const HitScore cancel = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o), hits, o);
+    EXPECT_LE(cancel.missed, kalman.missed + 1) << "seed " << seed;
+    EXPECT_GE(cancel.hits_on_time, kalman.hits_on_time - 1) << "seed " << seed;
+    kalman_false += kalman.false_hits;
+    cancel_false += cancel.false_hits;
+  }
+  EXPECT_GT(kalman_false, 20);  // 15 % of the strokes are feints
+  EXPECT_LE(cancel_false, kalman_false / 2);
 }
 
 }  // namespace

@@ -217,8 +217,8 @@ struct SimNode::Impl {
   std::map<std::string, int64_t> rejected;
   // MusicWorld (thesis 3.3-3.4): sticks bound to tracked sensors follow their predicted poses;
   // a stick tip predicted (lead ~1/15 s) to enter an instrument this node owns schedules a
-  // SoundEvent for the predicted time, cancelled on a PredictionEvent when the prediction no
-  // longer reaches the instrument by then.
+  // SoundEvent for the predicted time, cancelled on a PredictionEvent before its release: on a
+  // braking alarm, or when the prediction no longer reaches the instrument (CheckCancellations).
   struct SensorPoses {
     PredictedPose render, sound;  // leads nearest 1/30 s and 1/15 s
     bool has_render = false, has_sound = false;
@@ -238,6 +238,9 @@ struct SimNode::Impl {
   DataReader* alarm_r = nullptr;
   DataWriter* sound_w = nullptr;
   static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15, kSoundReleaseS = 0.005;
+  // How far a sound may fall from its strike and still be heard as it (the match window of
+  // `dsim musicworld-eval`).
+  static constexpr double kSoundToleranceS = 0.05;
   // Load balancing (thesis 2.4; balancer/offload_rule.h) and migration over Ownership.
   balancer::BalancerConfig balance;
   struct OfferOut {
@@ -1453,7 +1456,7 @@ struct SimNode::Impl {
     if (!alarm_r) return;
     PredictionEvent e;
     while (alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) CheckCancellations(e.sensor_id());
+      if (info.valid_data) CheckCancellations(e.sensor_id(), e.kind() == PREDICTION_BRAKING);
     }
     // Released sounds can no longer be cancelled.
     const int64_t now = RealtimeNowNs();
@@ -1497,12 +1500,14 @@ struct SimNode::Impl {
     }
   }
 
-  // An alarm of the predictor for `sensor`: an unreleased sound whose stick, by the latest
-  // prediction moved to the sound's time, no longer reaches its instrument is cancelled.
-  void CheckCancellations(uint32_t sensor) {
+  // An alarm of the predictor for `sensor`. Braking: every unreleased sound of its stick is
+  // cancelled (the hand is stopping the stick; the prediction that scheduled the sound carried
+  // the motion on). Another alarm: an unreleased sound is cancelled when the stick, by the
+  // latest prediction moved on to the sound's time plus kSoundToleranceS, still does not reach
+  // its instrument (a sound scheduled a little early for a strike that comes is kept).
+  void CheckCancellations(uint32_t sensor, bool braking) {
     auto ps = poses.find(sensor);
-    if (ps == poses.end() || !ps->second.has_sound) return;
-    const PredictedPose& p = ps->second.sound;
+    if (!braking && (ps == poses.end() || !ps->second.has_sound)) return;
     const int64_t now = RealtimeNowNs();
     for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
       SoundEvent& e = it->second.event;
@@ -1510,10 +1515,21 @@ struct SimNode::Impl {
         ++it;
         continue;
       }
-      const double dt = (e.scheduled_t_ns() - p.target_t_ns()) * 1e-9;
-      const Eigen::Vector3d at(p.position()[0] + p.velocity()[0] * dt, p.position()[1] + p.velocity()[1] * dt,
-                               p.position()[2] + p.velocity()[2] * dt);
-      if (world->InsideOutsideAt(it->second.body, at) > 1.0) {
+      bool cancel = braking;
+      if (!cancel) {
+        // Kept when the stick is inside at the sound's time, or at one of the points after it
+        // up to the tolerance (a thin instrument may be passed through between two).
+        const PredictedPose& p = ps->second.sound;
+        const double dt0 = (e.scheduled_t_ns() - p.target_t_ns()) * 1e-9;
+        cancel = true;
+        for (int k = 0; k <= 4 && cancel; ++k) {
+          const double dt = dt0 + kSoundToleranceS * k / 4;
+          const Eigen::Vector3d at(p.position()[0] + p.velocity()[0] * dt, p.position()[1] + p.velocity()[1] * dt,
+                                   p.position()[2] + p.velocity()[2] * dt);
+          cancel = world->InsideOutsideAt(it->second.body, at) > 1.0;
+        }
+      }
+      if (cancel) {
         e.kind(SOUND_CANCELLED);
         sound_w->write(&e);
         ++sounds_cancelled;
