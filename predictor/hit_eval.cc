@@ -73,6 +73,9 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   bool armed = true, have_previous = false;
   double previous_t = 0, previous_z = 0;
   std::vector<Alarm> alarms, bank_alarms;
+  // The interval to the next sample, estimated by the last one (live, the next is not known).
+  bool have_sample = false, have_sample_interval = false;
+  double previous_sample_t = 0, sample_interval = 0;
   std::deque<TraceSample> raw;
   for (const TraceSample& s : trace.samples) {
     alarms.clear();
@@ -124,7 +127,24 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     // another alarm, an unreleased sound is cancelled when the latest prediction (for t +
     // lead), moved on by its velocity, does not reach the head even by the sound's time plus
     // the match window (a sound scheduled early for a hit that comes is kept).
-    if (bank && bank->Add(s.t, s.position, nullptr, &bank_alarms) && !bank_alarms.empty()) {
+    const bool bank_took = bank && bank->Add(s.t, s.position, nullptr, &bank_alarms);
+    // The last two samples before a sound's release (two, so that one still arrives in time
+    // live): where the short-memory model puts the stick now and how fast it moves, it must
+    // reach the head by the sound's time plus arrival_tolerance_s, or the sound is cancelled
+    // (scheduled by an overshoot whose braking has not shown yet, or too early for the strike
+    // that comes).
+    const ShortMemoryFit* now = bank_took ? bank->short_memory() : nullptr;
+    if (now && now->ready() && have_sample_interval) {
+      for (ScheduledSound& snd : sounds) {
+        const double release = snd.t - o.release_s;
+        if (snd.cancelled || s.t > release || s.t + 2 * sample_interval <= release) continue;
+        if (now->position().z() + now->velocity().z() * (snd.t + o.arrival_tolerance_s - s.t) > h) {
+          snd.cancelled = true;
+          snd.cancelled_t = s.t;
+        }
+      }
+    }
+    if (bank_took && !bank_alarms.empty()) {
       bool braking = false;
       for (const Alarm& a : bank_alarms) braking = braking || a.kind == Alarm::kBraking;
       for (ScheduledSound& snd : sounds) {
@@ -138,6 +158,12 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     previous_t = t_eff;
     previous_z = z;
     have_previous = true;
+    if (have_sample) {
+      sample_interval = s.t - previous_sample_t;
+      have_sample_interval = true;
+    }
+    previous_sample_t = s.t;
+    have_sample = true;
   }
   return sounds;
 }

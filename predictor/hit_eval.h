@@ -20,8 +20,12 @@
 //   outlier) cancels an unreleased sound if the latest Kalman prediction (for t_j + lead),
 //   moved on by its velocity, does not reach the head even by the sound's time plus the match
 //   window. The alarms of a sample act after its own prediction has scheduled (the poses of a
-//   sample reach sim_node before its alarms). A cancel message is not subject to the
-//   rendering pipeline's delay: it only has to arrive before the release.
+//   sample reach sim_node before its alarms). And at the last two samples before a sound's
+//   release, the sound is cancelled if the stick, from where the bank's short-memory model
+//   puts it now and at its velocity, reaches the head only later than arrival_tolerance_s
+//   after the sound's time (the lead-0 pose that predictor_node publishes). A cancel message
+//   is not subject to the rendering pipeline's delay: it only has to arrive before the
+//   release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;
 //   a hit is on time when that error is at most 10 ms.
@@ -39,6 +43,12 @@ struct HitEvalOptions {
   double release_s = 0.005;     // a sound is released this long before its time
   double match_window_s = 0.05;
   double on_time_s = 0.010;
+  // kalman_cancel: at the last two samples before a sound's release, a stick that by the bank's
+  // short-memory model (where it is now, at its present velocity) reaches the head only later
+  // than this after the sound's time has its sound cancelled. Between the on-time tolerance
+  // and the match window: on the drummer's hits the estimate is within 15 ms of the sound's
+  // time 95 % of the time, and for the feints the filter schedules early it is 25-100 ms late.
+  double arrival_tolerance_s = 0.030;
   static constexpr double kRearmHeight = 0.005;  // m above the head
   // A contact: a lowest sample within kSearchHeight of the head whose V apex (fall and
   // rebound lines extended) lies within kContactTolerance of it (a feint stops 1-3 cm above).

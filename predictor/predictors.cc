@@ -183,7 +183,7 @@ class Kalman : public TranslationPredictor {
 //   mean is not the most accurate.
 class Bank : public TranslationPredictor {
  public:
-  explicit Bank(const PredictorConfig& c) : config_(c) {
+  explicit Bank(const PredictorConfig& c) : config_(c), short_memory_(c.bank_brake_samples) {
     for (double l : c.bank_score_leads) {
       if (!(l > 0) || !std::isfinite(l)) throw std::invalid_argument("bank score leads must be positive and finite");
     }
@@ -219,7 +219,7 @@ class Bank : public TranslationPredictor {
     winner_ = 2;
     outlier_ = false;
     scored_.assign(leads_.size(), 0);
-    recent_.clear();
+    short_memory_.Reset();
   }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
     bool detected = false;
@@ -249,9 +249,9 @@ class Bank : public TranslationPredictor {
       while (m.history.size() > 2 && m.history[1].t <= t - max_lead_) m.history.pop_front();
     }
     if (config_.bank_brake_samples > 0) {
-      recent_.emplace_back(t, y);
-      while (static_cast<int>(recent_.size()) > config_.bank_brake_samples) recent_.pop_front();
-      if (static_cast<int>(recent_.size()) == config_.bank_brake_samples && Braking() && alarms) {
+      short_memory_.Add(t, y);
+      if (alarms && short_memory_.ready() && short_memory_.velocity().norm() > config_.bank_brake_min_speed &&
+          short_memory_.braking() > config_.bank_brake_accel) {
         alarms->push_back({Alarm::kBraking, t, members_[winner_].code, members_[winner_].code, 0.0, 0.0});
       }
     }
@@ -273,6 +273,7 @@ class Bank : public TranslationPredictor {
     }
   }
   bool ready() const override { return members_[0].filter.initialized(); }
+  const ShortMemoryFit* short_memory() const override { return config_.bank_brake_samples > 0 ? &short_memory_ : nullptr; }
   // p.model: the member of least recent error at that lead (before any is scored, the
   // detection winner).
   Prediction Predict(double lead) const override {
@@ -321,27 +322,6 @@ class Bank : public TranslationPredictor {
     double score = 0;                // log-likelihood at the detection lead
     std::vector<double> sq_error;    // per scored lead
   };
-  // The short-memory model: z(s) = p + v s + a s^2 / 2 (s = time before the latest sample)
-  // fitted to the recent samples by least squares; braking when the fitted deceleration along
-  // v exceeds the threshold at a speed above the minimum.
-  bool Braking() const {
-    Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d AtB = Eigen::Matrix3d::Zero();  // rows: p, v, a; columns: axes
-    const double t0 = recent_.back().first;
-    for (const auto& [t, y] : recent_) {
-      const double d = t - t0;
-      const Eigen::Vector3d row(1.0, d, 0.5 * d * d);
-      AtA += row * row.transpose();
-      AtB += row * y.transpose();
-    }
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(AtA);
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return false;
-    const Eigen::Matrix3d x = ldlt.solve(AtB);
-    const Eigen::Vector3d v = x.row(1).transpose(), a = x.row(2).transpose();
-    const double speed = v.norm();
-    if (!std::isfinite(speed) || !(speed > config_.bank_brake_min_speed)) return false;
-    return -a.dot(v) / speed > config_.bank_brake_accel;
-  }
   // The newest posterior of m at or before t.
   static const Snapshot* Before(const Member& m, double t) {
     for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
@@ -370,7 +350,7 @@ class Bank : public TranslationPredictor {
   int winner_ = 2;
   bool outlier_ = false;
   std::vector<int64_t> scored_;  // per scored lead: samples scored since the reset
-  std::deque<std::pair<double, Eigen::Vector3d>> recent_;  // the last bank_brake_samples samples
+  ShortMemoryFit short_memory_;
 };
 
 }  // namespace
@@ -456,6 +436,45 @@ Eigen::Quaterniond OrientationFilter::Predict(double lead) const {
 Eigen::Vector3d OrientationFilter::angular_velocity() const { return filter_.Predict(0.0).velocity; }
 
 // ---- the sensor front end -----------------------------------------------------------------
+
+ShortMemoryFit::ShortMemoryFit(int samples) : samples_(samples) {
+  if (samples != 0 && samples < 4) throw std::invalid_argument("a short-memory fit needs at least 4 samples");
+}
+
+void ShortMemoryFit::Reset() {
+  recent_.clear();
+  ready_ = false;
+}
+
+// y(s) = p + v s + a s^2 / 2, s = time before the latest sample, per axis by least squares.
+void ShortMemoryFit::Add(double t, const Eigen::Vector3d& y) {
+  if (samples_ == 0) return;
+  recent_.emplace_back(t, y);
+  while (static_cast<int>(recent_.size()) > samples_) recent_.pop_front();
+  ready_ = false;
+  if (static_cast<int>(recent_.size()) < samples_) return;
+  Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d AtB = Eigen::Matrix3d::Zero();  // rows: p, v, a; columns: axes
+  for (const auto& [ti, yi] : recent_) {
+    const double d = ti - t;
+    const Eigen::Vector3d row(1.0, d, 0.5 * d * d);
+    AtA += row * row.transpose();
+    AtB += row * yi.transpose();
+  }
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(AtA);
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return;
+  const Eigen::Matrix3d x = ldlt.solve(AtB);
+  if (!x.allFinite()) return;
+  p_ = x.row(0).transpose();
+  v_ = x.row(1).transpose();
+  a_ = x.row(2).transpose();
+  ready_ = true;
+}
+
+double ShortMemoryFit::braking() const {
+  const double speed = v_.norm();
+  return speed > 0 ? -a_.dot(v_) / speed : 0.0;
+}
 
 SensorPredictor::SensorPredictor(Model model, const PredictorConfig& config)
     : model_(model), translation_(MakeTranslationPredictor(model, config)), orientation_(config.noise.orientation) {}

@@ -7,6 +7,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,7 +30,7 @@ const std::vector<Model>& AllModels();
 enum ModelCode : uint32_t {
   kCodeHold = 0, kCodeConstantVelocity = 1, kCodeSmoothVelocity = 2, kCodeDesp = 3, kCodeKalman = 4,
   kCodeBankConstantPosition = 10, kCodeBankConstantVelocity = 11, kCodeBankConstantAcceleration = 12,
-  kCodeBankManeuver = 13,
+  kCodeBankManeuver = 13, kCodeBankShortMemory = 14,
 };
 
 struct Prediction {
@@ -91,6 +92,30 @@ struct PredictorConfig {
   double bank_brake_min_speed = 0.2;        // m/s
 };
 
+// The bank's short-memory model: a constant acceleration fitted by least squares to the last
+// `samples` samples (no memory beyond them), evaluated at the latest one. Where the filters'
+// acceleration lags a drum stroke by tens of milliseconds, it follows the hand within a few
+// samples, at the price of more noise.
+class ShortMemoryFit {
+ public:
+  explicit ShortMemoryFit(int samples);
+  void Reset();
+  void Add(double t, const Eigen::Vector3d& y);
+  bool ready() const { return ready_; }  // `samples` samples and a well-posed fit
+  double time() const { return recent_.empty() ? 0.0 : recent_.back().first; }
+  const Eigen::Vector3d& position() const { return p_; }
+  const Eigen::Vector3d& velocity() const { return v_; }
+  const Eigen::Vector3d& acceleration() const { return a_; }
+  // The deceleration along the motion (m/s^2; negative while speeding up); 0 at rest.
+  double braking() const;
+
+ private:
+  int samples_;
+  std::deque<std::pair<double, Eigen::Vector3d>> recent_;
+  bool ready_ = false;
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(), a_ = Eigen::Vector3d::Zero();
+};
+
 // A position predictor fed with valid samples (finite, time increasing).
 class TranslationPredictor {
  public:
@@ -100,6 +125,8 @@ class TranslationPredictor {
   virtual bool ready() const = 0;
   // The position at (latest sample time + lead).
   virtual Prediction Predict(double lead) const = 0;
+  // The bank's short-memory model; null for the other predictors.
+  virtual const ShortMemoryFit* short_memory() const { return nullptr; }
 };
 
 std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, const PredictorConfig& config);
@@ -150,6 +177,9 @@ class SensorPredictor {
   bool ready() const { return have_sample_ && translation_->ready(); }
   Prediction Predict(double lead) const;
   bool has_orientation() const { return orientation_.initialized(); }
+  // The bank's short-memory model, ready or not; null unless the model is multiple_model (with
+  // bank_brake_samples > 0).
+  const ShortMemoryFit* short_memory() const { return translation_->short_memory(); }
   Eigen::Quaterniond PredictOrientation(double lead) const;
   double last_time() const { return last_t_; }
   const InputStats& stats() const { return stats_; }

@@ -38,6 +38,8 @@ TEST(PredictorPipeline, PredictedPosesOfACircleArriveAtEveryLeadNearTheTruth) {
     const json j = json::parse(line);
     EXPECT_EQ(j["sensor_id"], 3);
     leads.insert(j["lead_us"].get<int>());
+    // Lead 0: the bank's short-memory estimate of the sensor now, beside the Kalman poses.
+    if (j["lead_us"] == 0) EXPECT_EQ(j["model"], 14) << line;
     EXPECT_EQ(j["target_t_ns"].get<int64_t>() - j["sample_t_ns"].get<int64_t>(), j["lead_us"].get<int64_t>() * 1000);
     // The circle of sensor_source --synthetic circle: radius 0.2 m at 1 Hz about the origin,
     // z = 1 +- 0.05 m: a prediction lies near it once the filter has converged.
@@ -46,7 +48,7 @@ TEST(PredictorPipeline, PredictedPosesOfACircleArriveAtEveryLeadNearTheTruth) {
     ++n;
   }
   EXPECT_EQ(n, 200);
-  EXPECT_EQ(leads, (std::set<int>{33300, 66700}));
+  EXPECT_EQ(leads, (std::set<int>{0, 33300, 66700}));
   EXPECT_GT(near, 180);
   predictor.Signal(SIGTERM);
   const auto p = predictor.Wait(10);

@@ -5,6 +5,7 @@
 // Bad samples from the network are dropped, counted and logged once per kind.
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -41,7 +42,10 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   // multiple-model detection of wrong predictions for a model that has none of its own).
   Pipeline(uint32_t sensor_id, std::vector<double> leads, dsim::predictor::SensorPredictor* predictor,
            dsim::predictor::SensorPredictor* bank = nullptr)
-      : sensor_id_(sensor_id), leads_(std::move(leads)), predictor_(*predictor), bank_(bank) {}
+      : sensor_id_(sensor_id), leads_(std::move(leads)), predictor_(*predictor), bank_(bank) {
+    // A lead of 0 asked for takes the lead-0 instance; the short-memory estimate is not sent.
+    for (double l : leads_) now_lead_free_ = now_lead_free_ && std::lround(l * 1e6) != 0;
+  }
   eprosima::fastdds::dds::DataWriter* pose_w = nullptr;
   eprosima::fastdds::dds::DataWriter* event_w = nullptr;
   std::map<std::string, int64_t> rejected;
@@ -85,6 +89,19 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
           ++poses;
         }
       }
+      // The bank's short-memory estimate of the sensor now (lead 0): where a prediction's
+      // consumer checks, just before acting on it, that the sensor can still get there.
+      const pr::SensorPredictor& source = bank_ ? *bank_ : predictor_;
+      const pr::ShortMemoryFit* now = source.short_memory();
+      if (now && now->ready() && now_lead_free_) {
+        pr::Prediction p;
+        p.position = now->position();
+        p.velocity = now->velocity();
+        p.model = pr::kCodeBankShortMemory;
+        dsim::PredictedPose out = dsim::dds::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
+        pose_w->write(&out);
+        ++poses;
+      }
       for (const pr::Alarm& a : alarms_) {
         dsim::PredictionEvent e = dsim::dds::ToPredictionEvent(sensor_id_, ++event_id_, a);
         event_w->write(&e);
@@ -104,6 +121,7 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   dsim::predictor::SensorPredictor* bank_;
   std::vector<dsim::predictor::Alarm> alarms_;
   uint64_t event_id_ = 0;
+  bool now_lead_free_ = true;
 };
 
 }  // namespace

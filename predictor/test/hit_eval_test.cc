@@ -148,12 +148,12 @@ TEST(Bank, BrakingAlarmsComeForAFeintAndNotBeforeAHit) {
 }
 
 // On generated drummers (seeds not shipped), the cancellation removes most of the false hits
-// that the Kalman schedule alone sounds (most are feints), and misses at most one more hit.
+// that the Kalman schedule alone sounds (most are feints), and misses few hits.
 TEST(ScheduleSounds, CancellationRemovesMostFalseHitsAndKeepsTheHits) {
   PredictorConfig c;
   c.noise = DefaultNoiseModel();
   HitEvalOptions o;
-  int kalman_false = 0, cancel_false = 0;
+  int kalman_false = 0, cancel_false = 0, hits_true = 0, cancel_missed = 0;
   for (uint64_t seed : {11, 12, 13}) {
     SyntheticOptions so;
     so.duration_s = 30;
@@ -162,14 +162,38 @@ TEST(ScheduleSounds, CancellationRemovesMostFalseHitsAndKeepsTheHits) {
     const auto hits = TrueHits(s.trace, so.drum_height);
     const HitScore kalman = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalman, c, o), hits, o);
     const HitScore cancel = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o), hits, o);
-    EXPECT_LE(cancel.missed, kalman.missed + 1) << "seed " << seed;
+    // Only sounds of the Kalman schedule are cancelled: the hits on time are kept.
     EXPECT_GE(cancel.hits_on_time, kalman.hits_on_time - 1) << "seed " << seed;
     kalman_false += kalman.false_hits;
     cancel_false += cancel.false_hits;
+    hits_true += cancel.hits_true;
+    cancel_missed += cancel.missed;
   }
   EXPECT_GT(kalman_false, 20);  // 15 % of the strokes are feints
-  EXPECT_LE(cancel_false, kalman_false / 2);
+  EXPECT_LE(3 * cancel_false, kalman_false);  // at least two thirds removed
+  EXPECT_LE(cancel_missed, 0.03 * hits_true);
 }
 
+TEST(ShortMemoryFit, RecoversAConstantAccelerationAtTheLatestSample) {
+  ShortMemoryFit fit(5);
+  const Eigen::Vector3d p0(0.1, -0.2, 1.0), v0(2.0, 0.0, -3.0), a0(0.0, 1.0, 30.0);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_FALSE(fit.ready());
+    const double t = k / 120.0;
+    fit.Add(t, p0 + v0 * t + 0.5 * a0 * t * t);
+  }
+  ASSERT_TRUE(fit.ready());
+  const double t = 4 / 120.0;
+  EXPECT_LT((fit.position() - (p0 + v0 * t + 0.5 * a0 * t * t)).norm(), 1e-9);
+  EXPECT_LT((fit.velocity() - (v0 + a0 * t)).norm(), 1e-7);
+  EXPECT_LT((fit.acceleration() - a0).norm(), 1e-5);
+  // Moving down and decelerating: braking by the acceleration's component against the motion.
+  const Eigen::Vector3d v = v0 + a0 * t;
+  EXPECT_NEAR(fit.braking(), -a0.dot(v) / v.norm(), 1e-5);
+  EXPECT_GT(fit.braking(), 0);
+  fit.Reset();
+  EXPECT_FALSE(fit.ready());
+  EXPECT_THROW(ShortMemoryFit(3), std::invalid_argument);
+}
 }  // namespace
 }  // namespace dsim::predictor

@@ -190,6 +190,7 @@ struct RenderNode::Impl {
         continue;
       }
       ++poses_received;
+      if (p.model() == PREDICTOR_MM_SHORT_MEMORY) continue;  // the bank's estimate of now: no orientation
       Sensor& s = sensors[p.sensor_id()];
       const double lead_s = p.lead_us() * 1e-6;
       const bool closer = std::abs(lead_s - opt.lead_s) < std::abs(s.lead_us * 1e-6 - opt.lead_s) || s.lead_us == p.lead_us();

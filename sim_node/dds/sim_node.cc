@@ -222,6 +222,9 @@ struct SimNode::Impl {
   struct SensorPoses {
     PredictedPose render, sound;  // leads nearest 1/30 s and 1/15 s
     bool has_render = false, has_sound = false;
+    // The bank's short-memory estimates (lead 0): the last one's sample time and the interval
+    // before it, which estimates the next one's.
+    int64_t now_sample_ns = 0, now_interval_ns = 0;
   };
   struct PendingSound {
     SoundEvent event;
@@ -230,7 +233,10 @@ struct SimNode::Impl {
   std::map<uint32_t, int> stick_of;          // sensor id -> stick body index
   std::map<int, uint32_t> instrument_of;     // body index -> INSTRUMENT_*
   std::map<uint32_t, SensorPoses> poses;
-  std::set<std::pair<uint32_t, int>> tip_inside;  // (sensor, instrument body): entered, not yet left
+  // (sensor, instrument body) -> the outward normal where the tip entered, until it leaves on
+  // that side (a prediction that overshoots through an instrument and comes back does not
+  // strike it again from below).
+  std::map<std::pair<uint32_t, int>, Eigen::Vector3d> tip_inside;
   std::map<uint64_t, PendingSound> sounds_pending;  // until their release
   uint64_t sound_seq = 0;
   int64_t sounds_scheduled = 0, sounds_cancelled = 0;
@@ -241,6 +247,12 @@ struct SimNode::Impl {
   // How far a sound may fall from its strike and still be heard as it (the match window of
   // `dsim musicworld-eval`).
   static constexpr double kSoundToleranceS = 0.05;
+  // How far out of an instrument a predicted tip must go before its next entry is a new strike
+  // (HitEvalOptions::kRearmHeight): noise about the surface does not strike twice.
+  static constexpr double kRearmDistance = 0.005;
+  // How late after its sound's time a stick may reach the instrument at the last sample
+  // before the release (HitEvalOptions::arrival_tolerance_s).
+  static constexpr double kSoundArrivalToleranceS = 0.03;
   // Load balancing (thesis 2.4; balancer/offload_rule.h) and migration over Ownership.
   balancer::BalancerConfig balance;
   struct OfferOut {
@@ -1439,6 +1451,10 @@ struct SimNode::Impl {
         continue;
       }
       SensorPoses& s = poses[p.sensor_id()];
+      if (p.lead_us() == 0 && p.model() == PREDICTOR_MM_SHORT_MEMORY) {
+        CheckArrivals(p.sensor_id(), p, &s);
+        continue;
+      }
       const double lead = p.lead_us() * 1e-6;
       auto nearer = [&](const PredictedPose& held, bool has, double target) {
         return !has || held.lead_us() == p.lead_us() || std::abs(lead - target) < std::abs(held.lead_us() * 1e-6 - target);
@@ -1479,8 +1495,10 @@ struct SimNode::Impl {
       Eigen::Vector3d grad;
       const double G = world->InsideOutsideAt(body, tip, nullptr, &grad);
       const auto key = std::make_pair(sensor, body);
-      if (G < 1.0 && !tip_inside.count(key)) {
-        tip_inside.insert(key);
+      const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();  // outward
+      auto entered = tip_inside.find(key);
+      if (G < 1.0 && entered == tip_inside.end()) {
+        tip_inside.emplace(key, n);
         SoundEvent e;
         e.event_id((static_cast<uint64_t>(me) << 40) | ++sound_seq);
         e.kind(SOUND_SCHEDULED);
@@ -1489,13 +1507,13 @@ struct SimNode::Impl {
         e.object_id(static_cast<uint32_t>(world->body(body).id));
         e.instrument(code);
         e.scheduled_t_ns(p.target_t_ns());
-        const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
         e.strike_velocity(std::max(0.0, -v.dot(n)));
         sound_w->write(&e);
         sounds_pending[e.event_id()] = {e, body};
         ++sounds_scheduled;
-      } else if (G > 1.1) {
-        tip_inside.erase(key);  // left it: the next entry is a new strike
+      } else if (G > 1.0 && entered != tip_inside.end() && n.dot(entered->second) > 0 &&
+                 world->InsideOutsideAt(body, tip - kRearmDistance * n) > 1.0) {
+        tip_inside.erase(entered);  // left it by kRearmDistance on the side it entered: the next entry is a new strike
       }
     }
   }
@@ -1530,6 +1548,45 @@ struct SimNode::Impl {
         }
       }
       if (cancel) {
+        e.kind(SOUND_CANCELLED);
+        sound_w->write(&e);
+        ++sounds_cancelled;
+        it = sounds_pending.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0). At
+  // the last two samples before an unreleased sound's release (two: the last may be processed
+  // after the release), the stick must reach the sound's
+  // instrument, moving on at that velocity, by the sound's time plus kSoundArrivalToleranceS,
+  // or the sound is cancelled: it was scheduled by an overshoot whose braking has not shown,
+  // or too early for the strike that comes.
+  void CheckArrivals(uint32_t sensor, const PredictedPose& p, SensorPoses* s) {
+    const int64_t t = p.sample_t_ns();
+    if (s->now_sample_ns != 0 && t > s->now_sample_ns) s->now_interval_ns = t - s->now_sample_ns;
+    s->now_sample_ns = t;
+    if (s->now_interval_ns <= 0) return;
+    const Eigen::Vector3d at0(p.position()[0], p.position()[1], p.position()[2]);
+    const Eigen::Vector3d v(p.velocity()[0], p.velocity()[1], p.velocity()[2]);
+    const int64_t now = RealtimeNowNs();
+    for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
+      SoundEvent& e = it->second.event;
+      const int64_t release = e.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9);
+      if (e.sensor_id() != sensor || now >= release || t > release || t + 2 * s->now_interval_ns <= release) {
+        ++it;
+        continue;
+      }
+      // Along the path, at most 5 mm apart, up to the sound's time plus the tolerance.
+      const double horizon = std::max(0.0, (e.scheduled_t_ns() - t) * 1e-9 + kSoundArrivalToleranceS);
+      const int n = std::clamp(static_cast<int>(std::ceil(v.norm() * horizon / 0.005)), 1, 64);
+      bool reaches = false;
+      for (int k = 0; k <= n && !reaches; ++k) {
+        reaches = world->InsideOutsideAt(it->second.body, at0 + v * (horizon * k / n)) < 1.0;
+      }
+      if (!reaches) {
         e.kind(SOUND_CANCELLED);
         sound_w->write(&e);
         ++sounds_cancelled;
