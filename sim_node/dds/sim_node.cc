@@ -1547,23 +1547,24 @@ struct SimNode::Impl {
           cancel = world->InsideOutsideAt(it->second.body, at) > 1.0;
         }
       }
-      if (cancel) {
-        e.kind(SOUND_CANCELLED);
-        sound_w->write(&e);
-        ++sounds_cancelled;
-        it = sounds_pending.erase(it);
-      } else {
-        ++it;
-      }
+      it = cancel ? CancelSound(it) : std::next(it);
     }
+  }
+
+  // Publishes the cancellation of a pending sound; returns the next one.
+  std::map<uint64_t, PendingSound>::iterator CancelSound(std::map<uint64_t, PendingSound>::iterator it) {
+    it->second.event.kind(SOUND_CANCELLED);
+    sound_w->write(&it->second.event);
+    ++sounds_cancelled;
+    return sounds_pending.erase(it);
   }
 
   // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0). At
   // the last two samples before an unreleased sound's release (two: the last may be processed
-  // after the release), the stick must reach the sound's
-  // instrument, moving on at that velocity, by the sound's time plus kSoundArrivalToleranceS,
-  // or the sound is cancelled: it was scheduled by an overshoot whose braking has not shown,
-  // or too early for the strike that comes.
+  // after the release), the stick must reach the sound's instrument, moving on at that
+  // velocity, by the sound's time plus kSoundArrivalToleranceS, or the sound is cancelled: it
+  // was scheduled by an overshoot whose braking has not shown, or too early for the strike
+  // that comes.
   void CheckArrivals(uint32_t sensor, const PredictedPose& p, SensorPoses* s) {
     const int64_t t = p.sample_t_ns();
     if (s->now_sample_ns != 0 && t > s->now_sample_ns) s->now_interval_ns = t - s->now_sample_ns;
@@ -1586,14 +1587,7 @@ struct SimNode::Impl {
       for (int k = 0; k <= n && !reaches; ++k) {
         reaches = world->InsideOutsideAt(it->second.body, at0 + v * (horizon * k / n)) < 1.0;
       }
-      if (!reaches) {
-        e.kind(SOUND_CANCELLED);
-        sound_w->write(&e);
-        ++sounds_cancelled;
-        it = sounds_pending.erase(it);
-      } else {
-        ++it;
-      }
+      it = reaches ? std::next(it) : CancelSound(it);
     }
   }
 
