@@ -122,11 +122,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         armed = true;
       }
     }
-    // Then, as sim_node does (the poses of a sample arrive before its alarms): on a braking alarm of the bank, every unreleased sound is cancelled
-    // (the stick is being stopped: the prediction that scheduled it carried the motion on); on
-    // another alarm, an unreleased sound is cancelled when the latest prediction (for t +
-    // lead), moved on by its velocity, does not reach the head even by the sound's time plus
-    // the match window (a sound scheduled early for a hit that comes is kept).
+    // Then, as sim_node does (the poses of a sample arrive before its alarms), the bank.
     const bool bank_took = bank && bank->Add(s.t, s.position, nullptr, &bank_alarms);
     // The last two samples before a sound's release (two, so that one still arrives in time
     // live): where the short-memory model puts the stick now and how fast it moves, it must
@@ -144,6 +140,11 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         }
       }
     }
+    // On a braking alarm of the bank, every unreleased sound is cancelled (the stick is being
+    // stopped: the prediction that scheduled it carried the motion on); on another alarm, an
+    // unreleased sound is cancelled when the latest prediction (for t + lead), moved on by its
+    // velocity, does not reach the head even by the sound's time plus the match window (a
+    // sound scheduled early for a hit that comes is kept).
     if (bank_took && !bank_alarms.empty()) {
       bool braking = false;
       for (const Alarm& a : bank_alarms) braking = braking || a.kind == Alarm::kBraking;

@@ -193,7 +193,6 @@ class Bank : public TranslationPredictor {
     members_.push_back(Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true, {}, 0.0, {}});
     members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, true, {}, 0.0, {}});
-    if (!(c.bank_brake_samples == 0 || c.bank_brake_samples >= 4)) throw std::invalid_argument("bank brake samples must be 0 (off) or at least 4");
     if (!(c.bank_brake_accel > 0) || !std::isfinite(c.bank_brake_accel)) throw std::invalid_argument("bank brake acceleration must be positive and finite");
     if (!(c.bank_brake_min_speed >= 0) || !std::isfinite(c.bank_brake_min_speed)) throw std::invalid_argument("bank brake minimum speed must be >= 0 and finite");
     if (c.bank_maneuver_q_scale > 0) {
@@ -438,7 +437,7 @@ Eigen::Vector3d OrientationFilter::angular_velocity() const { return filter_.Pre
 // ---- the sensor front end -----------------------------------------------------------------
 
 ShortMemoryFit::ShortMemoryFit(int samples) : samples_(samples) {
-  if (samples != 0 && samples < 4) throw std::invalid_argument("a short-memory fit needs at least 4 samples");
+  if (samples != 0 && samples < 4) throw std::invalid_argument("a short-memory fit needs at least 4 samples (bank brake samples: 0 for none)");
 }
 
 void ShortMemoryFit::Reset() {

@@ -250,7 +250,7 @@ struct SimNode::Impl {
   // How far out of an instrument a predicted tip must go before its next entry is a new strike
   // (HitEvalOptions::kRearmHeight): noise about the surface does not strike twice.
   static constexpr double kRearmDistance = 0.005;
-  // How late after its sound's time a stick may reach the instrument at the last sample
+  // How late after its sound's time a stick may reach the instrument at the last two samples
   // before the release (HitEvalOptions::arrival_tolerance_s).
   static constexpr double kSoundArrivalToleranceS = 0.03;
   // Load balancing (thesis 2.4; balancer/offload_rule.h) and migration over Ownership.
@@ -1513,7 +1513,7 @@ struct SimNode::Impl {
         ++sounds_scheduled;
       } else if (G > 1.0 && entered != tip_inside.end() && n.dot(entered->second) > 0 &&
                  world->InsideOutsideAt(body, tip - kRearmDistance * n) > 1.0) {
-        tip_inside.erase(entered);  // left it by kRearmDistance on the side it entered: the next entry is a new strike
+        tip_inside.erase(entered);  // left by kRearmDistance where it entered: the next entry strikes
       }
     }
   }
