@@ -71,6 +71,9 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   std::unique_ptr<SensorPredictor> bank;
   if (method == HitMethod::kKalmanCancel) bank = std::make_unique<SensorPredictor>(Model::kMultipleModel, config);
   bool armed = true, have_previous = false;
+  // Set when the last-samples check cancels a sound: the next prediction still in the head
+  // schedules the stroke's sound again, a lead later (the stick comes, later than it said).
+  bool rearmed_inside = false;
   double previous_t = 0, previous_z = 0;
   std::vector<Alarm> alarms, bank_alarms;
   // The interval to the next sample, estimated by the last one (live, the next is not known).
@@ -110,7 +113,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       vz = p.velocity.z();
     }
     if (have_previous) {
-      if (armed && previous_z > h && z <= h) {
+      if (armed && z <= h && (previous_z > h || rearmed_inside)) {
         ScheduledSound snd;
         snd.decided_t = s.t;
         const double crossing = method == HitMethod::kRaw ? s.t : Crossing(previous_t, previous_z, t_eff, z, h);
@@ -121,6 +124,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       } else if (!armed && z > h + HitEvalOptions::kRearmHeight) {
         armed = true;
       }
+      if (z > h) rearmed_inside = false;
     }
     // Then, as sim_node does (the poses of a sample arrive before its alarms), the bank.
     const bool bank_took = bank && bank->Add(s.t, s.position, nullptr, &bank_alarms);
@@ -128,7 +132,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     // live): where the short-memory model puts the stick now and how fast it moves, it must
     // reach the head by the sound's time plus arrival_tolerance_s, or the sound is cancelled
     // (scheduled by an overshoot whose braking has not shown yet, or too early for the strike
-    // that comes).
+    // that comes), and the schedule re-armed.
     const ShortMemoryFit* now = bank_took ? bank->short_memory() : nullptr;
     if (now && now->ready() && have_sample_interval) {
       for (ScheduledSound& snd : sounds) {
@@ -137,6 +141,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         if (now->position().z() + now->velocity().z() * (snd.t + o.arrival_tolerance_s - s.t) > h) {
           snd.cancelled = true;
           snd.cancelled_t = s.t;
+          armed = rearmed_inside = true;
         }
       }
     }

@@ -23,9 +23,10 @@
 //   sample reach sim_node before its alarms). And at the last two samples before a sound's
 //   release, the sound is cancelled if the stick, from where the bank's short-memory model
 //   puts it now and at its velocity, reaches the head only later than arrival_tolerance_s
-//   after the sound's time (the lead-0 pose that predictor_node publishes). A cancel message
-//   is not subject to the rendering pipeline's delay: it only has to arrive before the
-//   release.
+//   after the sound's time (the lead-0 pose that predictor_node publishes); the schedule is
+//   then re-armed, and the next prediction still at or below H schedules the stroke's sound
+//   again (a lead after that sample, as any decision). A cancel message is not subject to
+//   the rendering pipeline's delay: it only has to arrive before the release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;
 //   a hit is on time when that error is at most 10 ms.

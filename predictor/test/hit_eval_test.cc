@@ -100,19 +100,27 @@ TEST(ScheduleSounds, CancellationOnlyBeforeTheReleaseAndNeverForRawOrKalman) {
   }
   const auto with_cancel = ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o);
   const auto without = ScheduleSounds(s.trace, HitMethod::kKalman, c, o);
-  ASSERT_EQ(with_cancel.size(), without.size());  // the same schedule, some of it cancelled
-  for (size_t k = 0; k < with_cancel.size(); ++k) {
-    EXPECT_DOUBLE_EQ(with_cancel[k].t, without[k].t);
-    EXPECT_GE(with_cancel[k].t, with_cancel[k].decided_t + o.lead_s - 1e-12);  // the pipeline delay
-    if (with_cancel[k].cancelled) {
-      EXPECT_LE(with_cancel[k].cancelled_t, with_cancel[k].t - o.release_s + 1e-12);
+  // The Kalman schedule, some of it cancelled, and after a cancellation at the last samples
+  // before a release, the stroke's sound scheduled again from a later sample.
+  size_t k = 0;
+  double last_cancel = -1;
+  for (const auto& snd : with_cancel) {
+    EXPECT_GE(snd.t, snd.decided_t + o.lead_s - 1e-12);  // the pipeline delay
+    if (k < without.size() && snd.t == without[k].t && snd.decided_t == without[k].decided_t) {
+      ++k;
+    } else {
+      EXPECT_GT(last_cancel, 0) << "a sound at " << snd.t << " s that the Kalman schedule does not have";
+      EXPECT_GT(snd.decided_t, last_cancel);
+      EXPECT_LT(snd.decided_t, last_cancel + 0.1);
+    }
+    if (snd.cancelled) {
+      EXPECT_LE(snd.cancelled_t, snd.t - o.release_s + 1e-12);
+      last_cancel = snd.cancelled_t;
     }
   }
+  EXPECT_EQ(k, without.size());
 }
 
-// The bank's braking alarm (PredictorConfig::bank_brake_*): a feint is braked well before its
-// bottom, early enough to cancel a sound before its release; a hit is not braked before it
-// strikes (its speed is greatest at the head).
 TEST(Bank, BrakingAlarmsComeForAFeintAndNotBeforeAHit) {
   // A stroke of the drummer's middling size (sensor_source --synthetic drum: 0.12-0.3 m, 0.22-
   // 0.45 s): from 0.2 m above the head, bottom at 0.15 s of 0.3 s.

@@ -1562,9 +1562,9 @@ struct SimNode::Impl {
   // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0). At
   // the last two samples before an unreleased sound's release (two: the last may be processed
   // after the release), the stick must reach the sound's instrument, moving on at that
-  // velocity, by the sound's time plus kSoundArrivalToleranceS, or the sound is cancelled: it
+  // velocity, by the sound's time plus kSoundArrivalToleranceS, or the sound is cancelled (it
   // was scheduled by an overshoot whose braking has not shown, or too early for the strike
-  // that comes.
+  // that comes) and the strike re-armed.
   void CheckArrivals(uint32_t sensor, const PredictedPose& p, SensorPoses* s) {
     const int64_t t = p.sample_t_ns();
     if (s->now_sample_ns != 0 && t > s->now_sample_ns) s->now_interval_ns = t - s->now_sample_ns;
@@ -1587,7 +1587,14 @@ struct SimNode::Impl {
       for (int k = 0; k <= n && !reaches; ++k) {
         reaches = world->InsideOutsideAt(it->second.body, at0 + v * (horizon * k / n)) < 1.0;
       }
-      it = reaches ? std::next(it) : CancelSound(it);
+      if (reaches) {
+        ++it;
+        continue;
+      }
+      // Re-armed: while the predicted tip is still inside, the next pose schedules the strike
+      // again, a lead later (the stick comes, later than the cancelled sound said).
+      tip_inside.erase({sensor, it->second.body});
+      it = CancelSound(it);
     }
   }
 
