@@ -92,7 +92,7 @@ TEST(MusicWorld, FeintsAreCancelledBeforeTheirReleaseAndHitsPlayed) {
   const Sounds feints = RunDrummer(true);
   // The filter overshoots toward the head on most feints: sounds are scheduled, and the bank
   // cancels them before their release (`dsim musicworld-eval` on the same trace: 10 false
-  // hits by the Kalman filter alone, 0 or 1 with the cancellation).
+  // hits by the Kalman filter alone, none with the cancellation).
   EXPECT_GE(feints.played + feints.cancelled, kStrokes / 2);
   EXPECT_LE(feints.played, 2) << "cancelled " << feints.cancelled;
   const Sounds hits = RunDrummer(false);
