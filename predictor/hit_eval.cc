@@ -115,6 +115,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     if (have_previous) {
       if (armed && z <= h && (previous_z > h || rearmed_inside)) {
         ScheduledSound snd;
+        snd.again = previous_z <= h;
         snd.decided_t = s.t;
         const double crossing = method == HitMethod::kRaw ? s.t : Crossing(previous_t, previous_z, t_eff, z, h);
         snd.t = std::max(crossing + (method == HitMethod::kRaw ? L : 0.0), s.t + L);
@@ -137,7 +138,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     if (now && now->ready() && have_sample_interval) {
       for (ScheduledSound& snd : sounds) {
         const double release = snd.t - o.release_s;
-        if (snd.cancelled || s.t > release || s.t + 2 * sample_interval <= release) continue;
+        if (snd.cancelled || snd.again || s.t > release || s.t + 2 * sample_interval <= release) continue;
         if (now->position().z() + now->velocity().z() * (snd.t + o.arrival_tolerance_s - s.t) > h) {
           snd.cancelled = true;
           snd.cancelled_t = s.t;
@@ -146,16 +147,18 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       }
     }
     // On a braking alarm of the bank, every unreleased sound is cancelled (the stick is being
-    // stopped: the prediction that scheduled it carried the motion on); on another alarm, an
-    // unreleased sound is cancelled when the latest prediction (for t + lead), moved on by its
-    // velocity, does not reach the head even by the sound's time plus the match window (a
-    // sound scheduled early for a hit that comes is kept).
+    // stopped: the prediction that scheduled it carried the motion on), unless the stick is
+    // within kRearmHeight of the head, where the braking is the strike's own rebound; on
+    // another alarm, an unreleased sound is cancelled when the latest prediction (for t +
+    // lead), moved on by its velocity, does not reach the head even by the sound's time plus
+    // the match window (a sound scheduled early for a hit that comes is kept).
     if (bank_took && !bank_alarms.empty()) {
       bool braking = false;
       for (const Alarm& a : bank_alarms) braking = braking || a.kind == Alarm::kBraking;
+      const bool at_head = now && now->ready() && now->position().z() <= h + HitEvalOptions::kRearmHeight;
       for (ScheduledSound& snd : sounds) {
         if (snd.cancelled || s.t > snd.t - o.release_s) continue;
-        if (braking || z + vz * (snd.t + o.match_window_s - t_eff) > h) {
+        if (braking ? !at_head : z + vz * (snd.t + o.match_window_s - t_eff) > h) {
           snd.cancelled = true;
           snd.cancelled_t = s.t;
         }

@@ -16,7 +16,8 @@
 //   H + kRearmHeight.
 // - Cancellation (`kalman_cancel`), as sim_node does it live: the Kalman schedule, and beside
 //   it the multiple-model bank. A braking alarm of the bank at sample t_j cancels every sound
-//   not yet released (released 5 ms before its time). Another alarm (model switch, innovation
+//   not yet released (released 5 ms before its time), unless the bank's short-memory model
+//   puts the stick within kRearmHeight of the head (there the braking is a strike's rebound). Another alarm (model switch, innovation
 //   outlier) cancels an unreleased sound if the latest Kalman prediction (for t_j + lead),
 //   moved on by its velocity, does not reach the head even by the sound's time plus the match
 //   window. The alarms of a sample act after its own prediction has scheduled (the poses of a
@@ -25,7 +26,8 @@
 //   puts it now and at its velocity, reaches the head only later than arrival_tolerance_s
 //   after the sound's time (the lead-0 pose that predictor_node publishes); the schedule is
 //   then re-armed, and the next prediction still at or below H schedules the stroke's sound
-//   again (a lead after that sample, as any decision). A cancel message is not subject to
+//   again (a lead after that sample, as any decision), which this check leaves alone (by
+//   its last samples the stick may have struck and rebounded). A cancel message is not subject to
 //   the rendering pipeline's delay: it only has to arrive before the release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;
@@ -67,6 +69,7 @@ struct ScheduledSound {
   double velocity = 0;      // predicted downward speed at the head (m/s, > 0)
   bool cancelled = false;
   double cancelled_t = 0;
+  bool again = false;       // scheduled again after a cancellation by the last-samples check
 };
 
 struct HitScore {

@@ -225,10 +225,12 @@ struct SimNode::Impl {
     // The bank's short-memory estimates (lead 0): the last one's sample time and the interval
     // before it, which estimates the next one's.
     int64_t now_sample_ns = 0, now_interval_ns = 0;
+    Eigen::Vector3d now_position = Eigen::Vector3d::Zero();  // the last one's
   };
   struct PendingSound {
     SoundEvent event;
     int body = -1;
+    bool again = false;  // scheduled again after CheckArrivals cancelled the stroke's first sound
   };
   std::map<uint32_t, int> stick_of;          // sensor id -> stick body index
   std::map<int, uint32_t> instrument_of;     // body index -> INSTRUMENT_*
@@ -237,6 +239,8 @@ struct SimNode::Impl {
   // that side (a prediction that overshoots through an instrument and comes back does not
   // strike it again from below).
   std::map<std::pair<uint32_t, int>, Eigen::Vector3d> tip_inside;
+  // Strikes CheckArrivals re-armed while the predicted tip was still inside.
+  std::set<std::pair<uint32_t, int>> rearmed_inside;
   std::map<uint64_t, PendingSound> sounds_pending;  // until their release
   uint64_t sound_seq = 0;
   int64_t sounds_scheduled = 0, sounds_cancelled = 0;
@@ -1497,7 +1501,8 @@ struct SimNode::Impl {
       const auto key = std::make_pair(sensor, body);
       const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();  // outward
       auto entered = tip_inside.find(key);
-      if (G < 1.0 && entered == tip_inside.end()) {
+      if (G < 1.0) {
+        if (entered != tip_inside.end()) continue;  // still inside since it entered
         tip_inside.emplace(key, n);
         SoundEvent e;
         e.event_id((static_cast<uint64_t>(me) << 40) | ++sound_seq);
@@ -1509,10 +1514,14 @@ struct SimNode::Impl {
         e.scheduled_t_ns(p.target_t_ns());
         e.strike_velocity(std::max(0.0, -v.dot(n)));
         sound_w->write(&e);
-        sounds_pending[e.event_id()] = {e, body};
+        // A strike scheduled again, the stick still coming: not checked again at its last
+        // samples (it may be checked after the stick has struck and rebounded).
+        sounds_pending[e.event_id()] = {e, body, rearmed_inside.erase(key) > 0};
         ++sounds_scheduled;
-      } else if (G > 1.0 && entered != tip_inside.end() && n.dot(entered->second) > 0 &&
-                 world->InsideOutsideAt(body, tip - kRearmDistance * n) > 1.0) {
+        continue;
+      }
+      rearmed_inside.erase(key);  // left: a next entry is a strike of its own
+      if (entered != tip_inside.end() && n.dot(entered->second) > 0 && world->InsideOutsideAt(body, tip - kRearmDistance * n) > 1.0) {
         tip_inside.erase(entered);  // left by kRearmDistance where it entered: the next entry strikes
       }
     }
@@ -1520,7 +1529,7 @@ struct SimNode::Impl {
 
   // An alarm of the predictor for `sensor`. Braking: every unreleased sound of its stick is
   // cancelled (the hand is stopping the stick; the prediction that scheduled the sound carried
-  // the motion on). Another alarm: an unreleased sound is cancelled when the stick, by the
+  // the motion on), unless the stick is at the instrument. Another alarm: an unreleased sound is cancelled when the stick, by the
   // latest prediction moved on to the sound's time plus kSoundToleranceS, still does not reach
   // its instrument (a sound scheduled a little early for a strike that comes is kept).
   void CheckCancellations(uint32_t sensor, bool braking) {
@@ -1533,8 +1542,12 @@ struct SimNode::Impl {
         ++it;
         continue;
       }
-      bool cancel = braking;
-      if (!cancel) {
+      // At the instrument (within kRearmDistance, by the bank's estimate of now), the
+      // braking is the strike's own rebound: nothing to cancel.
+      const bool at_instrument =
+          ps != poses.end() && ps->second.now_sample_ns != 0 && Near(it->second.body, ps->second.now_position);
+      bool cancel = braking && !at_instrument;
+      if (!braking) {
         // Kept when the stick is inside at the sound's time, or at one of the points after it
         // up to the tolerance (a thin instrument may be passed through between two).
         const PredictedPose& p = ps->second.sound;
@@ -1549,6 +1562,14 @@ struct SimNode::Impl {
       }
       it = cancel ? CancelSound(it) : std::next(it);
     }
+  }
+
+  // Whether x is inside instrument `body` or within kRearmDistance of it.
+  bool Near(int body, const Eigen::Vector3d& x) const {
+    Eigen::Vector3d grad;
+    if (world->InsideOutsideAt(body, x, nullptr, &grad) < 1.0) return true;
+    const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
+    return world->InsideOutsideAt(body, x - kRearmDistance * n) < 1.0;
   }
 
   // Publishes the cancellation of a pending sound; returns the next one.
@@ -1569,14 +1590,16 @@ struct SimNode::Impl {
     const int64_t t = p.sample_t_ns();
     if (s->now_sample_ns != 0 && t > s->now_sample_ns) s->now_interval_ns = t - s->now_sample_ns;
     s->now_sample_ns = t;
-    if (s->now_interval_ns <= 0) return;
     const Eigen::Vector3d at0(p.position()[0], p.position()[1], p.position()[2]);
+    s->now_position = at0;
+    if (s->now_interval_ns <= 0) return;
     const Eigen::Vector3d v(p.velocity()[0], p.velocity()[1], p.velocity()[2]);
     const int64_t now = RealtimeNowNs();
     for (auto it = sounds_pending.begin(); it != sounds_pending.end();) {
       SoundEvent& e = it->second.event;
       const int64_t release = e.scheduled_t_ns() - static_cast<int64_t>(kSoundReleaseS * 1e9);
-      if (e.sensor_id() != sensor || now >= release || t > release || t + 2 * s->now_interval_ns <= release) {
+      if (e.sensor_id() != sensor || it->second.again || now >= release || t > release ||
+          t + 2 * s->now_interval_ns <= release) {
         ++it;
         continue;
       }
@@ -1594,6 +1617,7 @@ struct SimNode::Impl {
       // Re-armed: while the predicted tip is still inside, the next pose schedules the strike
       // again, a lead later (the stick comes, later than the cancelled sound said).
       tip_inside.erase({sensor, it->second.body});
+      rearmed_inside.insert({sensor, it->second.body});
       it = CancelSound(it);
     }
   }
