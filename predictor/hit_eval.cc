@@ -76,9 +76,9 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   bool rearmed_inside = false;
   double previous_t = 0, previous_z = 0;
   std::vector<Alarm> alarms, bank_alarms;
-  // The interval to the next sample, estimated by the last one (live, the next is not known).
-  bool have_sample = false, have_sample_interval = false;
-  double previous_sample_t = 0, sample_interval = 0;
+  // The interval to the next sample, estimated by the last one (live, the next is not known);
+  // 0 until two samples have come.
+  double previous_sample_t = std::numeric_limits<double>::quiet_NaN(), sample_interval = 0;
   std::deque<TraceSample> raw;
   for (const TraceSample& s : trace.samples) {
     alarms.clear();
@@ -135,7 +135,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     // (scheduled by an overshoot whose braking has not shown yet, or too early for the strike
     // that comes), and the schedule re-armed.
     const ShortMemoryFit* now = bank_took ? bank->short_memory() : nullptr;
-    if (now && now->ready() && have_sample_interval) {
+    if (now && now->ready() && sample_interval > 0) {
       for (ScheduledSound& snd : sounds) {
         const double release = snd.t - o.release_s;
         if (snd.cancelled || snd.again || s.t > release || s.t + 2 * sample_interval <= release) continue;
@@ -167,12 +167,8 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     previous_t = t_eff;
     previous_z = z;
     have_previous = true;
-    if (have_sample) {
-      sample_interval = s.t - previous_sample_t;
-      have_sample_interval = true;
-    }
+    if (!std::isnan(previous_sample_t)) sample_interval = s.t - previous_sample_t;
     previous_sample_t = s.t;
-    have_sample = true;
   }
   return sounds;
 }

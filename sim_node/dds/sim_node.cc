@@ -1499,7 +1499,7 @@ struct SimNode::Impl {
       Eigen::Vector3d grad;
       const double G = world->InsideOutsideAt(body, tip, nullptr, &grad);
       const auto key = std::make_pair(sensor, body);
-      const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();  // outward
+      const Eigen::Vector3d n = Outward(grad);
       auto entered = tip_inside.find(key);
       if (G < 1.0) {
         if (entered != tip_inside.end()) continue;  // still inside since it entered
@@ -1521,7 +1521,7 @@ struct SimNode::Impl {
         continue;
       }
       rearmed_inside.erase(key);  // left: a next entry is a strike of its own
-      if (entered != tip_inside.end() && n.dot(entered->second) > 0 && world->InsideOutsideAt(body, tip - kRearmDistance * n) > 1.0) {
+      if (entered != tip_inside.end() && n.dot(entered->second) > 0 && !Near(body, tip)) {
         tip_inside.erase(entered);  // left by kRearmDistance where it entered: the next entry strikes
       }
     }
@@ -1529,9 +1529,10 @@ struct SimNode::Impl {
 
   // An alarm of the predictor for `sensor`. Braking: every unreleased sound of its stick is
   // cancelled (the hand is stopping the stick; the prediction that scheduled the sound carried
-  // the motion on), unless the stick is at the instrument. Another alarm: an unreleased sound is cancelled when the stick, by the
-  // latest prediction moved on to the sound's time plus kSoundToleranceS, still does not reach
-  // its instrument (a sound scheduled a little early for a strike that comes is kept).
+  // the motion on), unless the stick is at the instrument. Another alarm: an unreleased sound
+  // is cancelled when the stick, by the latest prediction moved on to the sound's time plus
+  // kSoundToleranceS, still does not reach its instrument (a sound scheduled a little early
+  // for a strike that comes is kept).
   void CheckCancellations(uint32_t sensor, bool braking) {
     auto ps = poses.find(sensor);
     if (!braking && (ps == poses.end() || !ps->second.has_sound)) return;
@@ -1542,12 +1543,12 @@ struct SimNode::Impl {
         ++it;
         continue;
       }
-      // At the instrument (within kRearmDistance, by the bank's estimate of now), the
-      // braking is the strike's own rebound: nothing to cancel.
-      const bool at_instrument =
-          ps != poses.end() && ps->second.now_sample_ns != 0 && Near(it->second.body, ps->second.now_position);
-      bool cancel = braking && !at_instrument;
-      if (!braking) {
+      bool cancel;
+      if (braking) {
+        // At the instrument (within kRearmDistance, by the bank's estimate of now), the
+        // braking is the strike's own rebound: nothing to cancel.
+        cancel = !(ps != poses.end() && ps->second.now_sample_ns != 0 && Near(it->second.body, ps->second.now_position));
+      } else {
         // Kept when the stick is inside at the sound's time, or at one of the points after it
         // up to the tolerance (a thin instrument may be passed through between two).
         const PredictedPose& p = ps->second.sound;
@@ -1568,8 +1569,12 @@ struct SimNode::Impl {
   bool Near(int body, const Eigen::Vector3d& x) const {
     Eigen::Vector3d grad;
     if (world->InsideOutsideAt(body, x, nullptr, &grad) < 1.0) return true;
-    const Eigen::Vector3d n = grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
-    return world->InsideOutsideAt(body, x - kRearmDistance * n) < 1.0;
+    return world->InsideOutsideAt(body, x - kRearmDistance * Outward(grad)) < 1.0;
+  }
+
+  // The unit outward normal from an inside-outside gradient (up where it vanishes).
+  static Eigen::Vector3d Outward(const Eigen::Vector3d& grad) {
+    return grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
   }
 
   // Publishes the cancellation of a pending sound; returns the next one.
