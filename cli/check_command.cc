@@ -136,6 +136,8 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
                      {"max", r.adoption_s.empty() ? 0.0 : Percentile(r.adoption_s, 100)}};
   j["rejected"] = rejected;
   j["findings"] = r.findings;
+  j["claim_conflicts"] = r.claim_conflicts;
+  j["conflicts"] = r.conflicts;
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
   } else {
@@ -143,6 +145,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
                  static_cast<long long>(r.states_checked), end - first_state_t, nodes_seen.size(), r.lost.size(),
                  r.duplicated.size(), static_cast<long long>(r.states_invalid));
     for (const auto& f : r.findings) std::fprintf(stderr, "  %s\n", f.c_str());
+    for (const auto& f : r.conflicts) std::fprintf(stderr, "  resolved: %s\n", f.c_str());
   }
   const bool clean = r.lost.empty() && r.duplicated.empty() && r.states_invalid == 0;
   return clean ? 0 : 1;

@@ -144,7 +144,9 @@ report = {
     "states_checked": check["states_checked"],
     "states_invalid": check["states_invalid"],
     "stale_states": check["stale_states"],
+    "claim_conflicts": check["claim_conflicts"],
     "findings": check["findings"],
+    "conflicts": check["conflicts"],
 }
 with open(os.path.join(out, "report.json"), "w") as f:
     json.dump(report, f, indent=1)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sim_node/claim_order.h"
+
 namespace dsim {
 
 namespace {
@@ -28,7 +30,18 @@ void WorldChecker::NewEpoch(Track& tr, uint32_t epoch, uint32_t owner, double t)
   tr.first_state_t = -1;
   tr.adoption = false;
   tr.adoption_recorded = false;
-  tr.duplicated_epoch = false;
+}
+
+void WorldChecker::LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, double t) {
+  ++report_.claim_conflicts;
+  char line[160];
+  std::snprintf(line, sizeof line, "object %u: epoch %u claimed by nodes %u and %u; node %u holds it", object_id,
+                tr.epoch, tr.owner, owner, owner);
+  if (report_.conflicts.size() < kMaxFindings) report_.conflicts.push_back(line);
+  // From now on the other claimant's states are superseded: in flight within the grace. The
+  // adoption, if the epoch is one, is still timed from the previous owner's last state.
+  tr.owner = owner;
+  tr.epoch_known_t = t;
 }
 
 void WorldChecker::MaybeRecordAdoption(Track& tr) {
@@ -41,16 +54,14 @@ void WorldChecker::OnOwnership(uint32_t object_id, uint32_t kind, uint32_t /*fro
                                double receive_t) {
   if (kind != kHandOver && kind != kAdopt) return;  // offers, accepts and refusals move nothing
   Track& tr = tracks_[object_id];
-  if (epoch > tr.epoch) {
-    NewEpoch(tr, epoch, to, receive_t);
-  } else if (epoch < tr.epoch) {
-    return;
-  } else if (to != tr.owner && tr.first_state_t >= 0 && !tr.duplicated_epoch) {
-    // The epoch's states come from one node and its Ownership names another.
-    tr.duplicated_epoch = true;
-    report_.duplicated.insert(object_id);
-    Finding("object " + std::to_string(object_id) + ": epoch " + std::to_string(epoch) + " claimed by nodes " +
-            std::to_string(tr.owner) + " and " + std::to_string(to));
+  if (ClaimSupersedes(epoch, to, tr.epoch, tr.owner)) {
+    if (epoch == tr.epoch) {
+      LowerClaimant(tr, object_id, to, receive_t);
+    } else {
+      NewEpoch(tr, epoch, to, receive_t);
+    }
+  } else if (epoch != tr.epoch || to != tr.owner) {
+    return;  // superseded: an older epoch, or a higher node's claim under the current one
   }
   if (kind == kAdopt) tr.adoption = true;
   MaybeRecordAdoption(tr);
@@ -70,29 +81,28 @@ void WorldChecker::OnState(const ObservedState& s) {
     }
   }
   Track& tr = tracks_[s.object_id];
-  if (s.epoch > tr.epoch) NewEpoch(tr, s.epoch, s.owner, s.receive_t);
-  if (s.epoch < tr.epoch) {
+  if (ClaimSupersedes(s.epoch, s.owner, tr.epoch, tr.owner)) {
+    if (s.epoch == tr.epoch) {
+      LowerClaimant(tr, s.object_id, s.owner, s.receive_t);
+    } else {
+      NewEpoch(tr, s.epoch, s.owner, s.receive_t);
+    }
+  }
+  if (s.epoch != tr.epoch || s.owner != tr.owner) {
+    // Superseded: an older epoch, or the claimant of the current one that lost to a lower node.
     if (s.source_t > tr.epoch_known_t + config_.stale_grace_s) {
       // Written well after the world moved the object on: its old owner still simulates it.
       if (report_.duplicated.insert(s.object_id).second) {
         char line[240];
         std::snprintf(line, sizeof line,
-                      "object %u: node %u still publishes epoch %u (step %llu) %.3f s after epoch %u of node %u",
+                      "object %u: node %u still publishes epoch %u (step %llu) %.3f s after epoch %u of node %u "
+                      "superseded it",
                       s.object_id, s.owner, s.epoch, static_cast<unsigned long long>(s.step),
                       s.source_t - tr.epoch_known_t, tr.epoch, tr.owner);
         Finding(line);
       }
     } else {
       ++report_.stale_states;
-    }
-    return;
-  }
-  if (s.owner != tr.owner) {
-    if (!tr.duplicated_epoch) {
-      tr.duplicated_epoch = true;
-      report_.duplicated.insert(s.object_id);
-      Finding("object " + std::to_string(s.object_id) + ": epoch " + std::to_string(s.epoch) + " published by nodes " +
-              std::to_string(tr.owner) + " and " + std::to_string(s.owner));
     }
     return;
   }

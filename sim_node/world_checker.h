@@ -5,12 +5,17 @@
 // world's bounds. Pure logic, fed with what the observer received; no DDS here.
 //
 // Definitions (times in seconds of one clock, the observer's host):
-//  - An object's current epoch is the highest epoch seen for it, on ModalState or Ownership;
-//    readers order states by (epoch, step).
-//  - Duplicated: two nodes publish states of one object under the same epoch, or a node keeps
-//    publishing under a superseded epoch: a state whose source time is more than
-//    `stale_grace_s` after the observer learned of the newer epoch (a state written before,
-//    and delivered late by the network, is not a duplicate).
+//  - An object's current claim is the highest (epoch, owner) seen for it, on ModalState or
+//    Ownership, in the order of claim_order.h: the highest epoch, and under one epoch claimed
+//    by two nodes (a crash the survivors did not see alike), the lower node id. Readers order
+//    states by (epoch, step).
+//  - Duplicated: a node keeps publishing under a superseded claim, an older epoch or the
+//    losing claim of the current one: a state whose source time is more than `stale_grace_s`
+//    after the observer learned of the claim that superseded it (a state written before, and
+//    delivered late by the network, is not a duplicate; nor is the losing claimant's state
+//    written before it could hear the lower one).
+//  - Claim conflicts: how often a second node claimed the current epoch (each one resolved
+//    in the grace, or else also a duplicate).
 //  - Lost: an object with no state received for more than `max_gap_s` while the world runs,
 //    or none at all within `max_gap_s` of the start.
 //  - Adoption time: for an adoption (Ownership ADOPT), the time from the last state received
@@ -52,6 +57,8 @@ struct WorldCheckReport {
   std::set<uint32_t> invalid_objects;  // object ids with an invalid state
   std::vector<double> adoption_s;      // one per adoption observed
   std::vector<std::string> findings;   // one line per lost, duplicated or invalid event (bounded)
+  int64_t claim_conflicts = 0;         // two nodes claimed one object under one epoch
+  std::vector<std::string> conflicts;  // one line per claim conflict (bounded)
 };
 
 class WorldChecker {
@@ -79,10 +86,11 @@ class WorldChecker {
     bool adoption_recorded = false;
     bool expected = false;          // in the world from the start: its gaps are checked
     bool in_gap = false;
-    bool duplicated_epoch = false;  // a second owner of `epoch` was reported
   };
   void Finding(const std::string& line);
   static void NewEpoch(Track& tr, uint32_t epoch, uint32_t owner, double t);
+  // A lower node claims the current epoch of the object: it holds it from t on.
+  void LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, double t);
   void MaybeRecordAdoption(Track& tr);
 
   WorldCheckerConfig config_;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <set>
 #include <thread>
 
 #include <CommandPubSubTypes.h>
@@ -300,6 +302,123 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
     EXPECT_GT(st["position"][2].get<double>(), 0.08);
   }
   EXPECT_TRUE(found);
+}
+
+// Two claims on one object under one epoch (a crash the survivors did not see alike) resolve
+// to the lower node id on every node: the owner that loses releases the object, a third node
+// follows the lower claimant too, and a higher node's claim is refused. A foreign
+// participant plays node 1 (lower than the owner, node 2) and node 9; when it goes, the
+// survivors adopt what node 1 held, and the world holds every object once throughout.
+TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
+  const std::string dir = TempDir("claim_order");
+  const std::string domain = std::to_string(Domain());
+  // Node 2 owns the whole world under epoch 1; node 3 joins it and owns nothing (no balancing).
+  std::vector<std::unique_ptr<Child>> nodes;
+  nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
+      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench, "--steps", "1400", "--rate",
+      "100", "--domain", domain, "--metrics", dir + "/m2"}));
+  WaitForLines(dir + "/m2", 20);
+  nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
+      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench, "--steps", "1200", "--rate",
+      "100", "--domain", domain, "--metrics", dir + "/m3"}));
+  Child checker({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
+  WaitForLines(dir + "/m3", 50);
+  const uint32_t taken = 7;    // odd: survivors {2, 3} give its adoption to node 3
+  const uint32_t refused = 10;
+  {
+    using eprosima::fastdds::dds::SampleInfo;
+    using eprosima::fastrtps::types::ReturnCode_t;
+    dds::Participant p(Domain(), "claimant", dds::ResolveQosFile(""));
+    auto* timing_t = p.GetTopic<NodeTimingPubSubType>("NodeTiming");
+    auto* state_t = p.GetTopic<ModalStatePubSubType>("ModalState");
+    auto* timing = p.CreateWriter(timing_t, dds::qos::kNodeTiming);
+    auto state_qos = p.WriterQos(dds::qos::kStateStream);
+    state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
+    auto* states = p.CreateWriter(state_t, state_qos);
+    auto* timing_r = p.CreateReader(timing_t, dds::qos::kNodeTiming);
+    auto* state_r = p.CreateReader(state_t, dds::qos::kStateLive);
+    WaitMatched(states, 2);
+    WaitMatched(timing, 2);
+    // The owner's latest states of the two objects and its step, to claim them where they are.
+    std::map<uint32_t, ModalState> latest;
+    uint64_t step = 0;
+    auto listen = [&] {
+      NodeTiming t;
+      SampleInfo info;
+      while (timing_r->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && t.node_id() == 2) step = std::max(step, t.step());
+      }
+      ModalState m;
+      while (state_r->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && m.owner_node() == 2) latest[m.object_id()] = m;
+      }
+    };
+    auto announce = [&](uint32_t node, uint32_t objects) {
+      NodeTiming t;
+      t.node_id(node);
+      t.step(step + 1000000);  // far ahead: the nodes' bounded asynchrony never waits for it
+      t.iter_s(0.001);
+      t.smoothed_iter_s(0.001);
+      t.objects(objects);
+      timing->write(&t);
+    };
+    const auto until = [](double s) { return std::chrono::steady_clock::now() + std::chrono::duration<double>(s); };
+    for (auto end = until(0.5); std::chrono::steady_clock::now() < end;) {
+      listen();
+      announce(1, 0);
+      announce(9, 0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_TRUE(latest.count(taken) && latest.count(refused)) << "no state of objects 7 and 10 from node 2";
+    ASSERT_EQ(latest[taken].epoch(), 1u);
+    // Node 1 claims object 7 under the owner's epoch for 1.5 s; node 9 claims object 10 for
+    // 0.2 s (shorter than the checker's grace: a claim that loses, withdrawn in time).
+    ModalState claim7 = latest[taken], claim10 = latest[refused];
+    claim7.owner_node(1);
+    claim10.owner_node(9);
+    for (int k = 0; k < 150; ++k) {
+      listen();
+      if (k % 5 == 0) {
+        announce(1, 1);
+        announce(9, k < 20 ? 1 : 0);
+      }
+      claim7.step(step + 1);
+      states->write(&claim7);
+      if (k < 20) {
+        claim10.step(step + 1);
+        states->write(&claim10);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }  // node 1 and node 9 go: the survivors adopt object 7 under epoch 2
+  for (auto& n : nodes) {
+    const auto r = n->Wait(60);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  }
+  const auto c = checker.Wait(30);
+  const json s2 = Summary(dir + "/m2"), s3 = Summary(dir + "/m3");
+  // Node 2 gave object 7 up to node 1 and refused node 9's claim on object 10.
+  EXPECT_EQ(s2["released"], 1) << s2.dump();
+  EXPECT_GE(s2["rejected"].value("ModalState.wrong_owner", 0), 1) << s2.dump();
+  EXPECT_GE(s3["rejected"].value("ModalState.wrong_owner", 0), 1) << s3.dump();
+  // Node 3, a third party, took node 1's claim as well: it is the one that adopted object 7
+  // when node 1 went (it adopts only what it holds to be the dead node's).
+  EXPECT_EQ(s3["adopted"], 1) << s3.dump();
+  EXPECT_EQ(s2["adopted"], 0) << s2.dump();
+  EXPECT_EQ(s2["orphans_adopted"].get<int>() + s3["orphans_adopted"].get<int>(), 0);
+  // Every object in the world at the end (node 3 leaves first and hands object 7 to node 2).
+  std::set<int> ids;
+  for (const json& s : {s2, s3}) {
+    for (const auto& st : s["final_states"]) ids.insert(st["id"].get<int>());
+  }
+  EXPECT_EQ(ids.size(), 25u);
+  // The observer: one conflict, resolved (node 1 over node 2); node 9's claim on an epoch
+  // that node 2 held for seconds is a duplicate (the nodes refused it); nothing lost.
+  ASSERT_FALSE(c.out.empty()) << c.err;
+  const json report = json::parse(c.out.substr(0, c.out.find('\n')));
+  EXPECT_EQ(report["claim_conflicts"], 1) << report.dump();
+  EXPECT_EQ(report["duplicated_ids"], json::array({refused})) << report.dump();
+  EXPECT_EQ(report["objects_lost"], 0) << report.dump();
 }
 
 }  // namespace

@@ -32,6 +32,7 @@
 #include "common/realtime.h"
 #include "sim_node/dds/fault_injection.h"
 #include "sim_node/dds/participant.h"
+#include "sim_node/claim_order.h"
 #include "sim_node/dds/wire.h"
 #include "sim_node/scene.h"
 #include "sim_node/world.h"
@@ -444,6 +445,16 @@ struct SimNode::Impl {
 
   bool Owns(int i) const { return claims[i].owner == me; }
 
+  // The claim on body i as this node knows it, a hand-over to it that waits for its step
+  // included (claim_order.h orders claims).
+  Claim Current(int i) const {
+    auto p = pending.find(i);
+    if (p != pending.end() && ClaimSupersedes(p->second.epoch, me, claims[i].epoch, claims[i].owner)) {
+      return {me, p->second.epoch};
+    }
+    return claims[i];
+  }
+
   // Samples of this participant's own writers also reach its readers; skip them.
   bool FromMe(const SampleInfo& info) const {
     return info.sample_identity.writer_guid().guidPrefix == participant->get()->guid().guidPrefix;
@@ -560,6 +571,8 @@ struct SimNode::Impl {
     // Ownership of body i moved to object_owner_new with `epoch`.
     const bool was_mine = Owns(i);
     claims[i] = {object_owner_new, epoch};
+    auto p = pending.find(i);
+    if (p != pending.end() && !ClaimSupersedes(p->second.epoch, me, epoch, object_owner_new)) pending.erase(p);
     if (was_mine && object_owner_new != me) {
       world->SetOwned(i, false);
       offers_out.erase(i);
@@ -650,7 +663,7 @@ struct SimNode::Impl {
       Reject("ModalState.wrong_owner", "a state in this node's name from another participant");
       return;
     }
-    Claim& c = claims[i];
+    const Claim c = Current(i);
     if (m.epoch() < c.epoch) {
       ++stale_dropped;  // a state sent before an ownership change we already know: normal
       return;
@@ -672,13 +685,14 @@ struct SimNode::Impl {
       }
     }
     const bool owner_conflict = m.epoch() == c.epoch && m.owner_node() != c.owner;
-    // Two nodes claiming one object with the same epoch (both adopted it while they could
-    // not hear each other): the lower node id keeps it, on every node alike.
-    if (owner_conflict && !(c.owner == me && m.owner_node() < me)) {
+    // Two nodes claiming one object under one epoch: the lower node id keeps it, on every
+    // node alike (claim_order.h). A node that loses its claim so releases the object.
+    if (owner_conflict && !ClaimSupersedes(m.epoch(), m.owner_node(), c.epoch, c.owner)) {
       Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
                                             std::to_string(m.owner_node()));
       return;
     }
+    const bool new_claim = m.epoch() > c.epoch || owner_conflict;
     ++states_received;
     RemoteState candidate;
     candidate.state = world->body(i).state;
@@ -692,14 +706,15 @@ struct SimNode::Impl {
     // that would move ownership needs the owner to be known.
     auto owner_peer = peers.find(m.owner_node());
     const bool owner_known = owner_peer != peers.end() && owner_peer->second.seen;
-    if ((owner_known && !FromNode(info, m.owner_node())) || ((m.epoch() > c.epoch || owner_conflict) && !owner_known)) {
+    if ((owner_known && !FromNode(info, m.owner_node())) || (new_claim && !owner_known)) {
       Reject("ModalState.wrong_participant", "object " + std::to_string(m.object_id()) + " in the name of node " +
                                                  std::to_string(m.owner_node()) + " from another participant");
       return;
     }
-    if (m.epoch() > c.epoch || owner_conflict) Take(m.owner_node(), i, m.epoch());
+    if (new_claim) Take(m.owner_node(), i, m.epoch());
     RemoteState& r = remote[i];
-    if (r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) return;
+    // (A lower claimant's state replaces the other claimant's of the same epoch, step or not.)
+    if (!new_claim && r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) return;
     candidate.valid = true;
     candidate.step = m.step();
     candidate.epoch = m.epoch();
@@ -973,14 +988,18 @@ struct SimNode::Impl {
         HandleNegotiation(o, info, i);
         continue;
       }
-      if (o.epoch() <= claims[i].epoch) continue;  // stale or already known (our own too)
+      // Stale, already known (our own too), or a second claim under the epoch known that
+      // loses to it (claim_order.h: the lower node id's holds).
+      const Claim c = Current(i);
+      if (!ClaimSupersedes(o.epoch(), o.to_node(), c.epoch, c.owner)) continue;
       if (o.kind() != OWNERSHIP_HANDOVER && o.kind() != OWNERSHIP_ADOPT) continue;
       // A hand-over comes from the object's current owner; an adoption names a known node
       // and takes the object from its owner. Claims from anyone else are refused.
       auto known = [&](uint32_t n) { return n == me || (peers.count(n) && peers.at(n).seen); };
       // From the owner this node knows, or two or more epochs ahead of it: then the claimant
       // held the epoch in between (a chain of hand-overs whose first link is still on its way).
-      const bool from_owner = o.from_node() == claims[i].owner || o.epoch() > claims[i].epoch + 1;
+      // Or a lower node's claim under the epoch known, which was raised from the same owner.
+      const bool from_owner = o.from_node() == claims[i].owner || o.epoch() > claims[i].epoch + 1 || o.epoch() == c.epoch;
       const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
       if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
           !FromNode(info, claimant)) {
@@ -1653,7 +1672,8 @@ struct SimNode::Impl {
   void ApplyPendingHandOvers() {
     for (auto it = pending.begin(); it != pending.end();) {
       if (static_cast<int64_t>(it->second.step) <= world->step()) {
-        if (it->second.epoch > claims[it->first].epoch) ApplyHandOver(it->first, it->second);
+        const Claim& c = claims[it->first];
+        if (ClaimSupersedes(it->second.epoch, me, c.epoch, c.owner)) ApplyHandOver(it->first, it->second);
         it = pending.erase(it);
       } else {
         ++it;
@@ -1705,7 +1725,9 @@ struct SimNode::Impl {
     // When the dead node was last heard (its timings; a stalled world publishes no states).
     const int64_t last_heard_ns = RealtimeNowNs() - static_cast<int64_t>(Since(peers[dead].last_heard) * 1e9);
     for (int i = 0; i < world->body_count(); ++i) {
-      if (claims[i].owner != dead) continue;
+      // An object whose hand-over from the dead node to this one waits for its step is this
+      // node's: it was handed over before the death.
+      if (Current(i).owner != dead) continue;
       const uint32_t adopter = survivors[static_cast<size_t>(world->body(i).id) % survivors.size()];
       const uint32_t epoch = claims[i].epoch + 1;
       if (adopter != me) {

@@ -1,5 +1,7 @@
 #include "sim_node/world_checker.h"
 
+#include "sim_node/claim_order.h"
+
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -56,11 +58,55 @@ TEST(WorldChecker, AnObjectNeverSeenIsLost) {
   EXPECT_EQ(c.report().lost.count(7), 1u);
 }
 
-TEST(WorldChecker, TwoOwnersOfOneEpochAreADuplicate) {
+TEST(ClaimOrder, NewerEpochFirstThenTheLowerNode) {
+  EXPECT_TRUE(ClaimSupersedes(4, 9, 3, 2));
+  EXPECT_FALSE(ClaimSupersedes(3, 2, 4, 9));
+  EXPECT_TRUE(ClaimSupersedes(3, 2, 3, 9));   // one epoch, two claimants: the lower node's holds
+  EXPECT_FALSE(ClaimSupersedes(3, 9, 3, 2));
+  EXPECT_FALSE(ClaimSupersedes(3, 2, 3, 2));  // the same claim
+  EXPECT_TRUE(ClaimSupersedes(3, 9, 3, 0));   // an owner not known yet
+  EXPECT_FALSE(ClaimSupersedes(3, 0, 3, 9));
+}
+
+TEST(WorldChecker, TwoClaimsOfOneEpochResolvedInTheGraceAreAConflictNotADuplicate) {
   WorldChecker c({}, {1}, 0.0);
-  c.OnState(State(1, 1, 3, 10, 0.0));
-  c.OnState(State(1, 2, 3, 10, 0.01));
+  for (int k = 0; k < 10; ++k) c.OnState(State(1, 5, 2, k, 0.01 * k));
+  // Node 5 dies. Nodes 9 and 4 both adopt the object under epoch 3; node 9 is heard first.
+  c.OnOwnership(1, 5, 5, 9, 3, 2.0);
+  c.OnState(State(1, 9, 3, 11, 2.0));
+  c.OnOwnership(1, 5, 5, 4, 3, 2.004);
+  c.OnState(State(1, 4, 3, 11, 2.004));
+  c.OnState(State(1, 9, 3, 12, 2.01));  // node 9 has not heard node 4 yet
+  for (int k = 12; k < 30; ++k) c.OnState(State(1, 4, 3, k, 2.0 + 0.01 * k));
+  // A higher node's claim that comes after the lower one's loses at once.
+  c.OnOwnership(1, 5, 5, 7, 3, 2.1);
+  c.Tick(2.3);
+  EXPECT_TRUE(c.report().duplicated.empty());
+  EXPECT_TRUE(c.report().lost.empty());
+  EXPECT_EQ(c.report().claim_conflicts, 1);
+  ASSERT_EQ(c.report().conflicts.size(), 1u);
+  EXPECT_NE(c.report().conflicts[0].find("node 4 holds it"), std::string::npos);
+  EXPECT_EQ(c.report().stale_states, 1);
+  // One adoption, timed from the dead owner's last state to the first state under epoch 3.
+  ASSERT_EQ(c.report().adoption_s.size(), 1u);
+  EXPECT_NEAR(c.report().adoption_s[0], 2.0 - 0.09, 1e-9);
+}
+
+TEST(WorldChecker, TheLosingClaimantStillPublishingAfterTheGraceIsADuplicate) {
+  WorldCheckerConfig cfg;
+  cfg.stale_grace_s = 0.5;
+  WorldChecker c(cfg, {1}, 0.0);
+  c.OnState(State(1, 9, 3, 10, 0.0));
+  c.OnState(State(1, 4, 3, 10, 0.01));  // node 4 holds epoch 3 from now on
+  c.OnState(State(1, 9, 3, 50, 0.4));
+  EXPECT_TRUE(c.report().duplicated.empty());
+  c.OnState(State(1, 9, 3, 60, 0.6));  // node 9 never gave it up
   EXPECT_EQ(c.report().duplicated.count(1), 1u);
+  // A higher node that claims a lower node's current epoch is as much a duplicate.
+  WorldChecker d(cfg, {1}, 0.0);
+  d.OnState(State(1, 4, 3, 10, 0.0));
+  d.OnState(State(1, 9, 3, 70, 0.7));
+  EXPECT_EQ(d.report().duplicated.count(1), 1u);
 }
 
 TEST(WorldChecker, AdoptionWithLateInFlightStatesIsCleanAndTimed) {
