@@ -315,13 +315,13 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
   // Node 2 owns the whole world under epoch 1; node 3 joins it and owns nothing (no balancing).
   std::vector<std::unique_ptr<Child>> nodes;
   nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench, "--steps", "1400", "--rate",
+      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench, "--steps", "1600", "--rate",
       "100", "--domain", domain, "--metrics", dir + "/m2"}));
   WaitForLines(dir + "/m2", 20);
   nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench, "--steps", "1200", "--rate",
+      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench, "--steps", "1400", "--rate",
       "100", "--domain", domain, "--metrics", dir + "/m3"}));
-  Child checker({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
+  Child checker({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "11", "--json"});
   WaitForLines(dir + "/m3", 50);
   const uint32_t taken = 7;    // odd: survivors {2, 3} give its adoption to node 3
   const uint32_t refused = 10;
@@ -363,8 +363,12 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
       timing->write(&t);
     };
     const auto until = [](double s) { return std::chrono::steady_clock::now() + std::chrono::duration<double>(s); };
-    for (auto end = until(0.5); std::chrono::steady_clock::now() < end;) {
+    // Until this participant's readers hear node 2 (discovery matches them in their own
+    // time), and for half a second at least, so that the nodes know nodes 1 and 9.
+    const auto deadline = until(20);
+    for (int k = 0; std::chrono::steady_clock::now() < deadline; ++k) {
       listen();
+      if (k >= 25 && step > 0 && latest.count(taken) && latest.count(refused)) break;
       announce(1, 0);
       announce(9, 0);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
