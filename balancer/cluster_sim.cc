@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <random>
+#include <set>
 #include <stdexcept>
 
 namespace dsim::balancer {
@@ -40,7 +41,9 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
   std::vector<int> cooldown(static_cast<size_t>(N), 0);
   std::vector<double> observed(static_cast<size_t>(N), 0);  // the timings of the previous round
   ClusterResult r;
-  std::vector<int> moved_in_round;
+  std::vector<int> moved_in_round, returned_in_round;
+  std::vector<std::set<int>> held(owner.size());  // per object: the nodes that held it
+  for (size_t o = 0; o < owner.size(); ++o) held[o].insert(owner[o]);
 
   auto true_times = [&](int round) {
     std::vector<double> T(static_cast<size_t>(N), 0);
@@ -65,7 +68,7 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     r.objects_per_node.push_back(counts);
 
     // Decisions from the previous round's timings (none in round 0).
-    int moved = 0;
+    int moved = 0, returned = 0;
     if (round > 0) {
       std::vector<NodeLoad> loads;
       for (int n = 0; n < N; ++n) {
@@ -99,6 +102,7 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
             owner[static_cast<size_t>(o)] = to;
             taken += c;
             ++moved;
+            if (!held[static_cast<size_t>(o)].insert(to).second) ++returned;
             touched[static_cast<size_t>(to)] = touched[static_cast<size_t>(from)] = true;
           }
         }
@@ -110,6 +114,7 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     }
     r.objects_moved += moved;
     moved_in_round.push_back(moved);
+    returned_in_round.push_back(returned);
     // What the nodes will see next round: this round's timings with noise.
     for (int n = 0; n < N; ++n) observed[static_cast<size_t>(n)] = T[static_cast<size_t>(n)] * (1 + noise(rng));
   }
@@ -133,8 +138,10 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
   if (r.rounds_to_balance >= 0) {
     for (size_t k = static_cast<size_t>(r.rounds_to_balance); k < moved_in_round.size(); ++k) {
       r.moved_after_balance += moved_in_round[k];
+      r.returned_after_balance += returned_in_round[k];
     }
   }
+  for (size_t o = 0; o < owner.size(); ++o) r.objects_displaced += owner[o] != s.owner[o];
   return r;
 }
 

@@ -40,7 +40,13 @@ struct ClusterScenario {
 struct ClusterResult {
   int rounds_to_balance = -1;   // first round from which the slowest node stays within `tolerance` of the average; -1: never
   int objects_moved = 0;        // over the whole run
-  int moved_after_balance = 0;  // objects moved after rounds_to_balance (oscillation shows here)
+  int moved_after_balance = 0;  // objects moved after rounds_to_balance
+  // Of those, the moves of an object back to a node that held it before in the run: the
+  // oscillation (the other moves after balance go on to new nodes, refining the balance).
+  int returned_after_balance = 0;
+  // Objects whose final owner is not their first: the fewest moves any rule needs to reach
+  // this run's final assignment.
+  int objects_displaced = 0;
   double final_spread = 0;      // max T / avg T - 1 at the end (noise-free)
   std::vector<double> spread;   // per round (noise-free)
   std::vector<std::vector<int>> objects_per_node;  // per round

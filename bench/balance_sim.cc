@@ -2,8 +2,10 @@
 // Both offload rules on the simulated cluster (balancer/cluster_sim.h) for every N and both
 // scenarios of the many-node study: (a) objects assigned at random, (b) all on one node.
 // Prints one JSON object: per rule, scenario and N, the median over seeds of the rounds until
-// the slowest node stays within 10 % of the average, the objects moved, and the objects moved
-// after balance (oscillation). Exits non-zero only when it cannot run.
+// the slowest node stays within 10 % of the average, the objects moved, the objects moved
+// after balance and how many of those went back to a node that held them before (the
+// oscillation), and the objects displaced (final owner not the first: the fewest moves that
+// reach the run's final assignment). Exits non-zero only when it cannot run.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
     config.rule = rule;
     for (const char* scenario : {"random", "all_on_one"}) {
       for (int n : sizes) {
-        std::vector<int> to_balance, moved, after;
+        std::vector<int> to_balance, moved, after, returned, displaced;
         for (int seed = 1; seed <= seeds; ++seed) {
           b::ClusterScenario s = std::string(scenario) == "random" ? b::ClusterScenario::Random(n, per_node, seed)
                                                                    : b::ClusterScenario::AllOnOne(n, per_node, seed);
@@ -42,10 +44,14 @@ int main(int argc, char** argv) {
           to_balance.push_back(r.rounds_to_balance);
           moved.push_back(r.objects_moved);
           after.push_back(r.moved_after_balance);
+          returned.push_back(r.returned_after_balance);
+          displaced.push_back(r.objects_displaced);
         }
         out[b::RuleName(rule)][scenario][std::to_string(n)] = {{"rounds_to_balance", median(to_balance)},
                                                                {"objects_moved", median(moved)},
                                                                {"moved_after_balance", median(after)},
+                                                               {"returned_after_balance", median(returned)},
+                                                               {"objects_displaced", median(displaced)},
                                                                {"rounds_to_balance_all", to_balance}};
       }
     }

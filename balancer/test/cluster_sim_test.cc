@@ -64,7 +64,31 @@ TEST(ClusterSim, SpreadRuleBalancesSixtyFourNodesAndStaysBalanced) {
     ASSERT_GE(r.rounds_to_balance, 0) << "seed " << seed;
     EXPECT_LE(r.rounds_to_balance, 30) << "seed " << seed;
     EXPECT_LT(r.moved_after_balance, 640 / 20) << "seed " << seed;  // under 5 % of the objects
+    // ... and none of those goes back to a node that held it: they refine, not oscillate.
+    EXPECT_EQ(r.returned_after_balance, 0) << "seed " << seed;
+    EXPECT_LE(r.objects_displaced, r.objects_moved);
     EXPECT_LE(r.final_spread, 0.10) << "seed " << seed;
+  }
+}
+
+TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleMovesNoMoreObjects) {
+  // At 3 and 4 nodes both rules balance (from 8 on the thesis rule's share, under half an
+  // object, moves nothing more); summed over five scenarios of each kind.
+  BalancerConfig thesis, spread;
+  spread.rule = Rule::kSpread;
+  for (int n : {3, 4}) {
+    for (bool all_on_one : {false, true}) {
+      int moved_thesis = 0, moved_spread = 0;
+      for (uint64_t seed = 1; seed <= 5; ++seed) {
+        ClusterScenario s = all_on_one ? ClusterScenario::AllOnOne(n, 10, seed) : ClusterScenario::Random(n, 10, seed);
+        s.rounds = 200;
+        const ClusterResult a = SimulateCluster(s, thesis), b = SimulateCluster(s, spread);
+        ASSERT_GE(b.rounds_to_balance, 0) << n << " nodes, seed " << seed;
+        moved_thesis += a.objects_moved;
+        moved_spread += b.objects_moved;
+      }
+      EXPECT_LE(moved_spread, moved_thesis) << n << " nodes" << (all_on_one ? ", all on one" : ", at random");
+    }
   }
 }
 
