@@ -6,8 +6,11 @@
 # node 1 only and the shared core makes nodes 2 and 3 the slower machines.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (smoothed iteration
 # time per node vs step), summary.json (also printed on stdout), the metrics and logs.
+# --rule static is the baseline: no balancing, the objects spread 10 / 10 / 10 from the start
+# (the default partition), the same pinning and load; its spread is what the iteration times
+# scatter by with no migration at all.
 # DSIM_BALANCE_FLAGS: more sim_node flags for every node (e.g. "--balance-dead-band 0.15").
-# Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread] [--steps 500] [--start 50]
+# Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--rate 100] [--out DIR] [--domain N] [--no-load]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
@@ -24,10 +27,11 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --no-load) load=0; shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+case "$rule" in thesis|spread|static) ;; *) echo "balance_experiment.sh: --rule must be thesis, spread or static, got '$rule'" >&2; exit 2 ;; esac
 dsim_ensure_binaries sim_node
 command -v python3 >/dev/null || { echo "balance_experiment.sh: needs python3 (launch_scripts/install_deps.sh installs it)" >&2; exit 1; }
 mkdir -p "$out"
@@ -43,10 +47,17 @@ cleanup() {
   wait 2>/dev/null || true
 }
 trap cleanup EXIT INT TERM
-common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 1 --steps $(( steps + 20 )) --rate "$rate" --balance on --balance-start "$start"
-        --balance-rule "$rule" --domain "$domain")
+if [ "$rule" = static ]; then
+  common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 3 --steps $(( steps + 20 )) --rate "$rate" --balance off
+          --domain "$domain")
+  joiner=()
+else
+  common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 1 --steps $(( steps + 20 )) --rate "$rate" --balance on
+          --balance-start "$start" --balance-rule "$rule" --domain "$domain")
+  joiner=(--own none)
+fi
 for k in 2 3; do
-  taskset -c "$core_b" "$DSIM_BIN/sim_node" --node-id $k --own none "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
+  taskset -c "$core_b" "$DSIM_BIN/sim_node" --node-id $k "${joiner[@]}" "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
   pids+=($!)
 done
 sleep 1

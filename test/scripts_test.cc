@@ -2,6 +2,7 @@
 // and writes what it promises.
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -39,6 +40,30 @@ TEST(BalanceExperiment, RunsShortAndReportsTheInvariantsAndPlots) {
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_EQ(render::ReadPng(dir + "/objects.png").width, 900);
     EXPECT_EQ(render::ReadPng(dir + "/iter.png").width, 900);
+  }
+}
+
+TEST(BalanceExperiment, StaticBaselineKeepsTheEvenSplitAndMovesNothing) {
+  const std::string dir = TempDir("balance_static");
+  const std::string cmd = Env() + "bash " + Source("launch_scripts/balance_experiment.sh") +
+                          " --rule static --steps 80 --start 20 --no-load --out " + dir + " --domain " +
+                          std::to_string(10 + (::getpid() + 97) % 211) + " > " + dir + "/out.json 2> " + dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
+  EXPECT_EQ(j["rule"], "static");
+  EXPECT_EQ(j["migrations"], 0);
+  EXPECT_EQ(j["objects_per_step"]["min"], 30);
+  EXPECT_EQ(j["objects_per_step"]["max"], 30);
+  EXPECT_EQ(j["objects_duplicated"], 0);
+  EXPECT_EQ(j["objects_missing"], 0);
+  // The default partition: ten objects on each node at every step.
+  for (const auto& line : ReadLines(dir + "/series.dat")) {
+    if (line.empty() || line[0] == '#') continue;
+    int step = 0, a = 0, b = 0, c = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d %d %d %d", &step, &a, &b, &c), 4) << line;
+    EXPECT_EQ(a, 10) << line;
+    EXPECT_EQ(b, 10) << line;
+    EXPECT_EQ(c, 10) << line;
   }
 }
 
