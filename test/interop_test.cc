@@ -41,6 +41,25 @@ void ExpectSameNumbers(const json& a, const json& b, const std::string& what) {
   }
 }
 
+// Until no node has written a metrics line (one per step) for half a second: the world has
+// paused (a fixed wait was too short on a loaded machine).
+void WaitUntilPaused(const std::vector<std::string>& metrics) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::seconds(15);
+  std::vector<size_t> lines(metrics.size(), 0);
+  auto quiet_since = Clock::now();
+  while (Clock::now() < deadline) {
+    for (size_t k = 0; k < metrics.size(); ++k) {
+      const size_t n = ReadLines(metrics[k]).size();
+      if (n != lines[k]) quiet_since = Clock::now();
+      lines[k] = n;
+    }
+    if (Clock::now() - quiet_since > std::chrono::milliseconds(500)) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  FAIL() << "the world did not pause within 15 s";
+}
+
 TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
   const std::string dir = TempDir("interop");
   const std::string domain = std::to_string(Domain());
@@ -74,25 +93,32 @@ TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
     }
   }
   // The states: with the world paused, both get the latest state of every object from the
-  // transient-local history, the same step of each through either vendor.
+  // transient-local history, the same step of each through either vendor. Each prints what it
+  // receives in 6 s: on a loaded machine a state still in flight as the world paused can come
+  // besides the history (an older step of one object), so the latest of each object counts.
   const auto pause = RunProcess({Bin("dsim"), "command", "pause", "--domain", domain});
   ASSERT_EQ(pause.exit_code, 0) << pause.err;
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  Child cyclone({Bin("cyclone_echo"), "ModalState", domain, "25", "20"});
-  const auto ours = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "25", "--timeout", "20", "--domain", domain});
+  WaitUntilPaused({dir + "/m1", dir + "/m2"});
+  Child cyclone({Bin("cyclone_echo"), "ModalState", domain, "1000", "6"});
+  const auto ours = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1000", "--timeout", "6", "--domain", domain});
   const ProcessResult theirs = cyclone.Wait(30);
   ASSERT_EQ(RunProcess({Bin("dsim"), "command", "resume", "--domain", domain}).exit_code, 0);
-  ASSERT_EQ(theirs.exit_code, 0) << theirs.err;
-  ASSERT_EQ(ours.exit_code, 0) << ours.err;
-  std::map<int, json> by_id;
-  for (const json& s : JsonLines(ours.out)) by_id[s["object_id"].get<int>()] = s;
-  ASSERT_EQ(by_id.size(), 25u) << ours.out;
+  auto latest = [](const std::string& out) {
+    std::map<int, json> by_id;
+    for (const json& s : JsonLines(out)) {
+      const int id = s["object_id"].get<int>();
+      if (!by_id.count(id) || s["step"].get<uint64_t>() > by_id[id]["step"].get<uint64_t>()) by_id[id] = s;
+    }
+    return by_id;
+  };
+  const std::map<int, json> by_id = latest(ours.out), theirs_by_id = latest(theirs.out);
+  ASSERT_EQ(by_id.size(), 25u) << ours.err;
+  ASSERT_EQ(theirs_by_id.size(), 25u) << theirs.err;
   std::set<int> ids;
-  for (const json& s : JsonLines(theirs.out)) {
-    const int id = s["object_id"].get<int>();
+  for (const auto& [id, s] : theirs_by_id) {
     ids.insert(id);
     ASSERT_TRUE(by_id.count(id)) << id;
-    const json& o = by_id[id];
+    const json& o = by_id.at(id);
     EXPECT_EQ(s["step"], o["step"]) << id;
     EXPECT_EQ(s["owner_node"], o["owner_node"]) << id;
     EXPECT_EQ(s["epoch"], o["epoch"]) << id;
