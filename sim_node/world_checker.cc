@@ -44,6 +44,16 @@ void WorldChecker::LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, 
   tr.epoch_known_t = t;
 }
 
+bool WorldChecker::Advance(Track& tr, uint32_t object_id, uint32_t epoch, uint32_t owner, double t) {
+  if (!ClaimSupersedes(epoch, owner, tr.epoch, tr.owner)) return false;
+  if (epoch == tr.epoch) {
+    LowerClaimant(tr, object_id, owner, t);
+  } else {
+    NewEpoch(tr, epoch, owner, t);
+  }
+  return true;
+}
+
 void WorldChecker::MaybeRecordAdoption(Track& tr) {
   if (!tr.adoption || tr.adoption_recorded || tr.first_state_t < 0 || tr.prev_owner_last_t < 0) return;
   report_.adoption_s.push_back(tr.first_state_t - tr.prev_owner_last_t);
@@ -54,13 +64,7 @@ void WorldChecker::OnOwnership(uint32_t object_id, uint32_t kind, uint32_t /*fro
                                double receive_t) {
   if (kind != kHandOver && kind != kAdopt) return;  // offers, accepts and refusals move nothing
   Track& tr = tracks_[object_id];
-  if (ClaimSupersedes(epoch, to, tr.epoch, tr.owner)) {
-    if (epoch == tr.epoch) {
-      LowerClaimant(tr, object_id, to, receive_t);
-    } else {
-      NewEpoch(tr, epoch, to, receive_t);
-    }
-  } else if (epoch != tr.epoch || to != tr.owner) {
+  if (!Advance(tr, object_id, epoch, to, receive_t) && (epoch != tr.epoch || to != tr.owner)) {
     return;  // superseded: an older epoch, or a higher node's claim under the current one
   }
   if (kind == kAdopt) tr.adoption = true;
@@ -81,13 +85,7 @@ void WorldChecker::OnState(const ObservedState& s) {
     }
   }
   Track& tr = tracks_[s.object_id];
-  if (ClaimSupersedes(s.epoch, s.owner, tr.epoch, tr.owner)) {
-    if (s.epoch == tr.epoch) {
-      LowerClaimant(tr, s.object_id, s.owner, s.receive_t);
-    } else {
-      NewEpoch(tr, s.epoch, s.owner, s.receive_t);
-    }
-  }
+  Advance(tr, s.object_id, s.epoch, s.owner, s.receive_t);
   if (s.epoch != tr.epoch || s.owner != tr.owner) {
     // Superseded: an older epoch, or the claimant of the current one that lost to a lower node.
     if (s.source_t > tr.epoch_known_t + config_.stale_grace_s) {

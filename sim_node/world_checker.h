@@ -91,6 +91,9 @@ class WorldChecker {
   static void NewEpoch(Track& tr, uint32_t epoch, uint32_t owner, double t);
   // A lower node claims the current epoch of the object: it holds it from t on.
   void LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, double t);
+  // Makes (epoch, owner) the current claim if it supersedes the one known (a new epoch, or a
+  // lower claimant of the current one); false if it does not.
+  bool Advance(Track& tr, uint32_t object_id, uint32_t epoch, uint32_t owner, double t);
   void MaybeRecordAdoption(Track& tr);
 
   WorldCheckerConfig config_;

@@ -449,11 +449,11 @@ struct SimNode::Impl {
   // included (claim_order.h orders claims).
   Claim Current(int i) const {
     auto p = pending.find(i);
-    if (p != pending.end() && ClaimSupersedes(p->second.epoch, me, claims[i].epoch, claims[i].owner)) {
-      return {me, p->second.epoch};
-    }
+    if (p != pending.end() && HandOverHolds(p->second, claims[i])) return {me, p->second.epoch};
     return claims[i];
   }
+  // Whether a hand-over to this node supersedes the claim c.
+  bool HandOverHolds(const Pending& h, const Claim& c) const { return ClaimSupersedes(h.epoch, me, c.epoch, c.owner); }
 
   // Samples of this participant's own writers also reach its readers; skip them.
   bool FromMe(const SampleInfo& info) const {
@@ -572,7 +572,7 @@ struct SimNode::Impl {
     const bool was_mine = Owns(i);
     claims[i] = {object_owner_new, epoch};
     auto p = pending.find(i);
-    if (p != pending.end() && !ClaimSupersedes(p->second.epoch, me, epoch, object_owner_new)) pending.erase(p);
+    if (p != pending.end() && !HandOverHolds(p->second, claims[i])) pending.erase(p);
     if (was_mine && object_owner_new != me) {
       world->SetOwned(i, false);
       offers_out.erase(i);
@@ -1672,8 +1672,7 @@ struct SimNode::Impl {
   void ApplyPendingHandOvers() {
     for (auto it = pending.begin(); it != pending.end();) {
       if (static_cast<int64_t>(it->second.step) <= world->step()) {
-        const Claim& c = claims[it->first];
-        if (ClaimSupersedes(it->second.epoch, me, c.epoch, c.owner)) ApplyHandOver(it->first, it->second);
+        if (HandOverHolds(it->second, claims[it->first])) ApplyHandOver(it->first, it->second);
         it = pending.erase(it);
       } else {
         ++it;
