@@ -376,7 +376,8 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
     ASSERT_TRUE(latest.count(taken) && latest.count(refused)) << "no state of objects 7 and 10 from node 2";
     ASSERT_EQ(latest[taken].epoch(), 1u);
     // Node 1 claims object 7 under the owner's epoch for 1.5 s; node 9 claims object 10 for
-    // 0.2 s (shorter than the checker's grace: a claim that loses, withdrawn in time).
+    // 0.2 s: a higher claim on an epoch node 2 has held for seconds, which the nodes refuse
+    // and the checker reports as a duplicate at once.
     ModalState claim7 = latest[taken], claim10 = latest[refused];
     claim7.owner_node(1);
     claim10.owner_node(9);
