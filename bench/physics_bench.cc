@@ -20,8 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/json_util.h"
-#include "sim_node/scene.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/world.h"
 
 namespace {
 

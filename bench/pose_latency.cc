@@ -20,7 +20,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
-#include "predictor/dds/predictor_wire.h"
+#include "wire/predictor_wire.h"
 #include "sim_node/dds/process_flags.h"
 
 namespace {

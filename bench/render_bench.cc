@@ -19,8 +19,8 @@
 
 #include "render_node/offline.h"
 #include "render_node/renderer.h"
-#include "sim_node/scene.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/world.h"
 
 namespace {
 using Clock = std::chrono::steady_clock;

@@ -18,23 +18,36 @@ foreach(type ${DSIM_IDL_TYPES})
   list(APPEND gen_headers ${gen_dir}/${type}.h ${gen_dir}/${type}PubSubTypes.h)
 endforeach()
 
-add_library(dsim_idl ${gen_sources} ${gen_headers})
+# The topic table (topics.h) and each type's IDL flattened into one text (its schema).
+set(idl_files)
+foreach(type ${DSIM_IDL_TYPES})
+  list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/${type}.idl)
+endforeach()
+add_custom_command(OUTPUT ${gen_dir}/idl_schemas.cc
+  COMMAND ${CMAKE_COMMAND} -DIDL_DIR=${CMAKE_CURRENT_SOURCE_DIR} "-DTYPES=${DSIM_IDL_TYPES}"
+          -DOUT=${gen_dir}/idl_schemas.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/flatten_idl.cmake
+  DEPENDS ${idl_files} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/flatten_idl.cmake
+  COMMENT "flatten idl/*.idl into schemas"
+  VERBATIM)
+
+add_library(dsim_idl ${gen_sources} ${gen_headers} topics.cc topics.h ${gen_dir}/idl_schemas.cc)
 add_library(dsim::idl ALIAS dsim_idl)
 set_target_properties(dsim_idl PROPERTIES EXPORT_NAME idl)
 target_compile_features(dsim_idl PUBLIC cxx_std_17)
 target_include_directories(dsim_idl PUBLIC
   $<BUILD_INTERFACE:${gen_dir}>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl>)
 target_link_libraries(dsim_idl PUBLIC fastrtps fastcdr)
 install(TARGETS dsim_idl EXPORT dsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${gen_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl)
+install(FILES ${gen_headers} topics.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl)
 foreach(type ${DSIM_IDL_TYPES})
   install(FILES ${type}.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim/idl)
 endforeach()
 
-dsim_add_test(NAME idl_test SOURCES test/modal_state_size_test.cc LIBS dsim::idl)
+dsim_add_test(NAME idl_test SOURCES test/modal_state_size_test.cc test/topics_test.cc LIBS dsim::idl)
 install(FILES dsim_qos.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
 
 # A UDP-only variant of the profiles (no shared memory): every sample crosses the UDP

@@ -11,8 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "common/stats.h"
-#include "sim_node/scene.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/world.h"
 
 namespace dsim::render {
 namespace {

@@ -13,7 +13,7 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "sim_node/object_model.h"
+#include "physics/object_model.h"
 
 namespace dsim::render {
 namespace {

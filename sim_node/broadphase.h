@@ -1,34 +1,3 @@
+// Moved to physics/broadphase.h; this header forwards to it.
 #pragma once
-// Broadphase: the candidate pairs whose world axis-aligned bounding boxes overlap, from
-// FCL's dynamic AABB tree (O(n log n) per step rather than the O(n^2) of testing all pairs).
-// FCL stays behind this interface so that its heavy headers do not reach the rest.
-#include <memory>
-#include <utility>
-#include <vector>
-
-#include <Eigen/Core>
-
-namespace dsim {
-
-class Broadphase {
- public:
-  explicit Broadphase(int object_count);
-  ~Broadphase();
-  Broadphase(const Broadphase&) = delete;
-  Broadphase& operator=(const Broadphase&) = delete;
-
-  // Adds an object (index = the previous count); its box must be set before the next Pairs().
-  void Add();
-
-  // Sets the box of object i (world frame, m). Call for every object, then Pairs().
-  void SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d& max);
-
-  // Pairs (i < j) of overlapping boxes, sorted, after the boxes set since the last call.
-  void Pairs(std::vector<std::pair<int, int>>* pairs);
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
-
-}  // namespace dsim
+#include "physics/broadphase.h"

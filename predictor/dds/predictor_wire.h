@@ -1,32 +1,3 @@
+// Moved to wire/predictor_wire.h; this header forwards to it.
 #pragma once
-// Wire glue of the predictor: SensorSample / PredictedPose / PredictionEvent to and from the
-// predictor's types, with validation of what comes off the wire, and JSON views for tools.
-#include <string>
-
-#include <nlohmann/json.hpp>
-
-#include <PredictedPose.h>
-#include <PredictionEvent.h>
-#include <SensorSample.h>
-
-#include "predictor/predictors.h"
-
-namespace dsim::dds {
-
-// Seconds of CLOCK_REALTIME <-> int64 ns on the wire.
-int64_t ToNs(double t_s);
-double FromNs(int64_t t_ns);
-int64_t RealtimeNowNs();
-
-// Empty if the sample is usable; else why not (non-finite values, a non-unit quaternion).
-std::string ValidateSensorSample(const SensorSample& s);
-
-PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns, uint64_t sequence,
-                              const predictor::Prediction& p, const Eigen::Quaterniond* orientation);
-PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const predictor::Alarm& a);
-
-nlohmann::json ToJson(const SensorSample& s);
-nlohmann::json ToJson(const PredictedPose& s);
-nlohmann::json ToJson(const PredictionEvent& s);
-
-}  // namespace dsim::dds
+#include "wire/predictor_wire.h"

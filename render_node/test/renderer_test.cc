@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "sim_node/hex27_element.h"
-#include "sim_node/object_model.h"
+#include "physics/hex27_element.h"
+#include "physics/object_model.h"
 
 namespace dsim::render {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim_node/scene.h"
+#include "physics/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -18,10 +18,10 @@
 #include <OwnershipPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 
-#include "predictor/dds/predictor_wire.h"
+#include "wire/predictor_wire.h"
 #include "sim_node/dds/participant.h"
-#include "sim_node/dds/wire.h"
-#include "sim_node/object_model.h"
+#include "wire/wire.h"
+#include "physics/object_model.h"
 
 namespace {
 

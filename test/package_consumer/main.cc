@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "render_node/renderer.h"
-#include "sim_node/scene.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/world.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

@@ -1,4 +1,4 @@
-#include "sim_node/dds/wire_json.h"
+#include "wire/wire_json.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "sim_node/object_model.h"
+#include "physics/object_model.h"
 
 #include <cmath>
 #include <random>
@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "sim_node/hex27_element.h"
+#include "physics/hex27_element.h"
 
 namespace dsim {
 namespace {

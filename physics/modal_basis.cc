@@ -1,4 +1,4 @@
-#include "sim_node/modal_basis.h"
+#include "physics/modal_basis.h"
 
 #include <cmath>
 #include <cstdint>

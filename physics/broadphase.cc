@@ -1,4 +1,4 @@
-#include "sim_node/broadphase.h"
+#include "physics/broadphase.h"
 
 #include <algorithm>
 

@@ -9,7 +9,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
-#include "sim_node/world.h"
+#include "physics/world.h"
 
 namespace dsim {
 namespace {

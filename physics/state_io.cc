@@ -1,7 +1,7 @@
-#include "sim_node/state_io.h"
+#include "physics/state_io.h"
 
 #include "common/json_util.h"
-#include "sim_node/world.h"
+#include "physics/world.h"
 
 namespace dsim {
 

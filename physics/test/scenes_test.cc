@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_node/scene.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/world.h"
 
 namespace dsim {
 namespace {

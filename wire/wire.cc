@@ -1,4 +1,4 @@
-#include "sim_node/dds/wire.h"
+#include "wire/wire.h"
 
 #include <cmath>
 

@@ -1,11 +1,11 @@
-#include "sim_node/world.h"
+#include "physics/world.h"
 
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "sim_node/state_io.h"
+#include "physics/state_io.h"
 
 namespace dsim {
 namespace {

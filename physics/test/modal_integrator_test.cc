@@ -1,4 +1,4 @@
-#include "sim_node/modal_integrator.h"
+#include "physics/modal_integrator.h"
 
 #include <cmath>
 

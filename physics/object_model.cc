@@ -1,4 +1,4 @@
-#include "sim_node/object_model.h"
+#include "physics/object_model.h"
 
 #include <cmath>
 #include <algorithm>
@@ -8,7 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "common/check.h"
-#include "sim_node/hex27_element.h"
+#include "physics/hex27_element.h"
 
 namespace dsim {
 namespace {

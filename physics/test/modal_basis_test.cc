@@ -1,4 +1,4 @@
-#include "sim_node/modal_basis.h"
+#include "physics/modal_basis.h"
 
 #include <cmath>
 
@@ -6,8 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "sim_node/hex27_element.h"
-#include "sim_node/object_model.h"
+#include "physics/hex27_element.h"
+#include "physics/object_model.h"
 
 namespace dsim {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim_node/hex27_element.h"
+#include "physics/hex27_element.h"
 
 #include <cmath>
 #include <string>

@@ -1,4 +1,4 @@
-#include "sim_node/superquadric.h"
+#include "physics/superquadric.h"
 
 #include <cmath>
 #include <set>

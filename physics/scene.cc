@@ -1,4 +1,4 @@
-#include "sim_node/scene.h"
+#include "physics/scene.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "predictor/dds/predictor_wire.h"
+#include "wire/predictor_wire.h"
 
 #include "common/realtime.h"
 

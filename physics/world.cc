@@ -1,4 +1,4 @@
-#include "sim_node/world.h"
+#include "physics/world.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 
 #include "common/check.h"
-#include "sim_node/broadphase.h"
+#include "physics/broadphase.h"
 
 namespace dsim {
 namespace {
