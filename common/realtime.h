@@ -1,6 +1,6 @@
 #pragma once
 // CLOCK_REALTIME in int64 nanoseconds, the time base of SensorSample, PredictedPose,
-// PredictionEvent and SoundEvent (DESIGN.md "Time").
+// PredictionEvent and SoundEvent (docs/architecture.md, "Topics": time).
 #include <chrono>
 #include <cstdint>
 

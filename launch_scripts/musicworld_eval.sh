@@ -3,7 +3,7 @@
 # smoothing + velocity, the Kalman filter, and the Kalman filter with multiple-model
 # cancellation, on the same trace: hits on time, timing error, false hits, missed hits.
 # Definitions in predictor/hit_eval.h. Default trace: the shipped synthetic drummer
-# (test/data/synthetic_drum_seed2.csv, head at 0.8 m); any trace in the DESIGN.md format with
+# (test/data/synthetic_drum_seed2.csv, head at 0.8 m); any trace in the format of docs/file_formats.md with
 # z up works with --trace F --drum-height H.
 # Writes DIR/hits.png (stick height, true contacts and each method's sounds over the first
 # seconds) and DIR/summary.json; prints the JSON with --json, else a table.

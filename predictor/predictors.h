@@ -52,7 +52,7 @@ struct Alarm {
 };
 
 // Parameters of the fixed baselines and the bank. Defaults are those of `dsim predict-eval`
-// (DESIGN.md): smooth_velocity over 4 samples, DESP alpha 0.5.
+// (docs/file_formats.md, "Traces and noise models"): smooth_velocity over 4 samples, DESP alpha 0.5.
 struct PredictorConfig {
   NoiseModel noise;                   // the Kalman filter and the bank members
   int smooth_window = 4;

@@ -1,4 +1,4 @@
-// Recorded or synthetic tracker traces (DESIGN.md "Trace": CSV with header t,x,y,z and
+// Recorded or synthetic tracker traces (docs/file_formats.md "Traces and noise models": CSV with header t,x,y,z and
 // optionally qw,qx,qy,qz; seconds and metres; strictly increasing t; other columns ignored).
 #pragma once
 

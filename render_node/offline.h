@@ -33,7 +33,7 @@ struct OfflineResult {
 // frames already written stay.
 OfflineResult RenderStatesFile(const OfflineOptions& options);
 
-// The frame file name of DESIGN.md: frame_000001.png for k = 1.
+// The frame file name of docs/file_formats.md (render_node): frame_000001.png for k = 1.
 std::string FrameName(int k);
 
 }  // namespace dsim::render
