@@ -1,0 +1,105 @@
+// The side panel: connection, the live nodes (step, iteration time, objects owned, lag), the
+// objects by owner (a list to click: selects and highlights), the latest owner changes and the
+// selected object's state. Redrawn a few times a second from the World.
+
+import { nodeColor } from './scene_view.js';
+
+function el(tag, attrs = {}, ...children) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === 'class') e.className = v;
+    else if (k === 'style') e.style.cssText = v;
+    else if (k.startsWith('on')) e.addEventListener(k.slice(2), v);
+    else e.setAttribute(k, v);
+  }
+  for (const c of children) e.append(c);
+  return e;
+}
+
+const css = (node) => `#${nodeColor(node).getHexString()}`;
+const ms = (s) => (s * 1000).toFixed(2);
+const fixed = (v, n = 3) => Number(v).toFixed(n);
+
+export class Panel {
+  constructor(root, world, { onSelect }) {
+    this.root = root;
+    this.world = world;
+    this.onSelect = onSelect;
+    this.selected = 0;
+    this.status = root.querySelector('#status');
+    this.nodesBody = root.querySelector('#nodes tbody');
+    this.silent = root.querySelector('#silent');
+    this.objectList = root.querySelector('#objects');
+    this.buttons = new Map();   // object id -> its button
+    this.events = root.querySelector('#events');
+    this.detail = root.querySelector('#detail');
+  }
+
+  setStatus(text, ok) {
+    this.status.textContent = text;
+    this.status.className = ok ? 'ok' : 'bad';
+  }
+
+  select(id) {
+    this.selected = id === this.selected ? 0 : id;
+    this.onSelect(this.selected);
+    this.render(performance.now());
+  }
+
+  render(nowMs) {
+    const live = this.world.liveNodes(nowMs);
+    this.nodesBody.replaceChildren(...live.map((n) => el('tr', { 'data-node': n.id },
+      el('td', {}, el('span', { class: 'swatch', style: `background:${css(n.id)}` }), ` ${n.id}`),
+      el('td', {}, n.step.toString()),
+      el('td', { title: `last ${ms(n.iter_s)} ms, wait ${ms(n.wait_s)} ms` }, ms(n.smoothed_iter_s)),
+      el('td', {}, String(n.objects)),
+      el('td', {}, n.lag.toString()))));
+    const silent = this.world.silentNodes(nowMs);
+    this.silent.textContent = silent.length
+      ? `silent: ${silent.map((n) => `${n.id} (${n.leaving ? 'left' : `${(n.silentMs / 1000).toFixed(1)} s`})`).join(', ')}`
+      : '';
+
+    // The object buttons are kept and updated in place, so that a click is never lost to a
+    // redraw between press and release.
+    const objects = this.world.worldObjects();
+    const seen = new Set();
+    for (const [k, e] of objects.entries()) {
+      seen.add(e.id);
+      let b = this.buttons.get(e.id);
+      if (!b) {
+        b = el('button', { 'data-object': e.id, onclick: () => this.select(e.id) },
+          el('span', { class: 'swatch' }), String(e.id));
+        this.buttons.set(e.id, b);
+      }
+      if (this.objectList.children[k] !== b) this.objectList.insertBefore(b, this.objectList.children[k] ?? null);
+      b.className = `obj${e.id === this.selected ? ' selected' : ''}${e.model ? '' : ' nomodel'}`;
+      b.style.borderColor = css(e.owner);
+      b.firstChild.style.background = css(e.owner);
+      b.title = `object ${e.id}: node ${e.owner}, epoch ${e.epoch}${e.model ? '' : ' (no model yet)'}`;
+    }
+    for (const [id, b] of this.buttons) {
+      if (!seen.has(id)) { b.remove(); this.buttons.delete(id); }
+    }
+
+    this.events.replaceChildren(...this.world.ownerEvents.filter((ev) => ev.from !== 0).slice(-8).reverse()
+      .map((ev) => el('li', {},
+        `${((nowMs - ev.atMs) / 1000).toFixed(1)} s ago: object ${ev.object_id} `,
+        el('span', { class: 'swatch', style: `background:${css(ev.from)}` }), ` ${ev.from} \u2192 `,
+        el('span', { class: 'swatch', style: `background:${css(ev.to)}` }), ` ${ev.to} (${ev.how})`)));
+
+    const e = this.world.objects.get(this.selected);
+    if (!e || !e.state) {
+      this.detail.textContent = 'Click an object (list or view) to select it.';
+      return;
+    }
+    const s = e.state;
+    const lines = [
+      `object ${e.id}${e.model?.is_fixed || e.spec?.is_fixed ? ' (fixed)' : ''}: node ${e.owner}, epoch ${e.epoch}, step ${s.step}`,
+      `p_WB ${s.p_WB.map((v) => fixed(v)).join(', ')} m`,
+      `v_WB ${s.v_WB.map((v) => fixed(v)).join(', ')} m/s`,
+      `q ${s.modes.slice(0, e.model ? e.model.modes.length : 12).map((v) => v.toExponential(1)).join(' ')}`,
+    ];
+    if (e.spec) lines.push(`size ${e.spec.size.map((v) => fixed(v)).join(' x ')} m, e ${e.spec.exponents.join(', ')}, ${e.spec.mode_count} modes`);
+    this.detail.replaceChildren(...lines.map((l) => el('div', {}, l)));
+  }
+}
