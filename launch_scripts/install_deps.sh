@@ -25,6 +25,8 @@ packages=(
   iproute2
   # JSON on the command line for the benchmark scripts; the balance experiment's report and plots
   jq python3 gnuplot-nox
+  # the browser viewer: three.js through npm; its test drives headless Chromium with Selenium
+  nodejs npm chromium chromium-driver python3-selenium
 )
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
