@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test/support/expect_throws.h"
+
 namespace dsim::balancer {
 namespace {
 
@@ -143,18 +145,13 @@ TEST(CostOn, ScalesByTheRelativeCostPerObject) {
 TEST(Config, ParsesRulesAndRejectsBadParameters) {
   EXPECT_EQ(ParseRule("thesis"), Rule::kThesis);
   EXPECT_EQ(ParseRule("spread"), Rule::kSpread);
-  try {
-    ParseRule("magic");
-    ADD_FAILURE();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("thesis or spread"), std::string::npos);
-  }
+  DSIM_EXPECT_THROWS_MESSAGE(ParseRule("magic"), std::invalid_argument, "must be thesis or spread, got 'magic'");
   BalancerConfig c;
   c.dead_band = -1;
-  EXPECT_THROW(c.Validate(), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument, R"(dead_band must be in \[0, 1\))");
   c = BalancerConfig();
   c.spread_gain = 0;
-  EXPECT_THROW(c.Validate(), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument, R"(spread_gain must be in \(0, 1\])");
 }
 
 }  // namespace
