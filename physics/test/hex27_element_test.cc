@@ -7,6 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "test/support/expect_throws.h"
+
 namespace dsim {
 namespace {
 
@@ -97,9 +99,12 @@ TEST(Hex27Element, ShapeFunctionsInterpolateAndSumToOne) {
 }
 
 TEST(Hex27Element, RejectsInvalidMaterial) {
-  EXPECT_THROW(Hex27Element(Eigen::Vector3d(1, 1, -1), 1, 1, 0.3), std::invalid_argument);
-  EXPECT_THROW(Hex27Element(Eigen::Vector3d(1, 1, 1), 1, 1, 0.5), std::invalid_argument);
-  EXPECT_THROW(Hex27Element(Eigen::Vector3d(1, 1, 1), 0, 1, 0.3), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, -1), 1, 1, 0.3), std::invalid_argument,
+                             "half extents must be > 0");
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 1, 1, 0.5), std::invalid_argument,
+                             R"(poisson_ratio must be in \[0, 0\.5\), got 0\.5)");
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 0, 1, 0.3), std::invalid_argument,
+                             "density must be > 0");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "physics/hex27_element.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim {
 namespace {
@@ -125,12 +126,13 @@ TEST(ObjectModel, PointInverseMassOfASphereCentre) {
 TEST(ObjectModel, RejectsInvalidDescriptions) {
   ObjectDescription d = Description(1, 1);
   d.modes = 76;
-  EXPECT_THROW(ObjectModel{d}, std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument, R"(modes must be in 0\.\.75 .*got 76)");
   d = Description(2.5, 1);
-  EXPECT_THROW(ObjectModel{d}, std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument,
+                             R"(shape\.exponents must be in \[0\.1, 2\], got 2\.5)");
   d = Description(1, 1);
   d.shape.size.y() = -0.1;
-  EXPECT_THROW(ObjectModel{d}, std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument, R"(shape\.size\[1\] must be > 0 m, got -0\.1)");
 }
 
 }  // namespace

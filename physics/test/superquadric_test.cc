@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "test/support/expect_throws.h"
+
 namespace dsim {
 namespace {
 
@@ -125,8 +127,10 @@ TEST(Superquadric, ThesisMeshIs182VerticesAnd360Triangles) {
     EXPECT_GT(n.dot(mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]), 0.0);
   }
   EXPECT_EQ(SampleSuperquadric(s, 26).triangles.size(), 48u);
-  EXPECT_THROW(MeshResolutionFor(7), std::invalid_argument);
-  EXPECT_THROW(MeshResolutionFor(13), std::invalid_argument);  // 11 is prime
+  DSIM_EXPECT_THROWS_MESSAGE(MeshResolutionFor(7), std::invalid_argument,
+                             "vertices - 2 must be rings x segments with rings >= 2 and segments >= 3");
+  DSIM_EXPECT_THROWS_MESSAGE(MeshResolutionFor(13), std::invalid_argument,  // 11 is prime
+                             R"(mesh\.vertices = 13 cannot be sampled: .*\(e\.g\. 26, 42, 102, 182, 402\))");
 }
 
 TEST(Superquadric, SpikesDisplaceDistinctVerticesAlongTheNormal) {

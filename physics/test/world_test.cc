@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "physics/state_io.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim {
 namespace {
@@ -183,7 +184,8 @@ TEST(World, DeletingAConstraintChangesTheRestState) {
   EXPECT_LT(w.body(0).state.p_WB.z(), 0.1);
   EXPECT_GT(w.body(0).state.p_WB.z(), 0.09);
   EXPECT_FALSE(w.DeleteConstraint(0));
-  EXPECT_THROW(w.DeleteConstraint(7), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(w.DeleteConstraint(7), std::invalid_argument,
+                             R"(unknown constraint 7; constraints are 0\.\.0$)");
 }
 
 // Contact forces are equal and opposite at one point, so a collision conserves total linear
