@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "predictor/synthetic.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim::predictor {
 namespace {
@@ -30,7 +31,8 @@ TEST(Calibrate, RefusesATooShortTrace) {
   SyntheticOptions o;
   o.name = "circle";
   o.duration_s = 0.5;
-  EXPECT_THROW(Calibrate(MakeSynthetic(o).trace, {}), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(Calibrate(MakeSynthetic(o).trace, {}), std::invalid_argument,
+                             "calibration needs at least 100 samples");
 }
 
 }  // namespace

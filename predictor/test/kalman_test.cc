@@ -7,6 +7,8 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include "test/support/expect_throws.h"
+
 namespace dsim::predictor {
 namespace {
 
@@ -126,9 +128,11 @@ TEST(Kalman, ProcessNoiseIsTheExactDiscretisationOfWhiteNoise) {
 }
 
 TEST(Kalman, RejectsBadNoiseAndOrders) {
-  EXPECT_THROW(KinematicFilter(4, Noise(1, 1)), std::invalid_argument);
-  EXPECT_THROW(KinematicFilter(3, Noise(-1, 1)), std::invalid_argument);
-  EXPECT_THROW(KinematicFilter(3, Noise(1, std::nan(""))), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(4, Noise(1, 1)), std::invalid_argument, "order must be 1, 2 or 3, not 4");
+  DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(3, Noise(-1, 1)), std::invalid_argument,
+                             "noise q and r must be positive and finite");
+  DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(3, Noise(1, std::nan(""))), std::invalid_argument,
+                             "noise q and r must be positive and finite");
 }
 
 }  // namespace

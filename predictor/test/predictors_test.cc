@@ -11,6 +11,7 @@
 #include "predictor/evaluate.h"
 #include "predictor/noise_model.h"
 #include "predictor/synthetic.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim::predictor {
 namespace {
@@ -244,9 +245,12 @@ TEST(MultipleModel, RefusesABadConfiguration) {
     change(c);
     return SensorPredictor(Model::kMultipleModel, c);
   };
-  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_score_leads = {1.0 / 30, 0.0}; }), std::invalid_argument);
-  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_error_power = -1; }), std::invalid_argument);
-  EXPECT_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_score_leads = {1.0 / 30, 0.0}; }),
+                             std::invalid_argument, "bank score leads must be positive and finite");
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_error_power = -1; }), std::invalid_argument,
+                             "bank error power must be positive and finite");
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }),
+                             std::invalid_argument, "bank manoeuvre q scale must be >= 0 and finite");
   EXPECT_NO_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = 0; }));
 }
 

@@ -12,6 +12,7 @@
 
 #include "physics/hex27_element.h"
 #include "physics/object_model.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim::render {
 namespace {
@@ -300,37 +301,19 @@ TEST(Renderer, MeshesAreUploadedOncePerModel) {
 TEST(Renderer, RejectsBadSizesCamerasAndModeCounts) {
   RenderOptions o;
   o.width = 0;
-  EXPECT_THROW(
-      {
-        try {
-          Renderer r(o);
-        } catch (const RenderError& e) {
-          EXPECT_NE(std::string(e.what()).find("1..8192"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      RenderError);
+  DSIM_EXPECT_THROWS_MESSAGE(Renderer{o}, RenderError,
+                             R"(image size 0x\d+ is out of range; width and height must be in 1\.\.8192)");
   Camera c;
   c.eye = c.target;
-  try {
-    ValidateCamera(c);
-    ADD_FAILURE() << "no error for an eye on the target";
-  } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("eye is on the target"), std::string::npos) << e.what();
-  }
+  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError, "the eye is on the target; move one of them");
   c = Camera();
   c.up = (c.target - c.eye);
-  EXPECT_THROW(ValidateCamera(c), RenderError);
+  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError, "up must not be zero or along the view direction");
   Renderer r(NoFloor(FrontOrtho(1.2)));
   Frame f;
   f.objects.push_back(At(Model({0.1, 0.1, 0.1}, 1.0, 12, 182), {0, 0, 0}));
   f.objects[0].modes = Eigen::VectorXd::Zero(5);
-  try {
-    r.Render(f);
-    ADD_FAILURE() << "no error for a wrong mode count";
-  } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("5 modal amplitudes has 12 modes"), std::string::npos) << e.what();
-  }
+  DSIM_EXPECT_THROWS_MESSAGE(r.Render(f), RenderError, "5 modal amplitudes has 12 modes");
 }
 
 TEST(Png, RoundTripsAndNamesTheFileOnError) {
@@ -345,13 +328,9 @@ TEST(Png, RoundTripsAndNamesTheFileOnError) {
   EXPECT_EQ(back.height, 2);
   EXPECT_EQ(back.rgba, img.rgba);
   std::filesystem::remove(path);
-  try {
-    WritePng(img, "/nonexistent/dir/x.png");
-    ADD_FAILURE();
-  } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.png"), std::string::npos);
-  }
-  EXPECT_THROW(ReadPng(path), RenderError);
+  DSIM_EXPECT_THROWS_MESSAGE(WritePng(img, "/nonexistent/dir/x.png"), RenderError,
+                             R"(^cannot write /nonexistent/dir/x\.png: )");
+  DSIM_EXPECT_THROWS_MESSAGE(ReadPng(path), RenderError, R"(^cannot read .*dsim_png_[0-9]+\.png: )");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "sound/player.h"
 #include "sound/synth.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim::sound {
 namespace {
@@ -25,7 +26,8 @@ TEST(Synth, AStrikeSoundsWhereItIsAndLouderWhenHarder) {
     EXPECT_GT(u.Rms(0.0, 0.1), 0.02) << InstrumentName(i);
     EXPECT_LT(u.Rms(2.5, 3.0), 0.1 * u.Rms(0.0, 0.1)) << InstrumentName(i);  // it decays
   }
-  EXPECT_THROW(ParseInstrument("kazoo"), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(ParseInstrument("kazoo"), std::invalid_argument,
+                             "unknown instrument 'kazoo'; instruments are snare, tom, cymbal, bell");
 }
 
 TEST(Synth, WavRoundTrips) {
@@ -38,7 +40,7 @@ TEST(Synth, WavRoundTrips) {
   ASSERT_EQ(back.samples().size(), t.samples().size());
   for (size_t k = 0; k < t.samples().size(); k += 97) EXPECT_NEAR(back.samples()[k], t.samples()[k], 1.0 / 32767 + 1e-6);
   std::filesystem::remove(path);
-  EXPECT_THROW(ReadWav(path), std::runtime_error);
+  DSIM_EXPECT_THROWS_MESSAGE(ReadWav(path), std::runtime_error, R"(^cannot read .*dsim_wav_[0-9]+\.wav$)");
 }
 
 TEST(Player, CancelBeforeReleaseSilencesAfterIsTooLate) {
