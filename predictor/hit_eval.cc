@@ -1,19 +1,33 @@
 #include "predictor/hit_eval.h"
 
 #include "common/stats.h"
+#include "musicworld/strike_policy.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
-#include <limits>
+#include <map>
+#include <memory>
 
 namespace dsim::predictor {
 namespace {
 
-// Time at which the segment (t0, z0) -> (t1, z1) crosses h (z0 > h >= z1).
-double Crossing(double t0, double z0, double t1, double z1, double h) {
-  return z0 == z1 ? t1 : t0 + (t1 - t0) * (z0 - h) / (z0 - z1);
-}
+// The flat drum head at height h, z up: inside at or below it.
+class DrumHead : public musicworld::InstrumentGeometry {
+ public:
+  explicit DrumHead(double h) : h_(h) {}
+  bool Inside(int, const Eigen::Vector3d& x_W) const override { return x_W.z() <= h_; }
+  Eigen::Vector3d Outward(int, const Eigen::Vector3d&) const override { return Eigen::Vector3d::UnitZ(); }
+
+ private:
+  double h_;
+};
+constexpr int kHead = 0;        // the one instrument
+constexpr uint32_t kSensor = 1;  // the trace's one sensor
+
+// Trace time (s) on the policy's clock (ns).
+int64_t Ns(double t) { return static_cast<int64_t>(std::llround(t * 1e9)); }
 
 // The apex of the V that the lines through (a, b) and (c, d) make: where a stroke's fall and
 // its rebound meet, the contact, which no sample need catch at 120 Hz (a stick at 2 m/s moves
@@ -70,34 +84,38 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   SensorPredictor predictor(model, config);
   std::unique_ptr<SensorPredictor> bank;
   if (method == HitMethod::kKalmanCancel) bank = std::make_unique<SensorPredictor>(Model::kMultipleModel, config);
-  bool armed = true, have_previous = false;
-  // Set when the last-samples check cancels a sound: the next prediction still in the head
-  // schedules the stroke's sound again, a lead later (the stick comes, later than it said).
-  bool rearmed_inside = false;
-  double previous_t = 0, previous_z = 0;
+  // The strikes, cancellations and re-arms: the policy sim_node runs live, against the head.
+  const DrumHead head(h);
+  musicworld::StrikePolicyOptions policy_options;
+  policy_options.sound_tolerance_s = o.match_window_s;
+  policy_options.rearm_distance_m = HitEvalOptions::kRearmHeight;
+  policy_options.arrival_tolerance_s = o.arrival_tolerance_s;
+  policy_options.release_s = o.release_s;
+  musicworld::StrikePolicy policy(head, policy_options);
+  const std::vector<int> instruments = {kHead};
+  std::map<uint64_t, size_t> sound_of;  // the policy's sound id -> index in sounds
+  const auto cancel = [&](const musicworld::Decisions& d, double t) {
+    for (const auto& c : d.cancelled) {
+      ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
+      snd.cancelled = true;
+      snd.cancelled_t = t;
+    }
+  };
   std::vector<Alarm> alarms, bank_alarms;
-  // The interval to the next sample, estimated by the last one (live, the next is not known);
-  // 0 until two samples have come.
-  double previous_sample_t = std::numeric_limits<double>::quiet_NaN(), sample_interval = 0;
   std::deque<TraceSample> raw;
   for (const TraceSample& s : trace.samples) {
     alarms.clear();
     bank_alarms.clear();
-    double t_eff = 0, z = 0, vz = 0;
-    // The samples themselves: a contact is seen once the rebound has begun, two samples after
-    // the lowest one (the V of TrueHits).
-    raw.push_back(s);
-    if (raw.size() > 5) raw.pop_front();
-    bool contact_seen = false;
-    if (raw.size() == 5) {
+    if (method == HitMethod::kRaw) {
+      // The samples themselves: a contact is seen once the rebound has begun, two samples
+      // after the lowest one (the V of TrueHits), and sounds a pipeline delay after.
+      raw.push_back(s);
+      if (raw.size() > 5) raw.pop_front();
+      if (raw.size() < 5) continue;
       const double zl = raw[2].position.z();
       double t = 0, apex = 0;
-      contact_seen = zl <= raw[1].position.z() && zl < raw[3].position.z() && zl <= h + HitEvalOptions::kSearchHeight &&
-                     VApex(raw[0], raw[1], raw[3], raw[4], &t, &apex) && apex <= h + HitEvalOptions::kContactTolerance;
-    }
-    if (method == HitMethod::kRaw) {
-      // Sounds a pipeline delay after the contact is seen.
-      if (contact_seen) {
+      if (zl <= raw[1].position.z() && zl < raw[3].position.z() && zl <= h + HitEvalOptions::kSearchHeight &&
+          VApex(raw[0], raw[1], raw[3], raw[4], &t, &apex) && apex <= h + HitEvalOptions::kContactTolerance) {
         ScheduledSound snd;
         snd.decided_t = s.t;
         snd.t = s.t + L;
@@ -105,70 +123,38 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
         sounds.push_back(snd);
       }
       continue;
-    } else {
-      if (!predictor.Add(s.t, s.position, nullptr, &alarms) || !predictor.ready()) continue;
-      const Prediction p = predictor.Predict(L);
-      t_eff = s.t + L;
-      z = p.position.z();
-      vz = p.velocity.z();
     }
-    if (have_previous) {
-      if (armed && z <= h && (previous_z > h || rearmed_inside)) {
-        ScheduledSound snd;
-        snd.again = previous_z <= h;
-        snd.decided_t = s.t;
-        const double crossing = method == HitMethod::kRaw ? s.t : Crossing(previous_t, previous_z, t_eff, z, h);
-        snd.t = std::max(crossing + (method == HitMethod::kRaw ? L : 0.0), s.t + L);
-        snd.velocity = std::max(0.0, -vz);
-        sounds.push_back(snd);
-        armed = false;
-      } else if (!armed && z > h + HitEvalOptions::kRearmHeight) {
-        armed = true;
-      }
-      if (z > h) rearmed_inside = false;
+    if (!predictor.Add(s.t, s.position, nullptr, &alarms) || !predictor.ready()) continue;
+    const Prediction p = predictor.Predict(L);
+    const double t_eff = s.t + L;
+    const int64_t now_ns = Ns(s.t);
+    musicworld::TipPose pose;
+    pose.sample_t_ns = now_ns;
+    pose.target_t_ns = Ns(t_eff);
+    pose.p_W = p.position;
+    pose.v_W = p.velocity;
+    for (const auto& d : policy.OnSoundPose(kSensor, pose, instruments).scheduled) {
+      ScheduledSound snd;
+      snd.decided_t = s.t;
+      snd.t = t_eff;  // the pose's target time, as the trace's seconds
+      snd.velocity = d.strike_speed;
+      snd.again = d.again;
+      sound_of[d.sound_id] = sounds.size();
+      sounds.push_back(snd);
     }
-    // Then, as sim_node does (the poses of a sample arrive before its alarms), the bank.
-    const bool bank_took = bank && bank->Add(s.t, s.position, nullptr, &bank_alarms);
-    // The last two samples before a sound's release (two, so that one still arrives in time
-    // live): where the short-memory model puts the stick now and how fast it moves, it must
-    // reach the head by the sound's time plus arrival_tolerance_s, or the sound is cancelled
-    // (scheduled by an overshoot whose braking has not shown yet, or too early for the strike
-    // that comes), and the schedule re-armed.
-    const ShortMemoryFit* now = bank_took ? bank->short_memory() : nullptr;
-    if (now && now->ready() && sample_interval > 0) {
-      for (ScheduledSound& snd : sounds) {
-        const double release = snd.t - o.release_s;
-        if (snd.cancelled || snd.again || s.t > release || s.t + 2 * sample_interval <= release) continue;
-        if (now->position().z() + now->velocity().z() * (snd.t + o.arrival_tolerance_s - s.t) > h) {
-          snd.cancelled = true;
-          snd.cancelled_t = s.t;
-          armed = rearmed_inside = true;
-        }
-      }
+    // Then, as sim_node does (the poses of a sample arrive before its alarms), the bank: its
+    // short-memory estimate of now (the lead-0 pose predictor_node publishes), then its alarms.
+    if (!bank || !bank->Add(s.t, s.position, nullptr, &bank_alarms)) continue;
+    const ShortMemoryFit* now = bank->short_memory();
+    if (now && now->ready()) {
+      musicworld::TipPose estimate;
+      estimate.sample_t_ns = estimate.target_t_ns = now_ns;
+      estimate.p_W = now->position();
+      estimate.v_W = now->velocity();
+      cancel(policy.OnEstimateNow(kSensor, estimate, now_ns), s.t);
     }
-    // On a braking alarm of the bank, every unreleased sound is cancelled (the stick is being
-    // stopped: the prediction that scheduled it carried the motion on), unless the stick is
-    // within kRearmHeight of the head, where the braking is the strike's own rebound; on
-    // another alarm, an unreleased sound is cancelled when the latest prediction (for t +
-    // lead), moved on by its velocity, does not reach the head even by the sound's time plus
-    // the match window (a sound scheduled early for a hit that comes is kept).
-    if (bank_took && !bank_alarms.empty()) {
-      bool braking = false;
-      for (const Alarm& a : bank_alarms) braking = braking || a.kind == Alarm::kBraking;
-      const bool at_head = now && now->ready() && now->position().z() <= h + HitEvalOptions::kRearmHeight;
-      for (ScheduledSound& snd : sounds) {
-        if (snd.cancelled || s.t > snd.t - o.release_s) continue;
-        if (braking ? !at_head : z + vz * (snd.t + o.match_window_s - t_eff) > h) {
-          snd.cancelled = true;
-          snd.cancelled_t = s.t;
-        }
-      }
-    }
-    previous_t = t_eff;
-    previous_z = z;
-    have_previous = true;
-    if (!std::isnan(previous_sample_t)) sample_interval = s.t - previous_sample_t;
-    previous_sample_t = s.t;
+    for (const Alarm& a : bank_alarms) cancel(policy.OnAlarm(kSensor, a.kind == Alarm::kBraking, now_ns), s.t);
+    policy.Release(now_ns);
   }
   return sounds;
 }

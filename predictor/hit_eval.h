@@ -9,26 +9,28 @@
 //   each side, extended) lies at or below H + 4 mm; the apex is the contact time. Samples
 //   below H (a trace whose head is not where the tip turns) are contacts too.
 // - Pipeline: a decision made from the samples up to t takes effect at t + lead. A method
-//   that sees, at sample t_k, its position predicted for t_k + lead cross H downwards (from
-//   above at t_{k-1} + lead) schedules a sound at the interpolated crossing time, but not
-//   before t_k + lead. `raw` has no prediction: it sees a contact in the samples (as the true
-//   hits are found) two samples after the lowest one, and sounds at that time + lead. A method re-arms once its prediction is back above
-//   H + kRearmHeight.
-// - Cancellation (`kalman_cancel`), as sim_node does it live: the Kalman schedule, and beside
-//   it the multiple-model bank. A braking alarm of the bank at sample t_j cancels every sound
-//   not yet released (released 5 ms before its time), unless the bank's short-memory model
-//   puts the stick within kRearmHeight of the head (there the braking is a strike's rebound). Another alarm (model switch, innovation
-//   outlier) cancels an unreleased sound if the latest Kalman prediction (for t_j + lead),
-//   moved on by its velocity, does not reach the head even by the sound's time plus the match
-//   window. The alarms of a sample act after its own prediction has scheduled (the poses of a
-//   sample reach sim_node before its alarms). And at the last two samples before a sound's
-//   release, the sound is cancelled if the stick, from where the bank's short-memory model
-//   puts it now and at its velocity, reaches the head only later than arrival_tolerance_s
-//   after the sound's time (the lead-0 pose that predictor_node publishes); the schedule is
-//   then re-armed, and the next prediction still at or below H schedules the stroke's sound
-//   again (a lead after that sample, as any decision), which this check leaves alone (by
-//   its last samples the stick may have struck and rebounded). A cancel message is not subject to
-//   the rendering pipeline's delay: it only has to arrive before the release.
+//   whose position predicted at sample t_k for t_k + lead enters the head (at or below H)
+//   schedules a sound at t_k + lead, and re-arms once its prediction is back above
+//   H + kRearmHeight (the strike rule of musicworld::StrikePolicy, the head its instrument).
+//   `raw` has no prediction: it sees a contact in the samples (as the true hits are found)
+//   two samples after the lowest one, and sounds at that time + lead.
+// - Cancellation (`kalman_cancel`), by the policy sim_node runs live (musicworld/strike_policy.h):
+//   the Kalman schedule, and beside it the multiple-model bank. A braking alarm of the bank at
+//   sample t_j cancels every sound not yet released (released 5 ms before its time), unless
+//   the bank's short-memory model puts the stick within kRearmHeight of the head (there the
+//   braking is a strike's rebound). Another alarm (model switch, innovation outlier) cancels an
+//   unreleased sound if the latest Kalman prediction (for t_j + lead), moved on by its
+//   velocity, is in the head neither at the sound's time nor up to the match window after it.
+//   The alarms of a sample act after its own prediction has scheduled (the poses of a sample
+//   reach sim_node before its alarms). And at the last two samples before a sound's release,
+//   the sound is cancelled if the stick, from where the bank's short-memory model puts it now
+//   and at its velocity, reaches the head only later than arrival_tolerance_s after the
+//   sound's time (the lead-0 pose that predictor_node publishes; a stick already in the head
+//   has reached it); the schedule is then re-armed, and the next prediction still at or below
+//   H schedules the stroke's sound again (a lead after that sample, as any decision), which
+//   this check leaves alone (by its last samples the stick may have struck and rebounded). A
+//   cancel message is not subject to the rendering pipeline's delay: it only has to arrive
+//   before the release.
 // - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
 //   of it; the other sounds are false hits; the timing error is |sound - true contact|;
 //   a hit is on time when that error is at most 10 ms.
