@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test/support/expect_throws.h"
+
 namespace dsim::musicworld {
 namespace {
 
@@ -271,24 +273,19 @@ TEST_F(StrikePolicyTest, AlarmsAndEstimatesConcernOnlyTheirOwnStick) {
 }
 
 TEST_F(StrikePolicyTest, BadInputIsRefusedWithAClearMessage) {
-  TipPose p = Lead(1, std::numeric_limits<double>::quiet_NaN(), -1.0);
-  try {
-    policy_.OnSoundPose(kStick, p, {kSnare});
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("sensor 1 has a non-finite position or velocity"), std::string::npos) << e.what();
-  }
-  p = Now(1, kHead, std::numeric_limits<double>::infinity());
-  EXPECT_THROW(policy_.OnEstimateNow(kStick, p, Sample(1)), std::invalid_argument);
+  DSIM_EXPECT_THROWS_MESSAGE(policy_.OnSoundPose(kStick, Lead(1, std::numeric_limits<double>::quiet_NaN(), -1.0), {kSnare}),
+                             std::invalid_argument, "sensor 1 has a non-finite position or velocity; validate poses");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      policy_.OnEstimateNow(kStick, Now(1, kHead, std::numeric_limits<double>::infinity()), Sample(1)),
+      std::invalid_argument, "OnEstimateNow: sensor 1 has a non-finite");
   EXPECT_EQ(policy_.pending(), 0u);
   StrikePolicyOptions o;
   o.arrival_tolerance_s = -0.01;
-  try {
-    StrikePolicy bad(slabs_, o);
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("arrival_tolerance_s is -0.01"), std::string::npos) << e.what();
-  }
+  DSIM_EXPECT_THROWS_MESSAGE(StrikePolicy(slabs_, o), std::invalid_argument,
+                             "arrival_tolerance_s is -0\\.01.*must be a finite value >= 0");
+  o = {};
+  o.release_s = std::numeric_limits<double>::quiet_NaN();
+  DSIM_EXPECT_THROWS_MESSAGE(StrikePolicy(slabs_, o), std::invalid_argument, "release_s is .*must be a finite value");
 }
 
 }  // namespace
