@@ -1,8 +1,6 @@
-#include "sim_node/dds/participant.h"
+#include "dds/participant.h"
 
 #include <unistd.h>
-
-#include <chrono>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,7 +13,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
 
-#include "sim_node/dds/fault_injection.h"
+#include "dds/fault_injection.h"
 
 namespace dsim::dds {
 
@@ -87,7 +85,8 @@ std::string IdentityDir(const std::string& security_dir, const std::string& role
 
 Participant::Participant(int domain, const std::string& name, const std::string& qos_file,
                          eprosima::fastdds::dds::DomainParticipantListener* listener,
-                         const DiscoveryOptions& discovery) {
+                         const DiscoveryOptions& discovery, std::shared_ptr<FaultCounters> faults)
+    : faults_(faults ? std::move(faults) : std::make_shared<FaultCounters>()) {
   ValidateDomain(domain);
   static std::once_flag log_once;
   std::call_once(log_once, [] {
@@ -164,27 +163,28 @@ Participant::Participant(int domain, const std::string& name, const std::string&
       eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(settings);
     });
     pqos.transport().use_builtin_transports = false;
-    pqos.transport().user_transports = {MakeDelayTransport(injection)};
+    pqos.transport().user_transports = {MakeDelayTransport(injection, faults_)};
     injected_ = true;
   }
-  participant_ = factory->create_participant(domain, pqos, listener,
-                                             eprosima::fastdds::dds::StatusMask::none());
+  // Owned from here on: a throw below deletes it (and whatever it contains) on the way out.
+  participant_.reset(factory->create_participant(domain, pqos, listener, eprosima::fastdds::dds::StatusMask::none()));
   if (!participant_) throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("creating the publisher or subscriber failed");
 }
 
-Participant::~Participant() {
-  if (participant_) {
-    participant_->delete_contained_entities();
-    DomainParticipantFactory::get_instance()->delete_participant(participant_);
-  }
+void ParticipantDeleter::operator()(eprosima::fastdds::dds::DomainParticipant* p) const {
+  // Neither can fail for a participant this process created; a destructor cannot report it.
+  p->delete_contained_entities();
+  DomainParticipantFactory::get_instance()->delete_participant(p);
 }
+
+Participant::~Participant() = default;
 
 eprosima::fastdds::dds::Topic* Participant::CreateTopic(const std::string& name,
                                                         eprosima::fastdds::dds::TypeSupport type) {
-  Check(type.register_type(participant_), "registering type " + type.get_type_name());
+  Check(type.register_type(participant_.get()), "registering type " + type.get_type_name());
   auto* topic = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (!topic) throw DdsError("creating topic " + name + " failed");
   topics_[name] = topic;
@@ -240,20 +240,6 @@ eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds:
   auto* r = subscriber_->create_datareader(topic, q, l);
   if (!r) throw DdsError("creating a reader on " + topic->get_name() + " failed (QoS rejected)");
   return r;
-}
-
-void DataAvailable::on_data_available(eprosima::fastdds::dds::DataReader*) {
-  {
-    std::lock_guard<std::mutex> l(m_);
-    ready_ = true;
-  }
-  cv_.notify_all();
-}
-
-void DataAvailable::Wait(double timeout_s) {
-  std::unique_lock<std::mutex> l(m_);
-  cv_.wait_for(l, std::chrono::duration<double>(timeout_s), [&] { return ready_; });
-  ready_ = false;
 }
 
 void Participant::DeleteReader(eprosima::fastdds::dds::DataReader* reader) {

@@ -1,4 +1,4 @@
-#include "sim_node/dds/fault_injection.h"
+#include "dds/fault_injection.h"
 
 #include <atomic>
 #include <chrono>
@@ -16,7 +16,7 @@
 #include <fastdds/rtps/common/LocatorList.hpp>
 #include <fastdds/rtps/network/SenderResource.h>
 
-#include "sim_node/dds/participant.h"
+#include "dds/participant.h"
 
 namespace dsim::dds {
 namespace {
@@ -51,10 +51,12 @@ class DelaySender : public SenderResource {
 };
 
 struct DelayDescriptor : public rtps::ChainingTransportDescriptor {
-  DelayDescriptor(std::shared_ptr<rtps::TransportDescriptorInterface> low, const FaultInjection& f)
-      : rtps::ChainingTransportDescriptor(std::move(low)), injection(f) {}
+  DelayDescriptor(std::shared_ptr<rtps::TransportDescriptorInterface> low, const FaultInjection& f,
+                  std::shared_ptr<FaultCounters> c)
+      : rtps::ChainingTransportDescriptor(std::move(low)), injection(f), counters(std::move(c)) {}
   rtps::TransportInterface* create_transport() const override;
   FaultInjection injection;
+  std::shared_ptr<FaultCounters> counters;
 };
 
 class DelayTransport : public rtps::ChainingTransport {
@@ -98,6 +100,7 @@ class DelayTransport : public rtps::ChainingTransport {
       std::lock_guard<std::mutex> l(m_);
       if (std::uniform_real_distribution<double>(0, 1)(rng_) < f.loss) {
         ++g_dropped;
+        ++descriptor_.counters->dropped;
         return true;  // lost on the way, as far as the sender can tell
       }
     }
@@ -111,6 +114,7 @@ class DelayTransport : public rtps::ChainingTransport {
                      std::move(p));
     }
     ++g_delayed;
+    ++descriptor_.counters->delayed;
     cv_.notify_one();
     return true;
   }
@@ -232,8 +236,10 @@ FaultInjection FaultInjectionFromEnvironment() {
   return ParseFaultInjection(delay ? delay : "", loss ? loss : "");
 }
 
-std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f) {
-  return std::make_shared<DelayDescriptor>(std::make_shared<rtps::UDPv4TransportDescriptor>(), f);
+std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f,
+                                                                      std::shared_ptr<FaultCounters> counters) {
+  if (!counters) throw DdsError("MakeDelayTransport: no counters");
+  return std::make_shared<DelayDescriptor>(std::make_shared<rtps::UDPv4TransportDescriptor>(), f, std::move(counters));
 }
 
 uint64_t DelayedMessages() { return g_delayed.load(); }

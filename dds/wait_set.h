@@ -1,0 +1,26 @@
+#pragma once
+// Waiting for samples without polling: a reader listener that only wakes the loop that reads
+// (on_data_available does no work in Fast DDS's receive thread; the loop calls Wait and then
+// takes the samples itself, in its own thread). One DataAvailable may serve several readers.
+// It must outlive every reader it is attached to: declare it before the Participant.
+#include <condition_variable>
+#include <mutex>
+
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+namespace dsim::dds {
+
+class DataAvailable : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override;
+  // Returns as soon as data arrived since the last call (at once if it already had), or after
+  // timeout_s. Returns whether data arrived.
+  bool Wait(double timeout_s);
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool ready_ = false;
+};
+
+}  // namespace dsim::dds
