@@ -35,6 +35,7 @@ endif()
 
 add_subdirectory(common)
 add_subdirectory(idl)
+add_subdirectory(dds)
 add_subdirectory(balancer)
 add_subdirectory(musicworld)
 add_subdirectory(sim_node)
