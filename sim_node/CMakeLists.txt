@@ -17,17 +17,13 @@ dsim_add_test(NAME physics_test
     test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc test/world_checker_test.cc
   LIBS dsim::physics fcl)
 
-# DDS glue of the physics: wire conversions, the participant seam and the node.
+# DDS glue of the physics: wire conversions and the node (the participant seam is dsim::dds, in
+# dds/; its old headers here forward to it).
 dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
-  SOURCES dds/participant.cc dds/fault_injection.cc dds/wire.cc dds/wire_json.cc dds/sim_node.cc
+  SOURCES dds/wire.cc dds/wire_json.cc dds/sim_node.cc
   HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
-  PUBLIC_LIBS dsim::physics dsim::idl nlohmann_json::nlohmann_json
+  PUBLIC_LIBS dsim::dds dsim::physics dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS dsim::balancer spdlog::spdlog)
-target_compile_definitions(dsim_sim_dds PRIVATE
-  DSIM_QOS_SOURCE="${PROJECT_SOURCE_DIR}/idl/dsim_qos.xml"
-  DSIM_QOS_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/dsim/dsim_qos.xml")
 
 dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc
-  LIBS dsim::sim_dds CLI11::CLI11 spdlog::spdlog)
-
-dsim_add_test(NAME sim_dds_test SOURCES dds/test/fault_injection_test.cc LIBS dsim::sim_dds)
+  LIBS dsim::sim_dds dsim::dds_process spdlog::spdlog)
