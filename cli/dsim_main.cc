@@ -9,9 +9,9 @@
 //   dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on time, false, missed
 //   dsim check --scene F [--duration S] [--json]                      a running world's invariants
 //   dsim status [--duration S] [--watch] [--json]                     the live nodes, like a top
-//   dsim record --out run.db [--topics T,..] [--duration S]           every sample into SQLite
-//   dsim replay run.db [--rate X] [--topics T,..]                     republish a recording
-//   dsim info run.db [--json]                                         what a recording holds
+//   dsim record --out run.db|run.mcap [--topics T,..] [--duration S] [--compression C]  every sample, SQLite or MCAP
+//   dsim replay run.db|run.mcap [--rate X] [--topics T,..]            republish a recording
+//   dsim info run.db|run.mcap [--json]                                what a recording holds
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -33,7 +33,7 @@
 #include "cli/check_command.h"
 #include "cli/echo_command.h"
 #include "cli/record_commands.h"
-#include "cli/record_store.h"
+#include "record/recording.h"
 #include "cli/status_command.h"
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
@@ -300,13 +300,15 @@ int main(int argc, char** argv) {
   status_cmd->add_flag("--json", status.json, "print each table as one JSON line on stdout");
 
   dsim::RecordOptions record;
-  CLI::App* record_cmd = app.add_subcommand("record", "store every sample of the topics in an SQLite recording");
-  record_cmd->add_option("--out", record.out, "recording file to create (SQLite)")->required();
+  CLI::App* record_cmd = app.add_subcommand("record", "store every sample of the topics in a recording (SQLite or MCAP)");
+  record_cmd->add_option("--out", record.out, "recording file to create: .db (SQLite) or .mcap (MCAP)")->required();
   record_cmd->add_option("--topics", record.topics, "topics, comma-separated (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember(dsim::EchoTopics()));
   record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
+  record_cmd->add_option("--compression", record.compression, "MCAP chunk compression: zstd (default), lz4 or none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   dsim::ReplayOptions replay;
   CLI::App* replay_cmd = app.add_subcommand("replay", "republish a recording with its original timing");
   replay_cmd->add_option("file", replay.file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);

@@ -22,9 +22,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/echo_command.h"
-#include "cli/record_store.h"
 #include "common/json_util.h"
 #include "common/realtime.h"
+#include "idl/topics.h"
+#include "record/recording.h"
 
 namespace dsim {
 namespace {
@@ -148,13 +149,22 @@ std::vector<std::string> TopicsOrAll(const std::vector<std::string>& topics) {
 
 int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
   const std::vector<std::string> names = TopicsOrAll(o.topics);
-  RecordWriter out(o.out, {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNowNs())}});
+  RecordingOptions format;
+  if (!o.compression.empty()) {
+    if (FormatForPath(o.out) != RecordingFormat::kMcap) {
+      throw RecordError("--compression applies to MCAP recordings (.mcap), not " + o.out);
+    }
+    format.compression = ParseMcapCompression(o.compression);
+  }
+  const auto out =
+      CreateRecording(o.out, {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNowNs())}}, format);
   dds::DataAvailable notify;  // declared before the participant, whose readers call it
   dds::Participant p(o.domain, "dsim.record", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   std::vector<std::unique_ptr<TopicIo>> topics;
   for (const auto& n : names) {
     topics.push_back(MakeTopicIo(n));
-    out.AddTopic(n, topics.back()->type_name(), topics.back()->profile());
+    const topics::TopicInfo* info = topics::Find(n);
+    out->AddTopic({n, topics.back()->type_name(), topics.back()->profile(), info ? info->schema_idl : ""});
     topics.back()->OpenReader(p, &notify);
   }
   const auto start = std::chrono::steady_clock::now();
@@ -163,32 +173,32 @@ int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
   std::vector<RecordedMessage> batch;
   auto drain = [&] {
     for (auto& t : topics) t->Drain(&batch);
-    for (const auto& m : batch) out.Append(m);
+    for (const auto& m : batch) out->Append(m);
     batch.clear();
   };
   while (!stop && (o.duration_s <= 0 || elapsed() < o.duration_s)) {
     notify.Wait(0.02);
     drain();
     if (elapsed() - last_flush > 0.5) {
-      out.Flush();
+      out->Flush();
       last_flush = elapsed();
     }
     if (elapsed() - last_progress >= 5) {
       last_progress = elapsed();
-      std::fprintf(stderr, "dsim record: %lld samples in %.0f s\n", static_cast<long long>(out.written()), last_progress);
+      std::fprintf(stderr, "dsim record: %lld samples in %.0f s\n", static_cast<long long>(out->written()), last_progress);
     }
   }
   drain();
-  out.Flush();
-  std::fprintf(stderr, "dsim record: %lld samples of %zu topics in %.1f s to %s\n", static_cast<long long>(out.written()),
+  out->Close();
+  std::fprintf(stderr, "dsim record: %lld samples of %zu topics in %.1f s to %s\n", static_cast<long long>(out->written()),
                topics.size(), elapsed(), o.out.c_str());
   return 0;
 }
 
 int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
   if (!(o.rate > 0)) throw std::invalid_argument("--rate must be > 0");
-  RecordReader in(o.file);
-  const std::map<std::string, std::string> recorded = in.Topics();
+  const auto in = OpenRecording(o.file);
+  const std::map<std::string, std::string> recorded = in->Topics();
   const std::vector<std::string> names = o.topics.empty() ? std::vector<std::string>() : TopicsOrAll(o.topics);
   dds::Participant p(o.domain, "dsim.replay", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
   std::map<std::string, std::unique_ptr<TopicIo>> topics;
@@ -207,7 +217,7 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
   int64_t first_ns = -1;
   const auto start = std::chrono::steady_clock::now();
   double last_progress = 0;
-  in.ForEach(names, [&](const RecordedMessage& m) {
+  in->ForEach(names, [&](const RecordedMessage& m) {
     if (stop) return false;
     if (first_ns < 0) first_ns = m.timestamp_ns;
     const double due_s = static_cast<double>(m.timestamp_ns - first_ns) * 1e-9 / o.rate;
@@ -228,6 +238,7 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
     return true;
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& p : in->Problems()) std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), p.c_str());
   // Reliable samples still on their way go out before the writers do.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const nlohmann::json j = {{"sent", sent}, {"undecodable", undecodable}, {"wall_s", wall}, {"rate", o.rate}};
@@ -240,8 +251,10 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
 }
 
 int RunInfo(const std::string& file, bool json) {
-  const RecordReader in(file);
-  const RecordingSummary s = in.Summarize();
+  const auto in = OpenRecording(file);
+  const RecordingSummary s = in->Summarize();
+  // A damaged recording (MCAP cut short, a chunk that does not check) says what it lost.
+  for (const auto& p : s.problems) std::fprintf(stderr, "dsim info: %s: %s\n", file.c_str(), p.c_str());
   const double duration = static_cast<double>(s.last_ns - s.first_ns) * 1e-9;
   if (json) {
     nlohmann::json topics = nlohmann::json::object();
@@ -250,14 +263,15 @@ int RunInfo(const std::string& file, bool json) {
                         {"bytes", t.bytes},     {"writers", t.writers},
                         {"first_ns", t.first_ns}, {"duration_s", static_cast<double>(t.last_ns - t.first_ns) * 1e-9}};
     }
-    std::cout << DumpJsonLine({{"file", file},
-                               {"messages", s.messages},
-                               {"bytes", s.bytes},
-                               {"duration_s", duration},
-                               {"start_ns", s.first_ns},
-                               {"metadata", s.metadata},
-                               {"topics", topics}})
-              << std::endl;
+    nlohmann::json j = {{"file", file},
+                        {"messages", s.messages},
+                        {"bytes", s.bytes},
+                        {"duration_s", duration},
+                        {"start_ns", s.first_ns},
+                        {"metadata", s.metadata},
+                        {"topics", topics}};
+    if (!s.problems.empty()) j["problems"] = s.problems;
+    std::cout << DumpJsonLine(j) << std::endl;
     return 0;
   }
   std::printf("%s: %lld messages, %lld bytes, %.2f s (domain %s)\n", file.c_str(), static_cast<long long>(s.messages),

@@ -17,6 +17,8 @@ packages=(
   libosmesa6-dev libpng-dev
   # configuration, command lines, logging, JSON; SQLite for dsim record
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev
+  # MCAP recordings (dsim record --out run.mcap): zstd and lz4 chunk compression
+  libzstd-dev liblz4-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # procps (ps, pkill) and util-linux (taskset) for the launch scripts; openssl for make_certs.sh

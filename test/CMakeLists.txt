@@ -27,16 +27,16 @@ add_test(NAME package_consumer
 # Not beside the multi-process timing tests: compiling loads both cores.
 set_tests_properties(package_consumer PROPERTIES LABELS integration TIMEOUT 600 RESOURCE_LOCK sim_nodes)
 
-dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc ${PROJECT_SOURCE_DIR}/cli/record_store.cc
-  LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
+dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
+  LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(distributed_test sim_node dsim render_node)
 
 dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)
 
-dsim_add_test(NAME security_test LOCK sim_nodes SOURCES security_test.cc ${PROJECT_SOURCE_DIR}/cli/record_store.cc
-  LIBS dsim_test_util nlohmann_json::nlohmann_json SQLite::SQLite3 LABELS integration)
+dsim_add_test(NAME security_test LOCK sim_nodes SOURCES security_test.cc
+  LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(security_test sim_node dsim)
 
 if(TARGET cyclone_echo)

@@ -1,4 +1,4 @@
-#include "cli/record_store.h"
+#include "record/record_store.h"
 
 #include <unistd.h>
 
@@ -28,8 +28,8 @@ TEST(RecordStore, MessagesComeBackInTheOrderReceivedWithTheirBytes) {
   const std::string path = TempPath("order.db");
   {
     RecordWriter w(path, {{"domain", "7"}});
-    w.AddTopic("ModalState", "dsim::ModalState", "dsim.state_stream");
-    w.AddTopic("NodeTiming", "dsim::NodeTiming", "dsim.node_timing");
+    w.AddTopic({"ModalState", "dsim::ModalState", "dsim.state_stream", ""});
+    w.AddTopic({"NodeTiming", "dsim::NodeTiming", "dsim.node_timing", ""});
     w.Append(Message("ModalState", 3000, {0, 1, 0, 0, 42}));
     w.Append(Message("NodeTiming", 1000, {0, 1, 0, 0, 7, 7}, "w2"));
     w.Flush();

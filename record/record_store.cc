@@ -1,4 +1,4 @@
-#include "cli/record_store.h"
+#include "record/record_store.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -89,13 +89,13 @@ RecordWriter::~RecordWriter() {
   sqlite3_close(db_);
 }
 
-void RecordWriter::AddTopic(const std::string& name, const std::string& type, const std::string& qos_profile) {
-  Stmt s{Prepare(db_, "INSERT INTO topics(name, type, qos_profile) VALUES(?, ?, ?)", "adding topic " + name)};
-  sqlite3_bind_text(s.s, 1, name.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(s.s, 2, type.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(s.s, 3, qos_profile.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(s.s) != SQLITE_DONE) throw RecordError("adding topic " + name + ": " + sqlite3_errmsg(db_));
-  topic_ids_[name] = sqlite3_last_insert_rowid(db_);
+void RecordWriter::AddTopic(const RecordedTopic& t) {
+  Stmt s{Prepare(db_, "INSERT INTO topics(name, type, qos_profile) VALUES(?, ?, ?)", "adding topic " + t.name)};
+  sqlite3_bind_text(s.s, 1, t.name.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s.s, 2, t.type.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s.s, 3, t.qos_profile.c_str(), -1, SQLITE_TRANSIENT);
+  if (sqlite3_step(s.s) != SQLITE_DONE) throw RecordError("adding topic " + t.name + ": " + sqlite3_errmsg(db_));
+  topic_ids_[t.name] = sqlite3_last_insert_rowid(db_);
 }
 
 void RecordWriter::Append(const RecordedMessage& m) {
