@@ -5,30 +5,23 @@
 // time: sample k goes out at start + (t_k - t_0) and carries that instant (ns of
 // CLOCK_REALTIME). --rate: the synthetic motion's sample rate, or at most that many samples
 // per second of a trace. A malformed trace is refused with file:line and the reason.
-#include <atomic>
 #include <chrono>
-#include <csignal>
-#include <cstdio>
+#include <stdexcept>
 #include <thread>
 
 #include <CLI/CLI.hpp>
 #include <SensorSamplePubSubTypes.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "predictor/dds/predictor_wire.h"
+#include "dds/participant.h"
+#include "dds/process.h"
 #include "predictor/synthetic.h"
 #include "predictor/trace.h"
-#include "sim_node/dds/process_flags.h"
-
-namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void OnSignal(int) { g_stop = true; }
-}  // namespace
+#include "wire/predictor_wire.h"
 
 int main(int argc, char** argv) {
-  spdlog::set_default_logger(spdlog::stderr_color_mt("sensor_source"));
-  CLI::App app{"sensor_source: plays a tracker trace or a synthetic motion onto SensorSample"};
+  dsim::dds::Process process("sensor_source", "sensor_source: plays a tracker trace or a synthetic motion onto SensorSample");
+  CLI::App& app = process.app();
   uint32_t sensor_id = 0;
   std::string trace_file, synthetic;
   uint64_t seed = 1;
@@ -50,25 +43,13 @@ int main(int argc, char** argv) {
   app.add_option("--write-trace", write_trace, "write the samples as a trace CSV to this file and exit (no DDS)");
   app.add_option("--wait-subscribers", wait_subscribers, "wait (up to 10 s) for this many matched readers first")
       ->check(CLI::NonNegativeNumber);
-  dsim::dds::ProcessFlags dds_flags;
-  dsim::dds::AddProcessFlags(app, dds_flags);
-  try {
-    app.parse(argc, argv);
+  app.callback([&] {
     if (trace_file.empty() && synthetic.empty()) throw CLI::ValidationError("one of --trace or --synthetic is required");
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "sensor_source: %s (see --help)\n", e.what());
-    return 2;
-  }
-  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "sensor_source", "sensor_source"); !refusal.empty()) {
-    std::fprintf(stderr, "%s\n", refusal.c_str());
-    return 2;
-  }
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  });
+  if (const auto rc = process.Parse(argc, argv, "sensor_source")) return *rc;
   namespace pr = dsim::predictor;
-  try {
+  return process.Run([&] {
+    const dsim::dds::StopSignals signals;
     pr::Trace trace;
     if (!trace_file.empty()) {
       trace = pr::LoadTraceCsv(trace_file);
@@ -88,18 +69,20 @@ int main(int argc, char** argv) {
       spdlog::info("sensor_source: wrote {} samples to {}", trace.samples.size(), write_trace);
       return 0;
     }
-    dsim::dds::Participant p(dds_flags.domain, "sensor_source." + std::to_string(sensor_id), dsim::dds::ResolveQosFile(dds_flags.qos), nullptr,
-                             dds_flags.discovery());
+    dsim::dds::Participant p(process.flags().domain, "sensor_source." + std::to_string(sensor_id),
+                             dsim::dds::ResolveQosFile(process.flags().qos), nullptr, process.flags().discovery());
     auto* writer = p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"), dsim::dds::qos::kSensorStream);
     if (wait_subscribers > 0) {
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
       eprosima::fastdds::dds::PublicationMatchedStatus st;
-      while (!g_stop && std::chrono::steady_clock::now() < deadline) {
+      while (!dsim::dds::StopRequested() && std::chrono::steady_clock::now() < deadline) {
         writer->get_publication_matched_status(st);
         if (st.current_count >= wait_subscribers) break;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       }
-      if (st.current_count < wait_subscribers) throw dsim::dds::DdsError("no " + std::to_string(wait_subscribers) + " subscribers within 10 s");
+      if (st.current_count < wait_subscribers) {
+        throw dsim::dds::DdsError("no " + std::to_string(wait_subscribers) + " subscribers within 10 s");
+      }
     }
     spdlog::info("sensor_source {}: {} samples ({:.1f} s at {:.1f} Hz) from {}", sensor_id, trace.samples.size(),
                  trace.duration(), trace.mean_rate(), trace.source);
@@ -113,7 +96,7 @@ int main(int argc, char** argv) {
     do {
       const double t0 = trace.samples.front().t;
       for (const auto& s : trace.samples) {
-        if (g_stop) break;
+        if (dsim::dds::StopRequested()) break;
         const double when = offset + (s.t - t0);
         std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                   std::chrono::duration<double>(when)));
@@ -125,17 +108,8 @@ int main(int argc, char** argv) {
         writer->write(&m);
       }
       offset += trace.duration() + period;
-    } while (loop && !g_stop);
+    } while (loop && !dsim::dds::StopRequested());
     spdlog::info("sensor_source {}: sent {} samples", sensor_id, sequence);
-  } catch (const pr::TraceError& e) {
-    std::fprintf(stderr, "sensor_source: %s\n", e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "sensor_source: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sensor_source: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  }, dsim::dds::UsageIf<pr::TraceError, std::invalid_argument>);
 }
