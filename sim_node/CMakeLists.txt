@@ -20,7 +20,7 @@ dsim_add_test(NAME physics_test
 # DDS glue of the physics: wire conversions and the node (the participant seam is dsim::dds, in
 # dds/; its old headers here forward to it).
 dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
-  SOURCES dds/wire.cc dds/wire_json.cc dds/sim_node.cc
+  SOURCES dds/wire.cc dds/wire_json.cc dds/sim_node.cc dds/musicworld_glue.cc
   HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
   PUBLIC_LIBS dsim::dds dsim::physics dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS dsim::balancer spdlog::spdlog)
