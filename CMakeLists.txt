@@ -43,6 +43,7 @@ add_subdirectory(predictor)
 add_subdirectory(render_node)
 add_subdirectory(sound)
 add_subdirectory(record)
+add_subdirectory(bridge)
 add_subdirectory(cli)
 # Eclipse Cyclone DDS (Debian's cyclonedds-dev): the interoperability test's subscriber.
 find_package(CycloneDDS QUIET)

@@ -27,6 +27,8 @@ packages=(
   iproute2
   # JSON on the command line for the benchmark scripts; the balance experiment's report and plots
   jq python3 gnuplot-nox
+  # dsim bridge: the Foxglove WebSocket server (websocketpp, header-only, on standalone asio)
+  libwebsocketpp-dev libasio-dev
   # the browser viewer: three.js through npm; its test drives headless Chromium with Selenium
   nodejs npm chromium chromium-driver python3-selenium
 )

@@ -1,0 +1,322 @@
+#include "bridge/bridge.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <PredictedPosePubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
+#include <SensorSamplePubSubTypes.h>
+#include <SoundEventPubSubTypes.h>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/rtps/common/SerializedPayload.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "bridge/hub.h"
+#include "bridge/scene_channels.h"
+#include "bridge/server.h"
+#include "common/json_util.h"
+#include "common/realtime.h"
+#include "idl/topics.h"
+#include "sim_node/dds/wire.h"
+
+namespace dsim {
+namespace {
+
+using eprosima::fastdds::dds::DataReader;
+using eprosima::fastdds::dds::SampleInfo;
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// One message for the hub, made on the DDS thread and handed to the event loop.
+struct Outgoing {
+  uint32_t channel = 0;
+  uint64_t timestamp_ns = 0;
+  std::string payload;
+  std::string instance;        // non-empty: the instance's cached message
+  bool remember_only = false;  // cache it, send it to nobody now
+};
+
+// A DDS topic's reader: each sample's CDR bytes (serialized payload with its encapsulation,
+// as the writer's type support produced them) for the topic's channel, and the decoded
+// sample for whoever watches it (the scene).
+class TopicReader {
+ public:
+  virtual ~TopicReader() = default;
+  virtual void Drain(std::vector<Outgoing>* out) = 0;
+  virtual const char* name() const = 0;
+};
+
+template <class T, class PubSub>
+class TypedReader : public TopicReader {
+ public:
+  using Observer = std::function<void(const T&, uint64_t timestamp_ns)>;
+  // channel 0: not advertised (read for the scene only).
+  TypedReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel, dds::DataAvailable* notify,
+              Observer observer)
+      : name_(t.name), channel_(channel), observer_(std::move(observer)) {
+    auto qos = p.ReaderQos(t.qos_profile);
+    // Room for a few samples per instance between two wake-ups of the bridge's loop.
+    if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS && qos.history().depth < 4) {
+      auto& limits = qos.resource_limits();
+      qos.history().depth = 4;
+      limits.max_samples_per_instance = 4;
+      if (limits.max_instances > 0 && limits.max_samples > 0) {
+        limits.max_samples = std::max(limits.max_samples, limits.max_instances * 4);  // a bound, allocated as needed
+      }
+    }
+    cached_ = qos.durability().kind == eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    reader_ = p.CreateReader(p.GetTopic<PubSub>(t.name), qos, notify);
+  }
+
+  const char* name() const override { return name_.c_str(); }
+
+  void Drain(std::vector<Outgoing>* out) override {
+    SampleInfo info;
+    while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const int64_t source_ns = info.source_timestamp.to_ns();
+      const uint64_t ts = source_ns > 0 ? static_cast<uint64_t>(source_ns) : static_cast<uint64_t>(RealtimeNowNs());
+      if (channel_ != 0) {
+        SerializedPayload_t payload(type_.getSerializedSizeProvider(&sample_)());
+        if (type_.serialize(&sample_, &payload)) {
+          Outgoing m{channel_, ts, std::string(reinterpret_cast<const char*>(payload.data), payload.length), {}, false};
+          if (cached_) {
+            for (int i = 0; i < 16; ++i) m.instance.push_back(static_cast<char>(info.instance_handle.value[i]));
+          }
+          out->push_back(std::move(m));
+        }
+      }
+      if (observer_) observer_(sample_, ts);
+    }
+  }
+
+ private:
+  std::string name_;
+  uint32_t channel_;
+  Observer observer_;
+  bool cached_ = false;
+  dds::GuardedType<PubSub> type_;
+  T sample_;
+  DataReader* reader_ = nullptr;
+};
+
+template <class T, class PubSub>
+std::unique_ptr<TopicReader> Make(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
+                                  dds::DataAvailable* notify, typename TypedReader<T, PubSub>::Observer obs = nullptr) {
+  return std::make_unique<TypedReader<T, PubSub>>(p, t, channel, notify, std::move(obs));
+}
+
+std::unique_ptr<TopicReader> MakeReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
+                                        dds::DataAvailable* notify) {
+  const std::string n = t.name;
+  if (n == "NodeTiming") return Make<NodeTiming, NodeTimingPubSubType>(p, t, channel, notify);
+  if (n == "Ownership") return Make<Ownership, OwnershipPubSubType>(p, t, channel, notify);
+  if (n == "Command") return Make<Command, CommandPubSubType>(p, t, channel, notify);
+  if (n == "SensorSample") return Make<SensorSample, SensorSamplePubSubType>(p, t, channel, notify);
+  if (n == "PredictedPose") return Make<PredictedPose, PredictedPosePubSubType>(p, t, channel, notify);
+  if (n == "PredictionEvent") return Make<PredictionEvent, PredictionEventPubSubType>(p, t, channel, notify);
+  if (n == "SoundEvent") return Make<SoundEvent, SoundEventPubSubType>(p, t, channel, notify);
+  throw std::invalid_argument("dsim bridge: no reader for topic " + n);
+}
+
+bridge::Channel DdsChannel(uint32_t id, const topics::TopicInfo& t) {
+  return {id, t.name, "cdr", std::string("dsim::") + t.type, "omgidl", t.schema_idl};
+}
+
+}  // namespace
+
+std::string DefaultViewerDir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return "share/dsim/viewer";
+  return (exe.parent_path().parent_path() / "share" / "dsim" / "viewer").string();
+}
+
+int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
+  // Stdout carries the JSON lines only.
+  if (!spdlog::get("dsim_bridge")) spdlog::set_default_logger(spdlog::stderr_color_mt("dsim_bridge"));
+  if (!(o.scene_rate_hz > 0) || o.scene_rate_hz > 1000) throw std::invalid_argument("--scene-rate must be in (0, 1000] Hz");
+  if (o.port < 0 || o.port > 65535) throw std::invalid_argument("--port must be in 0..65535");
+  if (o.send_buffer_bytes < 4096) throw std::invalid_argument("--send-buffer must be at least 4096 bytes");
+  for (const std::string& t : o.topics) topics::Get(t);  // throws naming the known topics
+
+  // Channels: the DDS topics asked for, in the table's order, then the bridge's own.
+  std::vector<bridge::Channel> channels;
+  std::map<std::string, uint32_t> channel_of;
+  uint32_t next = 1;
+  for (const topics::TopicInfo& t : topics::All()) {
+    if (!o.topics.empty() && std::find(o.topics.begin(), o.topics.end(), t.name) == o.topics.end()) continue;
+    channel_of[t.name] = next;
+    channels.push_back(DdsChannel(next++, t));
+  }
+  const uint32_t scene_ch = next++, tf_ch = next++, model_ch = next++;
+  channels.push_back({scene_ch, bridge::kSceneUpdateTopic, "json", "foxglove.SceneUpdate", "jsonschema",
+                      bridge::SceneUpdateSchema()});
+  channels.push_back({tf_ch, bridge::kFrameTransformsTopic, "json", "foxglove.FrameTransforms", "jsonschema",
+                      bridge::FrameTransformsSchema()});
+  channels.push_back({model_ch, bridge::kObjectModelTopic, "json", "dsim.ObjectModel", "jsonschema",
+                      bridge::ObjectModelSchema()});
+
+  bridge::ServerOptions so;
+  so.address = o.address;
+  so.port = static_cast<uint16_t>(o.port);
+  so.www_dir = o.www_dir.empty() ? DefaultViewerDir() : o.www_dir;
+  bridge::Server server(so);
+  bridge::HubOptions ho;
+  ho.server_name = "dsim bridge (domain " + std::to_string(o.domain) + ")";
+  ho.session_id = std::to_string(RealtimeNowNs());
+  ho.send_limit_bytes = o.send_buffer_bytes;
+  bridge::Hub hub(channels, ho, &server);
+  server.SetHub(&hub);
+
+  dds::DataAvailable notify;  // declared before the participant, whose readers call it
+  dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
+
+  // The scene: models from ObjectSpec, states from ModalState (both read whether advertised
+  // or not). Rejected samples are forwarded on their channels as they came, but not drawn.
+  bridge::SceneChannels scene(o.vertex_tolerance_m);
+  std::map<std::string, int64_t> rejected;
+  std::map<int, int> mode_count;  // object id -> its model's modes
+  std::vector<Outgoing> batch;
+  auto reject = [&rejected](const std::string& kind, const std::string& detail) {
+    if (rejected[kind]++ == 0) spdlog::warn("dsim bridge: rejected {} ({}); further ones are counted", kind, detail);
+  };
+  auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
+    ObjectDescription d;
+    std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+    if (why.empty()) {
+      d.id = static_cast<int>(spec.object_id());
+      why = scene.SetModel(d);
+    }
+    if (!why.empty()) {
+      reject("ObjectSpec", "object " + std::to_string(spec.object_id()) + ": " + why);
+      return;
+    }
+    mode_count[d.id] = d.modes;
+    batch.push_back({model_ch, ts, scene.ObjectModelJson(d.id), std::to_string(d.id), false});
+  };
+  auto on_state = [&](const ModalState& m, uint64_t ts) {
+    const auto mc = mode_count.find(static_cast<int>(m.object_id()));
+    ObjectState st;
+    const std::string why =
+        dds::FromModalState(m, mc == mode_count.end() ? dds::kWireModes : std::min(mc->second, dds::kWireModes), &st);
+    if (!why.empty()) {
+      reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
+      return;
+    }
+    scene.SetState(static_cast<int>(m.object_id()), st.p_WB, st.q_WB, st.modes, m.owner_node(), ts);
+  };
+
+  std::vector<std::unique_ptr<TopicReader>> readers;
+  for (const topics::TopicInfo& t : topics::All()) {
+    const auto ch = channel_of.find(t.name);
+    const uint32_t channel = ch == channel_of.end() ? 0 : ch->second;
+    const std::string n = t.name;
+    if (channel == 0 && n != "ObjectSpec" && n != "ModalState") continue;
+    try {
+      if (n == "ObjectSpec") {
+        readers.push_back(Make<ObjectSpec, ObjectSpecPubSubType>(participant, t, channel, &notify, on_spec));
+      } else if (n == "ModalState") {
+        readers.push_back(Make<ModalState, ModalStatePubSubType>(participant, t, channel, &notify, on_state));
+      } else {
+        readers.push_back(MakeReader(participant, t, channel, &notify));
+      }
+    } catch (const dds::DdsError& e) {
+      // Under DDS Security a viewer may not be granted every topic: that channel stays silent.
+      spdlog::warn("dsim bridge: no reader for {}: {}", n, e.what());
+    }
+  }
+
+  std::atomic<bool> failed{false};
+  std::atomic<int> scene_subscribers{0};
+  std::thread loop([&] {
+    try {
+      server.Run();
+    } catch (const std::exception& e) {
+      spdlog::error("dsim bridge: event loop: {}", e.what());
+      failed = true;
+    }
+  });
+  std::cout << DumpJsonLine({{"event", "listening"},
+                             {"address", o.address},
+                             {"port", server.port()},
+                             {"url", "ws://" + o.address + ":" + std::to_string(server.port())},
+                             {"www", so.www_dir},
+                             {"channels", channels.size()}})
+            << std::endl;
+  spdlog::info("dsim bridge: domain {}, ws://{}:{} and http://{}:{}/ ({} channels, files from {})", o.domain, o.address,
+               server.port(), o.address, server.port(), channels.size(), so.www_dir);
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto tick = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(1.0 / o.scene_rate_hz));
+  auto next_tick = start + tick;
+  while (!stop && !failed) {
+    const auto now = std::chrono::steady_clock::now();
+    if (o.duration_s > 0 && now - start > std::chrono::duration<double>(o.duration_s)) break;
+    notify.Wait(std::clamp(std::chrono::duration<double>(next_tick - now).count(), 0.0, 0.05));
+    for (auto& r : readers) r->Drain(&batch);
+    if (std::chrono::steady_clock::now() >= next_tick) {
+      next_tick += tick;
+      if (next_tick < std::chrono::steady_clock::now()) next_tick = std::chrono::steady_clock::now() + tick;
+      bridge::SceneChannels::Tick t = scene.Advance(scene_subscribers.load() > 0);
+      for (auto& [id, m] : t.transform_per_object) batch.push_back({tf_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
+      if (!t.transforms.empty()) batch.push_back({tf_ch, t.timestamp_ns, std::move(t.transforms), {}, false});
+      for (auto& [id, m] : t.update_per_object) batch.push_back({scene_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
+      if (!t.update.empty()) batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
+    }
+    if (batch.empty()) continue;
+    server.Post([&hub, &scene_subscribers, scene_ch, b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
+      for (const Outgoing& m : *b) {
+        if (m.remember_only) {
+          hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
+        } else {
+          hub.Publish(m.channel, m.timestamp_ns, m.payload, m.instance);
+        }
+      }
+      scene_subscribers = hub.subscribers(scene_ch);
+    });
+    batch.clear();
+  }
+  server.Stop();
+  loop.join();
+
+  nlohmann::json published = nlohmann::json::object();
+  for (const bridge::Channel& c : channels) published[c.topic] = hub.published(c.id);
+  nlohmann::json connections = nlohmann::json::array();
+  for (const bridge::ConnectionStats& s : hub.Stats()) {
+    connections.push_back({{"remote", s.remote},
+                           {"forwarded", s.forwarded},
+                           {"forwarded_bytes", s.forwarded_bytes},
+                           {"dropped", s.dropped},
+                           {"dropped_bytes", s.dropped_bytes},
+                           {"refused", s.refused}});
+  }
+  std::cout << DumpJsonLine({{"event", "summary"},
+                             {"published", published},
+                             {"connections", connections},
+                             {"objects", scene.object_count()},
+                             {"models", scene.model_count()},
+                             {"http_requests", server.http_requests()},
+                             {"rejected", rejected}})
+            << std::endl;
+  return failed ? 1 : 0;
+}
+
+}  // namespace dsim

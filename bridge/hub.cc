@@ -1,0 +1,216 @@
+#include "bridge/hub.h"
+
+#include <chrono>
+#include <set>
+#include <stdexcept>
+
+namespace dsim::bridge {
+namespace {
+
+// WebSocket close codes (RFC 6455 section 7.4.1).
+constexpr uint16_t kClosePolicyViolation = 1008;
+
+double SteadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+Hub::Hub(std::vector<Channel> channels, HubOptions options, Transport* transport)
+    : channels_(std::move(channels)), options_(std::move(options)), transport_(transport) {
+  std::set<uint32_t> ids;
+  for (const Channel& c : channels_) {
+    if (c.id == 0 || !ids.insert(c.id).second) {
+      throw std::invalid_argument("channel ids must be unique and non-zero; " + std::to_string(c.id) + " (" + c.topic + ") is not");
+    }
+  }
+  if (!options_.clock) options_.clock = SteadySeconds;
+  if (transport_ == nullptr) throw std::invalid_argument("Hub needs a transport");
+}
+
+const Channel* Hub::FindChannel(uint32_t id) const {
+  for (const Channel& c : channels_) {
+    if (c.id == id) return &c;
+  }
+  return nullptr;
+}
+
+void Hub::Open(ConnectionId id, const std::string& remote) {
+  auto [it, inserted] = sessions_.try_emplace(id, options_.send_limit_bytes);
+  if (!inserted) throw std::logic_error("connection " + std::to_string(id) + " opened twice");
+  it->second.stats_index = stats_.size();
+  stats_.push_back(ConnectionStats{remote});
+  if (!Enqueue(id, it->second, Frame{false, false, ServerInfoJson(options_.server_name, options_.session_id)})) return;
+  Enqueue(id, it->second, Frame{false, false, AdvertiseJson(channels_)});
+}
+
+void Hub::Closed(ConnectionId id) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end()) return;
+  ConnectionStats& st = stats_[it->second.stats_index];
+  st.open = false;
+  st.dropped = it->second.queue.dropped_frames();
+  st.dropped_bytes = it->second.queue.dropped_bytes();
+  sessions_.erase(it);
+}
+
+void Hub::OnText(ConnectionId id, const std::string& text) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end() || it->second.closing) return;
+  ClientRequest r;
+  if (const std::string why = ParseClientText(text, &r); !why.empty()) {
+    Refuse(id, it->second, why);
+    return;
+  }
+  if (r.op == ClientRequest::Op::kSubscribe) {
+    Subscribe(id, it->second, r.subscribe);
+  } else {
+    Unsubscribe(id, it->second, r.unsubscribe);
+  }
+}
+
+void Hub::OnBinary(ConnectionId id, size_t size) {
+  auto it = sessions_.find(id);
+  if (it == sessions_.end() || it->second.closing) return;
+  Refuse(id, it->second,
+         "binary message of " + std::to_string(size) +
+             " bytes refused: this server accepts no client publishing or service calls (no capabilities)");
+}
+
+void Hub::Refuse(ConnectionId id, Session& s, const std::string& why) {
+  ++stats_[s.stats_index].refused;
+  Enqueue(id, s, Frame{false, false, StatusJson(StatusLevel::kError, why)});
+}
+
+void Hub::Subscribe(ConnectionId id, Session& s, const std::vector<Subscription>& subs) {
+  for (const Subscription& sub : subs) {
+    if (s.closing) return;
+    if (FindChannel(sub.channel_id) == nullptr) {
+      Refuse(id, s, "subscribe: no channel " + std::to_string(sub.channel_id) + " (subscription " + std::to_string(sub.id) + ")");
+      continue;
+    }
+    if (s.channel_of.count(sub.id)) {
+      Refuse(id, s, "subscribe: subscription id " + std::to_string(sub.id) + " is already in use; unsubscribe it first");
+      continue;
+    }
+    if (s.subscription_of.count(sub.channel_id)) {
+      Refuse(id, s, "subscribe: channel " + std::to_string(sub.channel_id) + " is already subscribed as subscription " +
+                        std::to_string(s.subscription_of[sub.channel_id]));
+      continue;
+    }
+    s.channel_of[sub.id] = sub.channel_id;
+    s.subscription_of[sub.channel_id] = sub.id;
+    // The late joiner's history: the latest message of every instance.
+    const auto c = cache_.find(sub.channel_id);
+    if (c == cache_.end()) continue;
+    for (const auto& [instance, m] : c->second) {
+      if (s.closing) return;
+      SendData(id, s, sub.id, m.timestamp_ns, m.payload);
+    }
+  }
+}
+
+void Hub::Unsubscribe(ConnectionId id, Session& s, const std::vector<uint32_t>& ids) {
+  for (uint32_t sub : ids) {
+    const auto it = s.channel_of.find(sub);
+    if (it == s.channel_of.end()) {
+      Refuse(id, s, "unsubscribe: no subscription " + std::to_string(sub));
+      if (s.closing) return;
+      continue;
+    }
+    s.subscription_of.erase(it->second);
+    s.channel_of.erase(it);
+  }
+}
+
+bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
+  if (s.closing) return false;
+  if (!s.queue.Push(std::move(frame), transport_->Buffered(id))) {
+    s.closing = true;
+    transport_->Close(id, kClosePolicyViolation,
+                      "more than " + std::to_string(s.queue.limit()) + " bytes of unread replies; the client does not read");
+    return false;
+  }
+  // Drops since the last warning: tell the client, at most once per interval.
+  const uint64_t dropped = s.queue.dropped_frames();
+  const double now = options_.clock();
+  if (dropped > s.noticed_drops && now - s.last_notice_s >= options_.drop_notice_interval_s) {
+    s.last_notice_s = now;
+    s.noticed_drops = dropped;
+    const std::string msg = "send buffer full (" + std::to_string(s.queue.limit()) + " bytes): dropped " +
+                            std::to_string(dropped) + " messages (" + std::to_string(s.queue.dropped_bytes()) +
+                            " bytes) for this client so far, oldest first; it reads slower than the data comes";
+    if (!s.queue.Push(Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.send_buffer")},
+                      transport_->Buffered(id))) {
+      s.closing = true;
+      transport_->Close(id, kClosePolicyViolation, "send buffer limit reached by replies");
+      return false;
+    }
+  }
+  Pump(id, s);
+  return !s.closing;
+}
+
+void Hub::SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns, const std::string& payload) {
+  Enqueue(id, s, Frame{true, true, MessageDataFrame(subscription, timestamp_ns, payload)});
+}
+
+void Hub::Pump(ConnectionId id, Session& s) {
+  if (s.closing) return;
+  ConnectionStats& st = stats_[s.stats_index];
+  s.queue.Pump([&] { return transport_->Buffered(id); },
+               [&](const Frame& f) {
+                 if (f.droppable) {
+                   ++st.forwarded;
+                   st.forwarded_bytes += f.bytes.size();
+                 }
+                 transport_->Send(id, f);
+               });
+  st.dropped = s.queue.dropped_frames();
+  st.dropped_bytes = s.queue.dropped_bytes();
+}
+
+void Hub::Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance) {
+  if (!instance.empty()) Remember(channel, timestamp_ns, payload, instance);
+  ++published_[channel];
+  for (auto& [id, s] : sessions_) {
+    const auto sub = s.subscription_of.find(channel);
+    if (sub != s.subscription_of.end()) SendData(id, s, sub->second, timestamp_ns, payload);
+  }
+}
+
+void Hub::Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance) {
+  if (FindChannel(channel) == nullptr) throw std::logic_error("Remember on unknown channel " + std::to_string(channel));
+  cache_[channel][instance] = Cached{timestamp_ns, payload};
+}
+
+size_t Hub::cached(uint32_t channel) const {
+  const auto it = cache_.find(channel);
+  return it == cache_.end() ? 0 : it->second.size();
+}
+
+void Hub::PumpAll() {
+  for (auto& [id, s] : sessions_) {
+    if (s.queue.waiting_frames() > 0) Pump(id, s);
+  }
+}
+
+int Hub::subscribers(uint32_t channel) const {
+  int n = 0;
+  for (const auto& [id, s] : sessions_) n += s.subscription_of.count(channel) ? 1 : 0;
+  return n;
+}
+
+uint64_t Hub::published(uint32_t channel) const {
+  const auto it = published_.find(channel);
+  return it == published_.end() ? 0 : it->second;
+}
+
+std::vector<ConnectionStats> Hub::Stats() const { return stats_; }
+
+size_t Hub::waiting_bytes(ConnectionId id) const {
+  const auto it = sessions_.find(id);
+  return it == sessions_.end() ? 0 : it->second.queue.waiting_bytes();
+}
+
+}  // namespace dsim::bridge

@@ -1,0 +1,118 @@
+#pragma once
+// The bridge's protocol state, apart from the socket: the channel table, each client's
+// subscriptions and send queue (bridge/send_queue.h), and the latest message of every
+// instance of the cached channels, which a client gets when it subscribes (a late joiner sees
+// every object's model and latest state at once, as a transient-local DDS reader does).
+//
+// Single-threaded: every call comes from the server's event loop. The socket is behind
+// Transport, which the server implements with websocketpp. Whatever a client sends is
+// answered with a status message (or, past the send limit, a close); nothing a client sends
+// is passed on anywhere.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bridge/protocol.h"
+#include "bridge/send_queue.h"
+
+namespace dsim::bridge {
+
+using ConnectionId = uint64_t;
+
+class Transport {
+ public:
+  virtual ~Transport() = default;
+  // Bytes the connection's socket holds not yet written.
+  virtual size_t Buffered(ConnectionId id) = 0;
+  virtual void Send(ConnectionId id, const Frame& frame) = 0;
+  virtual void Close(ConnectionId id, uint16_t code, const std::string& reason) = 0;
+};
+
+struct HubOptions {
+  std::string server_name = "dsim bridge";
+  std::string session_id;
+  size_t send_limit_bytes = size_t{8} << 20;  // per connection
+  double drop_notice_interval_s = 1.0;         // at most one "dropped" warning per this
+  std::function<double()> clock;               // seconds, monotonic; default steady_clock
+};
+
+struct ConnectionStats {
+  std::string remote;
+  uint64_t forwarded = 0;        // data messages handed to the socket
+  uint64_t forwarded_bytes = 0;
+  uint64_t dropped = 0;          // data messages dropped by the send limit
+  uint64_t dropped_bytes = 0;
+  uint64_t refused = 0;          // client messages answered with a status error
+  bool open = true;
+};
+
+class Hub {
+ public:
+  // Channel ids must be unique and non-zero; throws std::invalid_argument otherwise.
+  Hub(std::vector<Channel> channels, HubOptions options, Transport* transport);
+
+  const std::vector<Channel>& channels() const { return channels_; }
+  const Channel* FindChannel(uint32_t id) const;
+
+  // A new connection: sends serverInfo, then one advertise of every channel.
+  void Open(ConnectionId id, const std::string& remote);
+  // The connection is gone (closed by either side).
+  void Closed(ConnectionId id);
+  void OnText(ConnectionId id, const std::string& text);
+  // Client binary messages (client publishing, service calls) are refused.
+  void OnBinary(ConnectionId id, size_t size);
+
+  // A message on `channel` to every subscriber, timestamp in ns. With `instance` non-empty
+  // it also becomes that instance's cached message (Remember).
+  void Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance = "");
+  // Only caches: the message a new subscriber of `channel` gets for `instance`.
+  void Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance);
+  size_t cached(uint32_t channel) const;
+
+  // Feeds the sockets that have room again (the server calls it periodically).
+  void PumpAll();
+
+  int subscribers(uint32_t channel) const;
+  uint64_t published(uint32_t channel) const;
+  // Every connection seen, in the order they opened.
+  std::vector<ConnectionStats> Stats() const;
+  size_t waiting_bytes(ConnectionId id) const;
+
+ private:
+  struct Session {
+    explicit Session(size_t limit) : queue(limit) {}
+    SendQueue queue;
+    std::map<uint32_t, uint32_t> channel_of;       // subscription id -> channel
+    std::map<uint32_t, uint32_t> subscription_of;  // channel -> subscription id
+    size_t stats_index = 0;
+    uint64_t noticed_drops = 0;
+    double last_notice_s = -1e300;
+    bool closing = false;  // closed for the send limit; Closed() follows from the server
+  };
+  struct Cached {
+    uint64_t timestamp_ns = 0;
+    std::string payload;
+  };
+
+  void Subscribe(ConnectionId id, Session& s, const std::vector<Subscription>& subs);
+  void Unsubscribe(ConnectionId id, Session& s, const std::vector<uint32_t>& ids);
+  void Refuse(ConnectionId id, Session& s, const std::string& why);
+  // Queues a frame and feeds the socket; closes the connection past the limit. Returns false
+  // when the connection was closed.
+  bool Enqueue(ConnectionId id, Session& s, Frame frame);
+  void SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns, const std::string& payload);
+  void Pump(ConnectionId id, Session& s);
+
+  std::vector<Channel> channels_;
+  HubOptions options_;
+  Transport* transport_;
+  std::map<ConnectionId, Session> sessions_;
+  std::vector<ConnectionStats> stats_;
+  std::map<uint32_t, std::map<std::string, Cached>> cache_;
+  std::map<uint32_t, uint64_t> published_;
+};
+
+}  // namespace dsim::bridge

@@ -1,0 +1,200 @@
+#include "bridge/server.h"
+
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+#include "bridge/protocol.h"
+#include "bridge/static_files.h"
+
+namespace dsim::bridge {
+namespace {
+
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using websocketpp::connection_hdl;
+
+// RFC 6455 limits a close reason to 123 bytes.
+std::string CloseReason(const std::string& reason) { return reason.substr(0, 123); }
+
+}  // namespace
+
+struct Server::Impl {
+  ServerOptions options;
+  WsServer ws;
+  Hub* hub = nullptr;
+  std::map<ConnectionId, connection_hdl> connections;
+  std::map<connection_hdl, ConnectionId, std::owner_less<connection_hdl>> ids;
+  ConnectionId next_id = 1;
+  std::unique_ptr<asio::steady_timer> pump_timer;
+  std::atomic<uint64_t> http_requests{0};
+  bool stopping = false;
+
+  WsServer::connection_ptr Connection(ConnectionId id) {
+    const auto it = connections.find(id);
+    if (it == connections.end()) return nullptr;
+    std::error_code ec;
+    WsServer::connection_ptr con = ws.get_con_from_hdl(it->second, ec);
+    return ec ? nullptr : con;
+  }
+
+  void SchedulePump() {
+    pump_timer->expires_after(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(options.pump_interval_s)));
+    pump_timer->async_wait([this](const std::error_code& ec) {
+      if (ec || stopping) return;
+      if (hub) hub->PumpAll();
+      SchedulePump();
+    });
+  }
+
+  bool OnValidate(connection_hdl h) {
+    WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    const std::string chosen = ChooseSubprotocol(con->get_requested_subprotocols());
+    if (chosen.empty()) {
+      con->set_status(websocketpp::http::status_code::bad_request);
+      con->set_body(std::string("offer the subprotocol ") + kSubprotocolV1 + " or " + kSubprotocolSdk + "\n");
+      return false;
+    }
+    con->select_subprotocol(chosen);
+    return true;
+  }
+
+  void OnHttp(connection_hdl h) {
+    ++http_requests;
+    WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    const StaticFile f = options.www_dir.empty()
+                             ? StaticFile{404, "text/plain; charset=utf-8", "this bridge serves no files (--www)\n"}
+                             : ServeStatic(options.www_dir, con->get_request().get_method(), con->get_resource());
+    con->set_status(static_cast<websocketpp::http::status_code::value>(f.status));
+    con->append_header("Content-Type", f.content_type);
+    con->append_header("X-Content-Type-Options", "nosniff");
+    con->append_header("Cache-Control", "no-cache");
+    con->set_body(f.body);
+  }
+
+  void OnOpen(connection_hdl h) {
+    const ConnectionId id = next_id++;
+    connections[id] = h;
+    ids[h] = id;
+    std::string remote = "?";
+    std::error_code ec;
+    if (WsServer::connection_ptr con = ws.get_con_from_hdl(h, ec); !ec) remote = con->get_remote_endpoint();
+    if (hub) hub->Open(id, remote);
+  }
+
+  void OnGone(connection_hdl h) {
+    const auto it = ids.find(h);
+    if (it == ids.end()) return;
+    const ConnectionId id = it->second;
+    ids.erase(it);
+    connections.erase(id);
+    if (hub) hub->Closed(id);
+  }
+
+  void OnMessage(connection_hdl h, WsServer::message_ptr msg) {
+    const auto it = ids.find(h);
+    if (it == ids.end() || !hub) return;
+    if (msg->get_opcode() == websocketpp::frame::opcode::text) {
+      hub->OnText(it->second, msg->get_payload());
+    } else {
+      hub->OnBinary(it->second, msg->get_payload().size());
+    }
+  }
+};
+
+Server::Server(const ServerOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  WsServer& ws = impl_->ws;
+  ws.clear_access_channels(websocketpp::log::alevel::all);
+  ws.clear_error_channels(websocketpp::log::elevel::all);
+  ws.set_error_channels(websocketpp::log::elevel::fatal);
+  ws.get_alog().set_ostream(&std::cerr);
+  ws.get_elog().set_ostream(&std::cerr);
+  ws.init_asio();
+  ws.set_reuse_addr(true);
+  ws.set_max_message_size(options.max_message_bytes);
+  ws.set_max_http_body_size(64 * 1024);
+  ws.set_socket_init_handler([](connection_hdl, asio::ip::tcp::socket& s) {
+    std::error_code ec;
+    s.set_option(asio::ip::tcp::no_delay(true), ec);  // latency: no Nagle delay on small frames
+  });
+  ws.set_validate_handler([this](connection_hdl h) { return impl_->OnValidate(h); });
+  ws.set_http_handler([this](connection_hdl h) { impl_->OnHttp(h); });
+  ws.set_open_handler([this](connection_hdl h) { impl_->OnOpen(h); });
+  ws.set_close_handler([this](connection_hdl h) { impl_->OnGone(h); });
+  ws.set_fail_handler([this](connection_hdl h) { impl_->OnGone(h); });
+  ws.set_message_handler([this](connection_hdl h, WsServer::message_ptr m) { impl_->OnMessage(h, m); });
+  std::error_code ec;
+  const asio::ip::address addr = asio::ip::make_address(options.address, ec);
+  if (ec) throw std::runtime_error("bridge: --address " + options.address + " is not an IP address");
+  ws.listen(asio::ip::tcp::endpoint(addr, options.port), ec);
+  if (ec) {
+    throw std::runtime_error("bridge: cannot listen on " + options.address + ":" + std::to_string(options.port) + ": " +
+                             ec.message());
+  }
+  ws.start_accept(ec);
+  if (ec) throw std::runtime_error("bridge: cannot accept on " + options.address + ": " + ec.message());
+  impl_->pump_timer = std::make_unique<asio::steady_timer>(ws.get_io_service());
+}
+
+Server::~Server() = default;
+
+void Server::SetHub(Hub* hub) { impl_->hub = hub; }
+
+uint16_t Server::port() const {
+  std::error_code ec;
+  const auto ep = impl_->ws.get_local_endpoint(ec);
+  return ec ? 0 : ep.port();
+}
+
+void Server::Run() {
+  impl_->SchedulePump();
+  impl_->ws.run();
+}
+
+void Server::Post(std::function<void()> f) { asio::post(impl_->ws.get_io_service(), std::move(f)); }
+
+void Server::Stop() {
+  Post([this] {
+    Impl& m = *impl_;
+    if (m.stopping) return;
+    m.stopping = true;
+    m.pump_timer->cancel();
+    std::error_code ec;
+    m.ws.stop_listening(ec);
+    for (const auto& [id, h] : std::map<ConnectionId, connection_hdl>(m.connections)) {
+      m.ws.close(h, websocketpp::close::status::going_away, "bridge stopping", ec);
+    }
+    // Connections that do not finish the closing handshake do not hold the loop for long.
+    auto deadline = std::make_shared<asio::steady_timer>(m.ws.get_io_service(), std::chrono::seconds(1));
+    deadline->async_wait([this, deadline](const std::error_code&) { impl_->ws.stop(); });
+  });
+}
+
+size_t Server::Buffered(ConnectionId id) {
+  WsServer::connection_ptr con = impl_->Connection(id);
+  return con ? con->get_buffered_amount() : 0;
+}
+
+void Server::Send(ConnectionId id, const Frame& frame) {
+  WsServer::connection_ptr con = impl_->Connection(id);
+  if (!con) return;
+  // An error here is a connection on its way out: its close handler tells the hub.
+  con->send(frame.bytes, frame.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
+}
+
+void Server::Close(ConnectionId id, uint16_t code, const std::string& reason) {
+  WsServer::connection_ptr con = impl_->Connection(id);
+  if (!con) return;
+  std::error_code ec;
+  con->close(code, CloseReason(reason), ec);
+}
+
+uint64_t Server::http_requests() const { return impl_->http_requests; }
+
+}  // namespace dsim::bridge

@@ -1,0 +1,54 @@
+#pragma once
+// The bridge's socket: one TCP port that speaks WebSocket (websocketpp on standalone asio)
+// for Foxglove clients and HTTP GET for the static files of the browser viewer
+// (bridge/static_files.h). One event-loop thread runs Run(); every Hub call happens on it.
+// Other threads hand work to it with Post(). websocketpp stays out of this header.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "bridge/hub.h"
+
+namespace dsim::bridge {
+
+struct ServerOptions {
+  std::string address = "127.0.0.1";
+  uint16_t port = 8765;                      // 0: any free port (port() tells which)
+  std::string www_dir;                       // static files; empty: no HTTP files (404)
+  size_t max_message_bytes = size_t{1} << 20;  // a larger client message closes the connection (1009)
+  double pump_interval_s = 0.005;            // how often slow clients' queues are retried
+};
+
+class Server : public Transport {
+ public:
+  // Binds and listens; throws std::runtime_error naming the address when it cannot.
+  explicit Server(const ServerOptions& options);
+  ~Server() override;
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  // The hub that handles connections; set before Run().
+  void SetHub(Hub* hub);
+  uint16_t port() const;
+
+  // Runs the event loop until Stop(). Call from one thread.
+  void Run();
+  // Thread-safe: runs f on the event loop.
+  void Post(std::function<void()> f);
+  // Thread-safe: closes every connection (1001 going away) and ends Run().
+  void Stop();
+
+  // Transport, for the hub (event loop only).
+  size_t Buffered(ConnectionId id) override;
+  void Send(ConnectionId id, const Frame& frame) override;
+  void Close(ConnectionId id, uint16_t code, const std::string& reason) override;
+
+  uint64_t http_requests() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dsim::bridge
