@@ -6,5 +6,13 @@ dsim_add_library(NAME dsim_sound ALIAS sound
 
 dsim_add_test(NAME sound_test SOURCES test/sound_test.cc LIBS dsim::sound)
 
+# The sound_node process as a class (dds/sound_node.h) and its thin main.
+dsim_add_library(NAME dsim_sound_dds ALIAS sound_dds
+  SOURCES dds/sound_node.cc
+  HEADERS dds/sound_node.h
+  PUBLIC_LIBS dsim::sound dsim::dds
+  PRIVATE_LIBS dsim::idl dsim::common spdlog::spdlog)
 dsim_add_executable(NAME sound_node SOURCES dds/sound_node_main.cc
-  LIBS dsim::sound dsim::sim_dds dsim::idl dsim::common CLI11::CLI11 spdlog::spdlog)
+  LIBS dsim::sound_dds dsim::dds_process spdlog::spdlog)
+
+dsim_add_test(NAME sound_node_test SOURCES dds/test/sound_node_test.cc LIBS dsim::sound_dds dsim::idl dsim::common)

@@ -1,0 +1,116 @@
+#include "sound/dds/sound_node.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <stdexcept>
+
+#include <SoundEventPubSubTypes.h>
+#include <spdlog/spdlog.h>
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "common/json_util.h"
+#include "common/realtime.h"
+#include "dds/participant.h"
+#include "dds/reject_counter.h"
+#include "sound/player.h"
+
+namespace dsim {
+namespace {
+
+const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
+  if (!(o.duration_s >= 0 && o.duration_s <= 86400)) {
+    throw std::invalid_argument("--duration must be in [0, 86400] s, got " + std::to_string(o.duration_s));
+  }
+  std::ofstream probe(o.out_wav);
+  if (!probe) throw std::invalid_argument("cannot write --out " + o.out_wav);
+  return o;
+}
+
+}  // namespace
+
+struct SoundNode::Impl {
+  explicit Impl(const SoundNodeOptions& o) : opt(Validated(o)), start_ns(RealtimeNowNs()), player(start_ns) {}
+
+  // Everything that came since the last call, into the player.
+  void Take() {
+    SoundEvent e;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader->take_next_sample(&e, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      const int64_t now = RealtimeNowNs();
+      if (e.kind() == SOUND_CANCELLED) {
+        player.Cancel(e.event_id(), now);
+        continue;
+      }
+      if (e.kind() != SOUND_SCHEDULED) {
+        rejected.Reject("unknown kind " + std::to_string(e.kind()));
+        continue;
+      }
+      if (!sound::ValidInstrumentCode(e.instrument())) {
+        rejected.Reject("unknown instrument " + std::to_string(e.instrument()));
+        continue;
+      }
+      const std::string why = player.Schedule({e.event_id(), e.sensor_id(), e.object_id(), e.node_id(),
+                                               static_cast<sound::Instrument>(e.instrument()), e.scheduled_t_ns(),
+                                               e.strike_velocity()},
+                                              now);
+      if (!why.empty()) rejected.Reject(why);
+    }
+  }
+
+  SoundNodeOptions opt;
+  int64_t start_ns;
+  sound::Player player;
+  dds::RejectCounter rejected{"sound_node"};
+  dds::DataAvailable wake;  // outlives the participant whose reader calls it
+  std::unique_ptr<dds::Participant> participant;
+  eprosima::fastdds::dds::DataReader* reader = nullptr;
+  std::atomic<bool> stop{false};
+};
+
+SoundNode::SoundNode(const SoundNodeOptions& options) : impl_(std::make_unique<Impl>(options)) {
+  Impl& g = *impl_;
+  g.participant = std::make_unique<dds::Participant>(g.opt.domain, "sound_node", dds::ResolveQosFile(g.opt.qos_file),
+                                                     nullptr, g.opt.discovery);
+  g.reader = g.participant->CreateReader(g.participant->GetTopic<SoundEventPubSubType>("SoundEvent"),
+                                         dds::qos::kEventLog, &g.wake);
+  spdlog::info("sound_node: playing SoundEvents of domain {} into {}", g.opt.domain, g.opt.out_wav);
+}
+
+SoundNode::~SoundNode() = default;
+
+void SoundNode::Stop() { impl_->stop = true; }
+
+int SoundNode::Run() {
+  Impl& g = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto duration = std::chrono::duration<double>(g.opt.duration_s);
+  while (!g.stop && (g.opt.duration_s <= 0 || std::chrono::steady_clock::now() - t0 < duration)) {
+    g.Take();
+    g.player.Advance(RealtimeNowNs());
+    // Woken by a new event at once; else every 0.5 ms, a tenth of the release lead, to
+    // release what has come due.
+    g.wake.Wait(0.0005);
+  }
+  g.participant.reset();
+  g.player.Advance(RealtimeNowNs());
+  g.player.timeline().ExtendTo(std::max(g.opt.duration_s, (RealtimeNowNs() - g.start_ns) * 1e-9));
+  sound::WriteWav(g.opt.out_wav, g.player.timeline());
+  if (!g.opt.log_path.empty()) {
+    std::ofstream log(g.opt.log_path);
+    for (const auto& j : g.player.log()) log << DumpJsonLine(j) << "\n";
+  }
+  spdlog::info("sound_node: {} -> {}", DumpJsonLine(summary()), g.opt.out_wav);
+  return 0;
+}
+
+nlohmann::json SoundNode::summary() const {
+  const Impl& g = *impl_;
+  return {{"played", g.player.played()}, {"cancelled", g.player.cancelled()}, {"cancel_too_late", g.player.too_late()},
+          {"rejected", g.rejected.counts()}, {"wav_s", g.player.timeline().duration()}};
+}
+
+}  // namespace dsim

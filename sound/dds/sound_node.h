@@ -1,0 +1,55 @@
+#pragma once
+// The sound_node process as a class (configure in the constructor, Run(), Stop()), so that a
+// test can run it in-process beside its own writers.
+//
+// Plays the SoundEvents of a world (MusicWorld) into a WAV timeline whose t = 0 is the
+// node's construction: every scheduled sound is released sound::Player::kReleaseS before its
+// time and synthesised at that time; a sound cancelled before its release makes no sound, one
+// cancelled later is logged as too late. An event of an unknown kind or instrument, or one the
+// player refuses (before the start, too far ahead, a bad strike velocity), is dropped,
+// counted per reason and logged once. At the end (duration_s, or Stop()) the WAV is written,
+// at least duration_s long, and the log of what was played, cancelled or cancelled too late.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dds/discovery_options.h"
+
+namespace dsim {
+
+struct SoundNodeOptions {
+  std::string out_wav;      // the WAV file to write
+  std::string log_path;     // JSON lines: played, cancelled, cancelled too late ("": none)
+  double duration_s = 0;    // stop after this long (0: at Stop())
+  int domain = 0;
+  std::string qos_file;     // "": the shipped profiles
+  dds::DiscoveryOptions discovery;
+};
+
+class SoundNode {
+ public:
+  // Checks that out_wav can be written, starts the timeline and creates the DDS entities.
+  // Throws std::invalid_argument (an unwritable --out, a bad duration) or dds::DdsError.
+  explicit SoundNode(const SoundNodeOptions& options);
+  ~SoundNode();
+  SoundNode(const SoundNode&) = delete;
+  SoundNode& operator=(const SoundNode&) = delete;
+
+  // Plays until duration_s or Stop(), then writes the WAV and the log. Returns the process exit
+  // code (0); throws std::runtime_error if the WAV cannot be written.
+  int Run();
+  // Asks Run() to finish (thread- and signal-safe).
+  void Stop();
+
+  // played, cancelled, cancel_too_late, rejected (by reason), wav_s. Complete once Run() has
+  // returned.
+  nlohmann::json summary() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dsim

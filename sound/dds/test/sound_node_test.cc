@@ -1,0 +1,127 @@
+// An in-process SoundNode given SoundEvents by a writer of the test: what it plays into the
+// WAV, what it silences and what it refuses.
+#include "sound/dds/sound_node.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <vector>
+
+#include <SoundEventPubSubTypes.h>
+#include <gtest/gtest.h>
+
+#include "common/realtime.h"
+#include "dds/participant.h"
+#include "sound/player.h"
+
+namespace dsim {
+namespace {
+
+int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
+constexpr int64_t kS = 1000000000;
+
+SoundEvent Event(uint64_t id, uint32_t kind, uint32_t instrument, int64_t t_ns, double velocity) {
+  SoundEvent e;
+  e.event_id(id);
+  e.kind(kind);
+  e.node_id(1);
+  e.sensor_id(3);
+  e.object_id(20);
+  e.instrument(instrument);
+  e.scheduled_t_ns(t_ns);
+  e.strike_velocity(velocity);
+  return e;
+}
+
+TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
+  const std::string dir = std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  SoundNodeOptions o;
+  o.out_wav = dir + "/out.wav";
+  o.log_path = dir + "/log.jsonl";
+  o.duration_s = 1.5;
+  o.domain = Domain();
+  const int64_t before_ns = RealtimeNowNs();
+  SoundNode node(o);
+  const int64_t after_ns = RealtimeNowNs();  // the timeline's t = 0 is in [before, after]
+  std::thread run([&] { EXPECT_EQ(node.Run(), 0); });
+  struct Join {
+    SoundNode& node;
+    std::thread& t;
+    ~Join() {
+      node.Stop();
+      if (t.joinable()) t.join();
+    }
+  } join{node, run};
+
+  {
+    // Reliable and transient-local (dsim.event_log): what is written before the node's reader
+    // matches reaches it all the same.
+    dds::Participant p(Domain(), "sound_node_test", dds::ResolveQosFile(""));
+    auto* w = p.CreateWriter(p.GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
+    const int64_t hit = after_ns + 6 * kS / 10, feint = after_ns + 9 * kS / 10;
+    SoundEvent a = Event(1, SOUND_SCHEDULED, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
+    SoundEvent b = Event(2, SOUND_SCHEDULED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
+    SoundEvent b_cancel = Event(2, SOUND_CANCELLED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
+    SoundEvent odd_kind = Event(3, 9, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
+    SoundEvent odd_instrument = Event(4, SOUND_SCHEDULED, 42, hit, sound::kFullStrikeSpeed);
+    SoundEvent too_early = Event(5, SOUND_SCHEDULED, INSTRUMENT_TOM, before_ns - kS, sound::kFullStrikeSpeed);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    eprosima::fastdds::dds::PublicationMatchedStatus matched;
+    while (w->get_publication_matched_status(matched), matched.current_count < 1) {
+      ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    for (SoundEvent* e : {&a, &b, &b_cancel, &odd_kind, &odd_instrument, &too_early}) w->write(e);
+    // Until every event is acknowledged by the node (its reader is the only one on the domain).
+    ASSERT_EQ(w->wait_for_acknowledgments({1, 0}), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+  }
+  run.join();
+
+  const nlohmann::json s = node.summary();
+  EXPECT_EQ(s["played"], 1);
+  EXPECT_EQ(s["cancelled"], 1);
+  EXPECT_EQ(s["cancel_too_late"], 0);
+  EXPECT_EQ(s["rejected"], (nlohmann::json{{"unknown kind 9", 1},
+                                           {"unknown instrument 42", 1},
+                                           {"scheduled before the player started", 1}}));
+  // The WAV lasts the duration at least (and a strike's whole note).
+  const sound::Timeline wav = sound::ReadWav(o.out_wav);
+  EXPECT_GE(wav.duration(), o.duration_s);
+  EXPECT_DOUBLE_EQ(s["wav_s"].get<double>(), wav.duration());
+  std::ifstream log(o.log_path);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(log, line);) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["event"], "cancelled");
+  EXPECT_EQ(lines[0]["event_id"], 2);
+  EXPECT_EQ(lines[1]["event"], "played");
+  EXPECT_EQ(lines[1]["event_id"], 1);
+  // The hit is on the timeline at its scheduled time from the node's start, which lies
+  // between the clock readings before and after its construction.
+  const double hit_s = lines[1]["t_s"];
+  EXPECT_GE(hit_s, 0.6 - 1e-9);
+  EXPECT_LE(hit_s, 0.6 + (after_ns - before_ns) * 1e-9 + 1e-9);
+  EXPECT_EQ(wav.Rms(0.0, hit_s - 0.001), 0.0);  // silence before the hit
+  const double loud = wav.Rms(hit_s, hit_s + 0.1);
+  EXPECT_GT(loud, 0.05);
+  // The cancelled feint made no sound: only the hit's tail (tau 80 ms, 0.3 s on) is there.
+  EXPECT_LT(wav.Rms(hit_s + 0.3, hit_s + 0.4), 0.2 * loud);
+}
+
+TEST(SoundNode, RefusesAnOutputItCannotWrite) {
+  SoundNodeOptions o;
+  o.out_wav = "/nonexistent/dir/out.wav";
+  try {
+    SoundNode node(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "cannot write --out /nonexistent/dir/out.wav");
+  }
+}
+
+}  // namespace
+}  // namespace dsim
