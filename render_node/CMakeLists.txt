@@ -20,4 +20,4 @@ dsim_add_library(NAME dsim_render_dds ALIAS render_dds
   PUBLIC_LIBS dsim::render
   PRIVATE_LIBS dsim::sim_dds dsim::physics dsim::idl spdlog::spdlog nlohmann_json::nlohmann_json)
 dsim_add_executable(NAME render_node SOURCES dds/render_node_main.cc
-  LIBS dsim::render_dds dsim::sim_dds CLI11::CLI11 spdlog::spdlog)
+  LIBS dsim::render_dds dsim::dds_process spdlog::spdlog)

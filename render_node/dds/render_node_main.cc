@@ -2,26 +2,18 @@
 //             [--color-by owner|object] [--floor-height H | --no-floor] [camera flags] [--domain N]
 // Renders the shared world off-screen (OSMesa) as it will be `--lead` seconds from now and
 // writes numbered PNG frames and stats.json to DIR.
-#include <csignal>
-#include <cstdio>
+#include <string>
 
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
+#include "dds/participant.h"
+#include "dds/process.h"
 #include "render_node/dds/render_node.h"
 #include "render_node/render_flags.h"
-#include "sim_node/dds/process_flags.h"
-
-namespace {
-dsim::RenderNode* g_node = nullptr;
-extern "C" void OnSignal(int) {
-  if (g_node) g_node->Stop();
-}
-}  // namespace
 
 int main(int argc, char** argv) {
-  spdlog::set_default_logger(spdlog::stderr_color_mt("render_node"));
-  CLI::App app{"render_node: off-screen rendering of the shared world at the predicted time"};
+  dsim::dds::Process process("render_node", "render_node: off-screen rendering of the shared world at the predicted time");
+  CLI::App& app = process.app();
   dsim::RenderNodeOptions o;
   dsim::render::PictureFlags picture;
   std::string color_by = "owner";
@@ -39,45 +31,23 @@ int main(int argc, char** argv) {
   app.add_option("--floor-height", o.render.floor_height_m, "height of the floor (m)");
   app.add_flag("--no-floor", no_floor, "draw no floor");
   picture.Add(app);
-  dsim::dds::ProcessFlags dds_flags;
-  dsim::dds::AddProcessFlags(app, dds_flags);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "render_node: %s (see --help)\n", e.what());
-    return 2;
-  }
-  if (const std::string refusal = dsim::dds::UseSecurity(dds_flags, "render_node", "render_node"); !refusal.empty()) {
-    std::fprintf(stderr, "%s\n", refusal.c_str());
-    return 2;
-  }
-  try {
-    picture.Apply(&o.render);
-    o.camera_given = picture.camera_given();
-    o.render.floor = !no_floor;
-    o.color_by_owner = color_by == "owner";
-    o.domain = dds_flags.domain;
-    o.qos_file = dds_flags.qos;
-    const auto discovery = dds_flags.discovery();
-    o.peers = discovery.peers;
-    o.discovery_server = discovery.discovery_server;
-    o.identity_dir = discovery.identity_dir;
-    dsim::RenderNode node(o);
-    g_node = &node;
-    std::signal(SIGINT, OnSignal);
-    std::signal(SIGTERM, OnSignal);
-    const int rc = node.Run();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    g_node = nullptr;
-    return rc;
-  } catch (const dsim::dds::DdsError& e) {
-    std::fprintf(stderr, "render_node: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "render_node: %s\n", e.what());
-    return 2;
-  }
+  if (const auto rc = process.Parse(argc, argv, "render_node")) return *rc;
+  return process.Run(
+      [&] {
+        picture.Apply(&o.render);
+        o.camera_given = picture.camera_given();
+        o.render.floor = !no_floor;
+        o.color_by_owner = color_by == "owner";
+        o.domain = process.flags().domain;
+        o.qos_file = process.flags().qos;
+        const dsim::dds::DiscoveryOptions discovery = process.flags().discovery();
+        o.peers = discovery.peers;
+        o.discovery_server = discovery.discovery_server;
+        o.identity_dir = discovery.identity_dir;
+        dsim::RenderNode node(o);
+        const dsim::dds::StopSignals signals;  // from here until Run returns, as the node can stop
+        const dsim::dds::StopForwarder forward([&] { node.Stop(); });
+        return node.Run();
+      },
+      dsim::dds::FailureIf<dsim::dds::DdsError>);
 }
