@@ -45,6 +45,7 @@ add_subdirectory(sound)
 add_subdirectory(record)
 add_subdirectory(bridge)
 add_subdirectory(cli)
+add_subdirectory(viewer)
 # Eclipse Cyclone DDS (Debian's cyclonedds-dev): the interoperability test's subscriber.
 find_package(CycloneDDS QUIET)
 if(CycloneDDS_FOUND)

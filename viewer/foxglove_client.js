@@ -34,7 +34,8 @@ export function parseBinaryMessage(buffer) {
 }
 
 export class FoxgloveClient {
-  // topics: the topic names to subscribe to; handlers.onMessage(topic, message, timestampNs),
+  // topics: the topic (or schema) names to subscribe to; handlers.onMessage(name, message,
+  // timestampNs) with the name asked for,
   // handlers.onState(connected, why), handlers.onError(text).
   constructor(url, topics, handlers) {
     this.url = url;
@@ -100,7 +101,10 @@ export class FoxgloveClient {
         const subs = [];
         for (const ch of msg.channels ?? []) {
           this.channels.set(ch.id, ch);
-          if (!this.topics.has(ch.topic) || this.subscribedChannels.has(ch.id)) continue;
+          // A channel is asked for by its topic or by its schema name (the bridge's own JSON
+          // channels, e.g. dsim.ObjectModel on /dsim/object_model).
+          const name = this.topics.has(ch.topic) ? ch.topic : this.topics.has(ch.schemaName) ? ch.schemaName : null;
+          if (name === null || this.subscribedChannels.has(ch.id)) continue;
           if (ch.encoding === 'cdr' && !DECODERS[ch.schemaName]) {
             this.error(`channel ${ch.topic}: no decoder for schema ${ch.schemaName}`);
             continue;
@@ -110,7 +114,7 @@ export class FoxgloveClient {
             continue;
           }
           const id = this.nextSubscriptionId++;
-          this.subscriptions.set(id, ch);
+          this.subscriptions.set(id, { ...ch, name });
           this.subscribedChannels.add(ch.id);
           subs.push({ id, channelId: ch.id });
         }
@@ -140,7 +144,7 @@ export class FoxgloveClient {
     const decoded = ch.encoding === 'json'
       ? JSON.parse(new TextDecoder().decode(m.payload))
       : DECODERS[ch.schemaName](m.payload);
-    this.counts.set(ch.topic, (this.counts.get(ch.topic) ?? 0) + 1);
-    this.handlers.onMessage(ch.topic, decoded, m.timestampNs);
+    this.counts.set(ch.name, (this.counts.get(ch.name) ?? 0) + 1);
+    this.handlers.onMessage(ch.name, decoded, m.timestampNs);
   }
 }

@@ -1,7 +1,8 @@
 // The viewer page: connects back to the `dsim bridge` that served it (ws://<page host>/),
 // keeps the world it hears in a World, and draws it. Exposes window.dsimViewer for tests and
 // the console: objectCount(), meshCount(), nodes() -> [{id, step, objects}], ownerOf(id),
-// connected, paused.
+// ownerChanges(), connected, paused. Times are the wall clock (Date.now(), ms), which the
+// sound events' CLOCK_REALTIME times are compared with as well.
 
 import { FoxgloveClient } from './foxglove_client.js';
 import { Panel } from './panel.js';
@@ -20,8 +21,13 @@ const panel = new Panel(document.getElementById('panel'), world, {
 let paused = false;
 const errors = [];
 
-function onMessage(topic, m) {
-  const now = performance.now();
+// The age of the latest state when the page applied it: its writer's source time (the Message
+// Data timestamp) to the page's clock, the network, the bridge and the page's own backlog.
+let dataAgeMs = NaN;
+
+function onMessage(topic, m, timestampNs) {
+  const now = Date.now();
+  if (topic === 'ModalState') dataAgeMs = now - Number(timestampNs / 1000000n);
   switch (topic) {
     case 'ModalState': world.applyModalState(m, now); break;
     case 'ObjectSpec': world.applyObjectSpec(m); break;
@@ -45,11 +51,15 @@ function onError(text) {
   console.warn(`dsim viewer: ${text}`);
 }
 
+let connectedText = '';
 const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/`;
 const client = new FoxgloveClient(url, TOPICS, {
   onMessage,
   onError,
-  onState: (up, why) => panel.setStatus(up ? `connected to ${location.host}` : `disconnected: ${why}; retrying`, up),
+  onState: (up, why) => {
+    connectedText = up ? `connected to ${location.host}` : `disconnected: ${why}; retrying`;
+    panel.setStatus(connectedText, up);
+  },
 });
 panel.setStatus(`connecting to ${url}`, false);
 
@@ -77,11 +87,13 @@ view.canvas.addEventListener('pointerup', (e) => {
 
 let lastPanel = -Infinity;
 function frame() {
-  const now = performance.now();
-  // Sound times are CLOCK_REALTIME: the page's wall clock.
-  view.update(Date.now(), paused);
+  const now = Date.now();
+  view.update(now, paused);
   if (now - lastPanel >= PANEL_MS) {
     if (!paused) panel.render(now);
+    if (client.connected && Number.isFinite(dataAgeMs)) {
+      panel.setStatus(`${connectedText}; states ${Math.max(0, dataAgeMs).toFixed(0)} ms old`, true);
+    }
     lastPanel = now;
   }
   requestAnimationFrame(frame);
@@ -91,11 +103,14 @@ requestAnimationFrame(frame);
 window.dsimViewer = {
   objectCount: () => world.worldObjects().length,
   meshCount: () => view.meshes.size,
-  nodes: () => world.liveNodes(performance.now()).map((n) => ({ id: n.id, step: Number(n.step), objects: n.objects })),
+  nodes: () => world.liveNodes(Date.now()).map((n) => ({ id: n.id, step: Number(n.step), objects: n.objects })),
   ownerOf: (id) => world.ownerOf(id),
+  // The owner changes the page has shown: {object_id, from, to, how, atMs} (ms since the epoch).
+  ownerChanges: () => world.ownerEvents.map((e) => ({ ...e })),
   owners: () => Object.fromEntries(world.worldObjects().map((e) => [e.id, e.owner])),
   get connected() { return client.connected; },
   get paused() { return paused; },
+  dataAgeMs: () => dataAgeMs,
   messages: () => Object.fromEntries(client.counts),
   errors: () => [...errors],
   rejected: () => world.rejected,

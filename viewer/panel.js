@@ -43,7 +43,7 @@ export class Panel {
   select(id) {
     this.selected = id === this.selected ? 0 : id;
     this.onSelect(this.selected);
-    this.render(performance.now());
+    this.render(Date.now());
   }
 
   render(nowMs) {
@@ -81,11 +81,11 @@ export class Panel {
       if (!seen.has(id)) { b.remove(); this.buttons.delete(id); }
     }
 
-    this.events.replaceChildren(...this.world.ownerEvents.filter((ev) => ev.from !== 0).slice(-8).reverse()
+    this.events.replaceChildren(...this.world.ownerEvents.slice(-8).reverse()
       .map((ev) => el('li', {},
-        `${((nowMs - ev.atMs) / 1000).toFixed(1)} s ago: object ${ev.object_id} `,
+        `${((nowMs - ev.atMs) / 1000).toFixed(1)} s ago: ${ev.object_id} `,
         el('span', { class: 'swatch', style: `background:${css(ev.from)}` }), ` ${ev.from} \u2192 `,
-        el('span', { class: 'swatch', style: `background:${css(ev.to)}` }), ` ${ev.to} (${ev.how})`)));
+        el('span', { class: 'swatch', style: `background:${css(ev.to)}` }), ` ${ev.to} ${ev.how}`)));
 
     const e = this.world.objects.get(this.selected);
     if (!e || !e.state) {

@@ -9,6 +9,17 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { deformBody } from './world.js';
 
 const FLASH_MS = 180;
+const SOFTWARE_FPS = 8;
+
+// The WebGL renderer's name says whether the browser draws in software.
+export function isSoftwareRenderer() {
+  const gl = document.createElement('canvas').getContext('webgl');
+  if (!gl) return true;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+}
 
 // One colour per node id, far apart in hue for neighbouring ids (golden-angle steps).
 export function nodeColor(node) {
@@ -20,8 +31,15 @@ export class SceneView {
   constructor(canvas, world) {
     this.world = world;
     this.canvas = canvas;
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio);
+    // On a software rasterizer (SwiftShader, llvmpipe: a machine without a GPU, a headless
+    // browser) every pixel costs CPU time that the page's own thread then waits for: no
+    // multisampling, one pixel per CSS pixel, and at most SOFTWARE_FPS frames per second.
+    this.software = isSoftwareRenderer();
+    this.minFrameMs = this.software ? 1000 / SOFTWARE_FPS : 0;
+    this.lastRenderMs = -Infinity;
+    this.dirty = true;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software });
+    this.renderer.setPixelRatio(this.software ? 1 : window.devicePixelRatio);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0x1d2129);
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
@@ -30,7 +48,11 @@ export class SceneView {
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0, 0.1);
     this.controls.update();
-    this.framed = false;
+    // The camera is framed on the objects as they appear, until the user moves it.
+    this.framedCount = 0;
+    this.userMoved = false;
+    this.controls.addEventListener('start', () => { this.userMoved = true; });
+    this.controls.addEventListener('change', () => { this.dirty = true; });
 
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404050, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.8);
@@ -61,6 +83,7 @@ export class SceneView {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    this.dirty = true;
   }
 
   meshFor(e) {
@@ -84,8 +107,10 @@ export class SceneView {
     return m;
   }
 
-  // Brings the meshes to the world's latest states (when not paused) and draws.
+  // Brings the meshes to the world's latest states (when not paused) and draws, if anything
+  // changed and the frame-rate cap allows.
   update(nowMs, paused) {
+    if (nowMs - this.lastRenderMs < this.minFrameMs) return;
     if (!paused) {
       for (const e of this.world.objects.values()) {
         if (!e.model || !e.state) continue;
@@ -100,29 +125,38 @@ export class SceneView {
           m.mesh.quaternion.set(s.q_WB[1], s.q_WB[2], s.q_WB[3], s.q_WB[0]).normalize();
           m.lastStep = s.step;
           m.lastEpoch = s.epoch;
+          this.dirty = true;
         }
         if (m.owner !== e.owner) {
           m.material.color.copy(nodeColor(e.owner));
           m.owner = e.owner;
+          this.dirty = true;
         }
       }
-      this.updateSensors();
+      if (this.updateSensors()) this.dirty = true;
       for (const s of this.world.takeDueSounds(BigInt(Math.round(nowMs)) * 1000000n)) {
         this.flashes.set(s.object_id, nowMs + FLASH_MS);
       }
     }
     for (const [id, m] of this.meshes) {
       const flashing = (this.flashes.get(id) ?? 0) > nowMs;
-      const selected = id === this.selected;
-      m.material.emissive.setHex(flashing ? 0xfff2a8 : selected ? 0x3a3a3a : 0x000000);
+      const look = flashing ? 'flash' : id === this.selected ? 'selected' : '';
+      if (m.look === look) continue;
+      m.material.emissive.setHex(flashing ? 0xfff2a8 : look === 'selected' ? 0x3a3a3a : 0x000000);
       m.material.emissiveIntensity = flashing ? 1.2 : 1;
+      m.look = look;
+      this.dirty = true;
     }
-    if (!this.framed && this.meshes.size > 0) this.frame();
-    this.controls.update();
+    if (!this.userMoved && this.meshes.size !== this.framedCount) this.frame();
+    if (!this.dirty) return;
     this.renderer.render(this.scene, this.camera);
+    this.dirty = false;
+    this.lastRenderMs = nowMs;
   }
 
+  // Moves the sensor markers; true if any moved.
   updateSensors() {
+    let moved = false;
     for (const [id, p] of this.world.sensors) {
       let marker = this.sensorMarkers.get(id);
       if (!marker) {
@@ -134,15 +168,19 @@ export class SceneView {
         this.scene.add(marker);
         this.sensorMarkers.set(id, marker);
       }
+      if (marker.userData.pose === p) continue;
+      marker.userData.pose = p;
+      moved = true;
       marker.position.set(p.position[0], p.position[1], p.position[2]);
       if (p.has_orientation) {
         const [w, x, y, z] = p.orientation;
         marker.quaternion.set(x, y, z, w).normalize();
       }
     }
+    return moved;
   }
 
-  // Frames the camera on the objects once, when the first ones are drawn.
+  // Frames the camera on the objects drawn.
   frame() {
     const box = new THREE.Box3();
     for (const m of this.meshes.values()) box.expandByObject(m.mesh);
@@ -153,7 +191,7 @@ export class SceneView {
     const dir = new THREE.Vector3(0.62, -0.72, 0.55).normalize();
     this.camera.position.copy(center).addScaledVector(dir, radius / Math.sin(THREE.MathUtils.degToRad(22)) * 1.05);
     this.controls.update();
-    this.framed = true;
+    this.framedCount = this.meshes.size;
   }
 
   // The object under a click on the canvas, or 0.

@@ -24,7 +24,7 @@ export class World {
   constructor() {
     this.objects = new Map();   // object id -> ObjectEntry
     this.nodes = new Map();     // node id -> {id, timing, heardMs}
-    this.ownerEvents = [];      // latest owner changes, newest last: {object_id, from, to, how, atMs}
+    this.ownerEvents = [];      // latest owner changes (not first claims), newest last: {object_id, from, to, how, atMs}
     this.sensors = new Map();   // sensor id -> latest PredictedPose nearest the render lead
     this.sounds = [];           // scheduled SoundEvents not yet played or cancelled
     this.rejected = 0;          // samples that contradict the IDL's ranges (object id 0, ...)
@@ -42,7 +42,7 @@ export class World {
 
   claim(e, epoch, node, how, nowMs) {
     if (e.owner !== 0 && !claimSupersedes(epoch, node, e.epoch, e.owner)) return;
-    if (node !== e.owner) {
+    if (node !== e.owner && e.owner !== 0) {
       this.ownerEvents.push({ object_id: e.id, from: e.owner, to: node, how, atMs: nowMs });
       if (this.ownerEvents.length > 50) this.ownerEvents.shift();
     }
@@ -55,7 +55,11 @@ export class World {
     if (m.object_id === 0 || m.owner_node === 0) { this.rejected++; return false; }
     const e = this.entry(m.object_id);
     if (e.state === null) this.version++;
-    this.claim(e, m.epoch, m.owner_node, e.owner === 0 ? 'state' : 'state of a new claim', nowMs);
+    // A state under a new claim without its Ownership message (yet): a node that is still heard
+    // handed the object over, a silent one died and was adopted from.
+    const previous = this.nodes.get(e.owner);
+    const how = previous && nowMs - previous.heardMs <= LEASE_MS ? 'migrated' : 'adopted';
+    this.claim(e, m.epoch, m.owner_node, how, nowMs);
     // A state under a superseded claim is stale: the nodes refuse it too.
     if (m.epoch !== e.epoch || m.owner_node !== e.owner) return false;
     if (m.epoch < e.stateEpoch || (m.epoch === e.stateEpoch && m.step <= e.stateStep)) return false;

@@ -41,10 +41,14 @@ test('a crash adoption (Ownership ADOPT under a new epoch) shows at once; the de
 
 test('a state in a new owner\'s name under a newer epoch moves the owner without an Ownership message', () => {
   const w = new World();
+  w.applyNodeTiming(timing(1, 50, 1), 0);
   w.applyModalState(state(7, 1, 1, 50), 0);
-  w.applyModalState(state(7, 2, 2, 51), 0);
+  w.applyModalState(state(7, 2, 2, 51), 10);
   assert.equal(w.ownerOf(7), 2);
-  assert.equal(w.ownerEvents.at(-1).how, 'state of a new claim');
+  assert.equal(w.ownerEvents.at(-1).how, 'migrated');   // node 1 is still heard
+  w.applyModalState(state(7, 3, 3, 52), 10 + LEASE_MS + 1);
+  assert.equal(w.ownerOf(7), 3);
+  assert.equal(w.ownerEvents.at(-1).how, 'adopted');    // node 2 was never heard
 });
 
 test('two claims of one epoch go to the lower node id, whichever came first', () => {
