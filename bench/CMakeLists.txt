@@ -16,3 +16,5 @@ endif()
 dsim_add_bench(pose_latency LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(render_bench LIBS dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MCAP and SQLite write throughput of ModalState recordings (launch_scripts/bridge_bench.sh prints it).
+dsim_add_bench(mcap_bench LIBS dsim::record dsim::idl CLI11::CLI11 nlohmann_json::nlohmann_json)

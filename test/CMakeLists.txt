@@ -31,6 +31,10 @@ dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
   LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(distributed_test sim_node dsim render_node)
 
+dsim_add_test(NAME mcap_record_test LOCK sim_nodes SOURCES mcap_record_test.cc
+  LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(mcap_record_test sim_node dsim)
+
 dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)
