@@ -23,7 +23,7 @@ dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
   SOURCES dds/wire.cc dds/wire_json.cc dds/sim_node.cc dds/musicworld_glue.cc
   HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
   PUBLIC_LIBS dsim::dds dsim::physics dsim::idl nlohmann_json::nlohmann_json
-  PRIVATE_LIBS dsim::balancer spdlog::spdlog)
+  PRIVATE_LIBS dsim::balancer dsim::musicworld spdlog::spdlog)
 
 dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc
   LIBS dsim::sim_dds dsim::dds_process spdlog::spdlog)

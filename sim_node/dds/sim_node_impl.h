@@ -38,6 +38,7 @@
 #include "sim_node/dds/sim_node.h"
 #include "physics/scene.h"
 #include "physics/world.h"
+#include "musicworld/strike_policy.h"
 
 namespace dsim {
 
@@ -514,73 +515,51 @@ struct SimNode::Impl {
   // ---- MusicWorld (musicworld_glue.cc) ------------------------------------------------------
   // The fields and methods below are the MusicWorld glue; they stay together in this block.
   // MusicWorld (thesis 3.3-3.4): sticks bound to tracked sensors follow their predicted poses;
-  // a stick tip predicted (lead ~1/15 s) to enter an instrument this node owns schedules a
-  // SoundEvent for the predicted time, cancelled on a PredictionEvent before its release: on a
-  // braking alarm, or when the prediction no longer reaches the instrument (CheckCancellations).
+  // the strikes, cancellations and re-arms are musicworld::StrikePolicy's (the rules, their
+  // tolerances and their reasons are in musicworld/strike_policy.h): a stick tip predicted
+  // (lead ~1/15 s) to enter an instrument this node owns schedules a SoundEvent for the
+  // predicted time, cancelled before its release on a PredictionEvent (CheckCancellations) or
+  // at the last estimates of now (CheckArrivals).
   struct SensorPoses {
     PredictedPose render, sound;  // leads nearest 1/30 s and 1/15 s
     bool has_render = false, has_sound = false;
-    // The bank's short-memory estimates (lead 0): the last one's sample time and the interval
-    // before it, which estimates the next one's.
-    int64_t now_sample_ns = 0, now_interval_ns = 0;
-    Eigen::Vector3d now_position = Eigen::Vector3d::Zero();  // the last one's
   };
-  struct PendingSound {
-    SoundEvent event;
-    int body = -1;
-    bool again = false;  // scheduled again after CheckArrivals cancelled the stroke's first sound
+  // The instruments as the strike policy sees them: this node's world.
+  struct WorldInstruments : musicworld::InstrumentGeometry {
+    explicit WorldInstruments(const Impl* n) : node(n) {}
+    bool Inside(int body, const Eigen::Vector3d& x) const override;
+    Eigen::Vector3d Outward(int body, const Eigen::Vector3d& x) const override;
+    const Impl* node;
   };
   std::map<uint32_t, int> stick_of;          // sensor id -> stick body index
   std::map<int, uint32_t> instrument_of;     // body index -> INSTRUMENT_*
   std::map<uint32_t, SensorPoses> poses;
-  // (sensor, instrument body) -> the outward normal where the tip entered, until it leaves on
-  // that side (a prediction that overshoots through an instrument and comes back does not
-  // strike it again from below).
-  std::map<std::pair<uint32_t, int>, Eigen::Vector3d> tip_inside;
-  // Strikes CheckArrivals re-armed while the predicted tip was still inside.
-  std::set<std::pair<uint32_t, int>> rearmed_inside;
-  std::map<uint64_t, PendingSound> sounds_pending;  // until their release
-  uint64_t sound_seq = 0;
+  WorldInstruments instruments_seen{this};
+  // Its sound ids 1, 2, ... are the low bits of this node's SoundEvent ids.
+  musicworld::StrikePolicy strike_policy{instruments_seen};
+  std::map<uint64_t, SoundEvent> sounds_pending;  // by the policy's sound id, until their release
   int64_t sounds_scheduled = 0, sounds_cancelled = 0;
   DataReader* pose_r = nullptr;
   DataReader* alarm_r = nullptr;
   DataWriter* sound_w = nullptr;
-  static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15, kSoundReleaseS = 0.005;
-  // How far a sound may fall from its strike and still be heard as it (the match window of
-  // `dsim musicworld-eval`).
-  static constexpr double kSoundToleranceS = 0.05;
-  // How far out of an instrument a predicted tip must go before its next entry is a new strike
-  // (HitEvalOptions::kRearmHeight): noise about the surface does not strike twice.
-  static constexpr double kRearmDistance = 0.005;
-  // How late after its sound's time a stick may reach the instrument at the last two samples
-  // before the release (HitEvalOptions::arrival_tolerance_s).
-  static constexpr double kSoundArrivalToleranceS = 0.03;
+  static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15;
 
   void ConfigureMusic();
   static bool FinitePose(const PredictedPose& p);
   void ProcessPoses();
+  static musicworld::TipPose TipOf(const PredictedPose& p);
   // The tip predicted at p (position at p.target_t_ns) against the instruments this node owns.
   void DetectStrikes(uint32_t sensor, const PredictedPose& p);
-  // An alarm of the predictor for `sensor`. Braking: every unreleased sound of its stick is
-  // cancelled (the hand is stopping the stick; the prediction that scheduled the sound carried
-  // the motion on), unless the stick is at the instrument. Another alarm: an unreleased sound
-  // is cancelled when the stick, by the latest prediction moved on to the sound's time plus
-  // kSoundToleranceS, still does not reach its instrument (a sound scheduled a little early
-  // for a strike that comes is kept).
+  // An alarm of the predictor for `sensor`: the policy's cancellations (StrikePolicy::OnAlarm).
   void CheckCancellations(uint32_t sensor, bool braking);
-  // Whether x is inside instrument `body` or within kRearmDistance of it.
-  bool Near(int body, const Eigen::Vector3d& x) const;
   // The unit outward normal from an inside-outside gradient (up where it vanishes).
   static Eigen::Vector3d Outward(const Eigen::Vector3d& grad);
-  // Publishes the cancellation of a pending sound; returns the next one.
-  std::map<uint64_t, PendingSound>::iterator CancelSound(std::map<uint64_t, PendingSound>::iterator it);
-  // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0). At
-  // the last two samples before an unreleased sound's release (two: the last may be processed
-  // after the release), the stick must reach the sound's instrument, moving on at that
-  // velocity, by the sound's time plus kSoundArrivalToleranceS, or the sound is cancelled (it
-  // was scheduled by an overshoot whose braking has not shown, or too early for the strike
-  // that comes) and the strike re-armed.
-  void CheckArrivals(uint32_t sensor, const PredictedPose& p, SensorPoses* s);
+  // Publishes the cancellations of pending sounds that the policy decided.
+  void CancelSounds(const musicworld::Decisions& d);
+  // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0): the
+  // policy's check at the last two estimates before a sound's release
+  // (StrikePolicy::OnEstimateNow).
+  void CheckArrivals(uint32_t sensor, const PredictedPose& p);
   // Sticks this node owns follow their sensors' poses predicted for rendering (kinematic:
   // fixed bodies whose state is set, not integrated).
   void MoveSticks();
