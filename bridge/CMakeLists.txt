@@ -26,6 +26,17 @@ dsim_add_test(NAME bridge_test
     test/scene_channels_test.cc
   LIBS dsim_bridge_protocol nlohmann_json::nlohmann_json)
 
+# The Node client test (test/node/ws_bridge.test.mjs): Foxglove's client library against a
+# running bridge on 3-node worlds; skipped only where node is not installed.
+if(DSIM_BUILD_TESTS)
+  add_test(NAME ws_bridge_node
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/run_node_test.sh ${CMAKE_BINARY_DIR}/test_node
+      ${PROJECT_SOURCE_DIR}/test/node/ws_bridge.test.mjs)
+  set_tests_properties(ws_bridge_node PROPERTIES LABELS integration SKIP_RETURN_CODE 77 TIMEOUT 600
+    RESOURCE_LOCK sim_nodes
+    ENVIRONMENT "DSIM_BIN_DIR=${CMAKE_BINARY_DIR}/bin;DSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR};DSIM_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+endif()
+
 # The latency client of launch_scripts/bridge_bench.sh.
 if(DSIM_BUILD_BENCHMARKS)
   dsim_add_executable(NAME bridge_bench_client SOURCES bench_client.cc

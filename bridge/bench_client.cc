@@ -23,16 +23,11 @@
 #include <websocketpp/config/asio_no_tls_client.hpp>
 
 #include "common/realtime.h"
+#include "common/stats.h"
 
 namespace {
 
 using Client = websocketpp::client<websocketpp::config::asio_client>;
-
-double Percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size() - 1) + 0.5))];
-}
 
 // CPU seconds (user + system) of process pid, from /proc/PID/stat; -1 if unreadable.
 double CpuSeconds(int pid) {
@@ -140,9 +135,9 @@ int main(int argc, char** argv) {
                               {"rate_hz", static_cast<double>(messages) / duration_s},
                               {"bytes", bytes},
                               {"latency_ms",
-                               {{"p50", Percentile(latency_ms, 0.5)},
-                                {"p90", Percentile(latency_ms, 0.9)},
-                                {"p99", Percentile(latency_ms, 0.99)},
+                               {{"p50", dsim::Percentile(latency_ms, 50)},
+                                {"p90", dsim::Percentile(latency_ms, 90)},
+                                {"p99", dsim::Percentile(latency_ms, 99)},
                                 {"max", *std::max_element(latency_ms.begin(), latency_ms.end())}}}};
   nlohmann::json j = out;
   if (bridge_pid > 0 && cpu_start >= 0 && cpu_end >= 0) {

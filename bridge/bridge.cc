@@ -32,6 +32,7 @@
 #include "bridge/server.h"
 #include "common/json_util.h"
 #include "common/realtime.h"
+#include "common/stats.h"
 #include "idl/topics.h"
 #include "sim_node/dds/wire.h"
 
@@ -60,6 +61,16 @@ class TopicReader {
   virtual ~TopicReader() = default;
   virtual void Drain(std::vector<Outgoing>* out) = 0;
   virtual const char* name() const = 0;
+  // Milliseconds from each sample's source timestamp to its take here (the DDS part of the
+  // bridge's latency), the first kMaxLatencySamples from kLatencyAfterS after the reader's
+  // creation on (not the history a late joiner is sent).
+  const std::vector<double>& take_latency_ms() const { return latency_ms_; }
+  static constexpr size_t kMaxLatencySamples = 1000000;
+  static constexpr double kLatencyAfterS = 5;
+
+ protected:
+  std::vector<double> latency_ms_;
+  int64_t measure_from_ns_ = RealtimeNowNs() + static_cast<int64_t>(kLatencyAfterS * 1e9);
 };
 
 template <class T, class PubSub>
@@ -91,7 +102,9 @@ class TypedReader : public TopicReader {
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const int64_t source_ns = info.source_timestamp.to_ns();
-      const uint64_t ts = source_ns > 0 ? static_cast<uint64_t>(source_ns) : static_cast<uint64_t>(RealtimeNowNs());
+      const int64_t now_ns = RealtimeNowNs();
+      const uint64_t ts = static_cast<uint64_t>(source_ns > 0 ? source_ns : now_ns);
+      if (source_ns > measure_from_ns_ && latency_ms_.size() < kMaxLatencySamples) latency_ms_.push_back(static_cast<double>(now_ns - source_ns) * 1e-6);
       if (channel_ != 0) {
         SerializedPayload_t payload(type_.getSerializedSizeProvider(&sample_)());
         if (type_.serialize(&sample_, &payload)) {
@@ -297,6 +310,12 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   server.Stop();
   loop.join();
 
+  nlohmann::json take_latency = nlohmann::json::object();
+  for (const auto& r : readers) {
+    const std::vector<double>& l = r->take_latency_ms();
+    if (l.empty()) continue;
+    take_latency[r->name()] = {{"samples", l.size()}, {"p50", Percentile(l, 50)}, {"p99", Percentile(l, 99)}};
+  }
   nlohmann::json published = nlohmann::json::object();
   for (const bridge::Channel& c : channels) published[c.topic] = hub.published(c.id);
   nlohmann::json connections = nlohmann::json::array();
@@ -314,7 +333,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"objects", scene.object_count()},
                              {"models", scene.model_count()},
                              {"http_requests", server.http_requests()},
-                             {"rejected", rejected}})
+                             {"rejected", rejected},
+                             {"dds_take_latency_ms", take_latency}})
             << std::endl;
   return failed ? 1 : 0;
 }

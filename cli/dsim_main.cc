@@ -12,6 +12,7 @@
 //   dsim record --out run.db|run.mcap [--topics T,..] [--duration S] [--compression C]  every sample, SQLite or MCAP
 //   dsim replay run.db|run.mcap [--rate X] [--topics T,..]            republish a recording
 //   dsim info run.db|run.mcap [--json]                                what a recording holds
+//   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]  Foxglove WebSocket bridge and viewer files
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
@@ -29,6 +30,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bridge/bridge.h"
 #include "cli/command_command.h"
 #include "cli/check_command.h"
 #include "cli/echo_command.h"
@@ -323,8 +325,20 @@ int main(int argc, char** argv) {
   info_cmd->add_option("file", info_file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
   info_cmd->add_flag("--json", info_json, "print it as one JSON line on stdout");
 
+  dsim::BridgeOptions bridge;
+  CLI::App* bridge_cmd = app.add_subcommand("bridge", "serve the domain to Foxglove WebSocket clients and the browser viewer");
+  bridge_cmd->add_option("--port", bridge.port, "TCP port for WebSocket and HTTP (0: any free one)")->check(CLI::Range(0, 65535));
+  bridge_cmd->add_option("--address", bridge.address, "IP address to listen on");
+  bridge_cmd->add_option("--topics", bridge.topics, "DDS topics to advertise, comma-separated (default: all)")->delimiter(',');
+  bridge_cmd->add_option("--scene-rate", bridge.scene_rate_hz, "3D scene updates per second at most")->check(CLI::Range(0.1, 1000.0));
+  bridge_cmd->add_option("--send-buffer", bridge.send_buffer_bytes, "bytes a client may lag behind before its oldest data is dropped")
+      ->check(CLI::Range(size_t{4096}, size_t{1} << 32));
+  bridge_cmd->add_option("--www", bridge.www_dir, "directory of static files (default: <dsim>/../share/dsim/viewer)");
+  bridge_cmd->add_option("--duration", bridge.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+
   for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd,
-                        status_cmd, record_cmd, replay_cmd, info_cmd}) {
+                        status_cmd, record_cmd, replay_cmd, info_cmd, bridge_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -380,6 +394,7 @@ int main(int argc, char** argv) {
     if (*replay_cmd) return dsim::RunReplay(with_dds(replay), g_stop);
     if (*status_cmd) return dsim::RunStatus(with_dds(status), g_stop);
     if (*echo_cmd) return dsim::RunEcho(with_dds(echo), g_stop);
+    if (*bridge_cmd) return dsim::RunBridge(with_dds(bridge), g_stop);
   } catch (const dsim::predictor::TraceError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;

@@ -1,0 +1,402 @@
+// dsim bridge from the client side: Foxglove's own client library (@foxglove/ws-protocol with
+// ws) against `dsim bridge` on a running world of 3 sim_nodes, ModalState decoded from the
+// advertised OMG IDL schema with @foxglove/omgidl-parser and -serialization; bad client input;
+// HTTP files; and a load check (8 clients on bench_400, one client that never reads).
+//
+// Environment: DSIM_BIN_DIR (the build's bin/), DSIM_SOURCE_DIR, DSIM_TEST_TMP (scratch),
+// DSIM_NODE_MODULES (where `npm ci` put the packages; default: beside this file).
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { spawn } from "node:child_process";
+import { createRequire } from "node:module";
+import crypto from "node:crypto";
+import fs from "node:fs";
+import net from "node:net";
+import os from "node:os";
+import path from "node:path";
+import readline from "node:readline";
+import { fileURLToPath, pathToFileURL } from "node:url";
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const SRC = process.env.DSIM_SOURCE_DIR ?? path.resolve(here, "../..");
+const BIN = process.env.DSIM_BIN_DIR ?? path.join(SRC, "build", "bin");
+const TMP = fs.mkdtempSync(path.join(process.env.DSIM_TEST_TMP ?? os.tmpdir(), "ws_bridge_"));
+const resolver = createRequire(path.join(process.env.DSIM_NODE_MODULES ?? path.join(here, "node_modules"), "x.js"));
+// A package's export: CommonJS packages reach ESM as named exports or only under default.
+const load = async (name, what) => {
+  const m = await import(pathToFileURL(resolver.resolve(name)).href);
+  return what === "default" ? m.default : m[what] ?? m.default?.[what];
+};
+
+const FoxgloveClient = await load("@foxglove/ws-protocol", "FoxgloveClient");
+const WebSocket = await load("ws", "default");
+const parseIDL = await load("@foxglove/omgidl-parser", "parseIDL");
+const MessageReader = await load("@foxglove/omgidl-serialization", "MessageReader");
+
+// A DDS domain of this test process's own (0..232), as the C++ tests pick theirs.
+const DOMAIN = Number(process.env.DSIM_TEST_DOMAIN ?? 20 + (process.pid % 180));
+
+const children = new Set();
+process.on("exit", () => {
+  for (const c of children) c.kill("SIGKILL");
+});
+
+// Starts a process; its stdout lines are kept (and waited on with waitLine), stderr goes to a log.
+function start(name, args, logName) {
+  const log = fs.openSync(path.join(TMP, `${logName}.log`), "w");
+  const child = spawn(path.join(BIN, name), args, { stdio: ["ignore", "pipe", log] });
+  children.add(child);
+  child.lines = [];
+  child.exited = new Promise((resolve) =>
+    child.on("exit", (code, signal) => {
+      children.delete(child);
+      resolve({ code, signal });
+    }),
+  );
+  readline.createInterface({ input: child.stdout }).on("line", (l) => child.lines.push(l));
+  return child;
+}
+
+async function waitFor(what, predicate, timeoutMs) {
+  const deadline = Date.now() + timeoutMs;
+  for (;;) {
+    const v = predicate();
+    if (v) return v;
+    if (Date.now() > deadline) throw new Error(`timed out after ${timeoutMs} ms waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 20));
+  }
+}
+
+async function stop(child, timeoutMs = 15000) {
+  if (child.exitCode !== null || child.signalCode !== null) return child.exited;
+  child.kill("SIGTERM");
+  const timer = setTimeout(() => child.kill("SIGKILL"), timeoutMs);
+  const r = await child.exited;
+  clearTimeout(timer);
+  return r;
+}
+
+function startWorld(scene, domain, rateHz) {
+  const nodes = [];
+  for (let k = 1; k <= 3; ++k) {
+    const args = ["--node-id", `${k}`, "--nodes", "3", "--scene", path.join(SRC, "scenes", scene), "--domain", `${domain}`];
+    if (rateHz) args.push("--rate", `${rateHz}`);
+    nodes.push(start("sim_node", args, `${scene}_node_${k}`));
+  }
+  return nodes;
+}
+
+async function startBridge(domain, extra = []) {
+  const bridge = start("dsim", ["bridge", "--domain", `${domain}`, "--port", "0", ...extra], `bridge_${domain}`);
+  const line = await waitFor("the bridge to listen", () => bridge.lines[0] ?? (bridge.exitCode !== null ? "exit" : null), 30000);
+  assert.notEqual(line, "exit", "dsim bridge exited before it listened");
+  const info = JSON.parse(line);
+  assert.equal(info.event, "listening");
+  bridge.port = info.port;
+  return bridge;
+}
+
+async function summaryOf(bridge) {
+  const r = await stop(bridge);
+  assert.equal(r.code, 0, `dsim bridge exited with ${JSON.stringify(r)}`);
+  const s = bridge.lines.map((l) => JSON.parse(l)).find((j) => j.event === "summary");
+  assert.ok(s, "no summary on stdout");
+  return s;
+}
+
+// A FoxgloveClient on ws, with what it heard.
+async function connect(port, protocol = FoxgloveClient.SUPPORTED_SUBPROTOCOL) {
+  const ws = new WebSocket(`ws://127.0.0.1:${port}`, [protocol]);
+  const client = new FoxgloveClient({ ws });
+  const c = { ws, client, channels: new Map(), statuses: [], serverInfo: null, closed: null };
+  client.on("serverInfo", (i) => (c.serverInfo = i));
+  client.on("advertise", (chs) => chs.forEach((ch) => c.channels.set(ch.topic, ch)));
+  client.on("status", (s) => c.statuses.push(s));
+  client.on("close", (e) => (c.closed = e));
+  await waitFor("advertise", () => c.channels.size > 0, 10000);
+  return c;
+}
+
+function decoderFor(channel) {
+  assert.equal(channel.encoding, "cdr");
+  assert.equal(channel.schemaEncoding, "omgidl");
+  return new MessageReader(channel.schemaName, parseIDL(channel.schema));
+}
+
+function allFinite(values) {
+  return values.every((v) => Number.isFinite(v));
+}
+
+function bytesOf(dataView) {
+  return new Uint8Array(dataView.buffer, dataView.byteOffset, dataView.byteLength);
+}
+
+// One raw HTTP request (no client-side path normalisation): status and body.
+function rawHttp(port, target) {
+  return new Promise((resolve, reject) => {
+    const s = net.connect(port, "127.0.0.1", () => s.write(`GET ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n`));
+    const chunks = [];
+    s.on("data", (d) => chunks.push(d));
+    s.on("error", reject);
+    s.on("close", () => {
+      const text = Buffer.concat(chunks).toString("latin1");
+      const [head, ...body] = text.split("\r\n\r\n");
+      resolve({ status: Number(head.split(" ")[1]), head, body: body.join("\r\n\r\n") });
+    });
+  });
+}
+
+// A client frame (masked, FIN) of the given opcode.
+function wsFrame(opcode, payload) {
+  const mask = crypto.randomBytes(4);
+  const n = payload.length;
+  const head = n < 126 ? Buffer.from([0x80 | opcode, 0x80 | n]) : Buffer.alloc(4);
+  if (n >= 126) {
+    head[0] = 0x80 | opcode;
+    head[1] = 0x80 | 126;
+    head.writeUInt16BE(n, 2);
+  }
+  const body = Buffer.from(payload);
+  for (let i = 0; i < n; ++i) body[i] ^= mask[i % 4];
+  return Buffer.concat([head, mask, body]);
+}
+
+// A WebSocket client over a bare socket that subscribes and then never reads again.
+function stalledClient(port, channelIds) {
+  return new Promise((resolve, reject) => {
+    const s = net.connect(port, "127.0.0.1");
+    const key = crypto.randomBytes(16).toString("base64");
+    let got = "";
+    s.on("error", reject);
+    s.on("connect", () =>
+      s.write(
+        `GET / HTTP/1.1\r\nHost: 127.0.0.1:${port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n` +
+          `Sec-WebSocket-Key: ${key}\r\nSec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: foxglove.websocket.v1\r\n\r\n`,
+      ),
+    );
+    const onData = (d) => {
+      got += d.toString("latin1");
+      if (!got.includes("\r\n\r\n")) return;
+      s.off("data", onData);
+      if (!got.startsWith("HTTP/1.1 101")) return reject(new Error(`handshake refused: ${got.split("\r\n")[0]}`));
+      s.write(wsFrame(1, JSON.stringify({ op: "subscribe", subscriptions: channelIds.map((channelId, id) => ({ id, channelId })) })));
+      s.pause(); // never reads again: the kernel's buffers fill, then the bridge's send limit acts
+      resolve(s);
+    };
+    s.on("data", onData);
+  });
+}
+
+function rssBytes(pid) {
+  const m = fs.readFileSync(`/proc/${pid}/status`, "utf8").match(/VmRSS:\s+(\d+) kB/);
+  return Number(m[1]) * 1024;
+}
+
+test("a Foxglove client sees every object of a 3-node world, decoded from the advertised schema", { timeout: 240000 }, async (t) => {
+  const www = path.join(TMP, "www");
+  fs.mkdirSync(www, { recursive: true });
+  fs.writeFileSync(path.join(www, "index.html"), "<!doctype html><title>viewer</title>");
+  fs.writeFileSync(path.join(www, "app.js"), "export const ok = 1;");
+  fs.writeFileSync(path.join(TMP, "secret.txt"), "not for clients");
+  const nodes = startWorld("bench_25.yaml", DOMAIN, 100);
+  const bridge = await startBridge(DOMAIN, ["--www", www]);
+  t.after(async () => {
+    for (const n of nodes) await stop(n);
+    await stop(bridge);
+  });
+
+  const c = await connect(bridge.port);
+  assert.equal(c.ws.protocol, "foxglove.websocket.v1");
+  assert.ok(c.serverInfo, "serverInfo comes first");
+  for (const topic of ["ObjectSpec", "ModalState", "NodeTiming", "Ownership", "Command"]) {
+    const ch = c.channels.get(topic);
+    assert.ok(ch, `${topic} advertised`);
+    assert.equal(ch.schemaName, `dsim::${topic}`);
+    assert.match(ch.schema, new RegExp(`struct ${topic}\\b`));
+    assert.doesNotMatch(ch.schema, /#include/, "schemas are self-contained");
+  }
+
+  // ModalState: every object, owned by one of the 3 nodes, nothing NaN.
+  const modal = c.channels.get("ModalState");
+  const reader = decoderFor(modal);
+  const latest = new Map();
+  let decoded = 0;
+  const modalSubs = new Set([c.client.subscribe(modal.id)]);
+  c.client.on("message", ({ subscriptionId, data }) => {
+    if (!modalSubs.has(subscriptionId)) return;
+    const bytes = bytesOf(data);
+    assert.equal(bytes.length, 124, "ModalState is 120 bytes and its 4-byte encapsulation");
+    const m = reader.readMessage(bytes);
+    ++decoded;
+    latest.set(m.object_id, m);
+  });
+  await waitFor("all 25 objects' states", () => latest.size >= 25, 90000);
+  const ids = [...latest.keys()].sort((a, b) => a - b);
+  assert.deepEqual(ids, Array.from({ length: 25 }, (_, i) => i + 1));
+  for (const m of latest.values()) {
+    assert.ok(m.owner_node >= 1 && m.owner_node <= 3, `object ${m.object_id} owner ${m.owner_node}`);
+    const values = [...m.p_WB, ...m.q_WB, ...m.v_WB, ...m.w_WB, ...m.modes];
+    assert.equal(values.length, 3 + 4 + 3 + 3 + 12);
+    assert.ok(allFinite(values), `object ${m.object_id} has a non-finite value`);
+    const qn = Math.hypot(...m.q_WB);
+    assert.ok(Math.abs(qn - 1) < 1e-3, `object ${m.object_id}: |q| = ${qn}`);
+  }
+  const owners = new Set([...latest.values()].map((m) => m.owner_node));
+  assert.equal(owners.size, 3, "the objects are spread over the 3 nodes");
+  for (const s of modalSubs) c.client.unsubscribe(s);
+  modalSubs.clear();
+
+  // The foxglove.sdk.v1 subprotocol is answered as offered.
+  const sdk = await connect(bridge.port, "foxglove.sdk.v1");
+  assert.equal(sdk.ws.protocol, "foxglove.sdk.v1");
+
+  // A late joiner gets every object's model at once (ObjectSpec is published once, at start).
+  const specCh = sdk.channels.get("ObjectSpec");
+  const specReader = decoderFor(specCh);
+  const specs = new Map();
+  const specSub = sdk.client.subscribe(specCh.id);
+  const models = new Map();
+  const modelSub = sdk.client.subscribe(sdk.channels.get("/dsim/object_model").id);
+  const scenes = new Map();
+  const sceneSub = sdk.client.subscribe(sdk.channels.get("/dsim/scene").id);
+  const frames = new Map();
+  const tfSub = sdk.client.subscribe(sdk.channels.get("/dsim/tf").id);
+  sdk.client.on("message", ({ subscriptionId, data }) => {
+    if (subscriptionId === specSub) {
+      const s = specReader.readMessage(bytesOf(data));
+      specs.set(s.object_id, s);
+    } else if (subscriptionId === modelSub) {
+      const m = JSON.parse(new TextDecoder().decode(data));
+      models.set(m.object_id, m);
+    } else if (subscriptionId === sceneSub) {
+      for (const e of JSON.parse(new TextDecoder().decode(data)).entities) scenes.set(e.id, e);
+    } else if (subscriptionId === tfSub) {
+      for (const f of JSON.parse(new TextDecoder().decode(data)).transforms) frames.set(f.child_frame_id, f);
+    }
+  });
+  await waitFor("25 ObjectSpec, 25 models, 25 meshes, 25 frames", () => specs.size >= 25 && models.size >= 25 && scenes.size >= 25 && frames.size >= 25, 30000);
+  for (const [id, m] of models) {
+    const V = m.vertices.length / 3;
+    assert.ok(Number.isInteger(V) && V > 0);
+    assert.equal(m.indices.length % 3, 0);
+    assert.ok(m.indices.every((i) => Number.isInteger(i) && i >= 0 && i < V), `object ${id}: index out of range`);
+    assert.equal(m.modes.length, Math.min(specs.get(id).mode_count, 12), `object ${id}: one displacement field per wire mode`);
+    for (const mode of m.modes) assert.equal(mode.length, m.vertices.length);
+    assert.equal(m.is_fixed, specs.get(id).is_fixed);
+    assert.ok(allFinite(m.vertices) && m.modes.every(allFinite));
+    const e = scenes.get(`obj/${id}`);
+    assert.equal(e.frame_id, `obj/${id}`);
+    assert.equal(e.triangles[0].points.length, V);
+    assert.deepEqual(e.triangles[0].indices, m.indices);
+    assert.equal(frames.get(`obj/${id}`).parent_frame_id, "world");
+  }
+
+  // Bad input: a status error each, nothing else; the connection and the bridge carry on.
+  const before = sdk.statuses.length;
+  const raw = sdk.ws;
+  raw.send("{not json");
+  raw.send(JSON.stringify({ op: "advertise", channels: [{ id: 1, topic: "Command", encoding: "cdr", schemaName: "x" }] }));
+  raw.send(JSON.stringify({ op: "subscribe", subscriptions: [{ id: 99, channelId: 424242 }] }));
+  raw.send(Buffer.from([1, 1, 0, 0, 0, 9, 9, 9]));
+  await waitFor("4 status errors", () => sdk.statuses.length >= before + 4, 5000);
+  assert.ok(sdk.statuses.slice(before).every((s) => s.level === 2));
+  assert.match(sdk.statuses[before + 1].message, /not supported/);
+  assert.match(sdk.statuses[before + 2].message, /no channel 424242/);
+  assert.match(sdk.statuses[before + 3].message, /binary/);
+  // A frame over the bridge's 1 MiB limit closes that connection (1009 "message too big", or
+  // 1006 when the socket is gone before the client has finished sending), not the bridge.
+  const big = new WebSocket(`ws://127.0.0.1:${bridge.port}`, ["foxglove.websocket.v1"]);
+  const bigClosed = new Promise((r) => big.on("close", (code) => r(code)));
+  big.on("error", () => {});
+  big.on("open", () => big.send("x".repeat(2 << 20)));
+  assert.ok([1006, 1009].includes(await bigClosed));
+  // No subprotocol offered: refused at the handshake.
+  const none = new WebSocket(`ws://127.0.0.1:${bridge.port}`);
+  const refused = await new Promise((r) => none.on("unexpected-response", (_req, res) => r(res.statusCode)).on("open", () => r("open")));
+  assert.equal(refused, 400);
+  const stillFlowing = decoded;
+  const again = c.client.subscribe(modal.id);
+  modalSubs.add(again);
+  await waitFor("states after the bad clients", () => decoded > stillFlowing + 25, 10000);
+  c.client.unsubscribe(again);
+
+  // HTTP on the same port: the viewer's files, never anything outside them.
+  let r = await rawHttp(bridge.port, "/");
+  assert.equal(r.status, 200);
+  assert.match(r.head, /Content-Type: text\/html/i);
+  assert.equal(r.body, "<!doctype html><title>viewer</title>");
+  r = await rawHttp(bridge.port, "/app.js");
+  assert.match(r.head, /Content-Type: text\/javascript/i);
+  for (const target of ["/../secret.txt", "/%2e%2e/secret.txt", "/..%2fsecret.txt", "//../secret.txt"]) {
+    r = await rawHttp(bridge.port, target);
+    assert.ok(r.status === 403 || r.status === 400, `${target}: ${r.status}`);
+    assert.ok(!r.body.includes("not for clients"), `${target} leaked a file outside --www`);
+  }
+  assert.equal((await rawHttp(bridge.port, "/missing.js")).status, 404);
+
+  c.client.close();
+  sdk.client.close();
+  const s = await summaryOf(bridge);
+  assert.ok(s.published.ModalState > 0);
+  assert.equal(s.objects, 25);
+  for (const conn of s.connections) assert.equal(conn.dropped, 0, "a reading client on loopback loses nothing");
+  t.diagnostic(`ModalState decoded ${decoded}; bridge published ${JSON.stringify(s.published)}`);
+});
+
+test("load: 8 clients on bench_400, and a client that never reads cannot grow the bridge's memory", { timeout: 300000 }, async (t) => {
+  const domain = (DOMAIN + 1) % 233;
+  const sendBuffer = 256 * 1024;
+  const nodes = startWorld("bench_400.yaml", domain, 0);
+  const bridge = await startBridge(domain, ["--send-buffer", `${sendBuffer}`]);
+  t.after(async () => {
+    for (const n of nodes) await stop(n);
+    await stop(bridge);
+  });
+  const clients = [];
+  for (let i = 0; i < 8; ++i) clients.push(await connect(bridge.port));
+  const modal = clients[0].channels.get("ModalState");
+  const tf = clients[0].channels.get("/dsim/tf");
+  for (const c of clients) {
+    c.received = 0;
+    c.objects = new Set();
+    const reader = decoderFor(modal);
+    const sub = c.client.subscribe(modal.id);
+    c.client.on("message", ({ subscriptionId, data }) => {
+      ++c.received;
+      // Decoded until every object was seen; counted after that (8 clients share one Node).
+      if (subscriptionId === sub && c.objects.size < 400) c.objects.add(reader.readMessage(bytesOf(data)).object_id);
+    });
+  }
+  await waitFor("every client to see the 400 objects", () => clients.every((c) => c.objects.size >= 400), 180000);
+
+  const stalled = await stalledClient(bridge.port, [modal.id, tf.id]);
+  const rss = [];
+  const t0 = Date.now();
+  while (rss.length < 40 || Date.now() - t0 < 12000) {
+    rss.push(rssBytes(bridge.pid));
+    await new Promise((r) => setTimeout(r, 250));
+  }
+  // The first seconds hold the stalled client's socket filling and its queue growing to the
+  // limit; after that its memory must not grow: allow the send limit twice over for the rest.
+  const settled = rss.slice(8);
+  const growth = Math.max(...settled) - settled[0];
+  t.diagnostic(`bridge RSS ${(rss[0] / 2 ** 20).toFixed(1)} -> ${(rss.at(-1) / 2 ** 20).toFixed(1)} MiB, growth after settling ${(growth / 2 ** 20).toFixed(2)} MiB`);
+
+  for (const c of clients) c.client.close();
+  await new Promise((r) => setTimeout(r, 300));
+  const s = await summaryOf(bridge);
+  stalled.destroy();
+  const conns = s.connections;
+  assert.equal(conns.length, 9);
+  const report = clients.map((c, i) => ({ client: i + 1, received: c.received, forwarded: conns[i].forwarded, dropped: conns[i].dropped }));
+  report.push({ client: "stalled", received: 0, forwarded: conns[8].forwarded, dropped: conns[8].dropped });
+  t.diagnostic(`per client: ${JSON.stringify(report)}`);
+  for (let i = 0; i < 8; ++i) {
+    assert.ok(clients[i].received > 0);
+    assert.ok(clients[i].received <= conns[i].forwarded, "a client receives nothing the bridge did not forward");
+  }
+  const bound = 2 * sendBuffer + 4 * 2 ** 20;
+  // Without the limit the bridge would have kept what it dropped: more than the bound.
+  assert.ok(conns[8].dropped_bytes > bound, `only ${conns[8].dropped_bytes} bytes were dropped: the check did not load the limit`);
+  assert.ok(growth < bound, `bridge RSS grew ${growth} bytes with a client that never reads`);
+});
