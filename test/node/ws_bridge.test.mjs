@@ -369,7 +369,9 @@ test("load: 8 clients on bench_400, and a client that never reads cannot grow th
   }
   await waitFor("every client to see the 400 objects", () => clients.every((c) => c.objects.size >= 400), 180000);
 
-  const stalled = await stalledClient(bridge.port, [modal.id, tf.id]);
+  // It also asks for every object's model: the late joiner's history alone (400 models of tens
+  // of kB) is many times the send limit, so the limit is loaded whatever the world's rate.
+  const stalled = await stalledClient(bridge.port, [modal.id, tf.id, clients[0].channels.get("/dsim/object_model").id]);
   const rss = [];
   const t0 = Date.now();
   while (rss.length < 40 || Date.now() - t0 < 12000) {
