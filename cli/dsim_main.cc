@@ -12,6 +12,7 @@
 //   dsim record --out run.db|run.mcap [--topics T,..] [--duration S] [--compression C]  every sample, SQLite or MCAP
 //   dsim replay run.db|run.mcap [--rate X] [--topics T,..]            republish a recording
 //   dsim info run.db|run.mcap [--json]                                what a recording holds
+//   dsim topics [--json] [--schema NAME] [--roles]                    the topic table (idl/topics.h)
 //   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]  Foxglove WebSocket bridge and viewer files
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
@@ -37,6 +38,7 @@
 #include "cli/record_commands.h"
 #include "record/recording.h"
 #include "cli/status_command.h"
+#include "cli/topics_command.h"
 #include "cli/predict_commands.h"
 #include "predictor/noise_model.h"
 #include "predictor/trace.h"
@@ -45,9 +47,9 @@
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
 #include "sim_node/dds/process_flags.h"
-#include "sim_node/scene.h"
-#include "sim_node/state_io.h"
-#include "sim_node/world.h"
+#include "physics/scene.h"
+#include "physics/state_io.h"
+#include "physics/world.h"
 
 namespace {
 
@@ -325,6 +327,12 @@ int main(int argc, char** argv) {
   info_cmd->add_option("file", info_file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
   info_cmd->add_flag("--json", info_json, "print it as one JSON line on stdout");
 
+  dsim::TopicsOptions topics;
+  CLI::App* topics_cmd = app.add_subcommand("topics", "the topics: name, type, QoS profile, writers and readers");
+  topics_cmd->add_flag("--json", topics.json, "print them as one JSON array on stdout");
+  topics_cmd->add_flag("--roles", topics.roles, "per security role, the topics it publishes and subscribes to");
+  topics_cmd->add_option("--schema", topics.schema, "print this topic's IDL schema, flattened into one text");
+
   dsim::BridgeOptions bridge;
   CLI::App* bridge_cmd = app.add_subcommand("bridge", "serve the domain to Foxglove WebSocket clients and the browser viewer");
   bridge_cmd->add_option("--port", bridge.port, "TCP port for WebSocket and HTTP (0: any free one)")->check(CLI::Range(0, 65535));
@@ -338,7 +346,7 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
 
   for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd,
-                        status_cmd, record_cmd, replay_cmd, info_cmd, bridge_cmd}) {
+                        status_cmd, record_cmd, replay_cmd, info_cmd, topics_cmd, bridge_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -390,6 +398,10 @@ int main(int argc, char** argv) {
     if (*command_cmd) return dsim::RunCommand(with_dds(command));
     if (*check_cmd) return dsim::RunCheck(with_dds(check), g_stop);
     if (*info_cmd) return dsim::RunInfo(info_file, info_json);
+    if (*topics_cmd) {
+      dsim::RunTopics(topics, std::cout);
+      return 0;
+    }
     if (*record_cmd) return dsim::RunRecord(with_dds(record), g_stop);
     if (*replay_cmd) return dsim::RunReplay(with_dds(replay), g_stop);
     if (*status_cmd) return dsim::RunStatus(with_dds(status), g_stop);

@@ -29,27 +29,26 @@ command -v openssl >/dev/null || { echo "make_certs.sh: needs openssl (launch_sc
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 
-# Topics each role may publish and subscribe to ("*": every topic).
-declare -A PUBLISH=(
-  [sim_node]="ObjectSpec ModalState NodeTiming Ownership SoundEvent"
-  [predictor_node]="PredictedPose PredictionEvent"
-  [sensor_source]="SensorSample"
-  [render_node]=""
-  [sound_node]=""
-  [viewer]=""
-  [operator]="Command"
-  [replay]="*"
-)
-declare -A SUBSCRIBE=(
-  [sim_node]="ObjectSpec ModalState NodeTiming Ownership Command PredictedPose PredictionEvent"
-  [predictor_node]="SensorSample"
-  [sensor_source]=""
-  [render_node]="ObjectSpec ModalState NodeTiming PredictedPose"
-  [sound_node]="SoundEvent"
-  [viewer]="*"
-  [operator]="*"
-  [replay]=""
-)
+# Topics each role may publish and subscribe to ("*": every topic). The lists come from the
+# topic table (idl/topics.h, printed by `dsim topics --roles`); the roles granted every topic
+# are set here: replay republishes any topic, viewer and operator may read every one.
+source "$(dirname "$0")/common.sh"
+dsim_ensure_binaries dsim
+declare -A PUBLISH SUBSCRIBE
+for role in sim_node predictor_node sensor_source render_node sound_node viewer operator replay; do
+  PUBLISH[$role]="" SUBSCRIBE[$role]=""
+done
+while read -r role what list; do
+  [ -n "${PUBLISH[$role]+set}" ] || { echo "make_certs.sh: dsim topics names an unknown role '$role'" >&2; exit 1; }
+  case "$what" in
+    publish) PUBLISH[$role]=$list ;;
+    subscribe) SUBSCRIBE[$role]=$list ;;
+    *) echo "make_certs.sh: unexpected line from dsim topics --roles: $role $what $list" >&2; exit 1 ;;
+  esac
+done < <("$DSIM_BIN/dsim" topics --roles)
+PUBLISH[replay]="*"
+SUBSCRIBE[viewer]="*"
+SUBSCRIBE[operator]="*"
 
 quiet() { "$@" >/dev/null 2>&1 || { echo "make_certs.sh: failed: $*" >&2; "$@"; exit 1; }; }
 

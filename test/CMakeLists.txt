@@ -1,5 +1,5 @@
 # Tests that run the project's processes and scripts (multi-process tests live here).
-add_library(dsim_test_util STATIC process_util.cc process_util.h)
+add_library(dsim_test_util STATIC support/process_util.cc support/process_util.h)
 target_include_directories(dsim_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsim_test_util PUBLIC GTest::gtest)
 target_compile_definitions(dsim_test_util PUBLIC

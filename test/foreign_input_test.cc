@@ -22,14 +22,13 @@
 #include <nlohmann/json.hpp>
 
 #include "sim_node/dds/participant.h"
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
 
 using nlohmann::json;
 const std::string kBench = Source("scenes/bench_25.yaml");
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 json Summary(const std::string& path) {
   for (const auto& line : ReadLines(path)) {

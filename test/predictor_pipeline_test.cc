@@ -9,14 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
 
 using nlohmann::json;
 
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 TEST(PredictorPipeline, PredictedPosesOfACircleArriveAtEveryLeadNearTheTruth) {
   const std::string d = std::to_string(Domain());

@@ -12,7 +12,7 @@
 #include "predictor/synthetic.h"
 #include "render_node/renderer.h"
 #include "sound/synth.h"
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {

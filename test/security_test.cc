@@ -21,17 +21,18 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/record_store.h"
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
 
 using nlohmann::json;
 const std::string kBench = Source("scenes/bench_25.yaml");
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 std::string MakeCerts(const std::string& dir, int nodes) {
-  const auto r = RunProcess({"/bin/bash", Source("launch_scripts/make_certs.sh"), dir, "--nodes", std::to_string(nodes)});
+  // The roles' topics come from this build's `dsim topics --roles`.
+  const auto r = RunProcess({"/usr/bin/env", std::string("DSIM_BUILD_DIR=") + DSIM_BINARY_DIR, "DSIM_SKIP_INSTALL=1",
+                             "/bin/bash", Source("launch_scripts/make_certs.sh"), dir, "--nodes", std::to_string(nodes)});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir;
 }

@@ -25,9 +25,10 @@
 #include "common/realtime.h"
 #include "common/stats.h"
 #include "render_node/offline.h"
-#include "sim_node/dds/participant.h"
-#include "sim_node/dds/wire.h"
-#include "sim_node/object_model.h"
+#include "dds/participant.h"
+#include "dds/reject_counter.h"
+#include "wire/wire.h"
+#include "physics/object_model.h"
 
 namespace dsim {
 namespace {
@@ -87,13 +88,13 @@ struct RenderNode::Impl {
   std::map<uint32_t, Object> objects;
   std::map<std::string, std::shared_ptr<const ObjectModel>> models;
   std::map<uint32_t, Sensor> sensors;
-  std::map<std::string, int64_t> rejected;
+  dds::RejectCounter rejected{"render_node"};
   int64_t states_received = 0, states_before_spec = 0, poses_received = 0;
   Clock::time_point first_live;
   bool camera_set = false;
 
   void Reject(const std::string& kind, const std::string& detail) {
-    if (rejected[kind]++ == 0) spdlog::warn("render_node: rejected {} ({}); further ones are counted", kind, detail);
+    rejected.Reject(kind, detail);
   }
 
   void ProcessSpecs() {
@@ -439,7 +440,7 @@ int RenderNode::Run() {
       {"states_received", g.states_received},
       {"states_before_spec", g.states_before_spec},
       {"poses_received", g.poses_received},
-      {"rejected", g.rejected},
+      {"rejected", g.rejected.counts()},
   };
   const std::string path = (std::filesystem::path(g.opt.out_dir) / "stats.json").string();
   std::ofstream(path) << DumpJsonLine(stats) << "\n";

@@ -1,4 +1,4 @@
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -53,12 +53,14 @@ std::string ReadFile(const std::string& path) {
 }
 
 void WaitForLines(const std::string& path, size_t lines, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (std::filesystem::exists(path) && ReadLines(path).size() >= lines) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  if (WaitUntil([&] { return ReadLines(path).size() >= lines; }, timeout_s)) return;
   ADD_FAILURE() << path << " did not reach " << lines << " lines within " << timeout_s << " s";
+}
+
+bool WaitForText(const std::string& path, const std::string& text, double timeout_s) {
+  if (WaitUntil([&] { return ReadFile(path).find(text) != std::string::npos; }, timeout_s)) return true;
+  ADD_FAILURE() << path << " did not show \"" << text << "\" within " << timeout_s << " s; it has:\n" << ReadFile(path);
+  return false;
 }
 
 std::vector<std::string> ReadLines(const std::string& path) {
@@ -104,16 +106,21 @@ Child::~Child() {
 }
 
 ProcessResult Child::Wait(double timeout_s) {
+  int status = 0;
+  if (!WaitUntil([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, timeout_s, 0.01)) return ProcessResult{};
+  reaped_ = true;
+  return Decode(status, out_path_, err_path_);
+}
+
+int Domain(int salt) { return 10 + static_cast<int>((::getpid() + salt) % 211); }
+
+bool WaitUntil(const std::function<bool()>& done, double timeout_s, double poll_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < deadline) {
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-      reaped_ = true;
-      return Decode(status, out_path_, err_path_);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (;;) {
+    if (done()) return true;
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
   }
-  return ProcessResult{};
 }
 
 }  // namespace dsim::test
