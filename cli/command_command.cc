@@ -12,8 +12,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "sim_node/dds/participant.h"
-#include "sim_node/dds/wire.h"
-#include "sim_node/scene.h"
+#include "wire/wire.h"
+#include "physics/scene.h"
 
 namespace dsim {
 

@@ -22,8 +22,8 @@
 
 #include "common/json_util.h"
 #include "sim_node/dds/participant.h"
-#include "predictor/dds/predictor_wire.h"
-#include "sim_node/dds/wire_json.h"
+#include "wire/predictor_wire.h"
+#include "wire/wire_json.h"
 
 namespace dsim {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "cli/world_status.h"
 #include "common/json_util.h"
-#include "sim_node/dds/wire.h"
+#include "wire/wire.h"
 
 namespace dsim {
 namespace {
