@@ -58,6 +58,18 @@ void AppendQuat(std::string& out, const Eigen::Quaterniond& q) {
   out += "}";
 }
 
+// The triangles' vertex indices, three per triangle, comma-separated.
+void AppendIndices(std::string& out, const SurfaceMesh& mesh) {
+  bool first = true;
+  for (const auto& t : mesh.triangles) {
+    for (int i : t) {
+      if (!first) out += ',';
+      first = false;
+      out += std::to_string(i);
+    }
+  }
+}
+
 std::string FrameOf(int id) { return "obj/" + std::to_string(id); }
 
 // A distinct colour per owner node (0: none yet), RGB in [0, 1].
@@ -134,14 +146,7 @@ std::string SceneChannels::ObjectModelJson(int id) const {
     }
   }
   out += "],\"indices\":[";
-  bool first = true;
-  for (const auto& t : m.mesh().triangles) {
-    for (int i : t) {
-      if (!first) out += ',';
-      first = false;
-      out += std::to_string(i);
-    }
-  }
+  AppendIndices(out, m.mesh());
   out += "],\"modes\":[";
   for (int k = 0; k < WireModes(m); ++k) {
     out += k ? ",[" : "[";
@@ -188,14 +193,7 @@ std::string SceneChannels::EntityJson(int id, const Object& o, const Eigen::Vect
   AppendVec(out, "r", "g", "b", {c[0], c[1], c[2]});
   out.back() = ',';
   out += "\"a\":1},\"colors\":[],\"indices\":[";
-  bool first = true;
-  for (const auto& t : m.mesh().triangles) {
-    for (int i : t) {
-      if (!first) out += ',';
-      first = false;
-      out += std::to_string(i);
-    }
-  }
+  AppendIndices(out, m.mesh());
   out += "]}],\"texts\":[],\"models\":[]}";
   return out;
 }
