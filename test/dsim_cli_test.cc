@@ -1,16 +1,14 @@
 // The dsim tool as a user runs it: real processes, files and exit codes.
 #include <signal.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
@@ -102,11 +100,16 @@ TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
 TEST(DsimCli, SigtermStopsARunCleanlyWithItsSummary) {
   const std::string dir = TempDir("cli_term");
   Child child({Bin("dsim"), "run", "--scene", kBench, "--steps", "100000000", "--out", dir + "/s.jsonl", "--json"});
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (std::chrono::steady_clock::now() < deadline &&
-         (!std::filesystem::exists(dir + "/s.jsonl") || std::filesystem::file_size(dir + "/s.jsonl") < 100000)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  // Until the run has written 100 kB of states: well into its steps, so SIGTERM stops a
+  // running world and not one still starting up.
+  const std::string states = dir + "/s.jsonl";
+  ASSERT_TRUE(WaitUntil(
+      [&] {
+        std::error_code ec;
+        return std::filesystem::file_size(states, ec) >= 100000 && !ec;
+      },
+      30))
+      << "dsim run wrote " << ReadFile(states).size() << " bytes of states in 30 s";
   child.Signal(SIGTERM);
   const auto r = child.Wait(30);
   ASSERT_EQ(r.exit_code, 0) << r.err;

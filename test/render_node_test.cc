@@ -16,7 +16,7 @@
 #include "render_node/offline.h"
 #include "render_node/renderer.h"
 #include "sim_node/dds/participant.h"
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
@@ -24,7 +24,6 @@ namespace {
 using nlohmann::json;
 namespace fs = std::filesystem;
 const std::string kBench = Source("scenes/bench_25.yaml");
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 // Object colours of PaletteColor(0) (red: node 1) and PaletteColor(1) (blue: node 2) under
 // any lighting: the channel ratios survive the shading; sky and floor have neither.
@@ -82,14 +81,14 @@ TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
   {
     dds::Participant p(Domain(), "tracker", dds::ResolveQosFile(""));
     auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    eprosima::fastdds::dds::PublicationMatchedStatus st;
-    while (std::chrono::steady_clock::now() < deadline) {
-      w->get_publication_matched_status(st);
-      if (st.current_count > 0) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ASSERT_GT(st.current_count, 0);
+    ASSERT_TRUE(WaitUntil(
+        [&] {
+          eprosima::fastdds::dds::PublicationMatchedStatus st;
+          w->get_publication_matched_status(st);
+          return st.current_count > 0;
+        },
+        20))
+        << "the render node's PredictedPose reader did not match within 20 s";
     for (int k = 0; k < 60; ++k) {
       const int64_t now = std::chrono::duration_cast<std::chrono::nanoseconds>(
                               std::chrono::system_clock::now().time_since_epoch())
@@ -109,6 +108,8 @@ TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
       bad.sensor_id(2);
       bad.position({std::nan(""), 0.0, 0.0});
       w->write(&bad);
+      // A tracker's stream at 40 Hz: the poses arrive over 1.5 s while frames are drawn (a
+      // pace, not a wait for anything).
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
     const auto done = renderer.Wait(30);
