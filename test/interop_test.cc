@@ -3,24 +3,21 @@
 // ObjectSpec and ModalState of a 2-node world with the same values as `dsim echo` receives.
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
-#include <thread>
 #include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
 
 using nlohmann::json;
 const std::string kBench = Source("scenes/bench_25.yaml");
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 std::vector<json> JsonLines(const std::string& text) {
   std::vector<json> out;
@@ -41,23 +38,11 @@ void ExpectSameNumbers(const json& a, const json& b, const std::string& what) {
   }
 }
 
-// Until no node has written a metrics line (one per step) for half a second: the world has
-// paused (a fixed wait was too short on a loaded machine).
-void WaitUntilPaused(const std::vector<std::string>& metrics) {
-  using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::seconds(15);
-  std::vector<size_t> lines(metrics.size(), 0);
-  auto quiet_since = Clock::now();
-  while (Clock::now() < deadline) {
-    for (size_t k = 0; k < metrics.size(); ++k) {
-      const size_t n = ReadLines(metrics[k]).size();
-      if (n != lines[k]) quiet_since = Clock::now();
-      lines[k] = n;
-    }
-    if (Clock::now() - quiet_since > std::chrono::milliseconds(500)) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  FAIL() << "the world did not pause within 15 s";
+// Until every node has applied the pause: each logs "command N (kind 3) applied at step S"
+// (kind 3 is COMMAND_PAUSE of idl/Command.idl) as it takes the command, before the step it
+// would have integrated next, and integrates nothing while paused.
+void WaitUntilPaused(const std::vector<std::unique_ptr<Child>>& nodes) {
+  for (const auto& node : nodes) ASSERT_TRUE(WaitForText(node->err_path(), "(kind 3) applied at step", 15));
 }
 
 TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
@@ -98,7 +83,7 @@ TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
   // besides the history (an older step of one object), so the latest of each object counts.
   const auto pause = RunProcess({Bin("dsim"), "command", "pause", "--domain", domain});
   ASSERT_EQ(pause.exit_code, 0) << pause.err;
-  WaitUntilPaused({dir + "/m1", dir + "/m2"});
+  ASSERT_NO_FATAL_FAILURE(WaitUntilPaused(nodes));
   Child cyclone({Bin("cyclone_echo"), "ModalState", domain, "1000", "6"});
   const auto ours = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1000", "--timeout", "6", "--domain", domain});
   const ProcessResult theirs = cyclone.Wait(30);
