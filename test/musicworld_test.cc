@@ -5,15 +5,18 @@
 // scheduled by the Kalman filter's overshoot and cancelled; one that strikes it gets them played.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
@@ -21,7 +24,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kStrokes = 10;
 
-int Domain() { return 10 + static_cast<int>((::getpid() + 101) % 211); }
 
 // 1.5 s at rest above the snare of scenes/musicworld.yaml (head at 0.8 m over (0, 0)), then
 // kStrokes strokes of the synthetic drummer's sizes (sensor_source --synthetic drum: from
@@ -63,21 +65,44 @@ struct Sounds {
   int played = 0, cancelled = 0;
 };
 
+// The latest time a sound is scheduled for (ns of CLOCK_REALTIME) among the SoundEvents that
+// `dsim echo SoundEvent` has printed in full so far; 0 before the first.
+int64_t LatestScheduledNs(const std::string& echoed) {
+  int64_t latest = 0;
+  std::istringstream in(echoed.substr(0, echoed.rfind('\n') + 1));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const auto j = nlohmann::json::parse(line);
+    if (j["kind"] == "scheduled") latest = std::max(latest, j["scheduled_t_ns"].get<int64_t>());
+  }
+  return latest;
+}
+
+int64_t RealtimeNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
 Sounds RunDrummer(bool feints) {
   const std::string dir = TempDir(feints ? "musicworld_feints" : "musicworld_hits");
   const std::string trace = dir + "/strokes.csv", log = dir + "/sounds.jsonl";
   WriteStrokes(trace, feints);
-  const std::string d = std::to_string(Domain() + (feints ? 0 : 1));
+  const std::string d = std::to_string(Domain(101) + (feints ? 0 : 1));
   Child sound({Bin("sound_node"), "--out", dir + "/drums.wav", "--log", log, "--domain", d});
+  Child events({Bin("dsim"), "echo", "SoundEvent", "--domain", d});  // what the sound node is sent
   Child sim({Bin("sim_node"), "--node-id", "1", "--nodes", "1", "--scene", Source("scenes/musicworld.yaml"), "--rate", "250",
              "--domain", d});
   Child predictor({Bin("predictor_node"), "--sensor-id", "1", "--model", "kalman", "--leads", "0.0333,0.0667", "--domain", d});
   const auto source = RunProcess({Bin("sensor_source"), "--sensor-id", "1", "--trace", trace, "--wait-subscribers", "1",
                                   "--domain", d});
   EXPECT_EQ(source.exit_code, 0) << source.err;
-  ::usleep(500 * 1000);  // the last sounds' releases
-  for (Child* c : {&predictor, &sim, &sound}) c->Signal(SIGTERM);
-  for (Child* c : {&predictor, &sim, &sound}) EXPECT_EQ(c->Wait(20).exit_code, 0);
+  // Until the time of every sound scheduled so far has come: the sound node has released each
+  // (kReleaseS before its time) or, stopping, plays what has come due. The trace ends at rest,
+  // 1 s after the last stroke, so no strike is scheduled after the source's last sample.
+  EXPECT_TRUE(WaitUntil([&] { return RealtimeNowNs() > LatestScheduledNs(ReadFile(events.out_path())); }, 10))
+      << ReadFile(events.out_path());
+  for (Child* c : {&predictor, &sim, &sound, &events}) c->Signal(SIGTERM);
+  for (Child* c : {&predictor, &sim, &sound, &events}) EXPECT_EQ(c->Wait(20).exit_code, 0);
   Sounds r;
   for (const auto& line : ReadLines(log)) {
     const auto j = nlohmann::json::parse(line);
