@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/record_store.h"
-#include "test/process_util.h"
+#include "test/support/process_util.h"
 
 namespace dsim::test {
 namespace {
@@ -23,7 +23,6 @@ using nlohmann::json;
 
 const std::string kBench = Source("scenes/bench_25.yaml");
 
-int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 std::vector<std::string> NodeArgs(int id, int nodes, const std::string& metrics, int64_t steps,
                                   const std::vector<std::string>& extra = {}) {
@@ -53,6 +52,52 @@ Metrics ReadMetrics(const std::string& path) {
     }
   }
   return m;
+}
+
+// The ModalState messages that the recording at `path` holds so far: what its recorder has
+// committed (it commits every 0.5 s while it runs); -1 while the file is not a recording yet.
+int64_t RecordedStates(const std::string& path) {
+  try {
+    for (const TopicSummary& t : RecordReader(path).Summarize().topics) {
+      if (t.name == "ModalState") return t.messages;
+    }
+    return 0;
+  } catch (const RecordError&) {
+    return -1;
+  }
+}
+
+// Waits until the `dsim record` writing `path` has its readers: it adds each topic to the file
+// just before it opens that topic's reader, so once all `topics` are listed it is subscribed.
+bool WaitUntilRecording(const std::string& path, size_t topics) {
+  return WaitUntil(
+      [&] {
+        try {
+          return RecordReader(path).Topics().size() >= topics;
+        } catch (const RecordError&) {
+          return false;  // not created yet
+        }
+      },
+      30);
+}
+
+// Waits until the recording at `path` has every state that is coming to it, its writers gone:
+// no new state committed for longer than the recorder's commit period (0.5 s). What reached
+// the recorder after its last commit it stores as it stops.
+bool WaitUntilRecordingSettles(const std::string& path) {
+  using Clock = std::chrono::steady_clock;
+  int64_t last = -2;
+  auto changed = Clock::now();
+  return WaitUntil(
+      [&] {
+        const int64_t n = RecordedStates(path);
+        if (n != last) {
+          last = n;
+          changed = Clock::now();
+        }
+        return n > 0 && Clock::now() - changed > std::chrono::milliseconds(600);
+      },
+      30, 0.05);
 }
 
 // Runs the children to completion (all must exit 0).
@@ -262,6 +307,8 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   auto frozen = std::make_unique<Child>(NodeArgs(2, 3, dir + "/m2", 1600, udp));
   WaitForLines(dir + "/m2", 300, 60);
   frozen->Signal(SIGSTOP);
+  // The fault under test, a freeze of a set length: 2.5 s, past the 1 s lease (not a wait for
+  // anything; the adoption it causes is checked below).
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   frozen->Signal(SIGCONT);
   const ProcessResult r2 = frozen->Wait(60);
@@ -324,13 +371,13 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   const std::string d1 = std::to_string(Domain()), d2 = std::to_string(Domain() + 1);
   const std::string topics = "ObjectSpec,ModalState,NodeTiming";
   Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", topics, "--domain", d1});
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 3)) << "the recorder did not subscribe within 30 s";
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
   }
   WaitAll(nodes, 60);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(WaitUntilRecordingSettles(dir + "/run.db")) << "the recording still grew after 30 s";
   rec.Signal(SIGTERM);
   ASSERT_EQ(rec.Wait(30).exit_code, 0);
 
@@ -350,13 +397,15 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   EXPECT_LT(span, 8.0) << j.dump();
 
   Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", d2});
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(WaitUntilRecording(dir + "/replayed.db", 3)) << "the recorder did not subscribe within 30 s";
   const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", "2", "--json", "--domain", d2});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   const json r = json::parse(replay.out);
   EXPECT_EQ(r["sent"], j["messages"]);
   EXPECT_NEAR(r["wall_s"].get<double>(), (j["duration_s"].get<double>()) / 2, 0.5) << r.dump();
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Until the second recorder has stored as many states as were replayed (the comparison
+  // below tells which differ if some never come).
+  WaitUntil([&] { return RecordedStates(dir + "/replayed.db") >= states["messages"].get<int64_t>(); }, 20, 0.05);
   rec2.Signal(SIGTERM);
   ASSERT_EQ(rec2.Wait(30).exit_code, 0);
 
@@ -378,6 +427,12 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   EXPECT_NE(bad.err.find("not a dsim recording"), std::string::npos) << bad.err;
 }
 
+// Waits until the render node has its readers: it logs its first line as it starts drawing,
+// after they are created.
+bool WaitUntilRendering(const Child& render) {
+  return WaitForText(render.err_path(), "render_node: 160x120 at ", 30);
+}
+
 // render_node --sim-dt draws frames at instants of sim time: a live run and two replays of
 // its recording at different speeds give the same pictures, byte for byte. The first 6 frames
 // (1 s of wall time at --rate 100) are left aside: the nodes start stepping at once, and a
@@ -395,7 +450,8 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
   };
   Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", "ObjectSpec,ModalState", "--domain", d1});
   auto live = render(dir + "/live", d1);
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 2)) << "the recorder did not subscribe within 30 s";
+  ASSERT_TRUE(WaitUntilRendering(*live));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
@@ -406,7 +462,7 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
   ASSERT_EQ(rec.Wait(30).exit_code, 0);
   for (const auto& [name, rate] : {std::pair<std::string, std::string>{"replay1", "1"}, {"replay3", "3"}}) {
     auto r = render(dir + "/" + name, d2);
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    ASSERT_TRUE(WaitUntilRendering(*r));
     const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", rate, "--domain", d2});
     ASSERT_EQ(replay.exit_code, 0) << replay.err;
     ASSERT_EQ(r->Wait(30).exit_code, 0);
