@@ -30,8 +30,11 @@ packages=(
   # dsim bridge: the Foxglove WebSocket server (websocketpp, header-only, on standalone asio)
   libwebsocketpp-dev libasio-dev
   # the browser viewer: three.js through npm; its test drives headless Chromium with Selenium
-  nodejs npm chromium chromium-driver python3-selenium
+  nodejs chromium chromium-driver python3-selenium
 )
+# Debian's npm, unless an npm is there already: a Node.js installed from elsewhere (its nodejs
+# package ships its own npm) conflicts with Debian's npm package.
+command -v npm >/dev/null || packages+=(npm)
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 missing=()
@@ -44,4 +47,4 @@ if [ ${#missing[@]} -eq 0 ]; then
 fi
 echo "install_deps: installing ${missing[*]}"
 $sudo apt-get update
-$sudo apt-get install -y --no-install-recommends "${packages[@]}"
+$sudo apt-get install -y --no-install-recommends "${missing[@]}"
