@@ -59,7 +59,7 @@ add_dependencies(predictor_pipeline_test predictor_node sensor_source dsim)
 
 dsim_add_test(NAME musicworld_test LOCK sim_nodes SOURCES musicworld_test.cc
   LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
-add_dependencies(musicworld_test sim_node predictor_node sensor_source sound_node)
+add_dependencies(musicworld_test sim_node predictor_node sensor_source sound_node dsim)
 
 dsim_add_test(NAME render_node_test LOCK sim_nodes SOURCES render_node_test.cc
   LIBS dsim_test_util dsim::render dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
