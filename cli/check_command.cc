@@ -17,9 +17,9 @@
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
-#include "sim_node/dds/wire.h"
-#include "sim_node/scene.h"
-#include "sim_node/world_checker.h"
+#include "wire/wire.h"
+#include "physics/scene.h"
+#include "ownership/world_checker.h"
 
 namespace dsim {
 namespace {

@@ -35,6 +35,10 @@ dsim_add_test(NAME mcap_record_test LOCK sim_nodes SOURCES mcap_record_test.cc
   LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(mcap_record_test sim_node dsim)
 
+# Three SimNodes in one binary (the class's in-process lifecycle) on one domain.
+dsim_add_test(NAME inprocess_nodes_test LOCK sim_nodes SOURCES inprocess_nodes_test.cc
+  LIBS dsim_test_util dsim::sim_dds dsim::physics nlohmann_json::nlohmann_json LABELS integration)
+
 dsim_add_test(NAME foreign_input_test LOCK sim_nodes SOURCES foreign_input_test.cc
   LIBS dsim_test_util dsim::sim_dds nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(foreign_input_test sim_node dsim)

@@ -1,6 +1,6 @@
-#include "sim_node/world_checker.h"
+#include "ownership/world_checker.h"
 
-#include "sim_node/claim_order.h"
+#include "ownership/claim_order.h"
 
 #include <limits>
 

@@ -1,9 +1,9 @@
-#include "sim_node/world_checker.h"
+#include "ownership/world_checker.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "sim_node/claim_order.h"
+#include "ownership/claim_order.h"
 
 namespace dsim {
 

@@ -1,0 +1,106 @@
+#pragma once
+// Membership: the other nodes of the world as one node knows them from their NodeTimings and
+// from DDS liveliness, and the judgement of their deaths.
+//
+// A peer is identified by its node id and, since its first NodeTiming, by the participant that
+// publishes it (a GUID prefix, as text). A timing from another participant in the name of a
+// live peer heard within a lease is a duplicate node id and refused; one after the peer's
+// lease has run out (or after it was declared dead) is the node restarted. A peer is dead when
+// DDS reported its liveliness lost (1 s lease) and it has indeed not been heard for a lease,
+// or when it has been silent for two leases (it publishes its NodeTiming at least every
+// 100 ms while alive). The cross-check keeps a misattributed or spurious event from killing a
+// live peer. Times are the caller's steady clock; no DDS here.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace dsim::ownership {
+
+using Time = std::chrono::steady_clock::time_point;
+
+// Seconds from a to b.
+inline double SecondsBetween(Time a, Time b) { return std::chrono::duration<double>(b - a).count(); }
+// t plus s seconds.
+inline Time After(Time t, double s) {
+  return t + std::chrono::duration_cast<Time::duration>(std::chrono::duration<double>(s));
+}
+
+struct Peer {
+  std::string participant;  // GUID prefix of the node's participant (from NodeTiming)
+  Time last_heard;          // last NodeTiming sample
+  Time first_heard;         // first NodeTiming since it (re)appeared: joined, restarted, revived
+  bool suspect = false;     // DDS reported its liveliness lost
+  uint64_t step = 0;
+  double smoothed_iter_s = 0;
+  uint32_t objects = 0;
+  double cost_s = 0;        // measured cost of its objects per step
+  bool alive = true;
+  bool leaving = false;
+  bool seen = false;
+  bool live_states = false;  // a state of its has come through the live (best-effort) reader
+  // After a freeze of this node: the step of the peer's latest NodeTiming written late enough
+  // to tell whether it declared this node dead (-1: none yet; see FreezeGuard::EndSilence).
+  int64_t step_after_wake = -1;
+  bool heard_after_wake = true;  // a NodeTiming written after this node's last freeze came
+};
+
+// What a peer's NodeTiming says, with the participant that wrote it.
+struct TimingSample {
+  uint32_t node = 0;
+  std::string participant;
+  uint64_t step = 0;
+  double smoothed_iter_s = 0;
+  uint32_t objects = 0;
+  double cost_s = 0;
+  bool leaving = false;
+};
+
+// What a NodeTiming did to the peer.
+struct TimingOutcome {
+  bool duplicate_node_id = false;  // refused: a second participant publishes as a live node
+  bool restarted = false;          // a new participant after the old one's lease ran out
+  bool revived = false;            // publishing again after it was declared dead
+};
+
+class Membership {
+ public:
+  // The NodeTiming liveliness lease of the profiles.
+  static constexpr double kLeaseS = 1.0;
+
+  // A peer's NodeTiming heard at `now`. `running`: this node is past its start-up; a peer
+  // heard while it was still starting counts as in the world from the beginning (first_heard
+  // = Time::min()), as far as any node can tell.
+  TimingOutcome OnTiming(const TimingSample& t, Time now, bool running);
+  // DDS reported the liveliness of node n's writer lost.
+  void MarkSuspect(uint32_t n);
+
+  // Judges the live peers at `now`, in node-id order: each one found dead is marked so and
+  // passed to on_death (with how long it was silent) before the next is judged, so that what
+  // on_death does (adopting the dead node's objects) sees the peers not judged yet as live.
+  // No peer is judged while `in_wake_grace`; a peer not heard since this node's freeze is not
+  // judged while `spare_unheard_after_wake` (it may not be rediscovered yet). Returns the dead.
+  std::vector<uint32_t> JudgeDeaths(Time now, bool in_wake_grace, bool spare_unheard_after_wake,
+                                    const std::function<void(uint32_t node, double silent_s)>& on_death = {});
+
+  // The live nodes (seen, alive, not leaving), `me` first if include_me, in node-id order.
+  std::vector<uint32_t> LiveNodes(uint32_t me, bool include_me) const;
+  // Whether node n's timing has been heard (its participant is known).
+  bool Known(uint32_t n) const;
+  // Known, alive and not leaving.
+  bool Live(uint32_t n) const;
+  // Whether `participant` is the one that publishes node n's NodeTiming.
+  bool IsParticipantOf(uint32_t n, const std::string& participant) const;
+
+  const Peer* Find(uint32_t n) const;
+  Peer* Find(uint32_t n);
+  const std::map<uint32_t, Peer>& peers() const { return peers_; }
+  std::map<uint32_t, Peer>& peers() { return peers_; }
+
+ private:
+  std::map<uint32_t, Peer> peers_;
+};
+
+}  // namespace dsim::ownership

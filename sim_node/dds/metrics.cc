@@ -1,0 +1,114 @@
+// The metrics of a node: one JSON line per iteration and a summary at the end (--metrics).
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+#include "balancer/offload_rule.h"
+#include "common/json_util.h"
+#include "sim_node/dds/fault_injection.h"
+#include "sim_node/dds/sim_node_impl.h"
+
+namespace dsim {
+
+// ---- metrics ---------------------------------------------------------------------------
+// ---- metrics ---------------------------------------------------------------------------
+void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
+  if (!metrics.is_open()) return;
+  std::string line = "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
+  AppendJsonNumber(line, Since(start_time), 9);
+  line += ",\"time_unix_s\":";
+  AppendJsonNumber(line, std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(), 16);
+  line += ",\"iter_s\":";
+  AppendJsonNumber(line, iter_s, 6);
+  line += ",\"smoothed_iter_s\":";
+  AppendJsonNumber(line, smoothed_iter_s, 6);
+  line += ",\"wait_s\":";
+  AppendJsonNumber(line, wait_s, 6);
+  line += ",\"objects\":" + std::to_string(OwnedCount());
+  line += ",\"cost_s\":";
+  AppendJsonNumber(line, OwnedCost(), 6);
+  line += ",\"migrations_in\":" + std::to_string(migration.counts().migrations_in);
+  line += ",\"migrations_out\":" + std::to_string(migration.counts().migrations_out);
+  line += ",\"bytes_sent\":" + std::to_string(outbox.bytes_sent());
+  line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
+  // Running totals, so that the last record of a killed node still tells what it saw.
+  int64_t rejected_total = 0;
+  for (const auto& [kind, n] : rejected) rejected_total += n;
+  line += ",\"rejected_total\":" + std::to_string(rejected_total);
+  line += ",\"dropped_messages\":" + std::to_string(dds::DroppedMessages());
+  line += ",\"delayed_messages\":" + std::to_string(dds::DelayedMessages());
+  line += ",\"freezes\":" + std::to_string(freeze.freezes_survived());
+  line += ",\"owned_ids\":[";
+  bool first = true;
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (!Owns(i)) continue;
+    line += (first ? "" : ",") + std::to_string(world->body(i).id);
+    first = false;
+  }
+  line += "]}\n";
+  metrics << line;
+  if (Since(last_metrics_flush) > 0.5) {
+    metrics.flush();
+    last_metrics_flush = Clock::now();
+  }
+}
+
+// The objects this node owns, with their states (for the summary; taken before leaving).
+nlohmann::json SimNode::Impl::OwnedStates() const {
+  nlohmann::json states = nlohmann::json::array();
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (!Owns(i)) continue;
+    const auto& b = world->body(i);
+    states.push_back({{"id", b.id},
+                      {"position", {b.state.p_WB.x(), b.state.p_WB.y(), b.state.p_WB.z()}},
+                      {"orientation", {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
+  }
+  return states;
+}
+
+void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s, const nlohmann::json& final_states) {
+  if (!metrics.is_open()) return;
+  nlohmann::json j;
+  j["summary"] = true;
+  j["node"] = me;
+  j["steps"] = steps_done;
+  j["final_step"] = world->step();
+  j["wall_s"] = Since(start_time);
+  j["mean_iter_s"] = steps_done ? total_iter_s / steps_done : 0.0;
+  j["wait_fraction"] = (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
+  j["bytes_sent"] = outbox.bytes_sent();
+  j["rejected"] = rejected;
+  j["adopted"] = adopted;
+  j["handed_over"] = handed_over;
+  j["taken_over"] = taken_over;
+  j["released"] = released;
+  j["freezes"] = freeze.freezes_survived();
+  j["rejoins"] = rejoins;
+  j["orphans_adopted"] = orphans_adopted;
+  j["silenced_states"] = silenced_states;
+  j["skipped_steps"] = skipped_steps;
+  j["migrations_in"] = migration.counts().migrations_in;
+  j["migrations_out"] = migration.counts().migrations_out;
+  j["offers_sent"] = migration.counts().offers_sent;
+  j["offers_refused"] = migration.counts().offers_refused;    // by the receivers of this node's offers
+  j["offers_declined"] = migration.counts().offers_declined;  // offers to this node it did not take
+  j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
+  j["sounds_scheduled"] = sounds_scheduled;
+  j["sounds_cancelled"] = sounds_cancelled;
+  j["commands_applied"] = commands_applied;
+  int seen = 0;
+  for (const auto& r : remote) seen += r.valid;
+  j["remote_states_held"] = seen;
+  j["states_received"] = states_received;
+  j["stale_dropped"] = stale_dropped;
+  j["ownership_history_skipped"] = ownership_history_skipped;
+  j["sync_timeouts"] = sync_timeouts;
+  j["delayed_messages"] = dds::DelayedMessages();  // by DSIM_INJECT_DELAY, counted where delayed
+  j["dropped_messages"] = dds::DroppedMessages();  // by DSIM_INJECT_LOSS, counted where dropped
+  j["publish_failures"] = outbox.failures();  // by operation and topic (Outbox)
+  j["final_states"] = final_states;
+  metrics << DumpJsonLine(j) << "\n";
+  metrics.flush();
+}
+
+}  // namespace dsim

@@ -1,0 +1,372 @@
+// The node's side of the ownership protocol: Ownership messages and the samples that carry
+// claims go in, the decisions of ownership/ (ClaimTable, Migration, AdoptionRule, StepGate,
+// FreezeGuard) come out as integrated objects and published claims.
+#include <algorithm>
+#include <cmath>
+
+#include <ModalStatePubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <spdlog/spdlog.h>
+
+#include "common/realtime.h"
+#include "sim_node/dds/sim_node_impl.h"
+#include "sim_node/dds/wire.h"
+
+namespace dsim {
+
+using ownership::AdoptionRule;
+
+// ---- claims -----------------------------------------------------------------------------
+void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
+  if (claims.Move(i, owner, epoch)) {
+    world->SetOwned(i, false);
+    migration.Released(i);
+    restart_smoothing = true;
+    ++released;
+    spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me, world->body(i).id,
+                 owner, epoch);
+  }
+}
+
+void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
+  restart_smoothing = true;
+  cost_ema[static_cast<size_t>(i)] = 0;
+  migration.Taken(i);
+  world->SetState(i, s);
+  claims.Set(i, {me, epoch});
+  world->SetOwned(i, true);
+  remote[i].valid = false;
+  PublishSpec(i);
+  PublishState(i);
+}
+
+// The state this node handed over is the latest the world has of the object until its new
+// owner publishes: if that owner dies at once, it is what the adopter starts from (and the
+// evidence that the object lived there).
+void SimNode::Impl::RememberHandedOver(int i, uint32_t epoch) {
+  RemoteState& r = remote[i];
+  r.valid = true;
+  r.step = static_cast<uint64_t>(world->step());
+  r.epoch = epoch;
+  r.written_ns = RealtimeNowNs();
+  r.state = world->body(i).state;
+}
+
+void SimNode::Impl::ProcessOwnership() {
+  Ownership o;
+  SampleInfo info;
+  while (own_r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || FromMe(info)) continue;
+    const int i = world->IndexOf(static_cast<int>(o.object_id()));
+    if (i < 0) {
+      Reject("Ownership.unknown_object", "object " + std::to_string(o.object_id()));
+      continue;
+    }
+    if (o.kind() == OWNERSHIP_OFFER || o.kind() == OWNERSHIP_ACCEPT || o.kind() == OWNERSHIP_REFUSE) {
+      HandleNegotiation(o, info, i);
+      continue;
+    }
+    // Stale, already known (our own too), or a second claim under the epoch known that
+    // loses to it (claim_order.h: the lower node id's holds).
+    const Claim c = claims.Current(i);
+    if (!ClaimSupersedes(o.epoch(), o.to_node(), c.epoch, c.owner)) continue;
+    if (o.kind() != OWNERSHIP_HANDOVER && o.kind() != OWNERSHIP_ADOPT) continue;
+    // A hand-over comes from the object's current owner; an adoption names a known node
+    // and takes the object from its owner. Claims from anyone else are refused.
+    auto known = [&](uint32_t n) { return n == me || members.Known(n); };
+    // From the owner this node knows, or two or more epochs ahead of it: then the claimant
+    // held the epoch in between (a chain of hand-overs whose first link is still on its way).
+    // Or a lower node's claim under the epoch known, which was raised from the same owner.
+    const Claim& k = claims.Known(i);
+    const bool from_owner = o.from_node() == k.owner || o.epoch() > k.epoch + 1 || o.epoch() == c.epoch;
+    const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
+    if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
+        !FromNode(info, claimant)) {
+      if (!running || joining) {
+        // The history a joining node receives: moves it learns from the states instead.
+        ++ownership_history_skipped;
+        continue;
+      }
+      Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
+                                             std::to_string(o.from_node()) + " to " + std::to_string(o.to_node()));
+      continue;
+    }
+    ObjectState s = world->body(i).state;
+    const std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &s);
+    if (!why.empty()) {
+      Reject("Ownership.invalid", why);
+      continue;
+    }
+    if (o.to_node() == me) {
+      if (o.kind() == OWNERSHIP_ADOPT) continue;  // an adoption in our name we did not make
+      // Installed between steps (ApplyPendingHandOvers), never in the middle of one.
+      claims.Hold(i, {o.step(), o.epoch()});
+      hand_over_states[i] = s;
+      spdlog::info("sim_node {}: node {} hands over object {} after step {}", me, o.from_node(), o.object_id(), o.step());
+    } else {
+      Take(o.to_node(), i, o.epoch());
+      RemoteState& r = remote[i];
+      r.valid = true;
+      r.step = o.step();
+      r.epoch = o.epoch();
+      r.written_ns = info.source_timestamp.to_ns();
+      r.state = s;
+    }
+  }
+}
+
+// Hand-overs carry the state after the sender's step h; the receiver integrates the object
+// from step h+1 on. Called between steps only. A receiver already past h extrapolates the
+// state to its step (counted as skipped steps); one still before h waits.
+void SimNode::Impl::ApplyPendingHandOvers() {
+  for (const auto& [i, h] : claims.TakeDue(world->step())) {
+    auto s = hand_over_states.find(i);
+    ApplyHandOver(i, h, s->second);
+    hand_over_states.erase(s);
+  }
+}
+
+void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h, const ObjectState& state) {
+  ObjectState s = state;
+  const int64_t now = world->step();
+  if (static_cast<int64_t>(h.step) < now) {
+    Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
+    skipped_steps += now - static_cast<int64_t>(h.step);
+  }
+  migration.Installed(i, now);
+  TakeOwnership(i, s, h.epoch);
+  ++taken_over;
+}
+
+// ---- migration --------------------------------------------------------------------------
+// An offer to this node, or the answer to one of ours. Offers are checked like claims: from
+// the object's owner (its participant), for the epoch we know.
+void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info, int i) {
+  if (o.kind() == OWNERSHIP_OFFER) {
+    const ownership::OfferIn offer{o.from_node(), o.to_node(), o.epoch(), o.step(), o.cost_s()};
+    const bool willing = opt.balance && !stop && !freeze.silent();
+    switch (migration.OnOffer(i, offer, claims.Known(i), FromNode(info, o.from_node()), running && !joining, willing,
+                              world->step(), Clock::now(), [this] { return Loads(); })) {
+      case ownership::OfferVerdict::kIgnore:
+        return;
+      case ownership::OfferVerdict::kReject:
+        Reject("Ownership.not_the_owner", "offer of object " + std::to_string(o.object_id()) + " from node " +
+                                              std::to_string(o.from_node()));
+        return;
+      case ownership::OfferVerdict::kDecline:
+        PublishNegotiation(i, OWNERSHIP_REFUSE, o.from_node(), me, o.step(),
+                           o.epoch() != claims.Known(i).epoch ? 0.0 : o.cost_s());
+        return;
+      case ownership::OfferVerdict::kAccept:
+        PublishNegotiation(i, OWNERSHIP_ACCEPT, o.from_node(), me, o.step(), o.cost_s());
+        return;
+    }
+    return;
+  }
+  // ACCEPT / REFUSE of our offer.
+  migration.OnAnswer(i, o.kind() == OWNERSHIP_ACCEPT, o.from_node(), o.to_node(), FromNode(info, o.to_node()));
+}
+
+// Between steps: hand over the accepted objects whose hand-over step has come; forget
+// offers that went unanswered and expectations whose sender is gone.
+void SimNode::Impl::ApplyMigrations() {
+  const uint64_t now = static_cast<uint64_t>(world->step());
+  std::vector<ownership::Migration::Overdue> overdue;
+  for (const auto& d : migration.Tick(world->step(), Clock::now(), claims, members, &overdue)) {
+    const int i = d.object;
+    const uint32_t epoch = claims.Known(i).epoch + 1;
+    PublishOwnership(i, OWNERSHIP_HANDOVER, me, d.to, epoch);
+    claims.Set(i, {d.to, epoch});
+    RememberHandedOver(i, epoch);
+    UnregisterState(i, epoch);
+    world->SetOwned(i, false);
+    restart_smoothing = true;
+    spdlog::info("sim_node {}: migrated object {} to node {} after step {}", me, world->body(i).id, d.to, now);
+  }
+  for (const auto& e : overdue) {
+    spdlog::warn("sim_node {}: the hand-over of object {} from node {} due after step {} did not come; not waiting for it",
+                 me, world->body(e.object).id, e.from, e.step);
+  }
+}
+
+// Once per step from --balance-start on, outside the cool-down and with no migration under
+// way: the rule's offers.
+void SimNode::Impl::MaybeOffer() {
+  if (!opt.balance || stop || world->step() < opt.balance_start || !migration.MayOffer(world->step(), claims.AnyHold())) {
+    return;
+  }
+  std::vector<balancer::ObjectCost> mine;
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (Owns(i) && world->body(i).status == BodyStatus::kActive) mine.push_back({i, cost_ema[static_cast<size_t>(i)]});
+  }
+  const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
+  for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
+    spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me, t.objects.size(),
+                 t.cost_s * 1e3, t.to, hand_over_at);
+    for (int i : t.objects) {
+      migration.Offered(i, t.to, hand_over_at, Clock::now());
+      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at, cost_ema[static_cast<size_t>(i)]);
+    }
+  }
+}
+
+// ---- crash and orphan adoption ------------------------------------------------------------
+void SimNode::Impl::AdoptFrom(uint32_t dead) {
+  // A node that is leaving, or not yet part of the world (starting, joining: its peers do
+  // not count it among the survivors), adopts nothing; it only learns who does.
+  const bool me_in = !stop && running && !joining;
+  const std::vector<uint32_t> survivors = AdoptionRule::Survivors(members, dead, me, me_in, joined_at);
+  if (survivors.empty()) return;
+  // When the dead node was last heard (its timings; a stalled world publishes no states).
+  const int64_t last_heard_ns = RealtimeNowNs() - static_cast<int64_t>(Since(members.Find(dead)->last_heard) * 1e9);
+  for (int i = 0; i < world->body_count(); ++i) {
+    // An object whose hand-over from the dead node to this one waits for its step is this
+    // node's: it was handed over before the death.
+    if (claims.Current(i).owner != dead) continue;
+    const uint32_t adopter = AdoptionRule::Adopter(static_cast<uint32_t>(world->body(i).id), survivors);
+    const uint32_t epoch = claims.Known(i).epoch + 1;
+    if (adopter != me) {
+      claims.Set(i, {adopter, epoch});
+      continue;
+    }
+    // Only what the dead node was seen to simulate lately (AdoptionRule::SeenLately).
+    if (!AdoptionRule::SeenLately(remote[i].valid, remote[i].epoch, claims.Known(i).epoch, last_heard_ns,
+                                  remote[i].written_ns)) {
+      spdlog::info("sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
+                   world->body(i).id, dead);
+      continue;
+    }
+    ObjectState s = world->body(i).state;
+    if (remote[i].valid) {
+      s = remote[i].state;
+      Extrapolate(&s, std::min(static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt,
+                               AdoptionRule::kMaxExtrapolationS));
+    }
+    TakeOwnership(i, s, epoch);
+    ++adopted;
+    PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
+    spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id, dead, epoch);
+  }
+}
+
+void SimNode::Impl::AdoptOrphans() {
+  const bool active = running && !paused && !freeze.silent() && !joining && !stop;
+  if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true), Since(orphan_watch_from),
+                                    Since(last_state_heard))) {
+    return;
+  }
+  const int64_t now_ns = RealtimeNowNs();
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (Owns(i) || world->body(i).status == BodyStatus::kRemoved || !remote[i].valid) continue;
+    const bool fixed = world->body(i).model->fixed();
+    const double age = static_cast<double>(now_ns - remote[i].written_ns) * 1e-9;
+    const int64_t behind = completed_step - static_cast<int64_t>(remote[i].step);
+    if (!AdoptionRule::IsOrphan(age, behind, fixed, gate.bound(), fixed_publish_period)) continue;
+    const uint32_t from = claims.Known(i).owner;
+    const uint32_t epoch = AdoptionRule::OrphanEpoch(claims.Known(i).epoch, remote[i].epoch);
+    ObjectState st = remote[i].state;
+    Extrapolate(&st, std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
+    spdlog::warn("sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan", me,
+                 world->body(i).id, from, claims.Known(i).epoch, age);
+    TakeOwnership(i, st, epoch);
+    ++orphans_adopted;
+    PublishOwnership(i, OWNERSHIP_ADOPT, from, me, epoch);
+  }
+}
+
+// ---- pacing -------------------------------------------------------------------------------
+bool SimNode::Impl::GateOpen() const {
+  return gate.Open(world->step(), ownership::StepGate::SlowestPeerStep(members, Clock::now()));
+}
+
+// Sync: every remote moving object has its state of exactly this step (or its owner is
+// gone, leaving or unknown).
+bool SimNode::Impl::HaveAllRemoteStates() const {
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (Owns(i) || world->body(i).model->fixed() || world->body(i).status == BodyStatus::kRemoved) continue;
+    const uint32_t owner = claims.Known(i).owner;
+    const ownership::Peer* p = members.Find(owner);
+    const bool owner_live = owner != 0 && p && p->alive && !p->leaving;
+    if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote[i].valid, remote[i].step)) return false;
+  }
+  return true;
+}
+
+// ---- freezes ------------------------------------------------------------------------------
+// Whether this node is silent after a freeze. Called before anything is published (and on
+// every liveliness check), so that a node that has not run for more than a lease notices
+// it before it writes a single sample: its peers may have declared it dead meanwhile.
+bool SimNode::Impl::Frozen() {
+  const auto now = Clock::now();
+  Clock::time_point froze_at;
+  if (freeze.Ran(now, &froze_at)) OnWake(froze_at, now);
+  return freeze.silent();
+}
+
+// This process did not run from froze_at to now (FreezeGuard).
+void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
+  const double slept = std::chrono::duration<double>(now - froze_at).count();
+  switch (freeze.OnWake(froze_at, now, RealtimeNowNs(), running, &members)) {
+    case ownership::WakeOutcome::kStarting:
+      return;
+    case ownership::WakeOutcome::kNoPeers:
+      wake.TakeLost();
+      spdlog::warn("sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me, slept);
+      return;
+    case ownership::WakeOutcome::kSilent:
+      wake.TakeLost();
+      migration.DropOffers();
+      spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted", me, slept,
+                   OwnedCount());
+      return;
+  }
+}
+
+// Ends the silence after a freeze (FreezeGuard::EndSilence).
+void SimNode::Impl::MaybeEndSilence() {
+  if (!freeze.silent()) return;
+  const int owned = OwnedCount();
+  switch (freeze.EndSilence(members, owned, completed_step, gate, Clock::now())) {
+    case ownership::SilenceEnd::kNotSilent:
+    case ownership::SilenceEnd::kStay:
+      return;
+    case ownership::SilenceEnd::kRejoin:
+      spdlog::info("sim_node {}: its objects were adopted while it did not run; it joins anew", me);
+      for (int i = 0; i < world->body_count(); ++i) {
+        if (Owns(i)) remote[i].valid = false;  // the adopter's state replaces it
+      }
+      RejoinAfterFreeze();
+      return;
+    case ownership::SilenceEnd::kGoOn:
+      spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me, owned);
+      return;
+    case ownership::SilenceEnd::kGoOnUnheard:
+      spdlog::warn("sim_node {}: heard no peer for {:.0f} s after a freeze; it goes on with its {} objects", me,
+                   ownership::FreezeGuard::kSilenceUnheardS, owned);
+      return;
+  }
+}
+
+// Joins anew after a freeze its peers took for a death, with a new participant. The peers
+// removed the old one when its lease ran out, and an endpoint of a participant that comes
+// back under the same GUID is not always matched again: the side that did not expire the
+// other keeps what it had acknowledged, the other never gets it again, and states of some
+// peers stopped coming for good. A new participant is a new node to every peer, as a
+// restarted process is. Migrations under way before the freeze are void: the peers that
+// declared this node dead dropped them (an accepted hand-over would hold it back forever).
+void SimNode::Impl::RejoinAfterFreeze() {
+  migration.Clear();
+  claims.ClearHolds();
+  hand_over_states.clear();
+  CloseDds();
+  for (auto& [id, p] : members.peers()) {
+    p.live_states = false;
+    p.heard_after_wake = false;
+  }
+  OpenDds();
+  wake.TakeLost();
+  ++rejoins;
+  JoinRunningWorld();
+}
+
+}  // namespace dsim

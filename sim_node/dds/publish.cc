@@ -1,0 +1,126 @@
+// What the node publishes: every sample goes through the Outbox (checked, its bytes counted),
+// and nothing while the node is silent after a freeze (Frozen).
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <spdlog/spdlog.h>
+
+#include "sim_node/dds/sim_node_impl.h"
+#include "wire/wire.h"
+
+namespace dsim {
+
+// ---- publishing -----------------------------------------------------------------------
+// ---- publishing -----------------------------------------------------------------------
+void SimNode::Impl::PublishSpec(int i) {
+  if (Frozen()) return;
+  ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
+  spec.object_id(static_cast<uint32_t>(world->body(i).id));
+  outbox.Write(spec_w, spec, "ObjectSpec");
+}
+
+void SimNode::Impl::PublishState(int i) {
+  ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch, static_cast<uint64_t>(world->step()));
+  // Checked after the conversion, right before the write: a freeze that falls between the
+  // check and the write lets one state through after the wake, and the conversion of 75
+  // modes is most of the time spent here.
+  if (Frozen()) {
+    ++silenced_states;
+    return;
+  }
+  outbox.Write(state_w, m, "ModalState");
+}
+
+void SimNode::Impl::PublishOwnedStates(bool all) {
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (!Owns(i)) continue;
+    if (world->body(i).status == BodyStatus::kRemoved) continue;
+    const bool fixed = world->body(i).model->fixed();
+    if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) PublishState(i);
+  }
+}
+
+void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
+  ModalState m = dds::ToModalState(world->body(i), me, epoch, static_cast<uint64_t>(world->step()));
+  outbox.Unregister(state_w, m, "ModalState");
+}
+
+void SimNode::Impl::PublishTiming(bool leaving) {
+  // A joining node is not part of the world yet: a timing of its step 0 would hold the
+  // running nodes back (bounded asynchrony) while it waits for their states.
+  if (Frozen() || joining) return;
+  NodeTiming t;
+  t.node_id(me);
+  t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
+  t.iter_s(last_iter_s);
+  t.smoothed_iter_s(smoothed_iter_s);
+  t.wait_s(last_wait_s);
+  t.objects(static_cast<uint32_t>(OwnedCount()));
+  t.cost_s(OwnedCost());
+  t.leaving(leaving);
+  outbox.Write(timing_w, t, "NodeTiming");
+  last_timing_publish = Clock::now();
+}
+
+void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch) {
+  if (Frozen()) return;
+  Ownership o = dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
+  outbox.Write(own_w, o, "Ownership");
+}
+
+// ---- migration ------------------------------------------------------------------------
+void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step, double cost_s) {
+  if (Frozen()) return;
+  Ownership o;
+  o.object_id(static_cast<uint32_t>(world->body(i).id));
+  o.kind(kind);
+  o.from_node(from);
+  o.to_node(to);
+  o.epoch(claims.Known(i).epoch);
+  o.step(step);
+  o.q_WB({1, 0, 0, 0});
+  o.mode_count(static_cast<uint32_t>(world->body(i).model->mode_count()));
+  o.cost_s(cost_s);
+  outbox.Write(own_w, o, "Ownership");
+}
+
+// The measured cost of the owned objects per step (s), as the balancer weighs them.
+double SimNode::Impl::OwnedCost() const {
+  double c = 0;
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (Owns(i)) c += cost_ema[static_cast<size_t>(i)];
+  }
+  return c;
+}
+
+bool SimNode::Impl::IsStick(int i) const {
+  for (const auto& [sensor, body] : stick_of) {
+    if (body == i) return true;
+  }
+  return false;
+}
+
+int SimNode::Impl::OwnedCount() const {
+  int n = 0;
+  for (int i = 0; i < world->body_count(); ++i) n += Owns(i);
+  return n;
+}
+
+std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
+  std::vector<balancer::NodeLoad> v;
+  const int n = OwnedCount();
+  v.push_back({me, smoothed_iter_s, n, !stop, n ? OwnedCost() / n : 0.0});
+  for (const auto& [id, p] : members.peers()) {
+    if (!p.seen || !p.alive || p.leaving) continue;
+    v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true, p.objects ? p.cost_s / p.objects : 0.0});
+  }
+  return v;
+}
+
+void SimNode::Impl::Reject(const std::string& kind, const std::string& detail) {
+  if (rejected[kind]++ == 0) spdlog::warn("sim_node {}: rejected {} ({}); further ones are counted", me, kind, detail);
+}
+
+}  // namespace dsim
