@@ -1,6 +1,4 @@
 // The node's participant, readers and writers, and who wrote a sample.
-#include <sstream>
-
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
@@ -9,6 +7,8 @@
 #include <PredictedPosePubSubTypes.h>
 #include <PredictionEventPubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
+
+#include <sstream>
 
 #include "sim_node/dds/sim_node_impl.h"
 
@@ -19,7 +19,8 @@ namespace dsim {
 void SimNode::Impl::OpenDds() {
   const std::string qos = dds::ResolveQosFile(opt.qos_file);
   dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server, opt.identity_dir};
-  participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me), qos, nullptr, discovery);
+  participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me),
+                                                   qos, nullptr, discovery, faults);
   auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec");
   auto* state_t = participant->GetTopic<ModalStatePubSubType>("ModalState");
   auto* timing_t = participant->GetTopic<NodeTimingPubSubType>("NodeTiming");
@@ -36,14 +37,18 @@ void SimNode::Impl::OpenDds() {
   live_r = participant->CreateReader(state_t, dds::qos::kStateLive, nullptr);
   timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
   own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
-  cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand, &wake);
+  cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"),
+                                    dds::qos::kCommand, &wake);
   if (stick_of.empty()) return;
-  pose_r = participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
-                                     dds::qos::kSensorStream, &wake);
+  pose_r =
+      participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                                dds::qos::kSensorStream, &wake);
   if (instrument_of.empty()) return;
-  alarm_r = participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
-                                      dds::qos::kEventLog, &wake);
-  sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
+  alarm_r =
+      participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
+                                dds::qos::kEventLog, &wake);
+  sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"),
+                                      dds::qos::kEventLog);
 }
 
 void SimNode::Impl::CloseDds() {
@@ -82,7 +87,8 @@ void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
   wake.WaitFor(timeout_s);
   ProcessIncoming();
-  if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1) PublishTiming();
+  if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1)
+    PublishTiming();
   *waited += Since(t0);
 }
 

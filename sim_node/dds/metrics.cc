@@ -1,6 +1,5 @@
 // The metrics of a node: one JSON line per iteration and a summary at the end (--metrics).
 #include <chrono>
-
 #include <nlohmann/json.hpp>
 
 #include "balancer/offload_rule.h"
@@ -14,10 +13,14 @@ namespace dsim {
 // ---- metrics ---------------------------------------------------------------------------
 void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   if (!metrics.is_open()) return;
-  std::string line = "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
+  std::string line =
+      "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
   AppendJsonNumber(line, Since(start_time), 9);
   line += ",\"time_unix_s\":";
-  AppendJsonNumber(line, std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(), 16);
+  AppendJsonNumber(
+      line,
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(),
+      16);
   line += ",\"iter_s\":";
   AppendJsonNumber(line, iter_s, 6);
   line += ",\"smoothed_iter_s\":";
@@ -33,10 +36,10 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
   // Running totals, so that the last record of a killed node still tells what it saw.
   int64_t rejected_total = 0;
-  for (const auto& [kind, n] : rejected) rejected_total += n;
+  rejected_total += rejected.total();
   line += ",\"rejected_total\":" + std::to_string(rejected_total);
-  line += ",\"dropped_messages\":" + std::to_string(dds::DroppedMessages());
-  line += ",\"delayed_messages\":" + std::to_string(dds::DelayedMessages());
+  line += ",\"dropped_messages\":" + std::to_string(faults->dropped.load());
+  line += ",\"delayed_messages\":" + std::to_string(faults->delayed.load());
   line += ",\"freezes\":" + std::to_string(freeze.freezes_survived());
   line += ",\"owned_ids\":[";
   bool first = true;
@@ -61,12 +64,14 @@ nlohmann::json SimNode::Impl::OwnedStates() const {
     const auto& b = world->body(i);
     states.push_back({{"id", b.id},
                       {"position", {b.state.p_WB.x(), b.state.p_WB.y(), b.state.p_WB.z()}},
-                      {"orientation", {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
+                      {"orientation",
+                       {b.state.q_WB.w(), b.state.q_WB.x(), b.state.q_WB.y(), b.state.q_WB.z()}}});
   }
   return states;
 }
 
-void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s, const nlohmann::json& final_states) {
+void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s,
+                                 const nlohmann::json& final_states) {
   if (!metrics.is_open()) return;
   nlohmann::json j;
   j["summary"] = true;
@@ -75,9 +80,10 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["final_step"] = world->step();
   j["wall_s"] = Since(start_time);
   j["mean_iter_s"] = steps_done ? total_iter_s / steps_done : 0.0;
-  j["wait_fraction"] = (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
+  j["wait_fraction"] =
+      (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
   j["bytes_sent"] = outbox.bytes_sent();
-  j["rejected"] = rejected;
+  j["rejected"] = rejected.counts();
   j["adopted"] = adopted;
   j["handed_over"] = handed_over;
   j["taken_over"] = taken_over;
@@ -90,7 +96,8 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["migrations_in"] = migration.counts().migrations_in;
   j["migrations_out"] = migration.counts().migrations_out;
   j["offers_sent"] = migration.counts().offers_sent;
-  j["offers_refused"] = migration.counts().offers_refused;    // by the receivers of this node's offers
+  j["offers_refused"] =
+      migration.counts().offers_refused;  // by the receivers of this node's offers
   j["offers_declined"] = migration.counts().offers_declined;  // offers to this node it did not take
   j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
   j["sounds_scheduled"] = sounds_scheduled;
@@ -103,9 +110,9 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["stale_dropped"] = stale_dropped;
   j["ownership_history_skipped"] = ownership_history_skipped;
   j["sync_timeouts"] = sync_timeouts;
-  j["delayed_messages"] = dds::DelayedMessages();  // by DSIM_INJECT_DELAY, counted where delayed
-  j["dropped_messages"] = dds::DroppedMessages();  // by DSIM_INJECT_LOSS, counted where dropped
-  j["publish_failures"] = outbox.failures();  // by operation and topic (Outbox)
+  j["delayed_messages"] = faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed
+  j["dropped_messages"] = faults->dropped.load();  // by DSIM_INJECT_LOSS, counted where dropped
+  j["publish_failures"] = outbox.failures();       // by operation and topic (Outbox)
   j["final_states"] = final_states;
   metrics << DumpJsonLine(j) << "\n";
   metrics.flush();

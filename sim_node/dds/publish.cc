@@ -22,7 +22,8 @@ void SimNode::Impl::PublishSpec(int i) {
 }
 
 void SimNode::Impl::PublishState(int i) {
-  ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch, static_cast<uint64_t>(world->step()));
+  ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                   static_cast<uint64_t>(world->step()));
   // Checked after the conversion, right before the write: a freeze that falls between the
   // check and the write lets one state through after the wake, and the conversion of 75
   // modes is most of the time spent here.
@@ -64,14 +65,17 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   last_timing_publish = Clock::now();
 }
 
-void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch) {
+void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to,
+                                     uint32_t epoch) {
   if (Frozen()) return;
-  Ownership o = dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
+  Ownership o =
+      dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
   outbox.Write(own_w, o, "Ownership");
 }
 
 // ---- migration ------------------------------------------------------------------------
-void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step, double cost_s) {
+void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to,
+                                       uint64_t step, double cost_s) {
   if (Frozen()) return;
   Ownership o;
   o.object_id(static_cast<uint32_t>(world->body(i).id));
@@ -114,13 +118,14 @@ std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   v.push_back({me, smoothed_iter_s, n, !stop, n ? OwnedCost() / n : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
-    v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true, p.objects ? p.cost_s / p.objects : 0.0});
+    v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,
+                 p.objects ? p.cost_s / p.objects : 0.0});
   }
   return v;
 }
 
 void SimNode::Impl::Reject(const std::string& kind, const std::string& detail) {
-  if (rejected[kind]++ == 0) spdlog::warn("sim_node {}: rejected {} ({}); further ones are counted", me, kind, detail);
+  rejected.Reject(kind, detail);
 }
 
 }  // namespace dsim

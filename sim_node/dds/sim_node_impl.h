@@ -13,18 +13,6 @@
 //   metrics.cc         the metrics records and summary
 //   musicworld_glue.cc the MusicWorld block below
 // Private to sim_node/dds: it includes Fast DDS and the generated IDL types.
-#include <atomic>
-#include <chrono>
-#include <cstdint>
-#include <deque>
-#include <fstream>
-#include <map>
-#include <memory>
-#include <set>
-#include <string>
-#include <utility>
-#include <vector>
-
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
@@ -33,14 +21,29 @@
 #include <PredictedPosePubSubTypes.h>
 #include <PredictionEventPubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
+#include <Eigen/Dense>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <deque>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "balancer/offload_rule.h"
+#include "dds/fault_injection.h"
+#include "dds/participant.h"
+#include "dds/reject_counter.h"
+#include "musicworld/strike_policy.h"
 #include "ownership/adoption_rule.h"
 #include "ownership/claim_table.h"
 #include "ownership/freeze_guard.h"
@@ -49,9 +52,7 @@
 #include "ownership/step_gate.h"
 #include "physics/scene.h"
 #include "physics/world.h"
-#include "musicworld/strike_policy.h"
 #include "sim_node/dds/outbox.h"
-#include "sim_node/dds/participant.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/dds/wake.h"
 
@@ -67,7 +68,9 @@ struct SimNode::Impl {
   using ReturnCode_t = eprosima::fastrtps::types::ReturnCode_t;
   using Claim = ownership::Claim;
 
-  static double Since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  static double Since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  }
 
   // The latest accepted ModalState of a remote object.
   struct RemoteState {
@@ -110,26 +113,30 @@ struct SimNode::Impl {
   Outbox outbox;
 
   // ---- the ownership protocol (ownership/; ownership_glue.cc) ------------------------------
-  ownership::ClaimTable claims;                // per body index
+  ownership::ClaimTable claims;                 // per body index
   std::map<int, ObjectState> hand_over_states;  // the states of the claims' hand-over holds
   ownership::Membership members;
   ownership::Migration migration;
   ownership::StepGate gate{1, false};
   ownership::FreezeGuard freeze;
-  balancer::BalancerConfig balance;  // load balancing (thesis 2.4; balancer/offload_rule.h)
-  bool running = false;               // past start-up (joined the world's step)
-  bool joining = false;               // in JoinRunningWorld, or a joiner starting up
-  Clock::time_point joined_at;        // when this node last became part of the world
+  balancer::BalancerConfig balance;     // load balancing (thesis 2.4; balancer/offload_rule.h)
+  bool running = false;                 // past start-up (joined the world's step)
+  bool joining = false;                 // in JoinRunningWorld, or a joiner starting up
+  Clock::time_point joined_at;          // when this node last became part of the world
   Clock::time_point orphan_watch_from;  // no orphan is judged before kOrphanS after this
   Clock::time_point last_state_heard;   // the last remote state accepted
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
-  int64_t rejoins = 0;           // of the freezes survived, times it joined anew (declared dead)
+  int64_t rejoins = 0;  // of the freezes survived, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
-  int64_t silenced_states = 0;   // owned states not published while silent
+  int64_t silenced_states = 0;  // owned states not published while silent
 
   // ---- what the node hears (receive.cc) -----------------------------------------------------
   std::vector<RemoteState> remote;  // per body index
-  std::map<std::string, int64_t> rejected;
+  dds::RejectCounter rejected;      // "sim_node <id>: rejected <kind> (...)", then counted
+  // What this node's transports delayed and dropped under fault injection: one set of counters
+  // for every participant the node has (a node that rejoins gets a new participant), so that
+  // several nodes in one process each count their own.
+  std::shared_ptr<dds::FaultCounters> faults = std::make_shared<dds::FaultCounters>();
   // Objects added to the world while this node was not there: their specs (from their
   // owners, transient-local) and latest states, joined at a step boundary. Bounded, so that
   // a foreign participant cannot grow them without end.
@@ -146,12 +153,12 @@ struct SimNode::Impl {
   std::vector<Command> pending_adds;  // add-object commands due, applied at the step boundary
   std::map<std::string, int64_t> commands_applied;
   std::set<std::pair<std::string, uint64_t>> seen_commands;  // (writer, command_id)
-  std::vector<Command> scheduled;                              // commands for a later step
+  std::vector<Command> scheduled;                            // commands for a later step
 
   // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
-  std::vector<double> cost_ema;          // per body index: smoothed measured cost (s)
-  bool restart_smoothing = false;        // the owned set changed: restart smoothed_iter_s
-  std::deque<double> recent_iter_s;      // CPU times of the iterations smoothed_iter_s is made of
+  std::vector<double> cost_ema;      // per body index: smoothed measured cost (s)
+  bool restart_smoothing = false;    // the owned set changed: restart smoothed_iter_s
+  std::deque<double> recent_iter_s;  // CPU times of the iterations smoothed_iter_s is made of
   static constexpr size_t kTimingWindow = 9;
   // This node's share of its core: the wall time over the CPU time of the last kShareWindow
   // iterations' compute (1 on a core of its own, 2 sharing it with one busy process).
@@ -166,8 +173,12 @@ struct SimNode::Impl {
   Clock::time_point last_timing_publish;
 
   explicit Impl(const SimNodeOptions& o)
-      : opt(o), me(static_cast<uint32_t>(o.node_id)), outbox("sim_node " + std::to_string(o.node_id)),
-        claims(me), migration(me, balancer::BalancerConfig()) {}
+      : opt(o),
+        me(static_cast<uint32_t>(o.node_id)),
+        outbox("sim_node " + std::to_string(o.node_id)),
+        claims(me),
+        migration(me, balancer::BalancerConfig()),
+        rejected("sim_node " + std::to_string(o.node_id)) {}
   // The participant (and its readers, whose listener is `wake`) goes first: DDS threads may
   // still call the listener while peers leave at the same moment.
   ~Impl() { participant.reset(); }
@@ -187,7 +198,9 @@ struct SimNode::Impl {
   bool FromMe(const SampleInfo& info) const;
   static std::string ParticipantOf(const SampleInfo& info);
   // Whether the sample was written by the participant that publishes node n's NodeTiming.
-  bool FromNode(const SampleInfo& info, uint32_t n) const { return members.IsParticipantOf(n, ParticipantOf(info)); }
+  bool FromNode(const SampleInfo& info, uint32_t n) const {
+    return members.IsParticipantOf(n, ParticipantOf(info));
+  }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
 
@@ -197,7 +210,8 @@ struct SimNode::Impl {
   void PublishOwnedStates(bool all);
   void PublishTiming(bool leaving = false);
   void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch);
-  void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step, double cost_s);
+  void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step,
+                          double cost_s);
   // Stops publishing body i's state (it left this node) under `epoch`.
   void UnregisterState(int i, uint32_t epoch);
   bool Owns(int i) const { return claims.Owns(i); }
@@ -266,7 +280,8 @@ struct SimNode::Impl {
   void WriteMetrics(int64_t step, double iter_s, double wait_s);
   // The objects this node owns, with their states (for the summary; taken before leaving).
   nlohmann::json OwnedStates() const;
-  void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s, const nlohmann::json& final_states);
+  void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s,
+                    const nlohmann::json& final_states);
 
   // ---- MusicWorld (musicworld_glue.cc) ------------------------------------------------------
   // The fields and methods below are the MusicWorld glue; they stay together in this block.
@@ -287,8 +302,8 @@ struct SimNode::Impl {
     Eigen::Vector3d Outward(int body, const Eigen::Vector3d& x) const override;
     const Impl* node;
   };
-  std::map<uint32_t, int> stick_of;          // sensor id -> stick body index
-  std::map<int, uint32_t> instrument_of;     // body index -> INSTRUMENT_*
+  std::map<uint32_t, int> stick_of;       // sensor id -> stick body index
+  std::map<int, uint32_t> instrument_of;  // body index -> INSTRUMENT_*
   std::map<uint32_t, SensorPoses> poses;
   WorldInstruments instruments_seen{this};
   // Its sound ids 1, 2, ... are the low bits of this node's SoundEvent ids.
