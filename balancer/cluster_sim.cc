@@ -29,10 +29,12 @@ ClusterScenario ClusterScenario::AllOnOne(int nodes, int per_node, uint64_t seed
   return s;
 }
 
-ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& config, double tolerance) {
+ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& config,
+                              double tolerance) {
   config.Validate();
   const int N = s.nodes;
-  if (N < 1 || s.owner.size() != s.work.size()) throw std::invalid_argument("cluster scenario: bad sizes");
+  if (N < 1 || s.owner.size() != s.work.size())
+    throw std::invalid_argument("cluster scenario: bad sizes");
   std::vector<double> speed = s.speed;
   speed.resize(static_cast<size_t>(N), 1.0);
   std::vector<int> owner = s.owner;
@@ -50,7 +52,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     for (size_t o = 0; o < owner.size(); ++o) T[static_cast<size_t>(owner[o])] += s.work[o];
     for (int n = 0; n < N; ++n) {
       T[static_cast<size_t>(n)] /= speed[static_cast<size_t>(n)];
-      if (n == s.loaded_node && round >= s.load_from && round < s.load_until) T[static_cast<size_t>(n)] *= 1 + s.load;
+      if (n == s.loaded_node && round >= s.load_from && round < s.load_until)
+        T[static_cast<size_t>(n)] *= 1 + s.load;
     }
     return T;
   };
@@ -84,7 +87,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
         if (cooldown[static_cast<size_t>(n)] > 0) continue;
         std::vector<ObjectCost> mine;
         for (size_t o = 0; o < owner.size(); ++o) {
-          if (owner[o] == n) mine.push_back({static_cast<int>(o), s.work[o] / speed[static_cast<size_t>(n)]});
+          if (owner[o] == n)
+            mine.push_back({static_cast<int>(o), s.work[o] / speed[static_cast<size_t>(n)]});
         }
         for (auto& t : Decide(static_cast<uint32_t>(n + 1), loads, mine, config)) {
           offers_to[static_cast<int>(t.to) - 1].push_back(std::move(t));
@@ -96,8 +100,9 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
         for (const Transfer& t : offers) {
           const int from = owner[static_cast<size_t>(t.objects.front())];
           for (int o : t.objects) {
-            const double c = CostOn(loads[static_cast<size_t>(from)], loads[static_cast<size_t>(to)],
-                                    s.work[static_cast<size_t>(o)] / speed[static_cast<size_t>(from)]);
+            const double c =
+                CostOn(loads[static_cast<size_t>(from)], loads[static_cast<size_t>(to)],
+                       s.work[static_cast<size_t>(o)] / speed[static_cast<size_t>(from)]);
             if (taken + c > cap && (taken > 0 || c > 1.5 * cap)) continue;  // refused: over the cap
             owner[static_cast<size_t>(o)] = to;
             taken += c;
@@ -116,7 +121,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     moved_in_round.push_back(moved);
     returned_in_round.push_back(returned);
     // What the nodes will see next round: this round's timings with noise.
-    for (int n = 0; n < N; ++n) observed[static_cast<size_t>(n)] = T[static_cast<size_t>(n)] * (1 + noise(rng));
+    for (int n = 0; n < N; ++n)
+      observed[static_cast<size_t>(n)] = T[static_cast<size_t>(n)] * (1 + noise(rng));
   }
   const std::vector<double> T = true_times(s.rounds);
   double avg = 0, mx = 0;

@@ -19,15 +19,15 @@ namespace dsim::balancer {
 
 struct ClusterScenario {
   int nodes = 3;
-  std::vector<double> speed;        // per node (default 1)
-  std::vector<double> work;         // per object: seconds per step at speed 1
-  std::vector<int> owner;           // per object: node index 0..nodes-1
-  double noise = 0.02;              // relative timing noise (standard deviation)
-  int loaded_node = -1;             // an outside load on this node ...
-  double load = 0;                  // ... slowing it by this factor (T x (1 + load)) ...
+  std::vector<double> speed;          // per node (default 1)
+  std::vector<double> work;           // per object: seconds per step at speed 1
+  std::vector<int> owner;             // per object: node index 0..nodes-1
+  double noise = 0.02;                // relative timing noise (standard deviation)
+  int loaded_node = -1;               // an outside load on this node ...
+  double load = 0;                    // ... slowing it by this factor (T x (1 + load)) ...
   int load_from = 0, load_until = 0;  // ... in rounds [from, until)
   int rounds = 400;
-  int cooldown_rounds = 1;          // rounds a node waits after sending or receiving
+  int cooldown_rounds = 1;  // rounds a node waits after sending or receiving
   uint64_t seed = 1;
 
   // (a) of the many-node study: `per_node` objects per node on average assigned at random,
@@ -38,7 +38,8 @@ struct ClusterScenario {
 };
 
 struct ClusterResult {
-  int rounds_to_balance = -1;   // first round from which the slowest node stays within `tolerance` of the average; -1: never
+  int rounds_to_balance = -1;   // first round from which the slowest node stays within `tolerance`
+                                // of the average; -1: never
   int objects_moved = 0;        // over the whole run
   int moved_after_balance = 0;  // objects moved after rounds_to_balance
   // Of those, the moves of an object back to a node that held it before in the run: the
@@ -47,11 +48,12 @@ struct ClusterResult {
   // Objects whose final owner is not their first: the fewest moves any rule needs to reach
   // this run's final assignment.
   int objects_displaced = 0;
-  double final_spread = 0;      // max T / avg T - 1 at the end (noise-free)
-  std::vector<double> spread;   // per round (noise-free)
+  double final_spread = 0;                         // max T / avg T - 1 at the end (noise-free)
+  std::vector<double> spread;                      // per round (noise-free)
   std::vector<std::vector<int>> objects_per_node;  // per round
 };
 
-ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& config, double tolerance = 0.10);
+ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& config,
+                              double tolerance = 0.10);
 
 }  // namespace dsim::balancer

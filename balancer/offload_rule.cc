@@ -51,12 +51,15 @@ Rule ParseRule(const std::string& name) {
 const char* RuleName(Rule r) { return r == Rule::kThesis ? "thesis" : "spread"; }
 
 void BalancerConfig::Validate() const {
-  if (!(dead_band >= 0 && dead_band < 1)) throw std::invalid_argument("balancer dead_band must be in [0, 1)");
+  if (!(dead_band >= 0 && dead_band < 1))
+    throw std::invalid_argument("balancer dead_band must be in [0, 1)");
   if (cooldown_steps < 0) throw std::invalid_argument("balancer cooldown_steps must be >= 0");
-  if (!(spread_gain > 0 && spread_gain <= 1)) throw std::invalid_argument("balancer spread_gain must be in (0, 1]");
+  if (!(spread_gain > 0 && spread_gain <= 1))
+    throw std::invalid_argument("balancer spread_gain must be in (0, 1]");
   if (!(accept_slack >= 0)) throw std::invalid_argument("balancer accept_slack must be >= 0");
   if (!(cost_error >= 1)) throw std::invalid_argument("balancer cost_error must be >= 1");
-  if (max_objects_per_offer < 1) throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
+  if (max_objects_per_offer < 1)
+    throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
 }
 
 double ThesisFraction(double T_i, double T_avg, int n_nodes) {
@@ -64,13 +67,14 @@ double ThesisFraction(double T_i, double T_avg, int n_nodes) {
   return (T_i - T_avg) / (T_i * std::max(n_nodes - 2, 1));
 }
 
-std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s, int max_objects,
-                               double* chosen_cost_s) {
+std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s,
+                               int max_objects, double* chosen_cost_s) {
   std::vector<ObjectCost> sorted = mine;
   std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
     return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
   });
-  const size_t limit = std::min(mine.empty() ? 0 : mine.size() - 1, static_cast<size_t>(std::max(0, max_objects)));
+  const size_t limit =
+      std::min(mine.empty() ? 0 : mine.size() - 1, static_cast<size_t>(std::max(0, max_objects)));
   std::vector<int> out;
   std::vector<bool> taken(sorted.size(), false);
   double sum = 0;
@@ -87,7 +91,8 @@ std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double targe
   for (size_t k = 0; k < sorted.size() && out.size() < limit; ++k) {
     if (taken[k]) continue;
     const double gap = std::abs(sum + sorted[k].cost_s - target_s);
-    if (gap < std::abs(sum - target_s) && (best < 0 || gap < std::abs(sum + sorted[static_cast<size_t>(best)].cost_s - target_s))) {
+    if (gap < std::abs(sum - target_s) &&
+        (best < 0 || gap < std::abs(sum + sorted[static_cast<size_t>(best)].cost_s - target_s))) {
       best = static_cast<int>(k);
     }
   }
@@ -100,7 +105,8 @@ std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double targe
 }
 
 double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s) {
-  if (from.mean_object_cost_s > 0 && to.mean_object_cost_s > 0) return cost_s * to.mean_object_cost_s / from.mean_object_cost_s;
+  if (from.mean_object_cost_s > 0 && to.mean_object_cost_s > 0)
+    return cost_s * to.mean_object_cost_s / from.mean_object_cost_s;
   return cost_s;
 }
 
@@ -111,25 +117,28 @@ double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const Balancer
   if (!(deficit > 0)) return 0;
   // What the sender may plan (Decide): the deficit with slack, or up to half the dead band
   // above the average.
-  return std::max(deficit * (1 + config.accept_slack), deficit + 0.5 * config.dead_band * Average(nodes));
+  return std::max(deficit * (1 + config.accept_slack),
+                  deficit + 0.5 * config.dead_band * Average(nodes));
 }
 
-std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, const std::vector<ObjectCost>& mine_in,
-                             const BalancerConfig& config) {
+std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
+                             const std::vector<ObjectCost>& mine_in, const BalancerConfig& config) {
   std::vector<Transfer> out;
   const NodeLoad* self = Find(nodes, me);
   if (!self || nodes.size() < 2 || mine_in.size() < 2) return out;
   const double T_avg = Average(nodes);
   if (!(self->iter_s > (1 + config.dead_band) * T_avg)) return out;
   const std::vector<ObjectCost> mine = Filled(mine_in);
-  const double total_cost = std::accumulate(mine.begin(), mine.end(), 0.0,
-                                            [](double s, const ObjectCost& o) { return s + o.cost_s; });
+  const double total_cost = std::accumulate(
+      mine.begin(), mine.end(), 0.0, [](double s, const ObjectCost& o) { return s + o.cost_s; });
 
   if (config.rule == Rule::kThesis) {
     const NodeLoad* lowest = nullptr;
     for (const auto& n : nodes) {
       if (n.node == me || !n.can_receive) continue;
-      if (!lowest || n.iter_s < lowest->iter_s || (n.iter_s == lowest->iter_s && n.node < lowest->node)) lowest = &n;
+      if (!lowest || n.iter_s < lowest->iter_s ||
+          (n.iter_s == lowest->iter_s && n.node < lowest->node))
+        lowest = &n;
     }
     if (!lowest || !(lowest->iter_s < T_avg)) return out;
     Transfer t;
@@ -150,19 +159,24 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
     if (n.iter_s > (1 + config.dead_band) * T_avg) senders.push_back({n.node, n.iter_s - T_avg});
     // A receiver's room: its deficit and half the dead band above the average (AcceptCap),
     // which is what lets a deficit of half an object still take one.
-    if (n.can_receive && n.iter_s < T_avg) receivers.push_back({n.node, T_avg - n.iter_s + 0.5 * config.dead_band * T_avg});
+    if (n.can_receive && n.iter_s < T_avg)
+      receivers.push_back({n.node, T_avg - n.iter_s + 0.5 * config.dead_band * T_avg});
   }
-  auto larger = [](const Side& a, const Side& b) { return a.amount != b.amount ? a.amount > b.amount : a.node < b.node; };
+  auto larger = [](const Side& a, const Side& b) {
+    return a.amount != b.amount ? a.amount > b.amount : a.node < b.node;
+  };
   std::sort(senders.begin(), senders.end(), larger);
   std::sort(receivers.begin(), receivers.end(), larger);
-  std::vector<Side> plan;  // this node's (receiver, seconds of its own time)
+  std::vector<Side> plan;                // this node's (receiver, seconds of its own time)
   std::map<uint32_t, double> others_to;  // what the other senders are planned to send there
   size_t j = 0;
   for (auto& s : senders) {
     while (s.amount > 0 && j < receivers.size()) {
       const double a = std::min(s.amount, receivers[j].amount);
-      if (s.node == me) plan.push_back({receivers[j].node, a});
-      else others_to[receivers[j].node] += a * config.spread_gain;
+      if (s.node == me)
+        plan.push_back({receivers[j].node, a});
+      else
+        others_to[receivers[j].node] += a * config.spread_gain;
       s.amount -= a;
       receivers[j].amount -= a;
       if (receivers[j].amount <= 0) ++j;
@@ -192,7 +206,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
   size_t given = 0;
   for (const auto& o : sorted) {
     if (given + 1 >= mine.size() || plan.empty()) break;  // a node keeps at least one object
-    const double here = o.cost_s / cost_per_s;  // with its share of the overhead
+    const double here = o.cost_s / cost_per_s;            // with its share of the overhead
     Side* best = nullptr;
     double best_there = 0;
     for (auto& p : plan) {
@@ -205,10 +219,13 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, co
       // A sender barely past the dead band (timing noise can put it there) moves only what
       // keeps the receiver within the dead band even if the object costs cost_error times
       // the estimate there: otherwise the noise alone makes receivers into senders.
-      if (marginal && after_all + (config.cost_error - 1) * there > (1 + config.dead_band) * T_avg) continue;
+      if (marginal && after_all + (config.cost_error - 1) * there > (1 + config.dead_band) * T_avg)
+        continue;
       if (after >= my_T - here) continue;  // no improvement: it would only swap roles
       const auto planned = by_receiver.find(p.node);
-      if (planned != by_receiver.end() && static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer) continue;
+      if (planned != by_receiver.end() &&
+          static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer)
+        continue;
       if (!best || p.amount > best->amount || (p.amount == best->amount && p.node < best->node)) {
         best = &p;
         best_there = there;

@@ -13,14 +13,14 @@
 // from the same timings: the excesses T_i - T_avg of the nodes above the average are matched,
 // largest first, to the rooms of the nodes below it (the deficit T_avg - T_j plus half the
 // dead band), largest first, so each sender may serve several receivers and each receiver
-// several senders in one round, and no receiver is planned more than its room. Whole objects go, largest first, to the planned
-// receiver with the most room left (in the receiver's time, CostOn), rounded to the nearest
-// object (or up, while the receiver ends within half the dead band above the average), and
-// only when the move leaves the receiver below the sender. A sender sheds `spread_gain` of its planned
-// amounts (less than 1: the one-round delay of the timings and unequal node speeds must not
-// make it overshoot). A receiver's acceptance cap (AcceptCap) bounds what it takes per round
-// whatever the senders planned. Where the N - 2 divisor makes the thesis rule take ~4N
-// rounds, the plan balances in a few rounds at any N (bench/balance_sim).
+// several senders in one round, and no receiver is planned more than its room. Whole objects go,
+// largest first, to the planned receiver with the most room left (in the receiver's time, CostOn),
+// rounded to the nearest object (or up, while the receiver ends within half the dead band above the
+// average), and only when the move leaves the receiver below the sender. A sender sheds
+// `spread_gain` of its planned amounts (less than 1: the one-round delay of the timings and unequal
+// node speeds must not make it overshoot). A receiver's acceptance cap (AcceptCap) bounds what it
+// takes per round whatever the senders planned. Where the N - 2 divisor makes the thesis rule take
+// ~4N rounds, the plan balances in a few rounds at any N (bench/balance_sim).
 //
 // Both rules then choose the objects whose measured costs best match the amount (ChooseObjects).
 // Parameters that keep it from oscillating are in BalancerConfig, each with its reason.
@@ -68,9 +68,9 @@ struct BalancerConfig {
 // A live node's load as every node sees it (from its NodeTiming).
 struct NodeLoad {
   uint32_t node = 0;
-  double iter_s = 0;       // smoothed iteration time T (s)
-  int objects = 0;         // objects it owns
-  bool can_receive = true; // false while it is leaving
+  double iter_s = 0;        // smoothed iteration time T (s)
+  int objects = 0;          // objects it owns
+  bool can_receive = true;  // false while it is leaving
   // Its measured cost per owned object (s): with like objects, the ratio of two nodes' values
   // estimates their relative speed, so that an object that costs c on node i is expected to
   // cost c * mean_j / mean_i on node j. 0: unknown (taken as equal speed).
@@ -90,14 +90,14 @@ struct ObjectCost {
 struct Transfer {
   uint32_t to = 0;
   std::vector<int> objects;
-  double cost_s = 0;      // their measured cost
-  double target_s = 0;    // the amount the rule asked for
+  double cost_s = 0;    // their measured cost
+  double target_s = 0;  // the amount the rule asked for
 };
 
 // The offers node `me` makes this round under the rule (empty when it is within the dead band,
 // alone, or owns nothing). `nodes` holds every live node including `me`.
-std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes, const std::vector<ObjectCost>& mine,
-                             const BalancerConfig& config);
+std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
+                             const std::vector<ObjectCost>& mine, const BalancerConfig& config);
 
 // The thesis's W_i (fraction of node i's work to shed), 0 when i is not above the average.
 double ThesisFraction(double T_i, double T_avg, int n_nodes);
@@ -105,8 +105,8 @@ double ThesisFraction(double T_i, double T_avg, int n_nodes);
 // The objects whose summed cost best matches target_s: largest first, every object that still
 // fits under the target, then the one object that brings the sum nearest the target; never
 // all of `mine` (a node keeps at least one object), at most max_objects.
-std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s, int max_objects,
-                               double* chosen_cost_s = nullptr);
+std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s,
+                               int max_objects, double* chosen_cost_s = nullptr);
 
 // How much cost (s of node `me`'s own time, see CostOn) node `me` accepts this round: its
 // deficit T_avg - T_me times (1 + accept_slack); 0 when it is not below the average.

@@ -6,11 +6,10 @@
 // after balance and how many of those went back to a node that held them before (the
 // oscillation), and the objects displaced (final owner not the first: the fewest moves that
 // reach the run's final assignment). Exits non-zero only when it cannot run.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "balancer/cluster_sim.h"
@@ -21,13 +20,15 @@ int main(int argc, char** argv) {
   int per_node = 10, seeds = 5, rounds = 400;
   app.add_option("--nodes", sizes, "cluster sizes")->delimiter(',')->check(CLI::Range(2, 4096));
   app.add_option("--per-node", per_node, "objects per node")->check(CLI::PositiveNumber);
-  app.add_option("--seeds", seeds, "scenarios per size (medians are reported)")->check(CLI::PositiveNumber);
+  app.add_option("--seeds", seeds, "scenarios per size (medians are reported)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--rounds", rounds, "rounds per run")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   namespace b = dsim::balancer;
   nlohmann::json out = nlohmann::json::object();
   auto median = [](std::vector<int> v) {
-    std::sort(v.begin(), v.end(), [](int x, int y) { return (x < 0 ? 1 << 30 : x) < (y < 0 ? 1 << 30 : y); });
+    std::sort(v.begin(), v.end(),
+              [](int x, int y) { return (x < 0 ? 1 << 30 : x) < (y < 0 ? 1 << 30 : y); });
     return v[v.size() / 2];
   };
   for (b::Rule rule : {b::Rule::kThesis, b::Rule::kSpread}) {
@@ -37,8 +38,9 @@ int main(int argc, char** argv) {
       for (int n : sizes) {
         std::vector<int> to_balance, moved, after, returned, displaced;
         for (int seed = 1; seed <= seeds; ++seed) {
-          b::ClusterScenario s = std::string(scenario) == "random" ? b::ClusterScenario::Random(n, per_node, seed)
-                                                                   : b::ClusterScenario::AllOnOne(n, per_node, seed);
+          b::ClusterScenario s = std::string(scenario) == "random"
+                                     ? b::ClusterScenario::Random(n, per_node, seed)
+                                     : b::ClusterScenario::AllOnOne(n, per_node, seed);
           s.rounds = rounds;
           const b::ClusterResult r = b::SimulateCluster(s, config);
           to_balance.push_back(r.rounds_to_balance);
@@ -47,12 +49,10 @@ int main(int argc, char** argv) {
           returned.push_back(r.returned_after_balance);
           displaced.push_back(r.objects_displaced);
         }
-        out[b::RuleName(rule)][scenario][std::to_string(n)] = {{"rounds_to_balance", median(to_balance)},
-                                                               {"objects_moved", median(moved)},
-                                                               {"moved_after_balance", median(after)},
-                                                               {"returned_after_balance", median(returned)},
-                                                               {"objects_displaced", median(displaced)},
-                                                               {"rounds_to_balance_all", to_balance}};
+        out[b::RuleName(rule)][scenario][std::to_string(n)] = {
+            {"rounds_to_balance", median(to_balance)}, {"objects_moved", median(moved)},
+            {"moved_after_balance", median(after)},    {"returned_after_balance", median(returned)},
+            {"objects_displaced", median(displaced)},  {"rounds_to_balance_all", to_balance}};
       }
     }
   }

@@ -9,22 +9,21 @@
 // flushed every 0.5 s of the world's time (the recorder's flush period), closed at the end.
 // Figures are the median of `--runs` runs: messages/s and payload MB/s of writing (close
 // included), and the file's bytes per object-step.
+#include <ModalState.h>
+#include <ModalStatePubSubTypes.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <ModalState.h>
-#include <ModalStatePubSubTypes.h>
-#include <fastdds/rtps/common/SerializedPayload.h>
-#include <nlohmann/json.hpp>
 
 #include "idl/topics.h"
 #include "record/recording.h"
@@ -54,13 +53,15 @@ dsim::ModalState State(int object, int64_t step, double dt) {
   s.step(static_cast<uint64_t>(step));
   s.epoch(1);
   const double x0 = 0.3 * (object % 5), y0 = 0.3 * (object / 5);
-  s.p_WB({static_cast<float>(x0 + 0.01 * t), static_cast<float>(y0), static_cast<float>(1.0 + std::cos(t) * 0.2)});
+  s.p_WB({static_cast<float>(x0 + 0.01 * t), static_cast<float>(y0),
+          static_cast<float>(1.0 + std::cos(t) * 0.2)});
   const double a = 0.5 * t + object;
   s.q_WB({static_cast<float>(std::cos(a / 2)), 0.f, 0.f, static_cast<float>(std::sin(a / 2))});
   s.v_WB({0.01f, 0.f, static_cast<float>(-0.2 * std::sin(t))});
   s.w_WB({0.f, 0.f, 0.5f});
   std::array<float, 12> modes{};
-  for (int k = 0; k < 12; ++k) modes[k] = static_cast<float>(1e-4 * std::sin((10 + k) * t + object) * std::exp(-0.1 * t));
+  for (int k = 0; k < 12; ++k)
+    modes[k] = static_cast<float>(1e-4 * std::sin((10 + k) * t + object) * std::exp(-0.1 * t));
   s.modes(modes);
   return s;
 }
@@ -79,13 +80,14 @@ int64_t FileBytes(const std::string& path) {
   return n;
 }
 
-Run WriteOnce(const std::string& path, const dsim::RecordingOptions& options, const std::vector<dsim::RecordedMessage>& msgs,
-              int flush_every) {
+Run WriteOnce(const std::string& path, const dsim::RecordingOptions& options,
+              const std::vector<dsim::RecordedMessage>& msgs, int flush_every) {
   const dsim::topics::TopicInfo& info = dsim::topics::Get("ModalState");
   const auto start = std::chrono::steady_clock::now();
   {
     auto w = dsim::CreateRecording(path, {{"domain", "0"}}, options);
-    w->AddTopic({"ModalState", std::string("dsim::") + info.type, info.qos_profile, info.schema_idl});
+    w->AddTopic(
+        {"ModalState", std::string("dsim::") + info.type, info.qos_profile, info.schema_idl});
     for (size_t k = 0; k < msgs.size(); ++k) {
       w->Append(msgs[k]);
       if ((k + 1) % static_cast<size_t>(flush_every) == 0) w->Flush();
@@ -105,9 +107,12 @@ int main(int argc, char** argv) {
   double dt = 0.002;
   std::string dir = "/tmp";
   app.add_option("--objects", objects, "objects per step (default 25)")->check(CLI::Range(1, 4096));
-  app.add_option("--steps", steps, "steps (default 10000: 250,000 samples of 25 objects)")->check(CLI::PositiveNumber);
-  app.add_option("--runs", runs, "runs per format; the median is reported (default 5)")->check(CLI::Range(1, 101));
-  app.add_option("--dt", dt, "step of the world, s: the recorder flushes every 0.5 s of it (default 0.002)")
+  app.add_option("--steps", steps, "steps (default 10000: 250,000 samples of 25 objects)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--runs", runs, "runs per format; the median is reported (default 5)")
+      ->check(CLI::Range(1, 101));
+  app.add_option("--dt", dt,
+                 "step of the world, s: the recorder flushes every 0.5 s of it (default 0.002)")
       ->check(CLI::PositiveNumber);
   app.add_option("--dir", dir, "where the files are written (and removed)");
   CLI11_PARSE(app, argc, argv);
@@ -121,7 +126,8 @@ int main(int argc, char** argv) {
       m.topic = "ModalState";
       m.timestamp_ns = t0 + static_cast<int64_t>(static_cast<double>(n) * dt * 1e9) + 200'000 + k;
       m.source_timestamp_ns = t0 + static_cast<int64_t>(static_cast<double>(n) * dt * 1e9);
-      m.writer = k % 2 ? "01.0f.00.00.01.00.00.00.00.00.00.00|0.0.1.3" : "01.0f.00.00.02.00.00.00.00.00.00.00|0.0.1.3";
+      m.writer = k % 2 ? "01.0f.00.00.01.00.00.00.00.00.00.00|0.0.1.3"
+                       : "01.0f.00.00.02.00.00.00.00.00.00.00|0.0.1.3";
       m.data = Serialize(State(k, n, dt));
       msgs.push_back(std::move(m));
     }
@@ -147,7 +153,8 @@ int main(int argc, char** argv) {
                         {"runs", runs},
                         {"formats", nlohmann::json::object()}};
   for (const Format& f : formats) {
-    const std::string path = dir + "/mcap_bench_" + std::to_string(::getpid()) + "_" + f.name + f.ext;
+    const std::string path =
+        dir + "/mcap_bench_" + std::to_string(::getpid()) + "_" + f.name + f.ext;
     std::vector<double> rate, mbps;
     int64_t bytes = 0;
     for (int r = 0; r < runs; ++r) {
@@ -157,11 +164,12 @@ int main(int argc, char** argv) {
       bytes = run.file_bytes;
       for (const char* suffix : {"", "-wal", "-shm"}) std::remove((path + suffix).c_str());
     }
-    out["formats"][f.name] = {{"messages_per_s", Median(rate)},
-                              {"payload_mb_per_s", Median(mbps)},
-                              {"messages_per_s_min", *std::min_element(rate.begin(), rate.end())},
-                              {"file_bytes", bytes},
-                              {"bytes_per_object_step", static_cast<double>(bytes) / static_cast<double>(msgs.size())}};
+    out["formats"][f.name] = {
+        {"messages_per_s", Median(rate)},
+        {"payload_mb_per_s", Median(mbps)},
+        {"messages_per_s_min", *std::min_element(rate.begin(), rate.end())},
+        {"file_bytes", bytes},
+        {"bytes_per_object_step", static_cast<double>(bytes) / static_cast<double>(msgs.size())}};
   }
   std::cout << out.dump() << std::endl;
   return 0;

@@ -7,17 +7,16 @@
 //    bench's object, same spacing), time per object per step and steps per second.
 // Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
 // Exits non-zero only when it cannot run (e.g. the scene is missing).
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 
 #include "common/json_util.h"
 #include "physics/scene.h"
@@ -35,7 +34,8 @@ double Median(std::vector<double> v) {
 }
 
 struct RunFigures {
-  double steps_per_s = 0, dynamics_ms = 0, collision_ms = 0, constraints_ms = 0, contacts = 0, wall_s = 0;
+  double steps_per_s = 0, dynamics_ms = 0, collision_ms = 0, constraints_ms = 0, contacts = 0,
+         wall_s = 0;
 };
 
 RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
@@ -108,7 +108,8 @@ nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int s
   const int n = static_cast<int>(scene.objects.size());
   for (int k = 1; k <= nodes; ++k) {
     worlds.push_back(std::make_unique<dsim::World>(scene));
-    for (int i = 0; i < n; ++i) worlds.back()->SetOwned(i, 1 + (static_cast<int64_t>(i) * nodes) / n == k);
+    for (int i = 0; i < n; ++i)
+      worlds.back()->SetOwned(i, 1 + (static_cast<int64_t>(i) * nodes) / n == k);
   }
   double ref_s = 0;
   std::vector<double> node_s(nodes, 0.0);
@@ -138,8 +139,12 @@ nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int s
     per_node.push_back(1e3 * t / steps);
     slowest = std::max(slowest, t);
   }
-  return {{"scene", scene.source}, {"nodes", nodes}, {"steps", steps}, {"reference_ms_per_step", 1e3 * ref_s / steps},
-          {"node_ms_per_step", per_node}, {"ceiling_speedup", ref_s / slowest}};
+  return {{"scene", scene.source},
+          {"nodes", nodes},
+          {"steps", steps},
+          {"reference_ms_per_step", 1e3 * ref_s / steps},
+          {"node_ms_per_step", per_node},
+          {"ceiling_speedup", ref_s / slowest}};
 }
 
 }  // namespace
@@ -151,15 +156,19 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {25, 100, 400, 1000};
   app.add_option("--scene", scene_path, "the benchmark scene")->check(CLI::ExistingFile);
   app.add_option("--steps", steps, "steps per run")->check(CLI::PositiveNumber);
-  app.add_option("--repeats", repeats, "runs of the scene (medians are quoted)")->check(CLI::PositiveNumber);
-  app.add_option("--scaling-steps", scaling_steps, "steps per scaling run")->check(CLI::PositiveNumber);
+  app.add_option("--repeats", repeats, "runs of the scene (medians are quoted)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--scaling-steps", scaling_steps, "steps per scaling run")
+      ->check(CLI::PositiveNumber);
   app.add_option("--sizes", sizes, "object counts of the scaling runs");
   std::string partition_scene = std::string(DSIM_SOURCE_DIR) + "/scenes/bench_400.yaml";
   std::vector<int> partition_nodes = {2, 3, 4};
   int partition_steps = 100;
-  app.add_option("--partition-scene", partition_scene, "scene of the partition ceiling")->check(CLI::ExistingFile);
+  app.add_option("--partition-scene", partition_scene, "scene of the partition ceiling")
+      ->check(CLI::ExistingFile);
   app.add_option("--partition-nodes", partition_nodes, "node counts of the partition ceiling");
-  app.add_option("--partition-steps", partition_steps, "steps of the partition ceiling")->check(CLI::PositiveNumber);
+  app.add_option("--partition-steps", partition_steps, "steps of the partition ceiling")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     const dsim::SceneConfig scene = dsim::LoadSceneFile(scene_path);
@@ -173,16 +182,18 @@ int main(int argc, char** argv) {
       contacts.push_back(f.contacts);
     }
     nlohmann::json out;
-    out["bench_25"] = {{"scene", scene_path},
-                       {"objects", scene.objects.size()},
-                       {"steps", steps},
-                       {"repeats", repeats},
-                       {"steps_per_s_median", Median(sps)},
-                       {"steps_per_s_min", *std::min_element(sps.begin(), sps.end())},
-                       {"steps_per_s_max", *std::max_element(sps.begin(), sps.end())},
-                       {"ms_per_step_median", {{"dynamics", Median(dyn)}, {"collision", Median(col)}, {"constraints", Median(con)}}},
-                       {"contacting_pairs_per_step", Median(contacts)},
-                       {"target_steps_per_s", 5000}};
+    out["bench_25"] = {
+        {"scene", scene_path},
+        {"objects", scene.objects.size()},
+        {"steps", steps},
+        {"repeats", repeats},
+        {"steps_per_s_median", Median(sps)},
+        {"steps_per_s_min", *std::min_element(sps.begin(), sps.end())},
+        {"steps_per_s_max", *std::max_element(sps.begin(), sps.end())},
+        {"ms_per_step_median",
+         {{"dynamics", Median(dyn)}, {"collision", Median(col)}, {"constraints", Median(con)}}},
+        {"contacting_pairs_per_step", Median(contacts)},
+        {"target_steps_per_s", 5000}};
     dsim::ObjectConfig prototype = scene.objects.front();
     prototype.velocity.setZero();
     nlohmann::json scaling = nlohmann::json::array();
@@ -196,13 +207,17 @@ int main(int argc, char** argv) {
                          {"us_per_object_step", us_per_object},
                          {"ratio_to_smallest", us_per_object / per_object_at_first},
                          {"contacting_pairs_per_object", f.contacts / n},
-                         {"ms_per_step", {{"dynamics", f.dynamics_ms}, {"collision", f.collision_ms}, {"constraints", f.constraints_ms}}}});
+                         {"ms_per_step",
+                          {{"dynamics", f.dynamics_ms},
+                           {"collision", f.collision_ms},
+                           {"constraints", f.constraints_ms}}}});
     }
     out["scaling"] = scaling;
     out["targets"] = {{"ratio_at_1000_max", 2.0}, {"steps_per_s_at_1000_min", 120}};
     const dsim::SceneConfig split_scene = dsim::LoadSceneFile(partition_scene);
     nlohmann::json partition = nlohmann::json::array();
-    for (int nodes : partition_nodes) partition.push_back(PartitionCeiling(split_scene, nodes, partition_steps));
+    for (int nodes : partition_nodes)
+      partition.push_back(PartitionCeiling(split_scene, nodes, partition_steps));
     out["partition_ceiling"] = partition;
     std::cout << dsim::DumpJsonLine(out) << std::endl;
   } catch (const std::exception& e) {

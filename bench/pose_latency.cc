@@ -3,25 +3,24 @@
 // (both CLOCK_REALTIME): sensor_source -> predictor_node -> this subscriber. Prints one JSON
 // object: {"samples", "p50_us", "p99_us", "max_us", "lost"} (lost: gaps in sample numbers).
 // Used by launch_scripts/predictor_latency.sh. Exits non-zero only if it cannot run.
+#include <PredictedPosePubSubTypes.h>
+
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <PredictedPosePubSubTypes.h>
-#include <nlohmann/json.hpp>
-
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
 #include "common/json_util.h"
-#include "wire/predictor_wire.h"
 #include "sim_node/dds/process_flags.h"
+#include "wire/predictor_wire.h"
 
 namespace {
 
@@ -31,13 +30,16 @@ extern "C" void OnSignal(int) { g_stop = true; }
 // Stamps each pose as it arrives, in Fast DDS's receive thread.
 class Stamp : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  Stamp(uint32_t sensor, uint32_t lead_us, size_t count) : sensor_(sensor), lead_us_(lead_us), count_(count) {}
+  Stamp(uint32_t sensor, uint32_t lead_us, size_t count)
+      : sensor_(sensor), lead_us_(lead_us), count_(count) {}
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     dsim::PredictedPose p;
     eprosima::fastdds::dds::SampleInfo info;
     while (r->take_next_sample(&p, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       const int64_t now = dsim::dds::RealtimeNowNs();
-      if (!info.valid_data || p.sensor_id() != sensor_ || p.lead_us() != lead_us_ || latencies_us.size() >= count_) continue;
+      if (!info.valid_data || p.sensor_id() != sensor_ || p.lead_us() != lead_us_ ||
+          latencies_us.size() >= count_)
+        continue;
       if (last_ && p.sample_number() > last_ + 1) lost += p.sample_number() - last_ - 1;
       last_ = p.sample_number();
       latencies_us.push_back(1e-3 * static_cast<double>(now - p.sample_t_ns()));
@@ -56,7 +58,8 @@ class Stamp : public eprosima::fastdds::dds::DataReaderListener {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"pose_latency: sample-to-prediction latency of predictor_node, as a subscriber sees it"};
+  CLI::App app{
+      "pose_latency: sample-to-prediction latency of predictor_node, as a subscriber sees it"};
   uint32_t sensor = 1;
   double lead = 1.0 / 30, timeout = 60;
   size_t count = 10000;
@@ -72,10 +75,13 @@ int main(int argc, char** argv) {
   try {
     Stamp stamp(sensor, static_cast<uint32_t>(std::lround(lead * 1e6)), count);
     {
-      dsim::dds::Participant p(flags.domain, "pose_latency", dsim::dds::ResolveQosFile(flags.qos), nullptr, flags.discovery());
-      p.CreateReader(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"), dsim::dds::qos::kSensorStream, &stamp);
+      dsim::dds::Participant p(flags.domain, "pose_latency", dsim::dds::ResolveQosFile(flags.qos),
+                               nullptr, flags.discovery());
+      p.CreateReader(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"),
+                     dsim::dds::qos::kSensorStream, &stamp);
       std::fprintf(stderr, "pose_latency: ready\n");
-      const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+      const auto deadline =
+          std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
       while (!g_stop && !stamp.done() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }  // the participant (and its receive thread) is gone before the figures are read
@@ -85,9 +91,15 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::sort(v.begin(), v.end());
-    auto pct = [&](double q) { return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))]; };
-    std::cout << dsim::DumpJsonLine({{"samples", v.size()}, {"p50_us", pct(0.5)}, {"p99_us", pct(0.99)},
-                                     {"max_us", v.back()}, {"lost", stamp.lost}, {"target_p99_us", 1000}})
+    auto pct = [&](double q) {
+      return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
+    };
+    std::cout << dsim::DumpJsonLine({{"samples", v.size()},
+                                     {"p50_us", pct(0.5)},
+                                     {"p99_us", pct(0.99)},
+                                     {"max_us", v.back()},
+                                     {"lost", stamp.lost},
+                                     {"target_p99_us", 1000}})
               << std::endl;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pose_latency: %s\n", e.what());

@@ -7,20 +7,19 @@
 // The two run in alternating rounds of N frames on the same scene state; the figures are the
 // medians over the rounds and their ratio. With --png, the time to encode and write a frame
 // as PNG is measured too. Prints one JSON object; exits non-zero only when it cannot run.
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
-#include "render_node/offline.h"
-#include "render_node/renderer.h"
 #include "physics/scene.h"
 #include "physics/world.h"
+#include "render_node/offline.h"
+#include "render_node/renderer.h"
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -31,7 +30,9 @@ double Median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"render_bench: frames per second of the off-screen renderer, preloaded meshes vs per-frame upload"};
+  CLI::App app{
+      "render_bench: frames per second of the off-screen renderer, preloaded meshes vs per-frame "
+      "upload"};
   std::string scene_path = std::string(DSIM_SOURCE_DIR) + "/scenes/bench_25.yaml";
   int frames = 60, rounds = 5, width = 640, height = 480, settle = 200;
   bool png = false;
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
   app.add_option("--rounds", rounds, "alternating rounds per path")->check(CLI::PositiveNumber);
   app.add_option("--width", width, "image width")->check(CLI::Range(1, 8192));
   app.add_option("--height", height, "image height")->check(CLI::Range(1, 8192));
-  app.add_option("--settle", settle, "physics steps before rendering (objects in contact, deformed)")
+  app.add_option("--settle", settle,
+                 "physics steps before rendering (objects in contact, deformed)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--png", png, "also time PNG encoding and writing");
   CLI11_PARSE(app, argc, argv);
@@ -113,7 +115,8 @@ int main(int argc, char** argv) {
                         {"reupload_fps", reupload_fps},
                         {"per_vertex_objects_auto", per_vertex_objects}};
     if (png) {
-      const std::string path = (std::filesystem::temp_directory_path() / "render_bench_frame.png").string();
+      const std::string path =
+          (std::filesystem::temp_directory_path() / "render_bench_frame.png").string();
       std::vector<double> ms;
       for (int f = 0; f < std::min(frames, 20); ++f) {
         const r::Image img = renderer.Capture();

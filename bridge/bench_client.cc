@@ -4,21 +4,21 @@
 // arrival here, on the same host's clock. Prints one JSON object.
 // With --bridge-pid it also reports the bridge's CPU time (user + system) over the measured
 // window, per 1,000 messages received.
-// Usage: bridge_bench_client --port P [--topic ModalState] [--warmup S] [--duration S] [--bridge-pid PID]
+// Usage: bridge_bench_client --port P [--topic ModalState] [--warmup S] [--duration S]
+// [--bridge-pid PID]
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <websocketpp/client.hpp>
 #include <websocketpp/config/asio_no_tls_client.hpp>
 
@@ -54,10 +54,12 @@ int main(int argc, char** argv) {
   double warmup_s = 2, duration_s = 10;
   app.add_option("--port", port, "bridge port")->check(CLI::Range(1, 65535));
   app.add_option("--topic", topic, "channel topic");
-  app.add_option("--warmup", warmup_s, "seconds of messages not counted")->check(CLI::NonNegativeNumber);
+  app.add_option("--warmup", warmup_s, "seconds of messages not counted")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--duration", duration_s, "seconds measured")->check(CLI::PositiveNumber);
   int bridge_pid = 0;
-  app.add_option("--bridge-pid", bridge_pid, "the bridge's process id: report its CPU time in the window");
+  app.add_option("--bridge-pid", bridge_pid,
+                 "the bridge's process id: report its CPU time in the window");
   CLI11_PARSE(app, argc, argv);
 
   Client c;
@@ -88,7 +90,9 @@ int main(int argc, char** argv) {
         c.stop();
         return;
       }
-      const nlohmann::json sub = {{"op", "subscribe"}, {"subscriptions", {{{"id", kSubscription}, {"channelId", channel}}}}};
+      const nlohmann::json sub = {
+          {"op", "subscribe"},
+          {"subscriptions", {{{"id", kSubscription}, {"channelId", channel}}}}};
       c.send(h, sub.dump(), websocketpp::frame::opcode::text);
       return;
     }
@@ -126,7 +130,8 @@ int main(int argc, char** argv) {
   c.connect(con);
   c.run();
   if (!failure.empty() || latency_ms.empty()) {
-    std::fprintf(stderr, "bridge_bench_client: %s\n", failure.empty() ? "no messages" : failure.c_str());
+    std::fprintf(stderr, "bridge_bench_client: %s\n",
+                 failure.empty() ? "no messages" : failure.c_str());
     return 1;
   }
   const nlohmann::json out = {{"topic", topic},
@@ -142,7 +147,8 @@ int main(int argc, char** argv) {
   nlohmann::json j = out;
   if (bridge_pid > 0 && cpu_start >= 0 && cpu_end >= 0) {
     j["bridge_cpu_s"] = cpu_end - cpu_start;
-    j["bridge_cpu_ms_per_1000_messages"] = (cpu_end - cpu_start) * 1e3 / (static_cast<double>(messages) / 1000.0);
+    j["bridge_cpu_ms_per_1000_messages"] =
+        (cpu_end - cpu_start) * 1e3 / (static_cast<double>(messages) / 1000.0);
   }
   std::cout << j.dump() << std::endl;
   return 0;

@@ -1,17 +1,5 @@
 #include "bridge/bridge.h"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-#include <functional>
-#include <iostream>
-#include <map>
-#include <memory>
-#include <thread>
-
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
@@ -21,11 +9,22 @@
 #include <PredictionEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
 
 #include "bridge/hub.h"
 #include "bridge/scene_channels.h"
@@ -78,17 +77,19 @@ class TypedReader : public TopicReader {
  public:
   using Observer = std::function<void(const T&, uint64_t timestamp_ns)>;
   // channel 0: not advertised (read for the scene only).
-  TypedReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel, dds::DataAvailable* notify,
-              Observer observer)
+  TypedReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
+              dds::DataAvailable* notify, Observer observer)
       : name_(t.name), channel_(channel), observer_(std::move(observer)) {
     auto qos = p.ReaderQos(t.qos_profile);
     // Room for a few samples per instance between two wake-ups of the bridge's loop.
-    if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS && qos.history().depth < 4) {
+    if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS &&
+        qos.history().depth < 4) {
       auto& limits = qos.resource_limits();
       qos.history().depth = 4;
       limits.max_samples_per_instance = 4;
       if (limits.max_instances > 0 && limits.max_samples > 0) {
-        limits.max_samples = std::max(limits.max_samples, limits.max_instances * 4);  // a bound, allocated as needed
+        limits.max_samples =
+            std::max(limits.max_samples, limits.max_instances * 4);  // a bound, allocated as needed
       }
     }
     cached_ = qos.durability().kind == eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
@@ -104,13 +105,19 @@ class TypedReader : public TopicReader {
       const int64_t source_ns = info.source_timestamp.to_ns();
       const int64_t now_ns = RealtimeNowNs();
       const uint64_t ts = static_cast<uint64_t>(source_ns > 0 ? source_ns : now_ns);
-      if (source_ns > measure_from_ns_ && latency_ms_.size() < kMaxLatencySamples) latency_ms_.push_back(static_cast<double>(now_ns - source_ns) * 1e-6);
+      if (source_ns > measure_from_ns_ && latency_ms_.size() < kMaxLatencySamples)
+        latency_ms_.push_back(static_cast<double>(now_ns - source_ns) * 1e-6);
       if (channel_ != 0) {
         SerializedPayload_t payload(type_.getSerializedSizeProvider(&sample_)());
         if (type_.serialize(&sample_, &payload)) {
-          Outgoing m{channel_, ts, std::string(reinterpret_cast<const char*>(payload.data), payload.length), {}, false};
+          Outgoing m{channel_,
+                     ts,
+                     std::string(reinterpret_cast<const char*>(payload.data), payload.length),
+                     {},
+                     false};
           if (cached_) {
-            for (int i = 0; i < 16; ++i) m.instance.push_back(static_cast<char>(info.instance_handle.value[i]));
+            for (int i = 0; i < 16; ++i)
+              m.instance.push_back(static_cast<char>(info.instance_handle.value[i]));
           }
           out->push_back(std::move(m));
         }
@@ -131,19 +138,22 @@ class TypedReader : public TopicReader {
 
 template <class T, class PubSub>
 std::unique_ptr<TopicReader> Make(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
-                                  dds::DataAvailable* notify, typename TypedReader<T, PubSub>::Observer obs = nullptr) {
+                                  dds::DataAvailable* notify,
+                                  typename TypedReader<T, PubSub>::Observer obs = nullptr) {
   return std::make_unique<TypedReader<T, PubSub>>(p, t, channel, notify, std::move(obs));
 }
 
-std::unique_ptr<TopicReader> MakeReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
-                                        dds::DataAvailable* notify) {
+std::unique_ptr<TopicReader> MakeReader(dds::Participant& p, const topics::TopicInfo& t,
+                                        uint32_t channel, dds::DataAvailable* notify) {
   const std::string n = t.name;
   if (n == "NodeTiming") return Make<NodeTiming, NodeTimingPubSubType>(p, t, channel, notify);
   if (n == "Ownership") return Make<Ownership, OwnershipPubSubType>(p, t, channel, notify);
   if (n == "Command") return Make<Command, CommandPubSubType>(p, t, channel, notify);
   if (n == "SensorSample") return Make<SensorSample, SensorSamplePubSubType>(p, t, channel, notify);
-  if (n == "PredictedPose") return Make<PredictedPose, PredictedPosePubSubType>(p, t, channel, notify);
-  if (n == "PredictionEvent") return Make<PredictionEvent, PredictionEventPubSubType>(p, t, channel, notify);
+  if (n == "PredictedPose")
+    return Make<PredictedPose, PredictedPosePubSubType>(p, t, channel, notify);
+  if (n == "PredictionEvent")
+    return Make<PredictionEvent, PredictionEventPubSubType>(p, t, channel, notify);
   if (n == "SoundEvent") return Make<SoundEvent, SoundEventPubSubType>(p, t, channel, notify);
   throw std::invalid_argument("dsim bridge: no reader for topic " + n);
 }
@@ -163,10 +173,13 @@ std::string DefaultViewerDir() {
 
 int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   // Stdout carries the JSON lines only.
-  if (!spdlog::get("dsim_bridge")) spdlog::set_default_logger(spdlog::stderr_color_mt("dsim_bridge"));
-  if (!(o.scene_rate_hz > 0) || o.scene_rate_hz > 1000) throw std::invalid_argument("--scene-rate must be in (0, 1000] Hz");
+  if (!spdlog::get("dsim_bridge"))
+    spdlog::set_default_logger(spdlog::stderr_color_mt("dsim_bridge"));
+  if (!(o.scene_rate_hz > 0) || o.scene_rate_hz > 1000)
+    throw std::invalid_argument("--scene-rate must be in (0, 1000] Hz");
   if (o.port < 0 || o.port > 65535) throw std::invalid_argument("--port must be in 0..65535");
-  if (o.send_buffer_bytes < 4096) throw std::invalid_argument("--send-buffer must be at least 4096 bytes");
+  if (o.send_buffer_bytes < 4096)
+    throw std::invalid_argument("--send-buffer must be at least 4096 bytes");
   for (const std::string& t : o.topics) topics::Get(t);  // throws naming the known topics
 
   // Channels: the DDS topics asked for, in the table's order, then the bridge's own.
@@ -174,15 +187,16 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::map<std::string, uint32_t> channel_of;
   uint32_t next = 1;
   for (const topics::TopicInfo& t : topics::All()) {
-    if (!o.topics.empty() && std::find(o.topics.begin(), o.topics.end(), t.name) == o.topics.end()) continue;
+    if (!o.topics.empty() && std::find(o.topics.begin(), o.topics.end(), t.name) == o.topics.end())
+      continue;
     channel_of[t.name] = next;
     channels.push_back(DdsChannel(next++, t));
   }
   const uint32_t scene_ch = next++, tf_ch = next++, model_ch = next++;
-  channels.push_back({scene_ch, bridge::kSceneUpdateTopic, "json", "foxglove.SceneUpdate", "jsonschema",
-                      bridge::SceneUpdateSchema()});
-  channels.push_back({tf_ch, bridge::kFrameTransformsTopic, "json", "foxglove.FrameTransforms", "jsonschema",
-                      bridge::FrameTransformsSchema()});
+  channels.push_back({scene_ch, bridge::kSceneUpdateTopic, "json", "foxglove.SceneUpdate",
+                      "jsonschema", bridge::SceneUpdateSchema()});
+  channels.push_back({tf_ch, bridge::kFrameTransformsTopic, "json", "foxglove.FrameTransforms",
+                      "jsonschema", bridge::FrameTransformsSchema()});
   channels.push_back({model_ch, bridge::kObjectModelTopic, "json", "dsim.ObjectModel", "jsonschema",
                       bridge::ObjectModelSchema()});
 
@@ -199,7 +213,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   server.SetHub(&hub);
 
   dds::DataAvailable notify;  // declared before the participant, whose readers call it
-  dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
+  dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr,
+                               o.discovery);
 
   // The scene: models from ObjectSpec, states from ModalState (both read whether advertised
   // or not). Rejected samples are forwarded on their channels as they came, but not drawn.
@@ -208,7 +223,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::map<int, int> mode_count;  // object id -> its model's modes
   std::vector<Outgoing> batch;
   auto reject = [&rejected](const std::string& kind, const std::string& detail) {
-    if (rejected[kind]++ == 0) spdlog::warn("dsim bridge: rejected {} ({}); further ones are counted", kind, detail);
+    if (rejected[kind]++ == 0)
+      spdlog::warn("dsim bridge: rejected {} ({}); further ones are counted", kind, detail);
   };
   auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
     ObjectDescription d;
@@ -227,8 +243,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   auto on_state = [&](const ModalState& m, uint64_t ts) {
     const auto mc = mode_count.find(static_cast<int>(m.object_id()));
     ObjectState st;
-    const std::string why =
-        dds::FromModalState(m, mc == mode_count.end() ? dds::kWireModes : std::min(mc->second, dds::kWireModes), &st);
+    const std::string why = dds::FromModalState(
+        m, mc == mode_count.end() ? dds::kWireModes : std::min(mc->second, dds::kWireModes), &st);
     if (!why.empty()) {
       reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
       return;
@@ -244,9 +260,11 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     if (channel == 0 && n != "ObjectSpec" && n != "ModalState") continue;
     try {
       if (n == "ObjectSpec") {
-        readers.push_back(Make<ObjectSpec, ObjectSpecPubSubType>(participant, t, channel, &notify, on_spec));
+        readers.push_back(
+            Make<ObjectSpec, ObjectSpecPubSubType>(participant, t, channel, &notify, on_spec));
       } else if (n == "ModalState") {
-        readers.push_back(Make<ModalState, ModalStatePubSubType>(participant, t, channel, &notify, on_state));
+        readers.push_back(
+            Make<ModalState, ModalStatePubSubType>(participant, t, channel, &notify, on_state));
       } else {
         readers.push_back(MakeReader(participant, t, channel, &notify));
       }
@@ -273,8 +291,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"www", so.www_dir},
                              {"channels", channels.size()}})
             << std::endl;
-  spdlog::info("dsim bridge: domain {}, ws://{}:{} and http://{}:{}/ ({} channels, files from {})", o.domain, o.address,
-               server.port(), o.address, server.port(), channels.size(), so.www_dir);
+  spdlog::info("dsim bridge: domain {}, ws://{}:{} and http://{}:{}/ ({} channels, files from {})",
+               o.domain, o.address, server.port(), o.address, server.port(), channels.size(),
+               so.www_dir);
 
   const auto start = std::chrono::steady_clock::now();
   const auto tick = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -287,15 +306,21 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     for (auto& r : readers) r->Drain(&batch);
     if (std::chrono::steady_clock::now() >= next_tick) {
       next_tick += tick;
-      if (next_tick < std::chrono::steady_clock::now()) next_tick = std::chrono::steady_clock::now() + tick;
+      if (next_tick < std::chrono::steady_clock::now())
+        next_tick = std::chrono::steady_clock::now() + tick;
       bridge::SceneChannels::Tick t = scene.Advance(scene_subscribers.load() > 0);
-      for (auto& [id, m] : t.transform_per_object) batch.push_back({tf_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
-      if (!t.transforms.empty()) batch.push_back({tf_ch, t.timestamp_ns, std::move(t.transforms), {}, false});
-      for (auto& [id, m] : t.update_per_object) batch.push_back({scene_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
-      if (!t.update.empty()) batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
+      for (auto& [id, m] : t.transform_per_object)
+        batch.push_back({tf_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
+      if (!t.transforms.empty())
+        batch.push_back({tf_ch, t.timestamp_ns, std::move(t.transforms), {}, false});
+      for (auto& [id, m] : t.update_per_object)
+        batch.push_back({scene_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
+      if (!t.update.empty())
+        batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
     }
     if (batch.empty()) continue;
-    server.Post([&hub, &scene_subscribers, scene_ch, b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
+    server.Post([&hub, &scene_subscribers, scene_ch,
+                 b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
       for (const Outgoing& m : *b) {
         if (m.remember_only) {
           hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
@@ -314,7 +339,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   for (const auto& r : readers) {
     const std::vector<double>& l = r->take_latency_ms();
     if (l.empty()) continue;
-    take_latency[r->name()] = {{"samples", l.size()}, {"p50", Percentile(l, 50)}, {"p99", Percentile(l, 99)}};
+    take_latency[r->name()] = {
+        {"samples", l.size()}, {"p50", Percentile(l, 50)}, {"p99", Percentile(l, 99)}};
   }
   nlohmann::json published = nlohmann::json::object();
   for (const bridge::Channel& c : channels) published[c.topic] = hub.published(c.id);

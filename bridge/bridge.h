@@ -20,13 +20,13 @@ namespace dsim {
 
 struct BridgeOptions {
   std::string address = "127.0.0.1";
-  int port = 8765;                            // 0: any free port (printed)
-  std::vector<std::string> topics;            // DDS topics to advertise; empty: all
-  double scene_rate_hz = 30;                  // SceneUpdate / FrameTransforms at most this often
+  int port = 8765;                             // 0: any free port (printed)
+  std::vector<std::string> topics;             // DDS topics to advertise; empty: all
+  double scene_rate_hz = 30;                   // SceneUpdate / FrameTransforms at most this often
   size_t send_buffer_bytes = size_t{8} << 20;  // per client; past it the oldest data is dropped
-  std::string www_dir;                        // empty: <dir of dsim>/../share/dsim/viewer
-  double duration_s = 0;                      // 0: until stopped
-  double vertex_tolerance_m = 1e-4;           // a mesh is resent when a vertex moved more
+  std::string www_dir;                         // empty: <dir of dsim>/../share/dsim/viewer
+  double duration_s = 0;                       // 0: until stopped
+  double vertex_tolerance_m = 1e-4;            // a mesh is resent when a vertex moved more
   int domain = 0;
   std::string qos_file;
   dds::DiscoveryOptions discovery;

@@ -21,7 +21,8 @@ Hub::Hub(std::vector<Channel> channels, HubOptions options, Transport* transport
   std::set<uint32_t> ids;
   for (const Channel& c : channels_) {
     if (c.id == 0 || !ids.insert(c.id).second) {
-      throw std::invalid_argument("channel ids must be unique and non-zero; " + std::to_string(c.id) + " (" + c.topic + ") is not");
+      throw std::invalid_argument("channel ids must be unique and non-zero; " +
+                                  std::to_string(c.id) + " (" + c.topic + ") is not");
     }
   }
   if (!options_.clock) options_.clock = SteadySeconds;
@@ -40,7 +41,9 @@ void Hub::Open(ConnectionId id, const std::string& remote) {
   if (!inserted) throw std::logic_error("connection " + std::to_string(id) + " opened twice");
   it->second.stats_index = stats_.size();
   stats_.push_back(ConnectionStats{remote});
-  if (!Enqueue(id, it->second, Frame{false, false, ServerInfoJson(options_.server_name, options_.session_id)})) return;
+  if (!Enqueue(id, it->second,
+               Frame{false, false, ServerInfoJson(options_.server_name, options_.session_id)}))
+    return;
   Enqueue(id, it->second, Frame{false, false, AdvertiseJson(channels_)});
 }
 
@@ -74,7 +77,8 @@ void Hub::OnBinary(ConnectionId id, size_t size) {
   if (it == sessions_.end() || it->second.closing) return;
   Refuse(id, it->second,
          "binary message of " + std::to_string(size) +
-             " bytes refused: this server accepts no client publishing or service calls (no capabilities)");
+             " bytes refused: this server accepts no client publishing or service calls (no "
+             "capabilities)");
 }
 
 void Hub::Refuse(ConnectionId id, Session& s, const std::string& why) {
@@ -86,16 +90,22 @@ void Hub::Subscribe(ConnectionId id, Session& s, const std::vector<Subscription>
   for (const Subscription& sub : subs) {
     if (s.closing) return;
     if (FindChannel(sub.channel_id) == nullptr) {
-      Refuse(id, s, "subscribe: no channel " + std::to_string(sub.channel_id) + " (subscription " + std::to_string(sub.id) + ")");
+      Refuse(id, s,
+             "subscribe: no channel " + std::to_string(sub.channel_id) + " (subscription " +
+                 std::to_string(sub.id) + ")");
       continue;
     }
     if (s.channel_of.count(sub.id)) {
-      Refuse(id, s, "subscribe: subscription id " + std::to_string(sub.id) + " is already in use; unsubscribe it first");
+      Refuse(id, s,
+             "subscribe: subscription id " + std::to_string(sub.id) +
+                 " is already in use; unsubscribe it first");
       continue;
     }
     if (s.subscription_of.count(sub.channel_id)) {
-      Refuse(id, s, "subscribe: channel " + std::to_string(sub.channel_id) + " is already subscribed as subscription " +
-                        std::to_string(s.subscription_of[sub.channel_id]));
+      Refuse(id, s,
+             "subscribe: channel " + std::to_string(sub.channel_id) +
+                 " is already subscribed as subscription " +
+                 std::to_string(s.subscription_of[sub.channel_id]));
       continue;
     }
     s.channel_of[sub.id] = sub.channel_id;
@@ -128,7 +138,8 @@ bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
   if (!s.queue.Push(std::move(frame), transport_->Buffered(id))) {
     s.closing = true;
     transport_->Close(id, kClosePolicyViolation,
-                      "more than " + std::to_string(s.queue.limit()) + " bytes of unread replies; the client does not read");
+                      "more than " + std::to_string(s.queue.limit()) +
+                          " bytes of unread replies; the client does not read");
     return false;
   }
   // Drops since the last warning: tell the client, at most once per interval.
@@ -137,11 +148,13 @@ bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
   if (dropped > s.noticed_drops && now - s.last_notice_s >= options_.drop_notice_interval_s) {
     s.last_notice_s = now;
     s.noticed_drops = dropped;
-    const std::string msg = "send buffer full (" + std::to_string(s.queue.limit()) + " bytes): dropped " +
-                            std::to_string(dropped) + " messages (" + std::to_string(s.queue.dropped_bytes()) +
-                            " bytes) for this client so far, oldest first; it reads slower than the data comes";
-    if (!s.queue.Push(Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.send_buffer")},
-                      transport_->Buffered(id))) {
+    const std::string msg =
+        "send buffer full (" + std::to_string(s.queue.limit()) + " bytes): dropped " +
+        std::to_string(dropped) + " messages (" + std::to_string(s.queue.dropped_bytes()) +
+        " bytes) for this client so far, oldest first; it reads slower than the data comes";
+    if (!s.queue.Push(
+            Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.send_buffer")},
+            transport_->Buffered(id))) {
       s.closing = true;
       transport_->Close(id, kClosePolicyViolation, "send buffer limit reached by replies");
       return false;
@@ -151,7 +164,8 @@ bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
   return !s.closing;
 }
 
-void Hub::SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns, const std::string& payload) {
+void Hub::SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns,
+                   const std::string& payload) {
   Enqueue(id, s, Frame{true, true, MessageDataFrame(subscription, timestamp_ns, payload)});
 }
 
@@ -170,7 +184,8 @@ void Hub::Pump(ConnectionId id, Session& s) {
   st.dropped_bytes = s.queue.dropped_bytes();
 }
 
-void Hub::Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance) {
+void Hub::Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload,
+                  const std::string& instance) {
   if (!instance.empty()) Remember(channel, timestamp_ns, payload, instance);
   ++published_[channel];
   for (auto& [id, s] : sessions_) {
@@ -179,8 +194,10 @@ void Hub::Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& pa
   }
 }
 
-void Hub::Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance) {
-  if (FindChannel(channel) == nullptr) throw std::logic_error("Remember on unknown channel " + std::to_string(channel));
+void Hub::Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload,
+                   const std::string& instance) {
+  if (FindChannel(channel) == nullptr)
+    throw std::logic_error("Remember on unknown channel " + std::to_string(channel));
   cache_[channel][instance] = Cached{timestamp_ns, payload};
 }
 

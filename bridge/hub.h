@@ -35,17 +35,17 @@ struct HubOptions {
   std::string server_name = "dsim bridge";
   std::string session_id;
   size_t send_limit_bytes = size_t{8} << 20;  // per connection
-  double drop_notice_interval_s = 1.0;         // at most one "dropped" warning per this
-  std::function<double()> clock;               // seconds, monotonic; default steady_clock
+  double drop_notice_interval_s = 1.0;        // at most one "dropped" warning per this
+  std::function<double()> clock;              // seconds, monotonic; default steady_clock
 };
 
 struct ConnectionStats {
   std::string remote;
-  uint64_t forwarded = 0;        // data messages handed to the socket
+  uint64_t forwarded = 0;  // data messages handed to the socket
   uint64_t forwarded_bytes = 0;
-  uint64_t dropped = 0;          // data messages dropped by the send limit
+  uint64_t dropped = 0;  // data messages dropped by the send limit
   uint64_t dropped_bytes = 0;
-  uint64_t refused = 0;          // client messages answered with a status error
+  uint64_t refused = 0;  // client messages answered with a status error
   bool open = true;
 };
 
@@ -67,9 +67,11 @@ class Hub {
 
   // A message on `channel` to every subscriber, timestamp in ns. With `instance` non-empty
   // it also becomes that instance's cached message (Remember).
-  void Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance = "");
+  void Publish(uint32_t channel, uint64_t timestamp_ns, const std::string& payload,
+               const std::string& instance = "");
   // Only caches: the message a new subscriber of `channel` gets for `instance`.
-  void Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload, const std::string& instance);
+  void Remember(uint32_t channel, uint64_t timestamp_ns, const std::string& payload,
+                const std::string& instance);
   size_t cached(uint32_t channel) const;
 
   // Feeds the sockets that have room again (the server calls it periodically).
@@ -103,7 +105,8 @@ class Hub {
   // Queues a frame and feeds the socket; closes the connection past the limit. Returns false
   // when the connection was closed.
   bool Enqueue(ConnectionId id, Session& s, Frame frame);
-  void SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns, const std::string& payload);
+  void SendData(ConnectionId id, Session& s, uint32_t subscription, uint64_t timestamp_ns,
+                const std::string& payload);
   void Pump(ConnectionId id, Session& s);
 
   std::vector<Channel> channels_;

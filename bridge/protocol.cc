@@ -1,7 +1,6 @@
 #include "bridge/protocol.h"
 
 #include <limits>
-
 #include <nlohmann/json.hpp>
 
 namespace dsim::bridge {
@@ -17,7 +16,8 @@ std::string ReadU32(const json& j, const char* field, const char* where, uint32_
     *out = static_cast<uint32_t>(it->get<uint64_t>());
     return "";
   }
-  return std::string(where) + ": \"" + field + "\" must be an integer in 0..4294967295, got " + it->dump();
+  return std::string(where) + ": \"" + field + "\" must be an integer in 0..4294967295, got " +
+         it->dump();
 }
 
 void AppendLe(std::string& out, uint64_t v, int bytes) {
@@ -62,7 +62,8 @@ std::string StatusJson(StatusLevel level, const std::string& message, const std:
   return j.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-std::string MessageDataFrame(uint32_t subscription_id, uint64_t timestamp_ns, const std::string& payload) {
+std::string MessageDataFrame(uint32_t subscription_id, uint64_t timestamp_ns,
+                             const std::string& payload) {
   std::string out;
   out.reserve(kMessageDataHeaderBytes + payload.size());
   out.push_back('\x01');
@@ -83,18 +84,22 @@ std::string ParseClientText(const std::string& text, ClientRequest* request) {
   if (name == "subscribe") {
     r.op = ClientRequest::Op::kSubscribe;
     const auto subs = j.find("subscriptions");
-    if (subs == j.end() || !subs->is_array()) return "subscribe: \"subscriptions\" must be an array";
+    if (subs == j.end() || !subs->is_array())
+      return "subscribe: \"subscriptions\" must be an array";
     for (const json& s : *subs) {
-      if (!s.is_object()) return "subscribe: each subscription must be an object {\"id\", \"channelId\"}";
+      if (!s.is_object())
+        return "subscribe: each subscription must be an object {\"id\", \"channelId\"}";
       Subscription sub;
       if (std::string e = ReadU32(s, "id", "subscribe", &sub.id); !e.empty()) return e;
-      if (std::string e = ReadU32(s, "channelId", "subscribe", &sub.channel_id); !e.empty()) return e;
+      if (std::string e = ReadU32(s, "channelId", "subscribe", &sub.channel_id); !e.empty())
+        return e;
       r.subscribe.push_back(sub);
     }
   } else if (name == "unsubscribe") {
     r.op = ClientRequest::Op::kUnsubscribe;
     const auto ids = j.find("subscriptionIds");
-    if (ids == j.end() || !ids->is_array()) return "unsubscribe: \"subscriptionIds\" must be an array";
+    if (ids == j.end() || !ids->is_array())
+      return "unsubscribe: \"subscriptionIds\" must be an array";
     for (const json& id : *ids) {
       if (!id.is_number_unsigned() || id.get<uint64_t>() > std::numeric_limits<uint32_t>::max()) {
         return "unsubscribe: subscription ids must be integers in 0..4294967295, got " + id.dump();
@@ -104,7 +109,9 @@ std::string ParseClientText(const std::string& text, ClientRequest* request) {
   } else {
     // advertise (client publishing), parameters, services, connection graph, assets: this
     // server declares none of those capabilities, and nothing from a client reaches DDS.
-    return "op \"" + name + "\" is not supported: this server only streams (no capabilities); use subscribe or unsubscribe";
+    return "op \"" + name +
+           "\" is not supported: this server only streams (no capabilities); use subscribe or "
+           "unsubscribe";
   }
   *request = std::move(r);
   return "";

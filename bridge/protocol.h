@@ -36,10 +36,11 @@ std::string StatusJson(StatusLevel level, const std::string& message, const std:
 // The MessageData frame: 0x01 | u32 subscription id | u64 timestamp (ns) | payload, integers
 // little-endian.
 inline constexpr size_t kMessageDataHeaderBytes = 13;
-std::string MessageDataFrame(uint32_t subscription_id, uint64_t timestamp_ns, const std::string& payload);
+std::string MessageDataFrame(uint32_t subscription_id, uint64_t timestamp_ns,
+                             const std::string& payload);
 
 struct Subscription {
-  uint32_t id = 0;          // chosen by the client
+  uint32_t id = 0;  // chosen by the client
   uint32_t channel_id = 0;
 };
 

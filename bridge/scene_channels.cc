@@ -27,10 +27,12 @@ void AppendFloat(std::string& out, double v) {
 }
 
 void AppendTime(std::string& out, uint64_t ns) {
-  out += "{\"sec\":" + std::to_string(ns / 1000000000ull) + ",\"nsec\":" + std::to_string(ns % 1000000000ull) + "}";
+  out += "{\"sec\":" + std::to_string(ns / 1000000000ull) +
+         ",\"nsec\":" + std::to_string(ns % 1000000000ull) + "}";
 }
 
-void AppendVec(std::string& out, const char* x, const char* y, const char* z, const Eigen::Vector3d& v) {
+void AppendVec(std::string& out, const char* x, const char* y, const char* z,
+               const Eigen::Vector3d& v) {
   out += "{\"";
   out += x;
   out += "\":";
@@ -75,8 +77,9 @@ std::string FrameOf(int id) { return "obj/" + std::to_string(id); }
 // A distinct colour per owner node (0: none yet), RGB in [0, 1].
 std::array<double, 3> OwnerColor(uint32_t owner) {
   static const double kColors[][3] = {
-      {0.6, 0.6, 0.6},    {0.89, 0.29, 0.20}, {0.20, 0.51, 0.81}, {0.30, 0.69, 0.29}, {0.60, 0.31, 0.64},
-      {1.00, 0.50, 0.00}, {0.10, 0.75, 0.75}, {0.90, 0.45, 0.70}, {0.65, 0.34, 0.16}, {0.55, 0.75, 0.10},
+      {0.6, 0.6, 0.6},    {0.89, 0.29, 0.20}, {0.20, 0.51, 0.81}, {0.30, 0.69, 0.29},
+      {0.60, 0.31, 0.64}, {1.00, 0.50, 0.00}, {0.10, 0.75, 0.75}, {0.90, 0.45, 0.70},
+      {0.65, 0.34, 0.16}, {0.55, 0.75, 0.10},
   };
   const uint32_t n = sizeof(kColors) / sizeof(kColors[0]);
   const uint32_t k = owner == 0 ? 0 : 1 + (owner - 1) % (n - 1);
@@ -86,10 +89,11 @@ std::array<double, 3> OwnerColor(uint32_t owner) {
 // Models are shared by bodies with equal descriptions (the id aside): the key is every field.
 std::string ModelKey(const ObjectDescription& d) {
   char buf[512];
-  std::snprintf(buf, sizeof(buf), "%a %a %a %a %a|%a %a %a %a %a|%d %d %d %a %d", d.shape.size.x(), d.shape.size.y(),
-                d.shape.size.z(), d.shape.e1, d.shape.e2, d.material.density, d.material.youngs_modulus,
-                d.material.poisson_ratio, d.material.rayleigh_alpha, d.material.rayleigh_beta, d.modes, d.mesh_vertices,
-                d.spike_count, d.spike_height, d.fixed ? 1 : 0);
+  std::snprintf(buf, sizeof(buf), "%a %a %a %a %a|%a %a %a %a %a|%d %d %d %a %d", d.shape.size.x(),
+                d.shape.size.y(), d.shape.size.z(), d.shape.e1, d.shape.e2, d.material.density,
+                d.material.youngs_modulus, d.material.poisson_ratio, d.material.rayleigh_alpha,
+                d.material.rayleigh_beta, d.modes, d.mesh_vertices, d.spike_count, d.spike_height,
+                d.fixed ? 1 : 0);
   return buf;
 }
 
@@ -135,7 +139,8 @@ bool SceneChannels::HasModel(int id) const {
 
 std::string SceneChannels::ObjectModelJson(int id) const {
   const auto it = objects_.find(id);
-  if (it == objects_.end() || !it->second.model) throw std::logic_error("object " + std::to_string(id) + " has no model");
+  if (it == objects_.end() || !it->second.model)
+    throw std::logic_error("object " + std::to_string(id) + " has no model");
   const ObjectModel& m = *it->second.model;
   const Eigen::Matrix3Xd& X = m.rest_vertices();
   std::string out = "{\"object_id\":" + std::to_string(id) + ",\"vertices\":[";
@@ -180,10 +185,13 @@ std::string SceneChannels::EntityJson(int id, const Object& o, const Eigen::Vect
   std::string out = "{\"timestamp\":";
   AppendTime(out, o.timestamp_ns);
   out += ",\"frame_id\":\"" + FrameOf(id) + "\",\"id\":\"" + FrameOf(id) +
-         "\",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":true,\"metadata\":[{\"key\":\"owner_node\",\"value\":\"" +
+         "\",\"lifetime\":{\"sec\":0,\"nsec\":0},\"frame_locked\":true,\"metadata\":[{\"key\":"
+         "\"owner_node\",\"value\":\"" +
          std::to_string(o.owner) +
-         "\"}],\"arrows\":[],\"cubes\":[],\"spheres\":[],\"cylinders\":[],\"lines\":[],\"triangles\":[{\"pose\":{"
-         "\"position\":{\"x\":0,\"y\":0,\"z\":0},\"orientation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}},\"points\":[";
+         "\"}],\"arrows\":[],\"cubes\":[],\"spheres\":[],\"cylinders\":[],\"lines\":[],"
+         "\"triangles\":[{\"pose\":{"
+         "\"position\":{\"x\":0,\"y\":0,\"z\":0},\"orientation\":{\"x\":0,\"y\":0,\"z\":0,\"w\":1}}"
+         ",\"points\":[";
   for (int v = 0; v < X.cols(); ++v) {
     if (v) out += ',';
     AppendVec(out, "x", "y", "z", X.col(v) + u.segment<3>(3 * v));
@@ -207,7 +215,8 @@ SceneChannels::Tick SceneChannels::Advance(bool with_entities) {
     t.timestamp_ns = std::max(t.timestamp_ns, o.timestamp_ns);
     std::string tf = "{\"timestamp\":";
     AppendTime(tf, o.timestamp_ns);
-    tf += ",\"parent_frame_id\":\"world\",\"child_frame_id\":\"" + FrameOf(id) + "\",\"translation\":";
+    tf += ",\"parent_frame_id\":\"world\",\"child_frame_id\":\"" + FrameOf(id) +
+          "\",\"translation\":";
     AppendVec(tf, "x", "y", "z", o.p_WB);
     tf += ",\"rotation\":";
     AppendQuat(tf, o.q_WB);
@@ -217,7 +226,8 @@ SceneChannels::Tick SceneChannels::Advance(bool with_entities) {
     t.transform_per_object.emplace_back(id, "{\"transforms\":[" + tf + "]}");
     if (!o.model || !with_entities) continue;
     const Eigen::VectorXd u = Displacement(*o.model, o.modes);
-    const bool moved = !o.mesh_sent || o.sent_displacement.size() != u.size() || o.owner != o.sent_owner ||
+    const bool moved = !o.mesh_sent || o.sent_displacement.size() != u.size() ||
+                       o.owner != o.sent_owner ||
                        (u - o.sent_displacement).cwiseAbs().maxCoeff() > tolerance_;
     if (!moved) continue;
     o.mesh_sent = true;
@@ -246,7 +256,8 @@ constexpr const char* kQuaternionSchema =
 
 std::string Subst(std::string s) {
   auto replace = [&s](const std::string& from, const std::string& to) {
-    for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+    for (size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size()))
+      s.replace(p, from.size(), to);
   };
   replace("$TIME", kTimeSchema);
   replace("$VEC3", kVector3Schema);
@@ -257,7 +268,8 @@ std::string Subst(std::string s) {
 }  // namespace
 
 std::string SceneUpdateSchema() {
-  return Subst(R"json({"title":"foxglove.SceneUpdate","description":"An update to the entities displayed in a 3D scene","type":"object",
+  return Subst(
+      R"json({"title":"foxglove.SceneUpdate","description":"An update to the entities displayed in a 3D scene","type":"object",
 "properties":{
 "deletions":{"type":"array","items":{"type":"object","properties":{"timestamp":$TIME,"type":{"type":"integer","enum":[0,1]},"id":{"type":"string"}}}},
 "entities":{"type":"array","items":{"title":"foxglove.SceneEntity","type":"object","properties":{
@@ -274,7 +286,8 @@ std::string SceneUpdateSchema() {
 }
 
 std::string FrameTransformsSchema() {
-  return Subst(R"json({"title":"foxglove.FrameTransforms","description":"An array of FrameTransform messages","type":"object",
+  return Subst(
+      R"json({"title":"foxglove.FrameTransforms","description":"An array of FrameTransform messages","type":"object",
 "properties":{"transforms":{"type":"array","items":{"title":"foxglove.FrameTransform","type":"object","properties":{
 "timestamp":$TIME,"parent_frame_id":{"type":"string"},"child_frame_id":{"type":"string"},"translation":$VEC3,"rotation":$QUAT}}}}})json");
 }

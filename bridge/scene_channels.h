@@ -12,15 +12,14 @@
 //                            client deforms the mesh from ModalState itself
 //                            (docs/file_formats.md "Bridge channels").
 // All JSON; the schemas (JSON Schema) are below. Not thread-safe: one thread owns it.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "sim_node/object_model.h"
 
@@ -50,8 +49,8 @@ class SceneChannels {
 
   // The latest state of object `id`: pose, the modal amplitudes as carried (at most
   // the model's mode count are used), owner node, timestamp (ns).
-  void SetState(int id, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB, const Eigen::VectorXd& modes,
-                uint32_t owner, uint64_t timestamp_ns);
+  void SetState(int id, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
+                const Eigen::VectorXd& modes, uint32_t owner, uint64_t timestamp_ns);
 
   struct Tick {
     // FrameTransforms of every object whose state came since the last tick ("" if none), and

@@ -5,7 +5,8 @@
 
 namespace dsim::bridge {
 
-SendQueue::SendQueue(size_t limit_bytes) : limit_(limit_bytes), handoff_(std::max<size_t>(1, limit_bytes / 4)) {
+SendQueue::SendQueue(size_t limit_bytes)
+    : limit_(limit_bytes), handoff_(std::max<size_t>(1, limit_bytes / 4)) {
   if (limit_bytes < 1) throw std::invalid_argument("send buffer limit must be at least 1 byte");
 }
 
@@ -37,7 +38,8 @@ bool SendQueue::Push(Frame frame, size_t socket_buffered) {
   return true;
 }
 
-void SendQueue::Pump(const std::function<size_t()>& buffered, const std::function<void(const Frame&)>& send) {
+void SendQueue::Pump(const std::function<size_t()>& buffered,
+                     const std::function<void(const Frame&)>& send) {
   while (!frames_.empty() && buffered() < handoff_) {
     Frame f = std::move(frames_.front());
     frames_.pop_front();

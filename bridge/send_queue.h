@@ -17,7 +17,7 @@
 namespace dsim::bridge {
 
 struct Frame {
-  bool binary = false;   // MessageData (binary) or a JSON text message
+  bool binary = false;     // MessageData (binary) or a JSON text message
   bool droppable = false;  // data: may be dropped for a slow client
   std::string bytes;
 };

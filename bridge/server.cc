@@ -5,7 +5,6 @@
 #include <iostream>
 #include <map>
 #include <stdexcept>
-
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
@@ -57,7 +56,8 @@ struct Server::Impl {
     const std::string chosen = ChooseSubprotocol(con->get_requested_subprotocols());
     if (chosen.empty()) {
       con->set_status(websocketpp::http::status_code::bad_request);
-      con->set_body(std::string("offer the subprotocol ") + kSubprotocolV1 + " or " + kSubprotocolSdk + "\n");
+      con->set_body(std::string("offer the subprotocol ") + kSubprotocolV1 + " or " +
+                    kSubprotocolSdk + "\n");
       return false;
     }
     con->select_subprotocol(chosen);
@@ -67,9 +67,10 @@ struct Server::Impl {
   void OnHttp(connection_hdl h) {
     ++http_requests;
     WsServer::connection_ptr con = ws.get_con_from_hdl(h);
-    const StaticFile f = options.www_dir.empty()
-                             ? StaticFile{404, "text/plain; charset=utf-8", "this bridge serves no files (--www)\n"}
-                             : ServeStatic(options.www_dir, con->get_request().get_method(), con->get_resource());
+    const StaticFile f =
+        options.www_dir.empty()
+            ? StaticFile{404, "text/plain; charset=utf-8", "this bridge serves no files (--www)\n"}
+            : ServeStatic(options.www_dir, con->get_request().get_method(), con->get_resource());
     con->set_status(static_cast<websocketpp::http::status_code::value>(f.status));
     con->append_header("Content-Type", f.content_type);
     con->append_header("X-Content-Type-Options", "nosniff");
@@ -83,7 +84,8 @@ struct Server::Impl {
     ids[h] = id;
     std::string remote = "?";
     std::error_code ec;
-    if (WsServer::connection_ptr con = ws.get_con_from_hdl(h, ec); !ec) remote = con->get_remote_endpoint();
+    if (WsServer::connection_ptr con = ws.get_con_from_hdl(h, ec); !ec)
+      remote = con->get_remote_endpoint();
     if (hub) hub->Open(id, remote);
   }
 
@@ -128,17 +130,20 @@ Server::Server(const ServerOptions& options) : impl_(std::make_unique<Impl>()) {
   ws.set_open_handler([this](connection_hdl h) { impl_->OnOpen(h); });
   ws.set_close_handler([this](connection_hdl h) { impl_->OnGone(h); });
   ws.set_fail_handler([this](connection_hdl h) { impl_->OnGone(h); });
-  ws.set_message_handler([this](connection_hdl h, WsServer::message_ptr m) { impl_->OnMessage(h, m); });
+  ws.set_message_handler(
+      [this](connection_hdl h, WsServer::message_ptr m) { impl_->OnMessage(h, m); });
   std::error_code ec;
   const asio::ip::address addr = asio::ip::make_address(options.address, ec);
-  if (ec) throw std::runtime_error("bridge: --address " + options.address + " is not an IP address");
+  if (ec)
+    throw std::runtime_error("bridge: --address " + options.address + " is not an IP address");
   ws.listen(asio::ip::tcp::endpoint(addr, options.port), ec);
   if (ec) {
-    throw std::runtime_error("bridge: cannot listen on " + options.address + ":" + std::to_string(options.port) + ": " +
-                             ec.message());
+    throw std::runtime_error("bridge: cannot listen on " + options.address + ":" +
+                             std::to_string(options.port) + ": " + ec.message());
   }
   ws.start_accept(ec);
-  if (ec) throw std::runtime_error("bridge: cannot accept on " + options.address + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("bridge: cannot accept on " + options.address + ": " + ec.message());
   impl_->pump_timer = std::make_unique<asio::steady_timer>(ws.get_io_service());
 }
 
@@ -171,7 +176,8 @@ void Server::Stop() {
       m.ws.close(h, websocketpp::close::status::going_away, "bridge stopping", ec);
     }
     // Connections that do not finish the closing handshake do not hold the loop for long.
-    auto deadline = std::make_shared<asio::steady_timer>(m.ws.get_io_service(), std::chrono::seconds(1));
+    auto deadline =
+        std::make_shared<asio::steady_timer>(m.ws.get_io_service(), std::chrono::seconds(1));
     deadline->async_wait([this, deadline](const std::error_code&) { impl_->ws.stop(); });
   });
 }
@@ -185,7 +191,8 @@ void Server::Send(ConnectionId id, const Frame& frame) {
   WsServer::connection_ptr con = impl_->Connection(id);
   if (!con) return;
   // An error here is a connection on its way out: its close handler tells the hub.
-  con->send(frame.bytes, frame.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
+  con->send(frame.bytes,
+            frame.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
 }
 
 void Server::Close(ConnectionId id, uint16_t code, const std::string& reason) {

@@ -14,10 +14,11 @@ namespace dsim::bridge {
 
 struct ServerOptions {
   std::string address = "127.0.0.1";
-  uint16_t port = 8765;                      // 0: any free port (port() tells which)
-  std::string www_dir;                       // static files; empty: no HTTP files (404)
-  size_t max_message_bytes = size_t{1} << 20;  // a larger client message closes the connection (1009)
-  double pump_interval_s = 0.005;            // how often slow clients' queues are retried
+  uint16_t port = 8765;  // 0: any free port (port() tells which)
+  std::string www_dir;   // static files; empty: no HTTP files (404)
+  size_t max_message_bytes = size_t{1}
+                             << 20;  // a larger client message closes the connection (1009)
+  double pump_interval_s = 0.005;    // how often slow clients' queues are retried
 };
 
 class Server : public Transport {

@@ -18,7 +18,9 @@ int HexValue(char c) {
   return -1;
 }
 
-StaticFile Error(int status, const std::string& why) { return StaticFile{status, "text/plain; charset=utf-8", why + "\n"}; }
+StaticFile Error(int status, const std::string& why) {
+  return StaticFile{status, "text/plain; charset=utf-8", why + "\n"};
+}
 
 // True when `p` (canonical) is `root` (canonical) or below it.
 bool Within(const fs::path& root, const fs::path& p) {
@@ -53,15 +55,24 @@ bool PercentDecode(const std::string& in, std::string* out) {
 
 std::string ContentTypeFor(const std::string& path) {
   static const std::map<std::string, std::string> types = {
-      {".html", "text/html; charset=utf-8"}, {".htm", "text/html; charset=utf-8"},
-      {".js", "text/javascript; charset=utf-8"}, {".mjs", "text/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},     {".json", "application/json"},
-      {".map", "application/json"},            {".svg", "image/svg+xml"},
-      {".png", "image/png"},                   {".jpg", "image/jpeg"},
-      {".jpeg", "image/jpeg"},                 {".gif", "image/gif"},
-      {".ico", "image/x-icon"},                {".wasm", "application/wasm"},
-      {".txt", "text/plain; charset=utf-8"},   {".md", "text/markdown; charset=utf-8"},
-      {".idl", "text/plain; charset=utf-8"},   {".yaml", "text/yaml; charset=utf-8"},
+      {".html", "text/html; charset=utf-8"},
+      {".htm", "text/html; charset=utf-8"},
+      {".js", "text/javascript; charset=utf-8"},
+      {".mjs", "text/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".json", "application/json"},
+      {".map", "application/json"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},
+      {".gif", "image/gif"},
+      {".ico", "image/x-icon"},
+      {".wasm", "application/wasm"},
+      {".txt", "text/plain; charset=utf-8"},
+      {".md", "text/markdown; charset=utf-8"},
+      {".idl", "text/plain; charset=utf-8"},
+      {".yaml", "text/yaml; charset=utf-8"},
       {".woff2", "font/woff2"},
   };
   std::string ext = fs::path(path).extension().string();
@@ -70,12 +81,16 @@ std::string ContentTypeFor(const std::string& path) {
   return it == types.end() ? "application/octet-stream" : it->second;
 }
 
-StaticFile ServeStatic(const std::string& root, const std::string& method, const std::string& target, size_t max_bytes) {
+StaticFile ServeStatic(const std::string& root, const std::string& method,
+                       const std::string& target, size_t max_bytes) {
   if (method != "GET" && method != "HEAD") return Error(405, "only GET and HEAD are served here");
-  if (target.empty() || target[0] != '/') return Error(400, "the request target must be an absolute path");
+  if (target.empty() || target[0] != '/')
+    return Error(400, "the request target must be an absolute path");
   std::string path;
-  if (!PercentDecode(target.substr(0, target.find_first_of("?#")), &path)) return Error(400, "malformed percent escape");
-  if (path.find('\\') != std::string::npos) return Error(400, "backslashes are not allowed in paths");
+  if (!PercentDecode(target.substr(0, target.find_first_of("?#")), &path))
+    return Error(400, "malformed percent escape");
+  if (path.find('\\') != std::string::npos)
+    return Error(400, "backslashes are not allowed in paths");
   // Every segment: no "..", no dot-files (".", "..", ".git", ...).
   std::string rel;
   std::istringstream segments(path);
@@ -99,7 +114,8 @@ StaticFile ServeStatic(const std::string& root, const std::string& method, const
   std::ifstream in(real, std::ios::binary);
   if (!in) return Error(403, "cannot read " + path);
   StaticFile f{200, ContentTypeFor(real.string()), {}};
-  if (method == "GET") f.body.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  if (method == "GET")
+    f.body.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   return f;
 }
 

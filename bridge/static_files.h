@@ -16,8 +16,8 @@ struct StaticFile {
 // with 400: a target not starting with "/", a bad or NUL percent escape, a backslash; with
 // 403: a ".." segment, a dot-file, a path that leaves root through a symbolic link. Files
 // larger than max_bytes are refused (500).
-StaticFile ServeStatic(const std::string& root, const std::string& method, const std::string& target,
-                       size_t max_bytes = size_t{64} << 20);
+StaticFile ServeStatic(const std::string& root, const std::string& method,
+                       const std::string& target, size_t max_bytes = size_t{64} << 20);
 
 // The Content-Type of a file name by its extension ("application/octet-stream" if unknown).
 std::string ContentTypeFor(const std::string& path);

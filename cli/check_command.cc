@@ -1,25 +1,24 @@
 #include "cli/check_command.h"
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <iostream>
-#include <map>
-#include <set>
-
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
-#include "wire/wire.h"
-#include "physics/scene.h"
 #include "ownership/world_checker.h"
+#include "physics/scene.h"
+#include "wire/wire.h"
 
 namespace dsim {
 namespace {
@@ -47,11 +46,14 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
 
   dds::DataAvailable notify;  // outlives the participant whose readers call it
   dds::Participant p(o.domain, "dsim.check", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
-  auto* state_r = p.CreateReader(p.GetTopic<ModalStatePubSubType>("ModalState"), dds::qos::kStateStream, &notify);
-  auto* own_r = p.CreateReader(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog, &notify);
-  auto* timing_r = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming, &notify);
+  auto* state_r = p.CreateReader(p.GetTopic<ModalStatePubSubType>("ModalState"),
+                                 dds::qos::kStateStream, &notify);
+  auto* own_r =
+      p.CreateReader(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog, &notify);
+  auto* timing_r = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"),
+                                  dds::qos::kNodeTiming, &notify);
 
-  std::unique_ptr<WorldChecker> checker;  // starts with the first state: the world is running
+  std::unique_ptr<WorldChecker> checker;    // starts with the first state: the world is running
   std::map<std::string, int64_t> rejected;  // samples that do not validate, by reason
   std::set<uint32_t> nodes_seen;
   const double started = Seconds(RealtimeNowNs());
@@ -64,7 +66,8 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
     const double now = Seconds(RealtimeNowNs());
     if (o.duration_s > 0 && now - started > o.duration_s) break;
     if (!checker && now - started > o.start_timeout_s) {
-      std::fprintf(stderr, "dsim check: no ModalState within %.0f s on domain %d\n", o.start_timeout_s, o.domain);
+      std::fprintf(stderr, "dsim check: no ModalState within %.0f s on domain %d\n",
+                   o.start_timeout_s, o.domain);
       return 1;
     }
     notify.Wait(0.02);
@@ -99,7 +102,8 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
                            Seconds(RealtimeNowNs()));
     }
     while (timing_r->take_next_sample(&timing, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && dds::ValidateNodeTiming(timing).empty()) nodes_seen.insert(timing.node_id());
+      if (info.valid_data && dds::ValidateNodeTiming(timing).empty())
+        nodes_seen.insert(timing.node_id());
     }
     if (checker && now - last_tick > 0.05) {
       checker->Tick(now);
@@ -108,9 +112,11 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
     if (checker && now - last_progress >= 10) {  // a long watch shows that it is alive
       last_progress = now;
       const WorldCheckReport& r = checker->report();
-      std::fprintf(stderr, "dsim check: %.0f s, %lld states from %zu nodes, %zu lost, %zu duplicated so far\n",
-                   now - started, static_cast<long long>(r.states_checked), nodes_seen.size(), r.lost.size(),
-                   r.duplicated.size());
+      std::fprintf(
+          stderr,
+          "dsim check: %.0f s, %lld states from %zu nodes, %zu lost, %zu duplicated so far\n",
+          now - started, static_cast<long long>(r.states_checked), nodes_seen.size(), r.lost.size(),
+          r.duplicated.size());
     }
   }
   if (!checker) {
@@ -141,9 +147,11 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
   } else {
-    std::fprintf(stderr, "dsim check: %lld states over %.1f s from %zu nodes: %zu lost, %zu duplicated, %lld invalid\n",
-                 static_cast<long long>(r.states_checked), end - first_state_t, nodes_seen.size(), r.lost.size(),
-                 r.duplicated.size(), static_cast<long long>(r.states_invalid));
+    std::fprintf(stderr,
+                 "dsim check: %lld states over %.1f s from %zu nodes: %zu lost, %zu duplicated, "
+                 "%lld invalid\n",
+                 static_cast<long long>(r.states_checked), end - first_state_t, nodes_seen.size(),
+                 r.lost.size(), r.duplicated.size(), static_cast<long long>(r.states_invalid));
     for (const auto& f : r.findings) std::fprintf(stderr, "  %s\n", f.c_str());
     for (const auto& f : r.conflicts) std::fprintf(stderr, "  resolved: %s\n", f.c_str());
   }

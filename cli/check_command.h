@@ -14,8 +14,8 @@ namespace dsim {
 
 struct CheckOptions {
   std::string scene;
-  double duration_s = 0;      // 0: until stopped
-  double max_gap_s = 3.5;     // see WorldCheckerConfig
+  double duration_s = 0;   // 0: until stopped
+  double max_gap_s = 3.5;  // see WorldCheckerConfig
   double stale_grace_s = 0.5;
   double start_timeout_s = 30;  // fail if no state arrives within this
   bool json = false;

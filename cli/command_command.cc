@@ -1,25 +1,25 @@
 #include "cli/command_command.h"
 
+#include <CommandPubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <random>
 #include <set>
 #include <thread>
 
-#include <CommandPubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
-
+#include "physics/scene.h"
 #include "sim_node/dds/participant.h"
 #include "wire/wire.h"
-#include "physics/scene.h"
 
 namespace dsim {
 
 const std::vector<std::string>& CommandKinds() {
-  static const std::vector<std::string> kinds = {"apply-force", "delete-constraint", "pause", "resume", "remove-object",
-                                                 "add-object"};
+  static const std::vector<std::string> kinds = {"apply-force", "delete-constraint", "pause",
+                                                 "resume",      "remove-object",     "add-object"};
   return kinds;
 }
 
@@ -40,11 +40,14 @@ int RunCommand(const CommandOptions& o) {
   } else {
     c.kind(COMMAND_REMOVE_OBJECT);
   }
-  if ((o.kind == "apply-force" || o.kind == "remove-object" || o.kind == "add-object") && o.object < 1) {
+  if ((o.kind == "apply-force" || o.kind == "remove-object" || o.kind == "add-object") &&
+      o.object < 1) {
     throw std::invalid_argument(o.kind + " needs --object ID");
   }
-  if (o.kind == "delete-constraint" && o.constraint < 0) throw std::invalid_argument("delete-constraint needs --constraint I");
-  if (o.force.size() != 3 || o.point.size() != 3) throw std::invalid_argument("--force and --point take x,y,z");
+  if (o.kind == "delete-constraint" && o.constraint < 0)
+    throw std::invalid_argument("delete-constraint needs --constraint I");
+  if (o.force.size() != 3 || o.point.size() != 3)
+    throw std::invalid_argument("--force and --point take x,y,z");
   c.object_id(static_cast<uint32_t>(std::max(o.object, 0)));
   c.constraint(static_cast<uint32_t>(std::max(o.constraint, 0)));
   c.force({o.force[0], o.force[1], o.force[2]});
@@ -54,7 +57,8 @@ int RunCommand(const CommandOptions& o) {
   c.orientation({1.0, 0.0, 0.0, 0.0});
   if (o.kind == "add-object") {
     // The new object as a scene file describes it (model and initial state), validated there.
-    if (o.scene.empty()) throw std::invalid_argument("add-object needs --scene FILE with the object");
+    if (o.scene.empty())
+      throw std::invalid_argument("add-object needs --scene FILE with the object");
     const SceneConfig scene = LoadSceneFile(o.scene);
     const int i = scene.IndexOf(o.object);
     if (i < 0) throw std::invalid_argument(o.scene + " has no object " + std::to_string(o.object));
@@ -63,13 +67,16 @@ int RunCommand(const CommandOptions& o) {
     spec.object_id(static_cast<uint32_t>(o.object));
     c.spec(spec);
     c.position({obj.position.x(), obj.position.y(), obj.position.z()});
-    c.orientation({obj.orientation.w(), obj.orientation.x(), obj.orientation.y(), obj.orientation.z()});
+    c.orientation(
+        {obj.orientation.w(), obj.orientation.x(), obj.orientation.y(), obj.orientation.z()});
     c.velocity({obj.velocity.x(), obj.velocity.y(), obj.velocity.z()});
     c.owner_node(static_cast<uint32_t>(o.owner));
   }
-  dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
+  dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr,
+                     o.discovery);
   auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
-  auto* timing = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
+  auto* timing =
+      p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
   // Commands are volatile: a node whose reader has not matched yet would never get this one.
   // Wait until the writer has matched a reader for every node heard on NodeTiming (each
   // sim_node has one) and that has held for a moment (discovery, and with DDS Security the
@@ -87,7 +94,8 @@ int RunCommand(const CommandOptions& o) {
   while (true) {
     NodeTiming t;
     eprosima::fastdds::dds::SampleInfo info;
-    while (timing->take_next_sample(&t, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (timing->take_next_sample(&t, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data && !t.leaving()) {
         nodes.insert(t.node_id());
         latest_step = std::max(latest_step, t.step());
@@ -100,23 +108,28 @@ int RunCommand(const CommandOptions& o) {
       last_nodes = nodes.size();
       stable_since = now;
     }
-    const bool all = status.current_count > 0 && static_cast<size_t>(status.current_count) >= nodes.size();
+    const bool all =
+        status.current_count > 0 && static_cast<size_t>(status.current_count) >= nodes.size();
     if (all && now - stable_since > settle) break;
     if (now > deadline) {
       if (status.current_count > 0) break;  // the nodes there are
-      std::fprintf(stderr, "dsim command: no sim_node on domain %d within %.1f s\n", o.domain, o.timeout_s);
+      std::fprintf(stderr, "dsim command: no sim_node on domain %d within %.1f s\n", o.domain,
+                   o.timeout_s);
       return 1;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   writer->write(&c);
   if (o.step > 0 && latest_step >= static_cast<uint64_t>(o.step)) {
-    std::fprintf(stderr, "dsim command: a node was already at step %llu, past --step %lld: the nodes apply it on receipt\n",
+    std::fprintf(stderr,
+                 "dsim command: a node was already at step %llu, past --step %lld: the nodes apply "
+                 "it on receipt\n",
                  static_cast<unsigned long long>(latest_step), static_cast<long long>(o.step));
   }
   writer->get_publication_matched_status(status);
-  const bool acked = writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==
-                     eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  const bool acked =
+      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==
+      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   std::printf("{\"command_id\":%llu,\"kind\":\"%s\",\"readers\":%d,\"acknowledged\":%s}\n",
               static_cast<unsigned long long>(c.command_id()), o.kind.c_str(), status.current_count,
               acked ? "true" : "false");

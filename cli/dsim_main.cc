@@ -3,21 +3,23 @@
 //   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
 //   dsim echo   TOPIC [--count N] [--timeout S]                     samples of a topic, JSON lines
 //   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...  steer a running world
-//   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every predictor
-//   dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors' noise model
-//   dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a reference run
-//   dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on time, false, missed
-//   dsim check --scene F [--duration S] [--json]                      a running world's invariants
-//   dsim status [--duration S] [--watch] [--json]                     the live nodes, like a top
-//   dsim record --out run.db|run.mcap [--topics T,..] [--duration S] [--compression C]  every sample, SQLite or MCAP
-//   dsim replay run.db|run.mcap [--rate X] [--topics T,..]            republish a recording
-//   dsim info run.db|run.mcap [--json]                                what a recording holds
-//   dsim topics [--json] [--schema NAME] [--roles]                    the topic table (idl/topics.h)
-//   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]  Foxglove WebSocket bridge and viewer files
+//   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every
+//   predictor dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors'
+//   noise model dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a
+//   reference run dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on
+//   time, false, missed dsim check --scene F [--duration S] [--json]                      a running
+//   world's invariants dsim status [--duration S] [--watch] [--json]                     the live
+//   nodes, like a top dsim record --out run.db|run.mcap [--topics T,..] [--duration S]
+//   [--compression C]  every sample, SQLite or MCAP dsim replay run.db|run.mcap [--rate X]
+//   [--topics T,..]            republish a recording dsim info run.db|run.mcap [--json] what a
+//   recording holds dsim topics [--json] [--schema NAME] [--roles]                    the topic
+//   table (idl/topics.h) dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]  Foxglove
+//   WebSocket bridge and viewer files
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
 // step, with its summary.
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -25,31 +27,29 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include "bridge/bridge.h"
-#include "cli/command_command.h"
 #include "cli/check_command.h"
+#include "cli/command_command.h"
 #include "cli/echo_command.h"
+#include "cli/predict_commands.h"
 #include "cli/record_commands.h"
-#include "record/recording.h"
 #include "cli/status_command.h"
 #include "cli/topics_command.h"
-#include "cli/predict_commands.h"
-#include "predictor/noise_model.h"
-#include "predictor/trace.h"
-#include "render_node/offline.h"
-#include "render_node/render_flags.h"
 #include "common/json_util.h"
-#include "sim_node/dds/participant.h"
-#include "sim_node/dds/process_flags.h"
 #include "physics/scene.h"
 #include "physics/state_io.h"
 #include "physics/world.h"
+#include "predictor/noise_model.h"
+#include "predictor/trace.h"
+#include "record/recording.h"
+#include "render_node/offline.h"
+#include "render_node/render_flags.h"
+#include "sim_node/dds/participant.h"
+#include "sim_node/dds/process_flags.h"
 
 namespace {
 
@@ -58,7 +58,6 @@ extern "C" void OnSignal(int) { g_stop = true; }
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 1;
-
 
 struct RunOptions {
   std::string scene;
@@ -81,7 +80,9 @@ struct Summary {
     min = std::min(min, v);
     max = std::max(max, v);
   }
-  nlohmann::json ToJson() const { return {{"mean", mean}, {"min", n ? min : 0.0}, {"max", n ? max : 0.0}}; }
+  nlohmann::json ToJson() const {
+    return {{"mean", mean}, {"min", n ? min : 0.0}, {"max", n ? max : 0.0}};
+  }
 };
 
 int Run(const RunOptions& opt) {
@@ -122,10 +123,17 @@ int Run(const RunOptions& opt) {
   int active = 0, out_of_bounds = 0, nonfinite = 0;
   for (int i = 0; i < world.body_count(); ++i) {
     switch (world.body(i).status) {
-      case dsim::BodyStatus::kActive: ++active; break;
-      case dsim::BodyStatus::kOutOfBounds: ++out_of_bounds; break;
-      case dsim::BodyStatus::kNonFinite: ++nonfinite; break;
-      case dsim::BodyStatus::kRemoved: break;
+      case dsim::BodyStatus::kActive:
+        ++active;
+        break;
+      case dsim::BodyStatus::kOutOfBounds:
+        ++out_of_bounds;
+        break;
+      case dsim::BodyStatus::kNonFinite:
+        ++nonfinite;
+        break;
+      case dsim::BodyStatus::kRemoved:
+        break;
     }
   }
   const auto& w = world.warnings();
@@ -142,11 +150,17 @@ int Run(const RunOptions& opt) {
       {"contacts_per_step", contacts.ToJson()},
       {"floor_contacts_per_step", floor.ToJson()},
       {"contact_points_per_step", points.ToJson()},
-      {"time_per_step_ms", {{"dynamics", dyn.mean * 1e3}, {"collision", col.mean * 1e3}, {"constraints", con.mean * 1e3}}},
+      {"time_per_step_ms",
+       {{"dynamics", dyn.mean * 1e3},
+        {"collision", col.mean * 1e3},
+        {"constraints", con.mean * 1e3}}},
       {"energy_j", {{"initial", e0}, {"final", world.TotalEnergy()}}},
       {"status", {{"active", active}, {"out_of_bounds", out_of_bounds}, {"non_finite", nonfinite}}},
-      {"warnings", {{"nonfinite_states", w.nonfinite_states}, {"out_of_bounds", w.out_of_bounds},
-                    {"newton_failures", w.newton_failures}, {"stiffness_clamped", w.stiffness_clamped}}},
+      {"warnings",
+       {{"nonfinite_states", w.nonfinite_states},
+        {"out_of_bounds", w.out_of_bounds},
+        {"newton_failures", w.newton_failures},
+        {"stiffness_clamped", w.stiffness_clamped}}},
   };
   if (!opt.out.empty()) j["out"] = opt.out;
   if (opt.json) {
@@ -154,15 +168,18 @@ int Run(const RunOptions& opt) {
   } else {
     std::printf("dsim run: %s\n", opt.scene.c_str());
     std::printf("  %d objects, %d constraints, %lld steps of %.4g s (sim time %.3f s)%s\n",
-                world.body_count(), world.constraint_count(), static_cast<long long>(done), world.dt(),
-                world.time(), done < opt.steps ? ", interrupted" : "");
+                world.body_count(), world.constraint_count(), static_cast<long long>(done),
+                world.dt(), world.time(), done < opt.steps ? ", interrupted" : "");
     std::printf("  wall time %.3f s: %.0f steps/s\n", wall, done > 0 ? done / wall : 0.0);
-    std::printf("  per step: dynamics %.4f ms, collision %.4f ms, constraints %.4f ms\n", dyn.mean * 1e3,
-                col.mean * 1e3, con.mean * 1e3);
-    std::printf("  contacting pairs per step: mean %.1f (min %.0f, max %.0f); objects on the floor: mean %.1f\n",
-                contacts.mean, contacts.n ? contacts.min : 0, contacts.n ? contacts.max : 0, floor.mean);
+    std::printf("  per step: dynamics %.4f ms, collision %.4f ms, constraints %.4f ms\n",
+                dyn.mean * 1e3, col.mean * 1e3, con.mean * 1e3);
+    std::printf(
+        "  contacting pairs per step: mean %.1f (min %.0f, max %.0f); objects on the floor: mean "
+        "%.1f\n",
+        contacts.mean, contacts.n ? contacts.min : 0, contacts.n ? contacts.max : 0, floor.mean);
     std::printf("  energy: %.6g J -> %.6g J\n", e0, world.TotalEnergy());
-    std::printf("  objects: %d active, %d out of bounds, %d non-finite (recovered)\n", active, out_of_bounds, nonfinite);
+    std::printf("  objects: %d active, %d out of bounds, %d non-finite (recovered)\n", active,
+                out_of_bounds, nonfinite);
     if (!opt.out.empty()) std::printf("  states: %s\n", opt.out.c_str());
   }
   return 0;
@@ -179,7 +196,8 @@ int Modes(const ModesOptions& opt) {
   const auto& basis = model.basis();
   const int kept = basis.rigid_modes + model.mode_count();
   std::vector<double> hz;
-  for (int k = 0; k < kept; ++k) hz.push_back(std::sqrt(std::max(0.0, basis.eigenvalues(k))) / (2 * M_PI));
+  for (int k = 0; k < kept; ++k)
+    hz.push_back(std::sqrt(std::max(0.0, basis.eigenvalues(k))) / (2 * M_PI));
   nlohmann::json j = {{"object", opt.object},
                       {"frequencies_hz", hz},
                       {"rigid_modes", basis.rigid_modes},
@@ -195,14 +213,16 @@ int Modes(const ModesOptions& opt) {
   }
   std::printf("object %d: mass %.4g kg, %d vertices, %zu triangles\n", opt.object, model.mass(),
               model.vertex_count(), model.mesh().triangles.size());
-  std::printf("  %d rigid modes, %d deformation modes kept\n", basis.rigid_modes, model.mode_count());
+  std::printf("  %d rigid modes, %d deformation modes kept\n", basis.rigid_modes,
+              model.mode_count());
   for (int k = 0; k < kept; ++k) {
-    std::printf("  mode %2d  %12.6g Hz%s\n", k + 1, hz[k], k < basis.rigid_modes ? "  (rigid)" : "");
+    std::printf("  mode %2d  %12.6g Hz%s\n", k + 1, hz[k],
+                k < basis.rigid_modes ? "  (rigid)" : "");
   }
-  std::printf("  orthonormality residual max|Phi^T M Phi - I| = %.3g\n", basis.orthonormality_residual);
+  std::printf("  orthonormality residual max|Phi^T M Phi - I| = %.3g\n",
+              basis.orthonormality_residual);
   return 0;
 }
-
 
 }  // namespace
 
@@ -214,109 +234,180 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand("run", "single-process reference run of a scene");
-  run_cmd->add_option("--scene", run.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-  run_cmd->add_option("--steps", run.steps, "number of steps")->required()->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
+  run_cmd->add_option("--scene", run.scene, "scene file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--steps", run.steps, "number of steps")
+      ->required()
+      ->check(CLI::Range(int64_t{0}, int64_t{1} << 40));
   run_cmd->add_option("--out", run.out, "write per-step states (JSON lines)");
   run_cmd->add_flag("--json", run.json, "print the summary as one JSON object on stdout");
 
   ModesOptions modes;
   CLI::App* modes_cmd = app.add_subcommand("modes", "modal frequencies and checks of one object");
-  modes_cmd->add_option("--scene", modes.scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
+  modes_cmd->add_option("--scene", modes.scene, "scene file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   modes_cmd->add_option("--object", modes.object, "object id")->required();
   modes_cmd->add_flag("--json", modes.json, "print JSON on stdout");
 
   dsim::EchoOptions echo;
   CLI::App* echo_cmd = app.add_subcommand("echo", "print the samples of a topic as JSON lines");
-  echo_cmd->add_option("topic", echo.topic, "topic name")->required()->check(CLI::IsMember(dsim::EchoTopics()));
-  echo_cmd->add_option("--count", echo.count, "stop after N samples")->check(CLI::NonNegativeNumber);
-  echo_cmd->add_option("--timeout", echo.timeout_s, "give up after S seconds")->check(CLI::NonNegativeNumber);
+  echo_cmd->add_option("topic", echo.topic, "topic name")
+      ->required()
+      ->check(CLI::IsMember(dsim::EchoTopics()));
+  echo_cmd->add_option("--count", echo.count, "stop after N samples")
+      ->check(CLI::NonNegativeNumber);
+  echo_cmd->add_option("--timeout", echo.timeout_s, "give up after S seconds")
+      ->check(CLI::NonNegativeNumber);
 
   dsim::CommandOptions command;
-  CLI::App* command_cmd = app.add_subcommand("command", "steer a running world: publish one Command");
-  command_cmd->add_option("kind", command.kind, "apply-force, delete-constraint, pause, resume, remove-object, add-object")
+  CLI::App* command_cmd =
+      app.add_subcommand("command", "steer a running world: publish one Command");
+  command_cmd
+      ->add_option("kind", command.kind,
+                   "apply-force, delete-constraint, pause, resume, remove-object, add-object")
       ->required()
       ->check(CLI::IsMember(dsim::CommandKinds()));
   command_cmd->add_option("--object", command.object, "object id");
-  command_cmd->add_option("--constraint", command.constraint, "constraint index in the scene (0-based)");
-  command_cmd->add_option("--force", command.force, "force in the world frame (N): x,y,z")->delimiter(',')->expected(3);
-  command_cmd->add_option("--point", command.point, "point of application, body frame (m): x,y,z")->delimiter(',')->expected(3);
-  command_cmd->add_option("--duration", command.duration_s, "seconds of sim time the force acts")->check(CLI::Range(0.0, 3600.0));
-  command_cmd->add_option("--step", command.step, "apply at this step (default: on receipt)")->check(CLI::NonNegativeNumber);
-  command_cmd->add_option("--scene", command.scene, "add-object: scene file describing the object")->check(CLI::ExistingFile);
-  command_cmd->add_option("--owner", command.owner, "add-object: node id that simulates it (default: the lowest live one)")
+  command_cmd->add_option("--constraint", command.constraint,
+                          "constraint index in the scene (0-based)");
+  command_cmd->add_option("--force", command.force, "force in the world frame (N): x,y,z")
+      ->delimiter(',')
+      ->expected(3);
+  command_cmd->add_option("--point", command.point, "point of application, body frame (m): x,y,z")
+      ->delimiter(',')
+      ->expected(3);
+  command_cmd->add_option("--duration", command.duration_s, "seconds of sim time the force acts")
+      ->check(CLI::Range(0.0, 3600.0));
+  command_cmd->add_option("--step", command.step, "apply at this step (default: on receipt)")
       ->check(CLI::NonNegativeNumber);
-  command_cmd->add_option("--timeout", command.timeout_s, "seconds to wait for the nodes")->check(CLI::PositiveNumber);
+  command_cmd->add_option("--scene", command.scene, "add-object: scene file describing the object")
+      ->check(CLI::ExistingFile);
+  command_cmd
+      ->add_option("--owner", command.owner,
+                   "add-object: node id that simulates it (default: the lowest live one)")
+      ->check(CLI::NonNegativeNumber);
+  command_cmd->add_option("--timeout", command.timeout_s, "seconds to wait for the nodes")
+      ->check(CLI::PositiveNumber);
 
   dsim::PredictEvalOptions eval;
-  CLI::App* eval_cmd = app.add_subcommand("predict-eval", "offline accuracy of every predictor on a trace");
-  eval_cmd->add_option("--trace", eval.trace, "trace CSV (t,x,y,z[,qw,qx,qy,qz])")->required()->check(CLI::ExistingFile);
-  eval_cmd->add_option("--leads", eval.leads, "lead times (s), comma-separated")->delimiter(',')->check(CLI::Range(0.0, 2.0));
+  CLI::App* eval_cmd =
+      app.add_subcommand("predict-eval", "offline accuracy of every predictor on a trace");
+  eval_cmd->add_option("--trace", eval.trace, "trace CSV (t,x,y,z[,qw,qx,qy,qz])")
+      ->required()
+      ->check(CLI::ExistingFile);
+  eval_cmd->add_option("--leads", eval.leads, "lead times (s), comma-separated")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 2.0));
   eval_cmd->add_flag("--json", eval.json, "print one JSON object on stdout");
   eval_cmd->add_option("--dump", eval.dump_dir, "write DIR/<model>.csv with t,lead,x,y,z");
-  eval_cmd->add_option("--noise", eval.noise_file, "noise model (default: the shipped one)")->check(CLI::ExistingFile);
-  eval_cmd->add_option("--decimate", eval.decimate_hz, "thin the trace to this rate first (Hz)")->check(CLI::PositiveNumber);
+  eval_cmd->add_option("--noise", eval.noise_file, "noise model (default: the shipped one)")
+      ->check(CLI::ExistingFile);
+  eval_cmd->add_option("--decimate", eval.decimate_hz, "thin the trace to this rate first (Hz)")
+      ->check(CLI::PositiveNumber);
 
   dsim::CalibrateOptions calib;
-  CLI::App* calib_cmd = app.add_subcommand("calibrate", "fit the predictors' noise model to a trace");
+  CLI::App* calib_cmd =
+      app.add_subcommand("calibrate", "fit the predictors' noise model to a trace");
   calib_cmd->add_option("--trace", calib.trace, "trace CSV")->required()->check(CLI::ExistingFile);
-  calib_cmd->add_option("--lead", calib.lead, "refit q for the prediction error at this lead (s)")->check(CLI::Range(0.0, 2.0));
+  calib_cmd->add_option("--lead", calib.lead, "refit q for the prediction error at this lead (s)")
+      ->check(CLI::Range(0.0, 2.0));
   calib_cmd->add_option("--out", calib.out, "write the noise model (YAML) here");
   calib_cmd->add_flag("--json", calib.json, "print the fits as JSON on stdout");
 
   dsim::HitEvalCommandOptions hit;
-  CLI::App* hit_cmd = app.add_subcommand("musicworld-eval", "drum sounds scheduled ahead: on time, false, missed, per method");
-  hit_cmd->add_option("--trace", hit.trace, "trace CSV, z up")->required()->check(CLI::ExistingFile);
+  CLI::App* hit_cmd = app.add_subcommand(
+      "musicworld-eval", "drum sounds scheduled ahead: on time, false, missed, per method");
+  hit_cmd->add_option("--trace", hit.trace, "trace CSV, z up")
+      ->required()
+      ->check(CLI::ExistingFile);
   hit_cmd->add_option("--drum-height", hit.drum_height, "height of the flat drum head (m)");
   hit_cmd->add_option("--lead", hit.lead, "sound pipeline lead (s)")->check(CLI::Range(0.001, 1.0));
-  hit_cmd->add_option("--noise", hit.noise_file, "noise model (default: the shipped one)")->check(CLI::ExistingFile);
-  hit_cmd->add_option("--dump", hit.dump_dir, "write DIR/trace.csv, hits.csv and <method>.csv (the sounds)");
+  hit_cmd->add_option("--noise", hit.noise_file, "noise model (default: the shipped one)")
+      ->check(CLI::ExistingFile);
+  hit_cmd->add_option("--dump", hit.dump_dir,
+                      "write DIR/trace.csv, hits.csv and <method>.csv (the sounds)");
   hit_cmd->add_flag("--json", hit.json, "print one JSON object on stdout");
 
   dsim::render::OfflineOptions render;
   dsim::render::PictureFlags picture;
   bool render_json = false;
-  CLI::App* render_cmd = app.add_subcommand("render", "frames of a reference run (dsim run --out), one per 1/F s of sim time");
-  render_cmd->add_option("--states", render.states_path, "states file (JSON lines of dsim run --out)")->required()->check(CLI::ExistingFile);
-  render_cmd->add_option("--scene", render.scene_path, "the run's scene file")->required()->check(CLI::ExistingFile);
-  render_cmd->add_option("--out", render.out_dir, "directory for frame_000001.png, ...")->required();
-  render_cmd->add_option("--fps", render.fps, "frames per second of sim time")->check(CLI::Range(0.001, 10000.0));
+  CLI::App* render_cmd = app.add_subcommand(
+      "render", "frames of a reference run (dsim run --out), one per 1/F s of sim time");
+  render_cmd
+      ->add_option("--states", render.states_path, "states file (JSON lines of dsim run --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  render_cmd->add_option("--scene", render.scene_path, "the run's scene file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  render_cmd->add_option("--out", render.out_dir, "directory for frame_000001.png, ...")
+      ->required();
+  render_cmd->add_option("--fps", render.fps, "frames per second of sim time")
+      ->check(CLI::Range(0.001, 10000.0));
   render_cmd->add_flag("--json", render_json, "print the summary as one JSON object on stdout");
   picture.Add(*render_cmd);
 
   dsim::CheckOptions check;
-  CLI::App* check_cmd = app.add_subcommand("check", "watch a running world: one owner per object, none lost, no bad state");
-  check_cmd->add_option("--scene", check.scene, "the world's scene file")->required()->check(CLI::ExistingFile);
-  check_cmd->add_option("--duration", check.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+  CLI::App* check_cmd = app.add_subcommand(
+      "check", "watch a running world: one owner per object, none lost, no bad state");
+  check_cmd->add_option("--scene", check.scene, "the world's scene file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  check_cmd
+      ->add_option("--duration", check.duration_s,
+                   "stop after S seconds (default: on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
-  check_cmd->add_option("--max-gap", check.max_gap_s, "an object unpublished this long (s) is lost")->check(CLI::PositiveNumber);
-  check_cmd->add_option("--stale-grace", check.stale_grace_s, "in-flight allowance for superseded states (s)")
+  check_cmd->add_option("--max-gap", check.max_gap_s, "an object unpublished this long (s) is lost")
+      ->check(CLI::PositiveNumber);
+  check_cmd
+      ->add_option("--stale-grace", check.stale_grace_s,
+                   "in-flight allowance for superseded states (s)")
       ->check(CLI::NonNegativeNumber);
-  check_cmd->add_option("--start-timeout", check.start_timeout_s, "fail if no state arrives within S seconds")
+  check_cmd
+      ->add_option("--start-timeout", check.start_timeout_s,
+                   "fail if no state arrives within S seconds")
       ->check(CLI::PositiveNumber);
   check_cmd->add_flag("--json", check.json, "print the report as one JSON line on stdout");
 
   dsim::StatusOptions status;
-  CLI::App* status_cmd = app.add_subcommand("status", "the live nodes: step, iteration time, objects, lag behind the slowest");
-  status_cmd->add_option("--duration", status.duration_s, "listen S seconds (default 1.5; with --watch: until stopped)")
+  CLI::App* status_cmd = app.add_subcommand(
+      "status", "the live nodes: step, iteration time, objects, lag behind the slowest");
+  status_cmd
+      ->add_option("--duration", status.duration_s,
+                   "listen S seconds (default 1.5; with --watch: until stopped)")
       ->check(CLI::NonNegativeNumber);
   status_cmd->add_flag("--watch", status.watch, "print again every --interval seconds");
-  status_cmd->add_option("--interval", status.interval_s, "seconds between prints with --watch")->check(CLI::Range(0.05, 3600.0));
+  status_cmd->add_option("--interval", status.interval_s, "seconds between prints with --watch")
+      ->check(CLI::Range(0.05, 3600.0));
   status_cmd->add_flag("--json", status.json, "print each table as one JSON line on stdout");
 
   dsim::RecordOptions record;
-  CLI::App* record_cmd = app.add_subcommand("record", "store every sample of the topics in a recording (SQLite or MCAP)");
-  record_cmd->add_option("--out", record.out, "recording file to create: .db (SQLite) or .mcap (MCAP)")->required();
+  CLI::App* record_cmd = app.add_subcommand(
+      "record", "store every sample of the topics in a recording (SQLite or MCAP)");
+  record_cmd
+      ->add_option("--out", record.out, "recording file to create: .db (SQLite) or .mcap (MCAP)")
+      ->required();
   record_cmd->add_option("--topics", record.topics, "topics, comma-separated (default: all)")
       ->delimiter(',')
       ->check(CLI::IsMember(dsim::EchoTopics()));
-  record_cmd->add_option("--duration", record.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+  record_cmd
+      ->add_option("--duration", record.duration_s,
+                   "stop after S seconds (default: on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
-  record_cmd->add_option("--compression", record.compression, "MCAP chunk compression: zstd (default), lz4 or none")
+  record_cmd
+      ->add_option("--compression", record.compression,
+                   "MCAP chunk compression: zstd (default), lz4 or none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
   dsim::ReplayOptions replay;
-  CLI::App* replay_cmd = app.add_subcommand("replay", "republish a recording with its original timing");
-  replay_cmd->add_option("file", replay.file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
-  replay_cmd->add_option("--rate", replay.rate, "speed-up factor (default 1)")->check(CLI::Range(0.001, 1000.0));
+  CLI::App* replay_cmd =
+      app.add_subcommand("replay", "republish a recording with its original timing");
+  replay_cmd->add_option("file", replay.file, "recording (dsim record --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  replay_cmd->add_option("--rate", replay.rate, "speed-up factor (default 1)")
+      ->check(CLI::Range(0.001, 1000.0));
   replay_cmd->add_option("--topics", replay.topics, "only these topics, comma-separated")
       ->delimiter(',')
       ->check(CLI::IsMember(dsim::EchoTopics()));
@@ -324,29 +415,47 @@ int main(int argc, char** argv) {
   std::string info_file;
   bool info_json = false;
   CLI::App* info_cmd = app.add_subcommand("info", "what a recording holds, per topic");
-  info_cmd->add_option("file", info_file, "recording (dsim record --out)")->required()->check(CLI::ExistingFile);
+  info_cmd->add_option("file", info_file, "recording (dsim record --out)")
+      ->required()
+      ->check(CLI::ExistingFile);
   info_cmd->add_flag("--json", info_json, "print it as one JSON line on stdout");
 
   dsim::TopicsOptions topics;
-  CLI::App* topics_cmd = app.add_subcommand("topics", "the topics: name, type, QoS profile, writers and readers");
+  CLI::App* topics_cmd =
+      app.add_subcommand("topics", "the topics: name, type, QoS profile, writers and readers");
   topics_cmd->add_flag("--json", topics.json, "print them as one JSON array on stdout");
-  topics_cmd->add_flag("--roles", topics.roles, "per security role, the topics it publishes and subscribes to");
-  topics_cmd->add_option("--schema", topics.schema, "print this topic's IDL schema, flattened into one text");
+  topics_cmd->add_flag("--roles", topics.roles,
+                       "per security role, the topics it publishes and subscribes to");
+  topics_cmd->add_option("--schema", topics.schema,
+                         "print this topic's IDL schema, flattened into one text");
 
   dsim::BridgeOptions bridge;
-  CLI::App* bridge_cmd = app.add_subcommand("bridge", "serve the domain to Foxglove WebSocket clients and the browser viewer");
-  bridge_cmd->add_option("--port", bridge.port, "TCP port for WebSocket and HTTP (0: any free one)")->check(CLI::Range(0, 65535));
+  CLI::App* bridge_cmd = app.add_subcommand(
+      "bridge", "serve the domain to Foxglove WebSocket clients and the browser viewer");
+  bridge_cmd->add_option("--port", bridge.port, "TCP port for WebSocket and HTTP (0: any free one)")
+      ->check(CLI::Range(0, 65535));
   bridge_cmd->add_option("--address", bridge.address, "IP address to listen on");
-  bridge_cmd->add_option("--topics", bridge.topics, "DDS topics to advertise, comma-separated (default: all)")->delimiter(',');
-  bridge_cmd->add_option("--scene-rate", bridge.scene_rate_hz, "3D scene updates per second at most")->check(CLI::Range(0.1, 1000.0));
-  bridge_cmd->add_option("--send-buffer", bridge.send_buffer_bytes, "bytes a client may lag behind before its oldest data is dropped")
+  bridge_cmd
+      ->add_option("--topics", bridge.topics,
+                   "DDS topics to advertise, comma-separated (default: all)")
+      ->delimiter(',');
+  bridge_cmd
+      ->add_option("--scene-rate", bridge.scene_rate_hz, "3D scene updates per second at most")
+      ->check(CLI::Range(0.1, 1000.0));
+  bridge_cmd
+      ->add_option("--send-buffer", bridge.send_buffer_bytes,
+                   "bytes a client may lag behind before its oldest data is dropped")
       ->check(CLI::Range(size_t{4096}, size_t{1} << 32));
-  bridge_cmd->add_option("--www", bridge.www_dir, "directory of static files (default: <dsim>/../share/dsim/viewer)");
-  bridge_cmd->add_option("--duration", bridge.duration_s, "stop after S seconds (default: on SIGINT/SIGTERM)")
+  bridge_cmd->add_option("--www", bridge.www_dir,
+                         "directory of static files (default: <dsim>/../share/dsim/viewer)");
+  bridge_cmd
+      ->add_option("--duration", bridge.duration_s,
+                   "stop after S seconds (default: on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
 
-  for (CLI::App* sub : {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd, check_cmd,
-                        status_cmd, record_cmd, replay_cmd, info_cmd, topics_cmd, bridge_cmd}) {
+  for (CLI::App* sub :
+       {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd,
+        check_cmd, status_cmd, record_cmd, replay_cmd, info_cmd, topics_cmd, bridge_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
   try {
@@ -385,13 +494,19 @@ int main(int argc, char** argv) {
       picture.Apply(&render.render);
       render.camera_from_scene = !picture.camera_given();
       const dsim::render::OfflineResult r = dsim::render::RenderStatesFile(render);
-      const nlohmann::json j = {{"frames", r.frames}, {"first_t", r.first_t}, {"last_t", r.last_t}, {"fps", render.fps},
-                                {"wall_s", r.wall_s}, {"out", render.out_dir},
-                                {"frame_time_ms", {{"p50", r.frame_time_p50_ms}, {"p99", r.frame_time_p99_ms}}}};
+      const nlohmann::json j = {
+          {"frames", r.frames},
+          {"first_t", r.first_t},
+          {"last_t", r.last_t},
+          {"fps", render.fps},
+          {"wall_s", r.wall_s},
+          {"out", render.out_dir},
+          {"frame_time_ms", {{"p50", r.frame_time_p50_ms}, {"p99", r.frame_time_p99_ms}}}};
       if (render_json) {
         std::cout << dsim::DumpJsonLine(j) << std::endl;
       } else {
-        std::fprintf(stderr, "dsim render: %d frames of %.4g..%.4g s in %s\n", r.frames, r.first_t, r.last_t, render.out_dir.c_str());
+        std::fprintf(stderr, "dsim render: %d frames of %.4g..%.4g s in %s\n", r.frames, r.first_t,
+                     r.last_t, render.out_dir.c_str());
       }
       return 0;
     }

@@ -11,8 +11,8 @@ namespace dsim {
 
 struct EchoOptions {
   std::string topic;
-  int64_t count = 0;       // stop after this many samples (0: until stopped)
-  double timeout_s = 0;    // give up after this long (0: never); exit 1 if --count not reached
+  int64_t count = 0;     // stop after this many samples (0: until stopped)
+  double timeout_s = 0;  // give up after this long (0: never); exit 1 if --count not reached
   int domain = 0;
   std::string qos_file;
   dds::DiscoveryOptions discovery;

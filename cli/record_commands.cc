@@ -1,13 +1,5 @@
 #include "cli/record_commands.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <iostream>
-#include <memory>
-#include <sstream>
-#include <thread>
-
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
@@ -17,9 +9,17 @@
 #include <PredictionEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
 
 #include "cli/echo_command.h"
 #include "common/json_util.h"
@@ -44,7 +44,8 @@ std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& g) {
 // One topic, type-erased: reads samples into serialized messages, or writes them back.
 class TopicIo {
  public:
-  TopicIo(std::string name, std::string profile) : name_(std::move(name)), profile_(std::move(profile)) {}
+  TopicIo(std::string name, std::string profile)
+      : name_(std::move(name)), profile_(std::move(profile)) {}
   virtual ~TopicIo() = default;
   const std::string& name() const { return name_; }
   const std::string& profile() const { return profile_; }
@@ -69,7 +70,8 @@ class TypedTopicIo : public TopicIo {
 
   void OpenReader(dds::Participant& p, dds::DataAvailable* notify) override {
     auto qos = p.ReaderQos(profile_);
-    if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS) qos.history().depth = 1000;
+    if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS)
+      qos.history().depth = 1000;
     qos.resource_limits().max_samples_per_instance = 1000;
     qos.resource_limits().max_instances = 4096;
     qos.resource_limits().max_samples = 1000 * 4096;  // a bound, allocated as samples come
@@ -123,24 +125,39 @@ class TypedTopicIo : public TopicIo {
 };
 
 std::unique_ptr<TopicIo> MakeTopicIo(const std::string& t) {
-  if (t == "ObjectSpec") return std::make_unique<TypedTopicIo<ObjectSpec, ObjectSpecPubSubType>>(t, dds::qos::kStateStream);
-  if (t == "ModalState") return std::make_unique<TypedTopicIo<ModalState, ModalStatePubSubType>>(t, dds::qos::kStateStream);
-  if (t == "NodeTiming") return std::make_unique<TypedTopicIo<NodeTiming, NodeTimingPubSubType>>(t, dds::qos::kNodeTiming);
-  if (t == "Ownership") return std::make_unique<TypedTopicIo<Ownership, OwnershipPubSubType>>(t, dds::qos::kEventLog);
-  if (t == "Command") return std::make_unique<TypedTopicIo<Command, CommandPubSubType>>(t, dds::qos::kCommand);
-  if (t == "SensorSample") return std::make_unique<TypedTopicIo<SensorSample, SensorSamplePubSubType>>(t, dds::qos::kSensorStream);
-  if (t == "PredictedPose") return std::make_unique<TypedTopicIo<PredictedPose, PredictedPosePubSubType>>(t, dds::qos::kSensorStream);
+  if (t == "ObjectSpec")
+    return std::make_unique<TypedTopicIo<ObjectSpec, ObjectSpecPubSubType>>(t,
+                                                                            dds::qos::kStateStream);
+  if (t == "ModalState")
+    return std::make_unique<TypedTopicIo<ModalState, ModalStatePubSubType>>(t,
+                                                                            dds::qos::kStateStream);
+  if (t == "NodeTiming")
+    return std::make_unique<TypedTopicIo<NodeTiming, NodeTimingPubSubType>>(t,
+                                                                            dds::qos::kNodeTiming);
+  if (t == "Ownership")
+    return std::make_unique<TypedTopicIo<Ownership, OwnershipPubSubType>>(t, dds::qos::kEventLog);
+  if (t == "Command")
+    return std::make_unique<TypedTopicIo<Command, CommandPubSubType>>(t, dds::qos::kCommand);
+  if (t == "SensorSample")
+    return std::make_unique<TypedTopicIo<SensorSample, SensorSamplePubSubType>>(
+        t, dds::qos::kSensorStream);
+  if (t == "PredictedPose")
+    return std::make_unique<TypedTopicIo<PredictedPose, PredictedPosePubSubType>>(
+        t, dds::qos::kSensorStream);
   if (t == "PredictionEvent") {
-    return std::make_unique<TypedTopicIo<PredictionEvent, PredictionEventPubSubType>>(t, dds::qos::kEventLog);
+    return std::make_unique<TypedTopicIo<PredictionEvent, PredictionEventPubSubType>>(
+        t, dds::qos::kEventLog);
   }
-  if (t == "SoundEvent") return std::make_unique<TypedTopicIo<SoundEvent, SoundEventPubSubType>>(t, dds::qos::kEventLog);
+  if (t == "SoundEvent")
+    return std::make_unique<TypedTopicIo<SoundEvent, SoundEventPubSubType>>(t, dds::qos::kEventLog);
   throw std::invalid_argument("unknown topic " + t);
 }
 
 std::vector<std::string> TopicsOrAll(const std::vector<std::string>& topics) {
   for (const auto& t : topics) {
     const auto& all = EchoTopics();
-    if (std::find(all.begin(), all.end(), t) == all.end()) throw std::invalid_argument("unknown topic " + t);
+    if (std::find(all.begin(), all.end(), t) == all.end())
+      throw std::invalid_argument("unknown topic " + t);
   }
   return topics.empty() ? EchoTopics() : topics;
 }
@@ -156,19 +173,25 @@ int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
     }
     format.compression = ParseMcapCompression(o.compression);
   }
-  const auto out =
-      CreateRecording(o.out, {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNowNs())}}, format);
+  const auto out = CreateRecording(
+      o.out,
+      {{"domain", std::to_string(o.domain)}, {"started_ns", std::to_string(RealtimeNowNs())}},
+      format);
   dds::DataAvailable notify;  // declared before the participant, whose readers call it
-  dds::Participant p(o.domain, "dsim.record", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
+  dds::Participant p(o.domain, "dsim.record", dds::ResolveQosFile(o.qos_file), nullptr,
+                     o.discovery);
   std::vector<std::unique_ptr<TopicIo>> topics;
   for (const auto& n : names) {
     topics.push_back(MakeTopicIo(n));
     const topics::TopicInfo* info = topics::Find(n);
-    out->AddTopic({n, topics.back()->type_name(), topics.back()->profile(), info ? info->schema_idl : ""});
+    out->AddTopic(
+        {n, topics.back()->type_name(), topics.back()->profile(), info ? info->schema_idl : ""});
     topics.back()->OpenReader(p, &notify);
   }
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   double last_flush = 0, last_progress = 0;
   std::vector<RecordedMessage> batch;
   auto drain = [&] {
@@ -185,13 +208,14 @@ int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
     }
     if (elapsed() - last_progress >= 5) {
       last_progress = elapsed();
-      std::fprintf(stderr, "dsim record: %lld samples in %.0f s\n", static_cast<long long>(out->written()), last_progress);
+      std::fprintf(stderr, "dsim record: %lld samples in %.0f s\n",
+                   static_cast<long long>(out->written()), last_progress);
     }
   }
   drain();
   out->Close();
-  std::fprintf(stderr, "dsim record: %lld samples of %zu topics in %.1f s to %s\n", static_cast<long long>(out->written()),
-               topics.size(), elapsed(), o.out.c_str());
+  std::fprintf(stderr, "dsim record: %lld samples of %zu topics in %.1f s to %s\n",
+               static_cast<long long>(out->written()), topics.size(), elapsed(), o.out.c_str());
   return 0;
 }
 
@@ -199,14 +223,17 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
   if (!(o.rate > 0)) throw std::invalid_argument("--rate must be > 0");
   const auto in = OpenRecording(o.file);
   const std::map<std::string, std::string> recorded = in->Topics();
-  const std::vector<std::string> names = o.topics.empty() ? std::vector<std::string>() : TopicsOrAll(o.topics);
-  dds::Participant p(o.domain, "dsim.replay", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
+  const std::vector<std::string> names =
+      o.topics.empty() ? std::vector<std::string>() : TopicsOrAll(o.topics);
+  dds::Participant p(o.domain, "dsim.replay", dds::ResolveQosFile(o.qos_file), nullptr,
+                     o.discovery);
   std::map<std::string, std::unique_ptr<TopicIo>> topics;
   for (const auto& [name, type] : recorded) {
     if (!names.empty() && std::find(names.begin(), names.end(), name) == names.end()) continue;
     auto io = MakeTopicIo(name);
     if (io->type_name() != type) {
-      throw RecordError(o.file + ": topic " + name + " was recorded as " + type + ", this build has " + io->type_name());
+      throw RecordError(o.file + ": topic " + name + " was recorded as " + type +
+                        ", this build has " + io->type_name());
     }
     io->OpenWriter(p);
     topics[name] = std::move(io);
@@ -221,31 +248,38 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
     if (stop) return false;
     if (first_ns < 0) first_ns = m.timestamp_ns;
     const double due_s = static_cast<double>(m.timestamp_ns - first_ns) * 1e-9 / o.rate;
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                              std::chrono::duration<double>(due_s)));
+    std::this_thread::sleep_until(start +
+                                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(due_s)));
     auto it = topics.find(m.topic);
     if (it == topics.end()) return true;
     if (!it->second->Write(m.data)) {
-      if (undecodable++ == 0) std::fprintf(stderr, "dsim replay: a %s sample does not decode; skipped\n", m.topic.c_str());
+      if (undecodable++ == 0)
+        std::fprintf(stderr, "dsim replay: a %s sample does not decode; skipped\n",
+                     m.topic.c_str());
       return true;
     }
     ++sent;
     if (due_s - last_progress >= 5) {
       last_progress = due_s;
-      std::fprintf(stderr, "dsim replay: %lld samples, %.0f s of the recording\n", static_cast<long long>(sent),
-                   due_s * o.rate);
+      std::fprintf(stderr, "dsim replay: %lld samples, %.0f s of the recording\n",
+                   static_cast<long long>(sent), due_s * o.rate);
     }
     return true;
   });
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const auto& p : in->Problems()) std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), p.c_str());
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& p : in->Problems())
+    std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), p.c_str());
   // Reliable samples still on their way go out before the writers do.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const nlohmann::json j = {{"sent", sent}, {"undecodable", undecodable}, {"wall_s", wall}, {"rate", o.rate}};
+  const nlohmann::json j = {
+      {"sent", sent}, {"undecodable", undecodable}, {"wall_s", wall}, {"rate", o.rate}};
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
   } else {
-    std::fprintf(stderr, "dsim replay: %lld samples in %.2f s (rate %g)\n", static_cast<long long>(sent), wall, o.rate);
+    std::fprintf(stderr, "dsim replay: %lld samples in %.2f s (rate %g)\n",
+                 static_cast<long long>(sent), wall, o.rate);
   }
   return undecodable > 0 ? 1 : 0;
 }
@@ -254,33 +288,37 @@ int RunInfo(const std::string& file, bool json) {
   const auto in = OpenRecording(file);
   const RecordingSummary s = in->Summarize();
   // A damaged recording (MCAP cut short, a chunk that does not check) says what it lost.
-  for (const auto& p : s.problems) std::fprintf(stderr, "dsim info: %s: %s\n", file.c_str(), p.c_str());
+  for (const auto& p : s.problems)
+    std::fprintf(stderr, "dsim info: %s: %s\n", file.c_str(), p.c_str());
   const double duration = static_cast<double>(s.last_ns - s.first_ns) * 1e-9;
   if (json) {
     nlohmann::json topics = nlohmann::json::object();
     for (const auto& t : s.topics) {
-      topics[t.name] = {{"type", t.type},       {"messages", t.messages},
-                        {"bytes", t.bytes},     {"writers", t.writers},
-                        {"first_ns", t.first_ns}, {"duration_s", static_cast<double>(t.last_ns - t.first_ns) * 1e-9}};
+      topics[t.name] = {{"type", t.type},
+                        {"messages", t.messages},
+                        {"bytes", t.bytes},
+                        {"writers", t.writers},
+                        {"first_ns", t.first_ns},
+                        {"duration_s", static_cast<double>(t.last_ns - t.first_ns) * 1e-9}};
     }
-    nlohmann::json j = {{"file", file},
-                        {"messages", s.messages},
-                        {"bytes", s.bytes},
-                        {"duration_s", duration},
-                        {"start_ns", s.first_ns},
-                        {"metadata", s.metadata},
+    nlohmann::json j = {{"file", file},           {"messages", s.messages},
+                        {"bytes", s.bytes},       {"duration_s", duration},
+                        {"start_ns", s.first_ns}, {"metadata", s.metadata},
                         {"topics", topics}};
     if (!s.problems.empty()) j["problems"] = s.problems;
     std::cout << DumpJsonLine(j) << std::endl;
     return 0;
   }
-  std::printf("%s: %lld messages, %lld bytes, %.2f s (domain %s)\n", file.c_str(), static_cast<long long>(s.messages),
-              static_cast<long long>(s.bytes), duration, s.metadata.count("domain") ? s.metadata.at("domain").c_str() : "?");
-  std::printf("%-16s %-22s %10s %12s %8s %10s\n", "topic", "type", "messages", "bytes", "writers", "rate_hz");
+  std::printf("%s: %lld messages, %lld bytes, %.2f s (domain %s)\n", file.c_str(),
+              static_cast<long long>(s.messages), static_cast<long long>(s.bytes), duration,
+              s.metadata.count("domain") ? s.metadata.at("domain").c_str() : "?");
+  std::printf("%-16s %-22s %10s %12s %8s %10s\n", "topic", "type", "messages", "bytes", "writers",
+              "rate_hz");
   for (const auto& t : s.topics) {
     const double d = static_cast<double>(t.last_ns - t.first_ns) * 1e-9;
     std::printf("%-16s %-22s %10lld %12lld %8lld %10.1f\n", t.name.c_str(), t.type.c_str(),
-                static_cast<long long>(t.messages), static_cast<long long>(t.bytes), static_cast<long long>(t.writers),
+                static_cast<long long>(t.messages), static_cast<long long>(t.bytes),
+                static_cast<long long>(t.writers),
                 d > 0 ? static_cast<double>(t.messages - 1) / d : 0.0);
   }
   return 0;

@@ -1,14 +1,13 @@
 #include "cli/status_command.h"
 
+#include <NodeTimingPubSubTypes.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <map>
-
-#include <NodeTimingPubSubTypes.h>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <nlohmann/json.hpp>
 
 #include "cli/world_status.h"
@@ -30,7 +29,8 @@ std::vector<NodeTimingSeen> Snapshot(const std::map<uint32_t, Latest>& latest) {
   const auto now = Clock::now();
   for (const auto& [id, l] : latest) {
     const NodeTiming& t = l.timing;
-    out.push_back({id, t.step(), t.iter_s(), t.smoothed_iter_s(), t.wait_s(), t.cost_s(), t.objects(), t.leaving(),
+    out.push_back({id, t.step(), t.iter_s(), t.smoothed_iter_s(), t.wait_s(), t.cost_s(),
+                   t.objects(), t.leaving(),
                    std::chrono::duration<double>(now - l.received).count()});
   }
   return out;
@@ -52,20 +52,25 @@ void Print(const WorldStatus& w, const StatusOptions& o, bool tty) {
 int RunStatus(const StatusOptions& o, const std::atomic<bool>& stop) {
   if (!(o.interval_s > 0)) throw std::invalid_argument("--interval must be > 0");
   const double duration = o.duration_s >= 0 ? o.duration_s : (o.watch ? 0.0 : 1.5);
-  dds::DataAvailable notify;  // declared first: it must outlive the participant whose reader calls it
-  dds::Participant p(o.domain, "dsim.status", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
-  auto* reader = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming, &notify);
+  dds::DataAvailable
+      notify;  // declared first: it must outlive the participant whose reader calls it
+  dds::Participant p(o.domain, "dsim.status", dds::ResolveQosFile(o.qos_file), nullptr,
+                     o.discovery);
+  auto* reader = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"),
+                                dds::qos::kNodeTiming, &notify);
   std::map<uint32_t, Latest> latest;
   int64_t refused = 0;
   const bool tty = isatty(STDOUT_FILENO) != 0;
   const auto start = Clock::now();
-  auto next_print = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval_s));
+  auto next_print = start + std::chrono::duration_cast<Clock::duration>(
+                                std::chrono::duration<double>(o.interval_s));
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   NodeTiming t;
   eprosima::fastdds::dds::SampleInfo info;
   while (!stop && (duration <= 0 || elapsed() < duration)) {
     notify.Wait(0.05);
-    while (reader->take_next_sample(&t, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&t, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (!dds::ValidateNodeTiming(t).empty()) {
         ++refused;
@@ -75,13 +80,17 @@ int RunStatus(const StatusOptions& o, const std::atomic<bool>& stop) {
     }
     if (o.watch && Clock::now() >= next_print) {
       Print(SummarizeWorld(Snapshot(latest)), o, tty);
-      next_print += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval_s));
+      next_print +=
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.interval_s));
     }
   }
-  if (refused > 0) std::fprintf(stderr, "dsim status: refused %lld invalid NodeTiming samples\n", static_cast<long long>(refused));
+  if (refused > 0)
+    std::fprintf(stderr, "dsim status: refused %lld invalid NodeTiming samples\n",
+                 static_cast<long long>(refused));
   if (!o.watch) Print(SummarizeWorld(Snapshot(latest)), o, tty);
   if (latest.empty()) {
-    std::fprintf(stderr, "dsim status: no node heard on domain %d in %.1f s\n", o.domain, elapsed());
+    std::fprintf(stderr, "dsim status: no node heard on domain %d in %.1f s\n", o.domain,
+                 elapsed());
     return 1;
   }
   return 0;

@@ -1,10 +1,9 @@
 #include "cli/topics_command.h"
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "idl/topics.h"
 

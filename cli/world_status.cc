@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 namespace dsim {
@@ -15,7 +14,8 @@ WorldStatus SummarizeWorld(const std::vector<NodeTimingSeen>& latest, double liv
     n.live = !t.leaving && t.age_s <= live_s;
     w.nodes.push_back(n);
   }
-  std::sort(w.nodes.begin(), w.nodes.end(), [](const NodeStatus& a, const NodeStatus& b) { return a.timing.node < b.timing.node; });
+  std::sort(w.nodes.begin(), w.nodes.end(),
+            [](const NodeStatus& a, const NodeStatus& b) { return a.timing.node < b.timing.node; });
   bool first = true;
   for (const NodeStatus& n : w.nodes) {
     if (!n.live) continue;
@@ -34,19 +34,20 @@ WorldStatus SummarizeWorld(const std::vector<NodeTimingSeen>& latest, double liv
 std::string FormatWorldStatus(const WorldStatus& w) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%d live nodes, %u objects, steps %llu..%llu\n", w.live_nodes, w.objects,
-                static_cast<unsigned long long>(w.slowest_step), static_cast<unsigned long long>(w.fastest_step));
+  std::snprintf(line, sizeof line, "%d live nodes, %u objects, steps %llu..%llu\n", w.live_nodes,
+                w.objects, static_cast<unsigned long long>(w.slowest_step),
+                static_cast<unsigned long long>(w.fastest_step));
   out += line;
-  std::snprintf(line, sizeof line, "%6s %10s %5s %9s %9s %9s %8s %9s  %s\n", "node", "step", "lag", "iter_ms", "smooth_ms",
-                "wait_ms", "objects", "cost_ms", "state");
+  std::snprintf(line, sizeof line, "%6s %10s %5s %9s %9s %9s %8s %9s  %s\n", "node", "step", "lag",
+                "iter_ms", "smooth_ms", "wait_ms", "objects", "cost_ms", "state");
   out += line;
   for (const NodeStatus& n : w.nodes) {
     const NodeTimingSeen& t = n.timing;
     const std::string lag = n.live ? std::to_string(n.lag_steps) : "-";
     const char* state = t.leaving ? "leaving" : n.live ? "live" : "silent";
     std::snprintf(line, sizeof line, "%6u %10llu %5s %9.3f %9.3f %9.3f %8u %9.3f  %s", t.node,
-                  static_cast<unsigned long long>(t.step), lag.c_str(), t.iter_s * 1e3, t.smoothed_iter_s * 1e3,
-                  t.wait_s * 1e3, t.objects, t.cost_s * 1e3, state);
+                  static_cast<unsigned long long>(t.step), lag.c_str(), t.iter_s * 1e3,
+                  t.smoothed_iter_s * 1e3, t.wait_s * 1e3, t.objects, t.cost_s * 1e3, state);
     out += line;
     if (!n.live && !t.leaving) {
       std::snprintf(line, sizeof line, " (%.1f s)", t.age_s);

@@ -7,10 +7,9 @@
 // lag is how many steps it runs ahead of the slowest live node (0 for the slowest; bounded
 // asynchrony keeps it at most the bound B); a node that is not live has no lag.
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 namespace dsim {
 

@@ -10,12 +10,12 @@ namespace dsim::internal {
 [[noreturn]] void AbortOnFailedDemand(const char* condition, const char* file, int line);
 }  // namespace dsim::internal
 
-#define DSIM_THROW_UNLESS(cond, message)                        \
-  do {                                                          \
+#define DSIM_THROW_UNLESS(cond, message)                            \
+  do {                                                              \
     if (!(cond)) throw std::invalid_argument(std::string(message)); \
   } while (0)
 
-#define DSIM_DEMAND(cond)                                                   \
-  do {                                                                      \
+#define DSIM_DEMAND(cond)                                                          \
+  do {                                                                             \
     if (!(cond)) ::dsim::internal::AbortOnFailedDemand(#cond, __FILE__, __LINE__); \
   } while (0)

@@ -2,9 +2,8 @@
 // JSON helpers shared by every process. The project's JSON never carries a bare NaN or
 // null for a number: non-finite values are written as the strings "NaN", "Infinity" and
 // "-Infinity" (docs/file_formats.md).
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 namespace dsim {
 

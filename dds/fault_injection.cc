@@ -1,20 +1,20 @@
 #include "dds/fault_injection.h"
 
+#include <fastdds/rtps/network/SenderResource.h>
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <fastdds/rtps/common/LocatorList.hpp>
 #include <map>
 #include <mutex>
 #include <random>
 #include <thread>
 #include <vector>
-
-#include <fastdds/rtps/transport/ChainingTransport.h>
-#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastdds/rtps/common/LocatorList.hpp>
-#include <fastdds/rtps/network/SenderResource.h>
 
 #include "dds/participant.h"
 
@@ -43,7 +43,9 @@ class DelaySender : public SenderResource {
   DelaySender(DelayTransport* transport, std::unique_ptr<SenderResource> low);
   ~DelaySender() override;
   bool SendNow(const std::vector<octet>& data, const LocatorList_t& to);
-  void add_locators_to_list(LocatorList_t& locators) const override { low_->add_locators_to_list(locators); }
+  void add_locators_to_list(LocatorList_t& locators) const override {
+    low_->add_locators_to_list(locators);
+  }
 
  private:
   DelayTransport* transport_;
@@ -62,7 +64,10 @@ struct DelayDescriptor : public rtps::ChainingTransportDescriptor {
 class DelayTransport : public rtps::ChainingTransport {
  public:
   explicit DelayTransport(const DelayDescriptor& d)
-      : rtps::ChainingTransport(d), descriptor_(d), rng_(std::random_device{}()), thread_([this] { Run(); }) {}
+      : rtps::ChainingTransport(d),
+        descriptor_(d),
+        rng_(std::random_device{}()),
+        thread_([this] { Run(); }) {}
   ~DelayTransport() override {
     {
       std::lock_guard<std::mutex> l(m_);
@@ -77,22 +82,24 @@ class DelayTransport : public rtps::ChainingTransport {
   bool OpenOutputChannel(rtps::SendResourceList& list, const Locator_t& locator) override {
     const size_t first = list.size();
     if (!low_level_transport_->OpenOutputChannel(list, locator)) return false;
-    for (size_t i = first; i < list.size(); ++i) list[i].reset(new DelaySender(this, std::move(list[i])));
+    for (size_t i = first; i < list.size(); ++i)
+      list[i].reset(new DelaySender(this, std::move(list[i])));
     return true;
   }
 
   // Not used: every sender resource of this transport is a DelaySender.
-  bool send(SenderResource* low, const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end,
-            const Clock::time_point& timeout) override {
+  bool send(SenderResource* low, const octet* data, uint32_t size, LocatorsIterator* begin,
+            LocatorsIterator* end, const Clock::time_point& timeout) override {
     return low->send(data, size, begin, end, timeout);
   }
 
-  void receive(rtps::TransportReceiverInterface* next, const octet* data, uint32_t size, const Locator_t& local,
-               const Locator_t& remote) override {
+  void receive(rtps::TransportReceiverInterface* next, const octet* data, uint32_t size,
+               const Locator_t& local, const Locator_t& remote) override {
     next->OnDataReceived(data, size, local, remote);
   }
 
-  bool Enqueue(DelaySender* sender, const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end) {
+  bool Enqueue(DelaySender* sender, const octet* data, uint32_t size, LocatorsIterator* begin,
+               LocatorsIterator* end) {
     Packet p;
     p.sender = sender;
     const FaultInjection& f = descriptor_.injection;
@@ -108,9 +115,11 @@ class DelayTransport : public rtps::ChainingTransport {
     for (; *begin != *end; ++(*begin)) p.to.push_back(**begin);
     {
       std::lock_guard<std::mutex> l(m_);
-      std::uniform_real_distribution<double> u(f.delay_mean_s - f.delay_jitter_s, f.delay_mean_s + f.delay_jitter_s);
+      std::uniform_real_distribution<double> u(f.delay_mean_s - f.delay_jitter_s,
+                                               f.delay_mean_s + f.delay_jitter_s);
       const double delay = std::max(0.0, u(rng_));
-      queue_.emplace(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay)),
+      queue_.emplace(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(delay)),
                      std::move(p));
     }
     ++g_delayed;
@@ -121,7 +130,8 @@ class DelayTransport : public rtps::ChainingTransport {
 
   void Forget(DelaySender* sender) {
     std::lock_guard<std::mutex> l(m_);
-    for (auto it = queue_.begin(); it != queue_.end();) it = it->second.sender == sender ? queue_.erase(it) : std::next(it);
+    for (auto it = queue_.begin(); it != queue_.end();)
+      it = it->second.sender == sender ? queue_.erase(it) : std::next(it);
   }
 
  private:
@@ -161,8 +171,10 @@ class DelayTransport : public rtps::ChainingTransport {
 
 DelaySender::DelaySender(DelayTransport* transport, std::unique_ptr<SenderResource> low)
     : SenderResource(low->kind()), transport_(transport), low_(std::move(low)) {
-  send_lambda_ = [this](const octet* data, uint32_t size, LocatorsIterator* begin, LocatorsIterator* end,
-                        const Clock::time_point&) { return transport_->Enqueue(this, data, size, begin, end); };
+  send_lambda_ = [this](const octet* data, uint32_t size, LocatorsIterator* begin,
+                        LocatorsIterator* end, const Clock::time_point&) {
+    return transport_->Enqueue(this, data, size, begin, end);
+  };
 }
 
 DelaySender::~DelaySender() { transport_->Forget(this); }
@@ -173,7 +185,9 @@ bool DelaySender::SendNow(const std::vector<octet>& data, const LocatorList_t& t
                     Clock::now() + std::chrono::milliseconds(100));
 }
 
-rtps::TransportInterface* DelayDescriptor::create_transport() const { return new DelayTransport(*this); }
+rtps::TransportInterface* DelayDescriptor::create_transport() const {
+  return new DelayTransport(*this);
+}
 
 }  // namespace
 
@@ -187,7 +201,8 @@ bool CarriesData(const uint8_t* m, uint32_t size) {
   while (at + 4 <= size) {
     const uint8_t id = m[at];
     const bool little = m[at + 1] & 1;
-    const uint32_t length = little ? (m[at + 2] | (m[at + 3] << 8)) : ((m[at + 2] << 8) | m[at + 3]);
+    const uint32_t length =
+        little ? (m[at + 2] | (m[at + 3] << 8)) : ((m[at + 2] << 8) | m[at + 3]);
     if ((id == kData || id == kDataFrag) && at + 16 <= size) {
       const uint8_t writer_kind = m[at + 15];
       if ((writer_kind & 0xc0) != 0xc0) return true;
@@ -208,7 +223,8 @@ FaultInjection ParseFaultInjection(const std::string& delay, const std::string& 
     } catch (const std::exception&) {
       throw DdsError("DSIM_INJECT_LOSS must be a percentage, got '" + loss + "'");
     }
-    if (!(f.loss >= 0 && f.loss < 1)) throw DdsError("DSIM_INJECT_LOSS must be in [0, 100), got '" + loss + "'");
+    if (!(f.loss >= 0 && f.loss < 1))
+      throw DdsError("DSIM_INJECT_LOSS must be in [0, 100), got '" + loss + "'");
   }
   if (delay.empty()) return f;
   const auto comma = delay.find(',');
@@ -225,7 +241,8 @@ FaultInjection ParseFaultInjection(const std::string& delay, const std::string& 
   } catch (const std::exception&) {
     throw DdsError("DSIM_INJECT_DELAY must be MEAN_MS[,JITTER_MS], got '" + delay + "'");
   }
-  if (!(f.delay_mean_s >= 0 && f.delay_jitter_s >= 0 && f.delay_jitter_s <= f.delay_mean_s && f.delay_mean_s <= 10.0))
+  if (!(f.delay_mean_s >= 0 && f.delay_jitter_s >= 0 && f.delay_jitter_s <= f.delay_mean_s &&
+        f.delay_mean_s <= 10.0))
     throw DdsError("DSIM_INJECT_DELAY: need 0 <= JITTER <= MEAN <= 10000 ms, got '" + delay + "'");
   return f;
 }
@@ -236,10 +253,11 @@ FaultInjection FaultInjectionFromEnvironment() {
   return ParseFaultInjection(delay ? delay : "", loss ? loss : "");
 }
 
-std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(const FaultInjection& f,
-                                                                      std::shared_ptr<FaultCounters> counters) {
+std::shared_ptr<rtps::TransportDescriptorInterface> MakeDelayTransport(
+    const FaultInjection& f, std::shared_ptr<FaultCounters> counters) {
   if (!counters) throw DdsError("MakeDelayTransport: no counters");
-  return std::make_shared<DelayDescriptor>(std::make_shared<rtps::UDPv4TransportDescriptor>(), f, std::move(counters));
+  return std::make_shared<DelayDescriptor>(std::make_shared<rtps::UDPv4TransportDescriptor>(), f,
+                                           std::move(counters));
 }
 
 uint64_t DelayedMessages() { return g_delayed.load(); }

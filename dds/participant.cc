@@ -1,17 +1,16 @@
 #include "dds/participant.h"
 
+#include <fastrtps/utils/IPLocator.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <unistd.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <mutex>
-#include <set>
-
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutErrConsumer.hpp>
-#include <fastrtps/utils/IPLocator.h>
-#include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <filesystem>
+#include <mutex>
+#include <set>
 
 #include "dds/fault_injection.h"
 
@@ -21,7 +20,8 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
-constexpr uint32_t kPeerParticipantIds = 16;  // participants per host and domain reached via --peers
+constexpr uint32_t kPeerParticipantIds =
+    16;  // participants per host and domain reached via --peers
 }  // namespace
 
 void Check(ReturnCode_t rc, const std::string& what) {
@@ -41,13 +41,15 @@ std::string ResolveQosFile(const std::string& path) {
       chosen = DSIM_QOS_SOURCE;
     }
   }
-  if (!std::filesystem::exists(chosen)) throw DdsError("QoS profiles file " + chosen + " does not exist");
+  if (!std::filesystem::exists(chosen))
+    throw DdsError("QoS profiles file " + chosen + " does not exist");
   return chosen;
 }
 
 void ValidateDomain(int domain) {
   if (domain < 0 || domain > 232) {
-    throw DdsError("--domain " + std::to_string(domain) + " is out of range; DDS domain ids are 0..232");
+    throw DdsError("--domain " + std::to_string(domain) +
+                   " is out of range; DDS domain ids are 0..232");
   }
 }
 
@@ -56,7 +58,8 @@ std::vector<std::string> ParsePeers(const std::string& text) {
   size_t start = 0;
   while (start <= text.size() && !text.empty()) {
     const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (!eprosima::fastrtps::rtps::IPLocator::isIPv4(item)) {
       throw DdsError("--peers: '" + item + "' is not an IPv4 address");
     }
@@ -68,7 +71,8 @@ std::vector<std::string> ParsePeers(const std::string& text) {
 }
 
 namespace {
-constexpr const char* kIdentityFiles[] = {"cert.pem", "key.pem", "ca.pem", "governance.p7s", "permissions.p7s"};
+constexpr const char* kIdentityFiles[] = {"cert.pem", "key.pem", "ca.pem", "governance.p7s",
+                                          "permissions.p7s"};
 }  // namespace
 
 std::string IdentityDir(const std::string& security_dir, const std::string& role, int node_id) {
@@ -99,7 +103,9 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     // DSIM_DDS_LOG=warning|info shows more of Fast DDS's own log.
     const char* level = std::getenv("DSIM_DDS_LOG");
     const std::string l = level ? level : "";
-    Log::SetVerbosity(l == "info" ? Log::Kind::Info : l == "warning" ? Log::Kind::Warning : Log::Kind::Error);
+    Log::SetVerbosity(l == "info"      ? Log::Kind::Info
+                      : l == "warning" ? Log::Kind::Warning
+                                       : Log::Kind::Error);
   });
   auto* factory = DomainParticipantFactory::get_instance();
   {
@@ -133,7 +139,8 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     const auto colon = discovery.discovery_server.rfind(':');
     if (colon == std::string::npos ||
         !eprosima::fastrtps::rtps::IPLocator::isIPv4(discovery.discovery_server.substr(0, colon))) {
-      throw DdsError("--discovery-server must be IP:PORT, got '" + discovery.discovery_server + "'");
+      throw DdsError("--discovery-server must be IP:PORT, got '" + discovery.discovery_server +
+                     "'");
     }
     ::setenv("ROS_DISCOVERY_SERVER", discovery.discovery_server.c_str(), 1);
   }
@@ -148,8 +155,10 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", d + "key.pem");
     props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
     props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", d + "ca.pem");
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", d + "governance.p7s");
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", d + "permissions.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                       d + "governance.p7s");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                       d + "permissions.p7s");
     props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   }
   const FaultInjection injection = FaultInjectionFromEnvironment();
@@ -167,8 +176,10 @@ Participant::Participant(int domain, const std::string& name, const std::string&
     injected_ = true;
   }
   // Owned from here on: a throw below deletes it (and whatever it contains) on the way out.
-  participant_.reset(factory->create_participant(domain, pqos, listener, eprosima::fastdds::dds::StatusMask::none()));
-  if (!participant_) throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");
+  participant_.reset(factory->create_participant(domain, pqos, listener,
+                                                 eprosima::fastdds::dds::StatusMask::none()));
+  if (!participant_)
+    throw DdsError("creating the DDS participant on domain " + std::to_string(domain) + " failed");
   publisher_ = participant_->create_publisher(eprosima::fastdds::dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(eprosima::fastdds::dds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("creating the publisher or subscriber failed");
@@ -185,30 +196,34 @@ Participant::~Participant() = default;
 eprosima::fastdds::dds::Topic* Participant::CreateTopic(const std::string& name,
                                                         eprosima::fastdds::dds::TypeSupport type) {
   Check(type.register_type(participant_.get()), "registering type " + type.get_type_name());
-  auto* topic = participant_->create_topic(name, type.get_type_name(), eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
+  auto* topic = participant_->create_topic(name, type.get_type_name(),
+                                           eprosima::fastdds::dds::TOPIC_QOS_DEFAULT);
   if (!topic) throw DdsError("creating topic " + name + " failed");
   topics_[name] = topic;
   return topic;
 }
 
-eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
-                                                              const std::string& profile,
-                                                              eprosima::fastdds::dds::DataWriterListener* l) {
+eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(
+    eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+    eprosima::fastdds::dds::DataWriterListener* l) {
   eprosima::fastdds::dds::DataWriterQos qos = WriterQos(profile);
   if (injected_) qos.data_sharing().off();
   auto* w = publisher_->create_datawriter(topic, qos, l);
-  if (!w) throw DdsError("creating a writer on " + topic->get_name() + " with QoS profile " + profile + " failed");
+  if (!w)
+    throw DdsError("creating a writer on " + topic->get_name() + " with QoS profile " + profile +
+                   " failed");
   return w;
 }
 
 eprosima::fastdds::dds::DataWriterQos Participant::WriterQos(const std::string& profile) const {
   eprosima::fastdds::dds::DataWriterQos qos;
-  Check(publisher_->get_datawriter_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  Check(publisher_->get_datawriter_qos_from_profile(profile, qos),
+        "reading QoS profile " + profile);
   return qos;
 }
 
-eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds::dds::Topic* topic,
-                                                              const eprosima::fastdds::dds::DataWriterQos& qos) {
+eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(
+    eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataWriterQos& qos) {
   eprosima::fastdds::dds::DataWriterQos q = qos;
   if (injected_) q.data_sharing().off();
   auto* w = publisher_->create_datawriter(topic, q);
@@ -216,25 +231,28 @@ eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(eprosima::fastdds:
   return w;
 }
 
-eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
-                                                              const std::string& profile,
-                                                              eprosima::fastdds::dds::DataReaderListener* l) {
+eprosima::fastdds::dds::DataReader* Participant::CreateReader(
+    eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+    eprosima::fastdds::dds::DataReaderListener* l) {
   eprosima::fastdds::dds::DataReaderQos qos = ReaderQos(profile);
   if (injected_) qos.data_sharing().off();
   auto* r = subscriber_->create_datareader(topic, qos, l);
-  if (!r) throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile + " failed");
+  if (!r)
+    throw DdsError("creating a reader on " + topic->get_name() + " with QoS profile " + profile +
+                   " failed");
   return r;
 }
 
 eprosima::fastdds::dds::DataReaderQos Participant::ReaderQos(const std::string& profile) const {
   eprosima::fastdds::dds::DataReaderQos qos;
-  Check(subscriber_->get_datareader_qos_from_profile(profile, qos), "reading QoS profile " + profile);
+  Check(subscriber_->get_datareader_qos_from_profile(profile, qos),
+        "reading QoS profile " + profile);
   return qos;
 }
 
-eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds::dds::Topic* topic,
-                                                              const eprosima::fastdds::dds::DataReaderQos& qos,
-                                                              eprosima::fastdds::dds::DataReaderListener* l) {
+eprosima::fastdds::dds::DataReader* Participant::CreateReader(
+    eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+    eprosima::fastdds::dds::DataReaderListener* l) {
   eprosima::fastdds::dds::DataReaderQos q = qos;
   if (injected_) q.data_sharing().off();
   auto* r = subscriber_->create_datareader(topic, q, l);
@@ -244,7 +262,8 @@ eprosima::fastdds::dds::DataReader* Participant::CreateReader(eprosima::fastdds:
 
 void Participant::DeleteReader(eprosima::fastdds::dds::DataReader* reader) {
   if (reader && subscriber_->delete_datareader(reader) != ReturnCode_t::RETCODE_OK)
-    throw DdsError("deleting a reader on " + reader->get_topicdescription()->get_name() + " failed");
+    throw DdsError("deleting a reader on " + reader->get_topicdescription()->get_name() +
+                   " failed");
 }
 
 }  // namespace dsim::dds

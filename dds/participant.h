@@ -3,11 +3,7 @@
 // that owns every entity it creates (RAII), QoS taken from the XML profiles by intent name,
 // and every null entity or failed return code turned into a DdsError with what failed.
 // Include only from .cc files: Fast DDS headers stay out of the physics and hot headers.
-#include <map>
-#include <memory>
-#include <stdexcept>
-#include <string>
-#include <vector>
+#include <fastcdr/exceptions/Exception.h>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -19,7 +15,11 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastcdr/exceptions/Exception.h>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "dds/discovery_options.h"
 #include "dds/fault_injection.h"
@@ -39,10 +39,10 @@ void Check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 namespace qos {
 inline constexpr const char* kParticipant = "dsim.participant";
 inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
-inline constexpr const char* kStateLive = "dsim.state_live";      // a running node's ModalState reader
+inline constexpr const char* kStateLive = "dsim.state_live";  // a running node's ModalState reader
 inline constexpr const char* kNodeTiming = "dsim.node_timing";
 inline constexpr const char* kSensorStream = "dsim.sensor_stream";  // SensorSample, PredictedPose
-inline constexpr const char* kEventLog = "dsim.event_log";        // Ownership
+inline constexpr const char* kEventLog = "dsim.event_log";          // Ownership
 inline constexpr const char* kCommand = "dsim.command";
 }  // namespace qos
 
@@ -92,7 +92,8 @@ class Participant {
   // participant alone. Throws DdsError naming what failed; a throw leaves no DDS entity behind.
   Participant(int domain, const std::string& name, const std::string& qos_file,
               eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr,
-              const DiscoveryOptions& discovery = {}, std::shared_ptr<FaultCounters> faults = nullptr);
+              const DiscoveryOptions& discovery = {},
+              std::shared_ptr<FaultCounters> faults = nullptr);
   ~Participant();
   Participant(const Participant&) = delete;
   Participant& operator=(const Participant&) = delete;
@@ -112,21 +113,21 @@ class Participant {
     return CreateTopic(name, type);
   }
 
-  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
-                                                   const std::string& profile,
-                                                   eprosima::fastdds::dds::DataWriterListener* l = nullptr);
+  eprosima::fastdds::dds::DataWriter* CreateWriter(
+      eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+      eprosima::fastdds::dds::DataWriterListener* l = nullptr);
   // A profile's writer QoS, to adjust before CreateWriter(topic, qos).
   eprosima::fastdds::dds::DataWriterQos WriterQos(const std::string& profile) const;
-  eprosima::fastdds::dds::DataWriter* CreateWriter(eprosima::fastdds::dds::Topic* topic,
-                                                   const eprosima::fastdds::dds::DataWriterQos& qos);
-  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
-                                                   const std::string& profile,
-                                                   eprosima::fastdds::dds::DataReaderListener* l = nullptr);
+  eprosima::fastdds::dds::DataWriter* CreateWriter(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataWriterQos& qos);
+  eprosima::fastdds::dds::DataReader* CreateReader(
+      eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+      eprosima::fastdds::dds::DataReaderListener* l = nullptr);
   // A profile's reader QoS, to adjust before CreateReader(topic, qos).
   eprosima::fastdds::dds::DataReaderQos ReaderQos(const std::string& profile) const;
-  eprosima::fastdds::dds::DataReader* CreateReader(eprosima::fastdds::dds::Topic* topic,
-                                                   const eprosima::fastdds::dds::DataReaderQos& qos,
-                                                   eprosima::fastdds::dds::DataReaderListener* l = nullptr);
+  eprosima::fastdds::dds::DataReader* CreateReader(
+      eprosima::fastdds::dds::Topic* topic, const eprosima::fastdds::dds::DataReaderQos& qos,
+      eprosima::fastdds::dds::DataReaderListener* l = nullptr);
   // Deletes a reader made by CreateReader (its unread samples are lost).
   void DeleteReader(eprosima::fastdds::dds::DataReader* reader);
 

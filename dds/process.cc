@@ -1,11 +1,11 @@
 #include "dds/process.h"
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 
 namespace dsim::dds {
 namespace {
@@ -28,7 +28,8 @@ bool StopRequested() { return g_stop_requested; }
 
 StopForwarder::StopForwarder(std::function<void()> stop)
     : thread_([this, stop = std::move(stop)] {
-        while (!g_stop_requested && !done_) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        while (!g_stop_requested && !done_)
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
         if (g_stop_requested) stop();
       }) {}
 
@@ -37,7 +38,8 @@ StopForwarder::~StopForwarder() {
   thread_.join();
 }
 
-Process::Process(std::string name, const std::string& description) : name_(std::move(name)), app_(description) {
+Process::Process(std::string name, const std::string& description)
+    : name_(std::move(name)), app_(description) {
   auto logger = spdlog::get(name_);
   spdlog::set_default_logger(logger ? logger : spdlog::stderr_color_mt(name_));
   AddProcessFlags(app_, flags_);
@@ -47,7 +49,8 @@ std::optional<int> Process::Parse(int argc, char** argv, const std::string& role
   return Parse(argc, argv, role, [node_id] { return node_id; });
 }
 
-std::optional<int> Process::Parse(int argc, char** argv, const std::string& role, const std::function<int()>& node_id) {
+std::optional<int> Process::Parse(int argc, char** argv, const std::string& role,
+                                  const std::function<int()>& node_id) {
   try {
     app_.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,14 +9,13 @@
 //   1  anything else that failed at run time (DDS above all).
 // A main adds its own options to app(), calls Parse, then Run with its body. For the
 // project's own mains (not installed: it needs CLI11).
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <exception>
 #include <functional>
 #include <optional>
 #include <string>
 #include <thread>
-
-#include <CLI/CLI.hpp>
 
 #include "dds/process_flags.h"
 
@@ -82,7 +81,8 @@ class Process {
   // "<name>: <what> (<hint>)" for a bad flag or "<name>: ..." for a missing identity.
   std::optional<int> Parse(int argc, char** argv, const std::string& role, int node_id = 0);
   // As above for a process whose node id is one of its flags: node_id() is read after parsing.
-  std::optional<int> Parse(int argc, char** argv, const std::string& role, const std::function<int()>& node_id);
+  std::optional<int> Parse(int argc, char** argv, const std::string& role,
+                           const std::function<int()>& node_id);
 
   // Runs body and returns what it returns; an exception out of it is printed as
   // "<name>: <what>" and returns exit_code_of(it) (UsageIf, FailureIf).

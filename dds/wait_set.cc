@@ -14,7 +14,8 @@ void DataAvailable::on_data_available(eprosima::fastdds::dds::DataReader*) {
 
 bool DataAvailable::Wait(double timeout_s) {
   std::unique_lock<std::mutex> l(m_);
-  const bool ready = cv_.wait_for(l, std::chrono::duration<double>(timeout_s), [&] { return ready_; });
+  const bool ready =
+      cv_.wait_for(l, std::chrono::duration<double>(timeout_s), [&] { return ready_; });
   ready_ = false;
   return ready;
 }

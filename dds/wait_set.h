@@ -4,9 +4,8 @@
 // takes the samples itself, in its own thread). One DataAvailable may serve several readers.
 // It must outlive every reader it is attached to: declare it before the Participant.
 #include <condition_variable>
-#include <mutex>
-
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <mutex>
 
 namespace dsim::dds {
 

@@ -17,15 +17,20 @@ extern const char* const kSchemaSoundEvent;
 
 const std::vector<TopicInfo>& All() {
   static const std::vector<TopicInfo> topics = {
-      {kObjectSpec, "ObjectSpec", kStateStream, detail::kSchemaObjectSpec, "sim_node", "sim_node render_node"},
-      {kModalState, "ModalState", kStateStream, detail::kSchemaModalState, "sim_node", "sim_node render_node"},
-      {kNodeTimingTopic, "NodeTiming", kNodeTiming, detail::kSchemaNodeTiming, "sim_node", "sim_node render_node"},
+      {kObjectSpec, "ObjectSpec", kStateStream, detail::kSchemaObjectSpec, "sim_node",
+       "sim_node render_node"},
+      {kModalState, "ModalState", kStateStream, detail::kSchemaModalState, "sim_node",
+       "sim_node render_node"},
+      {kNodeTimingTopic, "NodeTiming", kNodeTiming, detail::kSchemaNodeTiming, "sim_node",
+       "sim_node render_node"},
       {kOwnership, "Ownership", kEventLog, detail::kSchemaOwnership, "sim_node", "sim_node"},
       {kCommandTopic, "Command", kCommand, detail::kSchemaCommand, "operator", "sim_node"},
-      {kSensorSample, "SensorSample", kSensorStream, detail::kSchemaSensorSample, "sensor_source", "predictor_node"},
-      {kPredictedPose, "PredictedPose", kSensorStream, detail::kSchemaPredictedPose, "predictor_node",
-       "sim_node render_node"},
-      {kPredictionEvent, "PredictionEvent", kEventLog, detail::kSchemaPredictionEvent, "predictor_node", "sim_node"},
+      {kSensorSample, "SensorSample", kSensorStream, detail::kSchemaSensorSample, "sensor_source",
+       "predictor_node"},
+      {kPredictedPose, "PredictedPose", kSensorStream, detail::kSchemaPredictedPose,
+       "predictor_node", "sim_node render_node"},
+      {kPredictionEvent, "PredictionEvent", kEventLog, detail::kSchemaPredictionEvent,
+       "predictor_node", "sim_node"},
       {kSoundEvent, "SoundEvent", kEventLog, detail::kSchemaSoundEvent, "sim_node", "sound_node"},
   };
   return topics;
@@ -40,7 +45,8 @@ const TopicInfo* Find(const std::string& name) {
 
 const TopicInfo& Get(const std::string& name) {
   const TopicInfo* t = Find(name);
-  if (t == nullptr) throw std::invalid_argument("unknown topic '" + name + "'; the topics are " + Names());
+  if (t == nullptr)
+    throw std::invalid_argument("unknown topic '" + name + "'; the topics are " + Names());
   return *t;
 }
 

@@ -12,12 +12,13 @@ namespace dsim::topics {
 
 // QoS profile names of idl/dsim_qos.xml, by intent (docs/architecture.md "QoS").
 inline constexpr const char* kParticipantProfile = "dsim.participant";
-inline constexpr const char* kStateStream = "dsim.state_stream";    // ObjectSpec, ModalState
-inline constexpr const char* kStateLive = "dsim.state_live";        // a running node's ModalState reader
+inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
+inline constexpr const char* kStateLive = "dsim.state_live";  // a running node's ModalState reader
 inline constexpr const char* kNodeTiming = "dsim.node_timing";      // NodeTiming
 inline constexpr const char* kSensorStream = "dsim.sensor_stream";  // SensorSample, PredictedPose
-inline constexpr const char* kEventLog = "dsim.event_log";          // Ownership, PredictionEvent, SoundEvent
-inline constexpr const char* kCommand = "dsim.command";             // Command
+inline constexpr const char* kEventLog =
+    "dsim.event_log";                                    // Ownership, PredictionEvent, SoundEvent
+inline constexpr const char* kCommand = "dsim.command";  // Command
 
 // Topic names (= type names).
 inline constexpr const char* kObjectSpec = "ObjectSpec";
@@ -31,9 +32,10 @@ inline constexpr const char* kPredictionEvent = "PredictionEvent";
 inline constexpr const char* kSoundEvent = "SoundEvent";
 
 struct TopicInfo {
-  const char* name;         // DDS topic name, e.g. "ModalState"
-  const char* type;         // IDL struct in module dsim, e.g. "ModalState" (full name dsim::ModalState)
-  const char* qos_profile;  // writer and reader profile of idl/dsim_qos.xml, e.g. "dsim.state_stream"
+  const char* name;  // DDS topic name, e.g. "ModalState"
+  const char* type;  // IDL struct in module dsim, e.g. "ModalState" (full name dsim::ModalState)
+  const char*
+      qos_profile;  // writer and reader profile of idl/dsim_qos.xml, e.g. "dsim.state_stream"
   // The type's IDL flattened into one self-contained text: its file with every #include replaced
   // by the included file (each once), as an OMG IDL schema for tools that decode CDR themselves.
   const char* schema_idl;

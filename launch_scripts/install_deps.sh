@@ -5,6 +5,8 @@ set -euo pipefail
 packages=(
   # toolchain; clang and its libFuzzer / sanitizer runtimes for the fuzz targets
   build-essential cmake ninja-build ccache pkg-config git clang libclang-rt-14-dev
+  # the format check of the sources (tools/check_format.sh, .clang-format)
+  clang-format
   # DDS: Fast DDS 2.9, its IDL compiler (needs a Java runtime, pulled in) and tools
   libfastrtps-dev fastddsgen fastdds-tools
   # another vendor's DDS for the interoperability test: Eclipse Cyclone DDS and its idlc

@@ -10,7 +10,8 @@ namespace {
 
 void RequireFinite(const TipPose& p, const char* what, uint32_t sensor) {
   if (!p.p_W.allFinite() || !p.v_W.allFinite()) {
-    throw std::invalid_argument(std::string("StrikePolicy::") + what + ": sensor " + std::to_string(sensor) +
+    throw std::invalid_argument(std::string("StrikePolicy::") + what + ": sensor " +
+                                std::to_string(sensor) +
                                 " has a non-finite position or velocity; validate poses before");
   }
 }
@@ -19,23 +20,27 @@ void RequireFinite(const TipPose& p, const char* what, uint32_t sensor) {
 
 const char* CancelReasonName(CancelReason r) {
   switch (r) {
-    case CancelReason::kBraking: return "braking";
-    case CancelReason::kNotReaching: return "not_reaching";
-    case CancelReason::kLateArrival: return "late_arrival";
+    case CancelReason::kBraking:
+      return "braking";
+    case CancelReason::kNotReaching:
+      return "not_reaching";
+    case CancelReason::kLateArrival:
+      return "late_arrival";
   }
   return "?";
 }
 
 StrikePolicy::StrikePolicy(const InstrumentGeometry& geometry, const StrikePolicyOptions& options)
     : geometry_(geometry), options_(options) {
-  const std::pair<const char*, double> values[] = {{"sound_tolerance_s", options.sound_tolerance_s},
-                                                   {"rearm_distance_m", options.rearm_distance_m},
-                                                   {"arrival_tolerance_s", options.arrival_tolerance_s},
-                                                   {"release_s", options.release_s}};
+  const std::pair<const char*, double> values[] = {
+      {"sound_tolerance_s", options.sound_tolerance_s},
+      {"rearm_distance_m", options.rearm_distance_m},
+      {"arrival_tolerance_s", options.arrival_tolerance_s},
+      {"release_s", options.release_s}};
   for (const auto& [name, value] : values) {
     if (!std::isfinite(value) || value < 0) {
-      throw std::invalid_argument(std::string("StrikePolicyOptions::") + name + " is " + std::to_string(value) +
-                                  "; it must be a finite value >= 0");
+      throw std::invalid_argument(std::string("StrikePolicyOptions::") + name + " is " +
+                                  std::to_string(value) + "; it must be a finite value >= 0");
     }
   }
   release_ns_ = static_cast<int64_t>(std::llround(options.release_s * 1e9));
@@ -43,10 +48,12 @@ StrikePolicy::StrikePolicy(const InstrumentGeometry& geometry, const StrikePolic
 
 bool StrikePolicy::Near(int instrument, const Eigen::Vector3d& x) const {
   if (geometry_.Inside(instrument, x)) return true;
-  return geometry_.Inside(instrument, x - options_.rearm_distance_m * geometry_.Outward(instrument, x));
+  return geometry_.Inside(instrument,
+                          x - options_.rearm_distance_m * geometry_.Outward(instrument, x));
 }
 
-Decisions StrikePolicy::OnSoundPose(uint32_t sensor, const TipPose& p, const std::vector<int>& instruments) {
+Decisions StrikePolicy::OnSoundPose(uint32_t sensor, const TipPose& p,
+                                    const std::vector<int>& instruments) {
   RequireFinite(p, "OnSoundPose", sensor);
   Stick& stick = sticks_[sensor];
   stick.sound_pose = p;
@@ -74,7 +81,8 @@ Decisions StrikePolicy::OnSoundPose(uint32_t sensor, const TipPose& p, const std
     }
     rearmed_inside_.erase(key);  // left: a next entry is a strike of its own
     if (entered != tip_inside_.end() && n.dot(entered->second) > 0 && !Near(instrument, p.p_W)) {
-      tip_inside_.erase(entered);  // left by rearm_distance_m where it entered: the next entry strikes
+      tip_inside_.erase(
+          entered);  // left by rearm_distance_m where it entered: the next entry strikes
       d.rearmed.push_back({sensor, instrument, false});
     }
   }
@@ -98,15 +106,18 @@ Decisions StrikePolicy::OnEstimateNow(uint32_t sensor, const TipPose& now_pose, 
     const int64_t release = it->second.release_ns;
     // Only at the last two estimates before the release (two: the last may be processed after
     // the release), and never for a sound scheduled again.
-    if (s.sensor != sensor || s.again || now_ns >= release || t > release || t + 2 * stick.now_interval_ns <= release) {
+    if (s.sensor != sensor || s.again || now_ns >= release || t > release ||
+        t + 2 * stick.now_interval_ns <= release) {
       ++it;
       continue;
     }
     // Along the path, at most kPathStep apart, up to the sound's time plus the tolerance.
     const double horizon = std::max(0.0, (s.t_ns - t) * 1e-9 + options_.arrival_tolerance_s);
-    const int n = std::clamp(static_cast<int>(std::ceil(v.norm() * horizon / kPathStep)), 1, kMaxPathPoints);
+    const int n =
+        std::clamp(static_cast<int>(std::ceil(v.norm() * horizon / kPathStep)), 1, kMaxPathPoints);
     bool reaches = false;
-    for (int k = 0; k <= n && !reaches; ++k) reaches = geometry_.Inside(s.instrument, at0 + v * (horizon * k / n));
+    for (int k = 0; k <= n && !reaches; ++k)
+      reaches = geometry_.Inside(s.instrument, at0 + v * (horizon * k / n));
     if (reaches) {
       ++it;
       continue;
@@ -137,7 +148,8 @@ Decisions StrikePolicy::OnAlarm(uint32_t sensor, bool braking, int64_t now_ns) {
     if (braking) {
       // At the instrument (within rearm_distance_m, by the bank's estimate of now), the braking
       // is the strike's own rebound: nothing to cancel.
-      cancel = !(st != sticks_.end() && st->second.has_now && Near(s.instrument, st->second.now.p_W));
+      cancel =
+          !(st != sticks_.end() && st->second.has_now && Near(s.instrument, st->second.now.p_W));
     } else {
       // Kept when the stick is inside at the sound's time, or at one of the points after it up
       // to the tolerance (a thin instrument may be passed through between two).
@@ -153,7 +165,8 @@ Decisions StrikePolicy::OnAlarm(uint32_t sensor, bool braking, int64_t now_ns) {
       ++it;
       continue;
     }
-    d.cancelled.push_back({s.sound_id, sensor, s.instrument, braking ? CancelReason::kBraking : CancelReason::kNotReaching});
+    d.cancelled.push_back({s.sound_id, sensor, s.instrument,
+                           braking ? CancelReason::kBraking : CancelReason::kNotReaching});
     it = pending_.erase(it);
   }
   return d;

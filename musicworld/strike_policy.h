@@ -18,8 +18,8 @@
 //   on), unless the bank's estimate of now (OnEstimateNow) puts the stick within
 //   rearm_distance_m of the sound's instrument (there the braking is the strike's own rebound).
 // - Other alarm: an unreleased sound is cancelled when the latest sound-lead pose, moved on by
-//   its velocity to the sound's time and up to sound_tolerance_s (50 ms) past it, does not reach the
-//   instrument (a sound scheduled a little early for a strike that comes is kept).
+//   its velocity to the sound's time and up to sound_tolerance_s (50 ms) past it, does not reach
+//   the instrument (a sound scheduled a little early for a strike that comes is kept).
 // - Arrival: at the last two estimates of now before a sound's release, the stick, moving on
 //   from the estimate at its velocity, must reach the instrument by the sound's time plus
 //   arrival_tolerance_s (30 ms), or the sound is cancelled (an overshoot whose braking has not
@@ -32,13 +32,12 @@
 // validates messages before; this is the policy's own guard). Instruments are the caller's
 // integer ids; the policy keeps no list of them: OnSoundPose is told which instruments the
 // caller schedules for now (a node schedules only for the instruments it owns).
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <set>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace dsim::musicworld {
 
@@ -72,9 +71,9 @@ struct ScheduleSound {
   uint64_t sound_id = 0;  // 1, 2, ... in the order scheduled
   uint32_t sensor = 0;
   int instrument = 0;
-  int64_t t_ns = 0;          // when it sounds (the pose's target time)
-  double strike_speed = 0;   // tip speed into the instrument along its inward normal (m/s, >= 0)
-  bool again = false;        // scheduled again after a kLateArrival cancellation; not checked so again
+  int64_t t_ns = 0;         // when it sounds (the pose's target time)
+  double strike_speed = 0;  // tip speed into the instrument along its inward normal (m/s, >= 0)
+  bool again = false;  // scheduled again after a kLateArrival cancellation; not checked so again
 };
 
 struct CancelSound {
@@ -132,7 +131,8 @@ class StrikePolicy {
   static constexpr int kRecheckPoints = 4;
 
   // Throws std::invalid_argument when a tolerance is negative or not finite.
-  explicit StrikePolicy(const InstrumentGeometry& geometry, const StrikePolicyOptions& options = {});
+  explicit StrikePolicy(const InstrumentGeometry& geometry,
+                        const StrikePolicyOptions& options = {});
 
   const StrikePolicyOptions& options() const { return options_; }
 

@@ -4,8 +4,8 @@
 
 namespace dsim::ownership {
 
-std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_t dead, uint32_t me, bool me_in,
-                                              Time joined_at) {
+std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_t dead, uint32_t me,
+                                              bool me_in, Time joined_at) {
   const Peer* d = members.Find(dead);
   const Time cutoff = d ? After(d->last_heard, -kEstablishedS) : Time::min();
   std::vector<uint32_t> out;
@@ -18,8 +18,9 @@ std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_
   return out;
 }
 
-bool AdoptionRule::WatchesOrphans(bool active, uint32_t me, const std::vector<uint32_t>& live_with_me,
-                                  double watched_s, double since_state_s) {
+bool AdoptionRule::WatchesOrphans(bool active, uint32_t me,
+                                  const std::vector<uint32_t>& live_with_me, double watched_s,
+                                  double since_state_s) {
   if (!active || watched_s < kOrphanS) return false;
   if (since_state_s > kDeafS) return false;
   return !live_with_me.empty() && *std::min_element(live_with_me.begin(), live_with_me.end()) == me;

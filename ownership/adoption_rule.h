@@ -25,9 +25,10 @@ namespace dsim::ownership {
 
 class AdoptionRule {
  public:
-  static constexpr double kAdoptEvidenceS = 3.0;  // a crash adoption needs a state this close to the end
-  static constexpr double kEstablishedS = 1.0;    // a node this long in the world adopts (Survivors)
-  static constexpr double kOrphanS = 2.5;         // > two leases: the crash adoption comes first
+  static constexpr double kAdoptEvidenceS =
+      3.0;  // a crash adoption needs a state this close to the end
+  static constexpr double kEstablishedS = 1.0;  // a node this long in the world adopts (Survivors)
+  static constexpr double kOrphanS = 2.5;       // > two leases: the crash adoption comes first
   static constexpr int64_t kOrphanSteps = 50;
   static constexpr uint32_t kOrphanEpochJump = 1024;
   // An adopter starts from the last state moved ballistically for at most this long: over a
@@ -47,8 +48,8 @@ class AdoptionRule {
   // from the beginning (so do the nodes of the initial partition for each other). Falls back
   // to every live node when none qualifies. `me_in`: this node is part of the world (running,
   // not joining, not leaving); `joined_at`: since when (Time::min() for the initial partition).
-  static std::vector<uint32_t> Survivors(const Membership& members, uint32_t dead, uint32_t me, bool me_in,
-                                         Time joined_at);
+  static std::vector<uint32_t> Survivors(const Membership& members, uint32_t dead, uint32_t me,
+                                         bool me_in, Time joined_at);
   // The adopter of object `object_id` among `survivors` (not empty, node-id order).
   static uint32_t Adopter(uint32_t object_id, const std::vector<uint32_t>& survivors) {
     return survivors[object_id % survivors.size()];
@@ -57,8 +58,8 @@ class AdoptionRule {
   // epoch known, written within kAdoptEvidenceS of the dead node's last timing (realtime ns).
   // A claim held from an old history (a node that joined meanwhile) may be out of date; a
   // real orphan among such objects is taken up by the orphan rule.
-  static bool SeenLately(bool have_state, uint32_t state_epoch, uint32_t claim_epoch, int64_t last_heard_ns,
-                         int64_t state_written_ns) {
+  static bool SeenLately(bool have_state, uint32_t state_epoch, uint32_t claim_epoch,
+                         int64_t last_heard_ns, int64_t state_written_ns) {
     return have_state && state_epoch == claim_epoch &&
            last_heard_ns - state_written_ns < static_cast<int64_t>(kAdoptEvidenceS * 1e9);
   }
@@ -66,8 +67,8 @@ class AdoptionRule {
   // Whether this node judges orphans now: it is the lowest live node, it has watched for
   // kOrphanS (since it started running or the world was paused or resumed), and it hears
   // states. `active`: running, not paused, silent, joining or stopping.
-  static bool WatchesOrphans(bool active, uint32_t me, const std::vector<uint32_t>& live_with_me, double watched_s,
-                             double since_state_s);
+  static bool WatchesOrphans(bool active, uint32_t me, const std::vector<uint32_t>& live_with_me,
+                             double watched_s, double since_state_s);
   // Whether an object whose latest state is `age_s` old and `behind_steps` behind this
   // node's completed step is an orphan. Fixed objects are published every
   // `fixed_publish_period` steps only, and get a second more.

@@ -12,7 +12,8 @@ namespace dsim {
 
 // Whether the claim (epoch, owner) supersedes the claim held (held_epoch, held_owner). Owner 0
 // is an owner not known (yet): any claim of its epoch supersedes it, and it supersedes none.
-constexpr bool ClaimSupersedes(uint32_t epoch, uint32_t owner, uint32_t held_epoch, uint32_t held_owner) {
+constexpr bool ClaimSupersedes(uint32_t epoch, uint32_t owner, uint32_t held_epoch,
+                               uint32_t held_owner) {
   if (epoch != held_epoch) return epoch > held_epoch;
   return owner != 0 && owner != held_owner && (held_owner == 0 || owner < held_owner);
 }

@@ -18,7 +18,8 @@ ClaimRank ClaimTable::Rank(int i, uint32_t epoch, uint32_t owner) const {
   if (epoch < c.epoch) return ClaimRank::kStale;
   if (epoch > c.epoch) return ClaimRank::kNewerEpoch;
   if (owner == c.owner) return ClaimRank::kCurrent;
-  return ClaimSupersedes(epoch, owner, c.epoch, c.owner) ? ClaimRank::kLowerClaimant : ClaimRank::kLosingClaimant;
+  return ClaimSupersedes(epoch, owner, c.epoch, c.owner) ? ClaimRank::kLowerClaimant
+                                                         : ClaimRank::kLosingClaimant;
 }
 
 bool ClaimTable::Move(int i, uint32_t owner, uint32_t epoch) {

@@ -58,7 +58,9 @@ class ClaimTable {
   // The claim on object i, a hand-over to this node that waits for its step included.
   Claim Current(int i) const;
   // Whether the hand-over hold h supersedes the claim c.
-  bool HoldSupersedes(const HandOverHold& h, const Claim& c) const { return ClaimSupersedes(h.epoch, me_, c.epoch, c.owner); }
+  bool HoldSupersedes(const HandOverHold& h, const Claim& c) const {
+    return ClaimSupersedes(h.epoch, me_, c.epoch, c.owner);
+  }
 
   // How (epoch, owner) ranks against Current(i).
   ClaimRank Rank(int i, uint32_t epoch, uint32_t owner) const;
@@ -79,8 +81,8 @@ class ClaimTable {
 
  private:
   uint32_t me_;
-  std::vector<Claim> claims_;               // per object index
-  std::map<int, HandOverHold> holds_;       // object index -> hand-over waiting for its step
+  std::vector<Claim> claims_;          // per object index
+  std::map<int, HandOverHold> holds_;  // object index -> hand-over waiting for its step
 };
 
 }  // namespace dsim::ownership

@@ -11,7 +11,8 @@ bool FreezeGuard::Ran(Time now, Time* froze_at) {
   return froze;
 }
 
-WakeOutcome FreezeGuard::OnWake(Time froze_at, Time now, int64_t now_ns, bool running, Membership* members) {
+WakeOutcome FreezeGuard::OnWake(Time froze_at, Time now, int64_t now_ns, bool running,
+                                Membership* members) {
   if (!running) return WakeOutcome::kStarting;
   ++freezes_survived_;
   bool have_peers = false;
@@ -32,7 +33,8 @@ WakeOutcome FreezeGuard::OnWake(Time froze_at, Time now, int64_t now_ns, bool ru
   // asynchrony). Timings that waited in the socket while this process was stopped are older.
   const Time declared_by = After(froze_at, 2 * kLeaseS + 0.5);
   const Time decide_after = std::max(now, declared_by);
-  decide_after_ns_ = now_ns + std::chrono::duration_cast<std::chrono::nanoseconds>(decide_after - now).count();
+  decide_after_ns_ =
+      now_ns + std::chrono::duration_cast<std::chrono::nanoseconds>(decide_after - now).count();
   for (auto& [id, p] : members->peers()) p.step_after_wake = -1;
   silence_deadline_ = decide_after + std::chrono::seconds(2);
   return WakeOutcome::kSilent;
@@ -68,7 +70,8 @@ SilenceEnd FreezeGuard::EndSilence(const Membership& members, int owned, int64_t
 
 bool FreezeGuard::MayJudge(const Membership& members, Time now) const {
   bool heard_since_wake = woke_at_ == Time();
-  for (const auto& [id, p] : members.peers()) heard_since_wake = heard_since_wake || (p.seen && p.heard_after_wake);
+  for (const auto& [id, p] : members.peers())
+    heard_since_wake = heard_since_wake || (p.seen && p.heard_after_wake);
   return heard_since_wake || SecondsBetween(woke_at_, now) >= kSilenceUnheardS;
 }
 

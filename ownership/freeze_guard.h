@@ -54,7 +54,8 @@ class FreezeGuard {
   // timing shows it waited instead, nobody declared it dead and it goes on with its objects.
   // A node that hears no late timing (its peers all gone, or not rediscovered) goes on after
   // kSilenceUnheardS.
-  SilenceEnd EndSilence(const Membership& members, int owned, int64_t completed_step, const StepGate& gate, Time now);
+  SilenceEnd EndSilence(const Membership& members, int owned, int64_t completed_step,
+                        const StepGate& gate, Time now);
 
   // Whether this node judges peers at all now (it has heard a peer since its last freeze, or
   // the freeze is long past).
@@ -68,13 +69,13 @@ class FreezeGuard {
   int64_t freezes_survived() const { return freezes_survived_; }
 
  private:
-  Time last_ran_;          // the last time this process saw itself running
+  Time last_ran_;  // the last time this process saw itself running
   bool silent_ = false;
-  Time wake_grace_until_;  // no peer is judged before this, after a freeze
-  Time woke_at_;           // the end of the last freeze
-  Time silence_deadline_;  // give up waiting for the adoptions
-  int64_t decide_after_ns_ = 0;  // CLOCK_REALTIME: peers' timings from then on decide
-  int64_t woke_ns_ = 0;          // CLOCK_REALTIME of woke_at
+  Time wake_grace_until_;         // no peer is judged before this, after a freeze
+  Time woke_at_;                  // the end of the last freeze
+  Time silence_deadline_;         // give up waiting for the adoptions
+  int64_t decide_after_ns_ = 0;   // CLOCK_REALTIME: peers' timings from then on decide
+  int64_t woke_ns_ = 0;           // CLOCK_REALTIME of woke_at
   int64_t freezes_survived_ = 0;  // times this process found it had not run for a lease
 };
 

@@ -14,7 +14,8 @@ TimingOutcome Membership::OnTiming(const TimingSample& t, Time now, bool running
     }
     outcome.restarted = true;
   }
-  if (!p.seen || !p.alive || p.participant != t.participant) p.first_heard = running ? now : Time::min();
+  if (!p.seen || !p.alive || p.participant != t.participant)
+    p.first_heard = running ? now : Time::min();
   p.participant = t.participant;
   outcome.revived = !p.alive && !t.leaving;
   p.seen = true;
@@ -31,8 +32,9 @@ TimingOutcome Membership::OnTiming(const TimingSample& t, Time now, bool running
 
 void Membership::MarkSuspect(uint32_t n) { peers_[n].suspect = true; }
 
-std::vector<uint32_t> Membership::JudgeDeaths(Time now, bool in_wake_grace, bool spare_unheard_after_wake,
-                                              const std::function<void(uint32_t, double)>& on_death) {
+std::vector<uint32_t> Membership::JudgeDeaths(
+    Time now, bool in_wake_grace, bool spare_unheard_after_wake,
+    const std::function<void(uint32_t, double)>& on_death) {
   std::vector<uint32_t> dead;
   for (auto& [id, p] : peers_) {
     if (!p.seen || !p.alive) continue;

@@ -22,7 +22,9 @@ namespace dsim::ownership {
 using Time = std::chrono::steady_clock::time_point;
 
 // Seconds from a to b.
-inline double SecondsBetween(Time a, Time b) { return std::chrono::duration<double>(b - a).count(); }
+inline double SecondsBetween(Time a, Time b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 // t plus s seconds.
 inline Time After(Time t, double s) {
   return t + std::chrono::duration_cast<Time::duration>(std::chrono::duration<double>(s));
@@ -36,7 +38,7 @@ struct Peer {
   uint64_t step = 0;
   double smoothed_iter_s = 0;
   uint32_t objects = 0;
-  double cost_s = 0;        // measured cost of its objects per step
+  double cost_s = 0;  // measured cost of its objects per step
   bool alive = true;
   bool leaving = false;
   bool seen = false;
@@ -82,8 +84,9 @@ class Membership {
   // on_death does (adopting the dead node's objects) sees the peers not judged yet as live.
   // No peer is judged while `in_wake_grace`; a peer not heard since this node's freeze is not
   // judged while `spare_unheard_after_wake` (it may not be rediscovered yet). Returns the dead.
-  std::vector<uint32_t> JudgeDeaths(Time now, bool in_wake_grace, bool spare_unheard_after_wake,
-                                    const std::function<void(uint32_t node, double silent_s)>& on_death = {});
+  std::vector<uint32_t> JudgeDeaths(
+      Time now, bool in_wake_grace, bool spare_unheard_after_wake,
+      const std::function<void(uint32_t node, double silent_s)>& on_death = {});
 
   // The live nodes (seen, alive, not leaving), `me` first if include_me, in node-id order.
   std::vector<uint32_t> LiveNodes(uint32_t me, bool include_me) const;

@@ -10,8 +10,8 @@ void Migration::Offered(int i, uint32_t to, uint64_t step, Time now) {
   ++counts_.offers_sent;
 }
 
-OfferVerdict Migration::OnOffer(int i, const OfferIn& o, const Claim& known, bool from_sender, bool open,
-                                bool willing, int64_t step, Time now,
+OfferVerdict Migration::OnOffer(int i, const OfferIn& o, const Claim& known, bool from_sender,
+                                bool open, bool willing, int64_t step, Time now,
                                 const std::function<std::vector<balancer::NodeLoad>()>& loads) {
   // Not for us, or an old offer from the history a joining node receives: ignored.
   if (o.to != me_ || !open || o.step < static_cast<uint64_t>(step)) return OfferVerdict::kIgnore;
@@ -21,8 +21,8 @@ OfferVerdict Migration::OnOffer(int i, const OfferIn& o, const Claim& known, boo
     ++counts_.offers_declined;
     return OfferVerdict::kDecline;
   }
-  const bool valid =
-      o.from == known.owner && o.epoch == known.epoch && from_sender && std::isfinite(o.cost_s) && o.cost_s >= 0;
+  const bool valid = o.from == known.owner && o.epoch == known.epoch && from_sender &&
+                     std::isfinite(o.cost_s) && o.cost_s >= 0;
   if (!valid) return OfferVerdict::kReject;
   // The receiver's cap (AcceptCap): what it takes in one cool-down window, in its own time.
   bool accept = willing && !InCooldown(step) && !expected_in_.count(i);
@@ -56,8 +56,10 @@ void Migration::OnAnswer(int i, bool accepted, uint32_t from, uint32_t to, bool 
   }
 }
 
-std::vector<Migration::HandOverDue> Migration::Tick(int64_t step, Time now, const ClaimTable& claims,
-                                                    const Membership& members, std::vector<Overdue>* overdue) {
+std::vector<Migration::HandOverDue> Migration::Tick(int64_t step, Time now,
+                                                    const ClaimTable& claims,
+                                                    const Membership& members,
+                                                    std::vector<Overdue>* overdue) {
   const uint64_t at = static_cast<uint64_t>(step);
   std::vector<HandOverDue> due;
   for (auto it = offers_out_.begin(); it != offers_out_.end();) {
@@ -65,7 +67,8 @@ std::vector<Migration::HandOverDue> Migration::Tick(int64_t step, Time now, cons
     const OfferOut& off = it->second;
     const Peer* peer = members.Find(off.to);
     const bool receiver_live = peer && peer->alive && !peer->leaving;
-    if (!claims.Owns(i) || !receiver_live || (!off.accepted && SecondsBetween(off.sent, now) > kOfferTimeoutS)) {
+    if (!claims.Owns(i) || !receiver_live ||
+        (!off.accepted && SecondsBetween(off.sent, now) > kOfferTimeoutS)) {
       it = offers_out_.erase(it);
       continue;
     }
@@ -85,7 +88,8 @@ std::vector<Migration::HandOverDue> Migration::Tick(int64_t step, Time now, cons
     if (at >= e.step && e.due_since == Time()) e.due_since = now;
     const bool late = e.due_since != Time() && SecondsBetween(e.due_since, now) > kHandOverWaitS;
     const bool still_senders = claims.Known(it->first).owner == e.from;
-    if (late && sender_live && still_senders && overdue) overdue->push_back({it->first, e.from, e.step});
+    if (late && sender_live && still_senders && overdue)
+      overdue->push_back({it->first, e.from, e.step});
     if (!sender_live || !still_senders || late) {
       it = expected_in_.erase(it);
     } else {

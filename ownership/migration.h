@@ -42,7 +42,8 @@ enum class OfferVerdict {
 };
 
 struct MigrationCounts {
-  int64_t migrations_in = 0, migrations_out = 0, offers_sent = 0, offers_refused = 0, offers_declined = 0;
+  int64_t migrations_in = 0, migrations_out = 0, offers_sent = 0, offers_refused = 0,
+          offers_declined = 0;
 };
 
 class Migration {
@@ -91,8 +92,9 @@ class Migration {
   // from the participant of o.from; `open`: this node takes offers now (running, not joining);
   // `willing`: balancing is on and this node neither stops nor is silent; `loads`: the node
   // loads (this node first) for the receiver's cap, asked only when needed.
-  OfferVerdict OnOffer(int i, const OfferIn& o, const Claim& known, bool from_sender, bool open, bool willing,
-                       int64_t step, Time now, const std::function<std::vector<balancer::NodeLoad>()>& loads);
+  OfferVerdict OnOffer(int i, const OfferIn& o, const Claim& known, bool from_sender, bool open,
+                       bool willing, int64_t step, Time now,
+                       const std::function<std::vector<balancer::NodeLoad>()>& loads);
   // The receiver's answer to this node's offer of object i (`from_receiver`: from the
   // participant of `to`).
   void OnAnswer(int i, bool accepted, uint32_t from, uint32_t to, bool from_receiver);
@@ -102,8 +104,8 @@ class Migration {
   // forgotten: the caller hands them over); forgets expected hand-overs whose sender is gone,
   // whose object moved elsewhere, or that are overdue (those from a live sender are returned
   // in `overdue`).
-  std::vector<HandOverDue> Tick(int64_t step, Time now, const ClaimTable& claims, const Membership& members,
-                                std::vector<Overdue>* overdue);
+  std::vector<HandOverDue> Tick(int64_t step, Time now, const ClaimTable& claims,
+                                const Membership& members, std::vector<Overdue>* overdue);
   // Whether an accepted hand-over due at `step` has not come yet (it holds this node at its
   // step, so the object is never without an integrating node).
   bool AwaitingHandOver(int64_t step, const ClaimTable& claims) const;
@@ -127,10 +129,10 @@ class Migration {
  private:
   uint32_t me_;
   balancer::BalancerConfig config_;
-  std::map<int, OfferOut> offers_out_;    // object index -> this node's offer
+  std::map<int, OfferOut> offers_out_;     // object index -> this node's offer
   std::map<int, ExpectedIn> expected_in_;  // object index -> accepted; its hand-over is due
-  int64_t cooldown_until_ = 0;            // no offers or accepts before this step
-  double accepted_cost_s_ = 0;            // accepted since the cool-down ended (receiver cap)
+  int64_t cooldown_until_ = 0;             // no offers or accepts before this step
+  double accepted_cost_s_ = 0;             // accepted since the cool-down ended (receiver cap)
   MigrationCounts counts_;
 };
 

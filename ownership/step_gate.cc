@@ -7,7 +7,8 @@ namespace dsim::ownership {
 uint64_t StepGate::SlowestPeerStep(const Membership& members, Time now) {
   uint64_t slowest = kNoPeer;
   for (const auto& [id, p] : members.peers()) {
-    const bool fresh = SecondsBetween(p.last_heard, now) <= Membership::kLeaseS && p.heard_after_wake;
+    const bool fresh =
+        SecondsBetween(p.last_heard, now) <= Membership::kLeaseS && p.heard_after_wake;
     if (p.seen && p.alive && !p.leaving && fresh) slowest = std::min(slowest, p.step);
   }
   return slowest;

@@ -17,7 +17,8 @@ namespace dsim::ownership {
 
 class StepGate {
  public:
-  static constexpr double kSyncTimeoutS = 3.0;  // far beyond a step; only a lost sample waits this long
+  static constexpr double kSyncTimeoutS =
+      3.0;  // far beyond a step; only a lost sample waits this long
   static constexpr uint64_t kNoPeer = UINT64_MAX;
 
   // async_bound: B (>= 1); sync: lock-step (B = 1).
@@ -38,13 +39,16 @@ class StepGate {
   }
   // Lock-step: whether a remote moving object's state is current for `step` (or its owner is
   // gone, leaving or unknown, and nobody is waited on).
-  static bool RemoteStateReady(int64_t step, bool owner_live, bool have_state, uint64_t state_step) {
+  static bool RemoteStateReady(int64_t step, bool owner_live, bool have_state,
+                               uint64_t state_step) {
     if (!owner_live) return true;
     return have_state && state_step >= static_cast<uint64_t>(step);
   }
   // Whether a peer's published step shows it ran more than B ahead of this node's step
   // `completed`: it does not wait for this node (it declared it dead).
-  bool RanAhead(int64_t peer_step, int64_t completed) const { return peer_step > completed + bound_; }
+  bool RanAhead(int64_t peer_step, int64_t completed) const {
+    return peer_step > completed + bound_;
+  }
 
  private:
   int64_t bound_;

@@ -13,7 +13,8 @@ constexpr uint32_t kHandOver = 4;  // idl/Ownership.idl
 constexpr uint32_t kAdopt = 5;
 }  // namespace
 
-WorldChecker::WorldChecker(const WorldCheckerConfig& config, const std::vector<uint32_t>& objects, double t0)
+WorldChecker::WorldChecker(const WorldCheckerConfig& config, const std::vector<uint32_t>& objects,
+                           double t0)
     : config_(config), t0_(t0) {
   for (uint32_t id : objects) tracks_[id].expected = true;
 }
@@ -35,7 +36,8 @@ void WorldChecker::NewEpoch(Track& tr, uint32_t epoch, uint32_t owner, double t)
 void WorldChecker::LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, double t) {
   ++report_.claim_conflicts;
   char line[160];
-  std::snprintf(line, sizeof line, "object %u: epoch %u claimed by nodes %u and %u; node %u holds it", object_id,
+  std::snprintf(line, sizeof line,
+                "object %u: epoch %u claimed by nodes %u and %u; node %u holds it", object_id,
                 tr.epoch, tr.owner, owner, owner);
   if (report_.conflicts.size() < kMaxFindings) report_.conflicts.push_back(line);
   // From now on the other claimant's states are superseded: in flight within the grace. The
@@ -44,7 +46,8 @@ void WorldChecker::LowerClaimant(Track& tr, uint32_t object_id, uint32_t owner, 
   tr.epoch_known_t = t;
 }
 
-bool WorldChecker::Advance(Track& tr, uint32_t object_id, uint32_t epoch, uint32_t owner, double t) {
+bool WorldChecker::Advance(Track& tr, uint32_t object_id, uint32_t epoch, uint32_t owner,
+                           double t) {
   if (!ClaimSupersedes(epoch, owner, tr.epoch, tr.owner)) return false;
   if (epoch == tr.epoch) {
     LowerClaimant(tr, object_id, owner, t);
@@ -55,13 +58,14 @@ bool WorldChecker::Advance(Track& tr, uint32_t object_id, uint32_t epoch, uint32
 }
 
 void WorldChecker::MaybeRecordAdoption(Track& tr) {
-  if (!tr.adoption || tr.adoption_recorded || tr.first_state_t < 0 || tr.prev_owner_last_t < 0) return;
+  if (!tr.adoption || tr.adoption_recorded || tr.first_state_t < 0 || tr.prev_owner_last_t < 0)
+    return;
   report_.adoption_s.push_back(tr.first_state_t - tr.prev_owner_last_t);
   tr.adoption_recorded = true;
 }
 
-void WorldChecker::OnOwnership(uint32_t object_id, uint32_t kind, uint32_t /*from*/, uint32_t to, uint32_t epoch,
-                               double receive_t) {
+void WorldChecker::OnOwnership(uint32_t object_id, uint32_t kind, uint32_t /*from*/, uint32_t to,
+                               uint32_t epoch, double receive_t) {
   if (kind != kHandOver && kind != kAdopt) return;  // offers, accepts and refusals move nothing
   Track& tr = tracks_[object_id];
   if (!Advance(tr, object_id, epoch, to, receive_t) && (epoch != tr.epoch || to != tr.owner)) {
@@ -73,14 +77,16 @@ void WorldChecker::OnOwnership(uint32_t object_id, uint32_t kind, uint32_t /*fro
 
 void WorldChecker::OnState(const ObservedState& s) {
   ++report_.states_checked;
-  const bool in_bounds = s.position.allFinite() && (s.position.array() >= config_.bounds_min.array()).all() &&
+  const bool in_bounds = s.position.allFinite() &&
+                         (s.position.array() >= config_.bounds_min.array()).all() &&
                          (s.position.array() <= config_.bounds_max.array()).all();
   if (!s.finite || !in_bounds) {
     ++report_.states_invalid;
     if (report_.invalid_objects.insert(s.object_id).second) {
       char line[200];
       std::snprintf(line, sizeof line, "object %u: %s state at step %llu from node %u", s.object_id,
-                    s.finite ? "out-of-bounds" : "non-finite", static_cast<unsigned long long>(s.step), s.owner);
+                    s.finite ? "out-of-bounds" : "non-finite",
+                    static_cast<unsigned long long>(s.step), s.owner);
       Finding(line);
     }
   }
@@ -93,7 +99,8 @@ void WorldChecker::OnState(const ObservedState& s) {
       if (report_.duplicated.insert(s.object_id).second) {
         char line[240];
         std::snprintf(line, sizeof line,
-                      "object %u: node %u still publishes epoch %u (step %llu) %.3f s after epoch %u of node %u "
+                      "object %u: node %u still publishes epoch %u (step %llu) %.3f s after epoch "
+                      "%u of node %u "
                       "superseded it",
                       s.object_id, s.owner, s.epoch, static_cast<unsigned long long>(s.step),
                       s.source_t - tr.epoch_known_t, tr.epoch, tr.owner);
@@ -118,8 +125,8 @@ void WorldChecker::Tick(double t) {
       tr.in_gap = true;
       report_.lost.insert(id);
       char line[160];
-      std::snprintf(line, sizeof line, "object %u: no state for %.2f s (owner %u, epoch %u)", id, t - last, tr.owner,
-                    tr.epoch);
+      std::snprintf(line, sizeof line, "object %u: no state for %.2f s (owner %u, epoch %u)", id,
+                    t - last, tr.owner, tr.epoch);
       Finding(line);
     }
   }

@@ -20,19 +20,18 @@
 //    or none at all within `max_gap_s` of the start.
 //  - Adoption time: for an adoption (Ownership ADOPT), the time from the last state received
 //    from the previous owner to the first state under the adoption's epoch.
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
 namespace dsim {
 
 struct WorldCheckerConfig {
-  double max_gap_s = 3.5;       // 2 leases (crash adoption) + 1 s (fixed objects' period) + 0.5 s
-  double stale_grace_s = 0.5;   // in-flight allowance for states written under an old epoch
+  double max_gap_s = 3.5;      // 2 leases (crash adoption) + 1 s (fixed objects' period) + 0.5 s
+  double stale_grace_s = 0.5;  // in-flight allowance for states written under an old epoch
   Eigen::Vector3d bounds_min{-10, -10, -1};
   Eigen::Vector3d bounds_max{10, 10, 10};
 };
@@ -45,7 +44,7 @@ struct ObservedState {
   double source_t = 0;   // when the writer wrote it
   double receive_t = 0;  // when the observer got it
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  bool finite = true;    // every field of the sample is finite
+  bool finite = true;  // every field of the sample is finite
 };
 
 struct WorldCheckReport {
@@ -68,7 +67,8 @@ class WorldChecker {
 
   void OnState(const ObservedState& s);
   // kind: the Ownership kind (4 hand-over, 5 adoption; others are ignored).
-  void OnOwnership(uint32_t object_id, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch, double receive_t);
+  void OnOwnership(uint32_t object_id, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch,
+                   double receive_t);
   // Checks the gaps up to time t (call periodically and once at the end).
   void Tick(double t);
 
@@ -84,7 +84,7 @@ class WorldChecker {
     double first_state_t = -1;      // the first state under `epoch`
     bool adoption = false;          // `epoch` was established by an adoption
     bool adoption_recorded = false;
-    bool expected = false;          // in the world from the start: its gaps are checked
+    bool expected = false;  // in the world from the start: its gaps are checked
     bool in_gap = false;
   };
   void Finding(const std::string& line);

@@ -1,10 +1,10 @@
 #include "physics/broadphase.h"
 
-#include <algorithm>
-
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
+
+#include <algorithm>
 
 namespace dsim {
 namespace {
@@ -52,7 +52,8 @@ Broadphase::Broadphase(int n) : impl_(std::make_unique<Impl>()) {
 Broadphase::~Broadphase() = default;
 
 void Broadphase::Add() {
-  impl_->objects.push_back(std::make_unique<BoxObject>(impl_->geometry, static_cast<int>(impl_->objects.size())));
+  impl_->objects.push_back(
+      std::make_unique<BoxObject>(impl_->geometry, static_cast<int>(impl_->objects.size())));
   impl_->objects.back()->SetBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   if (impl_->registered) impl_->manager.registerObject(impl_->objects.back().get());
 }

@@ -2,11 +2,10 @@
 // Broadphase: the candidate pairs whose world axis-aligned bounding boxes overlap, from
 // FCL's dynamic AABB tree (O(n log n) per step rather than the O(n^2) of testing all pairs).
 // FCL stays behind this interface so that its heavy headers do not reach the rest.
+#include <Eigen/Core>
 #include <memory>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace dsim {
 

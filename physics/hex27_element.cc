@@ -1,9 +1,8 @@
 #include "physics/hex27_element.h"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "common/check.h"
 
@@ -55,13 +54,14 @@ void Hex27Element::ShapeFunctionsAndDerivatives(const Eigen::Vector3d& xi, doubl
 }
 
 Hex27Element::Hex27Element(const Eigen::Vector3d& h, double rho, double E, double nu)
-    : half_extents_(h), mass_(Eigen::MatrixXd::Zero(kDofs, kDofs)),
+    : half_extents_(h),
+      mass_(Eigen::MatrixXd::Zero(kDofs, kDofs)),
       stiffness_(Eigen::MatrixXd::Zero(kDofs, kDofs)) {
   DSIM_THROW_UNLESS(h.minCoeff() > 0 && h.allFinite(), "element half extents must be > 0");
   DSIM_THROW_UNLESS(rho > 0 && std::isfinite(rho), "density must be > 0");
   DSIM_THROW_UNLESS(E > 0 && std::isfinite(E), "youngs_modulus must be > 0");
-  DSIM_THROW_UNLESS(nu >= 0 && nu < 0.5, "poisson_ratio must be in [0, 0.5), got " +
-                                             std::to_string(nu));
+  DSIM_THROW_UNLESS(nu >= 0 && nu < 0.5,
+                    "poisson_ratio must be in [0, 0.5), got " + std::to_string(nu));
   // Isotropic elasticity in Voigt order (xx, yy, zz, yz, zx, xy), engineering shear.
   const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
   const double mu = E / (2 * (1 + nu));

@@ -25,7 +25,7 @@ class Hex27Element {
                double poisson_ratio);
 
   const Eigen::Vector3d& half_extents() const { return half_extents_; }
-  const Eigen::MatrixXd& mass() const { return mass_; }          // 81 x 81 (kg)
+  const Eigen::MatrixXd& mass() const { return mass_; }            // 81 x 81 (kg)
   const Eigen::MatrixXd& stiffness() const { return stiffness_; }  // 81 x 81 (N/m)
 
   // Natural coordinates of node n.

@@ -1,10 +1,9 @@
 #include "physics/modal_basis.h"
 
-#include <cmath>
-#include <cstdint>
-
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstdint>
 
 #include "common/check.h"
 
@@ -61,7 +60,7 @@ Eigen::MatrixXd CanonicalizeModes(const Eigen::VectorXd& lambda, const Eigen::Ma
 
 ModalBasis ComputeModalBasis(const Eigen::MatrixXd& M, const Eigen::MatrixXd& K) {
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(K, M,
-                                                                    Eigen::ComputeEigenvectors);
+                                                                   Eigen::ComputeEigenvectors);
   DSIM_THROW_UNLESS(solver.info() == Eigen::Success,
                     "modal analysis failed: the mass matrix is not positive definite");
   ModalBasis basis;

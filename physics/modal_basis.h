@@ -13,9 +13,9 @@
 namespace dsim {
 
 struct ModalBasis {
-  Eigen::VectorXd eigenvalues;  // omega^2 (rad^2/s^2), ascending; the rigid ones are ~0
-  Eigen::MatrixXd vectors;      // columns: mass-normalised mode shapes (1/sqrt(kg))
-  int rigid_modes = 0;          // eigenvalues below kRigidTolerance * max eigenvalue
+  Eigen::VectorXd eigenvalues;         // omega^2 (rad^2/s^2), ascending; the rigid ones are ~0
+  Eigen::MatrixXd vectors;             // columns: mass-normalised mode shapes (1/sqrt(kg))
+  int rigid_modes = 0;                 // eigenvalues below kRigidTolerance * max eigenvalue
   double orthonormality_residual = 0;  // max |Phi^T M Phi - I|
   double stiffness_residual = 0;       // max |Phi^T K Phi - Omega^2| / max eigenvalue
 

@@ -1,11 +1,10 @@
 #include "physics/object_model.h"
 
-#include <cmath>
-#include <algorithm>
-#include <string>
-
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "common/check.h"
 #include "physics/hex27_element.h"
@@ -55,8 +54,8 @@ void ValidateObjectDescription(const ObjectDescription& d) {
   }
   for (double e : {s.e1, s.e2}) {
     DSIM_THROW_UNLESS(e >= SuperquadricShape::kMinExponent && e <= SuperquadricShape::kMaxExponent,
-                      "shape.exponents must be in [" + Num(SuperquadricShape::kMinExponent) +
-                          ", " + Num(SuperquadricShape::kMaxExponent) + "], got " + Num(e));
+                      "shape.exponents must be in [" + Num(SuperquadricShape::kMinExponent) + ", " +
+                          Num(SuperquadricShape::kMaxExponent) + "], got " + Num(e));
   }
   const auto& m = d.material;
   DSIM_THROW_UNLESS(std::isfinite(m.density) && m.density > 0,
@@ -76,8 +75,9 @@ void ValidateObjectDescription(const ObjectDescription& d) {
   DSIM_THROW_UNLESS(d.mesh_vertices >= 8 && d.mesh_vertices <= 100000,
                     "mesh.vertices must be in 8..100000, got " + std::to_string(d.mesh_vertices));
   MeshResolutionFor(d.mesh_vertices);  // throws with its own message
-  DSIM_THROW_UNLESS(d.spike_count >= 0 && d.spike_count <= d.mesh_vertices,
-                    "spikes.count must be in 0..mesh.vertices, got " + std::to_string(d.spike_count));
+  DSIM_THROW_UNLESS(
+      d.spike_count >= 0 && d.spike_count <= d.mesh_vertices,
+      "spikes.count must be in 0..mesh.vertices, got " + std::to_string(d.spike_count));
   DSIM_THROW_UNLESS(std::isfinite(d.spike_height) && d.spike_height >= 0 &&
                         d.spike_height <= 2.0 * s.size.maxCoeff(),
                     "spikes.height must be in [0, 2 max(size)] m, got " + Num(d.spike_height));
@@ -131,7 +131,8 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   const int m = d.modes;
   node_modes_ = basis_.vectors.middleCols(6, m);
   omega_ = basis_.eigenvalues.segment(6, m).cwiseMax(0.0).cwiseSqrt();
-  damping_ = (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
+  damping_ =
+      (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
 
   vertex_modes_.resize(3 * V, m);
   double N[27];
@@ -147,7 +148,8 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   }
 
   for (int v = 0; v < V; ++v) {
-    surface_inverse_mass_ = std::max(surface_inverse_mass_, PointInverseMass(rest_vertices_.col(v)));
+    surface_inverse_mass_ =
+        std::max(surface_inverse_mass_, PointInverseMass(rest_vertices_.col(v)));
   }
 
   // Affine part of each mode: least squares of u_k(r) ~ A_k r + c_k over the element box

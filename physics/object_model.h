@@ -8,10 +8,9 @@
 // nodal displacements U = sum_k q_k phi_k of the kept deformation modes of a 27-node element
 // fitted to the object's bounding box (half extents h). The world position is
 // X = R_WB p + p_WB. The six rigid modes are not kept: rigid motion is (R_WB, p_WB).
+#include <Eigen/Core>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "physics/modal_basis.h"
 #include "physics/superquadric.h"
@@ -19,21 +18,21 @@
 namespace dsim {
 
 struct MaterialProperties {
-  double density = 1000.0;         // kg/m^3
-  double youngs_modulus = 2.0e5;   // Pa
-  double poisson_ratio = 0.3;      // [0, 0.5)
-  double rayleigh_alpha = 0.0;     // 1/s  (C = alpha M + beta K)
-  double rayleigh_beta = 0.01;     // s
+  double density = 1000.0;        // kg/m^3
+  double youngs_modulus = 2.0e5;  // Pa
+  double poisson_ratio = 0.3;     // [0, 0.5)
+  double rayleigh_alpha = 0.0;    // 1/s  (C = alpha M + beta K)
+  double rayleigh_beta = 0.01;    // s
 };
 
 struct ObjectDescription {
-  int id = 0;                       // >= 1
+  int id = 0;  // >= 1
   SuperquadricShape shape;
   MaterialProperties material;
-  int modes = 12;                   // deformation modes kept, 0..kMaxModes
+  int modes = 12;  // deformation modes kept, 0..kMaxModes
   int mesh_vertices = 182;
   int spike_count = 0;
-  double spike_height = 0.0;        // m
+  double spike_height = 0.0;  // m
   bool fixed = false;
 
   static constexpr int kMaxModes = 75;  // 81 dofs of one element - 6 rigid modes
@@ -52,12 +51,12 @@ struct VertexCluster {
 // a 4x4 display matrix can draw) and a bound on the rest.
 struct DeformationField {
   Eigen::Matrix<double, 27, 3> nodal = Eigen::Matrix<double, 27, 3>::Zero();  // m
-  Eigen::Matrix3d affine = Eigen::Matrix3d::Zero();  // A (dimensionless)
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // c (m)
-  Eigen::Matrix3d affine_inverse = Eigen::Matrix3d::Identity();  // (I + A)^-1
-  double nonaffine_bound = 0.0;  // max |u(r) - A r - c| over the element (m), an upper bound
+  Eigen::Matrix3d affine = Eigen::Matrix3d::Zero();                           // A (dimensionless)
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();                           // c (m)
+  Eigen::Matrix3d affine_inverse = Eigen::Matrix3d::Identity();               // (I + A)^-1
+  double nonaffine_bound = 0.0;     // max |u(r) - A r - c| over the element (m), an upper bound
   double displacement_bound = 0.0;  // max |u(r)| over the element (m), an upper bound
-  bool zero = true;              // all amplitudes are 0
+  bool zero = true;                 // all amplitudes are 0
 };
 
 // A model depends only on the description without its id, so bodies with equal
@@ -71,14 +70,14 @@ class ObjectModel {
   bool fixed() const { return description_.fixed; }
   const SuperquadricShape& shape() const { return description_.shape; }
 
-  double mass() const { return mass_; }                                   // kg
-  const Eigen::Vector3d& principal_inertia() const { return inertia_; }   // kg m^2, body axes
+  double mass() const { return mass_; }                                  // kg
+  const Eigen::Vector3d& principal_inertia() const { return inertia_; }  // kg m^2, body axes
   const SurfaceMesh& mesh() const { return mesh_; }
   int vertex_count() const { return static_cast<int>(mesh_.vertices.size()); }
   // Rest vertices, 3 x V (m, body frame).
   const Eigen::Matrix3Xd& rest_vertices() const { return rest_vertices_; }
   const Eigen::Vector3d& element_half_extents() const { return half_extents_; }
-  double bounding_radius() const { return bounding_radius_; }   // max |rest vertex| (m)
+  double bounding_radius() const { return bounding_radius_; }  // max |rest vertex| (m)
   // Radius of a ball about the centre that contains the undeformed superquadric solid (the
   // region where the inside-outside function is < 1), spikes excluded (m).
   double implicit_radius() const { return implicit_radius_; }
@@ -90,9 +89,9 @@ class ObjectModel {
   static constexpr int kMaxClusterSize = 16;
 
   int mode_count() const { return static_cast<int>(omega_.size()); }
-  const Eigen::VectorXd& omega() const { return omega_; }           // rad/s, ascending
+  const Eigen::VectorXd& omega() const { return omega_; }            // rad/s, ascending
   const Eigen::VectorXd& modal_damping() const { return damping_; }  // alpha + beta omega^2 (1/s)
-  const ModalBasis& basis() const { return basis_; }                  // all 81 modes
+  const ModalBasis& basis() const { return basis_; }                 // all 81 modes
   const Eigen::MatrixXd& node_modes() const { return node_modes_; }  // 81 x m kept modes
   // Displacement of every rest vertex per unit amplitude: 3V x m (row 3 v + axis).
   const Eigen::MatrixXd& vertex_modes() const { return vertex_modes_; }

@@ -1,11 +1,11 @@
 #include "physics/scene.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 namespace dsim {
 namespace {
@@ -49,7 +49,8 @@ class Parser {
     }
   }
 
-  int64_t Integer(const YAML::Node& node, const std::string& where, const std::string& field) const {
+  int64_t Integer(const YAML::Node& node, const std::string& where,
+                  const std::string& field) const {
     if (!node.IsScalar()) Fail(where, field + " must be an integer");
     try {
       return node.as<int64_t>();
@@ -73,7 +74,8 @@ class Parser {
       Fail(where, field + " must be a list of " + std::to_string(N) + " numbers");
     }
     Eigen::Matrix<double, N, 1> v;
-    for (int i = 0; i < N; ++i) v[i] = Scalar(node[i], where, field + "[" + std::to_string(i) + "]");
+    for (int i = 0; i < N; ++i)
+      v[i] = Scalar(node[i], where, field + "[" + std::to_string(i) + "]");
     return v;
   }
 
@@ -95,7 +97,8 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
   if (!n.IsMap()) p.Fail(where, "must be a mapping");
   ObjectConfig o;
   const int64_t id = p.Integer(p.Require(n, "id", where), where, "id");
-  if (id < 1 || id > 0x7fffffff) p.Fail(where, "id must be in 1..2147483647, got " + std::to_string(id));
+  if (id < 1 || id > 0x7fffffff)
+    p.Fail(where, "id must be in 1..2147483647, got " + std::to_string(id));
   o.description.id = static_cast<int>(id);
   where += " (id " + std::to_string(id) + ")";
   p.CheckKeys(n, where,
@@ -105,8 +108,10 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
 
   const YAML::Node shape = p.Require(n, "shape", where);
   p.CheckKeys(shape, where + ": shape", {"size", "exponents"});
-  o.description.shape.size = p.Vector<3>(p.Require(shape, "size", where + ": shape"), where, "shape.size");
-  const Eigen::Vector2d e = p.Vector<2>(p.Require(shape, "exponents", where + ": shape"), where, "shape.exponents");
+  o.description.shape.size =
+      p.Vector<3>(p.Require(shape, "size", where + ": shape"), where, "shape.size");
+  const Eigen::Vector2d e =
+      p.Vector<2>(p.Require(shape, "exponents", where + ": shape"), where, "shape.exponents");
   o.description.shape.e1 = e[0];
   o.description.shape.e2 = e[1];
 
@@ -114,8 +119,10 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
     p.CheckKeys(m, where + ": material", {"density", "youngs_modulus", "poisson_ratio", "damping"});
     auto& mat = o.description.material;
     if (m["density"]) mat.density = p.Scalar(m["density"], where, "material.density");
-    if (m["youngs_modulus"]) mat.youngs_modulus = p.Scalar(m["youngs_modulus"], where, "material.youngs_modulus");
-    if (m["poisson_ratio"]) mat.poisson_ratio = p.Scalar(m["poisson_ratio"], where, "material.poisson_ratio");
+    if (m["youngs_modulus"])
+      mat.youngs_modulus = p.Scalar(m["youngs_modulus"], where, "material.youngs_modulus");
+    if (m["poisson_ratio"])
+      mat.poisson_ratio = p.Scalar(m["poisson_ratio"], where, "material.poisson_ratio");
     if (m["damping"]) {
       const Eigen::Vector2d d = p.Vector<2>(m["damping"], where, "material.damping");
       mat.rayleigh_alpha = d[0];
@@ -126,29 +133,37 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
   if (const YAML::Node mesh = n["mesh"]) {
     p.CheckKeys(mesh, where + ": mesh", {"vertices"});
     if (mesh["vertices"]) {
-      o.description.mesh_vertices = static_cast<int>(p.Integer(mesh["vertices"], where, "mesh.vertices"));
+      o.description.mesh_vertices =
+          static_cast<int>(p.Integer(mesh["vertices"], where, "mesh.vertices"));
     }
   }
   if (const YAML::Node spikes = n["spikes"]) {
     p.CheckKeys(spikes, where + ": spikes", {"count", "height"});
-    if (spikes["count"]) o.description.spike_count = static_cast<int>(p.Integer(spikes["count"], where, "spikes.count"));
-    if (spikes["height"]) o.description.spike_height = p.Scalar(spikes["height"], where, "spikes.height");
+    if (spikes["count"])
+      o.description.spike_count =
+          static_cast<int>(p.Integer(spikes["count"], where, "spikes.count"));
+    if (spikes["height"])
+      o.description.spike_height = p.Scalar(spikes["height"], where, "spikes.height");
   }
   o.position = p.Vector<3>(p.Require(n, "position", where), where, "position");
   if (n["orientation"]) {
     const Eigen::Vector4d q = p.Vector<4>(n["orientation"], where, "orientation");
     if (std::abs(q.norm() - 1.0) > 1e-3) {
-      p.Fail(where, "orientation [w, x, y, z] must be a unit quaternion, has norm " + Num(q.norm()));
+      p.Fail(where,
+             "orientation [w, x, y, z] must be a unit quaternion, has norm " + Num(q.norm()));
     }
     o.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
   }
   if (n["velocity"]) o.velocity = p.Vector<3>(n["velocity"], where, "velocity");
-  if (n["angular_velocity"]) o.angular_velocity = p.Vector<3>(n["angular_velocity"], where, "angular_velocity");
+  if (n["angular_velocity"])
+    o.angular_velocity = p.Vector<3>(n["angular_velocity"], where, "angular_velocity");
   if (n["fixed"]) o.description.fixed = p.Bool(n["fixed"], where, "fixed");
   if (const YAML::Node inst = n["instrument"]) {
     o.instrument = inst.as<std::string>("");
-    if (o.instrument != "snare" && o.instrument != "tom" && o.instrument != "cymbal" && o.instrument != "bell") {
-      p.Fail(where + ": instrument", "must be snare, tom, cymbal or bell, got '" + o.instrument + "'");
+    if (o.instrument != "snare" && o.instrument != "tom" && o.instrument != "cymbal" &&
+        o.instrument != "bell") {
+      p.Fail(where + ": instrument",
+             "must be snare, tom, cymbal or bell, got '" + o.instrument + "'");
     }
   }
   try {
@@ -161,14 +176,16 @@ ObjectConfig ParseObject(const Parser& p, const YAML::Node& n, int index) {
 
 ConstraintConfig ParseConstraint(const Parser& p, const YAML::Node& n, int index) {
   const std::string where = "constraints[" + std::to_string(index) + "]";
-  p.CheckKeys(n, where, {"type", "a", "point_a", "b", "point_b", "target", "stiffness", "damping",
-                         "damping_ratio", "delete_at_step"});
+  p.CheckKeys(n, where,
+              {"type", "a", "point_a", "b", "point_b", "target", "stiffness", "damping",
+               "damping_ratio", "delete_at_step"});
   ConstraintConfig c;
   const std::string type = p.Require(n, "type", where).as<std::string>();
   if (type == "point_position") {
     c.type = ConstraintType::kPointPosition;
     c.target = p.Vector<3>(p.Require(n, "target", where), where, "target");
-    if (n["b"] || n["point_b"]) p.Fail(where, "a point_position constraint takes no 'b' or 'point_b'");
+    if (n["b"] || n["point_b"])
+      p.Fail(where, "a point_position constraint takes no 'b' or 'point_b'");
   } else if (type == "point_to_point") {
     c.type = ConstraintType::kPointToPoint;
     c.b = static_cast<int>(p.Integer(p.Require(n, "b", where), where, "b"));
@@ -182,7 +199,8 @@ ConstraintConfig ParseConstraint(const Parser& p, const YAML::Node& n, int index
   if (n["stiffness"]) c.stiffness = p.Scalar(n["stiffness"], where, "stiffness");
   if (n["damping"]) c.damping = p.Scalar(n["damping"], where, "damping");
   if (n["damping_ratio"]) c.damping_ratio = p.Scalar(n["damping_ratio"], where, "damping_ratio");
-  if (n["delete_at_step"]) c.delete_at_step = p.Integer(n["delete_at_step"], where, "delete_at_step");
+  if (n["delete_at_step"])
+    c.delete_at_step = p.Integer(n["delete_at_step"], where, "delete_at_step");
   return c;
 }
 
@@ -211,14 +229,17 @@ void ValidateScene(const SceneConfig& s) {
   if (!(c.damping_ratio >= 0)) p.Fail("contact", "damping_ratio must be >= 0");
   if (!(c.friction >= 0)) p.Fail("contact", "friction must be >= 0");
   if (!(c.slip_velocity > 0)) p.Fail("contact", "slip_velocity must be > 0");
-  if (!(s.drag.linear >= 0) || !(s.drag.angular >= 0)) p.Fail("drag", "linear and angular must be >= 0 (1/s)");
+  if (!(s.drag.linear >= 0) || !(s.drag.angular >= 0))
+    p.Fail("drag", "linear and angular must be >= 0 (1/s)");
   if (s.objects.empty()) p.Fail("objects", "the scene has no objects");
   std::set<int> ids;
   for (size_t i = 0; i < s.objects.size(); ++i) {
     const auto& o = s.objects[i];
-    const std::string where = "objects[" + std::to_string(i) + "] (id " + std::to_string(o.description.id) + ")";
+    const std::string where =
+        "objects[" + std::to_string(i) + "] (id " + std::to_string(o.description.id) + ")";
     if (o.description.id < 1) p.Fail(where, "id must be >= 1");
-    if (!ids.insert(o.description.id).second) p.Fail(where, "duplicate object id " + std::to_string(o.description.id));
+    if (!ids.insert(o.description.id).second)
+      p.Fail(where, "duplicate object id " + std::to_string(o.description.id));
     try {
       ValidateObjectDescription(o.description);
     } catch (const std::invalid_argument& ex) {
@@ -236,9 +257,11 @@ void ValidateScene(const SceneConfig& s) {
   for (size_t i = 0; i < s.constraints.size(); ++i) {
     const auto& k = s.constraints[i];
     const std::string where = "constraints[" + std::to_string(i) + "]";
-    if (!ids.count(k.a)) p.Fail(where, "a: unknown object id " + std::to_string(k.a) + "; objects are " + id_range);
+    if (!ids.count(k.a))
+      p.Fail(where, "a: unknown object id " + std::to_string(k.a) + "; objects are " + id_range);
     if (k.type == ConstraintType::kPointToPoint) {
-      if (!ids.count(k.b)) p.Fail(where, "b: unknown object id " + std::to_string(k.b) + "; objects are " + id_range);
+      if (!ids.count(k.b))
+        p.Fail(where, "b: unknown object id " + std::to_string(k.b) + "; objects are " + id_range);
       if (k.a == k.b) p.Fail(where, "a and b must be different objects");
     }
     if (!(k.stiffness > 0)) p.Fail(where, "stiffness must be > 0 N/m, got " + Num(k.stiffness));
@@ -250,8 +273,11 @@ void ValidateScene(const SceneConfig& s) {
     const auto& k = s.sensors[i];
     const std::string where = "sensors[" + std::to_string(i) + "]";
     if (k.id < 1) p.Fail(where, "id must be >= 1");
-    if (!sensor_ids.insert(k.id).second) p.Fail(where, "duplicate sensor id " + std::to_string(k.id));
-    if (!ids.count(k.object)) p.Fail(where, "object: unknown object id " + std::to_string(k.object) + "; objects are " + id_range);
+    if (!sensor_ids.insert(k.id).second)
+      p.Fail(where, "duplicate sensor id " + std::to_string(k.id));
+    if (!ids.count(k.object))
+      p.Fail(where,
+             "object: unknown object id " + std::to_string(k.object) + "; objects are " + id_range);
   }
 }
 
@@ -268,7 +294,9 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
   SceneConfig s;
   s.source = source;
   try {
-    p.CheckKeys(root, "", {"dt", "gravity", "floor", "bounds", "contact", "drag", "objects", "constraints", "sensors", "name", "description"});
+    p.CheckKeys(root, "",
+                {"dt", "gravity", "floor", "bounds", "contact", "drag", "objects", "constraints",
+                 "sensors", "name", "description"});
     if (root["dt"]) s.dt = p.Scalar(root["dt"], "", "dt");
     if (root["gravity"]) s.gravity = p.Vector<3>(root["gravity"], "", "gravity");
     if (const YAML::Node f = root["floor"]) {
@@ -284,10 +312,13 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
     }
     if (const YAML::Node c = root["contact"]) {
       p.CheckKeys(c, "contact", {"stiffness_scale", "damping_ratio", "friction", "slip_velocity"});
-      if (c["stiffness_scale"]) s.contact.stiffness_scale = p.Scalar(c["stiffness_scale"], "contact", "stiffness_scale");
-      if (c["damping_ratio"]) s.contact.damping_ratio = p.Scalar(c["damping_ratio"], "contact", "damping_ratio");
+      if (c["stiffness_scale"])
+        s.contact.stiffness_scale = p.Scalar(c["stiffness_scale"], "contact", "stiffness_scale");
+      if (c["damping_ratio"])
+        s.contact.damping_ratio = p.Scalar(c["damping_ratio"], "contact", "damping_ratio");
       if (c["friction"]) s.contact.friction = p.Scalar(c["friction"], "contact", "friction");
-      if (c["slip_velocity"]) s.contact.slip_velocity = p.Scalar(c["slip_velocity"], "contact", "slip_velocity");
+      if (c["slip_velocity"])
+        s.contact.slip_velocity = p.Scalar(c["slip_velocity"], "contact", "slip_velocity");
     }
     if (const YAML::Node d = root["drag"]) {
       p.CheckKeys(d, "drag", {"linear", "angular"});
@@ -296,10 +327,12 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
     }
     const YAML::Node objects = p.Require(root, "objects", "");
     if (!objects.IsSequence()) p.Fail("objects", "must be a list");
-    for (size_t i = 0; i < objects.size(); ++i) s.objects.push_back(ParseObject(p, objects[i], static_cast<int>(i)));
+    for (size_t i = 0; i < objects.size(); ++i)
+      s.objects.push_back(ParseObject(p, objects[i], static_cast<int>(i)));
     if (const YAML::Node cs = root["constraints"]) {
       if (!cs.IsSequence()) p.Fail("constraints", "must be a list");
-      for (size_t i = 0; i < cs.size(); ++i) s.constraints.push_back(ParseConstraint(p, cs[i], static_cast<int>(i)));
+      for (size_t i = 0; i < cs.size(); ++i)
+        s.constraints.push_back(ParseConstraint(p, cs[i], static_cast<int>(i)));
     }
     if (const YAML::Node ss = root["sensors"]) {
       if (!ss.IsSequence()) p.Fail("sensors", "must be a list");

@@ -1,13 +1,12 @@
 #pragma once
 // Scene configuration: plain structs with defaults (docs/scene_format.md documents every
 // key, unit and default) and the YAML loader that validates them.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "physics/object_model.h"
 
@@ -18,11 +17,11 @@ struct ObjectConfig {
   // MusicWorld: the instrument this object sounds as when a tracked stick strikes it
   // (snare, tom, cymbal, bell), "" for none.
   std::string instrument;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();                 // p_WB (m)
-  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();    // q_WB (unit)
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                 // v_WB (m/s)
-  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();         // w_WB, in W (rad/s)
-  std::string name;                                                   // optional label
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();               // p_WB (m)
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  // q_WB (unit)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();               // v_WB (m/s)
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       // w_WB, in W (rad/s)
+  std::string name;                                                 // optional label
 };
 
 enum class ConstraintType { kPointPosition, kPointToPoint };
@@ -41,7 +40,7 @@ struct ConstraintConfig {
   // Dashpot (N s/m); negative: damping_ratio * 2 sqrt(k m_eff).
   double damping = -1.0;
   double damping_ratio = 0.5;
-  int64_t delete_at_step = -1;                        // removed before this step; -1 never
+  int64_t delete_at_step = -1;  // removed before this step; -1 never
 };
 
 struct SensorConfig {
@@ -56,9 +55,9 @@ struct ContactConfig {
   // k = stiffness_scale * E* * sample spacing of the sampled object (N/m), E* the series
   // modulus E1 E2 / (E1 + E2) (the object's own E against the floor and fixed objects).
   double stiffness_scale = 1.0;
-  double damping_ratio = 0.3;    // c = damping_ratio * sqrt(k m_eff)
-  double friction = 0.5;         // Coulomb coefficient
-  double slip_velocity = 0.01;   // m/s, below which friction is proportional to slip
+  double damping_ratio = 0.3;   // c = damping_ratio * sqrt(k m_eff)
+  double friction = 0.5;        // Coulomb coefficient
+  double slip_velocity = 0.01;  // m/s, below which friction is proportional to slip
 };
 
 // Velocity damping of the rigid motion, like air drag (1/s): dv/dt = -linear v,

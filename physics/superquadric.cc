@@ -21,9 +21,7 @@ inline double AbsPow(double v, double p) {
 }
 
 // sign(v) |v|^p, the "signed power" of the parametric form.
-inline double SignedPow(double v, double p) {
-  return v < 0 ? -AbsPow(v, p) : AbsPow(v, p);
-}
+inline double SignedPow(double v, double p) { return v < 0 ? -AbsPow(v, p) : AbsPow(v, p); }
 
 double Beta(double x, double y) {
   return std::exp(std::lgamma(x) + std::lgamma(y) - std::lgamma(x + y));

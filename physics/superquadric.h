@@ -7,10 +7,9 @@
 // homogeneous of degree 2/e1 along rays from the centre, so G = F^(e1/2) is homogeneous of
 // degree 1: G(s r) = s G(r). G is what contact uses: 1 - G is the relative radial depth and
 // (1 - G) / |grad G| the first-order distance to the surface (exact for a sphere).
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace dsim {
 
@@ -43,17 +42,16 @@ Eigen::Vector3d SuperquadricPrincipalInertia(const SuperquadricShape& shape, dou
 
 // Outward surface point of the parametric form at latitude eta in [-pi/2, pi/2] and
 // longitude omega in [-pi, pi).
-Eigen::Vector3d SuperquadricSurfacePoint(const SuperquadricShape& shape, double eta,
-                                         double omega);
+Eigen::Vector3d SuperquadricSurfacePoint(const SuperquadricShape& shape, double eta, double omega);
 
 // A closed triangle mesh sampled on the surface: `rings` latitude rings between the two
 // poles, `segments` vertices per ring, so vertices = 2 + rings * segments and
 // triangles = 2 * (vertices - 2). The thesis's 182 vertices / 360 triangles are 9 x 20.
 struct SurfaceMesh {
-  std::vector<Eigen::Vector3d> vertices;   // body frame (m)
-  std::vector<Eigen::Vector3d> normals;    // unit outward normals of the undisplaced surface
+  std::vector<Eigen::Vector3d> vertices;  // body frame (m)
+  std::vector<Eigen::Vector3d> normals;   // unit outward normals of the undisplaced surface
   std::vector<std::array<int, 3>> triangles;
-  std::vector<int> spike_vertices;         // indices of the displaced vertices
+  std::vector<int> spike_vertices;  // indices of the displaced vertices
 };
 
 // Chooses rings x segments for `vertex_count` (segments close to twice the band count, the

@@ -1,11 +1,10 @@
 #include "physics/world.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Dense>
 
 #include "common/check.h"
 #include "physics/broadphase.h"
@@ -56,10 +55,14 @@ Eigen::Vector3d MomentumFromOmega(const Eigen::Matrix3d& R, const Eigen::Vector3
 
 const char* ToString(BodyStatus s) {
   switch (s) {
-    case BodyStatus::kActive: return "active";
-    case BodyStatus::kOutOfBounds: return "out_of_bounds";
-    case BodyStatus::kNonFinite: return "non_finite";
-    case BodyStatus::kRemoved: return "removed";
+    case BodyStatus::kActive:
+      return "active";
+    case BodyStatus::kOutOfBounds:
+      return "out_of_bounds";
+    case BodyStatus::kNonFinite:
+      return "non_finite";
+    case BodyStatus::kRemoved:
+      return "removed";
   }
   return "unknown";
 }
@@ -78,8 +81,10 @@ World::World(const SceneConfig& scene) : scene_(scene) {
     k.b = c.type == ConstraintType::kPointToPoint ? IndexOf(c.b) : -1;
     DSIM_DEMAND(k.a >= 0 && (c.type == ConstraintType::kPointPosition || k.b >= 0));
     // Effective mass of the constraint's relative motion (both points' compliances).
-    double inv_m = bodies_[k.a].model->fixed() ? 0.0 : bodies_[k.a].model->PointInverseMass(c.point_a);
-    if (k.b >= 0 && !bodies_[k.b].model->fixed()) inv_m += bodies_[k.b].model->PointInverseMass(c.point_b);
+    double inv_m =
+        bodies_[k.a].model->fixed() ? 0.0 : bodies_[k.a].model->PointInverseMass(c.point_a);
+    if (k.b >= 0 && !bodies_[k.b].model->fixed())
+      inv_m += bodies_[k.b].model->PointInverseMass(c.point_b);
     if (inv_m <= 0) inv_m = 1e-300;
     const double m_eff = 1.0 / inv_m;
     // Explicit stability (velocity Verlet with the spring and dashpot evaluated at the step
@@ -90,7 +95,8 @@ World::World(const SceneConfig& scene) : scene_(scene) {
       k.config.stiffness = k_max;
       ++warnings_.stiffness_clamped;
     }
-    k.damping = c.damping >= 0 ? c.damping : c.damping_ratio * 2.0 * std::sqrt(k.config.stiffness * m_eff);
+    k.damping =
+        c.damping >= 0 ? c.damping : c.damping_ratio * 2.0 * std::sqrt(k.config.stiffness * m_eff);
     const double c_max = kMaxDampingNumber * m_eff / h;
     if (k.damping > c_max) {
       k.damping = c_max;
@@ -131,15 +137,18 @@ Body World::MakeBody(const ObjectConfig& o) {
     b.state.v_WB.setZero();
     b.state.w_WB.setZero();
   }
-  const Eigen::Vector3d lo = model->rest_vertices().rowwise().minCoeff(), hi = model->rest_vertices().rowwise().maxCoeff();
+  const Eigen::Vector3d lo = model->rest_vertices().rowwise().minCoeff(),
+                        hi = model->rest_vertices().rowwise().maxCoeff();
   b.rest_center = 0.5 * (lo + hi);
   b.rest_half = 0.5 * (hi - lo);
   return b;
 }
 
 int World::AddBody(const ObjectConfig& o) {
-  DSIM_THROW_UNLESS(o.description.id >= 1, "object ids are >= 1, got " + std::to_string(o.description.id));
-  DSIM_THROW_UNLESS(IndexOf(o.description.id) < 0, "object " + std::to_string(o.description.id) + " exists already");
+  DSIM_THROW_UNLESS(o.description.id >= 1,
+                    "object ids are >= 1, got " + std::to_string(o.description.id));
+  DSIM_THROW_UNLESS(IndexOf(o.description.id) < 0,
+                    "object " + std::to_string(o.description.id) + " exists already");
   SceneConfig one = scene_;
   one.objects = {o};
   one.constraints.clear();
@@ -170,23 +179,26 @@ void World::SetState(int index, const ObjectState& state) {
   UpdateDerived(b);
 }
 
-void World::AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B, int64_t until_step) {
-  DSIM_THROW_UNLESS(index >= 0 && index < body_count(), "unknown body index " + std::to_string(index));
+void World::AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B,
+                             int64_t until_step) {
+  DSIM_THROW_UNLESS(index >= 0 && index < body_count(),
+                    "unknown body index " + std::to_string(index));
   DSIM_THROW_UNLESS(F_W.allFinite() && r_B.allFinite(), "external force and point must be finite");
   external_.push_back({index, F_W, r_B, until_step});
 }
 
 void World::RemoveBody(int index) {
-  DSIM_THROW_UNLESS(index >= 0 && index < body_count(), "unknown body index " + std::to_string(index));
+  DSIM_THROW_UNLESS(index >= 0 && index < body_count(),
+                    "unknown body index " + std::to_string(index));
   bodies_[index].status = BodyStatus::kRemoved;
   bodies_[index].state.v_WB.setZero();
   bodies_[index].state.w_WB.setZero();
 }
 
 bool World::DeleteConstraint(int i) {
-  DSIM_THROW_UNLESS(i >= 0 && i < constraint_count(),
-                    "unknown constraint " + std::to_string(i) + "; constraints are 0.." +
-                        std::to_string(constraint_count() - 1));
+  DSIM_THROW_UNLESS(i >= 0 && i < constraint_count(), "unknown constraint " + std::to_string(i) +
+                                                          "; constraints are 0.." +
+                                                          std::to_string(constraint_count() - 1));
   if (!constraints_[i].active) return false;
   constraints_[i].active = false;
   return true;
@@ -208,7 +220,8 @@ void World::UpdateDerived(Body& b) {
   } else {
     const Eigen::Vector3d c = b.R_WB * b.rest_center + b.state.p_WB;
     const Eigen::Vector3d h =
-        b.R_WB.cwiseAbs() * b.rest_half + Eigen::Vector3d::Constant(b.field.zero ? 0.0 : b.field.displacement_bound);
+        b.R_WB.cwiseAbs() * b.rest_half +
+        Eigen::Vector3d::Constant(b.field.zero ? 0.0 : b.field.displacement_bound);
     b.box_min = c - h;
     b.box_max = c + h;
     b.max_vertex_displacement = b.field.zero ? 0.0 : b.field.displacement_bound;
@@ -319,8 +332,9 @@ void World::Correct() {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
     const ObjectModel& m = *b.model;
     b.state.v_WB = linear_decay * b.state.v_WB + (b.force / m.mass() + scene_.gravity) * (0.5 * h);
-    const Eigen::Vector3d L = angular_decay * MomentumFromOmega(b.R_WB, m.principal_inertia(), b.state.w_WB) +
-                              b.torque * (0.5 * h);
+    const Eigen::Vector3d L =
+        angular_decay * MomentumFromOmega(b.R_WB, m.principal_inertia(), b.state.w_WB) +
+        b.torque * (0.5 * h);
     b.state.w_WB = OmegaFromMomentum(b.R_WB, m.principal_inertia(), L);
     if (!StateFinite(b.state)) {
       b.state.v_WB.setZero();
@@ -378,7 +392,8 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
   // Every point inside B is within R of B's centre.
   const double R = mB.implicit_radius() + B.field.displacement_bound + 1e-9;
   const double R2 = R * R;
-  if ((A.state.p_WB - B.state.p_WB).norm() > R + mA.bounding_radius() + A.max_vertex_displacement) return;
+  if ((A.state.p_WB - B.state.p_WB).norm() > R + mA.bounding_radius() + A.max_vertex_displacement)
+    return;
   for (const VertexCluster& cluster : mA.clusters()) {
     // Whole cluster outside B's box? Sphere (rest sphere moved rigidly, grown by the largest
     // vertex displacement) against the box.
@@ -387,46 +402,49 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
     const Eigen::Vector3d gap = (lo - center).cwiseMax(center - hi).cwiseMax(0.0);
     if (gap.squaredNorm() > rad * rad) continue;
     if ((center - B.state.p_WB).norm() > rad + R) continue;
-  for (const int v : cluster.vertices) {
-    const Eigen::Vector3d X = A.world_vertices.col(v);
-    const Eigen::Vector3d d = X - B.state.p_WB;
-    if (d.squaredNorm() > R2) continue;
-    if ((X.array() < lo.array()).any() || (X.array() > hi.array()).any()) continue;
-    const Eigen::Vector3d p = B.R_WB.transpose() * d;
-    const Eigen::Vector3d r0 = B.field.zero ? p : Eigen::Vector3d(B.field.affine_inverse * (p - B.field.offset));
-    if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
-    Eigen::Vector3d r = r0;
-    Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
-    if (!B.field.zero && RadialInsideOutside(mB.shape(), r0, nullptr) >= G_margin) continue;
-    if (!B.field.zero && !mB.InvertDeformation(B.field, p, &r, &J)) {
-      ++warnings_.newton_failures;
-      continue;
+    for (const int v : cluster.vertices) {
+      const Eigen::Vector3d X = A.world_vertices.col(v);
+      const Eigen::Vector3d d = X - B.state.p_WB;
+      if (d.squaredNorm() > R2) continue;
+      if ((X.array() < lo.array()).any() || (X.array() > hi.array()).any()) continue;
+      const Eigen::Vector3d p = B.R_WB.transpose() * d;
+      const Eigen::Vector3d r0 =
+          B.field.zero ? p : Eigen::Vector3d(B.field.affine_inverse * (p - B.field.offset));
+      if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
+      Eigen::Vector3d r = r0;
+      Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
+      if (!B.field.zero && RadialInsideOutside(mB.shape(), r0, nullptr) >= G_margin) continue;
+      if (!B.field.zero && !mB.InvertDeformation(B.field, p, &r, &J)) {
+        ++warnings_.newton_failures;
+        continue;
+      }
+      Eigen::Vector3d g;
+      const double G = RadialInsideOutside(mB.shape(), r, &g);
+      if (G >= 1.0) continue;
+      Eigen::Vector3d grad =
+          B.R_WB * (B.field.zero ? g : Eigen::Vector3d(J.transpose().inverse() * g));
+      const double gn = grad.norm();
+      if (!(gn > 0)) continue;
+      const Eigen::Vector3d n = grad / gn;
+      const double depth = std::min((1.0 - G) / gn, a.minCoeff());
+      if (k < 0) {
+        k = PointStiffness(A, &B, m_eff);
+        c = cc.damping_ratio * std::sqrt(k * m_eff);
+      }
+      // Relative velocity at X of the two rigid motions. The modal rates are left out: they
+      // are not part of the shared state (ModalState), so a node computes the same contact
+      // force for a pair whether the other object is its own or a peer's.
+      const Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
+      const Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
+      const Eigen::Vector3d rel = vA - vB;
+      const double fn = std::max(0.0, k * depth - c * rel.dot(n));
+      patch_.push_back({X, n, rel, r, v, fn});
     }
-    Eigen::Vector3d g;
-    const double G = RadialInsideOutside(mB.shape(), r, &g);
-    if (G >= 1.0) continue;
-    Eigen::Vector3d grad = B.R_WB * (B.field.zero ? g : Eigen::Vector3d(J.transpose().inverse() * g));
-    const double gn = grad.norm();
-    if (!(gn > 0)) continue;
-    const Eigen::Vector3d n = grad / gn;
-    const double depth = std::min((1.0 - G) / gn, a.minCoeff());
-    if (k < 0) {
-      k = PointStiffness(A, &B, m_eff);
-      c = cc.damping_ratio * std::sqrt(k * m_eff);
-    }
-    // Relative velocity at X of the two rigid motions. The modal rates are left out: they
-    // are not part of the shared state (ModalState), so a node computes the same contact
-    // force for a pair whether the other object is its own or a peer's.
-    const Eigen::Vector3d vA = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-    const Eigen::Vector3d vB = B.state.v_WB + B.state.w_WB.cross(X - B.state.p_WB);
-    const Eigen::Vector3d rel = vA - vB;
-    const double fn = std::max(0.0, k * depth - c * rel.dot(n));
-    patch_.push_back({X, n, rel, r, v, fn});
-  }
   }
   if (patch_.empty()) return;
   *touching = true;
-  const double inv_m = (a_moves ? mA.surface_inverse_mass() : 0.0) + (b_moves ? mB.surface_inverse_mass() : 0.0);
+  const double inv_m =
+      (a_moves ? mA.surface_inverse_mass() : 0.0) + (b_moves ? mB.surface_inverse_mass() : 0.0);
   ApplyPatch(A, &B, inv_m);
 }
 
@@ -436,8 +454,8 @@ void World::ApplyPatch(Body& A, Body* B, double inverse_mass) {
   for (const auto& p : patch_) total_fn += p.fn;
   // Viscous coefficient of the sliding branch: friction * total_fn / slip; keep
   // coefficient * dt * inverse_mass <= kMaxDampingNumber.
-  const double slip = std::max(cc.slip_velocity,
-                               cc.friction * total_fn * scene_.dt * inverse_mass / kMaxDampingNumber);
+  const double slip = std::max(
+      cc.slip_velocity, cc.friction * total_fn * scene_.dt * inverse_mass / kMaxDampingNumber);
   const ObjectModel& mA = *A.model;
   for (const auto& p : patch_) {
     const Eigen::Vector3d vt = p.rel - p.rel.dot(p.n) * p.n;
@@ -447,13 +465,15 @@ void World::ApplyPatch(Body& A, Body* B, double inverse_mass) {
       ++A.contact_points;
       A.force += F;
       A.torque += (p.X - A.state.p_WB).cross(F);
-      if (mA.mode_count() > 0) mA.Scatter(mA.rest_vertices().col(p.vertex), A.R_WB.transpose() * F, &A.nodal_load);
+      if (mA.mode_count() > 0)
+        mA.Scatter(mA.rest_vertices().col(p.vertex), A.R_WB.transpose() * F, &A.nodal_load);
     }
     if (B && B->owned) {
       ++B->contact_points;
       B->force -= F;
       B->torque -= (p.X - B->state.p_WB).cross(F);
-      if (B->model->mode_count() > 0) B->model->Scatter(p.r_other, -(B->R_WB.transpose() * F), &B->nodal_load);
+      if (B->model->mode_count() > 0)
+        B->model->Scatter(p.r_other, -(B->R_WB.transpose() * F), &B->nodal_load);
     }
   }
   patch_.clear();
@@ -478,15 +498,15 @@ void World::FloorContacts(int i) {
   for (const VertexCluster& cluster : m.clusters()) {
     const double center_z = A.R_WB.row(2).dot(cluster.center) + A.state.p_WB.z();
     if (center_z - cluster.radius - A.max_vertex_displacement > scene_.floor_height) continue;
-  for (const int v : cluster.vertices) {
-    const Eigen::Vector3d X = A.world_vertices.col(v);
-    const double depth = scene_.floor_height - X.z();
-    if (depth <= 0) continue;
-    Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-    if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
-    const double fn = std::max(0.0, k * depth - c * vel.dot(n));
-    patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
-  }
+    for (const int v : cluster.vertices) {
+      const Eigen::Vector3d X = A.world_vertices.col(v);
+      const double depth = scene_.floor_height - X.z();
+      if (depth <= 0) continue;
+      Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
+      if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
+      const double fn = std::max(0.0, k * depth - c * vel.dot(n));
+      patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
+    }
   }
   if (patch_.empty()) return;
   ++stats_.floor_contacts;
@@ -496,7 +516,8 @@ void World::FloorContacts(int i) {
 void World::ConstraintLoads() {
   Eigen::Matrix3Xd Wa, Wb;
   for (auto& k : constraints_) {
-    if (k.active && k.config.delete_at_step >= 0 && step_ >= k.config.delete_at_step) k.active = false;
+    if (k.active && k.config.delete_at_step >= 0 && step_ >= k.config.delete_at_step)
+      k.active = false;
     if (!k.active) continue;
     Body& A = bodies_[k.a];
     if (A.status != BodyStatus::kActive) continue;
@@ -575,8 +596,8 @@ void World::ComputeLoads() {
   for (auto& b : bodies_) {
     if (b.model->mode_count() == 0 || b.nodal_load.isZero(0.0)) continue;
     const Eigen::Matrix<double, 3, 27> by_node = b.nodal_load.transpose();  // dof 3 n + a
-    b.modal_load.noalias() +=
-        b.model->node_modes().transpose() * Eigen::Map<const Eigen::Matrix<double, 81, 1>>(by_node.data());
+    b.modal_load.noalias() += b.model->node_modes().transpose() *
+                              Eigen::Map<const Eigen::Matrix<double, 81, 1>>(by_node.data());
   }
   for (auto it = external_.begin(); it != external_.end();) {
     if (it->until_step < step_) {
@@ -607,7 +628,8 @@ double World::TotalEnergy() const {
     e += 0.5 * s.w_WB.dot(MomentumFromOmega(b.R_WB, m.principal_inertia(), s.w_WB));
     e -= m.mass() * scene_.gravity.dot(s.p_WB);
     for (int k = 0; k < m.mode_count(); ++k) {
-      e += 0.5 * (s.mode_rates(k) * s.mode_rates(k) + m.omega()(k) * m.omega()(k) * s.modes(k) * s.modes(k));
+      e += 0.5 * (s.mode_rates(k) * s.mode_rates(k) +
+                  m.omega()(k) * m.omega()(k) * s.modes(k) * s.modes(k));
     }
   }
   for (int i = 0; i < constraint_count(); ++i) {

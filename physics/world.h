@@ -15,14 +15,13 @@
 // Numerical trouble never throws in the step: a body whose state turns non-finite is put
 // back to its last finite state, frozen and counted; one that leaves the bounds is frozen
 // and counted (the error state of docs/scene_format.md).
-#include <cstdint>
-#include <memory>
-#include <utility>
-#include <unordered_map>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "physics/modal_integrator.h"
 #include "physics/object_model.h"
@@ -33,12 +32,12 @@ namespace dsim {
 class Broadphase;
 
 struct ObjectState {
-  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();                  // m
-  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();        // unit
-  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();                  // m/s
-  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();                  // rad/s, in W
-  Eigen::VectorXd modes;                                           // q_k
-  Eigen::VectorXd mode_rates;                                      // dq_k/dt
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();            // m
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  // unit
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();            // m/s
+  Eigen::Vector3d w_WB = Eigen::Vector3d::Zero();            // rad/s, in W
+  Eigen::VectorXd modes;                                     // q_k
+  Eigen::VectorXd mode_rates;                                // dq_k/dt
 };
 
 enum class BodyStatus { kActive, kOutOfBounds, kNonFinite, kRemoved };
@@ -57,10 +56,10 @@ struct Body {
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
   DeformationField field;
   bool vertices_current = false;
-  Eigen::Matrix3Xd world_vertices;  // 3 x V (m)
-  Eigen::Vector3d box_min, box_max;  // world AABB of the vertices, or a bound of it (m)
+  Eigen::Matrix3Xd world_vertices;         // 3 x V (m)
+  Eigen::Vector3d box_min, box_max;        // world AABB of the vertices, or a bound of it (m)
   Eigen::Vector3d rest_center, rest_half;  // the rest vertices' AABB, B frame (m)
-  double max_vertex_displacement = 0;  // max |u| over the vertices this step (m)
+  double max_vertex_displacement = 0;      // max |u| over the vertices this step (m)
   // Loads at the current step (W frame; modal loads in modal coordinates).
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
@@ -79,12 +78,12 @@ struct Body {
 };
 
 struct StepStats {
-  int candidate_pairs = 0;   // broadphase pairs tested
-  int contact_pairs = 0;     // object-object pairs with at least one penetrating point
-  int floor_contacts = 0;    // objects touching the floor
+  int candidate_pairs = 0;  // broadphase pairs tested
+  int contact_pairs = 0;    // object-object pairs with at least one penetrating point
+  int floor_contacts = 0;   // objects touching the floor
   int contact_points = 0;
-  double dynamics_s = 0;     // integration and deformed-vertex update
-  double collision_s = 0;    // broadphase, narrowphase, contact loads
+  double dynamics_s = 0;   // integration and deformed-vertex update
+  double collision_s = 0;  // broadphase, narrowphase, contact loads
   double constraints_s = 0;
 };
 
@@ -139,7 +138,8 @@ class World {
 
   // An external force F (N, world frame) on body point r (B frame) for the steps up to and
   // including until_step (as by an operator's Command). Applied while the body is owned.
-  void AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B, int64_t until_step);
+  void AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B,
+                        int64_t until_step);
   // Takes a body out of the world for good (Command): it no longer moves or collides.
   void RemoveBody(int index);
 
@@ -211,7 +211,8 @@ class World {
 
   SceneConfig scene_;
   std::unordered_map<int, int> index_of_;  // object id -> body index
-  std::vector<std::shared_ptr<const ObjectModel>> models_;  // shared by bodies with equal descriptions
+  std::vector<std::shared_ptr<const ObjectModel>>
+      models_;  // shared by bodies with equal descriptions
   std::vector<Body> bodies_;
   std::vector<Constraint> constraints_;
   std::unique_ptr<Broadphase> broadphase_;

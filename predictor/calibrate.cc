@@ -1,12 +1,12 @@
 #include "predictor/calibrate.h"
 
-#include <cmath>
-#include <limits>
-#include <stdexcept>
-
 #include <ceres/autodiff_first_order_function.h>
 #include <ceres/gradient_problem.h>
 #include <ceres/gradient_problem_solver.h>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "predictor/predictors.h"
 
@@ -124,7 +124,8 @@ AxisFit FitAxis(const AxisData& d, const CalibrationOptions& o, int axis, double
   fit.order = N;
   fit.axis = axis;
   double p[2] = {std::log(q0), std::log(r0)};
-  const auto s = Minimise<LikelihoodObjective<N>, 2>(new LikelihoodObjective<N>{&d, &o}, p, o.max_iterations);
+  const auto s =
+      Minimise<LikelihoodObjective<N>, 2>(new LikelihoodObjective<N>{&d, &o}, p, o.max_iterations);
   fit.q = std::exp(p[0]);
   fit.r = std::exp(p[1]);
   fit.cost = s.final_cost;
@@ -132,7 +133,8 @@ AxisFit FitAxis(const AxisData& d, const CalibrationOptions& o, int axis, double
   fit.converged = s.termination_type == ceres::CONVERGENCE;
   if (o.lead_s > 0) {
     double pq[1] = {p[0]};
-    const auto s2 = Minimise<LeadObjective<N>, 1>(new LeadObjective<N>{&d, &o, fit.r}, pq, o.max_iterations);
+    const auto s2 =
+        Minimise<LeadObjective<N>, 1>(new LeadObjective<N>{&d, &o, fit.r}, pq, o.max_iterations);
     fit.q = std::exp(pq[0]);
     fit.cost = s2.final_cost;
     fit.iterations += static_cast<int>(s2.iterations.size());
@@ -141,7 +143,8 @@ AxisFit FitAxis(const AxisData& d, const CalibrationOptions& o, int axis, double
   return fit;
 }
 
-AxisData Axis(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& y, int a, double lead, double max_gap) {
+AxisData Axis(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& y, int a,
+              double lead, double max_gap) {
   AxisData d;
   d.t = t;
   d.y.reserve(y.size());
@@ -168,7 +171,8 @@ double StartQ(const AxisData& d, int order) {
   for (size_t k = static_cast<size_t>(order); k < d.y.size(); ++k) {
     double diff = 0;
     static const double kBinomial[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
-    for (int i = 0; i <= order; ++i) diff += (i % 2 ? -1.0 : 1.0) * kBinomial[order][i] * d.y[k - i];
+    for (int i = 0; i <= order; ++i)
+      diff += (i % 2 ? -1.0 : 1.0) * kBinomial[order][i] * d.y[k - i];
     const double dt = (d.t[k] - d.t[k - order]) / order;
     sum += diff * diff;
     dt_sum += dt;
@@ -180,8 +184,9 @@ double StartQ(const AxisData& d, int order) {
   return std::isfinite(q) && q > 0 ? q : 1.0;
 }
 
-void FitSet(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& y, const CalibrationOptions& o,
-            NoiseModel* model, std::vector<AxisFit>* fits, bool orientation) {
+void FitSet(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& y,
+            const CalibrationOptions& o, NoiseModel* model, std::vector<AxisFit>* fits,
+            bool orientation) {
   for (int a = 0; a < 3; ++a) {
     const AxisData d = Axis(t, y, a, o.lead_s, o.max_gap_s);
     const double r0 = 1e-6;
@@ -210,11 +215,15 @@ void FitSet(const std::vector<double>& t, const std::vector<Eigen::Vector3d>& y,
 }  // namespace
 
 CalibrationResult Calibrate(const Trace& trace, const CalibrationOptions& o) {
-  if (trace.samples.size() < 100) throw std::invalid_argument(trace.source + ": calibration needs at least 100 samples");
-  if (!(o.lead_s >= 0) || !std::isfinite(o.lead_s)) throw std::invalid_argument("calibration lead must be >= 0");
+  if (trace.samples.size() < 100)
+    throw std::invalid_argument(trace.source + ": calibration needs at least 100 samples");
+  if (!(o.lead_s >= 0) || !std::isfinite(o.lead_s))
+    throw std::invalid_argument("calibration lead must be >= 0");
   CalibrationResult result;
   result.model = DefaultNoiseModel();
-  result.model.source = trace.source + (o.lead_s > 0 ? " (q for the error at lead " + std::to_string(o.lead_s) + " s)" : "");
+  result.model.source =
+      trace.source +
+      (o.lead_s > 0 ? " (q for the error at lead " + std::to_string(o.lead_s) + " s)" : "");
   std::vector<double> t;
   std::vector<Eigen::Vector3d> y;
   for (const auto& s : trace.samples) {
@@ -226,7 +235,8 @@ CalibrationResult Calibrate(const Trace& trace, const CalibrationOptions& o) {
     // The body-frame rotation path, unwrapped: theta_k = theta_{k-1} + log(q_{k-1}^-1 q_k).
     std::vector<Eigen::Vector3d> theta(1, Eigen::Vector3d::Zero());
     for (size_t k = 1; k < trace.samples.size(); ++k)
-      theta.push_back(theta.back() + QuaternionLog(trace.samples[k - 1].orientation.conjugate() * trace.samples[k].orientation));
+      theta.push_back(theta.back() + QuaternionLog(trace.samples[k - 1].orientation.conjugate() *
+                                                   trace.samples[k].orientation));
     FitSet(t, theta, o, &result.model, &result.fits, true);
   }
   return result;

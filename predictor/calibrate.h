@@ -14,9 +14,9 @@
 namespace dsim::predictor {
 
 struct CalibrationOptions {
-  double lead_s = 0;         // > 0: refit q for the prediction error at this lead
-  double max_gap_s = 0.25;   // the filter restarts across longer gaps, as the predictor does
-  int burn_in = 10;          // samples after each (re)start that do not score
+  double lead_s = 0;        // > 0: refit q for the prediction error at this lead
+  double max_gap_s = 0.25;  // the filter restarts across longer gaps, as the predictor does
+  int burn_in = 10;         // samples after each (re)start that do not score
   int max_iterations = 200;
 };
 

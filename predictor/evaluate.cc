@@ -26,19 +26,24 @@ EvalResult Evaluate(const Trace& trace, const EvalOptions& o) {
     std::vector<Alarm> alarms;
     for (const TraceSample& s : trace.samples) {
       alarms.clear();
-      if (!predictor.Add(s.t, s.position, trace.has_orientation ? &s.orientation : nullptr, &alarms)) continue;
+      if (!predictor.Add(s.t, s.position, trace.has_orientation ? &s.orientation : nullptr,
+                         &alarms))
+        continue;
       score.alarms += static_cast<long long>(alarms.size());
       if (!predictor.ready()) continue;
       for (size_t k = 0; k < o.leads.size(); ++k) {
         const Prediction p = predictor.Predict(o.leads[k]);
-        if (dump) dump << s.t << ',' << o.leads[k] << ',' << p.position.x() << ',' << p.position.y() << ',' << p.position.z() << '\n';
+        if (dump)
+          dump << s.t << ',' << o.leads[k] << ',' << p.position.x() << ',' << p.position.y() << ','
+               << p.position.z() << '\n';
         Eigen::Vector3d truth;
         if (!trace.PositionAt(s.t + o.leads[k], o.max_truth_gap_s, &truth)) continue;
         sum[k] += (p.position - truth).squaredNorm();
         ++score.count[k];
       }
     }
-    for (size_t k = 0; k < o.leads.size(); ++k) score.rms_m.push_back(score.count[k] ? std::sqrt(sum[k] / score.count[k]) : 0.0);
+    for (size_t k = 0; k < o.leads.size(); ++k)
+      score.rms_m.push_back(score.count[k] ? std::sqrt(sum[k] / score.count[k]) : 0.0);
     score.stats = predictor.stats();
     result.models.push_back(score);
   }

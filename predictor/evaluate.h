@@ -21,8 +21,8 @@ struct EvalOptions {
 
 struct ModelScore {
   Model model;
-  std::vector<double> rms_m;        // per lead
-  std::vector<long long> count;     // predictions scored per lead
+  std::vector<double> rms_m;     // per lead
+  std::vector<long long> count;  // predictions scored per lead
   InputStats stats;
   long long alarms = 0;
 };

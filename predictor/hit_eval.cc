@@ -1,14 +1,14 @@
 #include "predictor/hit_eval.h"
 
-#include "common/stats.h"
-#include "musicworld/strike_policy.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
+
+#include "common/stats.h"
+#include "musicworld/strike_policy.h"
 
 namespace dsim::predictor {
 namespace {
@@ -18,12 +18,14 @@ class DrumHead : public musicworld::InstrumentGeometry {
  public:
   explicit DrumHead(double h) : h_(h) {}
   bool Inside(int, const Eigen::Vector3d& x_W) const override { return x_W.z() <= h_; }
-  Eigen::Vector3d Outward(int, const Eigen::Vector3d&) const override { return Eigen::Vector3d::UnitZ(); }
+  Eigen::Vector3d Outward(int, const Eigen::Vector3d&) const override {
+    return Eigen::Vector3d::UnitZ();
+  }
 
  private:
   double h_;
 };
-constexpr int kHead = 0;        // the one instrument
+constexpr int kHead = 0;         // the one instrument
 constexpr uint32_t kSensor = 1;  // the trace's one sensor
 
 // Trace time (s) on the policy's clock (ns).
@@ -32,8 +34,8 @@ int64_t Ns(double t) { return static_cast<int64_t>(std::llround(t * 1e9)); }
 // The apex of the V that the lines through (a, b) and (c, d) make: where a stroke's fall and
 // its rebound meet, the contact, which no sample need catch at 120 Hz (a stick at 2 m/s moves
 // 17 mm between samples). False when the lines do not fall then rise.
-bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, const TraceSample& d, double* t,
-           double* z) {
+bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, const TraceSample& d,
+           double* t, double* z) {
   const double s1 = (b.position.z() - a.position.z()) / (b.t - a.t);
   const double s2 = (d.position.z() - c.position.z()) / (d.t - c.t);
   if (!(s1 < 0 && s2 > 0)) return false;
@@ -47,17 +49,21 @@ bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, con
 
 const char* HitMethodName(HitMethod m) {
   switch (m) {
-    case HitMethod::kRaw: return "raw";
-    case HitMethod::kSmoothVelocity: return "smooth_velocity";
-    case HitMethod::kKalman: return "kalman";
-    case HitMethod::kKalmanCancel: return "kalman_cancel";
+    case HitMethod::kRaw:
+      return "raw";
+    case HitMethod::kSmoothVelocity:
+      return "smooth_velocity";
+    case HitMethod::kKalman:
+      return "kalman";
+    case HitMethod::kKalmanCancel:
+      return "kalman_cancel";
   }
   return "?";
 }
 
 const std::vector<HitMethod>& AllHitMethods() {
-  static const std::vector<HitMethod> all = {HitMethod::kRaw, HitMethod::kSmoothVelocity, HitMethod::kKalman,
-                                             HitMethod::kKalmanCancel};
+  static const std::vector<HitMethod> all = {HitMethod::kRaw, HitMethod::kSmoothVelocity,
+                                             HitMethod::kKalman, HitMethod::kKalmanCancel};
   return all;
 }
 
@@ -66,24 +72,28 @@ std::vector<double> TrueHits(const Trace& trace, double h) {
   const auto& S = trace.samples;
   for (size_t k = 2; k + 2 < S.size(); ++k) {
     const double z = S[k].position.z();
-    if (!(z <= S[k - 1].position.z() && z < S[k + 1].position.z())) continue;  // not a lowest sample
+    if (!(z <= S[k - 1].position.z() && z < S[k + 1].position.z()))
+      continue;  // not a lowest sample
     if (z > h + HitEvalOptions::kSearchHeight) continue;
     double t = 0, apex = 0;
-    if (VApex(S[k - 2], S[k - 1], S[k + 1], S[k + 2], &t, &apex) && apex <= h + HitEvalOptions::kContactTolerance) {
+    if (VApex(S[k - 2], S[k - 1], S[k + 1], S[k + 2], &t, &apex) &&
+        apex <= h + HitEvalOptions::kContactTolerance) {
       hits.push_back(t);
     }
   }
   return hits;
 }
 
-std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method, const PredictorConfig& config,
-                                           const HitEvalOptions& o) {
+std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
+                                           const PredictorConfig& config, const HitEvalOptions& o) {
   std::vector<ScheduledSound> sounds;
   const double h = o.drum_height, L = o.lead_s;
-  const Model model = method == HitMethod::kSmoothVelocity ? Model::kSmoothVelocity : Model::kKalman;
+  const Model model =
+      method == HitMethod::kSmoothVelocity ? Model::kSmoothVelocity : Model::kKalman;
   SensorPredictor predictor(model, config);
   std::unique_ptr<SensorPredictor> bank;
-  if (method == HitMethod::kKalmanCancel) bank = std::make_unique<SensorPredictor>(Model::kMultipleModel, config);
+  if (method == HitMethod::kKalmanCancel)
+    bank = std::make_unique<SensorPredictor>(Model::kMultipleModel, config);
   // The strikes, cancellations and re-arms: the policy sim_node runs live, against the head.
   const DrumHead head(h);
   musicworld::StrikePolicyOptions policy_options;
@@ -114,12 +124,15 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       if (raw.size() < 5) continue;
       const double zl = raw[2].position.z();
       double t = 0, apex = 0;
-      if (zl <= raw[1].position.z() && zl < raw[3].position.z() && zl <= h + HitEvalOptions::kSearchHeight &&
-          VApex(raw[0], raw[1], raw[3], raw[4], &t, &apex) && apex <= h + HitEvalOptions::kContactTolerance) {
+      if (zl <= raw[1].position.z() && zl < raw[3].position.z() &&
+          zl <= h + HitEvalOptions::kSearchHeight &&
+          VApex(raw[0], raw[1], raw[3], raw[4], &t, &apex) &&
+          apex <= h + HitEvalOptions::kContactTolerance) {
         ScheduledSound snd;
         snd.decided_t = s.t;
         snd.t = s.t + L;
-        snd.velocity = std::max(0.0, -(raw[1].position.z() - raw[0].position.z()) / (raw[1].t - raw[0].t));
+        snd.velocity =
+            std::max(0.0, -(raw[1].position.z() - raw[0].position.z()) / (raw[1].t - raw[0].t));
         sounds.push_back(snd);
       }
       continue;
@@ -153,14 +166,15 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       estimate.v_W = now->velocity();
       cancel(policy.OnEstimateNow(kSensor, estimate, now_ns), s.t);
     }
-    for (const Alarm& a : bank_alarms) cancel(policy.OnAlarm(kSensor, a.kind == Alarm::kBraking, now_ns), s.t);
+    for (const Alarm& a : bank_alarms)
+      cancel(policy.OnAlarm(kSensor, a.kind == Alarm::kBraking, now_ns), s.t);
     policy.Release(now_ns);
   }
   return sounds;
 }
 
-HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds, const std::vector<double>& true_hits,
-                     const HitEvalOptions& o) {
+HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
+                     const std::vector<double>& true_hits, const HitEvalOptions& o) {
   HitScore r;
   r.hits_true = static_cast<int>(true_hits.size());
   std::vector<const ScheduledSound*> live;
@@ -172,7 +186,8 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds, const std::vecto
     }
   }
   r.sounds = static_cast<int>(live.size());
-  std::sort(live.begin(), live.end(), [](const ScheduledSound* a, const ScheduledSound* b) { return a->t < b->t; });
+  std::sort(live.begin(), live.end(),
+            [](const ScheduledSound* a, const ScheduledSound* b) { return a->t < b->t; });
   std::vector<bool> used(live.size(), false);
   std::vector<double> errors_ms;
   for (double hit : true_hits) {

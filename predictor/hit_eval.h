@@ -44,8 +44,8 @@ namespace dsim::predictor {
 
 struct HitEvalOptions {
   double lead_s = 1.0 / 15;
-  double drum_height = 0.8;     // m
-  double release_s = 0.005;     // a sound is released this long before its time
+  double drum_height = 0.8;  // m
+  double release_s = 0.005;  // a sound is released this long before its time
   double match_window_s = 0.05;
   double on_time_s = 0.010;
   // kalman_cancel: at the last two samples before a sound's release, a stick that by the bank's
@@ -57,7 +57,7 @@ struct HitEvalOptions {
   static constexpr double kRearmHeight = 0.005;  // m above the head
   // A contact: a lowest sample within kSearchHeight of the head whose V apex (fall and
   // rebound lines extended) lies within kContactTolerance of it (a feint stops 1-3 cm above).
-  static constexpr double kSearchHeight = 0.03;      // m
+  static constexpr double kSearchHeight = 0.03;       // m
   static constexpr double kContactTolerance = 0.004;  // m
 };
 
@@ -66,12 +66,12 @@ const char* HitMethodName(HitMethod m);
 const std::vector<HitMethod>& AllHitMethods();
 
 struct ScheduledSound {
-  double decided_t = 0;     // sample time of the decision (s)
-  double t = 0;             // scheduled time (s)
-  double velocity = 0;      // predicted downward speed at the head (m/s, > 0)
+  double decided_t = 0;  // sample time of the decision (s)
+  double t = 0;          // scheduled time (s)
+  double velocity = 0;   // predicted downward speed at the head (m/s, > 0)
   bool cancelled = false;
   double cancelled_t = 0;
-  bool again = false;       // scheduled again after a cancellation by the last-samples check
+  bool again = false;  // scheduled again after a cancellation by the last-samples check
 };
 
 struct HitScore {
@@ -79,7 +79,7 @@ struct HitScore {
   int hits_on_time = 0;
   int false_hits = 0;
   int missed = 0;
-  int sounds = 0;           // sounded (not cancelled)
+  int sounds = 0;  // sounded (not cancelled)
   int cancelled = 0;
   double timing_error_ms_mean = 0;
   double timing_error_ms_p95 = 0;
@@ -87,10 +87,11 @@ struct HitScore {
 
 std::vector<double> TrueHits(const Trace& trace, double drum_height);
 
-std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method, const PredictorConfig& config,
+std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
+                                           const PredictorConfig& config,
                                            const HitEvalOptions& options);
 
-HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds, const std::vector<double>& true_hits,
-                     const HitEvalOptions& options);
+HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
+                     const std::vector<double>& true_hits, const HitEvalOptions& options);
 
 }  // namespace dsim::predictor

@@ -1,11 +1,10 @@
 #include "predictor/kalman.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace dsim::predictor {
 namespace {
@@ -18,7 +17,8 @@ constexpr double kInitialAccelerationSigma = 30.0;  // m/s^2
 
 // The observed blocks of a covariance P (H picks each axis's position): S = H P H' + R and,
 // if wanted, P H'.
-void ObservedBlocks(const KMatrix& P, int order, const Eigen::Vector3d& r, Eigen::Matrix3d* S, KGain* PHt) {
+void ObservedBlocks(const KMatrix& P, int order, const Eigen::Vector3d& r, Eigen::Matrix3d* S,
+                    KGain* PHt) {
   if (PHt) PHt->resize(P.rows(), 3);
   for (int a = 0; a < 3; ++a) {
     if (PHt) PHt->col(a) = P.col(a * order);
@@ -68,13 +68,18 @@ AxisMatrix AxisNoise(int N, double q, double dt) {
 
 }  // namespace
 
-KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode, double nominal_dt)
+KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode,
+                                 double nominal_dt)
     : order_(order), noise_(noise), mode_(mode) {
-  if (order < 1 || order > 3) throw std::invalid_argument("kinematic filter order must be 1, 2 or 3, not " + std::to_string(order));
-  if (!(noise.q.array() > 0).all() || !(noise.r.array() > 0).all() || !noise.q.allFinite() || !noise.r.allFinite())
+  if (order < 1 || order > 3)
+    throw std::invalid_argument("kinematic filter order must be 1, 2 or 3, not " +
+                                std::to_string(order));
+  if (!(noise.q.array() > 0).all() || !(noise.r.array() > 0).all() || !noise.q.allFinite() ||
+      !noise.r.allFinite())
     throw std::invalid_argument("kinematic filter noise q and r must be positive and finite");
   if (mode == CovarianceMode::kSteadyState) {
-    if (!(nominal_dt > 0) || !std::isfinite(nominal_dt)) throw std::invalid_argument("steady-state filter needs a nominal interval > 0");
+    if (!(nominal_dt > 0) || !std::isfinite(nominal_dt))
+      throw std::invalid_argument("steady-state filter needs a nominal interval > 0");
     steady_ = SolveDare(order, noise, nominal_dt);
   }
   x_ = KVector::Zero(dim());
@@ -83,13 +88,15 @@ KinematicFilter::KinematicFilter(int order, const KinematicNoise& noise, Covaria
 
 KMatrix KinematicFilter::Transition(double dt) const {
   KMatrix F = KMatrix::Zero(dim(), dim());
-  for (int a = 0; a < 3; ++a) F.block(Index(a, 0), Index(a, 0), order_, order_) = AxisTransition(order_, dt);
+  for (int a = 0; a < 3; ++a)
+    F.block(Index(a, 0), Index(a, 0), order_, order_) = AxisTransition(order_, dt);
   return F;
 }
 
 KMatrix KinematicFilter::ProcessNoise(double dt) const {
   KMatrix Q = KMatrix::Zero(dim(), dim());
-  for (int a = 0; a < 3; ++a) Q.block(Index(a, 0), Index(a, 0), order_, order_) = AxisNoise(order_, noise_.q(a), dt);
+  for (int a = 0; a < 3; ++a)
+    Q.block(Index(a, 0), Index(a, 0), order_, order_) = AxisNoise(order_, noise_.q(a), dt);
   return Q;
 }
 
@@ -101,16 +108,19 @@ void KinematicFilter::Initialize(double t, const Eigen::Vector3d& y) {
     x_(Index(a, 0)) = y(a);
     P_(Index(a, 0), Index(a, 0)) = noise_.r(a);
     if (order_ > 1) P_(Index(a, 1), Index(a, 1)) = kInitialVelocitySigma * kInitialVelocitySigma;
-    if (order_ > 2) P_(Index(a, 2), Index(a, 2)) = kInitialAccelerationSigma * kInitialAccelerationSigma;
+    if (order_ > 2)
+      P_(Index(a, 2), Index(a, 2)) = kInitialAccelerationSigma * kInitialAccelerationSigma;
   }
   if (mode_ == CovarianceMode::kSteadyState) P_ = steady_.posterior;
   initialized_ = true;
 }
 
-void KinematicFilter::Propagate(double t, KVector* x, KMatrix* P) const { PropagateFrom(t_, x_, P_, t, x, P); }
+void KinematicFilter::Propagate(double t, KVector* x, KMatrix* P) const {
+  PropagateFrom(t_, x_, P_, t, x, P);
+}
 
-void KinematicFilter::PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t, KVector* x,
-                                    KMatrix* P) const {
+void KinematicFilter::PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from,
+                                    double t, KVector* x, KMatrix* P) const {
   const double dt = t - t_from;
   const AxisMatrix F = AxisTransition(order_, dt);
   const int n = order_;
@@ -119,13 +129,18 @@ void KinematicFilter::PropagateFrom(double t_from, const KVector& x_from, const 
   for (int a = 0; a < 3; ++a) {
     const int o = Index(a, 0);
     x->segment(o, n) = F * x_from.segment(o, n);
-    if (P) P->block(o, o, n, n) = F * P_from.block(o, o, n, n) * F.transpose() + AxisNoise(n, noise_.q(a), dt);
+    if (P)
+      P->block(o, o, n, n) =
+          F * P_from.block(o, o, n, n) * F.transpose() + AxisNoise(n, noise_.q(a), dt);
   }
 }
 
-Innovation KinematicFilter::Innovate(double t, const Eigen::Vector3d& y) const { return InnovateFrom(t_, x_, P_, t, y); }
+Innovation KinematicFilter::Innovate(double t, const Eigen::Vector3d& y) const {
+  return InnovateFrom(t_, x_, P_, t, y);
+}
 
-Innovation KinematicFilter::InnovateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t,
+Innovation KinematicFilter::InnovateFrom(double t_from, const KVector& x_from,
+                                         const KMatrix& P_from, double t,
                                          const Eigen::Vector3d& y) const {
   KVector x;
   KMatrix P;
@@ -195,8 +210,8 @@ KinematicPrediction KinematicFilter::Predict(double lead) const {
     const auto xa = x_.segment(o, n);
     out.position(a) = F.row(0).dot(xa);
     out.velocity(a) = n > 1 ? F.row(1).dot(xa) : 0.0;
-    out.position_covariance(a, a) =
-        F.row(0) * P_.block(o, o, n, n) * F.row(0).transpose() + AxisNoise(n, noise_.q(a), lead)(0, 0);
+    out.position_covariance(a, a) = F.row(0) * P_.block(o, o, n, n) * F.row(0).transpose() +
+                                    AxisNoise(n, noise_.q(a), lead)(0, 0);
   }
   return out;
 }

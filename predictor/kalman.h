@@ -35,10 +35,10 @@ using KMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 9>;
 using KGain = Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 9, 3>;
 
 struct Innovation {
-  Eigen::Vector3d gamma = Eigen::Vector3d::Zero();     // y - H x_prior (m)
-  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();     // its covariance H P H' + R (m^2)
-  double nis = 0;                                       // gamma' S^-1 gamma
-  double log_likelihood = 0;                            // log N(gamma; 0, S)
+  Eigen::Vector3d gamma = Eigen::Vector3d::Zero();  // y - H x_prior (m)
+  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();  // its covariance H P H' + R (m^2)
+  double nis = 0;                                   // gamma' S^-1 gamma
+  double log_likelihood = 0;                        // log N(gamma; 0, S)
 };
 
 struct KinematicPrediction {
@@ -48,17 +48,17 @@ struct KinematicPrediction {
 };
 
 struct SteadyState {
-  KMatrix prior;   // P* solving the discrete algebraic Riccati equation
+  KMatrix prior;  // P* solving the discrete algebraic Riccati equation
   KMatrix posterior;
-  KGain gain;      // K = P* H' (H P* H' + R)^-1
+  KGain gain;  // K = P* H' (H P* H' + R)^-1
   int iterations = 0;
 };
 
 class KinematicFilter {
  public:
   // order 1..3; nominal_dt is used by the steady-state mode only.
-  KinematicFilter(int order, const KinematicNoise& noise, CovarianceMode mode = CovarianceMode::kTimeVarying,
-                  double nominal_dt = 0.01);
+  KinematicFilter(int order, const KinematicNoise& noise,
+                  CovarianceMode mode = CovarianceMode::kTimeVarying, double nominal_dt = 0.01);
 
   int order() const { return order_; }
   int dim() const { return 3 * order_; }
@@ -80,7 +80,8 @@ class KinematicFilter {
   Innovation Innovate(double t, const Eigen::Vector3d& y) const;
   // The same from an earlier posterior (x, P at t_from) of this filter, as the multiple-model
   // bank keeps them for its lead-delayed innovations.
-  Innovation InnovateFrom(double t_from, const KVector& x, const KMatrix& P, double t, const Eigen::Vector3d& y) const;
+  Innovation InnovateFrom(double t_from, const KVector& x, const KMatrix& P, double t,
+                          const Eigen::Vector3d& y) const;
   // Propagates to t and corrects with y; returns the innovation (initialises on first use).
   Innovation Update(double t, const Eigen::Vector3d& y);
   // Prediction `lead` seconds after the latest sample, from the posterior.
@@ -94,7 +95,8 @@ class KinematicFilter {
 
  private:
   int Index(int axis, int derivative) const { return axis * order_ + derivative; }
-  void PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t, KVector* x, KMatrix* P) const;
+  void PropagateFrom(double t_from, const KVector& x_from, const KMatrix& P_from, double t,
+                     KVector* x, KMatrix* P) const;
 
   int order_;
   KinematicNoise noise_;

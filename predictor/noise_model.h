@@ -13,8 +13,8 @@ struct NoiseModel {
   KinematicNoise constant_acceleration;  // the Kalman filter; q in m^2/s^5
   KinematicNoise constant_velocity;      // bank member; q in m^2/s^3
   KinematicNoise constant_position;      // bank member; q in m^2/s
-  KinematicNoise orientation;            // constant angular acceleration; q in rad^2/s^5, r in rad^2
-  std::string source;                    // what it was fitted on
+  KinematicNoise orientation;  // constant angular acceleration; q in rad^2/s^5, r in rad^2
+  std::string source;          // what it was fitted on
 };
 
 class NoiseModelError : public std::runtime_error {

@@ -1,13 +1,12 @@
 #include "predictor/predictors.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
 #include <stdexcept>
 #include <utility>
-
-#include <Eigen/Cholesky>
 
 namespace dsim::predictor {
 namespace {
@@ -64,7 +63,8 @@ class ConstantVelocity : public TranslationPredictor {
 class SmoothVelocity : public TranslationPredictor {
  public:
   explicit SmoothVelocity(int window) : window_(window) {
-    if (window < 2) throw std::invalid_argument("smooth_velocity needs a window of at least 2 samples");
+    if (window < 2)
+      throw std::invalid_argument("smooth_velocity needs a window of at least 2 samples");
   }
   void Reset() override { t_.clear(), y_.clear(); }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override {
@@ -131,7 +131,8 @@ class Desp : public TranslationPredictor {
     const double tau = n_ > 1 && period_ > 0 ? lead / period_ : 0.0;
     const double k = a_ * tau / (1 - a_);
     p.position = (2 + k) * s1_ - (1 + k) * s2_;
-    p.velocity = n_ > 1 && period_ > 0 ? Eigen::Vector3d(a_ / (1 - a_) * (s1_ - s2_) / period_) : Eigen::Vector3d::Zero();
+    p.velocity = n_ > 1 && period_ > 0 ? Eigen::Vector3d(a_ / (1 - a_) * (s1_ - s2_) / period_)
+                                       : Eigen::Vector3d::Zero();
     return p;
   }
 
@@ -158,7 +159,9 @@ class Kalman : public TranslationPredictor {
   void Reset() override { f_.Reset(); }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>*) override { f_.Update(t, y); }
   bool ready() const override { return f_.initialized(); }
-  Prediction Predict(double lead) const override { return FromKinematic(f_.Predict(lead), kCodeKalman); }
+  Prediction Predict(double lead) const override {
+    return FromKinematic(f_.Predict(lead), kCodeKalman);
+  }
 
  private:
   KinematicFilter f_;
@@ -185,16 +188,37 @@ class Bank : public TranslationPredictor {
  public:
   explicit Bank(const PredictorConfig& c) : config_(c), short_memory_(c.bank_brake_samples) {
     for (double l : c.bank_score_leads) {
-      if (!(l > 0) || !std::isfinite(l)) throw std::invalid_argument("bank score leads must be positive and finite");
+      if (!(l > 0) || !std::isfinite(l))
+        throw std::invalid_argument("bank score leads must be positive and finite");
     }
-    if (!(c.bank_detection_lead > 0) || !std::isfinite(c.bank_detection_lead)) throw std::invalid_argument("bank detection lead must be positive and finite");
-    if (!(c.bank_error_power > 0) || !std::isfinite(c.bank_error_power)) throw std::invalid_argument("bank error power must be positive and finite");
-    if (!(c.bank_maneuver_q_scale >= 0) || !std::isfinite(c.bank_maneuver_q_scale)) throw std::invalid_argument("bank manoeuvre q scale must be >= 0 and finite");
-    members_.push_back(Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true, {}, 0.0, {}});
-    members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true, {}, 0.0, {}});
-    members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration), kCodeBankConstantAcceleration, true, {}, 0.0, {}});
-    if (!(c.bank_brake_accel > 0) || !std::isfinite(c.bank_brake_accel)) throw std::invalid_argument("bank brake acceleration must be positive and finite");
-    if (!(c.bank_brake_min_speed >= 0) || !std::isfinite(c.bank_brake_min_speed)) throw std::invalid_argument("bank brake minimum speed must be >= 0 and finite");
+    if (!(c.bank_detection_lead > 0) || !std::isfinite(c.bank_detection_lead))
+      throw std::invalid_argument("bank detection lead must be positive and finite");
+    if (!(c.bank_error_power > 0) || !std::isfinite(c.bank_error_power))
+      throw std::invalid_argument("bank error power must be positive and finite");
+    if (!(c.bank_maneuver_q_scale >= 0) || !std::isfinite(c.bank_maneuver_q_scale))
+      throw std::invalid_argument("bank manoeuvre q scale must be >= 0 and finite");
+    members_.push_back(Member{KinematicFilter(1, c.noise.constant_position),
+                              kCodeBankConstantPosition,
+                              true,
+                              {},
+                              0.0,
+                              {}});
+    members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity),
+                              kCodeBankConstantVelocity,
+                              true,
+                              {},
+                              0.0,
+                              {}});
+    members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration),
+                              kCodeBankConstantAcceleration,
+                              true,
+                              {},
+                              0.0,
+                              {}});
+    if (!(c.bank_brake_accel > 0) || !std::isfinite(c.bank_brake_accel))
+      throw std::invalid_argument("bank brake acceleration must be positive and finite");
+    if (!(c.bank_brake_min_speed >= 0) || !std::isfinite(c.bank_brake_min_speed))
+      throw std::invalid_argument("bank brake minimum speed must be >= 0 and finite");
     if (c.bank_maneuver_q_scale > 0) {
       KinematicNoise agile = c.noise.constant_velocity;
       agile.q *= c.bank_maneuver_q_scale;
@@ -239,7 +263,8 @@ class Bank : public TranslationPredictor {
         if (m.alarms && static_cast<int>(k) == detection_k_) detect(in);  // the same innovation
       }
       if (m.alarms && detection_k_ < 0) {
-        if (const Snapshot* s = Before(m, t - config_.bank_detection_lead)) detect(m.filter.InnovateFrom(s->t, s->x, s->P, t, y));
+        if (const Snapshot* s = Before(m, t - config_.bank_detection_lead))
+          detect(m.filter.InnovateFrom(s->t, s->x, s->P, t, y));
       }
       m.filter.Update(t, y);
       m.history.push_back({m.filter.time(), m.filter.state(), m.filter.covariance()});
@@ -249,9 +274,11 @@ class Bank : public TranslationPredictor {
     }
     if (config_.bank_brake_samples > 0) {
       short_memory_.Add(t, y);
-      if (alarms && short_memory_.ready() && short_memory_.velocity().norm() > config_.bank_brake_min_speed &&
+      if (alarms && short_memory_.ready() &&
+          short_memory_.velocity().norm() > config_.bank_brake_min_speed &&
           short_memory_.braking() > config_.bank_brake_accel) {
-        alarms->push_back({Alarm::kBraking, t, members_[winner_].code, members_[winner_].code, 0.0, 0.0});
+        alarms->push_back(
+            {Alarm::kBraking, t, members_[winner_].code, members_[winner_].code, 0.0, 0.0});
       }
     }
     if (!detected) return;
@@ -259,36 +286,47 @@ class Bank : public TranslationPredictor {
     for (int i = 0; i < static_cast<int>(members_.size()); ++i) {
       if (members_[i].alarms && members_[i].score > members_[best].score) best = i;
     }
-    if (best != winner_ && members_[best].score > members_[winner_].score + config_.bank_switch_margin) {
-      if (alarms) alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code, winner_nis, config_.bank_detection_lead});
+    if (best != winner_ &&
+        members_[best].score > members_[winner_].score + config_.bank_switch_margin) {
+      if (alarms)
+        alarms->push_back({Alarm::kModelSwitch, t, members_[winner_].code, members_[best].code,
+                           winner_nis, config_.bank_detection_lead});
       winner_ = best;
     }
     // One alarm per excursion: raised above bank_outlier_nis, re-armed below bank_rearm_nis.
     if (!outlier_ && winner_nis > config_.bank_outlier_nis) {
-      if (alarms) alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code, members_[winner_].code, winner_nis, config_.bank_detection_lead});
+      if (alarms)
+        alarms->push_back({Alarm::kInnovationOutlier, t, members_[winner_].code,
+                           members_[winner_].code, winner_nis, config_.bank_detection_lead});
       outlier_ = true;
     } else if (outlier_ && winner_nis < config_.bank_rearm_nis) {
       outlier_ = false;
     }
   }
   bool ready() const override { return members_[0].filter.initialized(); }
-  const ShortMemoryFit* short_memory() const override { return config_.bank_brake_samples > 0 ? &short_memory_ : nullptr; }
+  const ShortMemoryFit* short_memory() const override {
+    return config_.bank_brake_samples > 0 ? &short_memory_ : nullptr;
+  }
   // p.model: the member of least recent error at that lead (before any is scored, the
   // detection winner).
   Prediction Predict(double lead) const override {
     const size_t k = NearestLead(lead);
-    if (scored_[k] == 0) return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
+    if (scored_[k] == 0)
+      return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
     size_t top = 0;
     for (size_t i = 1; i < members_.size(); ++i) {
       if (members_[i].sq_error[k] < members_[top].sq_error[k]) top = i;
     }
-    if (!config_.bank_mix) return FromKinematic(members_[top].filter.Predict(lead), members_[top].code);
+    if (!config_.bank_mix)
+      return FromKinematic(members_[top].filter.Predict(lead), members_[top].code);
     // Weights (e_top / e_i)^power: 1 for the best member, in (0, 1] for the others.
     constexpr double kTiny = 1e-300;  // errors of exactly zero (noise-free input) weigh alike
     double sum = 0;
     std::vector<double> w(members_.size());
     for (size_t i = 0; i < members_.size(); ++i) {
-      sum += (w[i] = std::pow((members_[top].sq_error[k] + kTiny) / (members_[i].sq_error[k] + kTiny), config_.bank_error_power));
+      sum +=
+          (w[i] = std::pow((members_[top].sq_error[k] + kTiny) / (members_[i].sq_error[k] + kTiny),
+                           config_.bank_error_power));
     }
     Prediction p;
     p.model = members_[top].code;
@@ -316,10 +354,10 @@ class Bank : public TranslationPredictor {
   struct Member {
     KinematicFilter filter;
     uint32_t code = 0;
-    bool alarms = false;             // one of the thesis's models, whose switches raise alarms
+    bool alarms = false;  // one of the thesis's models, whose switches raise alarms
     std::deque<Snapshot> history;
-    double score = 0;                // log-likelihood at the detection lead
-    std::vector<double> sq_error;    // per scored lead
+    double score = 0;              // log-likelihood at the detection lead
+    std::vector<double> sq_error;  // per scored lead
   };
   // The newest posterior of m at or before t.
   static const Snapshot* Before(const Member& m, double t) {
@@ -356,19 +394,26 @@ class Bank : public TranslationPredictor {
 
 const char* ModelName(Model m) {
   switch (m) {
-    case Model::kHold: return "hold";
-    case Model::kConstantVelocity: return "constant_velocity";
-    case Model::kSmoothVelocity: return "smooth_velocity";
-    case Model::kDesp: return "desp";
-    case Model::kKalman: return "kalman";
-    case Model::kMultipleModel: return "multiple_model";
+    case Model::kHold:
+      return "hold";
+    case Model::kConstantVelocity:
+      return "constant_velocity";
+    case Model::kSmoothVelocity:
+      return "smooth_velocity";
+    case Model::kDesp:
+      return "desp";
+    case Model::kKalman:
+      return "kalman";
+    case Model::kMultipleModel:
+      return "multiple_model";
   }
   return "?";
 }
 
 const std::vector<Model>& AllModels() {
-  static const std::vector<Model> all = {Model::kKalman, Model::kMultipleModel, Model::kHold,
-                                         Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp};
+  static const std::vector<Model> all = {Model::kKalman,         Model::kMultipleModel,
+                                         Model::kHold,           Model::kConstantVelocity,
+                                         Model::kSmoothVelocity, Model::kDesp};
   return all;
 }
 
@@ -376,18 +421,26 @@ Model ParseModel(const std::string& name) {
   for (Model m : AllModels()) {
     if (name == ModelName(m)) return m;
   }
-  throw std::invalid_argument("unknown model '" + name +
-                              "' (kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold)");
+  throw std::invalid_argument(
+      "unknown model '" + name +
+      "' (kalman, multiple_model, constant_velocity, smooth_velocity, desp, hold)");
 }
 
-std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, const PredictorConfig& c) {
+std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model,
+                                                               const PredictorConfig& c) {
   switch (model) {
-    case Model::kHold: return std::make_unique<Hold>();
-    case Model::kConstantVelocity: return std::make_unique<ConstantVelocity>();
-    case Model::kSmoothVelocity: return std::make_unique<SmoothVelocity>(c.smooth_window);
-    case Model::kDesp: return std::make_unique<Desp>(c.desp_alpha);
-    case Model::kKalman: return std::make_unique<Kalman>(c.noise.constant_acceleration);
-    case Model::kMultipleModel: return std::make_unique<Bank>(c);
+    case Model::kHold:
+      return std::make_unique<Hold>();
+    case Model::kConstantVelocity:
+      return std::make_unique<ConstantVelocity>();
+    case Model::kSmoothVelocity:
+      return std::make_unique<SmoothVelocity>(c.smooth_window);
+    case Model::kDesp:
+      return std::make_unique<Desp>(c.desp_alpha);
+    case Model::kKalman:
+      return std::make_unique<Kalman>(c.noise.constant_acceleration);
+    case Model::kMultipleModel:
+      return std::make_unique<Bank>(c);
   }
   throw std::invalid_argument("unknown model");
 }
@@ -396,7 +449,8 @@ std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, cons
 
 Eigen::Quaterniond QuaternionExp(const Eigen::Vector3d& v) {
   const double angle = v.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
+  if (angle < 1e-12)
+    return Eigen::Quaterniond(1.0, 0.5 * v.x(), 0.5 * v.y(), 0.5 * v.z()).normalized();
   const Eigen::Vector3d axis = v / angle;
   const double s = std::sin(0.5 * angle);
   return Eigen::Quaterniond(std::cos(0.5 * angle), s * axis.x(), s * axis.y(), s * axis.z());
@@ -432,12 +486,16 @@ Eigen::Quaterniond OrientationFilter::Predict(double lead) const {
   return (reference_ * QuaternionExp(filter_.Predict(lead).position)).normalized();
 }
 
-Eigen::Vector3d OrientationFilter::angular_velocity() const { return filter_.Predict(0.0).velocity; }
+Eigen::Vector3d OrientationFilter::angular_velocity() const {
+  return filter_.Predict(0.0).velocity;
+}
 
 // ---- the sensor front end -----------------------------------------------------------------
 
 ShortMemoryFit::ShortMemoryFit(int samples) : samples_(samples) {
-  if (samples != 0 && samples < 4) throw std::invalid_argument("a short-memory fit needs at least 4 samples (bank brake samples: 0 for none)");
+  if (samples != 0 && samples < 4)
+    throw std::invalid_argument(
+        "a short-memory fit needs at least 4 samples (bank brake samples: 0 for none)");
 }
 
 void ShortMemoryFit::Reset() {
@@ -476,7 +534,9 @@ double ShortMemoryFit::braking() const {
 }
 
 SensorPredictor::SensorPredictor(Model model, const PredictorConfig& config)
-    : model_(model), translation_(MakeTranslationPredictor(model, config)), orientation_(config.noise.orientation) {}
+    : model_(model),
+      translation_(MakeTranslationPredictor(model, config)),
+      orientation_(config.noise.orientation) {}
 
 void SensorPredictor::Restart(double t, std::vector<Alarm>* alarms) {
   translation_->Reset();
@@ -484,7 +544,8 @@ void SensorPredictor::Restart(double t, std::vector<Alarm>* alarms) {
   if (alarms) alarms->push_back({Alarm::kReset, t, 0, 0, 0, 0});
 }
 
-bool SensorPredictor::Add(double t, const Eigen::Vector3d& p, const Eigen::Quaterniond* q, std::vector<Alarm>* alarms) {
+bool SensorPredictor::Add(double t, const Eigen::Vector3d& p, const Eigen::Quaterniond* q,
+                          std::vector<Alarm>* alarms) {
   if (!std::isfinite(t) || !p.allFinite() || (q && !q->coeffs().allFinite())) {
     ++stats_.non_finite;
     return false;

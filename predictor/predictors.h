@@ -3,15 +3,14 @@
 // against (fig. 3-3) plus LaViola's double exponential smoothing predictor (2003).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "predictor/kalman.h"
 #include "predictor/noise_model.h"
@@ -28,16 +27,23 @@ const std::vector<Model>& AllModels();
 
 // Codes of the models on the wire (PredictedPose.model; idl/PredictedPose.idl).
 enum ModelCode : uint32_t {
-  kCodeHold = 0, kCodeConstantVelocity = 1, kCodeSmoothVelocity = 2, kCodeDesp = 3, kCodeKalman = 4,
-  kCodeBankConstantPosition = 10, kCodeBankConstantVelocity = 11, kCodeBankConstantAcceleration = 12,
-  kCodeBankManeuver = 13, kCodeBankShortMemory = 14,
+  kCodeHold = 0,
+  kCodeConstantVelocity = 1,
+  kCodeSmoothVelocity = 2,
+  kCodeDesp = 3,
+  kCodeKalman = 4,
+  kCodeBankConstantPosition = 10,
+  kCodeBankConstantVelocity = 11,
+  kCodeBankConstantAcceleration = 12,
+  kCodeBankManeuver = 13,
+  kCodeBankShortMemory = 14,
 };
 
 struct Prediction {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Matrix3d position_covariance = Eigen::Matrix3d::Zero();  // zero where a model has none
-  uint32_t model = 0;  // ModelCode
+  uint32_t model = 0;                                             // ModelCode
 };
 
 // The predictor's alarms (PredictionEvent kinds).
@@ -52,13 +58,15 @@ struct Alarm {
 };
 
 // Parameters of the fixed baselines and the bank. Defaults are those of `dsim predict-eval`
-// (docs/file_formats.md, "Traces and noise models"): smooth_velocity over 4 samples, DESP alpha 0.5.
+// (docs/file_formats.md, "Traces and noise models"): smooth_velocity over 4 samples, DESP alpha
+// 0.5.
 struct PredictorConfig {
-  NoiseModel noise;                   // the Kalman filter and the bank members
+  NoiseModel noise;  // the Kalman filter and the bank members
   int smooth_window = 4;
   double desp_alpha = 0.5;
   // Multiple-model bank (section 3.3.2).
-  double bank_detection_lead = 1.0 / 15.0;  // s: the lead whose delayed innovation raises alarms (3.28)
+  double bank_detection_lead =
+      1.0 / 15.0;  // s: the lead whose delayed innovation raises alarms (3.28)
   // s: the leads at which each member's recent squared error is kept; a prediction mixes the
   // members by their errors at the nearest of these (rendering 1/30 s, sound 1/15 s, 1/10 s).
   std::vector<double> bank_score_leads = {1.0 / 30.0, 1.0 / 15.0, 1.0 / 10.0};
@@ -71,11 +79,12 @@ struct PredictorConfig {
   // sample at 120 Hz; a drum stroke changes velocity by ~0.5-1 m/s per sample near the head,
   // which q x 1000 (sqrt(q dt) ~ 0.7 m/s) covers.
   double bank_maneuver_q_scale = 1000;
-  double bank_forgetting = 0.97;             // per sample: score = f * score + log-likelihood (and errors alike)
-  double bank_switch_margin = 2.0;          // nats a challenger must lead by to take over
-  double bank_outlier_nis = 16.27;          // chi-square 3 dof, 99.9 %: an innovation outlier
-  double bank_rearm_nis = 2.37;             // chi-square 3 dof, 50 %: the next outlier may alarm again
-  bool bank_mix = true;                     // mix members by weight (else the one of least recent error alone)
+  double bank_forgetting =
+      0.97;  // per sample: score = f * score + log-likelihood (and errors alike)
+  double bank_switch_margin = 2.0;  // nats a challenger must lead by to take over
+  double bank_outlier_nis = 16.27;  // chi-square 3 dof, 99.9 %: an innovation outlier
+  double bank_rearm_nis = 2.37;     // chi-square 3 dof, 50 %: the next outlier may alarm again
+  bool bank_mix = true;  // mix members by weight (else the one of least recent error alone)
   // Braking (the feint of section 3.3.1: a stick stopped just short of the head). The bank's
   // short-memory model is a constant acceleration fitted to the last bank_brake_samples
   // samples by least squares: unlike the filters, whose acceleration lags a stroke by tens of
@@ -87,9 +96,9 @@ struct PredictorConfig {
   // - 5 samples (33 ms at 120 Hz): at 0.5 mm of noise the fit's acceleration has a standard
   //   deviation of 3.9 m/s^2, so 8 m/s^2 is ~2 sigma; a longer window lags the braking, a
   //   shorter one is noisier (both cancel fewer feints or more hits on the drummer's traces).
-  int bank_brake_samples = 5;               // 0: no braking alarms
-  double bank_brake_accel = 8.0;            // m/s^2
-  double bank_brake_min_speed = 0.2;        // m/s
+  int bank_brake_samples = 5;         // 0: no braking alarms
+  double bank_brake_accel = 8.0;      // m/s^2
+  double bank_brake_min_speed = 0.2;  // m/s
 };
 
 // The bank's short-memory model: a constant acceleration fitted by least squares to the last
@@ -113,7 +122,8 @@ class ShortMemoryFit {
   int samples_;
   std::deque<std::pair<double, Eigen::Vector3d>> recent_;
   bool ready_ = false;
-  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(), a_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(),
+                  a_ = Eigen::Vector3d::Zero();
 };
 
 // A position predictor fed with valid samples (finite, time increasing).
@@ -129,7 +139,8 @@ class TranslationPredictor {
   virtual const ShortMemoryFit* short_memory() const { return nullptr; }
 };
 
-std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model, const PredictorConfig& config);
+std::unique_ptr<TranslationPredictor> MakeTranslationPredictor(Model model,
+                                                               const PredictorConfig& config);
 
 // Orientation (section 3.2): a unit quaternion reference and a constant-acceleration filter of
 // the body-frame rotation vector relative to it (rotation vector, angular velocity, angular
@@ -169,11 +180,12 @@ struct InputStats {
 class SensorPredictor {
  public:
   SensorPredictor(Model model, const PredictorConfig& config);
-  double max_gap_s = 0.25;   // a longer drop-out restarts the filters (s)
-  double max_speed = 30.0;   // a faster apparent motion is a jump, not motion (m/s)
+  double max_gap_s = 0.25;  // a longer drop-out restarts the filters (s)
+  double max_speed = 30.0;  // a faster apparent motion is a jump, not motion (m/s)
 
   // False if the sample was dropped (counted in stats()).
-  bool Add(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond* orientation, std::vector<Alarm>* alarms);
+  bool Add(double t, const Eigen::Vector3d& position, const Eigen::Quaterniond* orientation,
+           std::vector<Alarm>* alarms);
   bool ready() const { return have_sample_ && translation_->ready(); }
   Prediction Predict(double lead) const;
   bool has_orientation() const { return orientation_.initialized(); }

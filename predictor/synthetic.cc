@@ -1,10 +1,9 @@
 #include "predictor/synthetic.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <random>
 #include <stdexcept>
-
-#include <Eigen/Cholesky>
 
 namespace dsim::predictor {
 namespace {
@@ -20,7 +19,8 @@ double SmoothStep(double u) { return u * u * (3 - 2 * u); }
 // hand moves from one drum to the next.
 void Drum(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) {
   const double drums[4][2] = {{0.0, 0.0}, {0.35, 0.1}, {-0.3, 0.15}, {0.1, 0.4}};
-  std::uniform_real_distribution<double> amp(0.12, 0.3), dur(0.22, 0.45), feint_depth(0.01, 0.03), unit(0, 1);
+  std::uniform_real_distribution<double> amp(0.12, 0.3), dur(0.22, 0.45), feint_depth(0.01, 0.03),
+      unit(0, 1);
   std::uniform_int_distribution<int> pick(0, 3);
   double t0 = 0;
   int from = 0;
@@ -38,7 +38,8 @@ void Drum(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) 
       const double a = u < 0.5 ? A : A_next;
       const double z = feint ? o.drum_height + d + (a - d) * std::pow(std::cos(kPi * u), 2)
                              : o.drum_height + a * std::abs(std::cos(kPi * u));
-      const double s = SmoothStep(std::min(1.0, std::max(0.0, (u - 0.5) * 2)));  // move after the bottom
+      const double s =
+          SmoothStep(std::min(1.0, std::max(0.0, (u - 0.5) * 2)));  // move after the bottom
       TraceSample p;
       p.t = next_sample;
       p.position = {drums[from][0] + s * (drums[to][0] - drums[from][0]),
@@ -59,7 +60,8 @@ void Circle(const SyntheticOptions& o, SyntheticTrace* out) {
     const double w = 2 * kPi * f * p.t;
     p.position = {r * std::cos(w), r * std::sin(w), 1.0 + 0.05 * std::sin(0.5 * w)};
     // The sensor turns about its z axis with the motion, and slowly tilts.
-    p.orientation = Eigen::AngleAxisd(w, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.3 * std::sin(0.25 * w), Eigen::Vector3d::UnitX());
+    p.orientation = Eigen::AngleAxisd(w, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(0.3 * std::sin(0.25 * w), Eigen::Vector3d::UnitX());
     out->truth.samples.push_back(p);
   }
   out->truth.has_orientation = true;
@@ -70,8 +72,8 @@ void Circle(const SyntheticOptions& o, SyntheticTrace* out) {
 void RandomJerk(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace* out) {
   const double dt = 1.0 / o.rate_hz, q = o.jerk_q;
   Eigen::Matrix3d Q;
-  Q << std::pow(dt, 5) / 20, std::pow(dt, 4) / 8, std::pow(dt, 3) / 6, std::pow(dt, 4) / 8, std::pow(dt, 3) / 3,
-      dt * dt / 2, std::pow(dt, 3) / 6, dt * dt / 2, dt;
+  Q << std::pow(dt, 5) / 20, std::pow(dt, 4) / 8, std::pow(dt, 3) / 6, std::pow(dt, 4) / 8,
+      std::pow(dt, 3) / 3, dt * dt / 2, std::pow(dt, 3) / 6, dt * dt / 2, dt;
   Q *= q;
   const Eigen::Matrix3d L = Q.llt().matrixL();
   Eigen::Matrix3d F;
@@ -94,7 +96,8 @@ void RandomJerk(const SyntheticOptions& o, std::mt19937_64& rng, SyntheticTrace*
 }  // namespace
 
 SyntheticTrace MakeSynthetic(const SyntheticOptions& o) {
-  if (!(o.duration_s > 0) || !(o.rate_hz > 0) || !(o.noise_m >= 0) || !std::isfinite(o.duration_s) || !std::isfinite(o.rate_hz))
+  if (!(o.duration_s > 0) || !(o.rate_hz > 0) || !(o.noise_m >= 0) ||
+      !std::isfinite(o.duration_s) || !std::isfinite(o.rate_hz))
     throw std::invalid_argument("synthetic trace: duration and rate must be > 0, noise >= 0");
   SyntheticTrace out;
   std::mt19937_64 rng(o.seed);
@@ -106,13 +109,15 @@ SyntheticTrace MakeSynthetic(const SyntheticOptions& o) {
     if (!(o.jerk_q > 0)) throw std::invalid_argument("random_jerk needs jerk_q > 0");
     RandomJerk(o, rng, &out);
   } else {
-    throw std::invalid_argument("unknown synthetic motion '" + o.name + "' (drum, circle, random_jerk)");
+    throw std::invalid_argument("unknown synthetic motion '" + o.name +
+                                "' (drum, circle, random_jerk)");
   }
   out.truth.source = "synthetic " + o.name + " seed " + std::to_string(o.seed);
   out.trace = out.truth;
   std::normal_distribution<double> noise(0, o.noise_m);
   if (o.noise_m > 0) {
-    for (auto& s : out.trace.samples) s.position += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    for (auto& s : out.trace.samples)
+      s.position += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
   }
   return out;
 }

@@ -15,7 +15,7 @@ struct SyntheticOptions {
   uint64_t seed = 1;
   double duration_s = 30;
   double rate_hz = 120;
-  double noise_m = 0.0005;    // standard deviation of the measurement noise per axis (m)
+  double noise_m = 0.0005;  // standard deviation of the measurement noise per axis (m)
   // drum: the drum head's height (m), where strokes rebound (feints stop 1-3 cm above it).
   double drum_height = 0.8;
   // random_jerk: spectral density of the white jerk (m^2/s^5).

@@ -30,8 +30,10 @@ double ParseNumber(const std::string& cell, const std::string& where, const std:
   } catch (const std::exception&) {
     throw TraceError(where + ": column " + column + " is not a number: '" + cell + "'");
   }
-  if (used != cell.size()) throw TraceError(where + ": column " + column + " is not a number: '" + cell + "'");
-  if (!std::isfinite(v)) throw TraceError(where + ": column " + column + " is not finite: '" + cell + "'");
+  if (used != cell.size())
+    throw TraceError(where + ": column " + column + " is not a number: '" + cell + "'");
+  if (!std::isfinite(v))
+    throw TraceError(where + ": column " + column + " is not finite: '" + cell + "'");
   return v;
 }
 
@@ -48,7 +50,10 @@ bool Trace::PositionAt(double t, double max_gap_s, Eigen::Vector3d* p) const {
   size_t lo = 0, hi = samples.size();
   while (lo < hi) {
     const size_t mid = (lo + hi) / 2;
-    if (samples[mid].t <= t) lo = mid + 1; else hi = mid;
+    if (samples[mid].t <= t)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   if (lo == 0) return false;
   const TraceSample& a = samples[lo - 1];
@@ -82,14 +87,22 @@ Trace ParseTraceCsv(const std::string& text, const std::string& source) {
     if (!header) {
       for (size_t i = 0; i < cells.size(); ++i) {
         const std::string& c = cells[i];
-        int* slot = c == "t" ? &ct : c == "x" ? &cx : c == "y" ? &cy : c == "z" ? &cz : c == "qw" ? &cqw
-                  : c == "qx" ? &cqx : c == "qy" ? &cqy : c == "qz" ? &cqz : nullptr;
+        int* slot = c == "t"    ? &ct
+                    : c == "x"  ? &cx
+                    : c == "y"  ? &cy
+                    : c == "z"  ? &cz
+                    : c == "qw" ? &cqw
+                    : c == "qx" ? &cqx
+                    : c == "qy" ? &cqy
+                    : c == "qz" ? &cqz
+                                : nullptr;
         if (!slot) continue;
         if (*slot >= 0) throw TraceError(where + ": column " + c + " appears twice in the header");
         *slot = static_cast<int>(i);
       }
       if (ct < 0 || cx < 0 || cy < 0 || cz < 0)
-        throw TraceError(where + ": the header must name the columns t,x,y,z (found '" + line + "')");
+        throw TraceError(where + ": the header must name the columns t,x,y,z (found '" + line +
+                         "')");
       const int nq = (cqw >= 0) + (cqx >= 0) + (cqy >= 0) + (cqz >= 0);
       if (nq != 0 && nq != 4) throw TraceError(where + ": orientation needs all of qw,qx,qy,qz");
       trace.has_orientation = nq == 4;
@@ -98,13 +111,16 @@ Trace ParseTraceCsv(const std::string& text, const std::string& source) {
       continue;
     }
     if (cells.size() != columns)
-      throw TraceError(where + ": " + std::to_string(cells.size()) + " columns, the header has " + std::to_string(columns));
+      throw TraceError(where + ": " + std::to_string(cells.size()) + " columns, the header has " +
+                       std::to_string(columns));
     TraceSample s;
     s.t = ParseNumber(cells[ct], where, "t");
-    s.position = {ParseNumber(cells[cx], where, "x"), ParseNumber(cells[cy], where, "y"), ParseNumber(cells[cz], where, "z")};
+    s.position = {ParseNumber(cells[cx], where, "x"), ParseNumber(cells[cy], where, "y"),
+                  ParseNumber(cells[cz], where, "z")};
     if (trace.has_orientation) {
-      Eigen::Quaterniond q(ParseNumber(cells[cqw], where, "qw"), ParseNumber(cells[cqx], where, "qx"),
-                           ParseNumber(cells[cqy], where, "qy"), ParseNumber(cells[cqz], where, "qz"));
+      Eigen::Quaterniond q(
+          ParseNumber(cells[cqw], where, "qw"), ParseNumber(cells[cqx], where, "qx"),
+          ParseNumber(cells[cqy], where, "qy"), ParseNumber(cells[cqz], where, "qz"));
       const double n = q.norm();
       if (std::abs(n - 1.0) > 1e-3) {
         std::ostringstream msg;
@@ -115,8 +131,8 @@ Trace ParseTraceCsv(const std::string& text, const std::string& source) {
     }
     if (!trace.samples.empty() && s.t <= trace.samples.back().t) {
       std::ostringstream msg;
-      msg << std::setprecision(12) << where << ": t = " << s.t << " does not increase (previous " << trace.samples.back().t
-          << ")";
+      msg << std::setprecision(12) << where << ": t = " << s.t << " does not increase (previous "
+          << trace.samples.back().t << ")";
       throw TraceError(msg.str());
     }
     trace.samples.push_back(s);
@@ -142,7 +158,8 @@ void SaveTraceCsv(const Trace& trace, const std::string& path) {
   for (const auto& s : trace.samples) {
     out << s.t << ',' << s.position.x() << ',' << s.position.y() << ',' << s.position.z();
     if (trace.has_orientation)
-      out << ',' << s.orientation.w() << ',' << s.orientation.x() << ',' << s.orientation.y() << ',' << s.orientation.z();
+      out << ',' << s.orientation.w() << ',' << s.orientation.x() << ',' << s.orientation.y() << ','
+          << s.orientation.z();
     out << '\n';
   }
   if (!out) throw TraceError(path + ": writing the trace failed");
@@ -155,7 +172,8 @@ Trace Decimate(const Trace& trace, double rate_hz) {
   const double period = 1.0 / rate_hz;
   for (const auto& s : trace.samples) {
     // A small tolerance keeps a 120 Hz tracker's every other sample at 60 Hz despite jitter.
-    if (out.samples.empty() || s.t - out.samples.back().t >= 0.95 * period) out.samples.push_back(s);
+    if (out.samples.empty() || s.t - out.samples.back().t >= 0.95 * period)
+      out.samples.push_back(s);
   }
   return out;
 }

@@ -1,24 +1,24 @@
-// Recorded or synthetic tracker traces (docs/file_formats.md "Traces and noise models": CSV with header t,x,y,z and
-// optionally qw,qx,qy,qz; seconds and metres; strictly increasing t; other columns ignored).
+// Recorded or synthetic tracker traces (docs/file_formats.md "Traces and noise models": CSV with
+// header t,x,y,z and optionally qw,qx,qy,qz; seconds and metres; strictly increasing t; other
+// columns ignored).
 #pragma once
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 namespace dsim::predictor {
 
 struct TraceSample {
-  double t = 0;                 // s
-  Eigen::Vector3d position;     // m
+  double t = 0;              // s
+  Eigen::Vector3d position;  // m
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
 };
 
 struct Trace {
-  std::string source;           // file name or generator description
+  std::string source;  // file name or generator description
   bool has_orientation = false;
   std::vector<TraceSample> samples;
 

@@ -34,8 +34,8 @@ uint32_t Crc32Update(uint32_t crc, const uint8_t* p, size_t n) {
   const Tables& t = CrcTables();
   uint32_t c = ~crc;
   while (n >= 4) {
-    c ^= static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 | static_cast<uint32_t>(p[2]) << 16 |
-         static_cast<uint32_t>(p[3]) << 24;
+    c ^= static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
+         static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
     c = t[3][c & 0xFF] ^ t[2][(c >> 8) & 0xFF] ^ t[1][(c >> 16) & 0xFF] ^ t[0][c >> 24];
     p += 4;
     n -= 4;
@@ -46,22 +46,38 @@ uint32_t Crc32Update(uint32_t crc, const uint8_t* p, size_t n) {
 
 const char* OpName(uint8_t op) {
   switch (op) {
-    case kHeader: return "Header";
-    case kFooter: return "Footer";
-    case kSchema: return "Schema";
-    case kChannel: return "Channel";
-    case kMessage: return "Message";
-    case kChunk: return "Chunk";
-    case kMessageIndex: return "MessageIndex";
-    case kChunkIndex: return "ChunkIndex";
-    case kAttachment: return "Attachment";
-    case kAttachmentIndex: return "AttachmentIndex";
-    case kStatistics: return "Statistics";
-    case kMetadata: return "Metadata";
-    case kMetadataIndex: return "MetadataIndex";
-    case kSummaryOffset: return "SummaryOffset";
-    case kDataEnd: return "DataEnd";
-    default: break;
+    case kHeader:
+      return "Header";
+    case kFooter:
+      return "Footer";
+    case kSchema:
+      return "Schema";
+    case kChannel:
+      return "Channel";
+    case kMessage:
+      return "Message";
+    case kChunk:
+      return "Chunk";
+    case kMessageIndex:
+      return "MessageIndex";
+    case kChunkIndex:
+      return "ChunkIndex";
+    case kAttachment:
+      return "Attachment";
+    case kAttachmentIndex:
+      return "AttachmentIndex";
+    case kStatistics:
+      return "Statistics";
+    case kMetadata:
+      return "Metadata";
+    case kMetadataIndex:
+      return "MetadataIndex";
+    case kSummaryOffset:
+      return "SummaryOffset";
+    case kDataEnd:
+      return "DataEnd";
+    default:
+      break;
   }
   static thread_local char buf[24];
   std::snprintf(buf, sizeof(buf), "opcode 0x%02x", op);

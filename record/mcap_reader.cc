@@ -47,8 +47,9 @@ class Cursor {
   const uint8_t* here() const { return p_ + pos_; }
   void Need(uint64_t k, const char* what) const {
     if (k > left()) {
-      throw FormatError(std::string(what) + " at offset " + std::to_string(base_ + pos_) + " needs " + std::to_string(k) +
-                        " bytes, " + std::to_string(left()) + " left");
+      throw FormatError(std::string(what) + " at offset " + std::to_string(base_ + pos_) +
+                        " needs " + std::to_string(k) + " bytes, " + std::to_string(left()) +
+                        " left");
     }
   }
   uint64_t Le(int k, const char* what) {
@@ -158,8 +159,8 @@ ChunkHeader ParseChunkHeader(Cursor& c) {
   h.compression = c.String("chunk compression");
   h.records_size = c.U64("chunk records size");
   if (h.records_size != c.left()) {
-    throw FormatError("chunk records field of " + std::to_string(h.records_size) + " bytes in a record with " +
-                      std::to_string(c.left()) + " left");
+    throw FormatError("chunk records field of " + std::to_string(h.records_size) +
+                      " bytes in a record with " + std::to_string(c.left()) + " left");
   }
   return h;
 }
@@ -233,7 +234,9 @@ void McapReader::ReadHeader() {
   try {
     Cursor c(data_ + mcap::kMagicSize, size_ - mcap::kMagicSize, mcap::kMagicSize);
     const uint8_t op = c.U8("header opcode");
-    if (op != mcap::kHeader) throw FormatError(std::string("the first record is a ") + mcap::OpName(op) + ", not a Header");
+    if (op != mcap::kHeader)
+      throw FormatError(std::string("the first record is a ") + mcap::OpName(op) +
+                        ", not a Header");
     const uint64_t length = c.U64("header length");
     Cursor h = c.Sub(length, "header");
     profile_ = h.String("header profile");
@@ -268,13 +271,15 @@ bool McapReader::ReadSummary(std::string* why) {
     const uint32_t summary_crc = f.U32("summary CRC");
     if (summary_start == 0) throw FormatError("the footer points to no summary");
     if (summary_start < mcap::kMagicSize || summary_start > footer_at ||
-        (summary_offset_start != 0 && (summary_offset_start < summary_start || summary_offset_start > footer_at))) {
+        (summary_offset_start != 0 &&
+         (summary_offset_start < summary_start || summary_offset_start > footer_at))) {
       throw FormatError("the footer's summary offsets lie outside the file");
     }
     if (summary_crc != 0) {
       const uint64_t end = footer_at + mcap::kRecordPrefix + 16;
       const uint32_t crc = mcap::Crc32(data_ + summary_start, end - summary_start);
-      if (crc != summary_crc) throw FormatError("summary CRC " + Hex(crc) + " where the footer says " + Hex(summary_crc));
+      if (crc != summary_crc)
+        throw FormatError("summary CRC " + Hex(crc) + " where the footer says " + Hex(summary_crc));
     }
     const uint64_t end = summary_offset_start != 0 ? summary_offset_start : footer_at;
     Cursor c(data_ + summary_start, end - summary_start, summary_start);
@@ -284,8 +289,12 @@ bool McapReader::ReadSummary(std::string* why) {
       const uint64_t length = c.U64("summary record length");
       Cursor r = c.Sub(length, mcap::OpName(op));
       switch (op) {
-        case mcap::kSchema: AddSchema(ParseSchema(r)); break;
-        case mcap::kChannel: AddChannel(ParseChannel(r)); break;
+        case mcap::kSchema:
+          AddSchema(ParseSchema(r));
+          break;
+        case mcap::kChannel:
+          AddChannel(ParseChannel(r));
+          break;
         case mcap::kChunkIndex: {
           McapChunkInfo ci;
           ci.start_ns = r.U64("chunk index start time");
@@ -297,7 +306,8 @@ bool McapReader::ReadSummary(std::string* why) {
           ci.compression = r.String("chunk index compression");
           ci.compressed_size = r.U64("chunk index compressed size");
           ci.uncompressed_size = r.U64("chunk index uncompressed size");
-          if (ci.offset < mcap::kMagicSize || ci.length > summary_start || ci.offset > summary_start - ci.length) {
+          if (ci.offset < mcap::kMagicSize || ci.length > summary_start ||
+              ci.offset > summary_start - ci.length) {
             throw FormatError("a chunk index points outside the data section");
           }
           chunks_.push_back(std::move(ci));
@@ -322,7 +332,8 @@ bool McapReader::ReadSummary(std::string* why) {
           metadata_at.emplace_back(offset, length2);
           break;
         }
-        default: break;  // attachment indexes, records of later versions: not needed here
+        default:
+          break;  // attachment indexes, records of later versions: not needed here
       }
     }
     for (const auto& [offset, length] : metadata_at) {
@@ -331,13 +342,16 @@ bool McapReader::ReadSummary(std::string* why) {
         throw FormatError("a metadata index points outside the data section");
       }
       Cursor m(data_ + offset, length, offset);
-      if (m.U8("metadata opcode") != mcap::kMetadata) throw FormatError("a metadata index points to no Metadata record");
+      if (m.U8("metadata opcode") != mcap::kMetadata)
+        throw FormatError("a metadata index points to no Metadata record");
       const uint64_t content = m.U64("metadata length");
       metadata_.push_back(ParseMetadata(m.Sub(content, "metadata")));
     }
     // The DataEnd record just before the summary, if the writer put it there.
-    const uint64_t data_end = summary_start >= mcap::kRecordPrefix + 4 ? summary_start - mcap::kRecordPrefix - 4 : 0;
-    if (data_end >= mcap::kMagicSize && data_[data_end] == mcap::kDataEnd) data_end_offset_ = data_end;
+    const uint64_t data_end =
+        summary_start >= mcap::kRecordPrefix + 4 ? summary_start - mcap::kRecordPrefix - 4 : 0;
+    if (data_end >= mcap::kMagicSize && data_[data_end] == mcap::kDataEnd)
+      data_end_offset_ = data_end;
     std::sort(chunks_.begin(), chunks_.end(),
               [](const McapChunkInfo& a, const McapChunkInfo& b) { return a.offset < b.offset; });
     return true;
@@ -364,30 +378,37 @@ void McapReader::Scan() {
   while (pos < size_) {
     const uint64_t left = size_ - pos;
     if (left < mcap::kRecordPrefix) {
-      problems_.push_back("the file ends in a record's first " + std::to_string(left) + " bytes at offset " +
-                          std::to_string(pos) + "; dropped");
+      problems_.push_back("the file ends in a record's first " + std::to_string(left) +
+                          " bytes at offset " + std::to_string(pos) + "; dropped");
       return;
     }
     const uint8_t op = data_[pos];
     Cursor lc(data_ + pos + 1, 8, pos + 1);
     const uint64_t length = lc.U64("record length");
     if (op == 0) {
-      problems_.push_back("no record at offset " + std::to_string(pos) + " (opcode 0); the remaining " +
-                          std::to_string(left) + " bytes dropped");
+      problems_.push_back("no record at offset " + std::to_string(pos) +
+                          " (opcode 0); the remaining " + std::to_string(left) + " bytes dropped");
       return;
     }
     if (length > left - mcap::kRecordPrefix) {
-      problems_.push_back(std::string(mcap::OpName(op)) + " record at offset " + std::to_string(pos) +
-                          " is cut short (length " + std::to_string(length) + ", " +
-                          std::to_string(left - mcap::kRecordPrefix) + " bytes left); dropped");
+      problems_.push_back(std::string(mcap::OpName(op)) + " record at offset " +
+                          std::to_string(pos) + " is cut short (length " + std::to_string(length) +
+                          ", " + std::to_string(left - mcap::kRecordPrefix) +
+                          " bytes left); dropped");
       return;
     }
     Cursor r(data_ + pos + mcap::kRecordPrefix, length, pos + mcap::kRecordPrefix);
     try {
       switch (op) {
-        case mcap::kSchema: AddSchema(ParseSchema(r)); break;
-        case mcap::kChannel: AddChannel(ParseChannel(r)); break;
-        case mcap::kMetadata: metadata_.push_back(ParseMetadata(r)); break;
+        case mcap::kSchema:
+          AddSchema(ParseSchema(r));
+          break;
+        case mcap::kChannel:
+          AddChannel(ParseChannel(r));
+          break;
+        case mcap::kMetadata:
+          metadata_.push_back(ParseMetadata(r));
+          break;
         case mcap::kMessage:
           r.Need(mcap::kMessageHeader, "message");
           loose_messages_.push_back(pos);
@@ -409,13 +430,17 @@ void McapReader::Scan() {
           data_end_offset_ = pos;
           ended = true;
           break;
-        case mcap::kFooter: ended = true; break;
-        case mcap::kHeader: throw FormatError("a second Header");
-        default: break;  // indexes, attachments, private records
+        case mcap::kFooter:
+          ended = true;
+          break;
+        case mcap::kHeader:
+          throw FormatError("a second Header");
+        default:
+          break;  // indexes, attachments, private records
       }
     } catch (const FormatError& e) {
-      problems_.push_back(std::string(mcap::OpName(op)) + " record at offset " + std::to_string(pos) +
-                          " does not parse (" + e.what() + "); skipped");
+      problems_.push_back(std::string(mcap::OpName(op)) + " record at offset " +
+                          std::to_string(pos) + " does not parse (" + e.what() + "); skipped");
     }
     if (ended) return;
     pos += mcap::kRecordPrefix + length;
@@ -424,37 +449,45 @@ void McapReader::Scan() {
                       " without a DataEnd record: the writer did not finish the file");
 }
 
-std::unique_ptr<McapReader::Chunk> McapReader::LoadChunk(const McapChunkInfo& info, bool register_channels) const {
+std::unique_ptr<McapReader::Chunk> McapReader::LoadChunk(const McapChunkInfo& info,
+                                                         bool register_channels) const {
   auto chunk = std::make_unique<Chunk>();
   try {
-    if (info.length < mcap::kRecordPrefix || info.offset > size_ || info.length > size_ - info.offset) {
+    if (info.length < mcap::kRecordPrefix || info.offset > size_ ||
+        info.length > size_ - info.offset) {
       throw FormatError("lies outside the file");
     }
     Cursor c(data_ + info.offset, info.length, info.offset);
     if (c.U8("chunk opcode") != mcap::kChunk) throw FormatError("is no Chunk record");
-    if (c.U64("chunk length") != info.length - mcap::kRecordPrefix) throw FormatError("length differs from its index");
+    if (c.U64("chunk length") != info.length - mcap::kRecordPrefix)
+      throw FormatError("length differs from its index");
     const ChunkHeader h = ParseChunkHeader(c);
     if (h.uncompressed_size > kMaxChunkBytes) {
-      throw FormatError("claims " + std::to_string(h.uncompressed_size) + " uncompressed bytes, more than " +
-                        std::to_string(kMaxChunkBytes));
+      throw FormatError("claims " + std::to_string(h.uncompressed_size) +
+                        " uncompressed bytes, more than " + std::to_string(kMaxChunkBytes));
     }
     const uint8_t* records = c.here();
     if (h.compression.empty()) {
-      if (h.uncompressed_size != h.records_size) throw FormatError("uncompressed, yet its sizes differ");
+      if (h.uncompressed_size != h.records_size)
+        throw FormatError("uncompressed, yet its sizes differ");
     } else if (h.compression == "zstd") {
       chunk->owned.resize(h.uncompressed_size);
-      const size_t n = ZSTD_decompress(chunk->owned.data(), chunk->owned.size(), records, h.records_size);
+      const size_t n =
+          ZSTD_decompress(chunk->owned.data(), chunk->owned.size(), records, h.records_size);
       if (ZSTD_isError(n)) throw FormatError(std::string("zstd: ") + ZSTD_getErrorName(n));
-      if (n != h.uncompressed_size) throw FormatError("decompresses to " + std::to_string(n) + " bytes, not the size stated");
+      if (n != h.uncompressed_size)
+        throw FormatError("decompresses to " + std::to_string(n) + " bytes, not the size stated");
       records = chunk->owned.data();
     } else if (h.compression == "lz4") {
       chunk->owned.resize(h.uncompressed_size);
       LZ4F_dctx* dctx = nullptr;
-      if (LZ4F_isError(LZ4F_createDecompressionContext(&dctx, LZ4F_VERSION))) throw FormatError("lz4: no context");
+      if (LZ4F_isError(LZ4F_createDecompressionContext(&dctx, LZ4F_VERSION)))
+        throw FormatError("lz4: no context");
       size_t out_at = 0, in_at = 0, hint = 1;
       while (hint != 0 && in_at < h.records_size) {
         size_t out_n = chunk->owned.size() - out_at, in_n = h.records_size - in_at;
-        hint = LZ4F_decompress(dctx, chunk->owned.data() + out_at, &out_n, records + in_at, &in_n, nullptr);
+        hint = LZ4F_decompress(dctx, chunk->owned.data() + out_at, &out_n, records + in_at, &in_n,
+                               nullptr);
         if (LZ4F_isError(hint)) {
           LZ4F_freeDecompressionContext(dctx);
           throw FormatError(std::string("lz4: ") + LZ4F_getErrorName(hint));
@@ -465,8 +498,8 @@ std::unique_ptr<McapReader::Chunk> McapReader::LoadChunk(const McapChunkInfo& in
       }
       LZ4F_freeDecompressionContext(dctx);
       if (hint != 0 || out_at != h.uncompressed_size) {
-        throw FormatError("lz4 frame decompresses to " + std::to_string(out_at) + " bytes, not the " +
-                          std::to_string(h.uncompressed_size) + " stated");
+        throw FormatError("lz4 frame decompresses to " + std::to_string(out_at) +
+                          " bytes, not the " + std::to_string(h.uncompressed_size) + " stated");
       }
       records = chunk->owned.data();
     } else {
@@ -474,7 +507,8 @@ std::unique_ptr<McapReader::Chunk> McapReader::LoadChunk(const McapChunkInfo& in
     }
     if (h.crc != 0) {
       const uint32_t crc = mcap::Crc32(records, h.uncompressed_size);
-      if (crc != h.crc) throw FormatError("CRC " + Hex(crc) + " of its records where it says " + Hex(h.crc));
+      if (crc != h.crc)
+        throw FormatError("CRC " + Hex(crc) + " of its records where it says " + Hex(h.crc));
     }
     Cursor rc(records, h.uncompressed_size, 0);
     while (rc.left() > 0) {
@@ -491,7 +525,8 @@ std::unique_ptr<McapReader::Chunk> McapReader::LoadChunk(const McapChunkInfo& in
     }
   } catch (const FormatError& e) {
     if (reported_chunks_.insert(info.offset).second) {
-      problems_.push_back("chunk at offset " + std::to_string(info.offset) + " " + e.what() + "; dropped");
+      problems_.push_back("chunk at offset " + std::to_string(info.offset) + " " + e.what() +
+                          "; dropped");
     }
     return nullptr;
   }
@@ -516,7 +551,8 @@ void McapReader::ForEach(const std::vector<uint16_t>& channels,
   for (uint64_t at : loose_messages_) {
     Cursor c(data_ + at + 1, 8, at + 1);
     const uint64_t length = c.U64("message length");
-    loose.push_back(ParseMessage(Cursor(data_ + at + mcap::kRecordPrefix, length, at + mcap::kRecordPrefix)));
+    loose.push_back(
+        ParseMessage(Cursor(data_ + at + mcap::kRecordPrefix, length, at + mcap::kRecordPrefix)));
   }
   if (!loose.empty()) {
     uint64_t first = loose.front().log_time_ns;

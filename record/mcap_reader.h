@@ -95,7 +95,8 @@ class McapReader {
   // Every message of the readable chunks (and any outside chunks) in log-time order, file
   // order among equal times; messages on the channels in `channels` only, unless it is
   // empty. Stops early when fn returns false.
-  void ForEach(const std::vector<uint16_t>& channels, const std::function<bool(const McapMessageView&)>& fn) const;
+  void ForEach(const std::vector<uint16_t>& channels,
+               const std::function<bool(const McapMessageView&)>& fn) const;
 
   // Checks the data section CRC of the DataEnd record against the bytes before it; `why`
   // says what did not match, or why there is nothing to check.

@@ -10,7 +10,8 @@ constexpr const char* kWriterMetadata = "dsim.writer";
 
 }  // namespace
 
-McapRecordWriter::McapRecordWriter(const std::string& path, const std::map<std::string, std::string>& metadata,
+McapRecordWriter::McapRecordWriter(const std::string& path,
+                                   const std::map<std::string, std::string>& metadata,
                                    const RecordingOptions& options)
     : mcap_(path, McapWriterOptions{options.compression, options.chunk_bytes, "", ""}) {
   mcap_.AddMetadata(kRecordingMetadata, metadata);
@@ -24,13 +25,15 @@ void McapRecordWriter::AddTopic(const RecordedTopic& t) {
     const uint16_t id = mcap_.AddSchema(t.type, t.schema_idl.empty() ? "" : "omgidl", t.schema_idl);
     schema = schema_ids_.emplace(t.type, id).first;
   }
-  channel_ids_[t.name] = mcap_.AddChannel(schema->second, t.name, "cdr", {{"qos_profile", t.qos_profile}});
+  channel_ids_[t.name] =
+      mcap_.AddChannel(schema->second, t.name, "cdr", {{"qos_profile", t.qos_profile}});
 }
 
 void McapRecordWriter::Append(const RecordedMessage& m) {
   const auto it = channel_ids_.find(m.topic);
   if (it == channel_ids_.end()) throw RecordError("message of unknown topic " + m.topic);
-  if (m.timestamp_ns < 0) throw RecordError("message of " + m.topic + " received at a negative time");
+  if (m.timestamp_ns < 0)
+    throw RecordError("message of " + m.topic + " received at a negative time");
   if (!m.writer.empty() && writers_.insert(m.writer).second) {
     mcap_.AddMetadata(kWriterMetadata, {{"topic", m.topic}, {"writer", m.writer}});
   }
@@ -102,7 +105,8 @@ void McapRecordReader::ForEach(const std::vector<std::string>& topics,
                                const std::function<bool(const RecordedMessage&)>& fn) const {
   std::vector<uint16_t> ids;
   for (const auto& [id, c] : mcap_.channels()) {
-    if (topics.empty() || std::find(topics.begin(), topics.end(), c.topic) != topics.end()) ids.push_back(id);
+    if (topics.empty() || std::find(topics.begin(), topics.end(), c.topic) != topics.end())
+      ids.push_back(id);
   }
   if (ids.empty()) return;  // none of those topics recorded
   RecordedMessage out;

@@ -28,7 +28,7 @@ class McapRecordWriter : public RecordingWriter {
 
  private:
   McapWriter mcap_;
-  std::map<std::string, uint16_t> schema_ids_;  // by type
+  std::map<std::string, uint16_t> schema_ids_;   // by type
   std::map<std::string, uint16_t> channel_ids_;  // by topic
   std::map<uint16_t, uint32_t> sequence_;        // last sequence number per channel
   std::set<std::string> writers_;

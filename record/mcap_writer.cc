@@ -51,14 +51,18 @@ McapCompression ParseMcapCompression(const std::string& name) {
 
 const char* McapCompressionField(McapCompression c) {
   switch (c) {
-    case McapCompression::kZstd: return "zstd";
-    case McapCompression::kLz4: return "lz4";
-    case McapCompression::kNone: break;
+    case McapCompression::kZstd:
+      return "zstd";
+    case McapCompression::kLz4:
+      return "lz4";
+    case McapCompression::kNone:
+      break;
   }
   return "";
 }
 
-McapWriter::McapWriter(const std::string& path, McapWriterOptions options) : path_(path), options_(std::move(options)) {
+McapWriter::McapWriter(const std::string& path, McapWriterOptions options)
+    : path_(path), options_(std::move(options)) {
   if (options_.library.empty()) options_.library = "dsim " DSIM_VERSION;
   if (options_.chunk_bytes == 0) throw RecordError("MCAP chunk size must be > 0");
   file_ = std::fopen(path.c_str(), "wb");
@@ -95,14 +99,17 @@ void McapWriter::CheckOpen(const char* what) const {
 
 void McapWriter::WriteBytes(const uint8_t* p, size_t n) {
   if (n == 0) return;
-  if (std::fwrite(p, 1, n, file_) != n) throw RecordError("writing " + path_ + ": " + std::strerror(errno));
+  if (std::fwrite(p, 1, n, file_) != n)
+    throw RecordError("writing " + path_ + ": " + std::strerror(errno));
   data_crc_ = mcap::Crc32Update(data_crc_, p, n);
   offset_ += n;
 }
 
-uint16_t McapWriter::AddSchema(const std::string& name, const std::string& encoding, const std::string& data) {
+uint16_t McapWriter::AddSchema(const std::string& name, const std::string& encoding,
+                               const std::string& data) {
   CheckOpen("AddSchema");
-  if (schema_records_.size() >= std::numeric_limits<uint16_t>::max()) throw RecordError("too many MCAP schemas");
+  if (schema_records_.size() >= std::numeric_limits<uint16_t>::max())
+    throw RecordError("too many MCAP schemas");
   const auto id = static_cast<uint16_t>(schema_records_.size() + 1);
   std::vector<uint8_t> r;
   Encoder e(&r);
@@ -118,13 +125,15 @@ uint16_t McapWriter::AddSchema(const std::string& name, const std::string& encod
   return id;
 }
 
-uint16_t McapWriter::AddChannel(uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+uint16_t McapWriter::AddChannel(uint16_t schema_id, const std::string& topic,
+                                const std::string& message_encoding,
                                 const std::map<std::string, std::string>& metadata) {
   CheckOpen("AddChannel");
   if (schema_id > schema_records_.size()) {
     throw RecordError("channel " + topic + ": unknown schema id " + std::to_string(schema_id));
   }
-  if (channel_records_.size() >= std::numeric_limits<uint16_t>::max()) throw RecordError("too many MCAP channels");
+  if (channel_records_.size() >= std::numeric_limits<uint16_t>::max())
+    throw RecordError("too many MCAP channels");
   const auto id = static_cast<uint16_t>(channel_records_.size() + 1);
   std::vector<uint8_t> r;
   Encoder e(&r);
@@ -143,7 +152,8 @@ uint16_t McapWriter::AddChannel(uint16_t schema_id, const std::string& topic, co
   return id;
 }
 
-void McapWriter::AddMetadata(const std::string& name, const std::map<std::string, std::string>& entries) {
+void McapWriter::AddMetadata(const std::string& name,
+                             const std::map<std::string, std::string>& entries) {
   CheckOpen("AddMetadata");
   std::vector<uint8_t> r;
   Encoder e(&r);
@@ -156,10 +166,11 @@ void McapWriter::AddMetadata(const std::string& name, const std::map<std::string
   WriteBytes(r.data(), r.size());
 }
 
-void McapWriter::WriteMessage(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
-                              const uint8_t* data, size_t size) {
+void McapWriter::WriteMessage(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
+                              uint64_t publish_time_ns, const uint8_t* data, size_t size) {
   CheckOpen("WriteMessage");
-  if (!channel_ids_.count(channel_id)) throw RecordError("message on unknown MCAP channel " + std::to_string(channel_id));
+  if (!channel_ids_.count(channel_id))
+    throw RecordError("message on unknown MCAP channel " + std::to_string(channel_id));
   const uint64_t at = chunk_.size();
   const uint64_t length = mcap::kMessageHeader + size;
   chunk_.resize(at + mcap::kRecordPrefix + length);
@@ -195,10 +206,12 @@ void McapWriter::WriteChunk() {
   const uint8_t* records = chunk_.data();
   size_t records_size = chunk_.size();
   switch (options_.compression) {
-    case McapCompression::kNone: break;
+    case McapCompression::kNone:
+      break;
     case McapCompression::kZstd: {
       compressed_.resize(ZSTD_compressBound(chunk_.size()));
-      const size_t n = ZSTD_compress(compressed_.data(), compressed_.size(), chunk_.data(), chunk_.size(), 1);
+      const size_t n =
+          ZSTD_compress(compressed_.data(), compressed_.size(), chunk_.data(), chunk_.size(), 1);
       if (ZSTD_isError(n)) throw RecordError(std::string("zstd: ") + ZSTD_getErrorName(n));
       records = compressed_.data();
       records_size = n;
@@ -208,7 +221,8 @@ void McapWriter::WriteChunk() {
       LZ4F_preferences_t prefs{};
       prefs.frameInfo.contentSize = chunk_.size();
       compressed_.resize(LZ4F_compressFrameBound(chunk_.size(), &prefs));
-      const size_t n = LZ4F_compressFrame(compressed_.data(), compressed_.size(), chunk_.data(), chunk_.size(), &prefs);
+      const size_t n = LZ4F_compressFrame(compressed_.data(), compressed_.size(), chunk_.data(),
+                                          chunk_.size(), &prefs);
       if (LZ4F_isError(n)) throw RecordError(std::string("lz4: ") + LZ4F_getErrorName(n));
       records = compressed_.data();
       records_size = n;
@@ -344,14 +358,16 @@ void McapWriter::Close() {
   e.U64(summary_offset_start);
   // The summary CRC covers the summary up to and including summary_offset_start.
   const size_t summary_in_out = summary_start - offset_;
-  const uint32_t summary_crc = mcap::Crc32(out.data() + summary_in_out, out.size() - summary_in_out);
+  const uint32_t summary_crc =
+      mcap::Crc32(out.data() + summary_in_out, out.size() - summary_in_out);
   e.U32(summary_crc);
   e.Bytes(mcap::kMagic, mcap::kMagicSize);
   WriteBytes(out.data(), out.size());
   const int flushed = std::fflush(file_);
   const int closed = std::fclose(file_);
   file_ = nullptr;
-  if (flushed != 0 || closed != 0) throw RecordError("writing " + path_ + ": " + std::strerror(errno));
+  if (flushed != 0 || closed != 0)
+    throw RecordError("writing " + path_ + ": " + std::strerror(errno));
 }
 
 }  // namespace dsim

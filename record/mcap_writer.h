@@ -45,13 +45,14 @@ class McapWriter {
   // A schema; returns its id (1, 2, ...).
   uint16_t AddSchema(const std::string& name, const std::string& encoding, const std::string& data);
   // A channel on `topic`; schema_id 0 (no schema) or one returned by AddSchema. Returns its id.
-  uint16_t AddChannel(uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
+  uint16_t AddChannel(uint16_t schema_id, const std::string& topic,
+                      const std::string& message_encoding,
                       const std::map<std::string, std::string>& metadata);
   // A Metadata record (between chunks: the open chunk is written first).
   void AddMetadata(const std::string& name, const std::map<std::string, std::string>& entries);
   // One message on a channel; times are ns since the Unix epoch.
-  void WriteMessage(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
-                    const uint8_t* data, size_t size);
+  void WriteMessage(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
+                    uint64_t publish_time_ns, const uint8_t* data, size_t size);
   // Writes the open chunk and hands everything written so far to the operating system.
   void Flush();
   // Flush, then DataEnd, the summary section, the footer and the closing magic. Idempotent.
@@ -79,8 +80,8 @@ class McapWriter {
   McapWriterOptions options_;
   std::FILE* file_ = nullptr;
   bool closed_ = false;
-  uint64_t offset_ = 0;     // bytes written so far
-  uint32_t data_crc_ = 0;   // running CRC of everything written (until DataEnd)
+  uint64_t offset_ = 0;    // bytes written so far
+  uint32_t data_crc_ = 0;  // running CRC of everything written (until DataEnd)
 
   std::vector<std::vector<uint8_t>> schema_records_, channel_records_;  // for the summary
   std::set<uint16_t> channel_ids_;

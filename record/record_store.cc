@@ -1,10 +1,10 @@
 #include "record/record_store.h"
 
+#include <sqlite3.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
-
-#include <sqlite3.h>
 
 namespace dsim {
 namespace {
@@ -23,7 +23,8 @@ void Exec(sqlite3* db, const char* sql, const std::string& what) {
 
 sqlite3_stmt* Prepare(sqlite3* db, const char* sql, const std::string& what) {
   sqlite3_stmt* s = nullptr;
-  if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) throw RecordError(what + ": " + sqlite3_errmsg(db));
+  if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK)
+    throw RecordError(what + ": " + sqlite3_errmsg(db));
   return s;
 }
 
@@ -39,11 +40,13 @@ std::string Text(sqlite3_stmt* s, int col) {
 
 }  // namespace
 
-RecordWriter::RecordWriter(const std::string& path, const std::map<std::string, std::string>& metadata) {
+RecordWriter::RecordWriter(const std::string& path,
+                           const std::map<std::string, std::string>& metadata) {
   // A new recording: an old file of that name goes, with the write-ahead log and journal an
   // interrupted run may have left beside it (SQLite would replay them into the new file).
   for (const char* suffix : {"", "-wal", "-shm", "-journal"}) std::remove((path + suffix).c_str());
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
@@ -51,14 +54,17 @@ RecordWriter::RecordWriter(const std::string& path, const std::map<std::string, 
   }
   try {
     Exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;", path);
-    Exec(db_,
-         "CREATE TABLE metadata(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
-         "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEXT NOT NULL,"
-         " qos_profile TEXT NOT NULL);"
-         "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES topics(id),"
-         " timestamp INTEGER NOT NULL, source_timestamp INTEGER NOT NULL, writer TEXT NOT NULL, data BLOB NOT NULL);"
-         "CREATE INDEX messages_timestamp ON messages(timestamp);",
-         path);
+    Exec(
+        db_,
+        "CREATE TABLE metadata(key TEXT PRIMARY KEY, value TEXT NOT NULL);"
+        "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEXT NOT NULL,"
+        " qos_profile TEXT NOT NULL);"
+        "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL REFERENCES "
+        "topics(id),"
+        " timestamp INTEGER NOT NULL, source_timestamp INTEGER NOT NULL, writer TEXT NOT NULL, "
+        "data BLOB NOT NULL);"
+        "CREATE INDEX messages_timestamp ON messages(timestamp);",
+        path);
     std::map<std::string, std::string> meta = metadata;
     meta["format"] = kFormat;
     meta["version"] = kVersion;
@@ -70,7 +76,8 @@ RecordWriter::RecordWriter(const std::string& path, const std::map<std::string, 
       sqlite3_reset(put.s);
     }
     insert_ = Prepare(db_,
-                      "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, data) VALUES(?, ?, ?, ?, ?)",
+                      "INSERT INTO messages(topic_id, timestamp, source_timestamp, writer, data) "
+                      "VALUES(?, ?, ?, ?, ?)",
                       path);
   } catch (...) {
     sqlite3_close(db_);
@@ -90,11 +97,13 @@ RecordWriter::~RecordWriter() {
 }
 
 void RecordWriter::AddTopic(const RecordedTopic& t) {
-  Stmt s{Prepare(db_, "INSERT INTO topics(name, type, qos_profile) VALUES(?, ?, ?)", "adding topic " + t.name)};
+  Stmt s{Prepare(db_, "INSERT INTO topics(name, type, qos_profile) VALUES(?, ?, ?)",
+                 "adding topic " + t.name)};
   sqlite3_bind_text(s.s, 1, t.name.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.s, 2, t.type.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s.s, 3, t.qos_profile.c_str(), -1, SQLITE_TRANSIENT);
-  if (sqlite3_step(s.s) != SQLITE_DONE) throw RecordError("adding topic " + t.name + ": " + sqlite3_errmsg(db_));
+  if (sqlite3_step(s.s) != SQLITE_DONE)
+    throw RecordError("adding topic " + t.name + ": " + sqlite3_errmsg(db_));
   topic_ids_[t.name] = sqlite3_last_insert_rowid(db_);
 }
 
@@ -163,11 +172,13 @@ RecordingSummary RecordReader::Summarize() const {
     Stmt s{Prepare(db_, "SELECT key, value FROM metadata", "reading metadata")};
     while (sqlite3_step(s.s) == SQLITE_ROW) r.metadata[Text(s.s, 0)] = Text(s.s, 1);
   }
-  Stmt s{Prepare(db_,
-                 "SELECT t.name, t.type, COUNT(m.id), COALESCE(SUM(LENGTH(m.data)), 0), COUNT(DISTINCT m.writer),"
-                 " COALESCE(MIN(m.timestamp), 0), COALESCE(MAX(m.timestamp), 0)"
-                 " FROM topics t LEFT JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name",
-                 "summarizing")};
+  Stmt s{Prepare(
+      db_,
+      "SELECT t.name, t.type, COUNT(m.id), COALESCE(SUM(LENGTH(m.data)), 0), COUNT(DISTINCT "
+      "m.writer),"
+      " COALESCE(MIN(m.timestamp), 0), COALESCE(MAX(m.timestamp), 0)"
+      " FROM topics t LEFT JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name",
+      "summarizing")};
   bool first = true;
   while (sqlite3_step(s.s) == SQLITE_ROW) {
     TopicSummary t;

@@ -8,7 +8,8 @@ namespace dsim {
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -16,13 +17,15 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 RecordingFormat FormatForPath(const std::string& path) {
   if (EndsWith(path, ".mcap")) return RecordingFormat::kMcap;
   if (EndsWith(path, ".db") || EndsWith(path, ".db3")) return RecordingFormat::kSqlite;
-  throw RecordError(path + ": unknown recording format; name the file .mcap (MCAP) or .db (SQLite)");
+  throw RecordError(path +
+                    ": unknown recording format; name the file .mcap (MCAP) or .db (SQLite)");
 }
 
 std::unique_ptr<RecordingWriter> CreateRecording(const std::string& path,
                                                  const std::map<std::string, std::string>& metadata,
                                                  const RecordingOptions& options) {
-  if (FormatForPath(path) == RecordingFormat::kMcap) return std::make_unique<McapRecordWriter>(path, metadata, options);
+  if (FormatForPath(path) == RecordingFormat::kMcap)
+    return std::make_unique<McapRecordWriter>(path, metadata, options);
   return std::make_unique<RecordWriter>(path, metadata);
 }
 

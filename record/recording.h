@@ -28,7 +28,8 @@ struct RecordedTopic {
   std::string name;         // DDS topic name, "ModalState"
   std::string type;         // "dsim::ModalState"
   std::string qos_profile;  // of idl/dsim_qos.xml, "dsim.state_stream"
-  std::string schema_idl;   // the type's IDL flattened into one text (MCAP's omgidl schema); may be empty
+  std::string
+      schema_idl;  // the type's IDL flattened into one text (MCAP's omgidl schema); may be empty
 };
 
 struct RecordedMessage {

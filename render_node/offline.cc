@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-
 #include <nlohmann/json.hpp>
 
 #include "common/stats.h"
@@ -25,15 +24,20 @@ struct StateLineData {
   Frame frame;
 };
 
-Eigen::VectorXd ReadNumbers(const nlohmann::json& a, size_t n, const std::string& what, const std::string& where) {
+Eigen::VectorXd ReadNumbers(const nlohmann::json& a, size_t n, const std::string& what,
+                            const std::string& where) {
   if (!a.is_array() || (n != SIZE_MAX && a.size() != n)) {
-    throw std::invalid_argument(where + ": " + what + " must be an array of " + (n == SIZE_MAX ? "numbers" : std::to_string(n) + " numbers"));
+    throw std::invalid_argument(where + ": " + what + " must be an array of " +
+                                (n == SIZE_MAX ? "numbers" : std::to_string(n) + " numbers"));
   }
   Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
   for (size_t k = 0; k < a.size(); ++k) {
-    if (!a[k].is_number()) throw std::invalid_argument(where + ": " + what + "[" + std::to_string(k) + "] is not a number");
+    if (!a[k].is_number())
+      throw std::invalid_argument(where + ": " + what + "[" + std::to_string(k) +
+                                  "] is not a number");
     v[static_cast<Eigen::Index>(k)] = a[k].get<double>();
-    if (!std::isfinite(v[static_cast<Eigen::Index>(k)])) throw std::invalid_argument(where + ": " + what + " is not finite");
+    if (!std::isfinite(v[static_cast<Eigen::Index>(k)]))
+      throw std::invalid_argument(where + ": " + what + " is not finite");
   }
   return v;
 }
@@ -60,7 +64,8 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec || !std::filesystem::is_directory(options.out_dir)) {
-    throw std::invalid_argument("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
+    throw std::invalid_argument("cannot create --out " + options.out_dir +
+                                (ec ? ": " + ec.message() : ""));
   }
 
   RenderOptions ro = options.render;
@@ -87,8 +92,10 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
     } catch (const std::exception& e) {
       throw std::invalid_argument(where + ": not a JSON line (" + std::string(e.what()) + ")");
     }
-    if (!j.is_object() || !j.contains("t") || !j["t"].is_number() || !j.contains("objects") || !j["objects"].is_array()) {
-      throw std::invalid_argument(where + ": a state line needs \"t\" (s) and \"objects\" (see docs/file_formats.md)");
+    if (!j.is_object() || !j.contains("t") || !j["t"].is_number() || !j.contains("objects") ||
+        !j["objects"].is_array()) {
+      throw std::invalid_argument(
+          where + ": a state line needs \"t\" (s) and \"objects\" (see docs/file_formats.md)");
     }
     StateLineData s;
     s.t = j["t"].get<double>();
@@ -101,20 +108,27 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
       const int id = o["id"].get<int>();
       auto it = index_of.find(id);
       if (it == index_of.end()) {
-        throw std::invalid_argument(where + ": object " + std::to_string(id) + " is not in the scene " + options.scene_path);
+        throw std::invalid_argument(where + ": object " + std::to_string(id) +
+                                    " is not in the scene " + options.scene_path);
       }
-      const std::string status = o.contains("status") && o["status"].is_string() ? o["status"].get<std::string>() : "active";
+      const std::string status = o.contains("status") && o["status"].is_string()
+                                     ? o["status"].get<std::string>()
+                                     : "active";
       if (status != "active") continue;  // removed, out of bounds or non-finite: not drawn
       const Body& b = world.body(it->second);
       const std::string what = "object " + std::to_string(id) + " ";
       DrawObject d;
       d.model = b.model;
       d.p_WB = ReadNumbers(o.value("position", nlohmann::json()), 3, what + "position", where);
-      const Eigen::VectorXd q = ReadNumbers(o.value("orientation", nlohmann::json()), 4, what + "orientation", where);
-      if (std::abs(q.norm() - 1.0) > 1e-3) throw std::invalid_argument(where + ": " + what + "orientation is not a unit quaternion");
+      const Eigen::VectorXd q =
+          ReadNumbers(o.value("orientation", nlohmann::json()), 4, what + "orientation", where);
+      if (std::abs(q.norm() - 1.0) > 1e-3)
+        throw std::invalid_argument(where + ": " + what + "orientation is not a unit quaternion");
       d.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
-      d.modes = o.contains("modes") ? ReadNumbers(o["modes"], static_cast<size_t>(b.model->mode_count()), what + "modes", where)
-                                    : Eigen::VectorXd::Zero(b.model->mode_count());
+      d.modes = o.contains("modes")
+                    ? ReadNumbers(o["modes"], static_cast<size_t>(b.model->mode_count()),
+                                  what + "modes", where)
+                    : Eigen::VectorXd::Zero(b.model->mode_count());
       d.color = PaletteColor(id);
       s.frame.objects.push_back(std::move(d));
     }
@@ -127,7 +141,8 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
   auto emit = [&](const StateLineData& s) {
     const auto t0 = Clock::now();
     renderer.Render(s.frame);
-    WritePng(renderer.Capture(), (std::filesystem::path(options.out_dir) / FrameName(++result.frames)).string());
+    WritePng(renderer.Capture(),
+             (std::filesystem::path(options.out_dir) / FrameName(++result.frames)).string());
     frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   };
 
@@ -147,8 +162,9 @@ OfflineResult RenderStatesFile(const OfflineOptions& options) {
       result.first_t = next.t;
       target = next.t;
     } else if (next.t < current.t) {
-      throw std::invalid_argument(options.states_path + ":" + std::to_string(line_no) + ": time goes backwards (" +
-                               std::to_string(next.t) + " s after " + std::to_string(current.t) + " s)");
+      throw std::invalid_argument(options.states_path + ":" + std::to_string(line_no) +
+                                  ": time goes backwards (" + std::to_string(next.t) + " s after " +
+                                  std::to_string(current.t) + " s)");
     }
     // Frames whose time lies before this line show the latest line before it.
     while (have && next.t > target + eps) {

@@ -15,8 +15,8 @@ struct OfflineOptions {
   std::string states_path;
   std::string scene_path;
   std::string out_dir;
-  double fps = 30.0;            // frames per second of sim time
-  RenderOptions render;         // size, camera, floor (the floor height is the scene's)
+  double fps = 30.0;              // frames per second of sim time
+  RenderOptions render;           // size, camera, floor (the floor height is the scene's)
   bool camera_from_scene = true;  // frame the scene's objects with the default camera
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 // The picture flags shared by render_node and `dsim render`: size, camera, floor. For the
 // project's own mains (needs CLI11).
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "render_node/renderer.h"
 
@@ -22,12 +21,18 @@ struct PictureFlags {
     app.add_option("--width", width, "image width (pixels)")->check(CLI::Range(1, 8192));
     app.add_option("--height", height, "image height (pixels)")->check(CLI::Range(1, 8192));
     app.add_option("--camera-eye", eye, "camera position x,y,z (m); default: framed on the objects")
-        ->delimiter(',')->expected(3);
-    app.add_option("--camera-target", target, "the point the camera looks at x,y,z (m)")->delimiter(',')->expected(3);
-    app.add_option("--fov", fov_deg, "vertical field of view (degrees)")->check(CLI::Range(1.0, 170.0));
-    app.add_option("--ortho-height", ortho_height, "orthographic view of this height (m) instead of perspective")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option("--camera-target", target, "the point the camera looks at x,y,z (m)")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option("--fov", fov_deg, "vertical field of view (degrees)")
+        ->check(CLI::Range(1.0, 170.0));
+    app.add_option("--ortho-height", ortho_height,
+                   "orthographic view of this height (m) instead of perspective")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--deform", path, "higher modes: auto (per vertex where visible), matrix (affine only), vertex")
+    app.add_option("--deform", path,
+                   "higher modes: auto (per vertex where visible), matrix (affine only), vertex")
         ->check(CLI::IsMember({"auto", "matrix", "vertex"}));
   }
 
@@ -41,7 +46,9 @@ struct PictureFlags {
     if (target.size() == 3) o->camera.target = {target[0], target[1], target[2]};
     o->camera.fov_y_deg = fov_deg;
     o->camera.ortho_height_m = ortho_height;
-    o->path = path == "matrix" ? DeformPath::kMatrix : path == "vertex" ? DeformPath::kPerVertex : DeformPath::kAuto;
+    o->path = path == "matrix"   ? DeformPath::kMatrix
+              : path == "vertex" ? DeformPath::kPerVertex
+                                 : DeformPath::kAuto;
     ValidateCamera(o->camera);
   }
 };

@@ -1,16 +1,16 @@
 #include "render_node/renderer.h"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #include <png.h>
 
 #include <cerrno>
 #include <cmath>
 #include <csetjmp>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <unordered_map>
 
 #include "physics/object_model.h"
@@ -66,8 +66,9 @@ double PixelSizeAt(const Camera& c, int height_px, const Eigen::Vector3d& p_W) {
 }
 
 // Area-weighted vertex normals of a deformed mesh, oriented like the rest normals.
-void DeformedNormals(const std::vector<Eigen::Vector3d>& rest_normals, const std::vector<std::array<int, 3>>& triangles,
-                     const Eigen::Matrix3Xd& X, Eigen::Matrix3Xd* N) {
+void DeformedNormals(const std::vector<Eigen::Vector3d>& rest_normals,
+                     const std::vector<std::array<int, 3>>& triangles, const Eigen::Matrix3Xd& X,
+                     Eigen::Matrix3Xd* N) {
   N->setZero(3, X.cols());
   for (const auto& t : triangles) {
     const Eigen::Vector3d n = (X.col(t[1]) - X.col(t[0])).cross(X.col(t[2]) - X.col(t[0]));
@@ -96,24 +97,29 @@ void Interleave(const Eigen::Matrix3Xd& X, const Eigen::Matrix3Xd& N, std::vecto
 Eigen::VectorXd ModesOf(const ObjectModel& model, const Eigen::VectorXd& modes) {
   if (modes.size() == model.mode_count()) return modes;
   if (modes.size() == 0) return Eigen::VectorXd::Zero(model.mode_count());
-  throw RenderError("an object drawn with " + std::to_string(modes.size()) + " modal amplitudes has " +
-                    std::to_string(model.mode_count()) + " modes");
+  throw RenderError("an object drawn with " + std::to_string(modes.size()) +
+                    " modal amplitudes has " + std::to_string(model.mode_count()) + " modes");
 }
 
 }  // namespace
 
 void ValidateCamera(const Camera& c) {
-  if (!Finite(c.eye) || !Finite(c.target) || !Finite(c.up)) throw RenderError("camera: eye, target and up must be finite");
-  if ((c.target - c.eye).norm() < 1e-9) throw RenderError("camera: the eye is on the target; move one of them");
-  if (c.up.norm() < 1e-9 || (c.target - c.eye).normalized().cross(c.up.normalized()).norm() < 1e-6) {
+  if (!Finite(c.eye) || !Finite(c.target) || !Finite(c.up))
+    throw RenderError("camera: eye, target and up must be finite");
+  if ((c.target - c.eye).norm() < 1e-9)
+    throw RenderError("camera: the eye is on the target; move one of them");
+  if (c.up.norm() < 1e-9 ||
+      (c.target - c.eye).normalized().cross(c.up.normalized()).norm() < 1e-6) {
     throw RenderError("camera: up must not be zero or along the view direction");
   }
   if (!(c.near_m > 0) || !(c.far_m > c.near_m) || !std::isfinite(c.far_m)) {
     throw RenderError("camera: clip planes need 0 < near < far");
   }
-  if (c.ortho_height_m < 0 || !std::isfinite(c.ortho_height_m)) throw RenderError("camera: ortho height must be >= 0");
+  if (c.ortho_height_m < 0 || !std::isfinite(c.ortho_height_m))
+    throw RenderError("camera: ortho height must be >= 0");
   if (c.ortho_height_m == 0 && !(c.fov_y_deg > 0 && c.fov_y_deg < 179)) {
-    throw RenderError("camera: the field of view must be in (0, 179) degrees, got " + std::to_string(c.fov_y_deg));
+    throw RenderError("camera: the field of view must be in (0, 179) degrees, got " +
+                      std::to_string(c.fov_y_deg));
   }
 }
 
@@ -140,8 +146,9 @@ Color PaletteColor(int k) {
   return kColors[((k % n) + n) % n];
 }
 
-Eigen::Matrix4d DisplayMatrix(const ObjectModel& model, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
-                              const Eigen::VectorXd& modes, double* nonaffine_bound_m) {
+Eigen::Matrix4d DisplayMatrix(const ObjectModel& model, const Eigen::Vector3d& p_WB,
+                              const Eigen::Quaterniond& q_WB, const Eigen::VectorXd& modes,
+                              double* nonaffine_bound_m) {
   DeformationField field;
   model.ComputeField(ModesOf(model, modes), &field);
   const Eigen::Matrix3d R = q_WB.normalized().toRotationMatrix();
@@ -169,8 +176,9 @@ bool EncodePng(FILE* file, int width, int height, png_bytep* rows) {
   // with the Sub filter is several times faster than the default, for files about 1.4x larger).
   png_set_compression_level(png, 1);
   png_set_filter(png, 0, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   png_write_image(png, rows);
   png_write_end(png, nullptr);
@@ -180,8 +188,10 @@ bool EncodePng(FILE* file, int width, int height, png_bytep* rows) {
 }  // namespace
 
 void WritePng(const Image& image, const std::string& path) {
-  if (image.width <= 0 || image.height <= 0 || image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
-    throw RenderError("cannot write " + path + ": the image is empty or its buffer has the wrong size");
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<size_t>(image.width) * image.height * 4) {
+    throw RenderError("cannot write " + path +
+                      ": the image is empty or its buffer has the wrong size");
   }
   // Written beside the target and renamed, so that a reader never sees half a frame.
   const std::string tmp = path + ".part";
@@ -189,13 +199,15 @@ void WritePng(const Image& image, const std::string& path) {
   if (!file) throw RenderError("cannot write " + path + ": " + std::strerror(errno));
   std::vector<png_bytep> rows(static_cast<size_t>(image.height));
   for (int y = 0; y < image.height; ++y) {
-    rows[static_cast<size_t>(y)] = const_cast<png_bytep>(image.rgba.data() + static_cast<size_t>(y) * image.width * 4);
+    rows[static_cast<size_t>(y)] =
+        const_cast<png_bytep>(image.rgba.data() + static_cast<size_t>(y) * image.width * 4);
   }
   const bool ok = EncodePng(file, image.width, image.height, rows.data());
   const bool closed = std::fclose(file) == 0;
   if (!ok || !closed) {
     std::remove(tmp.c_str());
-    throw RenderError("cannot write " + path + (ok ? ": " + std::string(std::strerror(errno)) : ": libpng failed"));
+    throw RenderError("cannot write " + path +
+                      (ok ? ": " + std::string(std::strerror(errno)) : ": libpng failed"));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
@@ -263,10 +275,12 @@ struct Renderer::Impl {
     }
     glGenBuffers(1, &g.vbo);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scratch.size() * sizeof(float)), scratch.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scratch.size() * sizeof(float)),
+                 scratch.data(), GL_STATIC_DRAW);
     glGenBuffers(1, &g.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(GLuint)), idx.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(idx.size() * sizeof(GLuint)),
+                 idx.data(), GL_STATIC_DRAW);
     g.indices = static_cast<GLsizei>(idx.size());
     ++stats->meshes_uploaded;
     return meshes.emplace(model.get(), std::move(g)).first->second;
@@ -318,9 +332,11 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(const RenderOptions& options)
+    : options_(options), impl_(std::make_unique<Impl>()) {
   if (options.width < 1 || options.width > 8192 || options.height < 1 || options.height > 8192) {
-    throw RenderError("image size " + std::to_string(options.width) + "x" + std::to_string(options.height) +
+    throw RenderError("image size " + std::to_string(options.width) + "x" +
+                      std::to_string(options.height) +
                       " is out of range; width and height must be in 1..8192");
   }
   if (!(options.floor_half_extent_m > 0) || !std::isfinite(options.floor_height_m)) {
@@ -332,7 +348,8 @@ Renderer::Renderer(const RenderOptions& options) : options_(options), impl_(std:
   g.height = options.height;
   g.buffer.assign(static_cast<size_t>(g.width) * g.height * 4, 0);
   g.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (!g.ctx) throw RenderError("OSMesa could not create a context (is Debian's libosmesa6 installed?)");
+  if (!g.ctx)
+    throw RenderError("OSMesa could not create a context (is Debian's libosmesa6 installed?)");
   g.MakeCurrent();
   glViewport(0, 0, g.width, g.height);
   glEnable(GL_DEPTH_TEST);
@@ -383,7 +400,8 @@ void Renderer::Render(const Frame& frame) {
 
   for (const DrawObject& o : frame.objects) {
     if (!o.model) throw RenderError("an object to draw has no model");
-    if (!Finite(o.p_WB) || !o.q_WB.coeffs().allFinite() || !o.modes.allFinite()) continue;  // never drawn
+    if (!Finite(o.p_WB) || !o.q_WB.coeffs().allFinite() || !o.modes.allFinite())
+      continue;  // never drawn
     const ObjectModel& model = *o.model;
     const Impl::Mesh& mesh = g.MeshOf(o.model, &stats_);
     const Eigen::VectorXd q = ModesOf(model, o.modes);
@@ -392,7 +410,9 @@ void Renderer::Render(const Frame& frame) {
     if (options_.reupload_every_vertex) {
       // Every vertex to world coordinates on the CPU, uploaded each frame.
       g.X = model.rest_vertices();
-      if (q.size()) g.X += Eigen::Map<const Eigen::Matrix3Xd>((model.vertex_modes() * q).eval().data(), 3, g.X.cols());
+      if (q.size())
+        g.X += Eigen::Map<const Eigen::Matrix3Xd>((model.vertex_modes() * q).eval().data(), 3,
+                                                  g.X.cols());
       g.X = (R * g.X).colwise() + o.p_WB;
       const SurfaceMesh& m = model.mesh();
       g.N.resize(3, g.X.cols());
@@ -407,7 +427,8 @@ void Renderer::Render(const Frame& frame) {
     const Eigen::Matrix4d M = DisplayMatrix(model, o.p_WB, o.q_WB, q, &nonaffine);
     const bool per_vertex = options_.path == DeformPath::kPerVertex ||
                             (options_.path == DeformPath::kAuto &&
-                             nonaffine > options_.nonaffine_tolerance_px * PixelSizeAt(options_.camera, g.height, o.p_WB));
+                             nonaffine > options_.nonaffine_tolerance_px *
+                                             PixelSizeAt(options_.camera, g.height, o.p_WB));
     glPushMatrix();
     if (per_vertex) {
       Eigen::Matrix4d rigid = Eigen::Matrix4d::Identity();
@@ -415,7 +436,9 @@ void Renderer::Render(const Frame& frame) {
       rigid.topRightCorner<3, 1>() = o.p_WB;
       glMultMatrixd(rigid.data());
       g.X = model.rest_vertices();
-      if (q.size()) g.X += Eigen::Map<const Eigen::Matrix3Xd>((model.vertex_modes() * q).eval().data(), 3, g.X.cols());
+      if (q.size())
+        g.X += Eigen::Map<const Eigen::Matrix3Xd>((model.vertex_modes() * q).eval().data(), 3,
+                                                  g.X.cols());
       DeformedNormals(model.mesh().normals, model.mesh().triangles, g.X, &g.N);
       g.DrawDynamic(mesh, &stats_);
       ++stats_.per_vertex_objects;
@@ -431,7 +454,8 @@ void Renderer::Render(const Frame& frame) {
     Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
     if (m.has_orientation) T.topLeftCorner<3, 3>() = m.q_W.normalized().toRotationMatrix();
     T.topRightCorner<3, 1>() = m.p_W;
-    const double hx = m.has_orientation ? m.size_m : m.size_m / 2, hy = m.has_orientation ? m.size_m / 5 : m.size_m / 2;
+    const double hx = m.has_orientation ? m.size_m : m.size_m / 2,
+                 hy = m.has_orientation ? m.size_m / 5 : m.size_m / 2;
     glPushMatrix();
     glMultMatrixd(T.data());
     glColor3f(m.color.r, m.color.g, m.color.b);
@@ -459,7 +483,8 @@ void Renderer::Render(const Frame& frame) {
     glPopMatrix();
   }
   glFinish();
-  if (glGetError() != GL_NO_ERROR) throw RenderError("OpenGL reported an error while drawing a frame");
+  if (glGetError() != GL_NO_ERROR)
+    throw RenderError("OpenGL reported an error while drawing a frame");
 }
 
 Image Renderer::Capture() const {

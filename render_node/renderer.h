@@ -15,15 +15,14 @@
 // channel, top row first. The renderer owns an OSMesa context (llvmpipe on a machine
 // without a GPU); all calls on one renderer come from one thread. Bad input (sizes, a
 // degenerate camera) throws RenderError with a message that says what to change.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace dsim {
 class ObjectModel;
@@ -52,11 +51,11 @@ void WritePng(const Image& image, const std::string& path);
 Image ReadPng(const std::string& path);
 
 struct Camera {
-  Eigen::Vector3d eye{2.2, -3.2, 1.8};     // m, W
-  Eigen::Vector3d target{0.0, 0.0, 0.3};   // m, W: the point at the image centre
-  Eigen::Vector3d up{0.0, 0.0, 1.0};       // W
-  double fov_y_deg = 40.0;                 // perspective: vertical field of view
-  double ortho_height_m = 0.0;             // > 0: orthographic, the view's height (m)
+  Eigen::Vector3d eye{2.2, -3.2, 1.8};    // m, W
+  Eigen::Vector3d target{0.0, 0.0, 0.3};  // m, W: the point at the image centre
+  Eigen::Vector3d up{0.0, 0.0, 1.0};      // W
+  double fov_y_deg = 40.0;                // perspective: vertical field of view
+  double ortho_height_m = 0.0;            // > 0: orthographic, the view's height (m)
   double near_m = 0.02, far_m = 200.0;
 
   // A camera that sees the boxes [lo, hi] whole from the default direction.
@@ -121,9 +120,9 @@ struct Frame {
 };
 
 struct RenderStats {
-  int64_t meshes_uploaded = 0;          // static meshes uploaded since construction
-  int64_t vertices_uploaded = 0;        // vertices uploaded in the last frame
-  int per_vertex_objects = 0;           // objects drawn per vertex in the last frame
+  int64_t meshes_uploaded = 0;    // static meshes uploaded since construction
+  int64_t vertices_uploaded = 0;  // vertices uploaded in the last frame
+  int per_vertex_objects = 0;     // objects drawn per vertex in the last frame
 };
 
 // The colour the renderer clears to (the sky), and the floor's two checker colours before
@@ -157,7 +156,8 @@ class Renderer {
 
 // The display matrix of eq. 2.12 for a state (column-major 4x4, as OpenGL takes it): rigid
 // motion times the affine part of the deformation. Exposed for tests.
-Eigen::Matrix4d DisplayMatrix(const ObjectModel& model, const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
-                              const Eigen::VectorXd& modes, double* nonaffine_bound_m = nullptr);
+Eigen::Matrix4d DisplayMatrix(const ObjectModel& model, const Eigen::Vector3d& p_WB,
+                              const Eigen::Quaterniond& q_WB, const Eigen::VectorXd& modes,
+                              double* nonaffine_bound_m = nullptr);
 
 }  // namespace dsim::render

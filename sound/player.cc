@@ -8,7 +8,8 @@ Player::Player(int64_t start_ns, int rate_hz) : start_ns_(start_ns), timeline_(r
 
 std::string Player::Schedule(const SoundRequest& r, int64_t now_ns) {
   if (pending_.count(r.event_id) || done_.count(r.event_id)) return "";  // a repeat: already known
-  if (!std::isfinite(r.strike_velocity) || r.strike_velocity < 0 || r.strike_velocity > 100) return "strike velocity out of range";
+  if (!std::isfinite(r.strike_velocity) || r.strike_velocity < 0 || r.strike_velocity > 100)
+    return "strike velocity out of range";
   if (r.scheduled_ns < start_ns_) return "scheduled before the player started";
   if ((r.scheduled_ns - now_ns) * 1e-9 > kMaxAheadS) return "scheduled more than 10 s ahead";
   pending_[r.event_id] = {r, false};
@@ -27,8 +28,13 @@ void Player::Cancel(uint64_t event_id, int64_t now_ns) {
   }
   const SoundRequest& r = it->second.request;
   ++cancelled_;
-  log_.push_back({{"event", "cancelled"}, {"event_id", event_id}, {"sensor_id", r.sensor_id}, {"object_id", r.object_id},
-                  {"instrument", InstrumentName(r.instrument)}, {"scheduled_t_ns", r.scheduled_ns}, {"t_ns", now_ns},
+  log_.push_back({{"event", "cancelled"},
+                  {"event_id", event_id},
+                  {"sensor_id", r.sensor_id},
+                  {"object_id", r.object_id},
+                  {"instrument", InstrumentName(r.instrument)},
+                  {"scheduled_t_ns", r.scheduled_ns},
+                  {"t_ns", now_ns},
                   {"before_s", (r.scheduled_ns - now_ns) * 1e-9}});
   done_[event_id] = false;
   pending_.erase(it);
@@ -44,9 +50,16 @@ void Player::Advance(int64_t now_ns) {
     const double t = (r.scheduled_ns - start_ns_) * 1e-9;
     timeline_.AddStrike(t, r.instrument, r.strike_velocity);
     ++played_;
-    log_.push_back({{"event", "played"}, {"event_id", r.event_id}, {"sensor_id", r.sensor_id}, {"object_id", r.object_id},
-                    {"node_id", r.node_id}, {"instrument", InstrumentName(r.instrument)}, {"scheduled_t_ns", r.scheduled_ns},
-                    {"released_t_ns", now_ns}, {"t_s", t}, {"strike_velocity", r.strike_velocity}});
+    log_.push_back({{"event", "played"},
+                    {"event_id", r.event_id},
+                    {"sensor_id", r.sensor_id},
+                    {"object_id", r.object_id},
+                    {"node_id", r.node_id},
+                    {"instrument", InstrumentName(r.instrument)},
+                    {"scheduled_t_ns", r.scheduled_ns},
+                    {"released_t_ns", now_ns},
+                    {"t_s", t},
+                    {"strike_velocity", r.strike_velocity}});
     done_[r.event_id] = true;
     it = pending_.erase(it);
   }

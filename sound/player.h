@@ -6,10 +6,9 @@
 // player's start, or more than kMaxAheadS ahead, are refused.
 #include <cstdint>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sound/synth.h"
 

@@ -13,7 +13,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNoteLengthS = 3.0;  // notes are cut after this (the bell is down 70 dB by then)
 
-void Put16(std::ofstream& out, uint16_t v) { out.put(static_cast<char>(v & 0xff)).put(static_cast<char>(v >> 8)); }
+void Put16(std::ofstream& out, uint16_t v) {
+  out.put(static_cast<char>(v & 0xff)).put(static_cast<char>(v >> 8));
+}
 void Put32(std::ofstream& out, uint32_t v) {
   Put16(out, static_cast<uint16_t>(v & 0xffff));
   Put16(out, static_cast<uint16_t>(v >> 16));
@@ -26,15 +28,20 @@ Instrument ParseInstrument(const std::string& name) {
   if (name == "tom") return Instrument::kTom;
   if (name == "cymbal") return Instrument::kCymbal;
   if (name == "bell") return Instrument::kBell;
-  throw std::invalid_argument("unknown instrument '" + name + "'; instruments are snare, tom, cymbal, bell");
+  throw std::invalid_argument("unknown instrument '" + name +
+                              "'; instruments are snare, tom, cymbal, bell");
 }
 
 const char* InstrumentName(Instrument i) {
   switch (i) {
-    case Instrument::kSnare: return "snare";
-    case Instrument::kTom: return "tom";
-    case Instrument::kCymbal: return "cymbal";
-    case Instrument::kBell: return "bell";
+    case Instrument::kSnare:
+      return "snare";
+    case Instrument::kTom:
+      return "tom";
+    case Instrument::kCymbal:
+      return "cymbal";
+    case Instrument::kBell:
+      return "bell";
   }
   return "?";
 }
@@ -42,7 +49,8 @@ const char* InstrumentName(Instrument i) {
 bool ValidInstrumentCode(uint32_t code) { return code >= 1 && code <= 4; }
 
 Timeline::Timeline(int rate_hz) : rate_(rate_hz) {
-  if (rate_hz < 8000 || rate_hz > 192000) throw std::invalid_argument("sample rate must be in 8000..192000 Hz");
+  if (rate_hz < 8000 || rate_hz > 192000)
+    throw std::invalid_argument("sample rate must be in 8000..192000 Hz");
 }
 
 void Timeline::ExtendTo(double duration_s) {
@@ -51,7 +59,8 @@ void Timeline::ExtendTo(double duration_s) {
 }
 
 void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
-  if (!(t_s >= 0) || !std::isfinite(t_s) || !std::isfinite(v)) throw std::invalid_argument("a strike needs a finite time >= 0 and speed");
+  if (!(t_s >= 0) || !std::isfinite(t_s) || !std::isfinite(v))
+    throw std::invalid_argument("a strike needs a finite time >= 0 and speed");
   const double amp = std::clamp(v / kFullStrikeSpeed, 0.0, 1.0);
   const size_t start = static_cast<size_t>(std::llround(t_s * rate_));
   const size_t n = static_cast<size_t>(kNoteLengthS * rate_);
@@ -66,7 +75,8 @@ void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
     double x = 0;
     switch (instrument) {
       case Instrument::kSnare:
-        x = 0.6 * std::sin(2 * kPi * 190 * t) * std::exp(-t / 0.08) + 0.4 * noise(rng) * std::exp(-t / 0.06);
+        x = 0.6 * std::sin(2 * kPi * 190 * t) * std::exp(-t / 0.08) +
+            0.4 * noise(rng) * std::exp(-t / 0.06);
         break;
       case Instrument::kTom: {
         const double f = 110 * (1 - 0.15 * std::min(1.0, t / 0.4));
@@ -83,8 +93,10 @@ void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
         break;
       }
       case Instrument::kBell: {
-        static const double ratios[4] = {1.0, 2.76, 5.40, 8.93}, weights[4] = {0.5, 0.25, 0.15, 0.1};
-        for (int p = 0; p < 4; ++p) x += weights[p] * std::sin(2 * kPi * 880 * ratios[p] * t) * std::exp(-t * (1 + p) / 0.9);
+        static const double ratios[4] = {1.0, 2.76, 5.40, 8.93},
+                            weights[4] = {0.5, 0.25, 0.15, 0.1};
+        for (int p = 0; p < 4; ++p)
+          x += weights[p] * std::sin(2 * kPi * 880 * ratios[p] * t) * std::exp(-t * (1 + p) / 0.9);
         break;
       }
     }
@@ -118,7 +130,9 @@ void WriteWav(const std::string& path, const Timeline& timeline) {
   Put16(out, 16);
   out.write("data", 4);
   Put32(out, data_bytes);
-  for (float x : s) Put16(out, static_cast<uint16_t>(static_cast<int16_t>(std::lround(32767.0 * std::clamp(x, -1.0f, 1.0f)))));
+  for (float x : s)
+    Put16(out, static_cast<uint16_t>(
+                   static_cast<int16_t>(std::lround(32767.0 * std::clamp(x, -1.0f, 1.0f)))));
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
@@ -126,10 +140,16 @@ Timeline ReadWav(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto u16 = [&](size_t at) { return static_cast<uint16_t>(static_cast<uint8_t>(bytes[at]) | (static_cast<uint8_t>(bytes[at + 1]) << 8)); };
-  auto u32 = [&](size_t at) { return static_cast<uint32_t>(u16(at)) | (static_cast<uint32_t>(u16(at + 2)) << 16); };
-  if (bytes.size() < 44 || std::memcmp(bytes.data(), "RIFF", 4) != 0 || std::memcmp(bytes.data() + 8, "WAVEfmt ", 8) != 0 ||
-      u16(20) != 1 || u16(22) != 1 || u16(34) != 16 || std::memcmp(bytes.data() + 36, "data", 4) != 0) {
+  auto u16 = [&](size_t at) {
+    return static_cast<uint16_t>(static_cast<uint8_t>(bytes[at]) |
+                                 (static_cast<uint8_t>(bytes[at + 1]) << 8));
+  };
+  auto u32 = [&](size_t at) {
+    return static_cast<uint32_t>(u16(at)) | (static_cast<uint32_t>(u16(at + 2)) << 16);
+  };
+  if (bytes.size() < 44 || std::memcmp(bytes.data(), "RIFF", 4) != 0 ||
+      std::memcmp(bytes.data() + 8, "WAVEfmt ", 8) != 0 || u16(20) != 1 || u16(22) != 1 ||
+      u16(34) != 16 || std::memcmp(bytes.data() + 36, "data", 4) != 0) {
     throw std::runtime_error(path + " is not a 16-bit PCM mono WAV file");
   }
   const uint32_t n = std::min<uint32_t>(u32(40), static_cast<uint32_t>(bytes.size() - 44)) / 2;

@@ -1,5 +1,6 @@
 // Scripted multi-process tests of the distributed simulation: real sim_node processes on
 // loopback, each test on its own DDS domain, every process reaped.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -7,11 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "cli/record_store.h"
 #include "test/support/process_util.h"
@@ -23,11 +22,19 @@ using nlohmann::json;
 
 const std::string kBench = Source("scenes/bench_25.yaml");
 
-
 std::vector<std::string> NodeArgs(int id, int nodes, const std::string& metrics, int64_t steps,
                                   const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", std::to_string(nodes),
-                                "--scene", kBench, "--domain", std::to_string(Domain()), "--metrics", metrics};
+  std::vector<std::string> a = {Bin("sim_node"),
+                                "--node-id",
+                                std::to_string(id),
+                                "--nodes",
+                                std::to_string(nodes),
+                                "--scene",
+                                kBench,
+                                "--domain",
+                                std::to_string(Domain()),
+                                "--metrics",
+                                metrics};
   if (steps >= 0) {
     a.push_back("--steps");
     a.push_back(std::to_string(steps));
@@ -121,8 +128,8 @@ std::map<int64_t, std::map<int, int>> Owners(const std::vector<Metrics>& nodes) 
 
 // Final positions of the reference run (dsim run) after `steps` steps.
 std::map<int, std::vector<double>> Reference(const std::string& dir, int steps, double* max_speed) {
-  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", std::to_string(steps), "--out",
-                             dir + "/ref.jsonl", "--json"});
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps",
+                             std::to_string(steps), "--out", dir + "/ref.jsonl", "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto lines = ReadLines(dir + "/ref.jsonl");
   std::map<int, std::vector<double>> out;
@@ -138,7 +145,8 @@ std::map<int, std::vector<double>> Reference(const std::string& dir, int steps, 
   return out;
 }
 
-double MaxDeviation(const std::vector<Metrics>& nodes, const std::map<int, std::vector<double>>& ref) {
+double MaxDeviation(const std::vector<Metrics>& nodes,
+                    const std::map<int, std::vector<double>>& ref) {
   double worst = 0;
   int count = 0;
   for (const auto& m : nodes) {
@@ -156,7 +164,8 @@ double MaxDeviation(const std::vector<Metrics>& nodes, const std::map<int, std::
 TEST(Distributed, ThreeNodesOwnEveryObjectExactlyOnceAndSeeAllStates) {
   const std::string dir = TempDir("three");
   std::vector<std::unique_ptr<Child>> nodes;
-  for (int k = 1; k <= 3; ++k) nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 200)));
+  for (int k = 1; k <= 3; ++k)
+    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 200)));
   WaitAll(nodes, 120);
   std::vector<Metrics> m;
   for (int k = 1; k <= 3; ++k) m.push_back(ReadMetrics(dir + "/m" + std::to_string(k)));
@@ -184,7 +193,8 @@ TEST(Distributed, SyncModeReproducesTheReferenceRun) {
   const auto ref = Reference(dir, 50, &vmax);
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 50, {"--mode", "sync"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), 50, {"--mode", "sync"})));
   }
   WaitAll(nodes, 120);
   const std::vector<Metrics> m = {ReadMetrics(dir + "/m1"), ReadMetrics(dir + "/m2")};
@@ -202,7 +212,8 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   const auto ref = Reference(dir, 500, &vmax);
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 3; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 500, {"--async-bound", "2"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 3, dir + "/m" + std::to_string(k), 500, {"--async-bound", "2"})));
   }
   WaitAll(nodes, 180);
   std::vector<Metrics> m;
@@ -214,12 +225,12 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   for (const auto& [step, ids] : Owners(m)) EXPECT_EQ(ids.size(), 25u) << step;
 }
 
-
 TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
   const std::string dir = TempDir("term");
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 600, {"--rate", "200"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 3, dir + "/m" + std::to_string(k), 600, {"--rate", "200"})));
   }
   auto leaver = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, {"--rate", "200"}));
   WaitForLines(dir + "/m3", 150, 60);
@@ -234,7 +245,8 @@ TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
   // Never doubled; after the hand-over every object is owned again, until the end.
   const int64_t last3 = m3.records.back()["step"];
   for (const auto& [step, ids] : Owners(m)) {
-    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+    for (const auto& [id, n] : ids)
+      EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
     if (step <= last3 || step > last3 + 10) {
       EXPECT_EQ(ids.size(), 25u) << "step " << step;
     }
@@ -246,10 +258,12 @@ TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {
 // ten stalls a survivor 2-4 s, long enough for the other survivor to declare it dead too).
 TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   const std::string dir = TempDir("kill");
-  const std::vector<std::string> udp = {"--rate", "200", "--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
+  const std::vector<std::string> udp = {"--rate", "200", "--qos",
+                                        std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, udp)));
+    nodes.push_back(
+        std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 900, udp)));
   }
   auto victim = std::make_unique<Child>(NodeArgs(3, 3, dir + "/m3", -1, udp));
   WaitForLines(dir + "/m3", 150, 60);
@@ -277,7 +291,8 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
       for (const auto& other : m) {
         if (&other == &node) continue;
         for (const auto& r2 : other.records) {
-          if (r2["step"] == r["step"]) for (int id : r2["owned_ids"]) owned.insert(id);
+          if (r2["step"] == r["step"])
+            for (int id : r2["owned_ids"]) owned.insert(id);
         }
       }
       if (owned.size() == 25u && (recovered_at == 0 || t < recovered_at)) recovered_at = t;
@@ -286,7 +301,8 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   ASSERT_GT(recovered_at, 0) << "the victim's objects were never adopted";
   EXPECT_LT(recovered_at - killed_at, 2.0);  // lease 1 s
   for (const auto& [step, ids] : Owners(m)) {
-    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+    for (const auto& [id, n] : ids)
+      EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
   }
 }
 
@@ -297,12 +313,15 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   // running world again with no objects. Over UDP, as the kill test: Fast DDS 2.9's shared
   // memory transport can keep a stopped process's peers from rediscovering it (README).
   const std::string dir = TempDir("freeze");
-  const std::vector<std::string> udp = {"--rate", "250", "--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
+  const std::vector<std::string> udp = {"--rate", "250", "--qos",
+                                        std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
   const std::string domain = std::to_string(Domain());
-  Child check({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
+  Child check(
+      {Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k : {1, 3}) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 2400, udp)));
+    nodes.push_back(
+        std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), 2400, udp)));
   }
   auto frozen = std::make_unique<Child>(NodeArgs(2, 3, dir + "/m2", 1600, udp));
   WaitForLines(dir + "/m2", 300, 60);
@@ -329,7 +348,8 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   EXPECT_EQ(m[0].summary["adopted"].get<int>() + m[2].summary["adopted"].get<int>(), 8);
   // Never two integrating nodes for one object at one step.
   for (const auto& [step, ids] : Owners(m)) {
-    for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+    for (const auto& [id, n] : ids)
+      EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
   }
 }
 
@@ -339,10 +359,12 @@ TEST(Distributed, StatusListsTheLiveNodesWithinTheAsynchronyBound) {
   const std::string dir = TempDir("status");
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 1500, {"--rate", "200"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), 1500, {"--rate", "200"})));
   }
   WaitForLines(dir + "/m1", 100, 60);
-  const auto r = RunProcess({Bin("dsim"), "status", "--json", "--duration", "1.5", "--domain", std::to_string(Domain())});
+  const auto r = RunProcess(
+      {Bin("dsim"), "status", "--json", "--duration", "1.5", "--domain", std::to_string(Domain())});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["live_nodes"], 2) << j.dump();
@@ -358,7 +380,8 @@ TEST(Distributed, StatusListsTheLiveNodesWithinTheAsynchronyBound) {
   for (auto& n : nodes) n->Signal(SIGTERM);
   WaitAll(nodes, 60);
   // Nobody left: a clear failure, not an empty table.
-  const auto none = RunProcess({Bin("dsim"), "status", "--duration", "0.5", "--domain", std::to_string(Domain())});
+  const auto none = RunProcess(
+      {Bin("dsim"), "status", "--duration", "0.5", "--domain", std::to_string(Domain())});
   EXPECT_EQ(none.exit_code, 1);
   EXPECT_NE(none.err.find("no node heard"), std::string::npos) << none.err;
 }
@@ -371,10 +394,12 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   const std::string d1 = std::to_string(Domain()), d2 = std::to_string(Domain() + 1);
   const std::string topics = "ObjectSpec,ModalState,NodeTiming";
   Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", topics, "--domain", d1});
-  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 3)) << "the recorder did not subscribe within 30 s";
+  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 3))
+      << "the recorder did not subscribe within 30 s";
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
   }
   WaitAll(nodes, 60);
   ASSERT_TRUE(WaitUntilRecordingSettles(dir + "/run.db")) << "the recording still grew after 30 s";
@@ -396,16 +421,21 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   EXPECT_GT(span, 2.5) << j.dump();  // 300 steps at 100 Hz
   EXPECT_LT(span, 8.0) << j.dump();
 
-  Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", d2});
-  ASSERT_TRUE(WaitUntilRecording(dir + "/replayed.db", 3)) << "the recorder did not subscribe within 30 s";
-  const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", "2", "--json", "--domain", d2});
+  Child rec2(
+      {Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", d2});
+  ASSERT_TRUE(WaitUntilRecording(dir + "/replayed.db", 3))
+      << "the recorder did not subscribe within 30 s";
+  const auto replay =
+      RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", "2", "--json", "--domain", d2});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   const json r = json::parse(replay.out);
   EXPECT_EQ(r["sent"], j["messages"]);
   EXPECT_NEAR(r["wall_s"].get<double>(), (j["duration_s"].get<double>()) / 2, 0.5) << r.dump();
   // Until the second recorder has stored as many states as were replayed (the comparison
   // below tells which differ if some never come).
-  WaitUntil([&] { return RecordedStates(dir + "/replayed.db") >= states["messages"].get<int64_t>(); }, 20, 0.05);
+  WaitUntil(
+      [&] { return RecordedStates(dir + "/replayed.db") >= states["messages"].get<int64_t>(); }, 20,
+      0.05);
   rec2.Signal(SIGTERM);
   ASSERT_EQ(rec2.Wait(30).exit_code, 0);
 
@@ -444,26 +474,31 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
   const int frames = 16;  // 30 fps of sim time: 16 frames = 0.5 s = 250 steps of 2 ms
   auto render = [&](const std::string& out, const std::string& domain) {
     return std::make_unique<Child>(std::vector<std::string>{
-        Bin("render_node"), "--out", out, "--sim-dt", "0.002", "--fps", "30", "--frames", std::to_string(frames),
-        "--width", "160", "--height", "120", "--camera-eye", "0,-2.5,1.5", "--camera-target", "0,0,0.2",
-        "--domain", domain});
+        Bin("render_node"), "--out", out, "--sim-dt", "0.002", "--fps", "30", "--frames",
+        std::to_string(frames), "--width", "160", "--height", "120", "--camera-eye", "0,-2.5,1.5",
+        "--camera-target", "0,0,0.2", "--domain", domain});
   };
-  Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", "ObjectSpec,ModalState", "--domain", d1});
+  Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", "ObjectSpec,ModalState",
+             "--domain", d1});
   auto live = render(dir + "/live", d1);
-  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 2)) << "the recorder did not subscribe within 30 s";
+  ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 2))
+      << "the recorder did not subscribe within 30 s";
   ASSERT_TRUE(WaitUntilRendering(*live));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), 300, {"--rate", "100"})));
   }
   WaitAll(nodes, 60);
   ASSERT_EQ(live->Wait(30).exit_code, 0);
   rec.Signal(SIGTERM);
   ASSERT_EQ(rec.Wait(30).exit_code, 0);
-  for (const auto& [name, rate] : {std::pair<std::string, std::string>{"replay1", "1"}, {"replay3", "3"}}) {
+  for (const auto& [name, rate] :
+       {std::pair<std::string, std::string>{"replay1", "1"}, {"replay3", "3"}}) {
     auto r = render(dir + "/" + name, d2);
     ASSERT_TRUE(WaitUntilRendering(*r));
-    const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", rate, "--domain", d2});
+    const auto replay =
+        RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", rate, "--domain", d2});
     ASSERT_EQ(replay.exit_code, 0) << replay.err;
     ASSERT_EQ(r->Wait(30).exit_code, 0);
   }
@@ -479,23 +514,28 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
     std::snprintf(file, sizeof file, "/frame_%06d.png", n);
     const std::string live_png = ReadFile(dir + "/live" + file);
     ASSERT_FALSE(live_png.empty()) << file;
-    EXPECT_TRUE(ReadFile(dir + "/replay1" + file) == live_png) << "replay at rate 1 differs from the live run at " << file;
-    EXPECT_TRUE(ReadFile(dir + "/replay3" + file) == live_png) << "replay at rate 3 differs from the live run at " << file;
+    EXPECT_TRUE(ReadFile(dir + "/replay1" + file) == live_png)
+        << "replay at rate 1 differs from the live run at " << file;
+    EXPECT_TRUE(ReadFile(dir + "/replay3" + file) == live_png)
+        << "replay at rate 3 differs from the live run at " << file;
     ++compared;
   }
   EXPECT_EQ(compared, frames - first_compared + 1);
   // The world moved: the last frame is not the first one compared.
-  EXPECT_FALSE(ReadFile(dir + "/live/frame_000007.png") == ReadFile(dir + "/live/frame_000016.png"));
+  EXPECT_FALSE(ReadFile(dir + "/live/frame_000007.png") ==
+               ReadFile(dir + "/live/frame_000016.png"));
 }
 
 TEST(Distributed, NodeStartedMidRunJoinsAtTheCurrentStep) {
   const std::string dir = TempDir("join");
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 2, dir + "/m" + std::to_string(k), 700, {"--rate", "200"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 2, dir + "/m" + std::to_string(k), 700, {"--rate", "200"})));
   }
   WaitForLines(dir + "/m1", 200, 60);
-  auto joiner = std::make_unique<Child>(NodeArgs(3, 2, dir + "/m3", 200, {"--own", "none", "--rate", "200"}));
+  auto joiner =
+      std::make_unique<Child>(NodeArgs(3, 2, dir + "/m3", 200, {"--own", "none", "--rate", "200"}));
   const ProcessResult rj = joiner->Wait(60);
   EXPECT_EQ(rj.exit_code, 0) << rj.err;
   WaitAll(nodes, 120);
@@ -549,7 +589,8 @@ TEST(Distributed, InjectedDelaySlowsLockStepByAtLeastTheDelayPerStep) {
     ASSERT_EQ(m.records.size(), static_cast<size_t>(steps));
     EXPECT_GT(m.summary["delayed_messages"].get<int64_t>(), steps) << m.summary.dump();
     EXPECT_EQ(m.summary["sync_timeouts"], 0);
-    const double elapsed = m.records.back()["wall_s"].get<double>() - m.records.front()["wall_s"].get<double>();
+    const double elapsed =
+        m.records.back()["wall_s"].get<double>() - m.records.front()["wall_s"].get<double>();
     EXPECT_GE(elapsed, (steps - 1) * delay_s) << "node " << k;
   }
 }
@@ -562,7 +603,8 @@ TEST(Distributed, InjectedLossDropsDataButNoObjectIsLostOrDoubled) {
   ::setenv("DSIM_INJECT_LOSS", "10", 1);
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 3; ++k) {
-    nodes.push_back(std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), steps, {"--rate", "200"})));
+    nodes.push_back(std::make_unique<Child>(
+        NodeArgs(k, 3, dir + "/m" + std::to_string(k), steps, {"--rate", "200"})));
   }
   ::unsetenv("DSIM_INJECT_LOSS");
   WaitAll(nodes, 120);
@@ -579,7 +621,8 @@ TEST(Distributed, InjectedLossDropsDataButNoObjectIsLostOrDoubled) {
   for (const auto& [step, ids] : owners) {
     if (step > last) continue;  // the nodes leave one after another at the end
     EXPECT_EQ(ids.size(), 25u) << "step " << step;
-    for (const auto& [id, count] : ids) EXPECT_EQ(count, 1) << "object " << id << " at step " << step;
+    for (const auto& [id, count] : ids)
+      EXPECT_EQ(count, 1) << "object " << id << " at step " << step;
   }
 }
 
@@ -608,10 +651,27 @@ void CheckBalancing(const std::string& rule) {
   const int steps = 260, start = 20;
   std::vector<std::unique_ptr<Child>> nodes;
   auto args = [&](int id, const std::vector<std::string>& extra) {
-    std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "1", "--scene", scene,
-                                  "--steps", std::to_string(steps), "--rate", "100", "--balance", "on",
-                                  "--balance-start", std::to_string(start), "--balance-rule", rule, "--domain",
-                                  std::to_string(Domain()), "--metrics", dir + "/m" + std::to_string(id)};
+    std::vector<std::string> a = {Bin("sim_node"),
+                                  "--node-id",
+                                  std::to_string(id),
+                                  "--nodes",
+                                  "1",
+                                  "--scene",
+                                  scene,
+                                  "--steps",
+                                  std::to_string(steps),
+                                  "--rate",
+                                  "100",
+                                  "--balance",
+                                  "on",
+                                  "--balance-start",
+                                  std::to_string(start),
+                                  "--balance-rule",
+                                  rule,
+                                  "--domain",
+                                  std::to_string(Domain()),
+                                  "--metrics",
+                                  dir + "/m" + std::to_string(id)};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
@@ -645,7 +705,8 @@ void CheckBalancing(const std::string& rule) {
   }
   EXPECT_GT(m[0].summary["migrations_out"].get<int64_t>(), 0);
   // Every node works once the rule has run: node 1 no longer holds everything.
-  const auto& at_end = m[0].records[static_cast<size_t>(last - m[0].records.front()["step"].get<int64_t>())];
+  const auto& at_end =
+      m[0].records[static_cast<size_t>(last - m[0].records.front()["step"].get<int64_t>())];
   ASSERT_EQ(at_end["step"], last);
   EXPECT_LT(at_end["owned_ids"].size(), 30u);
   for (size_t k = 1; k < 3; ++k) {

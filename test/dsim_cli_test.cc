@@ -1,11 +1,10 @@
 // The dsim tool as a user runs it: real processes, files and exit codes.
+#include <gtest/gtest.h>
 #include <signal.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "test/support/process_util.h"
@@ -19,7 +18,8 @@ int Lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), 
 
 TEST(DsimCli, RunWritesOneStateLinePerStepInTheDocumentedFormat) {
   const std::string dir = TempDir("cli_run");
-  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "20", "--out", dir + "/s.jsonl", "--json"});
+  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "20", "--out",
+                             dir + "/s.jsonl", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto summary = nlohmann::json::parse(r.out);  // stdout holds only the JSON
   EXPECT_EQ(summary["steps"], 20);
@@ -47,7 +47,10 @@ TEST(DsimCli, RunWritesOneStateLinePerStepInTheDocumentedFormat) {
 TEST(DsimCli, TwoRunsOfOneSceneAreIdentical) {
   const std::string dir = TempDir("cli_det");
   for (const char* name : {"/a.jsonl", "/b.jsonl"}) {
-    ASSERT_EQ(RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "50", "--out", dir + name, "--json"}).exit_code, 0);
+    ASSERT_EQ(RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "50", "--out",
+                          dir + name, "--json"})
+                  .exit_code,
+              0);
   }
   EXPECT_EQ(ReadFile(dir + "/a.jsonl"), ReadFile(dir + "/b.jsonl"));
 }
@@ -68,7 +71,8 @@ TEST(DsimCli, ModesJsonListsRigidModesFirst) {
 TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
   const std::string dir = TempDir("cli_bad");
   {
-    std::ofstream(dir + "/bad.yaml") << "objects:\n  - id: 1\n    shape: {size: [0.1, -1, 0.1], exponents: [1, 1]}\n    position: [0, 0, 1]\n";
+    std::ofstream(dir + "/bad.yaml") << "objects:\n  - id: 1\n    shape: {size: [0.1, -1, 0.1], "
+                                        "exponents: [1, 1]}\n    position: [0, 0, 1]\n";
   }
   const std::vector<std::vector<std::string>> cases = {
       {Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"},
@@ -86,11 +90,14 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
     EXPECT_EQ(r.signal, 0);
   }
   const auto r = RunProcess({Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"});
-  EXPECT_NE(r.err.find("bad.yaml: objects[0] (id 1): shape.size[1] must be > 0 m, got -1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml: objects[0] (id 1): shape.size[1] must be > 0 m, got -1"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
-  const auto r = RunProcess({Bin("dsim"), "run", "--scene", kBench, "--steps", "2", "--domain", "7", "--json"});
+  const auto r = RunProcess(
+      {Bin("dsim"), "run", "--scene", kBench, "--steps", "2", "--domain", "7", "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto h = RunProcess({Bin("dsim"), "--help"});
   EXPECT_EQ(h.exit_code, 0);
@@ -99,7 +106,8 @@ TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
 
 TEST(DsimCli, SigtermStopsARunCleanlyWithItsSummary) {
   const std::string dir = TempDir("cli_term");
-  Child child({Bin("dsim"), "run", "--scene", kBench, "--steps", "100000000", "--out", dir + "/s.jsonl", "--json"});
+  Child child({Bin("dsim"), "run", "--scene", kBench, "--steps", "100000000", "--out",
+               dir + "/s.jsonl", "--json"});
   // Until the run has written 100 kB of states: well into its steps, so SIGTERM stops a
   // running world and not one still starting up.
   const std::string states = dir + "/s.jsonl";

@@ -1,25 +1,23 @@
 // A foreign participant publishes malformed and unauthorised samples into a running world:
 // each kind is rejected and counted by the nodes, never applied, and the run stays correct.
+#include <CommandPubSubTypes.h>
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
-
-#include <CommandPubSubTypes.h>
-#include <ModalStatePubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <OwnershipPubSubTypes.h>
-#include <fstream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "sim_node/dds/participant.h"
 #include "test/support/process_util.h"
@@ -37,7 +35,6 @@ json Summary(const std::string& path) {
   }
   return {};
 }
-
 
 template <class Writer>
 void WaitMatched(Writer* w, int readers) {
@@ -68,9 +65,9 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--mode", "sync", "--steps",
-        std::to_string(steps), "--rate", "150", "--domain", std::to_string(Domain()), "--metrics",
-        dir + "/m" + std::to_string(k)}));
+        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench,
+        "--mode", "sync", "--steps", std::to_string(steps), "--rate", "150", "--domain",
+        std::to_string(Domain()), "--metrics", dir + "/m" + std::to_string(k)}));
   }
   {
     dds::Participant p(Domain(), "intruder", dds::ResolveQosFile(""));
@@ -79,10 +76,13 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
     auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), state_qos);
-    auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
+    auto* timing =
+        p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
     auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
-    auto* ownership = p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);
-    auto* specs = p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
+    auto* ownership =
+        p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);
+    auto* specs =
+        p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
     WaitMatched(ownership, 2);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
@@ -90,13 +90,13 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     // Object 20 belongs to node 2 (objects 14..25), object 3 to node 1.
     ModalState nan_state = State(20, 2, 1, 100);
     nan_state.p_WB()[0] = std::numeric_limits<float>::quiet_NaN();
-    states->write(&nan_state);                   // invalid contents, from "node 2"
+    states->write(&nan_state);  // invalid contents, from "node 2"
     ModalState forged = State(20, 1, 1, 100);
-    states->write(&forged);                       // node 2's object in node 1's name
+    states->write(&forged);  // node 2's object in node 1's name
     ModalState unknown = State(999, 2, 1, 100);
-    states->write(&unknown);                      // no such object
+    states->write(&unknown);  // no such object
     ModalState hijack = State(3, 9, 7, 100);
-    states->write(&hijack);                       // a higher epoch from a node nobody knows
+    states->write(&hijack);  // a higher epoch from a node nobody knows
     ModalState bad_quat = State(20, 2, 1, 100);
     bad_quat.q_WB({2.f, 0.f, 0.f, 0.f});
     states->write(&bad_quat);
@@ -162,7 +162,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   }
   const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
   const json& rej1 = s1["rejected"];
-  EXPECT_GE(rej1.value("ModalState.invalid", 0), 2) << s1.dump();        // NaN, quaternion
+  EXPECT_GE(rej1.value("ModalState.invalid", 0), 2) << s1.dump();  // NaN, quaternion
   EXPECT_GE(rej1.value("ModalState.wrong_owner", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_object", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_owner", 0), 1) << s1.dump();
@@ -183,15 +183,17 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     }
   }
   EXPECT_EQ(s1["final_states"].size() + s2["final_states"].size(), 25u);
-  EXPECT_EQ(s1["remote_states_held"].get<int>() + s2["remote_states_held"].get<int>(), 25);  // object 600 never joined
+  EXPECT_EQ(s1["remote_states_held"].get<int>() + s2["remote_states_held"].get<int>(),
+            25);  // object 600 never joined
 }
 
 TEST(Commands, OperatorSteersARunningWorld) {
   const std::string dir = TempDir("commands");
   const std::string scene = Source("scenes/human_figure.yaml");
   // Long enough for four dsim command processes to discover the node, one after the other.
-  Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps", "5000", "--rate", "800",
-              "--domain", std::to_string(Domain()), "--metrics", dir + "/m1"});
+  Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps",
+              "5000", "--rate", "800", "--domain", std::to_string(Domain()), "--metrics",
+              dir + "/m1"});
   WaitForLines(dir + "/m1", 100);
   auto command = [&](std::vector<std::string> args) {
     std::vector<std::string> argv = {Bin("dsim"), "command"};
@@ -202,7 +204,8 @@ TEST(Commands, OperatorSteersARunningWorld) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return json::parse(r.out);
   };
-  EXPECT_TRUE(command({"delete-constraint", "--constraint", "9"})["acknowledged"].get<bool>());  // the head's hook
+  EXPECT_TRUE(command({"delete-constraint", "--constraint", "9"})["acknowledged"]
+                  .get<bool>());  // the head's hook
   command({"apply-force", "--object", "2", "--force", "0,30,0", "--duration", "0.2"});
   command({"pause"});
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
@@ -211,10 +214,12 @@ TEST(Commands, OperatorSteersARunningWorld) {
   EXPECT_EQ(ReadLines(dir + "/m1").size(), paused_at);  // no steps while paused
   command({"resume"});
   // A command for a step the world has passed is applied on receipt, and the tool says so.
-  const auto late = RunProcess({Bin("dsim"), "command", "resume", "--step", "1", "--domain", std::to_string(Domain())});
+  const auto late = RunProcess(
+      {Bin("dsim"), "command", "resume", "--step", "1", "--domain", std::to_string(Domain())});
   EXPECT_EQ(late.exit_code, 0) << late.err;
   EXPECT_NE(late.err.find("past --step 1"), std::string::npos) << late.err;
-  const auto bad = RunProcess({Bin("dsim"), "command", "apply-force", "--domain", std::to_string(Domain())});
+  const auto bad =
+      RunProcess({Bin("dsim"), "command", "apply-force", "--domain", std::to_string(Domain())});
   EXPECT_EQ(bad.exit_code, 2) << bad.out;  // needs --object
   const auto r = node.Wait(60);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -236,10 +241,11 @@ TEST(Commands, OperatorSteersARunningWorld) {
 TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
   const std::string dir = TempDir("add");
   const std::string extra = dir + "/extra.yaml";
-  std::ofstream(extra) << "dt: 0.002\nobjects:\n"
-                          "  - {id: 100, shape: {size: [0.08, 0.08, 0.08], exponents: [1, 1]},\n"
-                          "     material: {density: 1000, youngs_modulus: 2.0e5, poisson_ratio: 0.3},\n"
-                          "     modes: 12, position: [0, 0, 1.0]}\n";
+  std::ofstream(extra)
+      << "dt: 0.002\nobjects:\n"
+         "  - {id: 100, shape: {size: [0.08, 0.08, 0.08], exponents: [1, 1]},\n"
+         "     material: {density: 1000, youngs_modulus: 2.0e5, poisson_ratio: 0.3},\n"
+         "     modes: 12, position: [0, 0, 1.0]}\n";
   // The command names a step about 2.6 s ahead (at 250 Hz, from the 50th step): time for the
   // command tool to discover the world on a loaded machine. (A command for a step already
   // past is applied at once, which this test would see as a late first step.)
@@ -247,19 +253,21 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--steps",
-        std::to_string(steps), "--rate", "250", "--domain", std::to_string(Domain()), "--metrics",
-        dir + "/m" + std::to_string(k)}));
+        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench,
+        "--steps", std::to_string(steps), "--rate", "250", "--domain", std::to_string(Domain()),
+        "--metrics", dir + "/m" + std::to_string(k)}));
   }
   WaitForLines(dir + "/m1", 50);
-  const auto r = RunProcess({Bin("dsim"), "command", "add-object", "--scene", extra, "--object", "100", "--owner", "2",
-                             "--step", std::to_string(add_at), "--domain", std::to_string(Domain())});
+  const auto r = RunProcess({Bin("dsim"), "command", "add-object", "--scene", extra, "--object",
+                             "100", "--owner", "2", "--step", std::to_string(add_at), "--domain",
+                             std::to_string(Domain())});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // A node that joins after the object was added learns it from its owner (its ObjectSpec is
   // transient-local) and holds its state besides the scene's.
   WaitForLines(dir + "/m2", add_at + 100);
-  Child late({Bin("sim_node"), "--node-id", "3", "--nodes", "2", "--own", "none", "--scene", kBench, "--steps", "100",
-              "--rate", "250", "--domain", std::to_string(Domain()), "--metrics", dir + "/m3"});
+  Child late({Bin("sim_node"), "--node-id", "3", "--nodes", "2", "--own", "none", "--scene", kBench,
+              "--steps", "100", "--rate", "250", "--domain", std::to_string(Domain()), "--metrics",
+              dir + "/m3"});
   const auto late_done = late.Wait(60);
   EXPECT_EQ(late_done.exit_code, 0) << late_done.err;
   for (auto& n : nodes) {
@@ -314,15 +322,16 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
   // Node 2 owns the whole world under epoch 1; node 3 joins it and owns nothing (no balancing).
   std::vector<std::unique_ptr<Child>> nodes;
   nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench, "--steps", "1600", "--rate",
-      "100", "--domain", domain, "--metrics", dir + "/m2"}));
+      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench,
+      "--steps", "1600", "--rate", "100", "--domain", domain, "--metrics", dir + "/m2"}));
   WaitForLines(dir + "/m2", 20);
   nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench, "--steps", "1400", "--rate",
-      "100", "--domain", domain, "--metrics", dir + "/m3"}));
-  Child checker({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "11", "--json"});
+      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench,
+      "--steps", "1400", "--rate", "100", "--domain", domain, "--metrics", dir + "/m3"}));
+  Child checker(
+      {Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "11", "--json"});
   WaitForLines(dir + "/m3", 50);
-  const uint32_t taken = 7;    // odd: survivors {2, 3} give its adoption to node 3
+  const uint32_t taken = 7;  // odd: survivors {2, 3} give its adoption to node 3
   const uint32_t refused = 10;
   {
     using eprosima::fastdds::dds::SampleInfo;
@@ -361,7 +370,9 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
       t.objects(objects);
       timing->write(&t);
     };
-    const auto until = [](double s) { return std::chrono::steady_clock::now() + std::chrono::duration<double>(s); };
+    const auto until = [](double s) {
+      return std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
+    };
     // Until this participant's readers hear node 2 (discovery matches them in their own
     // time), and for half a second at least, so that the nodes know nodes 1 and 9.
     const auto deadline = until(20);
@@ -372,7 +383,8 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
       announce(9, 0);
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    ASSERT_TRUE(latest.count(taken) && latest.count(refused)) << "no state of objects 7 and 10 from node 2";
+    ASSERT_TRUE(latest.count(taken) && latest.count(refused))
+        << "no state of objects 7 and 10 from node 2";
     ASSERT_EQ(latest[taken].epoch(), 1u);
     // Node 1 claims object 7 under the owner's epoch for 1.5 s; node 9 claims object 10 for
     // 0.2 s: a higher claim on an epoch node 2 has held for seconds, which the nodes refuse

@@ -2,16 +2,16 @@
 // constructor, Run(), Stop()), on one DDS domain of this test's own: they share bench_25 in
 // lock-step to the end of their steps, every object owned by exactly one node at every step
 // and at the end, and the world's final states those of the single-process run.
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cmath>
 #include <future>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "physics/scene.h"
 #include "physics/world.h"

@@ -1,15 +1,14 @@
 // Another vendor's DDS subscribes to a running world: a subscriber built with Eclipse Cyclone
 // DDS on the types its idlc generates from idl/*.idl (tools/cyclone_echo) receives the
 // ObjectSpec and ModalState of a 2-node world with the same values as `dsim echo` receives.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "test/support/process_util.h"
 
@@ -42,7 +41,8 @@ void ExpectSameNumbers(const json& a, const json& b, const std::string& what) {
 // (kind 3 is COMMAND_PAUSE of idl/Command.idl) as it takes the command, before the step it
 // would have integrated next, and integrates nothing while paused.
 void WaitUntilPaused(const std::vector<std::unique_ptr<Child>>& nodes) {
-  for (const auto& node : nodes) ASSERT_TRUE(WaitForText(node->err_path(), "(kind 3) applied at step", 15));
+  for (const auto& node : nodes)
+    ASSERT_TRUE(WaitForText(node->err_path(), "(kind 3) applied at step", 15));
 }
 
 TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
@@ -50,15 +50,17 @@ TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
   const std::string domain = std::to_string(Domain());
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--domain", domain,
-        "--steps", "2000", "--rate", "200", "--metrics", dir + "/m" + std::to_string(k)}));
+    nodes.push_back(std::make_unique<Child>(
+        std::vector<std::string>{Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2",
+                                 "--scene", kBench, "--domain", domain, "--steps", "2000", "--rate",
+                                 "200", "--metrics", dir + "/m" + std::to_string(k)}));
   }
   WaitForLines(dir + "/m1", 50, 60);
   // The models: all 25 from the transient-local history, the same through either vendor.
   {
     Child cyclone({Bin("cyclone_echo"), "ObjectSpec", domain, "25", "20"});
-    const auto ours = RunProcess({Bin("dsim"), "echo", "ObjectSpec", "--count", "25", "--timeout", "20", "--domain", domain});
+    const auto ours = RunProcess({Bin("dsim"), "echo", "ObjectSpec", "--count", "25", "--timeout",
+                                  "20", "--domain", domain});
     const ProcessResult theirs = cyclone.Wait(30);
     ASSERT_EQ(theirs.exit_code, 0) << theirs.err;
     ASSERT_EQ(ours.exit_code, 0) << ours.err;
@@ -85,14 +87,16 @@ TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
   ASSERT_EQ(pause.exit_code, 0) << pause.err;
   ASSERT_NO_FATAL_FAILURE(WaitUntilPaused(nodes));
   Child cyclone({Bin("cyclone_echo"), "ModalState", domain, "1000", "6"});
-  const auto ours = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1000", "--timeout", "6", "--domain", domain});
+  const auto ours = RunProcess(
+      {Bin("dsim"), "echo", "ModalState", "--count", "1000", "--timeout", "6", "--domain", domain});
   const ProcessResult theirs = cyclone.Wait(30);
   ASSERT_EQ(RunProcess({Bin("dsim"), "command", "resume", "--domain", domain}).exit_code, 0);
   auto latest = [](const std::string& out) {
     std::map<int, json> by_id;
     for (const json& s : JsonLines(out)) {
       const int id = s["object_id"].get<int>();
-      if (!by_id.count(id) || s["step"].get<uint64_t>() > by_id[id]["step"].get<uint64_t>()) by_id[id] = s;
+      if (!by_id.count(id) || s["step"].get<uint64_t>() > by_id[id]["step"].get<uint64_t>())
+        by_id[id] = s;
     }
     return by_id;
   };
@@ -107,7 +111,8 @@ TEST(Interop, CycloneDdsSubscriberReceivesWhatDsimEchoReceives) {
     EXPECT_EQ(s["step"], o["step"]) << id;
     EXPECT_EQ(s["owner_node"], o["owner_node"]) << id;
     EXPECT_EQ(s["epoch"], o["epoch"]) << id;
-    for (const char* f : {"p_WB", "q_WB", "v_WB", "w_WB", "modes"}) ExpectSameNumbers(s[f], o[f], f);
+    for (const char* f : {"p_WB", "q_WB", "v_WB", "w_WB", "modes"})
+      ExpectSameNumbers(s[f], o[f], f);
   }
   EXPECT_EQ(ids.size(), 25u);
   for (auto& n : nodes) EXPECT_EQ(n->Wait(60).exit_code, 0);

@@ -2,19 +2,18 @@
 // mid-run whose file still reads, a replay of the MCAP file byte for byte, and the errors a
 // user gets for a file name or flag that does not fit. Real processes on loopback, a DDS
 // domain of this test's own, every process reaped.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
 
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "record/recording.h"
 #include "test/support/process_util.h"
@@ -28,8 +27,19 @@ const std::string kBench = Source("scenes/bench_25.yaml");
 constexpr int kSteps = 300;
 
 std::vector<std::string> NodeArgs(int id, const std::string& domain) {
-  return {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "2",     "--scene", kBench,
-          "--domain",      domain,      "--steps", std::to_string(kSteps), "--rate", "100"};
+  return {Bin("sim_node"),
+          "--node-id",
+          std::to_string(id),
+          "--nodes",
+          "2",
+          "--scene",
+          kBench,
+          "--domain",
+          domain,
+          "--steps",
+          std::to_string(kSteps),
+          "--rate",
+          "100"};
 }
 
 int64_t FileSize(const std::string& path) {
@@ -45,18 +55,21 @@ json Info(const std::string& path) {
 
 TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   const std::string dir = TempDir("mcap_record");
-  const std::string domain = std::to_string(Domain(3)), replay_domain = std::to_string(Domain(3) + 1);
+  const std::string domain = std::to_string(Domain(3)),
+                    replay_domain = std::to_string(Domain(3) + 1);
   const std::string topics = "ObjectSpec,ModalState,NodeTiming";
-  Child rec({Bin("dsim"), "record", "--out", dir + "/run.mcap", "--topics", topics, "--domain", domain});
-  Child killed({Bin("dsim"), "record", "--out", dir + "/killed.mcap", "--topics", topics, "--compression", "lz4",
-                "--domain", domain});
+  Child rec(
+      {Bin("dsim"), "record", "--out", dir + "/run.mcap", "--topics", topics, "--domain", domain});
+  Child killed({Bin("dsim"), "record", "--out", dir + "/killed.mcap", "--topics", topics,
+                "--compression", "lz4", "--domain", domain});
   // Recorders' readers need a moment to match the nodes' writers (as in distributed_test).
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) nodes.push_back(std::make_unique<Child>(NodeArgs(k, domain)));
   // The second recorder dies mid-run (SIGKILL: no summary, no footer) once it has flushed
   // some chunks (every 0.5 s, each about a MiB before compression or less).
-  ASSERT_TRUE(WaitUntil([&] { return FileSize(dir + "/killed.mcap") > 20000; }, 30)) << FileSize(dir + "/killed.mcap");
+  ASSERT_TRUE(WaitUntil([&] { return FileSize(dir + "/killed.mcap") > 20000; }, 30))
+      << FileSize(dir + "/killed.mcap");
   killed.Signal(SIGKILL);
   EXPECT_EQ(killed.Wait(10).signal, SIGKILL);
   for (auto& n : nodes) EXPECT_EQ(n->Wait(60).exit_code, 0);
@@ -76,7 +89,8 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   // discovering at once on a loaded machine can miss the first steps: 10 % margin.
   EXPECT_GE(states["messages"].get<int>(), 25 * kSteps * 90 / 100) << j.dump();
   // Each payload as Fast DDS serialized it: the 4-byte encapsulation header and 120 bytes.
-  EXPECT_EQ(states["bytes"].get<int64_t>(), states["messages"].get<int64_t>() * (4 + 120)) << j.dump();
+  EXPECT_EQ(states["bytes"].get<int64_t>(), states["messages"].get<int64_t>() * (4 + 120))
+      << j.dump();
   EXPECT_EQ(states["writers"], 2) << j.dump();
   EXPECT_EQ(j["topics"]["NodeTiming"]["writers"], 2) << j.dump();
   EXPECT_GE(j["topics"]["ObjectSpec"]["messages"].get<int>(), 25) << j.dump();
@@ -91,12 +105,15 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   ASSERT_TRUE(kj.contains("problems")) << kj.dump();
   EXPECT_NE(k.err.find("no usable summary"), std::string::npos) << k.err;
   EXPECT_GT(kj["topics"]["ModalState"]["messages"].get<int>(), 0) << kj.dump();
-  EXPECT_LT(kj["topics"]["ModalState"]["messages"].get<int>(), states["messages"].get<int>()) << kj.dump();
+  EXPECT_LT(kj["topics"]["ModalState"]["messages"].get<int>(), states["messages"].get<int>())
+      << kj.dump();
 
   // dsim replay reads MCAP: a SQLite recorder on another domain receives the same states.
-  Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", replay_domain});
+  Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain",
+              replay_domain});
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.mcap", "--rate", "4", "--json", "--domain", replay_domain});
+  const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.mcap", "--rate", "4", "--json",
+                                  "--domain", replay_domain});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
   EXPECT_EQ(json::parse(replay.out)["sent"], j["messages"]);
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
@@ -118,18 +135,22 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
 TEST(McapRecord, ANameOrFlagThatDoesNotFitIsOneLineAndExit2) {
   const std::string dir = TempDir("mcap_record_bad");
   const std::string domain = std::to_string(Domain(4));
-  const auto bag = RunProcess({Bin("dsim"), "record", "--out", dir + "/run.bag", "--duration", "1", "--domain", domain});
+  const auto bag = RunProcess(
+      {Bin("dsim"), "record", "--out", dir + "/run.bag", "--duration", "1", "--domain", domain});
   EXPECT_EQ(bag.exit_code, 2);
   EXPECT_NE(bag.err.find("unknown recording format"), std::string::npos) << bag.err;
-  const auto db = RunProcess(
-      {Bin("dsim"), "record", "--out", dir + "/run.db", "--compression", "lz4", "--duration", "1", "--domain", domain});
+  const auto db = RunProcess({Bin("dsim"), "record", "--out", dir + "/run.db", "--compression",
+                              "lz4", "--duration", "1", "--domain", domain});
   EXPECT_EQ(db.exit_code, 2);
   EXPECT_NE(db.err.find("--compression applies to MCAP"), std::string::npos) << db.err;
-  const auto gz = RunProcess(
-      {Bin("dsim"), "record", "--out", dir + "/run.mcap", "--compression", "gzip", "--duration", "1", "--domain", domain});
+  const auto gz = RunProcess({Bin("dsim"), "record", "--out", dir + "/run.mcap", "--compression",
+                              "gzip", "--duration", "1", "--domain", domain});
   EXPECT_EQ(gz.exit_code, 2) << gz.err;
   // A file with MCAP's magic and nothing readable after it.
-  { std::ofstream(dir + "/junk.mcap", std::ios::binary) << "\x89MCAP0\r\n" << std::string(40, '\x7f'); }
+  {
+    std::ofstream(dir + "/junk.mcap", std::ios::binary) << "\x89MCAP0\r\n"
+                                                        << std::string(40, '\x7f');
+  }
   const auto junk = RunProcess({Bin("dsim"), "info", dir + "/junk.mcap"});
   EXPECT_EQ(junk.exit_code, 2);
   EXPECT_NE(junk.err.find("damaged MCAP header"), std::string::npos) << junk.err;

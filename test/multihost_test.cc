@@ -2,14 +2,13 @@
 // removes): a world of two sim_nodes found through unicast peers, and through a Fast DDS
 // discovery server. No route for multicast exists between them, and the profiles are
 // UDP-only, so every sample crosses the veth. Needs root (CAP_NET_ADMIN); skipped otherwise.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <map>
-#include <set>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "test/support/process_util.h"
 
@@ -23,7 +22,8 @@ class Hosts : public ::testing::Test {
   // Whether /run/netns is a mount point (ip netns add makes it one).
   static bool NetnsMounted() {
     const std::string mounts = ReadFile("/proc/self/mountinfo");
-    return mounts.find(" /run/netns ") != std::string::npos || mounts.find(" /var/run/netns ") != std::string::npos;
+    return mounts.find(" /run/netns ") != std::string::npos ||
+           mounts.find(" /var/run/netns ") != std::string::npos;
   }
 
   void SetUp() override {
@@ -38,10 +38,11 @@ class Hosts : public ::testing::Test {
     addr_b_ = "10.77." + std::to_string(net) + ".2";
     const std::string script =
         "set -e; ip netns add " + ns_a_ + "; ip netns add " + ns_b_ + "; ip link add " + va +
-        " type veth peer name " + vb + "; ip link set " + va + " netns " + ns_a_ + "; ip link set " + vb +
-        " netns " + ns_b_ + "; ip -n " + ns_a_ + " addr add " + addr_a_ + "/24 dev " + va + "; ip -n " + ns_b_ +
-        " addr add " + addr_b_ + "/24 dev " + vb + "; ip -n " + ns_a_ + " link set " + va + " up; ip -n " + ns_b_ +
-        " link set " + vb + " up; ip -n " + ns_a_ + " link set lo up; ip -n " + ns_b_ + " link set lo up";
+        " type veth peer name " + vb + "; ip link set " + va + " netns " + ns_a_ +
+        "; ip link set " + vb + " netns " + ns_b_ + "; ip -n " + ns_a_ + " addr add " + addr_a_ +
+        "/24 dev " + va + "; ip -n " + ns_b_ + " addr add " + addr_b_ + "/24 dev " + vb +
+        "; ip -n " + ns_a_ + " link set " + va + " up; ip -n " + ns_b_ + " link set " + vb +
+        " up; ip -n " + ns_a_ + " link set lo up; ip -n " + ns_b_ + " link set lo up";
     if (std::system(("bash -c '" + script + "' 2>/dev/null").c_str()) != 0) {
       TearDown();
       GTEST_SKIP() << "cannot create network namespaces here";
@@ -50,7 +51,8 @@ class Hosts : public ::testing::Test {
   }
   void TearDown() override {
     if (ns_a_.empty()) return;
-    std::system(("ip netns del " + ns_a_ + " 2>/dev/null; ip netns del " + ns_b_ + " 2>/dev/null").c_str());
+    std::system(
+        ("ip netns del " + ns_a_ + " 2>/dev/null; ip netns del " + ns_b_ + " 2>/dev/null").c_str());
     // Leave the mount table as it was: undo the /run/netns mount that ip netns add made, if
     // it was not there before and no namespace is left in it.
     if (!netns_was_mounted_ && NetnsMounted()) {
@@ -64,10 +66,25 @@ class Hosts : public ::testing::Test {
     return out;
   }
 
-  std::vector<std::string> Node(int id, const std::string& metrics, std::vector<std::string> extra) {
-    std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "2", "--scene",
-                                  Source("scenes/bench_25.yaml"), "--steps", "150", "--rate", "200", "--domain", "3", "--qos",
-                                  std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml", "--metrics", metrics};
+  std::vector<std::string> Node(int id, const std::string& metrics,
+                                std::vector<std::string> extra) {
+    std::vector<std::string> a = {Bin("sim_node"),
+                                  "--node-id",
+                                  std::to_string(id),
+                                  "--nodes",
+                                  "2",
+                                  "--scene",
+                                  Source("scenes/bench_25.yaml"),
+                                  "--steps",
+                                  "150",
+                                  "--rate",
+                                  "200",
+                                  "--domain",
+                                  "3",
+                                  "--qos",
+                                  std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml",
+                                  "--metrics",
+                                  metrics};
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
@@ -117,7 +134,8 @@ TEST_F(Hosts, NodesFindEachOtherThroughUnicastPeers) {
 TEST_F(Hosts, NodesFindEachOtherThroughADiscoveryServer) {
   const std::string dir = TempDir("hosts_server");
   const std::string server = addr_a_ + ":11811";
-  Child ds(InNs(ns_a_, {"/usr/bin/fast-discovery-server", "-i", "0", "-l", addr_a_, "-p", "11811"}));
+  Child ds(
+      InNs(ns_a_, {"/usr/bin/fast-discovery-server", "-i", "0", "-l", addr_a_, "-p", "11811"}));
   Child a(InNs(ns_a_, Node(1, dir + "/m1", {"--discovery-server", server})));
   Child b(InNs(ns_b_, Node(2, dir + "/m2", {"--discovery-server", server})));
   for (Child* c : {&a, &b}) {

@@ -7,14 +7,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "test/support/process_util.h"
 
@@ -23,7 +22,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kStrokes = 10;
-
 
 // 1.5 s at rest above the snare of scenes/musicworld.yaml (head at 0.8 m over (0, 0)), then
 // kStrokes strokes of the synthetic drummer's sizes (sensor_source --synthetic drum: from
@@ -55,7 +53,8 @@ void WriteStrokes(const std::string& path, bool feints) {
     for (const Stroke& s : strokes) {
       if (t < s.t0 || t >= s.t0 + s.T) continue;
       const double u = (t - s.t0) / s.T, a = u < 0.5 ? s.from : s.to;
-      z = feints ? h + s.d + (a - s.d) * std::pow(std::cos(kPi * u), 2) : h + a * std::abs(std::cos(kPi * u));
+      z = feints ? h + s.d + (a - s.d) * std::pow(std::cos(kPi * u), 2)
+                 : h + a * std::abs(std::cos(kPi * u));
     }
     f << t << "," << noise(rng) << "," << noise(rng) << "," << z + noise(rng) << "\n";
   }
@@ -79,7 +78,8 @@ int64_t LatestScheduledNs(const std::string& echoed) {
 }
 
 int64_t RealtimeNowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
@@ -90,16 +90,18 @@ Sounds RunDrummer(bool feints) {
   const std::string d = std::to_string(Domain(101) + (feints ? 0 : 1));
   Child sound({Bin("sound_node"), "--out", dir + "/drums.wav", "--log", log, "--domain", d});
   Child events({Bin("dsim"), "echo", "SoundEvent", "--domain", d});  // what the sound node is sent
-  Child sim({Bin("sim_node"), "--node-id", "1", "--nodes", "1", "--scene", Source("scenes/musicworld.yaml"), "--rate", "250",
-             "--domain", d});
-  Child predictor({Bin("predictor_node"), "--sensor-id", "1", "--model", "kalman", "--leads", "0.0333,0.0667", "--domain", d});
-  const auto source = RunProcess({Bin("sensor_source"), "--sensor-id", "1", "--trace", trace, "--wait-subscribers", "1",
-                                  "--domain", d});
+  Child sim({Bin("sim_node"), "--node-id", "1", "--nodes", "1", "--scene",
+             Source("scenes/musicworld.yaml"), "--rate", "250", "--domain", d});
+  Child predictor({Bin("predictor_node"), "--sensor-id", "1", "--model", "kalman", "--leads",
+                   "0.0333,0.0667", "--domain", d});
+  const auto source = RunProcess({Bin("sensor_source"), "--sensor-id", "1", "--trace", trace,
+                                  "--wait-subscribers", "1", "--domain", d});
   EXPECT_EQ(source.exit_code, 0) << source.err;
   // Until the time of every sound scheduled so far has come: the sound node has released each
   // (kReleaseS before its time) or, stopping, plays what has come due. The trace ends at rest,
   // 1 s after the last stroke, so no strike is scheduled after the source's last sample.
-  EXPECT_TRUE(WaitUntil([&] { return RealtimeNowNs() > LatestScheduledNs(ReadFile(events.out_path())); }, 10))
+  EXPECT_TRUE(WaitUntil(
+      [&] { return RealtimeNowNs() > LatestScheduledNs(ReadFile(events.out_path())); }, 10))
       << ReadFile(events.out_path());
   for (Child* c : {&predictor, &sim, &sound, &events}) c->Signal(SIGTERM);
   for (Child* c : {&predictor, &sim, &sound, &events}) EXPECT_EQ(c->Wait(20).exit_code, 0);

@@ -1,17 +1,16 @@
 // render_node against real processes: a 2-node world rendered live (frames, stats, the
 // partition visible by owner colour), tracked sensors drawn at their predicted poses with bad
 // poses rejected, and `dsim render` of a reference run.
+#include <PredictedPosePubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <thread>
-
-#include <PredictedPosePubSubTypes.h>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "render_node/offline.h"
 #include "render_node/renderer.h"
@@ -27,21 +26,29 @@ const std::string kBench = Source("scenes/bench_25.yaml");
 
 // Object colours of PaletteColor(0) (red: node 1) and PaletteColor(1) (blue: node 2) under
 // any lighting: the channel ratios survive the shading; sky and floor have neither.
-bool Reddish(const std::array<uint8_t, 4>& p) { return p[0] > 40 && p[0] > 2 * p[1] && p[0] > 2 * p[2]; }
-bool Bluish(const std::array<uint8_t, 4>& p) { return p[2] > 40 && p[2] > 3 * p[0] && p[2] * 2 > 3 * p[1]; }
-bool Yellowish(const std::array<uint8_t, 4>& p) { return p[0] > 60 && p[1] > 50 && p[0] > 3 * p[2] && p[1] > 3 * p[2]; }
+bool Reddish(const std::array<uint8_t, 4>& p) {
+  return p[0] > 40 && p[0] > 2 * p[1] && p[0] > 2 * p[2];
+}
+bool Bluish(const std::array<uint8_t, 4>& p) {
+  return p[2] > 40 && p[2] > 3 * p[0] && p[2] * 2 > 3 * p[1];
+}
+bool Yellowish(const std::array<uint8_t, 4>& p) {
+  return p[0] > 60 && p[1] > 50 && p[0] > 3 * p[2] && p[1] > 3 * p[2];
+}
 
 TEST(RenderNode, RendersALiveWorldWithThePartitionVisible) {
   const std::string dir = TempDir("render_live");
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench, "--steps", "1500", "--rate",
-        "150", "--domain", std::to_string(Domain()), "--metrics", dir + "/m" + std::to_string(k)}));
+        Bin("sim_node"), "--node-id", std::to_string(k), "--nodes", "2", "--scene", kBench,
+        "--steps", "1500", "--rate", "150", "--domain", std::to_string(Domain()), "--metrics",
+        dir + "/m" + std::to_string(k)}));
   }
   WaitForLines(dir + "/m1", 20);
-  const auto r = RunProcess({Bin("render_node"), "--out", dir + "/frames", "--frames", "12", "--fps", "10", "--domain",
-                             std::to_string(Domain()), "--camera-eye", "1.5,-2.0,1.2", "--camera-target", "0,0,0.15"});
+  const auto r = RunProcess({Bin("render_node"), "--out", dir + "/frames", "--frames", "12",
+                             "--fps", "10", "--domain", std::to_string(Domain()), "--camera-eye",
+                             "1.5,-2.0,1.2", "--camera-target", "0,0,0.15"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (auto& n : nodes) n->Signal(SIGTERM);
   for (auto& n : nodes) n->Wait(30);
@@ -52,10 +59,12 @@ TEST(RenderNode, RendersALiveWorldWithThePartitionVisible) {
   EXPECT_TRUE(stats["rejected"].empty()) << stats["rejected"].dump();
   EXPECT_GT(stats["states_received"].get<int>(), 25);
   EXPECT_GT(stats["frame_time_ms"]["p50"].get<double>(), 0.0);
-  EXPECT_GE(stats["frame_time_ms"]["p99"].get<double>(), stats["frame_time_ms"]["p50"].get<double>());
+  EXPECT_GE(stats["frame_time_ms"]["p99"].get<double>(),
+            stats["frame_time_ms"]["p50"].get<double>());
   // Models are built once per distinct description, not once per object.
   EXPECT_LT(stats["meshes_uploaded"].get<int>(), 25);
-  for (int k = 1; k <= 12; ++k) EXPECT_TRUE(fs::exists(dir + "/frames/" + render::FrameName(k))) << k;
+  for (int k = 1; k <= 12; ++k)
+    EXPECT_TRUE(fs::exists(dir + "/frames/" + render::FrameName(k))) << k;
   EXPECT_FALSE(fs::exists(dir + "/frames/" + render::FrameName(13)));
   // The last frame shows both nodes' objects in their colours.
   const render::Image img = render::ReadPng(dir + "/frames/" + render::FrameName(12));
@@ -75,12 +84,13 @@ TEST(RenderNode, RendersALiveWorldWithThePartitionVisible) {
 TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
   const std::string dir = TempDir("render_sensor");
   // Front orthographic view: x to the right, z up, 1.2 m over 480 px (400 px/m), no floor.
-  Child renderer({Bin("render_node"), "--out", dir, "--frames", "40", "--fps", "20", "--no-floor", "--lead", "0",
-                  "--camera-eye", "0,-5,0", "--camera-target", "0,0,0", "--ortho-height", "1.2", "--domain",
-                  std::to_string(Domain())});
+  Child renderer({Bin("render_node"), "--out", dir, "--frames", "40", "--fps", "20", "--no-floor",
+                  "--lead", "0", "--camera-eye", "0,-5,0", "--camera-target", "0,0,0",
+                  "--ortho-height", "1.2", "--domain", std::to_string(Domain())});
   {
     dds::Participant p(Domain(), "tracker", dds::ResolveQosFile(""));
-    auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
+    auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                             dds::qos::kSensorStream);
     ASSERT_TRUE(WaitUntil(
         [&] {
           eprosima::fastdds::dds::PublicationMatchedStatus st;
@@ -149,7 +159,8 @@ TEST(RenderNode, RejectsBadFlagsWithAReason) {
   auto r = RunProcess({Bin("render_node"), "--out", dir, "--width", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--width"), std::string::npos) << r.err;
-  r = RunProcess({Bin("render_node"), "--out", dir, "--camera-eye", "0,0,0", "--camera-target", "0,0,0"});
+  r = RunProcess(
+      {Bin("render_node"), "--out", dir, "--camera-eye", "0,0,0", "--camera-target", "0,0,0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("eye is on the target"), std::string::npos) << r.err;
   r = RunProcess({Bin("render_node"), "--out", dir, "--bogus"});
@@ -159,11 +170,13 @@ TEST(RenderNode, RejectsBadFlagsWithAReason) {
 TEST(DsimRender, RendersAReferenceRunOneFramePerPeriodOfSimTime) {
   const std::string dir = TempDir("render_offline");
   const std::string scene = Source("scenes/spiked_squash.yaml");
-  auto run = RunProcess({Bin("dsim"), "run", "--scene", scene, "--steps", "100", "--out", dir + "/states.jsonl"});
+  auto run = RunProcess(
+      {Bin("dsim"), "run", "--scene", scene, "--steps", "100", "--out", dir + "/states.jsonl"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // 100 steps of 2 ms: 0.2 s; at 50 frames per second of sim time, frames at 0, 0.02, ..., 0.2.
-  auto r = RunProcess({Bin("dsim"), "render", "--states", dir + "/states.jsonl", "--scene", scene, "--out",
-                       dir + "/frames", "--fps", "50", "--json", "--width", "320", "--height", "240"});
+  auto r = RunProcess({Bin("dsim"), "render", "--states", dir + "/states.jsonl", "--scene", scene,
+                       "--out", dir + "/frames", "--fps", "50", "--json", "--width", "320",
+                       "--height", "240"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["frames"], 11);
@@ -183,7 +196,8 @@ TEST(DsimRender, RendersAReferenceRunOneFramePerPeriodOfSimTime) {
   EXPECT_NE(r.err.find("bad.jsonl:2"), std::string::npos) << r.err;
   {
     std::ofstream out(bad);
-    out << "{\"t\": 0, \"objects\": [{\"id\": 999, \"position\": [0,0,0], \"orientation\": [1,0,0,0]}]}\n";
+    out << "{\"t\": 0, \"objects\": [{\"id\": 999, \"position\": [0,0,0], \"orientation\": "
+           "[1,0,0,0]}]}\n";
   }
   r = RunProcess({Bin("dsim"), "render", "--states", bad, "--scene", scene, "--out", dir + "/bad"});
   EXPECT_EQ(r.exit_code, 2);

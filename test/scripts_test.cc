@@ -1,12 +1,11 @@
 // Smoke tests of the launch scripts that make figures: each runs to completion in a short form
 // and writes what it promises.
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "predictor/synthetic.h"
@@ -24,8 +23,9 @@ std::string Env() {
 TEST(BalanceExperiment, RunsShortAndReportsTheInvariantsAndPlots) {
   const std::string dir = TempDir("balance_experiment");
   const std::string cmd = Env() + "bash " + Source("launch_scripts/balance_experiment.sh") +
-                          " --steps 120 --start 20 --load-from 60 --load-until 90 --out " + dir + " --domain " +
-                          std::to_string(10 + ::getpid() % 211) + " > " + dir + "/out.json 2> " + dir + "/log";
+                          " --steps 120 --start 20 --load-from 60 --load-until 90 --out " + dir +
+                          " --domain " + std::to_string(10 + ::getpid() % 211) + " > " + dir +
+                          "/out.json 2> " + dir + "/log";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
   const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
   EXPECT_EQ(j["nodes"], 3);
@@ -46,8 +46,9 @@ TEST(BalanceExperiment, RunsShortAndReportsTheInvariantsAndPlots) {
 TEST(BalanceExperiment, StaticBaselineKeepsTheEvenSplitAndMovesNothing) {
   const std::string dir = TempDir("balance_static");
   const std::string cmd = Env() + "bash " + Source("launch_scripts/balance_experiment.sh") +
-                          " --rule static --steps 80 --start 20 --no-load --out " + dir + " --domain " +
-                          std::to_string(10 + (::getpid() + 97) % 211) + " > " + dir + "/out.json 2> " + dir + "/log";
+                          " --rule static --steps 80 --start 20 --no-load --out " + dir +
+                          " --domain " + std::to_string(10 + (::getpid() + 97) % 211) + " > " +
+                          dir + "/out.json 2> " + dir + "/log";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
   const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
   EXPECT_EQ(j["rule"], "static");
@@ -69,8 +70,8 @@ TEST(BalanceExperiment, StaticBaselineKeepsTheEvenSplitAndMovesNothing) {
 
 TEST(RenderExamples, MakesThePicturesOfTheThesisExamples) {
   const std::string dir = TempDir("render_examples");
-  const std::string cmd = Env() + "bash " + Source("launch_scripts/render_examples.sh") + " --out " + dir + " > " +
-                          dir + "/log 2>&1";
+  const std::string cmd = Env() + "bash " + Source("launch_scripts/render_examples.sh") +
+                          " --out " + dir + " > " + dir + "/log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
   for (const char* name : {"human_figure", "lattice_5x5", "spiked_squash"}) {
     const render::Image img = render::ReadPng(dir + "/" + name + ".png");
@@ -84,9 +85,10 @@ TEST(DemoScript, RunsMusicWorldAndPrintsWhereEverythingIs) {
   // sound_node: the drums sound for most of the drummers' true hits.
   const std::string dir = TempDir("demo");
   const int seconds = 4;
-  const std::string cmd = Env() + "DSIM_DEMO_OUT=" + dir + " bash " + Source("launch_scripts/demo.sh") + " --seconds " +
-                          std::to_string(seconds) + " --domain " + std::to_string(10 + ::getpid() % 211) + " > " + dir +
-                          "/log 2>&1";
+  const std::string cmd = Env() + "DSIM_DEMO_OUT=" + dir + " bash " +
+                          Source("launch_scripts/demo.sh") + " --seconds " +
+                          std::to_string(seconds) + " --domain " +
+                          std::to_string(10 + ::getpid() % 211) + " > " + dir + "/log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
   const std::string log = ReadFile(dir + "/log");
   EXPECT_NE(log.find("demo: audio " + dir + "/drums.wav"), std::string::npos) << log;

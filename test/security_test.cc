@@ -2,6 +2,7 @@
 // participants with an identity of its CA, each role publishes only what its permissions
 // grant, and nothing of it travels in clear on the wire.
 #include <arpa/inet.h>
+#include <gtest/gtest.h>
 #include <linux/if_packet.h>
 #include <net/ethernet.h>
 #include <net/if.h>
@@ -15,10 +16,8 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
-#include <thread>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli/record_store.h"
 #include "test/support/process_util.h"
@@ -31,17 +30,31 @@ const std::string kBench = Source("scenes/bench_25.yaml");
 
 std::string MakeCerts(const std::string& dir, int nodes) {
   // The roles' topics come from this build's `dsim topics --roles`.
-  const auto r = RunProcess({"/usr/bin/env", std::string("DSIM_BUILD_DIR=") + DSIM_BINARY_DIR, "DSIM_SKIP_INSTALL=1",
-                             "/bin/bash", Source("launch_scripts/make_certs.sh"), dir, "--nodes", std::to_string(nodes)});
+  const auto r = RunProcess(
+      {"/usr/bin/env", std::string("DSIM_BUILD_DIR=") + DSIM_BINARY_DIR, "DSIM_SKIP_INSTALL=1",
+       "/bin/bash", Source("launch_scripts/make_certs.sh"), dir, "--nodes", std::to_string(nodes)});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return dir;
 }
 
-std::vector<std::string> SecuredNode(int id, int domain, const std::string& certs, const std::string& metrics,
-                                     int64_t steps, const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", "2", "--scene", kBench,
-                                "--domain", std::to_string(domain), "--metrics", metrics, "--steps",
-                                std::to_string(steps), "--rate", "200"};
+std::vector<std::string> SecuredNode(int id, int domain, const std::string& certs,
+                                     const std::string& metrics, int64_t steps,
+                                     const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> a = {Bin("sim_node"),
+                                "--node-id",
+                                std::to_string(id),
+                                "--nodes",
+                                "2",
+                                "--scene",
+                                kBench,
+                                "--domain",
+                                std::to_string(domain),
+                                "--metrics",
+                                metrics,
+                                "--steps",
+                                std::to_string(steps),
+                                "--rate",
+                                "200"};
   if (!certs.empty()) {
     a.push_back("--security");
     a.push_back(certs);
@@ -69,11 +82,12 @@ TEST(Security, SecuredWorldServesOnlyParticipantsWithAnIdentityOfItsCa) {
   const std::string domain = std::to_string(Domain());
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(SecuredNode(k, Domain(), certs, dir + "/m" + std::to_string(k), 1600)));
+    nodes.push_back(std::make_unique<Child>(
+        SecuredNode(k, Domain(), certs, dir + "/m" + std::to_string(k), 1600)));
   }
   // The viewer identity subscribes to everything.
-  const auto viewer = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "5", "--timeout", "20", "--domain",
-                                  domain, "--security", certs});
+  const auto viewer = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "5", "--timeout",
+                                  "20", "--domain", domain, "--security", certs});
   ASSERT_EQ(viewer.exit_code, 0) << viewer.err;
   int states = 0;
   size_t at = 0;
@@ -83,11 +97,12 @@ TEST(Security, SecuredWorldServesOnlyParticipantsWithAnIdentityOfItsCa) {
   }
   EXPECT_EQ(states, 5) << viewer.out;
   // No identity, or one of another CA: nothing matches, nothing arrives.
-  const auto plain = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1", "--timeout", "3", "--domain", domain});
+  const auto plain = RunProcess(
+      {Bin("dsim"), "echo", "ModalState", "--count", "1", "--timeout", "3", "--domain", domain});
   EXPECT_EQ(plain.exit_code, 1) << plain.out;
   EXPECT_TRUE(plain.out.empty()) << plain.out;
-  const auto foreign = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1", "--timeout", "3", "--domain",
-                                   domain, "--security", other});
+  const auto foreign = RunProcess({Bin("dsim"), "echo", "ModalState", "--count", "1", "--timeout",
+                                   "3", "--domain", domain, "--security", other});
   EXPECT_EQ(foreign.exit_code, 1) << foreign.out;
   EXPECT_TRUE(foreign.out.empty()) << foreign.out;
   WaitAll(nodes);
@@ -106,19 +121,23 @@ TEST(Security, OnlyTheOperatorIdentityMayPublishCommand) {
   const std::string fake = dir + "/fake";
   std::filesystem::copy(certs, fake, std::filesystem::copy_options::recursive);
   std::filesystem::remove_all(fake + "/operator");
-  std::filesystem::copy(certs + "/viewer", fake + "/operator", std::filesystem::copy_options::recursive);
+  std::filesystem::copy(certs + "/viewer", fake + "/operator",
+                        std::filesystem::copy_options::recursive);
   const std::string domain = std::to_string(Domain());
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(SecuredNode(k, Domain(), certs, dir + "/m" + std::to_string(k), 1200)));
+    nodes.push_back(std::make_unique<Child>(
+        SecuredNode(k, Domain(), certs, dir + "/m" + std::to_string(k), 1200)));
   }
   WaitForLines(dir + "/m1", 100, 60);
-  const auto denied = RunProcess({Bin("dsim"), "command", "apply-force", "--object", "3", "--force", "0,0,5", "--domain",
-                                  domain, "--security", fake, "--timeout", "5"});
+  const auto denied =
+      RunProcess({Bin("dsim"), "command", "apply-force", "--object", "3", "--force", "0,0,5",
+                  "--domain", domain, "--security", fake, "--timeout", "5"});
   EXPECT_NE(denied.exit_code, 0);
   EXPECT_NE(denied.err.find("creating a writer on Command"), std::string::npos) << denied.err;
-  const auto allowed = RunProcess({Bin("dsim"), "command", "apply-force", "--object", "3", "--force", "0,0,5", "--domain",
-                                   domain, "--security", certs, "--timeout", "10"});
+  const auto allowed =
+      RunProcess({Bin("dsim"), "command", "apply-force", "--object", "3", "--force", "0,0,5",
+                  "--domain", domain, "--security", certs, "--timeout", "10"});
   EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
   WaitAll(nodes);
   int applied = 0;
@@ -175,7 +194,8 @@ class LoopbackCapture {
       const int port = ntohs(udp->dest);
       if (port < base_ || port >= base_ + 250) continue;
       ++packets_;
-      bytes_.insert(bytes_.end(), buf.begin() + static_cast<std::ptrdiff_t>(ihl + sizeof(udphdr)), buf.begin() + n);
+      bytes_.insert(bytes_.end(), buf.begin() + static_cast<std::ptrdiff_t>(ihl + sizeof(udphdr)),
+                    buf.begin() + n);
     }
   }
 
@@ -193,15 +213,19 @@ class LoopbackCapture {
 // sample, as they would appear on the wire in clear.
 std::vector<std::string> CaptureRun(const std::string& dir, const std::string& certs, int domain,
                                     LoopbackCapture* capture) {
-  const std::vector<std::string> udp = {"--qos", std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
+  const std::vector<std::string> udp = {"--qos",
+                                        std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
   std::filesystem::create_directories(dir);
-  std::vector<std::string> rec_args = {Bin("dsim"), "record", "--out", dir + "/rec.db", "--topics", "ModalState",
-                                       "--domain", std::to_string(domain), "--duration", "6", udp[0], udp[1]};
+  std::vector<std::string> rec_args = {
+      Bin("dsim"),  "record",     "--out",    dir + "/rec.db",
+      "--topics",   "ModalState", "--domain", std::to_string(domain),
+      "--duration", "6",          udp[0],     udp[1]};
   if (!certs.empty()) rec_args.insert(rec_args.end(), {"--security", certs});
   Child rec(rec_args);
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
-    nodes.push_back(std::make_unique<Child>(SecuredNode(k, domain, certs, dir + "/m" + std::to_string(k), 400, udp)));
+    nodes.push_back(std::make_unique<Child>(
+        SecuredNode(k, domain, certs, dir + "/m" + std::to_string(k), 400, udp)));
   }
   WaitAll(nodes);
   EXPECT_EQ(rec.Wait(30).exit_code, 0);
@@ -215,7 +239,8 @@ std::vector<std::string> CaptureRun(const std::string& dir, const std::string& c
 }
 
 int CountFound(const LoopbackCapture& c, const std::vector<std::string>& fields) {
-  return static_cast<int>(std::count_if(fields.begin(), fields.end(), [&](const std::string& f) { return c.Contains(f); }));
+  return static_cast<int>(std::count_if(fields.begin(), fields.end(),
+                                        [&](const std::string& f) { return c.Contains(f); }));
 }
 
 TEST(Security, NothingOfASecuredWorldTravelsInClear) {

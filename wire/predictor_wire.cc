@@ -1,11 +1,10 @@
 #include "wire/predictor_wire.h"
 
-#include "common/realtime.h"
-
 #include <chrono>
 #include <cmath>
 
 #include "common/json_util.h"
+#include "common/realtime.h"
 
 namespace dsim::dds {
 namespace {
@@ -27,7 +26,8 @@ std::string ValidateSensorSample(const SensorSample& s) {
   for (double v : s.position()) {
     if (!std::isfinite(v)) return "non-finite position";
   }
-  if (std::abs(static_cast<double>(s.position()[0])) > 1e4 || std::abs(s.position()[1]) > 1e4 || std::abs(s.position()[2]) > 1e4)
+  if (std::abs(static_cast<double>(s.position()[0])) > 1e4 || std::abs(s.position()[1]) > 1e4 ||
+      std::abs(s.position()[2]) > 1e4)
     return "position farther than 10 km";
   if (s.t_ns() <= 0) return "time not after 1970";
   if (s.has_orientation()) {
@@ -41,8 +41,9 @@ std::string ValidateSensorSample(const SensorSample& s) {
   return "";
 }
 
-PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns, uint64_t sequence,
-                              const predictor::Prediction& p, const Eigen::Quaterniond* q) {
+PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns,
+                              uint64_t sequence, const predictor::Prediction& p,
+                              const Eigen::Quaterniond* q) {
   PredictedPose m;
   m.sensor_id(sensor_id);
   m.lead_us(static_cast<uint32_t>(std::lround(lead_s * 1e6)));
@@ -57,13 +58,16 @@ PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_
   }
   m.position_covariance(c);
   m.has_orientation(q != nullptr);
-  if (q) m.orientation({q->w(), q->x(), q->y(), q->z()});
-  else m.orientation({1.0, 0.0, 0.0, 0.0});
+  if (q)
+    m.orientation({q->w(), q->x(), q->y(), q->z()});
+  else
+    m.orientation({1.0, 0.0, 0.0, 0.0});
   m.model(p.model);
   return m;
 }
 
-PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const predictor::Alarm& a) {
+PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id,
+                                  const predictor::Alarm& a) {
   PredictionEvent e;
   e.sensor_id(sensor_id);
   e.event_id(event_id);
@@ -77,20 +81,36 @@ PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const p
 }
 
 nlohmann::json ToJson(const SensorSample& s) {
-  return {{"sensor_id", s.sensor_id()}, {"t_ns", s.t_ns()}, {"sample_number", s.sample_number()}, {"position", Array(s.position())},
-          {"has_orientation", s.has_orientation()}, {"orientation", Array(s.orientation())}};
+  return {{"sensor_id", s.sensor_id()},
+          {"t_ns", s.t_ns()},
+          {"sample_number", s.sample_number()},
+          {"position", Array(s.position())},
+          {"has_orientation", s.has_orientation()},
+          {"orientation", Array(s.orientation())}};
 }
 
 nlohmann::json ToJson(const PredictedPose& s) {
-  return {{"sensor_id", s.sensor_id()}, {"lead_us", s.lead_us()}, {"sample_t_ns", s.sample_t_ns()},
-          {"target_t_ns", s.target_t_ns()}, {"sample_number", s.sample_number()}, {"position", Array(s.position())},
-          {"velocity", Array(s.velocity())}, {"position_covariance", Array(s.position_covariance())},
-          {"has_orientation", s.has_orientation()}, {"orientation", Array(s.orientation())}, {"model", s.model()}};
+  return {{"sensor_id", s.sensor_id()},
+          {"lead_us", s.lead_us()},
+          {"sample_t_ns", s.sample_t_ns()},
+          {"target_t_ns", s.target_t_ns()},
+          {"sample_number", s.sample_number()},
+          {"position", Array(s.position())},
+          {"velocity", Array(s.velocity())},
+          {"position_covariance", Array(s.position_covariance())},
+          {"has_orientation", s.has_orientation()},
+          {"orientation", Array(s.orientation())},
+          {"model", s.model()}};
 }
 
 nlohmann::json ToJson(const PredictionEvent& s) {
-  return SanitizeNonFinite({{"sensor_id", s.sensor_id()}, {"event_id", s.event_id()}, {"t_ns", s.t_ns()}, {"kind", s.kind()},
-                            {"from_model", s.from_model()}, {"to_model", s.to_model()}, {"nis", s.nis()},
+  return SanitizeNonFinite({{"sensor_id", s.sensor_id()},
+                            {"event_id", s.event_id()},
+                            {"t_ns", s.t_ns()},
+                            {"kind", s.kind()},
+                            {"from_model", s.from_model()},
+                            {"to_model", s.to_model()},
+                            {"nis", s.nis()},
                             {"lead_s", s.lead_s()}});
 }
 

@@ -1,13 +1,12 @@
 #pragma once
 // Wire glue of the predictor: SensorSample / PredictedPose / PredictionEvent to and from the
 // predictor's types, with validation of what comes off the wire, and JSON views for tools.
-#include <string>
-
-#include <nlohmann/json.hpp>
-
 #include <PredictedPose.h>
 #include <PredictionEvent.h>
 #include <SensorSample.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "predictor/predictors.h"
 
@@ -21,8 +20,9 @@ int64_t RealtimeNowNs();
 // Empty if the sample is usable; else why not (non-finite values, a non-unit quaternion).
 std::string ValidateSensorSample(const SensorSample& s);
 
-PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns, uint64_t sequence,
-                              const predictor::Prediction& p, const Eigen::Quaterniond* orientation);
+PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns,
+                              uint64_t sequence, const predictor::Prediction& p,
+                              const Eigen::Quaterniond* orientation);
 PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const predictor::Alarm& a);
 
 nlohmann::json ToJson(const SensorSample& s);

@@ -81,22 +81,27 @@ ModalState ToModalState(const Body& b, uint32_t owner, uint32_t epoch, uint64_t 
   m.v_WB({float(s.v_WB.x()), float(s.v_WB.y()), float(s.v_WB.z())});
   m.w_WB({float(s.w_WB.x()), float(s.w_WB.y()), float(s.w_WB.z())});
   std::array<float, 12> modes{};
-  for (int k = 0; k < std::min<int>(kWireModes, static_cast<int>(s.modes.size())); ++k) modes[k] = float(s.modes(k));
+  for (int k = 0; k < std::min<int>(kWireModes, static_cast<int>(s.modes.size())); ++k)
+    modes[k] = float(s.modes(k));
   m.modes(modes);
   return m;
 }
 
 std::string FromModalState(const ModalState& m, int mode_count, ObjectState* st) {
   if (m.owner_node() == 0) return "owner_node 0";
-  if (!AllFinite(m.p_WB()) || !AllFinite(m.q_WB()) || !AllFinite(m.v_WB()) || !AllFinite(m.w_WB()) ||
-      !AllFinite(m.modes())) {
+  if (!AllFinite(m.p_WB()) || !AllFinite(m.q_WB()) || !AllFinite(m.v_WB()) ||
+      !AllFinite(m.w_WB()) || !AllFinite(m.modes())) {
     return "non-finite value";
   }
   const auto& q = m.q_WB();
-  const double n = std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] + double(q[3]) * q[3]);
-  if (std::abs(n - 1.0) > 1e-3) return "orientation is not a unit quaternion (norm " + std::to_string(n) + ")";
+  const double n = std::sqrt(double(q[0]) * q[0] + double(q[1]) * q[1] + double(q[2]) * q[2] +
+                             double(q[3]) * q[3]);
+  if (std::abs(n - 1.0) > 1e-3)
+    return "orientation is not a unit quaternion (norm " + std::to_string(n) + ")";
   for (int k = mode_count; k < kWireModes; ++k) {
-    if (m.modes()[k] != 0.0f) return "modal amplitude " + std::to_string(k) + " set for an object with " + std::to_string(mode_count) + " modes";
+    if (m.modes()[k] != 0.0f)
+      return "modal amplitude " + std::to_string(k) + " set for an object with " +
+             std::to_string(mode_count) + " modes";
   }
   st->p_WB = {m.p_WB()[0], m.p_WB()[1], m.p_WB()[2]};
   st->q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
@@ -108,7 +113,8 @@ std::string FromModalState(const ModalState& m, int mode_count, ObjectState* st)
   return "";
 }
 
-Ownership ToOwnership(const Body& b, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch, uint64_t step) {
+Ownership ToOwnership(const Body& b, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch,
+                      uint64_t step) {
   Ownership o;
   o.object_id(static_cast<uint32_t>(b.id));
   o.kind(kind);
@@ -134,9 +140,10 @@ Ownership ToOwnership(const Body& b, uint32_t kind, uint32_t from, uint32_t to, 
 
 std::string FromOwnership(const Ownership& o, int mode_count, ObjectState* st) {
   if (o.to_node() == 0) return "to_node 0";
-  if (static_cast<int>(o.mode_count()) != mode_count) return "mode_count does not match the object's";
-  if (!AllFinite(o.p_WB()) || !AllFinite(o.q_WB()) || !AllFinite(o.v_WB()) || !AllFinite(o.w_WB()) ||
-      !AllFinite(o.modes()) || !AllFinite(o.mode_rates())) {
+  if (static_cast<int>(o.mode_count()) != mode_count)
+    return "mode_count does not match the object's";
+  if (!AllFinite(o.p_WB()) || !AllFinite(o.q_WB()) || !AllFinite(o.v_WB()) ||
+      !AllFinite(o.w_WB()) || !AllFinite(o.modes()) || !AllFinite(o.mode_rates())) {
     return "non-finite value";
   }
   const auto& q = o.q_WB();
@@ -157,8 +164,9 @@ std::string FromOwnership(const Ownership& o, int mode_count, ObjectState* st) {
 
 std::string ValidateNodeTiming(const NodeTiming& t) {
   if (t.node_id() == 0) return "node_id 0";
-  if (!std::isfinite(t.iter_s()) || !std::isfinite(t.smoothed_iter_s()) || !std::isfinite(t.wait_s()) ||
-      !std::isfinite(t.cost_s()) || t.iter_s() < 0 || t.smoothed_iter_s() < 0 || t.wait_s() < 0 || t.cost_s() < 0) {
+  if (!std::isfinite(t.iter_s()) || !std::isfinite(t.smoothed_iter_s()) ||
+      !std::isfinite(t.wait_s()) || !std::isfinite(t.cost_s()) || t.iter_s() < 0 ||
+      t.smoothed_iter_s() < 0 || t.wait_s() < 0 || t.cost_s() < 0) {
     return "non-finite or negative time";
   }
   return "";

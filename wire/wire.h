@@ -2,13 +2,13 @@
 // Conversions between the physics library's structs and the DDS types, and the validation
 // of everything that comes off the wire (never trusted: NaN, infinities, unknown ids, a
 // quaternion that is not unit, out-of-range counts are rejected with a reason).
-#include <string>
-
 #include <Command.h>
 #include <ModalState.h>
 #include <NodeTiming.h>
 #include <ObjectSpec.h>
 #include <Ownership.h>
+
+#include <string>
 
 #include "physics/object_model.h"
 #include "physics/world.h"
@@ -28,7 +28,8 @@ ModalState ToModalState(const Body& b, uint32_t owner, uint32_t epoch, uint64_t 
 std::string FromModalState(const ModalState& m, int mode_count, ObjectState* state);
 
 // Full-precision state for a hand-over or adoption.
-Ownership ToOwnership(const Body& b, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch, uint64_t step);
+Ownership ToOwnership(const Body& b, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch,
+                      uint64_t step);
 std::string FromOwnership(const Ownership& o, int mode_count, ObjectState* state);
 
 std::string ValidateNodeTiming(const NodeTiming& t);

@@ -1,14 +1,14 @@
 #pragma once
 // JSON views of the DDS samples (for `dsim echo` and other tools): field names as in the
 // IDL, arrays as JSON arrays, non-finite numbers as "NaN"/"Infinity" strings.
-#include <nlohmann/json.hpp>
-
 #include <Command.h>
 #include <ModalState.h>
 #include <NodeTiming.h>
 #include <ObjectSpec.h>
 #include <Ownership.h>
 #include <SoundEvent.h>
+
+#include <nlohmann/json.hpp>
 
 namespace dsim::dds {
 

@@ -36,9 +36,9 @@ TEST(ClusterSim, ShedsAnOutsideLoadAndRebalancesAfterIt) {
   s.rounds = 100;
   BalancerConfig c;
   const ClusterResult res = SimulateCluster(s, c);
-  EXPECT_LT(res.objects_per_node[59][1], 10);   // shed during the load
+  EXPECT_LT(res.objects_per_node[59][1], 10);  // shed during the load
   EXPECT_LT(res.spread[59], 0.25);
-  EXPECT_LT(res.final_spread, 0.25);            // and balanced again after it
+  EXPECT_LT(res.final_spread, 0.25);  // and balanced again after it
 }
 
 TEST(ClusterSim, SpreadRuleBalancesManyNodesFasterThanTheThesisRule) {
@@ -80,14 +80,16 @@ TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleMovesNoMoreObjects) {
     for (bool all_on_one : {false, true}) {
       int moved_thesis = 0, moved_spread = 0;
       for (uint64_t seed = 1; seed <= 5; ++seed) {
-        ClusterScenario s = all_on_one ? ClusterScenario::AllOnOne(n, 10, seed) : ClusterScenario::Random(n, 10, seed);
+        ClusterScenario s = all_on_one ? ClusterScenario::AllOnOne(n, 10, seed)
+                                       : ClusterScenario::Random(n, 10, seed);
         s.rounds = 200;
         const ClusterResult a = SimulateCluster(s, thesis), b = SimulateCluster(s, spread);
         ASSERT_GE(b.rounds_to_balance, 0) << n << " nodes, seed " << seed;
         moved_thesis += a.objects_moved;
         moved_spread += b.objects_moved;
       }
-      EXPECT_LE(moved_spread, moved_thesis) << n << " nodes" << (all_on_one ? ", all on one" : ", at random");
+      EXPECT_LE(moved_spread, moved_thesis)
+          << n << " nodes" << (all_on_one ? ", all on one" : ", at random");
     }
   }
 }

@@ -1,10 +1,10 @@
 #include "balancer/offload_rule.h"
 
-#include <numeric>
-#include <map>
-#include <set>
-
 #include <gtest/gtest.h>
+
+#include <map>
+#include <numeric>
+#include <set>
 
 #include "test/support/expect_throws.h"
 
@@ -19,7 +19,8 @@ std::vector<ObjectCost> Costs(std::vector<double> c) {
 
 std::vector<NodeLoad> Loads(std::vector<double> T) {
   std::vector<NodeLoad> out;
-  for (size_t k = 0; k < T.size(); ++k) out.push_back({static_cast<uint32_t>(k + 1), T[k], 10, true, 0});
+  for (size_t k = 0; k < T.size(); ++k)
+    out.push_back({static_cast<uint32_t>(k + 1), T[k], 10, true, 0});
   return out;
 }
 
@@ -67,7 +68,8 @@ TEST(Rules, EqualTimingsDeadBandAndNodesWithoutObjectsMoveNothing) {
     c.rule = r;
     EXPECT_TRUE(Decide(1, Loads({1, 1, 1}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
     // 7.5 % above the average: within the 10 % dead band.
-    EXPECT_TRUE(Decide(1, Loads({1.075, 0.975, 0.95}), Costs({0.1, 0.2, 0.3}), c).empty()) << RuleName(r);
+    EXPECT_TRUE(Decide(1, Loads({1.075, 0.975, 0.95}), Costs({0.1, 0.2, 0.3}), c).empty())
+        << RuleName(r);
     // A node with no objects offers nothing, and is a receiver for the others.
     EXPECT_TRUE(Decide(3, Loads({2, 1, 0}), {}, c).empty()) << RuleName(r);
     const auto t = Decide(1, Loads({2, 1, 0}), Costs(std::vector<double>(20, 0.1)), c);
@@ -102,7 +104,8 @@ TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
   ASSERT_EQ(cost.size(), 2u);
   EXPECT_NEAR(cost[2], 0.88, 0.05 + 1e-9);
   EXPECT_NEAR(cost[3], 0.72, 0.05 + 1e-9);
-  for (const auto& [to, x] : cost) EXPECT_LE(x, 1.1 + 1e-9) << "node " << to;  // never more than a room
+  for (const auto& [to, x] : cost)
+    EXPECT_LE(x, 1.1 + 1e-9) << "node " << to;  // never more than a room
   // Node 4 is at the average: it neither sends nor is planned anything.
   EXPECT_TRUE(Decide(4, Loads({4, 1, 1, 2}), Costs(std::vector<double>(20, 0.1)), c).empty());
 }
@@ -145,13 +148,16 @@ TEST(CostOn, ScalesByTheRelativeCostPerObject) {
 TEST(Config, ParsesRulesAndRejectsBadParameters) {
   EXPECT_EQ(ParseRule("thesis"), Rule::kThesis);
   EXPECT_EQ(ParseRule("spread"), Rule::kSpread);
-  DSIM_EXPECT_THROWS_MESSAGE(ParseRule("magic"), std::invalid_argument, "must be thesis or spread, got 'magic'");
+  DSIM_EXPECT_THROWS_MESSAGE(ParseRule("magic"), std::invalid_argument,
+                             "must be thesis or spread, got 'magic'");
   BalancerConfig c;
   c.dead_band = -1;
-  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument, R"(dead_band must be in \[0, 1\))");
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument,
+                             R"(dead_band must be in \[0, 1\))");
   c = BalancerConfig();
   c.spread_gain = 0;
-  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument, R"(spread_gain must be in \(0, 1\])");
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument,
+                             R"(spread_gain must be in \(0, 1\])");
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "bridge/hub.h"
 
-#include <cstring>
-
 #include <gtest/gtest.h>
+
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 namespace dsim::bridge {
@@ -21,7 +21,9 @@ struct RecordingTransport : Transport {
   std::vector<std::pair<ConnectionId, uint16_t>> closed;
   size_t Buffered(ConnectionId id) override { return buffered[id]; }
   void Send(ConnectionId id, const Frame& f) override { sent.push_back({id, f}); }
-  void Close(ConnectionId id, uint16_t code, const std::string&) override { closed.emplace_back(id, code); }
+  void Close(ConnectionId id, uint16_t code, const std::string&) override {
+    closed.emplace_back(id, code);
+  }
 
   std::vector<json> Json(ConnectionId id) const {
     std::vector<json> out;
@@ -137,8 +139,10 @@ TEST_F(HubTest, BadRequestsGetStatusErrorsAndChangeNothing) {
     EXPECT_EQ(msgs[i]["op"], "status");
     EXPECT_EQ(msgs[i]["level"], 2);
   }
-  EXPECT_NE(msgs[before + 2]["message"].get<std::string>().find("no channel 99"), std::string::npos);
-  EXPECT_NE(msgs[before + 3]["message"].get<std::string>().find("already in use"), std::string::npos);
+  EXPECT_NE(msgs[before + 2]["message"].get<std::string>().find("no channel 99"),
+            std::string::npos);
+  EXPECT_NE(msgs[before + 3]["message"].get<std::string>().find("already in use"),
+            std::string::npos);
   EXPECT_NE(msgs[before + 6]["message"].get<std::string>().find("binary"), std::string::npos);
   EXPECT_EQ(hub.Stats()[0].refused, 7u);
   EXPECT_EQ(hub.subscribers(1), 1);
@@ -152,7 +156,8 @@ TEST_F(HubTest, ASlowClientLosesTheOldestDataAndIsWarnedOncePerInterval) {
   Hub hub(TwoChannels(), o, &t);
   hub.Open(1, "slow");
   hub.Open(2, "fast");
-  for (ConnectionId c : {1, 2}) hub.OnText(c, R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":1}]})");
+  for (ConnectionId c : {1, 2})
+    hub.OnText(c, R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":1}]})");
   t.buffered[1] = 2500;  // the slow client's socket is full and stays so
   const std::string payload(124, 'm');
   for (int i = 0; i < 1000; ++i) {

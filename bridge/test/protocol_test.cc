@@ -1,6 +1,7 @@
 #include "bridge/protocol.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 namespace dsim::bridge {
@@ -16,7 +17,8 @@ TEST(Protocol, ChoosesTheFirstOfferedSubprotocolItSpeaks) {
 }
 
 TEST(Protocol, MessageDataIsOpcodeSubscriptionTimestampPayloadLittleEndian) {
-  const std::string f = MessageDataFrame(0x04030201u, 0x0c0b0a0908070605ull, std::string("\x00\x01xyz", 5));
+  const std::string f =
+      MessageDataFrame(0x04030201u, 0x0c0b0a0908070605ull, std::string("\x00\x01xyz", 5));
   ASSERT_EQ(f.size(), kMessageDataHeaderBytes + 5);
   const std::string expected("\x01\x01\x02\x03\x04\x05\x06\x07\x08\x09\x0a\x0b\x0c\x00\x01xyz", 18);
   EXPECT_EQ(f, expected);
@@ -29,7 +31,8 @@ TEST(Protocol, ServerMessagesAreTheSpecsJson) {
   EXPECT_TRUE(info["capabilities"].is_array());
   EXPECT_EQ(info["sessionId"], "42");
 
-  const json adv = json::parse(AdvertiseJson({{7, "ModalState", "cdr", "dsim::ModalState", "omgidl", "module dsim {};"}}));
+  const json adv = json::parse(
+      AdvertiseJson({{7, "ModalState", "cdr", "dsim::ModalState", "omgidl", "module dsim {};"}}));
   EXPECT_EQ(adv["op"], "advertise");
   ASSERT_EQ(adv["channels"].size(), 1u);
   EXPECT_EQ(adv["channels"][0]["id"], 7);
@@ -51,7 +54,11 @@ TEST(Protocol, ServerMessagesAreTheSpecsJson) {
 
 TEST(Protocol, ParsesSubscribeAndUnsubscribe) {
   ClientRequest r;
-  ASSERT_EQ(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":1,"channelId":5}]})", &r), "");
+  ASSERT_EQ(
+      ParseClientText(
+          R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":3},{"id":1,"channelId":5}]})",
+          &r),
+      "");
   EXPECT_EQ(r.op, ClientRequest::Op::kSubscribe);
   ASSERT_EQ(r.subscribe.size(), 2u);
   EXPECT_EQ(r.subscribe[1].id, 1u);
@@ -66,17 +73,27 @@ TEST(Protocol, RefusesBadClientTextWithAReason) {
   EXPECT_EQ(ParseClientText("{not json", &r), "message is not valid JSON");
   EXPECT_EQ(ParseClientText("[1,2]", &r), "message is not a JSON object");
   EXPECT_EQ(ParseClientText(R"({"subscriptions":[]})", &r), "message has no string \"op\"");
-  EXPECT_NE(ParseClientText(R"({"op":"advertise","channels":[]})", &r).find("not supported"), std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"getParameters"})", &r).find("not supported"), std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"subscribe"})", &r).find("must be an array"), std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":1}]})", &r).find("channelId"), std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":-1,"channelId":1}]})", &r).find("0..4294967295"),
+  EXPECT_NE(ParseClientText(R"({"op":"advertise","channels":[]})", &r).find("not supported"),
             std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":4294967296,"channelId":1}]})", &r).find("0..4294967295"),
+  EXPECT_NE(ParseClientText(R"({"op":"getParameters"})", &r).find("not supported"),
             std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":1.5,"channelId":1}]})", &r).find("integer"),
+  EXPECT_NE(ParseClientText(R"({"op":"subscribe"})", &r).find("must be an array"),
             std::string::npos);
-  EXPECT_NE(ParseClientText(R"({"op":"unsubscribe","subscriptionIds":["a"]})", &r).find("integers"), std::string::npos);
+  EXPECT_NE(
+      ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":1}]})", &r).find("channelId"),
+      std::string::npos);
+  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":-1,"channelId":1}]})", &r)
+                .find("0..4294967295"),
+            std::string::npos);
+  EXPECT_NE(
+      ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":4294967296,"channelId":1}]})", &r)
+          .find("0..4294967295"),
+      std::string::npos);
+  EXPECT_NE(ParseClientText(R"({"op":"subscribe","subscriptions":[{"id":1.5,"channelId":1}]})", &r)
+                .find("integer"),
+            std::string::npos);
+  EXPECT_NE(ParseClientText(R"({"op":"unsubscribe","subscriptionIds":["a"]})", &r).find("integers"),
+            std::string::npos);
   EXPECT_NE(ParseClientText(std::string("\xff\xfe", 2), &r), "");
 }
 

@@ -1,6 +1,7 @@
 #include "bridge/scene_channels.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 namespace dsim::bridge {
@@ -136,7 +137,8 @@ TEST(SceneChannels, AStateBeforeItsModelGetsItsMeshWhenTheModelComes) {
 }
 
 TEST(SceneChannels, SchemasAreJson) {
-  for (const std::string& schema : {SceneUpdateSchema(), FrameTransformsSchema(), ObjectModelSchema()}) {
+  for (const std::string& schema :
+       {SceneUpdateSchema(), FrameTransformsSchema(), ObjectModelSchema()}) {
     const json j = json::parse(schema);
     EXPECT_EQ(j["type"], "object");
   }

@@ -13,12 +13,20 @@ TEST(SendQueue, FeedsTheSocketWhileItsBufferIsUnderAQuarterOfTheLimit) {
   size_t socket = 0;
   std::string sent;
   for (char c : {'a', 'b', 'c'}) ASSERT_TRUE(q.Push(Data(c, 60), socket));
-  q.Pump([&] { return socket; }, [&](const Frame& f) { socket += f.bytes.size(); sent += f.bytes[0]; });
+  q.Pump([&] { return socket; },
+         [&](const Frame& f) {
+           socket += f.bytes.size();
+           sent += f.bytes[0];
+         });
   // 0 < 100, 60 < 100: two frames handed over; at 120 the socket is full enough.
   EXPECT_EQ(sent, "ab");
   EXPECT_EQ(q.waiting_frames(), 1u);
   socket = 0;  // the socket wrote its buffer
-  q.Pump([&] { return socket; }, [&](const Frame& f) { socket += f.bytes.size(); sent += f.bytes[0]; });
+  q.Pump([&] { return socket; },
+         [&](const Frame& f) {
+           socket += f.bytes.size();
+           sent += f.bytes[0];
+         });
   EXPECT_EQ(sent, "abc");
   EXPECT_EQ(q.dropped_frames(), 0u);
 }

@@ -1,11 +1,10 @@
 #include "bridge/static_files.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 namespace dsim::bridge {
 namespace {
@@ -50,8 +49,9 @@ TEST_F(StaticFilesTest, ServesFilesWithTheirContentTypes) {
 }
 
 TEST_F(StaticFilesTest, NeverLeavesTheRoot) {
-  for (const char* t : {"/../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt", "/sub/../../secret.txt",
-                        "/sub/%2e%2e/%2e%2e/secret.txt", "/.hidden", "/link.txt"}) {
+  for (const char* t :
+       {"/../secret.txt", "/%2e%2e/secret.txt", "/%2E%2E%2Fsecret.txt", "/sub/../../secret.txt",
+        "/sub/%2e%2e/%2e%2e/secret.txt", "/.hidden", "/link.txt"}) {
     const StaticFile f = Get(t);
     EXPECT_EQ(f.status, 403) << t;
     EXPECT_NE(f.body, "outside") << t;

@@ -1,12 +1,14 @@
 #include "cli/world_status.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 namespace dsim {
 namespace {
 
-NodeTimingSeen Timing(uint32_t node, uint64_t step, uint32_t objects, double age_s = 0.05, bool leaving = false) {
+NodeTimingSeen Timing(uint32_t node, uint64_t step, uint32_t objects, double age_s = 0.05,
+                      bool leaving = false) {
   NodeTimingSeen t;
   t.node = node;
   t.step = step;
@@ -34,7 +36,8 @@ TEST(WorldStatus, LagIsStepsAheadOfTheSlowestLiveNode) {
 TEST(WorldStatus, SilentAndLeavingNodesAreListedButDoNotCount) {
   // Node 2 stopped publishing 3 s ago (dead or frozen): it holds no one back and owns nothing
   // as far as the live world goes; node 4 announced that it leaves.
-  const WorldStatus w = SummarizeWorld({Timing(1, 500, 12), Timing(2, 300, 8, 3.0), Timing(4, 499, 5, 0.1, true)});
+  const WorldStatus w =
+      SummarizeWorld({Timing(1, 500, 12), Timing(2, 300, 8, 3.0), Timing(4, 499, 5, 0.1, true)});
   EXPECT_EQ(w.live_nodes, 1);
   EXPECT_EQ(w.objects, 12u);
   EXPECT_EQ(w.slowest_step, 500u);

@@ -1,9 +1,9 @@
 #include "common/json_util.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace dsim {

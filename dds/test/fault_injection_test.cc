@@ -1,19 +1,17 @@
 #include "dds/fault_injection.h"
 
+#include <SensorSamplePubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <SensorSamplePubSubTypes.h>
-#include <gtest/gtest.h>
-
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/participant.h"
 
@@ -28,18 +26,19 @@ std::vector<uint8_t> Message(uint8_t submessage, uint8_t writer_kind) {
   const std::vector<uint8_t> info_ts = {0x09, 0x01, 8, 0, 1, 2, 3, 4, 5, 6, 7, 8};
   m.insert(m.end(), info_ts.begin(), info_ts.end());
   std::vector<uint8_t> data = {submessage, 0x01, 24, 0,  // header, little endian, 24 bytes
-                               0, 0, 16, 0,               // extraFlags, octetsToInlineQos
-                               0, 0, 0, 0,                // readerId
-                               0, 0, 1, writer_kind,      // writerId
-                               0, 0, 0, 0, 1, 0, 0, 0,    // sequence number
-                               0, 0, 0, 0};               // (payload)
+                               0,          0,    16, 0,  // extraFlags, octetsToInlineQos
+                               0,          0,    0,  0,  // readerId
+                               0,          0,    1,  writer_kind,  // writerId
+                               0,          0,    0,  0,
+                               1,          0,    0,  0,   // sequence number
+                               0,          0,    0,  0};  // (payload)
   m.insert(m.end(), data.begin(), data.end());
   return m;
 }
 
 TEST(FaultInjection, DataOfUserWritersIsDataAndDiscoveryIsNot) {
   for (uint8_t sub : {uint8_t{0x15}, uint8_t{0x16}}) {  // DATA, DATA_FRAG
-    auto user = Message(sub, 0x02);                       // a user writer with a key
+    auto user = Message(sub, 0x02);                     // a user writer with a key
     EXPECT_TRUE(CarriesData(user.data(), static_cast<uint32_t>(user.size())));
     auto unkeyed = Message(sub, 0x03);
     EXPECT_TRUE(CarriesData(unkeyed.data(), static_cast<uint32_t>(unkeyed.size())));
@@ -82,7 +81,8 @@ class CountSamples : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     SensorSample s;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&s, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (info.valid_data) ++received;
     }
   }
@@ -113,9 +113,10 @@ TEST(FaultInjection, EachParticipantCountsWhatItsOwnTransportDelayedAndDropped) 
   {
     Participant writer_side(Domain(), "dds_test.writer", ResolveQosFile(""));
     Participant reader_side(Domain(), "dds_test.reader", ResolveQosFile(""));
-    auto* w = writer_side.CreateWriter(writer_side.GetTopic<SensorSamplePubSubType>("SensorSample"), qos::kSensorStream);
-    auto* r = reader_side.CreateReader(reader_side.GetTopic<SensorSamplePubSubType>("SensorSample"), qos::kSensorStream,
-                                       &counter);
+    auto* w = writer_side.CreateWriter(writer_side.GetTopic<SensorSamplePubSubType>("SensorSample"),
+                                       qos::kSensorStream);
+    auto* r = reader_side.CreateReader(reader_side.GetTopic<SensorSamplePubSubType>("SensorSample"),
+                                       qos::kSensorStream, &counter);
     ASSERT_TRUE(WaitFor(
         [&] {  // both ways: a reader drops the data of a writer it has not matched yet
           eprosima::fastdds::dds::PublicationMatchedStatus pub;
@@ -137,7 +138,8 @@ TEST(FaultInjection, EachParticipantCountsWhatItsOwnTransportDelayedAndDropped) 
     // is dropped; with 50 % loss some copies of some of 200 samples arrive.
     writer_dropped = writer_side.faults().dropped;
     EXPECT_EQ(reader_side.faults().dropped, 0u);
-    EXPECT_GT(writer_dropped, 0u);  // 50 % of 200 or more messages: none dropped has a chance of 2^-200
+    EXPECT_GT(writer_dropped,
+              0u);  // 50 % of 200 or more messages: none dropped has a chance of 2^-200
     EXPECT_TRUE(WaitFor([&] { return counter.received > 0; }, 10));
     EXPECT_LE(counter.received, static_cast<uint64_t>(kSamples));
     EXPECT_GT(writer_side.faults().delayed, 0u);

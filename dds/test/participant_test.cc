@@ -2,16 +2,14 @@
 // constructor as well.
 #include "dds/participant.h"
 
+#include <SensorSamplePubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <SensorSamplePubSubTypes.h>
-#include <gtest/gtest.h>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 namespace dsim::dds {
 namespace {
@@ -21,12 +19,15 @@ using eprosima::fastdds::dds::DomainParticipantFactory;
 
 int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
-bool AnyParticipantOn(int domain) { return DomainParticipantFactory::get_instance()->lookup_participant(domain) != nullptr; }
+bool AnyParticipantOn(int domain) {
+  return DomainParticipantFactory::get_instance()->lookup_participant(domain) != nullptr;
+}
 
 // An identity directory whose five files exist but hold no certificate: IdentityDir accepts
 // it, the security plugins refuse it when the participant is created.
 std::string BrokenIdentity() {
-  const fs::path dir = fs::path(DSIM_BINARY_DIR) / "test_tmp" / ("dds_broken_identity_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(DSIM_BINARY_DIR) / "test_tmp" /
+                       ("dds_broken_identity_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   for (const char* f : {"cert.pem", "key.pem", "ca.pem", "governance.p7s", "permissions.p7s"}) {
     std::ofstream(dir / f) << "not a certificate\n";
@@ -54,10 +55,12 @@ TEST(Participant, AConstructorThatThrowsLeavesNoEntityBehind) {
     Participant p(domain, "dds_test.broken", ResolveQosFile(""), nullptr, d);
     FAIL() << "a participant with an identity that holds no certificate was created";
   } catch (const DdsError& e) {
-    EXPECT_EQ(std::string(e.what()), "creating the DDS participant on domain " + std::to_string(domain) + " failed");
+    EXPECT_EQ(std::string(e.what()),
+              "creating the DDS participant on domain " + std::to_string(domain) + " failed");
   }
   EXPECT_FALSE(AnyParticipantOn(domain));
-  EXPECT_THROW(Participant(domain, "dds_test.bad_server", ResolveQosFile(""), nullptr, {{}, "localhost:11811", ""}),
+  EXPECT_THROW(Participant(domain, "dds_test.bad_server", ResolveQosFile(""), nullptr,
+                           {{}, "localhost:11811", ""}),
                DdsError);
   EXPECT_FALSE(AnyParticipantOn(domain));
   // And the domain is as it was: the next participant on it is created.

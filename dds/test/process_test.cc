@@ -2,6 +2,8 @@
 // request.
 #include "dds/process.h"
 
+#include <gtest/gtest.h>
+
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -10,8 +12,6 @@
 #include <string>
 #include <thread>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace dsim::dds {
 namespace {
@@ -59,7 +59,8 @@ TEST(Process, BadFlagsAndAMissingIdentityAreUsageErrors) {
     Argv a({"x", "--no-such-flag"});
     testing::internal::CaptureStderr();
     EXPECT_EQ(p.Parse(a.argc(), a.argv(), "sim_node"), kExitUsage);
-    EXPECT_NE(testing::internal::GetCapturedStderr().find("(see dds_test_hint --help)\n"), std::string::npos);
+    EXPECT_NE(testing::internal::GetCapturedStderr().find("(see dds_test_hint --help)\n"),
+              std::string::npos);
   }
   {
     // A --security directory without this process's identity: the role and node id it looked for.
@@ -72,7 +73,9 @@ TEST(Process, BadFlagsAndAMissingIdentityAreUsageErrors) {
     testing::internal::CaptureStderr();
     EXPECT_EQ(p.Parse(a.argc(), a.argv(), "sim_node", [&] { return node_id; }), kExitUsage);
     const std::string err = testing::internal::GetCapturedStderr();
-    EXPECT_EQ(err.rfind("dds_test_security: --security " + dir + ": no identity sim_node_4 (", 0), 0u) << err;
+    EXPECT_EQ(err.rfind("dds_test_security: --security " + dir + ": no identity sim_node_4 (", 0),
+              0u)
+        << err;
   }
   {
     Process p("dds_test_callback", "a test process");
@@ -80,7 +83,8 @@ TEST(Process, BadFlagsAndAMissingIdentityAreUsageErrors) {
     Argv a({"x"});
     testing::internal::CaptureStderr();
     EXPECT_EQ(p.Parse(a.argc(), a.argv(), "sensor_source"), kExitUsage);
-    EXPECT_EQ(testing::internal::GetCapturedStderr(), "dds_test_callback: one of --a or --b is required (see --help)\n");
+    EXPECT_EQ(testing::internal::GetCapturedStderr(),
+              "dds_test_callback: one of --a or --b is required (see --help)\n");
   }
 }
 
@@ -97,12 +101,17 @@ TEST(Process, ExceptionsOutOfTheBodyGetTheProcessesExitCodes) {
   Process p("dds_test_run", "a test process");
   EXPECT_EQ(p.Run([] { return 3; }, UsageIf<BadInput>), 3);
   testing::internal::CaptureStderr();
-  EXPECT_EQ(p.Run([]() -> int { throw BadInput("scene.yaml:3: no objects"); }, UsageIf<BadInput, std::invalid_argument>),
+  EXPECT_EQ(p.Run([]() -> int { throw BadInput("scene.yaml:3: no objects"); },
+                  UsageIf<BadInput, std::invalid_argument>),
             kExitUsage);
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "dds_test_run: scene.yaml:3: no objects\n");
-  EXPECT_EQ(p.Run([]() -> int { throw DdsError("creating a writer failed"); }, UsageIf<BadInput>), kExitFailure);
-  EXPECT_EQ(p.Run([]() -> int { throw DdsError("creating a writer failed"); }, FailureIf<DdsError>), kExitFailure);
-  EXPECT_EQ(p.Run([]() -> int { throw std::invalid_argument("cannot write --out"); }, FailureIf<DdsError>), kExitUsage);
+  EXPECT_EQ(p.Run([]() -> int { throw DdsError("creating a writer failed"); }, UsageIf<BadInput>),
+            kExitFailure);
+  EXPECT_EQ(p.Run([]() -> int { throw DdsError("creating a writer failed"); }, FailureIf<DdsError>),
+            kExitFailure);
+  EXPECT_EQ(p.Run([]() -> int { throw std::invalid_argument("cannot write --out"); },
+                  FailureIf<DdsError>),
+            kExitUsage);
   EXPECT_EQ(p.Usage("--leads needs at least one lead"), kExitUsage);
 }
 
@@ -174,7 +183,9 @@ TEST(Process, RunNodeGivesTheNodeTheDdsFlagsAndStopsItOnASignal) {
 TEST(Process, AForwarderWithoutASignalCallsNothing) {
   StopSignals signals;
   bool stopped = false;
-  { StopForwarder forward([&] { stopped = true; }); }
+  {
+    StopForwarder forward([&] { stopped = true; });
+  }
   EXPECT_FALSE(stopped);
 }
 

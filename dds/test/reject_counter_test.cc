@@ -1,11 +1,11 @@
 #include "dds/reject_counter.h"
 
-#include <memory>
-#include <sstream>
-
 #include <gtest/gtest.h>
 #include <spdlog/sinks/ostream_sink.h>
 #include <spdlog/spdlog.h>
+
+#include <memory>
+#include <sstream>
 
 namespace dsim::dds {
 namespace {
@@ -14,7 +14,8 @@ namespace {
 class CaptureLog {
  public:
   explicit CaptureLog(std::ostringstream& out) : previous_(spdlog::default_logger()) {
-    auto logger = std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(out));
+    auto logger = std::make_shared<spdlog::logger>(
+        "capture", std::make_shared<spdlog::sinks::ostream_sink_mt>(out));
     logger->set_pattern("%v");
     spdlog::set_default_logger(logger);
   }
@@ -36,10 +37,12 @@ TEST(RejectCounter, LogsTheFirstOfEachKindAndCountsEveryOne) {
     rejected.Reject("unknown kind 7");
   }
   EXPECT_EQ(log.str(),
-            "sim_node 3: rejected ModalState.invalid (object 4: non-finite position); further ones are counted\n"
+            "sim_node 3: rejected ModalState.invalid (object 4: non-finite position); further ones "
+            "are counted\n"
             "sim_node 3: rejected Command.invalid (no such object 99); further ones are counted\n"
             "sim_node 3: rejected unknown kind 7; further ones are counted\n");
-  const std::map<std::string, int64_t> expected = {{"ModalState.invalid", 3}, {"Command.invalid", 1}, {"unknown kind 7", 1}};
+  const std::map<std::string, int64_t> expected = {
+      {"ModalState.invalid", 3}, {"Command.invalid", 1}, {"unknown kind 7", 1}};
   EXPECT_EQ(rejected.counts(), expected);
   EXPECT_EQ(rejected.count("ModalState.invalid"), 3);
   EXPECT_EQ(rejected.count("Ownership.invalid"), 0);

@@ -3,7 +3,6 @@
 #include <ModalState.h>
 #include <ModalStatePubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
-
 #include <fastrtps/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 

@@ -87,7 +87,8 @@ TEST(Topics, UnknownTopicNamesTheKnownOnes) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "unknown topic 'Nope'; the topics are ObjectSpec, ModalState, NodeTiming, Ownership, Command, "
+              "unknown topic 'Nope'; the topics are ObjectSpec, ModalState, NodeTiming, Ownership, "
+              "Command, "
               "SensorSample, PredictedPose, PredictionEvent, SoundEvent");
   }
 }

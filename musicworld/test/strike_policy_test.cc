@@ -1,12 +1,12 @@
 #include "musicworld/strike_policy.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "test/support/expect_throws.h"
 
@@ -24,7 +24,8 @@ class Slabs : public InstrumentGeometry {
   }
   Eigen::Vector3d Outward(int instrument, const Eigen::Vector3d& x) const override {
     const Slab& s = slabs_.at(instrument);
-    return x.z() >= 0.5 * (s.top + s.bottom) ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+    return x.z() >= 0.5 * (s.top + s.bottom) ? Eigen::Vector3d::UnitZ()
+                                             : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
   }
 
  private:
@@ -34,12 +35,12 @@ class Slabs : public InstrumentGeometry {
   std::map<int, Slab> slabs_;
 };
 
-constexpr double kHead = 0.8;                  // m, the snare's head
+constexpr double kHead = 0.8;  // m, the snare's head
 constexpr int kSnare = 7, kTom = 8;
 constexpr uint32_t kStick = 1, kOtherStick = 2;
-constexpr int64_t kDt = 8'333'333;             // ns, 120 Hz samples
-constexpr int64_t kLead = 66'666'667;          // ns, the sound lead (1/15 s)
-constexpr int64_t kRelease = 5'000'000;        // ns, the default release before the sound
+constexpr int64_t kDt = 8'333'333;       // ns, 120 Hz samples
+constexpr int64_t kLead = 66'666'667;    // ns, the sound lead (1/15 s)
+constexpr int64_t kRelease = 5'000'000;  // ns, the default release before the sound
 
 // A fake clock of sensor samples: sample k at k * kDt.
 int64_t Sample(int k) { return k * kDt; }
@@ -100,7 +101,8 @@ TEST_F(StrikePolicyTest, AStrokeThatHitsIsScheduledForThePredictedTimeAndRelease
   // reaches the head within a sample of the sound's time, well inside the 30 ms tolerance.
   const int64_t release = s.t_ns - kRelease;
   for (int j = k0 + 1; Sample(j) < release; ++j) {
-    EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(j, z_at(Sample(j)), -speed), Sample(j)).empty()) << j;
+    EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(j, z_at(Sample(j)), -speed), Sample(j)).empty())
+        << j;
     EXPECT_TRUE(policy_.Release(Sample(j)).empty());
   }
   EXPECT_EQ(policy_.pending(), 1u);
@@ -201,7 +203,8 @@ TEST_F(StrikePolicyTest, AnotherAlarmKeepsASoundTheStickReachesWithin50msAfterIt
   EXPECT_EQ(d.cancelled[0].reason, CancelReason::kNotReaching);
 }
 
-TEST_F(StrikePolicyTest, AnOvershootSeenAtTheLastSamplesIsCancelledRearmedAndScheduledAgainUnchecked) {
+TEST_F(StrikePolicyTest,
+       AnOvershootSeenAtTheLastSamplesIsCancelledRearmedAndScheduledAgainUnchecked) {
   const int k0 = 10;
   const ScheduleSound s = Strike(k0);
   const int64_t release = s.t_ns - kRelease;
@@ -229,7 +232,8 @@ TEST_F(StrikePolicyTest, AnOvershootSeenAtTheLastSamplesIsCancelledRearmedAndSch
   EXPECT_EQ(again.t_ns, Sample(k) + kLead);
   // At its own last samples the same late stick does not cancel it.
   for (++k; Sample(k) < again.t_ns - kRelease; ++k) {
-    EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(k, z_late, v_late), Sample(k)).cancelled.empty()) << k;
+    EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(k, z_late, v_late), Sample(k)).cancelled.empty())
+        << k;
   }
   EXPECT_EQ(policy_.Release(again.t_ns - kRelease), std::vector<uint64_t>{again.sound_id});
 }
@@ -241,9 +245,13 @@ TEST_F(StrikePolicyTest, AStickThatReachesWithin30msAtTheLastSamplesIsKept) {
   // after the sound's time: kept. At k0 + 7 it is where it reaches it 35 ms after: cancelled.
   const double v = 1.0;
   policy_.OnEstimateNow(kStick, Now(k0 + 5, kHead + 0.1, -v), Sample(k0 + 5));
-  auto z_for = [&](int k, double late_s) { return kHead + v * ((s.t_ns - Sample(k)) * 1e-9 + late_s); };
-  EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(k0 + 6, z_for(k0 + 6, 0.025), -v), Sample(k0 + 6)).empty());
-  const Decisions d = policy_.OnEstimateNow(kStick, Now(k0 + 7, z_for(k0 + 7, 0.035), -v), Sample(k0 + 7));
+  auto z_for = [&](int k, double late_s) {
+    return kHead + v * ((s.t_ns - Sample(k)) * 1e-9 + late_s);
+  };
+  EXPECT_TRUE(
+      policy_.OnEstimateNow(kStick, Now(k0 + 6, z_for(k0 + 6, 0.025), -v), Sample(k0 + 6)).empty());
+  const Decisions d =
+      policy_.OnEstimateNow(kStick, Now(k0 + 7, z_for(k0 + 7, 0.035), -v), Sample(k0 + 7));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].reason, CancelReason::kLateArrival);
 }
@@ -253,12 +261,14 @@ TEST_F(StrikePolicyTest, AStickAlreadyInsideAtTheLastSamplesReachesTheInstrument
   Strike(k0);
   policy_.OnEstimateNow(kStick, Now(k0 + 5, kHead + 0.01, -1.0), Sample(k0 + 5));
   // Struck early and rebounding out fast: it has reached the head, the sound is kept.
-  EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(k0 + 6, kHead - 0.001, 2.0), Sample(k0 + 6)).empty());
+  EXPECT_TRUE(
+      policy_.OnEstimateNow(kStick, Now(k0 + 6, kHead - 0.001, 2.0), Sample(k0 + 6)).empty());
 }
 
 TEST_F(StrikePolicyTest, AlarmsAndEstimatesConcernOnlyTheirOwnStick) {
   const ScheduleSound mine = Strike(10);
-  const Decisions other = policy_.OnSoundPose(kOtherStick, Lead(10, 0.7 - 0.01, -1.0), {kSnare, kTom});
+  const Decisions other =
+      policy_.OnSoundPose(kOtherStick, Lead(10, 0.7 - 0.01, -1.0), {kSnare, kTom});
   ASSERT_EQ(other.scheduled.size(), 1u);
   EXPECT_EQ(other.scheduled[0].instrument, kTom);
   EXPECT_EQ(other.scheduled[0].sound_id, mine.sound_id + 1);
@@ -273,10 +283,13 @@ TEST_F(StrikePolicyTest, AlarmsAndEstimatesConcernOnlyTheirOwnStick) {
 }
 
 TEST_F(StrikePolicyTest, BadInputIsRefusedWithAClearMessage) {
-  DSIM_EXPECT_THROWS_MESSAGE(policy_.OnSoundPose(kStick, Lead(1, std::numeric_limits<double>::quiet_NaN(), -1.0), {kSnare}),
-                             std::invalid_argument, "sensor 1 has a non-finite position or velocity; validate poses");
   DSIM_EXPECT_THROWS_MESSAGE(
-      policy_.OnEstimateNow(kStick, Now(1, kHead, std::numeric_limits<double>::infinity()), Sample(1)),
+      policy_.OnSoundPose(kStick, Lead(1, std::numeric_limits<double>::quiet_NaN(), -1.0),
+                          {kSnare}),
+      std::invalid_argument, "sensor 1 has a non-finite position or velocity; validate poses");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      policy_.OnEstimateNow(kStick, Now(1, kHead, std::numeric_limits<double>::infinity()),
+                            Sample(1)),
       std::invalid_argument, "OnEstimateNow: sensor 1 has a non-finite");
   EXPECT_EQ(policy_.pending(), 0u);
   StrikePolicyOptions o;
@@ -285,7 +298,8 @@ TEST_F(StrikePolicyTest, BadInputIsRefusedWithAClearMessage) {
                              "arrival_tolerance_s is -0\\.01.*must be a finite value >= 0");
   o = {};
   o.release_s = std::numeric_limits<double>::quiet_NaN();
-  DSIM_EXPECT_THROWS_MESSAGE(StrikePolicy(slabs_, o), std::invalid_argument, "release_s is .*must be a finite value");
+  DSIM_EXPECT_THROWS_MESSAGE(StrikePolicy(slabs_, o), std::invalid_argument,
+                             "release_s is .*must be a finite value");
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ TEST(AdoptionRule, TheSurvivorsAreTheNodesInTheWorldBeforeTheDeadWasLastHeard) {
   const Membership m = View(0, 10, 20);
   EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, Time::min()), (std::vector<uint32_t>{1, 2, 6}));
   // This node joined at 19.5 s, after the cutoff: it does not adopt.
-  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 19.5)), (std::vector<uint32_t>{2, 6}));
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 19.5)),
+            (std::vector<uint32_t>{2, 6}));
   // This node is leaving (or joining): not among them.
   EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, false, Time::min()), (std::vector<uint32_t>{2, 6}));
 }
@@ -51,7 +52,8 @@ TEST(AdoptionRule, ANodeThatJoinedWithinTheNetworkDelayOfTheCutoffIsCountedAlike
     const bool six_in = std::find(a.begin(), a.end(), 6u) != a.end();
     EXPECT_EQ(six_in, margin < 0) << "margin " << margin;
     // So every object has one adopter on both.
-    for (uint32_t id = 1; id <= 25; ++id) EXPECT_EQ(AdoptionRule::Adopter(id, a), AdoptionRule::Adopter(id, b));
+    for (uint32_t id = 1; id <= 25; ++id)
+      EXPECT_EQ(AdoptionRule::Adopter(id, a), AdoptionRule::Adopter(id, b));
   }
 }
 
@@ -76,7 +78,8 @@ TEST(AdoptionRule, AdoptionNeedsARecentStateUnderTheEpochKnown) {
   const int64_t last = 100'000'000'000;
   const auto s = [](double x) { return static_cast<int64_t>(x * 1e9); };
   EXPECT_TRUE(AdoptionRule::SeenLately(true, 3, 3, last, last - s(2.9)));
-  EXPECT_FALSE(AdoptionRule::SeenLately(true, 3, 3, last, last - s(AdoptionRule::kAdoptEvidenceS + 0.1)));
+  EXPECT_FALSE(
+      AdoptionRule::SeenLately(true, 3, 3, last, last - s(AdoptionRule::kAdoptEvidenceS + 0.1)));
   EXPECT_FALSE(AdoptionRule::SeenLately(true, 2, 3, last, last));  // a state of an older claim
   EXPECT_FALSE(AdoptionRule::SeenLately(false, 3, 3, last, last));
 }
@@ -86,10 +89,12 @@ TEST(AdoptionRule, AnOrphanIsUnpublishedForLongWhileTheWorldAdvancedWellPast) {
   const int64_t far = b + AdoptionRule::kOrphanSteps;
   EXPECT_TRUE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 0.1, far, false, b, period));
   EXPECT_FALSE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS - 0.1, far, false, b, period));
-  EXPECT_FALSE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 0.1, far - 1, false, b, period));  // a stalled world
+  EXPECT_FALSE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 0.1, far - 1, false, b,
+                                      period));  // a stalled world
   // A fixed object is published every `period` steps and gets a second more.
   EXPECT_FALSE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 0.5, far + period, true, b, period));
-  EXPECT_FALSE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 1.1, far + period - 1, true, b, period));
+  EXPECT_FALSE(
+      AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 1.1, far + period - 1, true, b, period));
   EXPECT_TRUE(AdoptionRule::IsOrphan(AdoptionRule::kOrphanS + 1.1, far + period, true, b, period));
   EXPECT_EQ(AdoptionRule::OrphanEpoch(7, 9), 9 + AdoptionRule::kOrphanEpochJump);
   EXPECT_EQ(AdoptionRule::OrphanEpoch(9, 7), 9 + AdoptionRule::kOrphanEpochJump);
@@ -99,7 +104,8 @@ TEST(AdoptionRule, OnlyTheLowestLiveNodeThatHearsStatesJudgesOrphans) {
   EXPECT_TRUE(AdoptionRule::WatchesOrphans(true, 1, {1, 3}, AdoptionRule::kOrphanS, 0.1));
   EXPECT_FALSE(AdoptionRule::WatchesOrphans(true, 3, {1, 3}, AdoptionRule::kOrphanS, 0.1));
   EXPECT_FALSE(AdoptionRule::WatchesOrphans(true, 1, {1, 3}, AdoptionRule::kOrphanS - 0.1, 0.1));
-  EXPECT_FALSE(AdoptionRule::WatchesOrphans(true, 1, {1, 3}, 10, AdoptionRule::kDeafS + 0.1));  // deaf
+  EXPECT_FALSE(
+      AdoptionRule::WatchesOrphans(true, 1, {1, 3}, 10, AdoptionRule::kDeafS + 0.1));  // deaf
   EXPECT_FALSE(AdoptionRule::WatchesOrphans(false, 1, {1, 3}, 10, 0.1));
 }
 

@@ -71,7 +71,7 @@ TEST(ClaimTable, AHandOverWaitingForItsStepCountsAsThisNodesClaim) {
   t.Hold(0, {100, 6});
   EXPECT_EQ(t.Current(0).owner, 2u);
   EXPECT_EQ(t.Current(0).epoch, 6u);
-  EXPECT_FALSE(t.Owns(0));  // not integrated before its step
+  EXPECT_FALSE(t.Owns(0));                        // not integrated before its step
   EXPECT_EQ(t.Rank(0, 5, 4), ClaimRank::kStale);  // the sender's last states under epoch 5
   EXPECT_TRUE(t.TakeDue(99).empty());
   EXPECT_TRUE(t.HasHold(0));

@@ -81,7 +81,8 @@ TEST(FreezeGuard, APeerThatRanAheadDeclaredTheNodeDeadSoItRejoins) {
 TEST(FreezeGuard, AllPeersWaitedSoItGoesOnWithItsObjects) {
   Frozen f;
   Hear(&f.m, &f.g, 2, 102, 13.2, 13.1);
-  EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.3)), SilenceEnd::kStay);  // node 3 not heard
+  EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.3)),
+            SilenceEnd::kStay);  // node 3 not heard
   Hear(&f.m, &f.g, 3, 101, 13.4, 13.3);
   EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.5)), SilenceEnd::kGoOn);
   EXPECT_FALSE(f.g.silent());
@@ -100,10 +101,12 @@ TEST(FreezeGuard, ItsObjectsAdoptedMeanItRejoinsAndSilenceHeardByNoOneEnds) {
   Frozen a;
   EXPECT_EQ(a.g.EndSilence(a.m, /*owned=*/0, 100, a.gate, After(kT0, 13.1)), SilenceEnd::kRejoin);
   Frozen b;
-  EXPECT_EQ(b.g.EndSilence(b.m, 5, 100, b.gate, After(kT0, 13 + FreezeGuard::kSilenceUnheardS - 0.1)),
-            SilenceEnd::kStay);
-  EXPECT_EQ(b.g.EndSilence(b.m, 5, 100, b.gate, After(kT0, 13 + FreezeGuard::kSilenceUnheardS + 0.1)),
-            SilenceEnd::kGoOnUnheard);
+  EXPECT_EQ(
+      b.g.EndSilence(b.m, 5, 100, b.gate, After(kT0, 13 + FreezeGuard::kSilenceUnheardS - 0.1)),
+      SilenceEnd::kStay);
+  EXPECT_EQ(
+      b.g.EndSilence(b.m, 5, 100, b.gate, After(kT0, 13 + FreezeGuard::kSilenceUnheardS + 0.1)),
+      SilenceEnd::kGoOnUnheard);
   // One peer waited, the other is not heard: past the deadline (decide + 2 s) it goes on.
   Frozen c;
   Hear(&c.m, &c.g, 2, 101, 13.2, 13.1);

@@ -7,7 +7,8 @@ namespace {
 
 const Time kT0 = Time() + std::chrono::hours(1);  // a fake clock
 
-TimingSample Timing(uint32_t node, const std::string& participant, uint64_t step, bool leaving = false) {
+TimingSample Timing(uint32_t node, const std::string& participant, uint64_t step,
+                    bool leaving = false) {
   TimingSample t;
   t.node = node;
   t.participant = participant;
@@ -34,12 +35,13 @@ TEST(Membership, ASecondParticipantOfALiveNodeIsADuplicateAndARestartAfterTheLea
   m.OnTiming(Timing(2, "p2", 10), kT0, true);
   EXPECT_TRUE(m.OnTiming(Timing(2, "other", 11), After(kT0, 0.5), true).duplicate_node_id);
   EXPECT_TRUE(m.IsParticipantOf(2, "p2"));
-  const TimingOutcome o = m.OnTiming(Timing(2, "p2b", 0), After(kT0, Membership::kLeaseS + 0.1), true);
+  const TimingOutcome o =
+      m.OnTiming(Timing(2, "p2b", 0), After(kT0, Membership::kLeaseS + 0.1), true);
   EXPECT_FALSE(o.duplicate_node_id);
   EXPECT_TRUE(o.restarted);
   EXPECT_TRUE(m.IsParticipantOf(2, "p2b"));
   EXPECT_EQ(m.Find(2)->first_heard, After(kT0, Membership::kLeaseS + 0.1));  // joined anew
-  EXPECT_EQ(m.Find(2)->step, 10u);  // steps never go back
+  EXPECT_EQ(m.Find(2)->step, 10u);                                           // steps never go back
 }
 
 TEST(Membership, DeathNeedsTwoLeasesOfSilenceOrALostLivelinessAndOneLease) {
@@ -49,10 +51,12 @@ TEST(Membership, DeathNeedsTwoLeasesOfSilenceOrALostLivelinessAndOneLease) {
   m.MarkSuspect(3);
   // Just under a lease: a spurious liveliness event kills no one.
   EXPECT_TRUE(m.JudgeDeaths(After(kT0, 0.9 * Membership::kLeaseS), false, false).empty());
-  EXPECT_EQ(m.JudgeDeaths(After(kT0, 1.1 * Membership::kLeaseS), false, false), std::vector<uint32_t>{3});
+  EXPECT_EQ(m.JudgeDeaths(After(kT0, 1.1 * Membership::kLeaseS), false, false),
+            std::vector<uint32_t>{3});
   EXPECT_FALSE(m.Live(3));
   EXPECT_TRUE(m.JudgeDeaths(After(kT0, 1.9 * Membership::kLeaseS), false, false).empty());
-  EXPECT_EQ(m.JudgeDeaths(After(kT0, 2.1 * Membership::kLeaseS), false, false), std::vector<uint32_t>{2});
+  EXPECT_EQ(m.JudgeDeaths(After(kT0, 2.1 * Membership::kLeaseS), false, false),
+            std::vector<uint32_t>{2});
   EXPECT_TRUE(m.JudgeDeaths(After(kT0, 9), false, false).empty());  // judged once
   // Publishing again after it was declared dead.
   EXPECT_TRUE(m.OnTiming(Timing(2, "p2", 11), After(kT0, 9), true).revived);
@@ -82,7 +86,8 @@ TEST(Membership, NoPeerIsJudgedInTheWakeGraceAndUnheardPeersAreSparedAfterAFreez
   m.OnTiming(Timing(3, "p3", 10), kT0, true);
   m.Find(3)->heard_after_wake = false;
   EXPECT_TRUE(m.JudgeDeaths(After(kT0, 3), /*in_wake_grace=*/true, false).empty());
-  EXPECT_EQ(m.JudgeDeaths(After(kT0, 3), false, /*spare_unheard_after_wake=*/true), std::vector<uint32_t>{2});
+  EXPECT_EQ(m.JudgeDeaths(After(kT0, 3), false, /*spare_unheard_after_wake=*/true),
+            std::vector<uint32_t>{2});
   EXPECT_EQ(m.JudgeDeaths(After(kT0, 3), false, false), std::vector<uint32_t>{3});
 }
 

@@ -74,7 +74,8 @@ TEST(Migration, AnUnansweredOfferTimesOutAndAnOfferToADeadReceiverIsVoid) {
   mig.OnAnswer(1, true, 1, 3, true);
   m.JudgeDeaths(After(kT0, 3), false, false);  // both dead now; node 2 comes back
   Hear(&m, 2, After(kT0, 3));
-  EXPECT_TRUE(mig.Tick(104, After(kT0, Migration::kOfferTimeoutS - 0.1), claims, m, nullptr).empty());
+  EXPECT_TRUE(
+      mig.Tick(104, After(kT0, Migration::kOfferTimeoutS - 0.1), claims, m, nullptr).empty());
   EXPECT_EQ(mig.offers_out().count(1), 0u);  // accepted, but its receiver died
   EXPECT_EQ(mig.offers_out().count(0), 1u);
   mig.Tick(104, After(kT0, Migration::kOfferTimeoutS + 0.1), claims, m, nullptr);
@@ -88,20 +89,26 @@ TEST(Migration, TheReceiverAcceptsWithinItsCapDeclinesUnknownEpochsAndRejectsNon
   Migration mig(2, Config());
   const auto loads = [] { return Loads(); };
   OfferIn o{1, 2, 4, 110, 0.002};
-  EXPECT_EQ(mig.OnOffer(0, {1, 3, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
-            OfferVerdict::kIgnore);  // to another node
-  EXPECT_EQ(mig.OnOffer(0, {1, 2, 4, 99, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
-            OfferVerdict::kIgnore);  // an old offer (history)
-  EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), true, /*open=*/false, true, 100, kT0, loads), OfferVerdict::kIgnore);
-  EXPECT_EQ(mig.OnOffer(0, {1, 2, 5, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
-            OfferVerdict::kDecline);  // an epoch this node does not know yet
-  EXPECT_EQ(mig.OnOffer(0, {3, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
-            OfferVerdict::kReject);  // not the owner
+  EXPECT_EQ(
+      mig.OnOffer(0, {1, 3, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
+      OfferVerdict::kIgnore);  // to another node
+  EXPECT_EQ(
+      mig.OnOffer(0, {1, 2, 4, 99, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
+      OfferVerdict::kIgnore);  // an old offer (history)
+  EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), true, /*open=*/false, true, 100, kT0, loads),
+            OfferVerdict::kIgnore);
+  EXPECT_EQ(
+      mig.OnOffer(0, {1, 2, 5, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
+      OfferVerdict::kDecline);  // an epoch this node does not know yet
+  EXPECT_EQ(
+      mig.OnOffer(0, {3, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, loads),
+      OfferVerdict::kReject);  // not the owner
   EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), /*from_sender=*/false, true, true, 100, kT0, loads),
             OfferVerdict::kReject);
   EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), true, true, /*willing=*/false, 100, kT0, loads),
             OfferVerdict::kDecline);
-  EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), true, true, true, 100, kT0, loads), OfferVerdict::kAccept);
+  EXPECT_EQ(mig.OnOffer(0, o, claims.Known(0), true, true, true, 100, kT0, loads),
+            OfferVerdict::kAccept);
   EXPECT_GT(mig.accepted_cost_s(), 0);
   EXPECT_EQ(mig.expected_in().at(0).from, 1u);
   // A cost far beyond the cap is declined.
@@ -116,7 +123,8 @@ TEST(Migration, TheReceiverWaitsAtTheHandOverStepUntilItComesOrIsOverdue) {
   Membership m;
   Hear(&m, 1, kT0);
   Migration mig(2, Config());
-  ASSERT_EQ(mig.OnOffer(0, {1, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, [] { return Loads(); }),
+  ASSERT_EQ(mig.OnOffer(0, {1, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0,
+                        [] { return Loads(); }),
             OfferVerdict::kAccept);
   EXPECT_FALSE(mig.AwaitingHandOver(109, claims));
   EXPECT_TRUE(mig.AwaitingHandOver(110, claims));
@@ -146,7 +154,8 @@ TEST(Migration, AHandOverWhoseSenderDiesBeforeTheStepStaysWithTheReceiver) {
   Membership m;
   Hear(&m, 1, kT0);
   Migration mig(2, Config());
-  ASSERT_EQ(mig.OnOffer(0, {1, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0, [] { return Loads(); }),
+  ASSERT_EQ(mig.OnOffer(0, {1, 2, 4, 110, 0.002}, claims.Known(0), true, true, true, 100, kT0,
+                        [] { return Loads(); }),
             OfferVerdict::kAccept);
   claims.Hold(0, {110, 5});
   ASSERT_EQ(m.JudgeDeaths(After(kT0, 2.5), false, false), std::vector<uint32_t>{1});

@@ -35,7 +35,8 @@ TEST(StepGate, TheSlowestPeerIsTheSlowestLiveOneHeardWithinALease) {
   Hear(&m, 4, 10, After(kT0, 0.6), /*leaving=*/true);  // a leaving node holds no one back
   EXPECT_EQ(StepGate::SlowestPeerStep(m, After(kT0, 0.9)), 35u);
   // Node 3 not heard for more than a lease: stale, it holds no one back.
-  EXPECT_EQ(StepGate::SlowestPeerStep(m, After(kT0, 0.5 + Membership::kLeaseS + 0.01)), StepGate::kNoPeer);
+  EXPECT_EQ(StepGate::SlowestPeerStep(m, After(kT0, 0.5 + Membership::kLeaseS + 0.01)),
+            StepGate::kNoPeer);
   Hear(&m, 2, 41, After(kT0, 1.2));
   EXPECT_EQ(StepGate::SlowestPeerStep(m, After(kT0, 1.6)), 41u);
   // After a freeze, a peer not heard since holds no one back either.

@@ -1,10 +1,10 @@
 #include "ownership/world_checker.h"
 
-#include "ownership/claim_order.h"
+#include <gtest/gtest.h>
 
 #include <limits>
 
-#include <gtest/gtest.h>
+#include "ownership/claim_order.h"
 
 namespace dsim {
 namespace {
@@ -61,7 +61,7 @@ TEST(WorldChecker, AnObjectNeverSeenIsLost) {
 TEST(ClaimOrder, NewerEpochFirstThenTheLowerNode) {
   EXPECT_TRUE(ClaimSupersedes(4, 9, 3, 2));
   EXPECT_FALSE(ClaimSupersedes(3, 2, 4, 9));
-  EXPECT_TRUE(ClaimSupersedes(3, 2, 3, 9));   // one epoch, two claimants: the lower node's holds
+  EXPECT_TRUE(ClaimSupersedes(3, 2, 3, 9));  // one epoch, two claimants: the lower node's holds
   EXPECT_FALSE(ClaimSupersedes(3, 9, 3, 2));
   EXPECT_FALSE(ClaimSupersedes(3, 2, 3, 2));  // the same claim
   EXPECT_TRUE(ClaimSupersedes(3, 9, 3, 0));   // an owner not known yet

@@ -1,11 +1,11 @@
 #include "physics/hex27_element.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "test/support/expect_throws.h"
 
@@ -17,12 +17,12 @@ namespace {
 TEST(Hex27Element, UnitCubeReferenceFrequencies) {
   const Hex27Element e(Eigen::Vector3d::Constant(0.5), 1.0, 1.0, 0.3);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(e.stiffness(), e.mass(),
-                                                                    Eigen::EigenvaluesOnly);
+                                                                   Eigen::EigenvaluesOnly);
   const Eigen::VectorXd lambda = solver.eigenvalues();
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(lambda(i), 0.0, 1e-10) << i;
   EXPECT_GT(lambda(6), 1.0);
-  const std::vector<std::pair<double, int>> expected = {
-      {2.14834, 2}, {2.67511, 3}, {3.03822, 6}, {3.31565, 3}, {3.39683, 3}, {4.24009, 3}};
+  const std::vector<std::pair<double, int>> expected = {{2.14834, 2}, {2.67511, 3}, {3.03822, 6},
+                                                        {3.31565, 3}, {3.39683, 3}, {4.24009, 3}};
   int k = 6;
   for (const auto& [omega, multiplicity] : expected) {
     for (int m = 0; m < multiplicity; ++m, ++k) {
@@ -99,12 +99,13 @@ TEST(Hex27Element, ShapeFunctionsInterpolateAndSumToOne) {
 }
 
 TEST(Hex27Element, RejectsInvalidMaterial) {
-  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, -1), 1, 1, 0.3), std::invalid_argument,
-                             "half extents must be > 0");
-  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 1, 1, 0.5), std::invalid_argument,
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, -1), 1, 1, 0.3),
+                             std::invalid_argument, "half extents must be > 0");
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 1, 1, 0.5),
+                             std::invalid_argument,
                              R"(poisson_ratio must be in \[0, 0\.5\), got 0\.5)");
-  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 0, 1, 0.3), std::invalid_argument,
-                             "density must be > 0");
+  DSIM_EXPECT_THROWS_MESSAGE(Hex27Element(Eigen::Vector3d(1, 1, 1), 0, 1, 0.3),
+                             std::invalid_argument, "density must be > 0");
 }
 
 }  // namespace

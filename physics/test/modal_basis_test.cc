@@ -1,10 +1,10 @@
 #include "physics/modal_basis.h"
 
-#include <cmath>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
+#include <cmath>
 
 #include "physics/hex27_element.h"
 #include "physics/object_model.h"
@@ -96,7 +96,9 @@ TEST(ModalBasis, CanonicalBasisIsIndependentOfTheSolversChoice) {
   int rotated_clusters = 0;
   while (begin < V.cols()) {
     int end = begin + 1;
-    while (end < V.cols() && std::abs(lambda(end) - lambda(begin)) <= 1e-7 * std::abs(lambda(begin)) + 1e-9) ++end;
+    while (end < V.cols() &&
+           std::abs(lambda(end) - lambda(begin)) <= 1e-7 * std::abs(lambda(begin)) + 1e-9)
+      ++end;
     const int d = end - begin;
     Eigen::MatrixXd G = Eigen::MatrixXd::Random(d, d);
     Eigen::HouseholderQR<Eigen::MatrixXd> qr(G);

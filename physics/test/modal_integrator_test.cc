@@ -1,8 +1,8 @@
 #include "physics/modal_integrator.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dsim {
 namespace {

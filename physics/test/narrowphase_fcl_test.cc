@@ -2,12 +2,12 @@
 // independent check of the point-sampling narrowphase: separated pairs (FCL distance > 0)
 // never produce a contact, and pairs FCL finds overlapping by more than the sampling spacing
 // always do.
-#include <random>
-
 #include <fcl/geometry/shape/ellipsoid.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include "physics/world.h"
 
@@ -22,10 +22,13 @@ TEST(NarrowphaseAgainstFcl, EllipsoidsAgreeWithFcl) {
   for (int trial = 0; trial < 300; ++trial) {
     SceneConfig s;
     s.gravity.setZero();
-    Eigen::Vector3d size_a(axis(gen), axis(gen), axis(gen)), size_b(axis(gen), axis(gen), axis(gen));
-    const Eigen::Quaterniond qa = Eigen::Quaterniond::UnitRandom(), qb = Eigen::Quaterniond::UnitRandom();
+    Eigen::Vector3d size_a(axis(gen), axis(gen), axis(gen)),
+        size_b(axis(gen), axis(gen), axis(gen));
+    const Eigen::Quaterniond qa = Eigen::Quaterniond::UnitRandom(),
+                             qb = Eigen::Quaterniond::UnitRandom();
     const Eigen::Vector3d dir = Eigen::Vector3d(unit(gen), unit(gen), unit(gen)).normalized();
-    const double dist = (0.3 + 0.8 * (unit(gen) + 1.0) / 2.0) * (size_a.maxCoeff() + size_b.maxCoeff());
+    const double dist =
+        (0.3 + 0.8 * (unit(gen) + 1.0) / 2.0) * (size_a.maxCoeff() + size_b.maxCoeff());
     ObjectConfig a, b;
     a.description.id = 1;
     a.description.shape.size = size_a;
@@ -60,7 +63,8 @@ TEST(NarrowphaseAgainstFcl, EllipsoidsAgreeWithFcl) {
       }
     } else {
       const double depth = cres.getContact(0).penetration_depth;
-      const double spacing = std::max(w.body(0).model->sample_spacing(), w.body(1).model->sample_spacing());
+      const double spacing =
+          std::max(w.body(0).model->sample_spacing(), w.body(1).model->sample_spacing());
       if (depth > 1.5 * spacing) {
         ++deep;
         EXPECT_EQ(ours, 1) << "trial " << trial << ": FCL penetration " << depth;

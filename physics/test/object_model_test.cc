@@ -1,10 +1,10 @@
 #include "physics/object_model.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "physics/hex27_element.h"
 #include "test/support/expect_throws.h"
@@ -30,7 +30,8 @@ Eigen::VectorXd SomeAmplitudes(const ObjectModel& m, double fraction, unsigned s
   for (int k = 0; k < q.size(); ++k) q(k) = u(gen);
   // Scale so that the largest vertex displacement is `fraction` of the smallest semi-axis.
   const Eigen::VectorXd d = m.vertex_modes() * q;
-  const double max_disp = Eigen::Map<const Eigen::Matrix3Xd>(d.data(), 3, m.vertex_count()).colwise().norm().maxCoeff();
+  const double max_disp =
+      Eigen::Map<const Eigen::Matrix3Xd>(d.data(), 3, m.vertex_count()).colwise().norm().maxCoeff();
   return q * (fraction * m.shape().size.minCoeff() / max_disp);
 }
 
@@ -68,7 +69,8 @@ TEST(ObjectModel, DeformedVerticesAreOnTheDeformedSurface) {
     const Eigen::Vector3d p = r + m.Displacement(field, r, &J);
     Eigen::Vector3d g;
     RadialInsideOutside(m.shape(), r, &g);
-    const Eigen::Vector3d n = ((Eigen::Matrix3d::Identity() + J).transpose().inverse() * g).normalized();
+    const Eigen::Vector3d n =
+        ((Eigen::Matrix3d::Identity() + J).transpose().inverse() * g).normalized();
     Eigen::Vector3d rin, rout;
     ASSERT_TRUE(m.InvertDeformation(field, p - 0.005 * n, &rin, nullptr));
     ASSERT_TRUE(m.InvertDeformation(field, p + 0.005 * n, &rout, nullptr));
@@ -85,7 +87,8 @@ TEST(ObjectModel, NonAffineBoundHoldsOverTheElement) {
   std::mt19937 gen(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 2000; ++i) {
-    const Eigen::Vector3d r = Eigen::Vector3d(u(gen), u(gen), u(gen)).cwiseProduct(m.element_half_extents());
+    const Eigen::Vector3d r =
+        Eigen::Vector3d(u(gen), u(gen), u(gen)).cwiseProduct(m.element_half_extents());
     const Eigen::Vector3d res = m.Displacement(f, r) - f.affine * r - f.offset;
     EXPECT_LE(res.norm(), f.nonaffine_bound * (1 + 1e-12));
   }
@@ -98,11 +101,13 @@ TEST(ObjectModel, AffinePartOfAnAffineFieldIsExact) {
   ObjectDescription d = Description(1, 1, 75);
   d.shape.size = Eigen::Vector3d::Constant(0.1);
   const ObjectModel m(d);
-  const Eigen::Matrix3d A = (Eigen::Matrix3d() << 0.05, 0.01, 0, 0.01, -0.02, 0.03, 0, 0.03, 0.04).finished();
+  const Eigen::Matrix3d A =
+      (Eigen::Matrix3d() << 0.05, 0.01, 0, 0.01, -0.02, 0.03, 0, 0.03, 0.04).finished();
   // Modal amplitudes of the nodal field u = A x (least squares through Phi^T M u).
   Eigen::VectorXd u(81);
   for (int n = 0; n < 27; ++n) {
-    u.segment<3>(3 * n) = A * Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(m.element_half_extents());
+    u.segment<3>(3 * n) =
+        A * Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(m.element_half_extents());
   }
   const Hex27Element e(m.element_half_extents(), 1.0, 1.0, 0.3);
   const Eigen::VectorXd q = m.node_modes().transpose() * (e.mass() * u) *
@@ -126,13 +131,15 @@ TEST(ObjectModel, PointInverseMassOfASphereCentre) {
 TEST(ObjectModel, RejectsInvalidDescriptions) {
   ObjectDescription d = Description(1, 1);
   d.modes = 76;
-  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument, R"(modes must be in 0\.\.75 .*got 76)");
+  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument,
+                             R"(modes must be in 0\.\.75 .*got 76)");
   d = Description(2.5, 1);
   DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument,
                              R"(shape\.exponents must be in \[0\.1, 2\], got 2\.5)");
   d = Description(1, 1);
   d.shape.size.y() = -0.1;
-  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument, R"(shape\.size\[1\] must be > 0 m, got -0\.1)");
+  DSIM_EXPECT_THROWS_MESSAGE(ObjectModel{d}, std::invalid_argument,
+                             R"(shape\.size\[1\] must be > 0 m, got -0\.1)");
 }
 
 }  // namespace

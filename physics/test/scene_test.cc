@@ -1,8 +1,8 @@
 #include "physics/scene.h"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 namespace dsim {
 namespace {
@@ -40,8 +40,8 @@ TEST(Scene, ParsesTheDesignExample) {
   EXPECT_TRUE(s.has_floor);
   EXPECT_TRUE(s.has_bounds);
   EXPECT_DOUBLE_EQ(s.objects[0].description.material.rayleigh_beta, 0.01);
-  EXPECT_EQ(s.objects[1].description.modes, 12);            // default
-  EXPECT_EQ(s.objects[1].description.mesh_vertices, 182);   // default
+  EXPECT_EQ(s.objects[1].description.modes, 12);           // default
+  EXPECT_EQ(s.objects[1].description.mesh_vertices, 182);  // default
   EXPECT_DOUBLE_EQ(s.objects[1].description.shape.e1, 0.5);
   ASSERT_EQ(s.constraints.size(), 2u);
   EXPECT_EQ(s.constraints[0].delete_at_step, 300);
@@ -74,10 +74,12 @@ TEST(Scene, ErrorsNameTheFileTheObjectAndTheField) {
             "bad.yaml: constraints[0]: b: unknown object id 42; objects are 1..2");
   EXPECT_EQ(ErrorOf(Replace(kValid, "    position: [0, 0, 1.0]\n", "")),
             "bad.yaml: objects[1] (id 2): missing required key 'position'");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "    shape: {size: [0.1, 0.1, 0.1], exponents: [0.5, 1.0]}\n", "")),
-            "bad.yaml: objects[1] (id 2): missing required key 'shape'");
+  EXPECT_EQ(
+      ErrorOf(Replace(kValid, "    shape: {size: [0.1, 0.1, 0.1], exponents: [0.5, 1.0]}\n", "")),
+      "bad.yaml: objects[1] (id 2): missing required key 'shape'");
   EXPECT_EQ(ErrorOf(Replace(kValid, "modes: 12", "modes: 80")),
-            "bad.yaml: objects[0] (id 1): modes must be in 0..75 (one 27-node element has 75 deformation modes), got 80");
+            "bad.yaml: objects[0] (id 1): modes must be in 0..75 (one 27-node element has 75 "
+            "deformation modes), got 80");
   EXPECT_EQ(ErrorOf(Replace(kValid, "poisson_ratio: 0.3", "poisson_ratio: 0.5")),
             "bad.yaml: objects[0] (id 1): material.poisson_ratio must be in [0, 0.5), got 0.5");
   EXPECT_EQ(ErrorOf(Replace(kValid, "density: 1000", "density: lots")),
@@ -87,7 +89,8 @@ TEST(Scene, ErrorsNameTheFileTheObjectAndTheField) {
   EXPECT_EQ(ErrorOf(Replace(kValid, "{id: 1, object: 2}", "{id: 1, object: 9}")),
             "bad.yaml: sensors[0]: object: unknown object id 9; objects are 1..2");
   EXPECT_EQ(ErrorOf(Replace(kValid, "orientation: [1, 0, 0, 0]", "orientation: [1, 1, 0, 0]")),
-            "bad.yaml: objects[0] (id 1): orientation [w, x, y, z] must be a unit quaternion, has norm 1.41421");
+            "bad.yaml: objects[0] (id 1): orientation [w, x, y, z] must be a unit quaternion, has "
+            "norm 1.41421");
   EXPECT_EQ(ErrorOf(Replace(kValid, "modes: 12", "modez: 12")).substr(0, 62),
             "bad.yaml: objects[0] (id 1): unknown key 'modez' (known keys: ");
   EXPECT_EQ(ErrorOf(Replace(kValid, "type: point_position", "type: hinge")),
@@ -95,21 +98,26 @@ TEST(Scene, ErrorsNameTheFileTheObjectAndTheField) {
   EXPECT_EQ(ErrorOf(Replace(kValid, "position: [0, 0, 0.5]", "position: [0, 0, 50]")),
             "bad.yaml: objects[0] (id 1): position is outside bounds");
   EXPECT_EQ(ErrorOf(Replace(kValid, "vertices: 182", "vertices: 13")),
-            "bad.yaml: objects[0] (id 1): mesh.vertices = 13 cannot be sampled: vertices - 2 must be rings x "
+            "bad.yaml: objects[0] (id 1): mesh.vertices = 13 cannot be sampled: vertices - 2 must "
+            "be rings x "
             "segments with rings >= 2 and segments >= 3 (e.g. 26, 42, 102, 182, 402)");
-  EXPECT_EQ(ErrorOf(Replace(kValid, "dt: 0.002", "dt: -1")), "bad.yaml: dt must be in (0, 0.1] s, got -1");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "dt: 0.002", "dt: -1")),
+            "bad.yaml: dt must be in (0, 0.1] s, got -1");
   EXPECT_EQ(ErrorOf(Replace(kValid, "stiffness: 500}", "stiffness: .nan}")),
             "bad.yaml: constraints[1]: stiffness must be finite, got .nan");
 }
 
 TEST(Scene, UnknownInstrumentsAreRefused) {
   const std::string yaml =
-      "objects:\n  - {id: 1, shape: {size: [0.1, 0.1, 0.1], exponents: [1, 1]}, position: [0, 0, 1], instrument: kazoo}\n";
+      "objects:\n  - {id: 1, shape: {size: [0.1, 0.1, 0.1], exponents: [1, 1]}, position: [0, 0, "
+      "1], instrument: kazoo}\n";
   try {
     ParseScene(yaml, "kit.yaml");
     ADD_FAILURE() << "no error";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("instrument: must be snare, tom, cymbal or bell, got 'kazoo'"), std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("instrument: must be snare, tom, cymbal or bell, got 'kazoo'"),
+        std::string::npos)
         << e.what();
   }
 }

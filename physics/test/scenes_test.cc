@@ -1,9 +1,9 @@
 // The shipped scenes: their structure (as the thesis describes each example) and the
 // behaviour each one exists to show.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "physics/scene.h"
 #include "physics/world.h"
@@ -21,7 +21,8 @@ int Count(const SceneConfig& s, ConstraintType t) {
 }
 
 TEST(Scenes, AllShippedScenesLoad) {
-  for (const char* name : {"human_figure", "lattice_5x5", "spiked_squash", "bench_25", "balance_30", "musicworld"}) {
+  for (const char* name :
+       {"human_figure", "lattice_5x5", "spiked_squash", "bench_25", "balance_30", "musicworld"}) {
     EXPECT_NO_THROW(Load(name)) << name;
   }
 }
@@ -37,12 +38,13 @@ TEST(Scenes, MusicWorldHeadsLieWhereTheDrummerStrikes) {
     ++instruments;
     EXPECT_TRUE(s.objects[static_cast<size_t>(i)].description.fixed);
     const double x = xy[instruments - 1][0], y = xy[instruments - 1][1];
-    EXPECT_LT(w.InsideOutsideAt(i, {x, y, 0.795}), 1.0) << i;   // just below the head: inside
-    EXPECT_GT(w.InsideOutsideAt(i, {x, y, 0.81}), 1.0) << i;    // 1 cm above: outside
+    EXPECT_LT(w.InsideOutsideAt(i, {x, y, 0.795}), 1.0) << i;  // just below the head: inside
+    EXPECT_GT(w.InsideOutsideAt(i, {x, y, 0.81}), 1.0) << i;   // 1 cm above: outside
   }
   EXPECT_EQ(instruments, 4);
   ASSERT_EQ(s.sensors.size(), 2u);
-  for (const auto& k : s.sensors) EXPECT_TRUE(s.objects[static_cast<size_t>(s.IndexOf(k.object))].description.fixed);
+  for (const auto& k : s.sensors)
+    EXPECT_TRUE(s.objects[static_cast<size_t>(s.IndexOf(k.object))].description.fixed);
 }
 
 TEST(Scenes, Bench25IsTheThesisExperiment) {
@@ -81,7 +83,8 @@ TEST(Scenes, HumanFigureMovesBetweenTwoRestStates) {
   for (const auto& o : s.objects) EXPECT_EQ(o.description.modes, 0);
   int deleted = -1;
   for (size_t i = 0; i < s.constraints.size(); ++i) {
-    if (s.constraints[i].delete_at_step >= 0 && s.constraints[i].a == 1) deleted = static_cast<int>(i);
+    if (s.constraints[i].delete_at_step >= 0 && s.constraints[i].a == 1)
+      deleted = static_cast<int>(i);
   }
   ASSERT_GE(deleted, 0) << "the head's constraint is deleted";
   const int64_t at = s.constraints[deleted].delete_at_step;
@@ -113,13 +116,15 @@ TEST(Scenes, HumanFigureMovesBetweenTwoRestStates) {
 TEST(Scenes, LatticeDeletesTwelveConstraintsAndFindsANewRestState) {
   const SceneConfig s = Load("lattice_5x5");
   ASSERT_EQ(s.objects.size(), 25u);
-  const int deletions = static_cast<int>(std::count_if(s.constraints.begin(), s.constraints.end(),
-                                                       [](const ConstraintConfig& c) { return c.delete_at_step >= 0; }));
+  const int deletions = static_cast<int>(
+      std::count_if(s.constraints.begin(), s.constraints.end(),
+                    [](const ConstraintConfig& c) { return c.delete_at_step >= 0; }));
   EXPECT_EQ(deletions, 12);
   World w(s);
   for (int i = 0; i < 1499; ++i) w.Step();
   double lowest_before = 1e9;
-  for (int i = 0; i < w.body_count(); ++i) lowest_before = std::min(lowest_before, w.body(i).state.p_WB.z());
+  for (int i = 0; i < w.body_count(); ++i)
+    lowest_before = std::min(lowest_before, w.body(i).state.p_WB.z());
   for (int i = 0; i < 3000; ++i) w.Step();
   double lowest_after = 1e9, speed = 0;
   for (int i = 0; i < w.body_count(); ++i) {

@@ -1,11 +1,11 @@
 #include "physics/superquadric.h"
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <cmath>
 #include <set>
 #include <utility>
-
-#include <Eigen/Geometry>
-#include <gtest/gtest.h>
 
 #include "test/support/expect_throws.h"
 
@@ -16,7 +16,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::vector<SuperquadricShape> Shapes() {
   std::vector<SuperquadricShape> out;
-  for (auto [e1, e2] : {std::pair{1.0, 1.0}, {0.5, 0.5}, {0.3, 1.0}, {1.0, 0.3}, {1.5, 1.8}, {2.0, 2.0}, {0.1, 0.1}}) {
+  for (auto [e1, e2] : {std::pair{1.0, 1.0},
+                        {0.5, 0.5},
+                        {0.3, 1.0},
+                        {1.0, 0.3},
+                        {1.5, 1.8},
+                        {2.0, 2.0},
+                        {0.1, 0.1}}) {
     SuperquadricShape s;
     s.size = Eigen::Vector3d(0.1, 0.15, 0.22);
     s.e1 = e1;
@@ -47,7 +53,9 @@ TEST(Superquadric, GradientMatchesFiniteDifferences) {
     const double h = 1e-7;
     for (int i = 0; i < 3; ++i) {
       const Eigen::Vector3d d = Eigen::Vector3d::Unit(i) * h;
-      const double fd = (RadialInsideOutside(s, r + d, nullptr) - RadialInsideOutside(s, r - d, nullptr)) / (2 * h);
+      const double fd =
+          (RadialInsideOutside(s, r + d, nullptr) - RadialInsideOutside(s, r - d, nullptr)) /
+          (2 * h);
       EXPECT_NEAR(g(i), fd, 1e-6 * g.norm()) << s.e1 << " " << s.e2 << " axis " << i;
     }
   }
@@ -89,7 +97,8 @@ TEST(Superquadric, VolumeAndInertiaMatchQuadrature) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {
-          const Eigen::Vector3d r = -a + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
+          const Eigen::Vector3d r =
+              -a + cell.cwiseProduct(Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5));
           if (InsideOutside(s, r) <= 1.0) {
             vol += 1;
             ixx += r.y() * r.y() + r.z() * r.z();
@@ -97,7 +106,8 @@ TEST(Superquadric, VolumeAndInertiaMatchQuadrature) {
           }
         }
     const double dv = cell.prod();
-    EXPECT_NEAR(vol * dv, SuperquadricVolume(s), 0.01 * SuperquadricVolume(s)) << s.e1 << " " << s.e2;
+    EXPECT_NEAR(vol * dv, SuperquadricVolume(s), 0.01 * SuperquadricVolume(s))
+        << s.e1 << " " << s.e2;
     const Eigen::Vector3d I = SuperquadricPrincipalInertia(s, 1.0);
     EXPECT_NEAR(ixx * dv, I.x(), 0.015 * I.x()) << s.e1 << " " << s.e2;
     EXPECT_NEAR(izz * dv, I.z(), 0.015 * I.z()) << s.e1 << " " << s.e2;
@@ -123,14 +133,17 @@ TEST(Superquadric, ThesisMeshIs182VerticesAnd360Triangles) {
             2);
   // Outward orientation: triangle normals point away from the centre.
   for (const auto& t : mesh.triangles) {
-    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                  .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     EXPECT_GT(n.dot(mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]), 0.0);
   }
   EXPECT_EQ(SampleSuperquadric(s, 26).triangles.size(), 48u);
-  DSIM_EXPECT_THROWS_MESSAGE(MeshResolutionFor(7), std::invalid_argument,
-                             "vertices - 2 must be rings x segments with rings >= 2 and segments >= 3");
-  DSIM_EXPECT_THROWS_MESSAGE(MeshResolutionFor(13), std::invalid_argument,  // 11 is prime
-                             R"(mesh\.vertices = 13 cannot be sampled: .*\(e\.g\. 26, 42, 102, 182, 402\))");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      MeshResolutionFor(7), std::invalid_argument,
+      "vertices - 2 must be rings x segments with rings >= 2 and segments >= 3");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      MeshResolutionFor(13), std::invalid_argument,  // 11 is prime
+      R"(mesh\.vertices = 13 cannot be sampled: .*\(e\.g\. 26, 42, 102, 182, 402\))");
 }
 
 TEST(Superquadric, SpikesDisplaceDistinctVerticesAlongTheNormal) {
@@ -143,7 +156,8 @@ TEST(Superquadric, SpikesDisplaceDistinctVerticesAlongTheNormal) {
   EXPECT_EQ(unique.size(), 32u);
   for (int v : spiked.spike_vertices) {
     EXPECT_NEAR((spiked.vertices[v] - plain.vertices[v]).norm(), 0.05, 1e-12);
-    EXPECT_NEAR((spiked.vertices[v] - plain.vertices[v]).normalized().dot(plain.normals[v]), 1.0, 1e-12);
+    EXPECT_NEAR((spiked.vertices[v] - plain.vertices[v]).normalized().dot(plain.normals[v]), 1.0,
+                1e-12);
     EXPECT_GT(InsideOutside(s, spiked.vertices[v]), 1.0);
   }
 }

@@ -1,9 +1,9 @@
 #include "physics/world.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "physics/state_io.h"
 #include "test/support/expect_throws.h"
@@ -80,7 +80,8 @@ double StaticFloorHeight(const ObjectModel& m, double k, double g) {
   for (int it = 0; it < 200; ++it) {
     const double z = 0.5 * (lo + hi);
     double f = 0;
-    for (int v = 0; v < m.vertex_count(); ++v) f += k * std::max(0.0, -(z + m.rest_vertices()(2, v)));
+    for (int v = 0; v < m.vertex_count(); ++v)
+      f += k * std::max(0.0, -(z + m.rest_vertices()(2, v)));
     (f > m.mass() * g ? lo : hi) = z;
   }
   return 0.5 * (lo + hi);
@@ -112,7 +113,8 @@ TEST(World, DeformableObjectOnTheFloorSettlesLowerThanTheRigidOne) {
   s.objects.push_back(Sphere(1, 0.1, {0, 0, 0.3}, 12));
   World w(s);
   const ObjectModel& m = *w.body(0).model;
-  const double z_rigid = StaticFloorHeight(m, m.description().material.youngs_modulus * m.sample_spacing(), 9.81);
+  const double z_rigid =
+      StaticFloorHeight(m, m.description().material.youngs_modulus * m.sample_spacing(), 9.81);
   for (int i = 0; i < 3000; ++i) w.Step();
   const Body& b = w.body(0);
   EXPECT_LT(b.state.v_WB.norm(), 1e-4);
@@ -288,7 +290,8 @@ TEST(World, BodiesThatAreNotOwnedAreNeitherIntegratedNorLoaded) {
 TEST(World, InsideOutsideOfADeformedBodyIsExactOnItsVertices) {
   SceneConfig s = EmptyScene();
   s.objects.push_back(Sphere(1, 0.1, {0.3, -0.2, 1.0}, 12));
-  s.objects[0].orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  s.objects[0].orientation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   World w(s);
   ObjectState st = w.body(0).state;
   for (int k = 0; k < st.modes.size(); ++k) st.modes(k) = 0.002 * std::sin(k + 1.0);

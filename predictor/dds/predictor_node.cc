@@ -1,18 +1,17 @@
 #include "predictor/dds/predictor_node.h"
 
-#include <atomic>
-#include <chrono>
-#include <cmath>
-#include <fstream>
-#include <stdexcept>
-#include <thread>
-
 #include <PredictedPosePubSubTypes.h>
 #include <PredictionEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
+#include <chrono>
+#include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
 
 #include "common/json_util.h"
 #include "dds/participant.h"
@@ -32,7 +31,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
  public:
   // `bank`, if given, runs beside `predictor` on the same samples and raises the alarms (the
   // multiple-model detection of wrong predictions for a model that has none of its own).
-  Pipeline(uint32_t sensor_id, std::vector<double> leads, pr::SensorPredictor* predictor, pr::SensorPredictor* bank)
+  Pipeline(uint32_t sensor_id, std::vector<double> leads, pr::SensorPredictor* predictor,
+           pr::SensorPredictor* bank)
       : sensor_id_(sensor_id),
         leads_(std::move(leads)),
         predictor_(*predictor),
@@ -49,7 +49,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     SensorSample s;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&s, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&s, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.sensor_id() != sensor_id_) continue;
       ++samples;
       const std::string why = dds::ValidateSensorSample(s);
@@ -65,13 +66,16 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   // Feeds the sample to the predictor (and the bank); false if the predictor refused it.
   bool Add(const SensorSample& s) {
     const Eigen::Vector3d pos(s.position()[0], s.position()[1], s.position()[2]);
-    const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2], s.orientation()[3]);
+    const Eigen::Quaterniond q(s.orientation()[0], s.orientation()[1], s.orientation()[2],
+                               s.orientation()[3]);
     alarms_.clear();
     const pr::InputStats before = predictor_.stats();
     std::vector<pr::Alarm> own;  // with a bank, the model's own (restarts) are not published
-    if (!predictor_.Add(dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr, bank_ ? &own : &alarms_)) {
-      rejected_.Reject(predictor_.stats().non_increasing > before.non_increasing ? "time not after the previous sample"
-                                                                                 : "non-finite");
+    if (!predictor_.Add(dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr,
+                        bank_ ? &own : &alarms_)) {
+      rejected_.Reject(predictor_.stats().non_increasing > before.non_increasing
+                           ? "time not after the previous sample"
+                           : "non-finite");
       return false;
     }
     if (bank_) bank_->Add(dds::FromNs(s.t_ns()), pos, nullptr, &alarms_);
@@ -84,8 +88,9 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       for (double lead : leads_) {
         const pr::Prediction pred = predictor_.Predict(lead);
         const Eigen::Quaterniond qp = predictor_.PredictOrientation(lead);
-        PredictedPose out = dds::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
-                                                 predictor_.has_orientation() ? &qp : nullptr);
+        PredictedPose out =
+            dds::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
+                                 predictor_.has_orientation() ? &qp : nullptr);
         pose_w->write(&out);
         ++poses;
       }
@@ -99,7 +104,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       p.position = now->position();
       p.velocity = now->velocity();
       p.model = pr::kCodeBankShortMemory;
-      PredictedPose out = dds::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
+      PredictedPose out =
+          dds::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
       pose_w->write(&out);
       ++poses;
     }
@@ -123,7 +129,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
 const PredictorNodeOptions& Validated(const PredictorNodeOptions& o) {
   if (o.leads_s.empty()) throw std::invalid_argument("--leads needs at least one lead");
   for (double l : o.leads_s) {
-    if (!(l >= 0 && l <= 2)) throw std::invalid_argument("--leads: " + std::to_string(l) + " is not in [0, 2] s");
+    if (!(l >= 0 && l <= 2))
+      throw std::invalid_argument("--leads: " + std::to_string(l) + " is not in [0, 2] s");
   }
   if (!(o.max_gap_s > 0)) throw std::invalid_argument("--max-gap must be positive");
   return o;
@@ -161,16 +168,21 @@ struct PredictorNode::Impl {
   std::atomic<bool> stop{false};
 };
 
-PredictorNode::PredictorNode(const PredictorNodeOptions& options) : impl_(std::make_unique<Impl>(options)) {
+PredictorNode::PredictorNode(const PredictorNodeOptions& options)
+    : impl_(std::make_unique<Impl>(options)) {
   Impl& g = *impl_;
-  g.participant = std::make_unique<dds::Participant>(g.opt.domain, "predictor_node." + std::to_string(g.opt.sensor_id),
-                                                     dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
+  g.participant = std::make_unique<dds::Participant>(
+      g.opt.domain, "predictor_node." + std::to_string(g.opt.sensor_id),
+      dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
   dds::Participant& p = *g.participant;
-  g.pipeline.pose_w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
-  g.pipeline.event_w = p.CreateWriter(p.GetTopic<PredictionEventPubSubType>("PredictionEvent"), dds::qos::kEventLog);
-  p.CreateReader(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream, &g.pipeline);
-  spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", g.opt.sensor_id, pr::ModelName(g.model),
-               g.config.noise.source, g.opt.leads_s.size(), g.opt.domain);
+  g.pipeline.pose_w =
+      p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
+  g.pipeline.event_w =
+      p.CreateWriter(p.GetTopic<PredictionEventPubSubType>("PredictionEvent"), dds::qos::kEventLog);
+  p.CreateReader(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream,
+                 &g.pipeline);
+  spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", g.opt.sensor_id,
+               pr::ModelName(g.model), g.config.noise.source, g.opt.leads_s.size(), g.opt.domain);
 }
 
 PredictorNode::~PredictorNode() = default;
@@ -193,11 +205,16 @@ int PredictorNode::Run() {
 nlohmann::json PredictorNode::stats() const {
   const Impl& g = *impl_;
   const pr::InputStats& st = g.predictor.stats();
-  return {{"sensor_id", g.opt.sensor_id},       {"model", pr::ModelName(g.model)},
-          {"samples", g.pipeline.samples},      {"accepted", st.accepted},
-          {"gaps", st.gaps},                    {"jumps", st.jumps},
-          {"bad_quaternion", st.bad_quaternion}, {"rejected", g.pipeline.rejected().counts()},
-          {"poses_published", g.pipeline.poses}, {"events_published", g.pipeline.events}};
+  return {{"sensor_id", g.opt.sensor_id},
+          {"model", pr::ModelName(g.model)},
+          {"samples", g.pipeline.samples},
+          {"accepted", st.accepted},
+          {"gaps", st.gaps},
+          {"jumps", st.jumps},
+          {"bad_quaternion", st.bad_quaternion},
+          {"rejected", g.pipeline.rejected().counts()},
+          {"poses_published", g.pipeline.poses},
+          {"events_published", g.pipeline.events}};
 }
 
 }  // namespace dsim

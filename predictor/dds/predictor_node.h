@@ -7,16 +7,15 @@
 // the previous sample) publishes the predicted pose one lead ahead for every lead
 // (PredictedPose, one instance per lead: target_t = sample_t + lead), the multiple-model
 // bank's short-memory estimate of the sensor now (lead 0, unless a lead of 0 is asked for),
-// and the alarms of the multiple-model bank (section 3.3) that runs beside the model (PredictionEvent)
-// or of the model itself. The per-sample work runs in Fast DDS's receive thread as each
-// sample arrives: the latency of a prediction is what matters. A bad sample is dropped,
+// and the alarms of the multiple-model bank (section 3.3) that runs beside the model
+// (PredictionEvent) or of the model itself. The per-sample work runs in Fast DDS's receive thread
+// as each sample arrives: the latency of a prediction is what matters. A bad sample is dropped,
 // counted per reason and logged once (stats()["rejected"]).
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "dds/discovery_options.h"
 
@@ -25,13 +24,13 @@ namespace dsim {
 struct PredictorNodeOptions {
   uint32_t sensor_id = 0;
   std::vector<double> leads_s = {1.0 / 30, 1.0 / 15};  // each in [0, 2] s; at least one
-  std::string model = "multiple_model";  // predictor::ParseModel's names
-  std::string noise_file;                // noise model YAML (dsim calibrate); "": the shipped one
-  double max_gap_s = 0.25;               // a longer drop-out restarts the filters
-  bool bank_alarms = true;               // alarms from a bank beside the model, else the model's own
-  std::string stats_path;                // write stats() here (one JSON line) when Run ends
+  std::string model = "multiple_model";                // predictor::ParseModel's names
+  std::string noise_file;   // noise model YAML (dsim calibrate); "": the shipped one
+  double max_gap_s = 0.25;  // a longer drop-out restarts the filters
+  bool bank_alarms = true;  // alarms from a bank beside the model, else the model's own
+  std::string stats_path;   // write stats() here (one JSON line) when Run ends
   int domain = 0;
-  std::string qos_file;                  // "": the shipped profiles
+  std::string qos_file;  // "": the shipped profiles
   dds::DiscoveryOptions discovery;
 };
 

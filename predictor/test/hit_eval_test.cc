@@ -1,9 +1,9 @@
 #include "predictor/hit_eval.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "predictor/noise_model.h"
 #include "predictor/synthetic.h"
@@ -20,8 +20,9 @@ Trace Stroke(double h, double feint_depth, double rate = 120) {
     const double s = k / rate, u = s / 0.4;
     TraceSample p;
     p.t = s;
-    const double z = feint_depth > 0 ? h + feint_depth + (0.25 - feint_depth) * std::pow(std::cos(kPi * u), 2)
-                                     : h + 0.25 * std::abs(std::cos(kPi * u));
+    const double z = feint_depth > 0
+                         ? h + feint_depth + (0.25 - feint_depth) * std::pow(std::cos(kPi * u), 2)
+                         : h + 0.25 * std::abs(std::cos(kPi * u));
     p.position = {0, 0, z};
     t.samples.push_back(p);
   }
@@ -96,7 +97,8 @@ TEST(ScheduleSounds, CancellationOnlyBeforeTheReleaseAndNeverForRawOrKalman) {
   c.noise = DefaultNoiseModel();
   HitEvalOptions o;
   for (HitMethod m : {HitMethod::kRaw, HitMethod::kSmoothVelocity, HitMethod::kKalman}) {
-    for (const auto& snd : ScheduleSounds(s.trace, m, c, o)) EXPECT_FALSE(snd.cancelled) << HitMethodName(m);
+    for (const auto& snd : ScheduleSounds(s.trace, m, c, o))
+      EXPECT_FALSE(snd.cancelled) << HitMethodName(m);
   }
   const auto with_cancel = ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o);
   const auto without = ScheduleSounds(s.trace, HitMethod::kKalman, c, o);
@@ -109,7 +111,8 @@ TEST(ScheduleSounds, CancellationOnlyBeforeTheReleaseAndNeverForRawOrKalman) {
     if (k < without.size() && snd.t == without[k].t && snd.decided_t == without[k].decided_t) {
       ++k;
     } else {
-      EXPECT_GT(last_cancel, 0) << "a sound at " << snd.t << " s that the Kalman schedule does not have";
+      EXPECT_GT(last_cancel, 0) << "a sound at " << snd.t
+                                << " s that the Kalman schedule does not have";
       EXPECT_GT(snd.decided_t, last_cancel);
       EXPECT_LT(snd.decided_t, last_cancel + 0.1);
     }
@@ -135,8 +138,10 @@ TEST(Bank, BrakingAlarmsComeForAFeintAndNotBeforeAHit) {
       double first = -1;
       for (int k = 0; k / 120.0 < T; ++k) {
         const double t = k / 120.0, u = t / T;
-        const double z = depth > 0 ? h + depth + (A - depth) * std::pow(std::cos(kPi * u), 2) : h + A * std::abs(std::cos(kPi * u));
-        const Eigen::Vector3d y = Eigen::Vector3d(0, 0, z) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        const double z = depth > 0 ? h + depth + (A - depth) * std::pow(std::cos(kPi * u), 2)
+                                   : h + A * std::abs(std::cos(kPi * u));
+        const Eigen::Vector3d y =
+            Eigen::Vector3d(0, 0, z) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
         std::vector<Alarm> alarms;
         ASSERT_TRUE(bank.Add(t, y, nullptr, &alarms));
         for (const Alarm& a : alarms) {
@@ -169,7 +174,8 @@ TEST(ScheduleSounds, CancellationRemovesMostFalseHitsAndKeepsTheHits) {
     const SyntheticTrace s = MakeSynthetic(so);
     const auto hits = TrueHits(s.trace, so.drum_height);
     const HitScore kalman = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalman, c, o), hits, o);
-    const HitScore cancel = ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o), hits, o);
+    const HitScore cancel =
+        ScoreSounds(ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o), hits, o);
     // Only sounds of the Kalman schedule are cancelled: the hits on time are kept.
     EXPECT_GE(cancel.hits_on_time, kalman.hits_on_time - 1) << "seed " << seed;
     kalman_false += kalman.false_hits;
@@ -177,7 +183,7 @@ TEST(ScheduleSounds, CancellationRemovesMostFalseHitsAndKeepsTheHits) {
     hits_true += cancel.hits_true;
     cancel_missed += cancel.missed;
   }
-  EXPECT_GT(kalman_false, 20);  // 15 % of the strokes are feints
+  EXPECT_GT(kalman_false, 20);                // 15 % of the strokes are feints
   EXPECT_LE(3 * cancel_false, kalman_false);  // at least two thirds removed
   EXPECT_LE(cancel_missed, 0.03 * hits_true);
 }

@@ -1,11 +1,11 @@
 #include "predictor/kalman.h"
 
-#include <cmath>
-#include <random>
+#include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
 
 #include "test/support/expect_throws.h"
 
@@ -122,13 +122,15 @@ TEST(Kalman, ProcessNoiseIsTheExactDiscretisationOfWhiteNoise) {
   for (int order = 1; order <= 3; ++order) {
     KinematicFilter f(order, Noise(7, 1e-6));
     const KMatrix lhs = f.ProcessNoise(0.03);
-    const KMatrix rhs = f.Transition(0.02) * f.ProcessNoise(0.01) * f.Transition(0.02).transpose() + f.ProcessNoise(0.02);
+    const KMatrix rhs = f.Transition(0.02) * f.ProcessNoise(0.01) * f.Transition(0.02).transpose() +
+                        f.ProcessNoise(0.02);
     EXPECT_LT((lhs - rhs).norm(), 1e-12 * lhs.norm()) << "order " << order;
   }
 }
 
 TEST(Kalman, RejectsBadNoiseAndOrders) {
-  DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(4, Noise(1, 1)), std::invalid_argument, "order must be 1, 2 or 3, not 4");
+  DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(4, Noise(1, 1)), std::invalid_argument,
+                             "order must be 1, 2 or 3, not 4");
   DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(3, Noise(-1, 1)), std::invalid_argument,
                              "noise q and r must be positive and finite");
   DSIM_EXPECT_THROWS_MESSAGE(KinematicFilter(3, Noise(1, std::nan(""))), std::invalid_argument,

@@ -1,12 +1,12 @@
 #include "predictor/predictors.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "predictor/evaluate.h"
 #include "predictor/noise_model.h"
@@ -26,9 +26,12 @@ TEST(Orientation, ExpAndLogAreInverseAndUseTheHalfAngle) {
   const Eigen::Vector3d v(0.3, -1.2, 0.7);
   EXPECT_LT((QuaternionLog(QuaternionExp(v)) - v).norm(), 1e-12);
   const Eigen::Quaterniond q = QuaternionExp(Eigen::Vector3d(0, 0, kPi / 2));
-  EXPECT_NEAR(q.w(), std::cos(kPi / 4), 1e-15);  // cos of half the angle in w (eqs. 3.21-3.22 swap them)
+  EXPECT_NEAR(q.w(), std::cos(kPi / 4),
+              1e-15);  // cos of half the angle in w (eqs. 3.21-3.22 swap them)
   EXPECT_NEAR(q.z(), std::sin(kPi / 4), 1e-15);
-  EXPECT_LT(AngleBetween(q, Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()))), 1e-12);
+  EXPECT_LT(
+      AngleBetween(q, Eigen::Quaterniond(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()))),
+      1e-12);
 }
 
 // q(t) = q0 exp(w t) with a constant body-frame rate: the re-linearised filter's rotation
@@ -44,7 +47,8 @@ TEST(Orientation, ConstantAngularVelocityIsPredictedExactly) {
   double t = 0;
   for (int k = 0; k < 400; ++k, t += 0.01) f.Update(t, at(t));
   t -= 0.01;
-  for (double lead : {0.0, 1.0 / 30, 1.0 / 15, 1.0 / 10}) EXPECT_LT(AngleBetween(f.Predict(lead), at(t + lead)), 1e-8) << lead;
+  for (double lead : {0.0, 1.0 / 30, 1.0 / 15, 1.0 / 10})
+    EXPECT_LT(AngleBetween(f.Predict(lead), at(t + lead)), 1e-8) << lead;
   EXPECT_LT((f.angular_velocity() - w).norm(), 1e-6);
 }
 
@@ -55,7 +59,8 @@ TEST(Baselines, EachIsExactOnTheMotionItAssumes) {
   for (Model m : {Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp}) {
     auto p = MakeTranslationPredictor(m, c);
     for (int k = 0; k < 200; ++k) p->Add(k / 100.0, p0 + v * (k / 100.0), &alarms);
-    EXPECT_LT((p->Predict(1.0 / 15).position - (p0 + v * (1.99 + 1.0 / 15))).norm(), 1e-9) << ModelName(m);
+    EXPECT_LT((p->Predict(1.0 / 15).position - (p0 + v * (1.99 + 1.0 / 15))).norm(), 1e-9)
+        << ModelName(m);
   }
   auto hold = MakeTranslationPredictor(Model::kHold, c);
   hold->Add(0, p0, &alarms);
@@ -69,7 +74,8 @@ TEST(MultipleModel, PicksTheModelThatFitsAndRaisesASwitchWhenItChanges) {
   PredictorConfig c;
   c.noise.constant_position = {Eigen::Vector3d::Constant(1e-6), Eigen::Vector3d::Constant(2.5e-7)};
   c.noise.constant_velocity = {Eigen::Vector3d::Constant(1e-2), Eigen::Vector3d::Constant(2.5e-7)};
-  c.noise.constant_acceleration = {Eigen::Vector3d::Constant(50), Eigen::Vector3d::Constant(2.5e-7)};
+  c.noise.constant_acceleration = {Eigen::Vector3d::Constant(50),
+                                   Eigen::Vector3d::Constant(2.5e-7)};
   SensorPredictor p(Model::kMultipleModel, c);
   std::mt19937 rng(5);
   std::normal_distribution<double> noise(0, 5e-4);
@@ -128,12 +134,16 @@ TEST(MultipleModel, OutlierAlarmsComeOnlyAroundAMoveAndDoNotChatter) {
     const double t = k / 120.0;
     const double x = (t >= 1.0 ? 0.02 : 0.0) + (t >= 2.0 ? 0.02 : 0.0);
     alarms.clear();
-    ASSERT_TRUE(p.Add(t, Eigen::Vector3d(x + noise(rng), noise(rng), 1.0 + noise(rng)), nullptr, &alarms));
+    ASSERT_TRUE(
+        p.Add(t, Eigen::Vector3d(x + noise(rng), noise(rng), 1.0 + noise(rng)), nullptr, &alarms));
     for (const Alarm& a : alarms) {
       if (a.kind != Alarm::kInnovationOutlier) continue;
-      if (t >= 1.0 && t < 1.0 + window) ++near_first;
-      else if (t >= 2.0 && t < 2.0 + window) ++near_second;
-      else ++elsewhere;
+      if (t >= 1.0 && t < 1.0 + window)
+        ++near_first;
+      else if (t >= 2.0 && t < 2.0 + window)
+        ++near_second;
+      else
+        ++elsewhere;
     }
   }
   EXPECT_GE(near_first, 1);
@@ -170,7 +180,9 @@ TEST(SensorPredictor, BadInputIsCountedAndNeverMakesANaN) {
     EXPECT_EQ(resets, 2) << ModelName(m);
     for (double lead : {0.0, 1.0 / 30, 1.0}) {
       const Prediction pr = p.Predict(lead);
-      EXPECT_TRUE(pr.position.allFinite() && pr.velocity.allFinite() && pr.position_covariance.allFinite()) << ModelName(m);
+      EXPECT_TRUE(pr.position.allFinite() && pr.velocity.allFinite() &&
+                  pr.position_covariance.allFinite())
+          << ModelName(m);
       // Restarted at the new place (moving at 1 m/s since).
       if (lead < 0.1) {
         EXPECT_LT((pr.position - Eigen::Vector3d(5.02, 0, 1)).norm(), 0.1) << ModelName(m);
@@ -225,7 +237,8 @@ TEST(MultipleModel, PredictsDrumStrokesAndSmoothMotionAtEveryLead) {
     const auto mm = rms(r, Model::kMultipleModel), kalman = rms(r, Model::kKalman);
     for (size_t k = 0; k < r.leads.size(); ++k) {
       double best = std::numeric_limits<double>::infinity();
-      for (Model b : {Model::kHold, Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp}) best = std::min(best, rms(r, b)[k]);
+      for (Model b : {Model::kHold, Model::kConstantVelocity, Model::kSmoothVelocity, Model::kDesp})
+        best = std::min(best, rms(r, b)[k]);
       EXPECT_LE(mm[k], 1.10 * best) << motion << " lead " << r.leads[k];
       EXPECT_LE(mm[k], 1.10 * kalman[k]) << motion << " lead " << r.leads[k];
     }
@@ -245,12 +258,15 @@ TEST(MultipleModel, RefusesABadConfiguration) {
     change(c);
     return SensorPredictor(Model::kMultipleModel, c);
   };
-  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_score_leads = {1.0 / 30, 0.0}; }),
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) {
+                               c.bank_score_leads = {1.0 / 30, 0.0};
+                             }),
                              std::invalid_argument, "bank score leads must be positive and finite");
-  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_error_power = -1; }), std::invalid_argument,
-                             "bank error power must be positive and finite");
-  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }),
-                             std::invalid_argument, "bank manoeuvre q scale must be >= 0 and finite");
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_error_power = -1; }),
+                             std::invalid_argument, "bank error power must be positive and finite");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }),
+      std::invalid_argument, "bank manoeuvre q scale must be >= 0 and finite");
   EXPECT_NO_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = 0; }));
 }
 

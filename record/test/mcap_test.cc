@@ -1,3 +1,4 @@
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,8 +8,6 @@
 #include <map>
 #include <random>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "record/mcap_format.h"
 #include "record/mcap_reader.h"
@@ -49,23 +48,29 @@ struct Sent {
 // that differ from message to message.
 std::vector<uint8_t> Payload(int k, size_t size) {
   std::vector<uint8_t> d = {0x00, 0x01, 0x00, 0x00};
-  for (size_t i = 0; i < size; ++i) d.push_back(static_cast<uint8_t>((k * 31 + static_cast<int>(i) * 7) & 0xFF));
+  for (size_t i = 0; i < size; ++i)
+    d.push_back(static_cast<uint8_t>((k * 31 + static_cast<int>(i) * 7) & 0xFF));
   return d;
 }
 
 // Writes `n` messages on two channels, log times increasing by 1 us, into small chunks.
-std::vector<Sent> WriteFile(const std::string& path, McapCompression c, int n, uint64_t chunk_bytes = 1000) {
+std::vector<Sent> WriteFile(const std::string& path, McapCompression c, int n,
+                            uint64_t chunk_bytes = 1000) {
   McapWriter w(path, {c, chunk_bytes, "", ""});
-  const uint16_t s1 = w.AddSchema("dsim::ModalState", "omgidl", "module dsim { struct ModalState { long id; }; };");
-  const uint16_t s2 = w.AddSchema("dsim::NodeTiming", "omgidl", "module dsim { struct NodeTiming { long node; }; };");
+  const uint16_t s1 =
+      w.AddSchema("dsim::ModalState", "omgidl", "module dsim { struct ModalState { long id; }; };");
+  const uint16_t s2 = w.AddSchema("dsim::NodeTiming", "omgidl",
+                                  "module dsim { struct NodeTiming { long node; }; };");
   const uint16_t a = w.AddChannel(s1, "ModalState", "cdr", {{"qos_profile", "dsim.state_stream"}});
   const uint16_t b = w.AddChannel(s2, "NodeTiming", "cdr", {{"qos_profile", "dsim.node_timing"}});
   std::vector<Sent> sent;
   for (int k = 0; k < n; ++k) {
     const uint16_t ch = k % 3 == 0 ? b : a;
-    Sent m{ch, 1'700'000'000'000'000'000ull + 1000ull * k, 1'700'000'000'000'000'000ull + 1000ull * k - 500,
+    Sent m{ch, 1'700'000'000'000'000'000ull + 1000ull * k,
+           1'700'000'000'000'000'000ull + 1000ull * k - 500,
            Payload(k, static_cast<size_t>(k % 50))};
-    w.WriteMessage(m.channel, static_cast<uint32_t>(k), m.log, m.publish, m.data.data(), m.data.size());
+    w.WriteMessage(m.channel, static_cast<uint32_t>(k), m.log, m.publish, m.data.data(),
+                   m.data.size());
     sent.push_back(std::move(m));
   }
   w.Close();
@@ -75,7 +80,8 @@ std::vector<Sent> WriteFile(const std::string& path, McapCompression c, int n, u
 std::vector<Sent> ReadAll(const McapReader& r) {
   std::vector<Sent> out;
   r.ForEach({}, [&](const McapMessageView& m) {
-    out.push_back({m.channel_id, m.log_time_ns, m.publish_time_ns, std::vector<uint8_t>(m.data, m.data + m.size)});
+    out.push_back({m.channel_id, m.log_time_ns, m.publish_time_ns,
+                   std::vector<uint8_t>(m.data, m.data + m.size)});
     return true;
   });
   return out;
@@ -87,14 +93,16 @@ TEST(McapFormat, Crc32IsZlibs) {
   EXPECT_EQ(mcap::Crc32(reinterpret_cast<const uint8_t*>(s.data()), s.size()), 0xCBF43926u);
   // A running CRC fed in pieces equals the CRC of the whole.
   const uint32_t part = mcap::Crc32(reinterpret_cast<const uint8_t*>(s.data()), 4);
-  EXPECT_EQ(mcap::Crc32Update(part, reinterpret_cast<const uint8_t*>(s.data()) + 4, 5), 0xCBF43926u);
+  EXPECT_EQ(mcap::Crc32Update(part, reinterpret_cast<const uint8_t*>(s.data()) + 4, 5),
+            0xCBF43926u);
   EXPECT_EQ(mcap::Crc32(nullptr, 0), 0u);
 }
 
 class McapRoundTrip : public ::testing::TestWithParam<McapCompression> {};
 
 TEST_P(McapRoundTrip, EveryMessageComesBackThroughTheSummary) {
-  const std::string path = TempPath(std::string("rt_") + McapCompressionField(GetParam()) + ".mcap");
+  const std::string path =
+      TempPath(std::string("rt_") + McapCompressionField(GetParam()) + ".mcap");
   const std::vector<Sent> sent = WriteFile(path, GetParam(), 300);
   const McapReader r(path);
   EXPECT_TRUE(r.indexed());
@@ -138,9 +146,12 @@ TEST_P(McapRoundTrip, EveryMessageComesBackThroughTheSummary) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Compressions, McapRoundTrip,
-                         ::testing::Values(McapCompression::kNone, McapCompression::kZstd, McapCompression::kLz4),
+                         ::testing::Values(McapCompression::kNone, McapCompression::kZstd,
+                                           McapCompression::kLz4),
                          [](const ::testing::TestParamInfo<McapCompression>& p) {
-                           return std::string(p.param == McapCompression::kNone ? "none" : McapCompressionField(p.param));
+                           return std::string(p.param == McapCompression::kNone
+                                                  ? "none"
+                                                  : McapCompressionField(p.param));
                          });
 
 // The file's layout read byte by byte, without the reader: magic, header, chunks each
@@ -156,7 +167,8 @@ TEST(McapWriter, LayoutIsTheFormats) {
   const size_t footer = b.size() - 8 - 29;
   ASSERT_EQ(b[footer], mcap::kFooter);
   const uint64_t summary_start = Le(b, footer + 9, 8), summary_offset_start = Le(b, footer + 17, 8);
-  EXPECT_EQ(Le(b, footer + 25, 4), mcap::Crc32(b.data() + summary_start, footer + 9 + 16 - summary_start));
+  EXPECT_EQ(Le(b, footer + 25, 4),
+            mcap::Crc32(b.data() + summary_start, footer + 9 + 16 - summary_start));
   // The data section: records up to DataEnd, whose CRC covers everything before it.
   std::vector<uint8_t> ops;
   size_t pos = 8;
@@ -185,7 +197,8 @@ TEST(McapWriter, LayoutIsTheFormats) {
     ASSERT_EQ(b[pos], mcap::kSummaryOffset);
     groups[b[pos + 9]] = {Le(b, pos + 10, 8), Le(b, pos + 18, 8)};
   }
-  for (uint8_t op : {mcap::kSchema, mcap::kChannel, mcap::kStatistics, mcap::kChunkIndex, mcap::kMetadataIndex}) {
+  for (uint8_t op : {mcap::kSchema, mcap::kChannel, mcap::kStatistics, mcap::kChunkIndex,
+                     mcap::kMetadataIndex}) {
     if (op == mcap::kMetadataIndex) continue;  // no metadata in this file
     ASSERT_TRUE(groups.count(op)) << mcap::OpName(op);
   }
@@ -197,10 +210,12 @@ TEST(McapWriter, LayoutIsTheFormats) {
       ++chunk_indexes;
       const uint64_t chunk = Le(b, pos + 9 + 16, 8);
       EXPECT_TRUE(chunk_at.count(chunk));
-      EXPECT_EQ(Le(b, pos + 9 + 24, 8), 9 + Le(b, chunk + 1, 8));  // chunk_length includes opcode and length
+      EXPECT_EQ(Le(b, pos + 9 + 24, 8),
+                9 + Le(b, chunk + 1, 8));  // chunk_length includes opcode and length
       const size_t map_at = pos + 9 + 32;
       const uint64_t map_bytes = Le(b, map_at, 4);
-      for (size_t e = map_at + 4; e < map_at + 4 + map_bytes; e += 10) EXPECT_TRUE(index_at.count(Le(b, e + 2, 8)));
+      for (size_t e = map_at + 4; e < map_at + 4 + map_bytes; e += 10)
+        EXPECT_TRUE(index_at.count(Le(b, e + 2, 8)));
     }
   }
   EXPECT_EQ(chunk_indexes, chunk_at.size());
@@ -277,7 +292,8 @@ TEST(McapReader, AFileCutAnywhereGivesBackEveryCompleteChunk) {
       const McapReader r(bytes.data(), n, "cut");
       const std::vector<Sent> got = ReadAll(r);
       ASSERT_EQ(got.size(), expected) << "cut at " << n << " of " << bytes.size();
-      for (size_t k = 0; k < got.size(); ++k) ASSERT_EQ(got[k].data, sent[k].data) << "cut at " << n;
+      for (size_t k = 0; k < got.size(); ++k)
+        ASSERT_EQ(got[k].data, sent[k].data) << "cut at " << n;
       if (n < bytes.size()) {
         EXPECT_FALSE(r.indexed());
         EXPECT_FALSE(r.problems().empty()) << "cut at " << n << " not reported";
@@ -291,11 +307,13 @@ TEST(McapReader, AFileCutAnywhereGivesBackEveryCompleteChunk) {
 TEST(McapReader, AFlushedWriterStillRunningLeavesAReadableFile) {
   const std::string path = TempPath("live.mcap");
   McapWriter w(path, {McapCompression::kLz4, 1 << 20, "", ""});
-  const uint16_t ch = w.AddChannel(w.AddSchema("dsim::ModalState", "omgidl", "x"), "ModalState", "cdr", {});
+  const uint16_t ch =
+      w.AddChannel(w.AddSchema("dsim::ModalState", "omgidl", "x"), "ModalState", "cdr", {});
   const std::vector<uint8_t> d = Payload(1, 116);
   for (int k = 0; k < 500; ++k) w.WriteMessage(ch, k, 1000 + k, 1000 + k, d.data(), d.size());
   w.Flush();
-  for (int k = 0; k < 10; ++k) w.WriteMessage(ch, k, 5000 + k, 5000 + k, d.data(), d.size());  // not flushed
+  for (int k = 0; k < 10; ++k)
+    w.WriteMessage(ch, k, 5000 + k, 5000 + k, d.data(), d.size());  // not flushed
   const McapReader r(path);  // as `dsim info` would open a recording in progress
   EXPECT_FALSE(r.indexed());
   EXPECT_EQ(ReadAll(r).size(), 500u);
@@ -319,7 +337,9 @@ TEST(McapReader, ADamagedChunkIsDroppedAndReportedTheOthersRead) {
   EXPECT_LT(got.size(), sent.size());
   EXPECT_GT(got.size(), sent.size() / 2);
   ASSERT_EQ(r.problems().size(), 1u);
-  EXPECT_NE(r.problems()[0].find("chunk at offset " + std::to_string(second.offset)), std::string::npos) << r.problems()[0];
+  EXPECT_NE(r.problems()[0].find("chunk at offset " + std::to_string(second.offset)),
+            std::string::npos)
+      << r.problems()[0];
   EXPECT_NE(r.problems()[0].find("CRC"), std::string::npos) << r.problems()[0];
   std::string why;
   EXPECT_EQ(r.CheckDataCrc(&why), McapReader::Crc::kMismatch);
@@ -329,7 +349,8 @@ TEST(McapReader, ADamagedChunkIsDroppedAndReportedTheOthersRead) {
 // Any byte of a file changed to anything: the reader reads what still checks or refuses the
 // file with RecordError; it never crashes, hangs or returns a message that was not written.
 TEST(McapReader, AnyCorruptByteGivesAnErrorOrWhatStillChecks) {
-  for (McapCompression c : {McapCompression::kNone, McapCompression::kZstd, McapCompression::kLz4}) {
+  for (McapCompression c :
+       {McapCompression::kNone, McapCompression::kZstd, McapCompression::kLz4}) {
     const std::string path = TempPath("whole.mcap");
     const std::vector<Sent> sent = WriteFile(path, c, 60, 400);
     std::set<std::vector<uint8_t>> written;
@@ -346,7 +367,8 @@ TEST(McapReader, AnyCorruptByteGivesAnErrorOrWhatStillChecks) {
         r.ForEach({}, [&](const McapMessageView& m) {
           // Only the uncompressed chunks' messages lie unchecked where the writer stored no CRC;
           // ours always stores one, so each message read is one written.
-          if (!written.count(std::vector<uint8_t>(m.data, m.data + m.size))) ADD_FAILURE() << "byte " << at;
+          if (!written.count(std::vector<uint8_t>(m.data, m.data + m.size)))
+            ADD_FAILURE() << "byte " << at;
           ++n;
           return true;
         });
@@ -390,7 +412,8 @@ TEST(McapWriter, BadArgumentsAreErrors) {
   std::remove(path.c_str());
 }
 
-RecordedMessage Message(const std::string& topic, int64_t t_ns, std::vector<uint8_t> data, const std::string& writer) {
+RecordedMessage Message(const std::string& topic, int64_t t_ns, std::vector<uint8_t> data,
+                        const std::string& writer) {
   RecordedMessage m;
   m.topic = topic;
   m.timestamp_ns = t_ns;
@@ -407,7 +430,8 @@ TEST(Recording, BothFormatsSummarizeAlike) {
     const std::string path = TempPath("both" + ext);
     {
       auto w = CreateRecording(path, {{"domain", "7"}, {"started_ns", "5"}});
-      w->AddTopic({"ModalState", "dsim::ModalState", "dsim.state_stream", "module dsim { struct ModalState {}; };"});
+      w->AddTopic({"ModalState", "dsim::ModalState", "dsim.state_stream",
+                   "module dsim { struct ModalState {}; };"});
       w->AddTopic({"NodeTiming", "dsim::NodeTiming", "dsim.node_timing", ""});
       w->AddTopic({"Command", "dsim::Command", "dsim.command", ""});
       for (int k = 0; k < 50; ++k) {
@@ -461,7 +485,8 @@ TEST(Recording, TheExtensionChoosesTheFormatAndAnUnknownOneIsRefused) {
     CreateRecording(TempPath("run.bag"), {});
     FAIL() << "a .bag recording was created";
   } catch (const RecordError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown recording format"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown recording format"), std::string::npos)
+        << e.what();
   }
   // Reading goes by content: an MCAP file under another name still opens as MCAP.
   const std::string path = TempPath("renamed.db");

@@ -1,11 +1,10 @@
 #include "record/record_store.h"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 namespace dsim {
 namespace {
@@ -14,7 +13,8 @@ std::string TempPath(const std::string& name) {
   return ::testing::TempDir() + "/dsim_record_" + std::to_string(::getpid()) + "_" + name;
 }
 
-RecordedMessage Message(const std::string& topic, int64_t t_ns, std::vector<uint8_t> data, const std::string& writer = "w1") {
+RecordedMessage Message(const std::string& topic, int64_t t_ns, std::vector<uint8_t> data,
+                        const std::string& writer = "w1") {
   RecordedMessage m;
   m.topic = topic;
   m.timestamp_ns = t_ns;

@@ -1,34 +1,32 @@
 #include "render_node/dds/render_node.h"
 
+#include <ModalStatePubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <PredictedPosePubSubTypes.h>
+#include <spdlog/spdlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fastdds/dds/core/LoanableSequence.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <ModalStatePubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <PredictedPosePubSubTypes.h>
-#include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
-
-#include <fastdds/dds/core/LoanableSequence.hpp>
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
-#include "render_node/offline.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
-#include "wire/wire.h"
 #include "physics/object_model.h"
+#include "render_node/offline.h"
+#include "wire/wire.h"
 
 namespace dsim {
 namespace {
@@ -41,17 +39,18 @@ using eprosima::fastrtps::types::ReturnCode_t;
 FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
 
 int64_t SourceNs(const SampleInfo& info) {
-  return static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL + info.source_timestamp.nanosec();
+  return static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL +
+         info.source_timestamp.nanosec();
 }
 
 // A model depends on the description without its id: equal descriptions share one.
 std::string ModelKey(const ObjectDescription& d) {
   std::ostringstream os;
   os.precision(17);
-  os << d.shape.size.transpose() << ' ' << d.shape.e1 << ' ' << d.shape.e2 << ' ' << d.material.density << ' '
-     << d.material.youngs_modulus << ' ' << d.material.poisson_ratio << ' ' << d.material.rayleigh_alpha << ' '
-     << d.material.rayleigh_beta << ' ' << d.modes << ' ' << d.mesh_vertices << ' ' << d.spike_count << ' '
-     << d.spike_height << ' ' << d.fixed;
+  os << d.shape.size.transpose() << ' ' << d.shape.e1 << ' ' << d.shape.e2 << ' '
+     << d.material.density << ' ' << d.material.youngs_modulus << ' ' << d.material.poisson_ratio
+     << ' ' << d.material.rayleigh_alpha << ' ' << d.material.rayleigh_beta << ' ' << d.modes << ' '
+     << d.mesh_vertices << ' ' << d.spike_count << ' ' << d.spike_height << ' ' << d.fixed;
   return os.str();
 }
 
@@ -93,9 +92,7 @@ struct RenderNode::Impl {
   Clock::time_point first_live;
   bool camera_set = false;
 
-  void Reject(const std::string& kind, const std::string& detail) {
-    rejected.Reject(kind, detail);
-  }
+  void Reject(const std::string& kind, const std::string& detail) { rejected.Reject(kind, detail); }
 
   void ProcessSpecs() {
     ObjectSpec spec;
@@ -115,7 +112,8 @@ struct RenderNode::Impl {
         try {
           m = models.emplace(key, std::make_shared<const ObjectModel>(d)).first;
         } catch (const std::exception& e) {
-          Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + e.what());
+          Reject("ObjectSpec.invalid",
+                 "object " + std::to_string(spec.object_id()) + ": " + e.what());
           continue;
         }
       }
@@ -148,7 +146,8 @@ struct RenderNode::Impl {
       return;
     }
     Object& o = it->second;
-    const bool older = o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step));
+    const bool older =
+        o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step));
     if (older && opt.sim_dt <= 0) return;
     ObjectState s;
     s.modes = Eigen::VectorXd::Zero(o.model->mode_count());
@@ -182,19 +181,24 @@ struct RenderNode::Impl {
       for (double x : p.velocity()) finite = finite && std::isfinite(x);
       for (double x : p.orientation()) finite = finite && std::isfinite(x);
       if (!finite) {
-        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": non-finite value");
+        Reject("PredictedPose.invalid",
+               "sensor " + std::to_string(p.sensor_id()) + ": non-finite value");
         continue;
       }
       const auto& q = p.orientation();
-      if (p.has_orientation() && std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) > 1e-3) {
-        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": orientation is not a unit quaternion");
+      if (p.has_orientation() &&
+          std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) > 1e-3) {
+        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) +
+                                            ": orientation is not a unit quaternion");
         continue;
       }
       ++poses_received;
-      if (p.model() == PREDICTOR_MM_SHORT_MEMORY) continue;  // the bank's estimate of now: no orientation
+      if (p.model() == PREDICTOR_MM_SHORT_MEMORY)
+        continue;  // the bank's estimate of now: no orientation
       Sensor& s = sensors[p.sensor_id()];
       const double lead_s = p.lead_us() * 1e-6;
-      const bool closer = std::abs(lead_s - opt.lead_s) < std::abs(s.lead_us * 1e-6 - opt.lead_s) || s.lead_us == p.lead_us();
+      const bool closer = std::abs(lead_s - opt.lead_s) < std::abs(s.lead_us * 1e-6 - opt.lead_s) ||
+                          s.lead_us == p.lead_us();
       if (s.received_ns != 0 && !closer) continue;  // another lead is nearer the one we render at
       if (s.received_ns != 0 && s.lead_us == p.lead_us() && p.target_t_ns() < s.target_ns) continue;
       s.lead_us = p.lead_us();
@@ -213,7 +217,8 @@ struct RenderNode::Impl {
       ProcessStates(state_r);
       // Once the live stream has flowed for a while, the joining reader has done its work
       // (on sim time it is the only one: every step's state counts).
-      if (opt.sim_dt <= 0 && first_live != Clock::time_point() && Clock::now() - first_live > std::chrono::seconds(2)) {
+      if (opt.sim_dt <= 0 && first_live != Clock::time_point() &&
+          Clock::now() - first_live > std::chrono::seconds(2)) {
         ProcessStates(state_r);
         participant->DeleteReader(state_r);
         state_r = nullptr;
@@ -249,7 +254,9 @@ struct RenderNode::Impl {
         auto it = o.history.upper_bound(step);
         if (it != o.history.begin()) --it;
         s = &it->second;
-        dt = it->first < step && !o.model->fixed() ? static_cast<double>(step - it->first) * opt.sim_dt : 0.0;
+        dt = it->first < step && !o.model->fixed()
+                 ? static_cast<double>(step - it->first) * opt.sim_dt
+                 : 0.0;
       }
       f.objects.push_back(Draw(id, o, *s, std::min(dt, kMaxExtrapolationS)));
     }
@@ -262,10 +269,12 @@ struct RenderNode::Impl {
     d.model = o.model;
     d.p_WB = s.p_WB + s.v_WB * dt;
     const double angle = s.w_WB.norm() * dt;
-    d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.w_WB.normalized())) * s.q_WB : s.q_WB;
+    d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.w_WB.normalized())) * s.q_WB
+                       : s.q_WB;
     d.q_WB.normalize();
     d.modes = s.modes;
-    d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1 : static_cast<int>(id));
+    d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1
+                                                      : static_cast<int>(id));
     return d;
   }
 
@@ -275,7 +284,8 @@ struct RenderNode::Impl {
     render::Frame f;
     for (const auto& [id, o] : objects) {
       if (!o.model || !o.has_state) continue;
-      f.objects.push_back(Draw(id, o, o.state, std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS)));
+      f.objects.push_back(
+          Draw(id, o, o.state, std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS)));
     }
     AddMarkers(&f, at_ns);
     return f;
@@ -290,7 +300,8 @@ struct RenderNode::Impl {
         it = sensors.erase(it);
         continue;
       }
-      const double dt = std::clamp((at_ns - s.target_ns) * 1e-9, -kMaxExtrapolationS, kMaxExtrapolationS);
+      const double dt =
+          std::clamp((at_ns - s.target_ns) * 1e-9, -kMaxExtrapolationS, kMaxExtrapolationS);
       render::Marker m;
       m.p_W = s.p + s.v * dt;
       m.has_orientation = s.has_orientation;
@@ -309,7 +320,8 @@ struct RenderNode::Impl {
       hi = hi.cwiseMax(d.p_WB + Eigen::Vector3d::Constant(r));
     }
     if (opt.render.floor) lo.z() = std::min(lo.z(), opt.render.floor_height_m);
-    renderer->SetCamera(render::Camera::Framing(lo, hi, static_cast<double>(opt.render.width) / opt.render.height));
+    renderer->SetCamera(
+        render::Camera::Framing(lo, hi, static_cast<double>(opt.render.width) / opt.render.height));
     camera_set = true;
   }
 
@@ -319,19 +331,22 @@ struct RenderNode::Impl {
     const std::string rate = std::to_string(opt.fps);
     const pid_t pid = fork();
     if (pid == 0) {
-      execlp("ffmpeg", "ffmpeg", "-loglevel", "error", "-y", "-framerate", rate.c_str(), "-i", pattern.c_str(),
-             "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", opt.video_path.c_str(),
-             static_cast<char*>(nullptr));
+      execlp("ffmpeg", "ffmpeg", "-loglevel", "error", "-y", "-framerate", rate.c_str(), "-i",
+             pattern.c_str(), "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+             opt.video_path.c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
     int status = 0;
     if (pid < 0 || waitpid(pid, &status, 0) < 0) {
       spdlog::warn("render_node: could not run ffmpeg; the frames are in {}", opt.out_dir);
     } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-      spdlog::warn("render_node: ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are in {}",
-                   opt.out_dir);
+      spdlog::warn(
+          "render_node: ffmpeg is not installed (Debian: apt-get install ffmpeg); the frames are "
+          "in {}",
+          opt.out_dir);
     } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      spdlog::warn("render_node: ffmpeg failed to assemble {}; the frames are in {}", opt.video_path, opt.out_dir);
+      spdlog::warn("render_node: ffmpeg failed to assemble {}; the frames are in {}",
+                   opt.video_path, opt.out_dir);
     } else {
       spdlog::info("render_node: video {}", opt.video_path);
     }
@@ -342,20 +357,25 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
   Impl& g = *impl_;
   g.opt = options;
   if (options.out_dir.empty()) throw std::invalid_argument("--out DIR is required");
-  if (!(options.fps > 0 && options.fps <= 1000)) throw std::invalid_argument("--fps must be in (0, 1000]");
-  if (!(options.lead_s >= 0 && options.lead_s <= 1.0)) throw std::invalid_argument("--lead must be in [0, 1] s");
-  if (options.frames == 0 || options.frames < -1) throw std::invalid_argument("--frames must be >= 1");
+  if (!(options.fps > 0 && options.fps <= 1000))
+    throw std::invalid_argument("--fps must be in (0, 1000]");
+  if (!(options.lead_s >= 0 && options.lead_s <= 1.0))
+    throw std::invalid_argument("--lead must be in [0, 1] s");
+  if (options.frames == 0 || options.frames < -1)
+    throw std::invalid_argument("--frames must be >= 1");
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (ec || !std::filesystem::is_directory(options.out_dir)) {
-    throw std::invalid_argument("cannot create --out " + options.out_dir + (ec ? ": " + ec.message() : ""));
+    throw std::invalid_argument("cannot create --out " + options.out_dir +
+                                (ec ? ": " + ec.message() : ""));
   }
   g.renderer = std::make_unique<render::Renderer>(options.render);
   dds::DiscoveryOptions discovery{options.peers, options.discovery_server, options.identity_dir};
-  g.participant = std::make_unique<dds::Participant>(options.domain, "render_node", dds::ResolveQosFile(options.qos_file),
-                                                     nullptr, discovery);
+  g.participant = std::make_unique<dds::Participant>(
+      options.domain, "render_node", dds::ResolveQosFile(options.qos_file), nullptr, discovery);
   auto* state_t = g.participant->GetTopic<ModalStatePubSubType>("ModalState");
-  g.spec_r = g.participant->CreateReader(g.participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
+  g.spec_r = g.participant->CreateReader(
+      g.participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
   if (options.sim_dt > 0) {
     // Reliable, and room for every state between two polls: a frame needs its step's states.
     auto qos = g.participant->ReaderQos(dds::qos::kStateStream);
@@ -368,8 +388,8 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
     g.state_r = g.participant->CreateReader(state_t, dds::qos::kStateStream);
     g.live_r = g.participant->CreateReader(state_t, dds::qos::kStateLive);
   }
-  g.pose_r = g.participant->CreateReader(g.participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
-                                         dds::qos::kSensorStream);
+  g.pose_r = g.participant->CreateReader(
+      g.participant->GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
 }
 
 RenderNode::~RenderNode() = default;
@@ -382,15 +402,18 @@ int RenderNode::Run() {
   int64_t frames = 0, late = 0;
   const auto start = Clock::now();
   const auto period = std::chrono::duration<double>(1.0 / g.opt.fps);
-  spdlog::info("render_node: {}x{} at {} fps, lead {} s, frames to {}", g.opt.render.width, g.opt.render.height, g.opt.fps,
-               g.opt.lead_s, g.opt.out_dir);
+  spdlog::info("render_node: {}x{} at {} fps, lead {} s, frames to {}", g.opt.render.width,
+               g.opt.render.height, g.opt.fps, g.opt.lead_s, g.opt.out_dir);
   int64_t incomplete = 0;  // sim time: frames drawn after kSimWaitS without every object's state
   while (!g.stop && g.opt.sim_dt > 0 && (g.opt.frames < 0 || frames < g.opt.frames)) {
-    const uint64_t step = static_cast<uint64_t>(std::llround(static_cast<double>(frames) / (g.opt.fps * g.opt.sim_dt)));
+    const uint64_t step = static_cast<uint64_t>(
+        std::llround(static_cast<double>(frames) / (g.opt.fps * g.opt.sim_dt)));
     const auto wait_from = Clock::now();
     bool complete = false;
     while (!g.stop && !(complete = g.PublishedUpTo(step))) {
-      if (Clock::now() - wait_from > std::chrono::duration<double>(kSimWaitS) && g.states_received > 0) break;
+      if (Clock::now() - wait_from > std::chrono::duration<double>(kSimWaitS) &&
+          g.states_received > 0)
+        break;
       g.ProcessIncoming();
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
@@ -400,22 +423,27 @@ int RenderNode::Run() {
     const render::Frame f = g.BuildSimFrame(step);
     g.MaybeFrameCamera(f);
     g.renderer->Render(f);
-    render::WritePng(g.renderer->Capture(), (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
+    render::WritePng(g.renderer->Capture(),
+                     (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
     frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   while (!g.stop && g.opt.sim_dt <= 0 && (g.opt.frames < 0 || frames < g.opt.frames)) {
-    const auto due = start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(frames));
+    const auto due =
+        start + std::chrono::duration_cast<Clock::duration>(period * static_cast<double>(frames));
     while (!g.stop && Clock::now() < due) {
       g.ProcessIncoming();
-      std::this_thread::sleep_for(std::min<Clock::duration>(std::chrono::milliseconds(2), due - Clock::now()));
+      std::this_thread::sleep_for(
+          std::min<Clock::duration>(std::chrono::milliseconds(2), due - Clock::now()));
     }
     if (g.stop) break;
     const auto t0 = Clock::now();
     g.ProcessIncoming();
-    const render::Frame f = g.BuildFrame(RealtimeNowNs() + static_cast<int64_t>(g.opt.lead_s * 1e9));
+    const render::Frame f =
+        g.BuildFrame(RealtimeNowNs() + static_cast<int64_t>(g.opt.lead_s * 1e9));
     g.MaybeFrameCamera(f);
     g.renderer->Render(f);
-    render::WritePng(g.renderer->Capture(), (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
+    render::WritePng(g.renderer->Capture(),
+                     (std::filesystem::path(g.opt.out_dir) / render::FrameName(++frames)).string());
     const auto t1 = Clock::now();
     frame_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     if (t1 > due + std::chrono::duration_cast<Clock::duration>(period)) ++late;
@@ -444,7 +472,8 @@ int RenderNode::Run() {
   };
   const std::string path = (std::filesystem::path(g.opt.out_dir) / "stats.json").string();
   std::ofstream(path) << DumpJsonLine(stats) << "\n";
-  spdlog::info("render_node: {} frames ({} late), {} objects; stats in {}", frames, late, drawn, path);
+  spdlog::info("render_node: {} frames ({} late), {} objects; stats in {}", frames, late, drawn,
+               path);
   g.AssembleVideo(frames);
   return 0;
 }

@@ -24,19 +24,19 @@ namespace dsim {
 
 struct RenderNodeOptions {
   std::string out_dir;
-  render::RenderOptions render;    // size, camera, floor
-  bool camera_given = false;       // else the objects seen at the first frame are framed
-  double lead_s = 1.0 / 30;        // render the world this far ahead of now
-  int64_t frames = -1;             // stop after this many frames (-1: until stopped)
-  double fps = 30;                 // frames per second of wall-clock time (of sim time with sim_dt)
+  render::RenderOptions render;  // size, camera, floor
+  bool camera_given = false;     // else the objects seen at the first frame are framed
+  double lead_s = 1.0 / 30;      // render the world this far ahead of now
+  int64_t frames = -1;           // stop after this many frames (-1: until stopped)
+  double fps = 30;               // frames per second of wall-clock time (of sim time with sim_dt)
   // > 0: render on sim time, for replays (dsim replay) and reproducible pictures: frame n
   // shows the world at sim time (n - 1) / fps, i.e. step round((n - 1) / (fps * sim_dt)) of a
   // world whose step is sim_dt (its scene's dt), drawn once every object has been published
   // up to that step, each from its state of the greatest step not after it. The same states
   // then give the same frames however fast they came. Sensor markers stay on wall-clock time.
   double sim_dt = 0;
-  bool color_by_owner = true;      // else by object id
-  std::string video_path;          // assemble the frames with ffmpeg when it is present
+  bool color_by_owner = true;  // else by object id
+  std::string video_path;      // assemble the frames with ffmpeg when it is present
   int domain = 0;
   std::string qos_file;
   std::vector<std::string> peers;

@@ -2,9 +2,8 @@
 //             [--color-by owner|object] [--floor-height H | --no-floor] [camera flags] [--domain N]
 // Renders the shared world off-screen (OSMesa) as it will be `--lead` seconds from now and
 // writes numbered PNG frames and stats.json to DIR.
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <string>
 
 #include "dds/participant.h"
 #include "dds/process.h"
@@ -12,20 +11,25 @@
 #include "render_node/render_flags.h"
 
 int main(int argc, char** argv) {
-  dsim::dds::Process process("render_node", "render_node: off-screen rendering of the shared world at the predicted time");
+  dsim::dds::Process process(
+      "render_node", "render_node: off-screen rendering of the shared world at the predicted time");
   CLI::App& app = process.app();
   dsim::RenderNodeOptions o;
   dsim::render::PictureFlags picture;
   std::string color_by = "owner";
   bool no_floor = false;
-  app.add_option("--out", o.out_dir, "directory for frame_000001.png, ... and stats.json")->required();
-  app.add_option("--lead", o.lead_s, "render the world this far ahead of now (s)")->check(CLI::Range(0.0, 1.0));
+  app.add_option("--out", o.out_dir, "directory for frame_000001.png, ... and stats.json")
+      ->required();
+  app.add_option("--lead", o.lead_s, "render the world this far ahead of now (s)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--frames", o.frames, "stop after this many frames")->check(CLI::PositiveNumber);
   app.add_option("--fps", o.fps, "frames per second of wall-clock time (of sim time with --sim-dt)")
       ->check(CLI::Range(0.001, 1000.0));
-  app.add_option("--sim-dt", o.sim_dt, "render on sim time: the world's step (its scene's dt, s); for replays")
+  app.add_option("--sim-dt", o.sim_dt,
+                 "render on sim time: the world's step (its scene's dt, s); for replays")
       ->check(CLI::Range(1e-6, 10.0));
-  app.add_option("--video", o.video_path, "assemble the frames into this video with ffmpeg (when installed)");
+  app.add_option("--video", o.video_path,
+                 "assemble the frames into this video with ffmpeg (when installed)");
   app.add_option("--color-by", color_by, "colour objects by owning node or by object id")
       ->check(CLI::IsMember({"owner", "object"}));
   app.add_option("--floor-height", o.render.floor_height_m, "height of the floor (m)");

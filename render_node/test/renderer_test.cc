@@ -2,13 +2,13 @@
 // them, deformations and rotations visible in their shape, floor and sky only in an empty world.
 #include "render_node/renderer.h"
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/QR>
 #include <cmath>
 #include <filesystem>
 #include <set>
-
-#include <Eigen/QR>
-#include <gtest/gtest.h>
-#include <unistd.h>
 
 #include "physics/hex27_element.h"
 #include "physics/object_model.h"
@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::shared_ptr<const ObjectModel> Model(Eigen::Vector3d size, double e = 1.0, int modes = 75, int vertices = 482) {
+std::shared_ptr<const ObjectModel> Model(Eigen::Vector3d size, double e = 1.0, int modes = 75,
+                                         int vertices = 482) {
   ObjectDescription d;
   d.id = 1;
   d.shape.size = size;
@@ -37,7 +38,8 @@ template <typename F>
 Eigen::VectorXd AmplitudesFor(const ObjectModel& m, F f) {
   Eigen::VectorXd U(81);
   for (int n = 0; n < Hex27Element::kNodes; ++n) {
-    const Eigen::Vector3d x = Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(m.element_half_extents());
+    const Eigen::Vector3d x =
+        Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(m.element_half_extents());
     U.segment<3>(3 * n) = f(x);
   }
   return m.node_modes().colPivHouseholderQr().solve(U);
@@ -61,14 +63,16 @@ RenderOptions NoFloor(const Camera& c) {
 }
 
 bool IsSky(const std::array<uint8_t, 4>& p) {
-  return std::abs(p[0] - kSkyRgb[0]) <= 1 && std::abs(p[1] - kSkyRgb[1]) <= 1 && std::abs(p[2] - kSkyRgb[2]) <= 1;
+  return std::abs(p[0] - kSkyRgb[0]) <= 1 && std::abs(p[1] - kSkyRgb[1]) <= 1 &&
+         std::abs(p[2] - kSkyRgb[2]) <= 1;
 }
 
 struct Silhouette {
   int count = 0;
   int min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
-  double cx = 0, cy = 0;            // centroid (pixels)
-  double principal_angle_deg = 0;   // of the pixel distribution, from the image x axis, counter-clockwise
+  double cx = 0, cy = 0;  // centroid (pixels)
+  double principal_angle_deg =
+      0;  // of the pixel distribution, from the image x axis, counter-clockwise
   std::vector<bool> mask;
   int width() const { return max_x - min_x + 1; }
   int height() const { return max_y - min_y + 1; }
@@ -107,7 +111,8 @@ Silhouette Measure(const Image& img) {
   return s;
 }
 
-Image Draw(const RenderOptions& o, const std::vector<DrawObject>& objects, RenderStats* stats = nullptr) {
+Image Draw(const RenderOptions& o, const std::vector<DrawObject>& objects,
+           RenderStats* stats = nullptr) {
   Renderer r(o);
   Frame f;
   f.objects = objects;
@@ -116,7 +121,8 @@ Image Draw(const RenderOptions& o, const std::vector<DrawObject>& objects, Rende
   return r.Capture();
 }
 
-DrawObject At(std::shared_ptr<const ObjectModel> m, Eigen::Vector3d p, Eigen::Quaterniond q = Eigen::Quaterniond::Identity()) {
+DrawObject At(std::shared_ptr<const ObjectModel> m, Eigen::Vector3d p,
+              Eigen::Quaterniond q = Eigen::Quaterniond::Identity()) {
   DrawObject d;
   d.model = std::move(m);
   d.p_WB = p;
@@ -154,9 +160,11 @@ TEST(Renderer, StretchThroughModalAmplitudesWidensTheSilhouette1Point5Times) {
   const auto ball = Model({0.2, 0.2, 0.2});
   DrawObject rest = At(ball, {0, 0, 0});
   DrawObject stretched = rest;
-  stretched.modes = AmplitudesFor(*ball, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0.5 * x.x(), 0, 0); });
+  stretched.modes = AmplitudesFor(
+      *ball, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0.5 * x.x(), 0, 0); });
   double nonaffine = 1;
-  const Eigen::Matrix4d M = DisplayMatrix(*ball, stretched.p_WB, stretched.q_WB, stretched.modes, &nonaffine);
+  const Eigen::Matrix4d M =
+      DisplayMatrix(*ball, stretched.p_WB, stretched.q_WB, stretched.modes, &nonaffine);
   EXPECT_NEAR(M(0, 0), 1.5, 1e-9);
   EXPECT_NEAR(M(1, 1), 1.0, 1e-9);
   EXPECT_LT(nonaffine, 1e-9);
@@ -175,7 +183,8 @@ TEST(Renderer, RotatedObjectsSilhouetteRotates) {
     // A rotation by -deg about +y (the view direction) turns x towards +z: counter-clockwise.
     const Eigen::Quaterniond q(Eigen::AngleAxisd(-deg * kPi / 180, Eigen::Vector3d::UnitY()));
     const Silhouette s = Measure(Draw(NoFloor(FrontOrtho(1.2)), {At(rod, {0, 0, 0}, q)}));
-    const double angle = s.principal_angle_deg < -45 ? s.principal_angle_deg + 180 : s.principal_angle_deg;
+    const double angle =
+        s.principal_angle_deg < -45 ? s.principal_angle_deg + 180 : s.principal_angle_deg;
     EXPECT_NEAR(angle, deg, 1.0) << deg;
     EXPECT_NEAR(s.count, flat.count, 0.02 * flat.count) << deg;
   }
@@ -201,7 +210,9 @@ TEST(Renderer, EmptySceneRendersOnlyFloorAndSky) {
 
 TEST(Renderer, MatrixAndPerVertexPathsAgreeForAffineDeformations) {
   const auto ball = Model({0.2, 0.15, 0.25});
-  DrawObject d = At(ball, {0.05, 0, -0.02}, Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())));
+  DrawObject d =
+      At(ball, {0.05, 0, -0.02},
+         Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized())));
   // Stretches along the body axes (the body is rotated): a field the kept modes hold exactly.
   d.modes = AmplitudesFor(*ball, [](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(0.3 * x.x(), -0.1 * x.y(), 0.15 * x.z());
@@ -229,7 +240,8 @@ TEST(Renderer, BentObjectIsDrawnBentPerVertex) {
   const auto bar = Model({0.08, 0.08, 0.3}, 1.0, 75);
   const double kappa = 1.5;  // 1/m
   DrawObject d = At(bar, {0, 0, 0});
-  d.modes = AmplitudesFor(*bar, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(kappa * x.z() * x.z(), 0, 0); });
+  d.modes = AmplitudesFor(
+      *bar, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(kappa * x.z() * x.z(), 0, 0); });
   double nonaffine = 0;
   DisplayMatrix(*bar, d.p_WB, d.q_WB, d.modes, &nonaffine);
   ASSERT_GT(nonaffine, 0.01);
@@ -258,14 +270,17 @@ TEST(Renderer, BentObjectIsDrawnBentPerVertex) {
   bar->ComputeField(d.modes, &field);
   const auto centre_m = [&](double z) {
     const double w = 0.08 * std::sqrt(1 - (z / 0.3) * (z / 0.3));
-    return 0.5 * (bar->Displacement(field, Eigen::Vector3d(-w, 0, z)).x() + bar->Displacement(field, Eigen::Vector3d(w, 0, z)).x());
+    return 0.5 * (bar->Displacement(field, Eigen::Vector3d(-w, 0, z)).x() +
+                  bar->Displacement(field, Eigen::Vector3d(w, 0, z)).x());
   };
   const double expected_px = (0.5 * (centre_m(0.2) + centre_m(-0.2)) - centre_m(0)) * kPxPerM;
   ASSERT_GT(expected_px, 10);
-  const double shift_px = 0.5 * (row_centre(bent, 0.2) + row_centre(bent, -0.2)) - row_centre(bent, 0.0);
+  const double shift_px =
+      0.5 * (row_centre(bent, 0.2) + row_centre(bent, -0.2)) - row_centre(bent, 0.0);
   EXPECT_NEAR(shift_px, expected_px, 2.0);
   // The matrix alone (the affine part) cannot show it: there the rows stay aligned.
-  const double flat_shift_px = 0.5 * (row_centre(flat, 0.2) + row_centre(flat, -0.2)) - row_centre(flat, 0.0);
+  const double flat_shift_px =
+      0.5 * (row_centre(flat, 0.2) + row_centre(flat, -0.2)) - row_centre(flat, 0.0);
   EXPECT_NEAR(flat_shift_px, 0.0, 1.0);
 }
 
@@ -281,7 +296,7 @@ TEST(Renderer, MarkerAppearsAtItsPose) {
   const Silhouette s = Measure(r.Capture());
   EXPECT_NEAR(s.cx, 320 - 0.3 * kPxPerM, 1.0);
   EXPECT_NEAR(s.cy, 240 - 0.2 * kPxPerM, 1.0);
-  EXPECT_NEAR(s.width(), 2 * 0.05 * kPxPerM, 1.5);   // a stick along its x axis
+  EXPECT_NEAR(s.width(), 2 * 0.05 * kPxPerM, 1.5);  // a stick along its x axis
   EXPECT_NEAR(s.height(), 2 * 0.01 * kPxPerM, 1.5);
 }
 
@@ -301,14 +316,17 @@ TEST(Renderer, MeshesAreUploadedOncePerModel) {
 TEST(Renderer, RejectsBadSizesCamerasAndModeCounts) {
   RenderOptions o;
   o.width = 0;
-  DSIM_EXPECT_THROWS_MESSAGE(Renderer{o}, RenderError,
-                             R"(image size 0x\d+ is out of range; width and height must be in 1\.\.8192)");
+  DSIM_EXPECT_THROWS_MESSAGE(
+      Renderer{o}, RenderError,
+      R"(image size 0x\d+ is out of range; width and height must be in 1\.\.8192)");
   Camera c;
   c.eye = c.target;
-  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError, "the eye is on the target; move one of them");
+  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError,
+                             "the eye is on the target; move one of them");
   c = Camera();
   c.up = (c.target - c.eye);
-  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError, "up must not be zero or along the view direction");
+  DSIM_EXPECT_THROWS_MESSAGE(ValidateCamera(c), RenderError,
+                             "up must not be zero or along the view direction");
   Renderer r(NoFloor(FrontOrtho(1.2)));
   Frame f;
   f.objects.push_back(At(Model({0.1, 0.1, 0.1}, 1.0, 12, 182), {0, 0, 0}));
@@ -321,7 +339,9 @@ TEST(Png, RoundTripsAndNamesTheFileOnError) {
   img.width = 3;
   img.height = 2;
   for (int k = 0; k < 24; ++k) img.rgba.push_back(static_cast<uint8_t>(k * 10));
-  const std::string path = (std::filesystem::temp_directory_path() / ("dsim_png_" + std::to_string(getpid()) + ".png")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("dsim_png_" + std::to_string(getpid()) + ".png"))
+          .string();
   WritePng(img, path);
   const Image back = ReadPng(path);
   EXPECT_EQ(back.width, 3);
@@ -330,7 +350,8 @@ TEST(Png, RoundTripsAndNamesTheFileOnError) {
   std::filesystem::remove(path);
   DSIM_EXPECT_THROWS_MESSAGE(WritePng(img, "/nonexistent/dir/x.png"), RenderError,
                              R"(^cannot write /nonexistent/dir/x\.png: )");
-  DSIM_EXPECT_THROWS_MESSAGE(ReadPng(path), RenderError, R"(^cannot read .*dsim_png_[0-9]+\.png: )");
+  DSIM_EXPECT_THROWS_MESSAGE(ReadPng(path), RenderError,
+                             R"(^cannot read .*dsim_png_[0-9]+\.png: )");
 }
 
 }  // namespace

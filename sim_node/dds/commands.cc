@@ -1,11 +1,11 @@
 // Operator commands (dsim command): validated, then applied at their step by every node.
-#include <algorithm>
-#include <cmath>
-#include <sstream>
-
 #include <CommandPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
 
 #include "sim_node/dds/sim_node_impl.h"
 #include "sim_node/dds/wire.h"
@@ -52,14 +52,16 @@ std::string SimNode::Impl::ValidateCommand(const Command& c) const {
   };
   switch (c.kind()) {
     case COMMAND_APPLY_FORCE:
-      if (world->IndexOf(static_cast<int>(c.object_id())) < 0) return "unknown object " + std::to_string(c.object_id());
-      if (!finite(c.force()) || !finite(c.point()) || !std::isfinite(c.duration_s()) || c.duration_s() < 0 ||
-          c.duration_s() > 3600) {
+      if (world->IndexOf(static_cast<int>(c.object_id())) < 0)
+        return "unknown object " + std::to_string(c.object_id());
+      if (!finite(c.force()) || !finite(c.point()) || !std::isfinite(c.duration_s()) ||
+          c.duration_s() < 0 || c.duration_s() > 3600) {
         return "apply_force needs finite force and point and a duration in [0, 3600] s";
       }
       return "";
     case COMMAND_REMOVE_OBJECT:
-      if (world->IndexOf(static_cast<int>(c.object_id())) < 0) return "unknown object " + std::to_string(c.object_id());
+      if (world->IndexOf(static_cast<int>(c.object_id())) < 0)
+        return "unknown object " + std::to_string(c.object_id());
       return "";
     case COMMAND_DELETE_CONSTRAINT:
       if (c.constraint() >= static_cast<uint32_t>(world->constraint_count())) {
@@ -74,18 +76,21 @@ std::string SimNode::Impl::ValidateCommand(const Command& c) const {
       // An object that reached this node from its owner before the command did is this
       // command's object, not a clash.
       const bool arrived = arrived_ids.count(c.spec().object_id()) > 0;
-      if (c.spec().object_id() < 1 || (world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0 && !arrived))
+      if (c.spec().object_id() < 1 ||
+          (world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0 && !arrived))
         return "add_object needs a new object id >= 1, got " + std::to_string(c.spec().object_id());
       ObjectDescription d;
       const std::string why = dds::FromObjectSpec(c.spec(), &d);
       if (!why.empty()) return "add_object: " + why;
       if (!finite(c.position()) || !finite(c.orientation()) || !finite(c.velocity()))
         return "add_object needs a finite position, orientation and velocity";
-      const Eigen::Quaterniond q(c.orientation()[0], c.orientation()[1], c.orientation()[2], c.orientation()[3]);
+      const Eigen::Quaterniond q(c.orientation()[0], c.orientation()[1], c.orientation()[2],
+                                 c.orientation()[3]);
       if (std::abs(q.norm() - 1.0) > 1e-3) return "add_object needs a unit orientation quaternion";
       if (c.owner_node() != 0 && c.owner_node() != me) {
         const ownership::Peer* p = members.Find(c.owner_node());
-        if (!p || !p->seen || !p->alive) return "add_object: owner node " + std::to_string(c.owner_node()) + " is not a live node";
+        if (!p || !p->seen || !p->alive)
+          return "add_object: owner node " + std::to_string(c.owner_node()) + " is not a live node";
       }
       return "";
     }
@@ -99,7 +104,8 @@ void SimNode::Impl::ApplyPendingAdds() {
   for (const Command& c : pending_adds) {
     if (AddObject(c)) {
       ++commands_applied["add_object"];
-      spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
+      spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(),
+                   c.kind(), world->step());
     }
   }
   pending_adds.clear();
@@ -112,7 +118,8 @@ bool SimNode::Impl::AddObject(const Command& c) {
   dds::FromObjectSpec(c.spec(), &o.description);  // validated in ValidateCommand
   o.description.id = static_cast<int>(c.spec().object_id());
   o.position = {c.position()[0], c.position()[1], c.position()[2]};
-  o.orientation = Eigen::Quaterniond(c.orientation()[0], c.orientation()[1], c.orientation()[2], c.orientation()[3]);
+  o.orientation = Eigen::Quaterniond(c.orientation()[0], c.orientation()[1], c.orientation()[2],
+                                     c.orientation()[3]);
   o.velocity = {c.velocity()[0], c.velocity()[1], c.velocity()[2]};
   uint32_t owner = c.owner_node();
   if (owner == 0) {
@@ -121,7 +128,8 @@ bool SimNode::Impl::AddObject(const Command& c) {
       if (p.seen && p.alive && !p.leaving) owner = std::min(owner, id);
     }
   }
-  if (world->IndexOf(o.description.id) >= 0) return true;  // it reached this node through its owner first
+  if (world->IndexOf(o.description.id) >= 0)
+    return true;  // it reached this node through its owner first
   int i = -1;
   try {
     i = world->AddBody(o);
@@ -146,15 +154,16 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
     case COMMAND_APPLY_FORCE: {
       const int i = world->IndexOf(static_cast<int>(c.object_id()));
       const int64_t steps = std::max<int64_t>(1, std::llround(c.duration_s() / scene.dt));
-      world->AddExternalForce(i, {c.force()[0], c.force()[1], c.force()[2]}, {c.point()[0], c.point()[1], c.point()[2]},
-                              world->step() + steps);
+      world->AddExternalForce(i, {c.force()[0], c.force()[1], c.force()[2]},
+                              {c.point()[0], c.point()[1], c.point()[2]}, world->step() + steps);
       ++commands_applied["apply_force"];
       break;
     }
     case COMMAND_REMOVE_OBJECT: {
       const int i = world->IndexOf(static_cast<int>(c.object_id()));
       if (Owns(i)) {
-        ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch, static_cast<uint64_t>(world->step()));
+        ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                         static_cast<uint64_t>(world->step()));
         outbox.Dispose(state_w, m, "ModalState");
       }
       world->RemoveBody(i);
@@ -179,7 +188,8 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
       pending_adds.push_back(c);  // at the next step boundary (ApplyPendingAdds)
       return;
   }
-  spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(), world->step());
+  spdlog::info("sim_node {}: command {} (kind {}) applied at step {}", me, c.command_id(), c.kind(),
+               world->step());
 }
 
 }  // namespace dsim

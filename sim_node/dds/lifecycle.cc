@@ -1,10 +1,10 @@
 // A node's lifecycle in the world: start-up (the initial partition, or joining a running
 // world), joining anew, and leaving with its objects handed over.
-#include <set>
-
 #include <ModalStatePubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
 #include <spdlog/spdlog.h>
+
+#include <set>
 
 #include "sim_node/dds/sim_node_impl.h"
 
@@ -46,12 +46,15 @@ void SimNode::Impl::StartUp() {
     if (running_world || (!joiner && missing.empty())) break;
     if (joiner && !members.peers().empty() && Since(start_time) > 2.0) break;  // a world at step 0
     if (Clock::now() > deadline) {
-      if (joiner) throw dds::DdsError("no running world found within " + std::to_string(opt.startup_timeout_s) +
-                                      " s on domain " + std::to_string(opt.domain));
+      if (joiner)
+        throw dds::DdsError("no running world found within " +
+                            std::to_string(opt.startup_timeout_s) + " s on domain " +
+                            std::to_string(opt.domain));
       std::string list;
       for (uint32_t n : missing) list += (list.empty() ? "" : ", ") + std::to_string(n);
-      throw dds::DdsError("peers " + list + " did not appear within " + std::to_string(opt.startup_timeout_s) +
-                          " s on domain " + std::to_string(opt.domain));
+      throw dds::DdsError("peers " + list + " did not appear within " +
+                          std::to_string(opt.startup_timeout_s) + " s on domain " +
+                          std::to_string(opt.domain));
     }
     WaitStep(&waited);
   }
@@ -77,14 +80,16 @@ void SimNode::Impl::JoinRunningWorld() {
     ApplyArrivals();
     // Every object's state, and the step of the world from a live peer's timing (after a
     // freeze the old timings do not count: SlowestPeerStep).
-    bool all = members.LiveNodes(me, false).empty() ||
-               ownership::StepGate::SlowestPeerStep(members, Clock::now()) != ownership::StepGate::kNoPeer;
+    bool all =
+        members.LiveNodes(me, false).empty() ||
+        ownership::StepGate::SlowestPeerStep(members, Clock::now()) != ownership::StepGate::kNoPeer;
     for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote[i].valid);
     if (all) break;
     WaitStep(&waited);
   }
   const uint64_t slowest = ownership::StepGate::SlowestPeerStep(members, Clock::now());
-  world->SetStep(slowest == ownership::StepGate::kNoPeer ? world->step() : static_cast<int64_t>(slowest));
+  world->SetStep(slowest == ownership::StepGate::kNoPeer ? world->step()
+                                                         : static_cast<int64_t>(slowest));
   completed_step = world->step();
   ApplyRemoteStates();
   spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
@@ -114,7 +119,9 @@ void SimNode::Impl::Leave() {
   PublishTiming(true);
   outbox.WaitForAcknowledgments(own_w, 2, "Ownership");
   outbox.WaitForAcknowledgments(timing_w, 1, "NodeTiming");
-  if (handed_over) spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, handed_over, targets.size());
+  if (handed_over)
+    spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, handed_over,
+                 targets.size());
 }
 
 }  // namespace dsim

@@ -13,13 +13,14 @@ namespace dsim {
 void SimNode::Impl::ConfigureMusic() {
   for (const auto& o : scene.objects) {
     if (o.instrument.empty()) continue;
-    const uint32_t code = o.instrument == "snare" ? INSTRUMENT_SNARE
-                          : o.instrument == "tom" ? INSTRUMENT_TOM
+    const uint32_t code = o.instrument == "snare"    ? INSTRUMENT_SNARE
+                          : o.instrument == "tom"    ? INSTRUMENT_TOM
                           : o.instrument == "cymbal" ? INSTRUMENT_CYMBAL
                                                      : INSTRUMENT_BELL;
     instrument_of[world->IndexOf(o.description.id)] = code;
   }
-  for (const auto& k : scene.sensors) stick_of[static_cast<uint32_t>(k.id)] = world->IndexOf(k.object);
+  for (const auto& k : scene.sensors)
+    stick_of[static_cast<uint32_t>(k.id)] = world->IndexOf(k.object);
 }
 
 bool SimNode::Impl::FinitePose(const PredictedPose& p) {
@@ -28,7 +29,9 @@ bool SimNode::Impl::FinitePose(const PredictedPose& p) {
   for (double x : p.velocity()) ok = ok && std::isfinite(x);
   for (double x : p.orientation()) ok = ok && std::isfinite(x);
   const auto& q = p.orientation();
-  if (p.has_orientation()) ok = ok && std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) < 1e-3;
+  if (p.has_orientation())
+    ok =
+        ok && std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) < 1e-3;
   return ok;
 }
 
@@ -49,7 +52,8 @@ void SimNode::Impl::ProcessPoses() {
     }
     const double lead = p.lead_us() * 1e-6;
     auto nearer = [&](const PredictedPose& held, bool has, double target) {
-      return !has || held.lead_us() == p.lead_us() || std::abs(lead - target) < std::abs(held.lead_us() * 1e-6 - target);
+      return !has || held.lead_us() == p.lead_us() ||
+             std::abs(lead - target) < std::abs(held.lead_us() * 1e-6 - target);
     };
     if (nearer(s.render, s.has_render, kRenderLeadS)) {
       s.render = p;
@@ -99,7 +103,8 @@ void SimNode::Impl::DetectStrikes(uint32_t sensor, const PredictedPose& p) {
   for (const auto& [body, code] : instrument_of) {
     if (Owns(body)) owned.push_back(body);
   }
-  for (const musicworld::ScheduleSound& s : strike_policy.OnSoundPose(sensor, TipOf(p), owned).scheduled) {
+  for (const musicworld::ScheduleSound& s :
+       strike_policy.OnSoundPose(sensor, TipOf(p), owned).scheduled) {
     SoundEvent e;
     e.event_id((static_cast<uint64_t>(me) << 40) | s.sound_id);
     e.kind(SOUND_SCHEDULED);
@@ -130,7 +135,8 @@ Eigen::Vector3d SimNode::Impl::Outward(const Eigen::Vector3d& grad) {
 void SimNode::Impl::CancelSounds(const musicworld::Decisions& d) {
   for (const musicworld::CancelSound& c : d.cancelled) {
     auto it = sounds_pending.find(c.sound_id);
-    DSIM_DEMAND(it != sounds_pending.end());  // the policy's unreleased sounds are the ones published
+    DSIM_DEMAND(it !=
+                sounds_pending.end());  // the policy's unreleased sounds are the ones published
     it->second.kind(SOUND_CANCELLED);
     sound_w->write(&it->second);
     ++sounds_cancelled;
@@ -158,7 +164,9 @@ void SimNode::Impl::MoveSticks() {
                p.position()[2] + p.velocity()[2] * dt};
     st.v_WB = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
     if (p.has_orientation()) {
-      st.q_WB = Eigen::Quaterniond(p.orientation()[0], p.orientation()[1], p.orientation()[2], p.orientation()[3]).normalized();
+      st.q_WB = Eigen::Quaterniond(p.orientation()[0], p.orientation()[1], p.orientation()[2],
+                                   p.orientation()[3])
+                    .normalized();
     }
     world->SetState(body, st);
   }

@@ -4,9 +4,11 @@
 
 namespace dsim {
 
-bool Outbox::WaitForAcknowledgments(eprosima::fastdds::dds::DataWriter* w, int timeout_s, const char* topic) {
-  return Ok(w ? w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s, 0)) : Missing(),
-            "wait_for_acknowledgments", topic);
+bool Outbox::WaitForAcknowledgments(eprosima::fastdds::dds::DataWriter* w, int timeout_s,
+                                    const char* topic) {
+  return Ok(
+      w ? w->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s, 0)) : Missing(),
+      "wait_for_acknowledgments", topic);
 }
 
 bool Outbox::Ok(ReturnCode_t rc, const char* operation, const char* topic) {

@@ -8,12 +8,12 @@
 // (the next state, the peers' time-outs).
 //
 // Private to sim_node/dds: it includes Fast DDS.
+#include <fastrtps/types/TypesBase.h>
+
 #include <cstdint>
+#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <map>
 #include <string>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastrtps/types/TypesBase.h>
 
 namespace dsim {
 
@@ -26,7 +26,9 @@ class Outbox {
   template <class T>
   bool Write(eprosima::fastdds::dds::DataWriter* w, T& sample, const char* topic) {
     // DataWriter::write(void*) answers a bool (false: not written, e.g. the history is full).
-    const ReturnCode_t rc = !w ? Missing() : w->write(&sample) ? ReturnCode_t::RETCODE_OK : ReturnCode_t::RETCODE_ERROR;
+    const ReturnCode_t rc = !w                  ? Missing()
+                            : w->write(&sample) ? ReturnCode_t::RETCODE_OK
+                                                : ReturnCode_t::RETCODE_ERROR;
     if (!Ok(rc, "write", topic)) return false;
     bytes_sent_ += 4 + T::getCdrSerializedSize(sample);
     return true;
@@ -34,16 +36,19 @@ class Outbox {
   // Disposes the instance of `sample` (an object removed from the world).
   template <class T>
   bool Dispose(eprosima::fastdds::dds::DataWriter* w, T& sample, const char* topic) {
-    return Ok(w ? w->dispose(&sample, eprosima::fastdds::dds::HANDLE_NIL) : Missing(), "dispose", topic);
+    return Ok(w ? w->dispose(&sample, eprosima::fastdds::dds::HANDLE_NIL) : Missing(), "dispose",
+              topic);
   }
   // Unregisters the instance of `sample` (an object this node no longer publishes).
   template <class T>
   bool Unregister(eprosima::fastdds::dds::DataWriter* w, T& sample, const char* topic) {
-    return Ok(w ? w->unregister_instance(&sample, eprosima::fastdds::dds::HANDLE_NIL) : Missing(), "unregister", topic);
+    return Ok(w ? w->unregister_instance(&sample, eprosima::fastdds::dds::HANDLE_NIL) : Missing(),
+              "unregister", topic);
   }
   // Waits up to `timeout_s` for every matched reliable reader to acknowledge w's samples (a
   // time-out is counted: readers that leave meanwhile never acknowledge).
-  bool WaitForAcknowledgments(eprosima::fastdds::dds::DataWriter* w, int timeout_s, const char* topic);
+  bool WaitForAcknowledgments(eprosima::fastdds::dds::DataWriter* w, int timeout_s,
+                              const char* topic);
 
   uint64_t bytes_sent() const { return bytes_sent_; }
   // Failures by "<operation>.<topic>"; empty when every call succeeded.

@@ -1,12 +1,12 @@
 // The node's side of the ownership protocol: Ownership messages and the samples that carry
 // claims go in, the decisions of ownership/ (ClaimTable, Migration, AdoptionRule, StepGate,
 // FreezeGuard) come out as integrated objects and published claims.
-#include <algorithm>
-#include <cmath>
-
 #include <ModalStatePubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "common/realtime.h"
 #include "sim_node/dds/sim_node_impl.h"
@@ -23,8 +23,8 @@ void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
     migration.Released(i);
     restart_smoothing = true;
     ++released;
-    spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me, world->body(i).id,
-                 owner, epoch);
+    spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me,
+                 world->body(i).id, owner, epoch);
   }
 }
 
@@ -62,7 +62,8 @@ void SimNode::Impl::ProcessOwnership() {
       Reject("Ownership.unknown_object", "object " + std::to_string(o.object_id()));
       continue;
     }
-    if (o.kind() == OWNERSHIP_OFFER || o.kind() == OWNERSHIP_ACCEPT || o.kind() == OWNERSHIP_REFUSE) {
+    if (o.kind() == OWNERSHIP_OFFER || o.kind() == OWNERSHIP_ACCEPT ||
+        o.kind() == OWNERSHIP_REFUSE) {
       HandleNegotiation(o, info, i);
       continue;
     }
@@ -78,7 +79,8 @@ void SimNode::Impl::ProcessOwnership() {
     // held the epoch in between (a chain of hand-overs whose first link is still on its way).
     // Or a lower node's claim under the epoch known, which was raised from the same owner.
     const Claim& k = claims.Known(i);
-    const bool from_owner = o.from_node() == k.owner || o.epoch() > k.epoch + 1 || o.epoch() == c.epoch;
+    const bool from_owner =
+        o.from_node() == k.owner || o.epoch() > k.epoch + 1 || o.epoch() == c.epoch;
     const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
     if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
         !FromNode(info, claimant)) {
@@ -88,7 +90,8 @@ void SimNode::Impl::ProcessOwnership() {
         continue;
       }
       Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
-                                             std::to_string(o.from_node()) + " to " + std::to_string(o.to_node()));
+                                            std::to_string(o.from_node()) + " to " +
+                                            std::to_string(o.to_node()));
       continue;
     }
     ObjectState s = world->body(i).state;
@@ -102,7 +105,8 @@ void SimNode::Impl::ProcessOwnership() {
       // Installed between steps (ApplyPendingHandOvers), never in the middle of one.
       claims.Hold(i, {o.step(), o.epoch()});
       hand_over_states[i] = s;
-      spdlog::info("sim_node {}: node {} hands over object {} after step {}", me, o.from_node(), o.object_id(), o.step());
+      spdlog::info("sim_node {}: node {} hands over object {} after step {}", me, o.from_node(),
+                   o.object_id(), o.step());
     } else {
       Take(o.to_node(), i, o.epoch());
       RemoteState& r = remote[i];
@@ -126,7 +130,8 @@ void SimNode::Impl::ApplyPendingHandOvers() {
   }
 }
 
-void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h, const ObjectState& state) {
+void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
+                                  const ObjectState& state) {
   ObjectState s = state;
   const int64_t now = world->step();
   if (static_cast<int64_t>(h.step) < now) {
@@ -145,13 +150,14 @@ void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info
   if (o.kind() == OWNERSHIP_OFFER) {
     const ownership::OfferIn offer{o.from_node(), o.to_node(), o.epoch(), o.step(), o.cost_s()};
     const bool willing = opt.balance && !stop && !freeze.silent();
-    switch (migration.OnOffer(i, offer, claims.Known(i), FromNode(info, o.from_node()), running && !joining, willing,
-                              world->step(), Clock::now(), [this] { return Loads(); })) {
+    switch (migration.OnOffer(i, offer, claims.Known(i), FromNode(info, o.from_node()),
+                              running && !joining, willing, world->step(), Clock::now(),
+                              [this] { return Loads(); })) {
       case ownership::OfferVerdict::kIgnore:
         return;
       case ownership::OfferVerdict::kReject:
-        Reject("Ownership.not_the_owner", "offer of object " + std::to_string(o.object_id()) + " from node " +
-                                              std::to_string(o.from_node()));
+        Reject("Ownership.not_the_owner", "offer of object " + std::to_string(o.object_id()) +
+                                              " from node " + std::to_string(o.from_node()));
         return;
       case ownership::OfferVerdict::kDecline:
         PublishNegotiation(i, OWNERSHIP_REFUSE, o.from_node(), me, o.step(),
@@ -164,7 +170,8 @@ void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info
     return;
   }
   // ACCEPT / REFUSE of our offer.
-  migration.OnAnswer(i, o.kind() == OWNERSHIP_ACCEPT, o.from_node(), o.to_node(), FromNode(info, o.to_node()));
+  migration.OnAnswer(i, o.kind() == OWNERSHIP_ACCEPT, o.from_node(), o.to_node(),
+                     FromNode(info, o.to_node()));
 }
 
 // Between steps: hand over the accepted objects whose hand-over step has come; forget
@@ -181,31 +188,37 @@ void SimNode::Impl::ApplyMigrations() {
     UnregisterState(i, epoch);
     world->SetOwned(i, false);
     restart_smoothing = true;
-    spdlog::info("sim_node {}: migrated object {} to node {} after step {}", me, world->body(i).id, d.to, now);
+    spdlog::info("sim_node {}: migrated object {} to node {} after step {}", me, world->body(i).id,
+                 d.to, now);
   }
   for (const auto& e : overdue) {
-    spdlog::warn("sim_node {}: the hand-over of object {} from node {} due after step {} did not come; not waiting for it",
-                 me, world->body(e.object).id, e.from, e.step);
+    spdlog::warn(
+        "sim_node {}: the hand-over of object {} from node {} due after step {} did not come; not "
+        "waiting for it",
+        me, world->body(e.object).id, e.from, e.step);
   }
 }
 
 // Once per step from --balance-start on, outside the cool-down and with no migration under
 // way: the rule's offers.
 void SimNode::Impl::MaybeOffer() {
-  if (!opt.balance || stop || world->step() < opt.balance_start || !migration.MayOffer(world->step(), claims.AnyHold())) {
+  if (!opt.balance || stop || world->step() < opt.balance_start ||
+      !migration.MayOffer(world->step(), claims.AnyHold())) {
     return;
   }
   std::vector<balancer::ObjectCost> mine;
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i) && world->body(i).status == BodyStatus::kActive) mine.push_back({i, cost_ema[static_cast<size_t>(i)]});
+    if (Owns(i) && world->body(i).status == BodyStatus::kActive)
+      mine.push_back({i, cost_ema[static_cast<size_t>(i)]});
   }
   const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
-    spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me, t.objects.size(),
-                 t.cost_s * 1e3, t.to, hand_over_at);
+    spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
+                 t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
     for (int i : t.objects) {
       migration.Offered(i, t.to, hand_over_at, Clock::now());
-      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at, cost_ema[static_cast<size_t>(i)]);
+      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at,
+                         cost_ema[static_cast<size_t>(i)]);
     }
   }
 }
@@ -215,44 +228,51 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
   // A node that is leaving, or not yet part of the world (starting, joining: its peers do
   // not count it among the survivors), adopts nothing; it only learns who does.
   const bool me_in = !stop && running && !joining;
-  const std::vector<uint32_t> survivors = AdoptionRule::Survivors(members, dead, me, me_in, joined_at);
+  const std::vector<uint32_t> survivors =
+      AdoptionRule::Survivors(members, dead, me, me_in, joined_at);
   if (survivors.empty()) return;
   // When the dead node was last heard (its timings; a stalled world publishes no states).
-  const int64_t last_heard_ns = RealtimeNowNs() - static_cast<int64_t>(Since(members.Find(dead)->last_heard) * 1e9);
+  const int64_t last_heard_ns =
+      RealtimeNowNs() - static_cast<int64_t>(Since(members.Find(dead)->last_heard) * 1e9);
   for (int i = 0; i < world->body_count(); ++i) {
     // An object whose hand-over from the dead node to this one waits for its step is this
     // node's: it was handed over before the death.
     if (claims.Current(i).owner != dead) continue;
-    const uint32_t adopter = AdoptionRule::Adopter(static_cast<uint32_t>(world->body(i).id), survivors);
+    const uint32_t adopter =
+        AdoptionRule::Adopter(static_cast<uint32_t>(world->body(i).id), survivors);
     const uint32_t epoch = claims.Known(i).epoch + 1;
     if (adopter != me) {
       claims.Set(i, {adopter, epoch});
       continue;
     }
     // Only what the dead node was seen to simulate lately (AdoptionRule::SeenLately).
-    if (!AdoptionRule::SeenLately(remote[i].valid, remote[i].epoch, claims.Known(i).epoch, last_heard_ns,
-                                  remote[i].written_ns)) {
-      spdlog::info("sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
-                   world->body(i).id, dead);
+    if (!AdoptionRule::SeenLately(remote[i].valid, remote[i].epoch, claims.Known(i).epoch,
+                                  last_heard_ns, remote[i].written_ns)) {
+      spdlog::info(
+          "sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
+          world->body(i).id, dead);
       continue;
     }
     ObjectState s = world->body(i).state;
     if (remote[i].valid) {
       s = remote[i].state;
-      Extrapolate(&s, std::min(static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) * scene.dt,
-                               AdoptionRule::kMaxExtrapolationS));
+      Extrapolate(
+          &s, std::min(static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) *
+                           scene.dt,
+                       AdoptionRule::kMaxExtrapolationS));
     }
     TakeOwnership(i, s, epoch);
     ++adopted;
     PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
-    spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id, dead, epoch);
+    spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id,
+                 dead, epoch);
   }
 }
 
 void SimNode::Impl::AdoptOrphans() {
   const bool active = running && !paused && !freeze.silent() && !joining && !stop;
-  if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true), Since(orphan_watch_from),
-                                    Since(last_state_heard))) {
+  if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true),
+                                    Since(orphan_watch_from), Since(last_state_heard))) {
     return;
   }
   const int64_t now_ns = RealtimeNowNs();
@@ -265,9 +285,11 @@ void SimNode::Impl::AdoptOrphans() {
     const uint32_t from = claims.Known(i).owner;
     const uint32_t epoch = AdoptionRule::OrphanEpoch(claims.Known(i).epoch, remote[i].epoch);
     ObjectState st = remote[i].state;
-    Extrapolate(&st, std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
-    spdlog::warn("sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan", me,
-                 world->body(i).id, from, claims.Known(i).epoch, age);
+    Extrapolate(&st,
+                std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
+    spdlog::warn(
+        "sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan",
+        me, world->body(i).id, from, claims.Known(i).epoch, age);
     TakeOwnership(i, st, epoch);
     ++orphans_adopted;
     PublishOwnership(i, OWNERSHIP_ADOPT, from, me, epoch);
@@ -283,11 +305,14 @@ bool SimNode::Impl::GateOpen() const {
 // gone, leaving or unknown).
 bool SimNode::Impl::HaveAllRemoteStates() const {
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i) || world->body(i).model->fixed() || world->body(i).status == BodyStatus::kRemoved) continue;
+    if (Owns(i) || world->body(i).model->fixed() || world->body(i).status == BodyStatus::kRemoved)
+      continue;
     const uint32_t owner = claims.Known(i).owner;
     const ownership::Peer* p = members.Find(owner);
     const bool owner_live = owner != 0 && p && p->alive && !p->leaving;
-    if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote[i].valid, remote[i].step)) return false;
+    if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote[i].valid,
+                                               remote[i].step))
+      return false;
   }
   return true;
 }
@@ -311,13 +336,15 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
       return;
     case ownership::WakeOutcome::kNoPeers:
       wake.TakeLost();
-      spdlog::warn("sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me, slept);
+      spdlog::warn(
+          "sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me,
+          slept);
       return;
     case ownership::WakeOutcome::kSilent:
       wake.TakeLost();
       migration.DropOffers();
-      spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted", me, slept,
-                   OwnedCount());
+      spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted",
+                   me, slept, OwnedCount());
       return;
   }
 }
@@ -338,11 +365,13 @@ void SimNode::Impl::MaybeEndSilence() {
       RejoinAfterFreeze();
       return;
     case ownership::SilenceEnd::kGoOn:
-      spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me, owned);
+      spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me,
+                   owned);
       return;
     case ownership::SilenceEnd::kGoOnUnheard:
-      spdlog::warn("sim_node {}: heard no peer for {:.0f} s after a freeze; it goes on with its {} objects", me,
-                   ownership::FreezeGuard::kSilenceUnheardS, owned);
+      spdlog::warn(
+          "sim_node {}: heard no peer for {:.0f} s after a freeze; it goes on with its {} objects",
+          me, ownership::FreezeGuard::kSilenceUnheardS, owned);
       return;
   }
 }

@@ -1,11 +1,10 @@
 // What the node hears: states, specs, timings and liveliness taken from its readers.
-#include <algorithm>
-
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 
 #include "sim_node/dds/sim_node_impl.h"
@@ -45,7 +44,8 @@ void SimNode::Impl::RetryHeldStates() {
       HandleState(a.state, a.info);
     } else if (Since(it->second.first_seen) > kHoldS) {
       Reject("ModalState.unknown_owner", "object " + std::to_string(it->second.state.object_id()) +
-                                             " claimed by unknown node " + std::to_string(it->second.state.owner_node()));
+                                             " claimed by unknown node " +
+                                             std::to_string(it->second.state.owner_node()));
       it = held_states.erase(it);
     } else {
       ++it;
@@ -107,7 +107,8 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info) {
       auto h = held_states.find(i);
       if (h == held_states.end()) {
         held_states.emplace(i, Arrival{m, info, Clock::now()});
-      } else if (std::make_pair(m.epoch(), m.step()) >= std::make_pair(h->second.state.epoch(), h->second.state.step())) {
+      } else if (std::make_pair(m.epoch(), m.step()) >=
+                 std::make_pair(h->second.state.epoch(), h->second.state.step())) {
         h->second.state = m;
         h->second.info = info;
       }
@@ -118,14 +119,16 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info) {
   // node alike (claim_order.h). A node that loses its claim so releases the object.
   if (rank == ownership::ClaimRank::kLosingClaimant) {
     Reject("ModalState.wrong_owner", "object " + std::to_string(m.object_id()) + " from node " +
-                                          std::to_string(m.owner_node()));
+                                         std::to_string(m.owner_node()));
     return;
   }
-  const bool new_claim = rank == ownership::ClaimRank::kNewerEpoch || rank == ownership::ClaimRank::kLowerClaimant;
+  const bool new_claim =
+      rank == ownership::ClaimRank::kNewerEpoch || rank == ownership::ClaimRank::kLowerClaimant;
   ++states_received;
   RemoteState candidate;
   candidate.state = world->body(i).state;
-  const std::string why = dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
+  const std::string why =
+      dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
   if (!why.empty()) {
     Reject("ModalState.invalid", why);
     return;
@@ -135,14 +138,17 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info) {
   // that would move ownership needs the owner to be known.
   const bool owner_known = members.Known(m.owner_node());
   if ((owner_known && !FromNode(info, m.owner_node())) || (new_claim && !owner_known)) {
-    Reject("ModalState.wrong_participant", "object " + std::to_string(m.object_id()) + " in the name of node " +
-                                               std::to_string(m.owner_node()) + " from another participant");
+    Reject("ModalState.wrong_participant",
+           "object " + std::to_string(m.object_id()) + " in the name of node " +
+               std::to_string(m.owner_node()) + " from another participant");
     return;
   }
   if (new_claim) Take(m.owner_node(), i, m.epoch());
   RemoteState& r = remote[i];
   // (A lower claimant's state replaces the other claimant's of the same epoch, step or not.)
-  if (!new_claim && r.valid && (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step))) return;
+  if (!new_claim && r.valid &&
+      (m.epoch() < r.epoch || (m.epoch() == r.epoch && m.step() <= r.step)))
+    return;
   candidate.valid = true;
   candidate.step = m.step();
   candidate.epoch = m.epoch();
@@ -162,19 +168,24 @@ void SimNode::Impl::ProcessTimings() {
       continue;
     }
     if (t.node_id() == me) {
-      Reject("NodeTiming.duplicate_node_id", "another participant publishes as node " + std::to_string(me));
+      Reject("NodeTiming.duplicate_node_id",
+             "another participant publishes as node " + std::to_string(me));
       continue;
     }
-    const ownership::TimingSample sample{t.node_id(), ParticipantOf(info), t.step(), t.smoothed_iter_s(),
-                                         t.objects(),   t.cost_s(),          t.leaving()};
+    const ownership::TimingSample sample{t.node_id(),         ParticipantOf(info), t.step(),
+                                         t.smoothed_iter_s(), t.objects(),         t.cost_s(),
+                                         t.leaving()};
     const ownership::TimingOutcome outcome = members.OnTiming(sample, Clock::now(), running);
     if (outcome.duplicate_node_id) {
-      Reject("NodeTiming.duplicate_node_id", "two participants publish as node " + std::to_string(t.node_id()));
+      Reject("NodeTiming.duplicate_node_id",
+             "two participants publish as node " + std::to_string(t.node_id()));
       continue;
     }
-    if (outcome.restarted) spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
+    if (outcome.restarted)
+      spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
     if (outcome.revived) {
-      spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me, t.node_id());
+      spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me,
+                   t.node_id());
     }
     freeze.OnPeerTiming(members.Find(t.node_id()), info.source_timestamp.to_ns(), t.step());
     writer_to_node[info.publication_handle] = t.node_id();
@@ -205,11 +216,12 @@ void SimNode::Impl::ProcessLiveliness() {
   // After a freeze, a node that has heard no peer again is the one cut off: it judges no one
   // until it hears someone (or kSilenceUnheardS have passed).
   if (!freeze.MayJudge(members, now)) return;
-  members.JudgeDeaths(now, freeze.InWakeGrace(now), freeze.SparesUnheard(now), [&](uint32_t id, double silent) {
-    spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}", me, id, silent,
-                 members.Find(id)->leaving ? " after leaving" : "");
-    AdoptFrom(id);
-  });
+  members.JudgeDeaths(now, freeze.InWakeGrace(now), freeze.SparesUnheard(now),
+                      [&](uint32_t id, double silent) {
+                        spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}", me, id,
+                                     silent, members.Find(id)->leaving ? " after leaving" : "");
+                        AdoptFrom(id);
+                      });
   AdoptOrphans();
 }
 
@@ -220,21 +232,25 @@ void SimNode::Impl::ProcessSpecs() {
     for (ObjectSpecSeq::size_type k = 0; k < data.length(); ++k) {
       if (!infos[k].valid_data || FromMe(infos[k])) continue;
       const ObjectSpec& spec = data[k];
-      if (world->IndexOf(static_cast<int>(spec.object_id())) >= 0) continue;  // known (the scene, a command)
+      if (world->IndexOf(static_cast<int>(spec.object_id())) >= 0)
+        continue;  // known (the scene, a command)
       ObjectDescription d;
       const std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
       if (!why.empty()) {
         Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
         continue;
       }
-      if (spec_of.size() < kMaxArriving || spec_of.count(spec.object_id())) spec_of[spec.object_id()] = spec;
+      if (spec_of.size() < kMaxArriving || spec_of.count(spec.object_id()))
+        spec_of[spec.object_id()] = spec;
     }
     spec_r->return_loan(data, infos);
   }
 }
 
 bool SimNode::Impl::AddCommandDue(uint32_t id) const {
-  auto names = [id](const Command& c) { return c.kind() == COMMAND_ADD_OBJECT && c.spec().object_id() == id; };
+  auto names = [id](const Command& c) {
+    return c.kind() == COMMAND_ADD_OBJECT && c.spec().object_id() == id;
+  };
   return std::any_of(pending_adds.begin(), pending_adds.end(), names) ||
          std::any_of(scheduled.begin(), scheduled.end(), names);
 }
@@ -252,8 +268,10 @@ void SimNode::Impl::ApplyArrivals() {
     auto spec = spec_of.find(id);
     const bool owner_known = members.Known(it->second.state.owner_node());
     if (spec == spec_of.end() || !owner_known || AddCommandDue(id)) {
-      if (std::chrono::duration<double>(Clock::now() - it->second.first_seen).count() > 2 * ownership::Membership::kLeaseS) {
-        Reject("ModalState.unknown_object", "object " + std::to_string(id) + " (no ObjectSpec or owner for it)");
+      if (std::chrono::duration<double>(Clock::now() - it->second.first_seen).count() >
+          2 * ownership::Membership::kLeaseS) {
+        Reject("ModalState.unknown_object",
+               "object " + std::to_string(id) + " (no ObjectSpec or owner for it)");
         it = arriving.erase(it);
       } else {
         ++it;
@@ -265,7 +283,8 @@ void SimNode::Impl::ApplyArrivals() {
     dds::FromObjectSpec(spec->second, &o.description);  // validated in ProcessSpecs
     o.description.id = static_cast<int>(id);
     o.position = {m.p_WB()[0], m.p_WB()[1], m.p_WB()[2]};
-    o.orientation = Eigen::Quaterniond(m.q_WB()[0], m.q_WB()[1], m.q_WB()[2], m.q_WB()[3]).normalized();
+    o.orientation =
+        Eigen::Quaterniond(m.q_WB()[0], m.q_WB()[1], m.q_WB()[2], m.q_WB()[3]).normalized();
     o.velocity = {m.v_WB()[0], m.v_WB()[1], m.v_WB()[2]};
     spec_of.erase(spec);
     int i = -1;
@@ -281,8 +300,8 @@ void SimNode::Impl::ApplyArrivals() {
     cost_ema.push_back(0.0);
     world->SetOwned(i, false);
     HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
-    spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id, claims.Known(i).owner,
-                 world->step());
+    spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id,
+                 claims.Known(i).owner, world->step());
     arrived_ids.insert(id);
     it = arriving.erase(it);
   }
@@ -294,7 +313,8 @@ void SimNode::Impl::Extrapolate(ObjectState* s, double dt_s) {
   s->p_WB += s->v_WB * dt_s;
   const double angle = s->w_WB.norm() * dt_s;
   if (angle > 0) {
-    s->q_WB = (Eigen::Quaterniond(Eigen::AngleAxisd(angle, s->w_WB.normalized())) * s->q_WB).normalized();
+    s->q_WB =
+        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, s->w_WB.normalized())) * s->q_WB).normalized();
   }
 }
 

@@ -1,5 +1,7 @@
 #include "sim_node/dds/sim_node.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -7,8 +9,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "sim_node/dds/sim_node_impl.h"
 
@@ -42,19 +42,21 @@ OwnSpec ParseOwn(const std::string& text) {
     char* end = nullptr;
     const long v = std::strtol(item.c_str(), &end, 10);
     if (item.empty() || *end != '\0' || v < 1 || v > 0x7fffffff) {
-      throw std::invalid_argument("--own: '" + item + "' is not an object id; use all, none or ids like 1,4,7");
+      throw std::invalid_argument("--own: '" + item +
+                                  "' is not an object id; use all, none or ids like 1,4,7");
     }
     o.ids.push_back(static_cast<int>(v));
   }
   return o;
 }
 
-
 void SimNode::Impl::Configure() {
-  if (opt.node_id < 1 || opt.node_id > 255) throw std::invalid_argument("--node-id must be in 1..255");
+  if (opt.node_id < 1 || opt.node_id > 255)
+    throw std::invalid_argument("--node-id must be in 1..255");
   if (opt.nodes < 1 || opt.nodes > 255) throw std::invalid_argument("--nodes must be in 1..255");
   if (opt.async_bound < 1) throw std::invalid_argument("--async-bound must be >= 1");
-  if (opt.rate_hz < 0 || !std::isfinite(opt.rate_hz)) throw std::invalid_argument("--rate must be >= 0");
+  if (opt.rate_hz < 0 || !std::isfinite(opt.rate_hz))
+    throw std::invalid_argument("--rate must be >= 0");
   scene = LoadSceneFile(opt.scene_path);
   if (opt.dt > 0) {
     scene.dt = opt.dt;
@@ -69,7 +71,8 @@ void SimNode::Impl::Configure() {
   std::set<int> listed(own.ids.begin(), own.ids.end());
   for (int id : listed) {
     if (world->IndexOf(id) < 0) {
-      throw std::invalid_argument("--own: unknown object id " + std::to_string(id) + " in " + opt.scene_path);
+      throw std::invalid_argument("--own: unknown object id " + std::to_string(id) + " in " +
+                                  opt.scene_path);
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -77,13 +80,20 @@ void SimNode::Impl::Configure() {
     // nodes 1..--nodes; every node computes the same.
     uint32_t owner = static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * opt.nodes) / n);
     switch (own.kind) {
-      case OwnSpec::kSpread: break;
-      case OwnSpec::kAll: owner = me; break;
+      case OwnSpec::kSpread:
+        break;
+      case OwnSpec::kAll:
+        owner = me;
+        break;
       // A node that owns nothing joins a running world: who owns what there, it learns from
       // the states (its --nodes need not be the world's; a guessed owner under epoch 1 would
       // make it refuse the real owner's states as a claim on the same epoch).
-      case OwnSpec::kNone: owner = 0; break;
-      case OwnSpec::kList: owner = listed.count(world->body(i).id) ? me : (owner == me ? 0 : owner); break;
+      case OwnSpec::kNone:
+        owner = 0;
+        break;
+      case OwnSpec::kList:
+        owner = listed.count(world->body(i).id) ? me : (owner == me ? 0 : owner);
+        break;
     }
     claims.Set(i, {owner, owner ? 1u : 0u});
     world->SetOwned(i, owner == me);
@@ -143,7 +153,8 @@ int SimNode::Impl::Run() {
       const auto sync_start = Clock::now();
       while (!stop && !HaveAllRemoteStates()) {
         if (Since(sync_start) > ownership::StepGate::kSyncTimeoutS) {
-          if (sync_timeouts++ == 0) spdlog::warn("sim_node {}: lock-step wait timed out at step {}", me, world->step());
+          if (sync_timeouts++ == 0)
+            spdlog::warn("sim_node {}: lock-step wait timed out at step {}", me, world->step());
           break;
         }
         WaitStep(&waited, 0.0003);
@@ -169,8 +180,9 @@ int SimNode::Impl::Run() {
     WriteMetrics(world->step(), compute, waited);
     MaybeOffer();
     if (opt.rate_hz > 0) {
-      std::this_thread::sleep_until(pace_start + std::chrono::duration_cast<Clock::duration>(
-                                                     std::chrono::duration<double>(done / opt.rate_hz)));
+      std::this_thread::sleep_until(pace_start +
+                                    std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(done / opt.rate_hz)));
     }
   }
   const nlohmann::json final_states = OwnedStates();
@@ -179,7 +191,6 @@ int SimNode::Impl::Run() {
   spdlog::info("sim_node {}: stopped at step {} after {} steps", me, world->step(), done);
   return 0;
 }
-
 
 void SimNode::Impl::MeasureIteration(bool first, double compute, double cpu) {
   // The balancer's T: the median CPU time of the last kTimingWindow iterations times this
@@ -200,7 +211,8 @@ void SimNode::Impl::MeasureIteration(bool first, double compute, double cpu) {
   }
   const double share = cpu_sum > 1e-6 ? std::max(1.0, wall_sum / cpu_sum) : 1.0;
   std::vector<double> sorted(recent_iter_s.begin(), recent_iter_s.end());
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   smoothed_iter_s = sorted[sorted.size() / 2] * share;
   restart_smoothing = false;
 }
@@ -214,7 +226,9 @@ void SimNode::Impl::UpdateCosts() {
   }
 }
 
-SimNode::SimNode(const SimNodeOptions& options) : impl_(std::make_unique<Impl>(options)) { impl_->Configure(); }
+SimNode::SimNode(const SimNodeOptions& options) : impl_(std::make_unique<Impl>(options)) {
+  impl_->Configure();
+}
 SimNode::~SimNode() = default;
 int SimNode::Run() { return impl_->Run(); }
 void SimNode::Stop() { impl_->stop = true; }

@@ -39,23 +39,23 @@
 namespace dsim {
 
 struct SimNodeOptions {
-  int node_id = 0;               // 1..255
+  int node_id = 0;  // 1..255
   std::string scene_path;
-  int nodes = 1;                 // nodes of the initial partition
-  std::string own;               // "" (even spread over 1..nodes), "all", "none", "1,4,7"
-  bool sync = false;             // lock-step baseline
-  int async_bound = 2;           // B
-  int64_t steps = -1;            // stop after this many own steps (-1: until stopped)
-  double dt = 0;                 // 0: the scene's
-  double rate_hz = 0;            // pace to this many steps per second (0: as fast as possible)
-  std::string metrics_path;      // JSON lines, one per iteration and a summary
+  int nodes = 1;             // nodes of the initial partition
+  std::string own;           // "" (even spread over 1..nodes), "all", "none", "1,4,7"
+  bool sync = false;         // lock-step baseline
+  int async_bound = 2;       // B
+  int64_t steps = -1;        // stop after this many own steps (-1: until stopped)
+  double dt = 0;             // 0: the scene's
+  double rate_hz = 0;        // pace to this many steps per second (0: as fast as possible)
+  std::string metrics_path;  // JSON lines, one per iteration and a summary
   int domain = 0;
-  std::string qos_file;          // "" : the shipped profiles
-  std::vector<std::string> peers;      // unicast peers (IPv4) for networks without multicast
-  std::string discovery_server;        // IP:PORT of a Fast DDS discovery server
-  std::string identity_dir;            // DDS Security identity (dds::IdentityDir); empty: not secured
-  double startup_timeout_s = 30;  // how long to wait for the expected peers
-  double smoothing = 0.2;        // weight of the newest sample in each object's smoothed cost
+  std::string qos_file;            // "" : the shipped profiles
+  std::vector<std::string> peers;  // unicast peers (IPv4) for networks without multicast
+  std::string discovery_server;    // IP:PORT of a Fast DDS discovery server
+  std::string identity_dir;        // DDS Security identity (dds::IdentityDir); empty: not secured
+  double startup_timeout_s = 30;   // how long to wait for the expected peers
+  double smoothing = 0.2;          // weight of the newest sample in each object's smoothed cost
   // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
   // applies the rule to the NodeTimings it sees and migrates objects over Ownership.
   bool balance = false;

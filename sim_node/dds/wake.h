@@ -5,11 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <mutex>
-#include <vector>
-
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <mutex>
+#include <vector>
 
 namespace dsim {
 
@@ -17,14 +16,17 @@ namespace dsim {
 class WakeListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
   void on_data_available(eprosima::fastdds::dds::DataReader*) override { Notify(); }
-  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
+  void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                             const eprosima::fastdds::dds::LivelinessChangedStatus& s) override {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (s.not_alive_count_change > 0) lost_.push_back(s.last_publication_handle);
     }
     Notify();
   }
-  void on_subscription_matched(eprosima::fastdds::dds::DataReader*, const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
     if (s.current_count_change < 0) {
       std::lock_guard<std::mutex> lock(mutex_);
       lost_.push_back(s.last_publication_handle);

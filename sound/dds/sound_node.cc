@@ -1,15 +1,14 @@
 #include "sound/dds/sound_node.h"
 
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <fstream>
-#include <stdexcept>
-
 #include <SoundEventPubSubTypes.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fstream>
+#include <stdexcept>
 
 #include "common/json_util.h"
 #include "common/realtime.h"
@@ -22,7 +21,8 @@ namespace {
 
 const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
   if (!(o.duration_s >= 0 && o.duration_s <= 86400)) {
-    throw std::invalid_argument("--duration must be in [0, 86400] s, got " + std::to_string(o.duration_s));
+    throw std::invalid_argument("--duration must be in [0, 86400] s, got " +
+                                std::to_string(o.duration_s));
   }
   std::ofstream probe(o.out_wav);
   if (!probe) throw std::invalid_argument("cannot write --out " + o.out_wav);
@@ -32,13 +32,15 @@ const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
 }  // namespace
 
 struct SoundNode::Impl {
-  explicit Impl(const SoundNodeOptions& o) : opt(Validated(o)), start_ns(RealtimeNowNs()), player(start_ns) {}
+  explicit Impl(const SoundNodeOptions& o)
+      : opt(Validated(o)), start_ns(RealtimeNowNs()), player(start_ns) {}
 
   // Everything that came since the last call, into the player.
   void Take() {
     SoundEvent e;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&e, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&e, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const int64_t now = RealtimeNowNs();
       if (e.kind() == SOUND_CANCELLED) {
@@ -53,10 +55,10 @@ struct SoundNode::Impl {
         rejected.Reject("unknown instrument " + std::to_string(e.instrument()));
         continue;
       }
-      const std::string why = player.Schedule({e.event_id(), e.sensor_id(), e.object_id(), e.node_id(),
-                                               static_cast<sound::Instrument>(e.instrument()), e.scheduled_t_ns(),
-                                               e.strike_velocity()},
-                                              now);
+      const std::string why = player.Schedule(
+          {e.event_id(), e.sensor_id(), e.object_id(), e.node_id(),
+           static_cast<sound::Instrument>(e.instrument()), e.scheduled_t_ns(), e.strike_velocity()},
+          now);
       if (!why.empty()) rejected.Reject(why);
     }
   }
@@ -73,10 +75,10 @@ struct SoundNode::Impl {
 
 SoundNode::SoundNode(const SoundNodeOptions& options) : impl_(std::make_unique<Impl>(options)) {
   Impl& g = *impl_;
-  g.participant = std::make_unique<dds::Participant>(g.opt.domain, "sound_node", dds::ResolveQosFile(g.opt.qos_file),
-                                                     nullptr, g.opt.discovery);
-  g.reader = g.participant->CreateReader(g.participant->GetTopic<SoundEventPubSubType>("SoundEvent"),
-                                         dds::qos::kEventLog, &g.wake);
+  g.participant = std::make_unique<dds::Participant>(
+      g.opt.domain, "sound_node", dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
+  g.reader = g.participant->CreateReader(
+      g.participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog, &g.wake);
   spdlog::info("sound_node: playing SoundEvents of domain {} into {}", g.opt.domain, g.opt.out_wav);
 }
 
@@ -109,8 +111,11 @@ int SoundNode::Run() {
 
 nlohmann::json SoundNode::summary() const {
   const Impl& g = *impl_;
-  return {{"played", g.player.played()}, {"cancelled", g.player.cancelled()}, {"cancel_too_late", g.player.too_late()},
-          {"rejected", g.rejected.counts()}, {"wav_s", g.player.timeline().duration()}};
+  return {{"played", g.player.played()},
+          {"cancelled", g.player.cancelled()},
+          {"cancel_too_late", g.player.too_late()},
+          {"rejected", g.rejected.counts()},
+          {"wav_s", g.player.timeline().duration()}};
 }
 
 }  // namespace dsim

@@ -11,20 +11,19 @@
 // at least duration_s long, and the log of what was played, cancelled or cancelled too late.
 #include <cstdint>
 #include <memory>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "dds/discovery_options.h"
 
 namespace dsim {
 
 struct SoundNodeOptions {
-  std::string out_wav;      // the WAV file to write
-  std::string log_path;     // JSON lines: played, cancelled, cancelled too late ("": none)
-  double duration_s = 0;    // stop after this long (0: at Stop())
+  std::string out_wav;    // the WAV file to write
+  std::string log_path;   // JSON lines: played, cancelled, cancelled too late ("": none)
+  double duration_s = 0;  // stop after this long (0: at Stop())
   int domain = 0;
-  std::string qos_file;     // "": the shipped profiles
+  std::string qos_file;  // "": the shipped profiles
   dds::DiscoveryOptions discovery;
 };
 

@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if (how & 4) {
         q = Eigen::Quaterniond(in.RawDouble(), in.RawDouble(), in.RawDouble(), in.RawDouble());
       } else {
-        q = Eigen::Quaterniond(in.InRange(-1, 1), in.InRange(-1, 1), in.InRange(-1, 1), in.InRange(-1, 1));
+        q = Eigen::Quaterniond(in.InRange(-1, 1), in.InRange(-1, 1), in.InRange(-1, 1),
+                               in.InRange(-1, 1));
         if (q.norm() > 1e-6) q.normalize();
       }
     }
@@ -54,7 +55,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (predictor.ready()) {
       for (double lead : {0.0, 1.0 / 30, 1.0 / 15}) {
         const pr::Prediction pred = predictor.Predict(lead);
-        if (!pred.position.allFinite() || !pred.velocity.allFinite() || !pred.position_covariance.allFinite()) std::abort();
+        if (!pred.position.allFinite() || !pred.velocity.allFinite() ||
+            !pred.position_covariance.allFinite())
+          std::abort();
         if (predictor.has_orientation()) {
           const Eigen::Quaterniond po = predictor.PredictOrientation(lead);
           if (!po.coeffs().allFinite() || std::abs(po.norm() - 1.0) > 1e-6) std::abort();

@@ -1,5 +1,5 @@
-// libFuzzer target: the tracker trace parser (the trace CSV of docs/file_formats.md). Any input either parses into a
-// trace of finite, time-ordered samples or is refused with a TraceError.
+// libFuzzer target: the tracker trace parser (the trace CSV of docs/file_formats.md). Any input
+// either parses into a trace of finite, time-ordered samples or is refused with a TraceError.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

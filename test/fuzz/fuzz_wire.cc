@@ -1,8 +1,15 @@
 // libFuzzer target: what comes off the wire. The input is one CDR payload (as a DataReader
 // receives it) of a type chosen by its first byte; it is deserialized by the generated type
-// support behind the project's guard, as its readers do, and then passed to the validator that sim_node, render_node or
-// predictor_node applies before using a sample. A sample the validator accepts must be
-// usable: finite, in range.
+// support behind the project's guard, as its readers do, and then passed to the validator that
+// sim_node, render_node or predictor_node applies before using a sample. A sample the validator
+// accepts must be usable: finite, in range.
+#include <ModalStatePubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
+#include <ObjectSpecPubSubTypes.h>
+#include <OwnershipPubSubTypes.h>
+#include <SensorSamplePubSubTypes.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -10,18 +17,10 @@
 #include <cstring>
 #include <string>
 
-#include <fastdds/rtps/common/SerializedPayload.h>
-
-#include <ModalStatePubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <OwnershipPubSubTypes.h>
-#include <SensorSamplePubSubTypes.h>
-
-#include "wire/predictor_wire.h"
-#include "sim_node/dds/participant.h"
-#include "wire/wire.h"
 #include "physics/object_model.h"
+#include "sim_node/dds/participant.h"
+#include "wire/predictor_wire.h"
+#include "wire/wire.h"
 
 namespace {
 
@@ -82,7 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       dsim::ObjectDescription d;
       if (dsim::dds::FromObjectSpec(spec, &d).empty()) {
         try {
-          dsim::ValidateObjectDescription(d);  // what FromObjectSpec accepted is a valid description
+          dsim::ValidateObjectDescription(
+              d);  // what FromObjectSpec accepted is a valid description
         } catch (const std::invalid_argument&) {
           std::abort();
         }

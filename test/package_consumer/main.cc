@@ -5,9 +5,9 @@
 
 #include <cstdio>
 
-#include "render_node/renderer.h"
 #include "physics/scene.h"
 #include "physics/world.h"
+#include "render_node/renderer.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   dsim::render::Frame frame;
   for (int i = 0; i < world.body_count(); ++i) {
     const dsim::Body& b = world.body(i);
-    frame.objects.push_back({b.model, b.state.p_WB, b.state.q_WB, b.state.modes, dsim::render::PaletteColor(b.id)});
+    frame.objects.push_back(
+        {b.model, b.state.p_WB, b.state.q_WB, b.state.modes, dsim::render::PaletteColor(b.id)});
   }
   renderer.Render(frame);
   const dsim::render::Image image = renderer.Capture();
@@ -30,8 +31,9 @@ int main(int argc, char** argv) {
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) sky += image.at(x, y)[2] == dsim::render::kSkyRgb[2];
   }
-  std::printf("consumer: %d bodies at step %lld, ModalState %u bytes, a %dx%d frame with %s\n", world.body_count(),
-              static_cast<long long>(world.step()), payload.length, image.width, image.height,
+  std::printf("consumer: %d bodies at step %lld, ModalState %u bytes, a %dx%d frame with %s\n",
+              world.body_count(), static_cast<long long>(world.step()), payload.length, image.width,
+              image.height,
               sky > 0 && sky < image.width * image.height ? "sky and more" : "nothing drawn");
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "test/support/process_util.h"
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,8 +11,6 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
-
-#include <gtest/gtest.h>
 
 namespace dsim::test {
 namespace {
@@ -58,8 +57,11 @@ void WaitForLines(const std::string& path, size_t lines, double timeout_s) {
 }
 
 bool WaitForText(const std::string& path, const std::string& text, double timeout_s) {
-  if (WaitUntil([&] { return ReadFile(path).find(text) != std::string::npos; }, timeout_s)) return true;
-  ADD_FAILURE() << path << " did not show \"" << text << "\" within " << timeout_s << " s; it has:\n" << ReadFile(path);
+  if (WaitUntil([&] { return ReadFile(path).find(text) != std::string::npos; }, timeout_s))
+    return true;
+  ADD_FAILURE() << path << " did not show \"" << text << "\" within " << timeout_s
+                << " s; it has:\n"
+                << ReadFile(path);
   return false;
 }
 
@@ -107,7 +109,8 @@ Child::~Child() {
 
 ProcessResult Child::Wait(double timeout_s) {
   int status = 0;
-  if (!WaitUntil([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, timeout_s, 0.01)) return ProcessResult{};
+  if (!WaitUntil([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, timeout_s, 0.01))
+    return ProcessResult{};
   reaped_ = true;
   return Decode(status, out_path_, err_path_);
 }

@@ -11,9 +11,9 @@
 namespace dsim::test {
 
 struct ProcessResult {
-  int exit_code = -1;     // exit status, or -1 if killed by a signal
-  int signal = 0;         // the signal that ended it, if any
-  std::string out, err;   // captured stdout and stderr
+  int exit_code = -1;    // exit status, or -1 if killed by a signal
+  int signal = 0;        // the signal that ended it, if any
+  std::string out, err;  // captured stdout and stderr
 };
 
 // Runs argv[0] with argv (no shell), waits, captures both streams.

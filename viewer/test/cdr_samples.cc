@@ -7,9 +7,8 @@
 #include <array>
 #include <cstdint>
 #include <iostream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "ModalStatePubSubTypes.h"
 #include "NodeTimingPubSubTypes.h"
@@ -81,9 +80,15 @@ int main() {
     m.w_WB(Fs<3>(10));
     m.modes(Fs<12>(13));
     samples.push_back(Sample("ModalState", Hex<dsim::ModalStatePubSubType>(m),
-        {{"object_id", m.object_id()}, {"owner_node", m.owner_node()}, {"step", S(m.step())},
-         {"epoch", m.epoch()}, {"p_WB", m.p_WB()}, {"q_WB", m.q_WB()}, {"v_WB", m.v_WB()},
-         {"w_WB", m.w_WB()}, {"modes", m.modes()}}));
+                             {{"object_id", m.object_id()},
+                              {"owner_node", m.owner_node()},
+                              {"step", S(m.step())},
+                              {"epoch", m.epoch()},
+                              {"p_WB", m.p_WB()},
+                              {"q_WB", m.q_WB()},
+                              {"v_WB", m.v_WB()},
+                              {"w_WB", m.w_WB()},
+                              {"modes", m.modes()}}));
   }
   {
     dsim::ObjectSpec s;
@@ -101,12 +106,19 @@ int main() {
     s.is_fixed(true);
     s.mode_scale(Fs<12>(20));
     samples.push_back(Sample("ObjectSpec", Hex<dsim::ObjectSpecPubSubType>(s),
-        {{"object_id", s.object_id()}, {"size", s.size()}, {"exponents", s.exponents()},
-         {"density", s.density()}, {"youngs_modulus", s.youngs_modulus()},
-         {"poisson_ratio", s.poisson_ratio()}, {"rayleigh_damping", s.rayleigh_damping()},
-         {"mode_count", s.mode_count()}, {"mesh_vertices", s.mesh_vertices()},
-         {"spike_count", s.spike_count()}, {"spike_height", s.spike_height()},
-         {"is_fixed", s.is_fixed()}, {"mode_scale", s.mode_scale()}}));
+                             {{"object_id", s.object_id()},
+                              {"size", s.size()},
+                              {"exponents", s.exponents()},
+                              {"density", s.density()},
+                              {"youngs_modulus", s.youngs_modulus()},
+                              {"poisson_ratio", s.poisson_ratio()},
+                              {"rayleigh_damping", s.rayleigh_damping()},
+                              {"mode_count", s.mode_count()},
+                              {"mesh_vertices", s.mesh_vertices()},
+                              {"spike_count", s.spike_count()},
+                              {"spike_height", s.spike_height()},
+                              {"is_fixed", s.is_fixed()},
+                              {"mode_scale", s.mode_scale()}}));
   }
   for (bool leaving : {false, true}) {
     dsim::NodeTiming t;
@@ -119,9 +131,14 @@ int main() {
     t.cost_s(D(4));
     t.leaving(leaving);
     samples.push_back(Sample("NodeTiming", Hex<dsim::NodeTimingPubSubType>(t),
-        {{"node_id", t.node_id()}, {"step", S(t.step())}, {"iter_s", t.iter_s()},
-         {"smoothed_iter_s", t.smoothed_iter_s()}, {"wait_s", t.wait_s()},
-         {"objects", t.objects()}, {"cost_s", t.cost_s()}, {"leaving", t.leaving()}}));
+                             {{"node_id", t.node_id()},
+                              {"step", S(t.step())},
+                              {"iter_s", t.iter_s()},
+                              {"smoothed_iter_s", t.smoothed_iter_s()},
+                              {"wait_s", t.wait_s()},
+                              {"objects", t.objects()},
+                              {"cost_s", t.cost_s()},
+                              {"leaving", t.leaving()}}));
   }
   {
     dsim::Ownership o;
@@ -140,11 +157,20 @@ int main() {
     o.mode_count(12);
     o.cost_s(D(200));
     samples.push_back(Sample("Ownership", Hex<dsim::OwnershipPubSubType>(o),
-        {{"object_id", o.object_id()}, {"kind", o.kind()}, {"from_node", o.from_node()},
-         {"to_node", o.to_node()}, {"epoch", o.epoch()}, {"step", S(o.step())},
-         {"p_WB", o.p_WB()}, {"q_WB", o.q_WB()}, {"v_WB", o.v_WB()}, {"w_WB", o.w_WB()},
-         {"modes", o.modes()}, {"mode_rates", o.mode_rates()}, {"mode_count", o.mode_count()},
-         {"cost_s", o.cost_s()}}));
+                             {{"object_id", o.object_id()},
+                              {"kind", o.kind()},
+                              {"from_node", o.from_node()},
+                              {"to_node", o.to_node()},
+                              {"epoch", o.epoch()},
+                              {"step", S(o.step())},
+                              {"p_WB", o.p_WB()},
+                              {"q_WB", o.q_WB()},
+                              {"v_WB", o.v_WB()},
+                              {"w_WB", o.w_WB()},
+                              {"modes", o.modes()},
+                              {"mode_rates", o.mode_rates()},
+                              {"mode_count", o.mode_count()},
+                              {"cost_s", o.cost_s()}}));
   }
   {
     dsim::PredictedPose p;
@@ -160,11 +186,17 @@ int main() {
     p.orientation(Ds<4>(15));
     p.model(13);
     samples.push_back(Sample("PredictedPose", Hex<dsim::PredictedPosePubSubType>(p),
-        {{"sensor_id", p.sensor_id()}, {"lead_us", p.lead_us()}, {"sample_t_ns", S(p.sample_t_ns())},
-         {"target_t_ns", S(p.target_t_ns())}, {"sample_number", S(p.sample_number())},
-         {"position", p.position()}, {"velocity", p.velocity()},
-         {"position_covariance", p.position_covariance()}, {"has_orientation", p.has_orientation()},
-         {"orientation", p.orientation()}, {"model", p.model()}}));
+                             {{"sensor_id", p.sensor_id()},
+                              {"lead_us", p.lead_us()},
+                              {"sample_t_ns", S(p.sample_t_ns())},
+                              {"target_t_ns", S(p.target_t_ns())},
+                              {"sample_number", S(p.sample_number())},
+                              {"position", p.position()},
+                              {"velocity", p.velocity()},
+                              {"position_covariance", p.position_covariance()},
+                              {"has_orientation", p.has_orientation()},
+                              {"orientation", p.orientation()},
+                              {"model", p.model()}}));
   }
   {
     dsim::SoundEvent e;
@@ -177,9 +209,14 @@ int main() {
     e.scheduled_t_ns(1766000000987654321ll);
     e.strike_velocity(D(5));
     samples.push_back(Sample("SoundEvent", Hex<dsim::SoundEventPubSubType>(e),
-        {{"event_id", S(e.event_id())}, {"kind", e.kind()}, {"node_id", e.node_id()},
-         {"sensor_id", e.sensor_id()}, {"object_id", e.object_id()}, {"instrument", e.instrument()},
-         {"scheduled_t_ns", S(e.scheduled_t_ns())}, {"strike_velocity", e.strike_velocity()}}));
+                             {{"event_id", S(e.event_id())},
+                              {"kind", e.kind()},
+                              {"node_id", e.node_id()},
+                              {"sensor_id", e.sensor_id()},
+                              {"object_id", e.object_id()},
+                              {"instrument", e.instrument()},
+                              {"scheduled_t_ns", S(e.scheduled_t_ns())},
+                              {"strike_velocity", e.strike_velocity()}}));
   }
   std::cout << json{{"samples", samples}}.dump() << "\n";
   return 0;

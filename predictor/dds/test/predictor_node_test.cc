@@ -2,23 +2,21 @@
 // taken by a reader of the test.
 #include "predictor/dds/predictor_node.h"
 
+#include <PredictedPosePubSubTypes.h>
+#include <SensorSamplePubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <thread>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <PredictedPosePubSubTypes.h>
-#include <SensorSamplePubSubTypes.h>
-#include <gtest/gtest.h>
-
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
 
 #include "dds/participant.h"
 
@@ -33,7 +31,8 @@ class Poses : public eprosima::fastdds::dds::DataReaderListener {
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     PredictedPose p;
     eprosima::fastdds::dds::SampleInfo info;
-    while (reader->take_next_sample(&p, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+    while (reader->take_next_sample(&p, &info) ==
+           eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> l(m_);
       poses_.push_back(p);
@@ -71,7 +70,8 @@ bool WaitFor(Condition done, double timeout_s) {
 // predictions are exact but for rounding (positions of ~1 m, times of ~1 s: 1e-9 m is a
 // million times the double precision's error and far below any modelling error).
 TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
-  const std::string dir = std::string(DSIM_BINARY_DIR) + "/test_tmp/predictor_node_" + std::to_string(::getpid());
+  const std::string dir =
+      std::string(DSIM_BINARY_DIR) + "/test_tmp/predictor_node_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   PredictorNodeOptions o;
   o.sensor_id = 5;
@@ -92,8 +92,10 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
 
   Poses poses;  // outlives the participant whose reader calls it
   dds::Participant p(Domain(), "predictor_node_test", dds::ResolveQosFile(""));
-  auto* w = p.CreateWriter(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream);
-  auto* r = p.CreateReader(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream, &poses);
+  auto* w =
+      p.CreateWriter(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream);
+  auto* r = p.CreateReader(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                           dds::qos::kSensorStream, &poses);
   ASSERT_TRUE(WaitFor(
       [&] {
         eprosima::fastdds::dds::PublicationMatchedStatus pub;
@@ -156,7 +158,8 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
       EXPECT_LT((at - (p0 + v * (pose.sample_t_ns() * 1e-9))).norm(), 1e-9);
       EXPECT_EQ(vel.norm(), 0.0);
     } else {  // two or more samples of the line: on it, lead ahead
-      EXPECT_LT((at - (p0 + v * (pose.target_t_ns() * 1e-9))).norm(), 1e-9) << "sample " << pose.sample_number();
+      EXPECT_LT((at - (p0 + v * (pose.target_t_ns() * 1e-9))).norm(), 1e-9)
+          << "sample " << pose.sample_number();
       EXPECT_LT((vel - v).norm(), 1e-7) << "sample " << pose.sample_number();
     }
     ++predictions;
@@ -167,9 +170,11 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
   const nlohmann::json stats = node.stats();
   EXPECT_EQ(stats["samples"], kSamples + 2);  // this sensor's, the two bad ones included
   EXPECT_EQ(stats["accepted"], kSamples);
-  EXPECT_EQ(stats["rejected"], (nlohmann::json{{"non-finite position", 1}, {"time not after the previous sample", 1}}));
+  EXPECT_EQ(stats["rejected"], (nlohmann::json{{"non-finite position", 1},
+                                               {"time not after the previous sample", 1}}));
   EXPECT_EQ(stats["model"], "constant_velocity");
-  EXPECT_GE(stats["poses_published"].get<int>(), predictions + now_estimates);  // all it sent, some maybe not yet taken
+  EXPECT_GE(stats["poses_published"].get<int>(),
+            predictions + now_estimates);  // all it sent, some maybe not yet taken
   std::ifstream file(o.stats_path);
   std::string line;
   ASSERT_TRUE(std::getline(file, line));

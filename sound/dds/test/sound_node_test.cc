@@ -2,6 +2,8 @@
 // WAV, what it silences and what it refuses.
 #include "sound/dds/sound_node.h"
 
+#include <SoundEventPubSubTypes.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -9,9 +11,6 @@
 #include <fstream>
 #include <thread>
 #include <vector>
-
-#include <SoundEventPubSubTypes.h>
-#include <gtest/gtest.h>
 
 #include "common/realtime.h"
 #include "dds/participant.h"
@@ -37,7 +36,8 @@ SoundEvent Event(uint64_t id, uint32_t kind, uint32_t instrument, int64_t t_ns, 
 }
 
 TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
-  const std::string dir = std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_" + std::to_string(::getpid());
+  const std::string dir =
+      std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   SoundNodeOptions o;
   o.out_wav = dir + "/out.wav";
@@ -65,10 +65,12 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     const int64_t hit = after_ns + 6 * kS / 10, feint = after_ns + 9 * kS / 10;
     SoundEvent a = Event(1, SOUND_SCHEDULED, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
     SoundEvent b = Event(2, SOUND_SCHEDULED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
-    SoundEvent b_cancel = Event(2, SOUND_CANCELLED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
+    SoundEvent b_cancel =
+        Event(2, SOUND_CANCELLED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
     SoundEvent odd_kind = Event(3, 9, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
     SoundEvent odd_instrument = Event(4, SOUND_SCHEDULED, 42, hit, sound::kFullStrikeSpeed);
-    SoundEvent too_early = Event(5, SOUND_SCHEDULED, INSTRUMENT_TOM, before_ns - kS, sound::kFullStrikeSpeed);
+    SoundEvent too_early =
+        Event(5, SOUND_SCHEDULED, INSTRUMENT_TOM, before_ns - kS, sound::kFullStrikeSpeed);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     eprosima::fastdds::dds::PublicationMatchedStatus matched;
     while (w->get_publication_matched_status(matched), matched.current_count < 1) {
@@ -77,7 +79,8 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     }
     for (SoundEvent* e : {&a, &b, &b_cancel, &odd_kind, &odd_instrument, &too_early}) w->write(e);
     // Until every event is acknowledged by the node (its reader is the only one on the domain).
-    ASSERT_EQ(w->wait_for_acknowledgments({1, 0}), eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+    ASSERT_EQ(w->wait_for_acknowledgments({1, 0}),
+              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
   }
   run.join();
 
