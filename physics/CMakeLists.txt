@@ -6,7 +6,7 @@ dsim_add_library(NAME dsim_physics ALIAS physics
     broadphase.cc scene.cc world.cc state_io.cc
   HEADERS
     superquadric.h hex27_element.h modal_basis.h object_model.h modal_integrator.h
-    broadphase.h scene.h world.h state_io.h
+    broadphase.h scene.h world.h state_io.h ballistic.h
   PUBLIC_LIBS Eigen3::Eigen dsim::common
   PRIVATE_LIBS fcl yaml-cpp)
 

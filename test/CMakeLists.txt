@@ -2,7 +2,7 @@
 
 # Every C++ source formatted as .clang-format says (Google style, 100 columns).
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
-set_tests_properties(format_check PROPERTIES LABELS unit)
+set_tests_properties(format_check PROPERTIES LABELS lint)
 add_library(dsim_test_util STATIC support/process_util.cc support/process_util.h)
 target_include_directories(dsim_test_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsim_test_util PUBLIC GTest::gtest)

@@ -17,12 +17,9 @@ if [ "$fix" = 1 ]; then
   clang-format -i "${files[@]}"
   exit 0
 fi
-bad=()
-for f in "${files[@]}"; do
-  [ -f "$f" ] || continue
-  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done
-if [ ${#bad[@]} -gt 0 ]; then
+# One clang-format for every file; its diagnostics name the files ("path:line:col: error: ...").
+if ! out=$(clang-format --dry-run --Werror "${files[@]}" 2>&1); then
+  mapfile -t bad < <(printf '%s\n' "$out" | sed -n 's/^\([^:]*\):[0-9]*:[0-9]*: error:.*/\1/p' | sort -u)
   echo "check_format: ${#bad[@]} of ${#files[@]} files are not formatted (tools/check_format.sh --fix):" >&2
   printf '  %s\n' "${bad[@]}" >&2
   exit 1

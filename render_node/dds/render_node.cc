@@ -24,6 +24,7 @@
 #include "common/stats.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "physics/ballistic.h"
 #include "physics/object_model.h"
 #include "render_node/offline.h"
 #include "wire/wire.h"
@@ -267,11 +268,10 @@ struct RenderNode::Impl {
   render::DrawObject Draw(uint32_t id, const Object& o, const ObjectState& s, double dt) const {
     render::DrawObject d;
     d.model = o.model;
-    d.p_WB = s.p_WB + s.v_WB * dt;
-    const double angle = s.w_WB.norm() * dt;
-    d.q_WB = angle > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, s.w_WB.normalized())) * s.q_WB
-                       : s.q_WB;
-    d.q_WB.normalize();
+    ObjectState moved = s;
+    MoveBallistically(&moved, dt);
+    d.p_WB = moved.p_WB;
+    d.q_WB = moved.q_WB.normalized();
     d.modes = s.modes;
     d.color = render::PaletteColor(opt.color_by_owner ? static_cast<int>(o.owner) - 1
                                                       : static_cast<int>(id));

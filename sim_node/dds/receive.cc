@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 
+#include "physics/ballistic.h"
 #include "sim_node/dds/sim_node_impl.h"
 #include "sim_node/dds/wire.h"
 
@@ -308,15 +309,7 @@ void SimNode::Impl::ApplyArrivals() {
 }
 
 // Ballistic extrapolation of a remote state over dt_s seconds (modes held).
-void SimNode::Impl::Extrapolate(ObjectState* s, double dt_s) {
-  if (dt_s <= 0) return;
-  s->p_WB += s->v_WB * dt_s;
-  const double angle = s->w_WB.norm() * dt_s;
-  if (angle > 0) {
-    s->q_WB =
-        (Eigen::Quaterniond(Eigen::AngleAxisd(angle, s->w_WB.normalized())) * s->q_WB).normalized();
-  }
-}
+void SimNode::Impl::Extrapolate(ObjectState* s, double dt_s) { MoveBallistically(s, dt_s); }
 
 void SimNode::Impl::ApplyRemoteStates() {
   const int64_t now = world->step();
