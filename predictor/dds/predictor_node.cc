@@ -44,7 +44,14 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataWriter* pose_w = nullptr;
   eprosima::fastdds::dds::DataWriter* event_w = nullptr;
   int64_t poses = 0, events = 0, samples = 0;
+  std::atomic<int> writers_matched{0};  // SensorSample writers this reader has matched
   const dds::RejectCounter& rejected() const { return rejected_; }
+
+  void on_subscription_matched(
+      eprosima::fastdds::dds::DataReader*,
+      const eprosima::fastdds::dds::SubscriptionMatchedStatus& s) override {
+    writers_matched = s.current_count;
+  }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
     SensorSample s;
@@ -201,6 +208,8 @@ int PredictorNode::Run() {
   }
   return 0;
 }
+
+int PredictorNode::sensor_writers_matched() const { return impl_->pipeline.writers_matched.load(); }
 
 nlohmann::json PredictorNode::stats() const {
   const Impl& g = *impl_;

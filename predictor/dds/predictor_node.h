@@ -54,6 +54,10 @@ class PredictorNode {
   // Samples of this sensor seen, accepted, gaps, jumps, bad quaternions, rejected (by reason),
   // poses and events published. Complete once Run() has returned.
   nlohmann::json stats() const;
+  // The SensorSample writers its reader has matched (0 until Run() has created it): a reader
+  // drops the samples of a writer it has not matched yet, though that writer may already see
+  // the reader.
+  int sensor_writers_matched() const;
 
  private:
   struct Impl;

@@ -102,7 +102,8 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
         eprosima::fastdds::dds::SubscriptionMatchedStatus sub;
         w->get_publication_matched_status(pub);
         r->get_subscription_matched_status(sub);
-        return pub.current_count >= 1 && sub.current_count >= 1;
+        return pub.current_count >= 1 && sub.current_count >= 1 &&
+               node.sensor_writers_matched() >= 1;
       },
       10));
 
