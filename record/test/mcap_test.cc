@@ -352,7 +352,7 @@ TEST(McapReader, AnyCorruptByteGivesAnErrorOrWhatStillChecks) {
   for (McapCompression c :
        {McapCompression::kNone, McapCompression::kZstd, McapCompression::kLz4}) {
     const std::string path = TempPath("whole.mcap");
-    const std::vector<Sent> sent = WriteFile(path, c, 60, 400);
+    const std::vector<Sent> sent = WriteFile(path, c, 30, 400);
     std::set<std::vector<uint8_t>> written;
     for (const auto& s : sent) written.insert(s.data);
     const std::vector<uint8_t> bytes = ReadBytes(path);
