@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <stdexcept>
@@ -151,7 +152,18 @@ pr::PredictorConfig Config(const PredictorNodeOptions& o) {
 
 }  // namespace
 
+// Counts the PredictedPose readers the pose writer has matched (a best-effort writer sends
+// nothing to a reader it has not matched yet).
+struct PoseMatches : public eprosima::fastdds::dds::DataWriterListener {
+  std::atomic<int> readers{0};
+  void on_publication_matched(eprosima::fastdds::dds::DataWriter*,
+                              const eprosima::fastdds::dds::PublicationMatchedStatus& s) override {
+    readers = s.current_count;
+  }
+};
+
 struct PredictorNode::Impl {
+  PoseMatches pose_matches;  // before the participant: its writer calls it
   explicit Impl(const PredictorNodeOptions& o)
       : opt(Validated(o)),
         model(pr::ParseModel(o.model)),
@@ -182,8 +194,8 @@ PredictorNode::PredictorNode(const PredictorNodeOptions& options)
       g.opt.domain, "predictor_node." + std::to_string(g.opt.sensor_id),
       dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
   dds::Participant& p = *g.participant;
-  g.pipeline.pose_w =
-      p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
+  g.pipeline.pose_w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+                                     dds::qos::kSensorStream, &g.pose_matches);
   g.pipeline.event_w =
       p.CreateWriter(p.GetTopic<PredictionEventPubSubType>("PredictionEvent"), dds::qos::kEventLog);
   p.CreateReader(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream,
@@ -210,6 +222,8 @@ int PredictorNode::Run() {
 }
 
 int PredictorNode::sensor_writers_matched() const { return impl_->pipeline.writers_matched.load(); }
+
+int PredictorNode::pose_readers_matched() const { return impl_->pose_matches.readers.load(); }
 
 nlohmann::json PredictorNode::stats() const {
   const Impl& g = *impl_;

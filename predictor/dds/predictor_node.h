@@ -58,6 +58,9 @@ class PredictorNode {
   // drops the samples of a writer it has not matched yet, though that writer may already see
   // the reader.
   int sensor_writers_matched() const;
+  // The PredictedPose readers its pose writer has matched: a best-effort writer sends nothing
+  // to a reader it has not matched yet, though that reader may already see the writer.
+  int pose_readers_matched() const;
 
  private:
   struct Impl;

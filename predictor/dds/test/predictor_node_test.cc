@@ -103,7 +103,7 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
         w->get_publication_matched_status(pub);
         r->get_subscription_matched_status(sub);
         return pub.current_count >= 1 && sub.current_count >= 1 &&
-               node.sensor_writers_matched() >= 1;
+               node.sensor_writers_matched() >= 1 && node.pose_readers_matched() >= 1;
       },
       10));
 
