@@ -14,6 +14,7 @@
 
 #include "cli/record_store.h"
 #include "test/support/process_util.h"
+#include "test/support/recorded_payloads.h"
 
 namespace dsim::test {
 namespace {
@@ -439,15 +440,8 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   rec2.Signal(SIGTERM);
   ASSERT_EQ(rec2.Wait(30).exit_code, 0);
 
-  auto payloads = [](const std::string& path) {
-    std::multiset<std::vector<uint8_t>> out;
-    dsim::RecordReader(path).ForEach({"ModalState"}, [&](const dsim::RecordedMessage& m) {
-      out.insert(m.data);
-      return true;
-    });
-    return out;
-  };
-  const auto original = payloads(dir + "/run.db"), replayed = payloads(dir + "/replayed.db");
+  const auto original = RecordedPayloads(dir + "/run.db", "ModalState");
+  const auto replayed = RecordedPayloads(dir + "/replayed.db", "ModalState");
   EXPECT_EQ(replayed.size(), original.size());
   EXPECT_TRUE(replayed == original) << "the replayed states differ from the recorded ones";
 

@@ -17,6 +17,7 @@
 
 #include "record/recording.h"
 #include "test/support/process_util.h"
+#include "test/support/recorded_payloads.h"
 
 namespace dsim::test {
 namespace {
@@ -119,15 +120,8 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   rec2.Signal(SIGTERM);
   ASSERT_EQ(rec2.Wait(30).exit_code, 0);
-  auto payloads = [](const std::string& path) {
-    std::multiset<std::vector<uint8_t>> out;
-    OpenRecording(path)->ForEach({"ModalState"}, [&](const RecordedMessage& m) {
-      out.insert(m.data);
-      return true;
-    });
-    return out;
-  };
-  const auto original = payloads(dir + "/run.mcap"), replayed = payloads(dir + "/replayed.db");
+  const auto original = RecordedPayloads(dir + "/run.mcap", "ModalState");
+  const auto replayed = RecordedPayloads(dir + "/replayed.db", "ModalState");
   EXPECT_EQ(replayed.size(), original.size());
   EXPECT_TRUE(replayed == original) << "the replayed states differ from the recorded ones";
 }
