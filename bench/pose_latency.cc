@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/json_util.h"
+#include "idl/topics.h"
 #include "sim_node/dds/process_flags.h"
 #include "wire/predictor_wire.h"
 
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
     {
       dsim::dds::Participant p(flags.domain, "pose_latency", dsim::dds::ResolveQosFile(flags.qos),
                                nullptr, flags.discovery());
-      p.CreateReader(p.GetTopic<dsim::PredictedPosePubSubType>("PredictedPose"),
+      p.CreateReader(p.GetTopic<dsim::PredictedPosePubSubType>(dsim::topics::kPredictedPose),
                      dsim::dds::qos::kSensorStream, &stamp);
       std::fprintf(stderr, "pose_latency: ready\n");
       const auto deadline =

@@ -1,14 +1,5 @@
 #include "bridge/bridge.h"
 
-#include <CommandPubSubTypes.h>
-#include <ModalStatePubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <OwnershipPubSubTypes.h>
-#include <PredictedPosePubSubTypes.h>
-#include <PredictionEventPubSubTypes.h>
-#include <SensorSamplePubSubTypes.h>
-#include <SoundEventPubSubTypes.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -25,6 +16,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <type_traits>
 
 #include "bridge/hub.h"
 #include "bridge/scene_channels.h"
@@ -32,7 +24,7 @@
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
-#include "idl/topics.h"
+#include "idl/topic_types.h"
 #include "sim_node/dds/wire.h"
 
 namespace dsim {
@@ -136,26 +128,19 @@ class TypedReader : public TopicReader {
   DataReader* reader_ = nullptr;
 };
 
-template <class T, class PubSub>
-std::unique_ptr<TopicReader> Make(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
-                                  dds::DataAvailable* notify,
-                                  typename TypedReader<T, PubSub>::Observer obs = nullptr) {
-  return std::make_unique<TypedReader<T, PubSub>>(p, t, channel, notify, std::move(obs));
-}
-
-std::unique_ptr<TopicReader> MakeReader(dds::Participant& p, const topics::TopicInfo& t,
-                                        uint32_t channel, dds::DataAvailable* notify) {
-  const std::string n = t.name;
-  if (n == "NodeTiming") return Make<NodeTiming, NodeTimingPubSubType>(p, t, channel, notify);
-  if (n == "Ownership") return Make<Ownership, OwnershipPubSubType>(p, t, channel, notify);
-  if (n == "Command") return Make<Command, CommandPubSubType>(p, t, channel, notify);
-  if (n == "SensorSample") return Make<SensorSample, SensorSamplePubSubType>(p, t, channel, notify);
-  if (n == "PredictedPose")
-    return Make<PredictedPose, PredictedPosePubSubType>(p, t, channel, notify);
-  if (n == "PredictionEvent")
-    return Make<PredictionEvent, PredictionEventPubSubType>(p, t, channel, notify);
-  if (n == "SoundEvent") return Make<SoundEvent, SoundEventPubSubType>(p, t, channel, notify);
-  throw std::invalid_argument("dsim bridge: no reader for topic " + n);
+// The reader of topic t; the scene watches ObjectSpec and ModalState samples.
+std::unique_ptr<TopicReader> MakeReader(
+    dds::Participant& p, const topics::TopicInfo& t, uint32_t channel, dds::DataAvailable* notify,
+    TypedReader<ObjectSpec, ObjectSpecPubSubType>::Observer on_spec,
+    TypedReader<ModalState, ModalStatePubSubType>::Observer on_state) {
+  return topics::WithTopicType(t.name, [&](auto type) -> std::unique_ptr<TopicReader> {
+    using Data = typename decltype(type)::Data;
+    using Reader = TypedReader<Data, typename decltype(type)::PubSubType>;
+    typename Reader::Observer observer;
+    if constexpr (std::is_same_v<Data, ObjectSpec>) observer = on_spec;
+    if constexpr (std::is_same_v<Data, ModalState>) observer = on_state;
+    return std::make_unique<Reader>(p, t, channel, notify, std::move(observer));
+  });
 }
 
 bridge::Channel DdsChannel(uint32_t id, const topics::TopicInfo& t) {
@@ -257,17 +242,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     const auto ch = channel_of.find(t.name);
     const uint32_t channel = ch == channel_of.end() ? 0 : ch->second;
     const std::string n = t.name;
-    if (channel == 0 && n != "ObjectSpec" && n != "ModalState") continue;
+    if (channel == 0 && n != topics::kObjectSpec && n != topics::kModalState) continue;
     try {
-      if (n == "ObjectSpec") {
-        readers.push_back(
-            Make<ObjectSpec, ObjectSpecPubSubType>(participant, t, channel, &notify, on_spec));
-      } else if (n == "ModalState") {
-        readers.push_back(
-            Make<ModalState, ModalStatePubSubType>(participant, t, channel, &notify, on_state));
-      } else {
-        readers.push_back(MakeReader(participant, t, channel, &notify));
-      }
+      readers.push_back(MakeReader(participant, t, channel, &notify, on_spec, on_state));
     } catch (const dds::DdsError& e) {
       // Under DDS Security a viewer may not be granted every topic: that channel stays silent.
       spdlog::warn("dsim bridge: no reader for {}: {}", n, e.what());

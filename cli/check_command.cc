@@ -16,6 +16,7 @@
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
+#include "idl/topics.h"
 #include "ownership/world_checker.h"
 #include "physics/scene.h"
 #include "wire/wire.h"
@@ -46,11 +47,11 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
 
   dds::DataAvailable notify;  // outlives the participant whose readers call it
   dds::Participant p(o.domain, "dsim.check", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
-  auto* state_r = p.CreateReader(p.GetTopic<ModalStatePubSubType>("ModalState"),
+  auto* state_r = p.CreateReader(p.GetTopic<ModalStatePubSubType>(topics::kModalState),
                                  dds::qos::kStateStream, &notify);
-  auto* own_r =
-      p.CreateReader(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog, &notify);
-  auto* timing_r = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"),
+  auto* own_r = p.CreateReader(p.GetTopic<OwnershipPubSubType>(topics::kOwnership),
+                               dds::qos::kEventLog, &notify);
+  auto* timing_r = p.CreateReader(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
                                   dds::qos::kNodeTiming, &notify);
 
   std::unique_ptr<WorldChecker> checker;    // starts with the first state: the world is running

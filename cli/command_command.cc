@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "idl/topics.h"
 #include "physics/scene.h"
 #include "sim_node/dds/participant.h"
 #include "wire/wire.h"
@@ -74,9 +75,10 @@ int RunCommand(const CommandOptions& o) {
   }
   dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr,
                      o.discovery);
-  auto* writer = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
-  auto* timing =
-      p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
+  auto* writer =
+      p.CreateWriter(p.GetTopic<CommandPubSubType>(topics::kCommandTopic), dds::qos::kCommand);
+  auto* timing = p.CreateReader(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
+                                dds::qos::kNodeTiming);
   // Commands are volatile: a node whose reader has not matched yet would never get this one.
   // Wait until the writer has matched a reader for every node heard on NodeTiming (each
   // sim_node has one) and that has held for a moment (discovery, and with DDS Security the

@@ -1,15 +1,5 @@
 #include "cli/echo_command.h"
 
-#include <CommandPubSubTypes.h>
-#include <ModalStatePubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <OwnershipPubSubTypes.h>
-#include <PredictedPosePubSubTypes.h>
-#include <PredictionEventPubSubTypes.h>
-#include <SensorSamplePubSubTypes.h>
-#include <SoundEventPubSubTypes.h>
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -20,6 +10,7 @@
 #include <thread>
 
 #include "common/json_util.h"
+#include "idl/topic_types.h"
 #include "sim_node/dds/participant.h"
 #include "wire/predictor_wire.h"
 #include "wire/wire_json.h"
@@ -61,31 +52,20 @@ int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<boo
 }  // namespace
 
 const std::vector<std::string>& EchoTopics() {
-  static const std::vector<std::string> topics = {
-      "ObjectSpec",   "ModalState",    "NodeTiming",      "Ownership", "Command",
-      "SensorSample", "PredictedPose", "PredictionEvent", "SoundEvent"};
-  return topics;
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const topics::TopicInfo& t : topics::All()) n.push_back(t.name);
+    return n;
+  }();
+  return names;
 }
 
 int RunEcho(const EchoOptions& o, const std::atomic<bool>& stop) {
-  if (o.topic == "ObjectSpec")
-    return Echo<ObjectSpec, ObjectSpecPubSubType>(o, dds::qos::kStateStream, stop);
-  if (o.topic == "ModalState")
-    return Echo<ModalState, ModalStatePubSubType>(o, dds::qos::kStateStream, stop);
-  if (o.topic == "NodeTiming")
-    return Echo<NodeTiming, NodeTimingPubSubType>(o, dds::qos::kNodeTiming, stop);
-  if (o.topic == "Ownership")
-    return Echo<Ownership, OwnershipPubSubType>(o, dds::qos::kEventLog, stop);
-  if (o.topic == "Command") return Echo<Command, CommandPubSubType>(o, dds::qos::kCommand, stop);
-  if (o.topic == "SensorSample")
-    return Echo<SensorSample, SensorSamplePubSubType>(o, dds::qos::kSensorStream, stop);
-  if (o.topic == "PredictedPose")
-    return Echo<PredictedPose, PredictedPosePubSubType>(o, dds::qos::kSensorStream, stop);
-  if (o.topic == "PredictionEvent")
-    return Echo<PredictionEvent, PredictionEventPubSubType>(o, dds::qos::kEventLog, stop);
-  if (o.topic == "SoundEvent")
-    return Echo<SoundEvent, SoundEventPubSubType>(o, dds::qos::kEventLog, stop);
-  throw std::invalid_argument("unknown topic " + o.topic);
+  return topics::WithTopicType(o.topic, [&](auto type) {
+    using Type = decltype(type);
+    return Echo<typename Type::Data, typename Type::PubSubType>(o, topics::Get(o.topic).qos_profile,
+                                                                stop);
+  });
 }
 
 }  // namespace dsim

@@ -1,14 +1,5 @@
 #include "cli/record_commands.h"
 
-#include <CommandPubSubTypes.h>
-#include <ModalStatePubSubTypes.h>
-#include <NodeTimingPubSubTypes.h>
-#include <ObjectSpecPubSubTypes.h>
-#include <OwnershipPubSubTypes.h>
-#include <PredictedPosePubSubTypes.h>
-#include <PredictionEventPubSubTypes.h>
-#include <SensorSamplePubSubTypes.h>
-#include <SoundEventPubSubTypes.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <algorithm>
@@ -24,7 +15,7 @@
 #include "cli/echo_command.h"
 #include "common/json_util.h"
 #include "common/realtime.h"
-#include "idl/topics.h"
+#include "idl/topic_types.h"
 #include "record/recording.h"
 
 namespace dsim {
@@ -125,32 +116,11 @@ class TypedTopicIo : public TopicIo {
 };
 
 std::unique_ptr<TopicIo> MakeTopicIo(const std::string& t) {
-  if (t == "ObjectSpec")
-    return std::make_unique<TypedTopicIo<ObjectSpec, ObjectSpecPubSubType>>(t,
-                                                                            dds::qos::kStateStream);
-  if (t == "ModalState")
-    return std::make_unique<TypedTopicIo<ModalState, ModalStatePubSubType>>(t,
-                                                                            dds::qos::kStateStream);
-  if (t == "NodeTiming")
-    return std::make_unique<TypedTopicIo<NodeTiming, NodeTimingPubSubType>>(t,
-                                                                            dds::qos::kNodeTiming);
-  if (t == "Ownership")
-    return std::make_unique<TypedTopicIo<Ownership, OwnershipPubSubType>>(t, dds::qos::kEventLog);
-  if (t == "Command")
-    return std::make_unique<TypedTopicIo<Command, CommandPubSubType>>(t, dds::qos::kCommand);
-  if (t == "SensorSample")
-    return std::make_unique<TypedTopicIo<SensorSample, SensorSamplePubSubType>>(
-        t, dds::qos::kSensorStream);
-  if (t == "PredictedPose")
-    return std::make_unique<TypedTopicIo<PredictedPose, PredictedPosePubSubType>>(
-        t, dds::qos::kSensorStream);
-  if (t == "PredictionEvent") {
-    return std::make_unique<TypedTopicIo<PredictionEvent, PredictionEventPubSubType>>(
-        t, dds::qos::kEventLog);
-  }
-  if (t == "SoundEvent")
-    return std::make_unique<TypedTopicIo<SoundEvent, SoundEventPubSubType>>(t, dds::qos::kEventLog);
-  throw std::invalid_argument("unknown topic " + t);
+  return topics::WithTopicType(t, [&](auto type) -> std::unique_ptr<TopicIo> {
+    using Type = decltype(type);
+    return std::make_unique<TypedTopicIo<typename Type::Data, typename Type::PubSubType>>(
+        t, topics::Get(t).qos_profile);
+  });
 }
 
 std::vector<std::string> TopicsOrAll(const std::vector<std::string>& topics) {
@@ -269,8 +239,8 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
   });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const auto& p : in->Problems())
-    std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), p.c_str());
+  for (const auto& problem : in->Problems())
+    std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), problem.c_str());
   // Reliable samples still on their way go out before the writers do.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const nlohmann::json j = {

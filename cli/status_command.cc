@@ -12,6 +12,7 @@
 
 #include "cli/world_status.h"
 #include "common/json_util.h"
+#include "idl/topics.h"
 #include "wire/wire.h"
 
 namespace dsim {
@@ -56,7 +57,7 @@ int RunStatus(const StatusOptions& o, const std::atomic<bool>& stop) {
       notify;  // declared first: it must outlive the participant whose reader calls it
   dds::Participant p(o.domain, "dsim.status", dds::ResolveQosFile(o.qos_file), nullptr,
                      o.discovery);
-  auto* reader = p.CreateReader(p.GetTopic<NodeTimingPubSubType>("NodeTiming"),
+  auto* reader = p.CreateReader(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
                                 dds::qos::kNodeTiming, &notify);
   std::map<uint32_t, Latest> latest;
   int64_t refused = 0;

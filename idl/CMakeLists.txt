@@ -30,7 +30,7 @@ add_custom_command(OUTPUT ${gen_dir}/idl_schemas.cc
   COMMENT "flatten idl/*.idl into schemas"
   VERBATIM)
 
-add_library(dsim_idl ${gen_sources} ${gen_headers} topics.cc topics.h ${gen_dir}/idl_schemas.cc)
+add_library(dsim_idl ${gen_sources} ${gen_headers} topics.cc topics.h topic_types.h ${gen_dir}/idl_schemas.cc)
 add_library(dsim::idl ALIAS dsim_idl)
 set_target_properties(dsim_idl PROPERTIES EXPORT_NAME idl)
 target_compile_features(dsim_idl PUBLIC cxx_std_17)
@@ -42,7 +42,7 @@ target_link_libraries(dsim_idl PUBLIC fastrtps fastcdr)
 install(TARGETS dsim_idl EXPORT dsimTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${gen_headers} topics.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl)
+install(FILES ${gen_headers} topics.h topic_types.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dsim/idl)
 foreach(type ${DSIM_IDL_TYPES})
   install(FILES ${type}.idl DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim/idl)
 endforeach()

@@ -19,6 +19,7 @@
 #include <set>
 #include <thread>
 
+#include "idl/topics.h"
 #include "sim_node/dds/participant.h"
 #include "test/support/process_util.h"
 
@@ -75,14 +76,15 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     // writer would replace one with the next before sending it.
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
-    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>("ModalState"), state_qos);
-    auto* timing =
-        p.CreateWriter(p.GetTopic<NodeTimingPubSubType>("NodeTiming"), dds::qos::kNodeTiming);
-    auto* commands = p.CreateWriter(p.GetTopic<CommandPubSubType>("Command"), dds::qos::kCommand);
+    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>(topics::kModalState), state_qos);
+    auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
+                                  dds::qos::kNodeTiming);
+    auto* commands =
+        p.CreateWriter(p.GetTopic<CommandPubSubType>(topics::kCommandTopic), dds::qos::kCommand);
     auto* ownership =
-        p.CreateWriter(p.GetTopic<OwnershipPubSubType>("Ownership"), dds::qos::kEventLog);
-    auto* specs =
-        p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
+        p.CreateWriter(p.GetTopic<OwnershipPubSubType>(topics::kOwnership), dds::qos::kEventLog);
+    auto* specs = p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec),
+                                 dds::qos::kStateStream);
     WaitMatched(ownership, 2);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
@@ -337,8 +339,8 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
     using eprosima::fastdds::dds::SampleInfo;
     using eprosima::fastrtps::types::ReturnCode_t;
     dds::Participant p(Domain(), "claimant", dds::ResolveQosFile(""));
-    auto* timing_t = p.GetTopic<NodeTimingPubSubType>("NodeTiming");
-    auto* state_t = p.GetTopic<ModalStatePubSubType>("ModalState");
+    auto* timing_t = p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic);
+    auto* state_t = p.GetTopic<ModalStatePubSubType>(topics::kModalState);
     auto* timing = p.CreateWriter(timing_t, dds::qos::kNodeTiming);
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "idl/topics.h"
 #include "render_node/offline.h"
 #include "render_node/renderer.h"
 #include "sim_node/dds/participant.h"
@@ -89,7 +90,7 @@ TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
                   "--ortho-height", "1.2", "--domain", std::to_string(Domain())});
   {
     dds::Participant p(Domain(), "tracker", dds::ResolveQosFile(""));
-    auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+    auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
                              dds::qos::kSensorStream);
     ASSERT_TRUE(WaitUntil(
         [&] {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "dds/participant.h"
+#include "idl/topics.h"
 
 namespace dsim::dds {
 namespace {
@@ -113,10 +114,11 @@ TEST(FaultInjection, EachParticipantCountsWhatItsOwnTransportDelayedAndDropped) 
   {
     Participant writer_side(Domain(), "dds_test.writer", ResolveQosFile(""));
     Participant reader_side(Domain(), "dds_test.reader", ResolveQosFile(""));
-    auto* w = writer_side.CreateWriter(writer_side.GetTopic<SensorSamplePubSubType>("SensorSample"),
-                                       qos::kSensorStream);
-    auto* r = reader_side.CreateReader(reader_side.GetTopic<SensorSamplePubSubType>("SensorSample"),
-                                       qos::kSensorStream, &counter);
+    auto* w = writer_side.CreateWriter(
+        writer_side.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), qos::kSensorStream);
+    auto* r = reader_side.CreateReader(
+        reader_side.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), qos::kSensorStream,
+        &counter);
     ASSERT_TRUE(WaitFor(
         [&] {  // both ways: a reader drops the data of a writer it has not matched yet
           eprosima::fastdds::dds::PublicationMatchedStatus pub;

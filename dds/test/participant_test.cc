@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 
+#include "idl/topics.h"
+
 namespace dsim::dds {
 namespace {
 
@@ -41,8 +43,8 @@ TEST(Participant, OwnsItsDomainParticipantAndDeletesItWhenItGoes) {
   {
     Participant p(domain, "dds_test.owner", ResolveQosFile(""));
     EXPECT_EQ(DomainParticipantFactory::get_instance()->lookup_participant(domain), p.get());
-    p.CreateWriter(p.GetTopic<SensorSamplePubSubType>("SensorSample"), qos::kSensorStream);
-    p.CreateReader(p.GetTopic<SensorSamplePubSubType>("SensorSample"), qos::kSensorStream);
+    p.CreateWriter(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), qos::kSensorStream);
+    p.CreateReader(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), qos::kSensorStream);
   }
   EXPECT_FALSE(AnyParticipantOn(domain));
 }

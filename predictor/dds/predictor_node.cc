@@ -17,6 +17,7 @@
 #include "common/json_util.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "idl/topics.h"
 #include "predictor/noise_model.h"
 #include "predictor/predictors.h"
 #include "wire/predictor_wire.h"
@@ -194,11 +195,11 @@ PredictorNode::PredictorNode(const PredictorNodeOptions& options)
       g.opt.domain, "predictor_node." + std::to_string(g.opt.sensor_id),
       dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
   dds::Participant& p = *g.participant;
-  g.pipeline.pose_w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+  g.pipeline.pose_w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
                                      dds::qos::kSensorStream, &g.pose_matches);
-  g.pipeline.event_w =
-      p.CreateWriter(p.GetTopic<PredictionEventPubSubType>("PredictionEvent"), dds::qos::kEventLog);
-  p.CreateReader(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream,
+  g.pipeline.event_w = p.CreateWriter(
+      p.GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent), dds::qos::kEventLog);
+  p.CreateReader(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), dds::qos::kSensorStream,
                  &g.pipeline);
   spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", g.opt.sensor_id,
                pr::ModelName(g.model), g.config.noise.source, g.opt.leads_s.size(), g.opt.domain);

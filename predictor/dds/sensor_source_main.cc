@@ -15,6 +15,7 @@
 
 #include "dds/participant.h"
 #include "dds/process.h"
+#include "idl/topics.h"
 #include "predictor/synthetic.h"
 #include "predictor/trace.h"
 #include "wire/predictor_wire.h"
@@ -81,8 +82,9 @@ int main(int argc, char** argv) {
         dsim::dds::Participant p(
             process.flags().domain, "sensor_source." + std::to_string(sensor_id),
             dsim::dds::ResolveQosFile(process.flags().qos), nullptr, process.flags().discovery());
-        auto* writer = p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>("SensorSample"),
-                                      dsim::dds::qos::kSensorStream);
+        auto* writer =
+            p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>(dsim::topics::kSensorSample),
+                           dsim::dds::qos::kSensorStream);
         if (wait_subscribers > 0) {
           const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
           eprosima::fastdds::dds::PublicationMatchedStatus st;

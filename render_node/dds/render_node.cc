@@ -24,6 +24,7 @@
 #include "common/stats.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "idl/topics.h"
 #include "physics/ballistic.h"
 #include "physics/object_model.h"
 #include "render_node/offline.h"
@@ -373,9 +374,9 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
   dds::DiscoveryOptions discovery{options.peers, options.discovery_server, options.identity_dir};
   g.participant = std::make_unique<dds::Participant>(
       options.domain, "render_node", dds::ResolveQosFile(options.qos_file), nullptr, discovery);
-  auto* state_t = g.participant->GetTopic<ModalStatePubSubType>("ModalState");
+  auto* state_t = g.participant->GetTopic<ModalStatePubSubType>(topics::kModalState);
   g.spec_r = g.participant->CreateReader(
-      g.participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec"), dds::qos::kStateStream);
+      g.participant->GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec), dds::qos::kStateStream);
   if (options.sim_dt > 0) {
     // Reliable, and room for every state between two polls: a frame needs its step's states.
     auto qos = g.participant->ReaderQos(dds::qos::kStateStream);
@@ -389,7 +390,8 @@ RenderNode::RenderNode(const RenderNodeOptions& options) : impl_(std::make_uniqu
     g.live_r = g.participant->CreateReader(state_t, dds::qos::kStateLive);
   }
   g.pose_r = g.participant->CreateReader(
-      g.participant->GetTopic<PredictedPosePubSubType>("PredictedPose"), dds::qos::kSensorStream);
+      g.participant->GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
+      dds::qos::kSensorStream);
 }
 
 RenderNode::~RenderNode() = default;

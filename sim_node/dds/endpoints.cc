@@ -10,6 +10,7 @@
 
 #include <sstream>
 
+#include "idl/topics.h"
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {
@@ -21,10 +22,10 @@ void SimNode::Impl::OpenDds() {
   dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server, opt.identity_dir};
   participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me),
                                                    qos, nullptr, discovery, faults);
-  auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>("ObjectSpec");
-  auto* state_t = participant->GetTopic<ModalStatePubSubType>("ModalState");
-  auto* timing_t = participant->GetTopic<NodeTimingPubSubType>("NodeTiming");
-  auto* own_t = participant->GetTopic<OwnershipPubSubType>("Ownership");
+  auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec);
+  auto* state_t = participant->GetTopic<ModalStatePubSubType>(topics::kModalState);
+  auto* timing_t = participant->GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic);
+  auto* own_t = participant->GetTopic<OwnershipPubSubType>(topics::kOwnership);
   spec_w = participant->CreateWriter(spec_t, dds::qos::kStateStream);
   state_w = participant->CreateWriter(state_t, dds::qos::kStateStream);
   timing_w = participant->CreateWriter(timing_t, dds::qos::kNodeTiming);
@@ -37,18 +38,18 @@ void SimNode::Impl::OpenDds() {
   live_r = participant->CreateReader(state_t, dds::qos::kStateLive, nullptr);
   timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
   own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
-  cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>("Command"),
+  cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
                                     dds::qos::kCommand, &wake);
   if (stick_of.empty()) return;
-  pose_r =
-      participant->CreateReader(participant->GetTopic<PredictedPosePubSubType>("PredictedPose"),
-                                dds::qos::kSensorStream, &wake);
+  pose_r = participant->CreateReader(
+      participant->GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
+      dds::qos::kSensorStream, &wake);
   if (instrument_of.empty()) return;
-  alarm_r =
-      participant->CreateReader(participant->GetTopic<PredictionEventPubSubType>("PredictionEvent"),
-                                dds::qos::kEventLog, &wake);
-  sound_w = participant->CreateWriter(participant->GetTopic<SoundEventPubSubType>("SoundEvent"),
-                                      dds::qos::kEventLog);
+  alarm_r = participant->CreateReader(
+      participant->GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
+      dds::qos::kEventLog, &wake);
+  sound_w = participant->CreateWriter(
+      participant->GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog);
 }
 
 void SimNode::Impl::CloseDds() {

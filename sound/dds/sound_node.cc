@@ -14,6 +14,7 @@
 #include "common/realtime.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "idl/topics.h"
 #include "sound/player.h"
 
 namespace dsim {
@@ -78,7 +79,8 @@ SoundNode::SoundNode(const SoundNodeOptions& options) : impl_(std::make_unique<I
   g.participant = std::make_unique<dds::Participant>(
       g.opt.domain, "sound_node", dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
   g.reader = g.participant->CreateReader(
-      g.participant->GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog, &g.wake);
+      g.participant->GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog,
+      &g.wake);
   spdlog::info("sound_node: playing SoundEvents of domain {} into {}", g.opt.domain, g.opt.out_wav);
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "dds/participant.h"
+#include "idl/topics.h"
 
 namespace dsim {
 namespace {
@@ -92,9 +93,9 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
 
   Poses poses;  // outlives the participant whose reader calls it
   dds::Participant p(Domain(), "predictor_node_test", dds::ResolveQosFile(""));
-  auto* w =
-      p.CreateWriter(p.GetTopic<SensorSamplePubSubType>("SensorSample"), dds::qos::kSensorStream);
-  auto* r = p.CreateReader(p.GetTopic<PredictedPosePubSubType>("PredictedPose"),
+  auto* w = p.CreateWriter(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample),
+                           dds::qos::kSensorStream);
+  auto* r = p.CreateReader(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
                            dds::qos::kSensorStream, &poses);
   ASSERT_TRUE(WaitFor(
       [&] {

@@ -14,6 +14,7 @@
 
 #include "common/realtime.h"
 #include "dds/participant.h"
+#include "idl/topics.h"
 #include "sound/player.h"
 
 namespace dsim {
@@ -61,7 +62,8 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     // Reliable and transient-local (dsim.event_log): what is written before the node's reader
     // matches reaches it all the same.
     dds::Participant p(Domain(), "sound_node_test", dds::ResolveQosFile(""));
-    auto* w = p.CreateWriter(p.GetTopic<SoundEventPubSubType>("SoundEvent"), dds::qos::kEventLog);
+    auto* w =
+        p.CreateWriter(p.GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog);
     const int64_t hit = after_ns + 6 * kS / 10, feint = after_ns + 9 * kS / 10;
     SoundEvent a = Event(1, SOUND_SCHEDULED, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
     SoundEvent b = Event(2, SOUND_SCHEDULED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
