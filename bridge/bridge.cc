@@ -24,6 +24,7 @@
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
+#include "dds/reject_counter.h"
 #include "idl/topic_types.h"
 #include "sim_node/dds/wire.h"
 
@@ -204,13 +205,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   // The scene: models from ObjectSpec, states from ModalState (both read whether advertised
   // or not). Rejected samples are forwarded on their channels as they came, but not drawn.
   bridge::SceneChannels scene(o.vertex_tolerance_m);
-  std::map<std::string, int64_t> rejected;
+  dds::RejectCounter rejected("dsim bridge");
   std::map<int, int> mode_count;  // object id -> its model's modes
   std::vector<Outgoing> batch;
-  auto reject = [&rejected](const std::string& kind, const std::string& detail) {
-    if (rejected[kind]++ == 0)
-      spdlog::warn("dsim bridge: rejected {} ({}); further ones are counted", kind, detail);
-  };
   auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
     ObjectDescription d;
     std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
@@ -219,7 +216,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
       why = scene.SetModel(d);
     }
     if (!why.empty()) {
-      reject("ObjectSpec", "object " + std::to_string(spec.object_id()) + ": " + why);
+      rejected.Reject("ObjectSpec", "object " + std::to_string(spec.object_id()) + ": " + why);
       return;
     }
     mode_count[d.id] = d.modes;
@@ -231,7 +228,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     const std::string why = dds::FromModalState(
         m, mc == mode_count.end() ? dds::kWireModes : std::min(mc->second, dds::kWireModes), &st);
     if (!why.empty()) {
-      reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
+      rejected.Reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
       return;
     }
     scene.SetState(static_cast<int>(m.object_id()), st.p_WB, st.q_WB, st.modes, m.owner_node(), ts);
@@ -336,7 +333,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"objects", scene.object_count()},
                              {"models", scene.model_count()},
                              {"http_requests", server.http_requests()},
-                             {"rejected", rejected},
+                             {"rejected", rejected.counts()},
                              {"dds_take_latency_ms", take_latency}})
             << std::endl;
   return failed ? 1 : 0;
