@@ -48,6 +48,9 @@ class TopicIo {
   virtual void OpenWriter(dds::Participant& p) = 0;
   // False when the payload does not decode as this topic's type.
   virtual bool Write(const std::vector<uint8_t>& data) = 0;
+  // Waits up to timeout_s until every matched reader has acknowledged what was written
+  // (at once for a best-effort writer); false on time-out.
+  virtual bool WaitForAcknowledgments(double timeout_s) = 0;
 
  protected:
   std::string name_, profile_;
@@ -109,6 +112,11 @@ class TypedTopicIo : public TopicIo {
     return writer_->write(&sample);
   }
 
+  bool WaitForAcknowledgments(double timeout_s) override {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+           ReturnCode_t::RETCODE_OK;
+  }
+
  private:
   dds::GuardedType<PubSub> type_;
   DataReader* reader_ = nullptr;
@@ -158,6 +166,9 @@ int RunRecord(const RecordOptions& o, const std::atomic<bool>& stop) {
         {n, topics.back()->type_name(), topics.back()->profile(), info ? info->schema_idl : ""});
     topics.back()->OpenReader(p, &notify);
   }
+  // Once every reader exists: what is published from here on is recorded (a script may wait
+  // for this line before it starts the publishers).
+  std::fprintf(stderr, "dsim record: recording %zu topics to %s\n", topics.size(), o.out.c_str());
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -241,8 +252,15 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& problem : in->Problems())
     std::fprintf(stderr, "dsim replay: %s: %s\n", o.file.c_str(), problem.c_str());
-  // Reliable samples still on their way go out before the writers do.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Reliable samples still on their way go out before the writers do (up to 5 s in all).
+  const auto ack_deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  for (auto& [name, io] : topics) {
+    const double left =
+        std::chrono::duration<double>(ack_deadline - std::chrono::steady_clock::now()).count();
+    if (!io->WaitForAcknowledgments(std::max(left, 0.0)))
+      std::fprintf(stderr, "dsim replay: %s: not every reader acknowledged within 5 s\n",
+                   name.c_str());
+  }
   const nlohmann::json j = {
       {"sent", sent}, {"undecodable", undecodable}, {"wall_s", wall}, {"rate", o.rate}};
   if (o.json) {

@@ -63,8 +63,9 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
       {Bin("dsim"), "record", "--out", dir + "/run.mcap", "--topics", topics, "--domain", domain});
   Child killed({Bin("dsim"), "record", "--out", dir + "/killed.mcap", "--topics", topics,
                 "--compression", "lz4", "--domain", domain});
-  // Recorders' readers need a moment to match the nodes' writers (as in distributed_test).
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Both recorders' readers exist before the nodes start.
+  ASSERT_TRUE(WaitForText(rec.err_path(), "dsim record: recording", 30));
+  ASSERT_TRUE(WaitForText(killed.err_path(), "dsim record: recording", 30));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) nodes.push_back(std::make_unique<Child>(NodeArgs(k, domain)));
   // The second recorder dies mid-run (SIGKILL: no summary, no footer) once it has flushed
@@ -74,7 +75,7 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   killed.Signal(SIGKILL);
   EXPECT_EQ(killed.Wait(10).signal, SIGKILL);
   for (auto& n : nodes) EXPECT_EQ(n->Wait(60).exit_code, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last samples in flight
+  // A node leaves once its readers have acknowledged its samples: the recorder holds them all.
   rec.Signal(SIGTERM);
   ASSERT_EQ(rec.Wait(30).exit_code, 0);
 
@@ -112,12 +113,12 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   // dsim replay reads MCAP: a SQLite recorder on another domain receives the same states.
   Child rec2({Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain",
               replay_domain});
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ASSERT_TRUE(WaitForText(rec2.err_path(), "dsim record: recording", 30));
   const auto replay = RunProcess({Bin("dsim"), "replay", dir + "/run.mcap", "--rate", "4", "--json",
                                   "--domain", replay_domain});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
+  // The replay ends once the recorder has acknowledged every state.
   EXPECT_EQ(json::parse(replay.out)["sent"], j["messages"]);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   rec2.Signal(SIGTERM);
   ASSERT_EQ(rec2.Wait(30).exit_code, 0);
   const auto original = RecordedPayloads(dir + "/run.mcap", "ModalState");
