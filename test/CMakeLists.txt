@@ -3,9 +3,10 @@
 # Every C++ source formatted as .clang-format says (Google style, 100 columns).
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check_format.sh)
 set_tests_properties(format_check PROPERTIES LABELS lint)
-add_library(dsim_test_util STATIC support/process_util.cc support/process_util.h)
+add_library(dsim_test_util STATIC support/process_util.cc support/process_util.h
+  support/sim_node_args.cc support/sim_node_args.h)
 target_include_directories(dsim_test_util PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dsim_test_util PUBLIC GTest::gtest)
+target_link_libraries(dsim_test_util PUBLIC GTest::gtest nlohmann_json::nlohmann_json)
 target_compile_definitions(dsim_test_util PUBLIC
   DSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 

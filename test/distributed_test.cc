@@ -15,6 +15,7 @@
 #include "cli/record_store.h"
 #include "test/support/process_util.h"
 #include "test/support/recorded_payloads.h"
+#include "test/support/sim_node_args.h"
 
 namespace dsim::test {
 namespace {
@@ -25,23 +26,7 @@ const std::string kBench = Source("scenes/bench_25.yaml");
 
 std::vector<std::string> NodeArgs(int id, int nodes, const std::string& metrics, int64_t steps,
                                   const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {Bin("sim_node"),
-                                "--node-id",
-                                std::to_string(id),
-                                "--nodes",
-                                std::to_string(nodes),
-                                "--scene",
-                                kBench,
-                                "--domain",
-                                std::to_string(Domain()),
-                                "--metrics",
-                                metrics};
-  if (steps >= 0) {
-    a.push_back("--steps");
-    a.push_back(std::to_string(steps));
-  }
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
+  return SimNodeArgs{id, nodes, kBench, std::to_string(Domain()), metrics, steps, extra}.Argv();
 }
 
 struct Metrics {
@@ -106,14 +91,6 @@ bool WaitUntilRecordingSettles(const std::string& path) {
         return n > 0 && Clock::now() - changed > std::chrono::milliseconds(600);
       },
       30, 0.05);
-}
-
-// Runs the children to completion (all must exit 0).
-void WaitAll(std::vector<std::unique_ptr<Child>>& children, double timeout_s) {
-  for (auto& c : children) {
-    const ProcessResult r = c->Wait(timeout_s);
-    EXPECT_EQ(r.exit_code, 0) << r.err;
-  }
 }
 
 // step -> object id -> number of nodes that integrated it at that step.

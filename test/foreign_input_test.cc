@@ -22,20 +22,13 @@
 #include "idl/topics.h"
 #include "sim_node/dds/participant.h"
 #include "test/support/process_util.h"
+#include "test/support/sim_node_args.h"
 
 namespace dsim::test {
 namespace {
 
 using nlohmann::json;
 const std::string kBench = Source("scenes/bench_25.yaml");
-
-json Summary(const std::string& path) {
-  for (const auto& line : ReadLines(path)) {
-    json j = json::parse(line);
-    if (j.value("summary", false)) return j;
-  }
-  return {};
-}
 
 template <class Writer>
 void WaitMatched(Writer* w, int readers) {
@@ -162,7 +155,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     const auto r = n->Wait(120);
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
-  const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
+  const json s1 = MetricsSummary(dir + "/m1"), s2 = MetricsSummary(dir + "/m2");
   const json& rej1 = s1["rejected"];
   EXPECT_GE(rej1.value("ModalState.invalid", 0), 2) << s1.dump();  // NaN, quaternion
   EXPECT_GE(rej1.value("ModalState.wrong_owner", 0), 1) << s1.dump();
@@ -225,7 +218,7 @@ TEST(Commands, OperatorSteersARunningWorld) {
   EXPECT_EQ(bad.exit_code, 2) << bad.out;  // needs --object
   const auto r = node.Wait(60);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  const json s = Summary(dir + "/m1");
+  const json s = MetricsSummary(dir + "/m1");
   EXPECT_EQ(s["commands_applied"]["delete_constraint"], 1);
   EXPECT_EQ(s["commands_applied"]["apply_force"], 1);
   EXPECT_EQ(s["commands_applied"]["pause"], 1);
@@ -276,10 +269,10 @@ TEST(Commands, AddedObjectJoinsTheWorldOwnedByTheNamedNode) {
     const auto done = n->Wait(60);
     EXPECT_EQ(done.exit_code, 0) << done.err;
   }
-  const json s3 = Summary(dir + "/m3");
+  const json s3 = MetricsSummary(dir + "/m3");
   EXPECT_EQ(s3["remote_states_held"], 26);
   EXPECT_FALSE(s3["rejected"].contains("ModalState.unknown_object")) << s3["rejected"].dump();
-  const json s1 = Summary(dir + "/m1"), s2 = Summary(dir + "/m2");
+  const json s1 = MetricsSummary(dir + "/m1"), s2 = MetricsSummary(dir + "/m2");
   EXPECT_EQ(s1["commands_applied"]["add_object"], 1);
   EXPECT_EQ(s2["commands_applied"]["add_object"], 1);
   // Node 2 integrates it from the step it was added on, node 1 never.
@@ -414,7 +407,7 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
   }
   const auto c = checker.Wait(30);
-  const json s2 = Summary(dir + "/m2"), s3 = Summary(dir + "/m3");
+  const json s2 = MetricsSummary(dir + "/m2"), s3 = MetricsSummary(dir + "/m3");
   // Node 2 gave object 7 up to node 1 and refused node 9's claim on object 10.
   EXPECT_EQ(s2["released"], 1) << s2.dump();
   EXPECT_GE(s2["rejected"].value("ModalState.wrong_owner", 0), 1) << s2.dump();

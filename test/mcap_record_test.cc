@@ -18,6 +18,7 @@
 #include "record/recording.h"
 #include "test/support/process_util.h"
 #include "test/support/recorded_payloads.h"
+#include "test/support/sim_node_args.h"
 
 namespace dsim::test {
 namespace {
@@ -28,19 +29,7 @@ const std::string kBench = Source("scenes/bench_25.yaml");
 constexpr int kSteps = 300;
 
 std::vector<std::string> NodeArgs(int id, const std::string& domain) {
-  return {Bin("sim_node"),
-          "--node-id",
-          std::to_string(id),
-          "--nodes",
-          "2",
-          "--scene",
-          kBench,
-          "--domain",
-          domain,
-          "--steps",
-          std::to_string(kSteps),
-          "--rate",
-          "100"};
+  return SimNodeArgs{id, 2, kBench, domain, "", kSteps, {"--rate", "100"}}.Argv();
 }
 
 int64_t FileSize(const std::string& path) {

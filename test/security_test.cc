@@ -21,6 +21,7 @@
 
 #include "cli/record_store.h"
 #include "test/support/process_util.h"
+#include "test/support/sim_node_args.h"
 
 namespace dsim::test {
 namespace {
@@ -40,39 +41,10 @@ std::string MakeCerts(const std::string& dir, int nodes) {
 std::vector<std::string> SecuredNode(int id, int domain, const std::string& certs,
                                      const std::string& metrics, int64_t steps,
                                      const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> a = {Bin("sim_node"),
-                                "--node-id",
-                                std::to_string(id),
-                                "--nodes",
-                                "2",
-                                "--scene",
-                                kBench,
-                                "--domain",
-                                std::to_string(domain),
-                                "--metrics",
-                                metrics,
-                                "--steps",
-                                std::to_string(steps),
-                                "--rate",
-                                "200"};
-  if (!certs.empty()) {
-    a.push_back("--security");
-    a.push_back(certs);
-  }
-  a.insert(a.end(), extra.begin(), extra.end());
-  return a;
-}
-
-json Summary(const std::string& path) {
-  for (const auto& line : ReadLines(path)) {
-    json j = json::parse(line);
-    if (j.value("summary", false)) return j;
-  }
-  return {};
-}
-
-void WaitAll(std::vector<std::unique_ptr<Child>>& nodes) {
-  for (auto& n : nodes) EXPECT_EQ(n->Wait(60).exit_code, 0);
+  std::vector<std::string> more = {"--rate", "200"};
+  if (!certs.empty()) more.insert(more.end(), {"--security", certs});
+  more.insert(more.end(), extra.begin(), extra.end());
+  return SimNodeArgs{id, 2, kBench, std::to_string(domain), metrics, steps, more}.Argv();
 }
 
 TEST(Security, SecuredWorldServesOnlyParticipantsWithAnIdentityOfItsCa) {
@@ -108,7 +80,7 @@ TEST(Security, SecuredWorldServesOnlyParticipantsWithAnIdentityOfItsCa) {
   WaitAll(nodes);
   // The two secured nodes shared the world: each received the other's states all along.
   for (int k = 1; k <= 2; ++k) {
-    const json s = Summary(dir + "/m" + std::to_string(k));
+    const json s = MetricsSummary(dir + "/m" + std::to_string(k));
     EXPECT_GT(s["states_received"].get<int64_t>(), 12 * 1000) << s.dump();
     EXPECT_TRUE(s["rejected"].empty()) << s.dump();
   }
@@ -142,7 +114,7 @@ TEST(Security, OnlyTheOperatorIdentityMayPublishCommand) {
   WaitAll(nodes);
   int applied = 0;
   for (int k = 1; k <= 2; ++k) {
-    const json s = Summary(dir + "/m" + std::to_string(k));
+    const json s = MetricsSummary(dir + "/m" + std::to_string(k));
     applied += s["commands_applied"].value("apply_force", 0);
   }
   EXPECT_EQ(applied, 2);  // the operator's one command, by each node; never the viewer's
