@@ -20,9 +20,7 @@ while [ $# -gt 0 ]; do
 done
 dsim_ensure_binaries sim_node dsim bridge_bench_client
 work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
+dsim_cleanup_on_exit "$work"
 for k in 1 2 3; do
   "$DSIM_BIN/sim_node" --node-id "$k" --nodes 3 --scene "$DSIM_ROOT/scenes/bench_25.yaml" --rate "$rate" \
     --domain "$domain" > /dev/null 2> "$work/node_$k.log" &

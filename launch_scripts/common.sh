@@ -35,3 +35,17 @@ dsim_ensure_binaries() {
     fi
   done
 }
+
+# Stops what the script started: on exit, Ctrl-C or SIGTERM every pid in the array `pids`
+# (append each background child to it) is killed and waited for, and the folders given here
+# are removed. Sets pids=().
+dsim_cleanup_on_exit() {
+  pids=()
+  dsim_cleanup_dirs=("$@")
+  trap dsim_cleanup EXIT INT TERM
+}
+dsim_cleanup() {
+  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  for d in "${dsim_cleanup_dirs[@]}"; do rm -rf "$d"; done
+}

@@ -24,9 +24,7 @@ dsim_ensure_binaries sim_node predictor_node sensor_source render_node sound_nod
 mkdir -p "$out"
 rm -rf "$out/frames" "$out"/*.log "$out"/*.jsonl "$out/drums.wav" "$out/drums.mp4"
 scene=$DSIM_ROOT/scenes/musicworld.yaml
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
-trap cleanup EXIT INT TERM
+dsim_cleanup_on_exit
 common=(--domain "$domain")
 for k in 1 2; do
   "$DSIM_BIN/sim_node" --node-id $k --nodes 2 --scene "$scene" --rate 250 --metrics "$out/sim_node$k.jsonl" "${common[@]}" \
@@ -50,7 +48,7 @@ for k in 1 2; do
   pids+=($!)
 done
 wait "$sound" "$render"
-cleanup
+dsim_cleanup
 pids=()
 played=$(grep -c '"event":"played"' "$out/sounds.jsonl" || true)
 cancelled=$(grep -c '"event":"cancelled"' "$out/sounds.jsonl" || true)

@@ -18,9 +18,7 @@ while [ $# -gt 0 ]; do
 done
 dsim_ensure_binaries sensor_source predictor_node pose_latency
 work=$(mktemp -d)
-pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
+dsim_cleanup_on_exit "$work"
 "$DSIM_BIN/predictor_node" --sensor-id 1 --model "$model" --leads 0.0333,0.0667 --domain "$domain" 2> "$work/predictor.log" &
 pids+=($!)
 "$DSIM_BIN/pose_latency" --sensor-id 1 --lead 0.0333 --count "$count" --domain "$domain" > "$work/latency.json" 2> "$work/latency.log" &
