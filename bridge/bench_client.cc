@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 #include <websocketpp/client.hpp>
 #include <websocketpp/config/asio_no_tls_client.hpp>
@@ -66,14 +68,16 @@ int main(int argc, char** argv) {
   c.clear_access_channels(websocketpp::log::alevel::all);
   c.clear_error_channels(websocketpp::log::elevel::all);
   c.init_asio();
-  c.set_socket_init_handler([](websocketpp::connection_hdl, asio::ip::tcp::socket& s) {
+  c.set_tcp_post_init_handler([&c](websocketpp::connection_hdl h) {  // once connected
     std::error_code ec;
-    s.set_option(asio::ip::tcp::no_delay(true), ec);
+    Client::connection_ptr con = c.get_con_from_hdl(h, ec);
+    if (!ec) con->get_raw_socket().set_option(asio::ip::tcp::no_delay(true), ec);
   });
   uint32_t channel = 0;
   const uint32_t kSubscription = 1;
   std::vector<double> latency_ms;
-  int64_t messages = 0, bytes = 0;
+  std::atomic<int64_t> messages{0};  // read by the floor probe too
+  int64_t bytes = 0;
   std::string failure;
   std::chrono::steady_clock::time_point first, end;
   double cpu_start = -1, cpu_end = -1;
@@ -128,16 +132,34 @@ int main(int argc, char** argv) {
   }
   con->add_subprotocol("foxglove.websocket.v1");
   c.connect(con);
+  // The machine's noise floor, side by side with the measurement: how late a thread that
+  // sleeps 1 ms at a time wakes up while the world, the bridge and this client run. Each hop
+  // of a sample (writer, DDS receive thread, bridge, socket, client) is such a wake-up.
+  std::atomic<bool> done{false};
+  std::vector<double> wake_late_ms;
+  std::thread floor_probe([&] {
+    auto next = std::chrono::steady_clock::now();
+    while (!done) {
+      next += std::chrono::milliseconds(1);
+      std::this_thread::sleep_until(next);
+      const auto late = std::chrono::steady_clock::now() - next;
+      if (messages > 0)
+        wake_late_ms.push_back(std::chrono::duration<double, std::milli>(late).count());
+      if (late > std::chrono::milliseconds(1)) next = std::chrono::steady_clock::now();
+    }
+  });
   c.run();
+  done = true;
+  floor_probe.join();
   if (!failure.empty() || latency_ms.empty()) {
     std::fprintf(stderr, "bridge_bench_client: %s\n",
                  failure.empty() ? "no messages" : failure.c_str());
     return 1;
   }
   const nlohmann::json out = {{"topic", topic},
-                              {"messages", messages},
+                              {"messages", messages.load()},
                               {"duration_s", duration_s},
-                              {"rate_hz", static_cast<double>(messages) / duration_s},
+                              {"rate_hz", static_cast<double>(messages.load()) / duration_s},
                               {"bytes", bytes},
                               {"latency_ms",
                                {{"p50", dsim::Percentile(latency_ms, 50)},
@@ -145,10 +167,15 @@ int main(int argc, char** argv) {
                                 {"p99", dsim::Percentile(latency_ms, 99)},
                                 {"max", *std::max_element(latency_ms.begin(), latency_ms.end())}}}};
   nlohmann::json j = out;
+  if (!wake_late_ms.empty()) {
+    j["sleep_1ms_lateness_ms"] = {{"samples", wake_late_ms.size()},
+                                  {"p50", dsim::Percentile(wake_late_ms, 50)},
+                                  {"p99", dsim::Percentile(wake_late_ms, 99)}};
+  }
   if (bridge_pid > 0 && cpu_start >= 0 && cpu_end >= 0) {
     j["bridge_cpu_s"] = cpu_end - cpu_start;
     j["bridge_cpu_ms_per_1000_messages"] =
-        (cpu_end - cpu_start) * 1e3 / (static_cast<double>(messages) / 1000.0);
+        (cpu_end - cpu_start) * 1e3 / (static_cast<double>(messages.load()) / 1000.0);
   }
   std::cout << j.dump() << std::endl;
   return 0;

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <type_traits>
@@ -45,6 +46,17 @@ struct Outgoing {
   bool remember_only = false;  // cache it, send it to nobody now
 };
 
+// Calls f in Fast DDS's receive thread whenever the reader it listens to has samples: the
+// bridge takes and forwards them there, one thread wake-up fewer than waking a thread of its own.
+class OnArrival : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  explicit OnArrival(std::function<void()> f) : f_(std::move(f)) {}
+  void on_data_available(DataReader*) override { f_(); }
+
+ private:
+  std::function<void()> f_;
+};
+
 // A DDS topic's reader: each sample's CDR bytes (serialized payload with its encapsulation,
 // as the writer's type support produced them) for the topic's channel, and the decoded
 // sample for whoever watches it (the scene).
@@ -71,7 +83,7 @@ class TypedReader : public TopicReader {
   using Observer = std::function<void(const T&, uint64_t timestamp_ns)>;
   // channel 0: not advertised (read for the scene only).
   TypedReader(dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
-              dds::DataAvailable* notify, Observer observer)
+              eprosima::fastdds::dds::DataReaderListener* listener, Observer observer)
       : name_(t.name), channel_(channel), observer_(std::move(observer)) {
     auto qos = p.ReaderQos(t.qos_profile);
     // Room for a few samples per instance between two wake-ups of the bridge's loop.
@@ -86,7 +98,7 @@ class TypedReader : public TopicReader {
       }
     }
     cached_ = qos.durability().kind == eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
-    reader_ = p.CreateReader(p.GetTopic<PubSub>(t.name), qos, notify);
+    reader_ = p.CreateReader(p.GetTopic<PubSub>(t.name), qos, listener);
   }
 
   const char* name() const override { return name_.c_str(); }
@@ -131,7 +143,8 @@ class TypedReader : public TopicReader {
 
 // The reader of topic t; the scene watches ObjectSpec and ModalState samples.
 std::unique_ptr<TopicReader> MakeReader(
-    dds::Participant& p, const topics::TopicInfo& t, uint32_t channel, dds::DataAvailable* notify,
+    dds::Participant& p, const topics::TopicInfo& t, uint32_t channel,
+    eprosima::fastdds::dds::DataReaderListener* listener,
     TypedReader<ObjectSpec, ObjectSpecPubSubType>::Observer on_spec,
     TypedReader<ModalState, ModalStatePubSubType>::Observer on_state) {
   return topics::WithTopicType(t.name, [&](auto type) -> std::unique_ptr<TopicReader> {
@@ -140,7 +153,7 @@ std::unique_ptr<TopicReader> MakeReader(
     typename Reader::Observer observer;
     if constexpr (std::is_same_v<Data, ObjectSpec>) observer = on_spec;
     if constexpr (std::is_same_v<Data, ModalState>) observer = on_state;
-    return std::make_unique<Reader>(p, t, channel, notify, std::move(observer));
+    return std::make_unique<Reader>(p, t, channel, listener, std::move(observer));
   });
 }
 
@@ -198,7 +211,13 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   bridge::Hub hub(channels, ho, &server);
   server.SetHub(&hub);
 
-  dds::DataAvailable notify;  // declared before the participant, whose readers call it
+  // What the receive threads and the scene tick share: the scene, the batch they fill, and the
+  // readers (whose Drain runs in the receive thread of the sample).
+  std::mutex mu;
+  // Under mu: arrivals are handled once every reader exists (those before wait in their
+  // readers' histories) and until the loop ends.
+  bool ready = false, closing = false;
+  std::vector<std::unique_ptr<OnArrival>> listeners;  // before the participant: it calls them
   dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr,
                                o.discovery);
 
@@ -234,6 +253,37 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     scene.SetState(static_cast<int>(m.object_id()), st.p_WB, st.q_WB, st.modes, m.owner_node(), ts);
   };
 
+  std::atomic<bool> failed{false};
+  std::atomic<int> scene_subscribers{0};
+  // Milliseconds from a DDS sample's source timestamp to its hand-off to the hub on the event
+  // loop, per DDS channel (event loop only; read after it has stopped).
+  std::map<uint32_t, std::vector<double>> handoff_ms;
+  const int64_t handoff_from_ns =
+      RealtimeNowNs() + static_cast<int64_t>(TopicReader::kLatencyAfterS * 1e9);
+  // Hands what is in `batch` to the event loop (under mu).
+  auto post_batch = [&] {
+    if (batch.empty()) return;
+    server.Post([&hub, &scene_subscribers, &handoff_ms, &channel_of, handoff_from_ns, scene_ch,
+                 b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
+      const int64_t now_ns = RealtimeNowNs();
+      for (const Outgoing& m : *b) {
+        if (m.channel <= channel_of.size() && !m.remember_only &&
+            static_cast<int64_t>(m.timestamp_ns) > handoff_from_ns) {
+          auto& l = handoff_ms[m.channel];
+          if (l.size() < TopicReader::kMaxLatencySamples)
+            l.push_back(static_cast<double>(now_ns - static_cast<int64_t>(m.timestamp_ns)) * 1e-6);
+        }
+        if (m.remember_only) {
+          hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
+        } else {
+          hub.Publish(m.channel, m.timestamp_ns, m.payload, m.instance);
+        }
+      }
+      scene_subscribers = hub.subscribers(scene_ch);
+    });
+    batch.clear();
+  };
+
   std::vector<std::unique_ptr<TopicReader>> readers;
   for (const topics::TopicInfo& t : topics::All()) {
     const auto ch = channel_of.find(t.name);
@@ -241,15 +291,28 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     const std::string n = t.name;
     if (channel == 0 && n != topics::kObjectSpec && n != topics::kModalState) continue;
     try {
-      readers.push_back(MakeReader(participant, t, channel, &notify, on_spec, on_state));
+      // Listener k serves readers[k] (a reader that cannot be made leaves its listener unused).
+      const size_t k = readers.size();
+      listeners.push_back(std::make_unique<OnArrival>([&, k] {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!ready || closing) return;
+        readers[k]->Drain(&batch);
+        post_batch();
+      }));
+      readers.push_back(
+          MakeReader(participant, t, channel, listeners.back().get(), on_spec, on_state));
     } catch (const dds::DdsError& e) {
       // Under DDS Security a viewer may not be granted every topic: that channel stays silent.
       spdlog::warn("dsim bridge: no reader for {}: {}", n, e.what());
     }
   }
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    ready = true;
+    for (auto& r : readers) r->Drain(&batch);  // what came while the readers were made
+    post_batch();
+  }
 
-  std::atomic<bool> failed{false};
-  std::atomic<int> scene_subscribers{0};
   std::thread loop([&] {
     try {
       server.Run();
@@ -276,9 +339,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   while (!stop && !failed) {
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - start > std::chrono::duration<double>(o.duration_s)) break;
-    notify.Wait(std::clamp(std::chrono::duration<double>(next_tick - now).count(), 0.0, 0.05));
-    for (auto& r : readers) r->Drain(&batch);
+    std::this_thread::sleep_until(std::min(next_tick, now + std::chrono::milliseconds(50)));
     if (std::chrono::steady_clock::now() >= next_tick) {
+      std::lock_guard<std::mutex> lock(mu);
       next_tick += tick;
       if (next_tick < std::chrono::steady_clock::now())
         next_tick = std::chrono::steady_clock::now() + tick;
@@ -291,20 +354,12 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
         batch.push_back({scene_ch, t.timestamp_ns, std::move(m), std::to_string(id), true});
       if (!t.update.empty())
         batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
+      post_batch();
     }
-    if (batch.empty()) continue;
-    server.Post([&hub, &scene_subscribers, scene_ch,
-                 b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
-      for (const Outgoing& m : *b) {
-        if (m.remember_only) {
-          hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
-        } else {
-          hub.Publish(m.channel, m.timestamp_ns, m.payload, m.instance);
-        }
-      }
-      scene_subscribers = hub.subscribers(scene_ch);
-    });
-    batch.clear();
+  }
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    closing = true;
   }
   server.Stop();
   loop.join();
@@ -315,6 +370,14 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     if (l.empty()) continue;
     take_latency[r->name()] = {
         {"samples", l.size()}, {"p50", Percentile(l, 50)}, {"p99", Percentile(l, 99)}};
+  }
+  nlohmann::json handoff_latency = nlohmann::json::object();
+  for (const auto& [name, channel] : channel_of) {
+    const auto it = handoff_ms.find(channel);
+    if (it == handoff_ms.end() || it->second.empty()) continue;
+    handoff_latency[name] = {{"samples", it->second.size()},
+                             {"p50", Percentile(it->second, 50)},
+                             {"p99", Percentile(it->second, 99)}};
   }
   nlohmann::json published = nlohmann::json::object();
   for (const bridge::Channel& c : channels) published[c.topic] = hub.published(c.id);
@@ -334,7 +397,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"models", scene.model_count()},
                              {"http_requests", server.http_requests()},
                              {"rejected", rejected.counts()},
-                             {"dds_take_latency_ms", take_latency}})
+                             {"dds_take_latency_ms", take_latency},
+                             {"handoff_latency_ms", handoff_latency}})
             << std::endl;
   return failed ? 1 : 0;
 }

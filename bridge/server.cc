@@ -121,9 +121,13 @@ Server::Server(const ServerOptions& options) : impl_(std::make_unique<Impl>()) {
   ws.set_reuse_addr(true);
   ws.set_max_message_size(options.max_message_bytes);
   ws.set_max_http_body_size(64 * 1024);
-  ws.set_socket_init_handler([](connection_hdl, asio::ip::tcp::socket& s) {
+  // Latency: no Nagle delay on small frames, else a frame sent while the previous one is not
+  // yet acknowledged waits for the client's delayed ACK (up to 40 ms). Set after the accept
+  // (the socket-init handler runs before it, on a socket not yet open, where it does nothing).
+  ws.set_tcp_post_init_handler([this](connection_hdl h) {
     std::error_code ec;
-    s.set_option(asio::ip::tcp::no_delay(true), ec);  // latency: no Nagle delay on small frames
+    WsServer::connection_ptr con = impl_->ws.get_con_from_hdl(h, ec);
+    if (!ec) con->get_raw_socket().set_option(asio::ip::tcp::no_delay(true), ec);
   });
   ws.set_validate_handler([this](connection_hdl h) { return impl_->OnValidate(h); });
   ws.set_http_handler([this](connection_hdl h) { impl_->OnHttp(h); });

@@ -45,7 +45,12 @@ dsim_cleanup_on_exit() {
   trap dsim_cleanup EXIT INT TERM
 }
 dsim_cleanup() {
+  dsim_stop_children
+  for d in "${dsim_cleanup_dirs[@]}"; do rm -rf "$d"; done
+}
+# Kills and waits for every pid in `pids`, then empties it.
+dsim_stop_children() {
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
   wait 2>/dev/null || true
-  for d in "${dsim_cleanup_dirs[@]}"; do rm -rf "$d"; done
+  pids=()
 }
