@@ -59,15 +59,14 @@ file(WRITE ${CMAKE_BINARY_DIR}/share/dsim_qos_udp.xml "${qos_udp_xml}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS dsim_qos.xml)
 install(FILES ${CMAKE_BINARY_DIR}/share/dsim_qos_udp.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
 
-# A low-latency variant: ModalState written synchronously (each write() sends at once from the
-# stepping thread) instead of by Fast DDS's sending thread, which packs a step's states into
-# fewer messages but adds a thread wake-up to every state's latency. For a live viewer on a
-# small world; the default is the better trade at hundreds of objects.
-string(REPLACE "<publishMode><kind>ASYNCHRONOUS</kind></publishMode>"
-       "<publishMode><kind>SYNCHRONOUS</kind></publishMode>" qos_sync_xml "${qos_xml}")
-if(qos_sync_xml STREQUAL qos_xml)
-  message(FATAL_ERROR "dsim_qos.xml: no asynchronous publish mode to replace for dsim_qos_sync.xml")
+# A variant with ModalState published asynchronously: Fast DDS's sending thread packs a step's
+# states into fewer RTPS messages, at the price of that thread's wake-up in every state's
+# latency (the default writes synchronously).
+string(REPLACE "<publishMode><kind>SYNCHRONOUS</kind></publishMode>"
+       "<publishMode><kind>ASYNCHRONOUS</kind></publishMode>" qos_async_xml "${qos_xml}")
+if(qos_async_xml STREQUAL qos_xml)
+  message(FATAL_ERROR "dsim_qos.xml: no synchronous publish mode to replace for dsim_qos_async.xml")
 endif()
-string(REPLACE "<profiles>" "<profiles>\n    <!-- dsim_qos_sync.xml: generated from dsim_qos.xml with ModalState written synchronously. -->" qos_sync_xml "${qos_sync_xml}")
-file(WRITE ${CMAKE_BINARY_DIR}/share/dsim_qos_sync.xml "${qos_sync_xml}")
-install(FILES ${CMAKE_BINARY_DIR}/share/dsim_qos_sync.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
+string(REPLACE "<profiles>" "<profiles>\n    <!-- dsim_qos_async.xml: generated from dsim_qos.xml with ModalState published asynchronously. -->" qos_async_xml "${qos_async_xml}")
+file(WRITE ${CMAKE_BINARY_DIR}/share/dsim_qos_async.xml "${qos_async_xml}")
+install(FILES ${CMAKE_BINARY_DIR}/share/dsim_qos_async.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)

@@ -2,8 +2,8 @@
 # Benchmark of dsim bridge on loopback: 3 sim_nodes on bench_25 stepping at RATE Hz (25 objects
 # x RATE ModalStates per second), the bridge, and one WebSocket client subscribed to ModalState
 # (bridge_bench_client), once with each QoS file: the default (idl/dsim_qos.xml, ModalState
-# published by Fast DDS's sending thread) and the low-latency one (share/dsim_qos_sync.xml,
-# published synchronously), one after the other in one run. Prints one JSON object; per
+# written synchronously) and share/dsim_qos_async.xml (published by Fast DDS's sending
+# thread), one after the other in one run. Prints one JSON object; per
 # profile: latency from each DDS sample's source timestamp to its arrival at the client
 # (p50/p90/p99/max, ms), its parts (source timestamp to the bridge's take, and to the hand-off
 # to the socket's event loop), the machine's noise floor during the run (how late a thread
@@ -61,12 +61,12 @@ measure() {
 }
 
 measure "" "$work/default.json"
-measure "$DSIM_BUILD_DIR/share/dsim_qos_sync.xml" "$work/low_latency.json"
+measure "$DSIM_BUILD_DIR/share/dsim_qos_async.xml" "$work/async.json"
 mcap=null
 if [ -x "$DSIM_BIN/mcap_bench" ]; then
   mcap=$("$DSIM_BIN/mcap_bench" 2> "$work/mcap.log" | tail -1)
   echo "$mcap" | jq -e . > /dev/null 2>&1 || mcap=null
 fi
-jq -n --slurpfile d "$work/default.json" --slurpfile l "$work/low_latency.json" --argjson m "$mcap" --argjson rate "$rate" '{
+jq -n --slurpfile d "$work/default.json" --slurpfile a "$work/async.json" --argjson m "$mcap" --argjson rate "$rate" '{
   scene: "bench_25", nodes: 3, objects: 25, step_rate_hz: $rate, target_p99_ms: 2,
-  default: $d[0], low_latency: $l[0], mcap: $m }'
+  default: $d[0], async: $a[0], mcap: $m }'
