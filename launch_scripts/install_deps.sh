@@ -15,8 +15,8 @@ packages=(
   libeigen3-dev libfcl-dev
   # prediction: noise calibration
   libceres-dev
-  # rendering: OSMesa off-screen GL (llvmpipe) and PNG frames
-  libosmesa6-dev libpng-dev
+  # rendering: OSMesa off-screen GL (llvmpipe) and PNG frames; ffmpeg for the demo's MP4
+  libosmesa6-dev libpng-dev ffmpeg
   # configuration, command lines, logging, JSON; SQLite for dsim record
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev
   # MCAP recordings (dsim record --out run.mcap): zstd and lz4 chunk compression

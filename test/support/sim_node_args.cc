@@ -5,8 +5,9 @@
 namespace dsim::test {
 
 std::vector<std::string> SimNodeArgs::Argv() const {
-  std::vector<std::string> a = {Bin("sim_node"), "--node-id", std::to_string(id), "--nodes",
-                                std::to_string(nodes), "--scene", scene, "--domain", domain};
+  std::vector<std::string> a = {
+      Bin("sim_node"), "--node-id", std::to_string(id), "--nodes", std::to_string(nodes),
+      "--scene",       scene,       "--domain",         domain};
   if (!metrics.empty()) {
     a.push_back("--metrics");
     a.push_back(metrics);
