@@ -15,8 +15,12 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // |v|^p with the convention 0^p = 0 for p > 0.
+// The exponents 2 and 1 (exponent 1 of a superquadric, and its sums) are multiplications: the
+// same correctly rounded value as std::pow, at a fraction of its cost.
 inline double AbsPow(double v, double p) {
   const double a = std::abs(v);
+  if (p == 2.0) return a * a;
+  if (p == 1.0) return a;
   return a == 0.0 ? 0.0 : std::pow(a, p);
 }
 
@@ -59,26 +63,27 @@ double RadialInsideOutside(const SuperquadricShape& s, const Eigen::Vector3d& r,
   const double ax = AbsPow(x, px);
   const double ay = AbsPow(y, px);
   const double A = ax + ay;
-  const double Ae = AbsPow(A, s.e2 / s.e1);
+  const double c = s.e2 / s.e1;
+  const double Ae = s.e1 == s.e2 ? A : AbsPow(A, c);
   const double Z = AbsPow(z, pz);
   const double F = Ae + Z;
-  const double G = AbsPow(F, s.e1 / 2.0);
+  // F^(e1/2) without a power where e1 allows (round ends: e1 = 1).
+  const double G = s.e1 == 1.0 ? std::sqrt(F) : s.e1 == 2.0 ? F : AbsPow(F, s.e1 / 2.0);
   if (grad_G) {
     if (F <= 0) {
       *grad_G = Eigen::Vector3d(0, 0, 1.0 / s.size.z());
     } else {
       // dF/dx = (2/e1) A^(e2/e1 - 1) |x|^(2/e2 - 1) sign(x) / a1, similarly y;
       // dF/dz = (2/e1) |z|^(2/e1 - 1) sign(z) / a3;  dG = (e1/2) F^(e1/2 - 1) dF.
+      // Each |u|^(p-1) sign(u) is |u|^p / u, from the powers above.
       const double dGdF = (s.e1 / 2.0) * G / F;
-      const double Apow = A > 0 ? Ae / A : 0.0;  // A^(e2/e1 - 1)
-      auto dcoord = [](double u, double p) {     // d|u|^p/du = p |u|^(p-1) sign(u)
-        if (u == 0) return 0.0;
-        return p * SignedPow(u, p - 1.0);
+      const double Apow = A > 0 ? Ae / A : 0.0;               // A^(e2/e1 - 1)
+      auto dcoord = [](double u, double p, double u_pow_p) {  // d|u|^p/du = p |u|^p / u
+        return u == 0 ? 0.0 : p * u_pow_p / u;
       };
-      const double c = s.e2 / s.e1;
-      const double dFdx = c * Apow * dcoord(x, px) / s.size.x();
-      const double dFdy = c * Apow * dcoord(y, px) / s.size.y();
-      const double dFdz = dcoord(z, pz) / s.size.z();
+      const double dFdx = c * Apow * dcoord(x, px, ax) / s.size.x();
+      const double dFdy = c * Apow * dcoord(y, px, ay) / s.size.y();
+      const double dFdz = dcoord(z, pz, Z) / s.size.z();
       *grad_G = dGdF * Eigen::Vector3d(dFdx, dFdy, dFdz);
     }
   }
