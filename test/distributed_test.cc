@@ -566,6 +566,32 @@ TEST(Distributed, InjectedDelaySlowsLockStepByAtLeastTheDelayPerStep) {
   }
 }
 
+// Lock-step with more nodes than cores: the world slows down, but every step's states arrive,
+// so no node waits out the step gate's time-out (kSyncTimeoutS, 3 s). With ModalState
+// published by Fast DDS's sending thread (share/dsim_qos_async.xml) three nodes on two cores
+// lost states and waited out several time-outs per hundred steps of bench_400.
+TEST(Distributed, ThreeLockStepNodesOnBench400NeverTimeOut) {
+  const std::string dir = TempDir("lockstep3");
+  const int steps = 100;
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 3; ++k) {
+    nodes.push_back(std::make_unique<Child>(SimNodeArgs{
+        k,
+        3,
+        Source("scenes/bench_400.yaml"),
+        std::to_string(Domain()),
+        dir + "/m" + std::to_string(k),
+        steps,
+        {"--mode", "sync"}}.Argv()));
+  }
+  WaitAll(nodes, 180);
+  for (int k = 1; k <= 3; ++k) {
+    const Metrics m = ReadMetrics(dir + "/m" + std::to_string(k));
+    EXPECT_EQ(m.records.size(), static_cast<size_t>(steps)) << "node " << k;
+    EXPECT_EQ(m.summary["sync_timeouts"], 0) << "node " << k << ": " << m.summary.dump();
+  }
+}
+
 // DSIM_INJECT_LOSS drops 10 % of the data messages in the transport: reliable topics resend,
 // the running nodes extrapolate over lost states, and every object keeps exactly one owner.
 TEST(Distributed, InjectedLossDropsDataButNoObjectIsLostOrDoubled) {
