@@ -1,8 +1,9 @@
-# The agoric offload rule (pure, no DDS) and a simulated cluster on the same code.
+# The agoric offload rule (pure, no DDS), a simulated cluster on the same code, and the load
+# estimate a node publishes (median CPU time x share of its core).
 dsim_add_library(NAME dsim_balancer ALIAS balancer
-  SOURCES offload_rule.cc cluster_sim.cc
-  HEADERS offload_rule.h cluster_sim.h)
+  SOURCES offload_rule.cc cluster_sim.cc load_estimator.cc
+  HEADERS offload_rule.h cluster_sim.h load_estimator.h)
 
 dsim_add_test(NAME balancer_test
-  SOURCES test/offload_rule_test.cc test/cluster_sim_test.cc
+  SOURCES test/offload_rule_test.cc test/cluster_sim_test.cc test/load_estimator_test.cc
   LIBS dsim::balancer)

@@ -193,27 +193,7 @@ int SimNode::Impl::Run() {
 }
 
 void SimNode::Impl::MeasureIteration(bool first, double compute, double cpu) {
-  // The balancer's T: the median CPU time of the last kTimingWindow iterations times this
-  // node's share of its core. A process sharing a core is preempted now and then, in the
-  // middle of an iteration or not, so single wall times scatter (by tens of ms on 2 cores);
-  // the CPU time measures the work alone and restarts when the owned set changed (the old
-  // samples no longer describe it), and the share, averaged over kShareWindow iterations,
-  // shows a slower machine or an outside load that lasts.
-  if (first || restart_smoothing) recent_iter_s.clear();
-  recent_iter_s.push_back(cpu);
-  if (recent_iter_s.size() > kTimingWindow) recent_iter_s.pop_front();
-  recent_share.emplace_back(compute, cpu);
-  if (recent_share.size() > kShareWindow) recent_share.pop_front();
-  double wall_sum = 0, cpu_sum = 0;
-  for (const auto& [w, c] : recent_share) {
-    wall_sum += w;
-    cpu_sum += c;
-  }
-  const double share = cpu_sum > 1e-6 ? std::max(1.0, wall_sum / cpu_sum) : 1.0;
-  std::vector<double> sorted(recent_iter_s.begin(), recent_iter_s.end());
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
-                   sorted.end());
-  smoothed_iter_s = sorted[sorted.size() / 2] * share;
+  smoothed_iter_s = load.Add(compute, cpu, first || restart_smoothing);
   restart_smoothing = false;
 }
 

@@ -39,6 +39,7 @@
 #include <utility>
 #include <vector>
 
+#include "balancer/load_estimator.h"
 #include "balancer/offload_rule.h"
 #include "dds/fault_injection.h"
 #include "dds/participant.h"
@@ -156,15 +157,10 @@ struct SimNode::Impl {
   std::vector<Command> scheduled;                            // commands for a later step
 
   // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
-  std::vector<double> cost_ema;      // per body index: smoothed measured cost (s)
-  bool restart_smoothing = false;    // the owned set changed: restart smoothed_iter_s
-  std::deque<double> recent_iter_s;  // CPU times of the iterations smoothed_iter_s is made of
-  static constexpr size_t kTimingWindow = 9;
-  // This node's share of its core: the wall time over the CPU time of the last kShareWindow
-  // iterations' compute (1 on a core of its own, 2 sharing it with one busy process).
-  std::deque<std::pair<double, double>> recent_share;  // (wall, cpu) per iteration
-  static constexpr size_t kShareWindow = 16;
-  double smoothed_iter_s = 0;
+  std::vector<double> cost_ema;    // per body index: smoothed measured cost (s)
+  bool restart_smoothing = false;  // the owned set changed: restart smoothed_iter_s
+  balancer::LoadEstimator load;    // the balancer's T (median CPU time x share of the core)
+  double smoothed_iter_s = 0;      // load's latest estimate
   double last_iter_s = 0, last_wait_s = 0;
   int64_t completed_step = 0;  // the last step whose Correct() is done
   std::ofstream metrics;
