@@ -1,5 +1,5 @@
 #pragma once
-// The DDS flags of every dsim process and `dsim` subcommand (DESIGN.md "Processes"):
+// The DDS flags of every dsim process and `dsim` subcommand (docs/architecture.md "Processes"):
 // --domain, --qos, --security, --peers, --discovery-server. For the project's own mains (not
 // installed: it needs CLI11).
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 # dsim predictor noise model: per axis x, y, z, q is the spectral density of the white noise
 # on the model's highest derivative and r the variance of one position (or rotation) sample.
 # The shipped default: `dsim calibrate` on the TUM VI room2 hand-held trace from t = 36 s to its
-# end (../shared/data/tumvi_room2_handheld.csv minus the 0-36 s excerpt that test/data ships and
+# end (the full recording of test/data/README.md minus the 0-36 s excerpt that test/data ships and
 # that predict-eval scores), so no shipped trace is scored with a model fitted to it.
 fitted_on: "TUM VI room2 hand-held, t >= 36 s"
 constant_acceleration:

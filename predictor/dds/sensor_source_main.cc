@@ -1,9 +1,9 @@
 // sensor_source --sensor-id S (--trace FILE.csv | --synthetic drum|circle|random_jerk)
 //               [--seed N] [--duration S] [--rate HZ] [--loop] [--wait-subscribers N]
 //               [--write-trace FILE]
-// Plays a recorded trace (DESIGN.md format) or a synthetic motion onto SensorSample in real
-// time: sample k goes out at start + (t_k - t_0) and carries that instant (ns of
-// CLOCK_REALTIME). --rate: the synthetic motion's sample rate, or at most that many samples
+// Plays a recorded trace (docs/file_formats.md "Traces and noise models") or a synthetic motion
+// onto SensorSample in real time: sample k goes out at start + (t_k - t_0) and carries that instant
+// (ns of CLOCK_REALTIME). --rate: the synthetic motion's sample rate, or at most that many samples
 // per second of a trace. A malformed trace is refused with file:line and the reason.
 #include <SensorSamplePubSubTypes.h>
 #include <spdlog/spdlog.h>
