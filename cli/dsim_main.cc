@@ -1,20 +1,34 @@
 // dsim: the user's command-line tool. Subcommands:
-//   dsim run    --scene F --steps N [--out states.jsonl] [--json]   single-process reference run
-//   dsim modes  --scene F --object ID [--json]                      modal analysis of one object
-//   dsim echo   TOPIC [--count N] [--timeout S]                     samples of a topic, JSON lines
-//   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...  steer a running world
-//   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]   offline accuracy of every
-//   predictor dsim calibrate --trace F [--lead L] [--out FILE] [--json]        fit the predictors'
-//   noise model dsim render --states F --scene F --out DIR [--fps F] [--json]    frames of a
-//   reference run dsim musicworld-eval --trace F [--drum-height H] [--json]         drum sounds on
-//   time, false, missed dsim check --scene F [--duration S] [--json]                      a running
-//   world's invariants dsim status [--duration S] [--watch] [--json]                     the live
-//   nodes, like a top dsim record --out run.db|run.mcap [--topics T,..] [--duration S]
-//   [--compression C]  every sample, SQLite or MCAP dsim replay run.db|run.mcap [--rate X]
-//   [--topics T,..]            republish a recording dsim info run.db|run.mcap [--json] what a
-//   recording holds dsim topics [--json] [--schema NAME] [--roles]                    the topic
-//   table (idl/topics.h) dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]  Foxglove
-//   WebSocket bridge and viewer files
+//   dsim run --scene F --steps N [--out states.jsonl] [--json]
+//       a single-process reference run
+//   dsim modes --scene F --object ID [--json]
+//       modal analysis of one object
+//   dsim echo TOPIC [--count N] [--timeout S]
+//       samples of a topic, JSON lines
+//   dsim command KIND [--object ID] [--constraint I] [--force x,y,z] ...
+//       steer a running world
+//   dsim predict-eval --trace F [--leads ..] [--json] [--dump DIR]
+//       offline accuracy of every predictor
+//   dsim calibrate --trace F [--lead L] [--out FILE] [--json]
+//       fit the predictors' noise model
+//   dsim render --states F --scene F --out DIR [--fps F] [--json]
+//       frames of a reference run
+//   dsim musicworld-eval --trace F [--drum-height H] [--json]
+//       drum sounds on time, false, missed
+//   dsim check --scene F [--duration S] [--json]
+//       a running world's invariants
+//   dsim status [--duration S] [--watch] [--json]
+//       the live nodes, like a top
+//   dsim record --out run.db|run.mcap [--topics T,..] [--duration S] [--compression C]
+//       every sample, SQLite or MCAP
+//   dsim replay run.db|run.mcap [--rate X] [--topics T,..]
+//       republish a recording
+//   dsim info run.db|run.mcap [--json]
+//       what a recording holds
+//   dsim topics [--json] [--schema NAME] [--roles]
+//       the topic table (idl/topics.h)
+//   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]
+//       Foxglove WebSocket bridge and viewer files
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current

@@ -1,6 +1,6 @@
 #pragma once
-// dsim predict-eval --trace F [--leads L1,L2,..] [--json] [--dump DIR] [--noise FILE] [--decimate
-// HZ]
+// dsim predict-eval --trace F [--leads L1,L2,..] [--json] [--dump DIR] [--noise FILE]
+//                   [--decimate HZ]
 //   every predictor replayed causally on a trace; RMS position error per lead.
 // dsim calibrate --trace F [--lead L] [--out FILE] [--json]
 //   fits the predictors' noise model to a trace (Ceres) and writes it as YAML.
