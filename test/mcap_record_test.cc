@@ -57,9 +57,16 @@ TEST(McapRecord, ARecordedWorldCountsAsItRanAndAKilledRecordingStillReads) {
   ASSERT_TRUE(WaitForText(killed.err_path(), "dsim record: recording", 30));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) nodes.push_back(std::make_unique<Child>(NodeArgs(k, domain)));
-  // The second recorder dies mid-run (SIGKILL: no summary, no footer) once it has flushed
-  // some chunks (every 0.5 s, each about a MiB before compression or less).
-  ASSERT_TRUE(WaitUntil([&] { return FileSize(dir + "/killed.mcap") > 20000; }, 30))
+  // The second recorder dies mid-run (SIGKILL: no summary, no footer) once it has flushed a
+  // chunk with states (every 0.5 s, each about a MiB before compression or less); what the
+  // file holds so far is read as a killed file is.
+  auto flushed_states = [&] {
+    const auto r = RunProcess({Bin("dsim"), "info", dir + "/killed.mcap", "--json"});
+    const json i = json::parse(r.out, nullptr, false);
+    if (r.exit_code != 0 || !i.is_object()) return 0;
+    return i.value("/topics/ModalState/messages"_json_pointer, 0);
+  };
+  ASSERT_TRUE(WaitUntil([&] { return flushed_states() > 0; }, 30, 0.1))
       << FileSize(dir + "/killed.mcap");
   killed.Signal(SIGKILL);
   EXPECT_EQ(killed.Wait(10).signal, SIGKILL);
