@@ -38,6 +38,12 @@ packages=(
 # package ships its own npm) conflicts with Debian's npm package.
 command -v npm >/dev/null || packages+=(npm)
 if [ "$(id -u)" -eq 0 ]; then sudo=""; else sudo="sudo"; fi
+# The browser test's chromedriver reaches its server and the browser as "localhost", which a
+# minimal system without /etc/hosts (a debootstrap root, some containers) does not resolve.
+if ! getent hosts localhost >/dev/null; then
+  echo "install_deps: adding localhost to /etc/hosts"
+  printf '127.0.0.1\tlocalhost\n::1\tlocalhost ip6-localhost ip6-loopback\n' | $sudo tee -a /etc/hosts >/dev/null
+fi
 export DEBIAN_FRONTEND=noninteractive
 missing=()
 for p in "${packages[@]}"; do
