@@ -285,6 +285,16 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   };
 
   std::vector<std::unique_ptr<TopicReader>> readers;
+  // However this function is left (an exception too), arrivals stop before the readers, the
+  // batch and the scene they use are gone.
+  struct CloseOnExit {
+    std::mutex& mu;
+    bool& closing;
+    ~CloseOnExit() {
+      std::lock_guard<std::mutex> lock(mu);
+      closing = true;
+    }
+  } close_on_exit{mu, closing};
   for (const topics::TopicInfo& t : topics::All()) {
     const auto ch = channel_of.find(t.name);
     const uint32_t channel = ch == channel_of.end() ? 0 : ch->second;
