@@ -138,6 +138,12 @@ class LoopbackCapture {
     }
     timeval tv{0, 100000};
     ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    // Room for bursts: each state of a step is its own datagram to each reader, thousands a
+    // second, and this thread may not be scheduled for a while on a loaded machine. The kernel
+    // drops what does not fit (dropped() counts it).
+    const int buffer = 64 << 20;
+    if (::setsockopt(fd_, SOL_SOCKET, SO_RCVBUFFORCE, &buffer, sizeof buffer) != 0)
+      ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
     thread_ = std::thread([this] { Run(); });
   }
   ~LoopbackCapture() { Stop(); }
@@ -149,6 +155,12 @@ class LoopbackCapture {
     fd_ = -1;
   }
   size_t packets() const { return packets_; }
+  // Packets the kernel dropped for want of room in this socket's buffer, since the last call.
+  unsigned dropped() const {
+    tpacket_stats st{};
+    socklen_t len = sizeof st;
+    return ::getsockopt(fd_, SOL_PACKET, PACKET_STATISTICS, &st, &len) == 0 ? st.tp_drops : 0;
+  }
   bool Contains(const std::string& text) const {
     return std::search(bytes_.begin(), bytes_.end(), text.begin(), text.end()) != bytes_.end();
   }
@@ -201,6 +213,7 @@ std::vector<std::string> CaptureRun(const std::string& dir, const std::string& c
   }
   WaitAll(nodes);
   EXPECT_EQ(rec.Wait(30).exit_code, 0);
+  EXPECT_EQ(capture->dropped(), 0u) << "the capture lost packets: what it finds is incomplete";
   capture->Stop();
   std::vector<std::string> fields;
   dsim::RecordReader(dir + "/rec.db").ForEach({"ModalState"}, [&](const dsim::RecordedMessage& m) {
