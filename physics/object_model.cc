@@ -135,9 +135,11 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
       (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
 
   vertex_modes_.resize(3 * V, m);
+  vertex_shape_.resize(27, V);
   double N[27];
   for (int v = 0; v < V; ++v) {
     Hex27Element::ShapeFunctions(rest_vertices_.col(v).cwiseQuotient(half_extents_), N);
+    for (int n = 0; n < 27; ++n) vertex_shape_(n, v) = N[n];
     for (int k = 0; k < m; ++k) {
       for (int a = 0; a < 3; ++a) {
         double s = 0;
@@ -222,11 +224,13 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
     f->displacement_bound = 0;
     return;
   }
-  const Eigen::VectorXd U = node_modes_ * q;
+  Eigen::Matrix<double, 81, 1> U;
+  U.noalias() = node_modes_ * q;
   for (int n = 0; n < 27; ++n) f->nodal.row(n) = U.segment<3>(3 * n).transpose();
-  const Eigen::VectorXd A = mode_affine_ * q;
+  Eigen::Matrix<double, 9, 1> A;
+  A.noalias() = mode_affine_ * q;
   f->affine = Eigen::Map<const Eigen::Matrix3d>(A.data());
-  f->offset = mode_offset_ * q;
+  f->offset.noalias() = mode_offset_ * q;
   f->affine_inverse = (Eigen::Matrix3d::Identity() + f->affine).inverse();
   // The non-affine residual is the triquadratic interpolant of its nodal values; the
   // Lebesgue constant of 3-point Lagrange interpolation is 1.25 per axis, 1.25^3 in 3D.

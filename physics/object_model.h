@@ -123,6 +123,13 @@ class ObjectModel {
                               const Eigen::Vector3d& r) const;
   void Scatter(const Eigen::Vector3d& r, const Eigen::Vector3d& f,
                Eigen::Matrix<double, 27, 3>* nodal) const;
+  // The same at rest vertex v, with the shape functions tabulated once per model.
+  Eigen::Vector3d InterpolateAtVertex(const Eigen::Matrix<double, 27, 3>& values, int v) const {
+    return values.transpose() * vertex_shape_.col(v);
+  }
+  void ScatterAtVertex(int v, const Eigen::Vector3d& f, Eigen::Matrix<double, 27, 3>* nodal) const {
+    nodal->noalias() += vertex_shape_.col(v) * f.transpose();
+  }
 
   // Solves r + u(r) = p for the material point r (body frame): the affine part in closed
   // form, then Newton iterations (eq. 2.11). Returns false when it does not converge to
@@ -149,6 +156,7 @@ class ObjectModel {
   Eigen::VectorXd damping_;
   Eigen::MatrixXd node_modes_;
   Eigen::MatrixXd vertex_modes_;
+  Eigen::Matrix<double, 27, Eigen::Dynamic> vertex_shape_;  // N_n(r_v / h), column v
   std::vector<VertexCluster> clusters_;
   double surface_inverse_mass_ = 0;
   Eigen::MatrixXd mode_affine_;  // 9 x m, A_k column-major

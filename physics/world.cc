@@ -232,21 +232,30 @@ void World::UpdateVertices(Body& b) {
   if (b.vertices_current) return;
   const ObjectModel& m = *b.model;
   b.vertices_current = true;
-  if (b.field.zero) {
-    b.world_vertices = (b.R_WB * m.rest_vertices()).colwise() + b.state.p_WB;
-    b.max_vertex_displacement = 0;
-  } else {
-    Eigen::VectorXd d = m.vertex_modes() * b.state.modes;
-    Eigen::Map<const Eigen::Matrix3Xd> D(d.data(), 3, m.vertex_count());
-    b.world_vertices = (b.R_WB * (m.rest_vertices() + D)).colwise() + b.state.p_WB;
-    b.max_vertex_displacement = b.field.displacement_bound;
+  const int V = m.vertex_count();
+  b.world_vertices.resize(3, V);
+  const Eigen::Matrix3Xd& rest = m.rest_vertices();
+  const bool deformed = !b.field.zero;
+  if (deformed) vertex_scratch_.noalias() = m.vertex_modes() * b.state.modes;
+  b.max_vertex_displacement = deformed ? b.field.displacement_bound : 0.0;
+  // One pass: deformed rest vertex, world vertex and the box.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int v = 0; v < V; ++v) {
+    Eigen::Vector3d r = rest.col(v);
+    if (deformed) r += vertex_scratch_.segment<3>(3 * v);
+    const Eigen::Vector3d X = b.R_WB * r + b.state.p_WB;
+    b.world_vertices.col(v) = X;
+    lo = lo.cwiseMin(X);
+    hi = hi.cwiseMax(X);
   }
+  b.box_min = lo;
+  b.box_max = hi;
   if (m.mode_count() > 0) {
-    const Eigen::VectorXd Ud = m.node_modes() * b.state.mode_rates;
+    Eigen::Matrix<double, 81, 1> Ud;
+    Ud.noalias() = m.node_modes() * b.state.mode_rates;
     for (int n = 0; n < 27; ++n) b.nodal_rate.row(n) = Ud.segment<3>(3 * n).transpose();
   }
-  b.box_min = b.world_vertices.rowwise().minCoeff();
-  b.box_max = b.world_vertices.rowwise().maxCoeff();
 }
 
 Eigen::Vector3d World::WorldPoint(int index, const Eigen::Vector3d& r) const {
@@ -285,7 +294,8 @@ void World::Predict() {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
     const auto tb = Clock::now();
     const ObjectModel& m = *b.model;
-    const ObjectState previous = b.state;
+    ObjectState& previous = previous_state_;  // reused: no allocation per body and step
+    previous = b.state;
     ObjectState& s = b.state;
     const Eigen::Vector3d& I = m.principal_inertia();
     // Half kick with the loads of the current configuration.
@@ -465,8 +475,7 @@ void World::ApplyPatch(Body& A, Body* B, double inverse_mass) {
       ++A.contact_points;
       A.force += F;
       A.torque += (p.X - A.state.p_WB).cross(F);
-      if (mA.mode_count() > 0)
-        mA.Scatter(mA.rest_vertices().col(p.vertex), A.R_WB.transpose() * F, &A.nodal_load);
+      if (mA.mode_count() > 0) mA.ScatterAtVertex(p.vertex, A.R_WB.transpose() * F, &A.nodal_load);
     }
     if (B && B->owned) {
       ++B->contact_points;
@@ -503,7 +512,7 @@ void World::FloorContacts(int i) {
       const double depth = scene_.floor_height - X.z();
       if (depth <= 0) continue;
       Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-      if (m.mode_count() > 0) vel += A.R_WB * m.Interpolate(A.nodal_rate, m.rest_vertices().col(v));
+      if (m.mode_count() > 0) vel += A.R_WB * m.InterpolateAtVertex(A.nodal_rate, v);
       const double fn = std::max(0.0, k * depth - c * vel.dot(n));
       patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
     }
@@ -567,6 +576,8 @@ void World::ComputeLoads() {
     broadphase_->SetBox(i, b.box_min.array() - pad, b.box_max.array() + pad);
   }
   broadphase_->Pairs(&pairs_);
+  // One clock reading per pair: a pair's time runs from the end of the previous one.
+  auto tp = Clock::now();
   for (const auto& [i, j] : pairs_) {
     const Body& a = bodies_[i];
     const Body& b = bodies_[j];
@@ -574,11 +585,12 @@ void World::ComputeLoads() {
     if (a.model->fixed() && b.model->fixed()) continue;
     if (!a.owned && !b.owned) continue;
     ++stats_.candidate_pairs;
-    const auto tp = Clock::now();
     UpdateVertices(bodies_[i]);
     UpdateVertices(bodies_[j]);
     CollidePair(i, j);
-    const double pair_s = Seconds(tp, Clock::now());
+    const auto tq = Clock::now();
+    const double pair_s = Seconds(tp, tq);
+    tp = tq;
     const double share = a.owned && b.owned ? 0.5 : 1.0;
     if (a.owned) bodies_[i].cost_s += share * pair_s;
     if (b.owned) bodies_[j].cost_s += share * pair_s;

@@ -208,6 +208,10 @@ class World {
   // patch's total normal force so that the viscous branch stays within the explicit limit.
   void ApplyPatch(Body& a, Body* b, double inverse_mass);
   std::vector<ContactPoint> patch_;
+  // Scratch of the step, kept to avoid allocations: the state before a drift, the vertex
+  // displacements of one body (3V).
+  ObjectState previous_state_;
+  Eigen::VectorXd vertex_scratch_;
 
   SceneConfig scene_;
   std::unordered_map<int, int> index_of_;  // object id -> body index
