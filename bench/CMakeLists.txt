@@ -18,3 +18,5 @@ dsim_add_bench(render_bench LIBS dsim::render dsim::physics CLI11::CLI11 nlohman
 dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)
 # MCAP and SQLite write throughput of ModalState recordings (launch_scripts/bridge_bench.sh prints it).
 dsim_add_bench(mcap_bench LIBS dsim::record dsim::idl CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MusicWorld on real drumming: sounds a lead ahead against a kit's MIDI hits, per method.
+dsim_add_bench(musicworld_bench LIBS dsim::predictor CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@
 //   dsim render --states F --scene F --out DIR [--fps F] [--json]
 //       frames of a reference run
 //   dsim musicworld-eval --trace F [--drum-height H] [--json]
+//   dsim musicworld-eval --trace LEFT --trace RIGHT --hits HITS [--lag S] [--json]
 //       drum sounds on time, false, missed
 //   dsim check --scene F [--duration S] [--json]
 //       a running world's invariants
@@ -58,6 +59,7 @@
 #include "physics/state_io.h"
 #include "physics/world.h"
 #include "predictor/noise_model.h"
+#include "predictor/real_hits.h"
 #include "predictor/trace.h"
 #include "record/recording.h"
 #include "render_node/offline.h"
@@ -333,9 +335,20 @@ int main(int argc, char** argv) {
   dsim::HitEvalCommandOptions hit;
   CLI::App* hit_cmd = app.add_subcommand(
       "musicworld-eval", "drum sounds scheduled ahead: on time, false, missed, per method");
-  hit_cmd->add_option("--trace", hit.trace, "trace CSV, z up")
+  hit_cmd->add_option("--trace", hit.traces, "trace CSV, z up (with --hits: left hand, then right)")
       ->required()
       ->check(CLI::ExistingFile);
+  hit_cmd->add_option("--hits", hit.hits_file, "the kit's MIDI hits (t,instrument,velocity,limb)")
+      ->check(CLI::ExistingFile);
+  CLI::Option* lag_opt =
+      hit_cmd->add_option("--lag", hit.lag_s, "tracker-to-MIDI lag (s; default: fitted per take)")
+          ->check(CLI::Range(-0.2, 0.5));
+  hit_cmd->add_option("--units-per-m", hit.units_per_m, "trace units per metre (with --hits)")
+      ->check(CLI::PositiveNumber);
+  hit_cmd
+      ->add_option("--head-quantile", hit.head_quantile,
+                   "each hand's head: this quantile of its lowest points at its hits")
+      ->check(CLI::Range(0.0, 1.0));
   hit_cmd->add_option("--drum-height", hit.drum_height, "height of the flat drum head (m)");
   hit_cmd->add_option("--lead", hit.lead, "sound pipeline lead (s)")->check(CLI::Range(0.001, 1.0));
   hit_cmd->add_option("--noise", hit.noise_file, "noise model (default: the shipped one)")
@@ -503,7 +516,10 @@ int main(int argc, char** argv) {
     if (*modes_cmd) return Modes(modes);
     if (*eval_cmd) return dsim::RunPredictEval(eval);
     if (*calib_cmd) return dsim::RunCalibrate(calib);
-    if (*hit_cmd) return dsim::RunHitEval(hit);
+    if (*hit_cmd) {
+      hit.lag_given = lag_opt->count() > 0;
+      return dsim::RunHitEval(hit);
+    }
     if (*render_cmd) {
       picture.Apply(&render.render);
       render.camera_from_scene = !picture.camera_given();
@@ -537,6 +553,9 @@ int main(int argc, char** argv) {
     if (*echo_cmd) return dsim::RunEcho(with_dds(echo), g_stop);
     if (*bridge_cmd) return dsim::RunBridge(with_dds(bridge), g_stop);
   } catch (const dsim::predictor::TraceError& e) {
+    std::fprintf(stderr, "dsim: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const dsim::predictor::HitsError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;
   } catch (const dsim::predictor::NoiseModelError& e) {

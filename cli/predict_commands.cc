@@ -12,6 +12,7 @@
 #include "predictor/evaluate.h"
 #include "predictor/hit_eval.h"
 #include "predictor/noise_model.h"
+#include "predictor/real_hits.h"
 #include "predictor/trace.h"
 
 namespace dsim {
@@ -97,12 +98,90 @@ int RunCalibrate(const CalibrateOptions& o) {
   return 0;
 }
 
+namespace {
+
+nlohmann::json ScoreJson(const predictor::HitScore& r) {
+  return {{"hits_true", r.hits_true},
+          {"hits_on_time", r.hits_on_time},
+          {"false_hits", r.false_hits},
+          {"missed", r.missed},
+          {"sounds", r.sounds},
+          {"cancelled", r.cancelled},
+          {"timing_error_ms_mean", r.timing_error_ms_mean},
+          {"timing_error_ms_p95", r.timing_error_ms_p95}};
+}
+
+void PrintScores(const nlohmann::json& methods, const std::vector<std::string>& names) {
+  std::printf("%-16s %8s %8s %8s %9s %10s %10s\n", "method", "on time", "false", "missed",
+              "cancelled", "err mean", "err p95");
+  for (const std::string& name : names) {
+    const auto& r = methods[name];
+    std::printf("%-16s %8d %8d %8d %9d %8.1f ms %7.1f ms\n", name.c_str(),
+                r["hits_on_time"].get<int>(), r["false_hits"].get<int>(), r["missed"].get<int>(),
+                r["cancelled"].get<int>(), r["timing_error_ms_mean"].get<double>(),
+                r["timing_error_ms_p95"].get<double>());
+  }
+}
+
+// A real take: the two hands against the kit's MIDI hits.
+int RunRealHitEval(const HitEvalCommandOptions& o, const predictor::PredictorConfig& config) {
+  namespace pr = predictor;
+  if (o.traces.size() != 2)
+    throw std::invalid_argument("--hits needs two traces, --trace LEFT --trace RIGHT; got " +
+                                std::to_string(o.traces.size()));
+  pr::Trace hands[2] = {pr::LoadTraceCsv(o.traces[0]), pr::LoadTraceCsv(o.traces[1])};
+  for (auto& h : hands)
+    for (auto& s : h.samples) s.position /= o.units_per_m;
+  const std::vector<pr::MidiHit> hits = pr::LoadHitsCsv(o.hits_file);
+  pr::TakeEvalOptions options;
+  options.hit.lead_s = o.lead;
+  options.hit.on_time_s = 0.020;
+  options.head_quantile = o.head_quantile;
+  if (o.lag_given) options.lag_s = o.lag_s;
+  const pr::TakeScore r = pr::EvaluateTake(hands, hits, config, options);
+  nlohmann::json methods = nlohmann::json::object();
+  std::vector<std::string> names;
+  for (const auto& [m, score] : r.methods) {
+    methods[pr::HitMethodName(m)] = ScoreJson(score);
+    names.push_back(pr::HitMethodName(m));
+  }
+  methods["ceiling"] = ScoreJson(r.ceiling);
+  names.push_back("ceiling");
+  const nlohmann::json j = {{"lead_s", o.lead},
+                            {"traces", o.traces},
+                            {"hits", o.hits_file},
+                            {"hits_by_hand", r.hits},
+                            {"hits_unassigned", r.unassigned},
+                            {"lag_s", r.lag_s},
+                            {"lag_fitted", r.lag_fitted},
+                            {"lag_pairs", r.lag_pairs},
+                            {"head_height", {r.head_z[0], r.head_z[1]}},
+                            {"on_time_s", options.hit.on_time_s},
+                            {"methods", methods}};
+  if (o.json) {
+    std::cout << DumpJsonLine(j) << std::endl;
+    return 0;
+  }
+  std::printf(
+      "%s: %d hits of the hands (%d near no stroke), lag %.1f ms (%s), sounds %.4f s "
+      "ahead, on time within %.0f ms\n",
+      o.hits_file.c_str(), r.hits, r.unassigned, 1e3 * r.lag_s, r.lag_fitted ? "fitted" : "given",
+      o.lead, 1e3 * options.hit.on_time_s);
+  PrintScores(methods, names);
+  return 0;
+}
+
+}  // namespace
+
 int RunHitEval(const HitEvalCommandOptions& o) {
   namespace pr = predictor;
   if (!std::isfinite(o.drum_height)) throw std::invalid_argument("--drum-height must be finite");
-  const pr::Trace trace = pr::LoadTraceCsv(o.trace);
   pr::PredictorConfig config;
   config.noise = o.noise_file.empty() ? pr::DefaultNoiseModel() : pr::LoadNoiseModel(o.noise_file);
+  if (!o.hits_file.empty()) return RunRealHitEval(o, config);
+  if (o.traces.size() != 1)
+    throw std::invalid_argument("one --trace without --hits (two are the hands of a real take)");
+  const pr::Trace trace = pr::LoadTraceCsv(o.traces[0]);
   pr::HitEvalOptions options;
   options.lead_s = o.lead;
   options.drum_height = o.drum_height;
@@ -120,14 +199,7 @@ int RunHitEval(const HitEvalCommandOptions& o) {
   for (pr::HitMethod m : pr::AllHitMethods()) {
     const auto sounds = pr::ScheduleSounds(trace, m, config, options);
     const pr::HitScore r = pr::ScoreSounds(sounds, hits, options);
-    methods[pr::HitMethodName(m)] = {{"hits_true", r.hits_true},
-                                     {"hits_on_time", r.hits_on_time},
-                                     {"false_hits", r.false_hits},
-                                     {"missed", r.missed},
-                                     {"sounds", r.sounds},
-                                     {"cancelled", r.cancelled},
-                                     {"timing_error_ms_mean", r.timing_error_ms_mean},
-                                     {"timing_error_ms_p95", r.timing_error_ms_p95}};
+    methods[pr::HitMethodName(m)] = ScoreJson(r);
     if (!o.dump_dir.empty()) {
       std::ofstream out(std::filesystem::path(o.dump_dir) /
                         (std::string(pr::HitMethodName(m)) + ".csv"));
@@ -138,23 +210,19 @@ int RunHitEval(const HitEvalCommandOptions& o) {
       }
     }
   }
-  const nlohmann::json j = {
-      {"lead_s", o.lead}, {"drum_height", o.drum_height}, {"trace", o.trace}, {"methods", methods}};
+  const nlohmann::json j = {{"lead_s", o.lead},
+                            {"drum_height", o.drum_height},
+                            {"trace", o.traces[0]},
+                            {"methods", methods}};
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
     return 0;
   }
-  std::printf("%s: %zu true hits on a head at %.3f m, sounds %.4f s ahead\n", o.trace.c_str(),
+  std::printf("%s: %zu true hits on a head at %.3f m, sounds %.4f s ahead\n", o.traces[0].c_str(),
               hits.size(), o.drum_height, o.lead);
-  std::printf("%-16s %8s %8s %8s %8s %10s %10s\n", "method", "on time", "false", "missed",
-              "cancelled", "err mean", "err p95");
-  for (pr::HitMethod m : pr::AllHitMethods()) {
-    const auto& r = methods[pr::HitMethodName(m)];
-    std::printf("%-16s %8d %8d %8d %8d %8.1f ms %7.1f ms\n", pr::HitMethodName(m),
-                r["hits_on_time"].get<int>(), r["false_hits"].get<int>(), r["missed"].get<int>(),
-                r["cancelled"].get<int>(), r["timing_error_ms_mean"].get<double>(),
-                r["timing_error_ms_p95"].get<double>());
-  }
+  std::vector<std::string> names;
+  for (pr::HitMethod m : pr::AllHitMethods()) names.push_back(pr::HitMethodName(m));
+  PrintScores(methods, names);
   return 0;
 }
 

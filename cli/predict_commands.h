@@ -30,13 +30,23 @@ int RunCalibrate(const CalibrateOptions& o);
 // dsim musicworld-eval --trace F [--drum-height H] [--lead L] [--json] [--dump DIR]
 //   sounds of drum hits scheduled by raw, smooth_velocity, kalman and kalman_cancel against the
 //   trace's own contacts with a flat head at H (predictor/hit_eval.h).
+// dsim musicworld-eval --trace LEFT --trace RIGHT --hits HITS [--lag S] [--units-per-m U]
+//                      [--head-quantile Q] [--lead L] [--json]
+//   the same methods on a real take, the two hands' traces, against the kit's MIDI hits shifted
+//   by the fitted (or given) tracker-to-MIDI lag; a hit is on time within 20 ms
+//   (predictor/real_hits.h).
 struct HitEvalCommandOptions {
-  std::string trace;
+  std::vector<std::string> traces;
   double drum_height = 0.8;
   double lead = 1.0 / 15;
   bool json = false;
   std::string dump_dir;
   std::string noise_file;
+  std::string hits_file;
+  double lag_s = 0;
+  bool lag_given = false;
+  double units_per_m = 1.0;
+  double head_quantile = 0.5;
 };
 int RunHitEval(const HitEvalCommandOptions& o);
 

@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "common/stats.h"
 #include "musicworld/strike_policy.h"
@@ -43,6 +44,15 @@ bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, con
   *t = (c.position.z() - b.position.z() + s1 * b.t - s2 * c.t) / (s1 - s2);
   *z = b.position.z() + s1 * (*t - b.t);
   return *t >= b.t - 1e-12 && *t <= c.t + 1e-12;
+}
+
+void SummariseErrors(HitScore* r) {
+  r->timing_error_ms_mean = r->timing_error_ms_p95 = 0;
+  if (r->errors_ms.empty()) return;
+  double sum = 0;
+  for (double e : r->errors_ms) sum += e;
+  r->timing_error_ms_mean = sum / static_cast<double>(r->errors_ms.size());
+  r->timing_error_ms_p95 = Percentile(r->errors_ms, 95);
 }
 
 }  // namespace
@@ -191,25 +201,38 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   std::vector<bool> used(live.size(), false);
   std::vector<double> errors_ms;
   for (double hit : true_hits) {
-    bool matched = false;
+    size_t best = live.size();
     for (size_t k = 0; k < live.size(); ++k) {
       if (used[k] || std::abs(live[k]->t - hit) > o.match_window_s) continue;
-      used[k] = true;
-      matched = true;
-      const double e = std::abs(live[k]->t - hit);
-      errors_ms.push_back(e * 1e3);
-      if (e <= o.on_time_s) ++r.hits_on_time;
-      break;
+      if (best == live.size() || std::abs(live[k]->t - hit) < std::abs(live[best]->t - hit))
+        best = k;
     }
-    if (!matched) ++r.missed;
+    if (best == live.size()) {
+      ++r.missed;
+      continue;
+    }
+    used[best] = true;
+    const double e = std::abs(live[best]->t - hit);
+    errors_ms.push_back(e * 1e3);
+    if (e <= o.on_time_s) ++r.hits_on_time;
   }
   for (bool u : used) r.false_hits += !u;
-  if (!errors_ms.empty()) {
-    double sum = 0;
-    for (double e : errors_ms) sum += e;
-    r.timing_error_ms_mean = sum / static_cast<double>(errors_ms.size());
-    r.timing_error_ms_p95 = Percentile(errors_ms, 95);
-  }
+  r.errors_ms = std::move(errors_ms);
+  SummariseErrors(&r);
+  return r;
+}
+
+HitScore MergeScores(const HitScore& a, const HitScore& b, const HitEvalOptions&) {
+  HitScore r;
+  r.hits_true = a.hits_true + b.hits_true;
+  r.hits_on_time = a.hits_on_time + b.hits_on_time;
+  r.false_hits = a.false_hits + b.false_hits;
+  r.missed = a.missed + b.missed;
+  r.sounds = a.sounds + b.sounds;
+  r.cancelled = a.cancelled + b.cancelled;
+  r.errors_ms = a.errors_ms;
+  r.errors_ms.insert(r.errors_ms.end(), b.errors_ms.begin(), b.errors_ms.end());
+  SummariseErrors(&r);
   return r;
 }
 

@@ -31,9 +31,9 @@
 //   this check leaves alone (by its last samples the stick may have struck and rebounded). A
 //   cancel message is not subject to the rendering pipeline's delay: it only has to arrive
 //   before the release.
-// - Matching: a true hit is matched by the first (not cancelled) sound scheduled within 50 ms
-//   of it; the other sounds are false hits; the timing error is |sound - true contact|;
-//   a hit is on time when that error is at most 10 ms.
+// - Matching: a true hit, in time order, is matched by the nearest (not cancelled, not yet
+//   matched) sound within 50 ms of it; the other sounds are false hits; the timing error is |sound
+//   - true contact|; a hit is on time when that error is at most 10 ms.
 #include <string>
 #include <vector>
 
@@ -83,6 +83,7 @@ struct HitScore {
   int cancelled = 0;
   double timing_error_ms_mean = 0;
   double timing_error_ms_p95 = 0;
+  std::vector<double> errors_ms;  // of the matched hits, in the order of the true hits
 };
 
 std::vector<double> TrueHits(const Trace& trace, double drum_height);
@@ -93,5 +94,8 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 
 HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
                      const std::vector<double>& true_hits, const HitEvalOptions& options);
+
+// The score of a and b together (two hands, two takes): counts added, errors pooled.
+HitScore MergeScores(const HitScore& a, const HitScore& b, const HitEvalOptions& options);
 
 }  // namespace dsim::predictor

@@ -95,6 +95,43 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
       << r.err;
 }
 
+TEST(DsimCli, MusicWorldEvalScoresARealTakeAgainstTheKitsHits) {
+  const std::string take = Source("test/data/ardrum_3_4_");
+  const std::vector<std::string> argv = {Bin("dsim"),     "musicworld-eval",
+                                         "--trace",       take + "left.csv",
+                                         "--trace",       take + "right.csv",
+                                         "--hits",        take + "hits.csv",
+                                         "--units-per-m", "3.3",
+                                         "--json"};
+  auto r = RunProcess(argv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["hits_by_hand"], 14);
+  EXPECT_TRUE(j["lag_fitted"].get<bool>());
+  for (const char* m : {"raw", "smooth_velocity", "kalman", "kalman_cancel", "ceiling"})
+    EXPECT_EQ(j["methods"][m]["hits_true"], 14) << m;
+  EXPECT_EQ(j["on_time_s"], 0.02);
+  auto given = argv;
+  given.insert(given.end(), {"--lag", "0.025"});
+  r = RunProcess(given);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["lag_fitted"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["lag_s"].get<double>(), 0.025);
+  // A malformed hits file and a take with one hand: exit 2, one line that says why.
+  const std::string dir = TempDir("cli_hits");
+  std::ofstream(dir + "/bad_hits.csv") << "t,instrument,velocity,limb\n0.1,snareDrum,7,lefthand\n";
+  r = RunProcess({Bin("dsim"), "musicworld-eval", "--trace", take + "left.csv", "--trace",
+                  take + "right.csv", "--hits", dir + "/bad_hits.csv"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad_hits.csv:2: velocity 7 is outside 0..1"), std::string::npos) << r.err;
+  EXPECT_EQ(Lines(r.err), 1) << r.err;
+  r = RunProcess(
+      {Bin("dsim"), "musicworld-eval", "--trace", take + "left.csv", "--hits", take + "hits.csv"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--hits needs two traces"), std::string::npos) << r.err;
+}
+
 TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
   const auto r = RunProcess(
       {Bin("dsim"), "run", "--scene", kBench, "--steps", "2", "--domain", "7", "--json"});

@@ -45,7 +45,7 @@ TEST(TrueHits, FindsTheContactsOfARebound) {
   for (size_t k = 0; k < found.size(); ++k) EXPECT_NEAR(found[k], s.hit_times[k], 0.002) << k;
 }
 
-TEST(ScoreSounds, MatchesTheFirstSoundWithinTheWindowAndCountsTheRest) {
+TEST(ScoreSounds, MatchesTheNearestSoundWithinTheWindowAndCountsTheRest) {
   HitEvalOptions o;
   std::vector<ScheduledSound> sounds(4);
   sounds[0].t = 1.004;  // on time (4 ms)
@@ -68,6 +68,14 @@ TEST(ScoreSounds, MatchesTheFirstSoundWithinTheWindowAndCountsTheRest) {
   EXPECT_EQ(late.missed, 0);
   EXPECT_EQ(late.hits_on_time, 0);
   EXPECT_NEAR(late.timing_error_ms_mean, 30.0, 1e-9);
+  // Of two sounds within the window, the nearer one is the hit's, whichever came first.
+  sounds = std::vector<ScheduledSound>(2);
+  sounds[0].t = 0.96;
+  sounds[1].t = 1.005;
+  const HitScore nearest = ScoreSounds(sounds, {1.0}, o);
+  EXPECT_EQ(nearest.hits_on_time, 1);
+  EXPECT_EQ(nearest.false_hits, 1);
+  EXPECT_NEAR(nearest.timing_error_ms_mean, 5.0, 1e-9);
 }
 
 TEST(ScheduleSounds, RawLagsByThePipelineAndPredictionsDoNot) {
