@@ -42,6 +42,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
   std::normal_distribution<double> noise(0.0, s.noise);
   std::vector<int> cooldown(static_cast<size_t>(N), 0);
   std::vector<double> observed(static_cast<size_t>(N), 0);  // the timings of the previous round
+  // ... and the speed factors 1 / speed (LoadEstimator::speed_factor) with the same noise.
+  std::vector<double> observed_speed_factor(static_cast<size_t>(N), 0);
   ClusterResult r;
   std::vector<int> moved_in_round, returned_in_round;
   std::vector<std::set<int>> held(owner.size());  // per object: the nodes that held it
@@ -80,7 +82,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
         // timing from before the move.
         loads.push_back({static_cast<uint32_t>(n + 1), observed[static_cast<size_t>(n)], k,
                          cooldown[static_cast<size_t>(n)] == 0,
-                         k > 0 ? observed[static_cast<size_t>(n)] / k : 0.0});
+                         k > 0 ? observed[static_cast<size_t>(n)] / k : 0.0,
+                         observed_speed_factor[static_cast<size_t>(n)]});
       }
       std::map<int, std::vector<Transfer>> offers_to;  // receiver index -> offers in sender order
       for (int n = 0; n < N; ++n) {
@@ -121,8 +124,14 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     moved_in_round.push_back(moved);
     returned_in_round.push_back(returned);
     // What the nodes will see next round: this round's timings with noise.
-    for (int n = 0; n < N; ++n)
+    for (int n = 0; n < N; ++n) {
       observed[static_cast<size_t>(n)] = T[static_cast<size_t>(n)] * (1 + noise(rng));
+      if (s.speed_factor_known) {
+        double f = 1 / speed[static_cast<size_t>(n)];
+        if (n == s.loaded_node && round >= s.load_from && round < s.load_until) f *= 1 + s.load;
+        observed_speed_factor[static_cast<size_t>(n)] = f * (1 + noise(rng));
+      }
+    }
   }
   const std::vector<double> T = true_times(s.rounds);
   double avg = 0, mx = 0;

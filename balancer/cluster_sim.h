@@ -19,10 +19,15 @@ namespace dsim::balancer {
 
 struct ClusterScenario {
   int nodes = 3;
-  std::vector<double> speed;          // per node (default 1)
-  std::vector<double> work;           // per object: seconds per step at speed 1
-  std::vector<int> owner;             // per object: node index 0..nodes-1
-  double noise = 0.02;                // relative timing noise (standard deviation)
+  std::vector<double> speed;  // per node (default 1)
+  std::vector<double> work;   // per object: seconds per step at speed 1
+  std::vector<int> owner;     // per object: node index 0..nodes-1
+  double noise = 0.02;        // relative timing noise (standard deviation)
+  // The nodes are like processors given unequal shares (CPU quotas): each measures its speed
+  // factor 1 / speed (x (1 + load) under the outside load, with the same noise), which every
+  // node sees beside its T (NodeLoad::speed_factor). false: unlike processors whose speeds are
+  // known only through their timings (CostOn falls back on the mean object costs).
+  bool speed_factor_known = true;
   int loaded_node = -1;               // an outside load on this node ...
   double load = 0;                    // ... slowing it by this factor (T x (1 + load)) ...
   int load_from = 0, load_until = 0;  // ... in rounds [from, until)

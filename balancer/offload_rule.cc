@@ -40,6 +40,12 @@ std::vector<ObjectCost> Filled(const std::vector<ObjectCost>& mine) {
   return out;
 }
 
+// How many times CostOn's estimate an object may cost on `to` (BalancerConfig::cost_error).
+double CostError(const NodeLoad& from, const NodeLoad& to, const BalancerConfig& config) {
+  return from.speed_factor > 0 && to.speed_factor > 0 ? config.cost_error_speed_known
+                                                      : config.cost_error;
+}
+
 }  // namespace
 
 Rule ParseRule(const std::string& name) {
@@ -58,6 +64,8 @@ void BalancerConfig::Validate() const {
     throw std::invalid_argument("balancer spread_gain must be in (0, 1]");
   if (!(accept_slack >= 0)) throw std::invalid_argument("balancer accept_slack must be >= 0");
   if (!(cost_error >= 1)) throw std::invalid_argument("balancer cost_error must be >= 1");
+  if (!(cost_error_speed_known >= 1))
+    throw std::invalid_argument("balancer cost_error_speed_known must be >= 1");
   if (max_objects_per_offer < 1)
     throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
 }
@@ -105,6 +113,8 @@ std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double targe
 }
 
 double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s) {
+  if (from.speed_factor > 0 && to.speed_factor > 0)
+    return cost_s * to.speed_factor / from.speed_factor;
   if (from.mean_object_cost_s > 0 && to.mean_object_cost_s > 0)
     return cost_s * to.mean_object_cost_s / from.mean_object_cost_s;
   return cost_s;
@@ -217,9 +227,12 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
       const bool stays_near = p.amount >= 0.25 * there && after_all <= near_limit;
       if (!rounds_to_it && !stays_near) continue;
       // A sender barely past the dead band (timing noise can put it there) moves only what
-      // keeps the receiver within the dead band even if the object costs cost_error times
-      // the estimate there: otherwise the noise alone makes receivers into senders.
-      if (marginal && after_all + (config.cost_error - 1) * there > (1 + config.dead_band) * T_avg)
+      // keeps the receiver within half the dead band above the average even if the object
+      // costs cost_error times the estimate there (the other half for the noise of the
+      // receiver's own timing, which is biased low: the rule picks the lowest): otherwise the
+      // noise alone makes receivers into senders.
+      if (marginal && after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there >
+                          (1 + 0.5 * config.dead_band) * T_avg)
         continue;
       if (after >= my_T - here) continue;  // no improvement: it would only swap roles
       const auto planned = by_receiver.find(p.node);
@@ -240,6 +253,42 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
     receiver_T[best->node] += best_there;
     my_T -= here;
     ++given;
+  }
+  // Nothing fits the plan: the plan matches amounts of time, not objects, and may have given
+  // this sender only receivers on which each of its objects is too coarse (a slow receiver, or
+  // one other senders fill), or each of its objects may be so large (a slow node holding few)
+  // that the receiver would end above what the sender keeps. A sender above the dead band then
+  // moves its one largest object that some below-average receiver takes safely: the receiver,
+  // with the other senders' shares, stays within half the dead band above the average even at
+  // cost_error times the estimate (the other half for the noise of its own timing). It may end
+  // above the sender, but below the sender's present T by half a dead band at least: the larger
+  // of the two times goes down, so no object can come back (the receiver is no sender). Without
+  // it a node just past the dead band stayed there for hundreds of rounds (bench/balance_sim,
+  // nodes at random).
+  if (given == 0 && mine.size() > 1) {
+    for (const auto& o : sorted) {
+      const NodeLoad* best = nullptr;
+      double best_after = 0;
+      for (const auto& n : nodes) {
+        if (n.node == me || !n.can_receive || !(n.iter_s < T_avg)) continue;
+        const double there = CostOn(*self, n, o.cost_s);
+        const double after_all = n.iter_s + there + others_to[n.node];
+        if (after_all + (CostError(*self, n, config) - 1) * there >
+            (1 + 0.5 * config.dead_band) * T_avg)
+          continue;
+        if (!best || after_all < best_after) {
+          best = &n;
+          best_after = after_all;
+        }
+      }
+      if (!best) continue;
+      Transfer t;
+      t.to = best->node;
+      t.objects.push_back(o.id);
+      t.cost_s = t.target_s = o.cost_s;
+      out.push_back(std::move(t));
+      return out;
+    }
   }
   for (auto& [node, t] : by_receiver) {
     for (const auto& p : plan) {

@@ -58,6 +58,10 @@ struct BalancerConfig {
   // cluster. A sender within 1.5 dead bands of the average moves an object only if the
   // receiver stays within the dead band even then.
   double cost_error = 2.0;
+  // The same where both nodes' speed factors are known: then the estimate scales by measured
+  // speeds (exact on like processors) and errs only by their measurement noise, a few percent;
+  // 2x there would keep a node just past the dead band from shedding any of its objects.
+  double cost_error_speed_known = 1.5;
   // At most this many objects in one offer (a hand-over costs a reliable message each).
   int max_objects_per_offer = 64;
 
@@ -75,9 +79,17 @@ struct NodeLoad {
   // estimates their relative speed, so that an object that costs c on node i is expected to
   // cost c * mean_j / mean_i on node j. 0: unknown (taken as equal speed).
   double mean_object_cost_s = 0;
+  // Its speed factor (LoadEstimator::speed_factor): seconds of iteration per second of CPU work,
+  // 1 on a core of its own, 1 / q on a CPU quota q of a core, 2 sharing a core with a busy
+  // process. 0: unknown.
+  double speed_factor = 0;
 };
 
-// The expected cost on node `to` of an object that costs cost_s on node `from`.
+// The expected cost on node `to` of an object that costs cost_s on node `from`: scaled by the
+// two nodes' speed factors where both are known (exact on like processors: the object's CPU
+// work is the same on both), else by their mean object costs, which mix the nodes' speeds with
+// the sizes of the objects each holds (a node that shed its largest objects first keeps its
+// smallest and looks up to 2x faster than it is).
 double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s);
 
 // One owned object and its measured cost per step (s).

@@ -1,11 +1,14 @@
-// balance_sim [--nodes 3,4,8,16,32,64] [--per-node 10] [--seeds 5] [--rounds 400]
+// balance_sim [--nodes 3,4,5,...,64] [--per-node 10] [--seeds 20] [--rounds 400]
 // Both offload rules on the simulated cluster (balancer/cluster_sim.h) for every N and both
 // scenarios of the many-node study: (a) objects assigned at random, (b) all on one node.
 // Prints one JSON object: per rule, scenario and N, the median over seeds of the rounds until
 // the slowest node stays within 10 % of the average, the objects moved, the objects moved
 // after balance and how many of those went back to a node that held them before (the
 // oscillation), and the objects displaced (final owner not the first: the fewest moves that
-// reach the run's final assignment). Exits non-zero only when it cannot run.
+// reach the run's final assignment); the worst seed and its rounds; and under "targets", per
+// rule and scenario, whether every seed at every N balanced within the target rounds (10 at
+// random, as the thesis's 5-10 iterations; 20 from all on one node, where one node must first
+// shed nearly all its objects) and the N that did not. Exits non-zero only when it cannot run.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -16,8 +19,9 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"balance_sim: the offload rules on a simulated cluster of N nodes"};
-  std::vector<int> sizes = {3, 4, 8, 16, 32, 64};
-  int per_node = 10, seeds = 5, rounds = 400;
+  std::vector<int> sizes;  // every N from 3 to 64
+  for (int n = 3; n <= 64; ++n) sizes.push_back(n);
+  int per_node = 10, seeds = 20, rounds = 400;
   app.add_option("--nodes", sizes, "cluster sizes")->delimiter(',')->check(CLI::Range(2, 4096));
   app.add_option("--per-node", per_node, "objects per node")->check(CLI::PositiveNumber);
   app.add_option("--seeds", seeds, "scenarios per size (medians are reported)")
@@ -26,15 +30,18 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   namespace b = dsim::balancer;
   nlohmann::json out = nlohmann::json::object();
-  auto median = [](std::vector<int> v) {
-    std::sort(v.begin(), v.end(),
-              [](int x, int y) { return (x < 0 ? 1 << 30 : x) < (y < 0 ? 1 << 30 : y); });
+  // Never (-1) sorts after every number of rounds.
+  auto key = [](int x) { return x < 0 ? 1 << 30 : x; };
+  auto median = [&](std::vector<int> v) {
+    std::sort(v.begin(), v.end(), [&](int x, int y) { return key(x) < key(y); });
     return v[v.size() / 2];
   };
   for (b::Rule rule : {b::Rule::kThesis, b::Rule::kSpread}) {
     b::BalancerConfig config;
     config.rule = rule;
     for (const char* scenario : {"random", "all_on_one"}) {
+      const int target = std::string(scenario) == "random" ? 10 : 20;
+      nlohmann::json missed = nlohmann::json::array();
       for (int n : sizes) {
         std::vector<int> to_balance, moved, after, returned, displaced;
         for (int seed = 1; seed <= seeds; ++seed) {
@@ -49,13 +56,28 @@ int main(int argc, char** argv) {
           returned.push_back(r.returned_after_balance);
           displaced.push_back(r.objects_displaced);
         }
+        const size_t worst =
+            static_cast<size_t>(std::max_element(to_balance.begin(), to_balance.end(),
+                                                 [&](int x, int y) { return key(x) < key(y); }) -
+                                to_balance.begin());
+        if (key(to_balance[worst]) > target) missed.push_back(n);
         out[b::RuleName(rule)][scenario][std::to_string(n)] = {
-            {"rounds_to_balance", median(to_balance)}, {"objects_moved", median(moved)},
-            {"moved_after_balance", median(after)},    {"returned_after_balance", median(returned)},
-            {"objects_displaced", median(displaced)},  {"rounds_to_balance_all", to_balance}};
+            {"rounds_to_balance", median(to_balance)},
+            {"objects_moved", median(moved)},
+            {"moved_after_balance", median(after)},
+            {"returned_after_balance", median(returned)},
+            {"objects_displaced", median(displaced)},
+            {"worst_seed", worst + 1},
+            {"worst_rounds_to_balance", to_balance[worst]},
+            {"max_moved_after_balance", *std::max_element(after.begin(), after.end())},
+            {"max_returned_after_balance", *std::max_element(returned.begin(), returned.end())},
+            {"rounds_to_balance_all", to_balance}};
       }
+      out["targets"][b::RuleName(rule)][scenario] = {
+          {"max_rounds", target}, {"every_seed_met", missed.empty()}, {"missed_at_n", missed}};
     }
   }
+  out["seeds"] = seeds;
   out["note"] = "rounds_to_balance -1: not within 10 % by the end of the run";
   std::cout << out.dump() << std::endl;
   return 0;

@@ -71,6 +71,22 @@ TEST(ClusterSim, SpreadRuleBalancesSixtyFourNodesAndStaysBalanced) {
   }
 }
 
+TEST(ClusterSim, SpreadRuleBalancesThirtyTwoNodesFromOneWithinTwentyRoundsOnEverySeed) {
+  // 320 objects on node 1 of 32 nodes of speeds in [0.5, 1.5]. With the receivers' costs
+  // estimated from the nodes' mean object costs, node 1 (which sheds its largest objects first
+  // and keeps its smallest) looked up to 2x faster than it is, and objects sent to it later
+  // pushed it past the tolerance, where the dead band held it for 40-80 rounds.
+  BalancerConfig spread;
+  spread.rule = Rule::kSpread;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    ClusterScenario s = ClusterScenario::AllOnOne(32, 10, seed);
+    s.rounds = 150;
+    const ClusterResult r = SimulateCluster(s, spread);
+    ASSERT_GE(r.rounds_to_balance, 0) << "seed " << seed;
+    EXPECT_LE(r.rounds_to_balance, 20) << "seed " << seed;
+  }
+}
+
 TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleMovesNoMoreObjects) {
   // At 3 and 4 nodes both rules balance (from 8 on the thesis rule's share, under half an
   // object, moves nothing more); summed over five scenarios of each kind.

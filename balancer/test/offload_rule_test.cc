@@ -145,6 +145,37 @@ TEST(CostOn, ScalesByTheRelativeCostPerObject) {
   EXPECT_DOUBLE_EQ(CostOn(slow, unknown, 0.4), 0.4);
 }
 
+TEST(CostOn, ScalesBySpeedFactorsWhereBothAreKnown) {
+  // Node 1 on a quarter of a core (speed factor 4), node 2 on half a core (2): an object that
+  // costs 0.4 s of node 1's time costs 0.2 s of node 2's, whatever their mean object costs say
+  // (node 1 kept its smallest objects).
+  NodeLoad quarter{1, 2, 10, true, 0.05, 4}, half{2, 1, 10, true, 0.1, 2};
+  EXPECT_DOUBLE_EQ(CostOn(quarter, half, 0.4), 0.2);
+  half.speed_factor = 0;  // unknown on one side: the mean object costs again
+  EXPECT_DOUBLE_EQ(CostOn(quarter, half, 0.4), 0.8);
+}
+
+TEST(SpreadRule, ASlowNodeWithCoarseObjectsJustPastTheDeadBandShedsOne) {
+  // T = (1.12, 0.88, 1.0), T_avg = 1. Node 1 is twice as slow as the others (speed factor 2)
+  // and holds 5 objects of 0.224 s, 0.112 s on a receiver. Sending one to node 2 leaves node 1
+  // at 0.896 and node 2 at 0.992: the receiver ends above the sender, but the larger of the two
+  // times goes down from 1.12, and node 2 stays within half the dead band above the average
+  // even at cost_error_speed_known times the estimate (0.992 + 0.5 x 0.112 = 1.048 <= 1.05).
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  std::vector<NodeLoad> loads = {
+      {1, 1.12, 5, true, 0.224, 2}, {2, 0.88, 8, true, 0.11, 1}, {3, 1.0, 9, true, 0.111, 1}};
+  const auto t = Decide(1, loads, Costs(std::vector<double>(5, 0.224)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 2u);
+  EXPECT_EQ(t[0].objects.size(), 1u);
+  // Node 2 at 0.95: 0.95 + 0.112 x 1.5 > 1.05, so nothing moves (the noise of node 2's own
+  // timing could put it past the dead band).
+  loads[1].iter_s = 0.95;
+  loads[2].iter_s = 0.93;
+  EXPECT_TRUE(Decide(1, loads, Costs(std::vector<double>(5, 0.224)), c).empty());
+}
+
 TEST(Config, ParsesRulesAndRejectsBadParameters) {
   EXPECT_EQ(ParseRule("thesis"), Rule::kThesis);
   EXPECT_EQ(ParseRule("spread"), Rule::kSpread);
