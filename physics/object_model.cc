@@ -323,6 +323,14 @@ bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vect
   *r = f.affine_inverse * (p - f.offset);
   const double size = half_extents_.maxCoeff();
   const double tol = kInverseTolerance * size;
+  // After a Newton step s the residual is the Taylor remainder (1/2) s^T u'' s, and u'' is
+  // that of the non-affine part alone, bounded by B = nonaffine_bound over the element. By
+  // Markov's inequality (|p'| <= 4 max|p| / h for a quadratic on [-h, h]) each second
+  // derivative of a triquadratic is at most 16 B / h_min^2, so the next residual is at most
+  // 24 B |s|^2 / h_min^2 (32 here, a margin for iterates just outside the element). A step
+  // with that below tol has converged: the evaluation that would confirm it is skipped.
+  const double h_min = half_extents_.minCoeff();
+  const double converged_step2 = tol * h_min * h_min / (32.0 * f.nonaffine_bound + 1e-300);
   Eigen::Matrix3d J;
   for (int it = 0; it < kMaxNewtonIterations; ++it) {
     const Eigen::Vector3d u = Displacement(f, *r, &J);
@@ -334,9 +342,10 @@ bool ObjectModel::InvertDeformation(const DeformationField& f, const Eigen::Vect
     }
     const Eigen::Vector3d step = J.inverse() * residual;
     *r -= step;
-    // Quadratic convergence: after a step this small the next residual is far below tol
-    // (|u''| |step|^2 with |u''| <= |u| / h^2), so the extra evaluation is skipped.
-    if (step.norm() <= kQuadraticStep * size && f.nonaffine_bound <= size) {
+    // Converged by the bound above, or by the fixed step kQuadraticStep for any field
+    // smaller than the element.
+    if (step.squaredNorm() <= converged_step2 ||
+        (step.norm() <= kQuadraticStep * size && f.nonaffine_bound <= size)) {
       if (jacobian) *jacobian = J;
       return true;
     }

@@ -404,6 +404,9 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
   const double R2 = R * R;
   if ((A.state.p_WB - B.state.p_WB).norm() > R + mA.bounding_radius() + A.max_vertex_displacement)
     return;
+  // The same bound on F = G^(2/e1), which costs one power less per sample.
+  const double e1 = mB.shape().e1;
+  const double F_margin = e1 == 1.0 ? G_margin * G_margin : std::pow(G_margin, 2.0 / e1);
   for (const VertexCluster& cluster : mA.clusters()) {
     // Whole cluster outside B's box? Sphere (rest sphere moved rigidly, grown by the largest
     // vertex displacement) against the box.
@@ -423,7 +426,7 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
       if ((r0.cwiseAbs().array() > a.array() + reject).any()) continue;
       Eigen::Vector3d r = r0;
       Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
-      if (!B.field.zero && RadialInsideOutside(mB.shape(), r0, nullptr) >= G_margin) continue;
+      if (!B.field.zero && InsideOutside(mB.shape(), r0) >= F_margin) continue;
       if (!B.field.zero && !mB.InvertDeformation(B.field, p, &r, &J)) {
         ++warnings_.newton_failures;
         continue;
