@@ -217,6 +217,7 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
   f->zero = (m == 0) || q.isZero(0.0);
   if (f->zero) {
     f->nodal.setZero();
+    f->nodal_by_node.setZero();
     f->affine.setZero();
     f->offset.setZero();
     f->affine_inverse.setIdentity();
@@ -226,7 +227,10 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
   }
   Eigen::Matrix<double, 81, 1> U;
   U.noalias() = node_modes_ * q;
-  for (int n = 0; n < 27; ++n) f->nodal.row(n) = U.segment<3>(3 * n).transpose();
+  for (int n = 0; n < 27; ++n) {
+    f->nodal.row(n) = U.segment<3>(3 * n).transpose();
+    f->nodal_by_node.col(n).head<3>() = U.segment<3>(3 * n);
+  }
   Eigen::Matrix<double, 9, 1> A;
   A.noalias() = mode_affine_ * q;
   f->affine = Eigen::Map<const Eigen::Matrix3d>(A.data());
@@ -269,27 +273,26 @@ Eigen::Vector3d ObjectModel::Displacement(const DeformationField& f, const Eigen
   Lagrange(r.x() / half_extents_.x(), 1.0 / half_extents_.x(), Lx, dx);
   Lagrange(r.y() / half_extents_.y(), 1.0 / half_extents_.y(), Ly, dy);
   Lagrange(r.z() / half_extents_.z(), 1.0 / half_extents_.z(), Lz, dz);
-  const double* U = f.nodal.data();  // column-major 27 x 3: U[n + 27 a]
-  double u[3] = {0, 0, 0}, ux[3] = {0, 0, 0}, uy[3] = {0, 0, 0}, uz[3] = {0, 0, 0};
+  // The three components in the lanes of one array, each summed in the order of the scalar
+  // contraction.
+  using Lanes = Eigen::Array4d;
+  const double* U = f.nodal_by_node.data();  // node n at U + 4 n
+  Lanes u = Lanes::Zero(), ux = Lanes::Zero(), uy = Lanes::Zero(), uz = Lanes::Zero();
   for (int k = 0; k < 3; ++k) {
-    double t2[3] = {0, 0, 0}, d2x[3] = {0, 0, 0}, d2y[3] = {0, 0, 0};
+    Lanes t2 = Lanes::Zero(), d2x = Lanes::Zero(), d2y = Lanes::Zero();
     for (int j = 0; j < 3; ++j) {
-      const int base = 3 * j + 9 * k;
-      for (int a = 0; a < 3; ++a) {
-        const double* c = U + 27 * a + base;
-        const double t1 = Lx[0] * c[0] + Lx[1] * c[1] + Lx[2] * c[2];
-        const double d1 = dx[0] * c[0] + dx[1] * c[1] + dx[2] * c[2];
-        t2[a] += Ly[j] * t1;
-        d2x[a] += Ly[j] * d1;
-        d2y[a] += dy[j] * t1;
-      }
+      const double* c = U + 4 * (3 * j + 9 * k);
+      const Eigen::Map<const Lanes, Eigen::Aligned16> c0(c), c1(c + 4), c2(c + 8);
+      const Lanes t1 = Lx[0] * c0 + Lx[1] * c1 + Lx[2] * c2;
+      const Lanes d1 = dx[0] * c0 + dx[1] * c1 + dx[2] * c2;
+      t2 += Ly[j] * t1;
+      d2x += Ly[j] * d1;
+      d2y += dy[j] * t1;
     }
-    for (int a = 0; a < 3; ++a) {
-      u[a] += Lz[k] * t2[a];
-      ux[a] += Lz[k] * d2x[a];
-      uy[a] += Lz[k] * d2y[a];
-      uz[a] += dz[k] * t2[a];
-    }
+    u += Lz[k] * t2;
+    ux += Lz[k] * d2x;
+    uy += Lz[k] * d2y;
+    uz += dz[k] * t2;
   }
   if (J) {
     *J << ux[0], uy[0], uz[0], ux[1], uy[1], uz[1], ux[2], uy[2], uz[2];

@@ -51,9 +51,12 @@ struct VertexCluster {
 // a 4x4 display matrix can draw) and a bound on the rest.
 struct DeformationField {
   Eigen::Matrix<double, 27, 3> nodal = Eigen::Matrix<double, 27, 3>::Zero();  // m
-  Eigen::Matrix3d affine = Eigen::Matrix3d::Zero();                           // A (dimensionless)
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();                           // c (m)
-  Eigen::Matrix3d affine_inverse = Eigen::Matrix3d::Identity();               // (I + A)^-1
+  // The same by node, padded: column n is (u_x, u_y, u_z, 0), so that the three components
+  // are interpolated together (one pair of SIMD lanes per two components).
+  Eigen::Matrix<double, 4, 27> nodal_by_node = Eigen::Matrix<double, 4, 27>::Zero();  // m
+  Eigen::Matrix3d affine = Eigen::Matrix3d::Zero();              // A (dimensionless)
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();              // c (m)
+  Eigen::Matrix3d affine_inverse = Eigen::Matrix3d::Identity();  // (I + A)^-1
   double nonaffine_bound = 0.0;     // max |u(r) - A r - c| over the element (m), an upper bound
   double displacement_bound = 0.0;  // max |u(r)| over the element (m), an upper bound
   bool zero = true;                 // all amplitudes are 0
