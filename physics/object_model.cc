@@ -112,6 +112,28 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   std::vector<int> all(V);
   for (int v = 0; v < V; ++v) all[v] = v;
   SplitClusters(rest_vertices_, std::move(all), &clusters_);
+  // Renumber the mesh in cluster order, each cluster's vertices in their order in it, so that a
+  // cluster's samples are contiguous in memory (the contact tests visit them cluster by
+  // cluster). Every loop over a cluster visits the same points in the same order as before.
+  {
+    std::vector<int> new_index(V);
+    std::vector<Eigen::Vector3d> vertices(V), normals(V);
+    int next = 0;
+    for (VertexCluster& c : clusters_) {
+      for (int& v : c.vertices) {
+        new_index[v] = next;
+        vertices[next] = mesh_.vertices[v];
+        normals[next] = mesh_.normals[v];
+        v = next++;
+      }
+    }
+    mesh_.vertices = std::move(vertices);
+    mesh_.normals = std::move(normals);
+    for (auto& t : mesh_.triangles)
+      for (int& v : t) v = new_index[v];
+    for (int& v : mesh_.spike_vertices) v = new_index[v];
+    for (int v = 0; v < V; ++v) rest_vertices_.col(v) = mesh_.vertices[v];
+  }
   double area = 0;
   for (const auto& t : mesh_.triangles) {
     area += 0.5 * (mesh_.vertices[t[1]] - mesh_.vertices[t[0]])

@@ -75,6 +75,7 @@ class ObjectModel {
 
   double mass() const { return mass_; }                                  // kg
   const Eigen::Vector3d& principal_inertia() const { return inertia_; }  // kg m^2, body axes
+  // The sampled surface, its vertices numbered cluster by cluster (see clusters()).
   const SurfaceMesh& mesh() const { return mesh_; }
   int vertex_count() const { return static_cast<int>(mesh_.vertices.size()); }
   // Rest vertices, 3 x V (m, body frame).
