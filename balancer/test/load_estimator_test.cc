@@ -2,61 +2,146 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
 namespace dsim::balancer {
 namespace {
 
-TEST(LoadEstimator, IsTheMedianCpuTimeOnACoreOfItsOwn) {
-  LoadEstimator e;
-  EXPECT_EQ(e.iteration_s(), 0.0);
-  // Wall = CPU: share 1. A preempted iteration (an outlier CPU time) does not move the median.
-  const double cpu[] = {0.010, 0.011, 0.009, 0.050, 0.010};
-  for (int i = 0; i < 5; ++i) e.Add(cpu[i], cpu[i], i == 0);
-  EXPECT_DOUBLE_EQ(e.share(), 1.0);
-  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.010);
+struct Row {
+  double work_s, on_cpu_s, wait_s;
+};
+
+// balancer/test/data/quota045_load.csv: a thread under a CPU quota of 0.45 of a core (period
+// 5 ms), an outside busy process in its group from row 200 (the file's header says how).
+std::vector<Row> Recorded() {
+  std::ifstream in(std::string(DSIM_SOURCE_DIR) + "/balancer/test/data/quota045_load.csv");
+  std::vector<Row> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    Row r{};
+    char comma = 0;
+    std::istringstream ss(line);
+    ss >> r.work_s >> comma >> r.on_cpu_s >> comma >> r.wait_s;
+    rows.push_back(r);
+  }
+  return rows;
 }
 
-TEST(LoadEstimator, SharingACoreDoublesTheEstimate) {
+// The speed over rows [from, to) as one ratio of sums: over hundreds of quota periods, what
+// the thread got while runnable.
+double SpeedOver(const std::vector<Row>& rows, size_t from, size_t to) {
+  double on = 0, wait = 0;
+  for (size_t k = from; k < to; ++k) {
+    on += rows[k].on_cpu_s;
+    wait += rows[k].wait_s;
+  }
+  return (on + wait) / on;
+}
+
+TEST(LoadEstimator, SeparatesTheWorkFromTheSpeedOfARecordedQuotaAndOutsideLoad) {
+  const std::vector<Row> rows = Recorded();
+  ASSERT_EQ(rows.size(), 400u);
   LoadEstimator e;
-  // Every iteration takes twice its CPU time in wall time: another busy process on the core.
-  for (int i = 0; i < 20; ++i) e.Add(0.020, 0.010, i == 0);
-  EXPECT_DOUBLE_EQ(e.share(), 2.0);
+  // A block of kSpeedBlockS of runnable time spans 10 periods of 5 ms: off by at most one
+  // period's quota, a tenth.
+  const double block_error = 5e-3 / LoadEstimator::kSpeedBlockS;
+  for (size_t k = 0; k < 200; ++k) e.Add(rows[k].work_s, rows[k].on_cpu_s, rows[k].wait_s, k == 0);
+  const double quota_only = SpeedOver(rows, 100, 200);
+  // The quota's bound: a thread that also sleeps may get more than 0.45 while runnable, never
+  // less than the quota allows its group.
+  EXPECT_GT(quota_only, 1.5);
+  EXPECT_NEAR(e.speed_factor(), quota_only, block_error * quota_only);
+  std::vector<double> last;
+  for (size_t k = 200 - LoadEstimator::kWorkWindow; k < 200; ++k) last.push_back(rows[k].work_s);
+  std::nth_element(last.begin(), last.begin() + 4, last.end());
+  EXPECT_DOUBLE_EQ(e.work_s(), last[4]);
+  EXPECT_DOUBLE_EQ(e.iteration_s(), e.work_s() * e.speed_factor());
+
+  // The outside load halves (about) what the thread gets of the quota. The estimate moves
+  // within two blocks and a part of the block that straddles the start.
+  double runnable_since_load = 0;
+  const double threshold = 0.5 * (quota_only + SpeedOver(rows, 300, 400));
+  bool moved = false;
+  for (size_t k = 200; k < 400; ++k) {
+    e.Add(rows[k].work_s, rows[k].on_cpu_s, rows[k].wait_s, false);
+    if (!moved) runnable_since_load += rows[k].on_cpu_s + rows[k].wait_s;
+    if (!moved && e.speed_factor() > threshold) moved = true;
+  }
+  EXPECT_TRUE(moved);
+  // Two blocks, the straddling one and the last row's overshoot past a block's end.
+  EXPECT_LE(runnable_since_load, 3 * LoadEstimator::kSpeedBlockS + 0.03);
+  const double loaded = SpeedOver(rows, 300, 400);
+  EXPECT_GT(loaded, 1.5 * quota_only);
+  // Now also the split of each period with the busy process varies from block to block
+  // (4.1-6.2 in this recording): off by up to a period for the quota and one for the split.
+  EXPECT_NEAR(e.speed_factor(), loaded, 2 * block_error * loaded);
+}
+
+TEST(LoadEstimator, OnACoreOfItsOwnTIsTheMedianCpuTime) {
+  // The 4x of the old share: 0.24 ms of CPU in a compute section of ~1 ms wall, the rest
+  // blocked in DDS calls and at the gate. No time waiting runnable: speed factor 1, T the CPU
+  // time. A slow iteration (a page fault) does not move the median.
+  LoadEstimator e;
+  EXPECT_EQ(e.iteration_s(), 0.0);
+  EXPECT_EQ(e.speed_factor(), 1.0);
+  const double work[] = {0.24e-3, 0.25e-3, 0.23e-3, 1.9e-3, 0.24e-3};
+  for (int i = 0; i < 5; ++i) e.Add(work[i], work[i] + 0.05e-3, 0, i == 0);
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 1.0);
+  EXPECT_DOUBLE_EQ(e.work_s(), 0.24e-3);
+  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.24e-3);
+}
+
+TEST(LoadEstimator, ASinglePreemptedBlockDoesNotMoveTheSpeed) {
+  LoadEstimator e;
+  // 10 ms iterations on a core shared with one busy process: 10 ms on a CPU, 10 ms waiting.
+  for (int i = 0; i < 30; ++i) e.Add(0.010, 0.010, 0.010, i == 0);
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 2.0);
+  // One iteration preempted for 200 ms: its block's ratio is large, the median is not.
+  e.Add(0.010, 0.010, 0.200, false);
+  for (int i = 0; i < 3; ++i) e.Add(0.010, 0.010, 0.010, false);
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 2.0);
   EXPECT_DOUBLE_EQ(e.iteration_s(), 0.020);
 }
 
-TEST(LoadEstimator, AShareBelowOneCountsAsOne) {
+TEST(LoadEstimator, ARestartForgetsTheWorkButNotTheSpeed) {
   LoadEstimator e;
-  // CPU time above wall time (several threads of the process): the share is never below 1.
-  e.Add(0.010, 0.015, true);
-  EXPECT_DOUBLE_EQ(e.share(), 1.0);
-  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.015);
-}
-
-TEST(LoadEstimator, ARestartForgetsTheOldCpuTimesButNotTheShare) {
-  LoadEstimator e;
-  for (int i = 0; i < 9; ++i) e.Add(0.020, 0.010, i == 0);  // share 2
-  // The owned set changed: half the work. The median is of the new iterations only, the share
-  // still of the last kShareWindow iterations.
-  e.Add(0.010, 0.005, true);
-  EXPECT_DOUBLE_EQ(e.share(), (9 * 0.020 + 0.010) / (9 * 0.010 + 0.005));
-  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.005 * e.share());
+  for (int i = 0; i < 20; ++i) e.Add(0.010, 0.010, 0.015, i == 0);  // speed 2.5
+  // The owned set changed: half the work. The median is of the new iterations only.
+  e.Add(0.005, 0.005, 0.0075, true);
+  EXPECT_DOUBLE_EQ(e.work_s(), 0.005);
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 2.5);
+  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.0125);
 }
 
 TEST(LoadEstimator, WindowsAreBounded) {
   LoadEstimator e;
-  for (int i = 0; i < 100; ++i) e.Add(0.030, 0.030, i == 0);
-  // Only the last kTimingWindow CPU times count: nine fast ones replace the slow history.
-  for (size_t i = 0; i < LoadEstimator::kTimingWindow; ++i) e.Add(0.010, 0.010, false);
-  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.010);
-  // The share window: 16 iterations at share 1.5 after a history at share 1.
-  for (size_t i = 0; i < LoadEstimator::kShareWindow; ++i) e.Add(0.015, 0.010, false);
-  EXPECT_DOUBLE_EQ(e.share(), 1.5);
+  for (int i = 0; i < 100; ++i) e.Add(0.030, 0.030, 0.030, i == 0);  // speed 2
+  for (size_t i = 0; i < LoadEstimator::kWorkWindow; ++i) e.Add(0.010, 0.010, 0.0, false);
+  EXPECT_DOUBLE_EQ(e.work_s(), 0.010);
+  // kSpeedBlocks blocks at speed 1 replace the history at 2 (50 ms of runnable time each).
+  for (int i = 0; i < 5 * static_cast<int>(LoadEstimator::kSpeedBlocks); ++i)
+    e.Add(0.010, 0.010, 0.0, false);
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 1.0);
 }
 
-TEST(LoadEstimator, NoCpuTimeMeansShareOne) {
+TEST(LoadEstimator, BeforeTheFirstBlockThePartSeenSoFarCounts) {
   LoadEstimator e;
-  e.Add(0.010, 0.0, true);
-  EXPECT_DOUBLE_EQ(e.share(), 1.0);
-  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.0);
+  e.Add(0.002, 0.002, 0.006, true);  // 8 ms of a 50 ms block: speed 4 so far
+  EXPECT_DOUBLE_EQ(e.speed_factor(), 4.0);
+  EXPECT_DOUBLE_EQ(e.iteration_s(), 0.008);
+}
+
+TEST(LoadEstimator, BadInputCountsAsZero) {
+  LoadEstimator e;
+  e.Add(-1, std::numeric_limits<double>::quiet_NaN(), -5, true);
+  EXPECT_EQ(e.work_s(), 0.0);
+  EXPECT_EQ(e.speed_factor(), 1.0);
+  EXPECT_EQ(e.iteration_s(), 0.0);
 }
 
 }  // namespace

@@ -59,7 +59,9 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.smoothed_iter_s(smoothed_iter_s);
   t.wait_s(last_wait_s);
   t.objects(static_cast<uint32_t>(OwnedCount()));
-  t.cost_s(OwnedCost());
+  // The node's work (CPU time of its step's computation): T / cost_s is its speed factor,
+  // which the peers' offload rule scales object costs by (balancer::CostOn).
+  t.cost_s(load.work_s());
   t.leaving(leaving);
   outbox.Write(timing_w, t, "NodeTiming");
   last_timing_publish = Clock::now();
@@ -115,11 +117,13 @@ int SimNode::Impl::OwnedCount() const {
 std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   std::vector<balancer::NodeLoad> v;
   const int n = OwnedCount();
-  v.push_back({me, smoothed_iter_s, n, !stop, n ? OwnedCost() / n : 0.0});
+  // Like the peers' (from their NodeTiming): the work per object and T / work.
+  v.push_back({me, smoothed_iter_s, n, !stop, n ? load.work_s() / n : 0.0, load.speed_factor()});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,
-                 p.objects ? p.cost_s / p.objects : 0.0});
+                 p.objects ? p.cost_s / p.objects : 0.0,
+                 p.cost_s > 0 ? p.smoothed_iter_s / p.cost_s : 0.0});
   }
   return v;
 }

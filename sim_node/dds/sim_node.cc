@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <set>
 #include <sstream>
@@ -21,6 +22,21 @@ double ThreadCpuS() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The calling thread's time on a CPU and waiting runnable (s) since it started, from the
+// scheduler's statistics (/proc/thread-self/schedstat: ns on a CPU, ns waiting runnable,
+// timeslices). false where the kernel does not keep them.
+bool ThreadSchedstat(double* on_cpu_s, double* runnable_wait_s) {
+  std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r");
+  if (!f) return false;
+  unsigned long long on_ns = 0, wait_ns = 0;
+  const bool ok = std::fscanf(f, "%llu %llu", &on_ns, &wait_ns) == 2;
+  std::fclose(f);
+  if (!ok) return false;
+  *on_cpu_s = 1e-9 * static_cast<double>(on_ns);
+  *runnable_wait_s = 1e-9 * static_cast<double>(wait_ns);
+  return true;
 }
 
 }  // namespace
@@ -171,7 +187,7 @@ int SimNode::Impl::Run() {
     cpu += ThreadCpuS() - cpu1;
     last_iter_s = compute;
     last_wait_s = waited;
-    MeasureIteration(done == 0, compute, cpu);
+    MeasureIteration(done == 0, cpu);
     UpdateCosts();
     PublishTiming();
     ++done;
@@ -192,8 +208,27 @@ int SimNode::Impl::Run() {
   return 0;
 }
 
-void SimNode::Impl::MeasureIteration(bool first, double compute, double cpu) {
-  smoothed_iter_s = load.Add(compute, cpu, first || restart_smoothing);
+void SimNode::Impl::MeasureIteration(bool first, double cpu) {
+  // The speed: the stepping thread's time on a CPU and waiting runnable over the whole loop
+  // since the last iteration (waits at the gate are blocked time, in neither). Without
+  // schedstat, the time on a CPU of the compute and no wait: speed factor 1, T the CPU time.
+  double on_cpu = 0, wait = 0;
+  if (ThreadSchedstat(&on_cpu, &wait)) {
+    const double d_on = first ? cpu : on_cpu - sched_on_cpu_s;
+    const double d_wait = first ? 0.0 : wait - sched_wait_s;
+    sched_on_cpu_s = on_cpu;
+    sched_wait_s = wait;
+    on_cpu = d_on;
+    wait = d_wait;
+  } else {
+    if (!schedstat_missing_logged) {
+      spdlog::warn("sim_node {}: no /proc/thread-self/schedstat; the speed factor stays 1", me);
+      schedstat_missing_logged = true;
+    }
+    on_cpu = cpu;
+    wait = 0;
+  }
+  smoothed_iter_s = load.Add(cpu, on_cpu, wait, first || restart_smoothing);
   restart_smoothing = false;
 }
 

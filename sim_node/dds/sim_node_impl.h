@@ -157,10 +157,12 @@ struct SimNode::Impl {
   std::vector<Command> scheduled;                            // commands for a later step
 
   // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
-  std::vector<double> cost_ema;    // per body index: smoothed measured cost (s)
-  bool restart_smoothing = false;  // the owned set changed: restart smoothed_iter_s
-  balancer::LoadEstimator load;    // the balancer's T (median CPU time x share of the core)
-  double smoothed_iter_s = 0;      // load's latest estimate
+  std::vector<double> cost_ema;                 // per body index: smoothed measured cost (s)
+  bool restart_smoothing = false;               // the owned set changed: restart smoothed_iter_s
+  balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
+  double smoothed_iter_s = 0;                   // load's latest estimate
+  double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
+  bool schedstat_missing_logged = false;
   double last_iter_s = 0, last_wait_s = 0;
   int64_t completed_step = 0;  // the last step whose Correct() is done
   std::ofstream metrics;
@@ -182,8 +184,9 @@ struct SimNode::Impl {
   // sim_node.cc
   void Configure();
   int Run();
-  // The balancer's T after an iteration of `compute_s` wall and `cpu_s` CPU seconds.
-  void MeasureIteration(bool first, double compute_s, double cpu_s);
+  // The balancer's T after an iteration of `cpu_s` CPU seconds of computation (the work; the
+  // speed comes from the thread's schedstat).
+  void MeasureIteration(bool first, double cpu_s);
   void UpdateCosts();
 
   // endpoints.cc
