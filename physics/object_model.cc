@@ -157,6 +157,8 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
       (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
 
   vertex_modes_.resize(3 * V, m);
+  vertex_modes_by_axis_.resize(3 * V, m);
+  rest_vertices_by_axis_ = rest_vertices_.transpose();
   vertex_shape_.resize(27, V);
   double N[27];
   for (int v = 0; v < V; ++v) {
@@ -167,6 +169,7 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
         double s = 0;
         for (int n = 0; n < 27; ++n) s += N[n] * node_modes_(3 * n + a, k);
         vertex_modes_(3 * v + a, k) = s;
+        vertex_modes_by_axis_(v + V * a, k) = s;
       }
     }
   }

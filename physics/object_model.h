@@ -99,6 +99,12 @@ class ObjectModel {
   const Eigen::MatrixXd& node_modes() const { return node_modes_; }  // 81 x m kept modes
   // Displacement of every rest vertex per unit amplitude: 3V x m (row 3 v + axis).
   const Eigen::MatrixXd& vertex_modes() const { return vertex_modes_; }
+  // The same two by axis (all x, then all y, then all z), for loops over all vertices that
+  // handle one axis per SIMD lane: V x 3 rest vertices, 3V x m modes (row v + V axis).
+  const Eigen::Matrix<double, Eigen::Dynamic, 3>& rest_vertices_by_axis() const {
+    return rest_vertices_by_axis_;
+  }
+  const Eigen::MatrixXd& vertex_modes_by_axis() const { return vertex_modes_by_axis_; }
 
   // u(r) = W(r) q: W is 3 x m (1/sqrt(kg)), the modal load projection of a force f applied
   // at material point r is W(r)^T f.
@@ -160,6 +166,8 @@ class ObjectModel {
   Eigen::VectorXd damping_;
   Eigen::MatrixXd node_modes_;
   Eigen::MatrixXd vertex_modes_;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> rest_vertices_by_axis_;
+  Eigen::MatrixXd vertex_modes_by_axis_;
   Eigen::Matrix<double, 27, Eigen::Dynamic> vertex_shape_;  // N_n(r_v / h), column v
   std::vector<VertexCluster> clusters_;
   double surface_inverse_mass_ = 0;

@@ -233,24 +233,29 @@ void World::UpdateVertices(Body& b) {
   const ObjectModel& m = *b.model;
   b.vertices_current = true;
   const int V = m.vertex_count();
-  b.world_vertices.resize(3, V);
-  const Eigen::Matrix3Xd& rest = m.rest_vertices();
   const bool deformed = !b.field.zero;
-  if (deformed) vertex_scratch_.noalias() = m.vertex_modes() * b.state.modes;
   b.max_vertex_displacement = deformed ? b.field.displacement_bound : 0.0;
-  // One pass: deformed rest vertex, world vertex and the box.
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (int v = 0; v < V; ++v) {
-    Eigen::Vector3d r = rest.col(v);
-    if (deformed) r += vertex_scratch_.segment<3>(3 * v);
-    const Eigen::Vector3d X = b.R_WB * r + b.state.p_WB;
-    b.world_vertices.col(v) = X;
-    lo = lo.cwiseMin(X);
-    hi = hi.cwiseMax(X);
+  // By axis, all vertices at once: X_i = R_i0 r_x + R_i1 r_y + R_i2 r_z + p_i with r the
+  // deformed rest vertex, summed in the order of R * r + p.
+  const auto& rest = m.rest_vertices_by_axis();
+  if (deformed) {
+    vertex_scratch_.noalias() = m.vertex_modes_by_axis() * b.state.modes;
+    axis_scratch_ = rest + Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3>>(
+                               vertex_scratch_.data(), V, 3);
+  } else {
+    axis_scratch_ = rest;
   }
-  b.box_min = lo;
-  b.box_max = hi;
+  const auto x = axis_scratch_.col(0).array(), y = axis_scratch_.col(1).array(),
+             z = axis_scratch_.col(2).array();
+  const Eigen::Matrix3d& R = b.R_WB;
+  const Eigen::Vector3d& p = b.state.p_WB;
+  world_scratch_.resize(V, 3);
+  for (int i = 0; i < 3; ++i) {
+    world_scratch_.col(i).array() = R(i, 0) * x + R(i, 1) * y + R(i, 2) * z + p(i);
+    b.box_min(i) = world_scratch_.col(i).minCoeff();
+    b.box_max(i) = world_scratch_.col(i).maxCoeff();
+  }
+  b.world_vertices = world_scratch_.transpose();
   if (m.mode_count() > 0) {
     Eigen::Matrix<double, 81, 1> Ud;
     Ud.noalias() = m.node_modes() * b.state.mode_rates;
