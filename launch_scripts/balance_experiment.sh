@@ -1,21 +1,38 @@
 #!/usr/bin/env bash
-# The load-leveling experiment of thesis section 2.5.2 (figs. 2-6, 2-7): 3 sim_nodes on
-# scenes/balance_30.yaml, all 30 objects on node 1 at the start, the offload rule switched on
-# at step 50; an outside CPU load (two busy processes pinned to node 1's core) from step 150 to 350.
-# Node 1 runs alone on core 0, nodes 2 and 3 share core 1 (taskset), so the outside load slows
-# node 1 only and the shared core makes nodes 2 and 3 the slower machines.
-# Outputs in --out DIR: objects.png (objects per node vs step), iter.png (smoothed iteration
-# time per node vs step), summary.json (also printed on stdout), the metrics and logs.
+# The load-leveling experiment of thesis section 2.5.2 (figs. 2-6, 2-7): 3 sim_nodes, all 30
+# objects on node 1 at the start, the offload rule switched on at --start; an outside CPU load
+# (a busy process) on node 1's machine from step --load-from to --load-until.
+#
+# The three machines (--isolation):
+#   cgroup   each node in its own CPU cgroup with a quota of --speeds of a core (default
+#            0.6,0.45,0.45: machines of set, unequal speeds, 1.5 cores in all, leaving the rest
+#            to DDS's threads and the machine), period --period-us; the outside load runs in
+#            node 1's group, so it takes node 1's quota, not another node's. cgroup v1 (`cpu`
+#            controller) or v2 (`cpu.max`), as the machine has; needs write access (root).
+#   taskset  a core per node (node k on core k-1; the load on node 1's core) where there are 4
+#            cores or more; on fewer, node 1 alone on core 0 and nodes 2 and 3 sharing core 1.
+#   auto     (default) cgroup where the cgroup file system is writable, else taskset (it says so).
+# The nodes run unpaced (--rate 0) under the bounded-asynchrony gate, so an iteration is the
+# node's own compute, several ms on scenes/balance_30_steady.yaml (heavy like objects,
+# no contacts: an object's cost does not jump).
 # --rule static is the baseline: no balancing, the objects spread 10 / 10 / 10 from the start
-# (the default partition), the same pinning and load; its spread is what the iteration times
-# scatter by with no migration at all.
+# (the default partition), on equal machines (every quota the mean of --speeds unless --speeds
+# is given) and without the load unless --load is given: its spread is the noise floor.
+# --runs K: K runs in DIR/run1..K, then a JSON object with each run's summary and the medians
+# (tools/balance_report.py --aggregate). The plots are those of the last run.
+# Outputs in --out DIR: objects.png (objects per node vs step), iter.png (the balancer's T per
+# node vs step), summary.json (also printed on stdout), the metrics and logs.
 # DSIM_BALANCE_FLAGS: more sim_node flags for every node (e.g. "--balance-dead-band 0.15").
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
-#        [--load-from 150] [--load-until 350] [--rate 100] [--out DIR] [--domain N] [--no-load]
+#        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
+#        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
+#        [--scene FILE] [--runs K] [--out DIR] [--domain N]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=100 domain=$(( 120 + $$ % 100 )) load=1
+rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
+load=default isolation=auto speeds="" period_us=5000 runs=1 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
+args=("$@")
 while [ $# -gt 0 ]; do
   case "$1" in
     --rule) rule=$2; shift 2 ;;
@@ -27,26 +44,126 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --no-load) load=0; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --load) load=1; shift ;;
+    --isolation) isolation=$2; shift 2 ;;
+    --speeds) speeds=$2; shift 2 ;;
+    --period-us) period_us=$2; shift 2 ;;
+    --scene) scene=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$rule" in thesis|spread|static) ;; *) echo "balance_experiment.sh: --rule must be thesis, spread or static, got '$rule'" >&2; exit 2 ;; esac
-dsim_ensure_binaries sim_node
+case "$isolation" in auto|cgroup|taskset) ;; *) echo "balance_experiment.sh: --isolation must be auto, cgroup or taskset, got '$isolation'" >&2; exit 2 ;; esac
+[[ "$runs" =~ ^[1-9][0-9]*$ ]] || { echo "balance_experiment.sh: --runs must be a positive integer, got '$runs'" >&2; exit 2; }
 command -v python3 >/dev/null || { echo "balance_experiment.sh: needs python3 (launch_scripts/install_deps.sh installs it)" >&2; exit 1; }
+
+if [ "$runs" -gt 1 ]; then
+  # Each run is this script again with --runs 1 in its own folder and domain.
+  mkdir -p "$out"
+  for k in $(seq 1 "$runs"); do
+    bash "$0" "${args[@]}" --runs 1 --out "$out/run$k" --domain $(( (domain + k) % 230 )) >/dev/null
+    echo "balance_experiment: run $k of $runs: $(cat "$out/run$k/summary.json")" >&2
+  done
+  python3 "$DSIM_ROOT/tools/balance_report.py" --aggregate "$out"/run*/summary.json | tee "$out/summary.json"
+  for f in objects.png iter.png series.dat; do [ -f "$out/run$runs/$f" ] && cp "$out/run$runs/$f" "$out/"; done
+  exit 0
+fi
+
+[ "$load" = default ] && { [ "$rule" = static ] && load=0 || load=1; }
+if [ -z "$speeds" ]; then
+  speeds=0.6,0.45,0.45
+  [ "$rule" = static ] && speeds=0.5,0.5,0.5
+fi
+IFS=, read -r -a speed <<<"$speeds"
+[ "${#speed[@]}" = 3 ] || { echo "balance_experiment.sh: --speeds needs 3 values (cores per node), got '$speeds'" >&2; exit 2; }
+dsim_ensure_binaries sim_node
 mkdir -p "$out"
 rm -f "$out"/m*.jsonl "$out"/*.png "$out"/summary.json
-scene=$DSIM_ROOT/scenes/balance_30.yaml
-cores=$(nproc)
-core_b=$(( cores > 1 ? 1 : 0 ))
-pids=()
-busy=""
-cleanup() {
-  [ -n "$busy" ] && { pkill -P "$busy" 2>/dev/null; kill "$busy" 2>/dev/null; } || true
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
+
+# ---- the machines -------------------------------------------------------------------------
+groups=()
+cg_kind=""
+cg_root=""
+if [ "$isolation" != taskset ]; then
+  if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
+    cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
+  elif [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw cpu /sys/fs/cgroup/cgroup.controllers &&
+       [ -w /sys/fs/cgroup ]; then
+    cg_kind=v2 cg_root=/sys/fs/cgroup
+  fi
+  if [ -z "$cg_kind" ]; then
+    [ "$isolation" = cgroup ] && echo "balance_experiment: no writable CPU cgroup (/sys/fs/cgroup/cpu or cgroup v2 cpu.max); run as root or use --isolation taskset" >&2
+    [ "$isolation" = cgroup ] && exit 1
+    echo "balance_experiment: CPU cgroups cannot be written here; falling back to taskset" >&2
+    isolation=taskset
+  else
+    isolation=cgroup
+  fi
+fi
+remove_groups() {
+  for g in "${groups[@]}"; do
+    # A group can go once its processes are gone. Only this script put processes there (its
+    # children, killed and waited for by now); any still there are killed.
+    for _ in 1 2 3 4 5 6 7 8 9 10; do
+      rmdir "$g" 2>/dev/null && break
+      while read -r p; do kill -KILL "$p" 2>/dev/null || true; done <"$g/cgroup.procs"
+      sleep 0.1
+    done
+    if [ -d "$g" ]; then echo "balance_experiment: could not remove $g" >&2; fi
+  done
+  groups=()
 }
+cleanup() {
+  dsim_stop_children
+  remove_groups
+}
+pids=()
 trap cleanup EXIT INT TERM
+# make_group NAME CORES: a group with a quota of CORES of a core; prints its path.
+make_group() {
+  local g=$cg_root/$1 quota
+  quota=$(python3 -c "print(max(1000, round($2 * $period_us)))")
+  mkdir "$g"
+  # The quota caps the machine's speed; the weight (the largest there is) makes it get that
+  # much even while other processes keep the machine's cores busy, for a set speed.
+  if [ "$cg_kind" = v1 ]; then
+    echo "$period_us" >"$g/cpu.cfs_period_us"
+    echo "$quota" >"$g/cpu.cfs_quota_us"
+    echo 262144 >"$g/cpu.shares"
+  else
+    grep -qw cpu "$cg_root/cgroup.subtree_control" || echo +cpu >"$cg_root/cgroup.subtree_control"
+    echo "$quota $period_us" >"$g/cpu.max"
+    echo 10000 >"$g/cpu.weight"
+  fi
+  echo "$g"
+}
+# in_machine K CMD...: runs CMD on node K's machine (its group, or its core), in place of the
+# calling (sub)shell, so that `in_machine K CMD &` leaves in $! the pid of CMD itself.
+in_machine() {
+  local k=$1; shift
+  if [ "$isolation" = cgroup ]; then
+    exec sh -c 'echo $$ > "$0/cgroup.procs" && exec "$@"' "${groups[$((k - 1))]}" "$@"
+  else
+    exec taskset -c "${core[$((k - 1))]}" "$@"
+  fi
+}
+if [ "$isolation" = cgroup ]; then
+  for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
+  echo "balance_experiment: cgroup $cg_kind machines of ${speeds} of a core (period ${period_us} us)" >&2
+else
+  cores=$(nproc)
+  if [ "$cores" -ge 4 ]; then
+    core=(0 1 2)
+    echo "balance_experiment: taskset, a core per node (0, 1, 2)" >&2
+  else
+    core=(0 $(( cores > 1 ? 1 : 0 )) $(( cores > 1 ? 1 : 0 )))
+    echo "balance_experiment: taskset on $cores cores: node 1 alone on core 0, nodes 2 and 3 sharing core ${core[1]}" >&2
+  fi
+fi
+
+# ---- the nodes ----------------------------------------------------------------------------
 if [ "$rule" = static ]; then
   common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 3 --steps $(( steps + 20 )) --rate "$rate" --balance off
           --domain "$domain")
@@ -57,29 +174,39 @@ else
   joiner=(--own none)
 fi
 for k in 2 3; do
-  taskset -c "$core_b" "$DSIM_BIN/sim_node" --node-id $k "${joiner[@]}" "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
+  in_machine $k "$DSIM_BIN/sim_node" --node-id $k "${joiner[@]}" "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
   pids+=($!)
 done
 sleep 1
-taskset -c 0 "$DSIM_BIN/sim_node" --node-id 1 "${common[@]}" --metrics "$out/m1.jsonl" 2>"$out/node1.log" &
-pids+=($!)
+in_machine 1 "$DSIM_BIN/sim_node" --node-id 1 "${common[@]}" --metrics "$out/m1.jsonl" 2>"$out/node1.log" &
+node1=$!
+pids+=($node1)
 step_of_node1() { tail -n 1 "$out/m1.jsonl" 2>/dev/null | sed -n 's/.*"step":\([0-9]*\).*/\1/p'; }
+# Waits until node 1 is at step $1 or has stopped.
+wait_step() {
+  until [ "$(step_of_node1)" != "" ] && [ "$(step_of_node1)" -ge "$1" ]; do
+    kill -0 "$node1" 2>/dev/null || return 0
+    sleep 0.01
+  done
+}
 if [ "$load" = 1 ]; then
-  until [ "$(step_of_node1)" != "" ] && [ "$(step_of_node1)" -ge "$load_from" ]; do sleep 0.01; done
-  # Two busy processes: node 1 keeps a third of its core (alone, it would keep half, as nodes 2
-  # and 3 do on theirs).
-  taskset -c 0 sh -c 'sh -c "while :; do :; done" & while :; do :; done' &
+  wait_step "$load_from"
+  in_machine 1 sh -c 'while :; do :; done' &
   busy=$!
-  echo "balance_experiment: outside load on core 0 (node 1) from step $(step_of_node1)" >&2
-  until [ "$(step_of_node1)" -ge "$load_until" ]; do sleep 0.01; done
-  pkill -P "$busy" 2>/dev/null || true; kill "$busy"; wait "$busy" 2>/dev/null || true; busy=""
+  pids+=($busy)
+  echo "balance_experiment: outside load on node 1's machine from step $(step_of_node1)" >&2
+  wait_step "$load_until"
+  kill -KILL "$busy" 2>/dev/null || true  # a busy loop: nothing to clean up
+  wait "$busy" 2>/dev/null || true
+  pids=("${pids[@]:0:3}")
   echo "balance_experiment: outside load stopped at step $(step_of_node1)" >&2
 fi
 for p in "${pids[@]}"; do wait "$p"; done
 pids=()
+remove_groups
 python3 "$DSIM_ROOT/tools/balance_report.py" --dir "$out" --steps "$steps" --start "$start" \
   --load-from "$( [ "$load" = 1 ] && echo "$load_from" || echo -1 )" --load-until "$load_until" --rule "$rule" \
-  >"$out/summary.json"
+  --isolation "$isolation" --speeds "$speeds" >"$out/summary.json"
 if command -v gnuplot >/dev/null; then
   gnuplot -e "dir='$out'; start=$start; lf=$load_from; lu=$load_until; withload=$load" "$DSIM_ROOT/tools/balance_plots.gp"
 else

@@ -11,6 +11,6 @@ set ylabel "objects"
 set title "objects per node (dashed: rule on; shaded: outside load on node 1)"
 plot for [k=1:3] dir."/series.dat" using 1:(column(1+k)) with steps lw 2 title sprintf("node %d", k)
 set output dir."/iter.png"
-set ylabel "smoothed iteration time (ms)"
-set title "iteration time per node"
+set ylabel "T = work x speed factor (ms)"
+set title "the balancer's iteration time T per node"
 plot for [k=1:3] dir."/series.dat" using 1:(column(4+k)) with lines lw 2 title sprintf("node %d", k)

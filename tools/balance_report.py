@@ -1,27 +1,104 @@
 #!/usr/bin/env python3
 """Summary of a balance experiment from the nodes' metrics (sim_node --metrics), as JSON.
 
-Per step: objects and smoothed iteration time of every node, the spread max/min of the
-smoothed times, and the ownership invariants (every object owned by exactly one node).
-Also writes DIR/series.dat for the plots. Balance means max/min <= 1.25 for 10 steps running.
+Per step: objects and the balancer's T (smoothed_iter_s = work_s x speed_factor) of every
+node, the spread max/min of the T's, and the ownership invariants (every object owned by
+exactly one node). Also writes DIR/series.dat for the plots. Balance means max/min <= 1.25 for
+10 steps running. Moves of an object straight back to the node it came from are counted as
+returns (the oscillation the dead band and the cool-down are there to prevent).
+
+--aggregate SUMMARY.json...: the medians over several runs' summaries (balance_experiment.sh
+--runs), with each run's summary and the targets checked on every run and on the medians.
 """
 import argparse
 import glob
 import json
 import os
+import statistics
 import sys
+
+# The live experiment's targets (thesis section 2.5.2: "within five to ten iterations").
+TARGETS = {"steps_to_balance": 10, "steps_to_rebalance": 20}
+
+
+def median(values):
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+
+def within(v, limit):
+    return v is not None and 0 <= v <= limit
+
+
+def aggregate(paths):
+    runs = [json.load(open(p)) for p in paths]
+    keys = ["steps_to_balance", "spread_median_balanced", "migrations", "returned_moves",
+            "work_ms_median", "speed_factor_median"]
+    out = {"runs": len(runs), "rule": runs[0].get("rule") if runs else None,
+           "isolation": runs[0].get("isolation") if runs else None,
+           "speeds": runs[0].get("speeds") if runs else None, "median": {}}
+    # "never" (-1) counts as the longest.
+    def steps(v):
+        return float("inf") if v is None or v < 0 else v
+    for k in keys:
+        vals = [r.get(k) for r in runs]
+        if k.startswith("steps"):
+            m = median([steps(v) for v in vals])
+            out["median"][k] = -1 if m == float("inf") else m
+        else:
+            out["median"][k] = median(vals)
+    loads = [r["load"] for r in runs if "load" in r]
+    if loads:
+        for k in ["steps_to_rebalance", "steps_to_rebalance_after"]:
+            m = median([steps(l.get(k)) for l in loads])
+            out["median"][k] = -1 if m == float("inf") else m
+    out["objects_per_step"] = {"min": min(r["objects_per_step"]["min"] for r in runs),
+                               "max": max(r["objects_per_step"]["max"] for r in runs)}
+    out["objects_duplicated"] = sum(r["objects_duplicated"] for r in runs)
+    out["objects_missing"] = sum(r["objects_missing"] for r in runs)
+    t = {}
+    if out["rule"] != "static":
+        t["balance_within_10_steps"] = {
+            "median": within(out["median"]["steps_to_balance"], TARGETS["steps_to_balance"]),
+            "every_run": all(within(r["steps_to_balance"], TARGETS["steps_to_balance"]) for r in runs)}
+        if loads:
+            t["rebalance_within_20_steps"] = {
+                "median": within(out["median"]["steps_to_rebalance"], TARGETS["steps_to_rebalance"]),
+                "every_run": all(within(l["steps_to_rebalance"], TARGETS["steps_to_rebalance"])
+                                 for l in loads)}
+        t["no_returns"] = {"median": (out["median"]["returned_moves"] or 0) == 0,
+                           "every_run": all(r.get("returned_moves", 0) == 0 for r in runs)}
+    else:
+        sp = out["median"]["spread_median_balanced"]
+        t["noise_floor_within_10_percent"] = {
+            "median": sp is not None and sp <= 0.10,
+            "every_run": all(r["spread_median_balanced"] is not None and r["spread_median_balanced"] <= 0.10
+                             for r in runs)}
+    t["objects_30_no_duplicates"] = (out["objects_per_step"]["min"] == out["objects_per_step"]["max"]
+                                     and out["objects_duplicated"] == 0 and out["objects_missing"] == 0)
+    out["targets"] = t
+    out["each_run"] = runs
+    print(json.dumps(out))
+    return 0
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--dir", required=True)
-    ap.add_argument("--steps", type=int, required=True)
-    ap.add_argument("--start", type=int, required=True)
+    ap.add_argument("--dir")
+    ap.add_argument("--steps", type=int)
+    ap.add_argument("--start", type=int)
     ap.add_argument("--load-from", type=int, default=-1)
     ap.add_argument("--load-until", type=int, default=-1)
     ap.add_argument("--rule", default="thesis")
+    ap.add_argument("--isolation", default=None)
+    ap.add_argument("--speeds", default=None)
     ap.add_argument("--tolerance", type=float, default=0.25)
+    ap.add_argument("--aggregate", nargs="+", metavar="SUMMARY")
     a = ap.parse_args()
+    if a.aggregate:
+        return aggregate(a.aggregate)
+    if a.dir is None or a.steps is None or a.start is None:
+        ap.error("--dir, --steps and --start are required (or --aggregate)")
     per_step = {}   # step -> node -> record
     summaries = {}
     for path in sorted(glob.glob(os.path.join(a.dir, "m*.jsonl"))):
@@ -40,8 +117,12 @@ def main():
     duplicated = missing = 0
     objects_min, objects_max = 1 << 30, 0
     spread = {}
+    owner_of = {}       # object -> its owner at the previous step
+    came_from = {}      # object -> the node it last came from
+    returns = []        # (step, object, node it went back to)
     with open(os.path.join(a.dir, "series.dat"), "w") as out:
-        out.write("# step " + " ".join(f"objects_{n}" for n in nodes) + " " + " ".join(f"iter_ms_{n}" for n in nodes) + "\n")
+        out.write("# step " + " ".join(f"objects_{n}" for n in nodes) + " " +
+                  " ".join(f"iter_ms_{n}" for n in nodes) + "\n")
         all_ids = None
         for s in steps:
             recs = per_step[s]
@@ -49,6 +130,12 @@ def main():
             for n in nodes:
                 for i in recs[n]["owned_ids"]:
                     owned[i] = owned.get(i, 0) + 1
+                    prev = owner_of.get(i)
+                    if prev is not None and prev != n:
+                        if came_from.get(i) == n:
+                            returns.append((s, i, n))
+                        came_from[i] = prev
+                    owner_of[i] = n
             if all_ids is None:
                 all_ids = set(owned)
             duplicated += sum(1 for c in owned.values() if c > 1)
@@ -71,8 +158,14 @@ def main():
                 return s - 9 - after
         return -1
 
+    balanced = [v for s, v in spread.items() if s > a.start + 20 and (a.load_from < 0 or s < a.load_from)]
+    work = [per_step[s][n].get("work_s") for s in steps for n in nodes if per_step[s][n].get("work_s")]
+    speed = [per_step[s][n].get("speed_factor") for s in steps for n in nodes
+             if per_step[s][n].get("speed_factor")]
     result = {
         "rule": a.rule,
+        "isolation": a.isolation,
+        "speeds": a.speeds,
         "nodes": len(nodes),
         "steps": len(steps),
         "balance_start": a.start,
@@ -81,16 +174,29 @@ def main():
         "objects_duplicated": duplicated,
         "objects_missing": missing,
         "migrations": sum(summaries[n].get("migrations_out", 0) for n in summaries),
+        "returned_moves": len(returns),
+        "returns": [{"step": s, "object": i, "to": n} for s, i, n in returns[:20]],
         "skipped_steps": sum(summaries[n].get("skipped_steps", 0) for n in summaries),
         "rejected": {n: summaries[n].get("rejected", {}) for n in summaries},
-        "spread_median_balanced": sorted(v for s, v in spread.items() if s > a.start + 20 and (a.load_from < 0 or s < a.load_from))[
-            len([1 for s in spread if s > a.start + 20 and (a.load_from < 0 or s < a.load_from)]) // 2] if any(
-            s > a.start + 20 and (a.load_from < 0 or s < a.load_from) for s in spread) else None,
+        "spread_median_balanced": sorted(balanced)[len(balanced) // 2] if balanced else None,
+        "work_ms_median": 1e3 * statistics.median(work) if work else None,
+        "speed_factor_median": statistics.median(speed) if speed else None,
     }
+    def rebalance(after, until):
+        """Steps from `after` until balance again, counted from `after` but only once the load
+        (or its end) has put the spread past the tolerance: before that the world is still in
+        the balance it had. 0: it never left the tolerance."""
+        out_at = next((s for s in steps if s > after and (until < 0 or s < until)
+                       and spread[s] > a.tolerance), None)
+        if out_at is None:
+            return 0
+        r = settle(out_at - 1, until)
+        return -1 if r < 0 else r + out_at - 1 - after
+
     if a.load_from >= 0:
         result["load"] = {"from": a.load_from, "until": a.load_until,
-                          "steps_to_rebalance": settle(a.load_from, a.load_until),
-                          "steps_to_rebalance_after": settle(a.load_until, -1)}
+                          "steps_to_rebalance": rebalance(a.load_from, a.load_until),
+                          "steps_to_rebalance_after": rebalance(a.load_until, -1)}
     print(json.dumps(result))
     return 0
 

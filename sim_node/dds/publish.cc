@@ -117,13 +117,16 @@ int SimNode::Impl::OwnedCount() const {
 std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   std::vector<balancer::NodeLoad> v;
   const int n = OwnedCount();
-  // Like the peers' (from their NodeTiming): the work per object and T / work.
-  v.push_back({me, smoothed_iter_s, n, !stop, n ? load.work_s() / n : 0.0, load.speed_factor()});
+  // Like the peers' (from their NodeTiming): the work per object and T / work. A node without
+  // objects computes a few µs per step among its DDS threads: too little work to tell its
+  // speed by, so its speed factor counts as unknown (0) on every node alike.
+  v.push_back(
+      {me, smoothed_iter_s, n, !stop, n ? load.work_s() / n : 0.0, n ? load.speed_factor() : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,
                  p.objects ? p.cost_s / p.objects : 0.0,
-                 p.cost_s > 0 ? p.smoothed_iter_s / p.cost_s : 0.0});
+                 p.objects && p.cost_s > 0 ? p.smoothed_iter_s / p.cost_s : 0.0});
   }
   return v;
 }
