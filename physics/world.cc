@@ -240,22 +240,31 @@ void World::UpdateVertices(Body& b) {
   const auto& rest = m.rest_vertices_by_axis();
   if (deformed) {
     vertex_scratch_.noalias() = m.vertex_modes_by_axis() * b.state.modes;
-    axis_scratch_ = rest + Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3>>(
-                               vertex_scratch_.data(), V, 3);
   } else {
-    axis_scratch_ = rest;
+    vertex_scratch_.setZero(3 * V);
   }
-  const auto x = axis_scratch_.col(0).array(), y = axis_scratch_.col(1).array(),
-             z = axis_scratch_.col(2).array();
-  const Eigen::Matrix3d& R = b.R_WB;
-  const Eigen::Vector3d& p = b.state.p_WB;
-  world_scratch_.resize(V, 3);
-  for (int i = 0; i < 3; ++i) {
-    world_scratch_.col(i).array() = R(i, 0) * x + R(i, 1) * y + R(i, 2) * z + p(i);
-    b.box_min(i) = world_scratch_.col(i).minCoeff();
-    b.box_max(i) = world_scratch_.col(i).maxCoeff();
+  const double *rx = rest.col(0).data(), *ry = rest.col(1).data(), *rz = rest.col(2).data();
+  const double *dx = vertex_scratch_.data(), *dy = dx + V, *dz = dy + V;
+  // Locals, so that the stores below cannot alias them.
+  const Eigen::Matrix3d R = b.R_WB;
+  const Eigen::Vector3d p = b.state.p_WB;
+  b.world_vertices.resize(3, V);
+  double* out = b.world_vertices.data();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (int v = 0; v < V; ++v) {
+    const double x = rx[v] + dx[v], y = ry[v] + dy[v], z = rz[v] + dz[v];
+    const Eigen::Vector3d X(R(0, 0) * x + R(0, 1) * y + R(0, 2) * z + p(0),
+                            R(1, 0) * x + R(1, 1) * y + R(1, 2) * z + p(1),
+                            R(2, 0) * x + R(2, 1) * y + R(2, 2) * z + p(2));
+    out[3 * v] = X(0);
+    out[3 * v + 1] = X(1);
+    out[3 * v + 2] = X(2);
+    lo = lo.cwiseMin(X);
+    hi = hi.cwiseMax(X);
   }
-  b.world_vertices = world_scratch_.transpose();
+  b.box_min = lo;
+  b.box_max = hi;
   if (m.mode_count() > 0) {
     Eigen::Matrix<double, 81, 1> Ud;
     Ud.noalias() = m.node_modes() * b.state.mode_rates;

@@ -209,10 +209,9 @@ class World {
   void ApplyPatch(Body& a, Body* b, double inverse_mass);
   std::vector<ContactPoint> patch_;
   // Scratch of the step, kept to avoid allocations: the state before a drift, the vertex
-  // displacements of one body (3V), its deformed rest and world vertices by axis.
+  // displacements of one body (3V, by axis).
   ObjectState previous_state_;
   Eigen::VectorXd vertex_scratch_;
-  Eigen::Matrix<double, Eigen::Dynamic, 3> axis_scratch_, world_scratch_;  // V x 3
 
   SceneConfig scene_;
   std::unordered_map<int, int> index_of_;  // object id -> body index
