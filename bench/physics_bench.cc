@@ -1,12 +1,15 @@
 // Physics benchmark (not a test): prints one JSON object on stdout.
 //  - bench_25 (the thesis's 25-object experiment) for --steps steps, --repeats times: steps per
-//    second and the split dynamics / collision / constraints (medians over repeats).
+//    second (wall clock, and per second of the thread's CPU time, which other processes on the
+//    core do not inflate) and the split dynamics / collision / constraints (medians over repeats).
 //  - The partition ceiling: the physics speedup that sim_node's default split of bench_400
 //    over 2, 3, 4 nodes allows (per-node physics time with remote states given, no DDS).
 //  - Cost growth at constant density: 25, 100, 400 and 1000 objects (generated piles of the
 //    bench's object, same spacing), time per object per step and steps per second.
 // Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
 // Exits non-zero only when it cannot run (e.g. the scene is missing).
+#include <time.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -26,6 +29,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// CPU time of the calling thread (s): unlike the wall clock, it does not count the time the
+// scheduler gives to other processes, so it stays comparable on a shared machine.
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -34,8 +45,8 @@ double Median(std::vector<double> v) {
 }
 
 struct RunFigures {
-  double steps_per_s = 0, dynamics_ms = 0, collision_ms = 0, constraints_ms = 0, contacts = 0,
-         wall_s = 0;
+  double steps_per_s = 0, cpu_steps_per_s = 0, dynamics_ms = 0, collision_ms = 0,
+         constraints_ms = 0, contacts = 0, wall_s = 0;
 };
 
 RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
@@ -43,6 +54,7 @@ RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
   std::vector<double> dyn, col, con;
   double contacts = 0;
   const auto t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
   for (int i = 0; i < steps; ++i) {
     world.Step();
     const auto& s = world.last_stats();
@@ -54,6 +66,7 @@ RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
   RunFigures f;
   f.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   f.steps_per_s = steps / f.wall_s;
+  f.cpu_steps_per_s = steps / (ThreadCpuSeconds() - cpu0);
   double sd = 0, sc = 0, sk = 0;
   for (int i = 0; i < steps; ++i) {
     sd += dyn[i];
@@ -172,10 +185,11 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     const dsim::SceneConfig scene = dsim::LoadSceneFile(scene_path);
-    std::vector<double> sps, dyn, col, con, contacts;
+    std::vector<double> sps, cpu_sps, dyn, col, con, contacts;
     for (int r = 0; r < repeats; ++r) {
       const RunFigures f = RunScene(scene, steps);
       sps.push_back(f.steps_per_s);
+      cpu_sps.push_back(f.cpu_steps_per_s);
       dyn.push_back(f.dynamics_ms);
       col.push_back(f.collision_ms);
       con.push_back(f.constraints_ms);
@@ -190,6 +204,7 @@ int main(int argc, char** argv) {
         {"steps_per_s_median", Median(sps)},
         {"steps_per_s_min", *std::min_element(sps.begin(), sps.end())},
         {"steps_per_s_max", *std::max_element(sps.begin(), sps.end())},
+        {"steps_per_cpu_s_median", Median(cpu_sps)},
         {"ms_per_step_median",
          {{"dynamics", Median(dyn)}, {"collision", Median(col)}, {"constraints", Median(con)}}},
         {"contacting_pairs_per_step", Median(contacts)},
@@ -204,6 +219,7 @@ int main(int argc, char** argv) {
       if (per_object_at_first == 0) per_object_at_first = us_per_object;
       scaling.push_back({{"objects", n},
                          {"steps_per_s", f.steps_per_s},
+                         {"steps_per_cpu_s", f.cpu_steps_per_s},
                          {"us_per_object_step", us_per_object},
                          {"ratio_to_smallest", us_per_object / per_object_at_first},
                          {"contacting_pairs_per_object", f.contacts / n},
