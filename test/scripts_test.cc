@@ -68,6 +68,27 @@ TEST(BalanceExperiment, StaticBaselineKeepsTheEvenSplitAndMovesNothing) {
   }
 }
 
+TEST(MusicWorldEval, ScoresTheDrummerAndARealTakeAndWritesTheSummary) {
+  const std::string dir = TempDir("musicworld_eval");
+  std::string cmd = Env() + "bash " + Source("launch_scripts/musicworld_eval.sh") +
+                    " --json --out " + dir + "/drummer > " + dir + "/drummer.json 2> " + dir +
+                    "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  auto j = nlohmann::json::parse(ReadFile(dir + "/drummer.json"));
+  EXPECT_EQ(j["methods"].size(), 4u);
+  EXPECT_GT(j["methods"]["kalman"]["hits_true"].get<int>(), 0);
+  EXPECT_EQ(nlohmann::json::parse(ReadFile(dir + "/drummer/summary.json")), j);
+  const std::string take = Source("test/data/ardrum_3_4_");
+  cmd = Env() + "bash " + Source("launch_scripts/musicworld_eval.sh") + " --trace " + take +
+        "left.csv --trace " + take + "right.csv --hits " + take +
+        "hits.csv --units-per-m 3.3 --json --out " + dir + "/take > " + dir + "/take.json 2> " +
+        dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  j = nlohmann::json::parse(ReadFile(dir + "/take.json"));
+  EXPECT_EQ(j["hits_by_hand"], 14);
+  EXPECT_EQ(j["methods"]["ceiling"]["hits_true"], 14);
+}
+
 TEST(RenderExamples, MakesThePicturesOfTheThesisExamples) {
   const std::string dir = TempDir("render_examples");
   const std::string cmd = Env() + "bash " + Source("launch_scripts/render_examples.sh") +
