@@ -18,6 +18,9 @@
 # --rule static is the baseline: no balancing, the objects spread 10 / 10 / 10 from the start
 # (the default partition), on equal machines (every quota the mean of --speeds unless --speeds
 # is given) and without the load unless --load is given: its spread is the noise floor.
+# --cooldown: sim_node's --balance-cooldown, 5 steps here: the work's median restarts at a
+# migration, so that 3 iterations of the new owned set already decide it; with 10 the thesis
+# rule, one receiver a round, could not balance within 10 steps of the start.
 # --runs K: K runs in DIR/run1..K, then a JSON object with each run's summary and the medians
 # (tools/balance_report.py --aggregate). The plots are those of the last run.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (the balancer's T per
@@ -26,11 +29,11 @@
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
 #        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
-#        [--scene FILE] [--runs K] [--out DIR] [--domain N]
+#        [--scene FILE] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-load=default isolation=auto speeds="" period_us=5000 runs=1 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+load=default isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
@@ -50,7 +53,8 @@ while [ $# -gt 0 ]; do
     --period-us) period_us=$2; shift 2 ;;
     --scene) scene=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
-    -h|--help) sed -n '2,31p' "$0"; exit 0 ;;
+    --cooldown) cooldown=$2; shift 2 ;;
+    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -170,7 +174,7 @@ if [ "$rule" = static ]; then
   joiner=()
 else
   common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 1 --steps $(( steps + 20 )) --rate "$rate" --balance on
-          --balance-start "$start" --balance-rule "$rule" --domain "$domain")
+          --balance-start "$start" --balance-rule "$rule" --balance-cooldown "$cooldown" --domain "$domain")
   joiner=(--own none)
 fi
 for k in 2 3; do

@@ -74,8 +74,9 @@ def aggregate(paths):
             "median": sp is not None and sp <= 0.10,
             "every_run": all(r["spread_median_balanced"] is not None and r["spread_median_balanced"] <= 0.10
                              for r in runs)}
-    t["objects_30_no_duplicates"] = (out["objects_per_step"]["min"] == out["objects_per_step"]["max"]
-                                     and out["objects_duplicated"] == 0 and out["objects_missing"] == 0)
+    t["all_objects_every_step_no_duplicates"] = (
+        all(r["objects_per_step"]["min"] == r["objects_per_step"]["max"] == r.get("objects_in_scene") > 0
+            for r in runs) and out["objects_duplicated"] == 0 and out["objects_missing"] == 0)
     out["targets"] = t
     out["each_run"] = runs
     print(json.dumps(out))
@@ -171,6 +172,7 @@ def main():
         "balance_start": a.start,
         "steps_to_balance": settle(a.start, a.load_from if a.load_from >= 0 else -1),
         "objects_per_step": {"min": objects_min, "max": objects_max},
+        "objects_in_scene": len(all_ids or ()),
         "objects_duplicated": duplicated,
         "objects_missing": missing,
         "migrations": sum(summaries[n].get("migrations_out", 0) for n in summaries),
