@@ -5,6 +5,7 @@
 #include <fcl/narrowphase/collision_object.h>
 
 #include <algorithm>
+#include <cstdint>
 
 namespace dsim {
 namespace {
@@ -40,6 +41,7 @@ struct Broadphase::Impl {
   std::vector<std::unique_ptr<BoxObject>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   bool registered = false;
+  std::vector<uint64_t> keys;  // scratch of Pairs()
 };
 
 Broadphase::Broadphase(int n) : impl_(std::make_unique<Impl>()) {
@@ -74,7 +76,15 @@ void Broadphase::Pairs(std::vector<std::pair<int, int>>* pairs) {
   }
   pairs->clear();
   impl_->manager.collide(pairs, &CollectPair);
-  std::sort(pairs->begin(), pairs->end());
+  // Sorted as one 64-bit key per pair (i above j): the order of std::sort on the pairs, at
+  // the cost of integer comparisons.
+  auto& keys = impl_->keys;
+  keys.clear();
+  for (const auto& [i, j] : *pairs)
+    keys.push_back(static_cast<uint64_t>(i) << 32 | static_cast<uint32_t>(j));
+  std::sort(keys.begin(), keys.end());
+  for (size_t k = 0; k < keys.size(); ++k)
+    (*pairs)[k] = {static_cast<int>(keys[k] >> 32), static_cast<int>(keys[k] & 0xffffffffu)};
 }
 
 }  // namespace dsim

@@ -148,6 +148,8 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   const double fraction = volume / (8.0 * half_extents_.prod());
   const Hex27Element element(half_extents_, d.material.density * fraction,
                              d.material.youngs_modulus * fraction, d.material.poisson_ratio);
+  for (int n = 0; n < 27; ++n)
+    node_positions_.col(n) = Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(half_extents_);
   basis_ = ComputeModalBasis(element.mass(), element.stiffness());
   DSIM_DEMAND(basis_.rigid_modes == 6);
   const int m = d.modes;
@@ -265,8 +267,8 @@ void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) co
   // Lebesgue constant of 3-point Lagrange interpolation is 1.25 per axis, 1.25^3 in 3D.
   double max_residual = 0;
   for (int n = 0; n < 27; ++n) {
-    const Eigen::Vector3d xn = Hex27Element::NodeNaturalCoordinates(n).cwiseProduct(half_extents_);
-    const Eigen::Vector3d res = f->nodal.row(n).transpose() - f->affine * xn - f->offset;
+    const Eigen::Vector3d res =
+        f->nodal.row(n).transpose() - f->affine * node_positions_.col(n) - f->offset;
     max_residual = std::max(max_residual, res.norm());
   }
   f->nonaffine_bound = 1.953125 * max_residual;

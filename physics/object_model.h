@@ -158,6 +158,7 @@ class ObjectModel {
   SurfaceMesh mesh_;
   Eigen::Matrix3Xd rest_vertices_;
   Eigen::Vector3d half_extents_;
+  Eigen::Matrix<double, 3, 27> node_positions_;  // element nodes, B frame (m)
   double bounding_radius_ = 0;
   double implicit_radius_ = 0;
   double sample_spacing_ = 0;
