@@ -80,8 +80,7 @@ int main(int argc, char** argv) {
   app.add_option("--data", data, "directory of NAME_left.csv, NAME_right.csv, NAME_hits.csv")
       ->required()
       ->check(CLI::ExistingDirectory);
-  app.add_option("--units-per-m", units_per_m, "trace units per metre")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--units-per-m", units_per_m, "trace units per metre")->check(CLI::PositiveNumber);
   app.add_option("--lead", lead, "sound pipeline lead (s)")->check(CLI::Range(0.001, 1.0));
   app.add_option("--fit", fit, "the takes the head quantile is chosen on")
       ->check(CLI::IsMember({"even", "odd"}));
@@ -100,7 +99,6 @@ int main(int argc, char** argv) {
     config.noise = noise_file.empty() ? pr::DefaultNoiseModel() : pr::LoadNoiseModel(noise_file);
     pr::TakeEvalOptions o;
     o.hit.lead_s = lead;
-    o.hit.on_time_s = 0.020;
     const size_t fit_parity = fit == "even" ? 0 : 1;
     const auto evaluate = [&](size_t parity, double q, std::vector<pr::TakeScore>* per_take) {
       pr::TakeEvalOptions oq = o;
@@ -140,7 +138,8 @@ int main(int argc, char** argv) {
       lags.push_back(1e3 * s.lag_s);
       if (takes_json) {
         nlohmann::json m = nlohmann::json::object();
-        for (const auto& [method, score] : s.methods) m[pr::HitMethodName(method)] = ScoreJson(score);
+        for (const auto& [method, score] : s.methods)
+          m[pr::HitMethodName(method)] = ScoreJson(score);
         m["ceiling"] = ScoreJson(s.ceiling);
         takes_out.push_back({{"take", takes[i].name},
                              {"lag_ms", 1e3 * s.lag_s},

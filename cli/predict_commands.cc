@@ -135,7 +135,6 @@ int RunRealHitEval(const HitEvalCommandOptions& o, const predictor::PredictorCon
   const std::vector<pr::MidiHit> hits = pr::LoadHitsCsv(o.hits_file);
   pr::TakeEvalOptions options;
   options.hit.lead_s = o.lead;
-  options.hit.on_time_s = 0.020;
   options.head_quantile = o.head_quantile;
   if (o.lag_given) options.lag_s = o.lag_s;
   const pr::TakeScore r = pr::EvaluateTake(hands, hits, config, options);

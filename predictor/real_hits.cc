@@ -48,15 +48,17 @@ double ApexTime(const TraceSample& a, const TraceSample& b, const TraceSample& l
   return (t >= b.t && t <= c.t) ? t : low.t;
 }
 
-}  // namespace
+// Below any trace: a head that nothing reaches.
+constexpr double kNoHead = 1e9;  // m
 
-const char* HandName(Hand h) { return h == Hand::kLeft ? "left" : "right"; }
+}  // namespace
 
 std::vector<MidiHit> ParseHitsCsv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
   int n = 0;
-  if (!std::getline(in, line)) Fail(source, 1, "empty file; expected the header t,instrument,velocity,limb");
+  if (!std::getline(in, line))
+    Fail(source, 1, "empty file; expected the header t,instrument,velocity,limb");
   ++n;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != "t,instrument,velocity,limb")
@@ -67,7 +69,9 @@ std::vector<MidiHit> ParseHitsCsv(const std::string& text, const std::string& so
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     const auto f = SplitComma(line);
-    if (f.size() != 4) Fail(source, n, "expected 4 fields (t,instrument,velocity,limb), got " + std::to_string(f.size()));
+    if (f.size() != 4)
+      Fail(source, n,
+           "expected 4 fields (t,instrument,velocity,limb), got " + std::to_string(f.size()));
     MidiHit h;
     h.t = Number(f[0], "t", source, n);
     if (h.t < 0) Fail(source, n, "t " + f[0] + " is negative; times start at 0");
@@ -80,7 +84,8 @@ std::vector<MidiHit> ParseHitsCsv(const std::string& text, const std::string& so
     h.limb = f[3];
     if (h.limb != "lefthand" && h.limb != "righthand" && h.limb != "rightfeet" &&
         h.limb != "unspecified")
-      Fail(source, n, "limb '" + h.limb + "'; expected lefthand, righthand, rightfeet or unspecified");
+      Fail(source, n,
+           "limb '" + h.limb + "'; expected lefthand, righthand, rightfeet or unspecified");
     hits.push_back(h);
   }
   return hits;
@@ -102,7 +107,8 @@ std::vector<StrokeBottom> StrokeBottoms(const Trace& trace, const StrokeOptions&
     const double z = S[k].position.z();
     if (!(z < S[k - 1].position.z() && z <= S[k + 1].position.z())) continue;
     double before = z, after = z;
-    for (size_t j = k; j-- > 0 && S[j].t >= S[k].t - W;) before = std::max(before, S[j].position.z());
+    for (size_t j = k; j-- > 0 && S[j].t >= S[k].t - W;)
+      before = std::max(before, S[j].position.z());
     for (size_t j = k + 1; j < S.size() && S[j].t <= S[k].t + W; ++j)
       after = std::max(after, S[j].position.z());
     if (before - z < o.min_depth || after - z < o.min_depth) continue;
@@ -120,7 +126,8 @@ HandHits AssignHits(const std::vector<MidiHit>& hits, const std::vector<StrokeBo
     for (size_t i = 0; i < bottoms[hand].size(); ++i) {
       const double d = bottoms[hand][i].t - t;
       if (d < StrokeOptions::kLagMin || d > StrokeOptions::kLagMax) continue;
-      if (best < 0 || std::abs(d - StrokeOptions::kNominalLag) < std::abs(best_d - StrokeOptions::kNominalLag)) {
+      if (best < 0 || std::abs(d - StrokeOptions::kNominalLag) <
+                          std::abs(best_d - StrokeOptions::kNominalLag)) {
         best = static_cast<int>(i);
         best_d = d;
       }
@@ -138,7 +145,10 @@ HandHits AssignHits(const std::vector<MidiHit>& hits, const std::vector<StrokeBo
     } else if (m.limb == "righthand") {
       hand = 1;
     } else if (b[0] >= 0 && b[1] >= 0) {
-      hand = std::abs(lag[0] - StrokeOptions::kNominalLag) <= std::abs(lag[1] - StrokeOptions::kNominalLag) ? 0 : 1;
+      hand = std::abs(lag[0] - StrokeOptions::kNominalLag) <=
+                     std::abs(lag[1] - StrokeOptions::kNominalLag)
+                 ? 0
+                 : 1;
     } else if (b[0] >= 0 || b[1] >= 0) {
       hand = b[0] >= 0 ? 0 : 1;
     }
@@ -175,9 +185,16 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
   r.hits = h.total();
   r.unassigned = h.unassigned;
   std::vector<double> truth[2];
+  bool has_head[2];
   for (int k = 0; k < 2; ++k) {
     for (double t : h.midi_t[k]) truth[k].push_back(t + r.lag_s);
-    r.head_z[k] = h.heights[k].empty() ? 0.0 : Percentile(h.heights[k], 100 * o.head_quantile);
+    has_head[k] = !h.heights[k].empty();
+    if (has_head[k]) r.head_z[k] = Percentile(h.heights[k], 100 * o.head_quantile);
+  }
+  // A hand that struck nothing in the take strikes the other hand's head (its strokes are
+  // false hits); with no hit at all there is no head to strike.
+  for (int k = 0; k < 2; ++k) {
+    if (!has_head[k]) r.head_z[k] = has_head[1 - k] ? r.head_z[1 - k] : -kNoHead;
   }
   std::vector<ScheduledSound> ceiling[2];
   for (int k = 0; k < 2; ++k) {

@@ -30,9 +30,6 @@
 
 namespace dsim::predictor {
 
-enum class Hand { kLeft = 0, kRight = 1 };
-const char* HandName(Hand h);
-
 struct MidiHit {
   double t = 0;  // s, on the kit's clock (the take's start at 0)
   std::string instrument;
@@ -56,12 +53,12 @@ struct StrokeBottom {
 };
 
 struct StrokeOptions {
-  double min_depth = 0.03;  // the fall and the rise on each side, at least (m)
+  double min_depth = 0.03;                       // the fall and the rise on each side, at least (m)
   static constexpr double kStrokeWindow = 0.25;  // s each side of the lowest sample
   // The window of (bottom - hit) in which a bottom can be a hit's: the hand reaches its lowest
   // point after the stick's contact by up to a few frames; before it by at most one.
-  static constexpr double kLagMin = -0.06;   // s
-  static constexpr double kLagMax = 0.15;    // s
+  static constexpr double kLagMin = -0.06;     // s
+  static constexpr double kLagMax = 0.15;      // s
   static constexpr double kNominalLag = 0.02;  // s: ties between the hands go to the nearer one
   // Hits of one hand closer than this are one stroke (two pads struck at once: cymbal and
   // hi-hat, a rim shot).
@@ -72,10 +69,10 @@ std::vector<StrokeBottom> StrokeBottoms(const Trace& trace, const StrokeOptions&
 
 // A take's hits as the hands played them.
 struct HandHits {
-  std::vector<double> midi_t[2];           // per hand: the hit times on the kit's clock (sorted)
-  std::vector<double> lag_pairs_s[2];      // per hand: (bottom - hit) of the hits matched to a bottom
-  std::vector<double> heights[2];          // per hand: the matched bottoms' heights
-  int unassigned = 0;                      // unlabelled hits near no bottom of either hand
+  std::vector<double> midi_t[2];       // per hand: the hit times on the kit's clock (sorted)
+  std::vector<double> lag_pairs_s[2];  // per hand: (bottom - hit) of the hits matched to a bottom
+  std::vector<double> heights[2];      // per hand: the matched bottoms' heights
+  int unassigned = 0;                  // unlabelled hits near no bottom of either hand
   int total() const { return static_cast<int>(midi_t[0].size() + midi_t[1].size()); }
 };
 
@@ -86,14 +83,17 @@ double FitLag(const HandHits& h);
 
 // One take: the two hands' traces (positions in m, z up) and the kit's hits.
 struct TakeEvalOptions {
-  HitEvalOptions hit;  // its drum_height is set per hand (head_quantile); on_time_s 20 ms
+  TakeEvalOptions() { hit.on_time_s = 0.020; }
+  // On time within 20 ms of the kit's hit; drum_height is set per hand (head_quantile).
+  HitEvalOptions hit;
   StrokeOptions stroke;
   // The tracker-to-MIDI lag (s); NaN: fitted (FitLag).
   double lag_s = std::numeric_limits<double>::quiet_NaN();
   // Each hand's drum head, for the methods that strike a head: this quantile of the heights of
   // the hand's bottoms at its hits (the kit's pads as this take's tracker frame puts them; the
   // pads differ in height and the hand's lowest point scatters about them with the stick's
-  // angle). Chosen on the takes used for fitting.
+  // angle). Chosen on the takes used for fitting. A hand with no hit in the take strikes the
+  // other hand's head.
   double head_quantile = 0.5;
 };
 

@@ -138,7 +138,6 @@ TEST(EvaluateTake, TheHandsLowestPointsMarkEveryContactWithinAFrame) {
   const Trace hands[2] = {LoadHand("left"), LoadHand("right")};
   PredictorConfig config;
   TakeEvalOptions o;
-  o.hit.on_time_s = 0.020;
   const TakeScore r = EvaluateTake(hands, LoadHitsCsv(kData + "hits.csv"), config, o);
   EXPECT_TRUE(r.lag_fitted);
   EXPECT_EQ(r.hits, 14);
