@@ -230,18 +230,23 @@ class Bank : public TranslationPredictor {
     for (size_t k = 0; k < leads_.size(); ++k) {
       if (leads_[k] == c.bank_detection_lead) detection_k_ = static_cast<int>(k);
     }
+    for (auto& m : members_) m.sq_error.assign(leads_.size(), 0.0);
+    scored_.assign(leads_.size(), 0);
     Reset();
   }
+  // A restart (a gap, a jump) clears the filters and the detection, not the members' recent
+  // errors: which member predicts best at a lead is a property of the tracker and the motion,
+  // not of the segment, and a ranking started afresh would predict with the detection winner
+  // (the constant-acceleration filter, a few samples old) for a lead's time after every
+  // restart.
   void Reset() override {
     for (auto& m : members_) {
       m.filter.Reset();
       m.history.clear();
       m.score = 0;
-      m.sq_error.assign(leads_.size(), 0.0);
     }
     winner_ = 2;
     outlier_ = false;
-    scored_.assign(leads_.size(), 0);
     short_memory_.Reset();
   }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
