@@ -24,7 +24,7 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"iter_s\":";
   AppendJsonNumber(line, iter_s, 6);
   line += ",\"smoothed_iter_s\":";
-  AppendJsonNumber(line, smoothed_iter_s, 6);
+  AppendJsonNumber(line, load.iteration_s(), 6);
   line += ",\"work_s\":";
   AppendJsonNumber(line, load.work_s(), 6);
   line += ",\"speed_factor\":";

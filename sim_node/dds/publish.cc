@@ -56,7 +56,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.node_id(me);
   t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
   t.iter_s(last_iter_s);
-  t.smoothed_iter_s(smoothed_iter_s);
+  t.smoothed_iter_s(load.iteration_s());
   t.wait_s(last_wait_s);
   t.objects(static_cast<uint32_t>(OwnedCount()));
   // The node's work (CPU time of its step's computation): T / cost_s is its speed factor,
@@ -120,8 +120,8 @@ std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   // Like the peers' (from their NodeTiming): the work per object and T / work. A node without
   // objects computes a few µs per step among its DDS threads: too little work to tell its
   // speed by, so its speed factor counts as unknown (0) on every node alike.
-  v.push_back(
-      {me, smoothed_iter_s, n, !stop, n ? load.work_s() / n : 0.0, n ? load.speed_factor() : 0.0});
+  v.push_back({me, load.iteration_s(), n, !stop, n ? load.work_s() / n : 0.0,
+               n ? load.speed_factor() : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,

@@ -228,7 +228,7 @@ void SimNode::Impl::MeasureIteration(bool first, double cpu) {
     on_cpu = cpu;
     wait = 0;
   }
-  smoothed_iter_s = load.Add(cpu, on_cpu, wait, first || restart_smoothing);
+  load.Add(cpu, on_cpu, wait, first || restart_smoothing);
   restart_smoothing = false;
 }
 

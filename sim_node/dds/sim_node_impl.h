@@ -158,9 +158,8 @@ struct SimNode::Impl {
 
   // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
   std::vector<double> cost_ema;                 // per body index: smoothed measured cost (s)
-  bool restart_smoothing = false;               // the owned set changed: restart smoothed_iter_s
+  bool restart_smoothing = false;               // the owned set changed: restart the work times
   balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
-  double smoothed_iter_s = 0;                   // load's latest estimate
   double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
   bool schedstat_missing_logged = false;
   double last_iter_s = 0, last_wait_s = 0;
