@@ -48,8 +48,7 @@ std::vector<Take> LoadTakes(const std::string& dir, double units_per_m) {
     const std::string base = (std::filesystem::path(dir) / n).string();
     t.hands[0] = pr::LoadTraceCsv(base + "_left.csv");
     t.hands[1] = pr::LoadTraceCsv(base + "_right.csv");
-    for (auto& h : t.hands)
-      for (auto& s : h.samples) s.position /= units_per_m;
+    for (auto& h : t.hands) pr::ScalePositions(&h, units_per_m);
     t.hits = pr::LoadHitsCsv(base + "_hits.csv");
     takes.push_back(std::move(t));
   }
@@ -107,9 +106,9 @@ int main(int argc, char** argv) {
       pr::HitScore ceiling;
       for (size_t i = parity; i < takes.size(); i += 2) {
         const pr::TakeScore s = pr::EvaluateTake(takes[i].hands, takes[i].hits, config, oq);
-        ceiling = pr::MergeScores(ceiling, s.ceiling, o.hit);
+        ceiling = pr::MergeScores(ceiling, s.ceiling);
         for (const auto& [m, score] : s.methods)
-          total[pr::HitMethodName(m)] = pr::MergeScores(total[pr::HitMethodName(m)], score, o.hit);
+          total[pr::HitMethodName(m)] = pr::MergeScores(total[pr::HitMethodName(m)], score);
         if (per_take) per_take->push_back(s);
       }
       total["ceiling"] = ceiling;

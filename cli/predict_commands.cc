@@ -130,8 +130,7 @@ int RunRealHitEval(const HitEvalCommandOptions& o, const predictor::PredictorCon
     throw std::invalid_argument("--hits needs two traces, --trace LEFT --trace RIGHT; got " +
                                 std::to_string(o.traces.size()));
   pr::Trace hands[2] = {pr::LoadTraceCsv(o.traces[0]), pr::LoadTraceCsv(o.traces[1])};
-  for (auto& h : hands)
-    for (auto& s : h.samples) s.position /= o.units_per_m;
+  for (auto& h : hands) pr::ScalePositions(&h, o.units_per_m);
   const std::vector<pr::MidiHit> hits = pr::LoadHitsCsv(o.hits_file);
   pr::TakeEvalOptions options;
   options.hit.lead_s = o.lead;

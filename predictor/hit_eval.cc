@@ -32,20 +32,6 @@ constexpr uint32_t kSensor = 1;  // the trace's one sensor
 // Trace time (s) on the policy's clock (ns).
 int64_t Ns(double t) { return static_cast<int64_t>(std::llround(t * 1e9)); }
 
-// The apex of the V that the lines through (a, b) and (c, d) make: where a stroke's fall and
-// its rebound meet, the contact, which no sample need catch at 120 Hz (a stick at 2 m/s moves
-// 17 mm between samples). False when the lines do not fall then rise.
-bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, const TraceSample& d,
-           double* t, double* z) {
-  const double s1 = (b.position.z() - a.position.z()) / (b.t - a.t);
-  const double s2 = (d.position.z() - c.position.z()) / (d.t - c.t);
-  if (!(s1 < 0 && s2 > 0)) return false;
-  // z = b.z + s1 (t - b.t) = c.z + s2 (t - c.t)
-  *t = (c.position.z() - b.position.z() + s1 * b.t - s2 * c.t) / (s1 - s2);
-  *z = b.position.z() + s1 * (*t - b.t);
-  return *t >= b.t - 1e-12 && *t <= c.t + 1e-12;
-}
-
 void SummariseErrors(HitScore* r) {
   r->timing_error_ms_mean = r->timing_error_ms_p95 = 0;
   if (r->errors_ms.empty()) return;
@@ -56,6 +42,17 @@ void SummariseErrors(HitScore* r) {
 }
 
 }  // namespace
+
+bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, const TraceSample& d,
+           double* t, double* z) {
+  const double s1 = (b.position.z() - a.position.z()) / (b.t - a.t);
+  const double s2 = (d.position.z() - c.position.z()) / (d.t - c.t);
+  if (!(s1 < 0 && s2 > 0)) return false;
+  // z = b.z + s1 (t - b.t) = c.z + s2 (t - c.t)
+  *t = (c.position.z() - b.position.z() + s1 * b.t - s2 * c.t) / (s1 - s2);
+  *z = b.position.z() + s1 * (*t - b.t);
+  return *t >= b.t - 1e-12 && *t <= c.t + 1e-12;
+}
 
 const char* HitMethodName(HitMethod m) {
   switch (m) {
@@ -222,7 +219,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   return r;
 }
 
-HitScore MergeScores(const HitScore& a, const HitScore& b, const HitEvalOptions&) {
+HitScore MergeScores(const HitScore& a, const HitScore& b) {
   HitScore r;
   r.hits_true = a.hits_true + b.hits_true;
   r.hits_on_time = a.hits_on_time + b.hits_on_time;

@@ -86,6 +86,13 @@ struct HitScore {
   std::vector<double> errors_ms;  // of the matched hits, in the order of the true hits
 };
 
+// The apex (t, z) of the V that the lines through (a, b) and (c, d) make: where a stroke's fall
+// and its rebound meet, the contact, which no sample need catch at 120 Hz (a stick at 2 m/s
+// moves 17 mm between samples). False when the lines do not fall then rise, or meet outside
+// b..c.
+bool VApex(const TraceSample& a, const TraceSample& b, const TraceSample& c, const TraceSample& d,
+           double* t, double* z);
+
 std::vector<double> TrueHits(const Trace& trace, double drum_height);
 
 std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
@@ -96,6 +103,6 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
                      const std::vector<double>& true_hits, const HitEvalOptions& options);
 
 // The score of a and b together (two hands, two takes): counts added, errors pooled.
-HitScore MergeScores(const HitScore& a, const HitScore& b, const HitEvalOptions& options);
+HitScore MergeScores(const HitScore& a, const HitScore& b);
 
 }  // namespace dsim::predictor

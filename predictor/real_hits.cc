@@ -37,15 +37,12 @@ double Number(const std::string& field, const std::string& what, const std::stri
   return v;
 }
 
-// The V apex of the fall (a, b) and the rise (c, d) where it lies between b and c, else b..c's
-// lowest sample time.
+// The V apex of the fall (a, b) and the rise (c, d) where it lies between b and c, else the
+// lowest sample's time.
 double ApexTime(const TraceSample& a, const TraceSample& b, const TraceSample& low,
                 const TraceSample& c, const TraceSample& d) {
-  const double s1 = (b.position.z() - a.position.z()) / (b.t - a.t);
-  const double s2 = (d.position.z() - c.position.z()) / (d.t - c.t);
-  if (!(s1 < 0 && s2 > 0)) return low.t;
-  const double t = (c.position.z() - b.position.z() + s1 * b.t - s2 * c.t) / (s1 - s2);
-  return (t >= b.t && t <= c.t) ? t : low.t;
+  double t = 0, z = 0;
+  return VApex(a, b, c, d, &t, &z) ? t : low.t;
 }
 
 // Below any trace: a head that nothing reaches.
@@ -205,7 +202,7 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
     }
   }
   r.ceiling = MergeScores(ScoreSounds(ceiling[0], truth[0], o.hit),
-                          ScoreSounds(ceiling[1], truth[1], o.hit), o.hit);
+                          ScoreSounds(ceiling[1], truth[1], o.hit));
   for (HitMethod m : AllHitMethods()) {
     HitScore per_hand[2];
     for (int k = 0; k < 2; ++k) {
@@ -213,7 +210,7 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
       ho.drum_height = r.head_z[k];
       per_hand[k] = ScoreSounds(ScheduleSounds(hands[k], m, config, ho), truth[k], ho);
     }
-    r.methods.emplace_back(m, MergeScores(per_hand[0], per_hand[1], o.hit));
+    r.methods.emplace_back(m, MergeScores(per_hand[0], per_hand[1]));
   }
   return r;
 }

@@ -178,4 +178,8 @@ Trace Decimate(const Trace& trace, double rate_hz) {
   return out;
 }
 
+void ScalePositions(Trace* trace, double units_per_m) {
+  for (auto& s : trace->samples) s.position /= units_per_m;
+}
+
 }  // namespace dsim::predictor

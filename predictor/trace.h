@@ -40,6 +40,9 @@ Trace LoadTraceCsv(const std::string& path);
 Trace ParseTraceCsv(const std::string& text, const std::string& source);
 void SaveTraceCsv(const Trace& trace, const std::string& path);
 
+// Positions divided by units_per_m: a trace recorded in other units, in metres.
+void ScalePositions(Trace* trace, double units_per_m);
+
 // Every sample at least 1/rate_hz after the previously kept one (a slower tracker).
 Trace Decimate(const Trace& trace, double rate_hz);
 

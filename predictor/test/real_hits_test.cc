@@ -18,7 +18,7 @@ constexpr double kUnitsPerM = 3.3;
 
 Trace LoadHand(const std::string& hand) {
   Trace t = LoadTraceCsv(kData + hand + ".csv");
-  for (auto& s : t.samples) s.position /= kUnitsPerM;
+  ScalePositions(&t, kUnitsPerM);
   return t;
 }
 
