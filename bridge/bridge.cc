@@ -186,7 +186,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::map<std::string, uint32_t> channel_of;
   uint32_t next = 1;
   for (const topics::TopicInfo& t : topics::All()) {
-    if (!o.topics.empty() && std::find(o.topics.begin(), o.topics.end(), t.name) == o.topics.end())
+    if (o.topics.empty() ? !t.by_default
+                         : std::find(o.topics.begin(), o.topics.end(), t.name) == o.topics.end())
       continue;
     channel_of[t.name] = next;
     channels.push_back(DdsChannel(next++, t));

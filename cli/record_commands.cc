@@ -137,7 +137,12 @@ std::vector<std::string> TopicsOrAll(const std::vector<std::string>& topics) {
     if (std::find(all.begin(), all.end(), t) == all.end())
       throw std::invalid_argument("unknown topic " + t);
   }
-  return topics.empty() ? EchoTopics() : topics;
+  if (!topics.empty()) return topics;
+  std::vector<std::string> defaults;
+  for (const topics::TopicInfo& t : topics::All()) {
+    if (t.by_default) defaults.push_back(t.name);
+  }
+  return defaults;
 }
 
 }  // namespace

@@ -39,7 +39,9 @@ void Check(eprosima::fastrtps::types::ReturnCode_t rc, const std::string& what);
 namespace qos {
 inline constexpr const char* kParticipant = "dsim.participant";
 inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
-inline constexpr const char* kStateLive = "dsim.state_live";  // a running node's ModalState reader
+inline constexpr const char* kStateLive =
+    "dsim.state_live";  // a ModalState reader of the live stream
+inline constexpr const char* kStateBatch = "dsim.state_batch";  // ModalStateBatch
 inline constexpr const char* kNodeTiming = "dsim.node_timing";
 inline constexpr const char* kSensorStream = "dsim.sensor_stream";  // SensorSample, PredictedPose
 inline constexpr const char* kEventLog = "dsim.event_log";          // Ownership

@@ -1,6 +1,6 @@
 # DDS types: one .idl per type, compiled by fastddsgen at build time into the build tree
 # (generated code is never committed). Consumers include "ModalState.h" etc.
-set(DSIM_IDL_TYPES ObjectSpec ModalState NodeTiming Ownership Command SensorSample PredictedPose PredictionEvent SoundEvent)
+set(DSIM_IDL_TYPES ObjectSpec ModalState ModalStateBatch NodeTiming Ownership Command SensorSample PredictedPose PredictionEvent SoundEvent)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${gen_dir})
 set(gen_sources)
@@ -11,7 +11,7 @@ foreach(type ${DSIM_IDL_TYPES})
            ${gen_dir}/${type}PubSubTypes.cxx ${gen_dir}/${type}PubSubTypes.h)
   add_custom_command(OUTPUT ${outs}
     COMMAND ${FASTDDSGEN} -replace -I ${CMAKE_CURRENT_SOURCE_DIR} -d ${gen_dir} ${idl}
-    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/ObjectSpec.idl
+    DEPENDS ${idl} ${CMAKE_CURRENT_SOURCE_DIR}/ObjectSpec.idl ${CMAKE_CURRENT_SOURCE_DIR}/ModalState.idl
     COMMENT "fastddsgen ${type}.idl"
     VERBATIM)
   list(APPEND gen_sources ${gen_dir}/${type}.cxx ${gen_dir}/${type}PubSubTypes.cxx)

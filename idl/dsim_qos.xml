@@ -16,12 +16,18 @@
     write to a WebSocket client p99 about 2 ms instead of 4-6 ms on two busy cores, at no cost
     in step time on bench_400 with 3 nodes). share/dsim_qos_async.xml, generated from this file, publishes
     asynchronously: the sending thread packs a step's states into fewer RTPS messages.
-  - dsim.state_live: the ModalState reader of a running sim_node, best-effort + volatile. A
-    moving object's state comes every step, so a lost one is replaced by the next instead of
-    being repaired; it spares the reliable protocol's per-sample bookkeeping (in Fast DDS 2.9
-    several system calls per sample on the reader side, most of a node's DDS time with
-    hundreds of objects). A node joins with a dsim.state_stream reader (the latest state of
-    every object at once, fixed ones included) and drops it once it runs.
+  - dsim.state_live: a ModalState reader of the running world only (render_node),
+    best-effort + volatile. A moving object's state comes every step, so a lost one is
+    replaced by the next instead of being repaired; it spares the reliable protocol's
+    per-sample bookkeeping (in Fast DDS 2.9 several system calls per sample on the reader
+    side).
+  - ModalStateBatch (dsim.state_batch): a node's states of one step in one sample, to the
+    other sim_nodes: reliable writer (any reader matches), best-effort + volatile readers
+    (the next step replaces a lost batch), keep-last 4 per node and chunk. Written
+    synchronously like ModalState; a chunk fits one transport message. A running sim_node
+    reads its peers' states only here; it joins with a dsim.state_stream reader of
+    ModalState (the latest state of every object at once, fixed ones included) and drops it
+    once it hears every peer's batches.
   Resource limits are explicit: Fast DDS's defaults allow only 10 instances (objects). Ownership
   keeps up to 64 claims per object for late joiners (only the newest epoch matters).
   - NodeTiming: reliable + volatile + keep-last 1, automatic liveliness with a 1 s lease: the
@@ -111,6 +117,38 @@
           <max_instances>10000</max_instances>
           <max_samples_per_instance>8</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+      </qos>
+    </data_reader>
+
+    <data_writer profile_name="dsim.state_batch">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>4096</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+      </qos>
+    </data_writer>
+    <data_reader profile_name="dsim.state_batch">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>65536</max_samples>
+          <max_instances>16384</max_instances>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -35,6 +36,7 @@ template <class F>
 decltype(auto) WithTopicType(const std::string& name, F&& f) {
   if (name == kObjectSpec) return f(TopicType<ObjectSpec, ObjectSpecPubSubType>{});
   if (name == kModalState) return f(TopicType<ModalState, ModalStatePubSubType>{});
+  if (name == kModalStateBatch) return f(TopicType<ModalStateBatch, ModalStateBatchPubSubType>{});
   if (name == kNodeTimingTopic) return f(TopicType<NodeTiming, NodeTimingPubSubType>{});
   if (name == kOwnership) return f(TopicType<Ownership, OwnershipPubSubType>{});
   if (name == kCommandTopic) return f(TopicType<Command, CommandPubSubType>{});

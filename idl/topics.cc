@@ -6,6 +6,7 @@ namespace dsim::topics {
 namespace detail {
 extern const char* const kSchemaObjectSpec;
 extern const char* const kSchemaModalState;
+extern const char* const kSchemaModalStateBatch;
 extern const char* const kSchemaNodeTiming;
 extern const char* const kSchemaOwnership;
 extern const char* const kSchemaCommand;
@@ -21,6 +22,8 @@ const std::vector<TopicInfo>& All() {
        "sim_node render_node"},
       {kModalState, "ModalState", kStateStream, detail::kSchemaModalState, "sim_node",
        "sim_node render_node"},
+      {kModalStateBatch, "ModalStateBatch", kStateBatch, detail::kSchemaModalStateBatch, "sim_node",
+       "sim_node", false},
       {kNodeTimingTopic, "NodeTiming", kNodeTiming, detail::kSchemaNodeTiming, "sim_node",
        "sim_node render_node"},
       {kOwnership, "Ownership", kEventLog, detail::kSchemaOwnership, "sim_node", "sim_node"},

@@ -13,7 +13,9 @@ namespace dsim::topics {
 // QoS profile names of idl/dsim_qos.xml, by intent (docs/architecture.md "QoS").
 inline constexpr const char* kParticipantProfile = "dsim.participant";
 inline constexpr const char* kStateStream = "dsim.state_stream";  // ObjectSpec, ModalState
-inline constexpr const char* kStateLive = "dsim.state_live";  // a running node's ModalState reader
+inline constexpr const char* kStateLive =
+    "dsim.state_live";  // a ModalState reader of the live stream
+inline constexpr const char* kStateBatch = "dsim.state_batch";      // ModalStateBatch
 inline constexpr const char* kNodeTiming = "dsim.node_timing";      // NodeTiming
 inline constexpr const char* kSensorStream = "dsim.sensor_stream";  // SensorSample, PredictedPose
 inline constexpr const char* kEventLog =
@@ -23,6 +25,7 @@ inline constexpr const char* kCommand = "dsim.command";  // Command
 // Topic names (= type names).
 inline constexpr const char* kObjectSpec = "ObjectSpec";
 inline constexpr const char* kModalState = "ModalState";
+inline constexpr const char* kModalStateBatch = "ModalStateBatch";
 inline constexpr const char* kNodeTimingTopic = "NodeTiming";
 inline constexpr const char* kOwnership = "Ownership";
 inline constexpr const char* kCommandTopic = "Command";
@@ -44,10 +47,13 @@ struct TopicInfo {
   // all) are not listed.
   const char* publishers;
   const char* subscribers;
+  // Whether recorders and bridges take the topic when no topics are named. ModalStateBatch
+  // is not taken: it carries the same states as ModalState, for the sim_nodes.
+  bool by_default = true;
 };
 
-// Every topic, in the order of the IDL files (ObjectSpec, ModalState, NodeTiming, Ownership,
-// Command, SensorSample, PredictedPose, PredictionEvent, SoundEvent).
+// Every topic, in the order of the IDL files (ObjectSpec, ModalState, ModalStateBatch, NodeTiming,
+// Ownership, Command, SensorSample, PredictedPose, PredictionEvent, SoundEvent).
 const std::vector<TopicInfo>& All();
 
 // The topic of that name, or nullptr.

@@ -1,6 +1,9 @@
 // A foreign participant publishes malformed and unauthorised samples into a running world:
 // each kind is rejected and counted by the nodes, never applied, and the run stays correct.
+// Running nodes take their peers' states from ModalStateBatch, so that is where a foreign
+// participant's states reach them.
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -42,6 +45,19 @@ void WaitMatched(Writer* w, int readers) {
   FAIL() << "writer did not match " << readers << " readers";
 }
 
+// Writes m alone in a batch in the name of `node` (its owner by default), at its step. Each
+// batch is a chunk of its own: the readers keep the last few per node and chunk, and a burst
+// of batches written at once must not replace one another before they are taken.
+void WriteBatch(eprosima::fastdds::dds::DataWriter* w, const ModalState& m, uint32_t node = 0) {
+  static uint32_t chunk = 0;
+  ModalStateBatch b;
+  b.node_id(node ? node : m.owner_node());
+  b.chunk(chunk++);
+  b.step(m.step());
+  b.states().push_back(m);
+  w->write(&b);
+}
+
 ModalState State(uint32_t object, uint32_t owner, uint32_t epoch, uint64_t step) {
   ModalState m;
   m.object_id(object);
@@ -69,7 +85,9 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     // writer would replace one with the next before sending it.
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
-    auto* states = p.CreateWriter(p.GetTopic<ModalStatePubSubType>(topics::kModalState), state_qos);
+    auto batch_qos = p.WriterQos(dds::qos::kStateBatch);
+    auto* states =
+        p.CreateWriter(p.GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch), batch_qos);
     auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
                                   dds::qos::kNodeTiming);
     auto* commands =
@@ -85,19 +103,21 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     // Object 20 belongs to node 2 (objects 14..25), object 3 to node 1.
     ModalState nan_state = State(20, 2, 1, 100);
     nan_state.p_WB()[0] = std::numeric_limits<float>::quiet_NaN();
-    states->write(&nan_state);  // invalid contents, from "node 2"
+    WriteBatch(states, nan_state);  // invalid contents, from "node 2"
     ModalState forged = State(20, 1, 1, 100);
-    states->write(&forged);  // node 2's object in node 1's name
+    WriteBatch(states, forged);  // node 2's object in node 1's name
     ModalState unknown = State(999, 2, 1, 100);
-    states->write(&unknown);  // no such object
+    WriteBatch(states, unknown);  // no such object
     ModalState hijack = State(3, 9, 7, 100);
-    states->write(&hijack);  // a higher epoch from a node nobody knows
+    WriteBatch(states, hijack);  // a higher epoch from a node nobody knows
     ModalState bad_quat = State(20, 2, 1, 100);
     bad_quat.q_WB({2.f, 0.f, 0.f, 0.f});
-    states->write(&bad_quat);
+    WriteBatch(states, bad_quat);
+    ModalState mixed = State(20, 2, 1, 100);
+    WriteBatch(states, mixed, 1);            // node 2's state in a batch of node 1
     ModalState stale = State(3, 1, 0, 100);  // an epoch older than the one the world is at
     stale.p_WB({50.f, 50.f, 50.f});
-    states->write(&stale);
+    WriteBatch(states, stale);
     ObjectSpec huge;  // a new object with more modes than an element has, and a negative size
     huge.object_id(600);
     huge.size({0.1, -0.1, 0.1});
@@ -105,7 +125,7 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     huge.mode_count(200);
     specs->write(&huge);
     ModalState of_huge = State(600, 2, 1, 100);  // its state: the object never joins
-    states->write(&of_huge);
+    WriteBatch(states, of_huge);
     NodeTiming t;
     t.node_id(5);
     t.iter_s(std::numeric_limits<double>::infinity());
@@ -161,6 +181,8 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   EXPECT_GE(rej1.value("ModalState.wrong_owner", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_object", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ModalState.unknown_owner", 0), 1) << s1.dump();
+  EXPECT_GE(rej1.value("ModalStateBatch.inconsistent", 0), 1) << s1.dump();
+  EXPECT_GE(s2["rejected"].value("ModalStateBatch.inconsistent", 0), 1) << s2.dump();
   EXPECT_GE(rej1.value("NodeTiming.invalid", 0), 1) << s1.dump();
   EXPECT_GE(rej1.value("ObjectSpec.invalid", 0), 1) << s1.dump();
   EXPECT_GE(s2["stale_dropped"].get<int>(), 1) << s2.dump();  // node 1 refuses it as in its name
@@ -337,10 +359,13 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
     auto* timing = p.CreateWriter(timing_t, dds::qos::kNodeTiming);
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
+    // The claims go per object (for `dsim check`) and in batches (for the running nodes).
     auto* states = p.CreateWriter(state_t, state_qos);
+    auto* batches = p.CreateWriter(p.GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch),
+                                   dds::qos::kStateBatch);
     auto* timing_r = p.CreateReader(timing_t, dds::qos::kNodeTiming);
     auto* state_r = p.CreateReader(state_t, dds::qos::kStateLive);
-    WaitMatched(states, 2);
+    WaitMatched(batches, 2);
     WaitMatched(timing, 2);
     // The owner's latest states of the two objects and its step, to claim them where they are.
     std::map<uint32_t, ModalState> latest;
@@ -395,9 +420,11 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
       }
       claim7.step(step + 1);
       states->write(&claim7);
+      WriteBatch(batches, claim7);
       if (k < 20) {
         claim10.step(step + 1);
         states->write(&claim10);
+        WriteBatch(batches, claim10);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }

@@ -37,6 +37,12 @@ nlohmann::json ToJson(const ModalState& s) {
           {"v_WB", Arr(s.v_WB())},      {"w_WB", Arr(s.w_WB())},        {"modes", Arr(s.modes())}};
 }
 
+nlohmann::json ToJson(const ModalStateBatch& s) {
+  nlohmann::json states = nlohmann::json::array();
+  for (const ModalState& m : s.states()) states.push_back(ToJson(m));
+  return {{"node_id", s.node_id()}, {"chunk", s.chunk()}, {"step", s.step()}, {"states", states}};
+}
+
 nlohmann::json ToJson(const NodeTiming& s) {
   return {{"node_id", s.node_id()}, {"step", s.step()},
           {"iter_s", s.iter_s()},   {"smoothed_iter_s", s.smoothed_iter_s()},

@@ -3,6 +3,7 @@
 // IDL, arrays as JSON arrays, non-finite numbers as "NaN"/"Infinity" strings.
 #include <Command.h>
 #include <ModalState.h>
+#include <ModalStateBatch.h>
 #include <NodeTiming.h>
 #include <ObjectSpec.h>
 #include <Ownership.h>
@@ -14,6 +15,7 @@ namespace dsim::dds {
 
 nlohmann::json ToJson(const ObjectSpec& s);
 nlohmann::json ToJson(const ModalState& s);
+nlohmann::json ToJson(const ModalStateBatch& s);
 nlohmann::json ToJson(const NodeTiming& s);
 nlohmann::json ToJson(const Ownership& s);
 nlohmann::json ToJson(const Command& s);

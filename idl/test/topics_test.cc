@@ -3,6 +3,7 @@
 #include "idl/topics.h"
 
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -37,7 +38,7 @@ void ExpectTypeName(const char* topic) {
 }
 
 TEST(Topics, OneEntryPerTypeNamedAsTheTypeSupport) {
-  EXPECT_EQ(All().size(), 9u);
+  EXPECT_EQ(All().size(), 10u);
   std::set<std::string> names;
   for (const auto& t : All()) {
     EXPECT_EQ(std::string(t.name), std::string(t.type));
@@ -45,6 +46,7 @@ TEST(Topics, OneEntryPerTypeNamedAsTheTypeSupport) {
   }
   ExpectTypeName<dsim::ObjectSpecPubSubType>("ObjectSpec");
   ExpectTypeName<dsim::ModalStatePubSubType>("ModalState");
+  ExpectTypeName<dsim::ModalStateBatchPubSubType>("ModalStateBatch");
   ExpectTypeName<dsim::NodeTimingPubSubType>("NodeTiming");
   ExpectTypeName<dsim::OwnershipPubSubType>("Ownership");
   ExpectTypeName<dsim::CommandPubSubType>("Command");
@@ -57,6 +59,7 @@ TEST(Topics, OneEntryPerTypeNamedAsTheTypeSupport) {
 TEST(Topics, QosProfilesByIntent) {
   EXPECT_STREQ(Get("ModalState").qos_profile, "dsim.state_stream");
   EXPECT_STREQ(Get("ObjectSpec").qos_profile, "dsim.state_stream");
+  EXPECT_STREQ(Get("ModalStateBatch").qos_profile, "dsim.state_batch");
   EXPECT_STREQ(Get("NodeTiming").qos_profile, "dsim.node_timing");
   EXPECT_STREQ(Get("Ownership").qos_profile, "dsim.event_log");
   EXPECT_STREQ(Get("Command").qos_profile, "dsim.command");
@@ -76,6 +79,12 @@ TEST(Topics, SchemasAreSelfContained) {
   const std::string command = Get("Command").schema_idl;
   EXPECT_EQ(Count(command, "struct ObjectSpec {"), 1u);
   EXPECT_LT(command.find("struct ObjectSpec {"), command.find("struct Command {"));
+  // ModalStateBatch embeds ModalState the same way.
+  const std::string batch = Get("ModalStateBatch").schema_idl;
+  EXPECT_EQ(Count(batch, "struct ModalState {"), 1u);
+  EXPECT_LT(batch.find("struct ModalState {"), batch.find("struct ModalStateBatch {"));
+  // Only the batch is left out of the tools' default sets: it repeats ModalState's states.
+  for (const auto& t : All()) EXPECT_EQ(t.by_default, std::string(t.name) != "ModalStateBatch");
   // A field of each, so that the text is the file and not only its declarations.
   EXPECT_NE(std::string(Get("ModalState").schema_idl).find("float modes[12];"), std::string::npos);
 }
@@ -87,7 +96,8 @@ TEST(Topics, UnknownTopicNamesTheKnownOnes) {
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
-              "unknown topic 'Nope'; the topics are ObjectSpec, ModalState, NodeTiming, Ownership, "
+              "unknown topic 'Nope'; the topics are ObjectSpec, ModalState, ModalStateBatch, "
+              "NodeTiming, Ownership, "
               "Command, "
               "SensorSample, PredictedPose, PredictionEvent, SoundEvent");
   }

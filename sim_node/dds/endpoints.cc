@@ -1,5 +1,6 @@
 // The node's participant, readers and writers, and who wrote a sample.
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -8,7 +9,6 @@
 #include <PredictionEventPubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
 
-#include <sstream>
 
 #include "idl/topics.h"
 #include "sim_node/dds/sim_node_impl.h"
@@ -24,18 +24,20 @@ void SimNode::Impl::OpenDds() {
                                                    qos, nullptr, discovery, faults);
   auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec);
   auto* state_t = participant->GetTopic<ModalStatePubSubType>(topics::kModalState);
+  auto* batch_t = participant->GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch);
   auto* timing_t = participant->GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic);
   auto* own_t = participant->GetTopic<OwnershipPubSubType>(topics::kOwnership);
   spec_w = participant->CreateWriter(spec_t, dds::qos::kStateStream);
   state_w = participant->CreateWriter(state_t, dds::qos::kStateStream);
+  batch_w = participant->CreateWriter(batch_t, dds::qos::kStateBatch);
   timing_w = participant->CreateWriter(timing_t, dds::qos::kNodeTiming);
   own_w = participant->CreateWriter(own_t, dds::qos::kEventLog);
-  // No listener on the state stream: a listener call per sample costs ~10 us in Fast DDS
-  // 2.9, milliseconds per step for hundreds of objects. States are polled; waits on them
-  // use a short timeout.
+  // No listener on the per-object state stream: a listener call per sample costs ~10 us in
+  // Fast DDS 2.9, milliseconds per step for hundreds of objects; the joining reader is polled.
+  // A peer's batch is one sample per step: its arrival wakes a lock-step wait at once.
   spec_r = participant->CreateReader(spec_t, dds::qos::kStateStream, nullptr);
   state_r = participant->CreateReader(state_t, dds::qos::kStateStream, nullptr);
-  live_r = participant->CreateReader(state_t, dds::qos::kStateLive, nullptr);
+  batch_r = participant->CreateReader(batch_t, dds::qos::kStateBatch, &wake);
   timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
   own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
@@ -53,8 +55,8 @@ void SimNode::Impl::OpenDds() {
 }
 
 void SimNode::Impl::CloseDds() {
-  spec_w = state_w = timing_w = own_w = sound_w = nullptr;
-  spec_r = state_r = live_r = timing_r = own_r = cmd_r = pose_r = alarm_r = nullptr;
+  spec_w = state_w = batch_w = timing_w = own_w = sound_w = nullptr;
+  spec_r = state_r = batch_r = timing_r = own_r = cmd_r = pose_r = alarm_r = nullptr;
   participant.reset();
   writer_to_node.clear();
 }
@@ -64,15 +66,24 @@ bool SimNode::Impl::FromMe(const SampleInfo& info) const {
   return info.sample_identity.writer_guid().guidPrefix == participant->get()->guid().guidPrefix;
 }
 
+// The writer's participant as text: its GUID prefix, 12 bytes in hex separated by dots (as
+// Fast DDS prints it). Formatted by hand: called for every state received.
 std::string SimNode::Impl::ParticipantOf(const SampleInfo& info) {
-  std::ostringstream os;
-  os << info.sample_identity.writer_guid().guidPrefix;
-  return os.str();
+  static constexpr char kHex[] = "0123456789abcdef";
+  const auto& prefix = info.sample_identity.writer_guid().guidPrefix;
+  std::string s;
+  s.reserve(3 * prefix.size);
+  for (size_t k = 0; k < prefix.size; ++k) {
+    if (k) s += '.';
+    s += kHex[prefix.value[k] >> 4];
+    s += kHex[prefix.value[k] & 0xf];
+  }
+  return s;
 }
 
-// Once the node runs it reads states best-effort only (see dsim.state_live in the profiles):
+// Once the node runs it reads its peers' batches only (see dsim.state_batch in the profiles):
 // the joining reader goes once every live peer that owns objects has been heard through the
-// live reader (discovery matches the two readers at different times, through a discovery
+// batch reader (discovery matches the two readers at different times, through a discovery
 // server hundreds of milliseconds apart; until then the joining reader carries the states).
 void SimNode::Impl::MaybeDropJoinReader() {
   if (!state_r) return;
@@ -88,6 +99,9 @@ void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
   wake.WaitFor(timeout_s);
   ProcessIncoming();
+  // A subscriber that matches ModalState while the world waits (paused, at the step gate)
+  // gets every state now, not at the next step.
+  if (running && StateReaders() > state_readers) PublishOwnedStates(true);
   if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1)
     PublishTiming();
   *waited += Since(t0);

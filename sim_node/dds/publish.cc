@@ -1,6 +1,7 @@
 // What the node publishes: every sample goes through the Outbox (checked, its bytes counted),
 // and nothing while the node is silent after a freeze (Frozen).
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -13,7 +14,6 @@
 namespace dsim {
 
 // ---- publishing -----------------------------------------------------------------------
-// ---- publishing -----------------------------------------------------------------------
 void SimNode::Impl::PublishSpec(int i) {
   if (Frozen()) return;
   ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
@@ -21,25 +21,64 @@ void SimNode::Impl::PublishSpec(int i) {
   outbox.Write(spec_w, spec, "ObjectSpec");
 }
 
+int32_t SimNode::Impl::StateReaders() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  if (!state_w || state_w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK)
+    return 0;
+  return status.current_count;
+}
+
 void SimNode::Impl::PublishState(int i) {
-  ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
-                                   static_cast<uint64_t>(world->step()));
-  // Checked after the conversion, right before the write: a freeze that falls between the
-  // check and the write lets one state through after the wake, and the conversion of 75
-  // modes is most of the time spent here.
-  if (Frozen()) {
-    ++silenced_states;
-    return;
-  }
-  outbox.Write(state_w, m, "ModalState");
+  step_states.clear();
+  step_states.push_back(dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                          static_cast<uint64_t>(world->step())));
+  PublishStepStates();
 }
 
 void SimNode::Impl::PublishOwnedStates(bool all) {
+  // A reader that matched ModalState since the last step (a viewer, a joining node) gets every
+  // object's state at once, fixed ones included: while the topic had no reader its history
+  // was not kept up to date.
+  const int32_t readers = StateReaders();
+  if (readers > state_readers) all = true;
+  state_readers = readers;
+  step_states.clear();
   for (int i = 0; i < world->body_count(); ++i) {
     if (!Owns(i)) continue;
     if (world->body(i).status == BodyStatus::kRemoved) continue;
     const bool fixed = world->body(i).model->fixed();
-    if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) PublishState(i);
+    if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) {
+      step_states.push_back(dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                              static_cast<uint64_t>(world->step())));
+    }
+  }
+  PublishStepStates();
+}
+
+void SimNode::Impl::PublishStepStates() {
+  if (step_states.empty()) return;
+  // Checked after the conversion, right before the writes: a freeze that falls between the
+  // check and the writes lets one step through after the wake, and the conversion of 75
+  // modes is most of the time spent here.
+  if (Frozen()) {
+    silenced_states += static_cast<int64_t>(step_states.size());
+    return;
+  }
+  // Per object only while some subscriber reads ModalState: the sim_nodes read the batches,
+  // and a write with no reader would only fill the history (which PublishOwnedStates renews
+  // for the next reader that matches).
+  if (!state_w || StateReaders() > 0) {
+    for (ModalState& m : step_states) outbox.Write(state_w, m, "ModalState");
+  }
+  batch.node_id(me);
+  batch.step(step_states.front().step());
+  uint32_t chunk = 0;
+  for (size_t k = 0; k < step_states.size(); k += MODAL_STATE_BATCH_MAX, ++chunk) {
+    const size_t end = std::min(step_states.size(), k + MODAL_STATE_BATCH_MAX);
+    batch.chunk(chunk);
+    batch.states().assign(step_states.begin() + static_cast<std::ptrdiff_t>(k),
+                          step_states.begin() + static_cast<std::ptrdiff_t>(end));
+    outbox.Write(batch_w, batch, "ModalStateBatch");
   }
 }
 

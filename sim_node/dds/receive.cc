@@ -1,4 +1,5 @@
 // What the node hears: states, specs, timings and liveliness taken from its readers.
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -16,6 +17,7 @@ namespace dsim {
 namespace {
 
 FASTDDS_SEQUENCE(ModalStateSeq, ModalState);
+FASTDDS_SEQUENCE(ModalStateBatchSeq, ModalStateBatch);
 FASTDDS_SEQUENCE(ObjectSpecSeq, ObjectSpec);
 
 }  // namespace
@@ -32,7 +34,7 @@ void SimNode::Impl::ProcessIncoming() {
 
 void SimNode::Impl::ProcessStates() {
   if (state_r) ProcessStates(state_r);
-  ProcessStates(live_r);
+  ProcessBatches();
   RetryHeldStates();
 }
 
@@ -61,13 +63,37 @@ void SimNode::Impl::ProcessStates(DataReader* reader) {
   while (reader->take(data, infos, 512) == ReturnCode_t::RETCODE_OK) {
     for (ModalStateSeq::size_type k = 0; k < data.length(); ++k) {
       if (!infos[k].valid_data || FromMe(infos[k])) continue;
-      if (reader == live_r) {
-        ownership::Peer* p = members.Find(data[k].owner_node());
-        if (p && FromNode(infos[k], data[k].owner_node())) p->live_states = true;
-      }
       HandleState(data[k], infos[k]);
     }
     reader->return_loan(data, infos);
+  }
+}
+
+// A peer's states of a step. Every state in a batch must be in the batch's node's name; each is
+// then checked as a ModalState sample of the batch's writer (HandleState).
+void SimNode::Impl::ProcessBatches() {
+  if (!batch_r) return;
+  ModalStateBatchSeq data;
+  SampleInfoSeq infos;
+  while (batch_r->take(data, infos, 64) == ReturnCode_t::RETCODE_OK) {
+    for (ModalStateBatchSeq::size_type k = 0; k < data.length(); ++k) {
+      if (!infos[k].valid_data || FromMe(infos[k])) continue;
+      const ModalStateBatch& b = data[k];
+      ownership::Peer* p = members.Find(b.node_id());
+      if (p && FromNode(infos[k], b.node_id())) p->live_states = true;
+      for (const ModalState& m : b.states()) {
+        if (m.owner_node() != b.node_id() || m.step() != b.step()) {
+          Reject("ModalStateBatch.inconsistent",
+                 "object " + std::to_string(m.object_id()) + " of node " +
+                     std::to_string(m.owner_node()) + " at step " + std::to_string(m.step()) +
+                     " in a batch of node " + std::to_string(b.node_id()) + " at step " +
+                     std::to_string(b.step()));
+          continue;
+        }
+        HandleState(m, infos[k]);
+      }
+    }
+    batch_r->return_loan(data, infos);
   }
 }
 

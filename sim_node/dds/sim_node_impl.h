@@ -14,6 +14,7 @@
 //   musicworld_glue.cc the MusicWorld block below
 // Private to sim_node/dds: it includes Fast DDS and the generated IDL types.
 #include <CommandPubSubTypes.h>
+#include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
@@ -101,12 +102,13 @@ struct SimNode::Impl {
   std::unique_ptr<dds::Participant> participant;
   WakeListener wake;
   DataWriter* spec_w = nullptr;
-  DataWriter* state_w = nullptr;
+  DataWriter* state_w = nullptr;  // ModalState, per object: for every other subscriber
+  DataWriter* batch_w = nullptr;  // ModalStateBatch: the step's states to the other sim_nodes
   DataWriter* timing_w = nullptr;
   DataWriter* own_w = nullptr;
   DataReader* spec_r = nullptr;   // reliable, transient-local: objects added to a running world
   DataReader* state_r = nullptr;  // reliable, transient-local: joining; deleted once running
-  DataReader* live_r = nullptr;   // best-effort: the running node's state stream
+  DataReader* batch_r = nullptr;  // best-effort ModalStateBatch: the running node's state stream
   DataReader* timing_r = nullptr;
   DataReader* own_r = nullptr;
   DataReader* cmd_r = nullptr;
@@ -130,6 +132,11 @@ struct SimNode::Impl {
   int64_t rejoins = 0;  // of the freezes survived, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
   int64_t silenced_states = 0;  // owned states not published while silent
+  // Readers of the per-object ModalState at the last step (0: its writes are skipped) and
+  // the states of the step being published (reused: the step allocates nothing).
+  int32_t state_readers = 0;
+  std::vector<ModalState> step_states;
+  ModalStateBatch batch;
 
   // ---- what the node hears (receive.cc) -----------------------------------------------------
   std::vector<RemoteState> remote;  // per body index
@@ -204,8 +211,14 @@ struct SimNode::Impl {
 
   // publish.cc
   void PublishSpec(int i);
+  // Publishes body i's state now (on ModalStateBatch, and on ModalState when it has readers).
   void PublishState(int i);
   void PublishOwnedStates(bool all);
+  // Publishes step_states: one ModalState per state while that topic has readers, and
+  // ModalStateBatch chunks of at most MODAL_STATE_BATCH_MAX states.
+  void PublishStepStates();
+  // The readers ModalState's writer is matched with now (its own participant's included).
+  int32_t StateReaders() const;
   void PublishTiming(bool leaving = false);
   void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch);
   void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step,
@@ -223,7 +236,8 @@ struct SimNode::Impl {
   // receive.cc
   void ProcessIncoming();
   void ProcessStates();
-  void ProcessStates(DataReader* reader);
+  void ProcessStates(DataReader* reader);  // per-object ModalState (the joining reader)
+  void ProcessBatches();
   // States held for an owner not known yet: handled once it is, refused after kHoldS.
   void RetryHeldStates();
   void HandleState(const ModalState& m, const SampleInfo& info);
