@@ -2,6 +2,8 @@
 # Latency benchmark of the prediction pipeline: sensor_source (a synthetic circle at RATE Hz)
 # -> predictor_node -> a subscriber (pose_latency), three processes on loopback; prints one
 # JSON object with p50/p99/max of (pose received - its sensor sample's time) over COUNT poses.
+# The samples are stamped when they are written (sensor_source --stamp-at-send): the figure is
+# the pipeline's, not the source's wake-up lateness.
 # Usage: launch_scripts/predictor_latency.sh [--count N] [--rate HZ] [--model M] [--domain D]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
@@ -24,7 +26,7 @@ pids+=($!)
 "$DSIM_BIN/pose_latency" --sensor-id 1 --lead 0.0333 --count "$count" --domain "$domain" > "$work/latency.json" 2> "$work/latency.log" &
 lat=$!
 duration=$(awk -v c="$count" -v r="$rate" 'BEGIN { print c / r + 3 }')
-"$DSIM_BIN/sensor_source" --sensor-id 1 --synthetic circle --rate "$rate" --duration "$duration" --wait-subscribers 1 \
+"$DSIM_BIN/sensor_source" --sensor-id 1 --synthetic circle --rate "$rate" --duration "$duration" --wait-subscribers 1 --stamp-at-send \
   --domain "$domain" 2> "$work/source.log" &
 pids+=($!)
 wait "$lat" || { echo "predictor_latency.sh: the subscriber failed:" >&2; cat "$work"/*.log >&2; exit 1; }

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   std::string trace_file, synthetic;
   uint64_t seed = 1;
   double duration = 30, rate = 0, drum_height = 0.8, noise = 0.0005;
-  bool loop = false;
+  bool loop = false, stamp_at_send = false;
   std::string write_trace;
   int wait_subscribers = 0;
   app.add_option("--sensor-id", sensor_id, "sensor id of the samples")->required();
@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate, "samples per second (synthetic, default 120; trace: at most)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--loop", loop, "start over at the end, until stopped");
+  app.add_flag("--stamp-at-send", stamp_at_send,
+               "stamp each sample with the time it is written, as a live tracker stamps its "
+               "acquisition (default: its time in the trace; a late wake-up of this process "
+               "then counts in every consumer's latency)");
   app.add_option("--write-trace", write_trace,
                  "write the samples as a trace CSV to this file and exit (no DDS)");
   app.add_option("--wait-subscribers", wait_subscribers,
@@ -115,7 +119,7 @@ int main(int argc, char** argv) {
             std::this_thread::sleep_until(
                 start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(when)));
-            m.t_ns(start_ns + dsim::dds::ToNs(when));
+            m.t_ns(stamp_at_send ? dsim::dds::RealtimeNowNs() : start_ns + dsim::dds::ToNs(when));
             m.sample_number(++sequence);
             m.position({s.position.x(), s.position.y(), s.position.z()});
             m.has_orientation(trace.has_orientation);
