@@ -1,6 +1,8 @@
 #include "sim_node/dds/sim_node.h"
 
+#include <fcntl.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -26,14 +28,24 @@ double ThreadCpuS() {
 
 // The calling thread's time on a CPU and waiting runnable (s) since it started, from the
 // scheduler's statistics (/proc/thread-self/schedstat: ns on a CPU, ns waiting runnable,
-// timeslices). false where the kernel does not keep them.
+// timeslices). false where the kernel does not keep them. The file is opened once per thread
+// and read again from its start each call (a read renews its contents): an open per step cost
+// about 2 % of a node's step on bench_400.
 bool ThreadSchedstat(double* on_cpu_s, double* runnable_wait_s) {
-  std::FILE* f = std::fopen("/proc/thread-self/schedstat", "r");
-  if (!f) return false;
+  struct File {
+    int fd = ::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
+    ~File() {
+      if (fd >= 0) ::close(fd);
+    }
+  };
+  thread_local const File file;
+  if (file.fd < 0) return false;
+  char buf[128];
+  const ssize_t n = ::pread(file.fd, buf, sizeof buf - 1, 0);
+  if (n <= 0) return false;
+  buf[n] = '\0';
   unsigned long long on_ns = 0, wait_ns = 0;
-  const bool ok = std::fscanf(f, "%llu %llu", &on_ns, &wait_ns) == 2;
-  std::fclose(f);
-  if (!ok) return false;
+  if (std::sscanf(buf, "%llu %llu", &on_ns, &wait_ns) != 2) return false;
   *on_cpu_s = 1e-9 * static_cast<double>(on_ns);
   *runnable_wait_s = 1e-9 * static_cast<double>(wait_ns);
   return true;
