@@ -215,8 +215,9 @@ class Bank : public TranslationPredictor {
                               {},
                               0.0,
                               {}});
-    if (!(c.bank_brake_accel > 0) || !std::isfinite(c.bank_brake_accel))
-      throw std::invalid_argument("bank brake acceleration must be positive and finite");
+    if (!(c.bank_brake_sigmas > 0) || !std::isfinite(c.bank_brake_sigmas))
+      throw std::invalid_argument("bank brake sigmas must be positive and finite; got " +
+                                  std::to_string(c.bank_brake_sigmas));
     if (!(c.bank_brake_min_speed >= 0) || !std::isfinite(c.bank_brake_min_speed))
       throw std::invalid_argument("bank brake minimum speed must be >= 0 and finite");
     if (c.bank_maneuver_q_scale > 0) {
@@ -279,11 +280,15 @@ class Bank : public TranslationPredictor {
     }
     if (config_.bank_brake_samples > 0) {
       short_memory_.Add(t, y);
-      if (alarms && short_memory_.ready() &&
+      // The deceleration in standard deviations of its noise (the position noise of the
+      // constant-acceleration model, whose kind the short-memory fit is).
+      const double sigma = short_memory_.braking_sigma(config_.noise.constant_acceleration.r);
+      if (alarms && short_memory_.ready() && sigma > 0 &&
           short_memory_.velocity().norm() > config_.bank_brake_min_speed &&
-          short_memory_.braking() > config_.bank_brake_accel) {
+          short_memory_.braking() > config_.bank_brake_sigmas * sigma) {
+        const double z = short_memory_.braking() / sigma;
         alarms->push_back(
-            {Alarm::kBraking, t, members_[winner_].code, members_[winner_].code, 0.0, 0.0});
+            {Alarm::kBraking, t, kCodeBankShortMemory, kCodeBankShortMemory, z * z, 0.0});
       }
     }
     if (!detected) return;
@@ -527,15 +532,35 @@ void ShortMemoryFit::Add(double t, const Eigen::Vector3d& y) {
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return;
   const Eigen::Matrix3d x = ldlt.solve(AtB);
   if (!x.allFinite()) return;
+  // The acceleration is the third unknown, so its variance per unit of position variance is
+  // the (2, 2) entry of (A^T A)^-1.
+  const double factor = ldlt.solve(Eigen::Vector3d::UnitZ())(2);
+  if (!std::isfinite(factor) || factor <= 0) return;
   p_ = x.row(0).transpose();
   v_ = x.row(1).transpose();
   a_ = x.row(2).transpose();
+  a_variance_factor_ = factor;
   ready_ = true;
 }
 
 double ShortMemoryFit::braking() const {
   const double speed = v_.norm();
   return speed > 0 ? -a_.dot(v_) / speed : 0.0;
+}
+
+double ShortMemoryFit::braking_sigma(const Eigen::Vector3d& r_m2) const {
+  const double speed = v_.norm();
+  if (!ready_ || !(speed > 0)) return 0.0;
+  const Eigen::Vector3d u = v_ / speed;
+  return std::sqrt(a_variance_factor_ * u.cwiseProduct(u).dot(r_m2));
+}
+
+double ShortMemoryFit::AccelerationSigmaFactor(int n) {
+  if (n < 3)
+    throw std::invalid_argument("a quadratic fit needs at least 3 samples; got " +
+                                std::to_string(n));
+  const double m = n;
+  return std::sqrt(720.0 / (m * (m * m - 1) * (m * m - 4)));
 }
 
 SensorPredictor::SensorPredictor(Model model, const PredictorConfig& config)

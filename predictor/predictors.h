@@ -89,15 +89,27 @@ struct PredictorConfig {
   // short-memory model is a constant acceleration fitted to the last bank_brake_samples
   // samples by least squares: unlike the filters, whose acceleration lags a stroke by tens of
   // milliseconds, it follows the hand that stops the stick within a few samples. A sample
-  // whose fitted deceleration along the motion exceeds bank_brake_accel, at a speed above
-  // bank_brake_min_speed, raises a braking alarm: predictions that carried the motion on are
-  // wrong. A stroke that hits is not braked (it is at its fastest at the head); a feint
-  // stopping 1-3 cm above it brakes at 10-120 m/s^2 over its last centimetres.
-  // - 5 samples (33 ms at 120 Hz): at 0.5 mm of noise the fit's acceleration has a standard
-  //   deviation of 3.9 m/s^2, so 8 m/s^2 is ~2 sigma; a longer window lags the braking, a
-  //   shorter one is noisier (both cancel fewer feints or more hits on the drummer's traces).
+  // whose fitted deceleration along the motion exceeds bank_brake_sigmas standard deviations
+  // of that deceleration under the noise model (ShortMemoryFit::braking_sigma: the position
+  // noise of noise.constant_acceleration.r along the motion, through the fit at the samples'
+  // own times), at a speed above bank_brake_min_speed, raises a braking alarm: predictions that
+  // carried the motion on are wrong. A stroke that hits is not braked (it is at its fastest at
+  // the head); a feint stopping 1-3 cm above it brakes at 10-120 m/s^2 over its last
+  // centimetres.
+  // - 5 samples (33 ms at 120 Hz): with the default noise model (0.31-0.45 mm per axis) the
+  //   fit's deceleration has a standard deviation of 2.4-3.4 m/s^2 at 120 Hz (c_5 = 0.53 times
+  //   sigma_p / dt^2); a longer window lags the braking, a shorter one is noisier (both cancel
+  //   fewer feints or more hits on the drummer's traces).
+  // - 2.5 sigma: a false braking alarm on one sample in 160 of steady motion (one-sided normal
+  //   tail), each cancelling only the sounds then pending (the last lead before a strike) of a
+  //   stick not at its instrument. With the default noise model that is 8.6 m/s^2 for a vertical
+  //   stroke (5.9-6.8 m/s^2 along x and y), about the constant 8 m/s^2 it replaces, and below
+  //   the gentlest feints' braking. 3 sigma (10.3 m/s^2 vertically, one false alarm in 740
+  //   samples) lets the gentlest feints sound: on 9 generated drummers (README, "MusicWorld")
+  //   the cancellation leaves 16 false hits where 2.5 sigma leaves 9; 2 sigma cancels hits
+  //   (4 missed of 675 where 2.5 and 3 sigma miss 2, as the Kalman schedule alone does).
   int bank_brake_samples = 5;         // 0: no braking alarms
-  double bank_brake_accel = 8.0;      // m/s^2
+  double bank_brake_sigmas = 2.5;     // standard deviations of the fitted deceleration
   double bank_brake_min_speed = 0.2;  // m/s
 };
 
@@ -105,6 +117,15 @@ struct PredictorConfig {
 // `samples` samples (no memory beyond them), evaluated at the latest one. Where the filters'
 // acceleration lags a drum stroke by tens of milliseconds, it follows the hand within a few
 // samples, at the price of more noise.
+//
+// Its noise: with independent position noise of variance r per axis, the fitted acceleration
+// of an axis has variance r [(A^T A)^-1]_aa (A the fit's design matrix at the samples' times,
+// acceleration_variance_factor()). For n equally spaced samples dt apart that is
+// (c_n sigma_p / dt^2)^2 with c_n = sqrt(720 / (n (n^2 - 1) (n^2 - 4))) (AccelerationSigmaFactor):
+// about the middle sample, the quadratic coefficient of a least-squares fit is
+// sum_k (u_k^2 - mean u^2) y_k / sum_k (u_k^2 - mean u^2)^2 (u_k = k - (n-1)/2, orthogonal to
+// 1 and u), whose variance is sigma_p^2 / (dt^4 S) with S = n (n^2 - 1) (n^2 - 4) / 180, and the
+// acceleration is twice that coefficient: c_n = 2 / sqrt(S) (n = 5: S = 14, c_5 = 0.5345).
 class ShortMemoryFit {
  public:
   explicit ShortMemoryFit(int samples);
@@ -117,6 +138,17 @@ class ShortMemoryFit {
   const Eigen::Vector3d& acceleration() const { return a_; }
   // The deceleration along the motion (m/s^2; negative while speeding up); 0 at rest.
   double braking() const;
+  // [(A^T A)^-1] of the acceleration (s^-4): an axis's acceleration variance per unit of its
+  // position noise variance, at the fitted samples' times; 0 until ready.
+  double acceleration_variance_factor() const { return a_variance_factor_; }
+  // The standard deviation of braking() (m/s^2) under independent position noise of variance
+  // r_m2 per axis (m^2): sqrt(factor * u^T diag(r) u), u the direction of the motion (the
+  // direction taken as given). 0 until ready or at rest.
+  double braking_sigma(const Eigen::Vector3d& r_m2) const;
+
+  // c_n: the standard deviation of the acceleration fitted to n equally spaced samples, in units
+  // of sigma_p / dt^2 (n >= 3). Throws std::invalid_argument for n < 3.
+  static double AccelerationSigmaFactor(int n);
 
  private:
   int samples_;
@@ -124,6 +156,7 @@ class ShortMemoryFit {
   bool ready_ = false;
   Eigen::Vector3d p_ = Eigen::Vector3d::Zero(), v_ = Eigen::Vector3d::Zero(),
                   a_ = Eigen::Vector3d::Zero();
+  double a_variance_factor_ = 0;
 };
 
 // A position predictor fed with valid samples (finite, time increasing).

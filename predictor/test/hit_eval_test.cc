@@ -7,6 +7,7 @@
 
 #include "predictor/noise_model.h"
 #include "predictor/synthetic.h"
+#include "test/support/expect_throws.h"
 
 namespace dsim::predictor {
 namespace {
@@ -217,5 +218,135 @@ TEST(ShortMemoryFit, RecoversAConstantAccelerationAtTheLatestSample) {
   EXPECT_FALSE(fit.ready());
   EXPECT_THROW(ShortMemoryFit(3), std::invalid_argument);
 }
+
+TEST(ShortMemoryFit, ItsAccelerationNoiseIsTheLeastSquaresFactorOverDtSquared) {
+  // n = 5: sum (u^2 - 2)^2 over u = -2..2 is 14, the acceleration twice the quadratic
+  // coefficient: c_5 = 2 / sqrt(14).
+  EXPECT_NEAR(ShortMemoryFit::AccelerationSigmaFactor(5), 2 / std::sqrt(14.0), 1e-15);
+  // n = 3 interpolates: a = (y0 - 2 y1 + y2) / dt^2, of sigma sqrt(1 + 4 + 1) sigma_p / dt^2.
+  EXPECT_NEAR(ShortMemoryFit::AccelerationSigmaFactor(3), std::sqrt(6.0), 1e-15);
+  DSIM_EXPECT_THROWS_MESSAGE(ShortMemoryFit::AccelerationSigmaFactor(2), std::invalid_argument,
+                             "at least 3 samples; got 2");
+  // The fit's own factor, from (A^T A)^-1 at the samples' times, is c_n^2 / dt^4 for equally
+  // spaced samples, at any rate and start time (to rounding of the 3x3 solve).
+  for (int n : {4, 5, 7, 10}) {
+    for (double dt : {1 / 120.0, 1 / 72.0}) {
+      ShortMemoryFit fit(n);
+      for (int k = 0; k < n; ++k) fit.Add(1e3 + k * dt, Eigen::Vector3d::Zero());
+      ASSERT_TRUE(fit.ready());
+      const double c = ShortMemoryFit::AccelerationSigmaFactor(n);
+      EXPECT_NEAR(std::sqrt(fit.acceleration_variance_factor()) * dt * dt, c, 1e-6 * c)
+          << "n " << n << ", dt " << dt;
+    }
+  }
+}
+
+TEST(ShortMemoryFit, TheSpreadOfItsBrakingUnderNoiseIsBrakingSigma) {
+  // Monte Carlo: 5 samples at 120 Hz of a stick moving at 2 m/s along a slant (no true
+  // acceleration), with independent noise of different sigma per axis. The spread of the fitted
+  // acceleration per axis and of braking() must be the ones predicted. With M trials the
+  // sample standard deviation has a relative standard error of 1/sqrt(2 (M - 1)); the test
+  // allows 4 of them (0.9 % at M = 100000).
+  constexpr int kTrials = 100000, kN = 5;
+  const double dt = 1 / 120.0;
+  const Eigen::Vector3d sigma_p(0.0003, 0.0005, 0.0008);  // m
+  const Eigen::Vector3d r = sigma_p.cwiseProduct(sigma_p);
+  const Eigen::Vector3d v = Eigen::Vector3d(1.0, 0.5, -2.0).normalized() * 2.0;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> unit(0, 1);
+  Eigen::Vector3d sum_a2 = Eigen::Vector3d::Zero();
+  double sum_b = 0, sum_b2 = 0, predicted = 0;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    ShortMemoryFit fit(kN);
+    for (int k = 0; k < kN; ++k) {
+      const Eigen::Vector3d e(unit(rng), unit(rng), unit(rng));
+      fit.Add(k * dt, v * (k * dt) + sigma_p.cwiseProduct(e));
+    }
+    ASSERT_TRUE(fit.ready());
+    sum_a2 += fit.acceleration().cwiseProduct(fit.acceleration());
+    sum_b += fit.braking();
+    sum_b2 += fit.braking() * fit.braking();
+    predicted = fit.braking_sigma(r);  // the same at every trial to first order
+  }
+  const double tolerance = 4 / std::sqrt(2.0 * (kTrials - 1));
+  const double c5 = ShortMemoryFit::AccelerationSigmaFactor(kN);
+  for (int i = 0; i < 3; ++i) {
+    const double measured = std::sqrt(sum_a2(i) / kTrials);  // the true acceleration is 0
+    const double expected = c5 * sigma_p(i) / (dt * dt);
+    EXPECT_NEAR(measured / expected, 1.0, tolerance) << "axis " << i;
+  }
+  const double mean_b = sum_b / kTrials;
+  const double spread_b = std::sqrt(sum_b2 / kTrials - mean_b * mean_b);
+  const Eigen::Vector3d u = v.normalized();
+  const double expected_b = c5 * std::sqrt(u.cwiseProduct(u).dot(r)) / (dt * dt);
+  // braking_sigma takes the direction as the fitted velocity's; its trial-to-trial change is
+  // second order (the velocity's noise, ~0.1 m/s, against 2 m/s).
+  EXPECT_NEAR(predicted / expected_b, 1.0, 0.01);
+  EXPECT_NEAR(spread_b / expected_b, 1.0, tolerance);
+  // Unbiased to first order; the second-order bias (the direction is the fitted velocity's,
+  // whose noise correlates with the acceleration's across the motion) is a few per cent of the
+  // spread at 2 m/s.
+  EXPECT_LT(std::abs(mean_b), 0.1 * expected_b);
+}
+
+TEST(Bank, TheBrakingThresholdFromTheDefaultNoiseModelIsNearTheOld8MetresPerSecondSquared) {
+  // bank_brake_sigmas standard deviations of the 5-sample fit at 120 Hz with the default noise
+  // model's position noise, for a motion along each axis: 6.8, 5.9 and 8.6 m/s^2. A drum stroke
+  // is vertical (z), where a constant 8 m/s^2 was the threshold before.
+  const PredictorConfig c;
+  const NoiseModel& m = DefaultNoiseModel();
+  const double dt = 1 / 120.0;
+  Eigen::Vector3d threshold;
+  for (int i = 0; i < 3; ++i) {
+    threshold(i) = c.bank_brake_sigmas *
+                   ShortMemoryFit::AccelerationSigmaFactor(c.bank_brake_samples) *
+                   std::sqrt(m.constant_acceleration.r(i)) / (dt * dt);
+  }
+  EXPECT_NEAR(threshold.z(), 8.0, 1.0);
+  EXPECT_GT(threshold.minCoeff(), 5.0);
+  EXPECT_LT(threshold.maxCoeff(), 10.0);
+  // The fit's own sigma for a vertical motion sampled at 120 Hz is the same threshold.
+  ShortMemoryFit fit(c.bank_brake_samples);
+  for (int k = 0; k < c.bank_brake_samples; ++k) fit.Add(k * dt, {0, 0, 1.0 - 2.0 * k * dt});
+  ASSERT_TRUE(fit.ready());
+  EXPECT_NEAR(c.bank_brake_sigmas * fit.braking_sigma(m.constant_acceleration.r), threshold.z(),
+              1e-6 * threshold.z());
+}
+
+TEST(Bank, ABrakingAlarmCarriesItsSigmaSquaredAndTheShortMemoryModel) {
+  // A stick at 1 m/s down, braking at 60 m/s^2 from t = 0.1 s (a feint stopping short).
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  SensorPredictor bank(Model::kMultipleModel, c);
+  std::vector<Alarm> braking;
+  for (int k = 0; k < 20; ++k) {
+    const double t = k / 120.0, tb = std::max(0.0, t - 0.1);
+    const double z = 1.0 - t + 30.0 * tb * tb;
+    std::vector<Alarm> alarms;
+    ASSERT_TRUE(bank.Add(t, {0, 0, z}, nullptr, &alarms));
+    const ShortMemoryFit* fit = bank.short_memory();
+    ASSERT_NE(fit, nullptr);
+    for (const Alarm& a : alarms) {
+      if (a.kind != Alarm::kBraking) continue;
+      braking.push_back(a);
+      // nis is the square of the deceleration over its sigma under the noise model (the motion
+      // along z: the z axis's position noise).
+      const double sigma = fit->braking_sigma(c.noise.constant_acceleration.r);
+      EXPECT_NEAR(
+          sigma,
+          std::sqrt(fit->acceleration_variance_factor() * c.noise.constant_acceleration.r.z()),
+          1e-9 * sigma);
+      EXPECT_NEAR(a.nis, std::pow(fit->braking() / sigma, 2), 1e-9 * a.nis);
+    }
+  }
+  ASSERT_FALSE(braking.empty());
+  for (const Alarm& a : braking) {
+    EXPECT_EQ(a.from_model, kCodeBankShortMemory);
+    EXPECT_EQ(a.to_model, kCodeBankShortMemory);
+    EXPECT_GT(a.nis, c.bank_brake_sigmas * c.bank_brake_sigmas);
+    EXPECT_EQ(a.lead, 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace dsim::predictor
