@@ -24,6 +24,7 @@
 #include "predictor/real_hits.h"
 
 namespace pr = dsim::predictor;
+namespace musicworld = dsim::musicworld;
 
 namespace {
 
@@ -55,6 +56,24 @@ std::vector<Take> LoadTakes(const std::string& dir, double units_per_m) {
   return takes;
 }
 
+// The cancellations by reason, each with the distribution of its evidence's sigma
+// (musicworld::CancelEvidence: standard deviations for an alarm, tolerances for a late
+// arrival).
+nlohmann::json CancellationsJson(const pr::HitScore& r) {
+  nlohmann::json out = nlohmann::json::object();
+  for (auto reason : {musicworld::CancelReason::kBraking, musicworld::CancelReason::kNotReaching,
+                      musicworld::CancelReason::kLateArrival}) {
+    const pr::CancelSummary c =
+        pr::SummariseCancellations(r.cancel_sigmas[static_cast<size_t>(reason)]);
+    out[musicworld::CancelReasonName(reason)] = {{"count", c.count},
+                                                 {"sigma_min", c.sigma_min},
+                                                 {"sigma_median", c.sigma_median},
+                                                 {"sigma_p90", c.sigma_p90},
+                                                 {"sigma_max", c.sigma_max}};
+  }
+  return out;
+}
+
 nlohmann::json ScoreJson(const pr::HitScore& s) {
   const double n = std::max(1, s.hits_true);
   return {{"hits_true", s.hits_true},
@@ -65,6 +84,7 @@ nlohmann::json ScoreJson(const pr::HitScore& s) {
           {"false_hits", s.false_hits},
           {"false_fraction", s.false_hits / n},
           {"cancelled", s.cancelled},
+          {"cancelled_by_reason", CancellationsJson(s)},
           {"timing_error_ms_mean", s.timing_error_ms_mean},
           {"timing_error_ms_p95", s.timing_error_ms_p95}};
 }

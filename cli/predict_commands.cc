@@ -100,6 +100,24 @@ int RunCalibrate(const CalibrateOptions& o) {
 
 namespace {
 
+// The cancellations by reason, each with the distribution of its evidence's sigma
+// (musicworld::CancelEvidence: standard deviations for an alarm, tolerances for a late
+// arrival).
+nlohmann::json CancellationsJson(const predictor::HitScore& r) {
+  nlohmann::json out = nlohmann::json::object();
+  for (auto reason : {musicworld::CancelReason::kBraking, musicworld::CancelReason::kNotReaching,
+                      musicworld::CancelReason::kLateArrival}) {
+    const predictor::CancelSummary c =
+        predictor::SummariseCancellations(r.cancel_sigmas[static_cast<size_t>(reason)]);
+    out[musicworld::CancelReasonName(reason)] = {{"count", c.count},
+                                                 {"sigma_min", c.sigma_min},
+                                                 {"sigma_median", c.sigma_median},
+                                                 {"sigma_p90", c.sigma_p90},
+                                                 {"sigma_max", c.sigma_max}};
+  }
+  return out;
+}
+
 nlohmann::json ScoreJson(const predictor::HitScore& r) {
   return {{"hits_true", r.hits_true},
           {"hits_on_time", r.hits_on_time},
@@ -107,6 +125,7 @@ nlohmann::json ScoreJson(const predictor::HitScore& r) {
           {"missed", r.missed},
           {"sounds", r.sounds},
           {"cancelled", r.cancelled},
+          {"cancelled_by_reason", CancellationsJson(r)},
           {"timing_error_ms_mean", r.timing_error_ms_mean},
           {"timing_error_ms_p95", r.timing_error_ms_p95}};
 }
@@ -120,6 +139,16 @@ void PrintScores(const nlohmann::json& methods, const std::vector<std::string>& 
                 r["hits_on_time"].get<int>(), r["false_hits"].get<int>(), r["missed"].get<int>(),
                 r["cancelled"].get<int>(), r["timing_error_ms_mean"].get<double>(),
                 r["timing_error_ms_p95"].get<double>());
+  }
+  // The cancellations by reason, where there were any, with their evidence's sigma.
+  for (const std::string& name : names) {
+    for (const auto& [reason, c] : methods[name]["cancelled_by_reason"].items()) {
+      if (c["count"].get<int>() == 0) continue;
+      std::printf("%-16s cancelled by %-12s %4d, sigma median %.1f, p90 %.1f, max %.1f\n",
+                  name.c_str(), reason.c_str(), c["count"].get<int>(),
+                  c["sigma_median"].get<double>(), c["sigma_p90"].get<double>(),
+                  c["sigma_max"].get<double>());
+    }
   }
 }
 
@@ -201,10 +230,13 @@ int RunHitEval(const HitEvalCommandOptions& o) {
     if (!o.dump_dir.empty()) {
       std::ofstream out(std::filesystem::path(o.dump_dir) /
                         (std::string(pr::HitMethodName(m)) + ".csv"));
-      out << "decided_t,t,velocity,cancelled,cancelled_t\n";
+      out << "decided_t,t,velocity,cancelled,cancelled_t,cancel_reason,evidence_model,"
+             "evidence_alarm,evidence_sigma\n";
       for (const auto& snd : sounds) {
         out << snd.decided_t << "," << snd.t << "," << snd.velocity << "," << snd.cancelled << ","
-            << snd.cancelled_t << "\n";
+            << snd.cancelled_t << ","
+            << (snd.cancelled ? musicworld::CancelReasonName(snd.evidence.reason) : "") << ","
+            << snd.evidence.model << "," << snd.evidence.alarm << "," << snd.evidence.sigma << "\n";
       }
     }
   }

@@ -99,8 +99,6 @@ Decisions StrikePolicy::OnEstimateNow(uint32_t sensor, const TipPose& now_pose, 
   stick.has_now = true;
   Decisions d;
   if (stick.now_interval_ns <= 0) return d;
-  const Eigen::Vector3d& at0 = now_pose.p_W;
-  const Eigen::Vector3d& v = now_pose.v_W;
   for (auto it = pending_.begin(); it != pending_.end();) {
     const ScheduleSound& s = it->second.sound;
     const int64_t release = it->second.release_ns;
@@ -112,29 +110,74 @@ Decisions StrikePolicy::OnEstimateNow(uint32_t sensor, const TipPose& now_pose, 
       continue;
     }
     // Along the path, at most kPathStep apart, up to the sound's time plus the tolerance.
-    const double horizon = std::max(0.0, (s.t_ns - t) * 1e-9 + options_.arrival_tolerance_s);
-    const int n =
-        std::clamp(static_cast<int>(std::ceil(v.norm() * horizon / kPathStep)), 1, kMaxPathPoints);
-    bool reaches = false;
-    for (int k = 0; k <= n && !reaches; ++k)
-      reaches = geometry_.Inside(s.instrument, at0 + v * (horizon * k / n));
-    if (reaches) {
+    const double to_sound = (s.t_ns - t) * 1e-9;
+    const double horizon = std::max(0.0, to_sound + options_.arrival_tolerance_s);
+    if (FirstReach(s.instrument, now_pose, 0.0, horizon) >= 0) {
       ++it;
       continue;
+    }
+    // The evidence: how late, in tolerances, the stick comes at its velocity.
+    CancelEvidence evidence;
+    evidence.reason = CancelReason::kLateArrival;
+    evidence.model = now_pose.model;
+    evidence.alarm = 0;
+    evidence.sigma = kMaxLateness;
+    const double tol = options_.arrival_tolerance_s;
+    if (tol > 0) {
+      const double reach =
+          FirstReach(s.instrument, now_pose, horizon, std::max(0.0, to_sound) + kMaxLateness * tol);
+      if (reach >= 0) evidence.sigma = std::clamp((reach - to_sound) / tol, 1.0, kMaxLateness);
     }
     // Re-armed: while the predicted tip is still inside, the next pose schedules the strike
     // again, a lead later (the stick comes, later than the cancelled sound said).
     const Key key(sensor, s.instrument);
     tip_inside_.erase(key);
     rearmed_inside_.insert(key);
-    d.cancelled.push_back({s.sound_id, sensor, s.instrument, CancelReason::kLateArrival});
+    d.cancelled.push_back({s.sound_id, sensor, s.instrument, evidence});
     d.rearmed.push_back({sensor, s.instrument, true});
     it = pending_.erase(it);
   }
   return d;
 }
 
-Decisions StrikePolicy::OnAlarm(uint32_t sensor, bool braking, int64_t now_ns) {
+double StrikePolicy::FirstReach(int instrument, const TipPose& from, double t0, double t1) const {
+  if (t1 < t0) return -1;
+  const Eigen::Vector3d& x0 = from.p_W;
+  const Eigen::Vector3d& v = from.v_W;
+  const int n =
+      std::clamp(static_cast<int>(std::ceil(v.norm() * (t1 - t0) / kPathStep)), 1, kMaxPathPoints);
+  double before = t0;
+  for (int k = 0; k <= n; ++k) {
+    const double tk = t0 + (t1 - t0) * k / n;
+    if (!geometry_.Inside(instrument, x0 + v * tk)) {
+      before = tk;
+      continue;
+    }
+    if (k == 0) return tk;
+    // Between the last point outside and this one: the surface by bisection, to well under
+    // a millisecond (the lateness is reported in tolerances of tens of milliseconds).
+    double after = tk;
+    for (int i = 0; i < kBisections; ++i) {
+      const double mid = 0.5 * (before + after);
+      if (geometry_.Inside(instrument, x0 + v * mid)) {
+        after = mid;
+      } else {
+        before = mid;
+      }
+    }
+    return after;
+  }
+  return -1;
+}
+
+Decisions StrikePolicy::OnAlarm(uint32_t sensor, const Alarm& alarm, int64_t now_ns) {
+  if (!std::isfinite(alarm.sigma) || alarm.sigma < 0) {
+    throw std::invalid_argument("StrikePolicy::OnAlarm: sensor " + std::to_string(sensor) +
+                                " has an alarm of kind " + std::to_string(alarm.kind) +
+                                " with sigma " + std::to_string(alarm.sigma) +
+                                "; it must be a finite value >= 0 (validate alarms before)");
+  }
+  const bool braking = alarm.kind == kAlarmBraking;
   Decisions d;
   auto st = sticks_.find(sensor);
   if (!braking && (st == sticks_.end() || !st->second.has_sound_pose)) return d;
@@ -165,8 +208,12 @@ Decisions StrikePolicy::OnAlarm(uint32_t sensor, bool braking, int64_t now_ns) {
       ++it;
       continue;
     }
-    d.cancelled.push_back({s.sound_id, sensor, s.instrument,
-                           braking ? CancelReason::kBraking : CancelReason::kNotReaching});
+    CancelEvidence evidence;
+    evidence.reason = braking ? CancelReason::kBraking : CancelReason::kNotReaching;
+    evidence.model = alarm.model;
+    evidence.alarm = alarm.kind;
+    evidence.sigma = alarm.sigma;
+    d.cancelled.push_back({s.sound_id, sensor, s.instrument, evidence});
     it = pending_.erase(it);
   }
   return d;

@@ -13,10 +13,11 @@
 //   that overshoots through an instrument and comes back does not strike it again from below).
 // - Release: a sound is released release_s (5 ms) before its time; from then on nothing cancels
 //   it (Release drops it).
-// - Braking alarm (OnAlarm, braking): every unreleased sound of the stick is cancelled (the
-//   hand is stopping the stick; the prediction that scheduled the sound carried the motion
-//   on), unless the bank's estimate of now (OnEstimateNow) puts the stick within
-//   rearm_distance_m of the sound's instrument (there the braking is the strike's own rebound).
+// - Braking alarm (OnAlarm, an alarm of kind kAlarmBraking): every unreleased sound of the
+//   stick is cancelled (the hand is stopping the stick; the prediction that scheduled the sound
+//   carried the motion on), unless the bank's estimate of now (OnEstimateNow) puts the stick
+//   within rearm_distance_m of the sound's instrument (there the braking is the strike's own
+//   rebound).
 // - Other alarm: an unreleased sound is cancelled when the latest sound-lead pose, moved on by
 //   its velocity to the sound's time and up to sound_tolerance_s (50 ms) past it, does not reach
 //   the instrument (a sound scheduled a little early for a strike that comes is kept).
@@ -27,11 +28,14 @@
 //   the predicted tip is still inside, the next sound-lead pose schedules it again, a lead
 //   later, and that sound is not checked so again (by its last samples the stick may have
 //   struck and rebounded).
+// Every cancellation names its evidence (CancelEvidence): the rule, the predictor model and
+// alarm kind behind it, and how many standard deviations of its noise the evidence was out.
 //
-// Bad input: poses with non-finite numbers are refused with std::invalid_argument (the caller
-// validates messages before; this is the policy's own guard). Instruments are the caller's
-// integer ids; the policy keeps no list of them: OnSoundPose is told which instruments the
-// caller schedules for now (a node schedules only for the instruments it owns).
+// Bad input: poses with non-finite numbers and alarms whose sigma is negative or not finite
+// are refused with std::invalid_argument (the caller validates messages before; this is the
+// policy's own guard). Instruments are the caller's integer ids; the policy keeps no list of
+// them: OnSoundPose is told which instruments the caller schedules for now (a node schedules
+// only for the instruments it owns).
 #include <Eigen/Core>
 #include <cstdint>
 #include <map>
@@ -58,6 +62,25 @@ struct TipPose {
   int64_t target_t_ns = 0;  // time the pose is predicted for (sample + lead)
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // m
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();  // m/s
+  uint32_t model = 0;  // the predictor model that made it (PREDICTOR_*, idl/PredictedPose.idl)
+};
+
+// The alarm kinds, as PredictionEvent numbers them (PREDICTION_*, idl/PredictionEvent.idl).
+enum AlarmKind : uint32_t {
+  kAlarmModelSwitch = 1,
+  kAlarmInnovationOutlier = 2,
+  kAlarmReset = 3,
+  kAlarmBraking = 4,
+};
+
+// An alarm of a stick's predictor, with what raised it.
+struct Alarm {
+  uint32_t kind = kAlarmReset;  // AlarmKind
+  uint32_t model = 0;           // PREDICTOR_*: the model whose statistic raised it
+  // How far outside its noise the statistic was, in standard deviations (>= 0): sqrt(nis) of
+  // an innovation (model switch, innovation outlier), the deceleration along the motion over
+  // its standard deviation (braking), 0 for a reset.
+  double sigma = 0;
 };
 
 enum class CancelReason {
@@ -76,11 +99,23 @@ struct ScheduleSound {
   bool again = false;  // scheduled again after a kLateArrival cancellation; not checked so again
 };
 
+// Why a sound was cancelled (SoundEvent's cancel_reason and evidence_* fields).
+struct CancelEvidence {
+  CancelReason reason = CancelReason::kBraking;
+  // PREDICTOR_*: the model of the alarm (kBraking, kNotReaching), or of the estimate of now
+  // that came too late (kLateArrival; the bank's short-memory model in sim_node).
+  uint32_t model = 0;
+  uint32_t alarm = 0;  // AlarmKind of the alarm; 0 for kLateArrival (no alarm)
+  // Standard deviations outside the noise: the alarm's sigma (kBraking, kNotReaching); for
+  // kLateArrival the lateness in units of arrival_tolerance_s (> 1; see OnEstimateNow).
+  double sigma = 0;
+};
+
 struct CancelSound {
   uint64_t sound_id = 0;
   uint32_t sensor = 0;
   int instrument = 0;
-  CancelReason reason = CancelReason::kBraking;
+  CancelEvidence evidence;
 };
 
 // A strike of (sensor, instrument) armed again: the next entry of the predicted tip schedules.
@@ -129,6 +164,9 @@ class StrikePolicy {
   // more, evenly up to sound_tolerance_s after it (a thin instrument may be passed through
   // between two).
   static constexpr int kRecheckPoints = 4;
+  // The lateness a kLateArrival cancellation reports is looked for up to this many
+  // arrival tolerances after the sound's time (and is this where the stick does not come).
+  static constexpr double kMaxLateness = 10;
 
   // Throws std::invalid_argument when a tolerance is negative or not finite.
   explicit StrikePolicy(const InstrumentGeometry& geometry,
@@ -140,10 +178,15 @@ class StrikePolicy {
   // schedules for now). The pose is also the latest prediction that OnAlarm rechecks against.
   Decisions OnSoundPose(uint32_t sensor, const TipPose& p, const std::vector<int>& instruments);
   // The bank's estimate of `sensor` now (lead 0: target = sample time), received at now_ns:
-  // the arrival check of the sounds whose release is due within two estimates.
+  // the arrival check of the sounds whose release is due within two estimates. A sound
+  // cancelled so carries its lateness: the time after the sound's time at which the stick,
+  // from the estimate at its velocity, first reaches the instrument, over arrival_tolerance_s
+  // (so > 1), kMaxLateness where it does not reach it within that many tolerances (moving
+  // away, or too slow).
   Decisions OnEstimateNow(uint32_t sensor, const TipPose& now_pose, int64_t now_ns);
-  // An alarm of `sensor`'s predictor at now_ns (braking or another kind).
-  Decisions OnAlarm(uint32_t sensor, bool braking, int64_t now_ns);
+  // An alarm of `sensor`'s predictor at now_ns (braking or another kind). Throws
+  // std::invalid_argument when the alarm's sigma is negative or not finite.
+  Decisions OnAlarm(uint32_t sensor, const Alarm& alarm, int64_t now_ns);
   // Drops the sounds released by now_ns (no longer cancellable); returns their ids.
   std::vector<uint64_t> Release(int64_t now_ns);
 
@@ -165,6 +208,12 @@ class StrikePolicy {
     int64_t now_interval_ns = 0;  // between the last two estimates of now; 0 until two came
   };
   using Key = std::pair<uint32_t, int>;  // (sensor, instrument)
+  static constexpr int kBisections = 12;
+
+  // The first time in [t0, t1] (s after `from`) at which `from`, moved on at its velocity, is
+  // inside `instrument` (points at most kPathStep apart, at most kMaxPathPoints + 1, the
+  // crossing refined by bisection); -1 where it is not.
+  double FirstReach(int instrument, const TipPose& from, double t0, double t1) const;
 
   const InstrumentGeometry& geometry_;
   StrikePolicyOptions options_;

@@ -32,6 +32,18 @@ constexpr uint32_t kSensor = 1;  // the trace's one sensor
 // Trace time (s) on the policy's clock (ns).
 int64_t Ns(double t) { return static_cast<int64_t>(std::llround(t * 1e9)); }
 
+// An alarm of the bank as the policy weighs it (as sim_node reads a PredictionEvent): the
+// model whose statistic raised it and sqrt(nis) standard deviations.
+static_assert(static_cast<uint32_t>(Alarm::kBraking) == musicworld::kAlarmBraking &&
+                  static_cast<uint32_t>(Alarm::kModelSwitch) == musicworld::kAlarmModelSwitch &&
+                  static_cast<uint32_t>(Alarm::kInnovationOutlier) ==
+                      musicworld::kAlarmInnovationOutlier &&
+                  static_cast<uint32_t>(Alarm::kReset) == musicworld::kAlarmReset,
+              "the bank's alarm kinds are the policy's");
+musicworld::Alarm PolicyAlarm(const Alarm& a) {
+  return {a.kind, a.from_model, std::sqrt(std::max(0.0, a.nis))};
+}
+
 void SummariseErrors(HitScore* r) {
   r->timing_error_ms_mean = r->timing_error_ms_p95 = 0;
   if (r->errors_ms.empty()) return;
@@ -116,6 +128,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
       snd.cancelled = true;
       snd.cancelled_t = t;
+      snd.evidence = c.evidence;
     }
   };
   std::vector<Alarm> alarms, bank_alarms;
@@ -171,10 +184,10 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
       estimate.sample_t_ns = estimate.target_t_ns = now_ns;
       estimate.p_W = now->position();
       estimate.v_W = now->velocity();
+      estimate.model = kCodeBankShortMemory;
       cancel(policy.OnEstimateNow(kSensor, estimate, now_ns), s.t);
     }
-    for (const Alarm& a : bank_alarms)
-      cancel(policy.OnAlarm(kSensor, a.kind == Alarm::kBraking, now_ns), s.t);
+    for (const Alarm& a : bank_alarms) cancel(policy.OnAlarm(kSensor, PolicyAlarm(a), now_ns), s.t);
     policy.Release(now_ns);
   }
   return sounds;
@@ -188,6 +201,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   for (const auto& s : sounds) {
     if (s.cancelled) {
       ++r.cancelled;
+      r.cancel_sigmas[static_cast<size_t>(s.evidence.reason)].push_back(s.evidence.sigma);
     } else {
       live.push_back(&s);
     }
@@ -219,6 +233,17 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   return r;
 }
 
+CancelSummary SummariseCancellations(const std::vector<double>& sigmas) {
+  CancelSummary c;
+  c.count = static_cast<int>(sigmas.size());
+  if (sigmas.empty()) return c;
+  c.sigma_min = *std::min_element(sigmas.begin(), sigmas.end());
+  c.sigma_max = *std::max_element(sigmas.begin(), sigmas.end());
+  c.sigma_median = Percentile(sigmas, 50);
+  c.sigma_p90 = Percentile(sigmas, 90);
+  return c;
+}
+
 HitScore MergeScores(const HitScore& a, const HitScore& b) {
   HitScore r;
   r.hits_true = a.hits_true + b.hits_true;
@@ -229,6 +254,11 @@ HitScore MergeScores(const HitScore& a, const HitScore& b) {
   r.cancelled = a.cancelled + b.cancelled;
   r.errors_ms = a.errors_ms;
   r.errors_ms.insert(r.errors_ms.end(), b.errors_ms.begin(), b.errors_ms.end());
+  for (size_t k = 0; k < r.cancel_sigmas.size(); ++k) {
+    r.cancel_sigmas[k] = a.cancel_sigmas[k];
+    r.cancel_sigmas[k].insert(r.cancel_sigmas[k].end(), b.cancel_sigmas[k].begin(),
+                              b.cancel_sigmas[k].end());
+  }
   SummariseErrors(&r);
   return r;
 }

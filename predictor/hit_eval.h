@@ -30,13 +30,17 @@
 //   H schedules the stroke's sound again (a lead after that sample, as any decision), which
 //   this check leaves alone (by its last samples the stick may have struck and rebounded). A
 //   cancel message is not subject to the rendering pipeline's delay: it only has to arrive
-//   before the release.
+//   before the release. Each cancelled sound keeps its evidence (musicworld::CancelEvidence:
+//   the reason, the bank's model and alarm, the sigma), and the score gathers the sigmas by
+//   reason.
 // - Matching: a true hit, in time order, is matched by the nearest (not cancelled, not yet
 //   matched) sound within 50 ms of it; the other sounds are false hits; the timing error is |sound
 //   - true contact|; a hit is on time when that error is at most 10 ms.
+#include <array>
 #include <string>
 #include <vector>
 
+#include "musicworld/strike_policy.h"
 #include "predictor/predictors.h"
 #include "predictor/trace.h"
 
@@ -71,8 +75,17 @@ struct ScheduledSound {
   double velocity = 0;   // predicted downward speed at the head (m/s, > 0)
   bool cancelled = false;
   double cancelled_t = 0;
+  musicworld::CancelEvidence evidence;  // why it was cancelled (when cancelled)
   bool again = false;  // scheduled again after a cancellation by the last-samples check
 };
+
+// The cancellations of one reason: how many, and how far outside its noise the evidence was
+// (CancelEvidence::sigma: standard deviations for an alarm, tolerances for a late arrival).
+struct CancelSummary {
+  int count = 0;
+  double sigma_min = 0, sigma_median = 0, sigma_p90 = 0, sigma_max = 0;  // 0 when count is 0
+};
+CancelSummary SummariseCancellations(const std::vector<double>& sigmas);
 
 struct HitScore {
   int hits_true = 0;
@@ -81,6 +94,9 @@ struct HitScore {
   int missed = 0;
   int sounds = 0;  // sounded (not cancelled)
   int cancelled = 0;
+  // The evidence's sigma of each cancelled sound, by the reason (indexed by
+  // musicworld::CancelReason), in the order of the sounds.
+  std::array<std::vector<double>, 3> cancel_sigmas;
   double timing_error_ms_mean = 0;
   double timing_error_ms_p95 = 0;
   std::vector<double> errors_ms;  // of the matched hits, in the order of the true hits

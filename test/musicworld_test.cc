@@ -9,10 +9,12 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "test/support/process_util.h"
@@ -62,7 +64,45 @@ void WriteStrokes(const std::string& path, bool feints) {
 
 struct Sounds {
   int played = 0, cancelled = 0;
+  int cancel_events = 0;  // SOUND_CANCELLED events echoed, each checked for its evidence
 };
+
+// PREDICTION_* (idl/PredictionEvent.idl) and PREDICTOR_MM_SHORT_MEMORY (idl/PredictedPose.idl).
+constexpr uint32_t kModelSwitch = 1, kReset = 3, kBraking = 4, kShortMemory = 14;
+
+// Every cancellation `dsim echo SoundEvent` printed names its evidence (idl/SoundEvent.idl):
+// a reason, the alarm and model behind it and a sigma that fits the reason. Returns how many.
+int CheckCancellationEvidence(const std::string& echoed) {
+  int n = 0;
+  std::istringstream in(echoed.substr(0, echoed.rfind('\n') + 1));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    const auto j = nlohmann::json::parse(line);
+    if (j["kind"] != "cancelled") {
+      EXPECT_EQ(j["cancel_reason"], "none") << line;
+      EXPECT_EQ(j["evidence_sigma"], 0.0) << line;
+      continue;
+    }
+    ++n;
+    const std::string reason = j["cancel_reason"];
+    const double sigma = j["evidence_sigma"];
+    const uint32_t alarm = j["evidence_alarm"], model = j["evidence_model"];
+    if (reason == "braking") {
+      EXPECT_EQ(alarm, kBraking) << line;
+      EXPECT_EQ(model, kShortMemory) << line;
+      EXPECT_GT(sigma, 2.5) << line;  // raised above PredictorConfig::bank_brake_sigmas
+    } else if (reason == "late_arrival") {
+      EXPECT_EQ(alarm, 0u) << line;
+      EXPECT_EQ(model, kShortMemory) << line;
+      EXPECT_GT(sigma, 1.0) << line;  // later than the tolerance
+    } else {
+      EXPECT_EQ(reason, "not_reaching") << line;
+      EXPECT_TRUE(alarm >= kModelSwitch && alarm <= kReset) << line;
+      EXPECT_GE(sigma, 0.0) << line;
+    }
+  }
+  return n;
+}
 
 // The latest time a sound is scheduled for (ns of CLOCK_REALTIME) among the SoundEvents that
 // `dsim echo SoundEvent` has printed in full so far; 0 before the first.
@@ -112,6 +152,7 @@ Sounds RunDrummer(bool feints) {
     r.played += j["event"] == "played";
     r.cancelled += j["event"] == "cancelled";
   }
+  r.cancel_events = CheckCancellationEvidence(ReadFile(events.out_path()));
   return r;
 }
 
@@ -122,6 +163,7 @@ TEST(MusicWorld, FeintsAreCancelledBeforeTheirReleaseAndHitsPlayed) {
   // hits by the Kalman filter alone, none with the cancellation).
   EXPECT_GE(feints.played + feints.cancelled, kStrokes / 2);
   EXPECT_LE(feints.played, 2) << "cancelled " << feints.cancelled;
+  EXPECT_GE(feints.cancel_events, feints.cancelled);  // each named its evidence
   const Sounds hits = RunDrummer(false);
   EXPECT_GE(hits.played, kStrokes - 1) << "cancelled " << hits.cancelled;
   EXPECT_LE(hits.played, kStrokes);

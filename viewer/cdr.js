@@ -189,6 +189,27 @@ export function decodeSoundEvent(bytes) {
     instrument: r.u32(),
     scheduled_t_ns: r.i64(),
     strike_velocity: r.f64(),
+    cancel_reason: r.u32(),
+    evidence_model: r.u32(),
+    evidence_alarm: r.u32(),
+    evidence_sigma: r.f64(),
+  };
+  r.end();
+  return m;
+}
+
+// idl/PredictionEvent.idl
+export function decodePredictionEvent(bytes) {
+  const r = new CdrReader(bytes, 'PredictionEvent');
+  const m = {
+    sensor_id: r.u32(),
+    event_id: r.u64(),
+    t_ns: r.i64(),
+    kind: r.u32(),
+    from_model: r.u32(),
+    to_model: r.u32(),
+    nis: r.f64(),
+    lead_s: r.f64(),
   };
   r.end();
   return m;
@@ -198,6 +219,10 @@ export function decodeSoundEvent(bytes) {
 export const OWNERSHIP_KIND = { 1: 'offer', 2: 'accept', 3: 'refuse', 4: 'handover', 5: 'adopt' };
 export const SOUND_SCHEDULED = 1;
 export const SOUND_CANCELLED = 2;
+// A cancellation's reason (cancel_reason, idl/SoundEvent.idl); 0 for a scheduled sound.
+export const CANCEL_REASON = { 0: 'none', 1: 'braking', 2: 'not_reaching', 3: 'late_arrival' };
+// Alarm kinds (idl/PredictionEvent.idl).
+export const PREDICTION_KIND = { 1: 'model_switch', 2: 'innovation_outlier', 3: 'reset', 4: 'braking' };
 
 // The decoder of each schema name the bridge advertises ("dsim::<Type>").
 export const DECODERS = {
@@ -207,4 +232,5 @@ export const DECODERS = {
   'dsim::Ownership': decodeOwnership,
   'dsim::PredictedPose': decodePredictedPose,
   'dsim::SoundEvent': decodeSoundEvent,
+  'dsim::PredictionEvent': decodePredictionEvent,
 };

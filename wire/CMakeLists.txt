@@ -5,3 +5,7 @@ dsim_add_library(NAME dsim_wire ALIAS wire
   SOURCES wire.cc wire_json.cc predictor_wire.cc
   HEADERS wire.h wire_json.h predictor_wire.h
   PUBLIC_LIBS dsim::physics dsim::predictor dsim::idl nlohmann_json::nlohmann_json)
+
+dsim_add_test(NAME wire_test
+  SOURCES test/predictor_wire_test.cc
+  LIBS dsim::wire)

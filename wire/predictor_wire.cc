@@ -80,6 +80,16 @@ PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id,
   return e;
 }
 
+std::string ValidatePredictionEvent(const PredictionEvent& e) {
+  if (e.kind() < PREDICTION_MODEL_SWITCH || e.kind() > PREDICTION_BRAKING)
+    return "unknown kind " + std::to_string(e.kind()) + " (PREDICTION_* are 1..4)";
+  if (!std::isfinite(e.nis()) || e.nis() < 0)
+    return "nis " + std::to_string(e.nis()) + " is not a finite value >= 0";
+  if (!std::isfinite(e.lead_s()) || e.lead_s() < 0)
+    return "lead_s " + std::to_string(e.lead_s()) + " is not a finite value >= 0";
+  return "";
+}
+
 nlohmann::json ToJson(const SensorSample& s) {
   return {{"sensor_id", s.sensor_id()},
           {"t_ns", s.t_ns()},

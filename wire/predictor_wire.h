@@ -24,6 +24,9 @@ PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_
                               uint64_t sequence, const predictor::Prediction& p,
                               const Eigen::Quaterniond* orientation);
 PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const predictor::Alarm& a);
+// Empty if the alarm is usable; else why not (an unknown kind, a nis or lead that is negative
+// or not finite).
+std::string ValidatePredictionEvent(const PredictionEvent& e);
 
 nlohmann::json ToJson(const SensorSample& s);
 nlohmann::json ToJson(const PredictedPose& s);

@@ -1,5 +1,6 @@
 #include "wire/wire_json.h"
 
+#include <string>
 #include <vector>
 
 namespace dsim::dds {
@@ -11,6 +12,23 @@ nlohmann::json Arr(const A& a, size_t n = 0) {
   const size_t count = n ? n : a.size();
   for (size_t i = 0; i < count; ++i) out.push_back(static_cast<double>(a[i]));
   return out;
+}
+
+// A SoundEvent's cancel_reason by name (CANCEL_*, idl/SoundEvent.idl); "none" for a scheduled
+// sound's 0.
+std::string CancelReasonName(uint32_t code) {
+  switch (code) {
+    case 0:
+      return "none";
+    case CANCEL_BRAKING:
+      return "braking";
+    case CANCEL_NOT_REACHING:
+      return "not_reaching";
+    case CANCEL_LATE_ARRIVAL:
+      return "late_arrival";
+    default:
+      return "unknown " + std::to_string(code);
+  }
 }
 
 }  // namespace
@@ -84,7 +102,11 @@ nlohmann::json ToJson(const SoundEvent& s) {
                          {"object_id", s.object_id()},
                          {"instrument", s.instrument()},
                          {"scheduled_t_ns", s.scheduled_t_ns()},
-                         {"strike_velocity", s.strike_velocity()}});
+                         {"strike_velocity", s.strike_velocity()},
+                         {"cancel_reason", CancelReasonName(s.cancel_reason())},
+                         {"evidence_model", s.evidence_model()},
+                         {"evidence_alarm", s.evidence_alarm()},
+                         {"evidence_sigma", s.evidence_sigma()}});
 }
 
 }  // namespace dsim::dds

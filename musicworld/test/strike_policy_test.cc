@@ -57,6 +57,14 @@ TipPose PoseAt(int k, int64_t target, double z, double vz) {
 TipPose Lead(int k, double z, double vz) { return PoseAt(k, Sample(k) + kLead, z, vz); }
 TipPose Now(int k, double z, double vz) { return PoseAt(k, Sample(k), z, vz); }
 
+// Alarms as the bank raises them (PREDICTOR_* 14: its short-memory model; 12: its
+// constant-acceleration member).
+constexpr uint32_t kShortMemory = 14, kConstantAcceleration = 12;
+Alarm Braking(double sigma = 4.5) { return {kAlarmBraking, kShortMemory, sigma}; }
+Alarm Outlier(double nis = 20.0) {
+  return {kAlarmInnovationOutlier, kConstantAcceleration, std::sqrt(nis)};
+}
+
 class StrikePolicyTest : public ::testing::Test {
  protected:
   StrikePolicyTest() {
@@ -110,42 +118,46 @@ TEST_F(StrikePolicyTest, AStrokeThatHitsIsScheduledForThePredictedTimeAndRelease
   EXPECT_EQ(policy_.Release(release), std::vector<uint64_t>{s.sound_id});
   EXPECT_EQ(policy_.pending(), 0u);
   // Released: a braking alarm now cancels nothing.
-  EXPECT_TRUE(policy_.OnAlarm(kStick, true, release).empty());
+  EXPECT_TRUE(policy_.OnAlarm(kStick, Braking(), release).empty());
 }
 
 TEST_F(StrikePolicyTest, AFeintThatStopsShortIsCancelledOnBraking) {
   const ScheduleSound s = Strike(10);
   // The hand stops the stick 2 cm above the head: the bank's estimate of now says so.
   EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(11, kHead + 0.02, -0.3), Sample(11)).empty());
-  const Decisions d = policy_.OnAlarm(kStick, true, Sample(11));
+  const Decisions d = policy_.OnAlarm(kStick, Braking(), Sample(11));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].sound_id, s.sound_id);
   EXPECT_EQ(d.cancelled[0].sensor, kStick);
   EXPECT_EQ(d.cancelled[0].instrument, kSnare);
-  EXPECT_EQ(d.cancelled[0].reason, CancelReason::kBraking);
-  EXPECT_STREQ(CancelReasonName(d.cancelled[0].reason), "braking");
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kBraking);
+  EXPECT_STREQ(CancelReasonName(d.cancelled[0].evidence.reason), "braking");
+  // Its evidence is the braking alarm's: the short-memory model, 4.5 sigma (copied, exact).
+  EXPECT_EQ(d.cancelled[0].evidence.model, kShortMemory);
+  EXPECT_EQ(d.cancelled[0].evidence.alarm, static_cast<uint32_t>(kAlarmBraking));
+  EXPECT_EQ(d.cancelled[0].evidence.sigma, 4.5);
   EXPECT_EQ(policy_.pending(), 0u);
   EXPECT_TRUE(policy_.Release(s.t_ns).empty());  // cancelled, so never released
 }
 
 TEST_F(StrikePolicyTest, ABrakingAlarmWithNoEstimateOfNowCancels) {
   Strike(10);
-  const Decisions d = policy_.OnAlarm(kStick, true, Sample(11));
+  const Decisions d = policy_.OnAlarm(kStick, Braking(), Sample(11));
   ASSERT_EQ(d.cancelled.size(), 1u);
-  EXPECT_EQ(d.cancelled[0].reason, CancelReason::kBraking);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kBraking);
 }
 
 TEST_F(StrikePolicyTest, ABrakingReboundWithin5mmOfTheInstrumentKeepsTheSound) {
   const ScheduleSound s = Strike(10);
   // 4 mm above the head, rebounding: within the 5 mm re-arm distance, the strike's own rebound.
   policy_.OnEstimateNow(kStick, Now(11, kHead + 0.004, 0.5), Sample(11));
-  EXPECT_TRUE(policy_.OnAlarm(kStick, true, Sample(11)).cancelled.empty());
+  EXPECT_TRUE(policy_.OnAlarm(kStick, Braking(), Sample(11)).cancelled.empty());
   // Inside the head, too.
   policy_.OnEstimateNow(kStick, Now(12, kHead - 0.002, 0.5), Sample(12));
-  EXPECT_TRUE(policy_.OnAlarm(kStick, true, Sample(12)).cancelled.empty());
+  EXPECT_TRUE(policy_.OnAlarm(kStick, Braking(), Sample(12)).cancelled.empty());
   // 6 mm above: the hand is stopping a stick that has not come down.
   policy_.OnEstimateNow(kStick, Now(13, kHead + 0.006, -0.1), Sample(13));
-  const Decisions d = policy_.OnAlarm(kStick, true, Sample(13));
+  const Decisions d = policy_.OnAlarm(kStick, Braking(), Sample(13));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].sound_id, s.sound_id);
   EXPECT_TRUE(policy_.Near(kSnare, {0, 0, kHead + 0.0049}));
@@ -192,15 +204,37 @@ TEST_F(StrikePolicyTest, AnotherAlarmKeepsASoundTheStickReachesWithin50msAfterIt
   TipPose p = Lead(11, 0, -v);
   p.p_W.z() = kHead + v * (0.045 - (p.target_t_ns - s.t_ns) * 1e-9);
   policy_.OnSoundPose(kStick, p, {kSnare});
-  EXPECT_TRUE(policy_.OnAlarm(kStick, false, Sample(11)).empty());
+  EXPECT_TRUE(policy_.OnAlarm(kStick, Outlier(), Sample(11)).empty());
   // Reaching it 60 ms after: cancelled.
   p = Lead(12, 0, -v);
   p.p_W.z() = kHead + v * (0.060 - (p.target_t_ns - s.t_ns) * 1e-9);
   policy_.OnSoundPose(kStick, p, {kSnare});
-  const Decisions d = policy_.OnAlarm(kStick, false, Sample(12));
+  const Decisions d = policy_.OnAlarm(kStick, Outlier(30.0), Sample(12));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].sound_id, s.sound_id);
-  EXPECT_EQ(d.cancelled[0].reason, CancelReason::kNotReaching);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kNotReaching);
+  // Its evidence is the innovation alarm's: the model whose innovation it was, sqrt(nis).
+  EXPECT_EQ(d.cancelled[0].evidence.model, kConstantAcceleration);
+  EXPECT_EQ(d.cancelled[0].evidence.alarm, static_cast<uint32_t>(kAlarmInnovationOutlier));
+  EXPECT_EQ(d.cancelled[0].evidence.sigma, std::sqrt(30.0));
+}
+
+TEST_F(StrikePolicyTest, AResetOrAModelSwitchCancelsWithItsOwnKindAndSigma) {
+  Strike(10);
+  TipPose p = Lead(11, kHead + 0.2, 0.5);  // going away: reaches nothing
+  policy_.OnSoundPose(kStick, p, {kSnare});
+  const Decisions d = policy_.OnAlarm(kStick, {kAlarmModelSwitch, 11, 2.5}, Sample(11));
+  ASSERT_EQ(d.cancelled.size(), 1u);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kNotReaching);
+  EXPECT_EQ(d.cancelled[0].evidence.alarm, static_cast<uint32_t>(kAlarmModelSwitch));
+  EXPECT_EQ(d.cancelled[0].evidence.model, 11u);
+  EXPECT_EQ(d.cancelled[0].evidence.sigma, 2.5);
+  Strike(13);
+  policy_.OnSoundPose(kStick, Lead(14, kHead + 0.2, 0.5), {kSnare});
+  const Decisions r = policy_.OnAlarm(kStick, {kAlarmReset, 0, 0.0}, Sample(14));
+  ASSERT_EQ(r.cancelled.size(), 1u);
+  EXPECT_EQ(r.cancelled[0].evidence.alarm, static_cast<uint32_t>(kAlarmReset));
+  EXPECT_EQ(r.cancelled[0].evidence.sigma, 0.0);
 }
 
 TEST_F(StrikePolicyTest,
@@ -217,10 +251,19 @@ TEST_F(StrikePolicyTest,
     EXPECT_TRUE(policy_.OnEstimateNow(kStick, Now(k, z_late, v_late), Sample(k)).empty()) << k;
   }
   EXPECT_EQ(k, k0 + 6);
-  Decisions d = policy_.OnEstimateNow(kStick, Now(k, z_late, v_late), Sample(k));
+  TipPose late = Now(k, z_late, v_late);
+  late.model = kShortMemory;
+  Decisions d = policy_.OnEstimateNow(kStick, late, Sample(k));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].sound_id, s.sound_id);
-  EXPECT_EQ(d.cancelled[0].reason, CancelReason::kLateArrival);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kLateArrival);
+  // The evidence: the estimate's model, no alarm, and the lateness in tolerances: the stick
+  // reaches the head 100 ms from now, (100 ms - the 16.7 ms to the sound's time) / 30 ms. The
+  // crossing is bisected to well under 1e-3 tolerances (30 us).
+  EXPECT_EQ(d.cancelled[0].evidence.model, kShortMemory);
+  EXPECT_EQ(d.cancelled[0].evidence.alarm, 0u);
+  const double to_sound = (s.t_ns - Sample(k)) * 1e-9;
+  EXPECT_NEAR(d.cancelled[0].evidence.sigma, (0.05 / 0.5 - to_sound) / 0.03, 1e-3);
   ASSERT_EQ(d.rearmed.size(), 1u);
   EXPECT_TRUE(d.rearmed[0].inside);
   // The predicted tip still inside: the next sound-lead pose schedules the strike again, a
@@ -253,7 +296,19 @@ TEST_F(StrikePolicyTest, AStickThatReachesWithin30msAtTheLastSamplesIsKept) {
   const Decisions d =
       policy_.OnEstimateNow(kStick, Now(k0 + 7, z_for(k0 + 7, 0.035), -v), Sample(k0 + 7));
   ASSERT_EQ(d.cancelled.size(), 1u);
-  EXPECT_EQ(d.cancelled[0].reason, CancelReason::kLateArrival);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kLateArrival);
+  // 35 ms late against the 30 ms tolerance (bisected to well under 1e-3 of it).
+  EXPECT_NEAR(d.cancelled[0].evidence.sigma, 0.035 / 0.030, 1e-3);
+}
+
+TEST_F(StrikePolicyTest, AStickMovingAwayAtTheLastSamplesIsAtTheMostLateness) {
+  const int k0 = 10;
+  Strike(k0);
+  policy_.OnEstimateNow(kStick, Now(k0 + 5, kHead + 0.02, 0.5), Sample(k0 + 5));
+  const Decisions d = policy_.OnEstimateNow(kStick, Now(k0 + 6, kHead + 0.02, 0.5), Sample(k0 + 6));
+  ASSERT_EQ(d.cancelled.size(), 1u);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kLateArrival);
+  EXPECT_EQ(d.cancelled[0].evidence.sigma, StrikePolicy::kMaxLateness);
 }
 
 TEST_F(StrikePolicyTest, AStickAlreadyInsideAtTheLastSamplesReachesTheInstrument) {
@@ -272,12 +327,12 @@ TEST_F(StrikePolicyTest, AlarmsAndEstimatesConcernOnlyTheirOwnStick) {
   ASSERT_EQ(other.scheduled.size(), 1u);
   EXPECT_EQ(other.scheduled[0].instrument, kTom);
   EXPECT_EQ(other.scheduled[0].sound_id, mine.sound_id + 1);
-  const Decisions d = policy_.OnAlarm(kOtherStick, true, Sample(11));
+  const Decisions d = policy_.OnAlarm(kOtherStick, Braking(), Sample(11));
   ASSERT_EQ(d.cancelled.size(), 1u);
   EXPECT_EQ(d.cancelled[0].sound_id, other.scheduled[0].sound_id);
   EXPECT_EQ(policy_.pending(), 1u);
   // An alarm other than braking for a stick with no sound-lead pose yet decides nothing.
-  EXPECT_TRUE(policy_.OnAlarm(5, false, Sample(11)).empty());
+  EXPECT_TRUE(policy_.OnAlarm(5, Outlier(), Sample(11)).empty());
   // Instruments the caller does not schedule for are not struck.
   EXPECT_TRUE(policy_.OnSoundPose(3, Lead(12, kHead - 0.01, -1.0), {}).empty());
 }
@@ -292,6 +347,16 @@ TEST_F(StrikePolicyTest, BadInputIsRefusedWithAClearMessage) {
                             Sample(1)),
       std::invalid_argument, "OnEstimateNow: sensor 1 has a non-finite");
   EXPECT_EQ(policy_.pending(), 0u);
+  Strike(2);
+  DSIM_EXPECT_THROWS_MESSAGE(
+      policy_.OnAlarm(kStick, Braking(std::numeric_limits<double>::quiet_NaN()), Sample(3)),
+      std::invalid_argument,
+      "sensor 1 has an alarm of kind 4 with sigma -?nan; it must be a finite");
+  DSIM_EXPECT_THROWS_MESSAGE(policy_.OnAlarm(kStick, Outlier(-4.0), Sample(3)),
+                             std::invalid_argument, "kind 2 with sigma -?nan");
+  DSIM_EXPECT_THROWS_MESSAGE(policy_.OnAlarm(kStick, {kAlarmModelSwitch, 11, -1.0}, Sample(3)),
+                             std::invalid_argument, "kind 1 with sigma -1\\.0+; it must be");
+  EXPECT_EQ(policy_.pending(), 1u);  // nothing cancelled by a refused alarm
   StrikePolicyOptions o;
   o.arrival_tolerance_s = -0.01;
   DSIM_EXPECT_THROWS_MESSAGE(StrikePolicy(slabs_, o), std::invalid_argument,

@@ -348,5 +348,57 @@ TEST(Bank, ABrakingAlarmCarriesItsSigmaSquaredAndTheShortMemoryModel) {
   }
 }
 
+TEST(ScheduleSounds, EveryCancellationNamesItsEvidence) {
+  PredictorConfig c;
+  c.noise = DefaultNoiseModel();
+  HitEvalOptions o;
+  SyntheticOptions so;
+  so.duration_s = 30;
+  so.seed = 12;
+  const SyntheticTrace s = MakeSynthetic(so);
+  const auto sounds = ScheduleSounds(s.trace, HitMethod::kKalmanCancel, c, o);
+  const HitScore score = ScoreSounds(sounds, TrueHits(s.trace, so.drum_height), o);
+  int cancelled = 0;
+  for (const ScheduledSound& snd : sounds) {
+    if (!snd.cancelled) continue;
+    ++cancelled;
+    const musicworld::CancelEvidence& e = snd.evidence;
+    switch (e.reason) {
+      case musicworld::CancelReason::kBraking:
+        EXPECT_EQ(e.alarm, static_cast<uint32_t>(Alarm::kBraking));
+        EXPECT_EQ(e.model, kCodeBankShortMemory);
+        EXPECT_GT(e.sigma, c.bank_brake_sigmas);  // an alarm raised above the threshold
+        break;
+      case musicworld::CancelReason::kNotReaching:
+        EXPECT_NE(e.alarm, static_cast<uint32_t>(Alarm::kBraking));
+        EXPECT_GE(e.sigma, 0.0);
+        break;
+      case musicworld::CancelReason::kLateArrival:
+        EXPECT_EQ(e.alarm, 0u);
+        EXPECT_EQ(e.model, kCodeBankShortMemory);
+        EXPECT_GT(e.sigma, 1.0);  // later than the tolerance
+        EXPECT_LE(e.sigma, musicworld::StrikePolicy::kMaxLateness);
+        break;
+    }
+  }
+  EXPECT_GT(cancelled, 0);
+  EXPECT_EQ(score.cancelled, cancelled);
+  size_t by_reason = 0;
+  for (const auto& sigmas : score.cancel_sigmas) by_reason += sigmas.size();
+  EXPECT_EQ(static_cast<int>(by_reason), cancelled);
+  // The summary of one reason's sigmas.
+  const CancelSummary none = SummariseCancellations({});
+  EXPECT_EQ(none.count, 0);
+  EXPECT_EQ(none.sigma_max, 0.0);
+  const CancelSummary some = SummariseCancellations({4.0, 3.0, 9.0});
+  EXPECT_EQ(some.count, 3);
+  EXPECT_EQ(some.sigma_min, 3.0);
+  EXPECT_EQ(some.sigma_median, 4.0);
+  EXPECT_EQ(some.sigma_max, 9.0);
+  // Merged scores pool them.
+  const HitScore twice = MergeScores(score, score);
+  for (size_t k = 0; k < 3; ++k)
+    EXPECT_EQ(twice.cancel_sigmas[k].size(), 2 * score.cancel_sigmas[k].size());
+}
 }  // namespace
 }  // namespace dsim::predictor

@@ -7,6 +7,7 @@
 #include "common/check.h"
 #include "common/realtime.h"
 #include "sim_node/dds/sim_node_impl.h"
+#include "wire/predictor_wire.h"
 
 namespace dsim {
 
@@ -68,7 +69,13 @@ void SimNode::Impl::ProcessPoses() {
   if (!alarm_r) return;
   PredictionEvent e;
   while (alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) CheckCancellations(e.sensor_id(), e.kind() == PREDICTION_BRAKING);
+    if (!info.valid_data) continue;
+    const std::string why = dds::ValidatePredictionEvent(e);
+    if (!why.empty()) {
+      Reject("PredictionEvent.invalid", "sensor " + std::to_string(e.sensor_id()) + ": " + why);
+      continue;
+    }
+    CheckCancellations(e);
   }
   // Released sounds can no longer be cancelled.
   for (uint64_t id : strike_policy.Release(RealtimeNowNs())) sounds_pending.erase(id);
@@ -92,6 +99,7 @@ musicworld::TipPose SimNode::Impl::TipOf(const PredictedPose& p) {
   tip.target_t_ns = p.target_t_ns();
   tip.p_W = {p.position()[0], p.position()[1], p.position()[2]};
   tip.v_W = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
+  tip.model = p.model();
   return tip;
 }
 
@@ -120,10 +128,17 @@ void SimNode::Impl::DetectStrikes(uint32_t sensor, const PredictedPose& p) {
   }
 }
 
-// An alarm of the predictor for `sensor`: the policy's cancellations (a braking alarm away
-// from the instrument, or another alarm with a prediction that no longer reaches it).
-void SimNode::Impl::CheckCancellations(uint32_t sensor, bool braking) {
-  CancelSounds(strike_policy.OnAlarm(sensor, braking, RealtimeNowNs()));
+// An alarm of the predictor (validated): the policy's cancellations (a braking alarm away from
+// the instrument, or another alarm with a prediction that no longer reaches it), with the
+// alarm's evidence: its kind, the model whose statistic raised it, sqrt(nis) sigmas.
+static_assert(PREDICTION_MODEL_SWITCH == musicworld::kAlarmModelSwitch &&
+                  PREDICTION_INNOVATION_OUTLIER == musicworld::kAlarmInnovationOutlier &&
+                  PREDICTION_RESET == musicworld::kAlarmReset &&
+                  PREDICTION_BRAKING == musicworld::kAlarmBraking,
+              "the policy's alarm kinds are PredictionEvent's");
+void SimNode::Impl::CheckCancellations(const PredictionEvent& e) {
+  const musicworld::Alarm alarm{e.kind(), e.from_model(), std::sqrt(e.nis())};
+  CancelSounds(strike_policy.OnAlarm(e.sensor_id(), alarm, RealtimeNowNs()));
 }
 
 // The unit outward normal from an inside-outside gradient (up where it vanishes).
@@ -131,13 +146,31 @@ Eigen::Vector3d SimNode::Impl::Outward(const Eigen::Vector3d& grad) {
   return grad.norm() > 0 ? Eigen::Vector3d(grad.normalized()) : Eigen::Vector3d::UnitZ();
 }
 
-// Publishes the cancellations the policy decided.
+// CANCEL_* of a reason.
+uint32_t SimNode::Impl::CancelCode(musicworld::CancelReason r) {
+  switch (r) {
+    case musicworld::CancelReason::kBraking:
+      return CANCEL_BRAKING;
+    case musicworld::CancelReason::kNotReaching:
+      return CANCEL_NOT_REACHING;
+    case musicworld::CancelReason::kLateArrival:
+      return CANCEL_LATE_ARRIVAL;
+  }
+  DSIM_DEMAND(false);  // every reason has its code
+  return 0;
+}
+
+// Publishes the cancellations the policy decided, each with its evidence.
 void SimNode::Impl::CancelSounds(const musicworld::Decisions& d) {
   for (const musicworld::CancelSound& c : d.cancelled) {
     auto it = sounds_pending.find(c.sound_id);
     DSIM_DEMAND(it !=
                 sounds_pending.end());  // the policy's unreleased sounds are the ones published
     it->second.kind(SOUND_CANCELLED);
+    it->second.cancel_reason(CancelCode(c.evidence.reason));
+    it->second.evidence_model(c.evidence.model);
+    it->second.evidence_alarm(c.evidence.alarm);
+    it->second.evidence_sigma(c.evidence.sigma);
     sound_w->write(&it->second);
     ++sounds_cancelled;
     sounds_pending.erase(it);

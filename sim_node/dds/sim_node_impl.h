@@ -319,11 +319,13 @@ struct SimNode::Impl {
   static musicworld::TipPose TipOf(const PredictedPose& p);
   // The tip predicted at p (position at p.target_t_ns) against the instruments this node owns.
   void DetectStrikes(uint32_t sensor, const PredictedPose& p);
-  // An alarm of the predictor for `sensor`: the policy's cancellations (StrikePolicy::OnAlarm).
-  void CheckCancellations(uint32_t sensor, bool braking);
+  // An alarm of the predictor (validated): the policy's cancellations (StrikePolicy::OnAlarm).
+  void CheckCancellations(const PredictionEvent& e);
+  // The SoundEvent code (CANCEL_*) of a cancellation's reason.
+  static uint32_t CancelCode(musicworld::CancelReason r);
   // The unit outward normal from an inside-outside gradient (up where it vanishes).
   static Eigen::Vector3d Outward(const Eigen::Vector3d& grad);
-  // Publishes the cancellations of pending sounds that the policy decided.
+  // Publishes the cancellations of pending sounds that the policy decided, with their evidence.
   void CancelSounds(const musicworld::Decisions& d);
   // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0): the
   // policy's check at the last two estimates before a sound's release

@@ -15,6 +15,7 @@
 #include "ObjectSpecPubSubTypes.h"
 #include "OwnershipPubSubTypes.h"
 #include "PredictedPosePubSubTypes.h"
+#include "PredictionEventPubSubTypes.h"
 #include "SoundEventPubSubTypes.h"
 
 namespace {
@@ -208,6 +209,10 @@ int main() {
     e.instrument(4);
     e.scheduled_t_ns(1766000000987654321ll);
     e.strike_velocity(D(5));
+    e.cancel_reason(dsim::CANCEL_BRAKING);
+    e.evidence_model(14);
+    e.evidence_alarm(4);
+    e.evidence_sigma(D(9));
     samples.push_back(Sample("SoundEvent", Hex<dsim::SoundEventPubSubType>(e),
                              {{"event_id", S(e.event_id())},
                               {"kind", e.kind()},
@@ -216,7 +221,31 @@ int main() {
                               {"object_id", e.object_id()},
                               {"instrument", e.instrument()},
                               {"scheduled_t_ns", S(e.scheduled_t_ns())},
-                              {"strike_velocity", e.strike_velocity()}}));
+                              {"strike_velocity", e.strike_velocity()},
+                              {"cancel_reason", e.cancel_reason()},
+                              {"evidence_model", e.evidence_model()},
+                              {"evidence_alarm", e.evidence_alarm()},
+                              {"evidence_sigma", e.evidence_sigma()}}));
+  }
+  {
+    dsim::PredictionEvent e;
+    e.sensor_id(9);
+    e.event_id(0x0123456789abcdefull);
+    e.t_ns(1766000000555555555ll);
+    e.kind(dsim::PREDICTION_INNOVATION_OUTLIER);
+    e.from_model(12);
+    e.to_model(11);
+    e.nis(D(12));
+    e.lead_s(D(15));
+    samples.push_back(Sample("PredictionEvent", Hex<dsim::PredictionEventPubSubType>(e),
+                             {{"sensor_id", e.sensor_id()},
+                              {"event_id", S(e.event_id())},
+                              {"t_ns", S(e.t_ns())},
+                              {"kind", e.kind()},
+                              {"from_model", e.from_model()},
+                              {"to_model", e.to_model()},
+                              {"nis", e.nis()},
+                              {"lead_s", e.lead_s()}}));
   }
   std::cout << json{{"samples", samples}}.dump() << "\n";
   return 0;

@@ -22,9 +22,12 @@ function plain(value) {
 
 // Bytes of data after the header, from the IDL by the CDR alignment rules (each primitive at a
 // multiple of its size): e.g. NodeTiming u32 @0, u64 @8, 3 x f64 @16..40, u32 @40, f64 @48,
-// boolean @56 = 57; Ownership 5 x u32, u64 @24, 13 + 150 f64 @32..1336, u32 @1336, f64 @1344.
+// boolean @56 = 57; Ownership 5 x u32, u64 @24, 13 + 150 f64 @32..1336, u32 @1336, f64 @1344;
+// SoundEvent u64, 5 x u32 @8..28, i64 @32, f64 @40, 3 x u32 @48..60, f64 @64 = 72;
+// PredictionEvent u32, u64 @8, i64 @16, 3 x u32 @24..36, 2 x f64 @40..56.
 const DATA_BYTES = {
-  ModalState: 120, ObjectSpec: 164, NodeTiming: 57, Ownership: 1352, PredictedPose: 196, SoundEvent: 48,
+  ModalState: 120, ObjectSpec: 164, NodeTiming: 57, Ownership: 1352, PredictedPose: 196, SoundEvent: 72,
+  PredictionEvent: 56,
 };
 
 const program = process.env.DSIM_CDR_SAMPLES;
@@ -93,9 +96,13 @@ test('bad payloads get a clear error', () => {
   const xcdr2 = new Uint8Array(4 + 120);
   xcdr2[1] = 0x07;
   assert.throws(() => decodeModalState(xcdr2), /ModalState: encapsulation 0x0007 is not plain CDR/);
-  // A ModalState (124 bytes) handed to the SoundEvent decoder (48 bytes of data) is refused.
+  // A ModalState (120 bytes of data) handed to the SoundEvent decoder (72 bytes) is refused.
   const ms = fromHex(samples.find((s) => s.type === 'ModalState').payload_hex);
-  assert.throws(() => decodeSoundEvent(ms), /SoundEvent: 72 bytes left after the last member at 48/);
+  assert.throws(() => decodeSoundEvent(ms), /SoundEvent: 48 bytes left after the last member at 72/);
+  // A SoundEvent of before the evidence (48 bytes of data) is too short for today's.
+  const se = fromHex(samples.find((s) => s.type === 'SoundEvent').payload_hex);
+  assert.throws(() => decodeSoundEvent(se.subarray(0, 4 + 48)),
+    /SoundEvent: payload ends at byte 48 of the data, reading 4 bytes at 48/);
   const nt = fromHex(samples.find((s) => s.type === 'NodeTiming').payload_hex);
   nt[4 + 56] = 2;
   assert.throws(() => decodeNodeTiming(nt), /NodeTiming: boolean byte 2 at 56/);
