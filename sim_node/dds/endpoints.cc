@@ -9,7 +9,6 @@
 #include <PredictionEventPubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
 
-
 #include "idl/topics.h"
 #include "sim_node/dds/sim_node_impl.h"
 
