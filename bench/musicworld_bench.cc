@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "predictor/hit_eval_json.h"
 #include "predictor/noise_model.h"
 #include "predictor/real_hits.h"
 
@@ -54,24 +55,6 @@ std::vector<Take> LoadTakes(const std::string& dir, double units_per_m) {
     takes.push_back(std::move(t));
   }
   return takes;
-}
-
-// The cancellations by reason, each with the distribution of its evidence's sigma
-// (musicworld::CancelEvidence: standard deviations for an alarm, tolerances for a late
-// arrival).
-nlohmann::json CancellationsJson(const pr::HitScore& r) {
-  nlohmann::json out = nlohmann::json::object();
-  for (auto reason : {musicworld::CancelReason::kBraking, musicworld::CancelReason::kNotReaching,
-                      musicworld::CancelReason::kLateArrival}) {
-    const pr::CancelSummary c =
-        pr::SummariseCancellations(r.cancel_sigmas[static_cast<size_t>(reason)]);
-    out[musicworld::CancelReasonName(reason)] = {{"count", c.count},
-                                                 {"sigma_min", c.sigma_min},
-                                                 {"sigma_median", c.sigma_median},
-                                                 {"sigma_p90", c.sigma_p90},
-                                                 {"sigma_max", c.sigma_max}};
-  }
-  return out;
 }
 
 nlohmann::json ScoreJson(const pr::HitScore& s) {

@@ -11,6 +11,7 @@
 #include "predictor/calibrate.h"
 #include "predictor/evaluate.h"
 #include "predictor/hit_eval.h"
+#include "predictor/hit_eval_json.h"
 #include "predictor/noise_model.h"
 #include "predictor/real_hits.h"
 #include "predictor/trace.h"
@@ -99,24 +100,6 @@ int RunCalibrate(const CalibrateOptions& o) {
 }
 
 namespace {
-
-// The cancellations by reason, each with the distribution of its evidence's sigma
-// (musicworld::CancelEvidence: standard deviations for an alarm, tolerances for a late
-// arrival).
-nlohmann::json CancellationsJson(const predictor::HitScore& r) {
-  nlohmann::json out = nlohmann::json::object();
-  for (auto reason : {musicworld::CancelReason::kBraking, musicworld::CancelReason::kNotReaching,
-                      musicworld::CancelReason::kLateArrival}) {
-    const predictor::CancelSummary c =
-        predictor::SummariseCancellations(r.cancel_sigmas[static_cast<size_t>(reason)]);
-    out[musicworld::CancelReasonName(reason)] = {{"count", c.count},
-                                                 {"sigma_min", c.sigma_min},
-                                                 {"sigma_median", c.sigma_median},
-                                                 {"sigma_p90", c.sigma_p90},
-                                                 {"sigma_max", c.sigma_max}};
-  }
-  return out;
-}
 
 nlohmann::json ScoreJson(const predictor::HitScore& r) {
   return {{"hits_true", r.hits_true},

@@ -10,7 +10,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gen/predictor/default_noise_yaml.h
 
 dsim_add_library(NAME dsim_predictor ALIAS predictor
   SOURCES trace.cc kalman.cc noise_model.cc predictors.cc synthetic.cc evaluate.cc calibrate.cc hit_eval.cc real_hits.cc
-  HEADERS trace.h kalman.h noise_model.h predictors.h synthetic.h evaluate.h calibrate.h hit_eval.h real_hits.h
+  HEADERS trace.h kalman.h noise_model.h predictors.h synthetic.h evaluate.h calibrate.h hit_eval.h hit_eval_json.h real_hits.h
   PUBLIC_LIBS Eigen3::Eigen dsim::musicworld
   PRIVATE_LIBS yaml-cpp Ceres::ceres)
 target_include_directories(dsim_predictor PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
