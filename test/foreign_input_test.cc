@@ -8,6 +8,7 @@
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -202,6 +203,43 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
   EXPECT_EQ(s1["final_states"].size() + s2["final_states"].size(), 25u);
   EXPECT_EQ(s1["remote_states_held"].get<int>() + s2["remote_states_held"].get<int>(),
             25);  // object 600 never joined
+}
+
+// A MusicWorld node reads the predictor's alarms (it cancels sounds on them): an alarm of an
+// unknown kind, or with a statistic or lead that is not a finite value >= 0, is refused and
+// counted, never acted on.
+TEST(ForeignInput, BadPredictionEventsAreRejectedAndCounted) {
+  const std::string dir = TempDir("foreign_alarms");
+  Child node({Bin("sim_node"), "--node-id", "1", "--nodes", "1", "--scene",
+              Source("scenes/musicworld.yaml"), "--steps", "600", "--rate", "250", "--domain",
+              std::to_string(Domain()), "--metrics", dir + "/m1"});
+  {
+    dds::Participant p(Domain(), "intruder", dds::ResolveQosFile(""));
+    auto* alarms = p.CreateWriter(p.GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
+                                  dds::qos::kEventLog);
+    WaitMatched(alarms, 1);
+    WaitForLines(dir + "/m1", 20);
+    auto alarm = [&](uint32_t kind, double nis, double lead_s) {
+      static uint64_t id = 0;
+      PredictionEvent e;
+      e.sensor_id(1);
+      e.event_id(++id);
+      e.t_ns(1);
+      e.kind(kind);
+      e.nis(nis);
+      e.lead_s(lead_s);
+      alarms->write(&e);
+    };
+    alarm(77, 1.0, 0.0667);                                      // no such kind
+    alarm(PREDICTION_INNOVATION_OUTLIER, std::nan(""), 0.0667);  // NaN statistic
+    alarm(PREDICTION_BRAKING, -4.0, 0.0);                        // negative statistic
+    alarm(PREDICTION_MODEL_SWITCH, 2.0, std::numeric_limits<double>::infinity());  // lead
+    alarms->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+  }
+  const auto r = node.Wait(60);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const json s = MetricsSummary(dir + "/m1");
+  EXPECT_EQ(s["rejected"].value("PredictionEvent.invalid", 0), 4) << s.dump();
 }
 
 TEST(Commands, OperatorSteersARunningWorld) {
