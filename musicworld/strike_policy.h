@@ -88,6 +88,7 @@ enum class CancelReason {
   kNotReaching,  // another alarm, and the latest prediction does not reach the instrument
   kLateArrival,  // at the last estimates before the release, the stick comes too late
 };
+inline constexpr int kCancelReasons = 3;  // CancelReason's values, 0 .. kCancelReasons - 1
 const char* CancelReasonName(CancelReason r);
 
 struct ScheduleSound {

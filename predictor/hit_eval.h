@@ -96,7 +96,7 @@ struct HitScore {
   int cancelled = 0;
   // The evidence's sigma of each cancelled sound, by the reason (indexed by
   // musicworld::CancelReason), in the order of the sounds.
-  std::array<std::vector<double>, 3> cancel_sigmas;
+  std::array<std::vector<double>, musicworld::kCancelReasons> cancel_sigmas;
   double timing_error_ms_mean = 0;
   double timing_error_ms_p95 = 0;
   std::vector<double> errors_ms;  // of the matched hits, in the order of the true hits

@@ -32,7 +32,7 @@ void SimNode::Impl::PublishState(int i) {
   step_states.clear();
   step_states.push_back(dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
                                           static_cast<uint64_t>(world->step())));
-  PublishStepStates();
+  PublishStepStates(StateReaders());
 }
 
 void SimNode::Impl::PublishOwnedStates(bool all) {
@@ -52,10 +52,10 @@ void SimNode::Impl::PublishOwnedStates(bool all) {
                                               static_cast<uint64_t>(world->step())));
     }
   }
-  PublishStepStates();
+  PublishStepStates(readers);
 }
 
-void SimNode::Impl::PublishStepStates() {
+void SimNode::Impl::PublishStepStates(int32_t readers) {
   if (step_states.empty()) return;
   // Checked after the conversion, right before the writes: a freeze that falls between the
   // check and the writes lets one step through after the wake, and the conversion of 75
@@ -67,7 +67,7 @@ void SimNode::Impl::PublishStepStates() {
   // Per object only while some subscriber reads ModalState: the sim_nodes read the batches,
   // and a write with no reader would only fill the history (which PublishOwnedStates renews
   // for the next reader that matches).
-  if (!state_w || StateReaders() > 0) {
+  if (!state_w || readers > 0) {
     for (ModalState& m : step_states) outbox.Write(state_w, m, "ModalState");
   }
   batch.node_id(me);

@@ -132,8 +132,8 @@ struct SimNode::Impl {
   int64_t rejoins = 0;  // of the freezes survived, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
   int64_t silenced_states = 0;  // owned states not published while silent
-  // Readers of the per-object ModalState at the last step (0: its writes are skipped) and
-  // the states of the step being published (reused: the step allocates nothing).
+  // Readers of the per-object ModalState at the last step (a reader more: every state is
+  // published at once) and the states being published (reused: the step allocates nothing).
   int32_t state_readers = 0;
   std::vector<ModalState> step_states;
   ModalStateBatch batch;
@@ -214,9 +214,9 @@ struct SimNode::Impl {
   // Publishes body i's state now (on ModalStateBatch, and on ModalState when it has readers).
   void PublishState(int i);
   void PublishOwnedStates(bool all);
-  // Publishes step_states: one ModalState per state while that topic has readers, and
+  // Publishes step_states: one ModalState per state when that topic has `readers` (> 0), and
   // ModalStateBatch chunks of at most MODAL_STATE_BATCH_MAX states.
-  void PublishStepStates();
+  void PublishStepStates(int32_t readers);
   // The readers ModalState's writer is matched with now (its own participant's included).
   int32_t StateReaders() const;
   void PublishTiming(bool leaving = false);
