@@ -176,6 +176,8 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
     }
   }
 
+  vertex_modes_t_ = vertex_modes_.transpose();
+
   for (int v = 0; v < V; ++v) {
     surface_inverse_mass_ =
         std::max(surface_inverse_mass_, PointInverseMass(rest_vertices_.col(v)));

@@ -140,6 +140,27 @@ class ObjectModel {
   void ScatterAtVertex(int v, const Eigen::Vector3d& f, Eigen::Matrix<double, 27, 3>* nodal) const {
     nodal->noalias() += vertex_shape_.col(v) * f.transpose();
   }
+  // Straight in modal coordinates at rest vertex v, with W_v = rows 3 v.. 3 v + 2 of
+  // vertex_modes() (3m products instead of the 81 of a nodal scatter or interpolation):
+  // the velocity W_v qdot of the vertex (body frame), and the modal load W_v^T f of a force f
+  // (body frame) at it, added to *modal (size mode_count()).
+  Eigen::Vector3d VertexModalVelocity(int v, const Eigen::VectorXd& mode_rates) const {
+    const int m = mode_count();
+    const double* w = vertex_modes_t_.data() + 3 * v * m;
+    double x = 0, y = 0, z = 0;
+    for (int k = 0; k < m; ++k) {
+      x += w[k] * mode_rates[k];
+      y += w[m + k] * mode_rates[k];
+      z += w[2 * m + k] * mode_rates[k];
+    }
+    return {x, y, z};
+  }
+  void ScatterAtVertexModal(int v, const Eigen::Vector3d& f, Eigen::VectorXd* modal) const {
+    const int m = mode_count();
+    const double* w = vertex_modes_t_.data() + 3 * v * m;
+    double* out = modal->data();
+    for (int k = 0; k < m; ++k) out[k] += w[k] * f.x() + w[m + k] * f.y() + w[2 * m + k] * f.z();
+  }
 
   // Solves r + u(r) = p for the material point r (body frame): the affine part in closed
   // form, then Newton iterations (eq. 2.11). Returns false when it does not converge to
@@ -167,6 +188,7 @@ class ObjectModel {
   Eigen::VectorXd damping_;
   Eigen::MatrixXd node_modes_;
   Eigen::MatrixXd vertex_modes_;
+  Eigen::MatrixXd vertex_modes_t_;  // its transpose, m x 3V: W_v^T contiguous per vertex
   Eigen::Matrix<double, Eigen::Dynamic, 3> rest_vertices_by_axis_;
   Eigen::MatrixXd vertex_modes_by_axis_;
   Eigen::Matrix<double, 27, Eigen::Dynamic> vertex_shape_;  // N_n(r_v / h), column v

@@ -265,11 +265,6 @@ void World::UpdateVertices(Body& b) {
   }
   b.box_min = lo;
   b.box_max = hi;
-  if (m.mode_count() > 0) {
-    Eigen::Matrix<double, 81, 1> Ud;
-    Ud.noalias() = m.node_modes() * b.state.mode_rates;
-    for (int n = 0; n < 27; ++n) b.nodal_rate.row(n) = Ud.segment<3>(3 * n).transpose();
-  }
 }
 
 Eigen::Vector3d World::WorldPoint(int index, const Eigen::Vector3d& r) const {
@@ -492,7 +487,8 @@ void World::ApplyPatch(Body& A, Body* B, double inverse_mass) {
       ++A.contact_points;
       A.force += F;
       A.torque += (p.X - A.state.p_WB).cross(F);
-      if (mA.mode_count() > 0) mA.ScatterAtVertex(p.vertex, A.R_WB.transpose() * F, &A.nodal_load);
+      if (mA.mode_count() > 0)
+        mA.ScatterAtVertexModal(p.vertex, A.R_WB.transpose() * F, &A.modal_load);
     }
     if (B && B->owned) {
       ++B->contact_points;
@@ -529,7 +525,7 @@ void World::FloorContacts(int i) {
       const double depth = scene_.floor_height - X.z();
       if (depth <= 0) continue;
       Eigen::Vector3d vel = A.state.v_WB + A.state.w_WB.cross(X - A.state.p_WB);
-      if (m.mode_count() > 0) vel += A.R_WB * m.InterpolateAtVertex(A.nodal_rate, v);
+      if (m.mode_count() > 0) vel += A.R_WB * m.VertexModalVelocity(v, A.state.mode_rates);
       const double fn = std::max(0.0, k * depth - c * vel.dot(n));
       patch_.push_back({X, n, vel, Eigen::Vector3d::Zero(), v, fn});
     }

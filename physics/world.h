@@ -64,9 +64,9 @@ struct Body {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();
   Eigen::VectorXd modal_load;
-  // Nodal velocity field of the modes (27 x 3, m/s, B frame) and the nodal loads gathered
-  // during a load pass (N, B frame), projected onto the modes at its end.
-  Eigen::Matrix<double, 27, 3> nodal_rate = Eigen::Matrix<double, 27, 3>::Zero();
+  // The nodal loads (N, B frame) of contacts at material points other than the body's own
+  // vertices, gathered during a load pass and projected onto the modes at its end (loads at
+  // its vertices go straight to modal_load).
   Eigen::Matrix<double, 27, 3> nodal_load = Eigen::Matrix<double, 27, 3>::Zero();
   std::vector<DampedOscillatorStep> mode_steps;
   int contact_points = 0;  // this step

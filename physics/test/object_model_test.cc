@@ -79,6 +79,32 @@ TEST(ObjectModel, DeformedVerticesAreOnTheDeformedSurface) {
   }
 }
 
+// A vertex's velocity and the modal load of a force at it, taken straight in modal
+// coordinates, are those of the nodal path (interpolate the nodal field; scatter to the
+// nodes, then project onto the modes): both are W_v = N_v^T Phi, summed in another order.
+TEST(ObjectModel, VertexModalPathsEqualTheNodalPaths) {
+  const ObjectModel m(Description(0.6, 0.8));
+  const int M = m.mode_count();
+  const Eigen::VectorXd qdot = SomeAmplitudes(m, 0.05, 3) * 40.0;
+  const Eigen::Vector3d f(1.5, -0.25, 2.0);
+  Eigen::Matrix<double, 27, 3> nodal_rate;
+  const Eigen::VectorXd U = m.node_modes() * qdot;
+  for (int n = 0; n < 27; ++n) nodal_rate.row(n) = U.segment<3>(3 * n).transpose();
+  for (int v = 0; v < m.vertex_count(); v += 7) {
+    const Eigen::Vector3d by_node = m.InterpolateAtVertex(nodal_rate, v);
+    EXPECT_LE((m.VertexModalVelocity(v, qdot) - by_node).norm(), 1e-12 * (1 + by_node.norm()));
+    Eigen::Matrix<double, 27, 3> nodal = Eigen::Matrix<double, 27, 3>::Zero();
+    m.ScatterAtVertex(v, f, &nodal);
+    const Eigen::Matrix<double, 3, 27> t = nodal.transpose();
+    const Eigen::VectorXd projected =
+        m.node_modes().transpose() * Eigen::Map<const Eigen::Matrix<double, 81, 1>>(t.data());
+    Eigen::VectorXd modal = Eigen::VectorXd::Constant(M, 0.5);
+    m.ScatterAtVertexModal(v, f, &modal);  // adds to what is there
+    EXPECT_LE((modal.array() - 0.5 - projected.array()).matrix().norm(),
+              1e-12 * (1 + projected.norm()));
+  }
+}
+
 TEST(ObjectModel, NonAffineBoundHoldsOverTheElement) {
   const ObjectModel m(Description(1, 1, 20));
   const Eigen::VectorXd q = SomeAmplitudes(m, 0.1, 11);
