@@ -14,6 +14,8 @@ if(benchmark_FOUND)
   dsim_add_bench(predictor_bench LIBS dsim::predictor benchmark::benchmark)
 endif()
 dsim_add_bench(pose_latency LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Fast DDS's own round trip on the same type and QoS (launch_scripts/predictor_latency.sh --peers).
+dsim_add_bench(dds_ping LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(render_bench LIBS dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)
 # MCAP and SQLite write throughput of ModalState recordings (launch_scripts/bridge_bench.sh prints it).

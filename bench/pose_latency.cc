@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
                                      {"p99_us", pct(0.99)},
                                      {"max_us", v.back()},
                                      {"lost", stamp.lost},
-                                     {"target_p99_us", 1000}})
+                                     {"target_p99_us", 300}})
               << std::endl;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pose_latency: %s\n", e.what());
