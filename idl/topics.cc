@@ -1,5 +1,7 @@
 #include "topics.h"
 
+#include <SoundEvent.h>
+
 #include <stdexcept>
 
 namespace dsim::topics {
@@ -60,6 +62,21 @@ std::string Names() {
     out += t.name;
   }
   return out;
+}
+
+std::string CancelReasonName(uint32_t code) {
+  switch (code) {
+    case 0:
+      return "none";
+    case CANCEL_BRAKING:
+      return "braking";
+    case CANCEL_NOT_REACHING:
+      return "not_reaching";
+    case CANCEL_LATE_ARRIVAL:
+      return "late_arrival";
+    default:
+      return "unknown " + std::to_string(code);
+  }
 }
 
 }  // namespace dsim::topics

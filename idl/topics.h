@@ -5,6 +5,7 @@
 // Free of DDS headers: include it anywhere.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -64,5 +65,9 @@ const TopicInfo& Get(const std::string& name);
 
 // "ObjectSpec, ModalState, ..." for messages.
 std::string Names();
+
+// A SoundEvent's cancel_reason by name (CANCEL_* of idl/SoundEvent.idl: "braking",
+// "not_reaching", "late_arrival"); "none" for a scheduled sound's 0, "unknown N" otherwise.
+std::string CancelReasonName(uint32_t code);
 
 }  // namespace dsim::topics

@@ -16,26 +16,31 @@ std::string Player::Schedule(const SoundRequest& r, int64_t now_ns) {
   return "";
 }
 
-void Player::Cancel(uint64_t event_id, int64_t now_ns) {
+void Player::Cancel(uint64_t event_id, int64_t now_ns, const nlohmann::json& evidence) {
   auto it = pending_.find(event_id);
   if (it == pending_.end()) {
     auto d = done_.find(event_id);
     if (d != done_.end() && d->second) {
       ++too_late_;
-      log_.push_back({{"event", "cancel_too_late"}, {"event_id", event_id}, {"t_ns", now_ns}});
+      nlohmann::json entry = {
+          {"event", "cancel_too_late"}, {"event_id", event_id}, {"t_ns", now_ns}};
+      if (evidence.is_object()) entry.update(evidence);
+      log_.push_back(std::move(entry));
     }
     return;
   }
   const SoundRequest& r = it->second.request;
   ++cancelled_;
-  log_.push_back({{"event", "cancelled"},
-                  {"event_id", event_id},
-                  {"sensor_id", r.sensor_id},
-                  {"object_id", r.object_id},
-                  {"instrument", InstrumentName(r.instrument)},
-                  {"scheduled_t_ns", r.scheduled_ns},
-                  {"t_ns", now_ns},
-                  {"before_s", (r.scheduled_ns - now_ns) * 1e-9}});
+  nlohmann::json entry = {{"event", "cancelled"},
+                          {"event_id", event_id},
+                          {"sensor_id", r.sensor_id},
+                          {"object_id", r.object_id},
+                          {"instrument", InstrumentName(r.instrument)},
+                          {"scheduled_t_ns", r.scheduled_ns},
+                          {"t_ns", now_ns},
+                          {"before_s", (r.scheduled_ns - now_ns) * 1e-9}};
+  if (evidence.is_object()) entry.update(evidence);
+  log_.push_back(std::move(entry));
   done_[event_id] = false;
   pending_.erase(it);
 }

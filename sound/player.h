@@ -30,8 +30,11 @@ class Player {
   Player(int64_t start_ns, int rate_hz = 44100);
   // Returns "" or why the request is refused.
   std::string Schedule(const SoundRequest& r, int64_t now_ns);
-  // A cancellation of event_id at now_ns.
-  void Cancel(uint64_t event_id, int64_t now_ns);
+  // A cancellation of event_id at now_ns; `evidence` (a JSON object: why the sound was
+  // cancelled, e.g. the reason, the model and alarm and how many standard deviations) is
+  // copied into its log entry.
+  void Cancel(uint64_t event_id, int64_t now_ns,
+              const nlohmann::json& evidence = nlohmann::json::object());
   // Releases and plays what is due by now_ns.
   void Advance(int64_t now_ns);
 

@@ -34,7 +34,7 @@ function onMessage(topic, m, timestampNs) {
     case 'NodeTiming': world.applyNodeTiming(m, now); break;
     case 'Ownership': world.applyOwnership(m, now); break;
     case 'PredictedPose': world.applyPredictedPose(m); break;
-    case 'SoundEvent': world.applySoundEvent(m); break;
+    case 'SoundEvent': world.applySoundEvent(m, now); break;
     case 'dsim.ObjectModel':
       for (const model of Array.isArray(m) ? m : [m]) {
         const problem = world.applyObjectModel(model);

@@ -1,8 +1,9 @@
 // The side panel: connection, the live nodes (step, iteration time, objects owned, lag), the
-// objects by owner (a list to click: selects and highlights), the latest owner changes and the
-// selected object's state. Redrawn a few times a second from the World.
+// objects by owner (a list to click: selects and highlights), the latest owner changes, the
+// latest cancelled sounds with their evidence and the selected object's state. Redrawn a few times a second from the World.
 
 import { nodeColor } from './scene_view.js';
+import { cancellationText } from './world.js';
 
 function el(tag, attrs = {}, ...children) {
   const e = document.createElement(tag);
@@ -32,6 +33,7 @@ export class Panel {
     this.objectList = root.querySelector('#objects');
     this.buttons = new Map();   // object id -> its button
     this.events = root.querySelector('#events');
+    this.cancellations = root.querySelector('#cancellations');
     this.detail = root.querySelector('#detail');
   }
 
@@ -86,6 +88,11 @@ export class Panel {
         `${((nowMs - ev.atMs) / 1000).toFixed(1)} s ago: ${ev.object_id} `,
         el('span', { class: 'swatch', style: `background:${css(ev.from)}` }), ` ${ev.from} \u2192 `,
         el('span', { class: 'swatch', style: `background:${css(ev.to)}` }), ` ${ev.to} ${ev.how}`)));
+
+    if (this.cancellations) {
+      this.cancellations.replaceChildren(...this.world.cancellations.slice(-8).reverse()
+        .map((c) => el('li', {}, `${((nowMs - c.atMs) / 1000).toFixed(1)} s ago: ${cancellationText(c)}`)));
+    }
 
     const e = this.world.objects.get(this.selected);
     if (!e || !e.state) {

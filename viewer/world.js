@@ -10,6 +10,8 @@
 // Nodes: the latest NodeTiming of each node; a node not heard for a lease (1 s, the NodeTiming
 // liveliness lease of the QoS profiles) is silent and counts for nothing, as in `dsim status`.
 
+import { CANCEL_REASON, PREDICTION_KIND, PREDICTOR_MODEL } from './cdr.js';
+
 export const LEASE_MS = 1000;
 
 const OWNERSHIP_HANDOVER = 4;
@@ -27,6 +29,7 @@ export class World {
     this.ownerEvents = [];      // latest owner changes (not first claims), newest last: {object_id, from, to, how, atMs}
     this.sensors = new Map();   // sensor id -> latest PredictedPose nearest the render lead
     this.sounds = [];           // scheduled SoundEvents not yet played or cancelled
+    this.cancellations = [];    // latest cancellations, newest last: the SoundEvent and atMs
     this.rejected = 0;          // samples that contradict the IDL's ranges (object id 0, ...)
     this.version = 0;           // bumped on every change the panel shows
   }
@@ -111,9 +114,11 @@ export class World {
     if (better) this.sensors.set(p.sensor_id, p);
   }
 
-  applySoundEvent(s) {
+  applySoundEvent(s, nowMs = 0) {
     if (s.kind === 2) {  // SOUND_CANCELLED: the scheduled one with this id is not played
       this.sounds = this.sounds.filter((x) => x.event_id !== s.event_id);
+      this.cancellations.push({ ...s, atMs: nowMs });
+      if (this.cancellations.length > 50) this.cancellations.shift();
     } else if (s.kind === 1) {
       this.sounds.push(s);
       if (this.sounds.length > 200) this.sounds.shift();
@@ -211,4 +216,16 @@ export function worldVertex(model, state, index) {
   const t = cross(u, b);
   const t2 = cross(u, t);
   return [0, 1, 2].map((k) => state.p_WB[k] + b[k] + 2 * w * t[k] + 2 * t2[k]);
+}
+
+// A cancelled sound and its evidence in words (idl/SoundEvent.idl): "sensor 1 on object 20:
+// braking, bank: short-memory fit, braking alarm at 3.2 sigma".
+export function cancellationText(c) {
+  const reason = CANCEL_REASON[c.cancel_reason] ?? `reason ${c.cancel_reason}`;
+  const model = PREDICTOR_MODEL[c.evidence_model] ?? `model ${c.evidence_model}`;
+  const sigma = Number(c.evidence_sigma).toFixed(1);
+  const what = c.cancel_reason === 3
+    ? `${sigma} arrival tolerances late`
+    : `${PREDICTION_KIND[c.evidence_alarm] ?? `alarm ${c.evidence_alarm}`} alarm at ${sigma} sigma`;
+  return `sensor ${c.sensor_id} on object ${c.object_id}: ${reason.replace('_', ' ')}, ${model}, ${what}`;
 }

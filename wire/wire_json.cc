@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "idl/topics.h"
+
 namespace dsim::dds {
 namespace {
 
@@ -12,23 +14,6 @@ nlohmann::json Arr(const A& a, size_t n = 0) {
   const size_t count = n ? n : a.size();
   for (size_t i = 0; i < count; ++i) out.push_back(static_cast<double>(a[i]));
   return out;
-}
-
-// A SoundEvent's cancel_reason by name (CANCEL_*, idl/SoundEvent.idl); "none" for a scheduled
-// sound's 0.
-std::string CancelReasonName(uint32_t code) {
-  switch (code) {
-    case 0:
-      return "none";
-    case CANCEL_BRAKING:
-      return "braking";
-    case CANCEL_NOT_REACHING:
-      return "not_reaching";
-    case CANCEL_LATE_ARRIVAL:
-      return "late_arrival";
-    default:
-      return "unknown " + std::to_string(code);
-  }
 }
 
 }  // namespace
@@ -109,7 +94,7 @@ nlohmann::json ToJson(const SoundEvent& s) {
                          {"instrument", s.instrument()},
                          {"scheduled_t_ns", s.scheduled_t_ns()},
                          {"strike_velocity", s.strike_velocity()},
-                         {"cancel_reason", CancelReasonName(s.cancel_reason())},
+                         {"cancel_reason", topics::CancelReasonName(s.cancel_reason())},
                          {"evidence_model", s.evidence_model()},
                          {"evidence_alarm", s.evidence_alarm()},
                          {"evidence_sigma", s.evidence_sigma()}});

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <stdexcept>
@@ -30,6 +31,18 @@ const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
   return o;
 }
 
+// Why a cancellation's evidence is malformed, or "" (idl/SoundEvent.idl: a known reason, a
+// statistic that is finite and >= 0). A malformed one is refused like any bad event: its
+// sender is broken, and what it says cannot be logged as a reason.
+std::string CancellationProblem(const SoundEvent& e) {
+  const uint32_t r = e.cancel_reason();
+  if (r != CANCEL_BRAKING && r != CANCEL_NOT_REACHING && r != CANCEL_LATE_ARRIVAL)
+    return "cancellation with unknown reason " + std::to_string(r);
+  if (!std::isfinite(e.evidence_sigma()) || e.evidence_sigma() < 0)
+    return "cancellation with evidence_sigma not finite and >= 0";
+  return "";
+}
+
 }  // namespace
 
 struct SoundNode::Impl {
@@ -45,7 +58,16 @@ struct SoundNode::Impl {
       if (!info.valid_data) continue;
       const int64_t now = RealtimeNowNs();
       if (e.kind() == SOUND_CANCELLED) {
-        player.Cancel(e.event_id(), now);
+        const std::string why = CancellationProblem(e);
+        if (!why.empty()) {
+          rejected.Reject(why);
+          continue;
+        }
+        player.Cancel(e.event_id(), now,
+                      {{"cancel_reason", topics::CancelReasonName(e.cancel_reason())},
+                       {"evidence_model", e.evidence_model()},
+                       {"evidence_alarm", e.evidence_alarm()},
+                       {"evidence_sigma", e.evidence_sigma()}});
         continue;
       }
       if (e.kind() != SOUND_SCHEDULED) {

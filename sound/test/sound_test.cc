@@ -63,7 +63,7 @@ TEST(Player, CancelBeforeReleaseSilencesAfterIsTooLate) {
   p.Advance(1 * kS - 4000000);  // 4 ms before: released
   EXPECT_EQ(p.played(), 1);
   p.Advance(3 * kS);
-  p.Cancel(3, 3 * kS);  // after its release: too late
+  p.Cancel(3, 3 * kS, {{"cancel_reason", "late_arrival"}});  // after its release: too late
   p.timeline().ExtendTo(4.0);
   EXPECT_EQ(p.played(), 2);
   EXPECT_EQ(p.cancelled(), 1);
@@ -73,6 +73,9 @@ TEST(Player, CancelBeforeReleaseSilencesAfterIsTooLate) {
             0.2 * p.timeline().Rms(1.0, 1.1));  // b made no sound (a's tail only)
   EXPECT_EQ(p.log().size(), 4u);
   EXPECT_EQ(p.log()[0]["event"], "cancelled");
+  EXPECT_FALSE(p.log()[0].contains("cancel_reason"));  // none given
+  EXPECT_EQ(p.log()[3]["event"], "cancel_too_late");
+  EXPECT_EQ(p.log()[3]["cancel_reason"], "late_arrival");  // the evidence is logged with it
   EXPECT_EQ(p.Schedule({4, 1, 10, 1, Instrument::kSnare, -1, 1.0}, 0),
             "scheduled before the player started");
   EXPECT_EQ(p.Schedule({5, 1, 10, 1, Instrument::kSnare, 20 * kS, 1.0}, 0),

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { LEASE_MS, World, checkObjectModel, deformBody, worldVertex } from '../world.js';
+import { LEASE_MS, World, cancellationText, checkObjectModel, deformBody, worldVertex } from '../world.js';
 
 function state(id, owner, epoch, step, extra = {}) {
   return {
@@ -103,6 +103,23 @@ test('sounds: due at their time, a cancelled one never', () => {
   assert.deepEqual(w.takeDueSounds(999n), []);
   assert.deepEqual(w.takeDueSounds(5000n).map((s) => s.event_id), [1n]);
   assert.deepEqual(w.takeDueSounds(5000n), []);
+});
+
+test('a cancellation is kept with its evidence and said in words', () => {
+  const w = new World();
+  const ev = (id, kind, extra = {}) => ({ event_id: BigInt(id), kind, node_id: 1, sensor_id: 2, object_id: 20, instrument: 1,
+    scheduled_t_ns: 1000n, strike_velocity: 1, cancel_reason: 0, evidence_model: 0, evidence_alarm: 0, evidence_sigma: 0, ...extra });
+  w.applySoundEvent(ev(1, 1), 10);
+  w.applySoundEvent(ev(1, 2, { cancel_reason: 1, evidence_model: 14, evidence_alarm: 4, evidence_sigma: 3.25 }), 20);
+  w.applySoundEvent(ev(3, 2, { cancel_reason: 3, evidence_model: 14, evidence_sigma: 2.5 }), 30);
+  assert.equal(w.cancellations.length, 2);
+  assert.equal(w.cancellations[0].atMs, 20);
+  assert.equal(cancellationText(w.cancellations[0]), 'sensor 2 on object 20: braking, bank: short-memory fit, braking alarm at 3.3 sigma');
+  assert.equal(cancellationText(w.cancellations[1]), 'sensor 2 on object 20: late arrival, bank: short-memory fit, 2.5 arrival tolerances late');
+  assert.equal(cancellationText({ ...w.cancellations[0], cancel_reason: 9, evidence_model: 99, evidence_alarm: 7 }),
+    'sensor 2 on object 20: reason 9, model 99, alarm 7 alarm at 3.3 sigma');
+  for (let k = 0; k < 60; ++k) w.applySoundEvent(ev(100 + k, 2, { cancel_reason: 2 }), 40);
+  assert.equal(w.cancellations.length, 50);  // the latest 50
 });
 
 test('the prediction kept per sensor is the one whose lead is nearest 1/30 s', () => {

@@ -2,11 +2,14 @@
 // WAV, what it silences and what it refuses.
 #include "sound/dds/sound_node.h"
 
+#include <PredictedPose.h>
+#include <PredictionEvent.h>
 #include <SoundEventPubSubTypes.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -69,6 +72,16 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     SoundEvent b = Event(2, SOUND_SCHEDULED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
     SoundEvent b_cancel =
         Event(2, SOUND_CANCELLED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
+    b_cancel.cancel_reason(CANCEL_BRAKING);
+    b_cancel.evidence_model(PREDICTOR_MM_SHORT_MEMORY);
+    b_cancel.evidence_alarm(PREDICTION_BRAKING);
+    b_cancel.evidence_sigma(3.25);
+    // Cancellations of the hit with malformed evidence: refused, so the hit still plays.
+    SoundEvent a_cancel_no_reason =
+        Event(1, SOUND_CANCELLED, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
+    SoundEvent a_cancel_nan = a_cancel_no_reason;
+    a_cancel_nan.cancel_reason(CANCEL_LATE_ARRIVAL);
+    a_cancel_nan.evidence_sigma(std::nan(""));
     SoundEvent odd_kind = Event(3, 9, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
     SoundEvent odd_instrument = Event(4, SOUND_SCHEDULED, 42, hit, sound::kFullStrikeSpeed);
     SoundEvent too_early =
@@ -79,7 +92,9 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
       ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    for (SoundEvent* e : {&a, &b, &b_cancel, &odd_kind, &odd_instrument, &too_early}) w->write(e);
+    for (SoundEvent* e : {&a, &b, &b_cancel, &a_cancel_no_reason, &a_cancel_nan, &odd_kind,
+                          &odd_instrument, &too_early})
+      w->write(e);
     // Until every event is acknowledged by the node (its reader is the only one on the domain).
     ASSERT_EQ(w->wait_for_acknowledgments({1, 0}),
               eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
@@ -90,9 +105,12 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
   EXPECT_EQ(s["played"], 1);
   EXPECT_EQ(s["cancelled"], 1);
   EXPECT_EQ(s["cancel_too_late"], 0);
-  EXPECT_EQ(s["rejected"], (nlohmann::json{{"unknown kind 9", 1},
-                                           {"unknown instrument 42", 1},
-                                           {"scheduled before the player started", 1}}));
+  EXPECT_EQ(s["rejected"],
+            (nlohmann::json{{"unknown kind 9", 1},
+                            {"unknown instrument 42", 1},
+                            {"scheduled before the player started", 1},
+                            {"cancellation with unknown reason 0", 1},
+                            {"cancellation with evidence_sigma not finite and >= 0", 1}}));
   // The WAV lasts the duration at least (and a strike's whole note).
   const sound::Timeline wav = sound::ReadWav(o.out_wav);
   EXPECT_GE(wav.duration(), o.duration_s);
@@ -103,6 +121,11 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["event"], "cancelled");
   EXPECT_EQ(lines[0]["event_id"], 2);
+  // Its evidence, as the cancellation gave it.
+  EXPECT_EQ(lines[0]["cancel_reason"], "braking");
+  EXPECT_EQ(lines[0]["evidence_model"], PREDICTOR_MM_SHORT_MEMORY);
+  EXPECT_EQ(lines[0]["evidence_alarm"], PREDICTION_BRAKING);
+  EXPECT_DOUBLE_EQ(lines[0]["evidence_sigma"].get<double>(), 3.25);
   EXPECT_EQ(lines[1]["event"], "played");
   EXPECT_EQ(lines[1]["event_id"], 1);
   // The hit is on the timeline at its scheduled time from the node's start, which lies
