@@ -11,7 +11,7 @@ dsim_add_library(NAME dsim_sound_dds ALIAS sound_dds
   SOURCES dds/sound_node.cc
   HEADERS dds/sound_node.h
   PUBLIC_LIBS dsim::sound dsim::dds
-  PRIVATE_LIBS dsim::idl dsim::common spdlog::spdlog)
+  PRIVATE_LIBS dsim::idl dsim::wire dsim::common spdlog::spdlog)
 dsim_add_executable(NAME sound_node SOURCES dds/sound_node_main.cc
   LIBS dsim::sound_dds dsim::dds_process spdlog::spdlog)
 

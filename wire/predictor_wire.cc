@@ -90,6 +90,18 @@ std::string ValidatePredictionEvent(const PredictionEvent& e) {
   return "";
 }
 
+std::string ValidateSoundEvent(const SoundEvent& e) {
+  if (e.kind() != SOUND_SCHEDULED && e.kind() != SOUND_CANCELLED)
+    return "unknown kind " + std::to_string(e.kind());
+  if (e.kind() == SOUND_SCHEDULED) return "";
+  const uint32_t r = e.cancel_reason();
+  if (r != CANCEL_BRAKING && r != CANCEL_NOT_REACHING && r != CANCEL_LATE_ARRIVAL)
+    return "cancellation with unknown reason " + std::to_string(r);
+  if (!std::isfinite(e.evidence_sigma()) || e.evidence_sigma() < 0)
+    return "cancellation with evidence_sigma not finite and >= 0";
+  return "";
+}
+
 nlohmann::json ToJson(const SensorSample& s) {
   return {{"sensor_id", s.sensor_id()},
           {"t_ns", s.t_ns()},

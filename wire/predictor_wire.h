@@ -4,6 +4,7 @@
 #include <PredictedPose.h>
 #include <PredictionEvent.h>
 #include <SensorSample.h>
+#include <SoundEvent.h>
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -27,6 +28,12 @@ PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const p
 // Empty if the alarm is usable; else why not (an unknown kind, a nis or lead that is negative
 // or not finite).
 std::string ValidatePredictionEvent(const PredictionEvent& e);
+
+// Empty if a SoundEvent's kind and evidence are usable; else why not: a kind that is not
+// SOUND_SCHEDULED or SOUND_CANCELLED, or a cancellation with an unknown cancel_reason or an
+// evidence_sigma that is negative or not finite (idl/SoundEvent.idl). A scheduled sound's
+// instrument and time are the player's to check.
+std::string ValidateSoundEvent(const SoundEvent& e);
 
 nlohmann::json ToJson(const SensorSample& s);
 nlohmann::json ToJson(const PredictedPose& s);

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <stdexcept>
@@ -17,6 +16,7 @@
 #include "dds/reject_counter.h"
 #include "idl/topics.h"
 #include "sound/player.h"
+#include "wire/predictor_wire.h"
 
 namespace dsim {
 namespace {
@@ -29,18 +29,6 @@ const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
   std::ofstream probe(o.out_wav);
   if (!probe) throw std::invalid_argument("cannot write --out " + o.out_wav);
   return o;
-}
-
-// Why a cancellation's evidence is malformed, or "" (idl/SoundEvent.idl: a known reason, a
-// statistic that is finite and >= 0). A malformed one is refused like any bad event: its
-// sender is broken, and what it says cannot be logged as a reason.
-std::string CancellationProblem(const SoundEvent& e) {
-  const uint32_t r = e.cancel_reason();
-  if (r != CANCEL_BRAKING && r != CANCEL_NOT_REACHING && r != CANCEL_LATE_ARRIVAL)
-    return "cancellation with unknown reason " + std::to_string(r);
-  if (!std::isfinite(e.evidence_sigma()) || e.evidence_sigma() < 0)
-    return "cancellation with evidence_sigma not finite and >= 0";
-  return "";
 }
 
 }  // namespace
@@ -57,21 +45,16 @@ struct SoundNode::Impl {
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const int64_t now = RealtimeNowNs();
+      if (const std::string why = dds::ValidateSoundEvent(e); !why.empty()) {
+        rejected.Reject(why);
+        continue;
+      }
       if (e.kind() == SOUND_CANCELLED) {
-        const std::string why = CancellationProblem(e);
-        if (!why.empty()) {
-          rejected.Reject(why);
-          continue;
-        }
         player.Cancel(e.event_id(), now,
                       {{"cancel_reason", topics::CancelReasonName(e.cancel_reason())},
                        {"evidence_model", e.evidence_model()},
                        {"evidence_alarm", e.evidence_alarm()},
                        {"evidence_sigma", e.evidence_sigma()}});
-        continue;
-      }
-      if (e.kind() != SOUND_SCHEDULED) {
-        rejected.Reject("unknown kind " + std::to_string(e.kind()));
         continue;
       }
       if (!sound::ValidInstrumentCode(e.instrument())) {

@@ -1,13 +1,15 @@
 // libFuzzer target: what comes off the wire. The input is one CDR payload (as a DataReader
 // receives it) of a type chosen by its first byte; it is deserialized by the generated type
 // support behind the project's guard, as its readers do, and then passed to the validator that
-// sim_node, render_node or predictor_node applies before using a sample. A sample the validator
-// accepts must be usable: finite, in range.
+// sim_node, render_node, predictor_node or sound_node applies before using a sample. A sample the
+// validator accepts must be usable: finite, in range.
 #include <ModalStatePubSubTypes.h>
 #include <NodeTimingPubSubTypes.h>
 #include <ObjectSpecPubSubTypes.h>
 #include <OwnershipPubSubTypes.h>
+#include <PredictionEventPubSubTypes.h>
 #include <SensorSamplePubSubTypes.h>
+#include <SoundEventPubSubTypes.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <cmath>
@@ -17,6 +19,7 @@
 #include <cstring>
 #include <string>
 
+#include "idl/topics.h"
 #include "physics/object_model.h"
 #include "sim_node/dds/participant.h"
 #include "wire/predictor_wire.h"
@@ -32,8 +35,12 @@ using dsim::ObjectSpec;
 using dsim::ObjectSpecPubSubType;
 using dsim::Ownership;
 using dsim::OwnershipPubSubType;
+using dsim::PredictionEvent;
+using dsim::PredictionEventPubSubType;
 using dsim::SensorSample;
 using dsim::SensorSamplePubSubType;
+using dsim::SoundEvent;
+using dsim::SoundEventPubSubType;
 
 // As a DataReader of the project deserializes: through GuardedType (sim_node/dds/participant.h).
 template <typename PubSubType, typename T>
@@ -63,7 +70,7 @@ dsim::ObjectState ZeroState(int modes) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 2) return 0;
-  const uint8_t kind = data[0] % 5;
+  const uint8_t kind = data[0] % 7;
   const int modes = data[1] % 40;  // the receiver's model: 0..39 modes
   data += 2;
   size -= 2;
@@ -116,6 +123,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         for (double v : s.position()) {
           if (!std::isfinite(v)) std::abort();
         }
+      }
+      break;
+    }
+    case 5: {
+      PredictionEvent e;
+      if (!Deserialize<PredictionEventPubSubType>(data, size, &e)) return 0;
+      if (dsim::dds::ValidatePredictionEvent(e).empty()) {
+        if (e.kind() < dsim::PREDICTION_MODEL_SWITCH || e.kind() > dsim::PREDICTION_BRAKING)
+          std::abort();
+        if (!std::isfinite(e.nis()) || e.nis() < 0 || !std::isfinite(e.lead_s()) || e.lead_s() < 0)
+          std::abort();
+      }
+      break;
+    }
+    case 6: {
+      SoundEvent e;
+      if (!Deserialize<SoundEventPubSubType>(data, size, &e)) return 0;
+      if (dsim::dds::ValidateSoundEvent(e).empty()) {
+        if (e.kind() != dsim::SOUND_SCHEDULED && e.kind() != dsim::SOUND_CANCELLED) std::abort();
+        if (e.kind() == dsim::SOUND_CANCELLED &&
+            (!std::isfinite(e.evidence_sigma()) || e.evidence_sigma() < 0 ||
+             dsim::topics::CancelReasonName(e.cancel_reason()).rfind("unknown", 0) == 0 ||
+             e.cancel_reason() == 0))
+          std::abort();
       }
       break;
     }

@@ -70,6 +70,26 @@ TEST(SoundEventWire, AScheduledSoundHasNoEvidence) {
   EXPECT_EQ(j["evidence_sigma"], 0.0);
 }
 
+TEST(SoundEventWire, AnEventOfNoKindOrACancellationWithoutUsableEvidenceIsRefused) {
+  SoundEvent e;
+  e.kind(SOUND_SCHEDULED);
+  EXPECT_EQ(ValidateSoundEvent(e), "");
+  e.kind(7);
+  EXPECT_EQ(ValidateSoundEvent(e), "unknown kind 7");
+  e.kind(SOUND_CANCELLED);
+  EXPECT_EQ(ValidateSoundEvent(e), "cancellation with unknown reason 0");
+  e.cancel_reason(CANCEL_LATE_ARRIVAL);
+  e.evidence_sigma(10.0);
+  EXPECT_EQ(ValidateSoundEvent(e), "");
+  for (double bad : {-0.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    e.evidence_sigma(bad);
+    EXPECT_EQ(ValidateSoundEvent(e), "cancellation with evidence_sigma not finite and >= 0");
+  }
+  e.evidence_sigma(0.0);  // a reset's alarm has no statistic
+  e.cancel_reason(CANCEL_NOT_REACHING + 7);
+  EXPECT_EQ(ValidateSoundEvent(e), "cancellation with unknown reason 9");
+}
+
 TEST(PredictionEventWire, ABrakingAlarmCarriesTheShortMemoryModelAndItsSquaredSigma) {
   predictor::Alarm a;
   a.kind = predictor::Alarm::kBraking;
