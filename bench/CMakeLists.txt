@@ -20,3 +20,5 @@ dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohm
 dsim_add_bench(mcap_bench LIBS dsim::record dsim::idl CLI11::CLI11 nlohmann_json::nlohmann_json)
 # MusicWorld on real drumming: sounds a lead ahead against a kit's MIDI hits, per method.
 dsim_add_bench(musicworld_bench LIBS dsim::predictor CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The bank's RMS error over the best fixed baseline's on recorded traces (test/data, ARDrum takes).
+dsim_add_bench(prediction_bench LIBS dsim::predictor CLI11::CLI11 nlohmann_json::nlohmann_json)
