@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -168,22 +169,33 @@ class Kalman : public TranslationPredictor {
 };
 
 // multiple_model: constant position, velocity and acceleration filters in parallel (thesis
-// eqs. 3.25-3.28), and a manoeuvre member: a constant-velocity filter whose process noise is
+// eqs. 3.25-3.28), a manoeuvre member: a constant-velocity filter whose process noise is
 // bank_maneuver_q_scale times the fitted one, for motion far faster than the noise model was
-// fitted on (drum strokes against hand-held motion).
+// fitted on (drum strokes against hand-held motion), and a hold member: the last sample.
 //
-// Every sample innovates each member from its posterior of (at least) a lead ago, propagated
-// to now: the lead-delayed innovation of eq. 3.28, whose covariance is S (eq. 3.27 writes R).
-// - Detection, at bank_detection_lead, among the thesis's three models: each scores the
+// - Detection, at bank_detection_lead, among the thesis's three models: every sample innovates
+//   each from its posterior of (at least) that lead ago, propagated to now (the lead-delayed
+//   innovation of eq. 3.28, whose covariance is S; eq. 3.27 writes R); each scores the
 //   log-likelihood of its innovation, decaying by `forgetting` per sample; the winner changes
 //   when a challenger leads by `switch_margin` (a model-switch alarm), and an innovation of the
 //   winner far outside S is an outlier alarm.
-// - Prediction, at each of bank_score_leads: each member's squared innovation, decaying alike,
-//   is its recent squared error at that lead; a prediction at lead l mixes all members with
-//   weights proportional to 1 / error^bank_error_power at the scored lead nearest to l. Which
-//   model predicts best depends on how far ahead (section 3.3.1), and the likelihood is a poor
-//   judge of it: a member with a wide S (the manoeuvre member) is rarely surprised, yet its
-//   mean is not the most accurate.
+// - Prediction, at each of bank_score_leads: every sample's prediction of each member at that
+//   lead is kept and scored, when the samples reach its time, against the trace there (linear
+//   between the two samples about it, as predict-eval scores a predictor); each member's
+//   squared error, decaying alike, is its recent error at that lead. A prediction at lead l
+//   mixes the members with weights proportional to 1 / error^bank_error_power at the scored
+//   lead nearest to l. Which model predicts best depends on how far ahead (section 3.3.1), and
+//   the likelihood is a poor judge of it: a member with a wide S (the manoeuvre member) is
+//   rarely surprised, yet its mean is not the most accurate.
+// - Shrinkage: the mixture's step from the last sample, u = m - y, is scaled by the factor
+//   beta in [0, 1] that minimises the recent squared error of y + beta u at that lead (least
+//   squares over the scored predictions, decaying by bank_shrink_forgetting), one factor per
+//   size class of the step (below 1, 2, 4 and above 4 times the recent steps' RMS: a step far
+//   larger than the recent ones is as often a tracker glitch as a stroke). beta = 1 on motion
+//   the members extrapolate well; on a tracker whose samples scatter so much that a velocity
+//   taken from them is worse than none, beta falls towards 0 and the bank holds. Where the
+//   shrunk predictions' recent squared error at the lead exceeds the last sample's, the bank
+//   holds (beta = 0) until it does not.
 class Bank : public TranslationPredictor {
  public:
   explicit Bank(const PredictorConfig& c) : config_(c), short_memory_(c.bank_brake_samples) {
@@ -197,24 +209,18 @@ class Bank : public TranslationPredictor {
       throw std::invalid_argument("bank error power must be positive and finite");
     if (!(c.bank_maneuver_q_scale >= 0) || !std::isfinite(c.bank_maneuver_q_scale))
       throw std::invalid_argument("bank manoeuvre q scale must be >= 0 and finite");
-    members_.push_back(Member{KinematicFilter(1, c.noise.constant_position),
-                              kCodeBankConstantPosition,
-                              true,
-                              {},
-                              0.0,
-                              {}});
-    members_.push_back(Member{KinematicFilter(2, c.noise.constant_velocity),
-                              kCodeBankConstantVelocity,
-                              true,
-                              {},
-                              0.0,
-                              {}});
+    if (!(c.bank_forgetting > 0 && c.bank_forgetting <= 1))
+      throw std::invalid_argument("bank forgetting must be above 0 and at most 1");
+    if (!(c.bank_shrink_forgetting > 0 && c.bank_shrink_forgetting <= 1))
+      throw std::invalid_argument("bank shrink forgetting must be above 0 and at most 1");
+    if (!(c.bank_score_max_gap_s > 0) || !std::isfinite(c.bank_score_max_gap_s))
+      throw std::invalid_argument("bank score max gap must be positive and finite");
+    members_.push_back(
+        Member{KinematicFilter(1, c.noise.constant_position), kCodeBankConstantPosition, true});
+    members_.push_back(
+        Member{KinematicFilter(2, c.noise.constant_velocity), kCodeBankConstantVelocity, true});
     members_.push_back(Member{KinematicFilter(3, c.noise.constant_acceleration),
-                              kCodeBankConstantAcceleration,
-                              true,
-                              {},
-                              0.0,
-                              {}});
+                              kCodeBankConstantAcceleration, true});
     if (!(c.bank_brake_sigmas > 0) || !std::isfinite(c.bank_brake_sigmas))
       throw std::invalid_argument("bank brake sigmas must be positive and finite; got " +
                                   std::to_string(c.bank_brake_sigmas));
@@ -223,60 +229,74 @@ class Bank : public TranslationPredictor {
     if (c.bank_maneuver_q_scale > 0) {
       KinematicNoise agile = c.noise.constant_velocity;
       agile.q *= c.bank_maneuver_q_scale;
-      members_.push_back(Member{KinematicFilter(2, agile), kCodeBankManeuver, false, {}, 0.0, {}});
+      members_.push_back(Member{KinematicFilter(2, agile), kCodeBankManeuver, false});
     }
+    n_ = members_.size() + (c.bank_hold_member ? 1 : 0);
     leads_ = c.bank_score_leads;
     if (leads_.empty()) leads_.push_back(c.bank_detection_lead);
-    max_lead_ = std::max(c.bank_detection_lead, *std::max_element(leads_.begin(), leads_.end()));
-    for (size_t k = 0; k < leads_.size(); ++k) {
-      if (leads_[k] == c.bank_detection_lead) detection_k_ = static_cast<int>(k);
-    }
-    for (auto& m : members_) m.sq_error.assign(leads_.size(), 0.0);
+    sq_error_.assign(leads_.size(), std::vector<double>(n_, 0.0));
+    shrink_uu_.assign(leads_.size(), {});
+    shrink_ud_.assign(leads_.size(), {});
+    step_ms_.assign(leads_.size(), 0.0);
+    step_w_.assign(leads_.size(), 0.0);
+    shrunk_sq_.assign(leads_.size(), 0.0);
+    hold_sq_.assign(leads_.size(), 0.0);
     scored_.assign(leads_.size(), 0);
+    pending_.resize(leads_.size());
     Reset();
   }
-  // A restart (a gap, a jump) clears the filters and the detection, not the members' recent
-  // errors: which member predicts best at a lead is a property of the tracker and the motion,
-  // not of the segment, and a ranking started afresh would predict with the detection winner
-  // (the constant-acceleration filter, a few samples old) for a lead's time after every
-  // restart.
+  // A restart (a gap, a jump) clears the filters, the detection and the predictions not yet
+  // scored, not the members' recent errors nor the shrinkage: which member predicts best at a
+  // lead, and how far to trust its step, are properties of the tracker and the motion, not of
+  // the segment, and a ranking started afresh would predict with the detection winner (the
+  // constant-acceleration filter, a few samples old) for a lead's time after every restart.
   void Reset() override {
     for (auto& m : members_) {
       m.filter.Reset();
       m.history.clear();
       m.score = 0;
     }
+    for (auto& p : pending_) p.clear();
+    have_last_ = false;
     winner_ = 2;
     outlier_ = false;
     short_memory_.Reset();
   }
   void Add(double t, const Eigen::Vector3d& y, std::vector<Alarm>* alarms) override {
+    if (have_last_) Score(t, y);
     bool detected = false;
     double winner_nis = 0;
+    const double lead = config_.bank_detection_lead;
     for (size_t i = 0; i < members_.size(); ++i) {
       Member& m = members_[i];
-      auto detect = [&](const Innovation& in) {
-        m.score = config_.bank_forgetting * m.score + in.log_likelihood;
-        if (static_cast<int>(i) == winner_) winner_nis = in.nis;
-        detected = true;
-      };
-      for (size_t k = 0; k < leads_.size(); ++k) {
-        const Snapshot* s = Before(m, t - leads_[k]);
-        if (!s) continue;
-        const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
-        m.sq_error[k] = config_.bank_forgetting * m.sq_error[k] + in.gamma.squaredNorm();
-        if (i == 0) ++scored_[k];
-        if (m.alarms && static_cast<int>(k) == detection_k_) detect(in);  // the same innovation
-      }
-      if (m.alarms && detection_k_ < 0) {
-        if (const Snapshot* s = Before(m, t - config_.bank_detection_lead))
-          detect(m.filter.InnovateFrom(s->t, s->x, s->P, t, y));
+      if (m.alarms) {
+        if (const Snapshot* s = Before(m, t - lead)) {
+          const Innovation in = m.filter.InnovateFrom(s->t, s->x, s->P, t, y);
+          m.score = config_.bank_forgetting * m.score + in.log_likelihood;
+          if (static_cast<int>(i) == winner_) winner_nis = in.nis;
+          detected = true;
+        }
       }
       m.filter.Update(t, y);
+      if (!m.alarms) continue;
       m.history.push_back({m.filter.time(), m.filter.state(), m.filter.covariance()});
-      // Keep what the next samples may need: everything newer than t - the longest lead, and
-      // one older.
-      while (m.history.size() > 2 && m.history[1].t <= t - max_lead_) m.history.pop_front();
+      // Keep what the next samples may need: everything newer than t - the lead, and one older.
+      while (m.history.size() > 2 && m.history[1].t <= t - lead) m.history.pop_front();
+    }
+    last_t_ = t;
+    last_y_ = y;
+    have_last_ = true;
+    // This sample's predictions, scored when the samples reach their times.
+    for (size_t k = 0; k < leads_.size(); ++k) {
+      Pending q;
+      q.target = t + leads_[k];
+      q.origin = y;
+      q.member.resize(n_);
+      for (size_t i = 0; i < n_; ++i) q.member[i] = MemberPrediction(i, leads_[k]).position;
+      q.mix = Mix(k, leads_[k]).position;
+      q.bin = Bin(k, q.mix - y);
+      q.shrunk = y + Shrinkage(k, q.bin) * (q.mix - y);
+      pending_[k].push_back(std::move(q));
     }
     if (config_.bank_brake_samples > 0) {
       short_memory_.Add(t, y);
@@ -323,35 +343,19 @@ class Bank : public TranslationPredictor {
     const size_t k = NearestLead(lead);
     if (scored_[k] == 0)
       return FromKinematic(members_[winner_].filter.Predict(lead), members_[winner_].code);
-    size_t top = 0;
-    for (size_t i = 1; i < members_.size(); ++i) {
-      if (members_[i].sq_error[k] < members_[top].sq_error[k]) top = i;
-    }
-    if (!config_.bank_mix)
-      return FromKinematic(members_[top].filter.Predict(lead), members_[top].code);
-    // Weights (e_top / e_i)^power: 1 for the best member, in (0, 1] for the others.
-    constexpr double kTiny = 1e-300;  // errors of exactly zero (noise-free input) weigh alike
-    double sum = 0;
-    std::vector<double> w(members_.size());
-    for (size_t i = 0; i < members_.size(); ++i) {
-      sum +=
-          (w[i] = std::pow((members_[top].sq_error[k] + kTiny) / (members_[i].sq_error[k] + kTiny),
-                           config_.bank_error_power));
-    }
-    Prediction p;
-    p.model = members_[top].code;
-    std::vector<KinematicPrediction> kp(members_.size());
-    for (size_t i = 0; i < members_.size(); ++i) {
-      kp[i] = members_[i].filter.Predict(lead);
-      w[i] /= sum;
-      p.position += w[i] * kp[i].position;
-      p.velocity += w[i] * kp[i].velocity;
-    }
-    // Mixture covariance: the members' covariances plus the spread of their means.
-    for (size_t i = 0; i < members_.size(); ++i) {
-      const Eigen::Vector3d d = kp[i].position - p.position;
-      p.position_covariance += w[i] * (kp[i].position_covariance + d * d.transpose());
-    }
+    Prediction p = Mix(k, lead);
+    if (!config_.bank_shrink) return p;
+    // y + beta (m - y): a mixture of the hold (the last sample, with the constant-position
+    // model's covariance) and the members' mixture, weighted beta and 1 - beta.
+    const Eigen::Vector3d m = p.position;
+    // Where the shrunk predictions have lately done worse than the last sample, hold.
+    const double beta = shrunk_sq_[k] > hold_sq_[k] ? 0.0 : Shrinkage(k, Bin(k, m - last_y_));
+    p.position = last_y_ + beta * (m - last_y_);
+    p.velocity *= beta;
+    const Eigen::Vector3d dm = m - p.position, dh = last_y_ - p.position;
+    p.position_covariance =
+        beta * (p.position_covariance + dm * dm.transpose()) +
+        (1 - beta) * (members_[0].filter.Predict(lead).position_covariance + dh * dh.transpose());
     return p;
   }
 
@@ -362,13 +366,118 @@ class Bank : public TranslationPredictor {
     KMatrix P;
   };
   struct Member {
+    Member(KinematicFilter f, uint32_t c, bool a) : filter(std::move(f)), code(c), alarms(a) {}
     KinematicFilter filter;
     uint32_t code = 0;
     bool alarms = false;  // one of the thesis's models, whose switches raise alarms
     std::deque<Snapshot> history;
-    double score = 0;              // log-likelihood at the detection lead
-    std::vector<double> sq_error;  // per scored lead
+    double score = 0;  // log-likelihood at the detection lead
   };
+  struct Pending {           // one sample's predictions at one scored lead
+    double target = 0;       // the time they are for
+    Eigen::Vector3d origin;  // the sample they were made at
+    std::vector<Eigen::Vector3d> member;
+    Eigen::Vector3d mix;     // the members' mixture, before the shrinkage
+    size_t bin = 0;          // its step's size class
+    Eigen::Vector3d shrunk;  // the bank's prediction
+  };
+  // Member i's prediction `lead` after the latest sample; the hold member (the last index,
+  // with bank_hold_member) is the last sample, with the constant-position model's covariance.
+  KinematicPrediction MemberPrediction(size_t i, double lead) const {
+    if (i < members_.size()) return members_[i].filter.Predict(lead);
+    KinematicPrediction h;
+    h.position = last_y_;
+    h.position_covariance = members_[0].filter.Predict(lead).position_covariance;
+    return h;
+  }
+  uint32_t MemberCode(size_t i) const {
+    return i < members_.size() ? members_[i].code : kCodeBankHold;
+  }
+  // The predictions made a lead ago whose time the sample at t reaches, against the trace
+  // there: linear between the previous sample and this one, none across a gap longer than
+  // bank_score_max_gap_s.
+  void Score(double t, const Eigen::Vector3d& y) {
+    const bool truth = t - last_t_ <= config_.bank_score_max_gap_s;
+    const double f = config_.bank_forgetting, fs = config_.bank_shrink_forgetting;
+    for (size_t k = 0; k < leads_.size(); ++k) {
+      auto& queue = pending_[k];
+      while (!queue.empty() && queue.front().target <= t) {
+        const Pending& q = queue.front();
+        if (truth && q.target >= last_t_) {
+          const double a = (q.target - last_t_) / (t - last_t_);
+          const Eigen::Vector3d at = last_y_ + a * (y - last_y_);
+          for (size_t i = 0; i < n_; ++i)
+            sq_error_[k][i] = f * sq_error_[k][i] + (q.member[i] - at).squaredNorm();
+          const Eigen::Vector3d u = q.mix - q.origin, d = at - q.origin;
+          shrunk_sq_[k] = fs * shrunk_sq_[k] + (q.shrunk - at).squaredNorm();
+          hold_sq_[k] = fs * hold_sq_[k] + d.squaredNorm();
+          const size_t b = q.bin;
+          for (size_t j = 0; j < kBins; ++j) {
+            shrink_uu_[k][j] *= fs;
+            shrink_ud_[k][j] *= fs;
+          }
+          shrink_uu_[k][b] += u.squaredNorm();
+          shrink_ud_[k][b] += u.dot(d);
+          step_ms_[k] = fs * step_ms_[k] + u.squaredNorm();
+          step_w_[k] = fs * step_w_[k] + 1;
+          ++scored_[k];
+        }
+        queue.pop_front();
+      }
+    }
+  }
+  // The size class of a step u at scored lead k: |u| below 1, 2, 4 or above 4 times the
+  // recent steps' RMS. A step far larger than the recent ones is as often a tracker glitch
+  // (extrapolated, it doubles the error) as a stroke, so each class has its own factor.
+  size_t Bin(size_t k, const Eigen::Vector3d& u) const {
+    if (!(step_w_[k] > 0) || !(step_ms_[k] > 0)) return 0;
+    const double z = u.norm() / std::sqrt(step_ms_[k] / step_w_[k]);
+    constexpr double kEdges[kBins - 1] = {1, 2, 4};
+    size_t b = 0;
+    while (b < kBins - 1 && z >= kEdges[b]) ++b;
+    return b;
+  }
+  // The least-squares factor, in [0, 1], of the mixture's steps of class b at scored lead k; 1
+  // before any step of that class was scored.
+  double Shrinkage(size_t k, size_t b) const {
+    const double uu = shrink_uu_[k][b], ud = shrink_ud_[k][b];
+    if (!(uu > 0)) return 1.0;
+    return std::clamp(ud / uu, 0.0, 1.0);
+  }
+  // The members mixed by their recent errors at scored lead k (or the one of least error
+  // alone, without bank_mix).
+  Prediction Mix(size_t k, double lead) const {
+    size_t top = 0;
+    const std::vector<double>& e = sq_error_[k];
+    for (size_t i = 1; i < n_; ++i) {
+      if (e[i] < e[top]) top = i;
+    }
+    if (!config_.bank_mix) {
+      Prediction p = FromKinematic(MemberPrediction(top, lead), MemberCode(top));
+      return p;
+    }
+    // Weights (e_top / e_i)^power: 1 for the best member, in (0, 1] for the others.
+    constexpr double kTiny = 1e-300;  // errors of exactly zero (noise-free input) weigh alike
+    double sum = 0;
+    std::vector<double> w(n_);
+    for (size_t i = 0; i < n_; ++i)
+      sum += (w[i] = std::pow((e[top] + kTiny) / (e[i] + kTiny), config_.bank_error_power));
+    Prediction p;
+    p.model = MemberCode(top);
+    std::vector<KinematicPrediction> kp(n_);
+    for (size_t i = 0; i < n_; ++i) {
+      kp[i] = MemberPrediction(i, lead);
+      w[i] /= sum;
+      p.position += w[i] * kp[i].position;
+      p.velocity += w[i] * kp[i].velocity;
+    }
+    // Mixture covariance: the members' covariances plus the spread of their means.
+    for (size_t i = 0; i < n_; ++i) {
+      const Eigen::Vector3d d = kp[i].position - p.position;
+      p.position_covariance += w[i] * (kp[i].position_covariance + d * d.transpose());
+    }
+    return p;
+  }
   // The newest posterior of m at or before t.
   static const Snapshot* Before(const Member& m, double t) {
     for (auto it = m.history.rbegin(); it != m.history.rend(); ++it) {
@@ -390,13 +499,24 @@ class Bank : public TranslationPredictor {
     return best;
   }
   PredictorConfig config_;
-  std::vector<Member> members_;
+  std::vector<Member> members_;  // the filters
+  size_t n_ = 0;                 // the filters and the hold member
   std::vector<double> leads_;
-  double max_lead_ = 0;
-  int detection_k_ = -1;  // the scored lead that is the detection lead, if one is
   int winner_ = 2;
   bool outlier_ = false;
-  std::vector<int64_t> scored_;  // per scored lead: samples scored since the reset
+  bool have_last_ = false;
+  double last_t_ = 0;
+  Eigen::Vector3d last_y_ = Eigen::Vector3d::Zero();
+  std::vector<std::vector<double>> sq_error_;  // [scored lead][member]
+  static constexpr size_t kBins = 4;           // size classes of the mixture's step (Bin)
+  // Per scored lead and step class: the decaying sums of u.u and u.d (u the mixture's step, d
+  // the trace's).
+  std::vector<std::array<double, kBins>> shrink_uu_, shrink_ud_;
+  // Per scored lead: the decaying sum of |u|^2 and its weight (the recent steps' mean square),
+  // and the recent squared errors of the shrunk prediction and of the last sample.
+  std::vector<double> step_ms_, step_w_, shrunk_sq_, hold_sq_;
+  std::vector<int64_t> scored_;               // per scored lead: predictions scored
+  std::vector<std::deque<Pending>> pending_;  // per scored lead, oldest first
   ShortMemoryFit short_memory_;
 };
 

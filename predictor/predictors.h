@@ -37,6 +37,7 @@ enum ModelCode : uint32_t {
   kCodeBankConstantAcceleration = 12,
   kCodeBankManeuver = 13,
   kCodeBankShortMemory = 14,
+  kCodeBankHold = 15,  // the bank's hold member: the last sample
 };
 
 struct Prediction {
@@ -85,6 +86,20 @@ struct PredictorConfig {
   double bank_outlier_nis = 16.27;  // chi-square 3 dof, 99.9 %: an innovation outlier
   double bank_rearm_nis = 2.37;     // chi-square 3 dof, 50 %: the next outlier may alarm again
   bool bank_mix = true;  // mix members by weight (else the one of least recent error alone)
+  // A member that holds the last sample (a velocity taken from a tracker's samples can be
+  // worse than none).
+  bool bank_hold_member = true;
+  // Scale the mixture's step from the last sample by the least-squares factor in [0, 1] of its
+  // recent scored predictions at the lead, per size class of the step, and hold where that has
+  // lately done worse than the last sample (predictors.cc, class Bank). The sums decay by
+  // bank_shrink_forgetting per scored prediction: 0.99, about the last 100 (1.4 s at 72 Hz),
+  // for a factor known to about 1 / sqrt(100) = 10 % (0.97, the members' window, lets a few
+  // glitches swing it).
+  bool bank_shrink = true;
+  double bank_shrink_forgetting = 0.99;
+  // s: no scoring of a prediction whose time falls in a longer gap between samples (as
+  // EvalOptions::max_truth_gap_s).
+  double bank_score_max_gap_s = 0.1;
   // Braking (the feint of section 3.3.1: a stick stopped just short of the head). The bank's
   // short-memory model is a constant acceleration fitted to the last bank_brake_samples
   // samples by least squares: unlike the filters, whose acceleration lags a stroke by tens of

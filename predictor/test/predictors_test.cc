@@ -252,6 +252,74 @@ TEST(MultipleModel, PredictsDrumStrokesAndSmoothMotionAtEveryLead) {
   }
 }
 
+std::vector<double> RmsOf(const EvalResult& r, Model m) {
+  for (const ModelScore& s : r.models) {
+    if (s.model == m) return s.rms_m;
+  }
+  return {};
+}
+
+// A tracker like the ARDrum hands' (72 Hz, frame times 10-18 ms apart) on motion whose
+// future is not in its past: a random walk (independent steps of 20 mm per axis), and one
+// sample in 30 a glitch 150 mm off in a random direction. Holding the last sample is the best
+// prediction; a velocity taken from the samples only adds the last step and the glitches
+// (constant velocity errs by about sqrt(1 + (lead / dt)^2) times hold). The bank, whose
+// filters all extrapolate, learns to hold: within 2 % of hold at 1/30 s, 6 % at every lead.
+TEST(MultipleModel, HoldsWhereAVelocityFromTheSamplesIsWorseThanNone) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> step(0.0, 0.02), direction(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(0.010, 0.018), u(0.0, 1.0);
+  Trace trace;
+  Eigen::Vector3d p(0, 0, 1);
+  double t = 0;
+  for (int k = 0; k < 3000; ++k) {
+    Eigen::Vector3d y = p;
+    if (u(rng) < 1.0 / 30)
+      y += 0.15 * Eigen::Vector3d(direction(rng), direction(rng), direction(rng)).normalized();
+    trace.samples.push_back({t, y, Eigen::Quaterniond::Identity()});
+    t += jitter(rng);
+    p += Eigen::Vector3d(step(rng), step(rng), step(rng));
+  }
+  EvalOptions e;
+  e.models = {Model::kMultipleModel, Model::kHold, Model::kConstantVelocity};
+  const EvalResult r = Evaluate(trace, e);
+  const auto bank = RmsOf(r, Model::kMultipleModel), hold = RmsOf(r, Model::kHold),
+             cv = RmsOf(r, Model::kConstantVelocity);
+  for (size_t k = 0; k < r.leads.size(); ++k) {
+    EXPECT_GT(cv[k], 1.3 * hold[k]) << "lead " << r.leads[k];  // a trace that favours hold
+    // The shrinkage's factor is estimated from about the last 100 predictions, those a lead
+    // apart nearly alike at the longer leads: 1.00 / 1.02 / 1.05 times hold here.
+    EXPECT_LE(bank[k], (k == 0 ? 1.02 : 1.06) * hold[k]) << "lead " << r.leads[k];
+  }
+  // Without the hold member and the shrinkage the bank extrapolates like the others.
+  e.config.bank_hold_member = false;
+  e.config.bank_shrink = false;
+  e.models = {Model::kMultipleModel};
+  const auto extrapolating = RmsOf(Evaluate(trace, e), Model::kMultipleModel);
+  EXPECT_GT(extrapolating[0], bank[0]);
+}
+
+// On smooth motion the bank still extrapolates: on a 0.2 m circle at 1 Hz (0.3 mm noise) hold
+// errs by the chord, 2 r sin(omega lead / 2) ~ r omega lead, and an extrapolation along the
+// velocity misses only the curvature, omega^2 r lead^2 / 2: omega lead / 2 of the chord (0.10,
+// 0.21, 0.31 at 1/30, 1/15, 1/10 s). The bank is within twice that of the chord.
+TEST(MultipleModel, OnASmoothCircleBeatsHoldByTheCurvatureMargin) {
+  SyntheticOptions o;
+  o.name = "circle";
+  o.noise_m = 3e-4;
+  o.duration_s = 10;
+  const SyntheticTrace s = MakeSynthetic(o);
+  EvalOptions e;
+  e.models = {Model::kMultipleModel, Model::kHold};
+  const EvalResult r = Evaluate(s.trace, e);
+  const auto bank = RmsOf(r, Model::kMultipleModel), hold = RmsOf(r, Model::kHold);
+  const double omega = 2 * kPi;
+  for (size_t k = 0; k < r.leads.size(); ++k) {
+    const double lead = r.leads[k];
+    EXPECT_LT(bank[k], 2 * (omega * lead / 2) * hold[k]) << "lead " << lead;
+  }
+}
+
 TEST(MultipleModel, RefusesABadConfiguration) {
   auto make = [](auto change) {
     PredictorConfig c;
@@ -268,6 +336,12 @@ TEST(MultipleModel, RefusesABadConfiguration) {
       make([](PredictorConfig& c) { c.bank_maneuver_q_scale = std::nan(""); }),
       std::invalid_argument, "bank manoeuvre q scale must be >= 0 and finite");
   EXPECT_NO_THROW(make([](PredictorConfig& c) { c.bank_maneuver_q_scale = 0; }));
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_shrink_forgetting = 0; }),
+                             std::invalid_argument,
+                             "bank shrink forgetting must be above 0 and at most 1");
+  DSIM_EXPECT_THROWS_MESSAGE(make([](PredictorConfig& c) { c.bank_forgetting = 1.5; }),
+                             std::invalid_argument,
+                             "bank forgetting must be above 0 and at most 1");
 }
 
 }  // namespace
