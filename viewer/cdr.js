@@ -226,7 +226,7 @@ export const CANCEL_REASON = { 0: 'none', 1: 'braking', 2: 'not_reaching', 3: 'l
 export const PREDICTOR_MODEL = {
   0: 'hold', 1: 'constant velocity', 2: 'smoothing + velocity', 3: 'DESP', 4: 'Kalman',
   10: 'bank: constant position', 11: 'bank: constant velocity', 12: 'bank: constant acceleration',
-  13: 'bank: manoeuvre', 14: 'bank: short-memory fit',
+  13: 'bank: manoeuvre', 14: 'bank: short-memory fit', 15: 'bank: hold',
 };
 // Alarm kinds (idl/PredictionEvent.idl).
 export const PREDICTION_KIND = { 1: 'model_switch', 2: 'innovation_outlier', 3: 'reset', 4: 'braking' };

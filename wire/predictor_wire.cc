@@ -9,6 +9,20 @@
 namespace dsim::dds {
 namespace {
 
+// The predictor's codes are the IDL's (PREDICTOR_*, idl/PredictedPose.idl).
+namespace pr = dsim::predictor;
+static_assert(pr::kCodeHold == PREDICTOR_HOLD &&
+                  pr::kCodeConstantVelocity == PREDICTOR_CONSTANT_VELOCITY &&
+                  pr::kCodeSmoothVelocity == PREDICTOR_SMOOTH_VELOCITY &&
+                  pr::kCodeDesp == PREDICTOR_DESP && pr::kCodeKalman == PREDICTOR_KALMAN &&
+                  pr::kCodeBankConstantPosition == PREDICTOR_MM_CONSTANT_POSITION &&
+                  pr::kCodeBankConstantVelocity == PREDICTOR_MM_CONSTANT_VELOCITY &&
+                  pr::kCodeBankConstantAcceleration == PREDICTOR_MM_CONSTANT_ACCELERATION &&
+                  pr::kCodeBankManeuver == PREDICTOR_MM_MANEUVER &&
+                  pr::kCodeBankShortMemory == PREDICTOR_MM_SHORT_MEMORY &&
+                  pr::kCodeBankHold == PREDICTOR_MM_HOLD,
+              "predictor::ModelCode and PREDICTOR_* of idl/PredictedPose.idl differ");
+
 template <class A>
 nlohmann::json Array(const A& a) {
   nlohmann::json j = nlohmann::json::array();
