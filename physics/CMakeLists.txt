@@ -14,5 +14,5 @@ dsim_add_test(NAME physics_test
   SOURCES
     test/superquadric_test.cc test/hex27_element_test.cc test/modal_basis_test.cc
     test/object_model_test.cc test/modal_integrator_test.cc test/scene_test.cc
-    test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc
+    test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc test/broadphase_test.cc
   LIBS dsim::physics fcl)

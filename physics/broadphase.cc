@@ -41,7 +41,10 @@ struct Broadphase::Impl {
   std::vector<std::unique_ptr<BoxObject>> objects;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   bool registered = false;
-  std::vector<uint64_t> keys;  // scratch of Pairs()
+  // Scratch of Pairs(): the pairs in the tree's order, where each i's pairs start, the next
+  // free place of each i.
+  std::vector<std::pair<int, int>> found;
+  std::vector<size_t> start, next;
 };
 
 Broadphase::Broadphase(int n) : impl_(std::make_unique<Impl>()) {
@@ -74,17 +77,23 @@ void Broadphase::Pairs(std::vector<std::pair<int, int>>* pairs) {
   } else {
     impl_->manager.update();
   }
-  pairs->clear();
-  impl_->manager.collide(pairs, &CollectPair);
-  // Sorted as one 64-bit key per pair (i above j): the order of std::sort on the pairs, at
-  // the cost of integer comparisons.
-  auto& keys = impl_->keys;
-  keys.clear();
-  for (const auto& [i, j] : *pairs)
-    keys.push_back(static_cast<uint64_t>(i) << 32 | static_cast<uint32_t>(j));
-  std::sort(keys.begin(), keys.end());
-  for (size_t k = 0; k < keys.size(); ++k)
-    (*pairs)[k] = {static_cast<int>(keys[k] >> 32), static_cast<int>(keys[k] & 0xffffffffu)};
+  auto& found = impl_->found;
+  found.clear();
+  impl_->manager.collide(&found, &CollectPair);
+  // Sorted by (i, j), as std::sort on the pairs would, in linear time: a counting sort by i
+  // (pairs of one i stay in the order found), then each i's few pairs by j.
+  auto& start = impl_->start;
+  start.assign(impl_->objects.size() + 1, 0);
+  for (const auto& p : found) ++start[p.first + 1];
+  for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+  pairs->resize(found.size());
+  auto& next = impl_->next;
+  next.assign(start.begin(), start.end() - 1);
+  for (const auto& p : found) (*pairs)[next[p.first]++] = p;
+  for (size_t i = 0; i + 1 < start.size(); ++i) {
+    const auto first = pairs->begin() + start[i], last = pairs->begin() + start[i + 1];
+    if (last - first > 1) std::sort(first, last);
+  }
 }
 
 }  // namespace dsim

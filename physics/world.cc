@@ -609,12 +609,17 @@ void World::ComputeLoads() {
     if (b.owned) bodies_[j].cost_s += share * pair_s;
   }
   if (scene_.has_floor) {
+    // As for the pairs, one clock reading per body that reaches the floor; the bodies above it
+    // cost a comparison, which goes to the next one timed.
+    auto tf = Clock::now();
     for (int i = 0; i < body_count(); ++i) {
       const Body& b = bodies_[i];
-      if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive) {
-        const auto tf = Clock::now();
+      if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive &&
+          b.box_min.z() < scene_.floor_height) {
         FloorContacts(i);
-        bodies_[i].cost_s += Seconds(tf, Clock::now());
+        const auto tq = Clock::now();
+        bodies_[i].cost_s += Seconds(tf, tq);
+        tf = tq;
       }
     }
   }
