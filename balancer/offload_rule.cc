@@ -46,6 +46,34 @@ double CostError(const NodeLoad& from, const NodeLoad& to, const BalancerConfig&
                                                       : config.cost_error;
 }
 
+// Whether a receiver may take an object of the spread rule's sender (Decide), from the sender's
+// present time T_S and the receiver's time after the move with the other senders' planned
+// shares: `after` at the cost estimate (CostOn), `after_pessimistic` at cost_error times it.
+//
+// Always: the receiver ends, even at the pessimistic cost, at least half a dead band below the
+// sender's present time. Then every move strictly lowers the larger of the two nodes' times by
+// a margin, whatever the estimate's error up to cost_error, so that the nodes' times sorted
+// from the largest down decrease (lexicographically) with every move: no sequence of moves can
+// come back to an earlier assignment (no oscillation, no object swapped back and forth). The
+// half dead band is the allowance for the noise of the two timings the decision is made on.
+//
+// `careful` (a sender close to the band, whose excess timing noise alone can make, or the
+// rule's fallback move of one object): the receiver also ends within half the dead band above
+// the average at the estimate (the other half for the noise of its own timing, which is
+// biased low: the rule picks the receivers with the most room), and within the dead band at
+// the pessimistic cost, so that it is no sender even then. These two bounds used to be one,
+// the pessimistic cost within half the dead band, which counted the estimate's error and the
+// timing noise on top of each other: a node 0-1 % past the band whose every object costs a
+// tenth of a receiver's time then had no move at all and waited tens of rounds for the noise
+// to lift it (bench/balance_sim, nodes at random).
+bool ReceiverMayTake(double T_S, double T_avg, double after, double after_pessimistic, bool careful,
+                     const BalancerConfig& config) {
+  if (after_pessimistic > T_S - 0.5 * config.dead_band * T_avg) return false;
+  if (!careful) return true;
+  return after <= (1 + 0.5 * config.dead_band) * T_avg &&
+         after_pessimistic <= (1 + config.dead_band) * T_avg;
+}
+
 }  // namespace
 
 Rule ParseRule(const std::string& name) {
@@ -226,14 +254,13 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
       const bool rounds_to_it = p.amount >= 0.5 * there;
       const bool stays_near = p.amount >= 0.25 * there && after_all <= near_limit;
       if (!rounds_to_it && !stays_near) continue;
-      // A sender barely past the dead band (timing noise can put it there) moves only what
-      // keeps the receiver within half the dead band above the average even if the object
-      // costs cost_error times the estimate there (the other half for the noise of the
-      // receiver's own timing, which is biased low: the rule picks the lowest): otherwise the
-      // noise alone makes receivers into senders.
-      if (marginal && after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there >
-                          (1 + 0.5 * config.dead_band) * T_avg)
-        continue;
+      // The move must lower the pair's larger time even at cost_error times the estimate, and
+      // a sender barely past the dead band (timing noise can put it there) moves only what
+      // keeps the receiver from becoming a sender (ReceiverMayTake): otherwise the noise alone
+      // makes receivers into senders.
+      const double pessimistic =
+          after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
+      if (!ReceiverMayTake(self->iter_s, T_avg, after_all, pessimistic, marginal, config)) continue;
       if (after >= my_T - here) continue;  // no improvement: it would only swap roles
       const auto planned = by_receiver.find(p.node);
       if (planned != by_receiver.end() &&
@@ -258,34 +285,42 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // this sender only receivers on which each of its objects is too coarse (a slow receiver, or
   // one other senders fill), or each of its objects may be so large (a slow node holding few)
   // that the receiver would end above what the sender keeps. A sender above the dead band then
-  // moves its one largest object that some below-average receiver takes safely: the receiver,
-  // with the other senders' shares, stays within half the dead band above the average even at
-  // cost_error times the estimate (the other half for the noise of its own timing). It may end
-  // above the sender, but below the sender's present T by half a dead band at least: the larger
-  // of the two times goes down, so no object can come back (the receiver is no sender). Without
-  // it a node just past the dead band stayed there for hundreds of rounds (bench/balance_sim,
-  // nodes at random).
+  // moves the one object to the one below-average receiver that lowers the larger of the two
+  // nodes' times the most, at cost_error times the estimate, among the moves ReceiverMayTake
+  // allows as careful: the receiver, with the other senders' shares, stays within half the dead
+  // band above the average at the estimate and within the band at the pessimistic cost (no
+  // sender even then), and ends half a dead band below the sender's present time. It may end
+  // above what the sender keeps: the larger of the two times still goes down, so no object can
+  // come back. Without it a node just past the dead band stayed there for hundreds of rounds
+  // (bench/balance_sim, nodes at random). Choosing the best move, not the largest object that
+  // fits, leaves the sender and the receiver nearest each other: the largest object that fits
+  // took the receiver to the limit and often left the sender past the band still. Ties: the
+  // larger object, then the receiver that comes first in `nodes`.
   if (given == 0 && mine.size() > 1) {
+    const ObjectCost* best_object = nullptr;
+    const NodeLoad* best_receiver = nullptr;
+    double best_max = 0;  // the pair's larger time after the move, pessimistic
     for (const auto& o : sorted) {
-      const NodeLoad* best = nullptr;
-      double best_after = 0;
+      const double here = o.cost_s / cost_per_s;
       for (const auto& n : nodes) {
         if (n.node == me || !n.can_receive || !(n.iter_s < T_avg)) continue;
         const double there = CostOn(*self, n, o.cost_s);
         const double after_all = n.iter_s + there + others_to[n.node];
-        if (after_all + (CostError(*self, n, config) - 1) * there >
-            (1 + 0.5 * config.dead_band) * T_avg)
-          continue;
-        if (!best || after_all < best_after) {
-          best = &n;
-          best_after = after_all;
+        const double pessimistic = after_all + (CostError(*self, n, config) - 1) * there;
+        if (!ReceiverMayTake(self->iter_s, T_avg, after_all, pessimistic, true, config)) continue;
+        const double pair_max = std::max(pessimistic, self->iter_s - here);
+        if (!best_object || pair_max < best_max) {
+          best_object = &o;
+          best_receiver = &n;
+          best_max = pair_max;
         }
       }
-      if (!best) continue;
+    }
+    if (best_object) {
       Transfer t;
-      t.to = best->node;
-      t.objects.push_back(o.id);
-      t.cost_s = t.target_s = o.cost_s;
+      t.to = best_receiver->node;
+      t.objects.push_back(best_object->id);
+      t.cost_s = t.target_s = best_object->cost_s;
       out.push_back(std::move(t));
       return out;
     }

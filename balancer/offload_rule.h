@@ -22,8 +22,14 @@
 // takes per round whatever the senders planned. Where the N - 2 divisor makes the thesis rule take
 // ~4N rounds, the plan balances in a few rounds at any N (bench/balance_sim).
 //
-// Both rules then choose the objects whose measured costs best match the amount (ChooseObjects).
-// Parameters that keep it from oscillating are in BalancerConfig, each with its reason.
+// Spread rule: every move must lower the larger of the sender's and the receiver's times by half
+// a dead band even at cost_error times the estimate, so the nodes' sorted times decrease with
+// every move and no assignment can recur. A sender whose plan moves nothing makes the one
+// single-object move that lowers that pair's larger time the most (offload_rule.cc).
+//
+// The thesis rule then chooses the objects whose measured costs best match the amount
+// (ChooseObjects). Parameters that keep it from oscillating are in BalancerConfig, each with its
+// reason.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -55,8 +61,11 @@ struct BalancerConfig {
   // Spread rule: how many times its estimate (CostOn) an object may cost on its receiver. The
   // estimate scales by the two nodes' mean object costs, which mix their speeds with the
   // sizes of the objects they hold, and was seen off by up to 1.7x in the simulated
-  // cluster. A sender within 1.5 dead bands of the average moves an object only if the
-  // receiver stays within the dead band even then.
+  // cluster. Every move must leave the receiver half a dead band below the sender's present
+  // time even at this many times the estimate, so that the larger of the two times goes down
+  // whatever the error (no oscillation); a sender within 1.5 dead bands of the average moves an
+  // object only if the receiver also stays within the dead band even then (and within half of
+  // it at the estimate).
   double cost_error = 2.0;
   // The same where both nodes' speed factors are known: then the estimate scales by measured
   // speeds (exact on like processors) and errs only by their measurement noise, a few percent;
