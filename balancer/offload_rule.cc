@@ -293,9 +293,9 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // above what the sender keeps: the larger of the two times still goes down, so no object can
   // come back. Without it a node just past the dead band stayed there for hundreds of rounds
   // (bench/balance_sim, nodes at random). Choosing the best move, not the largest object that
-  // fits, leaves the sender and the receiver nearest each other: the largest object that fits
-  // took the receiver to the limit and often left the sender past the band still. Ties: the
-  // larger object, then the receiver that comes first in `nodes`.
+  // fits, leaves the sender and the receiver nearest each other (fewer random-start seeds of
+  // bench/balance_sim past 10 rounds). Ties: the larger object, then the receiver that comes
+  // first in `nodes`.
   if (given == 0 && mine.size() > 1) {
     const ObjectCost* best_object = nullptr;
     const NodeLoad* best_receiver = nullptr;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 namespace dsim::balancer {
 namespace {
 
@@ -85,6 +88,38 @@ TEST(ClusterSim, SpreadRuleBalancesThirtyTwoNodesFromOneWithinTwentyRoundsOnEver
     ASSERT_GE(r.rounds_to_balance, 0) << "seed " << seed;
     EXPECT_LE(r.rounds_to_balance, 20) << "seed " << seed;
   }
+}
+
+TEST(ClusterSim, SpreadRuleBalancesRecordedStalledRandomScenariosWithinTenRounds) {
+  // Two scenarios of bench/balance_sim in which a node sat 0-1 % past the dead band with no
+  // receiver that took any of its objects within half the dead band at 1.5x the estimate: 62
+  // nodes (seed 5) never balanced in 400 rounds, 25 nodes (seed 14) took 27.
+  BalancerConfig spread;
+  spread.rule = Rule::kSpread;
+  for (const auto& [n, seed] : std::vector<std::pair<int, uint64_t>>{{62, 5}, {25, 14}}) {
+    ClusterScenario s = ClusterScenario::Random(n, 10, seed);
+    s.rounds = 200;
+    const ClusterResult r = SimulateCluster(s, spread);
+    ASSERT_GE(r.rounds_to_balance, 0) << n << " nodes, seed " << seed;
+    EXPECT_LE(r.rounds_to_balance, 10) << n << " nodes, seed " << seed;
+    EXPECT_EQ(r.returned_after_balance, 0) << n << " nodes, seed " << seed;
+  }
+}
+
+TEST(ClusterSim, SpreadRuleNeverSwapsAnObjectBackAndForthBetweenTwoNodes) {
+  // Two like nodes and objects of 1, 1 and 0.6 ms, all on node 1: no assignment is within 10 %
+  // (the best is 1.6 / 1.0), and with 2 % timing noise each round any move after the first
+  // would only swap which node is the slower. The rule makes the first moves and then none.
+  ClusterScenario s;
+  s.nodes = 2;
+  s.work = {1e-3, 1e-3, 0.6e-3};
+  s.owner = {0, 0, 0};
+  s.rounds = 400;
+  BalancerConfig spread;
+  spread.rule = Rule::kSpread;
+  const ClusterResult r = SimulateCluster(s, spread);
+  EXPECT_LE(r.objects_moved, 2);
+  EXPECT_EQ(r.objects_per_node[20], r.objects_per_node[399]);
 }
 
 TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleMovesNoMoreObjects) {

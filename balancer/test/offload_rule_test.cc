@@ -176,6 +176,79 @@ TEST(SpreadRule, ASlowNodeWithCoarseObjectsJustPastTheDeadBandShedsOne) {
   EXPECT_TRUE(Decide(1, loads, Costs(std::vector<double>(5, 0.224)), c).empty());
 }
 
+// A stalled configuration recorded in bench/balance_sim (13 nodes at random, seed 9, round 31,
+// times and costs in units of the average time): node 3, fast (speed factor 0.746), sits 14 %
+// above the average with 12 objects of 0.075-0.108; the receivers with the most room are slow
+// (node 8, 2.1x) or only just below the average. Every move left some receiver above half the
+// dead band at 1.5x the estimate, so nothing moved for 50 rounds.
+std::vector<NodeLoad> StalledLoads() {
+  const std::vector<std::pair<double, double>> t_sf = {
+      {0.9633, 0.987}, {1.0478, 1.032}, {1.1415, 0.746}, {1.0194, 0.770}, {1.0026, 1.366},
+      {1.0139, 1.956}, {0.9656, 0.704}, {0.8696, 1.574}, {1.0221, 0.731}, {0.9814, 1.901},
+      {0.9903, 1.257}, {0.9842, 0.998}, {0.9983, 1.209}};
+  std::vector<NodeLoad> out;
+  for (size_t k = 0; k < t_sf.size(); ++k)
+    out.push_back({static_cast<uint32_t>(k + 1), t_sf[k].first, 12, true, t_sf[k].first / 12,
+                   t_sf[k].second});
+  return out;
+}
+
+std::vector<ObjectCost> StalledObjects() {
+  return Costs({0.0752, 0.0985, 0.0917, 0.0938, 0.0929, 0.1076, 0.0769, 0.1018, 0.1025, 0.0751,
+                0.0931, 0.0985});
+}
+
+TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesTheObjectThatBestLowersThePair) {
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const std::vector<NodeLoad> loads = StalledLoads();
+  const std::vector<ObjectCost> mine = StalledObjects();
+  double avg = 0;
+  for (const auto& n : loads) avg += n.iter_s / static_cast<double>(loads.size());
+  const auto t = Decide(3, loads, mine, c);
+  ASSERT_EQ(t.size(), 1u);
+  ASSERT_EQ(t[0].objects.size(), 1u);
+  const NodeLoad& self = loads[2];
+  const NodeLoad& to = loads[t[0].to - 1];
+  const double there = CostOn(self, to, t[0].cost_s);
+  // The receiver ends within half the dead band above the average at the estimate, within the
+  // band at 1.5x it (no sender even then), and half a dead band below the sender's time.
+  EXPECT_LE(to.iter_s + there, 1.05 * avg + 1e-12);
+  EXPECT_LE(to.iter_s + 1.5 * there, 1.10 * avg + 1e-12);
+  EXPECT_LE(to.iter_s + 1.5 * there, self.iter_s - 0.05 * avg + 1e-12);
+  // ... and of all such single-object moves it leaves the pair's larger time lowest.
+  const double chosen = std::max(to.iter_s + 1.5 * there, self.iter_s - t[0].cost_s);
+  for (const auto& o : mine) {
+    for (const auto& n : loads) {
+      if (n.node == 3 || !(n.iter_s < avg)) continue;
+      const double c_there = CostOn(self, n, o.cost_s);
+      if (n.iter_s + c_there > 1.05 * avg || n.iter_s + 1.5 * c_there > 1.10 * avg ||
+          n.iter_s + 1.5 * c_there > self.iter_s - 0.05 * avg)
+        continue;
+      EXPECT_GE(std::max(n.iter_s + 1.5 * c_there, self.iter_s - o.cost_s), chosen - 1e-12)
+          << "object " << o.id << " to node " << n.node;
+    }
+  }
+  EXPECT_LT(self.iter_s - t[0].cost_s, 1.10 * avg);  // the sender is within the band after it
+}
+
+TEST(SpreadRule, NoMoveOnlySwapsWhichOfTwoNodesIsTheSlower) {
+  // Two like nodes, T = (1.6, 1.0): either object of node 1 (1.0 or 0.6) would leave node 2 at
+  // or above node 1's present time at 1.5x the estimate, so the larger of the two times would
+  // not go down: nothing moves, and nothing can come back the next round.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  std::vector<NodeLoad> loads = {{1, 1.6, 2, true, 0.8, 1}, {2, 1.0, 1, true, 1.0, 1}};
+  EXPECT_TRUE(Decide(1, loads, Costs({1.0, 0.6}), c).empty());
+  EXPECT_TRUE(Decide(2, loads, Costs({1.0}), c).empty());
+  // With a third object of 0.1 the move of it lowers the pair's larger time: it goes.
+  loads[0].iter_s = 1.7;
+  loads[0].objects = 3;
+  const auto t = Decide(1, loads, Costs({1.0, 0.6, 0.1}), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].objects, (std::vector<int>{3}));
+}
+
 TEST(Config, ParsesRulesAndRejectsBadParameters) {
   EXPECT_EQ(ParseRule("thesis"), Rule::kThesis);
   EXPECT_EQ(ParseRule("spread"), Rule::kSpread);
