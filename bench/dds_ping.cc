@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "common/json_util.h"
+#include "common/stats.h"
 #include "sim_node/dds/process_flags.h"
 #include "wire/predictor_wire.h"
 
@@ -84,11 +85,6 @@ class Return : public eprosima::fastdds::dds::DataReaderListener {
   mutable std::mutex mu_;
   std::vector<double> rtt_us_;
 };
-
-// The q-quantile of sorted values (nearest rank).
-double Percentile(const std::vector<double>& sorted, double q) {
-  return sorted[std::min(sorted.size() - 1, static_cast<size_t>(q * (sorted.size() - 1) + 0.5))];
-}
 
 bool WaitMatched(eprosima::fastdds::dds::DataWriter* w, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
@@ -173,29 +169,25 @@ int main(int argc, char** argv) {
     const size_t window = std::max<size_t>(1, static_cast<size_t>(rate));
     std::vector<double> w50, w99;
     for (size_t b = 0; b + window <= v.size(); b += window) {
-      std::vector<double> win(v.begin() + static_cast<std::ptrdiff_t>(b),
-                              v.begin() + static_cast<std::ptrdiff_t>(b + window));
-      std::sort(win.begin(), win.end());
-      w50.push_back(Percentile(win, 0.5));
-      w99.push_back(Percentile(win, 0.99));
+      const std::vector<double> win(v.begin() + static_cast<std::ptrdiff_t>(b),
+                                    v.begin() + static_cast<std::ptrdiff_t>(b + window));
+      w50.push_back(dsim::Percentile(win, 50));
+      w99.push_back(dsim::Percentile(win, 99));
     }
     if (v.empty()) {
       std::fprintf(stderr, "dds_ping: no echo came back\n");
       return 1;
     }
-    std::sort(v.begin(), v.end());
-    std::sort(w50.begin(), w50.end());
-    std::sort(w99.begin(), w99.end());
     nlohmann::json out = {{"samples", v.size()},
-                          {"rtt_p50_us", Percentile(v, 0.5)},
-                          {"rtt_p99_us", Percentile(v, 0.99)},
-                          {"rtt_max_us", v.back()},
+                          {"rtt_p50_us", dsim::Percentile(v, 50)},
+                          {"rtt_p99_us", dsim::Percentile(v, 99)},
+                          {"rtt_max_us", *std::max_element(v.begin(), v.end())},
                           {"lost", sent - v.size()},
                           {"rate_hz", rate},
                           {"windows", w50.size()}};
     if (!w50.empty()) {
-      out["window_rtt_p50_us"] = Percentile(w50, 0.5);
-      out["window_rtt_p99_us"] = Percentile(w99, 0.5);
+      out["window_rtt_p50_us"] = dsim::Percentile(w50, 50);
+      out["window_rtt_p99_us"] = dsim::Percentile(w99, 50);
     }
     std::cout << dsim::DumpJsonLine(out) << std::endl;
   } catch (const std::exception& e) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/json_util.h"
+#include "common/stats.h"
 #include "idl/topics.h"
 #include "sim_node/dds/process_flags.h"
 #include "wire/predictor_wire.h"
@@ -86,19 +87,15 @@ int main(int argc, char** argv) {
       while (!g_stop && !stamp.done() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }  // the participant (and its receive thread) is gone before the figures are read
-    std::vector<double> v = stamp.latencies_us;
+    const std::vector<double>& v = stamp.latencies_us;
     if (v.empty()) {
       std::fprintf(stderr, "pose_latency: no poses of sensor %u within %.0f s\n", sensor, timeout);
       return 1;
     }
-    std::sort(v.begin(), v.end());
-    auto pct = [&](double q) {
-      return v[std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5))];
-    };
     std::cout << dsim::DumpJsonLine({{"samples", v.size()},
-                                     {"p50_us", pct(0.5)},
-                                     {"p99_us", pct(0.99)},
-                                     {"max_us", v.back()},
+                                     {"p50_us", dsim::Percentile(v, 50)},
+                                     {"p99_us", dsim::Percentile(v, 99)},
+                                     {"max_us", *std::max_element(v.begin(), v.end())},
                                      {"lost", stamp.lost},
                                      {"target_p99_us", 300}})
               << std::endl;

@@ -25,7 +25,6 @@ command -v jq >/dev/null || { echo "core_interference.sh: needs jq (launch_scrip
 [ "$(nproc)" -ge 2 ] || { echo "core_interference.sh: needs at least 2 cores (this machine has $(nproc))" >&2; exit 1; }
 dsim_ensure_binaries physics_bench
 work=$(mktemp -d)
-pids=()
 dsim_cleanup_on_exit "$work"
 bench=("$DSIM_BIN/physics_bench" --repeats 1 --steps 10 --sizes 25 --scaling-steps 5
        --partition-nodes 1 "$nodes" --partition-steps "$steps")
