@@ -79,8 +79,10 @@ void SimNode::Impl::ProcessBatches() {
     for (ModalStateBatchSeq::size_type k = 0; k < data.length(); ++k) {
       if (!infos[k].valid_data || FromMe(infos[k])) continue;
       const ModalStateBatch& b = data[k];
+      // One writer and one owner for all its states: whose participant wrote it, asked once.
+      const bool from_owner = FromNode(infos[k], b.node_id());
       ownership::Peer* p = members.Find(b.node_id());
-      if (p && FromNode(infos[k], b.node_id())) p->live_states = true;
+      if (p && from_owner) p->live_states = true;
       for (const ModalState& m : b.states()) {
         if (m.owner_node() != b.node_id() || m.step() != b.step()) {
           Reject("ModalStateBatch.inconsistent",
@@ -90,20 +92,22 @@ void SimNode::Impl::ProcessBatches() {
                      std::to_string(b.step()));
           continue;
         }
-        HandleState(m, infos[k]);
+        HandleState(m, infos[k], &from_owner);
       }
     }
     batch_r->return_loan(data, infos);
   }
 }
 
-void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info) {
+void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info,
+                                const bool* from_owner) {
+  auto written_by_owner = [&] { return from_owner ? *from_owner : FromNode(info, m.owner_node()); };
   const int i = world->IndexOf(static_cast<int>(m.object_id()));
   if (i < 0) {
     // An object of a live peer that this node does not have: one added to the running world
     // before this node joined. It joins at a step boundary once its spec is known.
     const bool owner_known = members.Known(m.owner_node());
-    const bool from_peer = m.owner_node() != me && (!owner_known || FromNode(info, m.owner_node()));
+    const bool from_peer = m.owner_node() != me && (!owner_known || written_by_owner());
     auto a = arriving.find(m.object_id());
     if (!from_peer || (a == arriving.end() && arriving.size() >= kMaxArriving)) {
       Reject("ModalState.unknown_object", "object " + std::to_string(m.object_id()));
@@ -164,7 +168,7 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info) {
   // before that): a state from another participant in its name is refused, and a state
   // that would move ownership needs the owner to be known.
   const bool owner_known = members.Known(m.owner_node());
-  if ((owner_known && !FromNode(info, m.owner_node())) || (new_claim && !owner_known)) {
+  if ((owner_known && !written_by_owner()) || (new_claim && !owner_known)) {
     Reject("ModalState.wrong_participant",
            "object " + std::to_string(m.object_id()) + " in the name of node " +
                std::to_string(m.owner_node()) + " from another participant");

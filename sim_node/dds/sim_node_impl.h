@@ -240,7 +240,9 @@ struct SimNode::Impl {
   void ProcessBatches();
   // States held for an owner not known yet: handled once it is, refused after kHoldS.
   void RetryHeldStates();
-  void HandleState(const ModalState& m, const SampleInfo& info);
+  // `from_owner`, where the caller knows it: whether info's writer is m's owner's participant
+  // (FromNode), the same for every state of a batch.
+  void HandleState(const ModalState& m, const SampleInfo& info, const bool* from_owner = nullptr);
   void ProcessTimings();
   void ProcessSpecs();
   void ProcessLiveliness();
