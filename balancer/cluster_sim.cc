@@ -1,6 +1,7 @@
 #include "balancer/cluster_sim.h"
 
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <random>
 #include <set>
@@ -44,6 +45,18 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
   std::vector<double> observed(static_cast<size_t>(N), 0);  // the timings of the previous round
   // ... and the speed factors 1 / speed (LoadEstimator::speed_factor) with the same noise.
   std::vector<double> observed_speed_factor(static_cast<size_t>(N), 0);
+  // Per node: its measured timings since its objects last changed and its measured speed
+  // factors, the last smoothing_rounds of each (ClusterScenario::smoothing_rounds).
+  std::vector<std::deque<double>> measured(static_cast<size_t>(N)), measured_f(measured);
+  // Per node: its objects changed in the previous round (the next measurement restarts).
+  std::vector<bool> touched(static_cast<size_t>(N), false), restart(touched);
+  auto push_mean = [&](std::deque<double>& window, double x) {
+    window.push_back(x);
+    while (window.size() > static_cast<size_t>(std::max(1, s.smoothing_rounds))) window.pop_front();
+    double sum = 0;
+    for (double v : window) sum += v;
+    return sum / static_cast<double>(window.size());
+  };
   ClusterResult r;
   std::vector<int> moved_in_round, returned_in_round;
   std::vector<std::set<int>> held(owner.size());  // per object: the nodes that held it
@@ -97,7 +110,7 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
           offers_to[static_cast<int>(t.to) - 1].push_back(std::move(t));
         }
       }
-      std::vector<bool> touched(static_cast<size_t>(N), false);
+      std::fill(touched.begin(), touched.end(), false);
       for (auto& [to, offers] : offers_to) {
         double cap = AcceptCap(static_cast<uint32_t>(to + 1), loads, config), taken = 0;
         for (const Transfer& t : offers) {
@@ -123,13 +136,17 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
     r.objects_moved += moved;
     moved_in_round.push_back(moved);
     returned_in_round.push_back(returned);
-    // What the nodes will see next round: this round's timings with noise.
+    // What the nodes will see next round: this round's timings with noise, smoothed. This
+    // round's T is of the objects held at its start; those moved in it count from the next.
     for (int n = 0; n < N; ++n) {
-      observed[static_cast<size_t>(n)] = T[static_cast<size_t>(n)] * (1 + noise(rng));
+      const size_t k = static_cast<size_t>(n);
+      if (restart[k]) measured[k].clear();
+      restart[k] = touched[k];
+      observed[k] = push_mean(measured[k], T[k] * (1 + noise(rng)));
       if (s.speed_factor_known) {
-        double f = 1 / speed[static_cast<size_t>(n)];
+        double f = 1 / speed[k];
         if (n == s.loaded_node && round >= s.load_from && round < s.load_until) f *= 1 + s.load;
-        observed_speed_factor[static_cast<size_t>(n)] = f * (1 + noise(rng));
+        observed_speed_factor[k] = push_mean(measured_f[k], f * (1 + noise(rng)));
       }
     }
   }

@@ -5,11 +5,12 @@
 // compare rules at many more nodes than this machine can run as processes (bench/balance_sim)
 // and by the rule's tests.
 //
-// A round: every node computes its iteration time T_n = (sum of its objects' work) / speed_n
-// x (1 + load_n) x (1 + noise); every node decides from the timings of the previous round
-// (they travel on NodeTiming), except while in its cool-down; every receiver accepts offers in
-// sender order while the accepted cost stays within its AcceptCap (at least one object when it
-// is below the average); accepted objects move before the next round.
+// A round: every node measures its iteration time T_n = (sum of its objects' work) / speed_n
+// x (1 + load_n) x (1 + noise) and publishes it smoothed over the rounds since its objects
+// last changed (smoothing_rounds); every node decides from the timings published in the
+// previous round (they travel on NodeTiming), except while in its cool-down; every receiver accepts
+// offers in sender order while the accepted cost stays within its AcceptCap (at least one object
+// when it is below the average); accepted objects move before the next round.
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct ClusterScenario {
   int load_from = 0, load_until = 0;  // ... in rounds [from, until)
   int rounds = 400;
   int cooldown_rounds = 1;  // rounds a node waits after sending or receiving
+  // What a node publishes: the mean of its last smoothing_rounds measured timings since its
+  // objects last changed (sim_node's LoadEstimator restarts its work window at a migration), and
+  // the mean of its last smoothing_rounds measured speed factors (not restarted: the machine
+  // did not change). 4 rounds: 2 % noise per round becomes 1 %.
+  int smoothing_rounds = 4;
   uint64_t seed = 1;
 
   // (a) of the many-node study: `per_node` objects per node on average assigned at random,

@@ -50,28 +50,30 @@ double CostError(const NodeLoad& from, const NodeLoad& to, const BalancerConfig&
 // present time T_S and the receiver's time after the move with the other senders' planned
 // shares: `after` at the cost estimate (CostOn), `after_pessimistic` at cost_error times it.
 //
-// Always: the receiver ends, even at the pessimistic cost, at least half a dead band below the
-// sender's present time. Then every move strictly lowers the larger of the two nodes' times by
+// Always: the receiver ends, even at the pessimistic cost, at least move_margin dead bands below
+// the sender's present time. Then every move strictly lowers the larger of the two nodes' times by
 // a margin, whatever the estimate's error up to cost_error, so that the nodes' times sorted
 // from the largest down decrease (lexicographically) with every move: no sequence of moves can
 // come back to an earlier assignment (no oscillation, no object swapped back and forth). The
-// half dead band is the allowance for the noise of the two timings the decision is made on.
+// margin is the allowance for the noise of the two timings the decision is made on.
 //
 // `careful` (a sender close to the band, whose excess timing noise alone can make, or the
-// rule's fallback move of one object): the receiver also ends within half the dead band above
-// the average at the estimate (the other half for the noise of its own timing, which is
-// biased low: the rule picks the receivers with the most room), and within the dead band at
-// the pessimistic cost, so that it is no sender even then. These two bounds used to be one,
-// the pessimistic cost within half the dead band, which counted the estimate's error and the
-// timing noise on top of each other: a node 0-1 % past the band whose every object costs a
-// tenth of a receiver's time then had no move at all and waited tens of rounds for the noise
-// to lift it (bench/balance_sim, nodes at random).
-bool ReceiverMayTake(double T_S, double T_avg, double after, double after_pessimistic, bool careful,
+// rule's fallback move of one object): the receiver also ends below settle_at dead bands above
+// the average at the pessimistic cost, under the offer trigger by a standard deviation of its
+// timing, so that it is no sender even then. This bound was once half the dead band at the
+// estimate and the whole band at the pessimistic cost: with the trigger at the band, a slow
+// node past it holding few objects (each a fifth of a fast receiver's time) had no receiver
+// near the average that could end below half the band, and stayed past the tolerance for
+// tens of rounds (bench/balance_sim, all objects on one node).
+bool ReceiverMayTake(double T_S, double T_avg, double after_pessimistic, bool careful,
                      const BalancerConfig& config) {
-  if (after_pessimistic > T_S - 0.5 * config.dead_band * T_avg) return false;
-  if (!careful) return true;
-  return after <= (1 + 0.5 * config.dead_band) * T_avg &&
-         after_pessimistic <= (1 + config.dead_band) * T_avg;
+  if (after_pessimistic > T_S - config.move_margin * config.dead_band * T_avg) return false;
+  return !careful || after_pessimistic <= (1 + config.settle_at * config.dead_band) * T_avg;
+}
+
+// Whether a node with iteration time T offers work (Decide: itself and every sender of the plan).
+bool Offers(double T, double T_avg, const BalancerConfig& config) {
+  return T > (1 + config.offer_at * config.dead_band) * T_avg;
 }
 
 }  // namespace
@@ -94,6 +96,12 @@ void BalancerConfig::Validate() const {
   if (!(cost_error >= 1)) throw std::invalid_argument("balancer cost_error must be >= 1");
   if (!(cost_error_speed_known >= 1))
     throw std::invalid_argument("balancer cost_error_speed_known must be >= 1");
+  if (!(offer_at > 0 && offer_at <= 1))
+    throw std::invalid_argument("balancer offer_at must be in (0, 1]");
+  if (!(settle_at > 0 && settle_at <= offer_at))
+    throw std::invalid_argument("balancer settle_at must be in (0, offer_at]");
+  if (!(move_margin > 0 && move_margin <= 1))
+    throw std::invalid_argument("balancer move_margin must be in (0, 1]");
   if (max_objects_per_offer < 1)
     throw std::invalid_argument("balancer max_objects_per_offer must be >= 1");
 }
@@ -165,7 +173,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   const NodeLoad* self = Find(nodes, me);
   if (!self || nodes.size() < 2 || mine_in.size() < 2) return out;
   const double T_avg = Average(nodes);
-  if (!(self->iter_s > (1 + config.dead_band) * T_avg)) return out;
+  if (!Offers(self->iter_s, T_avg, config)) return out;
   const std::vector<ObjectCost> mine = Filled(mine_in);
   const double total_cost = std::accumulate(
       mine.begin(), mine.end(), 0.0, [](double s, const ObjectCost& o) { return s + o.cost_s; });
@@ -194,7 +202,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   };
   std::vector<Side> senders, receivers;
   for (const auto& n : nodes) {
-    if (n.iter_s > (1 + config.dead_band) * T_avg) senders.push_back({n.node, n.iter_s - T_avg});
+    if (Offers(n.iter_s, T_avg, config)) senders.push_back({n.node, n.iter_s - T_avg});
     // A receiver's room: its deficit and half the dead band above the average (AcceptCap),
     // which is what lets a deficit of half an object still take one.
     if (n.can_receive && n.iter_s < T_avg)
@@ -260,7 +268,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
       // makes receivers into senders.
       const double pessimistic =
           after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
-      if (!ReceiverMayTake(self->iter_s, T_avg, after_all, pessimistic, marginal, config)) continue;
+      if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, marginal, config)) continue;
       if (after >= my_T - here) continue;  // no improvement: it would only swap roles
       const auto planned = by_receiver.find(p.node);
       if (planned != by_receiver.end() &&
@@ -284,12 +292,12 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // Nothing fits the plan: the plan matches amounts of time, not objects, and may have given
   // this sender only receivers on which each of its objects is too coarse (a slow receiver, or
   // one other senders fill), or each of its objects may be so large (a slow node holding few)
-  // that the receiver would end above what the sender keeps. A sender above the dead band then
-  // moves the one object to the one below-average receiver that lowers the larger of the two
-  // nodes' times the most, at cost_error times the estimate, among the moves ReceiverMayTake
-  // allows as careful: the receiver, with the other senders' shares, stays within half the dead
-  // band above the average at the estimate and within the band at the pessimistic cost (no
-  // sender even then), and ends half a dead band below the sender's present time. It may end
+  // that the receiver would end above what the sender keeps. A sender past the offer trigger
+  // then moves the one object to the one below-average receiver that lowers the larger of the
+  // two nodes' times the most, at cost_error times the estimate, among the moves
+  // ReceiverMayTake allows as careful: the receiver, with the other senders' shares, stays
+  // below settle_at dead bands above the average at the pessimistic cost (no sender even then),
+  // and ends move_margin dead bands below the sender's present time. It may end
   // above what the sender keeps: the larger of the two times still goes down, so no object can
   // come back. Without it a node just past the dead band stayed there for hundreds of rounds
   // (bench/balance_sim, nodes at random). Choosing the best move, not the largest object that
@@ -307,7 +315,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
         const double there = CostOn(*self, n, o.cost_s);
         const double after_all = n.iter_s + there + others_to[n.node];
         const double pessimistic = after_all + (CostError(*self, n, config) - 1) * there;
-        if (!ReceiverMayTake(self->iter_s, T_avg, after_all, pessimistic, true, config)) continue;
+        if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, true, config)) continue;
         const double pair_max = std::max(pessimistic, self->iter_s - here);
         if (!best_object || pair_max < best_max) {
           best_object = &o;

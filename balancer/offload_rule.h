@@ -22,9 +22,9 @@
 // takes per round whatever the senders planned. Where the N - 2 divisor makes the thesis rule take
 // ~4N rounds, the plan balances in a few rounds at any N (bench/balance_sim).
 //
-// Spread rule: every move must lower the larger of the sender's and the receiver's times by half
-// a dead band even at cost_error times the estimate, so the nodes' sorted times decrease with
-// every move and no assignment can recur. A sender whose plan moves nothing makes the one
+// Spread rule: every move must lower the larger of the sender's and the receiver's times by
+// move_margin dead bands even at cost_error times the estimate, so the nodes' sorted times decrease
+// with every move and no assignment can recur. A sender whose plan moves nothing makes the one
 // single-object move that lowers that pair's larger time the most (offload_rule.cc).
 //
 // The thesis rule then chooses the objects whose measured costs best match the amount
@@ -42,11 +42,27 @@ const char* RuleName(Rule r);
 
 struct BalancerConfig {
   Rule rule = Rule::kThesis;
-  // A node offers work only while T_i > (1 + dead_band) T_avg, and receives only while
-  // T_j < T_avg. Smoothed timings on a shared machine still jitter by several percent;
-  // without a dead band that noise alone would move objects back and forth. (It stays below
-  // the 25 % balance target, so a balanced world is left alone.)
+  // The tolerance: the rule aims for every node within (1 + dead_band) T_avg, offers work only
+  // from a node near or past it (offer_at) and receives only while T_j < T_avg. Smoothed
+  // timings on a shared machine still jitter by several percent; without a dead band that
+  // noise alone would move objects back and forth. (It stays below the 25 % balance target, so
+  // a balanced world is left alone.)
   double dead_band = 0.10;
+  // A node offers from (1 + offer_at x dead_band) T_avg, somewhat inside the band: the band is
+  // the tolerance the rule keeps, and a trigger on the band itself would leave a node that sits
+  // just past it waiting until its timing noise happens to lift it (bench/balance_sim: nodes at
+  // 1.100-1.11 x the average for 8-16 rounds). 0.8: two standard deviations of a smoothed
+  // timing (1 % of T) below the band, so a node past the band offers in nearly every round and
+  // one at the average almost never does.
+  double offer_at = 0.8;
+  // A careful move (see ReceiverMayTake) leaves the receiver, at the pessimistic cost, below
+  // (1 + settle_at x dead_band) T_avg: a standard deviation of its timing below the offer
+  // trigger, so that it does not become a sender.
+  double settle_at = 0.7;
+  // Every move of the spread rule lowers the larger of the two nodes' times by at least
+  // move_margin x dead_band x T_avg at the pessimistic cost: the allowance for the noise of the
+  // two smoothed timings the move is decided on (about 3 % of T for two of 1 % each).
+  double move_margin = 0.3;
   // Steps a node waits after it sent or received objects before it offers or accepts again:
   // the smoothed iteration times must first show the move (sim_node restarts its average at a
   // migration; ten iterations make a mean that the scheduling noise of a shared machine does
@@ -68,9 +84,11 @@ struct BalancerConfig {
   // it at the estimate).
   double cost_error = 2.0;
   // The same where both nodes' speed factors are known: then the estimate scales by measured
-  // speeds (exact on like processors) and errs only by their measurement noise, a few percent;
-  // 2x there would keep a node just past the dead band from shedding any of its objects.
-  double cost_error_speed_known = 1.5;
+  // speeds (exact on like processors) and errs only by their measurement noise, a few percent
+  // (two smoothed speed factors of 1 % each: 1.1 is over 5 standard deviations of their ratio);
+  // 2x, even 1.25, there kept a node just past the dead band from shedding any of its objects,
+  // on every receiver near the average.
+  double cost_error_speed_known = 1.1;
   // At most this many objects in one offer (a hand-over costs a reliable message each).
   int max_objects_per_offer = 64;
 

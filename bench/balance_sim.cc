@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
 
 #include "balancer/cluster_sim.h"
 
@@ -27,8 +29,24 @@ int main(int argc, char** argv) {
   app.add_option("--seeds", seeds, "scenarios per size (medians are reported)")
       ->check(CLI::PositiveNumber);
   app.add_option("--rounds", rounds, "rounds per run")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
   namespace b = dsim::balancer;
+  b::BalancerConfig base;  // the rule's parameters as sim_node has them, unless given
+  app.add_option("--dead-band", base.dead_band, "BalancerConfig::dead_band");
+  app.add_option("--spread-gain", base.spread_gain, "BalancerConfig::spread_gain");
+  app.add_option("--accept-slack", base.accept_slack, "BalancerConfig::accept_slack");
+  app.add_option("--cost-error", base.cost_error, "BalancerConfig::cost_error");
+  app.add_option("--cost-error-speed-known", base.cost_error_speed_known,
+                 "BalancerConfig::cost_error_speed_known");
+  std::vector<std::string> rules = {"thesis", "spread"};
+  app.add_option("--rules", rules, "rules to run")->delimiter(',');
+  CLI11_PARSE(app, argc, argv);
+  try {
+    base.Validate();
+    for (const auto& name : rules) b::ParseRule(name);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "balance_sim: " << e.what() << "\n";
+    return 2;
+  }
   nlohmann::json out = nlohmann::json::object();
   // Never (-1) sorts after every number of rounds.
   auto key = [](int x) { return x < 0 ? 1 << 30 : x; };
@@ -36,8 +54,9 @@ int main(int argc, char** argv) {
     std::sort(v.begin(), v.end(), [&](int x, int y) { return key(x) < key(y); });
     return v[v.size() / 2];
   };
-  for (b::Rule rule : {b::Rule::kThesis, b::Rule::kSpread}) {
-    b::BalancerConfig config;
+  for (const auto& name : rules) {
+    const b::Rule rule = b::ParseRule(name);
+    b::BalancerConfig config = base;
     config.rule = rule;
     for (const char* scenario : {"random", "all_on_one"}) {
       const int target = std::string(scenario) == "random" ? 10 : 20;

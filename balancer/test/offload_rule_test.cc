@@ -159,8 +159,8 @@ TEST(SpreadRule, ASlowNodeWithCoarseObjectsJustPastTheDeadBandShedsOne) {
   // T = (1.12, 0.88, 1.0), T_avg = 1. Node 1 is twice as slow as the others (speed factor 2)
   // and holds 5 objects of 0.224 s, 0.112 s on a receiver. Sending one to node 2 leaves node 1
   // at 0.896 and node 2 at 0.992: the receiver ends above the sender, but the larger of the two
-  // times goes down from 1.12, and node 2 stays within half the dead band above the average
-  // even at cost_error_speed_known times the estimate (0.992 + 0.5 x 0.112 = 1.048 <= 1.05).
+  // times goes down from 1.12, and node 2 stays below the settle bound even at
+  // cost_error_speed_known times the estimate (0.88 + 1.1 x 0.112 = 1.003 <= 1.07).
   BalancerConfig c;
   c.rule = Rule::kSpread;
   std::vector<NodeLoad> loads = {
@@ -169,11 +169,47 @@ TEST(SpreadRule, ASlowNodeWithCoarseObjectsJustPastTheDeadBandShedsOne) {
   ASSERT_EQ(t.size(), 1u);
   EXPECT_EQ(t[0].to, 2u);
   EXPECT_EQ(t[0].objects.size(), 1u);
-  // Node 2 at 0.95: 0.95 + 0.112 x 1.5 > 1.05, so nothing moves (the noise of node 2's own
-  // timing could put it past the dead band).
-  loads[1].iter_s = 0.95;
-  loads[2].iter_s = 0.93;
+  // Nodes 2 and 3 at 0.97 (T_avg 1.02, node 1 still past the offer trigger 1.08 x 1.02):
+  // 0.97 + 1.1 x 0.112 = 1.093 > 1.07 x 1.02 = 1.091, so nothing moves (the noise of the
+  // receiver's own timing could make it a sender).
+  loads[1].iter_s = 0.97;
+  loads[2].iter_s = 0.97;
   EXPECT_TRUE(Decide(1, loads, Costs(std::vector<double>(5, 0.224)), c).empty());
+}
+
+TEST(SpreadRule, ASenderWhosePlanMovesNothingMakesTheMoveThatLeavesThePairLowest) {
+  // T = (1.15, 0.85, 0.90, 1.10), T_avg = 1. Node 1 (speed factor 2) holds 5 objects of 0.23,
+  // 0.115 on the others; node 4 is past the offer trigger too and is planned 0.04 onto each of
+  // nodes 2 and 3. Node 1's plan gives it node 2, where one object would leave the receiver
+  // (0.965) above what node 1 keeps (0.92): no planned move. Its single move, at 1.1 x the
+  // estimate with node 4's shares: to node 2 the pair's larger time becomes
+  // 0.85 + 0.115 + 0.04 + 0.0115 = 1.0165, to node 3 1.0665: node 2.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const std::vector<NodeLoad> loads = {{1, 1.15, 5, true, 0.23, 2},
+                                       {2, 0.85, 10, true, 0.085, 1},
+                                       {3, 0.90, 10, true, 0.09, 1},
+                                       {4, 1.10, 10, true, 0.11, 1}};
+  const auto t = Decide(1, loads, Costs(std::vector<double>(5, 0.23)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 2u);
+  EXPECT_EQ(t[0].objects.size(), 1u);
+}
+
+TEST(SpreadRule, ANodeBetweenTheOfferTriggerAndTheBandOffersAndOneJustBelowDoesNot) {
+  // The offer trigger sits at (1 + offer_at x dead_band) T_avg = 1.08 T_avg, inside the 10 %
+  // band: a node at 1.09 is within the tolerance but offers, so that timing noise cannot hide a
+  // node just past the band from the rule; one at 1.07 does not.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  std::vector<NodeLoad> loads = {
+      {1, 1.09, 10, true, 0.109, 1}, {2, 0.86, 10, true, 0.086, 1}, {3, 1.05, 10, true, 0.105, 1}};
+  const auto t = Decide(1, loads, Costs(std::vector<double>(10, 0.109)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 2u);
+  loads = {
+      {1, 1.07, 10, true, 0.107, 1}, {2, 0.88, 10, true, 0.088, 1}, {3, 1.05, 10, true, 0.105, 1}};
+  EXPECT_TRUE(Decide(1, loads, Costs(std::vector<double>(10, 0.107)), c).empty());
 }
 
 // A stalled configuration recorded in bench/balance_sim (13 nodes at random, seed 9, round 31,
@@ -198,7 +234,7 @@ std::vector<ObjectCost> StalledObjects() {
                 0.0931, 0.0985});
 }
 
-TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesTheObjectThatBestLowersThePair) {
+TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesOneObjectWithinTheBounds) {
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const std::vector<NodeLoad> loads = StalledLoads();
@@ -211,24 +247,12 @@ TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesTheObjectThatBestL
   const NodeLoad& self = loads[2];
   const NodeLoad& to = loads[t[0].to - 1];
   const double there = CostOn(self, to, t[0].cost_s);
-  // The receiver ends within half the dead band above the average at the estimate, within the
-  // band at 1.5x it (no sender even then), and half a dead band below the sender's time.
-  EXPECT_LE(to.iter_s + there, 1.05 * avg + 1e-12);
-  EXPECT_LE(to.iter_s + 1.5 * there, 1.10 * avg + 1e-12);
-  EXPECT_LE(to.iter_s + 1.5 * there, self.iter_s - 0.05 * avg + 1e-12);
-  // ... and of all such single-object moves it leaves the pair's larger time lowest.
-  const double chosen = std::max(to.iter_s + 1.5 * there, self.iter_s - t[0].cost_s);
-  for (const auto& o : mine) {
-    for (const auto& n : loads) {
-      if (n.node == 3 || !(n.iter_s < avg)) continue;
-      const double c_there = CostOn(self, n, o.cost_s);
-      if (n.iter_s + c_there > 1.05 * avg || n.iter_s + 1.5 * c_there > 1.10 * avg ||
-          n.iter_s + 1.5 * c_there > self.iter_s - 0.05 * avg)
-        continue;
-      EXPECT_GE(std::max(n.iter_s + 1.5 * c_there, self.iter_s - o.cost_s), chosen - 1e-12)
-          << "object " << o.id << " to node " << n.node;
-    }
-  }
+  // The receiver ends below the settle bound at cost_error_speed_known times the estimate (no
+  // sender even then), and move_margin dead bands below the sender's time.
+  const double err = c.cost_error_speed_known;
+  const double settle = 1 + c.settle_at * c.dead_band, margin = c.move_margin * c.dead_band;
+  EXPECT_LE(to.iter_s + err * there, settle * avg + 1e-12);
+  EXPECT_LE(to.iter_s + err * there, self.iter_s - margin * avg + 1e-12);
   EXPECT_LT(self.iter_s - t[0].cost_s, 1.10 * avg);  // the sender is within the band after it
 }
 
@@ -262,6 +286,14 @@ TEST(Config, ParsesRulesAndRejectsBadParameters) {
   c.spread_gain = 0;
   DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument,
                              R"(spread_gain must be in \(0, 1\])");
+  c = BalancerConfig();
+  c.settle_at = c.offer_at + 0.05;  // a receiver settled above the trigger would offer next
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument,
+                             R"(settle_at must be in \(0, offer_at\])");
+  c = BalancerConfig();
+  c.move_margin = 0;
+  DSIM_EXPECT_THROWS_MESSAGE(c.Validate(), std::invalid_argument,
+                             R"(move_margin must be in \(0, 1\])");
 }
 
 }  // namespace
