@@ -27,25 +27,63 @@
 // preemption (tens of ms on a loaded machine) does not move it: it moves when two of the three
 // blocks see a new speed, 2 x kSpeedBlockS of runnable time after an outside load starts.
 //
-// Plain numbers in, no clock and no file: the caller measures (sim_node reads schedstat).
+// Where the node's CPU cgroup has a quota, its capacity is known without waiting for the
+// thread to be busy: the quota's share of a core less what the group's other threads and
+// processes use of it (its own DDS threads, an outside load in the same group). The run delay
+// sees the quota only while the thread wants the CPU all the time: a node that waits at the
+// step gate for a slower peer runs its compute on quota left over within a period and looks
+// up to 2x faster than it is (10 objects each on three equal 0.5-core quotas: speed factors
+// 1.66-2.33 for a capacity of 2.1, T's 14-16 % apart with nothing moving). The factor
+// is the quota's, and the run delay's only where it is well above it (kRunDelayOverQuota): a
+// CPU the group does not get, load outside the group.
+//
+// Plain numbers in, no clock and no file: the caller measures (sim_node reads schedstat and
+// the cgroup's files).
 #include <cstddef>
 #include <deque>
 
 namespace dsim::balancer {
+
+// What a CPU cgroup quota allows over one iteration (QuotaSample{} : no quota known).
+struct QuotaSample {
+  double share = 0;  // cores the group's quota gives it (quota / period); 0: no quota
+  // CPU time the rest of the group (the node's other threads, other processes in the group)
+  // and the stepping thread used while the thread computed: the quota splits between them in
+  // that ratio while the node competes for it.
+  double others_compute_s = 0, thread_compute_s = 0;
+  // What the rest of the group used over the whole iteration, waits included, and its wall
+  // time: for a node that computes too little to tell (no objects), which can have what its
+  // DDS threads and the rest of the group leave.
+  double others_loop_s = 0, loop_s = 0;
+};
 
 class LoadEstimator {
  public:
   static constexpr size_t kWorkWindow = 9;
   static constexpr double kSpeedBlockS = 0.05;
   static constexpr size_t kSpeedBlocks = 3;
+  // The quota's blocks are of wall time: its factor is known whether or not the thread runs,
+  // and a co-tenant in the group shows in its usage at once (kQuotaBlocks blocks of 20 ms: the
+  // median moves 40 ms after an outside load starts, about 8 iterations of the experiment).
+  // A block whose computation took under kQuotaComputeS takes the whole loop's ratio.
+  static constexpr double kQuotaBlockS = 0.02;
+  static constexpr size_t kQuotaBlocks = 3;
+  static constexpr double kQuotaComputeS = 0.002;
+  // Where there is a quota, the run delay's factor counts only above this many times the
+  // quota's: it swings by +-20 % from block to block with the quota's periods against the
+  // thread's own waits and jumps for a block after a migration (3.9 for a capacity of 2.6),
+  // which made T's on equal machines 15 % apart; well above the quota's it shows a CPU the
+  // group does not get at all (the machine's cores busy beyond the quotas).
+  static constexpr double kRunDelayOverQuota = 1.5;
 
   // One iteration. work_s: the CPU time of its computation. on_cpu_s, runnable_wait_s: the
   // stepping thread's time on a CPU and waiting runnable since the previous call (the whole
   // loop, waits included: they only add blocked time, which neither counts). restart: the
   // owned set changed (or this is the first iteration): the work times start over, the speed
   // blocks do not (the machine did not change). Negative or non-finite inputs count as 0.
-  // Returns the new T.
-  double Add(double work_s, double on_cpu_s, double runnable_wait_s, bool restart);
+  // quota: the cgroup's quota over the same interval, where there is one. Returns the new T.
+  double Add(double work_s, double on_cpu_s, double runnable_wait_s, bool restart,
+             const QuotaSample& quota = {});
 
   // The median CPU time of the last iterations (0 before the first).
   double work_s() const { return work_s_; }
@@ -59,6 +97,11 @@ class LoadEstimator {
   std::deque<double> recent_work_s_;
   std::deque<double> blocks_;  // speed factor per completed block
   double block_on_cpu_s_ = 0, block_wait_s_ = 0;
+  std::deque<double> quota_blocks_;  // the quota's factor per completed block
+  double block_share_ = 0;           // the quota block so far
+  double block_others_compute_s_ = 0, block_thread_compute_s_ = 0, block_others_loop_s_ = 0,
+         block_loop_s_ = 0;
+  double run_delay_factor_ = 1;  // the median of blocks_
   double work_s_ = 0;
   double speed_factor_ = 1;
 };

@@ -136,6 +136,62 @@ TEST(LoadEstimator, BeforeTheFirstBlockThePartSeenSoFarCounts) {
   EXPECT_DOUBLE_EQ(e.iteration_s(), 0.008);
 }
 
+// One iteration of 4 ms: 1 ms of computation at full speed on a 0.5-core quota, the rest at the
+// gate. The quota's sample: the stepping thread computed 1 ms while the rest of the group
+// used `others_ms` of CPU; over the whole 4 ms loop the rest used `others_loop_ms`.
+QuotaSample Quota(double share, double thread_ms, double others_ms, double others_loop_ms) {
+  return {share, 1e-3 * others_ms, 1e-3 * thread_ms, 1e-3 * others_loop_ms, 4e-3};
+}
+
+TEST(LoadEstimator, ANodeThatWaitsAtTheGateIsAsSlowAsItsQuota) {
+  // The thread computes on quota left within a period and is never throttled (the run delay
+  // says 1), but its machine is half a core, of which its DDS threads take a tenth of what it
+  // takes: 0.5 x 1 / 1.1 of a core while it computes, a speed factor of 2.2.
+  LoadEstimator e;
+  for (int i = 0; i < 40; ++i) e.Add(1e-3, 1e-3, 0, i == 0, Quota(0.5, 1, 0.1, 0.2));
+  EXPECT_NEAR(e.speed_factor(), 2.2, 1e-9);
+  EXPECT_NEAR(e.iteration_s(), 2.2e-3, 1e-12);
+}
+
+TEST(LoadEstimator, ACoTenantInTheGroupShowsWithinTwoQuotaBlocks) {
+  // From iteration 20 a busy process in the group uses as much CPU as the thread while it
+  // computes: it gets half the quota, 0.25 of a core (speed factor 4).
+  LoadEstimator e;
+  for (int i = 0; i < 20; ++i) e.Add(1e-3, 1e-3, 0, i == 0, Quota(0.5, 1, 0, 0));
+  EXPECT_NEAR(e.speed_factor(), 2.0, 1e-9);
+  int moved_after = -1;
+  for (int i = 0; i < 40; ++i) {
+    e.Add(1e-3, 1e-3, 1e-3, false, Quota(0.5, 1, 1, 3));
+    if (moved_after < 0 && e.speed_factor() > 3) moved_after = i + 1;
+  }
+  EXPECT_NEAR(e.speed_factor(), 4.0, 1e-9);
+  // Two of the three blocks of kQuotaBlockS of loop time (4 ms an iteration), the first of
+  // which may straddle the start.
+  ASSERT_GT(moved_after, 0);
+  EXPECT_LE(moved_after * 4e-3, 3 * LoadEstimator::kQuotaBlockS + 1e-9);
+}
+
+TEST(LoadEstimator, TheRunDelayCountsOnlyWellAboveTheQuota) {
+  // Throttled within the quota's periods (run delay 2.5 against the quota's 2): the quota's.
+  LoadEstimator e;
+  for (int i = 0; i < 60; ++i) e.Add(1e-3, 1e-3, 1.5e-3, i == 0, Quota(0.5, 1, 0, 0));
+  EXPECT_NEAR(e.speed_factor(), 2.0, 1e-9);
+  // A machine whose cores the group does not get (run delay 4, over kRunDelayOverQuota x 2).
+  for (int i = 0; i < 60; ++i) e.Add(1e-3, 1e-3, 3e-3, false, Quota(0.5, 1, 0, 0));
+  EXPECT_NEAR(e.speed_factor(), 4.0, 1e-9);
+  // Without a quota (any more): the run delay alone.
+  for (int i = 0; i < 60; ++i) e.Add(1e-3, 1e-3, 1.5e-3, false);
+  EXPECT_NEAR(e.speed_factor(), 2.5, 1e-9);
+}
+
+TEST(LoadEstimator, ANodeThatHardlyComputesHasWhatTheRestOfItsGroupLeaves) {
+  // 10 us of computation per 4 ms iteration (no objects): too little to split the quota by.
+  // Its DDS threads use 0.05 of a core over the loop: it can have 0.45 of the 0.5.
+  LoadEstimator e;
+  for (int i = 0; i < 40; ++i) e.Add(1e-5, 1e-5, 0, i == 0, Quota(0.5, 0.01, 0.05, 0.2));
+  EXPECT_NEAR(e.speed_factor(), 1 / 0.45, 1e-9);
+}
+
 TEST(LoadEstimator, BadInputCountsAsZero) {
   LoadEstimator e;
   e.Add(-1, std::numeric_limits<double>::quiet_NaN(), -5, true);

@@ -146,6 +146,9 @@ void SimNode::Impl::Configure() {
 int SimNode::Impl::Run() {
   StartUp();
   running = true;
+  if (opt.balance && cpu_quota.Share() > 0)
+    spdlog::info("sim_node {}: the speed factor counts the CPU quota of {} ({:.3g} of a core)", me,
+                 cpu_quota.description(), cpu_quota.Share());
   orphan_watch_from = Clock::now();
   int64_t done = 0;
   double total_iter = 0, total_wait = 0;
@@ -169,6 +172,7 @@ int SimNode::Impl::Run() {
     ApplyArrivals();
     MaybeDropJoinReader();
     MoveSticks();
+    BeginQuotaSample();
     const auto t0 = Clock::now();
     const double cpu0 = ThreadCpuS();
     world->Predict();
@@ -240,8 +244,34 @@ void SimNode::Impl::MeasureIteration(bool first, double cpu) {
     on_cpu = cpu;
     wait = 0;
   }
-  load.Add(cpu, on_cpu, wait, first || restart_smoothing);
+  // The quota: what the group used besides the stepping thread during the computation
+  // (BeginQuotaSample), while the thread competed for it.
+  balancer::QuotaSample quota;
+  if (quota_share > 0) {
+    const double group = cpu_quota.GroupCpuS(), thread = ThreadCpuS();
+    if (group >= 0 && quota_group_cpu_s >= 0) {
+      quota.share = quota_share;
+      quota.others_compute_s = (group - quota_group_cpu_s) - (thread - quota_thread_cpu_s);
+      quota.thread_compute_s = thread - quota_thread_cpu_s;
+      if (quota_loop_group_cpu_s >= 0) {
+        quota.others_loop_s = (group - quota_loop_group_cpu_s) - (thread - quota_loop_thread_cpu_s);
+        quota.loop_s = Since(quota_loop_at);
+      }
+    }
+    quota_loop_group_cpu_s = group;
+    quota_loop_thread_cpu_s = thread;
+    quota_loop_at = Clock::now();
+  }
+  load.Add(cpu, on_cpu, wait, first || restart_smoothing, quota);
   restart_smoothing = false;
+}
+
+void SimNode::Impl::BeginQuotaSample() {
+  quota_share = cpu_quota.Share();
+  if (quota_share <= 0) return;
+  quota_group_cpu_s = cpu_quota.GroupCpuS();
+  quota_thread_cpu_s = ThreadCpuS();
+  quota_at = Clock::now();
 }
 
 void SimNode::Impl::UpdateCosts() {

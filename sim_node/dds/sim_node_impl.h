@@ -42,6 +42,7 @@
 
 #include "balancer/load_estimator.h"
 #include "balancer/offload_rule.h"
+#include "common/cpu_quota.h"
 #include "dds/fault_injection.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
@@ -168,6 +169,14 @@ struct SimNode::Impl {
   bool restart_smoothing = false;               // the owned set changed: restart the work times
   balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
   double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
+  CpuQuota cpu_quota;                           // this process's CPU cgroup
+  // At the start of the iteration's computation: the quota's share, the group's CPU time, the
+  // stepping thread's, and the time.
+  double quota_share = 0, quota_group_cpu_s = -1, quota_thread_cpu_s = 0;
+  Clock::time_point quota_at;
+  // ... and at the end of the last iteration.
+  double quota_loop_group_cpu_s = -1, quota_loop_thread_cpu_s = 0;
+  Clock::time_point quota_loop_at;
   bool schedstat_missing_logged = false;
   double last_iter_s = 0, last_wait_s = 0;
   int64_t completed_step = 0;  // the last step whose Correct() is done
@@ -193,6 +202,11 @@ struct SimNode::Impl {
   // The balancer's T after an iteration of `cpu_s` CPU seconds of computation (the work; the
   // speed comes from the thread's schedstat).
   void MeasureIteration(bool first, double cpu_s);
+  // Reads the CPU cgroup's quota and usage before the computation: MeasureIteration counts
+  // what the rest of the group used while the stepping thread computed, the share a co-tenant
+  // takes while the node competes with it (over the whole loop, a busy co-tenant also takes
+  // the quota the node leaves while it waits at the gate, and the node looked up to 2x slower).
+  void BeginQuotaSample();
   void UpdateCosts();
 
   // endpoints.cc
