@@ -33,7 +33,7 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-load=default isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
@@ -88,8 +88,10 @@ rm -f "$out"/m*.jsonl "$out"/*.png "$out"/summary.json
 
 # ---- the machines -------------------------------------------------------------------------
 groups=()
+acct_groups=()  # v1 with cpuacct mounted apart: a cpuacct group per node beside its cpu group
 cg_kind=""
 cg_root=""
+acct_root=""
 if [ "$isolation" != taskset ]; then
   if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
     cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
@@ -107,7 +109,7 @@ if [ "$isolation" != taskset ]; then
   fi
 fi
 remove_groups() {
-  for g in "${groups[@]}"; do
+  for g in "${groups[@]}" "${acct_groups[@]}"; do
     # A group can go once its processes are gone. Only this script put processes there (its
     # children, killed and waited for by now); any still there are killed.
     for _ in 1 2 3 4 5 6 7 8 9 10; do
@@ -117,7 +119,7 @@ remove_groups() {
     done
     if [ -d "$g" ]; then echo "balance_experiment: could not remove $g" >&2; fi
   done
-  groups=()
+  groups=() acct_groups=()
 }
 cleanup() {
   dsim_stop_children
@@ -148,13 +150,25 @@ make_group() {
 in_machine() {
   local k=$1; shift
   if [ "$isolation" = cgroup ]; then
-    exec sh -c 'echo $$ > "$0/cgroup.procs" && exec "$@"' "${groups[$((k - 1))]}" "$@"
+    exec sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } &&
+      shift && exec "$@"' "${groups[$((k - 1))]}" "${acct_groups[$((k - 1))]:-}" "$@"
   else
     exec taskset -c "${core[$((k - 1))]}" "$@"
   fi
 }
 if [ "$isolation" = cgroup ]; then
   for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
+  # A node's speed factor counts what the rest of its group uses of the quota (its DDS threads,
+  # the outside load): sim_node reads the group's usage, which cgroup v1 keeps in the cpuacct
+  # hierarchy; where that is mounted apart from cpu, each node gets a cpuacct group of its own.
+  if [ "$cg_kind" = v1 ] && [ -w /sys/fs/cgroup/cpuacct ] && [ -f /sys/fs/cgroup/cpuacct/cpuacct.usage ] &&
+     [ ! -f "$cg_root/cpuacct.usage" ]; then
+    acct_root=/sys/fs/cgroup/cpuacct
+    for k in 1 2 3; do
+      mkdir "$acct_root/dsim_balance_$$_node$k"
+      acct_groups+=("$acct_root/dsim_balance_$$_node$k")
+    done
+  fi
   echo "balance_experiment: cgroup $cg_kind machines of ${speeds} of a core (period ${period_us} us)" >&2
 else
   cores=$(nproc)
@@ -197,10 +211,12 @@ if [ "$load" = 1 ]; then
   wait_step "$load_from"
   in_machine 1 sh -c 'while :; do :; done' &
   busy=$!
+  load_on_unix=$(date +%s.%N)  # the report finds node 1's step at this time in its metrics
   pids+=($busy)
   echo "balance_experiment: outside load on node 1's machine from step $(step_of_node1)" >&2
   wait_step "$load_until"
   kill -KILL "$busy" 2>/dev/null || true  # a busy loop: nothing to clean up
+  load_off_unix=$(date +%s.%N)
   wait "$busy" 2>/dev/null || true
   pids=("${pids[@]:0:3}")
   echo "balance_experiment: outside load stopped at step $(step_of_node1)" >&2
@@ -210,9 +226,13 @@ pids=()
 remove_groups
 python3 "$DSIM_ROOT/tools/balance_report.py" --dir "$out" --steps "$steps" --start "$start" \
   --load-from "$( [ "$load" = 1 ] && echo "$load_from" || echo -1 )" --load-until "$load_until" --rule "$rule" \
-  --isolation "$isolation" --speeds "$speeds" >"$out/summary.json"
+  --isolation "$isolation" --speeds "$speeds" \
+  ${load_on_unix:+--load-from-unix "$load_on_unix" --load-until-unix "${load_off_unix:-0}"} >"$out/summary.json"
 if command -v gnuplot >/dev/null; then
-  gnuplot -e "dir='$out'; start=$start; lf=$load_from; lu=$load_until; withload=$load" "$DSIM_ROOT/tools/balance_plots.gp"
+  # The shaded load: node 1's steps when the load really started and stopped (the report's).
+  read -r lf lu < <(python3 -c 'import json, sys; l = json.load(open(sys.argv[1])).get("load") or {}
+print(l.get("from", sys.argv[2]), l.get("until", sys.argv[3]))' "$out/summary.json" "$load_from" "$load_until")
+  gnuplot -e "dir='$out'; start=$start; lf=$lf; lu=$lu; withload=$load" "$DSIM_ROOT/tools/balance_plots.gp"
 else
   echo "balance_experiment: gnuplot not found; no plots (launch_scripts/install_deps.sh installs gnuplot-nox)" >&2
 fi

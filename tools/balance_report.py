@@ -90,6 +90,11 @@ def main():
     ap.add_argument("--start", type=int)
     ap.add_argument("--load-from", type=int, default=-1)
     ap.add_argument("--load-until", type=int, default=-1)
+    # When the load really started and stopped (s since the epoch): the script starts it when
+    # node 1's metrics, flushed every half second, show --load-from, so tens of steps late; the
+    # steps are then node 1's at these times (its metrics' time_unix_s).
+    ap.add_argument("--load-from-unix", type=float, default=None)
+    ap.add_argument("--load-until-unix", type=float, default=None)
     ap.add_argument("--rule", default="thesis")
     ap.add_argument("--isolation", default=None)
     ap.add_argument("--speeds", default=None)
@@ -115,6 +120,18 @@ def main():
     if not steps:
         print(json.dumps({"error": "no step with a record of every node"}))
         return 1
+    def step_at(unix_s):
+        """Node 1's first step recorded at or after unix_s (the last step if none)."""
+        first = nodes[0]
+        for s in steps:
+            if per_step[s][first].get("time_unix_s", 0) >= unix_s:
+                return s
+        return steps[-1]
+
+    if a.load_from >= 0 and a.load_from_unix is not None:
+        a.load_from = step_at(a.load_from_unix)
+        if a.load_until_unix:
+            a.load_until = step_at(a.load_until_unix)
     duplicated = missing = 0
     objects_min, objects_max = 1 << 30, 0
     spread = {}
