@@ -28,8 +28,9 @@
 // blocks see a new speed, 2 x kSpeedBlockS of runnable time after an outside load starts.
 //
 // Where the node's CPU cgroup has a quota, its capacity is known without waiting for the
-// thread to be busy: the quota's share of a core less what the group's other threads and
-// processes use of it (its own DDS threads, an outside load in the same group). The run delay
+// thread to be busy: the quota's share of a core times the part of the group's CPU time that
+// the stepping thread used while it computed (the rest: its own DDS threads, an outside load
+// in the same group, which take their part while the node competes with them). The run delay
 // sees the quota only while the thread wants the CPU all the time: a node that waits at the
 // step gate for a slower peer runs its compute on quota left over within a period and looks
 // up to 2x faster than it is (10 objects each on three equal 0.5-core quotas: speed factors

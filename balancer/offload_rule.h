@@ -77,11 +77,10 @@ struct BalancerConfig {
   // Spread rule: how many times its estimate (CostOn) an object may cost on its receiver. The
   // estimate scales by the two nodes' mean object costs, which mix their speeds with the
   // sizes of the objects they hold, and was seen off by up to 1.7x in the simulated
-  // cluster. Every move must leave the receiver half a dead band below the sender's present
-  // time even at this many times the estimate, so that the larger of the two times goes down
-  // whatever the error (no oscillation); a sender within 1.5 dead bands of the average moves an
-  // object only if the receiver also stays within the dead band even then (and within half of
-  // it at the estimate).
+  // cluster. Every move must leave the receiver move_margin dead bands below the sender's
+  // present time even at this many times the estimate, so that the larger of the two times goes
+  // down whatever the error (no oscillation); a sender within 1.5 dead bands of the average
+  // moves an object only if the receiver also stays below settle_at dead bands even then.
   double cost_error = 2.0;
   // The same where both nodes' speed factors are known: then the estimate scales by measured
   // speeds (exact on like processors) and errs only by their measurement noise, a few percent

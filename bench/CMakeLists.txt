@@ -24,3 +24,5 @@ dsim_add_bench(mcap_bench LIBS dsim::record dsim::idl CLI11::CLI11 nlohmann_json
 dsim_add_bench(musicworld_bench LIBS dsim::predictor CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The bank's RMS error over the best fixed baseline's on recorded traces (test/data, ARDrum takes).
 dsim_add_bench(prediction_bench LIBS dsim::predictor CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The machine's own noise in the CPU time of fixed work (launch_scripts/balance_experiment.sh --noise-floor).
+dsim_add_bench(work_noise LIBS dsim::common CLI11::CLI11 nlohmann_json::nlohmann_json)

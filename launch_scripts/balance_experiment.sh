@@ -25,15 +25,17 @@
 # (tools/balance_report.py --aggregate). The plots are those of the last run.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (the balancer's T per
 # node vs step), summary.json (also printed on stdout), the metrics and logs.
+# --noise-floor: no nodes; the machines' own noise in the CPU time of fixed work (bench/work_noise)
+# alone and three at once, as JSON.
 # DSIM_BALANCE_FLAGS: more sim_node flags for every node (e.g. "--balance-dead-band 0.15").
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
 #        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
-#        [--scene FILE] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N]
+#        [--scene FILE] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+noise_floor=0 load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
@@ -54,7 +56,8 @@ while [ $# -gt 0 ]; do
     --scene) scene=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --cooldown) cooldown=$2; shift 2 ;;
-    -h|--help) sed -n '2,32p' "$0"; exit 0 ;;
+    --noise-floor) noise_floor=1; shift ;;
+    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -179,6 +182,24 @@ else
     core=(0 $(( cores > 1 ? 1 : 0 )) $(( cores > 1 ? 1 : 0 )))
     echo "balance_experiment: taskset on $cores cores: node 1 alone on core 0, nodes 2 and 3 sharing core ${core[1]}" >&2
   fi
+fi
+
+# ---- the machines' own noise (--noise-floor) ----------------------------------------------
+# No nodes: bench/work_noise (fixed chunks of memory-bound work, each timed with the thread's
+# CPU clock) alone on node 1's machine, then three copies at once, one on each machine. What
+# their chunks' CPU time spreads is the floor under the nodes' work_s on these machines.
+if [ "$noise_floor" = 1 ]; then
+  [ -x "$DSIM_BIN/work_noise" ] || { echo "balance_experiment: $DSIM_BIN/work_noise not built" >&2; exit 1; }
+  alone=$( (in_machine 1 "$DSIM_BIN/work_noise" --label alone) )
+  for k in 1 2 3; do (in_machine "$k" "$DSIM_BIN/work_noise" --label "machine$k" >"$out/noise$k.json") & pids+=($!); done
+  for p in "${pids[@]}"; do wait "$p"; done
+  pids=()
+  python3 -c 'import json, sys
+alone = json.loads(sys.argv[1]); together = [json.load(open(p)) for p in sys.argv[2:]]
+print(json.dumps({"isolation": "'"$isolation"'", "speeds": "'"$speeds"'", "alone": alone, "together": together,
+                  "p90_over_p10_together_median": sorted(t["p90_over_p10"] for t in together)[1]}))' \
+    "$alone" "$out/noise1.json" "$out/noise2.json" "$out/noise3.json" | tee "$out/summary.json"
+  exit 0
 fi
 
 # ---- the nodes ----------------------------------------------------------------------------

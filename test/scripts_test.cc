@@ -35,7 +35,11 @@ TEST(BalanceExperiment, RunsShortAndReportsTheInvariantsAndPlots) {
   EXPECT_EQ(j["objects_duplicated"], 0);
   EXPECT_EQ(j["objects_missing"], 0);
   EXPECT_GT(j["migrations"].get<int>(), 0);
-  EXPECT_TRUE(j.contains("load"));
+  ASSERT_TRUE(j.contains("load"));
+  // The load counts from node 1's step when it really started: never before --load-from (the
+  // script starts it once node 1's metrics show that step), and before it stopped.
+  EXPECT_GE(j["load"]["from"].get<int>(), 60);
+  EXPECT_LE(j["load"]["from"].get<int>(), j["load"]["until"].get<int>());
   EXPECT_GE(j["steps"].get<int>(), 100);
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_EQ(render::ReadPng(dir + "/objects.png").width, 900);
@@ -66,6 +70,27 @@ TEST(BalanceExperiment, StaticBaselineKeepsTheEvenSplitAndMovesNothing) {
     EXPECT_EQ(b, 10) << line;
     EXPECT_EQ(c, 10) << line;
   }
+}
+
+TEST(BalanceExperiment, NoiseFloorTimesFixedWorkAloneAndOnEveryMachineAtOnce) {
+  const std::string dir = TempDir("balance_noise");
+  const std::string cmd = Env() + "bash " + Source("launch_scripts/balance_experiment.sh") +
+                          " --noise-floor --out " + dir + " > " + dir + "/out.json 2> " + dir +
+                          "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
+  ASSERT_EQ(j["together"].size(), 3u);
+  auto check = [](const nlohmann::json& r) {
+    EXPECT_EQ(r["chunks"], 600);
+    EXPECT_GT(r["p10_ms"].get<double>(), 0);
+    EXPECT_LE(r["p10_ms"].get<double>(), r["p50_ms"].get<double>());
+    EXPECT_LE(r["p50_ms"].get<double>(), r["p90_ms"].get<double>());
+    EXPECT_DOUBLE_EQ(r["p90_over_p10"].get<double>(),
+                     r["p90_ms"].get<double>() / r["p10_ms"].get<double>());
+  };
+  check(j["alone"]);
+  for (const auto& r : j["together"]) check(r);
+  EXPECT_EQ(j["together"][0]["label"], "machine1");
 }
 
 TEST(MusicWorldEval, ScoresTheDrummerAndARealTakeAndWritesTheSummary) {

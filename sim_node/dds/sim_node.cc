@@ -267,11 +267,17 @@ void SimNode::Impl::MeasureIteration(bool first, double cpu) {
 }
 
 void SimNode::Impl::BeginQuotaSample() {
-  quota_share = cpu_quota.Share();
+  // The quota's files are read again every 0.1 s (a quota changed while the node runs), not
+  // every step: two reads of a few us each would be a few % of a small scene's step.
+  const Clock::time_point now = Clock::now();
+  if (!quota_checked || now - quota_checked_at > std::chrono::milliseconds(100)) {
+    quota_share = cpu_quota.Share();
+    quota_checked = true;
+    quota_checked_at = now;
+  }
   if (quota_share <= 0) return;
   quota_group_cpu_s = cpu_quota.GroupCpuS();
   quota_thread_cpu_s = ThreadCpuS();
-  quota_at = Clock::now();
 }
 
 void SimNode::Impl::UpdateCosts() {

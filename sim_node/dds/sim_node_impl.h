@@ -170,10 +170,11 @@ struct SimNode::Impl {
   balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
   double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
   CpuQuota cpu_quota;                           // this process's CPU cgroup
-  // At the start of the iteration's computation: the quota's share, the group's CPU time, the
-  // stepping thread's, and the time.
+  // At the start of the iteration's computation: the quota's share (read when last checked),
+  // the group's CPU time and the stepping thread's.
   double quota_share = 0, quota_group_cpu_s = -1, quota_thread_cpu_s = 0;
-  Clock::time_point quota_at;
+  bool quota_checked = false;
+  Clock::time_point quota_checked_at;
   // ... and at the end of the last iteration.
   double quota_loop_group_cpu_s = -1, quota_loop_thread_cpu_s = 0;
   Clock::time_point quota_loop_at;
