@@ -8,7 +8,6 @@
 //    bench's object, same spacing), time per object per step and steps per second.
 // Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
 // Exits non-zero only when it cannot run (e.g. the scene is missing).
-#include <time.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -21,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cpu_clock.h"
 #include "common/json_util.h"
 #include "physics/scene.h"
 #include "physics/world.h"
@@ -28,14 +28,6 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// CPU time of the calling thread (s): unlike the wall clock, it does not count the time the
-// scheduler gives to other processes, so it stays comparable on a shared machine.
-double ThreadCpuSeconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -54,7 +46,7 @@ RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
   std::vector<double> dyn, col, con;
   double contacts = 0;
   const auto t0 = Clock::now();
-  const double cpu0 = ThreadCpuSeconds();
+  const double cpu0 = dsim::ThreadCpuS();
   for (int i = 0; i < steps; ++i) {
     world.Step();
     const auto& s = world.last_stats();
@@ -66,7 +58,7 @@ RunFigures RunScene(const dsim::SceneConfig& scene, int steps) {
   RunFigures f;
   f.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   f.steps_per_s = steps / f.wall_s;
-  f.cpu_steps_per_s = steps / (ThreadCpuSeconds() - cpu0);
+  f.cpu_steps_per_s = steps / (dsim::ThreadCpuS() - cpu0);
   double sd = 0, sc = 0, sk = 0;
   for (int i = 0; i < steps; ++i) {
     sd += dyn[i];

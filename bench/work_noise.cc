@@ -9,22 +9,12 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdint>
-#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "common/cpu_clock.h"
 #include "common/stats.h"
-
-namespace {
-
-double ThreadCpuS() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"work_noise: the CPU time of one fixed chunk of work, again and again"};
@@ -58,9 +48,9 @@ int main(int argc, char** argv) {
   // Calibrate the loads per chunk to --chunk-ms.
   size_t loads = 1 << 16;
   for (;;) {
-    const double t0 = ThreadCpuS();
+    const double t0 = dsim::ThreadCpuS();
     chunk(loads);
-    const double t = ThreadCpuS() - t0;
+    const double t = dsim::ThreadCpuS() - t0;
     if (t >= 1e-3 * chunk_ms || loads > (size_t{1} << 34)) {
       loads = static_cast<size_t>(static_cast<double>(loads) * 1e-3 * chunk_ms / std::max(t, 1e-9));
       break;
@@ -70,9 +60,9 @@ int main(int argc, char** argv) {
   std::vector<double> ms;
   ms.reserve(static_cast<size_t>(chunks));
   for (int c = 0; c < chunks; ++c) {
-    const double t0 = ThreadCpuS();
+    const double t0 = dsim::ThreadCpuS();
     chunk(loads);
-    ms.push_back(1e3 * (ThreadCpuS() - t0));
+    ms.push_back(1e3 * (dsim::ThreadCpuS() - t0));
   }
   const double p10 = dsim::Percentile(ms, 10), p50 = dsim::Percentile(ms, 50),
                p90 = dsim::Percentile(ms, 90);

@@ -1,13 +1,14 @@
 #include "common/cpu_quota.h"
 
 #include <fcntl.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include "common/cpu_clock.h"
 
 namespace dsim {
 namespace {
@@ -22,12 +23,6 @@ std::string ReadFd(int fd) {
   if (n <= 0) return {};
   buf[n] = '\0';
   return buf;
-}
-
-double ProcessCpuS() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 bool HasController(const std::string& list, const std::string& name) {

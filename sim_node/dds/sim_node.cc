@@ -8,23 +8,16 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <set>
 #include <sstream>
 #include <thread>
 
+#include "common/cpu_clock.h"
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {
 
 namespace {
-
-// CPU time of the calling thread (s): the physics runs on the main thread alone.
-double ThreadCpuS() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // The calling thread's time on a CPU and waiting runnable (s) since it started, from the
 // scheduler's statistics (/proc/thread-self/schedstat: ns on a CPU, ns waiting runnable,
@@ -172,9 +165,9 @@ int SimNode::Impl::Run() {
     ApplyArrivals();
     MaybeDropJoinReader();
     MoveSticks();
-    BeginQuotaSample();
     const auto t0 = Clock::now();
     const double cpu0 = ThreadCpuS();
+    BeginQuotaSample(cpu0);
     world->Predict();
     PublishOwnedStates(false);
     double compute = Since(t0);
@@ -266,7 +259,7 @@ void SimNode::Impl::MeasureIteration(bool first, double cpu) {
   restart_smoothing = false;
 }
 
-void SimNode::Impl::BeginQuotaSample() {
+void SimNode::Impl::BeginQuotaSample(double thread_cpu_s) {
   // The quota's files are read again every 0.1 s (a quota changed while the node runs), not
   // every step: two reads of a few us each would be a few % of a small scene's step.
   const Clock::time_point now = Clock::now();
@@ -277,7 +270,7 @@ void SimNode::Impl::BeginQuotaSample() {
   }
   if (quota_share <= 0) return;
   quota_group_cpu_s = cpu_quota.GroupCpuS();
-  quota_thread_cpu_s = ThreadCpuS();
+  quota_thread_cpu_s = thread_cpu_s;
 }
 
 void SimNode::Impl::UpdateCosts() {

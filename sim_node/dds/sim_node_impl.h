@@ -207,7 +207,8 @@ struct SimNode::Impl {
   // what the rest of the group used while the stepping thread computed, the share a co-tenant
   // takes while the node competes with it (over the whole loop, a busy co-tenant also takes
   // the quota the node leaves while it waits at the gate, and the node looked up to 2x slower).
-  void BeginQuotaSample();
+  // thread_cpu_s: the stepping thread's CPU time now (ThreadCpuS).
+  void BeginQuotaSample(double thread_cpu_s);
   void UpdateCosts();
 
   // endpoints.cc
