@@ -41,30 +41,29 @@ double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s
 
   // The quota counts only while known over the whole block (the last share seen is the one).
   if (quota.share > 0 && std::isfinite(quota.share)) {
-    block_share_ = quota.share;
-    block_others_compute_s_ += NonNegative(quota.others_compute_s);
-    block_thread_compute_s_ += NonNegative(quota.thread_compute_s);
-    block_others_loop_s_ += NonNegative(quota.others_loop_s);
-    block_loop_s_ += NonNegative(quota.loop_s);
-    if (block_loop_s_ >= kQuotaBlockS) {
+    QuotaSample& b = quota_block_;
+    b.share = quota.share;
+    b.others_compute_s += NonNegative(quota.others_compute_s);
+    b.thread_compute_s += NonNegative(quota.thread_compute_s);
+    b.others_loop_s += NonNegative(quota.others_loop_s);
+    b.loop_s += NonNegative(quota.loop_s);
+    if (b.loop_s >= kQuotaBlockS) {
       // The stepping thread runs on one core at most. While it computes, it gets the part of
       // the quota that it, not the rest of the group, uses; a node that hardly computes gets
       // what the rest leaves. A floor of a twentieth of the quota keeps a group that others
       // fill from dividing by 0.
-      const double share = std::min(1.0, block_share_);
-      const double mine = block_thread_compute_s_ >= kQuotaComputeS
-                              ? share * block_thread_compute_s_ /
-                                    (block_thread_compute_s_ + block_others_compute_s_)
-                              : share - block_others_loop_s_ / block_loop_s_;
+      const double share = std::min(1.0, b.share);
+      const double mine =
+          b.thread_compute_s >= kQuotaComputeS
+              ? share * b.thread_compute_s / (b.thread_compute_s + b.others_compute_s)
+              : share - b.others_loop_s / b.loop_s;
       quota_blocks_.push_back(1 / std::max(0.05 * share, mine));
       if (quota_blocks_.size() > kQuotaBlocks) quota_blocks_.pop_front();
-      block_share_ = block_others_compute_s_ = block_thread_compute_s_ = 0;
-      block_others_loop_s_ = block_loop_s_ = 0;
+      b = {};
     }
   } else {
     quota_blocks_.clear();  // no quota (any more): the run delay alone
-    block_share_ = block_others_compute_s_ = block_thread_compute_s_ = 0;
-    block_others_loop_s_ = block_loop_s_ = 0;
+    quota_block_ = {};
   }
   speed_factor_ = run_delay_factor_;
   if (!quota_blocks_.empty()) {

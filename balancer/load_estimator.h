@@ -99,10 +99,8 @@ class LoadEstimator {
   std::deque<double> blocks_;  // speed factor per completed block
   double block_on_cpu_s_ = 0, block_wait_s_ = 0;
   std::deque<double> quota_blocks_;  // the quota's factor per completed block
-  double block_share_ = 0;           // the quota block so far
-  double block_others_compute_s_ = 0, block_thread_compute_s_ = 0, block_others_loop_s_ = 0,
-         block_loop_s_ = 0;
-  double run_delay_factor_ = 1;  // the median of blocks_
+  QuotaSample quota_block_;          // the quota block so far: its samples summed
+  double run_delay_factor_ = 1;      // the median of blocks_
   double work_s_ = 0;
   double speed_factor_ = 1;
 };
