@@ -93,6 +93,10 @@ class LoadEstimator {
   double speed_factor() const { return speed_factor_; }
   // T = work_s x speed_factor.
   double iteration_s() const { return work_s_ * speed_factor_; }
+  // Whether the speed factor comes from a CPU quota: known then whether or not the node
+  // computes anything (a node without objects), where the run delay of a few us of work per
+  // step says nothing.
+  bool speed_from_quota() const { return !quota_blocks_.empty(); }
 
  private:
   std::deque<double> recent_work_s_;

@@ -15,6 +15,30 @@ double Average(const std::vector<NodeLoad>& nodes) {
   return nodes.empty() ? 0 : sum / static_cast<double>(nodes.size());
 }
 
+// The time the rule balances the nodes to. The thesis rule: the average T (eq. 2.31). The
+// spread rule, where every node's speed factor is known: the time every node would have with
+// the work spread in proportion to its speed, sum(T_i / f_i) / sum(1 / f_i) (work T_i / f_i,
+// speed 1 / f_i), which is the average where the speeds are equal. Work that leaves a fast node
+// for slower ones takes longer there: the plain average of the present T's lies below the
+// balanced time by as much as the speeds differ (30 objects on a 0.6-core node, two empty
+// 0.45-core nodes: 3.8 ms against 4.6 ms), and a plan to the average left the fast node a
+// third of its excess to shed in later rounds.
+bool SpeedsKnown(const std::vector<NodeLoad>& nodes) {
+  return !nodes.empty() && std::all_of(nodes.begin(), nodes.end(), [](const NodeLoad& n) {
+    return n.speed_factor > 0 && std::isfinite(n.speed_factor);
+  });
+}
+
+double Level(const std::vector<NodeLoad>& nodes, Rule rule) {
+  if (rule != Rule::kSpread || !SpeedsKnown(nodes)) return Average(nodes);
+  double work = 0, speed = 0;
+  for (const auto& n : nodes) {
+    work += n.iter_s / n.speed_factor;
+    speed += 1 / n.speed_factor;
+  }
+  return work / speed;
+}
+
 const NodeLoad* Find(const std::vector<NodeLoad>& nodes, uint32_t id) {
   for (const auto& n : nodes) {
     if (n.node == id) return &n;
@@ -159,12 +183,12 @@ double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s) {
 double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const BalancerConfig& config) {
   const NodeLoad* self = Find(nodes, me);
   if (!self) return 0;
-  const double deficit = Average(nodes) - self->iter_s;
+  const double level = Level(nodes, config.rule);
+  const double deficit = level - self->iter_s;
   if (!(deficit > 0)) return 0;
   // What the sender may plan (Decide): the deficit with slack, or up to half the dead band
-  // above the average.
-  return std::max(deficit * (1 + config.accept_slack),
-                  deficit + 0.5 * config.dead_band * Average(nodes));
+  // above the level.
+  return std::max(deficit * (1 + config.accept_slack), deficit + 0.5 * config.dead_band * level);
 }
 
 std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
@@ -200,13 +224,21 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
     uint32_t node;
     double amount;
   };
+  // Excesses and rooms are matched as work, in seconds of a node's time over its speed factor
+  // where the level is speed-weighted (Level): a second shed by a fast node takes longer than a
+  // second on a slower receiver. Otherwise in seconds of time, as if the speeds were equal.
+  const bool by_work = SpeedsKnown(nodes);
+  auto work_per_s = [&](const NodeLoad& n) { return by_work ? 1 / n.speed_factor : 1.0; };
+  const double level = Level(nodes, config.rule);
   std::vector<Side> senders, receivers;
   for (const auto& n : nodes) {
-    if (Offers(n.iter_s, T_avg, config)) senders.push_back({n.node, n.iter_s - T_avg});
-    // A receiver's room: its deficit and half the dead band above the average (AcceptCap),
+    if (Offers(n.iter_s, T_avg, config) && n.iter_s > level)
+      senders.push_back({n.node, (n.iter_s - level) * work_per_s(n)});
+    // A receiver's room: its deficit and half the dead band above the level (AcceptCap),
     // which is what lets a deficit of half an object still take one.
-    if (n.can_receive && n.iter_s < T_avg)
-      receivers.push_back({n.node, T_avg - n.iter_s + 0.5 * config.dead_band * T_avg});
+    if (n.can_receive && n.iter_s < level)
+      receivers.push_back(
+          {n.node, (level - n.iter_s + 0.5 * config.dead_band * level) * work_per_s(n)});
   }
   auto larger = [](const Side& a, const Side& b) {
     return a.amount != b.amount ? a.amount > b.amount : a.node < b.node;
@@ -219,10 +251,11 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   for (auto& s : senders) {
     while (s.amount > 0 && j < receivers.size()) {
       const double a = std::min(s.amount, receivers[j].amount);
+      const double there = a / work_per_s(*Find(nodes, receivers[j].node));  // receiver's time
       if (s.node == me)
-        plan.push_back({receivers[j].node, a});
+        plan.push_back({receivers[j].node, there});
       else
-        others_to[receivers[j].node] += a * config.spread_gain;
+        others_to[receivers[j].node] += there * config.spread_gain;
       s.amount -= a;
       receivers[j].amount -= a;
       if (receivers[j].amount <= 0) ++j;
@@ -235,7 +268,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // Whole objects, largest first. Each goes to the planned receiver with the most room left
   // among those that can take it: the room is at least half the object (rounding to the
   // nearest object, not down), or at least a quarter of it and the receiver, with the other
-  // senders' shares, ends no more than half the dead band above the average. Objects are
+  // senders' shares, ends no more than half the dead band above the level. Objects are
   // coarse (on a slow node one object can be a fifth of its time): rounding down would leave
   // a heavily loaded sender shedding one object a round, and half the dead band keeps the
   // receiver from becoming a sender. A move must also leave the receiver below the sender.
@@ -246,7 +279,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   std::map<uint32_t, Transfer> by_receiver;
   std::map<uint32_t, double> receiver_T;  // expected after the objects planned so far
   for (const auto& p : plan) receiver_T[p.node] = Find(nodes, p.node)->iter_s;
-  const double near_limit = (1 + 0.5 * config.dead_band) * T_avg;
+  const double near_limit = (1 + 0.5 * config.dead_band) * level;
   const bool marginal = self->iter_s < (1 + 1.5 * config.dead_band) * T_avg;
   double my_T = self->iter_s;
   size_t given = 0;

@@ -10,17 +10,21 @@
 // something simple now, and again later if need be").
 //
 // Spread rule (ours, `--balance-rule spread`): every node computes the same transport plan
-// from the same timings: the excesses T_i - T_avg of the nodes above the average are matched,
-// largest first, to the rooms of the nodes below it (the deficit T_avg - T_j plus half the
-// dead band), largest first, so each sender may serve several receivers and each receiver
-// several senders in one round, and no receiver is planned more than its room. Whole objects go,
-// largest first, to the planned receiver with the most room left (in the receiver's time, CostOn),
-// rounded to the nearest object (or up, while the receiver ends within half the dead band above the
-// average), and only when the move leaves the receiver below the sender. A sender sheds
-// `spread_gain` of its planned amounts (less than 1: the one-round delay of the timings and unequal
-// node speeds must not make it overshoot). A receiver's acceptance cap (AcceptCap) bounds what it
-// takes per round whatever the senders planned. Where the N - 2 divisor makes the thesis rule take
-// ~4N rounds, the plan balances in a few rounds at any N (bench/balance_sim).
+// from the same timings. It balances to the level L: where every node's speed factor f is
+// known, the time every node would have with the work spread in proportion to its speed,
+// sum(T_i / f_i) / sum(1 / f_i) (the average where the speeds are equal), else the average.
+// The excesses T_i - L of the nodes past the offer trigger are matched, largest first, to the
+// rooms of the nodes below L (the deficit L - T_j plus half the dead band), largest first, as
+// work (time / f: a millisecond shed by a fast node takes longer on a slow one), so each sender
+// may serve several receivers and each receiver several senders in one round, and no receiver
+// is planned more than its room. Whole objects go, largest first, to the planned receiver with
+// the most room left (in the receiver's time, CostOn), rounded to the nearest object (or up,
+// while the receiver ends within half the dead band above the level), and only when the move
+// leaves the receiver below the sender. A sender sheds `spread_gain` of its planned amounts
+// (less than 1: the one-round delay of the timings, and the estimate's error, must not make it
+// overshoot). A receiver's acceptance cap (AcceptCap) bounds what it takes per round whatever
+// the senders planned. Where the N - 2 divisor makes the thesis rule take ~4N rounds, the plan
+// balances in a few rounds at any N (bench/balance_sim).
 //
 // Spread rule: every move must lower the larger of the sender's and the receiver's times by
 // move_margin dead bands even at cost_error times the estimate, so the nodes' sorted times decrease
@@ -43,10 +47,10 @@ const char* RuleName(Rule r);
 struct BalancerConfig {
   Rule rule = Rule::kThesis;
   // The tolerance: the rule aims for every node within (1 + dead_band) T_avg, offers work only
-  // from a node near or past it (offer_at) and receives only while T_j < T_avg. Smoothed
-  // timings on a shared machine still jitter by several percent; without a dead band that
-  // noise alone would move objects back and forth. (It stays below the 25 % balance target, so
-  // a balanced world is left alone.)
+  // from a node near or past it (offer_at) and receives only while T_j < T_avg (the spread
+  // rule: below its level, see above). Smoothed timings on a shared machine still jitter by
+  // several percent; without a dead band that noise alone would move objects back and forth. (It
+  // stays below the 25 % balance target, so a balanced world is left alone.)
   double dead_band = 0.10;
   // A node offers from (1 + offer_at x dead_band) T_avg, somewhat inside the band: the band is
   // the tolerance the rule keeps, and a trigger on the band itself would leave a node that sits
@@ -68,7 +72,11 @@ struct BalancerConfig {
   // migration; ten iterations make a mean that the scheduling noise of a shared machine does
   // not dominate), or the same excess is shed twice.
   int64_t cooldown_steps = 10;
-  // Spread rule: fraction of the planned amount a sender sheds per round.
+  // Spread rule: fraction of the planned amount a sender sheds per round. A sole sender (all
+  // objects on one node) shedding its whole plan lands closer in one round (bench/balance_sim:
+  // within 15 % of the average where 0.8 leaves 2x), but receivers filled to their rooms then
+  // leave a node just past the band that no single move can bring back: 89 of 18,600 all-on-one
+  // runs over 20 rounds, many never balanced, against none at 0.8. Everywhere at 1: 12 of 8,680.
   double spread_gain = 0.8;
   // Receiver cap: a node accepts per round at most (T_avg - T_j) * (1 + accept_slack) of
   // offered cost (and at least one object when it is below the average), so that several
@@ -147,7 +155,9 @@ std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double targe
                                int max_objects, double* chosen_cost_s = nullptr);
 
 // How much cost (s of node `me`'s own time, see CostOn) node `me` accepts this round: its
-// deficit T_avg - T_me times (1 + accept_slack); 0 when it is not below the average.
+// deficit below the rule's level (T_avg for the thesis rule) times (1 + accept_slack), or the
+// deficit and half the dead band of the level where that is more; 0 when it is not below the
+// level.
 double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const BalancerConfig& config);
 
 }  // namespace dsim::balancer

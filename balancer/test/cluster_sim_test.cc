@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -124,25 +125,29 @@ TEST(ClusterSim, SpreadRuleNeverSwapsAnObjectBackAndForthBetweenTwoNodes) {
   EXPECT_EQ(r.objects_per_node[20], r.objects_per_node[399]);
 }
 
-TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleMovesNoMoreObjects) {
+TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleIsNoSlowerAndMovesEachObjectOnce) {
   // At 3 and 4 nodes both rules balance (from 8 on the thesis rule's share, under half an
-  // object, moves nothing more); summed over five scenarios of each kind.
+  // object, moves nothing more). The spread rule balances in no more rounds, and every object
+  // it moves ends away from its first node: the fewest moves that reach its final assignment
+  // (it may move more objects than the thesis rule where it balances tighter: 3 nodes, seed 5,
+  // 4 objects to 1.6 % of the average against 2 to 4.4 %).
   BalancerConfig thesis, spread;
   spread.rule = Rule::kSpread;
   for (int n : {3, 4}) {
     for (bool all_on_one : {false, true}) {
-      int moved_thesis = 0, moved_spread = 0;
       for (uint64_t seed = 1; seed <= 5; ++seed) {
         ClusterScenario s = all_on_one ? ClusterScenario::AllOnOne(n, 10, seed)
                                        : ClusterScenario::Random(n, 10, seed);
         s.rounds = 200;
         const ClusterResult a = SimulateCluster(s, thesis), b = SimulateCluster(s, spread);
-        ASSERT_GE(b.rounds_to_balance, 0) << n << " nodes, seed " << seed;
-        moved_thesis += a.objects_moved;
-        moved_spread += b.objects_moved;
+        const std::string what = std::to_string(n) + " nodes" +
+                                 (all_on_one ? ", all on one" : ", at random") + ", seed " +
+                                 std::to_string(seed);
+        ASSERT_GE(a.rounds_to_balance, 0) << what;
+        ASSERT_GE(b.rounds_to_balance, 0) << what;
+        EXPECT_LE(b.rounds_to_balance, a.rounds_to_balance) << what;
+        EXPECT_EQ(b.objects_moved, b.objects_displaced) << what;
       }
-      EXPECT_LE(moved_spread, moved_thesis)
-          << n << " nodes" << (all_on_one ? ", all on one" : ", at random");
     }
   }
 }

@@ -190,6 +190,20 @@ TEST(LoadEstimator, ANodeThatHardlyComputesHasWhatTheRestOfItsGroupLeaves) {
   LoadEstimator e;
   for (int i = 0; i < 40; ++i) e.Add(1e-5, 1e-5, 0, i == 0, Quota(0.5, 0.01, 0.05, 0.2));
   EXPECT_NEAR(e.speed_factor(), 1 / 0.45, 1e-9);
+  // Its speed is the quota's, known without objects (sim_node publishes it).
+  EXPECT_TRUE(e.speed_from_quota());
+}
+
+TEST(LoadEstimator, TheSpeedComesFromAQuotaOnlyOnceABlockOfItIsComplete) {
+  LoadEstimator e;
+  e.Add(1e-5, 1e-5, 0, true);
+  EXPECT_FALSE(e.speed_from_quota());  // no quota: the run delay of a few us says nothing
+  e.Add(1e-5, 1e-5, 0, false, Quota(0.5, 0.01, 0.05, 0.2));
+  EXPECT_FALSE(e.speed_from_quota());  // 4 ms of loop time, not yet a block
+  for (int i = 0; i < 10; ++i) e.Add(1e-5, 1e-5, 0, false, Quota(0.5, 0.01, 0.05, 0.2));
+  EXPECT_TRUE(e.speed_from_quota());
+  e.Add(1e-5, 1e-5, 0, false);  // the quota is gone
+  EXPECT_FALSE(e.speed_from_quota());
 }
 
 TEST(LoadEstimator, BadInputCountsAsZero) {

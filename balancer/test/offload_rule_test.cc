@@ -178,12 +178,30 @@ TEST(SpreadRule, ASlowNodeWithCoarseObjectsJustPastTheDeadBandShedsOne) {
 }
 
 TEST(SpreadRule, ASenderWhosePlanMovesNothingMakesTheMoveThatLeavesThePairLowest) {
-  // T = (1.15, 0.85, 0.90, 1.10), T_avg = 1. Node 1 (speed factor 2) holds 5 objects of 0.23,
-  // 0.115 on the others; node 4 is past the offer trigger too and is planned 0.04 onto each of
-  // nodes 2 and 3. Node 1's plan gives it node 2, where one object would leave the receiver
-  // (0.965) above what node 1 keeps (0.92): no planned move. Its single move, at 1.1 x the
-  // estimate with node 4's shares: to node 2 the pair's larger time becomes
-  // 0.85 + 0.115 + 0.04 + 0.0115 = 1.0165, to node 3 1.0665: node 2.
+  // T = (1.15, 0.85, 0.90, 1.00), T_avg = 0.975; node 1 (speed factor 2, the others 1) holds 5
+  // objects of 0.23, which cost 0.115 on the others. The level (speed-weighted) is
+  // (0.575 + 0.85 + 0.90 + 1.00) / (0.5 + 3) = 0.95: node 1's excess, 0.1 of work, all goes to
+  // node 2, the receiver with the most room; there one object would leave node 2 (0.965) above
+  // what node 1 keeps (0.92): no planned move. Its single move, careful, at 1.1 x the estimate:
+  // to node 2 the pair's larger time becomes max(0.85 + 0.115 + 0.0115, 0.92) = 0.9765, to
+  // node 3 1.0265, both below the careful bound 1.07 x 0.975 = 1.043: node 2.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const std::vector<NodeLoad> loads = {{1, 1.15, 5, true, 0.23, 2},
+                                       {2, 0.85, 10, true, 0.085, 1},
+                                       {3, 0.90, 10, true, 0.09, 1},
+                                       {4, 1.00, 10, true, 0.10, 1}};
+  const auto t = Decide(1, loads, Costs(std::vector<double>(5, 0.23)), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 2u);
+  EXPECT_EQ(t[0].objects.size(), 1u);
+}
+
+// The same, with node 4 a sender too (T 1.10): matched first (its excess, 0.12 of work, is the
+// larger), it fills node 2, and node 2 with node 4's share (0.8 x 0.12) would end, at 1.1 x the
+// estimate, at 0.85 + 0.115 + 0.097 + 0.0115 = 1.074, past the careful bound 1.07 x 1.0: node 1
+// moves its object to node 3 (1.0265).
+TEST(SpreadRule, TheSingleMoveCountsTheOtherSendersShares) {
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const std::vector<NodeLoad> loads = {{1, 1.15, 5, true, 0.23, 2},
@@ -192,8 +210,30 @@ TEST(SpreadRule, ASenderWhosePlanMovesNothingMakesTheMoveThatLeavesThePairLowest
                                        {4, 1.10, 10, true, 0.11, 1}};
   const auto t = Decide(1, loads, Costs(std::vector<double>(5, 0.23)), c);
   ASSERT_EQ(t.size(), 1u);
-  EXPECT_EQ(t[0].to, 2u);
+  EXPECT_EQ(t[0].to, 3u);
   EXPECT_EQ(t[0].objects.size(), 1u);
+}
+
+TEST(SpreadRule, PlansToTheSpeedWeightedLevelAsWork) {
+  // The live experiment's start: 30 like objects on node 1 (0.6 of a core, speed factor 1.8,
+  // T 13.6 ms), nodes 2 and 3 empty on 0.45 of a core (2.4). An object costs 0.4533 ms on node
+  // 1 and 0.6044 on the others. The level: (13.6 / 1.8) / (1 / 1.8 + 2 / 2.4) = 5.44 ms, where
+  // node 1 keeps 12 and each receiver has 9 (12 x 0.4533 = 9 x 0.6044 = 5.44): 18 objects, of
+  // which the gain of 0.8 sheds 14.4 this round, and no receiver ends past the level.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const std::vector<NodeLoad> loads = {
+      {1, 13.6, 30, true, 13.6 / 1.8 / 30, 1.8}, {2, 0, 0, true, 0, 2.4}, {3, 0, 0, true, 0, 2.4}};
+  const auto t = Decide(1, loads, Costs(std::vector<double>(30, 13.6 / 30)), c);
+  ASSERT_EQ(t.size(), 2u);
+  size_t moved = 0;
+  for (const auto& x : t) {
+    EXPECT_LE(x.objects.size() * 0.6044, 5.44) << "node " << x.to;
+    EXPECT_GE(x.objects.size(), 7u) << "node " << x.to;  // 0.8 of 9, rounded
+    moved += x.objects.size();
+  }
+  EXPECT_GE(moved, 14u);
+  EXPECT_LE(moved, 15u);
 }
 
 TEST(SpreadRule, ANodeBetweenTheOfferTriggerAndTheBandOffersAndOneJustBelowDoesNot) {

@@ -139,7 +139,7 @@ bool SimNode::Impl::AddObject(const Command& c) {
   }
   claims.Add({owner, 1});
   remote.emplace_back();
-  cost_ema.push_back(0.0);
+  object_costs.emplace_back();
   world->SetOwned(i, owner == me);
   if (owner == me) {
     PublishSpec(i);

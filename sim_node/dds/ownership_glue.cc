@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "common/realtime.h"
 #include "sim_node/dds/sim_node_impl.h"
@@ -30,7 +31,7 @@ void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
 
 void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
   restart_smoothing = true;
-  cost_ema[static_cast<size_t>(i)] = 0;
+  object_costs[static_cast<size_t>(i)].Clear();
   migration.Taken(i);
   world->SetState(i, s);
   claims.Set(i, {me, epoch});
@@ -206,19 +207,32 @@ void SimNode::Impl::MaybeOffer() {
       !migration.MayOffer(world->step(), claims.AnyHold())) {
     return;
   }
+  // The rule weighs objects in this node's T, which they make up together: each object's
+  // measured cost (wall time of its computation) is scaled so that the owned objects' costs
+  // sum to T. The measured costs alone count neither the time a CPU quota throttles the node
+  // between objects nor what the speed factor adds, and a receiver's cost is estimated from
+  // them in units of T (balancer::CostOn): unscaled, a move from a node on 0.6 of a core to
+  // empty nodes on 0.45 looked half as costly there as it was.
   std::vector<balancer::ObjectCost> mine;
+  double measured = 0;
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i) && world->body(i).status == BodyStatus::kActive)
-      mine.push_back({i, cost_ema[static_cast<size_t>(i)]});
+    if (Owns(i) && world->body(i).status == BodyStatus::kActive) {
+      mine.push_back({i, object_costs[static_cast<size_t>(i)].cost_s()});
+      measured += mine.back().cost_s;
+    }
   }
+  if (measured > 0 && load.iteration_s() > 0) {
+    for (auto& o : mine) o.cost_s *= load.iteration_s() / measured;
+  }
+  std::map<int, double> cost_of;
+  for (const auto& o : mine) cost_of[o.id] = o.cost_s;
   const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
     spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
                  t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
     for (int i : t.objects) {
       migration.Offered(i, t.to, hand_over_at, Clock::now());
-      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at,
-                         cost_ema[static_cast<size_t>(i)]);
+      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at, cost_of[i]);
     }
   }
 }

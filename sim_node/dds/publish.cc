@@ -99,8 +99,10 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.wait_s(last_wait_s);
   t.objects(static_cast<uint32_t>(OwnedCount()));
   // The node's work (CPU time of its step's computation): T / cost_s is its speed factor,
-  // which the peers' offload rule scales object costs by (balancer::CostOn).
-  t.cost_s(load.work_s());
+  // which the peers' offload rule scales object costs by (balancer::CostOn). 0 where that
+  // factor means nothing: a node without objects computes a few us per step among its DDS
+  // threads, too little to tell its speed by, unless a CPU quota gives it.
+  t.cost_s(OwnedCount() > 0 || load.speed_from_quota() ? load.work_s() : 0.0);
   t.leaving(leaving);
   outbox.Write(timing_w, t, "NodeTiming");
   last_timing_publish = Clock::now();
@@ -135,7 +137,7 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
 double SimNode::Impl::OwnedCost() const {
   double c = 0;
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i)) c += cost_ema[static_cast<size_t>(i)];
+    if (Owns(i)) c += object_costs[static_cast<size_t>(i)].cost_s();
   }
   return c;
 }
@@ -156,16 +158,18 @@ int SimNode::Impl::OwnedCount() const {
 std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   std::vector<balancer::NodeLoad> v;
   const int n = OwnedCount();
-  // Like the peers' (from their NodeTiming): the work per object and T / work. A node without
-  // objects computes a few µs per step among its DDS threads: too little work to tell its
-  // speed by, so its speed factor counts as unknown (0) on every node alike.
+  // Like the peers' (from their NodeTiming): the work per object and T / work, unknown (0)
+  // where the work is 0. A node without objects publishes its work only where a CPU quota
+  // gives its speed (PublishTiming): a few us per step among its DDS threads are too little
+  // work to tell it by. Every node sees the same loads.
+  const bool speed_known = n > 0 || load.speed_from_quota();
   v.push_back({me, load.iteration_s(), n, !stop, n ? load.work_s() / n : 0.0,
-               n ? load.speed_factor() : 0.0});
+               speed_known && load.work_s() > 0 ? load.speed_factor() : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,
                  p.objects ? p.cost_s / p.objects : 0.0,
-                 p.objects && p.cost_s > 0 ? p.smoothed_iter_s / p.cost_s : 0.0});
+                 p.cost_s > 0 ? p.smoothed_iter_s / p.cost_s : 0.0});
   }
   return v;
 }

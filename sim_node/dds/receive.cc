@@ -328,7 +328,7 @@ void SimNode::Impl::ApplyArrivals() {
     }
     claims.Add({0, 0});
     remote.emplace_back();
-    cost_ema.push_back(0.0);
+    object_costs.emplace_back();
     world->SetOwned(i, false);
     HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
     spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id,

@@ -126,7 +126,7 @@ void SimNode::Impl::Configure() {
   migration = ownership::Migration(me, balance);
   gate = ownership::StepGate(opt.async_bound, opt.sync);
   if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
-  cost_ema.assign(n, 0.0);
+  object_costs.assign(n, {});
   if (!opt.metrics_path.empty()) {
     metrics.open(opt.metrics_path);
     if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
@@ -276,9 +276,7 @@ void SimNode::Impl::BeginQuotaSample(double thread_cpu_s) {
 void SimNode::Impl::UpdateCosts() {
   for (int i = 0; i < world->body_count(); ++i) {
     if (!Owns(i)) continue;
-    double& c = cost_ema[static_cast<size_t>(i)];
-    const double now = world->body(i).cost_s;
-    c = c == 0 ? now : (1 - opt.smoothing) * c + opt.smoothing * now;
+    object_costs[static_cast<size_t>(i)].Add(world->body(i).cost_s);
   }
 }
 

@@ -55,7 +55,6 @@ struct SimNodeOptions {
   std::string discovery_server;    // IP:PORT of a Fast DDS discovery server
   std::string identity_dir;        // DDS Security identity (dds::IdentityDir); empty: not secured
   double startup_timeout_s = 30;   // how long to wait for the expected peers
-  double smoothing = 0.2;          // weight of the newest sample in each object's smoothed cost
   // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
   // applies the rule to the NodeTimings it sees and migrates objects over Ownership.
   bool balance = false;

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "balancer/load_estimator.h"
+#include "balancer/object_cost.h"
 #include "balancer/offload_rule.h"
 #include "common/cpu_quota.h"
 #include "dds/fault_injection.h"
@@ -165,7 +166,7 @@ struct SimNode::Impl {
   std::vector<Command> scheduled;                            // commands for a later step
 
   // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
-  std::vector<double> cost_ema;                 // per body index: smoothed measured cost (s)
+  std::vector<balancer::ObjectCostWindow> object_costs;  // per body index: its measured cost
   bool restart_smoothing = false;               // the owned set changed: restart the work times
   balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
   double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
