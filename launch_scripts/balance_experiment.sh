@@ -9,6 +9,13 @@
 #            to DDS's threads and the machine), period --period-us; the outside load runs in
 #            node 1's group, so it takes node 1's quota, not another node's. cgroup v1 (`cpu`
 #            controller) or v2 (`cpu.max`), as the machine has; needs write access (root).
+#            Each machine also gets its own core (taskset) where there are 3 or more; on 2,
+#            node 1's machine (node 1 and the outside load) gets core 0 and nodes 2 and 3 run
+#            on either. Unpinned, the busy process in node 1's group ran on whichever core was
+#            free and node 1's speed swung with what the other nodes did (at a constant 7
+#            objects under the load its T read 4.5 to 10 ms); nodes 2 and 3 pinned together on
+#            core 1 are slower than their quotas (they wait for each other, and share a cache:
+#            their speed factors 2.4 against node 1's 2.3 on equal 0.45-core quotas).
 #   taskset  a core per node (node k on core k-1; the load on node 1's core) where there are 4
 #            cores or more; on fewer, node 1 alone on core 0 and nodes 2 and 3 sharing core 1.
 #   auto     (default) cgroup where the cgroup file system is writable, else taskset (it says so).
@@ -153,13 +160,25 @@ make_group() {
 in_machine() {
   local k=$1; shift
   if [ "$isolation" = cgroup ]; then
+    local pin=()
+    [ -n "${core[$((k - 1))]:-}" ] && pin=(taskset -c "${core[$((k - 1))]}")
     exec sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } &&
-      shift && exec "$@"' "${groups[$((k - 1))]}" "${acct_groups[$((k - 1))]:-}" "$@"
+      shift && exec "$@"' "${groups[$((k - 1))]}" "${acct_groups[$((k - 1))]:-}" "${pin[@]}" "$@"
   else
     exec taskset -c "${core[$((k - 1))]}" "$@"
   fi
 }
+core=()
+# The CPUs this script may use (its affinity: in a container, not necessarily 0, 1, ...).
+read -r -a cpu <<<"$(python3 -c 'import os; print(*sorted(os.sched_getaffinity(0)))')"
+cores=${#cpu[@]}
 if [ "$isolation" = cgroup ]; then
+  # The cores: see --isolation cgroup above.
+  if [ "$cores" -ge 3 ]; then
+    core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
+  elif [ "$cores" = 2 ]; then
+    core=("${cpu[0]}" "" "")
+  fi
   for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
   # A node's speed factor counts what the rest of its group uses of the quota (its DDS threads,
   # the outside load): sim_node reads the group's usage, which cgroup v1 keeps in the cpuacct
@@ -172,15 +191,18 @@ if [ "$isolation" = cgroup ]; then
       acct_groups+=("$acct_root/dsim_balance_$$_node$k")
     done
   fi
-  echo "balance_experiment: cgroup $cg_kind machines of ${speeds} of a core (period ${period_us} us)" >&2
+  echo "balance_experiment: cgroup $cg_kind machines of ${speeds} of a core (period ${period_us} us)${core:+, node 1 on core ${core[0]}${core[1]:+, nodes 2 and 3 on cores ${core[1]} and ${core[2]}}}" >&2
 else
-  cores=$(nproc)
   if [ "$cores" -ge 4 ]; then
-    core=(0 1 2)
-    echo "balance_experiment: taskset, a core per node (0, 1, 2)" >&2
+    core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
+    echo "balance_experiment: taskset, a core per node (${core[*]})" >&2
   else
-    core=(0 $(( cores > 1 ? 1 : 0 )) $(( cores > 1 ? 1 : 0 )))
-    echo "balance_experiment: taskset on $cores cores: node 1 alone on core 0, nodes 2 and 3 sharing core ${core[1]}" >&2
+    core=("${cpu[0]}" "${cpu[$(( cores > 1 ? 1 : 0 ))]}" "${cpu[$(( cores > 1 ? 1 : 0 ))]}")
+    if [ "$cores" = 1 ]; then
+      echo "balance_experiment: taskset on 1 core: all three nodes on core ${core[0]}" >&2
+    else
+      echo "balance_experiment: taskset on $cores cores: node 1 alone on core ${core[0]}, nodes 2 and 3 sharing core ${core[1]}" >&2
+    fi
   fi
 fi
 
