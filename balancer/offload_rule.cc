@@ -15,20 +15,21 @@ double Average(const std::vector<NodeLoad>& nodes) {
   return nodes.empty() ? 0 : sum / static_cast<double>(nodes.size());
 }
 
-// The time the rule balances the nodes to. The thesis rule: the average T (eq. 2.31). The
-// spread rule, where every node's speed factor is known: the time every node would have with
-// the work spread in proportion to its speed, sum(T_i / f_i) / sum(1 / f_i) (work T_i / f_i,
-// speed 1 / f_i), which is the average where the speeds are equal. Work that leaves a fast node
-// for slower ones takes longer there: the plain average of the present T's lies below the
-// balanced time by as much as the speeds differ (30 objects on a 0.6-core node, two empty
-// 0.45-core nodes: 3.8 ms against 4.6 ms), and a plan to the average left the fast node a
-// third of its excess to shed in later rounds.
+// Whether every node's speed factor is known (> 0).
 bool SpeedsKnown(const std::vector<NodeLoad>& nodes) {
   return !nodes.empty() && std::all_of(nodes.begin(), nodes.end(), [](const NodeLoad& n) {
     return n.speed_factor > 0 && std::isfinite(n.speed_factor);
   });
 }
 
+// The time the rule balances the nodes to. The thesis rule: the average T (eq. 2.31). The
+// spread rule, where every node's speed factor is known: the time every node would have with
+// the work spread in proportion to its speed, sum(T_i / f_i) / sum(1 / f_i) (work T_i / f_i,
+// speed 1 / f_i), which is the average where the speeds are equal. Work that leaves a fast node
+// for slower ones takes longer there: the plain average of the present T's lies below the
+// balanced time by as much as the speeds differ (30 objects on a 0.6-core node, two empty
+// 0.45-core nodes: 3.8 ms against 4.5 ms), and a plan to the average asks too little of the
+// fast node.
 double Level(const std::vector<NodeLoad>& nodes, Rule rule) {
   if (rule != Rule::kSpread || !SpeedsKnown(nodes)) return Average(nodes);
   double work = 0, speed = 0;
