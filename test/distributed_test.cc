@@ -373,7 +373,7 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   const std::string topics = "ObjectSpec,ModalState,NodeTiming";
   Child rec({Bin("dsim"), "record", "--out", dir + "/run.db", "--topics", topics, "--domain", d1});
   ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 3))
-      << "the recorder did not subscribe within 30 s";
+      << "the recorder did not subscribe within 30 s; it wrote: " << ReadFile(rec.err_path());
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
     nodes.push_back(std::make_unique<Child>(
@@ -402,7 +402,7 @@ TEST(Distributed, RecordedRunReplaysTheSameSamplesWithItsTiming) {
   Child rec2(
       {Bin("dsim"), "record", "--out", dir + "/replayed.db", "--topics", topics, "--domain", d2});
   ASSERT_TRUE(WaitUntilRecording(dir + "/replayed.db", 3))
-      << "the recorder did not subscribe within 30 s";
+      << "the recorder did not subscribe within 30 s; it wrote: " << ReadFile(rec2.err_path());
   const auto replay =
       RunProcess({Bin("dsim"), "replay", dir + "/run.db", "--rate", "2", "--json", "--domain", d2});
   ASSERT_EQ(replay.exit_code, 0) << replay.err;
@@ -453,7 +453,7 @@ TEST(Distributed, RenderingOnSimTimeGivesTheSameFramesLiveAndReplayed) {
              "--domain", d1});
   auto live = render(dir + "/live", d1);
   ASSERT_TRUE(WaitUntilRecording(dir + "/run.db", 2))
-      << "the recorder did not subscribe within 30 s";
+      << "the recorder did not subscribe within 30 s; it wrote: " << ReadFile(rec.err_path());
   ASSERT_TRUE(WaitUntilRendering(*live));
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k = 1; k <= 2; ++k) {
