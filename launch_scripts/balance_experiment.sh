@@ -9,13 +9,17 @@
 #            to DDS's threads and the machine), period --period-us; the outside load runs in
 #            node 1's group, so it takes node 1's quota, not another node's. cgroup v1 (`cpu`
 #            controller) or v2 (`cpu.max`), as the machine has; needs write access (root).
-#            Each machine also gets its own core (taskset) where there are 3 or more; on 2,
-#            node 1's machine (node 1 and the outside load) gets core 0 and nodes 2 and 3 run
-#            on either. Unpinned, the busy process in node 1's group ran on whichever core was
-#            free and node 1's speed swung with what the other nodes did (at a constant 7
-#            objects under the load its T read 4.5 to 10 ms); nodes 2 and 3 pinned together on
-#            core 1 are slower than their quotas (they wait for each other, and share a cache:
-#            their speed factors 2.4 against node 1's 2.3 on equal 0.45-core quotas).
+#            With the outside load each machine also gets its own core (taskset) where there
+#            are 3 or more; on 2, node 1's machine (node 1 and the load) gets core 0 and nodes 2
+#            and 3 run on either. Unpinned, the busy process in node 1's group ran on whichever
+#            core was free and node 1's speed swung with what the other nodes did (at a
+#            constant 7 objects under the load its T read 4.5 to 10 ms); nodes 2 and 3 pinned
+#            together on core 1 are slower than their quotas (they wait for each other, and
+#            share a cache: speed factors 2.4 against node 1's 2.3 on equal 0.45-core quotas).
+#            Without the load (the static baseline, --noise-floor) no node is pinned: node 1
+#            alone on its core is a faster machine than the two that share the other (speed
+#            factors 2.1 against 2.2 on equal 0.5-core quotas), and the baseline is of equal
+#            machines.
 #   taskset  a core per node (node k on core k-1; the load on node 1's core) where there are 4
 #            cores or more; on fewer, node 1 alone on core 0 and nodes 2 and 3 sharing core 1.
 #   auto     (default) cgroup where the cgroup file system is writable, else taskset (it says so).
@@ -64,7 +68,7 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift 2 ;;
     --cooldown) cooldown=$2; shift 2 ;;
     --noise-floor) noise_floor=1; shift ;;
-    -h|--help) sed -n '2,34p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -174,7 +178,9 @@ read -r -a cpu <<<"$(python3 -c 'import os; print(*sorted(os.sched_getaffinity(0
 cores=${#cpu[@]}
 if [ "$isolation" = cgroup ]; then
   # The cores: see --isolation cgroup above.
-  if [ "$cores" -ge 3 ]; then
+  if [ "$load" != 1 ] || [ "$noise_floor" = 1 ]; then
+    :
+  elif [ "$cores" -ge 3 ]; then
     core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
   elif [ "$cores" = 2 ]; then
     core=("${cpu[0]}" "" "")
