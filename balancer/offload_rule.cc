@@ -235,11 +235,12 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   for (const auto& n : nodes) {
     if (Offers(n.iter_s, T_avg, config) && n.iter_s > level)
       senders.push_back({n.node, (n.iter_s - level) * work_per_s(n)});
-    // A receiver's room: its deficit and half the dead band above the level (AcceptCap),
-    // which is what lets a deficit of half an object still take one.
+    // A receiver's room: its deficit below the level. (It was the deficit and half the dead
+    // band: receivers planned past the level, and with the whole plan shed, a node just past
+    // the band that no single move could bring back; the rounding to whole objects below lets a
+    // deficit of half an object take one.)
     if (n.can_receive && n.iter_s < level)
-      receivers.push_back(
-          {n.node, (level - n.iter_s + 0.5 * config.dead_band * level) * work_per_s(n)});
+      receivers.push_back({n.node, (level - n.iter_s) * work_per_s(n)});
   }
   auto larger = [](const Side& a, const Side& b) {
     return a.amount != b.amount ? a.amount > b.amount : a.node < b.node;

@@ -14,17 +14,16 @@
 // known, the time every node would have with the work spread in proportion to its speed,
 // sum(T_i / f_i) / sum(1 / f_i) (the average where the speeds are equal), else the average.
 // The excesses T_i - L of the nodes past the offer trigger are matched, largest first, to the
-// rooms of the nodes below L (the deficit L - T_j plus half the dead band), largest first, as
-// work (time / f: a millisecond shed by a fast node takes longer on a slow one), so each sender
-// may serve several receivers and each receiver several senders in one round, and no receiver
-// is planned more than its room. Whole objects go, largest first, to the planned receiver with
-// the most room left (in the receiver's time, CostOn), rounded to the nearest object (or up,
-// while the receiver ends within half the dead band above the level), and only when the move
-// leaves the receiver below the sender. A sender sheds `spread_gain` of its planned amounts
-// (less than 1: the one-round delay of the timings, and the estimate's error, must not make it
-// overshoot). A receiver's acceptance cap (AcceptCap) bounds what it takes per round whatever
-// the senders planned. Where the N - 2 divisor makes the thesis rule take ~4N rounds, the plan
-// balances in a few rounds at any N (bench/balance_sim).
+// rooms of the nodes below L (the deficit L - T_j), largest first, as work (time / f: a millisecond
+// shed by a fast node takes longer on a slow one), so each sender may serve several receivers and
+// each receiver several senders in one round, and no receiver is planned more than its room. Whole
+// objects go, largest first, to the planned receiver with the most room left (in the receiver's
+// time, CostOn), rounded to the nearest object (or up, while the receiver ends within half the dead
+// band above the level), and only when the move leaves the receiver below the sender. A sender
+// sheds `spread_gain` of its planned amounts (all of them by default). A receiver's acceptance cap
+// (AcceptCap) bounds what it takes per round whatever the senders planned. Where the N - 2 divisor
+// makes the thesis rule take ~4N rounds, the plan balances in a few rounds at any N
+// (bench/balance_sim).
 //
 // Spread rule: every move must lower the larger of the sender's and the receiver's times by
 // move_margin dead bands even at cost_error times the estimate, so the nodes' sorted times decrease
@@ -72,12 +71,15 @@ struct BalancerConfig {
   // migration; ten iterations make a mean that the scheduling noise of a shared machine does
   // not dominate), or the same excess is shed twice.
   int64_t cooldown_steps = 10;
-  // Spread rule: fraction of the planned amount a sender sheds per round. A sole sender (all
-  // objects on one node) shedding its whole plan lands closer in one round (bench/balance_sim:
-  // within 15 % of the average where 0.8 leaves 2x), but receivers filled to their rooms then
-  // leave a node just past the band that no single move can bring back: 89 of 18,600 all-on-one
-  // runs over 20 rounds, many never balanced, against none at 0.8. Everywhere at 1: 12 of 8,680.
-  double spread_gain = 0.8;
+  // Spread rule: fraction of the planned amount a sender sheds per round. All of it: the plan
+  // fills each receiver to the level and no further, so shedding it whole overshoots only by
+  // the estimate's error, and from all objects on one node one round balances
+  // (bench/balance_sim, all on one node: one round of moves at every N to 64, at worst two). A gain
+  // of 0.8 took two or three rounds (the live experiment's node 1 kept 15-17 of its 30 objects
+  // where 12 was the balance). It once had rooms half a dead band past the level to make up
+  // for: the whole plan then overfilled receivers and left a node just past the band that no
+  // single move could bring back (89 of 18,600 all-on-one runs over 20 rounds).
+  double spread_gain = 1.0;
   // Receiver cap: a node accepts per round at most (T_avg - T_j) * (1 + accept_slack) of
   // offered cost (and at least one object when it is below the average), so that several
   // senders picking the same receiver cannot overload it.

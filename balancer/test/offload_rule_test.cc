@@ -91,10 +91,10 @@ TEST(Rules, ALeavingNodeReceivesNothing) {
 }
 
 TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
-  // T = (4, 1, 1, 2): T_avg = 2. A receiver's room is its deficit 1 plus half the dead band
-  // of the average (0.05 x 2): 1.1. Node 1's excess of 2 s is planned largest room first, ties
-  // by node id: 1.1 to node 2 and the remaining 0.9 to node 3, shed with the gain 0.8 in
-  // objects of 0.1 s: 0.88 and 0.72, each rounded to whole objects.
+  // T = (4, 1, 1, 2): T_avg = 2 (speeds unknown: the level is the average). A receiver's room
+  // is its deficit, 1. Node 1's excess of 2 s is planned largest room first, ties by node id:
+  // 1 to node 2 and 1 to node 3, in objects of 0.1 s, each rounded to whole objects: 10 to
+  // node 2, then 9 to node 3, as a 10th would leave node 3 (2.0) no lower than node 1 (2.0).
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const auto t = Decide(1, Loads({4, 1, 1, 2}), Costs(std::vector<double>(40, 0.1)), c);
@@ -102,10 +102,10 @@ TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
   std::map<uint32_t, double> cost;
   for (const auto& x : t) cost[x.to] = x.cost_s;
   ASSERT_EQ(cost.size(), 2u);
-  EXPECT_NEAR(cost[2], 0.88, 0.05 + 1e-9);
-  EXPECT_NEAR(cost[3], 0.72, 0.05 + 1e-9);
+  EXPECT_NEAR(cost[2], 1.0, 1e-9);
+  EXPECT_NEAR(cost[3], 0.9, 1e-9);
   for (const auto& [to, x] : cost)
-    EXPECT_LE(x, 1.1 + 1e-9) << "node " << to;  // never more than a room
+    EXPECT_LE(x, 1.0 + 1e-9) << "node " << to;  // never more than a room
   // Node 4 is at the average: it neither sends nor is planned anything.
   EXPECT_TRUE(Decide(4, Loads({4, 1, 1, 2}), Costs(std::vector<double>(20, 0.1)), c).empty());
 }
@@ -197,10 +197,11 @@ TEST(SpreadRule, ASenderWhosePlanMovesNothingMakesTheMoveThatLeavesThePairLowest
   EXPECT_EQ(t[0].objects.size(), 1u);
 }
 
-// The same, with node 4 a sender too (T 1.10): matched first (its excess, 0.12 of work, is the
-// larger), it fills node 2, and node 2 with node 4's share (0.8 x 0.12) would end, at 1.1 x the
-// estimate, at 0.85 + 0.115 + 0.097 + 0.0115 = 1.074, past the careful bound 1.07 x 1.0: node 1
-// moves its object to node 3 (1.0265).
+// The same, with node 4 a sender too (T 1.10; the level 0.979): matched first (its excess, 0.121
+// of work, is the larger), it fills node 2, and node 2 with node 4's share would end, at 1.1 x
+// the estimate, at 0.85 + 0.115 + 0.121 + 0.0115 = 1.098, past the careful bound 1.07 x 1.0.
+// Node 1's plan to node 3 (0.079) moves nothing (node 3 would end above what node 1 keeps):
+// its single move goes to node 3 (1.0265).
 TEST(SpreadRule, TheSingleMoveCountsTheOtherSendersShares) {
   BalancerConfig c;
   c.rule = Rule::kSpread;
@@ -218,8 +219,8 @@ TEST(SpreadRule, PlansToTheSpeedWeightedLevelAsWork) {
   // The live experiment's start: 30 like objects on node 1 (0.6 of a core, speed factor 1.8,
   // T 13.6 ms), nodes 2 and 3 empty on 0.45 of a core (2.4). An object costs 0.4533 ms on node
   // 1 and 0.6044 on the others. The level: (13.6 / 1.8) / (1 / 1.8 + 2 / 2.4) = 5.44 ms, where
-  // node 1 keeps 12 and each receiver has 9 (12 x 0.4533 = 9 x 0.6044 = 5.44): 18 objects, of
-  // which the gain of 0.8 sheds 14.4 this round, and no receiver ends past the level.
+  // node 1 keeps 12 and each receiver has 9 (12 x 0.4533 = 9 x 0.6044 = 5.44): 18 objects in
+  // one round, and no receiver ends past the level.
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const std::vector<NodeLoad> loads = {
@@ -228,12 +229,10 @@ TEST(SpreadRule, PlansToTheSpeedWeightedLevelAsWork) {
   ASSERT_EQ(t.size(), 2u);
   size_t moved = 0;
   for (const auto& x : t) {
-    EXPECT_LE(x.objects.size() * 0.6044, 5.44) << "node " << x.to;
-    EXPECT_GE(x.objects.size(), 7u) << "node " << x.to;  // 0.8 of 9, rounded
+    EXPECT_EQ(x.objects.size(), 9u) << "node " << x.to;
     moved += x.objects.size();
   }
-  EXPECT_GE(moved, 14u);
-  EXPECT_LE(moved, 15u);
+  EXPECT_EQ(moved, 18u);
 }
 
 TEST(SpreadRule, ANodeBetweenTheOfferTriggerAndTheBandOffersAndOneJustBelowDoesNot) {
