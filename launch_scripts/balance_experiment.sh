@@ -178,12 +178,12 @@ read -r -a cpu <<<"$(python3 -c 'import os; print(*sorted(os.sched_getaffinity(0
 cores=${#cpu[@]}
 if [ "$isolation" = cgroup ]; then
   # The cores: see --isolation cgroup above.
-  if [ "$load" != 1 ] || [ "$noise_floor" = 1 ]; then
-    :
-  elif [ "$cores" -ge 3 ]; then
-    core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
-  elif [ "$cores" = 2 ]; then
-    core=("${cpu[0]}" "" "")
+  if [ "$load" = 1 ] && [ "$noise_floor" = 0 ]; then
+    if [ "$cores" -ge 3 ]; then
+      core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
+    elif [ "$cores" = 2 ]; then
+      core=("${cpu[0]}" "" "")
+    fi
   fi
   for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
   # A node's speed factor counts what the rest of its group uses of the quota (its DDS threads,

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "common/realtime.h"
 #include "sim_node/dds/sim_node_impl.h"
@@ -221,18 +220,16 @@ void SimNode::Impl::MaybeOffer() {
       measured += mine.back().cost_s;
     }
   }
-  if (measured > 0 && load.iteration_s() > 0) {
-    for (auto& o : mine) o.cost_s *= load.iteration_s() / measured;
-  }
-  std::map<int, double> cost_of;
-  for (const auto& o : mine) cost_of[o.id] = o.cost_s;
+  const double scale = measured > 0 && load.iteration_s() > 0 ? load.iteration_s() / measured : 1;
+  for (auto& o : mine) o.cost_s *= scale;
   const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
     spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
                  t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
     for (int i : t.objects) {
       migration.Offered(i, t.to, hand_over_at, Clock::now());
-      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at, cost_of[i]);
+      PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at,
+                         object_costs[static_cast<size_t>(i)].cost_s() * scale);
     }
   }
 }

@@ -98,11 +98,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.smoothed_iter_s(load.iteration_s());
   t.wait_s(last_wait_s);
   t.objects(static_cast<uint32_t>(OwnedCount()));
-  // The node's work (CPU time of its step's computation): T / cost_s is its speed factor,
-  // which the peers' offload rule scales object costs by (balancer::CostOn). 0 where that
-  // factor means nothing: a node without objects computes a few us per step among its DDS
-  // threads, too little to tell its speed by, unless a CPU quota gives it.
-  t.cost_s(OwnedCount() > 0 || load.speed_from_quota() ? load.work_s() : 0.0);
+  t.cost_s(PublishedWork());
   t.leaving(leaving);
   outbox.Write(timing_w, t, "NodeTiming");
   last_timing_publish = Clock::now();
@@ -133,6 +129,14 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
   outbox.Write(own_w, o, "Ownership");
 }
 
+// The node's work (CPU time of its step's computation) as NodeTiming carries it: T / work is its
+// speed factor, which the peers' offload rule scales object costs by (balancer::CostOn). 0 where
+// that factor means nothing: a node without objects computes a few us per step among its DDS
+// threads, too little to tell its speed by, unless a CPU quota gives it.
+double SimNode::Impl::PublishedWork() const {
+  return OwnedCount() > 0 || load.speed_from_quota() ? load.work_s() : 0.0;
+}
+
 // The measured cost of the owned objects per step (s), as the balancer weighs them.
 double SimNode::Impl::OwnedCost() const {
   double c = 0;
@@ -158,13 +162,11 @@ int SimNode::Impl::OwnedCount() const {
 std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   std::vector<balancer::NodeLoad> v;
   const int n = OwnedCount();
-  // Like the peers' (from their NodeTiming): the work per object and T / work, unknown (0)
-  // where the work is 0. A node without objects publishes its work only where a CPU quota
-  // gives its speed (PublishTiming): a few us per step among its DDS threads are too little
-  // work to tell it by. Every node sees the same loads.
-  const bool speed_known = n > 0 || load.speed_from_quota();
+  // Like the peers' (from their NodeTiming, PublishedWork): the work per object and T / work,
+  // unknown (0) where the published work is 0. Every node sees the same loads.
+  const double work = PublishedWork();
   v.push_back({me, load.iteration_s(), n, !stop, n ? load.work_s() / n : 0.0,
-               speed_known && load.work_s() > 0 ? load.speed_factor() : 0.0});
+               work > 0 ? load.speed_factor() : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,

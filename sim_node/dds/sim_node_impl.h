@@ -246,6 +246,8 @@ struct SimNode::Impl {
   int OwnedCount() const;
   // The measured cost of the owned objects per step (s), as the balancer weighs them.
   double OwnedCost() const;
+  // The work NodeTiming.cost_s carries: 0 where it tells nothing of the node's speed.
+  double PublishedWork() const;
   bool IsStick(int i) const;
   std::vector<balancer::NodeLoad> Loads() const;
   void Reject(const std::string& kind, const std::string& detail);
