@@ -1,15 +1,17 @@
 #pragma once
 // An object's measured cost per step, as the offload rule weighs it: the median of its last
-// kWindow samples (wall time of its part of the step's computation).
+// kWindow samples (the stepping thread's CPU time of its part of the step's computation).
 //
-// The median, not a running mean: on a machine with a CPU quota the node is throttled for the
-// rest of a period once the quota is spent (several ms against a few tenths of a ms of an
-// object's step), and the throttle lands in whichever object happens to be computing. One such
-// sample in an exponential mean with weight 0.2 made a like object look 1.5-4x as costly for
-// ten steps, so that offers of the same count of like objects differed by 30 % in cost and a
-// split meant to be 9 / 9 came out 8 / 10 (launch_scripts/balance_experiment.sh). The median
-// of five drops up to two throttled steps in five and follows a real change of cost (a contact
-// begins) within three steps.
+// The median, not a running mean: a single step's sample can be far off (a cache-cold step
+// after the object arrived, a page fault). When the samples were wall times, a CPU quota's
+// throttle landed in whichever object happened to be computing, and one such sample in an
+// exponential mean with weight 0.2 made a like object look 1.5-4x as costly for ten steps, so
+// that offers of the same count of like objects differed by 30 % in cost and a split meant to
+// be 9 / 9 came out 8 / 10 (launch_scripts/balance_experiment.sh). The median of five drops up
+// to two such steps in five and follows a real change of cost (a contact begins) within three
+// steps. Where the step is phase-locked to the quota's period, though, the throttle lands in
+// the same objects step after step, which no window drops (5 like objects weighed as much as
+// 8): the samples are CPU time now (physics/world.h, Body::cost_s).
 #include <array>
 #include <cstddef>
 

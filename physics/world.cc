@@ -299,9 +299,11 @@ void World::Predict() {
   const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
   const auto t0 = Clock::now();
   for (auto& b : bodies_) b.cost_s = 0;
+  // A body's time runs from the end of the previous one, the skipped bodies' test included.
+  cost_timer_.Reset(bodies_.size());
+  cost_timer_.Start();
   for (auto& b : bodies_) {
     if (!b.owned || b.model->fixed() || b.status != BodyStatus::kActive) continue;
-    const auto tb = Clock::now();
     const ObjectModel& m = *b.model;
     ObjectState& previous = previous_state_;  // reused: no allocation per body and step
     previous = b.state;
@@ -335,8 +337,11 @@ void World::Predict() {
       ++warnings_.out_of_bounds;
     }
     UpdateDerived(b);
-    b.cost_s += Seconds(tb, Clock::now());
+    cost_timer_.Item(static_cast<int>(&b - bodies_.data()), 1.0);
   }
+  cost_timer_.Finish();
+  for (size_t i = 0; i < bodies_.size(); ++i)
+    bodies_[i].cost_s = cost_timer_.cost_s(static_cast<int>(i));
   ++step_;
   predict_s_ = Seconds(t0, Clock::now());
 }
@@ -589,8 +594,9 @@ void World::ComputeLoads() {
     broadphase_->SetBox(i, b.box_min.array() - pad, b.box_max.array() + pad);
   }
   broadphase_->Pairs(&pairs_);
-  // One clock reading per pair: a pair's time runs from the end of the previous one.
-  auto tp = Clock::now();
+  // A pair's time runs from the end of the previous one (CostTimer: the CPU time of the
+  // pairs' and the floor contacts' computation, read per group).
+  cost_timer_.Start();
   for (const auto& [i, j] : pairs_) {
     const Body& a = bodies_[i];
     const Body& b = bodies_[j];
@@ -601,28 +607,23 @@ void World::ComputeLoads() {
     UpdateVertices(bodies_[i]);
     UpdateVertices(bodies_[j]);
     CollidePair(i, j);
-    const auto tq = Clock::now();
-    const double pair_s = Seconds(tp, tq);
-    tp = tq;
     const double share = a.owned && b.owned ? 0.5 : 1.0;
-    if (a.owned) bodies_[i].cost_s += share * pair_s;
-    if (b.owned) bodies_[j].cost_s += share * pair_s;
+    cost_timer_.Item(a.owned ? i : -1, share, b.owned ? j : -1, share);
   }
   if (scene_.has_floor) {
     // As for the pairs, one clock reading per body that reaches the floor; the bodies above it
     // cost a comparison, which goes to the next one timed.
-    auto tf = Clock::now();
     for (int i = 0; i < body_count(); ++i) {
       const Body& b = bodies_[i];
       if (b.owned && !b.model->fixed() && b.status == BodyStatus::kActive &&
           b.box_min.z() < scene_.floor_height) {
         FloorContacts(i);
-        const auto tq = Clock::now();
-        bodies_[i].cost_s += Seconds(tf, tq);
-        tf = tq;
+        cost_timer_.Item(i, 1.0);
       }
     }
   }
+  cost_timer_.Finish();
+  for (int i = 0; i < body_count(); ++i) bodies_[i].cost_s = cost_timer_.cost_s(i);
   for (auto& b : bodies_) {
     if (b.model->mode_count() == 0 || b.nodal_load.isZero(0.0)) continue;
     const Eigen::Matrix<double, 3, 27> by_node = b.nodal_load.transpose();  // dof 3 n + a

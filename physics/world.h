@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "physics/cost_timer.h"
 #include "physics/modal_integrator.h"
 #include "physics/object_model.h"
 #include "physics/scene.h"
@@ -70,10 +71,13 @@ struct Body {
   Eigen::Matrix<double, 27, 3> nodal_load = Eigen::Matrix<double, 27, 3>::Zero();
   std::vector<DampedOscillatorStep> mode_steps;
   int contact_points = 0;  // this step
-  // Measured compute time of this body in the last step (s, wall clock): its integration and
-  // vertex update, its floor contacts and its share of the pair tests (a pair of two owned
-  // bodies splits its time, a pair with a remote body is this body's). The load balancer's
-  // cost model: objects are weighed by what they cost, not counted.
+  // Measured compute time of this body in the last step (s, the stepping thread's CPU time):
+  // its integration and vertex update, its floor contacts and its share of the pair tests (a
+  // pair of two owned bodies splits its time, a pair with a remote body is this body's). The
+  // load balancer's cost model: objects are weighed by what they cost, not counted. CPU time,
+  // not wall time: a preemption or a CPU quota's throttling lands in whichever body is being
+  // computed (physics/cost_timer.h); the machine's speed is the load estimator's speed factor,
+  // apart from the work.
   double cost_s = 0;
 };
 
@@ -178,6 +182,7 @@ class World {
     int64_t until_step;
   };
   std::vector<ExternalForce> external_;
+  CostTimer cost_timer_;  // the bodies' cost_s
 
   struct Constraint {
     ConstraintConfig config;

@@ -207,11 +207,11 @@ void SimNode::Impl::MaybeOffer() {
     return;
   }
   // The rule weighs objects in this node's T, which they make up together: each object's
-  // measured cost (wall time of its computation) is scaled so that the owned objects' costs
-  // sum to T. The measured costs alone count neither the time a CPU quota throttles the node
-  // between objects nor what the speed factor adds, and a receiver's cost is estimated from
-  // them in units of T (balancer::CostOn): unscaled, a move from a node on 0.6 of a core to
-  // empty nodes on 0.45 looked half as costly there as it was.
+  // measured cost (the CPU time of its computation, World's Body::cost_s) is scaled so that
+  // the owned objects' costs sum to T. The measured costs are work; T is work times the speed
+  // factor, and a receiver's cost is estimated from them in units of T (balancer::CostOn):
+  // unscaled, a move from a node on 0.6 of a core to empty nodes on 0.45 looked half as
+  // costly there as it was.
   std::vector<balancer::ObjectCost> mine;
   double measured = 0;
   for (int i = 0; i < world->body_count(); ++i) {
