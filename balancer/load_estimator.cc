@@ -18,6 +18,21 @@ double Median(const std::deque<double>& d) {
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
+// Where each of the newest kQuotaChangeBlocks factors is kQuotaChange times the median of
+// the ones before them or more (or as much below it), the ones before them go: a new speed.
+void RestartOnChange(std::deque<double>* blocks) {
+  const size_t n = LoadEstimator::kQuotaChangeBlocks;
+  if (blocks->size() <= n) return;
+  const std::deque<double> before(blocks->begin(), blocks->end() - static_cast<std::ptrdiff_t>(n));
+  const double m = Median(before);
+  bool up = true, down = true;
+  for (auto it = blocks->end() - static_cast<std::ptrdiff_t>(n); it != blocks->end(); ++it) {
+    up = up && *it >= LoadEstimator::kQuotaChange * m;
+    down = down && *it * LoadEstimator::kQuotaChange <= m;
+  }
+  if (up || down) blocks->erase(blocks->begin(), blocks->end() - static_cast<std::ptrdiff_t>(n));
+}
+
 }  // namespace
 
 double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s, bool restart,
@@ -59,6 +74,7 @@ double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s
               : share - b.others_loop_s / b.loop_s;
       quota_blocks_.push_back(1 / std::max(0.05 * share, mine));
       if (quota_blocks_.size() > kQuotaBlocks) quota_blocks_.pop_front();
+      RestartOnChange(&quota_blocks_);
       b = {};
     }
   } else {

@@ -273,7 +273,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // senders' shares, ends no more than half the dead band above the level. Objects are
   // coarse (on a slow node one object can be a fifth of its time): rounding down would leave
   // a heavily loaded sender shedding one object a round, and half the dead band keeps the
-  // receiver from becoming a sender. A move must also leave the receiver below the sender.
+  // receiver from becoming a sender. A move must also leave the pair nearer each other.
   std::vector<ObjectCost> sorted = mine;
   std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
     return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
@@ -304,7 +304,22 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
       const double pessimistic =
           after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
       if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, marginal, config)) continue;
-      if (after >= my_T - here) continue;  // no improvement: it would only swap roles
+      // The move must lower the larger of the two planned times by move_margin dead bands;
+      // the receiver may end a little above what the sender keeps. Requiring it to end below
+      // the sender left the last object of a round where it was: from 30 like objects on a
+      // 0.6-core node and two empty 0.45-core ones, 14 / 8 / 8 (times 1.2 apart) where
+      // 13 / 9 / 8 was 1.12.
+      // The move must leave the pair nearer each other than it was: the receiver may end
+      // a little above what the sender keeps (the nearest whole object), never as far above as
+      // it was below. Requiring it to end below the sender kept the last object of a round:
+      // from 30 like objects on a 0.6-core node and two empty 0.45-core ones, 14 / 8 / 8
+      // (1.2 apart at the estimate) where 12 / 9 / 9 was 1.07. A marginal sender, whose excess
+      // may be its timing noise, still leaves the receiver below what it keeps: nearer is not
+      // enough there (bench/balance_sim, seeds 21-300: a balanced run of 35 nodes sent a
+      // receiver past the band 176 rounds on).
+      const bool nearer = marginal ? after < my_T - here
+                                   : std::abs(after - (my_T - here)) < my_T - receiver_T[p.node];
+      if (!nearer) continue;
       const auto planned = by_receiver.find(p.node);
       if (planned != by_receiver.end() &&
           static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer)

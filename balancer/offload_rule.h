@@ -19,7 +19,8 @@
 // each receiver several senders in one round, and no receiver is planned more than its room. Whole
 // objects go, largest first, to the planned receiver with the most room left (in the receiver's
 // time, CostOn), rounded to the nearest object (or up, while the receiver ends within half the dead
-// band above the level), and only when the move leaves the receiver below the sender. A sender
+// band above the level), and only when the move leaves the two nearer each other than they were
+// (the receiver may end a little above what the sender keeps). A sender
 // sheds `spread_gain` of its planned amounts (all of them by default). A receiver's acceptance cap
 // (AcceptCap) bounds what it takes per round whatever the senders planned. Where the N - 2 divisor
 // makes the thesis rule take ~4N rounds, the plan balances in a few rounds at any N

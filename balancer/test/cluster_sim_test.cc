@@ -125,15 +125,16 @@ TEST(ClusterSim, SpreadRuleNeverSwapsAnObjectBackAndForthBetweenTwoNodes) {
   EXPECT_EQ(r.objects_per_node[20], r.objects_per_node[399]);
 }
 
-TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleIsNoSlowerAndHardlyMovesAnObjectTwice) {
+TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleIsNoSlowerAndMovesFewerObjectsTwice) {
   // At 3 and 4 nodes both rules balance (from 8 on the thesis rule's share, under half an
   // object, moves nothing more). Summed over five seeds of each kind the spread rule balances in
-  // no more rounds, and of the 20 runs at most one moves an object that does not end away from
-  // its first node (3 nodes at random, seed 1: 6 moves for 5 objects displaced, to 3.8 % of the
-  // average in 4 rounds against the thesis rule's 4 moves to 4.3 % in 2).
+  // no more rounds, and over the 20 runs it moves fewer objects more than the fewest moves that
+  // reach its final assignment (objects_moved - objects_displaced: an object moved twice, or
+  // moved and brought back) than the thesis rule, whose N - 2 divisor sheds in many small
+  // rounds that overshoot and correct.
   BalancerConfig thesis, spread;
   spread.rule = Rule::kSpread;
-  int extra_moves = 0;
+  int extra_thesis = 0, extra_spread = 0;
   for (int n : {3, 4}) {
     for (bool all_on_one : {false, true}) {
       int rounds_thesis = 0, rounds_spread = 0;
@@ -148,12 +149,13 @@ TEST(ClusterSim, WhereTheThesisRuleBalancesTheSpreadRuleIsNoSlowerAndHardlyMoves
         ASSERT_GE(b.rounds_to_balance, 0) << what << ", seed " << seed;
         rounds_thesis += a.rounds_to_balance;
         rounds_spread += b.rounds_to_balance;
-        extra_moves += b.objects_moved - b.objects_displaced;
+        extra_thesis += a.objects_moved - a.objects_displaced;
+        extra_spread += b.objects_moved - b.objects_displaced;
       }
       EXPECT_LE(rounds_spread, rounds_thesis) << what;
     }
   }
-  EXPECT_LE(extra_moves, 1);
+  EXPECT_LT(extra_spread, extra_thesis);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -169,6 +170,46 @@ TEST(LoadEstimator, ACoTenantInTheGroupShowsWithinTwoQuotaBlocks) {
   // which may straddle the start.
   ASSERT_GT(moved_after, 0);
   EXPECT_LE(moved_after * 4e-3, 3 * LoadEstimator::kQuotaBlockS + 1e-9);
+}
+
+TEST(LoadEstimator, ACoTenantWhoseShareSwingsDoesNotSwingTheSpeed) {
+  // A 0.6-core group; from iteration 40 a busy process whose part of the quota swings from
+  // block to block (block factors 2.6 to 4.3 around 3.3, as node 1's under the experiment's
+  // load). The other's CPU time per 1 ms of the thread's for a factor F: 0.6 F - 1.
+  const std::vector<double> swing = {2.6, 4.3, 3.3, 4.0, 2.8, 3.6, 3.0, 3.9, 2.7, 3.4};
+  LoadEstimator e;
+  for (int i = 0; i < 40; ++i) e.Add(1e-3, 1e-3, 0, i == 0, Quota(0.6, 1, 0, 0));
+  EXPECT_NEAR(e.speed_factor(), 1 / 0.6, 1e-9);
+  // Five iterations of 4 ms make a block of kQuotaBlockS.
+  const int per_block = static_cast<int>(std::lround(LoadEstimator::kQuotaBlockS / 4e-3));
+  int first_seen = -1;
+  double lo = 1e9, hi = 0;
+  for (int k = 0; k < 60 * per_block; ++k) {
+    const double f = swing[static_cast<size_t>(k / per_block) % swing.size()];
+    e.Add(1e-3, 1e-3, 1e-3, false, Quota(0.6, 1, 0.6 * f - 1, 0));
+    if (first_seen < 0 && e.speed_factor() > 2.5) first_seen = k / per_block + 1;
+    if (k >= static_cast<int>(LoadEstimator::kQuotaBlocks) * per_block) {
+      lo = std::min(lo, e.speed_factor());
+      hi = std::max(hi, e.speed_factor());
+    }
+  }
+  // The load's start restarts the window: seen after kQuotaChangeBlocks blocks (a block may
+  // straddle the start).
+  ASSERT_GT(first_seen, 0);
+  EXPECT_LE(first_seen, static_cast<int>(LoadEstimator::kQuotaChangeBlocks) + 1);
+  // Then the median of the window, not of the last three blocks: within the middle of the
+  // swing (2.8-3.9 of 2.6-4.3), never at its ends.
+  EXPECT_GE(lo, 2.8);
+  EXPECT_LE(hi, 3.9);
+  // And the load's end shows as fast as its start.
+  int gone_after = -1;
+  for (int k = 0; k < 10 * per_block; ++k) {
+    e.Add(1e-3, 1e-3, 0, false, Quota(0.6, 1, 0, 0));
+    if (gone_after < 0 && e.speed_factor() < 2) gone_after = k / per_block + 1;
+  }
+  ASSERT_GT(gone_after, 0);
+  EXPECT_LE(gone_after, static_cast<int>(LoadEstimator::kQuotaChangeBlocks) + 1);
+  EXPECT_NEAR(e.speed_factor(), 1 / 0.6, 1e-9);
 }
 
 TEST(LoadEstimator, TheRunDelayCountsOnlyWellAboveTheQuota) {

@@ -94,7 +94,8 @@ TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
   // T = (4, 1, 1, 2): T_avg = 2 (speeds unknown: the level is the average). A receiver's room
   // is its deficit, 1. Node 1's excess of 2 s is planned largest room first, ties by node id:
   // 1 to node 2 and 1 to node 3, in objects of 0.1 s, each rounded to whole objects: 10 to
-  // node 2, then 9 to node 3, as a 10th would leave node 3 (2.0) no lower than node 1 (2.0).
+  // each. The 20th leaves node 1 and node 3 both at 2.0 where they were 2.1 and 1.9: the pair
+  // ends nearer, so it goes.
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const auto t = Decide(1, Loads({4, 1, 1, 2}), Costs(std::vector<double>(40, 0.1)), c);
@@ -103,15 +104,16 @@ TEST(SpreadRule, ServesSeveralReceiversWithinTheirRooms) {
   for (const auto& x : t) cost[x.to] = x.cost_s;
   ASSERT_EQ(cost.size(), 2u);
   EXPECT_NEAR(cost[2], 1.0, 1e-9);
-  EXPECT_NEAR(cost[3], 0.9, 1e-9);
+  EXPECT_NEAR(cost[3], 1.0, 1e-9);
   for (const auto& [to, x] : cost)
     EXPECT_LE(x, 1.0 + 1e-9) << "node " << to;  // never more than a room
   // Node 4 is at the average: it neither sends nor is planned anything.
   EXPECT_TRUE(Decide(4, Loads({4, 1, 1, 2}), Costs(std::vector<double>(20, 0.1)), c).empty());
 }
 
-TEST(SpreadRule, AMoveMustLeaveTheReceiverBelowTheSender) {
-  // Two nodes, one heavy object each way would only swap the roles: nothing moves.
+TEST(SpreadRule, AMoveMustBringThePairNearer) {
+  // Two nodes at 1.3 and 1.0: the object of 0.3 would leave them at 1.0 and 1.3, as far apart
+  // as before, and the one of 1.0 farther: nothing moves.
   BalancerConfig c;
   c.rule = Rule::kSpread;
   EXPECT_TRUE(Decide(1, Loads({1.3, 1.0}), Costs({1.0, 0.3}), c).empty());
@@ -273,7 +275,11 @@ std::vector<ObjectCost> StalledObjects() {
                 0.0931, 0.0985});
 }
 
-TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesOneObjectWithinTheBounds) {
+TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandMovesWithinTheBounds) {
+  // Node 3 at 1.14 x the average, just past the dead band: a marginal sender, whose every move
+  // is careful (ReceiverMayTake). It moves (once it moved nothing for hundreds of rounds), and
+  // each receiver ends below the settle bound at cost_error_speed_known times the estimate
+  // (no sender even then) and move_margin dead bands below the sender's time.
   BalancerConfig c;
   c.rule = Rule::kSpread;
   const std::vector<NodeLoad> loads = StalledLoads();
@@ -281,18 +287,20 @@ TEST(SpreadRule, ARecordedStalledSenderJustPastTheBandNowMovesOneObjectWithinThe
   double avg = 0;
   for (const auto& n : loads) avg += n.iter_s / static_cast<double>(loads.size());
   const auto t = Decide(3, loads, mine, c);
-  ASSERT_EQ(t.size(), 1u);
-  ASSERT_EQ(t[0].objects.size(), 1u);
+  ASSERT_FALSE(t.empty());
   const NodeLoad& self = loads[2];
-  const NodeLoad& to = loads[t[0].to - 1];
-  const double there = CostOn(self, to, t[0].cost_s);
-  // The receiver ends below the settle bound at cost_error_speed_known times the estimate (no
-  // sender even then), and move_margin dead bands below the sender's time.
   const double err = c.cost_error_speed_known;
   const double settle = 1 + c.settle_at * c.dead_band, margin = c.move_margin * c.dead_band;
-  EXPECT_LE(to.iter_s + err * there, settle * avg + 1e-12);
-  EXPECT_LE(to.iter_s + err * there, self.iter_s - margin * avg + 1e-12);
-  EXPECT_LT(self.iter_s - t[0].cost_s, 1.10 * avg);  // the sender is within the band after it
+  double shed = 0;
+  for (const auto& x : t) {
+    const NodeLoad& to = loads[x.to - 1];
+    const double there = CostOn(self, to, x.cost_s);
+    EXPECT_LE(to.iter_s + err * there, settle * avg + 1e-12) << "to node " << x.to;
+    EXPECT_LE(to.iter_s + err * there, self.iter_s - margin * avg + 1e-12) << "to node " << x.to;
+    shed += x.cost_s;
+  }
+  EXPECT_LT(self.iter_s - shed, 1.10 * avg);  // the sender is within the band after it
+  EXPECT_GT(self.iter_s - shed, 0.90 * avg);  // and did not shed past it
 }
 
 TEST(SpreadRule, NoMoveOnlySwapsWhichOfTwoNodesIsTheSlower) {
