@@ -11,15 +11,19 @@
 #            controller) or v2 (`cpu.max`), as the machine has; needs write access (root).
 #            With the outside load each machine also gets its own core (taskset) where there
 #            are 3 or more; on 2, node 1's machine (node 1 and the load) gets core 0 and nodes 2
-#            and 3 run on either. Unpinned, the busy process in node 1's group ran on whichever
-#            core was free and node 1's speed swung with what the other nodes did (at a
-#            constant 7 objects under the load its T read 4.5 to 10 ms); nodes 2 and 3 pinned
-#            together on core 1 are slower than their quotas (they wait for each other, and
-#            share a cache: speed factors 2.4 against node 1's 2.3 on equal 0.45-core quotas).
+#            and 3 share core 1. A thread that a quota throttles and that may run on either core
+#            comes back on whichever is free, with cold caches: the CPU time of fixed work
+#            (bench/work_noise) spread 1.49x (90th over 10th percentile) unpinned in a 0.6-core
+#            group, 1.06x pinned, 1.05x with no quota; the nodes' work per object swung by 40 %
+#            over tens of steps unpinned and by 3 % pinned. Unpinned, the busy process in node
+#            1's group also ran on whichever core was free and node 1's speed swung with what
+#            the other nodes did (at a constant 7 objects under the load its T read 4.5 to 10
+#            ms). Nodes 2 and 3 sharing core 1 are somewhat slower than their quotas (speed
+#            factors 2.4-2.5 on 0.45-core quotas), which the balancer measures like any speed.
 #            Without the load (the static baseline, --noise-floor) no node is pinned: node 1
 #            alone on its core is a faster machine than the two that share the other (speed
-#            factors 2.1 against 2.2 on equal 0.5-core quotas), and the baseline is of equal
-#            machines.
+#            factors 2.06 against 2.19 on equal 0.5-core quotas, a static spread of 0.11-0.19
+#            against 0.06-0.08 unpinned), and the baseline is of equal machines.
 #   taskset  a core per node (node k on core k-1; the load on node 1's core) where there are 4
 #            cores or more; on fewer, node 1 alone on core 0 and nodes 2 and 3 sharing core 1.
 #   auto     (default) cgroup where the cgroup file system is writable, else taskset (it says so).
@@ -29,6 +33,10 @@
 # --rule static is the baseline: no balancing, the objects spread 10 / 10 / 10 from the start
 # (the default partition), on equal machines (every quota the mean of --speeds unless --speeds
 # is given) and without the load unless --load is given: its spread is the noise floor.
+# --split A,B,C (static only): objects 1..A on node 1, the next B on node 2, the rest on node
+# 3, in place of the default partition: the noise floor of a given split, e.g. --speeds
+# 0.6,0.45,0.45 --split 12,9,9 (the quotas' balance) with --load for the pinned cores of the
+# load experiment (read the steps before the load).
 # --cooldown: sim_node's --balance-cooldown, 5 steps here: the work's median restarts at a
 # migration, so that 3 iterations of the new owned set already decide it; with 10 the thesis
 # rule, one receiver a round, could not balance within 10 steps of the start.
@@ -42,11 +50,11 @@
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
 #        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
-#        [--scene FILE] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
+#        [--scene FILE] [--split A,B,C] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-noise_floor=0 load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
@@ -63,6 +71,7 @@ while [ $# -gt 0 ]; do
     --load) load=1; shift ;;
     --isolation) isolation=$2; shift 2 ;;
     --speeds) speeds=$2; shift 2 ;;
+    --split) split=$2; shift 2 ;;
     --period-us) period_us=$2; shift 2 ;;
     --scene) scene=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
@@ -74,6 +83,10 @@ while [ $# -gt 0 ]; do
 done
 case "$rule" in thesis|spread|static) ;; *) echo "balance_experiment.sh: --rule must be thesis, spread or static, got '$rule'" >&2; exit 2 ;; esac
 case "$isolation" in auto|cgroup|taskset) ;; *) echo "balance_experiment.sh: --isolation must be auto, cgroup or taskset, got '$isolation'" >&2; exit 2 ;; esac
+if [ -n "$split" ]; then
+  [[ "$split" =~ ^[0-9]+,[0-9]+,[0-9]+$ ]] || { echo "balance_experiment.sh: --split needs 3 object counts A,B,C, got '$split'" >&2; exit 2; }
+  [ "$rule" = static ] || { echo "balance_experiment.sh: --split is for --rule static (the balancing rules start with all objects on node 1)" >&2; exit 2; }
+fi
 [[ "$runs" =~ ^[1-9][0-9]*$ ]] || { echo "balance_experiment.sh: --runs must be a positive integer, got '$runs'" >&2; exit 2; }
 command -v python3 >/dev/null || { echo "balance_experiment.sh: needs python3 (launch_scripts/install_deps.sh installs it)" >&2; exit 1; }
 
@@ -182,7 +195,7 @@ if [ "$isolation" = cgroup ]; then
     if [ "$cores" -ge 3 ]; then
       core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
     elif [ "$cores" = 2 ]; then
-      core=("${cpu[0]}" "" "")
+      core=("${cpu[0]}" "${cpu[1]}" "${cpu[1]}")
     fi
   fi
   for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
@@ -240,12 +253,24 @@ else
           --balance-start "$start" --balance-rule "$rule" --balance-cooldown "$cooldown" --domain "$domain")
   joiner=(--own none)
 fi
+# --split: each node's ids (sim_node --own), "none" for a count of 0.
+own=("" "" "")
+if [ -n "$split" ]; then
+  IFS=, read -r -a part <<<"$split"
+  first=1
+  for k in 0 1 2; do
+    own[$k]=none
+    [ "${part[k]}" -gt 0 ] && own[$k]=$(seq -s, "$first" $(( first + part[k] - 1 )))
+    first=$(( first + part[k] ))
+  done
+fi
+own_of() { if [ -n "${own[$(( $1 - 1 ))]}" ]; then echo "--own ${own[$(( $1 - 1 ))]}"; fi; }
 for k in 2 3; do
-  in_machine $k "$DSIM_BIN/sim_node" --node-id $k "${joiner[@]}" "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
+  in_machine $k "$DSIM_BIN/sim_node" --node-id $k "${joiner[@]}" $(own_of $k) "${common[@]}" --metrics "$out/m$k.jsonl" 2>"$out/node$k.log" &
   pids+=($!)
 done
 sleep 1
-in_machine 1 "$DSIM_BIN/sim_node" --node-id 1 "${common[@]}" --metrics "$out/m1.jsonl" 2>"$out/node1.log" &
+in_machine 1 "$DSIM_BIN/sim_node" --node-id 1 $(own_of 1) "${common[@]}" --metrics "$out/m1.jsonl" 2>"$out/node1.log" &
 node1=$!
 pids+=($node1)
 step_of_node1() { tail -n 1 "$out/m1.jsonl" 2>/dev/null | sed -n 's/.*"step":\([0-9]*\).*/\1/p'; }

@@ -5,7 +5,8 @@ Per step: objects and the balancer's T (smoothed_iter_s = work_s x speed_factor)
 node, the spread max/min of the T's, and the ownership invariants (every object owned by
 exactly one node). Also writes DIR/series.dat for the plots. Balance means max/min <= 1.25 for
 10 steps running. Moves of an object straight back to the node it came from are counted as
-returns (the oscillation the dead band and the cool-down are there to prevent).
+returns (the oscillation the dead band and the cool-down are there to prevent), in all and by
+phase (before the load, under it, after it: then node 1 is fast again and objects go back).
 
 --aggregate SUMMARY.json...: the medians over several runs' summaries (balance_experiment.sh
 --runs), with each run's summary and the targets checked on every run and on the medians.
@@ -47,6 +48,10 @@ def aggregate(paths):
             out["median"][k] = -1 if m == float("inf") else m
         else:
             out["median"][k] = median(vals)
+    phases = [r["returned_moves_by_phase"] for r in runs if "returned_moves_by_phase" in r]
+    if phases:
+        out["median"]["returned_moves_by_phase"] = {
+            k: median([p[k] for p in phases]) for k in ("before_load", "under_load", "after_load")}
     loads = [r["load"] for r in runs if "load" in r]
     if loads:
         for k in ["steps_to_rebalance", "steps_to_rebalance_after"]:
@@ -213,6 +218,13 @@ def main():
         return -1 if r < 0 else r + out_at - 1 - after
 
     if a.load_from >= 0:
+        # Moves back by phase: after the load stops, objects going back to node 1, fast again,
+        # are the rule doing its work, not oscillation; before it and under it nothing changes
+        # once balanced.
+        result["returned_moves_by_phase"] = {
+            "before_load": sum(1 for s, _, _ in returns if s < a.load_from),
+            "under_load": sum(1 for s, _, _ in returns if a.load_from <= s < a.load_until),
+            "after_load": sum(1 for s, _, _ in returns if s >= a.load_until)}
         result["load"] = {"from": a.load_from, "until": a.load_until,
                           "steps_to_rebalance": rebalance(a.load_from, a.load_until),
                           "steps_to_rebalance_after": rebalance(a.load_until, -1)}
