@@ -18,19 +18,25 @@ double Median(const std::deque<double>& d) {
   return 0.5 * (*mid + *std::max_element(v.begin(), mid));
 }
 
-// Where each of the newest kQuotaChangeBlocks factors is kQuotaChange times the median of
-// the ones before them or more (or as much below it), the ones before them go: a new speed.
+// Where each of the newest kQuotaChangeBlocks factors is off the median m of the ones before
+// them by a factor of tau or more, the same way, the ones before them go: a new speed. tau
+// scales with how much those blocks themselves scatter (their median absolute deviation):
+// kQuotaChangeMads of it, at least kQuotaChangeMin.
 void RestartOnChange(std::deque<double>* blocks) {
-  const size_t n = LoadEstimator::kQuotaChangeBlocks;
-  if (blocks->size() <= n) return;
-  const std::deque<double> before(blocks->begin(), blocks->end() - static_cast<std::ptrdiff_t>(n));
+  const auto n = static_cast<std::ptrdiff_t>(LoadEstimator::kQuotaChangeBlocks);
+  if (blocks->size() <= LoadEstimator::kQuotaChangeBlocks) return;
+  const std::deque<double> before(blocks->begin(), blocks->end() - n);
   const double m = Median(before);
+  std::deque<double> deviation;
+  for (double x : before) deviation.push_back(std::abs(x - m));
+  const double tau = std::max(LoadEstimator::kQuotaChangeMin,
+                              1 + LoadEstimator::kQuotaChangeMads * Median(deviation) / m);
   bool up = true, down = true;
-  for (auto it = blocks->end() - static_cast<std::ptrdiff_t>(n); it != blocks->end(); ++it) {
-    up = up && *it >= LoadEstimator::kQuotaChange * m;
-    down = down && *it * LoadEstimator::kQuotaChange <= m;
+  for (auto it = blocks->end() - n; it != blocks->end(); ++it) {
+    up = up && *it >= tau * m;
+    down = down && *it * tau <= m;
   }
-  if (up || down) blocks->erase(blocks->begin(), blocks->end() - static_cast<std::ptrdiff_t>(n));
+  if (up || down) blocks->erase(blocks->begin(), blocks->end() - n);
 }
 
 }  // namespace

@@ -68,19 +68,22 @@ class LoadEstimator {
   // under kQuotaComputeS takes the whole loop's ratio.
   //
   // The factor is the median of the last kQuotaBlocks blocks of 20 ms, restarted from the
-  // newest kQuotaChangeBlocks where each of them is kQuotaChange times the median before
-  // them or more, the same way (or as much below it): a new speed, an outside load that
-  // starts or stops, shows 40 ms after it, about 8 iterations of the experiment. Shared with a
-  // busy process, the thread's part of the quota swings from block to block (CFS favours the
-  // thread that wakes from a wait): node 1's factor read 2.6 to 4.3 in turn under the load,
-  // for 4-6 steps each, with a median of three blocks, which took its T in and out of 25 %
-  // of the others with nothing moving; the median of nine spans 180 ms of them. A swing does
-  // not restart the window: two blocks in a row past 1.4x the median, the same way, are rare
-  // within a swing of +-30 %, and the load's start (1.8 to 3.3) is past it.
+  // newest kQuotaChangeBlocks where each of them is off the median before them, the same way,
+  // by a factor of kQuotaChangeMin or kQuotaChangeMads median absolute deviations of those
+  // blocks, whichever is more: a new speed, an outside load that starts or stops, shows 40 ms
+  // after it, about 8 iterations of the experiment. Shared with a busy process, the thread's
+  // part of the quota swings from block to block (CFS favours the thread that wakes from a
+  // wait): node 1's factor read 2.6 to 4.3 in turn under the load, for 4-6 steps each, with a
+  // median of three blocks, which took its T in and out of 25 % of the others with nothing
+  // moving; the median of nine spans 180 ms of them. The threshold follows the scatter: a
+  // swing of +-30 % (deviations of 12 %) does not restart the window, and from a steady
+  // factor (deviations of 2 %) a load's first blocks do even when they swing low (2.3 from
+  // 1.8: a fixed 1.4x once waited 20 steps for two blocks past it).
   static constexpr double kQuotaBlockS = 0.02;
   static constexpr size_t kQuotaBlocks = 9;
   static constexpr size_t kQuotaChangeBlocks = 2;
-  static constexpr double kQuotaChange = 1.4;
+  static constexpr double kQuotaChangeMin = 1.15;
+  static constexpr double kQuotaChangeMads = 3;
   static constexpr double kQuotaComputeS = 0.002;
   // Where there is a quota, the run delay's factor counts only above this many times the
   // quota's: it swings by +-20 % from block to block with the quota's periods against the

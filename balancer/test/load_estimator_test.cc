@@ -194,7 +194,7 @@ TEST(LoadEstimator, ACoTenantWhoseShareSwingsDoesNotSwingTheSpeed) {
     }
   }
   // The load's start restarts the window: seen after kQuotaChangeBlocks blocks (a block may
-  // straddle the start).
+  // straddle the start). The swing's own scatter does not restart it.
   ASSERT_GT(first_seen, 0);
   EXPECT_LE(first_seen, static_cast<int>(LoadEstimator::kQuotaChangeBlocks) + 1);
   // Then the median of the window, not of the last three blocks: within the middle of the
@@ -210,6 +210,29 @@ TEST(LoadEstimator, ACoTenantWhoseShareSwingsDoesNotSwingTheSpeed) {
   ASSERT_GT(gone_after, 0);
   EXPECT_LE(gone_after, static_cast<int>(LoadEstimator::kQuotaChangeBlocks) + 1);
   EXPECT_NEAR(e.speed_factor(), 1 / 0.6, 1e-9);
+}
+
+TEST(LoadEstimator, ALoadWhoseFirstBlocksReadLowStillShowsWithinTwoBlocks) {
+  // From a steady 1.8 (a 0.6-core group with its DDS threads), a load whose first blocks read
+  // 2.3 and 3.5, then swing: 2.3 is 1.28x the steady factor, below any fixed threshold that a
+  // swing of +-30 % would not also cross, and far past the steady blocks' own scatter.
+  const std::vector<double> load = {2.3, 3.5, 2.4, 3.8, 3.0, 3.4, 2.8, 3.6, 3.2};
+  LoadEstimator e;
+  const int per_block = static_cast<int>(std::lround(LoadEstimator::kQuotaBlockS / 4e-3));
+  const std::vector<double> steady = {1.78, 1.80, 1.83, 1.79, 1.81, 1.77, 1.82, 1.80, 1.79, 1.81};
+  for (int k = 0; k < static_cast<int>(steady.size()) * per_block; ++k) {
+    const double f = steady[static_cast<size_t>(k / per_block)];
+    e.Add(1e-3, 1e-3, 0, k == 0, Quota(0.6, 1, 0.6 * f - 1, 0));
+  }
+  EXPECT_NEAR(e.speed_factor(), 1.80, 0.011);
+  int blocks_seen = -1;
+  for (int k = 0; k < static_cast<int>(load.size()) * per_block; ++k) {
+    const double f = load[static_cast<size_t>(k / per_block)];
+    e.Add(1e-3, 1e-3, 1e-3, false, Quota(0.6, 1, 0.6 * f - 1, 0));
+    if (blocks_seen < 0 && e.speed_factor() > 2.2) blocks_seen = k / per_block + 1;
+  }
+  EXPECT_EQ(blocks_seen, static_cast<int>(LoadEstimator::kQuotaChangeBlocks));
+  EXPECT_NEAR(e.speed_factor(), 3.2, 0.25);  // the median of the load's blocks
 }
 
 TEST(LoadEstimator, TheRunDelayCountsOnlyWellAboveTheQuota) {
