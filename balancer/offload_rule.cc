@@ -304,11 +304,6 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
       const double pessimistic =
           after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
       if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, marginal, config)) continue;
-      // The move must lower the larger of the two planned times by move_margin dead bands;
-      // the receiver may end a little above what the sender keeps. Requiring it to end below
-      // the sender left the last object of a round where it was: from 30 like objects on a
-      // 0.6-core node and two empty 0.45-core ones, 14 / 8 / 8 (times 1.2 apart) where
-      // 13 / 9 / 8 was 1.12.
       // The move must leave the pair nearer each other than it was: the receiver may end
       // a little above what the sender keeps (the nearest whole object), never as far above as
       // it was below. Requiring it to end below the sender kept the last object of a round:
