@@ -40,21 +40,29 @@
 # --cooldown: sim_node's --balance-cooldown, 5 steps here: the work's median restarts at a
 # migration, so that 3 iterations of the new owned set already decide it; with 10 the thesis
 # rule, one receiver a round, could not balance within 10 steps of the start.
+# --dead-band: sim_node's --balance-dead-band, 0.15 here (sim_node's default 0.10): under the
+# load node 1's speed factor reads 2.9-3.8 (10th-90th percentile of a run), a scatter in its
+# T past a band of 10 %, and the rule followed it one object at a time. Interleaved, 12 runs
+# each: 0.15 balanced again under the load in a median 13 steps (0.10: 20-21.5), with 0-1
+# objects moved back after the balance and 0-3 under the load after it (0.10: 0-2 and 1-6),
+# and the same 6 steps to balance. The balanced T's are 0.15-0.16 apart (0.10: 0.10-0.12),
+# inside the 25 % target.
 # --runs K: K runs in DIR/run1..K, then a JSON object with each run's summary and the medians
 # (tools/balance_report.py --aggregate). The plots are those of the last run.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (the balancer's T per
 # node vs step), summary.json (also printed on stdout), the metrics and logs.
 # --noise-floor: no nodes; the machines' own noise in the CPU time of fixed work (bench/work_noise)
 # alone and three at once, as JSON.
-# DSIM_BALANCE_FLAGS: more sim_node flags for every node (e.g. "--balance-dead-band 0.15").
+# DSIM_BALANCE_FLAGS: more sim_node flags for every node (e.g. "--async-bound 3";
+# a --balance-dead-band there takes the place of --dead-band).
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
 #        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
-#        [--scene FILE] [--split A,B,C] [--cooldown STEPS (5)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
+#        [--scene FILE] [--split A,B,C] [--cooldown STEPS (5)] [--dead-band F (0.15)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 dead_band=0.15 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
@@ -76,6 +84,7 @@ while [ $# -gt 0 ]; do
     --scene) scene=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --cooldown) cooldown=$2; shift 2 ;;
+    --dead-band) dead_band=$2; shift 2 ;;
     --noise-floor) noise_floor=1; shift ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "balance_experiment.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
@@ -83,6 +92,7 @@ while [ $# -gt 0 ]; do
 done
 case "$rule" in thesis|spread|static) ;; *) echo "balance_experiment.sh: --rule must be thesis, spread or static, got '$rule'" >&2; exit 2 ;; esac
 case "$isolation" in auto|cgroup|taskset) ;; *) echo "balance_experiment.sh: --isolation must be auto, cgroup or taskset, got '$isolation'" >&2; exit 2 ;; esac
+[[ "$dead_band" =~ ^0?\.[0-9]+$|^0$ ]] || { echo "balance_experiment.sh: --dead-band must be a fraction in [0, 1), got '$dead_band'" >&2; exit 2; }
 if [ -n "$split" ]; then
   [[ "$split" =~ ^[0-9]+,[0-9]+,[0-9]+$ ]] || { echo "balance_experiment.sh: --split needs 3 object counts A,B,C, got '$split'" >&2; exit 2; }
   [ "$rule" = static ] || { echo "balance_experiment.sh: --split is for --rule static (the balancing rules start with all objects on node 1)" >&2; exit 2; }
@@ -251,6 +261,7 @@ if [ "$rule" = static ]; then
 else
   common=(${DSIM_BALANCE_FLAGS:-} --scene "$scene" --nodes 1 --steps $(( steps + 20 )) --rate "$rate" --balance on
           --balance-start "$start" --balance-rule "$rule" --balance-cooldown "$cooldown" --domain "$domain")
+  [[ " ${DSIM_BALANCE_FLAGS:-} " == *" --balance-dead-band "* ]] || common+=(--balance-dead-band "$dead_band")
   joiner=(--own none)
 fi
 # --split: each node's ids (sim_node --own), "none" for a count of 0.
