@@ -34,7 +34,7 @@ def within(v, limit):
 def aggregate(paths):
     runs = [json.load(open(p)) for p in paths]
     keys = ["steps_to_balance", "spread_median_balanced", "migrations", "returned_moves",
-            "work_ms_median", "speed_factor_median"]
+            "back_and_forth_after_balance", "work_ms_median", "speed_factor_median"]
     out = {"runs": len(runs), "rule": runs[0].get("rule") if runs else None,
            "isolation": runs[0].get("isolation") if runs else None,
            "speeds": runs[0].get("speeds") if runs else None, "median": {}}
@@ -73,6 +73,10 @@ def aggregate(paths):
                                  for l in loads)}
         t["no_returns"] = {"median": (out["median"]["returned_moves"] or 0) == 0,
                            "every_run": all(r.get("returned_moves", 0) == 0 for r in runs)}
+        if all("back_and_forth_after_balance" in r for r in runs):
+            t["no_oscillation_after_balance"] = {
+                "median": out["median"]["back_and_forth_after_balance"] == 0,
+                "every_run": all(r["back_and_forth_after_balance"] == 0 for r in runs)}
     else:
         sp = out["median"]["spread_median_balanced"]
         t["noise_floor_within_10_percent"] = {
@@ -142,7 +146,8 @@ def main():
     spread = {}
     owner_of = {}       # object -> its owner at the previous step
     came_from = {}      # object -> the node it last came from
-    returns = []        # (step, object, node it went back to)
+    moved_at = {}       # object -> the step of its last move
+    returns = []        # (step, object, node it went back to, step of the move it undid)
     with open(os.path.join(a.dir, "series.dat"), "w") as out:
         out.write("# step " + " ".join(f"objects_{n}" for n in nodes) + " " +
                   " ".join(f"iter_ms_{n}" for n in nodes) + "\n")
@@ -156,8 +161,9 @@ def main():
                     prev = owner_of.get(i)
                     if prev is not None and prev != n:
                         if came_from.get(i) == n:
-                            returns.append((s, i, n))
+                            returns.append((s, i, n, moved_at.get(i)))
                         came_from[i] = prev
+                        moved_at[i] = s
                     owner_of[i] = n
             if all_ids is None:
                 all_ids = set(owned)
@@ -199,7 +205,7 @@ def main():
         "objects_missing": missing,
         "migrations": sum(summaries[n].get("migrations_out", 0) for n in summaries),
         "returned_moves": len(returns),
-        "returns": [{"step": s, "object": i, "to": n} for s, i, n in returns[:20]],
+        "returns": [{"step": s, "object": i, "to": n} for s, i, n, _ in returns[:20]],
         "skipped_steps": sum(summaries[n].get("skipped_steps", 0) for n in summaries),
         "rejected": {n: summaries[n].get("rejected", {}) for n in summaries},
         "spread_median_balanced": sorted(balanced)[len(balanced) // 2] if balanced else None,
@@ -222,12 +228,24 @@ def main():
         # are the rule doing its work, not oscillation; before it and under it nothing changes
         # once balanced.
         result["returned_moves_by_phase"] = {
-            "before_load": sum(1 for s, _, _ in returns if s < a.load_from),
-            "under_load": sum(1 for s, _, _ in returns if a.load_from <= s < a.load_until),
-            "after_load": sum(1 for s, _, _ in returns if s >= a.load_until)}
+            "before_load": sum(1 for s, *_ in returns if s < a.load_from),
+            "under_load": sum(1 for s, *_ in returns if a.load_from <= s < a.load_until),
+            "after_load": sum(1 for s, *_ in returns if s >= a.load_until)}
         result["load"] = {"from": a.load_from, "until": a.load_until,
                           "steps_to_rebalance": rebalance(a.load_from, a.load_until),
                           "steps_to_rebalance_after": rebalance(a.load_until, -1)}
+    # Oscillation after balance: an object that went back to the node it had left, both moves
+    # while nothing changed and the nodes were balanced (from the balance to the load's start,
+    # from the balance under the load to its end; without the load, from the balance on).
+    steady = []
+    if result["steps_to_balance"] >= 0:
+        steady.append((a.start + result["steps_to_balance"], a.load_from if a.load_from >= 0 else 1 << 30))
+    if a.load_from >= 0 and result["load"]["steps_to_rebalance"] >= 0:
+        steady.append((a.load_from + result["load"]["steps_to_rebalance"], a.load_until))
+    in_steady = lambda t: t is not None and any(lo <= t < hi for lo, hi in steady)
+    result["back_and_forth_after_balance"] = sum(
+        1 for s, _, _, before in returns if in_steady(s) and in_steady(before) and
+        any(lo <= before and s < hi for lo, hi in steady))
     print(json.dumps(result))
     return 0
 
