@@ -92,7 +92,10 @@ int RunCommand(const CommandOptions& o) {
   size_t last_nodes = 0;
   auto stable_since = start;
   // Authentication handshakes take longer than plain discovery, one peer after the other.
-  const auto settle = std::chrono::milliseconds(o.discovery.identity_dir.empty() ? 300 : 1500);
+  // Plain discovery reaches the nodes one by one as well: on a loaded machine (the test suite
+  // running two at a time) a second node matched more than 300 ms after the first, the
+  // command went to the first alone, and the world stayed paused.
+  const auto settle = std::chrono::milliseconds(o.discovery.identity_dir.empty() ? 1000 : 1500);
   while (true) {
     NodeTiming t;
     eprosima::fastdds::dds::SampleInfo info;

@@ -245,9 +245,10 @@ TEST(ForeignInput, BadPredictionEventsAreRejectedAndCounted) {
 TEST(Commands, OperatorSteersARunningWorld) {
   const std::string dir = TempDir("commands");
   const std::string scene = Source("scenes/human_figure.yaml");
-  // Long enough for four dsim command processes to discover the node, one after the other.
+  // Long enough for five dsim command processes to discover the node, one after the other
+  // (each waits a second for its matches to hold): 15 s.
   Child node({Bin("sim_node"), "--node-id", "1", "--own", "all", "--scene", scene, "--steps",
-              "5000", "--rate", "800", "--domain", std::to_string(Domain()), "--metrics",
+              "12000", "--rate", "800", "--domain", std::to_string(Domain()), "--metrics",
               dir + "/m1"});
   WaitForLines(dir + "/m1", 100);
   auto command = [&](std::vector<std::string> args) {
