@@ -298,7 +298,6 @@ void World::Predict() {
   const double linear_decay = std::exp(-0.5 * h * scene_.drag.linear);
   const double angular_decay = std::exp(-0.5 * h * scene_.drag.angular);
   const auto t0 = Clock::now();
-  for (auto& b : bodies_) b.cost_s = 0;
   // A body's time runs from the end of the previous one, the skipped bodies' test included.
   cost_timer_.Reset(bodies_.size());
   cost_timer_.Start();

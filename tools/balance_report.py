@@ -242,10 +242,9 @@ def main():
         steady.append((a.start + result["steps_to_balance"], a.load_from if a.load_from >= 0 else 1 << 30))
     if a.load_from >= 0 and result["load"]["steps_to_rebalance"] >= 0:
         steady.append((a.load_from + result["load"]["steps_to_rebalance"], a.load_until))
-    in_steady = lambda t: t is not None and any(lo <= t < hi for lo, hi in steady)
     result["back_and_forth_after_balance"] = sum(
-        1 for s, _, _, before in returns if in_steady(s) and in_steady(before) and
-        any(lo <= before and s < hi for lo, hi in steady))
+        1 for s, _, _, before in returns
+        if before is not None and any(lo <= before and s < hi for lo, hi in steady))
     print(json.dumps(result))
     return 0
 
