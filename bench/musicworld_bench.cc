@@ -1,19 +1,30 @@
 // MusicWorld on real drumming (not a test): every take of a directory of hand traces with the
 // kit's MIDI hits (NAME_left.csv, NAME_right.csv, NAME_hits.csv; docs/file_formats.md "Drum
-// hits"), sounds scheduled a lead ahead by each method of predictor/hit_eval.h, scored against
-// the hits shifted by each take's fitted tracker-to-MIDI lag (predictor/real_hits.h).
+// hits"), sounds scheduled a lead ahead by each method of predictor/hit_eval.h (the pose
+// schedules and the time-to-contact ones), scored against the kit's hits on its own clock, every
+// method knowing of the scored take only its past (predictor/real_hits.h, "causal calibration").
 //
-// The one free parameter, the head quantile (where between a hand's lowest points the pads are
-// taken), is chosen on the fitting takes (every other take in name order, --fit even|odd) by the
-// Kalman filter's hits on time; the figures are those of the other takes, with the ceiling (the
-// hands' own lowest points in hindsight) beside them. Prints one JSON object.
+// The takes are split in two by name order (every other take): the training takes (--fit
+// even|odd, or both splits in turn) choose every parameter, and the test takes are scored with
+// them; both halves' figures are printed. Chosen on the training takes:
+// - the lag prior (the median lag over their hits, used before a take's own warm-up);
+// - the pose methods' head quantile, by the Kalman filter's hits on time (as before);
+// - the time-to-contact methods' fit (degree and window), head quantile, confidence
+//   (max_sigma_s), fusion gate and cancellation threshold, one after the other, each by its
+//   method's hits on time less its false hits;
+// - whether the cancellation is kept: only where it removes more false hits than it loses hits.
+// The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
+// ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
-// Usage: musicworld_bench --data DIR [--units-per-m U] [--lead L] [--fit even|odd]
+// Usage: musicworld_bench --data DIR [--units-per-m U] [--lead L] [--fit even|odd|both]
 //        [--noise FILE] [--takes-json]
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -57,6 +68,48 @@ std::vector<Take> LoadTakes(const std::string& dir, double units_per_m) {
   return takes;
 }
 
+// The median of the lag pairs of the takes (the lag prior), from their hindsight bottoms.
+double LagPrior(const std::vector<const Take*>& takes, const pr::StrokeOptions& so) {
+  std::vector<double> all;
+  for (const Take* t : takes) {
+    const std::vector<pr::StrokeBottom> b[2] = {pr::StrokeBottoms(t->hands[0], so),
+                                                pr::StrokeBottoms(t->hands[1], so)};
+    const pr::HandHits h = pr::AssignHits(t->hits, b);
+    for (int k = 0; k < 2; ++k)
+      all.insert(all.end(), h.lag_pairs_s[k].begin(), h.lag_pairs_s[k].end());
+  }
+  if (all.empty()) return pr::StrokeOptions::kNominalLag;
+  std::sort(all.begin(), all.end());
+  return all[all.size() / 2];
+}
+
+struct Totals {
+  std::map<std::string, pr::HitScore> methods;
+  std::vector<pr::TakeScore> per_take;
+};
+
+Totals Evaluate(const std::vector<const Take*>& takes, const pr::PredictorConfig& config,
+                const pr::TakeEvalOptions& o, bool keep_takes) {
+  Totals t;
+  for (const Take* take : takes) {
+    pr::TakeScore s = pr::EvaluateTake(take->hands, take->hits, config, o);
+    t.methods["ceiling"] = pr::MergeScores(t.methods["ceiling"], s.ceiling);
+    for (const auto& [m, score] : s.methods)
+      t.methods[pr::HitMethodName(m)] = pr::MergeScores(t.methods[pr::HitMethodName(m)], score);
+    for (const auto& [m, score] : s.contact_methods)
+      t.methods[pr::ContactMethodName(m)] =
+          pr::MergeScores(t.methods[pr::ContactMethodName(m)], score);
+    if (keep_takes) t.per_take.push_back(std::move(s));
+  }
+  return t;
+}
+
+// What the training takes choose the time-to-contact parameters by: hits on time, less the false
+// hits beyond 15 % of the hits (the target's bound on false hits, as a penalty).
+double Merit(const pr::HitScore& s) {
+  return s.hits_on_time - std::max(0.0, s.false_hits - 0.15 * s.hits_true);
+}
+
 nlohmann::json ScoreJson(const pr::HitScore& s) {
   const double n = std::max(1, s.hits_true);
   return {{"hits_true", s.hits_true},
@@ -76,7 +129,7 @@ nlohmann::json ScoreJson(const pr::HitScore& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"MusicWorld on real drumming: sounds a lead ahead against the kit's MIDI hits"};
-  std::string data, noise_file, fit = "even";
+  std::string data, noise_file, fit = "both";
   double units_per_m = 1.0, lead = 1.0 / 15;
   bool takes_json = false;
   app.add_option("--data", data, "directory of NAME_left.csv, NAME_right.csv, NAME_hits.csv")
@@ -84,11 +137,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_option("--units-per-m", units_per_m, "trace units per metre")->check(CLI::PositiveNumber);
   app.add_option("--lead", lead, "sound pipeline lead (s)")->check(CLI::Range(0.001, 1.0));
-  app.add_option("--fit", fit, "the takes the head quantile is chosen on")
-      ->check(CLI::IsMember({"even", "odd"}));
+  app.add_option("--fit", fit, "the training takes (every other in name order), or both splits")
+      ->check(CLI::IsMember({"even", "odd", "both"}));
   app.add_option("--noise", noise_file, "noise model (default: the shipped one)")
       ->check(CLI::ExistingFile);
-  app.add_flag("--takes-json", takes_json, "add every scored take's figures");
+  app.add_flag("--takes-json", takes_json, "add every test take's figures");
   CLI11_PARSE(app, argc, argv);
   try {
     const std::vector<Take> takes = LoadTakes(data, units_per_m);
@@ -99,72 +152,132 @@ int main(int argc, char** argv) {
     }
     pr::PredictorConfig config;
     config.noise = noise_file.empty() ? pr::DefaultNoiseModel() : pr::LoadNoiseModel(noise_file);
-    pr::TakeEvalOptions o;
-    o.hit.lead_s = lead;
-    const size_t fit_parity = fit == "even" ? 0 : 1;
-    const auto evaluate = [&](size_t parity, double q, std::vector<pr::TakeScore>* per_take) {
-      pr::TakeEvalOptions oq = o;
-      oq.head_quantile = q;
-      std::map<std::string, pr::HitScore> total;
-      pr::HitScore ceiling;
-      for (size_t i = parity; i < takes.size(); i += 2) {
-        const pr::TakeScore s = pr::EvaluateTake(takes[i].hands, takes[i].hits, config, oq);
-        ceiling = pr::MergeScores(ceiling, s.ceiling);
-        for (const auto& [m, score] : s.methods)
-          total[pr::HitMethodName(m)] = pr::MergeScores(total[pr::HitMethodName(m)], score);
-        if (per_take) per_take->push_back(s);
+    nlohmann::json out = {{"data", data},
+                          {"units_per_m", units_per_m},
+                          {"lead_s", lead},
+                          {"on_time_s", pr::TakeEvalOptions().hit.on_time_s},
+                          {"splits", nlohmann::json::object()}};
+    std::vector<size_t> parities;
+    if (fit != "odd") parities.push_back(0);
+    if (fit != "even") parities.push_back(1);
+    for (size_t parity : parities) {
+      std::vector<const Take*> train, test;
+      for (size_t i = 0; i < takes.size(); ++i)
+        (i % 2 == parity ? train : test).push_back(&takes[i]);
+      pr::TakeEvalOptions o;
+      o.hit.lead_s = lead;
+      o.lag_prior_s = LagPrior(train, o.stroke);
+      // The pose methods' head quantile.
+      nlohmann::json chosen = {{"lag_prior_ms", 1e3 * o.lag_prior_s}};
+      {
+        pr::TakeEvalOptions oq = o;
+        oq.contact_methods = false;
+        int best = -1;
+        for (double q : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}) {
+          oq.head_quantile = q;
+          const int on_time = Evaluate(train, config, oq, false).methods.at("kalman").hits_on_time;
+          if (on_time > best) {
+            best = on_time;
+            o.head_quantile = q;
+          }
+        }
+        chosen["pose_head_quantile"] = o.head_quantile;
       }
-      total["ceiling"] = ceiling;
-      return total;
-    };
-    double best_q = 0.5;
-    int best_on_time = -1;
-    nlohmann::json fit_curve = nlohmann::json::array();
-    for (double q : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9}) {
-      const auto total = evaluate(fit_parity, q, nullptr);
-      const int on_time = total.at("kalman").hits_on_time;
-      fit_curve.push_back({{"head_quantile", q}, {"kalman_on_time", on_time}});
-      if (on_time > best_on_time) {
-        best_on_time = on_time;
-        best_q = q;
-      }
-    }
-    std::vector<pr::TakeScore> per_take;
-    const auto total = evaluate(1 - fit_parity, best_q, &per_take);
-    nlohmann::json methods = nlohmann::json::object();
-    for (const auto& [name, score] : total) methods[name] = ScoreJson(score);
-    std::vector<double> lags;
-    nlohmann::json takes_out = nlohmann::json::array();
-    for (size_t i = 1 - fit_parity, k = 0; i < takes.size(); i += 2, ++k) {
-      const pr::TakeScore& s = per_take[k];
-      lags.push_back(1e3 * s.lag_s);
+      // The time-to-contact methods, one parameter after the other, on the training takes.
+      pr::TakeEvalOptions oc = o;
+      oc.hit_methods = false;
+      const auto choose = [&](const char* method, const std::vector<double>& values,
+                              const std::function<void(pr::TakeEvalOptions*, double)>& set) {
+        double best_v = values.front();
+        double best = -std::numeric_limits<double>::infinity();
+        for (double v : values) {
+          pr::TakeEvalOptions trial = oc;
+          set(&trial, v);
+          const double m = Merit(Evaluate(train, config, trial, false).methods.at(method));
+          if (m > best) {
+            best = m;
+            best_v = v;
+          }
+        }
+        set(&oc, best_v);
+        return best_v;
+      };
+      // Fits: (degree, window) coded as degree * 10 + window.
+      const double fit_code =
+          choose("contact", {14, 15, 24, 25, 26, 35, 36}, [](auto* t, double v) {
+            t->contact.fit.degree = static_cast<int>(v) / 10;
+            t->contact.fit.window = static_cast<int>(v) % 10;
+          });
+      const double q = choose("contact", {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9},
+                              [](auto* t, double v) { t->head_quantile = v; });
+      const double max_sigma = choose("contact", {0.005, 0.01, 0.02, 0.04, 0.08, 1.0},
+                                      [](auto* t, double v) { t->contact.max_sigma_s = v; });
+      const double gate = choose("contact_rhythm", {1, 2, 3, 5, 1e3},
+                                 [](auto* t, double v) { t->contact.fuse_gate_sigmas = v; });
+      const double cancel = choose("contact_rhythm_cancel", {1, 2, 3, 5, 8, 13},
+                                   [](auto* t, double v) { t->contact.cancel_sigmas = v; });
+      chosen["contact_degree"] = static_cast<int>(fit_code) / 10;
+      chosen["contact_window"] = static_cast<int>(fit_code) % 10;
+      chosen["contact_head_quantile"] = q;
+      chosen["contact_max_sigma_s"] = max_sigma;
+      chosen["fuse_gate_sigmas"] = gate;
+      chosen["cancel_sigmas"] = cancel;
+      o.contact = oc.contact;
+      const auto run = [&](const std::vector<const Take*>& set, bool keep) {
+        Totals pose = Evaluate(
+            set, config,
+            [&] {
+              pr::TakeEvalOptions x = o;
+              x.contact_methods = false;
+              return x;
+            }(),
+            keep);
+        const Totals contact = Evaluate(set, config, oc, false);
+        for (const auto& [name, score] : contact.methods)
+          if (name != "ceiling") pose.methods[name] = score;
+        return pose;
+      };
+      const Totals tr = run(train, false), te = run(test, takes_json);
+      const auto cancel_effect = [](const Totals& t) {
+        const pr::HitScore& a = t.methods.at("contact_rhythm");
+        const pr::HitScore& b = t.methods.at("contact_rhythm_cancel");
+        return nlohmann::json{{"false_removed", a.false_hits - b.false_hits},
+                              {"hits_lost", b.missed - a.missed},
+                              {"on_time_change", b.hits_on_time - a.hits_on_time}};
+      };
+      const nlohmann::json eff_train = cancel_effect(tr), eff_test = cancel_effect(te);
+      chosen["cancellation_kept"] =
+          eff_train["false_removed"].get<int>() > eff_train["hits_lost"].get<int>();
+      nlohmann::json names_train = nlohmann::json::array(), names_test = nlohmann::json::array();
+      for (const Take* t : train) names_train.push_back(t->name);
+      for (const Take* t : test) names_test.push_back(t->name);
+      nlohmann::json m_train = nlohmann::json::object(), m_test = nlohmann::json::object();
+      for (const auto& [name, score] : tr.methods) m_train[name] = ScoreJson(score);
+      for (const auto& [name, score] : te.methods) m_test[name] = ScoreJson(score);
+      nlohmann::json split = {{"train_takes", names_train},
+                              {"test_takes", names_test},
+                              {"chosen_on_train", chosen},
+                              {"train", {{"methods", m_train}, {"cancellation", eff_train}}},
+                              {"test", {{"methods", m_test}, {"cancellation", eff_test}}}};
       if (takes_json) {
-        nlohmann::json m = nlohmann::json::object();
-        for (const auto& [method, score] : s.methods)
-          m[pr::HitMethodName(method)] = ScoreJson(score);
-        m["ceiling"] = ScoreJson(s.ceiling);
-        takes_out.push_back({{"take", takes[i].name},
-                             {"lag_ms", 1e3 * s.lag_s},
-                             {"lag_pairs", s.lag_pairs},
-                             {"head_z_m", {s.head_z[0], s.head_z[1]}},
-                             {"methods", m}});
+        nlohmann::json per = nlohmann::json::array();
+        for (size_t k = 0; k < te.per_take.size(); ++k) {
+          const pr::TakeScore& s = te.per_take[k];
+          nlohmann::json m = nlohmann::json::object();
+          for (const auto& [method, score] : s.methods)
+            m[pr::HitMethodName(method)] = ScoreJson(score);
+          m["ceiling"] = ScoreJson(s.ceiling);
+          per.push_back({{"take", test[k]->name},
+                         {"lag_hindsight_ms", 1e3 * s.lag_s},
+                         {"lag_pairs", s.lag_pairs},
+                         {"head_z_m_at_end", {s.head_z[0], s.head_z[1]}},
+                         {"methods", m}});
+        }
+        split["test_takes_figures"] = per;
       }
+      out["splits"][parity == 0 ? "fit_even_score_odd" : "fit_odd_score_even"] = split;
     }
-    std::sort(lags.begin(), lags.end());
-    nlohmann::json j = {{"data", data},
-                        {"units_per_m", units_per_m},
-                        {"lead_s", lead},
-                        {"on_time_s", o.hit.on_time_s},
-                        {"takes_fit", (takes.size() + 1 - fit_parity) / 2},
-                        {"takes_scored", per_take.size()},
-                        {"head_quantile", best_q},
-                        {"fit_curve", fit_curve},
-                        {"lag_ms_min", lags.front()},
-                        {"lag_ms_median", lags[lags.size() / 2]},
-                        {"lag_ms_max", lags.back()},
-                        {"methods", methods}};
-    if (takes_json) j["takes"] = takes_out;
-    std::cout << j.dump(1) << std::endl;
+    std::cout << out.dump(1) << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "musicworld_bench: " << e.what() << std::endl;
     return 1;

@@ -219,6 +219,72 @@ Decisions StrikePolicy::OnAlarm(uint32_t sensor, const Alarm& alarm, int64_t now
   return d;
 }
 
+Decisions StrikePolicy::OnContactForecast(uint32_t sensor, int instrument, const ContactForecast& f,
+                                          const ContactRule& rule, int64_t next_interval_ns) {
+  const std::pair<const char*, double> values[] = {{"sigma_s", f.sigma_s},
+                                                   {"speed", f.speed},
+                                                   {"clearance_sigmas", f.clearance_sigmas},
+                                                   {"rule.lead_s", rule.lead_s},
+                                                   {"rule.max_sigma_s", rule.max_sigma_s},
+                                                   {"rule.cancel_sigmas", rule.cancel_sigmas}};
+  for (const auto& [name, value] : values) {
+    if (!std::isfinite(value) || value < 0) {
+      throw std::invalid_argument("StrikePolicy::OnContactForecast: sensor " +
+                                  std::to_string(sensor) + " has " + name + " " +
+                                  std::to_string(value) + "; it must be a finite value >= 0");
+    }
+  }
+  Decisions d;
+  const Key key(sensor, instrument);
+  ContactKey& k = contact_[key];
+  const int64_t lead_ns = static_cast<int64_t>(std::llround(rule.lead_s * 1e9));
+  const int64_t now = f.sample_t_ns;
+  // A later forecast against the pending sound.
+  auto pending = k.sound_id ? pending_.find(k.sound_id) : pending_.end();
+  if (pending != pending_.end() && now >= pending->second.release_ns) pending = pending_.end();
+  if (rule.cancel_sigmas > 0 && pending != pending_.end()) {
+    const ScheduleSound& s = pending->second.sound;
+    double sigma = 0;
+    if (!f.contact) {
+      sigma = f.clearance_sigmas;
+    } else {
+      const double late = (f.contact_t_ns - s.t_ns) * 1e-9 - options_.arrival_tolerance_s;
+      sigma = late > 0 ? late / std::max(f.sigma_s, 1e-6) : 0.0;
+    }
+    if (sigma > rule.cancel_sigmas) {
+      CancelEvidence evidence;
+      evidence.reason = CancelReason::kNotReaching;
+      evidence.model = f.model;
+      evidence.alarm = 0;
+      evidence.sigma = sigma;
+      d.cancelled.push_back({s.sound_id, sensor, instrument, evidence});
+      pending_.erase(pending);
+      k.sound_id = 0;
+      k.armed = true;
+      d.rearmed.push_back({sensor, instrument, false});
+    }
+  }
+  const bool imminent = f.contact && f.contact_t_ns - now <= lead_ns + next_interval_ns;
+  if (!k.armed && now >= k.sound_t_ns && !imminent) {
+    k.armed = true;
+    d.rearmed.push_back({sensor, instrument, false});
+  }
+  if (k.armed && imminent && f.sigma_s <= rule.max_sigma_s) {
+    ScheduleSound s;
+    s.sound_id = ++last_id_;
+    s.sensor = sensor;
+    s.instrument = instrument;
+    s.t_ns = std::max(f.contact_t_ns, now + lead_ns);
+    s.strike_speed = f.speed;
+    pending_[s.sound_id] = {s, s.t_ns - release_ns_};
+    d.scheduled.push_back(s);
+    k.armed = false;
+    k.sound_t_ns = s.t_ns;
+    k.sound_id = s.sound_id;
+  }
+  return d;
+}
+
 std::vector<uint64_t> StrikePolicy::Release(int64_t now_ns) {
   std::vector<uint64_t> released;
   for (auto it = pending_.begin(); it != pending_.end();) {

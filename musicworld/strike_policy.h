@@ -28,6 +28,17 @@
 //   the predicted tip is still inside, the next sound-lead pose schedules it again, a lead
 //   later, and that sound is not checked so again (by its last samples the stick may have
 //   struck and rebounded).
+// - Contact forecast (OnContactForecast, the time-to-contact schedule): a forecast that the
+//   stick meets an instrument at a time t_c (with standard deviation sigma) schedules the sound
+//   for t_c once the contact is within the lead (t_c - sample <= lead + the interval to the
+//   next sample, so that the next sample would be too late) and sigma <= max_sigma_s; a sound
+//   is never due before sample + lead (the pipeline's delay). One sound per stroke: the key
+//   re-arms once its sound's time has passed and no contact is imminent. With cancel_sigmas > 0
+//   a pending sound is cancelled (kNotReaching, no alarm) when a later forecast says the
+//   contact comes later than the sound's time plus arrival_tolerance_s by more than
+//   cancel_sigmas of its standard deviation, or that no contact lies ahead and the stick is
+//   cancel_sigmas standard deviations of the stream's noise clear of the instrument; the key is
+//   then re-armed (the next imminent forecast schedules again, a lead later).
 // Every cancellation names its evidence (CancelEvidence): the rule, the predictor model and
 // alarm kind behind it, and how many standard deviations of its noise the evidence was out.
 //
@@ -126,6 +137,26 @@ struct Rearm {
   bool inside = false;  // re-armed by a kLateArrival cancellation while the predicted tip is inside
 };
 
+// A forecast of a stick's contact with one instrument (time to contact), made at sample_t_ns.
+struct ContactForecast {
+  int64_t sample_t_ns = 0;   // the latest sample's time
+  bool contact = false;      // a contact lies ahead (or the stick is inside now)
+  int64_t contact_t_ns = 0;  // when (the sound's time if scheduled); >= sample_t_ns - lead
+  double sigma_s = 0;        // its standard deviation (s, >= 0)
+  double speed = 0;          // m/s into the instrument (>= 0)
+  // Without a contact ahead: how far the stick is clear of the instrument, in standard
+  // deviations of the stream's noise (>= 0; the evidence of a kNotReaching cancellation).
+  double clearance_sigmas = 0;
+  uint32_t model = 0;  // PREDICTOR_*: the model that made it
+};
+
+// How contact forecasts schedule and cancel.
+struct ContactRule {
+  double lead_s = 1.0 / 15;  // a sound is decided at least this long before its time
+  double max_sigma_s = 1.0;  // schedule only forecasts at least this certain (s)
+  double cancel_sigmas = 0;  // 0: no cancellation by later forecasts
+};
+
 struct Decisions {
   std::vector<ScheduleSound> scheduled;
   std::vector<CancelSound> cancelled;
@@ -188,6 +219,12 @@ class StrikePolicy {
   // An alarm of `sensor`'s predictor at now_ns (braking or another kind). Throws
   // std::invalid_argument when the alarm's sigma is negative or not finite.
   Decisions OnAlarm(uint32_t sensor, const Alarm& alarm, int64_t now_ns);
+  // A contact forecast of `sensor` with `instrument` (OnContactForecast in the rules above);
+  // next_interval_ns: the expected interval to the next forecast (the last sample interval).
+  // Throws std::invalid_argument on a negative or non-finite sigma, speed or clearance, or a
+  // rule with a negative or non-finite value.
+  Decisions OnContactForecast(uint32_t sensor, int instrument, const ContactForecast& f,
+                              const ContactRule& rule, int64_t next_interval_ns);
   // Drops the sounds released by now_ns (no longer cancellable); returns their ids.
   std::vector<uint64_t> Release(int64_t now_ns);
 
@@ -225,6 +262,12 @@ class StrikePolicy {
   // Strikes a kLateArrival cancellation re-armed while the predicted tip was still inside.
   std::set<Key> rearmed_inside_;
   std::map<uint64_t, Pending> pending_;  // unreleased sounds, by id
+  struct ContactKey {
+    bool armed = true;
+    int64_t sound_t_ns = 0;  // the last sound's time
+    uint64_t sound_id = 0;   // the last sound, while pending
+  };
+  std::map<Key, ContactKey> contact_;
   uint64_t last_id_ = 0;
 };
 

@@ -22,12 +22,15 @@ class DrumHead : public musicworld::InstrumentGeometry {
   Eigen::Vector3d Outward(int, const Eigen::Vector3d&) const override {
     return Eigen::Vector3d::UnitZ();
   }
+  // A head learned as the stream goes: its height as known now.
+  void set_height(double h) { h_ = h; }
 
  private:
   double h_;
 };
-constexpr int kHead = 0;         // the one instrument
-constexpr uint32_t kSensor = 1;  // the trace's one sensor
+constexpr int kHead = 0;            // the one instrument
+constexpr double kNoHeadYet = 1e9;  // m: a head below anything, before one is known
+constexpr uint32_t kSensor = 1;     // the trace's one sensor
 
 // Trace time (s) on the policy's clock (ns).
 int64_t Ns(double t) { return static_cast<int64_t>(std::llround(t * 1e9)); }
@@ -106,7 +109,7 @@ std::vector<double> TrueHits(const Trace& trace, double h) {
 std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
                                            const PredictorConfig& config, const HitEvalOptions& o) {
   std::vector<ScheduledSound> sounds;
-  const double h = o.drum_height, L = o.lead_s;
+  const double L = o.lead_s;
   const Model model =
       method == HitMethod::kSmoothVelocity ? Model::kSmoothVelocity : Model::kKalman;
   SensorPredictor predictor(model, config);
@@ -114,7 +117,7 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   if (method == HitMethod::kKalmanCancel)
     bank = std::make_unique<SensorPredictor>(Model::kMultipleModel, config);
   // The strikes, cancellations and re-arms: the policy sim_node runs live, against the head.
-  const DrumHead head(h);
+  DrumHead head(o.drum_height);
   musicworld::StrikePolicyOptions policy_options;
   policy_options.sound_tolerance_s = o.match_window_s;
   policy_options.rearm_distance_m = HitEvalOptions::kRearmHeight;
@@ -136,6 +139,11 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
   for (const TraceSample& s : trace.samples) {
     alarms.clear();
     bank_alarms.clear();
+    if (o.head_at) {
+      const double known = o.head_at(s.t);
+      head.set_height(std::isfinite(known) ? known : -kNoHeadYet);
+    }
+    const double h = o.head_at ? o.head_at(s.t) : o.drum_height;
     if (method == HitMethod::kRaw) {
       // The samples themselves: a contact is seen once the rebound has begun, two samples
       // after the lowest one (the V of TrueHits), and sounds a pipeline delay after.
@@ -189,6 +197,115 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
     }
     for (const Alarm& a : bank_alarms) cancel(policy.OnAlarm(kSensor, PolicyAlarm(a), now_ns), s.t);
     policy.Release(now_ns);
+  }
+  return sounds;
+}
+
+const char* ContactMethodName(ContactMethod m) {
+  switch (m) {
+    case ContactMethod::kContact:
+      return "contact";
+    case ContactMethod::kRhythm:
+      return "rhythm";
+    case ContactMethod::kFused:
+      return "contact_rhythm";
+    case ContactMethod::kFusedCancel:
+      return "contact_rhythm_cancel";
+  }
+  return "?";
+}
+
+const std::vector<ContactMethod>& AllContactMethods() {
+  static const std::vector<ContactMethod> all = {ContactMethod::kContact, ContactMethod::kRhythm,
+                                                 ContactMethod::kFused,
+                                                 ContactMethod::kFusedCancel};
+  return all;
+}
+
+std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
+                                                  const std::function<double(double)>& head_at,
+                                                  const std::function<double(double)>& lag_at,
+                                                  std::vector<KitHit> kit_hits, int limb,
+                                                  ContactMethod method,
+                                                  const ContactScheduleOptions& o) {
+  std::sort(kit_hits.begin(), kit_hits.end(),
+            [](const KitHit& a, const KitHit& b) { return a.known_t < b.known_t; });
+  std::vector<ScheduledSound> sounds;
+  ContactPredictor kin(o.fit);
+  RhythmPrior rhythm(o.rhythm);
+  const DrumHead head(0);  // the policy's geometry is unused by contact forecasts
+  musicworld::StrikePolicyOptions po;
+  po.release_s = o.release_s;
+  po.arrival_tolerance_s = o.arrival_tolerance_s;
+  musicworld::StrikePolicy policy(head, po);
+  musicworld::ContactRule rule;
+  rule.lead_s = o.lead_s;
+  rule.max_sigma_s = method == ContactMethod::kRhythm ? 1.0 : o.max_sigma_s;
+  rule.cancel_sigmas = method == ContactMethod::kFusedCancel ? o.cancel_sigmas : 0.0;
+  std::map<uint64_t, size_t> sound_of;
+  size_t next_hit = 0;
+  const bool uses_kin = method != ContactMethod::kRhythm;
+  const bool uses_rhythm = method != ContactMethod::kContact;
+  for (const TraceSample& s : hand.samples) {
+    while (next_hit < kit_hits.size() && kit_hits[next_hit].known_t <= s.t) {
+      rhythm.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb);
+      ++next_hit;
+    }
+    kin.Add(s.t, s.position.z());
+    const double h = head_at(s.t);
+    const double lag = lag_at(s.t);
+    musicworld::ContactForecast f;
+    f.sample_t_ns = Ns(s.t);
+    f.model = kCodeContact;
+    double t_c = 0, var = 0;
+    bool have = false;
+    ContactForecastFit k;
+    if (uses_kin && kin.ready() && std::isfinite(h)) {
+      k = kin.Forecast(h);
+      if (k.crossing || k.inside) {
+        have = true;
+        t_c = k.t - lag;
+        var = k.sigma_t * k.sigma_t;
+        f.speed = std::max(0.0, k.speed);
+      } else {
+        const double noise = std::max(kin.noise_sigma(), 1e-6);
+        f.clearance_sigmas = k.velocity >= 0 ? std::max(0.0, k.height) / noise : 0.0;
+      }
+    }
+    if (uses_rhythm) {
+      const RhythmForecast r = rhythm.Next(limb, s.t);
+      if (r.valid && !uses_kin) {
+        have = true;
+        t_c = r.t;
+        var = r.sigma * r.sigma;
+      } else if (r.valid && have && !k.inside) {
+        const double vr = r.sigma * r.sigma;
+        if (std::abs(r.t - t_c) <= o.fuse_gate_sigmas * std::sqrt(var + vr)) {
+          t_c = (t_c * vr + r.t * var) / (var + vr);
+          var = var * vr / (var + vr);
+        }
+      }
+    }
+    f.contact = have;
+    f.contact_t_ns = Ns(t_c);
+    f.sigma_s = std::sqrt(var);
+    const int64_t next = Ns(kin.last_interval());
+    const musicworld::Decisions d = policy.OnContactForecast(kSensor, kHead, f, rule, next);
+    for (const auto& c : d.cancelled) {
+      ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
+      snd.cancelled = true;
+      snd.cancelled_t = s.t;
+      snd.evidence = c.evidence;
+    }
+    for (const auto& sc : d.scheduled) {
+      ScheduledSound snd;
+      snd.decided_t = s.t;
+      snd.t = sc.t_ns * 1e-9;
+      snd.velocity = sc.strike_speed;
+      sound_of[sc.sound_id] = sounds.size();
+      sounds.push_back(snd);
+    }
+    policy.Release(f.sample_t_ns);
   }
   return sounds;
 }

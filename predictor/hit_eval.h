@@ -37,11 +37,15 @@
 //   matched) sound within 50 ms of it; the other sounds are false hits; the timing error is |sound
 //   - true contact|; a hit is on time when that error is at most 10 ms.
 #include <array>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "musicworld/strike_policy.h"
+#include "predictor/contact.h"
 #include "predictor/predictors.h"
+#include "predictor/rhythm.h"
 #include "predictor/trace.h"
 
 namespace dsim::predictor {
@@ -58,6 +62,9 @@ struct HitEvalOptions {
   // and the match window: on the drummer's hits the estimate is within 15 ms of the sound's
   // time 95 % of the time, and for the feints the filter schedules early it is 25-100 ms late.
   double arrival_tolerance_s = 0.030;
+  // When set, the head's height as known at each sample's time (a head learned causally from
+  // the stream); else drum_height throughout.
+  std::function<double(double)> head_at;
   static constexpr double kRearmHeight = 0.005;  // m above the head
   // A contact: a lowest sample within kSearchHeight of the head whose V apex (fall and
   // rebound lines extended) lies within kContactTolerance of it (a feint stops 1-3 cm above).
@@ -114,6 +121,49 @@ std::vector<double> TrueHits(const Trace& trace, double drum_height);
 std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
                                            const PredictorConfig& config,
                                            const HitEvalOptions& options);
+
+// Time-to-contact schedules (musicworld::StrikePolicy::OnContactForecast), one hand:
+// - kContact: the hand's height fitted over its recent samples (ContactPredictor), the crossing
+//   of the head solved for, the sound scheduled for it once within the lead and confident.
+// - kRhythm: the rhythm prior alone (RhythmPrior: the kit's past hits, as they happen), the
+//   limb's next predicted hit scheduled once within the lead.
+// - kFused: the kinematic crossing and the rhythm prior's next hit, fused by inverse variance
+//   where they agree within fuse_gate_sigmas (else the kinematic one alone); scheduled as
+//   kContact.
+// - kFusedCancel: kFused, and a pending sound cancelled on later forecasts (ContactRule::
+//   cancel_sigmas, the stream's own noise scaling the clearance).
+enum class ContactMethod { kContact, kRhythm, kFused, kFusedCancel };
+const char* ContactMethodName(ContactMethod m);
+const std::vector<ContactMethod>& AllContactMethods();
+
+struct ContactScheduleOptions {
+  double lead_s = 1.0 / 15;
+  ContactOptions fit;
+  RhythmOptions rhythm;
+  double max_sigma_s = 1.0;       // the forecasts scheduled (kContact, kFused)
+  double fuse_gate_sigmas = 3.0;  // kFused: the prior joins where within this many sigmas
+  double cancel_sigmas = 3.0;     // kFusedCancel
+  double release_s = 0.005;
+  double arrival_tolerance_s = 0.020;  // kFusedCancel: the later forecast's slack (s)
+};
+
+// One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:
+// none yet, nothing scheduled); lag_at(t): the tracker's lag behind the kit as known at t (the
+// hand's contact on the tracker comes that long after the kit's), so that a sound is scheduled
+// for the kit's time. kit_hits: the kit's hits (time, limb), in time order, each seen by the
+// rhythm prior from known_t on (when its limb is known); limb: this hand's. Sounds are on the
+// kit's clock.
+struct KitHit {
+  double t = 0;        // s, the kit's clock
+  int limb = 0;        // the hand that struck it
+  double known_t = 0;  // s: from when the hit and its limb are known (>= t)
+};
+std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
+                                                  const std::function<double(double)>& head_at,
+                                                  const std::function<double(double)>& lag_at,
+                                                  std::vector<KitHit> kit_hits, int limb,
+                                                  ContactMethod method,
+                                                  const ContactScheduleOptions& options);
 
 HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
                      const std::vector<double>& true_hits, const HitEvalOptions& options);

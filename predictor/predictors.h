@@ -38,6 +38,7 @@ enum ModelCode : uint32_t {
   kCodeBankManeuver = 13,
   kCodeBankShortMemory = 14,
   kCodeBankHold = 15,  // the bank's hold member: the last sample
+  kCodeContact = 16,   // a time-to-contact forecast (predictor/contact.h)
 };
 
 struct Prediction {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "common/stats.h"
@@ -44,9 +45,6 @@ double ApexTime(const TraceSample& a, const TraceSample& b, const TraceSample& l
   double t = 0, z = 0;
   return VApex(a, b, c, d, &t, &z) ? t : low.t;
 }
-
-// Below any trace: a head that nothing reaches.
-constexpr double kNoHead = 1e9;  // m
 
 }  // namespace
 
@@ -109,7 +107,14 @@ std::vector<StrokeBottom> StrokeBottoms(const Trace& trace, const StrokeOptions&
     for (size_t j = k + 1; j < S.size() && S[j].t <= S[k].t + W; ++j)
       after = std::max(after, S[j].position.z());
     if (before - z < o.min_depth || after - z < o.min_depth) continue;
-    out.push_back({ApexTime(S[k - 2], S[k - 1], S[k], S[k + 1], S[k + 2]), z});
+    double known = S[k + 2].t;
+    for (size_t j = k + 1; j < S.size(); ++j) {
+      if (S[j].position.z() - z >= o.min_depth) {
+        known = std::max(known, S[j].t);
+        break;
+      }
+    }
+    out.push_back({ApexTime(S[k - 2], S[k - 1], S[k], S[k + 1], S[k + 2]), z, known});
   }
   return out;
 }
@@ -156,9 +161,13 @@ HandHits AssignHits(const std::vector<MidiHit>& hits, const std::vector<StrokeBo
     auto& times = h.midi_t[hand];
     if (!times.empty() && m.t - times.back() < StrokeOptions::kSameStroke) continue;
     times.push_back(m.t);
+    const bool labelled = m.limb == "lefthand" || m.limb == "righthand";
+    h.known_t[hand].push_back(
+        labelled || b[hand] < 0 ? m.t : std::max(m.t, bottoms[hand][b[hand]].known_t));
     if (b[hand] >= 0) {
       h.lag_pairs_s[hand].push_back(lag[hand]);
       h.heights[hand].push_back(bottoms[hand][b[hand]].z);
+      h.pair_known_t[hand].push_back(std::max(m.t, bottoms[hand][b[hand]].known_t));
     }
   }
   return h;
@@ -168,6 +177,42 @@ double FitLag(const HandHits& h) {
   std::vector<double> all = h.lag_pairs_s[0];
   all.insert(all.end(), h.lag_pairs_s[1].begin(), h.lag_pairs_s[1].end());
   return all.empty() ? 0.0 : Percentile(all, 50);
+}
+
+CausalCalibration::CausalCalibration(const HandHits& h, const std::vector<StrokeBottom> bottoms[2],
+                                     double lag_prior_s, double head_quantile, int lag_warmup_pairs,
+                                     int head_warmup_pairs)
+    : h_(h),
+      bottoms_(bottoms),
+      lag_prior_s_(lag_prior_s),
+      q_(head_quantile),
+      lag_warmup_(lag_warmup_pairs),
+      head_warmup_(head_warmup_pairs) {}
+
+double CausalCalibration::Lag(double t) const {
+  std::vector<double> known;
+  for (int k = 0; k < 2; ++k) {
+    for (size_t i = 0; i < h_.lag_pairs_s[k].size(); ++i)
+      if (h_.pair_known_t[k][i] <= t) known.push_back(h_.lag_pairs_s[k][i]);
+  }
+  return static_cast<int>(known.size()) >= lag_warmup_ && !known.empty() ? Percentile(known, 50)
+                                                                         : lag_prior_s_;
+}
+
+double CausalCalibration::HeadOwn(int hand, double t) const {
+  std::vector<double> z;
+  for (size_t i = 0; i < h_.heights[hand].size(); ++i)
+    if (h_.pair_known_t[hand][i] <= t) z.push_back(h_.heights[hand][i]);
+  if (static_cast<int>(z.size()) >= head_warmup_ && !z.empty()) return Percentile(z, 100 * q_);
+  z.clear();
+  for (const StrokeBottom& b : bottoms_[hand])
+    if (b.known_t <= t) z.push_back(b.z);
+  return z.empty() ? std::numeric_limits<double>::quiet_NaN() : Percentile(z, 100 * q_);
+}
+
+double CausalCalibration::Head(int hand, double t) const {
+  const double own = HeadOwn(hand, t);
+  return std::isnan(own) ? HeadOwn(1 - hand, t) : own;
 }
 
 TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
@@ -181,36 +226,55 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
   r.lag_pairs = static_cast<int>(h.lag_pairs_s[0].size() + h.lag_pairs_s[1].size());
   r.hits = h.total();
   r.unassigned = h.unassigned;
+  const CausalCalibration cal(h, bottoms, o.lag_prior_s, o.head_quantile, o.lag_warmup_pairs,
+                              o.head_warmup_pairs);
+  const auto lag_at = [&](double t) { return r.lag_fitted ? cal.Lag(t) : o.lag_s; };
+  // The truth: the kit's hits, on its own clock.
   std::vector<double> truth[2];
-  bool has_head[2];
   for (int k = 0; k < 2; ++k) {
-    for (double t : h.midi_t[k]) truth[k].push_back(t + r.lag_s);
-    has_head[k] = !h.heights[k].empty();
-    if (has_head[k]) r.head_z[k] = Percentile(h.heights[k], 100 * o.head_quantile);
+    truth[k] = h.midi_t[k];
+    r.head_z[k] = cal.Head(k, std::numeric_limits<double>::infinity());  // at the take's end
   }
-  // A hand that struck nothing in the take strikes the other hand's head (its strokes are
-  // false hits); with no hit at all there is no head to strike.
-  for (int k = 0; k < 2; ++k) {
-    if (!has_head[k]) r.head_z[k] = has_head[1 - k] ? r.head_z[1 - k] : -kNoHead;
-  }
+  // The ceiling looks ahead: the bottoms, less the take's own lag in hindsight.
   std::vector<ScheduledSound> ceiling[2];
   for (int k = 0; k < 2; ++k) {
     for (const StrokeBottom& b : bottoms[k]) {
       ScheduledSound s;
-      s.decided_t = s.t = b.t;
+      s.decided_t = s.t = b.t - r.lag_s;
       ceiling[k].push_back(s);
     }
   }
   r.ceiling = MergeScores(ScoreSounds(ceiling[0], truth[0], o.hit),
                           ScoreSounds(ceiling[1], truth[1], o.hit));
-  for (HitMethod m : AllHitMethods()) {
-    HitScore per_hand[2];
-    for (int k = 0; k < 2; ++k) {
-      HitEvalOptions ho = o.hit;
-      ho.drum_height = r.head_z[k];
-      per_hand[k] = ScoreSounds(ScheduleSounds(hands[k], m, config, ho), truth[k], ho);
+  if (o.hit_methods) {
+    for (HitMethod m : AllHitMethods()) {
+      HitScore per_hand[2];
+      for (int k = 0; k < 2; ++k) {
+        HitEvalOptions ho = o.hit;
+        ho.head_at = [&cal, k](double t) { return cal.Head(k, t); };
+        std::vector<ScheduledSound> sounds = ScheduleSounds(hands[k], m, config, ho);
+        for (ScheduledSound& s : sounds) s.t -= lag_at(s.decided_t);
+        per_hand[k] = ScoreSounds(sounds, truth[k], ho);
+      }
+      r.methods.emplace_back(m, MergeScores(per_hand[0], per_hand[1]));
     }
-    r.methods.emplace_back(m, MergeScores(per_hand[0], per_hand[1]));
+  }
+  if (o.contact_methods) {
+    std::vector<KitHit> kit;
+    for (int k = 0; k < 2; ++k)
+      for (size_t i = 0; i < h.midi_t[k].size(); ++i)
+        kit.push_back({h.midi_t[k][i], k, h.known_t[k][i]});
+    ContactScheduleOptions co = o.contact;
+    co.lead_s = o.hit.lead_s;
+    for (ContactMethod m : AllContactMethods()) {
+      HitScore per_hand[2];
+      for (int k = 0; k < 2; ++k) {
+        const auto head_at = [&cal, k](double t) { return cal.Head(k, t); };
+        per_hand[k] = ScoreSounds(ScheduleContactSounds(hands[k], head_at, lag_at, kit, k, m, co),
+                                  truth[k], o.hit);
+      }
+      r.contact_methods.emplace_back(m, MergeScores(per_hand[0], per_hand[1]));
+    }
   }
   return r;
 }

@@ -11,11 +11,21 @@
 // - Assignment: a hit of a hand (every instrument but the bass drum, played by the foot) goes
 //   to the hand its limb names; an unlabelled one to the hand with a stroke bottom nearest to
 //   the hit plus the nominal lag, within [kLagMin, kLagMax] of it.
-// - Lag: the median over the take of (bottom - hit) of the assigned hits, fitted per take and
-//   reported, or given (--lag). The true contacts on the tracker's clock are the hits plus it.
-// - Ceiling: the stroke bottoms themselves, seen in hindsight and shifted by the lag, scored as
-//   a method would be: how well the hand's own lowest point marks the contact on this tracker.
-//   No causal method that times its sounds by the hand's motion can be expected to beat it.
+// - Scoring: every method is scored against the kit's hits themselves (its clock), per hand.
+// - What a method may know (causal calibration, CausalCalibration): at time t, the lag pairs
+//   (bottom - hit) and the bottoms' heights of the hits whose bottom is known by t (a bottom is
+//   known once the hand has risen min_depth from it, StrokeBottom::known_t). The lag it
+//   schedules with is the median of those pairs once there are lag_warmup_pairs of them, before
+//   that lag_prior_s (the median over the training takes); a hand's head is the head_quantile of
+//   its known pairs' heights once it has head_warmup_pairs, before that of its known bottoms,
+//   before any the other hand's, before that none (nothing strikes). A sound a method decides
+//   at t is moved onto the kit's clock by the lag known at t.
+// - Lag in hindsight: the median over the whole take of its pairs (FitLag); only the ceiling
+//   uses it.
+// - Ceiling (it looks ahead): the stroke bottoms themselves, seen in hindsight and shifted by
+//   the take's own lag in hindsight, scored as a method would be: how well the hand's own
+//   lowest point marks the contact on this tracker. No causal method that times its sounds by
+//   the hand's motion can be expected to beat it.
 //
 // Bad input: a malformed hits file is refused with HitsError ("file:line: reason").
 #include <limits>
@@ -48,8 +58,9 @@ std::vector<MidiHit> LoadHitsCsv(const std::string& path);
 std::vector<MidiHit> ParseHitsCsv(const std::string& text, const std::string& source);
 
 struct StrokeBottom {
-  double t = 0;  // the V apex (s)
-  double z = 0;  // the lowest sample's height (trace units)
+  double t = 0;        // the V apex (s)
+  double z = 0;        // the lowest sample's height (trace units)
+  double known_t = 0;  // the first sample by which the rise of min_depth has been seen (s)
 };
 
 struct StrokeOptions {
@@ -69,10 +80,14 @@ std::vector<StrokeBottom> StrokeBottoms(const Trace& trace, const StrokeOptions&
 
 // A take's hits as the hands played them.
 struct HandHits {
-  std::vector<double> midi_t[2];       // per hand: the hit times on the kit's clock (sorted)
-  std::vector<double> lag_pairs_s[2];  // per hand: (bottom - hit) of the hits matched to a bottom
-  std::vector<double> heights[2];      // per hand: the matched bottoms' heights
-  int unassigned = 0;                  // unlabelled hits near no bottom of either hand
+  std::vector<double> midi_t[2];        // per hand: the hit times on the kit's clock (sorted)
+  std::vector<double> lag_pairs_s[2];   // per hand: (bottom - hit) of the hits matched to a bottom
+  std::vector<double> heights[2];       // per hand: the matched bottoms' heights
+  std::vector<double> pair_known_t[2];  // per hand: when each pair is known (its bottom's known_t)
+  // per hand, per hit: when the hit and its hand are known (a labelled hit at its time, an
+  // unlabelled one when the bottom it was assigned by is known)
+  std::vector<double> known_t[2];
+  int unassigned = 0;  // unlabelled hits near no bottom of either hand
   int total() const { return static_cast<int>(midi_t[0].size() + midi_t[1].size()); }
 };
 
@@ -80,6 +95,24 @@ HandHits AssignHits(const std::vector<MidiHit>& hits, const std::vector<StrokeBo
 
 // The take's lag (s): the median of its lag pairs; 0 without any.
 double FitLag(const HandHits& h);
+
+// What a method may know of a take at time t (the header's "causal calibration").
+class CausalCalibration {
+ public:
+  CausalCalibration(const HandHits& h, const std::vector<StrokeBottom> bottoms[2],
+                    double lag_prior_s, double head_quantile, int lag_warmup_pairs,
+                    int head_warmup_pairs);
+  double Lag(double t) const;
+  // NaN where no head is known yet.
+  double Head(int hand, double t) const;
+
+ private:
+  double HeadOwn(int hand, double t) const;
+  const HandHits& h_;
+  const std::vector<StrokeBottom>* bottoms_;
+  double lag_prior_s_, q_;
+  int lag_warmup_, head_warmup_;
+};
 
 // One take: the two hands' traces (positions in m, z up) and the kit's hits.
 struct TakeEvalOptions {
@@ -95,10 +128,20 @@ struct TakeEvalOptions {
   // angle). Chosen on the takes used for fitting. A hand with no hit in the take strikes the
   // other hand's head.
   double head_quantile = 0.5;
+  // Causal calibration (CausalCalibration): the lag before lag_warmup_pairs pairs are known
+  // (the training takes' median), and the warm-ups.
+  double lag_prior_s = StrokeOptions::kNominalLag;
+  int lag_warmup_pairs = 3;
+  int head_warmup_pairs = 2;
+  // The time-to-contact methods (ScheduleContactSounds); lead_s is set from hit.lead_s.
+  ContactScheduleOptions contact;
+  // Which of the methods to run (others are left out of TakeScore).
+  bool hit_methods = true;
+  bool contact_methods = true;
 };
 
 struct TakeScore {
-  double lag_s = 0;
+  double lag_s = 0;  // in hindsight (the ceiling's), or the given one
   bool lag_fitted = false;
   int lag_pairs = 0;
   double head_z[2] = {0, 0};
@@ -106,6 +149,7 @@ struct TakeScore {
   int unassigned = 0;
   HitScore ceiling;  // the stroke bottoms in hindsight, shifted by the lag
   std::vector<std::pair<HitMethod, HitScore>> methods;
+  std::vector<std::pair<ContactMethod, HitScore>> contact_methods;
 };
 
 TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,

@@ -367,5 +367,94 @@ TEST_F(StrikePolicyTest, BadInputIsRefusedWithAClearMessage) {
                              "release_s is .*must be a finite value");
 }
 
+// Contact forecasts of one stroke: the contact at 1.000 s, forecast from samples 14 ms apart.
+ContactForecast Forecast(double sample_s, double contact_s, double sigma_s) {
+  ContactForecast f;
+  f.sample_t_ns = static_cast<int64_t>(std::llround(sample_s * 1e9));
+  f.contact = true;
+  f.contact_t_ns = static_cast<int64_t>(std::llround(contact_s * 1e9));
+  f.sigma_s = sigma_s;
+  f.speed = 2.0;
+  return f;
+}
+constexpr int64_t kInterval = 14'000'000;  // ns
+
+TEST(StrikePolicyContact, SchedulesTheContactOnceItIsWithinTheLead) {
+  Slabs g;
+  g.Add(kSnare, kHead, 0.02);
+  StrikePolicy policy(g);
+  ContactRule rule;  // 1/15 s ahead
+  // 100 ms ahead: not yet (the next sample, 14 ms on, still leaves more than the lead).
+  EXPECT_TRUE(policy.OnContactForecast(kStick, kSnare, Forecast(0.900, 1.0, 0.002), rule, kInterval)
+                  .scheduled.empty());
+  // 75 ms ahead: the next sample would be 61 ms ahead, inside the lead: schedule now, for the
+  // contact itself.
+  const Decisions d =
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.925, 1.0, 0.002), rule, kInterval);
+  ASSERT_EQ(d.scheduled.size(), 1u);
+  EXPECT_EQ(d.scheduled[0].t_ns, 1'000'000'000);
+  // One sound per stroke: later forecasts of the same contact schedule nothing.
+  EXPECT_TRUE(
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.939, 1.001, 0.002), rule, kInterval)
+          .scheduled.empty());
+  // After the sound's time, with no contact imminent, the next stroke schedules again.
+  ContactForecast away = Forecast(1.05, 0, 0);
+  away.contact = false;
+  policy.OnContactForecast(kStick, kSnare, away, rule, kInterval);
+  EXPECT_EQ(policy.OnContactForecast(kStick, kSnare, Forecast(1.19, 1.25, 0.002), rule, kInterval)
+                .scheduled.size(),
+            1u);
+}
+
+TEST(StrikePolicyContact, NeverSchedulesSoonerThanTheLeadNorAnUncertainForecast) {
+  Slabs g;
+  g.Add(kSnare, kHead, 0.02);
+  StrikePolicy policy(g);
+  ContactRule rule;
+  rule.max_sigma_s = 0.01;
+  // 30 ms ahead, too uncertain: nothing; then certain: due a lead after the sample (late).
+  EXPECT_TRUE(policy.OnContactForecast(kStick, kSnare, Forecast(0.97, 1.0, 0.02), rule, kInterval)
+                  .scheduled.empty());
+  const Decisions d =
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.97, 1.0, 0.005), rule, kInterval);
+  ASSERT_EQ(d.scheduled.size(), 1u);
+  EXPECT_EQ(d.scheduled[0].t_ns, static_cast<int64_t>(std::llround((0.97 + 1.0 / 15) * 1e9)));
+}
+
+TEST(StrikePolicyContact, CancelsOnlyOnEvidenceBeyondItsSigmas) {
+  Slabs g;
+  g.Add(kSnare, kHead, 0.02);
+  StrikePolicy policy(g);
+  ContactRule rule;
+  rule.cancel_sigmas = 3;
+  ASSERT_EQ(policy.OnContactForecast(kStick, kSnare, Forecast(0.925, 1.0, 0.002), rule, kInterval)
+                .scheduled.size(),
+            1u);
+  // 25 ms later than the sound: within the 30 ms arrival tolerance, kept.
+  EXPECT_TRUE(
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.939, 1.025, 0.002), rule, kInterval)
+          .cancelled.empty());
+  // 40 ms later with sigma 5 ms: (40 - 30) / 5 = 2 sigmas, under 3: kept.
+  EXPECT_TRUE(
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.953, 1.040, 0.005), rule, kInterval)
+          .cancelled.empty());
+  // 50 ms later with sigma 5 ms: 4 sigmas: cancelled, naming them.
+  const Decisions d =
+      policy.OnContactForecast(kStick, kSnare, Forecast(0.967, 1.050, 0.005), rule, kInterval);
+  ASSERT_EQ(d.cancelled.size(), 1u);
+  EXPECT_EQ(d.cancelled[0].evidence.reason, CancelReason::kNotReaching);
+  EXPECT_EQ(d.cancelled[0].evidence.alarm, 0u);
+  EXPECT_NEAR(d.cancelled[0].evidence.sigma, 4.0, 1e-6);
+}
+
+TEST(StrikePolicyContact, RefusesBadForecasts) {
+  Slabs g;
+  g.Add(kSnare, kHead, 0.02);
+  StrikePolicy policy(g);
+  ContactForecast f = Forecast(0.9, 1.0, std::nan(""));
+  DSIM_EXPECT_THROWS_MESSAGE(policy.OnContactForecast(kStick, kSnare, f, ContactRule(), kInterval),
+                             std::invalid_argument, "sigma_s .*must be a finite value >= 0");
+}
+
 }  // namespace
 }  // namespace dsim::musicworld
