@@ -94,11 +94,8 @@ for k in (1, 2, 3):
                 continue
             if j.get("summary"):
                 summary = j
-            elif sorted(j["owned_ids"]) == own[k]:
-                if t is None:
-                    t = j["time_unix_s"]
-            else:
-                t = None  # owning it again later counts from then
+            elif t is None and sorted(j["owned_ids"]) == own[k]:
+                t = j["time_unix_s"]  # (the hand-overs when the nodes stop come later)
     except FileNotFoundError:
         pass
     owning_at.append(t)

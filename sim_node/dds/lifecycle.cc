@@ -12,53 +12,143 @@ namespace dsim {
 
 void SimNode::Impl::StartUp() {
   start_time = Clock::now();
-  for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i)) PublishSpec(i);
+  if (OwnedCount() > 0) {
+    StartWithClaims();
+    return;
   }
-  // A node that owns nothing joins whatever world is running. A node of the initial
-  // partition waits for the other nodes of the partition; if it finds the world already
-  // well past its start (a restarted node), it joins instead of claiming objects.
-  const bool joiner = OwnedCount() == 0;
-  joining = joiner;
-  PublishOwnedStates(true);
+  // A node that owns nothing joins whatever world is running (or one still at step 0).
+  joining = true;
   PublishTiming();
-  // A node of the initial partition is part of the world from the start, as its peers (all
-  // starting too) see it (Survivors); a joiner from when it has joined.
-  if (!joiner) joined_at = Clock::time_point::min();
-  std::set<uint32_t> expected;
-  for (int i = 0; i < claims.size(); ++i) {
-    const Claim& c = claims.Known(i);
-    if (c.owner != 0 && c.owner != me) expected.insert(c.owner);
-  }
-  const uint64_t started_well_past = 2 * static_cast<uint64_t>(opt.async_bound) + 4;
   const auto deadline = Clock::now() + std::chrono::duration<double>(opt.startup_timeout_s);
-  bool running_world = false;
   double waited = 0;
   while (!stop) {
     ProcessIncoming();
-    std::vector<uint32_t> missing;
-    for (uint32_t n : expected) {
-      if (!members.Known(n)) missing.push_back(n);
-    }
-    for (const auto& [id, p] : members.peers()) {
-      running_world = running_world || (p.seen && p.step > (joiner ? 0 : started_well_past));
-    }
-    if (running_world || (!joiner && missing.empty())) break;
-    if (joiner && !members.peers().empty() && Since(start_time) > 2.0) break;  // a world at step 0
-    if (Clock::now() > deadline) {
-      if (joiner)
-        throw dds::DdsError("no running world found within " +
-                            std::to_string(opt.startup_timeout_s) + " s on domain " +
-                            std::to_string(opt.domain));
-      std::string list;
-      for (uint32_t n : missing) list += (list.empty() ? "" : ", ") + std::to_string(n);
-      throw dds::DdsError("peers " + list + " did not appear within " +
-                          std::to_string(opt.startup_timeout_s) + " s on domain " +
-                          std::to_string(opt.domain));
-    }
+    bool running_world = false;
+    for (const auto& [id, p] : members.peers())
+      running_world = running_world || (p.seen && p.step > 0);
+    if (running_world) break;
+    if (!members.peers().empty() && Since(start_time) > 2.0) break;  // a world at step 0
+    if (Clock::now() > deadline)
+      throw dds::DdsError("no running world found within " + std::to_string(opt.startup_timeout_s) +
+                          " s on domain " + std::to_string(opt.domain));
     WaitStep(&waited);
   }
-  if (running_world || joiner) JoinRunningWorld();
+  JoinRunningWorld();
+}
+
+// The start-up rules are StartupClaims's (ownership/startup_claims.h). The node announces its
+// claims (Ownership CLAIM, epoch 1, with the state at step 0) and its NodeTiming (step 0, its
+// object count) and publishes no state before it runs: a state would be a claim that a running
+// world has to rank, and one of a node that then yields would lose its object.
+void SimNode::Impl::StartWithClaims() {
+  std::vector<uint32_t> ids;
+  std::set<uint32_t> mine;
+  for (int i = 0; i < world->body_count(); ++i) {
+    const uint32_t id = static_cast<uint32_t>(world->body(i).id);
+    ids.push_back(id);
+    if (Owns(i)) mine.insert(id);
+  }
+  startup = std::make_unique<ownership::StartupClaims>(me, ids, mine);
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (!Owns(i)) continue;
+    PublishSpec(i);
+    PublishOwnership(i, OWNERSHIP_CLAIM, 0, me, 1);
+  }
+  PublishTiming();
+  // Part of the world from the start, as its peers (all starting too) see it (Survivors).
+  joined_at = Clock::time_point::min();
+  // The world ran without this node once a peer is past what the step gate allows while
+  // this node, at step 0, is heard: B steps, and as much again with a margin.
+  const uint64_t well_past = 2 * static_cast<uint64_t>(opt.async_bound) + 4;
+  const bool list = ParseOwn(opt.own).kind == OwnSpec::kList;
+  double waited = 0;
+  while (!stop) {
+    ProcessIncoming();
+    const bool window_over = Since(start_time) > opt.startup_timeout_s;
+    const ownership::StartupDecision d = startup->Decide(members, well_past, window_over, list);
+    switch (d.verdict) {
+      case ownership::StartupVerdict::kWait:
+        WaitStep(&waited);
+        continue;
+      case ownership::StartupVerdict::kRun:
+        InstallStartupOwners(d);
+        startup.reset();
+        claimed_states.clear();
+        return;
+      case ownership::StartupVerdict::kYield:
+        // Its claims were never part of that world: no running node takes an initial claim.
+        spdlog::info(
+            "sim_node {}: node {} is at step {}, past the start: the world runs without this "
+            "node's initial claims; it joins with no objects",
+            me, d.running_peer, d.running_step);
+        startup.reset();
+        claimed_states.clear();
+        JoinRunningWorld();
+        return;
+      case ownership::StartupVerdict::kLostClaim: {
+        // Leaving voids its claims on every starting peer (a claim counts while its node is
+        // live); a running peer that counted them adopts its objects as a dead node's.
+        PublishTiming(true);
+        outbox.WaitForAcknowledgments(timing_w, 1, "NodeTiming");
+        for (int i = 0; i < world->body_count(); ++i) world->SetOwned(i, false);
+        throw dds::DdsError(
+            "object " + std::to_string(d.lost_object) + " is claimed at start by this node (" +
+            std::to_string(me) + ") and by node " + std::to_string(d.lost_to) +
+            ", which keeps it (the node already running, else the lower node id); give each "
+            "object to one node's --own (or use --own none to join with no objects)");
+      }
+      case ownership::StartupVerdict::kMissing: {
+        std::string list_text;
+        for (uint32_t n : partition_peers) {
+          if (!members.Live(n)) list_text += (list_text.empty() ? "" : ", ") + std::to_string(n);
+        }
+        if (list_text.empty())
+          list_text = "claiming objects " + std::to_string(d.unclaimed.front());
+        throw dds::DdsError("peers " + list_text + " did not appear within " +
+                            std::to_string(opt.startup_timeout_s) + " s on domain " +
+                            std::to_string(opt.domain));
+      }
+    }
+  }
+}
+
+void SimNode::Impl::InstallStartupOwners(const ownership::StartupDecision& d) {
+  for (const auto& [o, n] : d.overlaps_won) {
+    spdlog::warn(
+        "sim_node {}: object {} is claimed at start by node {} too; this node keeps it (the lower "
+        "node id), node {} stops",
+        me, o, n, n);
+  }
+  for (const auto& [id, owner] : d.owners) {
+    const int i = world->IndexOf(static_cast<int>(id));
+    // A claim newer than the initial ones (a state of a peer that runs already, taken as any
+    // state while this node waited) stays.
+    if (owner == me || claims.Known(i).epoch > 1) continue;
+    claims.Set(i, owner ? Claim{owner, 1} : Claim{0, 0});
+    world->SetOwned(i, false);
+    // The claim's state (step 0) is the object's until its owner's states come, and the
+    // evidence that it lives there should that owner die at once; a state that came from
+    // that owner meanwhile is newer.
+    if (owner == 0 || remote[i].valid) continue;
+    auto by_node = claimed_states.find(i);
+    if (by_node == claimed_states.end()) continue;
+    auto s = by_node->second.find(owner);
+    if (s != by_node->second.end()) remote[i] = s->second;
+  }
+  for (uint32_t id : d.adopted) {
+    const int i = world->IndexOf(static_cast<int>(id));
+    spdlog::warn(
+        "sim_node {}: object {} was claimed by no node within --startup-timeout ({} s); this node "
+        "adopts it (object id mod the {} live nodes)",
+        me, id, opt.startup_timeout_s, members.LiveNodes(me, true).size());
+    claims.Set(i, {me, 1});
+    world->SetOwned(i, true);
+    PublishSpec(i);
+    PublishOwnership(i, OWNERSHIP_CLAIM, 0, me, 1);
+  }
+  PublishOwnedStates(true);
+  PublishTiming();
+  spdlog::info("sim_node {}: starts the world with its {} objects", me, OwnedCount());
 }
 
 void SimNode::Impl::JoinRunningWorld() {

@@ -67,6 +67,10 @@ void SimNode::Impl::ProcessOwnership() {
       HandleNegotiation(o, info, i);
       continue;
     }
+    if (o.kind() == OWNERSHIP_CLAIM) {
+      HandleClaim(o, info, i);
+      continue;
+    }
     // Stale, already known (our own too), or a second claim under the epoch known that
     // loses to it (claim_order.h: the lower node id's holds).
     const Claim c = claims.Current(i);
@@ -117,6 +121,31 @@ void SimNode::Impl::ProcessOwnership() {
       r.state = s;
     }
   }
+}
+
+// Initial claims count while this node starts with claims of its own (StartupClaims); a
+// running node, or one joining, takes none: a claim never moves an object of a running world.
+void SimNode::Impl::HandleClaim(const Ownership& o, const SampleInfo& info, int i) {
+  if (!startup || running) {
+    ++ownership_history_skipped;
+    return;
+  }
+  RemoteState r;
+  r.state = world->body(i).state;
+  std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &r.state);
+  if (why.empty() && (o.epoch() != 1 || o.from_node() != 0 || o.step() != 0))
+    why = "an initial claim is of epoch 1, from node 0, at step 0";
+  if (!why.empty()) {
+    Reject("Ownership.invalid", "claim of object " + std::to_string(o.object_id()) + ": " + why);
+    return;
+  }
+  r.valid = true;
+  r.step = 0;
+  r.epoch = 1;
+  r.written_ns = info.source_timestamp.to_ns();
+  // Counted once the claimant's NodeTiming is known from the same participant (Decide).
+  startup->OnClaim(o.to_node(), ParticipantOf(info), o.object_id());
+  claimed_states[i][o.to_node()] = r;
 }
 
 // Hand-overs carry the state after the sender's step h; the receiver integrates the object

@@ -99,25 +99,27 @@ void SimNode::Impl::Configure() {
   for (int i = 0; i < n; ++i) {
     // Default partition: objects in scene order, spread evenly (contiguous blocks) over
     // nodes 1..--nodes; every node computes the same.
-    uint32_t owner = static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * opt.nodes) / n);
+    const uint32_t block = static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * opt.nodes) / n);
+    bool mine = false;
     switch (own.kind) {
       case OwnSpec::kSpread:
+        mine = block == me;
+        if (!mine) partition_peers.insert(block);
         break;
       case OwnSpec::kAll:
-        owner = me;
+        mine = true;
         break;
-      // A node that owns nothing joins a running world: who owns what there, it learns from
-      // the states (its --nodes need not be the world's; a guessed owner under epoch 1 would
-      // make it refuse the real owner's states as a claim on the same epoch).
       case OwnSpec::kNone:
-        owner = 0;
         break;
       case OwnSpec::kList:
-        owner = listed.count(world->body(i).id) ? me : (owner == me ? 0 : owner);
+        mine = listed.count(world->body(i).id) > 0;
         break;
     }
-    claims.Set(i, {owner, owner ? 1u : 0u});
-    world->SetOwned(i, owner == me);
+    // Only this node's own initial claims: the others' owners it learns from their announced
+    // claims (StartUp) or, joining a running world, from their states. A guessed owner under
+    // epoch 1 would make it refuse the real owner's states as a losing claim of that epoch.
+    claims.Set(i, mine ? Claim{me, 1} : Claim{0, 0});
+    world->SetOwned(i, mine);
   }
   balance.rule = balancer::ParseRule(opt.balance_rule);
   balance.dead_band = opt.balance_dead_band;

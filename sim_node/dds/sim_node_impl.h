@@ -53,6 +53,7 @@
 #include "ownership/freeze_guard.h"
 #include "ownership/membership.h"
 #include "ownership/migration.h"
+#include "ownership/startup_claims.h"
 #include "ownership/step_gate.h"
 #include "physics/scene.h"
 #include "physics/world.h"
@@ -124,6 +125,12 @@ struct SimNode::Impl {
   ownership::Migration migration;
   ownership::StepGate gate{1, false};
   ownership::FreezeGuard freeze;
+  // While a node with initial claims starts (StartUp): the claims it announced and heard, the
+  // states the peers' claims carry (body index -> claimant -> state), and for the default
+  // partition the nodes whose blocks it waits for (named when they do not come).
+  std::unique_ptr<ownership::StartupClaims> startup;
+  std::map<int, std::map<uint32_t, RemoteState>> claimed_states;
+  std::set<uint32_t> partition_peers;
   balancer::BalancerConfig balance;     // load balancing (thesis 2.4; balancer/offload_rule.h)
   bool running = false;                 // past start-up (joined the world's step)
   bool joining = false;                 // in JoinRunningWorld, or a joiner starting up
@@ -306,6 +313,13 @@ struct SimNode::Impl {
 
   // lifecycle.cc
   void StartUp();
+  // A node with initial claims: announces them, waits for the world's (StartupClaims), then
+  // runs with the owners they give, yields to a running world, or stops on a lost claim.
+  void StartWithClaims();
+  // An initial claim (Ownership CLAIM) of a peer, while this node starts.
+  void HandleClaim(const Ownership& o, const SampleInfo& info, int i);
+  // Installs the owners of a StartupDecision of kRun and announces the adopted objects.
+  void InstallStartupOwners(const ownership::StartupDecision& d);
   void JoinRunningWorld();
   void Leave();
 
