@@ -5,14 +5,14 @@ find_package(websocketpp REQUIRED)  # libwebsocketpp-dev (header-only), with lib
 find_package(Threads REQUIRED)
 
 add_library(dsim_bridge_protocol STATIC
-  protocol.cc protocol.h send_queue.cc send_queue.h hub.cc hub.h static_files.cc static_files.h
+  protocol.cc protocol.h send_queue.cc send_queue.h handoff_queue.cc handoff_queue.h hub.cc hub.h static_files.cc static_files.h
   scene_channels.cc scene_channels.h)
 target_compile_features(dsim_bridge_protocol PUBLIC cxx_std_17)
 target_compile_options(dsim_bridge_protocol PRIVATE ${DSIM_WARNINGS})
 target_include_directories(dsim_bridge_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsim_bridge_protocol PUBLIC dsim::physics dsim::common PRIVATE nlohmann_json::nlohmann_json)
 
-add_library(dsim_bridge STATIC bridge.cc bridge.h server.cc server.h)
+add_library(dsim_bridge STATIC bridge.cc bridge.h server.cc server.h process_memory.cc process_memory.h)
 target_compile_features(dsim_bridge PUBLIC cxx_std_17)
 target_compile_options(dsim_bridge PRIVATE ${DSIM_WARNINGS})
 target_include_directories(dsim_bridge PUBLIC ${PROJECT_SOURCE_DIR})
@@ -22,9 +22,17 @@ target_link_libraries(dsim_bridge PUBLIC dsim_bridge_protocol dsim::sim_dds dsim
   PRIVATE dsim::common nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
 
 dsim_add_test(NAME bridge_test
-  SOURCES test/protocol_test.cc test/send_queue_test.cc test/hub_test.cc test/static_files_test.cc
+  SOURCES test/protocol_test.cc test/send_queue_test.cc test/handoff_queue_test.cc test/hub_test.cc test/static_files_test.cc
     test/scene_channels_test.cc
   LIBS dsim_bridge_protocol nlohmann_json::nlohmann_json)
+
+# websocketpp's memory per held frame, against the overhead the send budget counts.
+dsim_add_test(NAME bridge_socket_memory_test SOURCES test/socket_frame_memory_test.cc
+  LIBS dsim_bridge_protocol)
+if(TARGET bridge_socket_memory_test)
+  target_include_directories(bridge_socket_memory_test SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR})
+  target_compile_definitions(bridge_socket_memory_test PRIVATE ASIO_STANDALONE)
+endif()
 
 # The Node client test (test/node/ws_bridge.test.mjs): Foxglove's client library against a
 # running bridge on 3-node worlds; skipped only where node is not installed.

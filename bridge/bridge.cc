@@ -19,12 +19,14 @@
 #include <thread>
 #include <type_traits>
 
+#include "bridge/handoff_queue.h"
 #include "bridge/hub.h"
+#include "bridge/process_memory.h"
 #include "bridge/scene_channels.h"
 #include "bridge/server.h"
 #include "common/json_util.h"
+#include "common/latency_histogram.h"
 #include "common/realtime.h"
-#include "common/stats.h"
 #include "dds/reject_counter.h"
 #include "idl/topic_types.h"
 #include "sim_node/dds/wire.h"
@@ -36,15 +38,6 @@ using eprosima::fastdds::dds::DataReader;
 using eprosima::fastdds::dds::SampleInfo;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 using eprosima::fastrtps::types::ReturnCode_t;
-
-// One message for the hub, made on the DDS thread and handed to the event loop.
-struct Outgoing {
-  uint32_t channel = 0;
-  uint64_t timestamp_ns = 0;
-  std::string payload;
-  std::string instance;        // non-empty: the instance's cached message
-  bool remember_only = false;  // cache it, send it to nobody now
-};
 
 // Calls f in Fast DDS's receive thread whenever the reader it listens to has samples: the
 // bridge takes and forwards them there, one thread wake-up fewer than waking a thread of its own.
@@ -63,17 +56,16 @@ class OnArrival : public eprosima::fastdds::dds::DataReaderListener {
 class TopicReader {
  public:
   virtual ~TopicReader() = default;
-  virtual void Drain(std::vector<Outgoing>* out) = 0;
+  virtual void Drain(std::vector<bridge::Outgoing>* out) = 0;
   virtual const char* name() const = 0;
   // Milliseconds from each sample's source timestamp to its take here (the DDS part of the
   // bridge's latency), the first kMaxLatencySamples from kLatencyAfterS after the reader's
   // creation on (not the history a late joiner is sent).
-  const std::vector<double>& take_latency_ms() const { return latency_ms_; }
-  static constexpr size_t kMaxLatencySamples = 1000000;
+  const LatencyHistogram& take_latency_ms() const { return latency_ms_; }
   static constexpr double kLatencyAfterS = 5;
 
  protected:
-  std::vector<double> latency_ms_;
+  LatencyHistogram latency_ms_;
   int64_t measure_from_ns_ = RealtimeNowNs() + static_cast<int64_t>(kLatencyAfterS * 1e9);
 };
 
@@ -98,28 +90,30 @@ class TypedReader : public TopicReader {
       }
     }
     cached_ = qos.durability().kind == eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+    // An object's spec comes once: a loop that is behind must not lose it.
+    droppable_ = name_ != topics::kObjectSpec;
     reader_ = p.CreateReader(p.GetTopic<PubSub>(t.name), qos, listener);
   }
 
   const char* name() const override { return name_.c_str(); }
 
-  void Drain(std::vector<Outgoing>* out) override {
+  void Drain(std::vector<bridge::Outgoing>* out) override {
     SampleInfo info;
     while (reader_->take_next_sample(&sample_, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const int64_t source_ns = info.source_timestamp.to_ns();
       const int64_t now_ns = RealtimeNowNs();
       const uint64_t ts = static_cast<uint64_t>(source_ns > 0 ? source_ns : now_ns);
-      if (source_ns > measure_from_ns_ && latency_ms_.size() < kMaxLatencySamples)
-        latency_ms_.push_back(static_cast<double>(now_ns - source_ns) * 1e-6);
+      if (source_ns > measure_from_ns_)
+        latency_ms_.Add(static_cast<double>(now_ns - source_ns) * 1e-6);
       if (channel_ != 0) {
         SerializedPayload_t payload(type_.getSerializedSizeProvider(&sample_)());
         if (type_.serialize(&sample_, &payload)) {
-          Outgoing m{channel_,
-                     ts,
-                     std::string(reinterpret_cast<const char*>(payload.data), payload.length),
-                     {},
-                     false};
+          bridge::Outgoing m;
+          m.channel = channel_;
+          m.timestamp_ns = ts;
+          m.payload.assign(reinterpret_cast<const char*>(payload.data), payload.length);
+          m.droppable = droppable_;
           if (cached_) {
             for (int i = 0; i < 16; ++i)
               m.instance.push_back(static_cast<char>(info.instance_handle.value[i]));
@@ -136,6 +130,7 @@ class TypedReader : public TopicReader {
   uint32_t channel_;
   Observer observer_;
   bool cached_ = false;
+  bool droppable_ = true;
   dds::GuardedType<PubSub> type_;
   T sample_;
   DataReader* reader_ = nullptr;
@@ -179,6 +174,18 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   if (o.port < 0 || o.port > 65535) throw std::invalid_argument("--port must be in 0..65535");
   if (o.send_buffer_bytes < 4096)
     throw std::invalid_argument("--send-buffer must be at least 4096 bytes");
+  if (!(o.stats_interval_s >= 0))
+    throw std::invalid_argument("--stats-interval must be a number of seconds >= 0");
+  // The memory budget: the hand-off from DDS to the event loop gets a quarter of it, at most
+  // 4 MiB (half a second of bench_400 at 100 steps/s); every client a send buffer of the rest.
+  const size_t handoff_limit = std::min(o.memory_budget_bytes / 4, size_t{4} << 20);
+  if (o.memory_budget_bytes < handoff_limit + o.send_buffer_bytes) {
+    throw std::invalid_argument("--memory-budget " + std::to_string(o.memory_budget_bytes) +
+                                " leaves no room for one client's --send-buffer of " +
+                                std::to_string(o.send_buffer_bytes) + " bytes; give at least " +
+                                std::to_string(o.send_buffer_bytes * 4 / 3 + 1) + " bytes");
+  }
+  const size_t max_clients = (o.memory_budget_bytes - handoff_limit) / o.send_buffer_bytes;
   for (const std::string& t : o.topics) topics::Get(t);  // throws naming the known topics
 
   // Channels: the DDS topics asked for, in the table's order, then the bridge's own.
@@ -209,6 +216,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   ho.server_name = "dsim bridge (domain " + std::to_string(o.domain) + ")";
   ho.session_id = std::to_string(RealtimeNowNs());
   ho.send_limit_bytes = o.send_buffer_bytes;
+  ho.max_connections = max_clients;
   bridge::Hub hub(channels, ho, &server);
   server.SetHub(&hub);
 
@@ -227,7 +235,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   bridge::SceneChannels scene(o.vertex_tolerance_m);
   dds::RejectCounter rejected("dsim bridge");
   std::map<int, int> mode_count;  // object id -> its model's modes
-  std::vector<Outgoing> batch;
+  std::vector<bridge::Outgoing> batch;
   auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
     ObjectDescription d;
     std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
@@ -240,7 +248,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
       return;
     }
     mode_count[d.id] = d.modes;
-    batch.push_back({model_ch, ts, scene.ObjectModelJson(d.id), std::to_string(d.id), false});
+    batch.push_back(
+        {model_ch, ts, scene.ObjectModelJson(d.id), std::to_string(d.id), false, false});
   };
   auto on_state = [&](const ModalState& m, uint64_t ts) {
     const auto mc = mode_count.find(static_cast<int>(m.object_id()));
@@ -258,31 +267,30 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::atomic<int> scene_subscribers{0};
   // Milliseconds from a DDS sample's source timestamp to its hand-off to the hub on the event
   // loop, per DDS channel (event loop only; read after it has stopped).
-  std::map<uint32_t, std::vector<double>> handoff_ms;
+  std::map<uint32_t, LatencyHistogram> handoff_ms;
   const int64_t handoff_from_ns =
       RealtimeNowNs() + static_cast<int64_t>(TopicReader::kLatencyAfterS * 1e9);
-  // Hands what is in `batch` to the event loop (under mu).
+  bridge::HandoffQueue handoff(handoff_limit);
+  // Hands what is in `batch` to the event loop (under mu), waking it once for what waits.
   auto post_batch = [&] {
-    if (batch.empty()) return;
-    server.Post([&hub, &scene_subscribers, &handoff_ms, &channel_of, handoff_from_ns, scene_ch,
-                 b = std::make_shared<std::vector<Outgoing>>(std::move(batch))] {
-      const int64_t now_ns = RealtimeNowNs();
-      for (const Outgoing& m : *b) {
-        if (m.channel <= channel_of.size() && !m.remember_only &&
-            static_cast<int64_t>(m.timestamp_ns) > handoff_from_ns) {
-          auto& l = handoff_ms[m.channel];
-          if (l.size() < TopicReader::kMaxLatencySamples)
-            l.push_back(static_cast<double>(now_ns - static_cast<int64_t>(m.timestamp_ns)) * 1e-6);
-        }
-        if (m.remember_only) {
-          hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
-        } else {
-          hub.Publish(m.channel, m.timestamp_ns, m.payload, m.instance);
-        }
-      }
-      scene_subscribers = hub.subscribers(scene_ch);
-    });
-    batch.clear();
+    if (batch.empty() || !handoff.Push(&batch)) return;
+    server.Post(
+        [&hub, &handoff, &scene_subscribers, &handoff_ms, &channel_of, handoff_from_ns, scene_ch] {
+          const int64_t now_ns = RealtimeNowNs();
+          for (const bridge::Outgoing& m : handoff.Take()) {
+            if (m.channel <= channel_of.size() && !m.remember_only &&
+                static_cast<int64_t>(m.timestamp_ns) > handoff_from_ns) {
+              handoff_ms[m.channel].Add(
+                  static_cast<double>(now_ns - static_cast<int64_t>(m.timestamp_ns)) * 1e-6);
+            }
+            if (m.remember_only) {
+              hub.Remember(m.channel, m.timestamp_ns, m.payload, m.instance);
+            } else {
+              hub.Publish(m.channel, m.timestamp_ns, m.payload, m.instance);
+            }
+          }
+          scene_subscribers = hub.subscribers(scene_ch);
+        });
   };
 
   std::vector<std::unique_ptr<TopicReader>> readers;
@@ -347,6 +355,10 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   const auto tick = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(1.0 / o.scene_rate_hz));
   auto next_tick = start + tick;
+  auto next_trim = start + std::chrono::seconds(1);
+  const auto stats_every = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(o.stats_interval_s));
+  auto next_stats = start + stats_every;
   while (!stop && !failed) {
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - start > std::chrono::duration<double>(o.duration_s)) break;
@@ -367,6 +379,29 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
         batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
       post_batch();
     }
+    if (std::chrono::steady_clock::now() >= next_trim) {
+      next_trim += std::chrono::seconds(1);
+      bridge::TrimFreeHeap();
+    }
+    if (o.stats_interval_s > 0 && std::chrono::steady_clock::now() >= next_stats) {
+      next_stats += stats_every;
+      const double t_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // The hub's queues are the event loop's: read them there.
+      server.Post([&hub, &handoff, t_s] {
+        const bridge::ProcessMemory m = bridge::ReadProcessMemory();
+        std::cout << DumpJsonLine({{"event", "memory"},
+                                   {"t_s", t_s},
+                                   {"rss_bytes", m.rss_bytes},
+                                   {"heap_in_use_bytes", m.heap_in_use_bytes},
+                                   {"heap_free_bytes", m.heap_free_bytes},
+                                   {"heap_system_bytes", m.heap_system_bytes},
+                                   {"clients", hub.connections()},
+                                   {"held_bytes", hub.HeldBytes()},
+                                   {"handoff_bytes", handoff.cost()}})
+                  << std::endl;
+      });
+    }
   }
   {
     std::lock_guard<std::mutex> lock(mu);
@@ -377,18 +412,18 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
 
   nlohmann::json take_latency = nlohmann::json::object();
   for (const auto& r : readers) {
-    const std::vector<double>& l = r->take_latency_ms();
-    if (l.empty()) continue;
+    const LatencyHistogram& l = r->take_latency_ms();
+    if (l.count() == 0) continue;
     take_latency[r->name()] = {
-        {"samples", l.size()}, {"p50", Percentile(l, 50)}, {"p99", Percentile(l, 99)}};
+        {"samples", l.count()}, {"p50", l.Percentile(50)}, {"p99", l.Percentile(99)}};
   }
   nlohmann::json handoff_latency = nlohmann::json::object();
   for (const auto& [name, channel] : channel_of) {
     const auto it = handoff_ms.find(channel);
-    if (it == handoff_ms.end() || it->second.empty()) continue;
-    handoff_latency[name] = {{"samples", it->second.size()},
-                             {"p50", Percentile(it->second, 50)},
-                             {"p99", Percentile(it->second, 99)}};
+    if (it == handoff_ms.end() || it->second.count() == 0) continue;
+    handoff_latency[name] = {{"samples", it->second.count()},
+                             {"p50", it->second.Percentile(50)},
+                             {"p99", it->second.Percentile(99)}};
   }
   nlohmann::json published = nlohmann::json::object();
   for (const bridge::Channel& c : channels) published[c.topic] = hub.published(c.id);
@@ -399,6 +434,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                            {"forwarded_bytes", s.forwarded_bytes},
                            {"dropped", s.dropped},
                            {"dropped_bytes", s.dropped_bytes},
+                           {"peak_held_bytes", s.peak_held_bytes},
                            {"refused", s.refused}});
   }
   std::cout << DumpJsonLine({{"event", "summary"},
@@ -407,6 +443,13 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"objects", scene.object_count()},
                              {"models", scene.model_count()},
                              {"http_requests", server.http_requests()},
+                             {"memory_budget",
+                              {{"budget_bytes", o.memory_budget_bytes},
+                               {"send_buffer_bytes", o.send_buffer_bytes},
+                               {"max_clients", max_clients},
+                               {"handoff_limit_bytes", handoff_limit},
+                               {"handoff_peak_bytes", handoff.peak_cost()},
+                               {"handoff_dropped", handoff.dropped()}}},
                              {"rejected", rejected.counts()},
                              {"dds_take_latency_ms", take_latency},
                              {"handoff_latency_ms", handoff_latency}})

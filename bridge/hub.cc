@@ -1,5 +1,6 @@
 #include "bridge/hub.h"
 
+#include <algorithm>
 #include <chrono>
 #include <set>
 #include <stdexcept>
@@ -37,7 +38,8 @@ const Channel* Hub::FindChannel(uint32_t id) const {
 }
 
 void Hub::Open(ConnectionId id, const std::string& remote) {
-  auto [it, inserted] = sessions_.try_emplace(id, options_.send_limit_bytes);
+  auto [it, inserted] =
+      sessions_.try_emplace(id, options_.send_limit_bytes, options_.frame_overhead_bytes);
   if (!inserted) throw std::logic_error("connection " + std::to_string(id) + " opened twice");
   it->second.stats_index = stats_.size();
   stats_.push_back(ConnectionStats{remote});
@@ -45,6 +47,10 @@ void Hub::Open(ConnectionId id, const std::string& remote) {
                Frame{false, false, ServerInfoJson(options_.server_name, options_.session_id)}))
     return;
   Enqueue(id, it->second, Frame{false, false, AdvertiseJson(channels_)});
+}
+
+bool Hub::Full() const {
+  return options_.max_connections > 0 && sessions_.size() >= options_.max_connections;
 }
 
 void Hub::Closed(ConnectionId id) {
@@ -135,26 +141,33 @@ void Hub::Unsubscribe(ConnectionId id, Session& s, const std::vector<uint32_t>& 
 
 bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
   if (s.closing) return false;
-  if (!s.queue.Push(std::move(frame), transport_->Buffered(id))) {
+  const size_t held = transport_->Held(id);
+  if (!s.queue.Push(std::move(frame), held)) {
     s.closing = true;
     transport_->Close(id, kClosePolicyViolation,
                       "more than " + std::to_string(s.queue.limit()) +
                           " bytes of unread replies; the client does not read");
     return false;
   }
-  // Drops since the last warning: tell the client, at most once per interval.
+  ConnectionStats& st = stats_[s.stats_index];
+  st.peak_held_bytes = std::max(st.peak_held_bytes, s.queue.waiting_cost() + held);
+  // Drops since the last warning: tell the client, at most once per interval, and only once
+  // it has read since the last warning (a client that does not read gets one warning, not one
+  // a second piling up in its socket).
   const uint64_t dropped = s.queue.dropped_frames();
   const double now = options_.clock();
-  if (dropped > s.noticed_drops && now - s.last_notice_s >= options_.drop_notice_interval_s) {
+  if (dropped > s.noticed_drops && now - s.last_notice_s >= options_.drop_notice_interval_s &&
+      (s.noticed_drops == 0 || transport_->Written(id) > s.written_at_notice)) {
     s.last_notice_s = now;
     s.noticed_drops = dropped;
+    s.written_at_notice = transport_->Written(id);
     const std::string msg =
         "send buffer full (" + std::to_string(s.queue.limit()) + " bytes): dropped " +
         std::to_string(dropped) + " messages (" + std::to_string(s.queue.dropped_bytes()) +
         " bytes) for this client so far, oldest first; it reads slower than the data comes";
     if (!s.queue.Push(
             Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.send_buffer")},
-            transport_->Buffered(id))) {
+            transport_->Held(id))) {
       s.closing = true;
       transport_->Close(id, kClosePolicyViolation, "send buffer limit reached by replies");
       return false;
@@ -224,6 +237,12 @@ uint64_t Hub::published(uint32_t channel) const {
 }
 
 std::vector<ConnectionStats> Hub::Stats() const { return stats_; }
+
+size_t Hub::HeldBytes() const {
+  size_t total = 0;
+  for (const auto& [id, s] : sessions_) total += s.queue.waiting_cost() + transport_->Held(id);
+  return total;
+}
 
 size_t Hub::waiting_bytes(ConnectionId id) const {
   const auto it = sessions_.find(id);

@@ -25,8 +25,13 @@ using ConnectionId = uint64_t;
 class Transport {
  public:
   virtual ~Transport() = default;
-  // Bytes the connection's socket holds not yet written.
+  // Bytes in the connection's socket queue, not yet in a write (the hand-off rule's input).
   virtual size_t Buffered(ConnectionId id) = 0;
+  // Heap cost (bytes plus SendQueue's per-frame overhead) of every frame the socket holds:
+  // its queue and the write in flight (the send budget's input).
+  virtual size_t Held(ConnectionId id) = 0;
+  // Frames of the connection known to be written to the client's socket so far (monotonic).
+  virtual uint64_t Written(ConnectionId id) = 0;
   virtual void Send(ConnectionId id, const Frame& frame) = 0;
   virtual void Close(ConnectionId id, uint16_t code, const std::string& reason) = 0;
 };
@@ -34,9 +39,12 @@ class Transport {
 struct HubOptions {
   std::string server_name = "dsim bridge";
   std::string session_id;
-  size_t send_limit_bytes = size_t{8} << 20;  // per connection
-  double drop_notice_interval_s = 1.0;        // at most one "dropped" warning per this
-  std::function<double()> clock;              // seconds, monotonic; default steady_clock
+  size_t send_limit_bytes = size_t{8} << 20;  // heap cost per connection (bridge/send_queue.h)
+  size_t frame_overhead_bytes = kFrameOverheadBytes;
+  // Connections served at once; a client past it is refused (Full()). 0: no limit.
+  size_t max_connections = 0;
+  double drop_notice_interval_s = 1.0;  // at most one "dropped" warning per this
+  std::function<double()> clock;        // seconds, monotonic; default steady_clock
 };
 
 struct ConnectionStats {
@@ -45,7 +53,8 @@ struct ConnectionStats {
   uint64_t forwarded_bytes = 0;
   uint64_t dropped = 0;  // data messages dropped by the send limit
   uint64_t dropped_bytes = 0;
-  uint64_t refused = 0;  // client messages answered with a status error
+  uint64_t refused = 0;        // client messages answered with a status error
+  size_t peak_held_bytes = 0;  // the most its queue and socket held at once (heap cost)
   bool open = true;
 };
 
@@ -59,6 +68,8 @@ class Hub {
 
   // A new connection: sends serverInfo, then one advertise of every channel.
   void Open(ConnectionId id, const std::string& remote);
+  // True when a new connection would pass max_connections (the server refuses it).
+  bool Full() const;
   // The connection is gone (closed by either side).
   void Closed(ConnectionId id);
   void OnText(ConnectionId id, const std::string& text);
@@ -82,15 +93,19 @@ class Hub {
   // Every connection seen, in the order they opened.
   std::vector<ConnectionStats> Stats() const;
   size_t waiting_bytes(ConnectionId id) const;
+  // Heap cost of what every open connection's queue and socket hold now.
+  size_t HeldBytes() const;
+  size_t connections() const { return sessions_.size(); }
 
  private:
   struct Session {
-    explicit Session(size_t limit) : queue(limit) {}
+    Session(size_t limit, size_t overhead) : queue(limit, overhead) {}
     SendQueue queue;
     std::map<uint32_t, uint32_t> channel_of;       // subscription id -> channel
     std::map<uint32_t, uint32_t> subscription_of;  // channel -> subscription id
     size_t stats_index = 0;
     uint64_t noticed_drops = 0;
+    uint64_t written_at_notice = 0;  // Written() when the last warning was queued
     double last_notice_s = -1e300;
     bool closing = false;  // closed for the send limit; Closed() follows from the server
   };

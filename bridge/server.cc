@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -20,6 +21,52 @@ using websocketpp::connection_hdl;
 // RFC 6455 limits a close reason to 123 bytes.
 std::string CloseReason(const std::string& reason) { return reason.substr(0, 123); }
 
+// The frames websocketpp holds for one connection, oldest first, tracked from outside: it
+// tells only its queue's bytes (get_buffered_amount), not the write in flight. A write takes
+// the whole queue at once and the next one starts only after it completed, so when frames are
+// seen to have left the queue, the batch that left it before has been written. Frames are
+// counted held from Send until then: a batch is counted until the next one starts (an
+// overestimate while the client keeps up; exact for a client that stopped reading, whose
+// write never completes).
+class SocketFrames {
+ public:
+  void Sent(size_t bytes) {
+    sizes_.push_back(bytes);
+    bytes_ += bytes;
+    queued_bytes_ += bytes;
+  }
+  // The cost of the frames held, given the queue's bytes now.
+  size_t Held(size_t queued_bytes, size_t overhead) {
+    if (queued_bytes < queued_bytes_) {
+      // Frames left the queue: a write began, so the one before it (the batch counted in
+      // flight) is done.
+      for (; in_flight_ > 0; --in_flight_) {
+        bytes_ -= sizes_.front();
+        sizes_.pop_front();
+        ++written_;
+      }
+      // The queue is a suffix of what was sent: the frames from its old start up to the
+      // bytes it holds now are in the write that began.
+      size_t first_queued = sizes_.size() - QueuedFrames();
+      while (queued_bytes_ > queued_bytes && first_queued < sizes_.size()) {
+        queued_bytes_ -= sizes_[first_queued++];
+        ++in_flight_;
+      }
+    }
+    return bytes_ + sizes_.size() * overhead;
+  }
+  // Frames known written (as of the last Held).
+  uint64_t written() const { return written_; }
+
+ private:
+  size_t QueuedFrames() const { return sizes_.size() - in_flight_; }
+  std::deque<size_t> sizes_;  // the in-flight batch, then the queue
+  size_t in_flight_ = 0;      // frames at the front of sizes_
+  size_t bytes_ = 0;          // of sizes_
+  size_t queued_bytes_ = 0;   // of the queue (sizes_ after in_flight_)
+  uint64_t written_ = 0;
+};
+
 }  // namespace
 
 struct Server::Impl {
@@ -28,6 +75,7 @@ struct Server::Impl {
   Hub* hub = nullptr;
   std::map<ConnectionId, connection_hdl> connections;
   std::map<connection_hdl, ConnectionId, std::owner_less<connection_hdl>> ids;
+  std::map<ConnectionId, SocketFrames> socket_frames;
   ConnectionId next_id = 1;
   std::unique_ptr<asio::steady_timer> pump_timer;
   std::atomic<uint64_t> http_requests{0};
@@ -54,6 +102,13 @@ struct Server::Impl {
   bool OnValidate(connection_hdl h) {
     WsServer::connection_ptr con = ws.get_con_from_hdl(h);
     const std::string chosen = ChooseSubprotocol(con->get_requested_subprotocols());
+    if (hub && hub->Full()) {
+      con->set_status(websocketpp::http::status_code::service_unavailable);
+      con->set_body(
+          "this bridge serves as many clients as its memory budget allows"
+          " (--memory-budget / --send-buffer); try again later\n");
+      return false;
+    }
     if (chosen.empty()) {
       con->set_status(websocketpp::http::status_code::bad_request);
       con->set_body(std::string("offer the subprotocol ") + kSubprotocolV1 + " or " +
@@ -95,6 +150,7 @@ struct Server::Impl {
     const ConnectionId id = it->second;
     ids.erase(it);
     connections.erase(id);
+    socket_frames.erase(id);
     if (hub) hub->Closed(id);
   }
 
@@ -191,10 +247,25 @@ size_t Server::Buffered(ConnectionId id) {
   return con ? con->get_buffered_amount() : 0;
 }
 
+size_t Server::Held(ConnectionId id) {
+  WsServer::connection_ptr con = impl_->Connection(id);
+  if (!con) return 0;
+  return impl_->socket_frames[id].Held(con->get_buffered_amount(),
+                                       impl_->options.frame_overhead_bytes);
+}
+
+uint64_t Server::Written(ConnectionId id) {
+  Held(id);  // brings the count up to date
+  const auto it = impl_->socket_frames.find(id);
+  return it == impl_->socket_frames.end() ? 0 : it->second.written();
+}
+
 void Server::Send(ConnectionId id, const Frame& frame) {
   WsServer::connection_ptr con = impl_->Connection(id);
   if (!con) return;
   // An error here is a connection on its way out: its close handler tells the hub.
+  // Counted before the send: websocketpp may begin the write inside it.
+  impl_->socket_frames[id].Sent(frame.bytes.size());
   con->send(frame.bytes,
             frame.binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text);
 }

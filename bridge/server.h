@@ -19,6 +19,8 @@ struct ServerOptions {
   size_t max_message_bytes = size_t{1}
                              << 20;  // a larger client message closes the connection (1009)
   double pump_interval_s = 0.005;    // how often slow clients' queues are retried
+  // Per frame in the socket's cost (Transport::Held): bytes + this.
+  size_t frame_overhead_bytes = kFrameOverheadBytes;
 };
 
 class Server : public Transport {
@@ -42,6 +44,8 @@ class Server : public Transport {
 
   // Transport, for the hub (event loop only).
   size_t Buffered(ConnectionId id) override;
+  size_t Held(ConnectionId id) override;
+  uint64_t Written(ConnectionId id) override;
   void Send(ConnectionId id, const Frame& frame) override;
   void Close(ConnectionId id, uint16_t code, const std::string& reason) override;
 

@@ -473,6 +473,15 @@ int main(int argc, char** argv) {
       ->add_option("--send-buffer", bridge.send_buffer_bytes,
                    "bytes a client may lag behind before its oldest data is dropped")
       ->check(CLI::Range(size_t{4096}, size_t{1} << 32));
+  bridge_cmd
+      ->add_option("--memory-budget", bridge.memory_budget_bytes,
+                   "bytes the bridge may hold for its clients: the DDS hand-off and one send "
+                   "buffer per client; clients past it are refused (HTTP 503)")
+      ->check(CLI::Range(size_t{8192}, size_t{1} << 40));
+  bridge_cmd
+      ->add_option("--stats-interval", bridge.stats_interval_s,
+                   "print a memory line (JSON) every S seconds (0: none)")
+      ->check(CLI::NonNegativeNumber);
   bridge_cmd->add_option("--www", bridge.www_dir,
                          "directory of static files (default: <dsim>/../share/dsim/viewer)");
   bridge_cmd

@@ -20,6 +20,15 @@ struct RecordingTransport : Transport {
   std::map<ConnectionId, size_t> buffered;  // fixed per connection: a client that does not read
   std::vector<std::pair<ConnectionId, uint16_t>> closed;
   size_t Buffered(ConnectionId id) override { return buffered[id]; }
+  size_t Held(ConnectionId id) override { return buffered[id]; }
+  uint64_t Written(ConnectionId id) override { return written[id]; }
+  // The client read: the socket wrote everything it was given.
+  void Drain(ConnectionId id) {
+    buffered[id] = 0;
+    written[id] = 0;
+    for (const auto& s : sent) written[id] += s.id == id;
+  }
+  std::map<ConnectionId, uint64_t> written;
   void Send(ConnectionId id, const Frame& f) override { sent.push_back({id, f}); }
   void Close(ConnectionId id, uint16_t code, const std::string&) override {
     closed.emplace_back(id, code);
@@ -158,30 +167,56 @@ TEST_F(HubTest, ASlowClientLosesTheOldestDataAndIsWarnedOncePerInterval) {
   hub.Open(2, "fast");
   for (ConnectionId c : {1, 2})
     hub.OnText(c, R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":1}]})");
-  t.buffered[1] = 2500;  // the slow client's socket is full and stays so
   const std::string payload(124, 'm');
+  int warnings = 0;
+  auto count_warnings = [&] {
+    for (const json& m : t.Json(1)) {
+      if (m["op"] == "status") {
+        EXPECT_EQ(m["level"], 1);
+        EXPECT_EQ(m["id"], "dsim.send_buffer");
+        ++warnings;
+      }
+    }
+  };
+  // The slow client's socket is full and stays so, but for a moment each second when it reads.
   for (int i = 0; i < 1000; ++i) {
     now_s = i * 0.01;  // 10 s in all
+    t.buffered[1] = 2500;
     hub.Publish(1, i, payload);
+    if (i % 100 == 99) t.Drain(1), hub.PumpAll(), t.Drain(1);
+    EXPECT_LE(hub.Stats()[0].peak_held_bytes, o.send_limit_bytes + 512);
   }
   EXPECT_EQ(t.MessageData(2).size(), 1000u);  // the fast one loses nothing
   const auto st = hub.Stats();
-  EXPECT_GT(st[0].dropped, 900u);
+  EXPECT_GT(st[0].dropped, 800u);
   EXPECT_EQ(st[1].dropped, 0u);
   EXPECT_LE(hub.waiting_bytes(1) + t.buffered[1], o.send_limit_bytes);
-  // Warnings (queued behind the data, as the socket takes nothing): one per second of drops.
+  // One warning per second of drops, each handed over when the client read.
+  count_warnings();
+  EXPECT_GE(warnings, 9);
+  EXPECT_LE(warnings, 11);
+}
+
+TEST_F(HubTest, AClientThatNeverReadsGetsOneWarningNotOneASecond) {
+  HubOptions o = Options();
+  o.send_limit_bytes = 10000;
+  Hub hub(TwoChannels(), o, &t);
+  hub.Open(1, "stalled");
+  hub.OnText(1, R"({"op":"subscribe","subscriptions":[{"id":0,"channelId":1}]})");
+  t.buffered[1] = 2500;
+  const std::string payload(124, 'm');
+  for (int i = 0; i < 100000; ++i) {
+    now_s = i * 0.01;  // 1,000 s
+    hub.Publish(1, i, payload);
+  }
+  // The queue ends with data, one warning and nothing else: within the limit and one warning.
+  EXPECT_LE(hub.Stats()[0].peak_held_bytes, o.send_limit_bytes + 512);
+  EXPECT_TRUE(t.closed.empty());
   t.buffered[1] = 0;
   for (int i = 0; i < 200; ++i) hub.PumpAll(), t.buffered[1] = 0;
   int warnings = 0;
-  for (const json& m : t.Json(1)) {
-    if (m["op"] == "status") {
-      EXPECT_EQ(m["level"], 1);
-      EXPECT_EQ(m["id"], "dsim.send_buffer");
-      ++warnings;
-    }
-  }
-  EXPECT_GE(warnings, 9);
-  EXPECT_LE(warnings, 11);
+  for (const json& m : t.Json(1)) warnings += m["op"] == "status";
+  EXPECT_EQ(warnings, 1);
 }
 
 TEST_F(HubTest, AClientThatFloodsRequestsAndNeverReadsIsClosed) {
@@ -197,6 +232,18 @@ TEST_F(HubTest, AClientThatFloodsRequestsAndNeverReadsIsClosed) {
   EXPECT_EQ(t.closed.size(), 1u);
   hub.Closed(1);
   EXPECT_FALSE(hub.Stats()[0].open);
+}
+
+TEST_F(HubTest, IsFullAtItsConnectionLimit) {
+  HubOptions o = Options();
+  o.max_connections = 2;
+  Hub hub(TwoChannels(), o, &t);
+  hub.Open(1, "a");
+  EXPECT_FALSE(hub.Full());
+  hub.Open(2, "b");
+  EXPECT_TRUE(hub.Full());
+  hub.Closed(1);
+  EXPECT_FALSE(hub.Full());
 }
 
 TEST_F(HubTest, RefusesDuplicateOrZeroChannelIds) {

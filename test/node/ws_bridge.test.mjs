@@ -187,6 +187,13 @@ function stalledClient(port, channelIds) {
   });
 }
 
+// CPU seconds (user + system) of a process so far, from /proc/PID/stat.
+function cpuSeconds(pid) {
+  const stat = fs.readFileSync(`/proc/${pid}/stat`, "utf8");
+  const f = stat.slice(stat.lastIndexOf(")") + 2).split(" ");
+  return (Number(f[11]) + Number(f[12])) / 100; // utime, stime in clock ticks (USER_HZ 100)
+}
+
 function rssBytes(pid) {
   const m = fs.readFileSync(`/proc/${pid}/status`, "utf8").match(/VmRSS:\s+(\d+) kB/);
   return Number(m[1]) * 1024;
@@ -343,11 +350,20 @@ test("a Foxglove client sees every object of a 3-node world, decoded from the ad
   t.diagnostic(`ModalState decoded ${decoded}; bridge published ${JSON.stringify(s.published)}`);
 });
 
+// The world's rate for the load check: 400 ModalStates a step to each of 8 reading clients
+// (8,000 messages a second each at 20 steps/s). The bridge forwards that on a 2-core machine
+// with a fifth of a core and the clients read it with a seventh; a world stepping as fast as
+// it can takes both cores, and the bridge, starved, drops a third (README, "Foxglove and the
+// browser viewer": launch_scripts/bridge_bench.sh --load).
+const LOAD_RATE_HZ = 20;
+
 test("load: 8 clients on bench_400, and a client that never reads cannot grow the bridge's memory", { timeout: 300000 }, async (t) => {
   const domain = (DOMAIN + 1) % 233;
   const sendBuffer = 256 * 1024;
-  const nodes = startWorld("bench_400.yaml", domain, 0);
-  const bridge = await startBridge(domain, ["--send-buffer", `${sendBuffer}`]);
+  // A budget that leaves the hand-off from DDS a quarter (1 MiB) and room for 12 clients.
+  const budget = 4 * 2 ** 20;
+  const nodes = startWorld("bench_400.yaml", domain, LOAD_RATE_HZ);
+  const bridge = await startBridge(domain, ["--send-buffer", `${sendBuffer}`, "--memory-budget", `${budget}`, "--stats-interval", "0.25"]);
   t.after(async () => {
     for (const n of nodes) await stop(n);
     await stop(bridge);
@@ -373,16 +389,24 @@ test("load: 8 clients on bench_400, and a client that never reads cannot grow th
   // of kB) is many times the send limit, so the limit is loaded whatever the world's rate.
   const stalled = await stalledClient(bridge.port, [modal.id, tf.id, clients[0].channels.get("/dsim/object_model").id]);
   const rss = [];
+  const memoryLines = () => bridge.lines.filter((l) => l.includes('"event":"memory"')).length;
   const t0 = Date.now();
+  const cpu0 = { bridge: cpuSeconds(bridge.pid), clients: process.cpuUsage() };
+  const received0 = clients.map((c) => c.received);
+  let settledLine = null;
   while (rss.length < 40 || Date.now() - t0 < 12000) {
     rss.push(rssBytes(bridge.pid));
+    if (rss.length === 8) settledLine = memoryLines();
     await new Promise((r) => setTimeout(r, 250));
   }
-  // The first seconds hold the stalled client's socket filling and its queue growing to the
-  // limit; after that its memory must not grow: allow the send limit twice over for the rest.
-  const settled = rss.slice(8);
-  const growth = Math.max(...settled) - settled[0];
-  t.diagnostic(`bridge RSS ${(rss[0] / 2 ** 20).toFixed(1)} -> ${(rss.at(-1) / 2 ** 20).toFixed(1)} MiB, growth after settling ${(growth / 2 ** 20).toFixed(2)} MiB`);
+  const wall = (Date.now() - t0) / 1000;
+  const perClient = clients.map((c, i) => (c.received - received0[i]) / wall);
+  const cpu = {
+    bridge_cores: (cpuSeconds(bridge.pid) - cpu0.bridge) / wall,
+    clients_cores: (() => { const d = process.cpuUsage(cpu0.clients); return (d.user + d.system) / 1e6 / wall; })(),
+    received_per_client_per_s: Math.round(Math.min(...perClient)),
+  };
+  t.diagnostic(`cpu ${JSON.stringify(cpu)}`);
 
   for (const c of clients) c.client.close();
   await new Promise((r) => setTimeout(r, 300));
@@ -391,14 +415,45 @@ test("load: 8 clients on bench_400, and a client that never reads cannot grow th
   const conns = s.connections;
   assert.equal(conns.length, 9);
   const report = clients.map((c, i) => ({ client: i + 1, received: c.received, forwarded: conns[i].forwarded, dropped: conns[i].dropped }));
-  report.push({ client: "stalled", received: 0, forwarded: conns[8].forwarded, dropped: conns[8].dropped });
+  report.push({ client: "stalled", received: 0, forwarded: conns[8].forwarded, dropped: conns[8].dropped, peak_held_bytes: conns[8].peak_held_bytes });
   t.diagnostic(`per client: ${JSON.stringify(report)}`);
   for (let i = 0; i < 8; ++i) {
     assert.ok(clients[i].received > 0);
     assert.ok(clients[i].received <= conns[i].forwarded, "a client receives nothing the bridge did not forward");
+    // At a rate the machine serves, a reading client loses at most what a pause longer than
+    // its send buffer (256 KiB: about 1,000 states, an eighth of a second) costs it.
+    assert.ok(conns[i].dropped <= 0.05 * (conns[i].forwarded + conns[i].dropped),
+      `reading client ${i + 1} lost ${conns[i].dropped} of ${conns[i].forwarded + conns[i].dropped} messages`);
   }
-  const bound = 2 * sendBuffer + 4 * 2 ** 20;
+
+  // The bound by design (docs/bridge_memory.md): each connection's queue and socket hold at
+  // most its send buffer (heap cost: bytes + a per-frame overhead measured in the unit tests),
+  // the hand-off from DDS at most its limit; everything else the bridge holds (DDS histories,
+  // the per-object caches, the scene) is sized by the world, which does not change here. After
+  // the first 2 s (the stalled client's socket and queue filling) memory may move within that.
+  const m = s.memory_budget;
+  assert.equal(m.send_buffer_bytes, sendBuffer);
+  assert.equal(m.max_clients, Math.floor((budget - m.handoff_limit_bytes) / sendBuffer));
+  const bound = conns.length * (sendBuffer + 512) + m.handoff_limit_bytes;
+  t.diagnostic(`peaks ${JSON.stringify(conns.map((c) => c.peak_held_bytes))}`);
+  // A connection's data stays within its send buffer; one drop warning may wait beside it.
+  for (const c of conns) assert.ok(c.peak_held_bytes <= sendBuffer + 512, `a connection held ${c.peak_held_bytes} bytes`);
+  assert.ok(m.handoff_peak_bytes <= m.handoff_limit_bytes);
   // Without the limit the bridge would have kept what it dropped: more than the bound.
   assert.ok(conns[8].dropped_bytes > bound, `only ${conns[8].dropped_bytes} bytes were dropped: the check did not load the limit`);
-  assert.ok(growth < bound, `bridge RSS grew ${growth} bytes with a client that never reads`);
+  // Judged by the kernel (RSS) and by the allocator (heap in use, every arena), not by the
+  // bridge's own accounting; the allocator's share beyond the heap in use (free chunks it
+  // keeps between the bridge's trims, once a second) is shown beside it.
+  const settled = rss.slice(8);
+  const growth = Math.max(...settled) - settled[0];
+  const mem = bridge.lines.filter((l) => l.includes('"event":"memory"')).slice(settledLine).map((l) => JSON.parse(l))
+    .filter((j) => j.clients === 9);
+  assert.ok(mem.length >= 20, `only ${mem.length} memory lines while the 9 clients were connected`);
+  const inUse = mem.map((j) => j.heap_in_use_bytes);
+  const heapGrowth = Math.max(...inUse) - inUse[0];
+  const gap = mem.map((j) => j.rss_bytes - j.heap_in_use_bytes);
+  const mib = (b) => (b / 2 ** 20).toFixed(2);
+  t.diagnostic(`bound ${mib(bound)} MiB; after settling: RSS grew ${mib(growth)} MiB (${mib(rss[0])} -> ${mib(rss.at(-1))}), heap in use ${mib(heapGrowth)} MiB, RSS beyond the heap ${mib(Math.min(...gap))}..${mib(Math.max(...gap))} MiB`);
+  assert.ok(heapGrowth < bound, `the bridge's heap grew ${heapGrowth} bytes with a client that never reads (bound ${bound})`);
+  assert.ok(growth < bound, `bridge RSS grew ${growth} bytes with a client that never reads (bound ${bound})`);
 });
