@@ -494,6 +494,29 @@ int main(int argc, char** argv) {
         check_cmd, status_cmd, record_cmd, replay_cmd, info_cmd, topics_cmd, bridge_cmd}) {
     sub->fallthrough();  // --domain etc. after the subcommand
   }
+  // The first word that is not an option (nor an option's value) names the subcommand: an
+  // unknown one fails whatever follows it (--help included, which CLI11 would answer first).
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    const std::string before = argv[i - 1];
+    const bool option_value = i > 1 && before.size() > 1 && before[0] == '-' &&
+                              before.find('=') == std::string::npos &&
+                              app.get_option_no_throw(before) != nullptr &&
+                              app.get_option_no_throw(before)->get_type_size() != 0;
+    if (option_value) continue;
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == word;
+    }
+    if (known) break;
+    std::fprintf(stderr,
+                 "dsim: unknown subcommand '%s'; the subcommands are %s (see dsim --help)\n",
+                 word.c_str(), names.c_str());
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

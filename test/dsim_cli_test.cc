@@ -81,6 +81,8 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
       {Bin("dsim"), "run", "--scene", kBench, "--steps", "5", "--no-such-flag"},
       {Bin("dsim"), "modes", "--scene", kBench, "--object", "99"},
       {Bin("dsim"), "frobnicate"},
+      {Bin("dsim"), "frobnicate", "--help"},
+      {Bin("dsim"), "--domain", "5", "frobnicate", "--scene", kBench},
       {Bin("dsim"), "run", "--scene", kBench, "--steps", "5", "--domain", "999"},
   };
   for (const auto& argv : cases) {
@@ -89,6 +91,11 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
     EXPECT_EQ(Lines(r.err), 1) << r.err;
     EXPECT_EQ(r.signal, 0);
   }
+  const auto u = RunProcess({Bin("dsim"), "frobnicate", "--help"});
+  EXPECT_NE(u.err.find("unknown subcommand 'frobnicate'; the subcommands are run, "),
+            std::string::npos)
+      << u.err;
+  EXPECT_EQ(u.out, "");
   const auto r = RunProcess({Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"});
   EXPECT_NE(r.err.find("bad.yaml: objects[0] (id 1): shape.size[1] must be > 0 m, got -1"),
             std::string::npos)
@@ -139,6 +146,9 @@ TEST(DsimCli, CommonFlagsAreAcceptedAfterTheSubcommand) {
   const auto h = RunProcess({Bin("dsim"), "--help"});
   EXPECT_EQ(h.exit_code, 0);
   EXPECT_NE(h.out.find("run"), std::string::npos);
+  // An option's value before the subcommand is not taken for a subcommand.
+  const auto s = RunProcess({Bin("dsim"), "--domain", "7", "status", "--help"});
+  EXPECT_EQ(s.exit_code, 0) << s.err;
 }
 
 TEST(DsimCli, SigtermStopsARunCleanlyWithItsSummary) {
