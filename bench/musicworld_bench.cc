@@ -31,7 +31,9 @@
 #include <string>
 #include <vector>
 
+#include "common/stats.h"
 #include "predictor/hit_eval_json.h"
+#include "predictor/lookahead.h"
 #include "predictor/noise_model.h"
 #include "predictor/real_hits.h"
 
@@ -123,6 +125,73 @@ nlohmann::json ScoreJson(const pr::HitScore& s) {
           {"cancelled_by_reason", CancellationsJson(s)},
           {"timing_error_ms_mean", s.timing_error_ms_mean},
           {"timing_error_ms_p95", s.timing_error_ms_p95}};
+}
+
+pr::LookaheadScore Lookahead(const std::vector<const Take*>& takes, const pr::TakeEvalOptions& o,
+                             const pr::LookaheadOptions& lo) {
+  pr::LookaheadScore all;
+  for (const Take* t : takes)
+    all = pr::MergeLookahead(all, pr::LookaheadTake(t->hands, t->hits, o, lo));
+  return all;
+}
+
+// The ceilings that look ahead (predictor/lookahead.h), as shares of the hands' hits.
+nlohmann::json LookaheadJson(const pr::LookaheadScore& s, double on_time_s) {
+  const double n = std::max(1, s.hits);
+  const auto share = [n](int k) { return k / n; };
+  const auto ms = [](const std::vector<double>& v, double p) {
+    return 1e3 * dsim::Percentile(v, p);
+  };
+  nlohmann::json members = nlohmann::json::array();
+  const auto family = pr::ExtrapolationFamily(pr::LookaheadOptions().max_window);
+  for (size_t m = 0; m < family.size() && m < s.member_true.size(); ++m)
+    members.push_back({{"degree", family[m].degree},
+                       {"window", family[m].window},
+                       {"true_head_take_lag", share(s.member_true[m])},
+                       {"causal_head_take_lag", share(s.member_causal_head[m])},
+                       {"causal_head_causal_lag", share(s.member_causal[m])}});
+  std::vector<double> dev_abs;
+  int dev_in = 0;
+  for (double d : s.lag_deviation_s) {
+    dev_abs.push_back(std::abs(d));
+    dev_in += std::abs(d) <= on_time_s;
+  }
+  int long_frames = 0;
+  for (double d : s.frame_intervals_s) long_frames += d > on_time_s;
+  return {
+      {"looks_ahead", true},
+      {"hits", s.hits},
+      {"with_stroke_bottom", share(s.with_bottom)},
+      {"decision_sample_fresh", share(s.fresh_sample)},
+      {"falling_at_deadline", share(s.falling)},
+      {"kinematic_oracle",
+       {{"latest_sample", share(s.oracle)},
+        {"any_sample_in_search", share(s.oracle_any_sample)},
+        {"own_lag", share(s.oracle_own_lag)},
+        {"no_tracker_latency", share(s.oracle_no_latency)},
+        {"causal_head", share(s.oracle_causal_head)},
+        {"causal_head_and_lag", share(s.oracle_causal_head_lag)}}},
+      {"members", members},
+      {"rhythm_oracle", share(s.rhythm_oracle)},
+      {"kinematic_or_rhythm_oracle", share(s.kinematic_or_rhythm)},
+      {"frame_interval_ms",
+       {{"p5", ms(s.frame_intervals_s, 5)},
+        {"p50", ms(s.frame_intervals_s, 50)},
+        {"p95", ms(s.frame_intervals_s, 95)},
+        {"p99", ms(s.frame_intervals_s, 99)},
+        {"max", ms(s.frame_intervals_s, 100)},
+        {"share_over_on_time",
+         long_frames / std::max(1.0, static_cast<double>(s.frame_intervals_s.size()))}}},
+      {"take_lag_ms",
+       {{"takes", s.take_lags_s.size()},
+        {"p10", ms(s.take_lags_s, 10)},
+        {"p50", ms(s.take_lags_s, 50)},
+        {"p90", ms(s.take_lags_s, 90)}}},
+      {"lag_deviation_from_take_ms",
+       {{"pairs", dev_abs.size()},
+        {"abs_p50", ms(dev_abs, 50)},
+        {"abs_p90", ms(dev_abs, 90)},
+        {"share_within_on_time", dev_in / std::max(1.0, static_cast<double>(dev_abs.size()))}}}};
 }
 
 }  // namespace
@@ -248,6 +317,27 @@ int main(int argc, char** argv) {
       const nlohmann::json eff_train = cancel_effect(tr), eff_test = cancel_effect(te);
       chosen["cancellation_kept"] =
           eff_train["false_removed"].get<int>() > eff_train["hits_lost"].get<int>();
+      // The ceilings that look ahead, with the time-to-contact methods' head quantile and priors.
+      pr::LookaheadOptions lo;
+      lo.lead_s = lead;
+      lo.on_time_s = o.hit.on_time_s;
+      const pr::LookaheadScore la_train = Lookahead(train, oc, lo),
+                               la_test = Lookahead(test, oc, lo);
+      // The best causal method on the test takes against the kinematic oracle there.
+      std::string best_name;
+      int best_on_time = -1;
+      for (const auto& [name, score] : te.methods)
+        if (name != "ceiling" && score.hits_on_time > best_on_time) {
+          best_on_time = score.hits_on_time;
+          best_name = name;
+        }
+      const nlohmann::json vs_oracle = {
+          {"best_causal_method", best_name},
+          {"best_causal_on_time", best_on_time / std::max(1.0, 1.0 * la_test.hits)},
+          {"ratio_to_kinematic_oracle",
+           best_on_time / std::max(1.0, 1.0 * la_test.oracle_any_sample)},
+          {"ratio_to_kinematic_or_rhythm_oracle",
+           best_on_time / std::max(1.0, 1.0 * la_test.kinematic_or_rhythm)}};
       nlohmann::json names_train = nlohmann::json::array(), names_test = nlohmann::json::array();
       for (const Take* t : train) names_train.push_back(t->name);
       for (const Take* t : test) names_test.push_back(t->name);
@@ -257,8 +347,15 @@ int main(int argc, char** argv) {
       nlohmann::json split = {{"train_takes", names_train},
                               {"test_takes", names_test},
                               {"chosen_on_train", chosen},
-                              {"train", {{"methods", m_train}, {"cancellation", eff_train}}},
-                              {"test", {{"methods", m_test}, {"cancellation", eff_test}}}};
+                              {"train",
+                               {{"methods", m_train},
+                                {"cancellation", eff_train},
+                                {"looking_ahead", LookaheadJson(la_train, o.hit.on_time_s)}}},
+                              {"test",
+                               {{"methods", m_test},
+                                {"cancellation", eff_test},
+                                {"looking_ahead", LookaheadJson(la_test, o.hit.on_time_s)},
+                                {"best_causal_vs_oracle", vs_oracle}}}};
       if (takes_json) {
         nlohmann::json per = nlohmann::json::array();
         for (size_t k = 0; k < te.per_take.size(); ++k) {

@@ -164,6 +164,7 @@ HandHits AssignHits(const std::vector<MidiHit>& hits, const std::vector<StrokeBo
     const bool labelled = m.limb == "lefthand" || m.limb == "righthand";
     h.known_t[hand].push_back(
         labelled || b[hand] < 0 ? m.t : std::max(m.t, bottoms[hand][b[hand]].known_t));
+    h.bottom_of[hand].push_back(b[hand]);
     if (b[hand] >= 0) {
       h.lag_pairs_s[hand].push_back(lag[hand]);
       h.heights[hand].push_back(bottoms[hand][b[hand]].z);

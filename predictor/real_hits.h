@@ -87,6 +87,8 @@ struct HandHits {
   // per hand, per hit: when the hit and its hand are known (a labelled hit at its time, an
   // unlabelled one when the bottom it was assigned by is known)
   std::vector<double> known_t[2];
+  // per hand, per hit: the index of its stroke bottom in that hand's bottoms, -1 for none
+  std::vector<int> bottom_of[2];
   int unassigned = 0;  // unlabelled hits near no bottom of either hand
   int total() const { return static_cast<int>(midi_t[0].size() + midi_t[1].size()); }
 };
