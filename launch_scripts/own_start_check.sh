@@ -100,8 +100,11 @@ for k in (1, 2, 3):
         pass
     owning_at.append(t)
     wrong += summary.get("rejected", {}).get("ModalState.wrong_owner", 0)
-    log = open(os.path.join(d, "node%d.log" % k), errors="replace").read()
-    joined += log.count("joined a running world")
+    try:
+        joined += open(os.path.join(d, "node%d.log" % k), errors="replace").read().count(
+            "joined a running world")
+    except FileNotFoundError:
+        pass
 res["own_s"] = None if None in owning_at else round(max(owning_at) - last_start, 3)
 res["wrong_owner"] = wrong
 res["joined_running"] = joined

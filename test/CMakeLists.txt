@@ -36,6 +36,10 @@ dsim_add_test(NAME distributed_test LOCK sim_nodes SOURCES distributed_test.cc
   LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(distributed_test sim_node dsim render_node)
 
+dsim_add_test(NAME own_start_test LOCK sim_nodes SOURCES own_start_test.cc
+  LIBS dsim_test_util nlohmann_json::nlohmann_json LABELS integration)
+add_dependencies(own_start_test sim_node dsim)
+
 dsim_add_test(NAME mcap_record_test LOCK sim_nodes SOURCES mcap_record_test.cc
   LIBS dsim_test_util dsim::record nlohmann_json::nlohmann_json LABELS integration)
 add_dependencies(mcap_record_test sim_node dsim)
