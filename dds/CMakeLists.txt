@@ -1,9 +1,10 @@
 # The DDS seam every process shares: the participant (RAII over Fast DDS, QoS by intent, DDS
-# Security), fault injection in its transport, waiting for samples, and the counting of what
-# is rejected from the wire. No dsim types: the nodes' glue builds on it.
+# Security), the checked and counted write (Writer<T>), fault injection in its transport,
+# waiting for samples, and the counting of what is rejected from the wire. No dsim types: the
+# nodes' glue builds on it.
 dsim_add_library(NAME dsim_dds ALIAS dds
-  SOURCES participant.cc fault_injection.cc wait_set.cc reject_counter.cc
-  HEADERS participant.h fault_injection.h wait_set.h reject_counter.h discovery_options.h
+  SOURCES participant.cc writer.cc fault_injection.cc wait_set.cc reject_counter.cc
+  HEADERS participant.h writer.h fault_injection.h wait_set.h reject_counter.h discovery_options.h
   PUBLIC_LIBS fastrtps fastcdr
   PRIVATE_LIBS spdlog::spdlog)
 target_compile_definitions(dsim_dds PRIVATE
@@ -19,4 +20,5 @@ target_link_libraries(dsim_dds_process PUBLIC dsim::dds CLI11::CLI11 PRIVATE spd
 
 dsim_add_test(NAME dds_test
   SOURCES test/fault_injection_test.cc test/participant_test.cc test/reject_counter_test.cc test/process_test.cc
+    test/writer_test.cc
   LIBS dsim::dds dsim::dds_process dsim::idl spdlog::spdlog)

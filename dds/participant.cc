@@ -203,6 +203,12 @@ eprosima::fastdds::dds::Topic* Participant::CreateTopic(const std::string& name,
   return topic;
 }
 
+std::shared_ptr<WriteCounters> Participant::Counters(
+    std::shared_ptr<WriteCounters> counters) const {
+  if (counters) return counters;
+  return std::make_shared<WriteCounters>(participant_->get_qos().name().to_string());
+}
+
 eprosima::fastdds::dds::DataWriter* Participant::CreateWriter(
     eprosima::fastdds::dds::Topic* topic, const std::string& profile,
     eprosima::fastdds::dds::DataWriterListener* l) {

@@ -24,6 +24,7 @@
 #include "dds/discovery_options.h"
 #include "dds/fault_injection.h"
 #include "dds/wait_set.h"
+#include "dds/writer.h"
 
 namespace dsim::dds {
 
@@ -115,6 +116,26 @@ class Participant {
     return CreateTopic(name, type);
   }
 
+  // A checked, counted writer (dds/writer.h) of the topic `name` of PubSubType's samples,
+  // with the QoS of `profile`. Its counts go to `counters`, shared with other writers (a
+  // process's, for its metrics), or, without, to counters of its own named after this
+  // participant. Throws DdsError naming what failed.
+  template <class PubSubType>
+  Writer<typename PubSubType::type> CreateWriter(
+      const std::string& name, const std::string& profile,
+      std::shared_ptr<WriteCounters> counters = nullptr,
+      eprosima::fastdds::dds::DataWriterListener* l = nullptr) {
+    return {CreateWriter(GetTopic<PubSubType>(name), profile, l), Counters(std::move(counters))};
+  }
+  // The same with QoS adjusted from a profile's (WriterQos).
+  template <class PubSubType>
+  Writer<typename PubSubType::type> CreateWriter(
+      const std::string& name, const eprosima::fastdds::dds::DataWriterQos& qos,
+      std::shared_ptr<WriteCounters> counters = nullptr) {
+    return {CreateWriter(GetTopic<PubSubType>(name), qos), Counters(std::move(counters))};
+  }
+
+  // The raw DataWriter, unchecked and uncounted. Processes write through a Writer<T>.
   eprosima::fastdds::dds::DataWriter* CreateWriter(
       eprosima::fastdds::dds::Topic* topic, const std::string& profile,
       eprosima::fastdds::dds::DataWriterListener* l = nullptr);
@@ -136,6 +157,8 @@ class Participant {
  private:
   eprosima::fastdds::dds::Topic* CreateTopic(const std::string& name,
                                              eprosima::fastdds::dds::TypeSupport type);
+  // `counters`, or new ones named after this participant.
+  std::shared_ptr<WriteCounters> Counters(std::shared_ptr<WriteCounters> counters) const;
 
   std::shared_ptr<FaultCounters> faults_;
   std::unique_ptr<eprosima::fastdds::dds::DomainParticipant, ParticipantDeleter> participant_;

@@ -8,7 +8,7 @@ install(FILES world_checker.h claim_order.h superquadric.h hex27_element.h modal
 # headers here forward to it).
 dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
   SOURCES
-    dds/sim_node.cc dds/endpoints.cc dds/outbox.cc dds/publish.cc dds/receive.cc dds/ownership_glue.cc
+    dds/sim_node.cc dds/endpoints.cc dds/publish.cc dds/receive.cc dds/ownership_glue.cc
     dds/commands.cc dds/lifecycle.cc dds/metrics.cc dds/musicworld_glue.cc
   HEADERS dds/participant.h dds/fault_injection.h dds/wire.h dds/wire_json.h dds/sim_node.h
   PUBLIC_LIBS dsim::dds dsim::ownership dsim::physics dsim::wire dsim::idl nlohmann_json::nlohmann_json

@@ -164,7 +164,7 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
       if (Owns(i)) {
         ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
                                          static_cast<uint64_t>(world->step()));
-        outbox.Dispose(state_w, m, "ModalState");
+        state_w.Dispose(m);
       }
       world->RemoveBody(i);
       ++commands_applied["remove_object"];

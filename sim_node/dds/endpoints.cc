@@ -26,11 +26,16 @@ void SimNode::Impl::OpenDds() {
   auto* batch_t = participant->GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch);
   auto* timing_t = participant->GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic);
   auto* own_t = participant->GetTopic<OwnershipPubSubType>(topics::kOwnership);
-  spec_w = participant->CreateWriter(spec_t, dds::qos::kStateStream);
-  state_w = participant->CreateWriter(state_t, dds::qos::kStateStream);
-  batch_w = participant->CreateWriter(batch_t, dds::qos::kStateBatch);
-  timing_w = participant->CreateWriter(timing_t, dds::qos::kNodeTiming);
-  own_w = participant->CreateWriter(own_t, dds::qos::kEventLog);
+  spec_w = participant->CreateWriter<ObjectSpecPubSubType>(topics::kObjectSpec,
+                                                           dds::qos::kStateStream, written);
+  state_w = participant->CreateWriter<ModalStatePubSubType>(topics::kModalState,
+                                                            dds::qos::kStateStream, written);
+  batch_w = participant->CreateWriter<ModalStateBatchPubSubType>(topics::kModalStateBatch,
+                                                                 dds::qos::kStateBatch, written);
+  timing_w = participant->CreateWriter<NodeTimingPubSubType>(topics::kNodeTimingTopic,
+                                                             dds::qos::kNodeTiming, written);
+  own_w = participant->CreateWriter<OwnershipPubSubType>(topics::kOwnership, dds::qos::kEventLog,
+                                                         written);
   // No listener on the per-object state stream: a listener call per sample costs ~10 us in
   // Fast DDS 2.9, milliseconds per step for hundreds of objects; the joining reader is polled.
   // A peer's batch is one sample per step: its arrival wakes a lock-step wait at once.
@@ -49,12 +54,18 @@ void SimNode::Impl::OpenDds() {
   alarm_r = participant->CreateReader(
       participant->GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
       dds::qos::kEventLog, &wake);
-  sound_w = participant->CreateWriter(
-      participant->GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog);
+  sound_w = participant->CreateWriter<SoundEventPubSubType>(topics::kSoundEvent,
+                                                            dds::qos::kEventLog, written);
 }
 
 void SimNode::Impl::CloseDds() {
-  spec_w = state_w = batch_w = timing_w = own_w = sound_w = nullptr;
+  // The writers keep their topics and counters: a call until OpenDds is counted as failed.
+  spec_w.Reset();
+  state_w.Reset();
+  batch_w.Reset();
+  timing_w.Reset();
+  own_w.Reset();
+  sound_w.Reset();
   spec_r = state_r = batch_r = timing_r = own_r = cmd_r = pose_r = alarm_r = nullptr;
   participant.reset();
   writer_to_node.clear();

@@ -36,7 +36,7 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   AppendJsonNumber(line, OwnedCost(), 6);
   line += ",\"migrations_in\":" + std::to_string(migration.counts().migrations_in);
   line += ",\"migrations_out\":" + std::to_string(migration.counts().migrations_out);
-  line += ",\"bytes_sent\":" + std::to_string(outbox.bytes_sent());
+  line += ",\"bytes_sent\":" + std::to_string(written->bytes());
   line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
   // Running totals, so that the last record of a killed node still tells what it saw.
   int64_t rejected_total = 0;
@@ -86,7 +86,8 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["mean_iter_s"] = steps_done ? total_iter_s / steps_done : 0.0;
   j["wait_fraction"] =
       (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
-  j["bytes_sent"] = outbox.bytes_sent();
+  j["bytes_sent"] = written->bytes();
+  j["samples_written"] = written->samples_by_topic();  // by topic, SoundEvent included
   j["rejected"] = rejected.counts();
   j["adopted"] = adopted;
   j["handed_over"] = handed_over;
@@ -116,7 +117,7 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["sync_timeouts"] = sync_timeouts;
   j["delayed_messages"] = faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed
   j["dropped_messages"] = faults->dropped.load();  // by DSIM_INJECT_LOSS, counted where dropped
-  j["publish_failures"] = outbox.failures();       // by operation and topic (Outbox)
+  j["publish_failures"] = written->failures();     // by operation and topic (dds::Writer)
   j["final_states"] = final_states;
   metrics << DumpJsonLine(j) << "\n";
   metrics.flush();

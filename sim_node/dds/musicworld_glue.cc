@@ -122,7 +122,7 @@ void SimNode::Impl::DetectStrikes(uint32_t sensor, const PredictedPose& p) {
     e.instrument(instrument_of.at(s.instrument));
     e.scheduled_t_ns(s.t_ns);
     e.strike_velocity(s.strike_speed);
-    sound_w->write(&e);
+    sound_w.Write(e);
     sounds_pending[s.sound_id] = e;
     ++sounds_scheduled;
   }
@@ -171,7 +171,7 @@ void SimNode::Impl::CancelSounds(const musicworld::Decisions& d) {
     it->second.evidence_model(c.evidence.model);
     it->second.evidence_alarm(c.evidence.alarm);
     it->second.evidence_sigma(c.evidence.sigma);
-    sound_w->write(&it->second);
+    sound_w.Write(it->second);
     ++sounds_cancelled;
     sounds_pending.erase(it);
   }

@@ -1,4 +1,4 @@
-// What the node publishes: every sample goes through the Outbox (checked, its bytes counted),
+// What the node publishes: every sample goes through a dds::Writer (checked, its bytes counted),
 // and nothing while the node is silent after a freeze (Frozen).
 #include <CommandPubSubTypes.h>
 #include <ModalStateBatchPubSubTypes.h>
@@ -18,12 +18,12 @@ void SimNode::Impl::PublishSpec(int i) {
   if (Frozen()) return;
   ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
   spec.object_id(static_cast<uint32_t>(world->body(i).id));
-  outbox.Write(spec_w, spec, "ObjectSpec");
+  spec_w.Write(spec);
 }
 
 int32_t SimNode::Impl::StateReaders() const {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
-  if (!state_w || state_w->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK)
+  if (!state_w || state_w.get()->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK)
     return 0;
   return status.current_count;
 }
@@ -68,7 +68,7 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
   // and a write with no reader would only fill the history (which PublishOwnedStates renews
   // for the next reader that matches).
   if (!state_w || readers > 0) {
-    for (ModalState& m : step_states) outbox.Write(state_w, m, "ModalState");
+    for (const ModalState& m : step_states) state_w.Write(m);
   }
   batch.node_id(me);
   batch.step(step_states.front().step());
@@ -78,13 +78,13 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
     batch.chunk(chunk);
     batch.states().assign(step_states.begin() + static_cast<std::ptrdiff_t>(k),
                           step_states.begin() + static_cast<std::ptrdiff_t>(end));
-    outbox.Write(batch_w, batch, "ModalStateBatch");
+    batch_w.Write(batch);
   }
 }
 
 void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
   ModalState m = dds::ToModalState(world->body(i), me, epoch, static_cast<uint64_t>(world->step()));
-  outbox.Unregister(state_w, m, "ModalState");
+  state_w.Unregister(m);
 }
 
 void SimNode::Impl::PublishTiming(bool leaving) {
@@ -100,7 +100,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.objects(static_cast<uint32_t>(OwnedCount()));
   t.cost_s(PublishedWork());
   t.leaving(leaving);
-  outbox.Write(timing_w, t, "NodeTiming");
+  timing_w.Write(t);
   last_timing_publish = Clock::now();
 }
 
@@ -109,7 +109,7 @@ void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32
   if (Frozen()) return;
   Ownership o =
       dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
-  outbox.Write(own_w, o, "Ownership");
+  own_w.Write(o);
 }
 
 // ---- migration ------------------------------------------------------------------------
@@ -126,7 +126,7 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
   o.q_WB({1, 0, 0, 0});
   o.mode_count(static_cast<uint32_t>(world->body(i).model->mode_count()));
   o.cost_s(cost_s);
-  outbox.Write(own_w, o, "Ownership");
+  own_w.Write(o);
 }
 
 // The node's work (CPU time of its step's computation) as NodeTiming carries it: T / work is its

@@ -5,7 +5,7 @@
 // into their inputs and their outputs into samples.
 //   sim_node.cc        configuration, the step loop and the load measurement
 //   endpoints.cc       the participant, its readers and writers, who wrote a sample
-//   publish.cc         what the node publishes (through the Outbox)
+//   publish.cc         what the node publishes (through its dds::Writers, checked and counted)
 //   receive.cc         states, specs, timings and liveliness taken from the readers
 //   ownership_glue.cc  claims, hand-overs, migration, crash and orphan adoption, freezes
 //   commands.cc        operator commands
@@ -47,6 +47,7 @@
 #include "dds/fault_injection.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "dds/writer.h"
 #include "musicworld/strike_policy.h"
 #include "ownership/adoption_rule.h"
 #include "ownership/claim_table.h"
@@ -57,7 +58,6 @@
 #include "ownership/step_gate.h"
 #include "physics/scene.h"
 #include "physics/world.h"
-#include "sim_node/dds/outbox.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/dds/wake.h"
 
@@ -104,11 +104,16 @@ struct SimNode::Impl {
   // ---- endpoints (endpoints.cc) -----------------------------------------------------------
   std::unique_ptr<dds::Participant> participant;
   WakeListener wake;
-  DataWriter* spec_w = nullptr;
-  DataWriter* state_w = nullptr;  // ModalState, per object: for every other subscriber
-  DataWriter* batch_w = nullptr;  // ModalStateBatch: the step's states to the other sim_nodes
-  DataWriter* timing_w = nullptr;
-  DataWriter* own_w = nullptr;
+  // Every write, dispose and unregister of the node is checked and counted in `written`
+  // (samples and bytes by topic, failures by kind, for the metrics), across the participants
+  // it has; a failure is logged once per kind, never thrown: the protocol recovers as from a
+  // lost sample (the next state, the peers' time-outs).
+  std::shared_ptr<dds::WriteCounters> written;
+  dds::Writer<ObjectSpec> spec_w;
+  dds::Writer<ModalState> state_w;       // per object: for every other subscriber
+  dds::Writer<ModalStateBatch> batch_w;  // the step's states to the other sim_nodes
+  dds::Writer<NodeTiming> timing_w;
+  dds::Writer<Ownership> own_w;
   DataReader* spec_r = nullptr;   // reliable, transient-local: objects added to a running world
   DataReader* state_r = nullptr;  // reliable, transient-local: joining; deleted once running
   DataReader* batch_r = nullptr;  // best-effort ModalStateBatch: the running node's state stream
@@ -116,7 +121,6 @@ struct SimNode::Impl {
   DataReader* own_r = nullptr;
   DataReader* cmd_r = nullptr;
   std::map<InstanceHandle_t, uint32_t> writer_to_node;  // NodeTiming writers, for lost liveliness
-  Outbox outbox;
 
   // ---- the ownership protocol (ownership/; ownership_glue.cc) ------------------------------
   ownership::ClaimTable claims;                 // per body index
@@ -197,7 +201,7 @@ struct SimNode::Impl {
   explicit Impl(const SimNodeOptions& o)
       : opt(o),
         me(static_cast<uint32_t>(o.node_id)),
-        outbox("sim_node " + std::to_string(o.node_id)),
+        written(std::make_shared<dds::WriteCounters>("sim_node " + std::to_string(o.node_id))),
         claims(me),
         migration(me, balancer::BalancerConfig()),
         rejected("sim_node " + std::to_string(o.node_id)) {}
@@ -359,7 +363,7 @@ struct SimNode::Impl {
   int64_t sounds_scheduled = 0, sounds_cancelled = 0;
   DataReader* pose_r = nullptr;
   DataReader* alarm_r = nullptr;
-  DataWriter* sound_w = nullptr;
+  dds::Writer<SoundEvent> sound_w;
   static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15;
 
   void ConfigureMusic();
