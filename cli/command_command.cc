@@ -75,8 +75,8 @@ int RunCommand(const CommandOptions& o) {
   }
   dds::Participant p(o.domain, "dsim.command", dds::ResolveQosFile(o.qos_file), nullptr,
                      o.discovery);
-  auto* writer =
-      p.CreateWriter(p.GetTopic<CommandPubSubType>(topics::kCommandTopic), dds::qos::kCommand);
+  dds::Writer<Command> writer =
+      p.CreateWriter<CommandPubSubType>(topics::kCommandTopic, dds::qos::kCommand);
   auto* timing = p.CreateReader(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
                                 dds::qos::kNodeTiming);
   // Commands are volatile: a node whose reader has not matched yet would never get this one.
@@ -106,7 +106,7 @@ int RunCommand(const CommandOptions& o) {
         latest_step = std::max(latest_step, t.step());
       }
     }
-    writer->get_publication_matched_status(status);
+    writer.get()->get_publication_matched_status(status);
     const auto now = std::chrono::steady_clock::now();
     if (status.current_count != last_matched || nodes.size() != last_nodes) {
       last_matched = status.current_count;
@@ -124,17 +124,19 @@ int RunCommand(const CommandOptions& o) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  writer->write(&c);
+  const bool written = writer.Write(c);
   if (o.step > 0 && latest_step >= static_cast<uint64_t>(o.step)) {
     std::fprintf(stderr,
                  "dsim command: a node was already at step %llu, past --step %lld: the nodes apply "
                  "it on receipt\n",
                  static_cast<unsigned long long>(latest_step), static_cast<long long>(o.step));
   }
-  writer->get_publication_matched_status(status);
-  const bool acked =
-      writer->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(o.timeout_s)) ==
-      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+  writer.get()->get_publication_matched_status(status);
+  // A command not written is not acknowledged. The wait's time-out is reported below, not
+  // logged: stdout holds the JSON.
+  const bool acked = written && writer.get()->wait_for_acknowledgments(
+                                    eprosima::fastrtps::Duration_t(o.timeout_s)) ==
+                                    eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
   std::printf("{\"command_id\":%llu,\"kind\":\"%s\",\"readers\":%d,\"acknowledged\":%s}\n",
               static_cast<unsigned long long>(c.command_id()), o.kind.c_str(), status.current_count,
               acked ? "true" : "false");

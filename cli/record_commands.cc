@@ -15,6 +15,8 @@
 #include "cli/echo_command.h"
 #include "common/json_util.h"
 #include "common/realtime.h"
+#include "dds/participant.h"
+#include "dds/writer.h"
 #include "idl/topic_types.h"
 #include "record/recording.h"
 
@@ -22,7 +24,6 @@ namespace dsim {
 namespace {
 
 using eprosima::fastdds::dds::DataReader;
-using eprosima::fastdds::dds::DataWriter;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 using eprosima::fastrtps::types::ReturnCode_t;
 
@@ -45,9 +46,12 @@ class TopicIo {
   // readers of the running nodes would drop all but the newest state between two polls.
   virtual void OpenReader(dds::Participant& p, dds::DataAvailable* notify) = 0;
   virtual void Drain(std::vector<RecordedMessage>* out) = 0;
-  virtual void OpenWriter(dds::Participant& p) = 0;
-  // False when the payload does not decode as this topic's type.
-  virtual bool Write(const std::vector<uint8_t>& data) = 0;
+  // Its writes are counted in `counters`.
+  virtual void OpenWriter(dds::Participant& p, std::shared_ptr<dds::WriteCounters> counters) = 0;
+  enum class Written { kYes, kUndecodable, kFailed };
+  // kUndecodable when the payload does not decode as this topic's type; kFailed (counted)
+  // when the sample was not written.
+  virtual Written Write(const std::vector<uint8_t>& data) = 0;
   // Waits up to timeout_s until every matched reader has acknowledged what was written
   // (at once for a best-effort writer); false on time-out.
   virtual bool WaitForAcknowledgments(double timeout_s) = 0;
@@ -92,7 +96,7 @@ class TypedTopicIo : public TopicIo {
   // The topic's profile, with room for 100 samples per instance: a replay faster than the
   // run writes an object's states closer together than the keep-last-1 writers of the nodes
   // do, and a state not yet acknowledged must not be replaced by the next one.
-  void OpenWriter(dds::Participant& p) override {
+  void OpenWriter(dds::Participant& p, std::shared_ptr<dds::WriteCounters> counters) override {
     auto qos = p.WriterQos(profile_);
     if (qos.history().kind == eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS) {
       qos.history().depth = 100;
@@ -100,27 +104,28 @@ class TypedTopicIo : public TopicIo {
       qos.resource_limits().max_instances = 4096;
       qos.resource_limits().max_samples = 100 * 4096;
     }
-    writer_ = p.CreateWriter(p.GetTopic<PubSub>(name_), qos);
+    writer_ = p.CreateWriter<PubSub>(name_, qos, std::move(counters));
   }
 
-  bool Write(const std::vector<uint8_t>& data) override {
+  Written Write(const std::vector<uint8_t>& data) override {
     SerializedPayload_t payload(static_cast<uint32_t>(data.size()));
     std::copy(data.begin(), data.end(), payload.data);
     payload.length = static_cast<uint32_t>(data.size());
     T sample;
-    if (!type_.deserialize(&payload, &sample)) return false;
-    return writer_->write(&sample);
+    if (!type_.deserialize(&payload, &sample)) return Written::kUndecodable;
+    return writer_.Write(sample) ? Written::kYes : Written::kFailed;
   }
 
+  // Not through the Writer: a time-out is reported by the caller, not counted as a failure.
   bool WaitForAcknowledgments(double timeout_s) override {
-    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+    return writer_.get()->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
            ReturnCode_t::RETCODE_OK;
   }
 
  private:
   dds::GuardedType<PubSub> type_;
   DataReader* reader_ = nullptr;
-  DataWriter* writer_ = nullptr;
+  dds::Writer<T> writer_;
 };
 
 std::unique_ptr<TopicIo> MakeTopicIo(const std::string& t) {
@@ -213,6 +218,7 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
       o.topics.empty() ? std::vector<std::string>() : TopicsOrAll(o.topics);
   dds::Participant p(o.domain, "dsim.replay", dds::ResolveQosFile(o.qos_file), nullptr,
                      o.discovery);
+  auto written = std::make_shared<dds::WriteCounters>("dsim replay");
   std::map<std::string, std::unique_ptr<TopicIo>> topics;
   for (const auto& [name, type] : recorded) {
     if (!names.empty() && std::find(names.begin(), names.end(), name) == names.end()) continue;
@@ -221,7 +227,7 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
       throw RecordError(o.file + ": topic " + name + " was recorded as " + type +
                         ", this build has " + io->type_name());
     }
-    io->OpenWriter(p);
+    io->OpenWriter(p, written);
     topics[name] = std::move(io);
   }
   // Subscribers need a moment to match the new writers before the first sample goes out.
@@ -239,7 +245,9 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
                                       std::chrono::duration<double>(due_s)));
     auto it = topics.find(m.topic);
     if (it == topics.end()) return true;
-    if (!it->second->Write(m.data)) {
+    const TopicIo::Written w = it->second->Write(m.data);
+    if (w == TopicIo::Written::kFailed) return true;  // counted in `written`
+    if (w == TopicIo::Written::kUndecodable) {
       if (undecodable++ == 0)
         std::fprintf(stderr, "dsim replay: a %s sample does not decode; skipped\n",
                      m.topic.c_str());
@@ -266,8 +274,11 @@ int RunReplay(const ReplayOptions& o, const std::atomic<bool>& stop) {
       std::fprintf(stderr, "dsim replay: %s: not every reader acknowledged within 5 s\n",
                    name.c_str());
   }
-  const nlohmann::json j = {
-      {"sent", sent}, {"undecodable", undecodable}, {"wall_s", wall}, {"rate", o.rate}};
+  const nlohmann::json j = {{"sent", sent},
+                            {"undecodable", undecodable},
+                            {"wall_s", wall},
+                            {"rate", o.rate},
+                            {"write_failures", written->failures()}};  // by operation and topic
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
   } else {

@@ -17,6 +17,7 @@
 #include "common/json_util.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
+#include "dds/writer.h"
 #include "idl/topics.h"
 #include "predictor/noise_model.h"
 #include "predictor/predictors.h"
@@ -43,8 +44,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
     // A lead of 0 asked for takes the lead-0 instance; the short-memory estimate is not sent.
     for (double l : leads_) now_lead_free_ = now_lead_free_ && std::lround(l * 1e6) != 0;
   }
-  eprosima::fastdds::dds::DataWriter* pose_w = nullptr;
-  eprosima::fastdds::dds::DataWriter* event_w = nullptr;
+  dds::Writer<PredictedPose> pose_w;
+  dds::Writer<PredictionEvent> event_w;
   int64_t poses = 0, events = 0, samples = 0;
   std::atomic<int> writers_matched{0};  // SensorSample writers this reader has matched
   const dds::RejectCounter& rejected() const { return rejected_; }
@@ -100,7 +101,7 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
         PredictedPose out =
             dds::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
                                  predictor_.has_orientation() ? &qp : nullptr);
-        pose_w->write(&out);
+        pose_w.Write(out);
         ++poses;
       }
     }
@@ -115,12 +116,12 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       p.model = pr::kCodeBankShortMemory;
       PredictedPose out =
           dds::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
-      pose_w->write(&out);
+      pose_w.Write(out);
       ++poses;
     }
     for (const pr::Alarm& a : alarms_) {
       PredictionEvent e = dds::ToPredictionEvent(sensor_id_, ++event_id_, a);
-      event_w->write(&e);
+      event_w.Write(e);
       ++events;
     }
   }
@@ -184,6 +185,8 @@ struct PredictorNode::Impl {
   pr::SensorPredictor predictor;
   std::unique_ptr<pr::SensorPredictor> bank;
   Pipeline pipeline;  // outlives the participant whose reader calls it
+  // What the writers wrote and failed to write (outlives the participant, for stats()).
+  std::shared_ptr<dds::WriteCounters> written;
   std::unique_ptr<dds::Participant> participant;
   std::atomic<bool> stop{false};
 };
@@ -195,10 +198,12 @@ PredictorNode::PredictorNode(const PredictorNodeOptions& options)
       g.opt.domain, "predictor_node." + std::to_string(g.opt.sensor_id),
       dds::ResolveQosFile(g.opt.qos_file), nullptr, g.opt.discovery);
   dds::Participant& p = *g.participant;
-  g.pipeline.pose_w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
-                                     dds::qos::kSensorStream, &g.pose_matches);
-  g.pipeline.event_w = p.CreateWriter(
-      p.GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent), dds::qos::kEventLog);
+  g.written =
+      std::make_shared<dds::WriteCounters>("predictor_node " + std::to_string(g.opt.sensor_id));
+  g.pipeline.pose_w = p.CreateWriter<PredictedPosePubSubType>(
+      topics::kPredictedPose, dds::qos::kSensorStream, g.written, &g.pose_matches);
+  g.pipeline.event_w = p.CreateWriter<PredictionEventPubSubType>(topics::kPredictionEvent,
+                                                                 dds::qos::kEventLog, g.written);
   p.CreateReader(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample), dds::qos::kSensorStream,
                  &g.pipeline);
   spdlog::info("predictor_node {}: model {}, noise from {}, {} leads, domain {}", g.opt.sensor_id,
@@ -229,16 +234,19 @@ int PredictorNode::pose_readers_matched() const { return impl_->pose_matches.rea
 nlohmann::json PredictorNode::stats() const {
   const Impl& g = *impl_;
   const pr::InputStats& st = g.predictor.stats();
-  return {{"sensor_id", g.opt.sensor_id},
-          {"model", pr::ModelName(g.model)},
-          {"samples", g.pipeline.samples},
-          {"accepted", st.accepted},
-          {"gaps", st.gaps},
-          {"jumps", st.jumps},
-          {"bad_quaternion", st.bad_quaternion},
-          {"rejected", g.pipeline.rejected().counts()},
-          {"poses_published", g.pipeline.poses},
-          {"events_published", g.pipeline.events}};
+  return {
+      {"sensor_id", g.opt.sensor_id},
+      {"model", pr::ModelName(g.model)},
+      {"samples", g.pipeline.samples},
+      {"accepted", st.accepted},
+      {"gaps", st.gaps},
+      {"jumps", st.jumps},
+      {"bad_quaternion", st.bad_quaternion},
+      {"rejected", g.pipeline.rejected().counts()},
+      {"poses_published", g.pipeline.poses},
+      {"events_published", g.pipeline.events},
+      {"samples_written", g.written->samples_by_topic()},  // by topic, the writes that succeeded
+      {"write_failures", g.written->failures()}};          // by operation and topic
 }
 
 }  // namespace dsim

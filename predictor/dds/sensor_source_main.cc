@@ -86,14 +86,13 @@ int main(int argc, char** argv) {
         dsim::dds::Participant p(
             process.flags().domain, "sensor_source." + std::to_string(sensor_id),
             dsim::dds::ResolveQosFile(process.flags().qos), nullptr, process.flags().discovery());
-        auto* writer =
-            p.CreateWriter(p.GetTopic<dsim::SensorSamplePubSubType>(dsim::topics::kSensorSample),
-                           dsim::dds::qos::kSensorStream);
+        dsim::dds::Writer<dsim::SensorSample> writer = p.CreateWriter<dsim::SensorSamplePubSubType>(
+            dsim::topics::kSensorSample, dsim::dds::qos::kSensorStream);
         if (wait_subscribers > 0) {
           const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
           eprosima::fastdds::dds::PublicationMatchedStatus st;
           while (!dsim::dds::StopRequested() && std::chrono::steady_clock::now() < deadline) {
-            writer->get_publication_matched_status(st);
+            writer.get()->get_publication_matched_status(st);
             if (st.current_count >= wait_subscribers) break;
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
           }
@@ -125,11 +124,12 @@ int main(int argc, char** argv) {
             m.has_orientation(trace.has_orientation);
             m.orientation(
                 {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()});
-            writer->write(&m);
+            writer.Write(m);
           }
           offset += trace.duration() + period;
         } while (loop && !dsim::dds::StopRequested());
-        spdlog::info("sensor_source {}: sent {} samples", sensor_id, sequence);
+        spdlog::info("sensor_source {}: sent {} samples ({} written, {} failed writes)", sensor_id,
+                     sequence, writer.counters()->samples(), writer.counters()->failed());
         return 0;
       },
       dsim::dds::UsageIf<pr::TraceError, std::invalid_argument>);
