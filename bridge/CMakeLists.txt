@@ -12,19 +12,24 @@ target_compile_options(dsim_bridge_protocol PRIVATE ${DSIM_WARNINGS})
 target_include_directories(dsim_bridge_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dsim_bridge_protocol PUBLIC dsim::physics dsim::common PRIVATE nlohmann_json::nlohmann_json)
 
-add_library(dsim_bridge STATIC bridge.cc bridge.h server.cc server.h process_memory.cc process_memory.h)
+add_library(dsim_bridge STATIC bridge.cc bridge.h server.cc server.h process_memory.cc process_memory.h
+  client_publisher.cc client_publisher.h)
 target_compile_features(dsim_bridge PUBLIC cxx_std_17)
 target_compile_options(dsim_bridge PRIVATE ${DSIM_WARNINGS})
 target_include_directories(dsim_bridge PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(dsim_bridge SYSTEM PRIVATE ${WEBSOCKETPP_INCLUDE_DIR})
 target_compile_definitions(dsim_bridge PRIVATE ASIO_STANDALONE)
 target_link_libraries(dsim_bridge PUBLIC dsim_bridge_protocol dsim::sim_dds dsim::idl
-  PRIVATE dsim::common nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
+  PRIVATE dsim::common dsim::wire dsim::sound nlohmann_json::nlohmann_json spdlog::spdlog Threads::Threads)
 
 dsim_add_test(NAME bridge_test
   SOURCES test/protocol_test.cc test/send_queue_test.cc test/handoff_queue_test.cc test/hub_test.cc test/static_files_test.cc
     test/scene_channels_test.cc
   LIBS dsim_bridge_protocol nlohmann_json::nlohmann_json)
+
+# Client publishing's checks of SensorSample and Command (no DDS writers).
+dsim_add_test(NAME bridge_client_publisher_test SOURCES test/client_publisher_test.cc
+  LIBS dsim_bridge dsim::idl dsim::wire)
 
 # websocketpp's memory per held frame, against the overhead the send budget counts.
 dsim_add_test(NAME bridge_socket_memory_test SOURCES test/socket_frame_memory_test.cc

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -19,6 +20,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "bridge/client_publisher.h"
 #include "bridge/handoff_queue.h"
 #include "bridge/hub.h"
 #include "bridge/process_memory.h"
@@ -29,7 +31,9 @@
 #include "common/realtime.h"
 #include "dds/reject_counter.h"
 #include "idl/topic_types.h"
-#include "sim_node/dds/wire.h"
+#include "physics/scene.h"
+#include "sound/synth.h"
+#include "wire/wire.h"
 
 namespace dsim {
 namespace {
@@ -156,7 +160,77 @@ bridge::Channel DdsChannel(uint32_t id, const topics::TopicInfo& t) {
   return {id, t.name, "cdr", std::string("dsim::") + t.type, "omgidl", t.schema_idl};
 }
 
+constexpr const char* kKitTopic = "/dsim/kit";
+
+std::string KitSchema() {
+  return nlohmann::json{{"type", "object"},
+                        {"title", "dsim.Kit"},
+                        {"properties",
+                         {{"instruments", {{"type", "array"}}},
+                          {"sticks", {{"type", "array"}}},
+                          {"client_sensors", {{"type", "array"}}},
+                          {"samples", {{"type", "object"}}},
+                          {"full_strike_speed_m_s", {{"type", "number"}}}}}}
+      .dump();
+}
+
+// The kit of a scene (docs/file_formats.md "Bridge channels"): each instrument's head (its top,
+// position z + semi-axis z, and its horizontal semi-axes), the sticks' sensors, the sensors
+// clients may publish, each instrument code's sample.
+nlohmann::json KitJson(const SceneConfig* scene, const std::vector<uint32_t>& client_sensors) {
+  nlohmann::json samples = nlohmann::json::object();
+  for (int code = 1; code <= 4; ++code) {
+    const char* name = sound::InstrumentName(static_cast<sound::Instrument>(code));
+    samples[std::to_string(code)] = std::string("/sounds/") + name + ".wav";
+  }
+  nlohmann::json instruments = nlohmann::json::array(), sticks = nlohmann::json::array();
+  if (scene != nullptr) {
+    for (const ObjectConfig& o : scene->objects) {
+      if (o.instrument.empty()) continue;
+      const Eigen::Vector3d& a = o.description.shape.size;
+      instruments.push_back({{"object_id", o.description.id},
+                             {"name", o.name.empty() ? o.instrument : o.name},
+                             {"instrument", o.instrument},
+                             {"code", static_cast<int>(sound::ParseInstrument(o.instrument))},
+                             {"center", {o.position.x(), o.position.y()}},
+                             {"head_z", o.position.z() + a.z()},
+                             {"radius_m", {a.x(), a.y()}}});
+    }
+    for (const SensorConfig& k : scene->sensors)
+      sticks.push_back({{"sensor_id", k.id}, {"object_id", k.object}});
+  }
+  return {{"instruments", instruments},
+          {"sticks", sticks},
+          {"client_sensors", client_sensors},
+          {"samples", samples},
+          {"full_strike_speed_m_s", sound::kFullStrikeSpeed}};
+}
+
+bool IsLoopback(const std::string& address) {
+  return address.rfind("127.", 0) == 0 || address == "::1" || address == "localhost";
+}
+
 }  // namespace
+
+std::string ReadTokenFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("--token " + path + " cannot be read");
+  std::string token;
+  std::getline(in, token);
+  while (!token.empty() && (token.back() == '\r' || token.back() == ' ')) token.pop_back();
+  const bool chars_ok = std::all_of(token.begin(), token.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '~' ||
+           c == '-';
+  });
+  if (token.size() < 16 || token.size() > 256 || !chars_ok) {
+    throw std::invalid_argument(
+        "--token " + path +
+        ": the first line must be 16..256 characters of A-Z a-z 0-9 . _ ~ - (e.g. openssl rand "
+        "-hex 24 > " +
+        path + ")");
+  }
+  return token;
+}
 
 std::string DefaultViewerDir() {
   std::error_code ec;
@@ -187,6 +261,37 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   }
   const size_t max_clients = (o.memory_budget_bytes - handoff_limit) / o.send_buffer_bytes;
   for (const std::string& t : o.topics) topics::Get(t);  // throws naming the known topics
+  std::string token;
+  if (!o.token_file.empty()) token = ReadTokenFile(o.token_file);
+  if (!IsLoopback(o.address) && token.empty() && !o.insecure) {
+    throw std::invalid_argument(
+        "--address " + o.address +
+        " is reachable beyond this machine and the WebSocket side has no DDS Security: give "
+        "--token FILE (a secret every client must present) or, knowingly, --insecure");
+  }
+  if (!(o.client_rate_hz > 0) || !(o.client_burst >= 1))
+    throw std::invalid_argument("--client-rate must be > 0 and --client-burst >= 1");
+  std::unique_ptr<SceneConfig> scene_config;
+  if (!o.scene_file.empty())
+    scene_config = std::make_unique<SceneConfig>(LoadSceneFile(o.scene_file));
+  ClientPublishOptions cpo;
+  cpo.sensors = o.client_sensors;
+  cpo.command = o.client_command;
+  if (scene_config) {
+    cpo.has_bounds = true;
+    cpo.bounds_min = scene_config->bounds_min;
+    cpo.bounds_max = scene_config->bounds_max;
+    for (uint32_t k : o.client_sensors) {
+      const bool bound =
+          std::any_of(scene_config->sensors.begin(), scene_config->sensors.end(),
+                      [k](const SensorConfig& c) { return static_cast<uint32_t>(c.id) == k; });
+      if (!bound) {
+        throw std::invalid_argument("--client-sensors: sensor " + std::to_string(k) +
+                                    " is bound to no stick in " + o.scene_file +
+                                    " (its sensors: section)");
+      }
+    }
+  }
 
   // Channels: the DDS topics asked for, in the table's order, then the bridge's own.
   std::vector<bridge::Channel> channels;
@@ -199,26 +304,61 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     channel_of[t.name] = next;
     channels.push_back(DdsChannel(next++, t));
   }
-  const uint32_t scene_ch = next++, tf_ch = next++, model_ch = next++;
+  const uint32_t scene_ch = next++, tf_ch = next++, model_ch = next++, kit_ch = next++;
   channels.push_back({scene_ch, bridge::kSceneUpdateTopic, "json", "foxglove.SceneUpdate",
                       "jsonschema", bridge::SceneUpdateSchema()});
   channels.push_back({tf_ch, bridge::kFrameTransformsTopic, "json", "foxglove.FrameTransforms",
                       "jsonschema", bridge::FrameTransformsSchema()});
   channels.push_back({model_ch, bridge::kObjectModelTopic, "json", "dsim.ObjectModel", "jsonschema",
                       bridge::ObjectModelSchema()});
+  channels.push_back({kit_ch, kKitTopic, "json", "dsim.Kit", "jsonschema", KitSchema()});
 
   bridge::ServerOptions so;
   so.address = o.address;
   so.port = static_cast<uint16_t>(o.port);
   so.www_dir = o.www_dir.empty() ? DefaultViewerDir() : o.www_dir;
+  so.token = token;
+  // One synthesis, two outputs: sound_node's WAV and the samples the browser plays.
+  for (int code = 1; code <= 4; ++code) {
+    const auto instrument = static_cast<sound::Instrument>(code);
+    so.generated[std::string("/sounds/") + sound::InstrumentName(instrument) + ".wav"] =
+        bridge::StaticFile{200, "audio/wav", sound::WavBytes(sound::StrikeSample(instrument))};
+  }
   bridge::Server server(so);
   bridge::HubOptions ho;
   ho.server_name = "dsim bridge (domain " + std::to_string(o.domain) + ")";
   ho.session_id = std::to_string(RealtimeNowNs());
   ho.send_limit_bytes = o.send_buffer_bytes;
   ho.max_connections = max_clients;
-  bridge::Hub hub(channels, ho, &server);
-  server.SetHub(&hub);
+  // Client publishing's writers: on the bridge's own participant, or under --security on one
+  // with the identity of the role that may write the topic (sensor_source for SensorSample,
+  // operator for Command): the viewer's identity the bridge reads with may write nothing.
+  std::unique_ptr<dds::Participant> sensor_participant, command_participant;
+  auto publishing_participant = [&](const std::string& role) {
+    dds::DiscoveryOptions d = o.discovery;
+    d.identity_dir = dds::IdentityDir(o.security_dir, role, 0);  // throws naming the missing one
+    return std::make_unique<dds::Participant>(o.domain, "dsim.bridge." + role,
+                                              dds::ResolveQosFile(o.qos_file), nullptr, d);
+  };
+  if (!o.security_dir.empty()) {
+    try {
+      if (!o.client_sensors.empty()) sensor_participant = publishing_participant("sensor_source");
+      if (o.client_command) command_participant = publishing_participant("operator");
+    } catch (const dds::DdsError& e) {
+      throw std::invalid_argument(
+          std::string("client publishing under --security needs the identity of the role that "
+                      "may write the topic (sensor_source for --client-sensors, operator for "
+                      "--client-command): ") +
+          e.what());
+    }
+  }
+  std::unique_ptr<ClientPublisher> publisher;
+  if (!o.client_sensors.empty() || o.client_command) {
+    // Without security the writers are the bridge's own (created below, once the participant
+    // exists).
+    ho.client_rate_hz = o.client_rate_hz;
+    ho.client_burst = o.client_burst;
+  }
 
   // What the receive threads and the scene tick share: the scene, the batch they fill, and the
   // readers (whose Drain runs in the receive thread of the sample).
@@ -229,6 +369,18 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::vector<std::unique_ptr<OnArrival>> listeners;  // before the participant: it calls them
   dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr,
                                o.discovery);
+  if (!o.client_sensors.empty() || o.client_command) {
+    publisher = std::make_unique<ClientPublisher>(
+        cpo, sensor_participant ? sensor_participant.get() : &participant,
+        command_participant ? command_participant.get() : &participant,
+        [] { return RealtimeNowNs(); });
+    ho.client_topics = publisher->topics();
+    ho.client_sink = publisher.get();
+  }
+  bridge::Hub hub(channels, ho, &server);
+  server.SetHub(&hub);
+  hub.Remember(kit_ch, static_cast<uint64_t>(RealtimeNowNs()),
+               KitJson(scene_config.get(), o.client_sensors).dump(), "kit");
 
   // The scene: models from ObjectSpec, states from ModalState (both read whether advertised
   // or not). Rejected samples are forwarded on their channels as they came, but not drawn.
@@ -238,7 +390,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   std::vector<bridge::Outgoing> batch;
   auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
     ObjectDescription d;
-    std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+    std::string why = spec.object_id() < 1 ? "object id 0" : wire::FromObjectSpec(spec, &d);
     if (why.empty()) {
       d.id = static_cast<int>(spec.object_id());
       why = scene.SetModel(d);
@@ -254,8 +406,8 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   auto on_state = [&](const ModalState& m, uint64_t ts) {
     const auto mc = mode_count.find(static_cast<int>(m.object_id()));
     ObjectState st;
-    const std::string why = dds::FromModalState(
-        m, mc == mode_count.end() ? dds::kWireModes : std::min(mc->second, dds::kWireModes), &st);
+    const std::string why = wire::FromModalState(
+        m, mc == mode_count.end() ? wire::kWireModes : std::min(mc->second, wire::kWireModes), &st);
     if (!why.empty()) {
       rejected.Reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
       return;
@@ -356,13 +508,17 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
       std::chrono::duration<double>(1.0 / o.scene_rate_hz));
   auto next_tick = start + tick;
   auto next_trim = start + std::chrono::seconds(1);
+  // The server's clock to every client, 10 times a second (the time capability).
+  const auto time_every = std::chrono::milliseconds(100);
+  auto next_time = start;
   const auto stats_every = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(o.stats_interval_s));
   auto next_stats = start + stats_every;
   while (!stop && !failed) {
     const auto now = std::chrono::steady_clock::now();
     if (o.duration_s > 0 && now - start > std::chrono::duration<double>(o.duration_s)) break;
-    std::this_thread::sleep_until(std::min(next_tick, now + std::chrono::milliseconds(50)));
+    std::this_thread::sleep_until(
+        std::min({next_tick, next_time, now + std::chrono::milliseconds(50)}));
     if (std::chrono::steady_clock::now() >= next_tick) {
       std::lock_guard<std::mutex> lock(mu);
       next_tick += tick;
@@ -378,6 +534,10 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
       if (!t.update.empty())
         batch.push_back({scene_ch, t.timestamp_ns, std::move(t.update), {}, false});
       post_batch();
+    }
+    if (std::chrono::steady_clock::now() >= next_time) {
+      next_time += time_every;
+      server.Post([&hub] { hub.PublishTime(static_cast<uint64_t>(RealtimeNowNs())); });
     }
     if (std::chrono::steady_clock::now() >= next_trim) {
       next_trim += std::chrono::seconds(1);
@@ -435,7 +595,10 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                            {"dropped", s.dropped},
                            {"dropped_bytes", s.dropped_bytes},
                            {"peak_held_bytes", s.peak_held_bytes},
-                           {"refused", s.refused}});
+                           {"refused", s.refused},
+                           {"client_accepted", s.client_accepted},
+                           {"client_rejected", s.client_rejected},
+                           {"client_rate_limited", s.client_rate_limited}});
   }
   std::cout << DumpJsonLine({{"event", "summary"},
                              {"published", published},
@@ -443,6 +606,13 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"objects", scene.object_count()},
                              {"models", scene.model_count()},
                              {"http_requests", server.http_requests()},
+                             {"unauthorized", server.unauthorized()},
+                             {"client_publish",
+                              {{"accepted", hub.client_counts().accepted},
+                               {"rejected", hub.client_counts().rejected},
+                               {"rate_limited", hub.client_counts().rate_limited},
+                               {"written", publisher ? publisher->written() : 0},
+                               {"write_failures", publisher ? publisher->write_failures() : 0}}},
                              {"memory_budget",
                               {{"budget_bytes", o.memory_budget_bytes},
                                {"send_buffer_bytes", o.send_buffer_bytes},

@@ -3,7 +3,17 @@
 // the Foxglove WebSocket protocol (bridge/protocol.h) and the browser viewer's files on one
 // port. Every DDS topic is a channel (encoding cdr, schema the type's OMG IDL, the samples'
 // CDR bytes unchanged); the bridge's own channels carry the 3D scene and the objects' models
-// as JSON (bridge/scene_channels.h). Nothing a client sends reaches DDS.
+// as JSON (bridge/scene_channels.h), and /dsim/kit, the MusicWorld kit of --scene (instruments,
+// sticks, the sensors clients may publish). Each instrument's sample, rendered by sound/'s
+// synthesis, is served as /sounds/<instrument>.wav. With --client-sensors (and --client-command)
+// clients may publish SensorSample (Command) through the Foxglove protocol's client publishing,
+// validated and rate-limited per connection (bridge/client_publisher.h); nothing else a client
+// sends reaches DDS. The server's time goes to every client (the time capability) 10 times a
+// second, for clients that put the bridge's timestamps on their own clocks.
+//
+// A bridge that listens beyond loopback (its WebSocket side has no DDS Security) requires the
+// secret of --token FILE from every client (bridge/server.h) and refuses to start without one
+// unless told --insecure.
 //
 // Stdout carries JSON lines only: {"event":"listening",...} once the port is open, with
 // --stats-interval a {"event":"memory",...} line that often (docs/bridge_memory.md), and a
@@ -20,7 +30,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_node/dds/participant.h"
+#include "dds/participant.h"
 
 namespace dsim {
 
@@ -40,7 +50,23 @@ struct BridgeOptions {
   int domain = 0;
   std::string qos_file;
   dds::DiscoveryOptions discovery;
+  std::string security_dir;  // --security's directory ("": none)
+  // MusicWorld: the world's scene (instruments for /dsim/kit, bounds and sensors for client
+  // samples); "": no kit, no bounds.
+  std::string scene_file;
+  // Client publishing: the sensor ids clients may publish SensorSample for (each bound to a
+  // stick by --scene when it is given), and whether they may publish Command.
+  std::vector<uint32_t> client_sensors;
+  bool client_command = false;
+  double client_rate_hz = 1000;  // per connection, sustained
+  double client_burst = 250;
+  std::string token_file;  // the secret every client presents ("": none)
+  bool insecure = false;   // listen beyond loopback without a token
 };
+
+// The token of a --token file: its first line, which must be 16..256 characters of
+// [A-Za-z0-9._~-] (they go into URLs and cookies as they are). Throws std::invalid_argument.
+std::string ReadTokenFile(const std::string& path);
 
 // The default --www: <directory of the running executable>/../share/dsim/viewer.
 std::string DefaultViewerDir();

@@ -43,8 +43,21 @@ void Hub::Open(ConnectionId id, const std::string& remote) {
   if (!inserted) throw std::logic_error("connection " + std::to_string(id) + " opened twice");
   it->second.stats_index = stats_.size();
   stats_.push_back(ConnectionStats{remote});
+  std::vector<std::string> capabilities, encodings;
+  if (client_publishing()) {
+    capabilities.push_back("clientPublish");
+    for (const ClientTopic& t : options_.client_topics) {
+      if (std::find(encodings.begin(), encodings.end(), t.encoding) == encodings.end())
+        encodings.push_back(t.encoding);
+    }
+  }
+  if (options_.time_capability) capabilities.push_back("time");
+  it->second.tokens = options_.client_burst;
+  it->second.tokens_at_s = options_.clock();
   if (!Enqueue(id, it->second,
-               Frame{false, false, ServerInfoJson(options_.server_name, options_.session_id)}))
+               Frame{false, false,
+                     ServerInfoJson(options_.server_name, options_.session_id, capabilities,
+                                    encodings)}))
     return;
   Enqueue(id, it->second, Frame{false, false, AdvertiseJson(channels_)});
 }
@@ -61,6 +74,7 @@ void Hub::Closed(ConnectionId id) {
   st.dropped = it->second.queue.dropped_frames();
   st.dropped_bytes = it->second.queue.dropped_bytes();
   sessions_.erase(it);
+  if (options_.client_sink) options_.client_sink->Closed(id);
 }
 
 void Hub::OnText(ConnectionId id, const std::string& text) {
@@ -71,20 +85,149 @@ void Hub::OnText(ConnectionId id, const std::string& text) {
     Refuse(id, it->second, why);
     return;
   }
-  if (r.op == ClientRequest::Op::kSubscribe) {
-    Subscribe(id, it->second, r.subscribe);
-  } else {
-    Unsubscribe(id, it->second, r.unsubscribe);
+  switch (r.op) {
+    case ClientRequest::Op::kSubscribe:
+      Subscribe(id, it->second, r.subscribe);
+      break;
+    case ClientRequest::Op::kUnsubscribe:
+      Unsubscribe(id, it->second, r.unsubscribe);
+      break;
+    case ClientRequest::Op::kAdvertise:
+      Advertise(id, it->second, r.advertise);
+      break;
+    case ClientRequest::Op::kUnadvertise:
+      Unadvertise(id, it->second, r.unsubscribe);
+      break;
   }
 }
 
-void Hub::OnBinary(ConnectionId id, size_t size) {
+void Hub::Advertise(ConnectionId id, Session& s, const std::vector<ClientChannel>& channels) {
+  for (const ClientChannel& c : channels) {
+    if (s.closing) return;
+    if (!client_publishing()) {
+      Refuse(id, s,
+             "advertise: this server takes no client publishing (dsim bridge --client-sensors "
+             "enables it)");
+      return;
+    }
+    const ClientTopic* topic = nullptr;
+    std::string offered;
+    for (const ClientTopic& t : options_.client_topics) {
+      offered += (offered.empty() ? "" : ", ") + t.topic;
+      if (t.topic == c.topic) topic = &t;
+    }
+    if (topic == nullptr) {
+      Refuse(id, s,
+             "advertise: clients may not publish on topic \"" + c.topic + "\"; they may on " +
+                 offered);
+      continue;
+    }
+    if (c.encoding != topic->encoding ||
+        (!c.schema_name.empty() && c.schema_name != topic->schema_name)) {
+      Refuse(id, s,
+             "advertise: channel " + std::to_string(c.id) + " on " + c.topic +
+                 " must have encoding \"" + topic->encoding + "\" and schemaName \"" +
+                 topic->schema_name + "\" (got \"" + c.encoding + "\", \"" + c.schema_name + "\")");
+      continue;
+    }
+    if (s.client_channels.count(c.id)) {
+      Refuse(id, s,
+             "advertise: channel id " + std::to_string(c.id) +
+                 " is already advertised; unadvertise it first");
+      continue;
+    }
+    if (s.client_channels.size() >= options_.max_client_channels) {
+      Refuse(id, s,
+             "advertise: at most " + std::to_string(options_.max_client_channels) +
+                 " client channels per connection");
+      continue;
+    }
+    s.client_channels[c.id] = c;
+  }
+}
+
+void Hub::Unadvertise(ConnectionId id, Session& s, const std::vector<uint32_t>& ids) {
+  for (uint32_t c : ids) {
+    if (s.closing) return;
+    if (s.client_channels.erase(c) == 0)
+      Refuse(id, s, "unadvertise: no client channel " + std::to_string(c));
+  }
+}
+
+bool Hub::TakeToken(Session& s) {
+  const double now = options_.clock();
+  s.tokens = std::min(options_.client_burst,
+                      s.tokens + std::max(0.0, now - s.tokens_at_s) * options_.client_rate_hz);
+  s.tokens_at_s = now;
+  if (s.tokens < 1) return false;
+  s.tokens -= 1;
+  return true;
+}
+
+void Hub::RejectClient(ConnectionId id, Session& s, const std::string& kind,
+                       const std::string& why) {
+  ++client_counts_.rejected[kind];
+  ++stats_[s.stats_index].client_rejected;
+  ++s.rejected_unnoticed;
+  const double now = options_.clock();
+  if (now - s.reject_notice_s < options_.drop_notice_interval_s) return;
+  s.reject_notice_s = now;
+  const std::string msg = "client publish: " + std::to_string(s.rejected_unnoticed) +
+                          " message(s) refused since the last notice; the latest: " + why;
+  s.rejected_unnoticed = 0;
+  Enqueue(id, s, Frame{false, false, StatusJson(StatusLevel::kError, msg, "dsim.client_publish")});
+}
+
+void Hub::OnBinary(ConnectionId id, const std::string& bytes) {
   auto it = sessions_.find(id);
   if (it == sessions_.end() || it->second.closing) return;
-  Refuse(id, it->second,
-         "binary message of " + std::to_string(size) +
-             " bytes refused: this server accepts no client publishing or service calls (no "
-             "capabilities)");
+  Session& s = it->second;
+  uint32_t channel = 0;
+  size_t offset = 0;
+  if (std::string why = ParseClientBinary(bytes, &channel, &offset); !why.empty()) {
+    RejectClient(id, s, "malformed", why);
+    return;
+  }
+  const auto ch = s.client_channels.find(channel);
+  if (ch == s.client_channels.end()) {
+    RejectClient(id, s, "foreign_channel",
+                 "message on channel " + std::to_string(channel) +
+                     ", which this connection has not advertised" +
+                     (client_publishing() ? "" : " (this server takes no client publishing)"));
+    return;
+  }
+  if (!TakeToken(s)) {
+    ++client_counts_.rate_limited;
+    ++stats_[s.stats_index].client_rate_limited;
+    ++s.limited_unnoticed;
+    const double now = options_.clock();
+    if (now - s.limit_notice_s >= options_.drop_notice_interval_s) {
+      s.limit_notice_s = now;
+      const std::string msg = "client publish: " + std::to_string(s.limited_unnoticed) +
+                              " message(s) dropped past the rate limit of " +
+                              std::to_string(static_cast<int>(options_.client_rate_hz)) +
+                              " per second (burst " +
+                              std::to_string(static_cast<int>(options_.client_burst)) + ")";
+      s.limited_unnoticed = 0;
+      Enqueue(id, s,
+              Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.client_rate")});
+    }
+    return;
+  }
+  const ClientVerdict v =
+      options_.client_sink->Take(id, ch->second, bytes.data() + offset, bytes.size() - offset);
+  if (!v.kind.empty()) {
+    RejectClient(id, s, v.kind, v.detail);
+    return;
+  }
+  ++client_counts_.accepted;
+  ++stats_[s.stats_index].client_accepted;
+}
+
+void Hub::PublishTime(uint64_t timestamp_ns) {
+  if (!options_.time_capability) return;
+  const std::string frame = TimeFrame(timestamp_ns);
+  for (auto& [id, s] : sessions_) Enqueue(id, s, Frame{true, true, frame});
 }
 
 void Hub::Refuse(ConnectionId id, Session& s, const std::string& why) {

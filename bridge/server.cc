@@ -79,6 +79,7 @@ struct Server::Impl {
   ConnectionId next_id = 1;
   std::unique_ptr<asio::steady_timer> pump_timer;
   std::atomic<uint64_t> http_requests{0};
+  std::atomic<uint64_t> unauthorized{0};
   bool stopping = false;
 
   WsServer::connection_ptr Connection(ConnectionId id) {
@@ -99,8 +100,43 @@ struct Server::Impl {
     });
   }
 
+  // Whether the request presents the token (always, without one); the token it gave in its
+  // query, if any, into *from_query.
+  bool Authorized(const WsServer::connection_ptr& con, bool* from_query = nullptr) {
+    if (options.token.empty()) return true;
+    const std::string q = QueryValue(con->get_resource(), "token");
+    if (!q.empty() && TokenMatches(options.token, q)) {
+      if (from_query) *from_query = true;
+      return true;
+    }
+    const std::string auth = con->get_request_header("Authorization");
+    const std::string bearer = "Bearer ";
+    if (auth.compare(0, bearer.size(), bearer) == 0 &&
+        TokenMatches(options.token, auth.substr(bearer.size())))
+      return true;
+    const std::string cookies = con->get_request_header("Cookie");
+    for (size_t at = 0; at < cookies.size();) {
+      size_t end = cookies.find(';', at);
+      if (end == std::string::npos) end = cookies.size();
+      std::string c = cookies.substr(at, end - at);
+      c.erase(0, c.find_first_not_of(' '));
+      const std::string name = "dsim_token=";
+      if (c.compare(0, name.size(), name) == 0 &&
+          TokenMatches(options.token, c.substr(name.size())))
+        return true;
+      at = end + 1;
+    }
+    ++unauthorized;
+    return false;
+  }
+
   bool OnValidate(connection_hdl h) {
     WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    if (!Authorized(con)) {
+      con->set_status(websocketpp::http::status_code::unauthorized);
+      con->set_body("this bridge needs its token: ?token=... or Authorization: Bearer ...\n");
+      return false;
+    }
     const std::string chosen = ChooseSubprotocol(con->get_requested_subprotocols());
     if (hub && hub->Full()) {
       con->set_status(websocketpp::http::status_code::service_unavailable);
@@ -122,10 +158,25 @@ struct Server::Impl {
   void OnHttp(connection_hdl h) {
     ++http_requests;
     WsServer::connection_ptr con = ws.get_con_from_hdl(h);
+    bool from_query = false;
+    if (!Authorized(con, &from_query)) {
+      con->set_status(websocketpp::http::status_code::unauthorized);
+      con->append_header("Content-Type", "text/plain; charset=utf-8");
+      con->set_body("this bridge needs its token: open the page as /?token=...\n");
+      return;
+    }
+    if (from_query) {
+      con->append_header("Set-Cookie",
+                         "dsim_token=" + options.token + "; Path=/; HttpOnly; SameSite=Strict");
+    }
+    const std::string resource = con->get_resource();
+    const auto g = options.generated.find(resource.substr(0, resource.find('?')));
+    const std::string method = con->get_request().get_method();
     const StaticFile f =
-        options.www_dir.empty()
+        g != options.generated.end() && (method == "GET" || method == "HEAD") ? g->second
+        : options.www_dir.empty()
             ? StaticFile{404, "text/plain; charset=utf-8", "this bridge serves no files (--www)\n"}
-            : ServeStatic(options.www_dir, con->get_request().get_method(), con->get_resource());
+            : ServeStatic(options.www_dir, method, resource);
     con->set_status(static_cast<websocketpp::http::status_code::value>(f.status));
     con->append_header("Content-Type", f.content_type);
     con->append_header("X-Content-Type-Options", "nosniff");
@@ -160,7 +211,7 @@ struct Server::Impl {
     if (msg->get_opcode() == websocketpp::frame::opcode::text) {
       hub->OnText(it->second, msg->get_payload());
     } else {
-      hub->OnBinary(it->second, msg->get_payload().size());
+      hub->OnBinary(it->second, msg->get_payload());
     }
   }
 };
@@ -278,5 +329,7 @@ void Server::Close(ConnectionId id, uint16_t code, const std::string& reason) {
 }
 
 uint64_t Server::http_requests() const { return impl_->http_requests; }
+
+uint64_t Server::unauthorized() const { return impl_->unauthorized; }
 
 }  // namespace dsim::bridge

@@ -5,10 +5,12 @@
 // Other threads hand work to it with Post(). websocketpp stays out of this header.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 
 #include "bridge/hub.h"
+#include "bridge/static_files.h"
 
 namespace dsim::bridge {
 
@@ -21,6 +23,13 @@ struct ServerOptions {
   double pump_interval_s = 0.005;    // how often slow clients' queues are retried
   // Per frame in the socket's cost (Transport::Held): bytes + this.
   size_t frame_overhead_bytes = kFrameOverheadBytes;
+  // Non-empty: every request (the WebSocket handshake and every HTTP GET) must present it, as
+  // `?token=` in its target, an `Authorization: Bearer` header or the cookie dsim_token (set by
+  // the answer to a GET that gave a valid `?token=`, so that a page's own requests carry it);
+  // else it is answered 401 and nothing else. Compared in constant time (TokenMatches).
+  std::string token;
+  // Files made in memory, by exact path ("/sounds/snare.wav"), served before --www's.
+  std::map<std::string, StaticFile> generated;
 };
 
 class Server : public Transport {
@@ -50,6 +59,8 @@ class Server : public Transport {
   void Close(ConnectionId id, uint16_t code, const std::string& reason) override;
 
   uint64_t http_requests() const;
+  // Requests answered 401 for want of the token (handshakes and HTTP GETs).
+  uint64_t unauthorized() const;
 
  private:
   struct Impl;

@@ -28,7 +28,8 @@
 //       what a recording holds
 //   dsim topics [--json] [--schema NAME] [--roles]
 //       the topic table (idl/topics.h)
-//   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR]
+//   dsim bridge [--port P] [--address A] [--topics T,..] [--www DIR] [--scene F]
+//       [--client-sensors ID,..] [--client-command] [--token FILE] [--insecure]
 //       Foxglove WebSocket bridge and viewer files
 // Common flags (accepted before or after the subcommand): --domain N, --qos FILE,
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
@@ -488,6 +489,32 @@ int main(int argc, char** argv) {
       ->add_option("--duration", bridge.duration_s,
                    "stop after S seconds (default: on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);
+  bridge_cmd
+      ->add_option("--scene", bridge.scene_file,
+                   "the world's scene: the kit (/dsim/kit), bounds and sticks for client samples")
+      ->check(CLI::ExistingFile);
+  bridge_cmd
+      ->add_option("--client-sensors", bridge.client_sensors,
+                   "sensor ids clients may publish SensorSample for, comma-separated")
+      ->delimiter(',');
+  bridge_cmd->add_flag("--client-command", bridge.client_command,
+                       "clients may publish Command (under --security: with the operator's "
+                       "identity)");
+  bridge_cmd
+      ->add_option("--client-rate", bridge.client_rate_hz,
+                   "client messages per second per connection (default 1000)")
+      ->check(CLI::Range(1.0, 1e6));
+  bridge_cmd
+      ->add_option("--client-burst", bridge.client_burst,
+                   "client messages in one burst per connection (default 250)")
+      ->check(CLI::Range(1.0, 1e6));
+  bridge_cmd
+      ->add_option("--token", bridge.token_file,
+                   "file whose first line is the secret every client must present")
+      ->check(CLI::ExistingFile);
+  bridge_cmd->add_flag("--insecure", bridge.insecure,
+                       "listen beyond loopback without --token (anyone who reaches the port "
+                       "reads the world)");
 
   for (CLI::App* sub :
        {run_cmd, modes_cmd, echo_cmd, command_cmd, eval_cmd, calib_cmd, render_cmd, hit_cmd,
@@ -583,7 +610,10 @@ int main(int argc, char** argv) {
     if (*replay_cmd) return dsim::RunReplay(with_dds(replay), g_stop);
     if (*status_cmd) return dsim::RunStatus(with_dds(status), g_stop);
     if (*echo_cmd) return dsim::RunEcho(with_dds(echo), g_stop);
-    if (*bridge_cmd) return dsim::RunBridge(with_dds(bridge), g_stop);
+    if (*bridge_cmd) {
+      bridge.security_dir = common.security;
+      return dsim::RunBridge(with_dds(bridge), g_stop);
+    }
   } catch (const dsim::predictor::TraceError& e) {
     std::fprintf(stderr, "dsim: %s\n", e.what());
     return kExitBadInput;

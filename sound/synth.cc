@@ -13,10 +13,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNoteLengthS = 3.0;  // notes are cut after this (the bell is down 70 dB by then)
 
-void Put16(std::ofstream& out, uint16_t v) {
-  out.put(static_cast<char>(v & 0xff)).put(static_cast<char>(v >> 8));
+void Put16(std::string& out, uint16_t v) {
+  out.push_back(static_cast<char>(v & 0xff));
+  out.push_back(static_cast<char>(v >> 8));
 }
-void Put32(std::ofstream& out, uint32_t v) {
+void Put32(std::string& out, uint32_t v) {
   Put16(out, static_cast<uint16_t>(v & 0xffff));
   Put16(out, static_cast<uint16_t>(v >> 16));
 }
@@ -113,14 +114,14 @@ double Timeline::Rms(double t0, double t1) const {
   return std::sqrt(s / static_cast<double>(b - a));
 }
 
-void WriteWav(const std::string& path, const Timeline& timeline) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path);
+std::string WavBytes(const Timeline& timeline) {
+  std::string out;
   const auto& s = timeline.samples();
   const uint32_t data_bytes = static_cast<uint32_t>(s.size() * 2);
-  out.write("RIFF", 4);
+  out.reserve(44 + data_bytes);
+  out += "RIFF";
   Put32(out, 36 + data_bytes);
-  out.write("WAVEfmt ", 8);
+  out += "WAVEfmt ";
   Put32(out, 16);
   Put16(out, 1);  // PCM
   Put16(out, 1);  // mono
@@ -128,12 +129,26 @@ void WriteWav(const std::string& path, const Timeline& timeline) {
   Put32(out, static_cast<uint32_t>(timeline.rate()) * 2);
   Put16(out, 2);
   Put16(out, 16);
-  out.write("data", 4);
+  out += "data";
   Put32(out, data_bytes);
   for (float x : s)
     Put16(out, static_cast<uint16_t>(
                    static_cast<int16_t>(std::lround(32767.0 * std::clamp(x, -1.0f, 1.0f)))));
+  return out;
+}
+
+void WriteWav(const std::string& path, const Timeline& timeline) {
+  std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error("cannot write " + path);
+  const std::string bytes = WavBytes(timeline);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+Timeline StrikeSample(Instrument instrument, int rate_hz) {
+  Timeline t(rate_hz);
+  t.AddStrike(0.0, instrument, kFullStrikeSpeed);
+  return t;
 }
 
 Timeline ReadWav(const std::string& path) {

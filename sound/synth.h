@@ -43,6 +43,12 @@ class Timeline {
 
 // 16-bit PCM mono, clipped to [-1, 1]. Throws std::runtime_error naming the file on failure.
 void WriteWav(const std::string& path, const Timeline& timeline);
+// The same file's bytes.
+std::string WavBytes(const Timeline& timeline);
+// One full-volume strike (kFullStrikeSpeed) of the instrument alone, from t = 0: what a player
+// that scales by its own gain (the browser viewer: amplitude min(1, v / kFullStrikeSpeed), as
+// AddStrike) plays for each strike.
+Timeline StrikeSample(Instrument instrument, int rate_hz = 44100);
 // Reads a file written by WriteWav (16-bit PCM mono); throws std::runtime_error otherwise.
 Timeline ReadWav(const std::string& path);
 

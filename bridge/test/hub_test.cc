@@ -141,7 +141,7 @@ TEST_F(HubTest, BadRequestsGetStatusErrorsAndChangeNothing) {
   hub.OnText(1, R"({"op":"subscribe","subscriptions":[{"id":1,"channelId":2}]})");  // id reused
   hub.OnText(1, R"({"op":"subscribe","subscriptions":[{"id":2,"channelId":1}]})");  // channel twice
   hub.OnText(1, R"({"op":"unsubscribe","subscriptionIds":[77]})");
-  hub.OnBinary(1, 17);
+  hub.OnBinary(1, std::string(17, '\x07'));
   const auto msgs = t.Json(1);
   ASSERT_EQ(msgs.size(), before + 7);
   for (size_t i = before; i < msgs.size(); ++i) {
@@ -153,7 +153,9 @@ TEST_F(HubTest, BadRequestsGetStatusErrorsAndChangeNothing) {
   EXPECT_NE(msgs[before + 3]["message"].get<std::string>().find("already in use"),
             std::string::npos);
   EXPECT_NE(msgs[before + 6]["message"].get<std::string>().find("binary"), std::string::npos);
-  EXPECT_EQ(hub.Stats()[0].refused, 7u);
+  EXPECT_EQ(hub.Stats()[0].refused, 6u);
+  EXPECT_EQ(hub.Stats()[0].client_rejected, 1u);
+  EXPECT_EQ(hub.client_counts().rejected.at("malformed"), 1u);
   EXPECT_EQ(hub.subscribers(1), 1);
   EXPECT_EQ(hub.subscribers(2), 0);
   EXPECT_TRUE(t.closed.empty());
@@ -232,6 +234,109 @@ TEST_F(HubTest, AClientThatFloodsRequestsAndNeverReadsIsClosed) {
   EXPECT_EQ(t.closed.size(), 1u);
   hub.Closed(1);
   EXPECT_FALSE(hub.Stats()[0].open);
+}
+
+// A sink that records what it was given and refuses payloads that start with 'x'.
+struct RecordingSink : ClientSink {
+  std::vector<std::pair<ConnectionId, std::string>> taken;
+  std::vector<ConnectionId> closed;
+  ClientVerdict Take(ConnectionId id, const ClientChannel&, const char* p, size_t n) override {
+    if (n > 0 && p[0] == 'x') return {"malformed", "starts with x"};
+    taken.emplace_back(id, std::string(p, n));
+    return {};
+  }
+  void Closed(ConnectionId id) override { closed.push_back(id); }
+};
+
+std::string ClientData(uint32_t channel, const std::string& payload) {
+  std::string b = "\x01";
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((channel >> (8 * i)) & 0xff));
+  return b + payload;
+}
+
+TEST_F(HubTest, ClientPublishingOnlyOnOfferedTopicsAndAdvertisedChannels) {
+  RecordingSink sink;
+  HubOptions o = Options();
+  o.client_topics = {{"SensorSample", "dsim::SensorSample", "cdr"}};
+  o.client_sink = &sink;
+  Hub hub(TwoChannels(), o, &t);
+  hub.Open(1, "a");
+  const json info = t.Json(1)[0];
+  EXPECT_EQ(info["capabilities"], json({"clientPublish", "time"}));
+  EXPECT_EQ(info["supportedEncodings"], json({"cdr"}));
+  const size_t before = t.Json(1).size();
+  hub.OnText(
+      1,
+      R"({"op":"advertise","channels":[{"id":5,"topic":"Command","encoding":"cdr","schemaName":"dsim::Command"}]})");
+  hub.OnText(
+      1,
+      R"({"op":"advertise","channels":[{"id":6,"topic":"SensorSample","encoding":"json","schemaName":"dsim::SensorSample"}]})");
+  hub.OnText(
+      1,
+      R"({"op":"advertise","channels":[{"id":7,"topic":"SensorSample","encoding":"cdr","schemaName":"dsim::SensorSample"}]})");
+  auto msgs = t.Json(1);
+  ASSERT_EQ(msgs.size(), before + 2);
+  EXPECT_NE(msgs[before]["message"].get<std::string>().find("may not publish on topic \"Command\""),
+            std::string::npos);
+  EXPECT_NE(msgs[before + 1]["message"].get<std::string>().find("encoding \"cdr\""),
+            std::string::npos);
+  hub.OnBinary(1, ClientData(7, "good"));
+  hub.OnBinary(1, ClientData(5, "on a refused channel"));
+  hub.OnBinary(1, ClientData(7, "xbad"));
+  hub.OnBinary(1, "\x01\x07");  // shorter than the header
+  ASSERT_EQ(sink.taken.size(), 1u);
+  EXPECT_EQ(sink.taken[0].second, "good");
+  EXPECT_EQ(hub.client_counts().accepted, 1u);
+  EXPECT_EQ(hub.client_counts().rejected.at("foreign_channel"), 1u);
+  EXPECT_EQ(hub.client_counts().rejected.at("malformed"), 2u);
+  EXPECT_EQ(hub.Stats()[0].client_rejected, 3u);
+  // One notice of the refusals within the interval, not one per message.
+  msgs = t.Json(1);
+  ASSERT_EQ(msgs.size(), before + 3);
+  EXPECT_EQ(msgs.back()["id"], "dsim.client_publish");
+  // Unadvertised, the channel takes nothing more.
+  hub.OnText(1, R"({"op":"unadvertise","channelIds":[7]})");
+  hub.OnBinary(1, ClientData(7, "late"));
+  EXPECT_EQ(sink.taken.size(), 1u);
+  hub.Closed(1);
+  EXPECT_EQ(sink.closed, std::vector<ConnectionId>{1});
+}
+
+TEST_F(HubTest, ClientPublishingIsRateLimitedPerConnection) {
+  RecordingSink sink;
+  HubOptions o = Options();
+  o.client_topics = {{"SensorSample", "dsim::SensorSample", "cdr"}};
+  o.client_sink = &sink;
+  o.client_rate_hz = 100;
+  o.client_burst = 10;
+  Hub hub(TwoChannels(), o, &t);
+  for (ConnectionId c : {1, 2}) {
+    hub.Open(c, "a");
+    hub.OnText(
+        c, R"({"op":"advertise","channels":[{"id":1,"topic":"SensorSample","encoding":"cdr"}]})");
+  }
+  for (int i = 0; i < 30; ++i) hub.OnBinary(1, ClientData(1, "s"));
+  EXPECT_EQ(sink.taken.size(), 10u);  // the burst
+  EXPECT_EQ(hub.Stats()[0].client_rate_limited, 20u);
+  hub.OnBinary(2, ClientData(1, "s"));  // another connection has its own bucket
+  EXPECT_EQ(sink.taken.size(), 11u);
+  now_s += 0.05;  // 5 tokens later
+  for (int i = 0; i < 30; ++i) hub.OnBinary(1, ClientData(1, "s"));
+  EXPECT_EQ(sink.taken.size(), 16u);
+  EXPECT_EQ(hub.client_counts().rate_limited, 45u);
+  EXPECT_EQ(t.Json(1).back()["id"], "dsim.client_rate");
+}
+
+TEST_F(HubTest, WithoutClientTopicsAdvertisingIsRefused) {
+  Hub hub(TwoChannels(), Options(), &t);
+  hub.Open(1, "a");
+  EXPECT_EQ(t.Json(1)[0]["capabilities"], json({"time"}));
+  hub.OnText(1,
+             R"({"op":"advertise","channels":[{"id":1,"topic":"SensorSample","encoding":"cdr"}]})");
+  EXPECT_NE(t.Json(1).back()["message"].get<std::string>().find("no client publishing"),
+            std::string::npos);
+  hub.OnBinary(1, ClientData(1, "s"));
+  EXPECT_EQ(hub.client_counts().rejected.at("foreign_channel"), 1u);
 }
 
 TEST_F(HubTest, IsFullAtItsConnectionLimit) {

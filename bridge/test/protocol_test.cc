@@ -68,12 +68,53 @@ TEST(Protocol, ParsesSubscribeAndUnsubscribe) {
   EXPECT_EQ(r.unsubscribe, (std::vector<uint32_t>{0, 4294967295u}));
 }
 
+TEST(Protocol, ParsesClientAdvertiseAndMessageData) {
+  ClientRequest r;
+  ASSERT_EQ(ParseClientText(R"({"op":"advertise","channels":[{"id":3,"topic":"SensorSample",)"
+                            R"("encoding":"cdr","schemaName":"dsim::SensorSample"}]})",
+                            &r),
+            "");
+  EXPECT_EQ(r.op, ClientRequest::Op::kAdvertise);
+  ASSERT_EQ(r.advertise.size(), 1u);
+  EXPECT_EQ(r.advertise[0].id, 3u);
+  EXPECT_EQ(r.advertise[0].topic, "SensorSample");
+  EXPECT_EQ(r.advertise[0].schema_name, "dsim::SensorSample");
+  ASSERT_EQ(ParseClientText(R"({"op":"unadvertise","channelIds":[3]})", &r), "");
+  EXPECT_EQ(r.op, ClientRequest::Op::kUnadvertise);
+  uint32_t channel = 0;
+  size_t offset = 0;
+  EXPECT_EQ(ParseClientBinary(std::string("\x01\x03\x01\0\0abc", 8), &channel, &offset), "");
+  EXPECT_EQ(channel, 259u);
+  EXPECT_EQ(offset, 5u);
+  EXPECT_NE(ParseClientBinary("\x02xxxx", &channel, &offset).find("opcode 2"), std::string::npos);
+  EXPECT_NE(ParseClientBinary("\x01xx", &channel, &offset).find("5-byte header"),
+            std::string::npos);
+  EXPECT_NE(ParseClientBinary("", &channel, &offset), "");
+  EXPECT_EQ(TimeFrame(0x0102).substr(0, 3), std::string("\x02\x02\x01", 3));
+}
+
+TEST(Protocol, TokensAndQueries) {
+  EXPECT_TRUE(TokenMatches("0123456789abcdef", "0123456789abcdef"));
+  EXPECT_FALSE(TokenMatches("0123456789abcdef", "0123456789abcdeF"));
+  EXPECT_FALSE(TokenMatches("0123456789abcdef", "0123456789abcde"));
+  EXPECT_FALSE(TokenMatches("0123456789abcdef", "0123456789abcdef0"));
+  EXPECT_FALSE(TokenMatches("", ""));
+  EXPECT_EQ(QueryValue("/?token=abc&x=1", "token"), "abc");
+  EXPECT_EQ(QueryValue("/?x=1&token=a%2Db", "token"), "a-b");
+  EXPECT_EQ(QueryValue("/index.html", "token"), "");
+  EXPECT_EQ(QueryValue("/?token=a%zz", "token"), "");
+  EXPECT_EQ(QueryValue("/?tokens=abc", "token"), "");
+}
+
 TEST(Protocol, RefusesBadClientTextWithAReason) {
   ClientRequest r;
   EXPECT_EQ(ParseClientText("{not json", &r), "message is not valid JSON");
   EXPECT_EQ(ParseClientText("[1,2]", &r), "message is not a JSON object");
   EXPECT_EQ(ParseClientText(R"({"subscriptions":[]})", &r), "message has no string \"op\"");
-  EXPECT_NE(ParseClientText(R"({"op":"advertise","channels":[]})", &r).find("not supported"),
+  EXPECT_NE(ParseClientText(R"({"op":"advertise","channels":[{"id":1,"encoding":"cdr"}]})", &r)
+                .find("has no \"topic\""),
+            std::string::npos);
+  EXPECT_NE(ParseClientText(R"({"op":"unadvertise","channelIds":[-1]})", &r).find("integers"),
             std::string::npos);
   EXPECT_NE(ParseClientText(R"({"op":"getParameters"})", &r).find("not supported"),
             std::string::npos);

@@ -32,6 +32,7 @@ const FoxgloveClient = await load("@foxglove/ws-protocol", "FoxgloveClient");
 const WebSocket = await load("ws", "default");
 const parseIDL = await load("@foxglove/omgidl-parser", "parseIDL");
 const MessageReader = await load("@foxglove/omgidl-serialization", "MessageReader");
+const MessageWriter = await load("@foxglove/omgidl-serialization", "MessageWriter");
 
 // A DDS domain of this test process's own (0..232), as the C++ tests pick theirs.
 const DOMAIN = Number(process.env.DSIM_TEST_DOMAIN ?? 20 + (process.pid % 180));
@@ -105,8 +106,8 @@ async function summaryOf(bridge) {
 }
 
 // A FoxgloveClient on ws, with what it heard.
-async function connect(port, protocol = FoxgloveClient.SUPPORTED_SUBPROTOCOL) {
-  const ws = new WebSocket(`ws://127.0.0.1:${port}`, [protocol]);
+async function connect(port, protocol = FoxgloveClient.SUPPORTED_SUBPROTOCOL, query = "", headers = undefined) {
+  const ws = new WebSocket(`ws://127.0.0.1:${port}/${query}`, [protocol], headers ? { headers } : undefined);
   const client = new FoxgloveClient({ ws });
   const c = { ws, client, channels: new Map(), statuses: [], serverInfo: null, closed: null };
   client.on("serverInfo", (i) => (c.serverInfo = i));
@@ -132,9 +133,9 @@ function bytesOf(dataView) {
 }
 
 // One raw HTTP request (no client-side path normalisation): status and body.
-function rawHttp(port, target) {
+function rawHttp(port, target, extraHeaders = "") {
   return new Promise((resolve, reject) => {
-    const s = net.connect(port, "127.0.0.1", () => s.write(`GET ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n`));
+    const s = net.connect(port, "127.0.0.1", () => s.write(`GET ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\n${extraHeaders}Connection: close\r\n\r\n`));
     const chunks = [];
     s.on("data", (d) => chunks.push(d));
     s.on("error", reject);
@@ -307,9 +308,9 @@ test("a Foxglove client sees every object of a 3-node world, decoded from the ad
   raw.send(Buffer.from([1, 1, 0, 0, 0, 9, 9, 9]));
   await waitFor("4 status errors", () => sdk.statuses.length >= before + 4, 5000);
   assert.ok(sdk.statuses.slice(before).every((s) => s.level === 2));
-  assert.match(sdk.statuses[before + 1].message, /not supported/);
+  assert.match(sdk.statuses[before + 1].message, /no client publishing/);
   assert.match(sdk.statuses[before + 2].message, /no channel 424242/);
-  assert.match(sdk.statuses[before + 3].message, /binary/);
+  assert.match(sdk.statuses[before + 3].message, /client publish: 1 message\(s\) refused.*channel 1, which this connection has not advertised/);
   // A frame over the bridge's 1 MiB limit closes that connection (1009 "message too big", or
   // 1006 when the socket is gone before the client has finished sending), not the bridge.
   const big = new WebSocket(`ws://127.0.0.1:${bridge.port}`, ["foxglove.websocket.v1"]);
@@ -456,4 +457,144 @@ test("load: 8 clients on bench_400, and a client that never reads cannot grow th
   t.diagnostic(`bound ${mib(bound)} MiB; after settling: RSS grew ${mib(growth)} MiB (${mib(rss[0])} -> ${mib(rss.at(-1))}), heap in use ${mib(heapGrowth)} MiB, RSS beyond the heap ${mib(Math.min(...gap))}..${mib(Math.max(...gap))} MiB`);
   assert.ok(heapGrowth < bound, `the bridge's heap grew ${heapGrowth} bytes with a client that never reads (bound ${bound})`);
   assert.ok(growth < bound, `bridge RSS grew ${growth} bytes with a client that never reads (bound ${bound})`);
+});
+
+// A SensorSample as a client writes it, from the bridge's own schema of the topic.
+function sensorWriter(channels) {
+  const ch = channels.get("SensorSample");
+  return new MessageWriter(ch.schemaName, parseIDL(ch.schema));
+}
+
+test("client publishing: only valid samples of the offered sensor reach DDS, the rest is counted; the rate is limited", { timeout: 120000 }, async (t) => {
+  const domain = (DOMAIN + 2) % 233;
+  const scene = path.join(SRC, "scenes", "musicworld_live.yaml");
+  const echo = start("dsim", ["echo", "SensorSample", "--domain", `${domain}`, "--timeout", "60"], `echo_${domain}`);
+  const bridge = await startBridge(domain, ["--scene", scene, "--client-sensors", "3", "--client-rate", "200", "--client-burst", "50"]);
+  t.after(async () => {
+    await stop(echo);
+    await stop(bridge);
+  });
+  const c = await connect(bridge.port);
+  assert.deepEqual(c.serverInfo.capabilities, ["clientPublish", "time"]);
+  assert.deepEqual(c.serverInfo.supportedEncodings, ["cdr"]);
+  const writer = sensorWriter(c.channels);
+  // Times strictly increase with n (a microsecond per sample on the wall clock's milliseconds).
+  const now = (k) => BigInt(Date.now()) * 1000000n + BigInt(k) * 1000n;
+  const sample = (sensor, k, z, tNs = now(k)) => writer.writeMessage({
+    sensor_id: sensor, t_ns: tNs, sample_number: BigInt(n), position: [0.0, 0.0, z],
+    has_orientation: false, orientation: [1, 0, 0, 0],
+  });
+
+  // Command is not offered without --client-command: its advertise is refused.
+  const before = c.statuses.length;
+  c.client.advertise({ topic: "Command", encoding: "cdr", schemaName: "dsim::Command" });
+  await waitFor("the Command advertise's refusal", () => c.statuses.length > before, 5000);
+  assert.match(c.statuses[before].message, /may not publish on topic "Command"/);
+  const ch = c.client.advertise({ topic: "SensorSample", encoding: "cdr", schemaName: "dsim::SensorSample" });
+
+  // Valid samples (z = 1 m) until DDS shows them, each 10 ms apart (well under the rate).
+  let n = 0;
+  const valid = new Set();
+  const echoed = () => echo.lines.map((l) => JSON.parse(l));
+  const deadline = Date.now() + 30000;
+  while (echoed().length < 20) {
+    assert.ok(Date.now() < deadline, "timed out waiting for the bridge's samples on DDS");
+    ++n;
+    valid.add(n);
+    c.client.sendMessage(ch, sample(3, n, 1.0));
+    await new Promise((r) => setTimeout(r, 10));
+  }
+  // Every kind of bad message, 5 times each, interleaved with valid ones.
+  const bad = {
+    foreign_sensor: () => sample(1, ++n, 1.0),
+    out_of_range: () => sample(3, ++n, 50.0),
+    invalid: () => sample(3, ++n, NaN),
+    malformed: () => sample(3, ++n, 1.0).subarray(0, 40),
+    stale: () => { ++n; return sample(3, n, 1.0, now(n) - 5000000000n); },
+  };
+  for (let k = 0; k < 5; ++k) {
+    for (const make of Object.values(bad)) {
+      c.client.sendMessage(ch, make());
+      await new Promise((r) => setTimeout(r, 10));
+      ++n;
+      valid.add(n);
+      c.client.sendMessage(ch, sample(3, n, 1.0));
+      await new Promise((r) => setTimeout(r, 10));
+    }
+  }
+  // A message on a channel never advertised, and raw bytes that are no Client Message Data.
+  c.client.sendMessage(4242, sample(3, ++n, 1.0));
+  c.ws.send(Buffer.from([9, 9, 9]));
+  await new Promise((r) => setTimeout(r, 500));
+  const beforeFlood = echoed().length;
+  // A flood: 600 valid samples at once, against a burst of 50 and 200 per second.
+  const floodFrom = n + 1;
+  for (let k = 0; k < 600; ++k) c.client.sendMessage(ch, sample(3, ++n, 1.0));
+  await new Promise((r) => setTimeout(r, 1500));
+  c.client.close();
+  await new Promise((r) => setTimeout(r, 300));
+  const s = await summaryOf(bridge);
+  const got = echoed();
+  t.diagnostic(`client_publish ${JSON.stringify(s.client_publish)}; DDS got ${got.length}`);
+  // Nothing malformed or foreign reached DDS: every sample there is one of the valid ones.
+  for (const m of got) {
+    assert.equal(m.sensor_id, 3);
+    assert.deepEqual(m.position, [0, 0, 1]);
+    assert.ok(valid.has(m.sample_number) || m.sample_number >= floodFrom, `sample ${m.sample_number} was not a valid one`);
+  }
+  const r = s.client_publish.rejected;
+  assert.equal(r.foreign_sensor, 5);
+  assert.equal(r.out_of_range, 10, "5 outside the scene's bounds and 5 with a time 5 s old");
+  assert.equal(r.invalid, 5);
+  assert.equal(r.malformed, 6, "5 cut short and the raw bytes");
+  assert.equal(r.foreign_channel, 1);
+  // The flood: at most the burst plus what the rate refilled while it was read (a generous
+  // second), the rest dropped and counted.
+  const flooded = got.filter((m) => m.sample_number >= floodFrom).length;
+  assert.ok(s.client_publish.rate_limited >= 600 - 50 - 200, `rate_limited ${s.client_publish.rate_limited}`);
+  assert.ok(flooded <= 50 + 200, `${flooded} flooded samples reached DDS`);
+  assert.equal(s.client_publish.accepted + s.client_publish.rate_limited, valid.size + 600);
+  assert.equal(s.client_publish.written, s.client_publish.accepted);
+  assert.ok(got.length - beforeFlood <= 50 + 200);
+  assert.equal(s.connections[0].client_rejected, 5 * 5 + 2);
+});
+
+test("a bridge beyond loopback refuses to start without --token; with one, a client without it gets nothing", { timeout: 60000 }, async (t) => {
+  const domain = (DOMAIN + 3) % 233;
+  const refused = start("dsim", ["bridge", "--domain", `${domain}`, "--port", "0", "--address", "0.0.0.0"], `bridge_notoken_${domain}`);
+  const r0 = await refused.exited;
+  assert.notEqual(r0.code, 0, "a bridge on 0.0.0.0 without --token or --insecure must not start");
+  assert.match(fs.readFileSync(path.join(TMP, `bridge_notoken_${domain}.log`), "utf8"), /--token FILE/);
+
+  const tokenFile = path.join(TMP, "token");
+  const token = crypto.randomBytes(24).toString("hex");
+  fs.writeFileSync(tokenFile, `${token}\n`);
+  const bridge = await startBridge(domain, ["--address", "0.0.0.0", "--token", tokenFile]);
+  t.after(async () => stop(bridge));
+  // Without the token, or with a wrong one: 401 to the handshake and to every file.
+  for (const q of ["", "?token=" + token.slice(0, -1) + "0"]) {
+    const ws = new WebSocket(`ws://127.0.0.1:${bridge.port}/${q}`, ["foxglove.websocket.v1"]);
+    const status = await new Promise((res) => ws.on("unexpected-response", (_req, resp) => res(resp.statusCode)).on("open", () => res("open")).on("error", () => {}));
+    assert.equal(status, 401);
+  }
+  for (const target of ["/", "/main.js", "/sounds/snare.wav"]) {
+    const r = await rawHttp(bridge.port, target);
+    assert.equal(r.status, 401, `${target} without the token`);
+  }
+  // With it: in the query (the page's URL; a cookie carries it to the page's own requests), as
+  // a bearer header, or as that cookie.
+  const page = await rawHttp(bridge.port, `/?token=${token}`);
+  assert.equal(page.status, 200);
+  assert.match(page.head, new RegExp(`Set-Cookie: dsim_token=${token}; Path=/; HttpOnly; SameSite=Strict`, "i"));
+  const wav = await rawHttp(bridge.port, "/sounds/snare.wav", `Cookie: dsim_token=${token}\r\n`);
+  assert.equal(wav.status, 200);
+  assert.match(wav.head, /Content-Type: audio\/wav/i);
+  const q = await connect(bridge.port, undefined, `?token=${token}`);
+  assert.ok(q.serverInfo);
+  const h = await connect(bridge.port, undefined, "", { Authorization: `Bearer ${token}` });
+  assert.ok(h.channels.get("ModalState"));
+  q.client.close();
+  h.client.close();
+  const s = await summaryOf(bridge);
+  assert.equal(s.unauthorized, 5);
 });
