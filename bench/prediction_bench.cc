@@ -12,11 +12,14 @@
 //   scores every take beside it.
 //
 // Prints one JSON object: per trace and lead the bank's and the best baseline's RMS error and
-// their ratio, and per set the median and the largest ratio per lead. Exits non-zero only when
+// their ratio, and per set the median and the largest ratio per lead; beside the default bank
+// (PredictorConfig::bank_hold_margin 1), in the same run, a bank that holds unless its shrunk
+// predictions have lately been --hold-margin times better than the last sample in squared
+// error (`*_hold_margin`). Exits non-zero only when
 // it cannot run.
 //
 // Usage: prediction_bench [--data DIR] [--ardrum DIR] [--units-per-m U] [--noise FILE]
-//        [--traces-json]
+//        [--traces-json] [--hold-margin M]
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -45,7 +48,12 @@ struct Ratio {
   double rate_hz = 0;
   std::vector<double> bank_m, best_m, ratio;
   std::vector<std::string> best;
+  // The bank with PredictorConfig::bank_hold_margin = --hold-margin, in the same run.
+  std::vector<double> bank_margin_m, ratio_margin;
 };
+
+// The hold margin of the second bank scored beside the default one (--hold-margin).
+double g_hold_margin = 3.0;
 
 Ratio Score(const pr::Trace& trace, const std::string& name, const pr::NoiseModel& noise) {
   pr::EvalOptions e;
@@ -53,6 +61,10 @@ Ratio Score(const pr::Trace& trace, const std::string& name, const pr::NoiseMode
   e.models = kBaselines;
   e.models.push_back(pr::Model::kMultipleModel);
   const pr::EvalResult r = pr::Evaluate(trace, e);
+  pr::EvalOptions em = e;
+  em.models = {pr::Model::kMultipleModel};
+  em.config.bank_hold_margin = g_hold_margin;
+  const pr::EvalResult rm = pr::Evaluate(trace, em);
   Ratio out;
   out.trace = name;
   out.rate_hz = trace.mean_rate();
@@ -71,6 +83,8 @@ Ratio Score(const pr::Trace& trace, const std::string& name, const pr::NoiseMode
     out.best_m.push_back(best);
     out.best.push_back(best_name);
     out.ratio.push_back(best > 0 ? bank / best : 0.0);
+    out.bank_margin_m.push_back(rm.models.front().rms_m[k]);
+    out.ratio_margin.push_back(best > 0 ? out.bank_margin_m.back() / best : 0.0);
   }
   return out;
 }
@@ -85,22 +99,31 @@ double Median(std::vector<double> v) {
 nlohmann::json Summary(const std::vector<Ratio>& rs, const std::vector<double>& leads,
                        bool per_trace) {
   nlohmann::json median = nlohmann::json::array(), worst = nlohmann::json::array(),
-                 worst_trace = nlohmann::json::array();
+                 worst_trace = nlohmann::json::array(), median_m = nlohmann::json::array(),
+                 worst_m = nlohmann::json::array();
   for (size_t k = 0; k < leads.size(); ++k) {
-    std::vector<double> v;
+    std::vector<double> v, vm;
     const Ratio* w = nullptr;
+    double wm = 0;
     for (const Ratio& r : rs) {
       v.push_back(r.ratio[k]);
+      vm.push_back(r.ratio_margin[k]);
+      wm = std::max(wm, r.ratio_margin[k]);
       if (!w || r.ratio[k] > w->ratio[k]) w = &r;
     }
     median.push_back(Median(v));
     worst.push_back(w ? w->ratio[k] : 0.0);
     worst_trace.push_back(w ? w->trace : "");
+    median_m.push_back(Median(vm));
+    worst_m.push_back(wm);
   }
   nlohmann::json j = {{"traces_scored", rs.size()},
                       {"ratio_median", median},
                       {"ratio_max", worst},
-                      {"ratio_max_trace", worst_trace}};
+                      {"ratio_max_trace", worst_trace},
+                      {"hold_margin", g_hold_margin},
+                      {"ratio_median_hold_margin", median_m},
+                      {"ratio_max_hold_margin", worst_m}};
   if (per_trace) {
     nlohmann::json traces = nlohmann::json::array();
     for (const Ratio& r : rs) {
@@ -109,7 +132,8 @@ nlohmann::json Summary(const std::vector<Ratio>& rs, const std::vector<double>& 
                         {"bank_rms_mm", nlohmann::json::array()},
                         {"best_baseline", r.best},
                         {"best_rms_mm", nlohmann::json::array()},
-                        {"ratio", r.ratio}});
+                        {"ratio", r.ratio},
+                        {"ratio_hold_margin", r.ratio_margin}});
       for (size_t k = 0; k < leads.size(); ++k) {
         traces.back()["bank_rms_mm"].push_back(1e3 * r.bank_m[k]);
         traces.back()["best_rms_mm"].push_back(1e3 * r.best_m[k]);
@@ -185,6 +209,9 @@ int main(int argc, char** argv) {
   app.add_option("--noise", noise_file, "noise model for --data (default: the shipped one)")
       ->check(CLI::ExistingFile);
   app.add_flag("--traces-json", traces_json, "add every ARDrum trace's figures");
+  app.add_option("--hold-margin", g_hold_margin,
+                 "bank_hold_margin of a second bank scored beside the default one")
+      ->check(CLI::Range(1.0, 1e6));
   CLI11_PARSE(app, argc, argv);
   try {
     const pr::NoiseModel noise =

@@ -194,8 +194,8 @@ class Kalman : public TranslationPredictor {
 //   larger than the recent ones is as often a tracker glitch as a stroke). beta = 1 on motion
 //   the members extrapolate well; on a tracker whose samples scatter so much that a velocity
 //   taken from them is worse than none, beta falls towards 0 and the bank holds. Where the
-//   shrunk predictions' recent squared error at the lead exceeds the last sample's, the bank
-//   holds (beta = 0) until it does not.
+//   shrunk predictions' recent squared error at the lead, times bank_hold_margin, exceeds the
+//   last sample's, the bank holds (beta = 0) until it does not.
 class Bank : public TranslationPredictor {
  public:
   explicit Bank(const PredictorConfig& c) : config_(c), short_memory_(c.bank_brake_samples) {
@@ -213,6 +213,8 @@ class Bank : public TranslationPredictor {
       throw std::invalid_argument("bank forgetting must be above 0 and at most 1");
     if (!(c.bank_shrink_forgetting > 0 && c.bank_shrink_forgetting <= 1))
       throw std::invalid_argument("bank shrink forgetting must be above 0 and at most 1");
+    if (!(c.bank_hold_margin >= 1) || !std::isfinite(c.bank_hold_margin))
+      throw std::invalid_argument("bank hold margin must be finite and at least 1");
     if (!(c.bank_score_max_gap_s > 0) || !std::isfinite(c.bank_score_max_gap_s))
       throw std::invalid_argument("bank score max gap must be positive and finite");
     members_.push_back(
@@ -348,8 +350,11 @@ class Bank : public TranslationPredictor {
     // y + beta (m - y): a mixture of the hold (the last sample, with the constant-position
     // model's covariance) and the members' mixture, weighted beta and 1 - beta.
     const Eigen::Vector3d m = p.position;
-    // Where the shrunk predictions have lately done worse than the last sample, hold.
-    const double beta = shrunk_sq_[k] > hold_sq_[k] ? 0.0 : Shrinkage(k, Bin(k, m - last_y_));
+    // Where the shrunk predictions have lately done worse than the last sample (by
+    // bank_hold_margin in squared error), hold.
+    const double beta = shrunk_sq_[k] * config_.bank_hold_margin > hold_sq_[k]
+                            ? 0.0
+                            : Shrinkage(k, Bin(k, m - last_y_));
     p.position = last_y_ + beta * (m - last_y_);
     p.velocity *= beta;
     const Eigen::Vector3d dm = m - p.position, dh = last_y_ - p.position;

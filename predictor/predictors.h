@@ -98,6 +98,10 @@ struct PredictorConfig {
   // glitches swing it).
   bool bank_shrink = true;
   double bank_shrink_forgetting = 0.99;
+  // The bank holds unless its shrunk predictions' recent squared error (the same sums) is below
+  // the last sample's divided by this: 1 holds only where they have lately been worse; 3 asks
+  // them to have been 1.7 times better in RMS (`prediction_bench --hold-margin`).
+  double bank_hold_margin = 1.0;
   // s: no scoring of a prediction whose time falls in a longer gap between samples (as
   // EvalOptions::max_truth_gap_s).
   double bank_score_max_gap_s = 0.1;
