@@ -27,7 +27,7 @@
 
 #include "common/json_util.h"
 #include "common/stats.h"
-#include "sim_node/dds/process_flags.h"
+#include "dds/process_flags.h"
 #include "wire/predictor_wire.h"
 
 namespace {

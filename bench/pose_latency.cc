@@ -20,8 +20,8 @@
 
 #include "common/json_util.h"
 #include "common/stats.h"
+#include "dds/process_flags.h"
 #include "idl/topics.h"
-#include "sim_node/dds/process_flags.h"
 #include "wire/predictor_wire.h"
 
 namespace {

@@ -21,7 +21,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim_node/object_model.h"
+#include "physics/object_model.h"
 
 namespace dsim::bridge {
 

@@ -8,7 +8,7 @@
 #include <atomic>
 #include <string>
 
-#include "sim_node/dds/participant.h"
+#include "dds/participant.h"
 
 namespace dsim {
 

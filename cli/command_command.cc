@@ -11,9 +11,9 @@
 #include <set>
 #include <thread>
 
+#include "dds/participant.h"
 #include "idl/topics.h"
 #include "physics/scene.h"
-#include "sim_node/dds/participant.h"
 #include "wire/wire.h"
 
 namespace dsim {

@@ -56,6 +56,8 @@
 #include "cli/status_command.h"
 #include "cli/topics_command.h"
 #include "common/json_util.h"
+#include "dds/participant.h"
+#include "dds/process_flags.h"
 #include "physics/scene.h"
 #include "physics/state_io.h"
 #include "physics/world.h"
@@ -65,8 +67,6 @@
 #include "record/recording.h"
 #include "render_node/offline.h"
 #include "render_node/render_flags.h"
-#include "sim_node/dds/participant.h"
-#include "sim_node/dds/process_flags.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "common/json_util.h"
+#include "dds/participant.h"
 #include "idl/topic_types.h"
-#include "sim_node/dds/participant.h"
 #include "wire/predictor_wire.h"
 #include "wire/wire_json.h"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_node/dds/participant.h"
+#include "dds/participant.h"
 
 namespace dsim {
 

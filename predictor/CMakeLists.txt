@@ -24,7 +24,7 @@ dsim_add_test(NAME predictor_test
 # PredictionEvent.
 dsim_add_library(NAME dsim_predictor_dds ALIAS predictor_dds
   SOURCES dds/predictor_node.cc
-  HEADERS dds/predictor_wire.h dds/predictor_node.h
+  HEADERS dds/predictor_node.h
   PUBLIC_LIBS dsim::predictor dsim::wire dsim::dds dsim::sim_dds dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS spdlog::spdlog)
 dsim_add_executable(NAME predictor_node SOURCES dds/predictor_node_main.cc

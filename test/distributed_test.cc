@@ -12,7 +12,7 @@
 #include <set>
 #include <thread>
 
-#include "cli/record_store.h"
+#include "record/record_store.h"
 #include "test/support/process_util.h"
 #include "test/support/recorded_payloads.h"
 #include "test/support/sim_node_args.h"

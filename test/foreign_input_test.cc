@@ -23,8 +23,8 @@
 #include <set>
 #include <thread>
 
+#include "dds/participant.h"
 #include "idl/topics.h"
-#include "sim_node/dds/participant.h"
 #include "test/support/process_util.h"
 #include "test/support/sim_node_args.h"
 

@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "dds/participant.h"
 #include "idl/topics.h"
 #include "render_node/offline.h"
 #include "render_node/renderer.h"
-#include "sim_node/dds/participant.h"
 #include "test/support/process_util.h"
 
 namespace dsim::test {

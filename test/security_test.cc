@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "cli/record_store.h"
+#include "record/record_store.h"
 #include "test/support/process_util.h"
 #include "test/support/sim_node_args.h"
 

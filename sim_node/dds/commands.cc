@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "sim_node/dds/sim_node_impl.h"
-#include "sim_node/dds/wire.h"
+#include "wire/wire.h"
 
 namespace dsim {
 

@@ -4,7 +4,7 @@
 
 #include "balancer/offload_rule.h"
 #include "common/json_util.h"
-#include "sim_node/dds/fault_injection.h"
+#include "dds/fault_injection.h"
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {

@@ -10,7 +10,7 @@
 
 #include "physics/ballistic.h"
 #include "sim_node/dds/sim_node_impl.h"
-#include "sim_node/dds/wire.h"
+#include "wire/wire.h"
 
 namespace dsim {
 

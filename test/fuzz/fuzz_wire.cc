@@ -19,9 +19,9 @@
 #include <cstring>
 #include <string>
 
+#include "dds/participant.h"
 #include "idl/topics.h"
 #include "physics/object_model.h"
-#include "sim_node/dds/participant.h"
 #include "wire/predictor_wire.h"
 #include "wire/wire.h"
 

@@ -1,3 +1,0 @@
-// Moved to dds/participant.h; this header forwards to it.
-#pragma once
-#include "dds/participant.h"

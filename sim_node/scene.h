@@ -1,3 +1,0 @@
-// Moved to physics/scene.h; this header forwards to it.
-#pragma once
-#include "physics/scene.h"

@@ -1,3 +1,0 @@
-// Moved to physics/state_io.h; this header forwards to it.
-#pragma once
-#include "physics/state_io.h"

@@ -1,3 +1,0 @@
-// Moved to physics/superquadric.h; this header forwards to it.
-#pragma once
-#include "physics/superquadric.h"

@@ -1,3 +1,0 @@
-// Moved to physics/world.h; this header forwards to it.
-#pragma once
-#include "physics/world.h"
