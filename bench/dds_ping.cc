@@ -17,7 +17,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <mutex>
@@ -27,7 +26,9 @@
 
 #include "common/json_util.h"
 #include "common/stats.h"
+#include "dds/participant.h"
 #include "dds/process_flags.h"
+#include "dds/writer.h"
 #include "wire/predictor_wire.h"
 
 namespace {
@@ -43,14 +44,14 @@ constexpr char kPongTopic[] = "dsim/bench/pong";
 // Writes every sample it takes back on `echo`, unchanged.
 class Echo : public eprosima::fastdds::dds::DataReaderListener {
  public:
-  eprosima::fastdds::dds::DataWriter* echo = nullptr;
+  dsim::dds::Writer<dsim::SensorSample> echo;
   std::atomic<uint64_t> echoed{0};
   void on_data_available(eprosima::fastdds::dds::DataReader* r) override {
     dsim::SensorSample s;
     eprosima::fastdds::dds::SampleInfo info;
     while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      echo->write(&s);
+      echo.Write(s);
       ++echoed;
     }
   }
@@ -64,7 +65,7 @@ class Return : public eprosima::fastdds::dds::DataReaderListener {
     dsim::SensorSample s;
     eprosima::fastdds::dds::SampleInfo info;
     while (r->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      const int64_t now = dsim::dds::RealtimeNowNs();
+      const int64_t now = dsim::wire::RealtimeNowNs();
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mu_);
       if (rtt_us_.size() >= count_) continue;
@@ -86,11 +87,11 @@ class Return : public eprosima::fastdds::dds::DataReaderListener {
   std::vector<double> rtt_us_;
 };
 
-bool WaitMatched(eprosima::fastdds::dds::DataWriter* w, double timeout_s) {
+bool WaitMatched(const dsim::dds::Writer<dsim::SensorSample>& w, double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   eprosima::fastdds::dds::PublicationMatchedStatus st;
   while (!g_stop && std::chrono::steady_clock::now() < deadline) {
-    w->get_publication_matched_status(st);
+    w.get()->get_publication_matched_status(st);
     if (st.current_count > 0) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -123,7 +124,8 @@ int main(int argc, char** argv) {
     auto* pong = p.GetTopic<dsim::SensorSamplePubSubType>(kPongTopic);
     if (role == "pong") {
       Echo echo;
-      echo.echo = p.CreateWriter(pong, dsim::dds::qos::kSensorStream);
+      echo.echo =
+          p.CreateWriter<dsim::SensorSamplePubSubType>(kPongTopic, dsim::dds::qos::kSensorStream);
       p.CreateReader(ping, dsim::dds::qos::kSensorStream, &echo);
       std::fprintf(stderr, "dds_ping: pong ready\n");
       while (!g_stop && std::chrono::steady_clock::now() < deadline)
@@ -133,7 +135,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     Return ret(count);
-    auto* w = p.CreateWriter(ping, dsim::dds::qos::kSensorStream);
+    auto w =
+        p.CreateWriter<dsim::SensorSamplePubSubType>(kPingTopic, dsim::dds::qos::kSensorStream);
     auto* r = p.CreateReader(pong, dsim::dds::qos::kSensorStream, &ret);
     if (!WaitMatched(w, timeout)) {
       std::fprintf(stderr, "dds_ping: no pong matched within %.0f s\n", timeout);
@@ -157,8 +160,8 @@ int main(int argc, char** argv) {
       next += period;
       std::this_thread::sleep_until(next);
       s.sample_number(++sent);
-      s.t_ns(dsim::dds::RealtimeNowNs());
-      w->write(&s);
+      s.t_ns(dsim::wire::RealtimeNowNs());
+      w.Write(s);
     }
     // The last echoes: a round trip is well under a second.
     const auto drain = std::chrono::steady_clock::now() + std::chrono::seconds(1);

@@ -38,7 +38,7 @@ class Stamp : public eprosima::fastdds::dds::DataReaderListener {
     dsim::PredictedPose p;
     eprosima::fastdds::dds::SampleInfo info;
     while (r->take_next_sample(&p, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      const int64_t now = dsim::dds::RealtimeNowNs();
+      const int64_t now = dsim::wire::RealtimeNowNs();
       if (!info.valid_data || p.sensor_id() != sensor_ || p.lead_us() != lead_us_ ||
           latencies_us.size() >= count_)
         continue;

@@ -92,7 +92,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
       const int modes = mc == modes_of.end() ? 0 : mc->second;
       state.modes = Eigen::VectorXd::Zero(modes);
       state.mode_rates = Eigen::VectorXd::Zero(modes);
-      const std::string why = dds::FromModalState(m, modes, &state);
+      const std::string why = wire::FromModalState(m, modes, &state);
       s.finite = why.empty();
       if (!why.empty()) ++rejected["ModalState: " + why];
       checker->OnState(s);
@@ -103,7 +103,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
                            Seconds(RealtimeNowNs()));
     }
     while (timing_r->take_next_sample(&timing, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && dds::ValidateNodeTiming(timing).empty())
+      if (info.valid_data && wire::ValidateNodeTiming(timing).empty())
         nodes_seen.insert(timing.node_id());
     }
     if (checker && now - last_tick > 0.05) {

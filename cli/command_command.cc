@@ -64,7 +64,7 @@ int RunCommand(const CommandOptions& o) {
     const int i = scene.IndexOf(o.object);
     if (i < 0) throw std::invalid_argument(o.scene + " has no object " + std::to_string(o.object));
     const ObjectConfig& obj = scene.objects[static_cast<size_t>(i)];
-    ObjectSpec spec = dds::ToObjectSpec(obj.description);
+    ObjectSpec spec = wire::ToObjectSpec(obj.description);
     spec.object_id(static_cast<uint32_t>(o.object));
     c.spec(spec);
     c.position({obj.position.x(), obj.position.y(), obj.position.z()});

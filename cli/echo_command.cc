@@ -36,7 +36,7 @@ int Echo(const EchoOptions& o, const std::string& profile, const std::atomic<boo
            reader->take_next_sample(&sample, &info) ==
                eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      std::cout << DumpJsonLine(dds::ToJson(sample)) << '\n';
+      std::cout << DumpJsonLine(wire::ToJson(sample)) << '\n';
       ++printed;
     }
     std::cout.flush();

@@ -73,7 +73,7 @@ int RunStatus(const StatusOptions& o, const std::atomic<bool>& stop) {
     while (reader->take_next_sample(&t, &info) ==
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      if (!dds::ValidateNodeTiming(t).empty()) {
+      if (!wire::ValidateNodeTiming(t).empty()) {
         ++refused;
         continue;
       }

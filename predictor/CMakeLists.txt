@@ -23,8 +23,8 @@ dsim_add_test(NAME predictor_test
 # DDS glue and processes: sensor_source -> SensorSample -> predictor_node -> PredictedPose,
 # PredictionEvent.
 dsim_add_library(NAME dsim_predictor_dds ALIAS predictor_dds
-  SOURCES dds/predictor_node.cc
-  HEADERS dds/predictor_node.h
+  SOURCES dds/predictor_node.cc dds/prediction_wire.cc
+  HEADERS dds/predictor_node.h dds/prediction_wire.h
   PUBLIC_LIBS dsim::predictor dsim::wire dsim::dds dsim::sim_dds dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS spdlog::spdlog)
 dsim_add_executable(NAME predictor_node SOURCES dds/predictor_node_main.cc
@@ -32,4 +32,5 @@ dsim_add_executable(NAME predictor_node SOURCES dds/predictor_node_main.cc
 dsim_add_executable(NAME sensor_source SOURCES dds/sensor_source_main.cc
   LIBS dsim::predictor_dds dsim::dds_process spdlog::spdlog)
 
-dsim_add_test(NAME predictor_node_test SOURCES dds/test/predictor_node_test.cc LIBS dsim::predictor_dds)
+dsim_add_test(NAME predictor_node_test SOURCES dds/test/predictor_node_test.cc dds/test/prediction_wire_test.cc
+  LIBS dsim::predictor_dds)

@@ -34,12 +34,12 @@ namespace {
 using nlohmann::json;
 const std::string kBench = Source("scenes/bench_25.yaml");
 
-template <class Writer>
-void WaitMatched(Writer* w, int readers) {
+template <class W>
+void WaitMatched(W& w, int readers) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
   eprosima::fastdds::dds::PublicationMatchedStatus st;
   while (std::chrono::steady_clock::now() < deadline) {
-    w->get_publication_matched_status(st);
+    w.get()->get_publication_matched_status(st);
     if (st.current_count >= readers) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -49,14 +49,14 @@ void WaitMatched(Writer* w, int readers) {
 // Writes m alone in a batch in the name of `node` (its owner by default), at its step. Each
 // batch is a chunk of its own: the readers keep the last few per node and chunk, and a burst
 // of batches written at once must not replace one another before they are taken.
-void WriteBatch(eprosima::fastdds::dds::DataWriter* w, const ModalState& m, uint32_t node = 0) {
+void WriteBatch(dds::Writer<ModalStateBatch>& w, const ModalState& m, uint32_t node = 0) {
   static uint32_t chunk = 0;
   ModalStateBatch b;
   b.node_id(node ? node : m.owner_node());
   b.chunk(chunk++);
   b.step(m.step());
   b.states().push_back(m);
-  w->write(&b);
+  w.Write(b);
 }
 
 ModalState State(uint32_t object, uint32_t owner, uint32_t epoch, uint64_t step) {
@@ -87,16 +87,12 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
     auto batch_qos = p.WriterQos(dds::qos::kStateBatch);
-    auto* states =
-        p.CreateWriter(p.GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch), batch_qos);
-    auto* timing = p.CreateWriter(p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic),
-                                  dds::qos::kNodeTiming);
-    auto* commands =
-        p.CreateWriter(p.GetTopic<CommandPubSubType>(topics::kCommandTopic), dds::qos::kCommand);
-    auto* ownership =
-        p.CreateWriter(p.GetTopic<OwnershipPubSubType>(topics::kOwnership), dds::qos::kEventLog);
-    auto* specs = p.CreateWriter(p.GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec),
-                                 dds::qos::kStateStream);
+    auto states = p.CreateWriter<ModalStateBatchPubSubType>(topics::kModalStateBatch, batch_qos);
+    auto timing =
+        p.CreateWriter<NodeTimingPubSubType>(topics::kNodeTimingTopic, dds::qos::kNodeTiming);
+    auto commands = p.CreateWriter<CommandPubSubType>(topics::kCommandTopic, dds::qos::kCommand);
+    auto ownership = p.CreateWriter<OwnershipPubSubType>(topics::kOwnership, dds::qos::kEventLog);
+    auto specs = p.CreateWriter<ObjectSpecPubSubType>(topics::kObjectSpec, dds::qos::kStateStream);
     WaitMatched(ownership, 2);
     WaitMatched(states, 2);
     WaitMatched(commands, 2);
@@ -124,41 +120,41 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     huge.size({0.1, -0.1, 0.1});
     huge.exponents({1.0, 1.0});
     huge.mode_count(200);
-    specs->write(&huge);
+    specs.Write(huge);
     ModalState of_huge = State(600, 2, 1, 100);  // its state: the object never joins
     WriteBatch(states, of_huge);
     NodeTiming t;
     t.node_id(5);
     t.iter_s(std::numeric_limits<double>::infinity());
-    timing->write(&t);
+    timing.Write(t);
     Command c;
     c.command_id(1);
     c.kind(COMMAND_APPLY_FORCE);
     c.object_id(4242);
-    commands->write(&c);
+    commands.Write(c);
     Command c2;
     c2.command_id(2);
     c2.kind(COMMAND_APPLY_FORCE);
     c2.object_id(5);
     c2.force({std::nan(""), 0.0, 0.0});
-    commands->write(&c2);
+    commands.Write(c2);
     Command c3;
     c3.command_id(3);
     c3.kind(77);
-    commands->write(&c3);
+    commands.Write(c3);
     Command c4;  // an object that exists already
     c4.command_id(4);
     c4.kind(COMMAND_ADD_OBJECT);
     c4.spec().object_id(3);
     c4.orientation({1.0, 0.0, 0.0, 0.0});
-    commands->write(&c4);
+    commands.Write(c4);
     Command c5;  // a new one with a nonsense model
     c5.command_id(5);
     c5.kind(COMMAND_ADD_OBJECT);
     c5.spec().object_id(500);
     c5.spec().size({-1.0, 0.1, 0.1});
     c5.orientation({1.0, 0.0, 0.0, 0.0});
-    commands->write(&c5);
+    commands.Write(c5);
     Ownership grab;  // a hand-over of node 1's object 3 "from" a node that does not own it
     grab.object_id(3);
     grab.kind(OWNERSHIP_HANDOVER);
@@ -167,10 +163,10 @@ TEST(ForeignInput, BadSamplesAreRejectedCountedAndNeverApplied) {
     grab.epoch(9);
     grab.mode_count(12);
     grab.q_WB({1.0, 0.0, 0.0, 0.0});
-    ownership->write(&grab);
-    ownership->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-    states->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
-    commands->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    ownership.Write(grab);
+    ownership.WaitForAcknowledgments(5);
+    states.WaitForAcknowledgments(5);
+    commands.WaitForAcknowledgments(5);
   }
   for (auto& n : nodes) {
     const auto r = n->Wait(120);
@@ -215,8 +211,8 @@ TEST(ForeignInput, BadPredictionEventsAreRejectedAndCounted) {
               std::to_string(Domain()), "--metrics", dir + "/m1"});
   {
     dds::Participant p(Domain(), "intruder", dds::ResolveQosFile(""));
-    auto* alarms = p.CreateWriter(p.GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
-                                  dds::qos::kEventLog);
+    auto alarms =
+        p.CreateWriter<PredictionEventPubSubType>(topics::kPredictionEvent, dds::qos::kEventLog);
     WaitMatched(alarms, 1);
     WaitForLines(dir + "/m1", 20);
     auto alarm = [&](uint32_t kind, double nis, double lead_s) {
@@ -228,13 +224,13 @@ TEST(ForeignInput, BadPredictionEventsAreRejectedAndCounted) {
       e.kind(kind);
       e.nis(nis);
       e.lead_s(lead_s);
-      alarms->write(&e);
+      alarms.Write(e);
     };
     alarm(77, 1.0, 0.0667);                                      // no such kind
     alarm(PREDICTION_INNOVATION_OUTLIER, std::nan(""), 0.0667);  // NaN statistic
     alarm(PREDICTION_BRAKING, -4.0, 0.0);                        // negative statistic
     alarm(PREDICTION_MODEL_SWITCH, 2.0, std::numeric_limits<double>::infinity());  // lead
-    alarms->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(5, 0));
+    alarms.WaitForAcknowledgments(5);
   }
   const auto r = node.Wait(60);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -395,13 +391,14 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
     dds::Participant p(Domain(), "claimant", dds::ResolveQosFile(""));
     auto* timing_t = p.GetTopic<NodeTimingPubSubType>(topics::kNodeTimingTopic);
     auto* state_t = p.GetTopic<ModalStatePubSubType>(topics::kModalState);
-    auto* timing = p.CreateWriter(timing_t, dds::qos::kNodeTiming);
+    auto timing =
+        p.CreateWriter<NodeTimingPubSubType>(topics::kNodeTimingTopic, dds::qos::kNodeTiming);
     auto state_qos = p.WriterQos(dds::qos::kStateStream);
     state_qos.publish_mode().kind = eprosima::fastdds::dds::SYNCHRONOUS_PUBLISH_MODE;
     // The claims go per object (for `dsim check`) and in batches (for the running nodes).
-    auto* states = p.CreateWriter(state_t, state_qos);
-    auto* batches = p.CreateWriter(p.GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch),
-                                   dds::qos::kStateBatch);
+    auto states = p.CreateWriter<ModalStatePubSubType>(topics::kModalState, state_qos);
+    auto batches =
+        p.CreateWriter<ModalStateBatchPubSubType>(topics::kModalStateBatch, dds::qos::kStateBatch);
     auto* timing_r = p.CreateReader(timing_t, dds::qos::kNodeTiming);
     auto* state_r = p.CreateReader(state_t, dds::qos::kStateLive);
     WaitMatched(batches, 2);
@@ -427,7 +424,7 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
       t.iter_s(0.001);
       t.smoothed_iter_s(0.001);
       t.objects(objects);
-      timing->write(&t);
+      timing.Write(t);
     };
     const auto until = [](double s) {
       return std::chrono::steady_clock::now() + std::chrono::duration<double>(s);
@@ -458,11 +455,11 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
         announce(9, k < 20 ? 1 : 0);
       }
       claim7.step(step + 1);
-      states->write(&claim7);
+      states.Write(claim7);
       WriteBatch(batches, claim7);
       if (k < 20) {
         claim10.step(step + 1);
-        states->write(&claim10);
+        states.Write(claim10);
         WriteBatch(batches, claim10);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

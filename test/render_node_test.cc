@@ -90,12 +90,12 @@ TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
                   "--ortho-height", "1.2", "--domain", std::to_string(Domain())});
   {
     dds::Participant p(Domain(), "tracker", dds::ResolveQosFile(""));
-    auto* w = p.CreateWriter(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
-                             dds::qos::kSensorStream);
+    auto w =
+        p.CreateWriter<PredictedPosePubSubType>(topics::kPredictedPose, dds::qos::kSensorStream);
     ASSERT_TRUE(WaitUntil(
         [&] {
           eprosima::fastdds::dds::PublicationMatchedStatus st;
-          w->get_publication_matched_status(st);
+          w.get()->get_publication_matched_status(st);
           return st.current_count > 0;
         },
         20))
@@ -114,11 +114,11 @@ TEST(RenderNode, DrawsSensorsAtTheirPredictedPoseAndRejectsBadPoses) {
       pose.velocity({0.0, 0.0, 0.0});
       pose.has_orientation(true);
       pose.orientation({1.0, 0.0, 0.0, 0.0});
-      w->write(&pose);
+      w.Write(pose);
       PredictedPose bad = pose;
       bad.sensor_id(2);
       bad.position({std::nan(""), 0.0, 0.0});
-      w->write(&bad);
+      w.Write(bad);
       // A tracker's stream at 40 Hz: the poses arrive over 1.5 s while frames are drawn (a
       // pace, not a wait for anything).
       std::this_thread::sleep_for(std::chrono::milliseconds(25));

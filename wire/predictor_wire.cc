@@ -6,22 +6,8 @@
 #include "common/json_util.h"
 #include "common/realtime.h"
 
-namespace dsim::dds {
+namespace dsim::wire {
 namespace {
-
-// The predictor's codes are the IDL's (PREDICTOR_*, idl/PredictedPose.idl).
-namespace pr = dsim::predictor;
-static_assert(pr::kCodeHold == PREDICTOR_HOLD &&
-                  pr::kCodeConstantVelocity == PREDICTOR_CONSTANT_VELOCITY &&
-                  pr::kCodeSmoothVelocity == PREDICTOR_SMOOTH_VELOCITY &&
-                  pr::kCodeDesp == PREDICTOR_DESP && pr::kCodeKalman == PREDICTOR_KALMAN &&
-                  pr::kCodeBankConstantPosition == PREDICTOR_MM_CONSTANT_POSITION &&
-                  pr::kCodeBankConstantVelocity == PREDICTOR_MM_CONSTANT_VELOCITY &&
-                  pr::kCodeBankConstantAcceleration == PREDICTOR_MM_CONSTANT_ACCELERATION &&
-                  pr::kCodeBankManeuver == PREDICTOR_MM_MANEUVER &&
-                  pr::kCodeBankShortMemory == PREDICTOR_MM_SHORT_MEMORY &&
-                  pr::kCodeBankHold == PREDICTOR_MM_HOLD,
-              "predictor::ModelCode and PREDICTOR_* of idl/PredictedPose.idl differ");
 
 template <class A>
 nlohmann::json Array(const A& a) {
@@ -53,45 +39,6 @@ std::string ValidateSensorSample(const SensorSample& s) {
     if (std::abs(std::sqrt(n2) - 1.0) > 1e-2) return "orientation is not a unit quaternion";
   }
   return "";
-}
-
-PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns,
-                              uint64_t sequence, const predictor::Prediction& p,
-                              const Eigen::Quaterniond* q) {
-  PredictedPose m;
-  m.sensor_id(sensor_id);
-  m.lead_us(static_cast<uint32_t>(std::lround(lead_s * 1e6)));
-  m.sample_t_ns(sample_t_ns);
-  m.target_t_ns(sample_t_ns + ToNs(lead_s));
-  m.sample_number(sequence);
-  m.position({p.position.x(), p.position.y(), p.position.z()});
-  m.velocity({p.velocity.x(), p.velocity.y(), p.velocity.z()});
-  std::array<double, 9> c{};
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) c[3 * i + j] = p.position_covariance(i, j);
-  }
-  m.position_covariance(c);
-  m.has_orientation(q != nullptr);
-  if (q)
-    m.orientation({q->w(), q->x(), q->y(), q->z()});
-  else
-    m.orientation({1.0, 0.0, 0.0, 0.0});
-  m.model(p.model);
-  return m;
-}
-
-PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id,
-                                  const predictor::Alarm& a) {
-  PredictionEvent e;
-  e.sensor_id(sensor_id);
-  e.event_id(event_id);
-  e.t_ns(ToNs(a.t));
-  e.kind(a.kind);
-  e.from_model(a.from_model);
-  e.to_model(a.to_model);
-  e.nis(a.nis);
-  e.lead_s(a.lead);
-  return e;
 }
 
 std::string ValidatePredictionEvent(const PredictionEvent& e) {
@@ -150,4 +97,4 @@ nlohmann::json ToJson(const PredictionEvent& s) {
                             {"lead_s", s.lead_s()}});
 }
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

@@ -1,6 +1,7 @@
 #pragma once
-// Wire glue of the predictor: SensorSample / PredictedPose / PredictionEvent to and from the
-// predictor's types, with validation of what comes off the wire, and JSON views for tools.
+// Wire forms of the sensor topics: SensorSample / PredictedPose / PredictionEvent / SoundEvent
+// validated as they come off the wire, and JSON views for tools. The predictor's outputs as
+// samples are predictor/dds/prediction_wire.h's (the wire knows only the generated types).
 #include <PredictedPose.h>
 #include <PredictionEvent.h>
 #include <SensorSample.h>
@@ -9,9 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "predictor/predictors.h"
-
-namespace dsim::dds {
+namespace dsim::wire {
 
 // Seconds of CLOCK_REALTIME <-> int64 ns on the wire.
 int64_t ToNs(double t_s);
@@ -21,10 +20,6 @@ int64_t RealtimeNowNs();
 // Empty if the sample is usable; else why not (non-finite values, a non-unit quaternion).
 std::string ValidateSensorSample(const SensorSample& s);
 
-PredictedPose ToPredictedPose(uint32_t sensor_id, double lead_s, int64_t sample_t_ns,
-                              uint64_t sequence, const predictor::Prediction& p,
-                              const Eigen::Quaterniond* orientation);
-PredictionEvent ToPredictionEvent(uint32_t sensor_id, uint64_t event_id, const predictor::Alarm& a);
 // Empty if the alarm is usable; else why not (an unknown kind, a nis or lead that is negative
 // or not finite).
 std::string ValidatePredictionEvent(const PredictionEvent& e);
@@ -39,4 +34,4 @@ nlohmann::json ToJson(const SensorSample& s);
 nlohmann::json ToJson(const PredictedPose& s);
 nlohmann::json ToJson(const PredictionEvent& s);
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

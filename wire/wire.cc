@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace dsim::dds {
+namespace dsim::wire {
 namespace {
 
 template <class Array>
@@ -172,4 +172,4 @@ std::string ValidateNodeTiming(const NodeTiming& t) {
   return "";
 }
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

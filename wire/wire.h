@@ -13,7 +13,7 @@
 #include "physics/object_model.h"
 #include "physics/world.h"
 
-namespace dsim::dds {
+namespace dsim::wire {
 
 constexpr int kWireModes = 12;  // modal amplitudes carried by ModalState
 
@@ -34,4 +34,4 @@ std::string FromOwnership(const Ownership& o, int mode_count, ObjectState* state
 
 std::string ValidateNodeTiming(const NodeTiming& t);
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

@@ -5,7 +5,7 @@
 
 #include "idl/topics.h"
 
-namespace dsim::dds {
+namespace dsim::wire {
 namespace {
 
 template <class A>
@@ -100,4 +100,4 @@ nlohmann::json ToJson(const SoundEvent& s) {
                          {"evidence_sigma", s.evidence_sigma()}});
 }
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

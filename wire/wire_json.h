@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace dsim::dds {
+namespace dsim::wire {
 
 nlohmann::json ToJson(const ObjectSpec& s);
 nlohmann::json ToJson(const ModalState& s);
@@ -21,4 +21,4 @@ nlohmann::json ToJson(const Ownership& s);
 nlohmann::json ToJson(const Command& s);
 nlohmann::json ToJson(const SoundEvent& s);
 
-}  // namespace dsim::dds
+}  // namespace dsim::wire

@@ -19,6 +19,7 @@
 #include "dds/reject_counter.h"
 #include "dds/writer.h"
 #include "idl/topics.h"
+#include "predictor/dds/prediction_wire.h"
 #include "predictor/noise_model.h"
 #include "predictor/predictors.h"
 #include "wire/predictor_wire.h"
@@ -63,7 +64,7 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data || s.sensor_id() != sensor_id_) continue;
       ++samples;
-      const std::string why = dds::ValidateSensorSample(s);
+      const std::string why = wire::ValidateSensorSample(s);
       if (!why.empty()) {
         rejected_.Reject(why);
         continue;
@@ -81,14 +82,14 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
     alarms_.clear();
     const pr::InputStats before = predictor_.stats();
     std::vector<pr::Alarm> own;  // with a bank, the model's own (restarts) are not published
-    if (!predictor_.Add(dds::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr,
+    if (!predictor_.Add(wire::FromNs(s.t_ns()), pos, s.has_orientation() ? &q : nullptr,
                         bank_ ? &own : &alarms_)) {
       rejected_.Reject(predictor_.stats().non_increasing > before.non_increasing
                            ? "time not after the previous sample"
                            : "non-finite");
       return false;
     }
-    if (bank_) bank_->Add(dds::FromNs(s.t_ns()), pos, nullptr, &alarms_);
+    if (bank_) bank_->Add(wire::FromNs(s.t_ns()), pos, nullptr, &alarms_);
     return true;
   }
 
@@ -98,9 +99,8 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       for (double lead : leads_) {
         const pr::Prediction pred = predictor_.Predict(lead);
         const Eigen::Quaterniond qp = predictor_.PredictOrientation(lead);
-        PredictedPose out =
-            dds::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
-                                 predictor_.has_orientation() ? &qp : nullptr);
+        PredictedPose out = pr::ToPredictedPose(sensor_id_, lead, s.t_ns(), s.sample_number(), pred,
+                                                predictor_.has_orientation() ? &qp : nullptr);
         pose_w.Write(out);
         ++poses;
       }
@@ -115,12 +115,12 @@ class Pipeline : public eprosima::fastdds::dds::DataReaderListener {
       p.velocity = now->velocity();
       p.model = pr::kCodeBankShortMemory;
       PredictedPose out =
-          dds::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
+          pr::ToPredictedPose(sensor_id_, 0.0, s.t_ns(), s.sample_number(), p, nullptr);
       pose_w.Write(out);
       ++poses;
     }
     for (const pr::Alarm& a : alarms_) {
-      PredictionEvent e = dds::ToPredictionEvent(sensor_id_, ++event_id_, a);
+      PredictionEvent e = pr::ToPredictionEvent(sensor_id_, ++event_id_, a);
       event_w.Write(e);
       ++events;
     }

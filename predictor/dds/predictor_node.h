@@ -3,7 +3,7 @@
 // a test can run it in-process beside its own writers and readers.
 //
 // Subscribes to SensorSample, and for each sample of its sensor (others are ignored) that
-// passes dds::ValidateSensorSample and the predictor's own input checks (finite, time after
+// passes wire::ValidateSensorSample and the predictor's own input checks (finite, time after
 // the previous sample) publishes the predicted pose one lead ahead for every lead
 // (PredictedPose, one instance per lead: target_t = sample_t + lead), the multiple-model
 // bank's short-memory estimate of the sensor now (lead 0, unless a lead of 0 is asked for),

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
                      trace.samples.size(), trace.duration(), trace.mean_rate(), trace.source);
         uint64_t sequence = 0;
         const double period = trace.mean_rate() > 0 ? 1.0 / trace.mean_rate() : 0.01;
-        const int64_t start_ns = dsim::dds::RealtimeNowNs();
+        const int64_t start_ns = dsim::wire::RealtimeNowNs();
         const auto start = std::chrono::steady_clock::now();
         double offset = 0;  // seconds of trace time before this pass
         dsim::SensorSample m;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
             std::this_thread::sleep_until(
                 start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(when)));
-            m.t_ns(stamp_at_send ? dsim::dds::RealtimeNowNs() : start_ns + dsim::dds::ToNs(when));
+            m.t_ns(stamp_at_send ? dsim::wire::RealtimeNowNs() : start_ns + dsim::wire::ToNs(when));
             m.sample_number(++sequence);
             m.position({s.position.x(), s.position.y(), s.position.z()});
             m.has_orientation(trace.has_orientation);

@@ -102,7 +102,7 @@ struct RenderNode::Impl {
     while (spec_r->take_next_sample(&spec, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       ObjectDescription d;
-      const std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+      const std::string why = spec.object_id() < 1 ? "object id 0" : wire::FromObjectSpec(spec, &d);
       if (!why.empty()) {
         Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
         continue;
@@ -153,7 +153,7 @@ struct RenderNode::Impl {
     if (older && opt.sim_dt <= 0) return;
     ObjectState s;
     s.modes = Eigen::VectorXd::Zero(o.model->mode_count());
-    const std::string why = dds::FromModalState(m, o.model->mode_count(), &s);
+    const std::string why = wire::FromModalState(m, o.model->mode_count(), &s);
     if (!why.empty()) {
       Reject("ModalState.invalid", "object " + std::to_string(m.object_id()) + ": " + why);
       return;

@@ -12,7 +12,7 @@
 // are on sim time instead (RenderNodeOptions::sim_dt). At the end OUT/stats.json
 // holds frames, fps, frame time p50/p99, late frames and what was rejected from the wire.
 //
-// Everything from the network is validated (dds::FromObjectSpec, FromModalState, finite and
+// Everything from the network is validated (wire::FromObjectSpec, FromModalState, finite and
 // unit-quaternion PredictedPoses): a bad sample is dropped, counted per kind and logged once.
 #include <cstdint>
 #include <memory>

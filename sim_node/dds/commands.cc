@@ -80,7 +80,7 @@ std::string SimNode::Impl::ValidateCommand(const Command& c) const {
           (world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0 && !arrived))
         return "add_object needs a new object id >= 1, got " + std::to_string(c.spec().object_id());
       ObjectDescription d;
-      const std::string why = dds::FromObjectSpec(c.spec(), &d);
+      const std::string why = wire::FromObjectSpec(c.spec(), &d);
       if (!why.empty()) return "add_object: " + why;
       if (!finite(c.position()) || !finite(c.orientation()) || !finite(c.velocity()))
         return "add_object needs a finite position, orientation and velocity";
@@ -115,7 +115,7 @@ void SimNode::Impl::ApplyPendingAdds() {
 // it from this step on and publishes its spec and states.
 bool SimNode::Impl::AddObject(const Command& c) {
   ObjectConfig o;
-  dds::FromObjectSpec(c.spec(), &o.description);  // validated in ValidateCommand
+  wire::FromObjectSpec(c.spec(), &o.description);  // validated in ValidateCommand
   o.description.id = static_cast<int>(c.spec().object_id());
   o.position = {c.position()[0], c.position()[1], c.position()[2]};
   o.orientation = Eigen::Quaterniond(c.orientation()[0], c.orientation()[1], c.orientation()[2],
@@ -162,8 +162,8 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
     case COMMAND_REMOVE_OBJECT: {
       const int i = world->IndexOf(static_cast<int>(c.object_id()));
       if (Owns(i)) {
-        ModalState m = dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
-                                         static_cast<uint64_t>(world->step()));
+        ModalState m = wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                          static_cast<uint64_t>(world->step()));
         state_w.Dispose(m);
       }
       world->RemoveBody(i);

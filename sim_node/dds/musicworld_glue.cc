@@ -70,7 +70,7 @@ void SimNode::Impl::ProcessPoses() {
   PredictionEvent e;
   while (alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    const std::string why = dds::ValidatePredictionEvent(e);
+    const std::string why = wire::ValidatePredictionEvent(e);
     if (!why.empty()) {
       Reject("PredictionEvent.invalid", "sensor " + std::to_string(e.sensor_id()) + ": " + why);
       continue;

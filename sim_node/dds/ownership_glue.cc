@@ -99,7 +99,7 @@ void SimNode::Impl::ProcessOwnership() {
       continue;
     }
     ObjectState s = world->body(i).state;
-    const std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &s);
+    const std::string why = wire::FromOwnership(o, world->body(i).model->mode_count(), &s);
     if (!why.empty()) {
       Reject("Ownership.invalid", why);
       continue;
@@ -132,7 +132,7 @@ void SimNode::Impl::HandleClaim(const Ownership& o, const SampleInfo& info, int 
   }
   RemoteState r;
   r.state = world->body(i).state;
-  std::string why = dds::FromOwnership(o, world->body(i).model->mode_count(), &r.state);
+  std::string why = wire::FromOwnership(o, world->body(i).model->mode_count(), &r.state);
   if (why.empty() && (o.epoch() != 1 || o.from_node() != 0 || o.step() != 0))
     why = "an initial claim is of epoch 1, from node 0, at step 0";
   if (!why.empty()) {

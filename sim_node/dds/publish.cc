@@ -16,7 +16,7 @@ namespace dsim {
 // ---- publishing -----------------------------------------------------------------------
 void SimNode::Impl::PublishSpec(int i) {
   if (Frozen()) return;
-  ObjectSpec spec = dds::ToObjectSpec(world->body(i).model->description());
+  ObjectSpec spec = wire::ToObjectSpec(world->body(i).model->description());
   spec.object_id(static_cast<uint32_t>(world->body(i).id));
   spec_w.Write(spec);
 }
@@ -30,8 +30,8 @@ int32_t SimNode::Impl::StateReaders() const {
 
 void SimNode::Impl::PublishState(int i) {
   step_states.clear();
-  step_states.push_back(dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
-                                          static_cast<uint64_t>(world->step())));
+  step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                           static_cast<uint64_t>(world->step())));
   PublishStepStates(StateReaders());
 }
 
@@ -48,8 +48,8 @@ void SimNode::Impl::PublishOwnedStates(bool all) {
     if (world->body(i).status == BodyStatus::kRemoved) continue;
     const bool fixed = world->body(i).model->fixed();
     if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) {
-      step_states.push_back(dds::ToModalState(world->body(i), me, claims.Known(i).epoch,
-                                              static_cast<uint64_t>(world->step())));
+      step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+                                               static_cast<uint64_t>(world->step())));
     }
   }
   PublishStepStates(readers);
@@ -83,7 +83,8 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
 }
 
 void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
-  ModalState m = dds::ToModalState(world->body(i), me, epoch, static_cast<uint64_t>(world->step()));
+  ModalState m =
+      wire::ToModalState(world->body(i), me, epoch, static_cast<uint64_t>(world->step()));
   state_w.Unregister(m);
 }
 
@@ -107,8 +108,8 @@ void SimNode::Impl::PublishTiming(bool leaving) {
 void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to,
                                      uint32_t epoch) {
   if (Frozen()) return;
-  Ownership o =
-      dds::ToOwnership(world->body(i), kind, from, to, epoch, static_cast<uint64_t>(world->step()));
+  Ownership o = wire::ToOwnership(world->body(i), kind, from, to, epoch,
+                                  static_cast<uint64_t>(world->step()));
   own_w.Write(o);
 }
 

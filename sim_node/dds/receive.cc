@@ -159,7 +159,7 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info,
   RemoteState candidate;
   candidate.state = world->body(i).state;
   const std::string why =
-      dds::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
+      wire::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
   if (!why.empty()) {
     Reject("ModalState.invalid", why);
     return;
@@ -193,7 +193,7 @@ void SimNode::Impl::ProcessTimings() {
   SampleInfo info;
   while (timing_r->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data || FromMe(info)) continue;
-    const std::string why = dds::ValidateNodeTiming(t);
+    const std::string why = wire::ValidateNodeTiming(t);
     if (!why.empty()) {
       Reject("NodeTiming.invalid", why);
       continue;
@@ -266,7 +266,7 @@ void SimNode::Impl::ProcessSpecs() {
       if (world->IndexOf(static_cast<int>(spec.object_id())) >= 0)
         continue;  // known (the scene, a command)
       ObjectDescription d;
-      const std::string why = spec.object_id() < 1 ? "object id 0" : dds::FromObjectSpec(spec, &d);
+      const std::string why = spec.object_id() < 1 ? "object id 0" : wire::FromObjectSpec(spec, &d);
       if (!why.empty()) {
         Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
         continue;
@@ -311,7 +311,7 @@ void SimNode::Impl::ApplyArrivals() {
     }
     const ModalState& m = it->second.state;
     ObjectConfig o;
-    dds::FromObjectSpec(spec->second, &o.description);  // validated in ProcessSpecs
+    wire::FromObjectSpec(spec->second, &o.description);  // validated in ProcessSpecs
     o.description.id = static_cast<int>(id);
     o.position = {m.p_WB()[0], m.p_WB()[1], m.p_WB()[2]};
     o.orientation =

@@ -45,7 +45,7 @@ struct SoundNode::Impl {
            eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       const int64_t now = RealtimeNowNs();
-      if (const std::string why = dds::ValidateSoundEvent(e); !why.empty()) {
+      if (const std::string why = wire::ValidateSoundEvent(e); !why.empty()) {
         rejected.Reject(why);
         continue;
       }

@@ -79,14 +79,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       ModalState m;
       if (!Deserialize<ModalStatePubSubType>(data, size, &m)) return 0;
       dsim::ObjectState s = ZeroState(modes);
-      if (dsim::dds::FromModalState(m, modes, &s).empty()) CheckState(s, modes);
+      if (dsim::wire::FromModalState(m, modes, &s).empty()) CheckState(s, modes);
       break;
     }
     case 1: {
       ObjectSpec spec;
       if (!Deserialize<ObjectSpecPubSubType>(data, size, &spec)) return 0;
       dsim::ObjectDescription d;
-      if (dsim::dds::FromObjectSpec(spec, &d).empty()) {
+      if (dsim::wire::FromObjectSpec(spec, &d).empty()) {
         try {
           dsim::ValidateObjectDescription(
               d);  // what FromObjectSpec accepted is a valid description
@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       Ownership o;
       if (!Deserialize<OwnershipPubSubType>(data, size, &o)) return 0;
       dsim::ObjectState s = ZeroState(modes);
-      if (dsim::dds::FromOwnership(o, modes, &s).empty()) {
+      if (dsim::wire::FromOwnership(o, modes, &s).empty()) {
         CheckState(s, modes);
         if (s.mode_rates.size() != s.modes.size() || !s.mode_rates.allFinite()) std::abort();
       }
@@ -109,7 +109,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 3: {
       NodeTiming t;
       if (!Deserialize<NodeTimingPubSubType>(data, size, &t)) return 0;
-      if (dsim::dds::ValidateNodeTiming(t).empty()) {
+      if (dsim::wire::ValidateNodeTiming(t).empty()) {
         for (double v : {t.iter_s(), t.smoothed_iter_s(), t.wait_s(), t.cost_s()}) {
           if (!std::isfinite(v) || v < 0) std::abort();
         }
@@ -119,7 +119,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 4: {
       SensorSample s;
       if (!Deserialize<SensorSamplePubSubType>(data, size, &s)) return 0;
-      if (dsim::dds::ValidateSensorSample(s).empty()) {
+      if (dsim::wire::ValidateSensorSample(s).empty()) {
         for (double v : s.position()) {
           if (!std::isfinite(v)) std::abort();
         }
@@ -129,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 5: {
       PredictionEvent e;
       if (!Deserialize<PredictionEventPubSubType>(data, size, &e)) return 0;
-      if (dsim::dds::ValidatePredictionEvent(e).empty()) {
+      if (dsim::wire::ValidatePredictionEvent(e).empty()) {
         if (e.kind() < dsim::PREDICTION_MODEL_SWITCH || e.kind() > dsim::PREDICTION_BRAKING)
           std::abort();
         if (!std::isfinite(e.nis()) || e.nis() < 0 || !std::isfinite(e.lead_s()) || e.lead_s() < 0)
@@ -140,7 +140,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     case 6: {
       SoundEvent e;
       if (!Deserialize<SoundEventPubSubType>(data, size, &e)) return 0;
-      if (dsim::dds::ValidateSoundEvent(e).empty()) {
+      if (dsim::wire::ValidateSoundEvent(e).empty()) {
         if (e.kind() != dsim::SOUND_SCHEDULED && e.kind() != dsim::SOUND_CANCELLED) std::abort();
         if (e.kind() == dsim::SOUND_CANCELLED &&
             (!std::isfinite(e.evidence_sigma()) || e.evidence_sigma() < 0 ||

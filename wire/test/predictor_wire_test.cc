@@ -13,7 +13,7 @@
 
 #include "wire/wire_json.h"
 
-namespace dsim::dds {
+namespace dsim::wire {
 namespace {
 
 // Serialized by the generated type support and read back, as a DataWriter and DataReader do.
@@ -90,26 +90,6 @@ TEST(SoundEventWire, AnEventOfNoKindOrACancellationWithoutUsableEvidenceIsRefuse
   EXPECT_EQ(ValidateSoundEvent(e), "cancellation with unknown reason 9");
 }
 
-TEST(PredictionEventWire, ABrakingAlarmCarriesTheShortMemoryModelAndItsSquaredSigma) {
-  predictor::Alarm a;
-  a.kind = predictor::Alarm::kBraking;
-  a.t = 12.5;
-  a.from_model = a.to_model = predictor::kCodeBankShortMemory;
-  a.nis = 5.0 * 5.0;
-  PredictionEvent e = ToPredictionEvent(3, 42, a);
-  const PredictionEvent back = RoundTrip<PredictionEventPubSubType>(e);
-  EXPECT_EQ(back.kind(), PREDICTION_BRAKING);
-  EXPECT_EQ(back.from_model(), PREDICTOR_MM_SHORT_MEMORY);
-  EXPECT_EQ(back.to_model(), PREDICTOR_MM_SHORT_MEMORY);
-  EXPECT_EQ(back.nis(), 25.0);
-  EXPECT_EQ(back.t_ns(), 12'500'000'000);
-  EXPECT_EQ(ValidatePredictionEvent(back), "");
-  const nlohmann::json j = ToJson(back);
-  EXPECT_EQ(j["kind"], PREDICTION_BRAKING);
-  EXPECT_EQ(j["nis"], 25.0);
-  EXPECT_EQ(j["from_model"], PREDICTOR_MM_SHORT_MEMORY);
-}
-
 TEST(PredictionEventWire, AnAlarmNoConsumerCanWeighIsRefusedWithTheReason) {
   PredictionEvent e;
   e.kind(PREDICTION_INNOVATION_OUTLIER);
@@ -133,4 +113,4 @@ TEST(PredictionEventWire, AnAlarmNoConsumerCanWeighIsRefusedWithTheReason) {
 }
 
 }  // namespace
-}  // namespace dsim::dds
+}  // namespace dsim::wire

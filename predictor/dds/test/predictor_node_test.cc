@@ -93,15 +93,14 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
 
   Poses poses;  // outlives the participant whose reader calls it
   dds::Participant p(Domain(), "predictor_node_test", dds::ResolveQosFile(""));
-  auto* w = p.CreateWriter(p.GetTopic<SensorSamplePubSubType>(topics::kSensorSample),
-                           dds::qos::kSensorStream);
+  auto w = p.CreateWriter<SensorSamplePubSubType>(topics::kSensorSample, dds::qos::kSensorStream);
   auto* r = p.CreateReader(p.GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
                            dds::qos::kSensorStream, &poses);
   ASSERT_TRUE(WaitFor(
       [&] {
         eprosima::fastdds::dds::PublicationMatchedStatus pub;
         eprosima::fastdds::dds::SubscriptionMatchedStatus sub;
-        w->get_publication_matched_status(pub);
+        w.get()->get_publication_matched_status(pub);
         r->get_subscription_matched_status(sub);
         return pub.current_count >= 1 && sub.current_count >= 1 &&
                node.sensor_writers_matched() >= 1 && node.pose_readers_matched() >= 1;
@@ -123,15 +122,15 @@ TEST(PredictorNode, PublishesExactPredictionsOfALineAndRejectsBadSamples) {
   for (uint64_t k = 1; k <= kSamples; ++k) {
     const int64_t t_ns = kT0Ns + static_cast<int64_t>(k) * kPeriodNs;
     SensorSample s = sample(5, k, t_ns);
-    ASSERT_TRUE(w->write(&s));
+    ASSERT_TRUE(w.Write(s));
     if (k % 10 == 0) {  // another sensor on the topic, and two bad samples of this one
       SensorSample other = sample(6, k, t_ns);
-      w->write(&other);
+      w.Write(other);
       SensorSample again = sample(5, k, t_ns);  // the same time again
-      if (k == 50) w->write(&again);
+      if (k == 50) w.Write(again);
       SensorSample nan = sample(5, k, t_ns + kPeriodNs / 2);
       nan.position()[1] = std::numeric_limits<double>::quiet_NaN();
-      if (k == 70) w->write(&nan);
+      if (k == 70) w.Write(nan);
     }
     // Paced by the node: the next sample goes once this one's pose is out (the readers keep
     // the last 16 samples of an instance unread at most).

@@ -65,8 +65,7 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     // Reliable and transient-local (dsim.event_log): what is written before the node's reader
     // matches reaches it all the same.
     dds::Participant p(Domain(), "sound_node_test", dds::ResolveQosFile(""));
-    auto* w =
-        p.CreateWriter(p.GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog);
+    auto w = p.CreateWriter<SoundEventPubSubType>(topics::kSoundEvent, dds::qos::kEventLog);
     const int64_t hit = after_ns + 6 * kS / 10, feint = after_ns + 9 * kS / 10;
     SoundEvent a = Event(1, SOUND_SCHEDULED, INSTRUMENT_SNARE, hit, sound::kFullStrikeSpeed);
     SoundEvent b = Event(2, SOUND_SCHEDULED, INSTRUMENT_SNARE, feint, sound::kFullStrikeSpeed);
@@ -88,16 +87,15 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
         Event(5, SOUND_SCHEDULED, INSTRUMENT_TOM, before_ns - kS, sound::kFullStrikeSpeed);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
     eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    while (w->get_publication_matched_status(matched), matched.current_count < 1) {
+    while (w.get()->get_publication_matched_status(matched), matched.current_count < 1) {
       ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     for (SoundEvent* e : {&a, &b, &b_cancel, &a_cancel_no_reason, &a_cancel_nan, &odd_kind,
                           &odd_instrument, &too_early})
-      w->write(e);
+      w.Write(*e);
     // Until every event is acknowledged by the node (its reader is the only one on the domain).
-    ASSERT_EQ(w->wait_for_acknowledgments({1, 0}),
-              eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK);
+    ASSERT_TRUE(w.WaitForAcknowledgments(1));
   }
   run.join();
 
