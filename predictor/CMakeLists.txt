@@ -25,7 +25,7 @@ dsim_add_test(NAME predictor_test
 dsim_add_library(NAME dsim_predictor_dds ALIAS predictor_dds
   SOURCES dds/predictor_node.cc dds/prediction_wire.cc
   HEADERS dds/predictor_node.h dds/prediction_wire.h
-  PUBLIC_LIBS dsim::predictor dsim::wire dsim::dds dsim::sim_dds dsim::idl nlohmann_json::nlohmann_json
+  PUBLIC_LIBS dsim::predictor dsim::wire dsim::dds dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS spdlog::spdlog)
 dsim_add_executable(NAME predictor_node SOURCES dds/predictor_node_main.cc
   LIBS dsim::predictor_dds dsim::dds_process spdlog::spdlog)

@@ -18,6 +18,6 @@ dsim_add_library(NAME dsim_render_dds ALIAS render_dds
   SOURCES dds/render_node.cc
   HEADERS dds/render_node.h
   PUBLIC_LIBS dsim::render
-  PRIVATE_LIBS dsim::sim_dds dsim::dds dsim::physics dsim::idl spdlog::spdlog nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS dsim::dds dsim::wire dsim::physics dsim::idl spdlog::spdlog nlohmann_json::nlohmann_json)
 dsim_add_executable(NAME render_node SOURCES dds/render_node_main.cc
   LIBS dsim::render_dds dsim::dds_process spdlog::spdlog)
