@@ -35,6 +35,9 @@
 // --security DIR. Logs go to stderr; with --json stdout holds only the JSON. Bad input exits
 // with status 2 and a one-line reason; SIGINT/SIGTERM stop a run cleanly after the current
 // step, with its summary.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
@@ -244,6 +247,8 @@ int Modes(const ModesOptions& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Stdout carries the subcommands' output (JSON lines, CSV): logs go to stderr.
+  spdlog::set_default_logger(spdlog::stderr_color_mt("dsim"));
   CLI::App app{"dsim: distributed, interactive physical simulation (command-line tool)"};
   app.require_subcommand(1);
   dsim::dds::ProcessFlags common;
