@@ -6,7 +6,7 @@
 //    over 2, 3, 4 nodes allows (per-node physics time with remote states given, no DDS).
 //  - Cost growth at constant density: 25, 100, 400 and 1000 objects (generated piles of the
 //    bench's object, same spacing), time per object per step and steps per second.
-// Pin it to one core for the figures the README quotes: taskset -c 0 physics_bench.
+// Pin it to one core for the figures docs/benchmarks.md quotes: taskset -c 0 physics_bench.
 // Exits non-zero only when it cannot run (e.g. the scene is missing).
 
 #include <CLI/CLI.hpp>

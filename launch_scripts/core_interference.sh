@@ -4,7 +4,7 @@
 # the same time as a second copy on core 1, in alternating rounds. On cores that do not slow
 # each other down the two agree; where they share a physical core, caches or memory bandwidth,
 # the paired ceiling is the most that sim_nodes on both busy cores can reach over one node,
-# whatever the data plane costs (README "Benchmarks").
+# whatever the data plane costs (docs/benchmarks.md).
 # Usage: launch_scripts/core_interference.sh [--rounds K] [--steps N] [--nodes M]
 # Prints one JSON object: per round the alone and paired step times (ms) of the whole scene and
 # of the largest share of M nodes, and the medians with the ceilings alone (whole / share) and

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README pictures: one frame of each thesis example (figs. 2-8, 2-9, 2-10), made by the
+# The pictures of docs/rendering.md: one frame of each thesis example (figs. 2-8, 2-9, 2-10), made by the
 # project's own commands (dsim run, then dsim render at the instant shown).
 # Usage: launch_scripts/render_examples.sh [--out DIR (default docs/images)]
 set -euo pipefail

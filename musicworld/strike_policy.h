@@ -6,7 +6,7 @@
 // poses and alarms in, decisions out; time is injected (int64 ns on any one clock), and the
 // instruments are seen only through InstrumentGeometry.
 //
-// The rules (README, "MusicWorld"):
+// The rules (docs/musicworld.md):
 // - Strike: a pose at the sound lead (OnSoundPose) whose tip is inside an instrument that the
 //   tip was not already inside schedules a sound at the pose's target time. The strike re-arms
 //   once the predicted tip has left by rearm_distance_m (5 mm) on the side it entered (a prediction

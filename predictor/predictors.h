@@ -125,7 +125,7 @@ struct PredictorConfig {
   //   stick not at its instrument. With the default noise model that is 8.6 m/s^2 for a vertical
   //   stroke (5.9-6.8 m/s^2 along x and y), about the constant 8 m/s^2 it replaces, and below
   //   the gentlest feints' braking. 3 sigma (10.3 m/s^2 vertically, one false alarm in 740
-  //   samples) lets the gentlest feints sound: on 9 generated drummers (README, "MusicWorld")
+  //   samples) lets the gentlest feints sound: on 9 generated drummers (docs/musicworld.md)
   //   the cancellation leaves 16 false hits where 2.5 sigma leaves 9; 2 sigma cancels hits
   //   (4 missed of 675 where 2.5 and 3 sigma miss 2, as the Kalman schedule alone does).
   int bank_brake_samples = 5;         // 0: no braking alarms

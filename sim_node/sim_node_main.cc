@@ -1,5 +1,5 @@
 // sim_node: owns and simulates objects of a shared world, publishes their state and its
-// timing over DDS (see sim_node/dds/sim_node.h and the README).
+// timing over DDS (see sim_node/dds/sim_node.h and docs/running.md).
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>

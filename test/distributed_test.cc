@@ -289,7 +289,7 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   // adopt its objects under a new epoch. On waking it must publish nothing of what it owned
   // (dsim check sees no state of a superseded epoch written after the adoption) and join the
   // running world again with no objects. Over UDP, as the kill test: Fast DDS 2.9's shared
-  // memory transport can keep a stopped process's peers from rediscovering it (README).
+  // memory transport can keep a stopped process's peers from rediscovering it (docs/running.md).
   const std::string dir = TempDir("freeze");
   const std::vector<std::string> udp = {"--rate", "250", "--qos",
                                         std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};

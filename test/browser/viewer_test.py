@@ -13,7 +13,7 @@ on a free loopback port, opens the page the bridge serves and checks, with deadl
     (two 1 s leases until the survivors declare it dead, then a second for the adopter's
     claim to reach the page) and the node leaves the live list.
 Screenshots (viewer.png, viewer_after_kill.png) go to --work, and to --screenshots as well
-when given (docs/images for the README). Every process is stopped whatever happens.
+when given (docs/images for the README and docs/bridge.md). Every process is stopped whatever happens.
 Exit 77 (skipped) when Chromium, chromedriver or Selenium is missing.
 """
 import argparse

@@ -354,8 +354,8 @@ test("a Foxglove client sees every object of a 3-node world, decoded from the ad
 // The world's rate for the load check: 400 ModalStates a step to each of 8 reading clients
 // (8,000 messages a second each at 20 steps/s). The bridge forwards that on a 2-core machine
 // with a fifth of a core and the clients read it with a seventh; a world stepping as fast as
-// it can takes both cores, and the bridge, starved, drops 15-40 % (README, "Foxglove and the
-// browser viewer": launch_scripts/bridge_load.sh).
+// it can takes both cores, and the bridge, starved, drops 15-40 % (docs/bridge.md:
+// launch_scripts/bridge_load.sh).
 const LOAD_RATE_HZ = 20;
 
 test("load: 8 clients on bench_400, and a client that never reads cannot grow the bridge's memory", { timeout: 300000 }, async (t) => {
@@ -423,7 +423,7 @@ test("load: 8 clients on bench_400, and a client that never reads cannot grow th
     assert.ok(clients[i].received <= conns[i].forwarded, "a client receives nothing the bridge did not forward");
   }
   // What reading clients lose depends on the CPU the machine gives the bridge, not on its
-  // correctness: reported here, measured by launch_scripts/bridge_load.sh (README).
+  // correctness: reported here, measured by launch_scripts/bridge_load.sh (docs/bridge.md).
   const lost = conns.slice(0, 8).map((c) => c.dropped / Math.max(1, c.forwarded + c.dropped));
   t.diagnostic(`reading clients' dropped share: ${Math.min(...lost).toFixed(3)}..${Math.max(...lost).toFixed(3)}`);
 
