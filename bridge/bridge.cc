@@ -366,6 +366,11 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   // Under mu: arrivals are handled once every reader exists (those before wait in their
   // readers' histories) and until the loop ends.
   bool ready = false, closing = false;
+  // A listener never waits for mu: Fast DDS calls it holding its reader's lock, which a Drain
+  // under mu on another thread waits for (a deadlock, seen at start-up under load). One that
+  // finds mu taken marks its reader, which whoever holds mu next drains: the listener that has
+  // it, after its own reader, or the main loop within 50 ms.
+  std::vector<std::atomic<bool>> missed(topics::All().size());
   std::vector<std::unique_ptr<OnArrival>> listeners;  // before the participant: it calls them
   dds::Participant participant(o.domain, "dsim.bridge", dds::ResolveQosFile(o.qos_file), nullptr,
                                o.discovery);
@@ -446,6 +451,12 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   };
 
   std::vector<std::unique_ptr<TopicReader>> readers;
+  // Under mu, once ready: the readers whose listeners found mu taken.
+  auto drain_missed = [&] {
+    for (size_t k = 0; k < readers.size(); ++k) {
+      if (missed[k].exchange(false)) readers[k]->Drain(&batch);
+    }
+  };
   // However this function is left (an exception too), arrivals stop before the readers, the
   // batch and the scene they use are gone.
   struct CloseOnExit {
@@ -465,9 +476,14 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
       // Listener k serves readers[k] (a reader that cannot be made leaves its listener unused).
       const size_t k = readers.size();
       listeners.push_back(std::make_unique<OnArrival>([&, k] {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!ready || closing) return;
+        std::unique_lock<std::mutex> lock(mu, std::try_to_lock);
+        if (!lock.owns_lock() || !ready) {
+          missed[k] = true;
+          return;
+        }
+        if (closing) return;
         readers[k]->Drain(&batch);
+        drain_missed();
         post_batch();
       }));
       readers.push_back(
@@ -480,6 +496,7 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   {
     std::lock_guard<std::mutex> lock(mu);
     ready = true;
+    for (size_t k = 0; k < readers.size(); ++k) missed[k] = false;
     for (auto& r : readers) r->Drain(&batch);  // what came while the readers were made
     post_batch();
   }
@@ -519,6 +536,11 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
     if (o.duration_s > 0 && now - start > std::chrono::duration<double>(o.duration_s)) break;
     std::this_thread::sleep_until(
         std::min({next_tick, next_time, now + std::chrono::milliseconds(50)}));
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      drain_missed();
+      post_batch();
+    }
     if (std::chrono::steady_clock::now() >= next_tick) {
       std::lock_guard<std::mutex> lock(mu);
       next_tick += tick;

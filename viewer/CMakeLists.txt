@@ -9,7 +9,8 @@ if(NOT DSIM_NPM OR NOT DSIM_NODE)
   return()
 endif()
 
-set(page_files index.html style.css main.js cdr.js foxglove_client.js world.js scene_view.js panel.js)
+set(page_files index.html style.css main.js cdr.js foxglove_client.js world.js scene_view.js panel.js
+  clock.js audio.js drum_pad.js)
 # three.module.js imports three.core.js; the addons the page imports (OrbitControls.js).
 set(three_files build/three.module.js build/three.core.js)
 set(three_addons controls/OrbitControls.js)

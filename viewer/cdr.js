@@ -241,3 +241,33 @@ export const DECODERS = {
   'dsim::SoundEvent': decodeSoundEvent,
   'dsim::PredictionEvent': decodePredictionEvent,
 };
+
+// idl/SensorSample.idl as CDR, little-endian, with its encapsulation header (92 bytes): what
+// the viewer publishes through the bridge's client publishing. t_ns and sample_number BigInt.
+export function encodeSensorSample(s) {
+  const bytes = new Uint8Array(4 + 88);
+  bytes[1] = 0x01;  // CDR little-endian
+  const v = new DataView(bytes.buffer, 4);
+  v.setUint32(0, s.sensor_id, true);
+  v.setBigInt64(8, BigInt(s.t_ns), true);
+  v.setBigUint64(16, BigInt(s.sample_number), true);
+  for (let k = 0; k < 3; ++k) v.setFloat64(24 + 8 * k, s.position[k], true);
+  v.setUint8(48, s.has_orientation ? 1 : 0);
+  for (let k = 0; k < 4; ++k) v.setFloat64(56 + 8 * k, s.orientation[k], true);
+  return bytes;
+}
+
+// The reverse, for tests.
+export function decodeSensorSample(bytes) {
+  const r = new CdrReader(bytes, 'SensorSample');
+  const m = {
+    sensor_id: r.u32(),
+    t_ns: r.i64(),
+    sample_number: r.u64(),
+    position: r.f64s(3),
+    has_orientation: r.bool(),
+    orientation: r.f64s(4),
+  };
+  r.end();
+  return m;
+}

@@ -1,11 +1,14 @@
 // A client of the Foxglove WebSocket protocol v1 (subprotocol foxglove.websocket.v1) as far as
 // the viewer needs it: it reads the server's advertisements, subscribes to the channels of the
 // topics asked for, and hands each message on decoded: CDR channels (schemaEncoding omgidl)
-// through viewer/cdr.js by schema name, JSON channels parsed. It reconnects after a second when
-// the connection drops.
+// through viewer/cdr.js by schema name, JSON channels parsed; the server's Time messages go to
+// handlers.onTime. Where the server has the clientPublish capability it advertises the client
+// channels asked for (publish()) and sends their messages. It reconnects after a second when
+// the connection drops (and advertises again).
 //
 // Message Data (server to client, binary, little-endian): opcode 0x01 | u32 subscription id |
-// u64 receive timestamp (ns) | payload.
+// u64 receive timestamp (ns) | payload. Time: 0x02 | u64 timestamp (ns). Client Message Data:
+// 0x01 | u32 client channel id | payload.
 
 import { DECODERS } from './cdr.js';
 
@@ -29,7 +32,10 @@ export function parseBinaryMessage(buffer) {
       payload: bytes.subarray(13),
     };
   }
-  if (op === OP_TIME) return null;
+  if (op === OP_TIME) {
+    if (bytes.length < 9) throw new Error(`Time of ${bytes.length} bytes is shorter than 9`);
+    return { op, timestampNs: view.getBigUint64(1, true) };
+  }
   return null;
 }
 
@@ -46,6 +52,9 @@ export class FoxgloveClient {
     this.counts = new Map();    // topic -> messages received
     this.errors = 0;
     this.closed = false;
+    this.capabilities = [];
+    this.clientChannels = new Map();  // topic -> {id, encoding, schemaName, advertised}
+    this.nextClientChannel = 1;
     this.connect();
   }
 
@@ -96,6 +105,9 @@ export class FoxgloveClient {
     switch (msg.op) {
       case 'serverInfo':
         this.serverName = msg.name ?? '';
+        this.capabilities = msg.capabilities ?? [];
+        for (const ch of this.clientChannels.values()) ch.advertised = false;
+        this.advertiseClientChannels();
         break;
       case 'advertise': {
         const subs = [];
@@ -136,9 +148,43 @@ export class FoxgloveClient {
     }
   }
 
+  // Asks to publish on `topic` (a channel advertised as soon as the server allows it).
+  publish(topic, encoding, schemaName) {
+    if (!this.clientChannels.has(topic)) {
+      this.clientChannels.set(topic, { id: this.nextClientChannel++, topic, encoding, schemaName, advertised: false });
+    }
+    this.advertiseClientChannels();
+  }
+
+  advertiseClientChannels() {
+    if (!this.connected || !this.capabilities.includes('clientPublish')) return;
+    const fresh = [...this.clientChannels.values()].filter((c) => !c.advertised);
+    if (!fresh.length) return;
+    this.ws.send(JSON.stringify({ op: 'advertise', channels: fresh.map(({ id, topic, encoding, schemaName }) =>
+      ({ id, topic, encoding, schemaName })) }));
+    for (const c of fresh) c.advertised = true;
+  }
+
+  // Sends one message on the client channel of `topic`; false when it is not advertised.
+  send(topic, payload) {
+    const c = this.clientChannels.get(topic);
+    if (!c || !c.advertised || !this.connected || this.ws.readyState !== WebSocket.OPEN) return false;
+    const frame = new Uint8Array(5 + payload.byteLength);
+    frame[0] = 0x01;
+    new DataView(frame.buffer).setUint32(1, c.id, true);
+    frame.set(payload, 5);
+    this.ws.send(frame);
+    return true;
+  }
+
   onBinary(buffer) {
+    const arrival = performance.now();
     const m = parseBinaryMessage(buffer);
     if (!m) return;
+    if (m.op === OP_TIME) {
+      this.handlers.onTime?.(m.timestampNs, arrival);
+      return;
+    }
     const ch = this.subscriptions.get(m.subscriptionId);
     if (!ch) return;  // a message of a subscription just dropped
     const decoded = ch.encoding === 'json'

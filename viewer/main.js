@@ -1,16 +1,35 @@
 // The viewer page: connects back to the `dsim bridge` that served it (ws://<page host>/),
 // keeps the world it hears in a World, and draws it. Exposes window.dsimViewer for tests and
 // the console: objectCount(), meshCount(), nodes() -> [{id, step, objects}], ownerOf(id),
-// ownerChanges(), connected, paused. Times are the wall clock (Date.now(), ms), which the
-// sound events' CLOCK_REALTIME times are compared with as well.
+// ownerChanges(), connected, paused; the sound: audioLog(), crossings(), latencies(),
+// clockOffsetMs(), padSamples(). Times are the wall clock (Date.now(), ms) but for the sound
+// and the pointer, which are on performance.now() and the AudioContext's clock, with the
+// bridge's clock estimated from its Time messages (clock.js).
+//
+// Sound (audio.js) starts with the first click anywhere (browsers let audio start after a user
+// gesture) or at once where autoplay is allowed. A bridge that wants a token gets the page's
+// own (/?token=...): the bridge sets it as a cookie for the page's files, and the WebSocket URL
+// carries it.
 
+import { DrumAudio } from './audio.js';
+import { encodeSensorSample } from './cdr.js';
+import { ServerClock } from './clock.js';
+import { DrumPad } from './drum_pad.js';
 import { FoxgloveClient } from './foxglove_client.js';
 import { Panel } from './panel.js';
 import { SceneView } from './scene_view.js';
 import { World } from './world.js';
 
-export const TOPICS = ['ModalState', 'ObjectSpec', 'NodeTiming', 'Ownership', 'PredictedPose', 'SoundEvent',
-  'dsim.ObjectModel'];
+// PredictedPose is not among them: three leads per sensor sample (1,000 messages a second with
+// two drummers) cost the page's thread more than the sensor markers are worth, and a page that
+// falls behind plays every sound late; the sticks themselves follow their predictions as objects.
+export const TOPICS = ['ModalState', 'ObjectSpec', 'NodeTiming', 'Ownership', 'SoundEvent',
+  'dsim.ObjectModel', '/dsim/kit'];
+// The view is drawn at most this often: a software renderer's frame takes the thread the
+// sound's messages need.
+const VIEW_MS = 33;
+// A sound of the pointer's stick is timed against the head crossing nearest it within this.
+const MATCH_WINDOW_MS = 150;
 const PANEL_MS = 250;
 
 const world = new World();
@@ -20,6 +39,10 @@ const panel = new Panel(document.getElementById('panel'), world, {
 });
 let paused = false;
 const errors = [];
+const clock = new ServerClock();
+const audio = new DrumAudio(clock);
+let kit = null;
+const latencies = [];  // {event_id, instrument, ms}: sound start - head crossing, newest last
 
 // The age of the latest state when the page applied it: its writer's source time (the Message
 // Data timestamp) to the page's clock, the network, the bridge and the page's own backlog.
@@ -34,7 +57,17 @@ function onMessage(topic, m, timestampNs) {
     case 'NodeTiming': world.applyNodeTiming(m, now); break;
     case 'Ownership': world.applyOwnership(m, now); break;
     case 'PredictedPose': world.applyPredictedPose(m); break;
-    case 'SoundEvent': world.applySoundEvent(m, now); break;
+    case 'SoundEvent':
+      world.applySoundEvent(m, now);
+      audio.onSoundEvent(m);
+      break;
+    case '/dsim/kit':
+      kit = m;
+      audio.setKit(m);
+      pad.setKit(m);
+      if (pad.sensorId) client.publish('SensorSample', 'cdr', 'dsim::SensorSample');
+      panel.setKit?.(m);
+      break;
     case 'dsim.ObjectModel':
       for (const model of Array.isArray(m) ? m : [m]) {
         const problem = world.applyObjectModel(model);
@@ -52,16 +85,54 @@ function onError(text) {
 }
 
 let connectedText = '';
-const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/`;
+const token = new URLSearchParams(location.search).get('token');
+const url = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/${token ? `?token=${encodeURIComponent(token)}` : ''}`;
 const client = new FoxgloveClient(url, TOPICS, {
   onMessage,
   onError,
+  onTime: (ns, arrival) => clock.onTime(ns, arrival),
   onState: (up, why) => {
     connectedText = up ? `connected to ${location.host}` : `disconnected: ${why}; retrying`;
     panel.setStatus(connectedText, up);
   },
 });
 panel.setStatus(`connecting to ${url}`, false);
+
+const pad = new DrumPad(document.getElementById('pad'), clock,
+  (sample) => client.send('SensorSample', encodeSensorSample(sample)));
+
+// Sound: on the first gesture, or now where autoplay is allowed.
+const muteButton = document.getElementById('mute');
+function updateMute() {
+  muteButton.textContent = !audio.running ? 'Sound on' : audio.muted ? 'Unmute' : 'Mute';
+}
+muteButton.addEventListener('click', () => {
+  if (!audio.running) audio.start(); else audio.setMuted(!audio.muted);
+  updateMute();
+});
+window.addEventListener('pointerdown', () => { if (!audio.ctx) { audio.start(); updateMute(); } }, { once: true });
+audio.start();
+setTimeout(updateMute, 100);
+
+// Each started sound of the pointer's sensor against the crossing it belongs to, once the
+// crossing can no longer come (MATCH_WINDOW_MS after the sound).
+const unmatched = [];
+audio.onStarted = (entry) => { if (entry.sensor_id === pad.sensorId) unmatched.push(entry); };
+setInterval(() => {
+  const now = performance.now();
+  while (unmatched.length && now > unmatched[0].perfMs + MATCH_WINDOW_MS) {
+    const e = unmatched.shift();
+    const c = pad.match(e.perfMs, MATCH_WINDOW_MS);
+    latencies.push({ event_id: e.event_id, instrument: e.instrument, ms: c ? e.perfMs - c.perfMs : null });
+    if (latencies.length > 500) latencies.shift();
+  }
+}, 20);
+
+function median(xs) {
+  if (!xs.length) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+}
 
 const pauseButton = document.getElementById('pause');
 function setPaused(p) {
@@ -86,11 +157,26 @@ view.canvas.addEventListener('pointerup', (e) => {
 });
 
 let lastPanel = -Infinity;
+let lastView = -Infinity;
 function frame() {
   const now = Date.now();
-  view.update(now, paused);
+  if (now - lastView >= VIEW_MS) {
+    view.update(now, paused);
+    lastView = now;
+  }
   if (now - lastPanel >= PANEL_MS) {
-    if (!paused) panel.render(now);
+    if (!paused) {
+      panel.render(now);
+      const timed = latencies.filter((l) => l.ms !== null);
+      panel.renderSound({
+        running: audio.running, muted: audio.muted, clockKnown: clock.known,
+        outputLatencyMs: audio.ctx ? 1000 * (audio.ctx.outputLatency || 0) : NaN,
+        recent: latencies.slice(-8).reverse(),
+        median20: median(timed.slice(-20).map((l) => l.ms)),
+        started: audio.entries.filter((x) => x.kind === 'started').length,
+        stopped: audio.entries.filter((x) => x.kind === 'stopped').length,
+      });
+    }
     if (client.connected && Number.isFinite(dataAgeMs)) {
       panel.setStatus(`${connectedText}; states ${Math.max(0, dataAgeMs).toFixed(0)} ms old`, true);
     }
@@ -112,6 +198,18 @@ window.dsimViewer = {
   get paused() { return paused; },
   dataAgeMs: () => dataAgeMs,
   messages: () => Object.fromEntries(client.counts),
-  errors: () => [...errors],
+  errors: () => [...errors, ...audio.errors],
   rejected: () => world.rejected,
+  // The sound: every source scheduled, started, stopped (audio.js), on the context's clock.
+  audioLog: () => audio.entries.map((e) => ({ ...e })),
+  audioState: () => ({ running: audio.running, samples: audio.buffers.size, clockKnown: clock.known,
+    contextTime: audio.ctx ? audio.ctx.currentTime : NaN, outputLatency: audio.ctx ? audio.ctx.outputLatency || 0 : NaN }),
+  // The pointer: head crossings on performance.now(), samples sent, sounds timed against them.
+  crossings: () => pad.crossings.map((c) => ({ ...c })),
+  padSamples: () => ({ sent: pad.sent, skipped: pad.skipped, sensor: pad.sensorId }),
+  latencies: () => latencies.map((l) => ({ ...l })),
+  clockOffsetMs: () => clock.offsetMs,
+  kit: () => kit,
+  // performance.now() and the bridge's clock (ns, as a string) at once, for tests.
+  now: () => { const p = performance.now(); return { perfMs: p, serverNs: clock.known ? clock.toServerNs(p).toString() : null }; },
 };

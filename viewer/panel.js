@@ -35,6 +35,23 @@ export class Panel {
     this.events = root.querySelector('#events');
     this.cancellations = root.querySelector('#cancellations');
     this.detail = root.querySelector('#detail');
+    this.sound = root.querySelector('#sound');
+    this.latency = root.querySelector('#latency');
+  }
+
+  // The sound's state and, per sound of the pointer's stick, how early (-) or late (+) it
+  // started against the stroke's crossing of the head, and the median of the last 20.
+  renderSound(s) {
+    if (!this.sound) return;
+    const state = !s.running ? 'off (click to start)' : s.muted ? 'muted' : 'on';
+    const out = Number.isFinite(s.outputLatencyMs) ? `, heard ${s.outputLatencyMs.toFixed(1)} ms after start` : '';
+    this.sound.textContent = `sound ${state}${s.clockKnown ? '' : ', bridge clock unknown'}; ${s.started} started, ${s.stopped} stopped${out}`;
+    const name = (code) => ({ 1: 'snare', 2: 'tom', 3: 'cymbal', 4: 'bell' })[code] ?? `instrument ${code}`;
+    this.latency.replaceChildren(
+      el('div', { class: 'median' }, Number.isFinite(s.median20)
+        ? `median of the last 20: ${s.median20 >= 0 ? '+' : ''}${s.median20.toFixed(1)} ms` : 'no stroke timed yet'),
+      ...s.recent.map((l) => el('div', {}, l.ms === null ? `${name(l.instrument)}: no stroke crossed the head`
+        : `${name(l.instrument)}: ${l.ms >= 0 ? '+' : ''}${l.ms.toFixed(1)} ms`)));
   }
 
   setStatus(text, ok) {
