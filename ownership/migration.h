@@ -79,6 +79,14 @@ class Migration {
 
   Migration(uint32_t me, const balancer::BalancerConfig& config) : me_(me), config_(config) {}
 
+  // The hand-over step H of an offer made at `step` (completed) under the bound B in force
+  // (StepGate::bound()): H = step + B + 2. A receiver is at most B steps ahead of the sender
+  // when the offer is made, so it has not passed H when the offer arrives, with one step for
+  // the offer on the wire and one for the answer.
+  static uint64_t HandOverStep(int64_t step, int64_t bound) {
+    return static_cast<uint64_t>(step + bound + 2);
+  }
+
   bool InCooldown(int64_t step) const { return step < cooldown_until_; }
   // Whether the rule may offer at `step`: outside the cool-down and with no migration under way
   // (none offered, none expected, no hand-over waiting for its step).

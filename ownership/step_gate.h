@@ -10,6 +10,7 @@
 // rediscovered it yet), and waiting on it would stall every node that waits on this one.
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "ownership/membership.h"
 
@@ -23,10 +24,17 @@ class StepGate {
 
   // async_bound: B (>= 1); sync: lock-step (B = 1).
   StepGate(int async_bound, bool sync) : bound_(sync ? 1 : async_bound), sync_(sync) {
-    if (async_bound < 1) throw std::invalid_argument("--async-bound must be >= 1");
+    if (async_bound < 1)
+      throw std::invalid_argument("the async bound B must be at least 1 step, got " +
+                                  std::to_string(async_bound));
   }
 
+  // The B in force: the async bound, or 1 in lock-step.
   int64_t bound() const { return bound_; }
+  // A peer past this step while this node, starting, is still at step 0 ran a world without
+  // it: the gate lets no node of a world started together get more than B steps ahead, and this
+  // allows as much again and a margin of 4 steps for the timing samples in flight.
+  uint64_t WellPastStart() const { return 2 * static_cast<uint64_t>(bound_) + 4; }
   bool sync() const { return sync_; }
 
   // The slowest live peer's step among those heard within a lease (and since this node's

@@ -25,6 +25,12 @@ std::vector<balancer::NodeLoad> Loads() {
   return {{2, 0.002, 1, true, 0.002}, {1, 0.020, 10, true, 0.002}};
 }
 
+TEST(Migration, TheHandOverStepLeavesAReceiverBStepsAheadTwoStepsToAnswer) {
+  // Offered after step 10 under B = 2: a receiver at most at step 12 has not passed 14.
+  EXPECT_EQ(Migration::HandOverStep(10, 2), 14u);
+  EXPECT_EQ(Migration::HandOverStep(10, 1), 13u);  // lock-step
+}
+
 TEST(Migration, TheSenderHandsOverAnAcceptedObjectAtItsStepAndCoolsDown) {
   ClaimTable claims(1);
   claims.Add({1, 1});

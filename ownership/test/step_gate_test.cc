@@ -28,6 +28,20 @@ TEST(StepGate, BoundedAsynchronyLetsANodeRunAtMostBStepsAheadOfTheSlowest) {
   EXPECT_THROW(StepGate(0, false), std::invalid_argument);
 }
 
+TEST(StepGate, TheBoundInForceIsOneInLockStepAndAStartIsWellPastBeyondTwiceIt) {
+  EXPECT_EQ(StepGate(3, false).bound(), 3);
+  EXPECT_EQ(StepGate(3, true).bound(), 1);
+  // A node of a world started together is at most B ahead; twice B and 4 is past that.
+  EXPECT_EQ(StepGate(3, false).WellPastStart(), 10u);
+  EXPECT_EQ(StepGate(3, true).WellPastStart(), 6u);
+  try {
+    StepGate(0, false);
+    FAIL() << "a bound of 0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "the async bound B must be at least 1 step, got 0");
+  }
+}
+
 TEST(StepGate, TheSlowestPeerIsTheSlowestLiveOneHeardWithinALease) {
   Membership m;
   Hear(&m, 2, 40, kT0);

@@ -57,9 +57,7 @@ void SimNode::Impl::StartWithClaims() {
   PublishTiming();
   // Part of the world from the start, as its peers (all starting too) see it (Survivors).
   joined_at = Clock::time_point::min();
-  // The world ran without this node once a peer is past what the step gate allows while
-  // this node, at step 0, is heard: B steps, and as much again with a margin.
-  const uint64_t well_past = 2 * static_cast<uint64_t>(opt.async_bound) + 4;
+  const uint64_t well_past = gate.WellPastStart();
   const bool list = ParseOwn(opt.own).kind == OwnSpec::kList;
   double waited = 0;
   while (!stop) {

@@ -251,7 +251,7 @@ void SimNode::Impl::MaybeOffer() {
   }
   const double scale = measured > 0 && load.iteration_s() > 0 ? load.iteration_s() / measured : 1;
   for (auto& o : mine) o.cost_s *= scale;
-  const uint64_t hand_over_at = static_cast<uint64_t>(world->step() + opt.async_bound + 2);
+  const uint64_t hand_over_at = ownership::Migration::HandOverStep(world->step(), gate.bound());
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
     spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
                  t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
