@@ -36,6 +36,7 @@
 #include "predictor/lookahead.h"
 #include "predictor/noise_model.h"
 #include "predictor/real_hits.h"
+#include "predictor/rhythm_bank.h"
 
 namespace pr = dsim::predictor;
 namespace musicworld = dsim::musicworld;
@@ -83,6 +84,18 @@ double LagPrior(const std::vector<const Take*>& takes, const pr::StrokeOptions& 
   if (all.empty()) return pr::StrokeOptions::kNominalLag;
   std::sort(all.begin(), all.end());
   return all[all.size() / 2];
+}
+
+// A take's hand hits as the rhythm bank learns them: each with its limb and when it is known.
+std::vector<pr::KnownHit> KnownHitsOf(const Take& t, const pr::StrokeOptions& so) {
+  const std::vector<pr::StrokeBottom> b[2] = {pr::StrokeBottoms(t.hands[0], so),
+                                              pr::StrokeBottoms(t.hands[1], so)};
+  const pr::HandHits h = pr::AssignHits(t.hits, b);
+  std::vector<pr::KnownHit> out;
+  for (int k = 0; k < 2; ++k)
+    for (size_t i = 0; i < h.midi_t[k].size(); ++i)
+      out.push_back({h.midi_t[k][i], k, h.known_t[k][i]});
+  return out;
 }
 
 struct Totals {
@@ -170,7 +183,8 @@ nlohmann::json LookaheadJson(const pr::LookaheadScore& s, double on_time_s) {
         {"own_lag", share(s.oracle_own_lag)},
         {"no_tracker_latency", share(s.oracle_no_latency)},
         {"causal_head", share(s.oracle_causal_head)},
-        {"causal_head_and_lag", share(s.oracle_causal_head_lag)}}},
+        {"causal_head_and_lag", share(s.oracle_causal_head_lag)},
+        {"member_chosen_causally_not_looking_ahead", share(s.causal_choice)}}},
       {"members", members},
       {"rhythm_oracle", share(s.rhythm_oracle)},
       {"kinematic_or_rhythm_oracle", share(s.kinematic_or_rhythm)},
@@ -255,14 +269,21 @@ int main(int argc, char** argv) {
       // The time-to-contact methods, one parameter after the other, on the training takes.
       pr::TakeEvalOptions oc = o;
       oc.hit_methods = false;
+      nlohmann::json rhythm_records_train, rhythm_records_test;
       const auto choose = [&](const char* method, const std::vector<double>& values,
                               const std::function<void(pr::TakeEvalOptions*, double)>& set) {
         double best_v = values.front();
         double best = -std::numeric_limits<double>::infinity();
+        nlohmann::json& sweep = chosen["sweeps"][method];
         for (double v : values) {
           pr::TakeEvalOptions trial = oc;
           set(&trial, v);
-          const double m = Merit(Evaluate(train, config, trial, false).methods.at(method));
+          const pr::HitScore sc = Evaluate(train, config, trial, false).methods.at(method);
+          const double m = Merit(sc);
+          sweep.push_back({{"value", v},
+                           {"on_time", sc.hits_on_time},
+                           {"false", sc.false_hits},
+                           {"missed", sc.missed}});
           if (m > best) {
             best = m;
             best_v = v;
@@ -285,6 +306,55 @@ int main(int argc, char** argv) {
                                  [](auto* t, double v) { t->contact.fuse_gate_sigmas = v; });
       const double cancel = choose("contact_rhythm_cancel", {1, 2, 3, 5, 8, 13},
                                    [](auto* t, double v) { t->contact.cancel_sigmas = v; });
+      // The rhythm bank: each candidate's on-time share on the training takes is its prior; then
+      // the score from which it speaks, and the gate within which it times a kinematic crossing.
+      {
+        pr::RhythmBankOptions bo = oc.contact.bank;
+        bo.lead_s = lead;
+        bo.on_time_s = o.hit.on_time_s;
+        pr::RhythmRecords plain;
+        for (const Take* t : train) pr::RecordRhythm(KnownHitsOf(*t, o.stroke), bo, &plain);
+        bo.prior.assign(plain.records.size(), 0.0);
+        nlohmann::json prior = nlohmann::json::object();
+        for (size_t c = 0; c < plain.records.size(); ++c) {
+          bo.prior[c] = (plain.on_time[c] - bo.false_weight * plain.false_alarms[c]) /
+                        std::max(1.0, 1.0 * plain.records[c]);
+          prior[pr::RhythmCandidateName(pr::RhythmCandidates()[c])] = bo.prior[c];
+        }
+        oc.contact.bank = bo;
+        chosen["rhythm_bank_prior"] = prior;
+        // Prediction a lead ahead, no schedule: the bank's causal choice, the best candidate
+        // fixed on the training takes, and the best candidate per hit (looks ahead).
+        const auto records = [&](const std::vector<const Take*>& set) {
+          pr::RhythmRecords r;
+          for (const Take* t : set) pr::RecordRhythm(KnownHitsOf(*t, o.stroke), bo, &r);
+          size_t fixed = 0;  // the best fixed one on the training takes, by on time alone
+          for (size_t c = 0; c < plain.on_time.size(); ++c)
+            if (plain.on_time[c] > plain.on_time[fixed]) fixed = c;
+          const double n = std::max(1, r.hits);
+          return nlohmann::json{
+              {"hits", r.hits},
+              {"bank_choice_on_time", r.choice_on_time / n},
+              {"best_fixed_candidate", pr::RhythmCandidateName(pr::RhythmCandidates()[fixed])},
+              {"best_fixed_on_time", r.on_time[fixed] / n},
+              {"any_candidate_on_time_looks_ahead", r.any_on_time / n}};
+        };
+        rhythm_records_train = records(train);
+        rhythm_records_test = records(test);
+      }
+      const double bank_min = choose("rhythm_bank", {-1, 0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6},
+                                     [](auto* t, double v) { t->contact.bank_min_score = v; });
+      const double veto =
+          choose("contact_bank", {0, 1}, [](auto* t, double v) { t->contact.bank_veto = v > 0; });
+      const double bank_gate = choose("contact_bank", {0.01, 0.02, 0.03, 0.05, 0.08},
+                                      [](auto* t, double v) { t->contact.bank_gate_s = v; });
+      const double cb_min =
+          choose("contact_bank", {-1, 0, 0.1, 0.2, 0.3, 0.4},
+                 [](auto* t, double v) { t->contact.contact_bank_min_score = v; });
+      chosen["bank_veto"] = veto > 0;
+      chosen["contact_bank_min_score"] = cb_min;
+      chosen["bank_min_score"] = bank_min;
+      chosen["bank_gate_s"] = bank_gate;
       chosen["contact_degree"] = static_cast<int>(fit_code) / 10;
       chosen["contact_window"] = static_cast<int>(fit_code) % 10;
       chosen["contact_head_quantile"] = q;
@@ -350,10 +420,12 @@ int main(int argc, char** argv) {
                               {"train",
                                {{"methods", m_train},
                                 {"cancellation", eff_train},
+                                {"rhythm_prediction_at_deadline", rhythm_records_train},
                                 {"looking_ahead", LookaheadJson(la_train, o.hit.on_time_s)}}},
                               {"test",
                                {{"methods", m_test},
                                 {"cancellation", eff_test},
+                                {"rhythm_prediction_at_deadline", rhythm_records_test},
                                 {"looking_ahead", LookaheadJson(la_test, o.hit.on_time_s)},
                                 {"best_causal_vs_oracle", vs_oracle}}}};
       if (takes_json) {

@@ -211,14 +211,18 @@ const char* ContactMethodName(ContactMethod m) {
       return "contact_rhythm";
     case ContactMethod::kFusedCancel:
       return "contact_rhythm_cancel";
+    case ContactMethod::kRhythmBank:
+      return "rhythm_bank";
+    case ContactMethod::kContactBank:
+      return "contact_bank";
   }
   return "?";
 }
 
 const std::vector<ContactMethod>& AllContactMethods() {
-  static const std::vector<ContactMethod> all = {ContactMethod::kContact, ContactMethod::kRhythm,
-                                                 ContactMethod::kFused,
-                                                 ContactMethod::kFusedCancel};
+  static const std::vector<ContactMethod> all = {
+      ContactMethod::kContact,     ContactMethod::kRhythm,     ContactMethod::kFused,
+      ContactMethod::kFusedCancel, ContactMethod::kRhythmBank, ContactMethod::kContactBank};
   return all;
 }
 
@@ -233,6 +237,9 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   std::vector<ScheduledSound> sounds;
   ContactPredictor kin(o.fit);
   RhythmPrior rhythm(o.rhythm);
+  RhythmBankOptions bo = o.bank;
+  bo.lead_s = o.lead_s;
+  RhythmBank bank(bo);
   const DrumHead head(0);  // the policy's geometry is unused by contact forecasts
   musicworld::StrikePolicyOptions po;
   po.release_s = o.release_s;
@@ -240,15 +247,18 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   musicworld::StrikePolicy policy(head, po);
   musicworld::ContactRule rule;
   rule.lead_s = o.lead_s;
-  rule.max_sigma_s = method == ContactMethod::kRhythm ? 1.0 : o.max_sigma_s;
+  const bool banked = method == ContactMethod::kRhythmBank || method == ContactMethod::kContactBank;
+  rule.max_sigma_s = method == ContactMethod::kRhythm || banked ? 1.0 : o.max_sigma_s;
   rule.cancel_sigmas = method == ContactMethod::kFusedCancel ? o.cancel_sigmas : 0.0;
   std::map<uint64_t, size_t> sound_of;
   size_t next_hit = 0;
-  const bool uses_kin = method != ContactMethod::kRhythm;
-  const bool uses_rhythm = method != ContactMethod::kContact;
+  const bool uses_kin = method != ContactMethod::kRhythm && method != ContactMethod::kRhythmBank;
+  const bool uses_rhythm = method != ContactMethod::kContact && !banked;
   for (const TraceSample& s : hand.samples) {
     while (next_hit < kit_hits.size() && kit_hits[next_hit].known_t <= s.t) {
       rhythm.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb);
+      if (banked)
+        bank.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb, kit_hits[next_hit].known_t);
       ++next_hit;
     }
     kin.Add(s.t, s.position.z());
@@ -283,6 +293,28 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
         if (std::abs(r.t - t_c) <= o.fuse_gate_sigmas * std::sqrt(var + vr)) {
           t_c = (t_c * vr + r.t * var) / (var + vr);
           var = var * vr / (var + vr);
+        }
+      }
+    }
+    if (banked) {
+      const RhythmBankForecast b = bank.Next(limb, s.t);
+      const bool speaks = b.valid && b.score >= o.bank_min_score;
+      if (method == ContactMethod::kRhythmBank) {
+        have = speaks;
+        t_c = b.t;
+        var = b.sigma * b.sigma;
+      } else if (have) {
+        const RhythmBankForecast* near = nullptr;
+        const std::vector<RhythmBankForecast> all = bank.All(limb, s.t - o.bank_gate_s);
+        for (const RhythmBankForecast& c : all)
+          if (c.score >= o.contact_bank_min_score &&
+              (!near || std::abs(c.t - t_c) < std::abs(near->t - t_c)))
+            near = &c;
+        if (near && std::abs(near->t - t_c) <= o.bank_gate_s) {
+          t_c = near->t;
+          var = near->sigma * near->sigma;
+        } else if (o.bank_veto || k.sigma_t > o.max_sigma_s) {
+          have = false;
         }
       }
     }

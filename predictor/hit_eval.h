@@ -46,6 +46,7 @@
 #include "predictor/contact.h"
 #include "predictor/predictors.h"
 #include "predictor/rhythm.h"
+#include "predictor/rhythm_bank.h"
 #include "predictor/trace.h"
 
 namespace dsim::predictor {
@@ -132,7 +133,15 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 //   kContact.
 // - kFusedCancel: kFused, and a pending sound cancelled on later forecasts (ContactRule::
 //   cancel_sigmas, the stream's own noise scaling the clearance).
-enum class ContactMethod { kContact, kRhythm, kFused, kFusedCancel };
+// - kRhythmBank: the rhythm bank alone (RhythmBank: the candidate with the best causal record on
+//   the take's past hits), scheduled once within the lead where its score is at least
+//   bank_min_score.
+// - kContactBank: the hand's own fall says whether it strikes, the bank when: where the
+//   kinematic fit has a crossing within its horizon (or the hand is in the head), the sound is
+//   timed by the bank's candidate nearest to it among those scoring at least
+//   contact_bank_min_score, where that lies within bank_gate_s of it; elsewhere, unless
+//   bank_veto, by the kinematic crossing where it is within max_sigma_s; else none.
+enum class ContactMethod { kContact, kRhythm, kFused, kFusedCancel, kRhythmBank, kContactBank };
 const char* ContactMethodName(ContactMethod m);
 const std::vector<ContactMethod>& AllContactMethods();
 
@@ -144,7 +153,12 @@ struct ContactScheduleOptions {
   double fuse_gate_sigmas = 3.0;  // kFused: the prior joins where within this many sigmas
   double cancel_sigmas = 3.0;     // kFusedCancel
   double release_s = 0.005;
-  double arrival_tolerance_s = 0.020;  // kFusedCancel: the later forecast's slack (s)
+  double arrival_tolerance_s = 0.020;   // kFusedCancel: the later forecast's slack (s)
+  RhythmBankOptions bank;               // kRhythmBank, kContactBank (lead_s set from lead_s)
+  double bank_min_score = 0.0;          // the bank speaks from this score on
+  double bank_gate_s = 0.05;            // kContactBank: the bank times a crossing this near
+  double contact_bank_min_score = 0.0;  // kContactBank: the candidates that may time it
+  bool bank_veto = false;  // kContactBank: no sound where no candidate is near the crossing
 };
 
 // One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:

@@ -12,6 +12,11 @@
 namespace dsim::predictor {
 namespace {
 
+// The member the causal choice starts from (and keeps on ties): a straight line through the last
+// 5 samples (ExtrapolationFamily's index 3), what the training takes chose for the time to
+// contact.
+constexpr size_t kDefaultMember = 3;
+
 // Grid points per horizon when bracketing the first crossing (as ContactFit::Crossing).
 constexpr int kBracketSteps = 512;
 
@@ -128,6 +133,9 @@ LookaheadScore LookaheadTake(const Trace hands[2], const std::vector<MidiHit>& h
                                        [](double v, const TraceSample& s) { return v < s.t; });
       return it == S.begin() ? S.size() : static_cast<size_t>(it - S.begin()) - 1;
     };
+    // The causal choice: each member's record on this hand's earlier hits (on time with the
+    // causal head and lag at their decision samples), counted once each hit is known.
+    std::vector<std::pair<double, std::vector<bool>>> records;  // (known_t, on time per member)
     for (size_t i = 0; i < h.midi_t[k].size(); ++i) {
       ++r.hits;
       const double t_h = h.midi_t[k][i];
@@ -157,6 +165,19 @@ LookaheadScore LookaheadTake(const Trace hands[2], const std::vector<MidiHit>& h
           r.member_causal[m] += c;
           any_ch |= ch;
           any_c |= c;
+        }
+        {
+          std::vector<int> wins(family.size(), 0);
+          for (const auto& [known, ok] : records)
+            if (known <= s_t)
+              for (size_t m = 0; m < family.size(); ++m) wins[m] += ok[m];
+          size_t pick = std::min<size_t>(kDefaultMember, family.size() - 1);
+          for (size_t m = 0; m < family.size(); ++m)
+            if (wins[m] > wins[pick]) pick = m;
+          std::vector<bool> ok(family.size());
+          for (size_t m = 0; m < family.size(); ++m) ok[m] = on_time(family[m], j, Hc, lag_c, t_h);
+          r.causal_choice += ok[pick];
+          records.emplace_back(h.known_t[k][i], ok);
         }
         r.oracle += any_true;
         r.oracle_own_lag += any_own;
@@ -219,6 +240,7 @@ LookaheadScore MergeLookahead(const LookaheadScore& a, const LookaheadScore& b) 
   r.oracle_no_latency += b.oracle_no_latency;
   r.oracle_causal_head += b.oracle_causal_head;
   r.oracle_causal_head_lag += b.oracle_causal_head_lag;
+  r.causal_choice += b.causal_choice;
   r.rhythm_oracle += b.rhythm_oracle;
   r.kinematic_or_rhythm += b.kinematic_or_rhythm;
   const auto add = [](std::vector<int>* x, const std::vector<int>& y) {

@@ -23,7 +23,8 @@
 //   search_s before the deadline (the ideal sample), the hit's own lag (its bottom - hit), the
 //   deadline L before the hand's own contact on the tracker (t_h + lag - L: a tracker without
 //   latency), and the causal head and lag (CausalCalibration at the decision sample) with the
-//   member still chosen in hindsight.
+//   member still chosen in hindsight. Beside them, the causal counterpart (it does not look
+//   ahead): the member with the most on-time hits of the hand's earlier hits known by then.
 // - Each member alone at the latest sample, with (a) the true head and the take's lag, (b) the
 //   causal head and the take's lag, (c) the causal head and lag: what the head and the lag cost
 //   a fixed extrapolation, before any confidence gate or false hit.
@@ -81,7 +82,11 @@ struct LookaheadScore {
   int oracle_no_latency = 0;
   int oracle_causal_head = 0;      // best member, causal head, take's lag
   int oracle_causal_head_lag = 0;  // best member, causal head and lag
-  std::vector<int> member_true;    // per ExtrapolationFamily member: (a), (b), (c) above
+  // Not looking ahead: the member with the most on-time hits among the hand's earlier hits known
+  // by the decision sample (a straight line through 5 samples until one has more), causal head
+  // and lag.
+  int causal_choice = 0;
+  std::vector<int> member_true;  // per ExtrapolationFamily member: (a), (b), (c) above
   std::vector<int> member_causal_head;
   std::vector<int> member_causal;
   int rhythm_oracle = 0;
