@@ -107,6 +107,10 @@ TEST(LookaheadTake, ConstantVelocityStrokesAreOnTimeAtEveryLeadShorterThanTheFal
   const LookaheadScore late = LookaheadTake(hands, hits, o, lo);
   EXPECT_EQ(late.falling, 0);
   EXPECT_EQ(late.oracle, 0);
+  // The causal choice is one of the members the causal head and lag's oracle picks from: never
+  // on time where none of them is.
+  EXPECT_LE(r.causal_choice, r.oracle_causal_head_lag);
+  EXPECT_LE(late.causal_choice, late.oracle_causal_head_lag);
 }
 
 TEST(LookaheadTake, RefusesABadLead) {
