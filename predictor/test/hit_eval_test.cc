@@ -402,3 +402,47 @@ TEST(ScheduleSounds, EveryCancellationNamesItsEvidence) {
 }
 }  // namespace
 }  // namespace dsim::predictor
+
+namespace dsim::predictor {
+namespace {
+
+TEST(ScheduleContactSounds, TheRhythmBankSoundsAnExactAlternationOnTime) {
+  // Two hands alternating every 0.25 s (each hand every 0.5 s), each hit known at its time; the
+  // hand's trace only gives the clock (10 ms frames). Once a hand has two known hits its own
+  // last interval is exact, and the kit's one-tatum grid, which gives this hand the other hand's
+  // beats, scores no better than 0 (one on time, one false alarm per beat pair): every sound
+  // from the hand's third hit on is at a hit to floating-point precision, and none is false.
+  Trace hand;
+  for (int k = 0; k < 460; ++k) {  // to 4.6 s: the next beat after the last hit, 5 s, not yet due
+    TraceSample s;
+    s.t = 0.004 + 0.01 * k;
+    s.position = {0, 0, 0.3};
+    hand.samples.push_back(s);
+  }
+  std::vector<KitHit> kit;
+  std::vector<double> own;
+  for (int k = 0; k < 18; ++k) {
+    const double t = 0.5 + 0.25 * k;
+    kit.push_back({t, k % 2, t});
+    if (k % 2 == 0) own.push_back(t);
+  }
+  ContactScheduleOptions o;
+  o.bank_min_score = -1;  // every forecast speaks
+  const auto head = [](double) { return 0.0; };
+  const auto lag = [](double) { return 0.0; };
+  const std::vector<ScheduledSound> sounds =
+      ScheduleContactSounds(hand, head, lag, kit, 0, ContactMethod::kRhythmBank, o);
+  int exact = 0;
+  for (const ScheduledSound& s : sounds) {
+    if (s.t < own[2] - 0.01) continue;  // the warm-up
+    double d = 1e9;
+    for (double h : own) d = std::min(d, std::abs(s.t - h));
+    EXPECT_LT(d, 1e-9) << "a sound at " << s.t;
+    exact += d < 1e-9;
+  }
+  // Hits 3..9 of the hand, each sounded once.
+  EXPECT_EQ(exact, static_cast<int>(own.size()) - 2);
+}
+
+}  // namespace
+}  // namespace dsim::predictor
