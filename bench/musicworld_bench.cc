@@ -12,7 +12,10 @@
 // - the time-to-contact methods' fit (degree and window), head quantile, confidence
 //   (max_sigma_s), fusion gate and cancellation threshold, one after the other, each by its
 //   method's hits on time less its false hits;
-// - whether the cancellation is kept: only where it removes more false hits than it loses hits.
+// - whether the cancellation is kept: only where it removes more false hits than it loses hits;
+// - the rhythm bank's prior (each candidate's record on them), the score from which it speaks,
+//   and for the time to contact timed by it the veto, the gate and its score bound, each by its
+//   method's hits on time less its false hits (every value tried is printed under `sweeps`).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
 // ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
