@@ -15,5 +15,5 @@ dsim_add_test(NAME physics_test
     test/superquadric_test.cc test/hex27_element_test.cc test/modal_basis_test.cc
     test/object_model_test.cc test/modal_integrator_test.cc test/scene_test.cc
     test/world_test.cc test/narrowphase_fcl_test.cc test/scenes_test.cc test/broadphase_test.cc
-    test/cost_timer_test.cc
+    test/cost_timer_test.cc test/remote_culling_test.cc
   LIBS dsim::physics fcl)

@@ -39,6 +39,7 @@ bool CollectPair(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data)
 struct Broadphase::Impl {
   std::shared_ptr<fcl::CollisionGeometryd> geometry = std::make_shared<fcl::Sphered>(1.0);
   std::vector<std::unique_ptr<BoxObject>> objects;
+  std::vector<char> active;  // per object: in the tree (once registered)
   fcl::DynamicAABBTreeCollisionManagerd manager;
   bool registered = false;
   // Scratch of Pairs(): the pairs in the tree's order, where each i's pairs start, the next
@@ -52,6 +53,7 @@ Broadphase::Broadphase(int n) : impl_(std::make_unique<Impl>()) {
     impl_->objects.push_back(std::make_unique<BoxObject>(impl_->geometry, i));
     impl_->objects.back()->SetBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   }
+  impl_->active.assign(static_cast<size_t>(n), 1);
 }
 
 Broadphase::~Broadphase() = default;
@@ -60,7 +62,20 @@ void Broadphase::Add() {
   impl_->objects.push_back(
       std::make_unique<BoxObject>(impl_->geometry, static_cast<int>(impl_->objects.size())));
   impl_->objects.back()->SetBox(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  impl_->active.push_back(1);
   if (impl_->registered) impl_->manager.registerObject(impl_->objects.back().get());
+}
+
+void Broadphase::SetActive(int i, bool active) {
+  char& a = impl_->active[static_cast<size_t>(i)];
+  if (static_cast<bool>(a) == active) return;
+  a = active;
+  if (!impl_->registered) return;
+  if (active) {
+    impl_->manager.registerObject(impl_->objects[static_cast<size_t>(i)].get());
+  } else {
+    impl_->manager.unregisterObject(impl_->objects[static_cast<size_t>(i)].get());
+  }
 }
 
 void Broadphase::SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
@@ -70,7 +85,8 @@ void Broadphase::SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d
 void Broadphase::Pairs(std::vector<std::pair<int, int>>* pairs) {
   if (!impl_->registered) {
     std::vector<fcl::CollisionObjectd*> all;
-    for (auto& o : impl_->objects) all.push_back(o.get());
+    for (size_t i = 0; i < impl_->objects.size(); ++i)
+      if (impl_->active[i]) all.push_back(impl_->objects[i].get());
     impl_->manager.registerObjects(all);
     impl_->manager.setup();
     impl_->registered = true;

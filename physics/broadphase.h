@@ -22,6 +22,10 @@ class Broadphase {
   // Sets the box of object i (world frame, m). Call for every object, then Pairs().
   void SetBox(int i, const Eigen::Vector3d& min, const Eigen::Vector3d& max);
 
+  // Whether object i takes part in the pairs (all do at first). An inactive object's box is
+  // not looked at; it is out of the tree until it is active again.
+  void SetActive(int i, bool active);
+
   // Pairs (i < j) of overlapping boxes, sorted, after the boxes set since the last call.
   void Pairs(std::vector<std::pair<int, int>>* pairs);
 

@@ -30,12 +30,14 @@ void CostTimer::Start() {
   group_wall0_ = last_ = Clock::now();
 }
 
-void CostTimer::Item(int a, double share_a, int b, double share_b) {
+double CostTimer::Item(int a, double share_a, int b, double share_b) {
   const Clock::time_point now = Clock::now();
   entries_.push_back({a, b, share_a, share_b});
-  dt_.push_back(std::chrono::duration<double>(now - last_).count());
+  const double dt = std::chrono::duration<double>(now - last_).count();
+  dt_.push_back(dt);
   last_ = now;
   if (std::chrono::duration<double>(now - group_wall0_).count() >= kGroupS) CloseGroup(now);
+  return dt;
 }
 
 void CostTimer::Finish() {

@@ -36,8 +36,8 @@ class CostTimer {
   // the clocks now.
   void Start();
   // The item that ended now: its time since the previous item (or Start) goes to body a with
-  // weight share_a and to body b (-1: none) with share_b.
-  void Item(int a, double share_a, int b = -1, double share_b = 0);
+  // weight share_a and to body b (-1: none) with share_b. Returns that time (s, wall clock).
+  double Item(int a, double share_a, int b = -1, double share_b = 0);
   // Ends the section: the last group's costs.
   void Finish();
   // A body's cost since Reset (s); 0 for a body it never saw.

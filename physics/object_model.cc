@@ -154,6 +154,13 @@ ObjectModel::ObjectModel(const ObjectDescription& d) : description_(d) {
   DSIM_DEMAND(basis_.rigid_modes == 6);
   const int m = d.modes;
   node_modes_ = basis_.vectors.middleCols(6, m);
+  mode_node_max_.resize(m);
+  for (int k = 0; k < m; ++k) {
+    double largest = 0;
+    for (int n = 0; n < 27; ++n)
+      largest = std::max(largest, node_modes_.col(k).segment<3>(3 * n).norm());
+    mode_node_max_(k) = largest;
+  }
   omega_ = basis_.eigenvalues.segment(6, m).cwiseMax(0.0).cwiseSqrt();
   damping_ =
       (d.material.rayleigh_alpha + d.material.rayleigh_beta * omega_.array().square()).matrix();
@@ -238,6 +245,12 @@ double ObjectModel::PointInverseMass(const Eigen::Vector3d& r) const {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inv_mass, Eigen::EigenvaluesOnly)
       .eigenvalues()
       .maxCoeff();
+}
+
+double ObjectModel::DisplacementBound(const Eigen::VectorXd& q) const {
+  if (mode_count() == 0) return 0.0;
+  // The field's bound is computed with rounding; this one keeps a relative margin above it.
+  return 1.953125 * (1.0 + 1e-9) * mode_node_max_.dot(q.cwiseAbs());
 }
 
 void ObjectModel::ComputeField(const Eigen::VectorXd& q, DeformationField* f) const {

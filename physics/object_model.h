@@ -122,6 +122,10 @@ class ObjectModel {
   // The nodal field and affine part for amplitudes q (size mode_count()).
   void ComputeField(const Eigen::VectorXd& q, DeformationField* field) const;
 
+  // An upper bound of ComputeField(q)'s displacement_bound without the field: 1.953125 x
+  // sum_k |q_k| max_n |phi_k at node n| (m modes' products instead of the field's 81 m).
+  double DisplacementBound(const Eigen::VectorXd& q) const;
+
   // u(r) and, if wanted, du/dr for a field.
   Eigen::Vector3d Displacement(const DeformationField& field, const Eigen::Vector3d& r,
                                Eigen::Matrix3d* jacobian = nullptr) const;
@@ -194,8 +198,9 @@ class ObjectModel {
   Eigen::Matrix<double, 27, Eigen::Dynamic> vertex_shape_;  // N_n(r_v / h), column v
   std::vector<VertexCluster> clusters_;
   double surface_inverse_mass_ = 0;
-  Eigen::MatrixXd mode_affine_;  // 9 x m, A_k column-major
-  Eigen::MatrixXd mode_offset_;  // 3 x m
+  Eigen::MatrixXd mode_affine_;    // 9 x m, A_k column-major
+  Eigen::MatrixXd mode_offset_;    // 3 x m
+  Eigen::VectorXd mode_node_max_;  // per kept mode: max over the nodes of |phi_k at the node|
 };
 
 // Validates a description; throws std::invalid_argument naming the field.

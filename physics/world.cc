@@ -105,6 +105,7 @@ World::World(const SceneConfig& scene) : scene_(scene) {
     constraints_.push_back(k);
   }
   broadphase_ = std::make_unique<Broadphase>(body_count());
+  in_broadphase_.assign(bodies_.size(), 1);
   for (auto& b : bodies_) UpdateDerived(b);
   ComputeLoads();
 }
@@ -159,6 +160,7 @@ int World::AddBody(const ObjectConfig& o) {
   bodies_.push_back(MakeBody(o));
   scene_.objects.push_back(o);
   broadphase_->Add();
+  in_broadphase_.push_back(1);
   UpdateDerived(bodies_.back());
   return i;
 }
@@ -176,7 +178,13 @@ void World::SetState(int index, const ObjectState& state) {
               state.mode_rates.size() == b.model->mode_count());
   b.state = state;
   b.state.q_WB.normalize();
-  UpdateDerived(b);
+  if (b.owned) {
+    UpdateDerived(b);
+    return;
+  }
+  b.R_WB = b.state.q_WB.toRotationMatrix();
+  b.field_current = false;
+  b.vertices_current = false;
 }
 
 void World::AddExternalForce(int index, const Eigen::Vector3d& F_W, const Eigen::Vector3d& r_B,
@@ -211,25 +219,108 @@ void World::SetOwned(int index, bool owned) {
 }
 
 void World::UpdateDerived(Body& b) {
-  const ObjectModel& m = *b.model;
   b.R_WB = b.state.q_WB.toRotationMatrix();
-  m.ComputeField(b.state.modes, &b.field);
+  b.field_current = false;
   b.vertices_current = false;
-  if (b.owned) {
-    UpdateVertices(b);
-  } else {
-    const Eigen::Vector3d c = b.R_WB * b.rest_center + b.state.p_WB;
-    const Eigen::Vector3d h =
-        b.R_WB.cwiseAbs() * b.rest_half +
-        Eigen::Vector3d::Constant(b.field.zero ? 0.0 : b.field.displacement_bound);
-    b.box_min = c - h;
-    b.box_max = c + h;
-    b.max_vertex_displacement = b.field.zero ? 0.0 : b.field.displacement_bound;
+  EnsureField(b);
+  if (b.owned) UpdateVertices(b);
+}
+
+void World::EnsureField(Body& b) {
+  if (b.field_current) return;
+  b.model->ComputeField(b.state.modes, &b.field);
+  b.field_current = true;
+  if (b.owned) return;  // its box is its vertices' (UpdateVertices)
+  const Eigen::Vector3d c = b.R_WB * b.rest_center + b.state.p_WB;
+  const Eigen::Vector3d h =
+      b.R_WB.cwiseAbs() * b.rest_half +
+      Eigen::Vector3d::Constant(b.field.zero ? 0.0 : b.field.displacement_bound);
+  b.box_min = c - h;
+  b.box_max = c + h;
+  b.max_vertex_displacement = b.field.zero ? 0.0 : b.field.displacement_bound;
+}
+
+void World::MarkOwnedRegion() {
+  near_marked_.clear();
+  near_dims_.setZero();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  double cell = 0;
+  for (const Body& b : bodies_) {
+    if (!b.owned || b.status != BodyStatus::kActive) continue;
+    const double pad = 0.5 * b.model->sample_spacing();
+    const Eigen::Vector3d bl = b.box_min.array() - pad, bh = b.box_max.array() + pad;
+    if (!bl.allFinite() || !bh.allFinite()) continue;
+    lo = lo.cwiseMin(bl);
+    hi = hi.cwiseMax(bh);
+    cell = std::max(cell, (bh - bl).maxCoeff());
   }
+  if (!(cell > 0)) return;  // nothing owned: nothing near
+  // Cells half as large as the largest owned box (each box marks at most 3 per axis), at
+  // most 2^20 of them.
+  cell *= 0.5;
+  Eigen::Vector3i dims;
+  for (;;) {
+    const Eigen::Vector3d n = ((hi - lo) / cell).array().floor() + 1.0;
+    if (n.prod() <= double(1 << 20)) {
+      dims = n.cast<int>();
+      break;
+    }
+    cell *= 2;
+  }
+  near_origin_ = lo;
+  near_lo_ = lo;
+  near_hi_ = hi;
+  near_cell_ = cell;
+  near_dims_ = dims;
+  near_marked_.assign(static_cast<size_t>(dims.prod()), 0);
+  for (const Body& b : bodies_) {
+    if (!b.owned || b.status != BodyStatus::kActive) continue;
+    const double pad = 0.5 * b.model->sample_spacing();
+    const Eigen::Vector3d bl = b.box_min.array() - pad, bh = b.box_max.array() + pad;
+    if (!bl.allFinite() || !bh.allFinite()) continue;
+    Eigen::Vector3i c0, c1;
+    for (int a = 0; a < 3; ++a) {
+      c0(a) = std::clamp(static_cast<int>(std::floor((bl(a) - lo(a)) / cell)), 0, dims(a) - 1);
+      c1(a) = std::clamp(static_cast<int>(std::floor((bh(a) - lo(a)) / cell)), 0, dims(a) - 1);
+    }
+    for (int z = c0.z(); z <= c1.z(); ++z)
+      for (int y = c0.y(); y <= c1.y(); ++y)
+        for (int x = c0.x(); x <= c1.x(); ++x)
+          near_marked_[static_cast<size_t>((z * dims.y() + y) * dims.x() + x)] = 1;
+  }
+}
+
+bool World::NearOwned(const Body& b) const {
+  if (near_marked_.empty()) return false;
+  const Eigen::Vector3d& p = b.state.p_WB;
+  if (!p.allFinite() || !b.state.modes.allFinite()) return true;  // as before: the broadphase's
+  // EnsureField's box with the displacement's bound in place of the field's (which it holds),
+  // padded as for the broadphase.
+  const Eigen::Vector3d c = b.R_WB * b.rest_center + p;
+  const Eigen::Vector3d h =
+      (b.R_WB.cwiseAbs() * b.rest_half).array() +
+      (b.model->DisplacementBound(b.state.modes) + 0.5 * b.model->sample_spacing());
+  const Eigen::Vector3d cl = c - h, ch = c + h;
+  if ((ch.array() < near_lo_.array()).any() || (cl.array() > near_hi_.array()).any()) return false;
+  Eigen::Vector3i c0, c1;
+  for (int a = 0; a < 3; ++a) {
+    c0(a) = std::clamp(static_cast<int>(std::floor((cl(a) - near_origin_(a)) / near_cell_)), 0,
+                       near_dims_(a) - 1);
+    c1(a) = std::clamp(static_cast<int>(std::floor((ch(a) - near_origin_(a)) / near_cell_)), 0,
+                       near_dims_(a) - 1);
+  }
+  for (int z = c0.z(); z <= c1.z(); ++z)
+    for (int y = c0.y(); y <= c1.y(); ++y)
+      for (int x = c0.x(); x <= c1.x(); ++x)
+        if (near_marked_[static_cast<size_t>((z * near_dims_.y() + y) * near_dims_.x() + x)])
+          return true;
+  return false;
 }
 
 void World::UpdateVertices(Body& b) {
   if (b.vertices_current) return;
+  EnsureField(b);
   const ObjectModel& m = *b.model;
   b.vertices_current = true;
   const int V = m.vertex_count();
@@ -269,6 +360,11 @@ void World::UpdateVertices(Body& b) {
 
 Eigen::Vector3d World::WorldPoint(int index, const Eigen::Vector3d& r) const {
   const Body& b = bodies_[index];
+  if (!b.field_current) {  // a remote body the step has not needed yet
+    DeformationField f;
+    b.model->ComputeField(b.state.modes, &f);
+    return b.R_WB * (r + b.model->Displacement(f, r)) + b.state.p_WB;
+  }
   return b.R_WB * (r + b.model->Displacement(b.field, r)) + b.state.p_WB;
 }
 
@@ -278,7 +374,9 @@ double World::InsideOutsideAt(int index, const Eigen::Vector3d& X, Eigen::Vector
   const Eigen::Vector3d p = b.R_WB.transpose() * (X - b.state.p_WB);
   Eigen::Vector3d r;
   Eigen::Matrix3d J;
-  if (!b.model->InvertDeformation(b.field, p, &r, &J)) {
+  DeformationField fresh;  // a remote body the step has not needed yet
+  if (!b.field_current) b.model->ComputeField(b.state.modes, &fresh);
+  if (!b.model->InvertDeformation(b.field_current ? b.field : fresh, p, &r, &J)) {
     return std::numeric_limits<double>::infinity();
   }
   Eigen::Vector3d g;
@@ -547,6 +645,8 @@ void World::ConstraintLoads() {
     if (!k.active) continue;
     Body& A = bodies_[k.a];
     if (A.status != BodyStatus::kActive) continue;
+    EnsureField(A);
+    if (k.b >= 0) EnsureField(bodies_[k.b]);
     const Eigen::Vector3d Xa = WorldPoint(k.a, k.config.point_a);
     // Gap rate from the rigid motions only (the modal rates are not shared between nodes).
     const Eigen::Vector3d va = A.state.v_WB + A.state.w_WB.cross(Xa - A.state.p_WB);
@@ -580,6 +680,8 @@ void World::ConstraintLoads() {
 void World::ComputeLoads() {
   const auto t0 = Clock::now();
   stats_.candidate_pairs = stats_.contact_pairs = stats_.floor_contacts = stats_.contact_points = 0;
+  stats_.remote_pairs = stats_.remote_vertex_updates = 0;
+  stats_.pairs_s = stats_.remote_pairs_s = 0;
   for (auto& b : bodies_) {
     b.force.setZero();
     b.torque.setZero();
@@ -587,12 +689,33 @@ void World::ComputeLoads() {
     b.nodal_load.setZero();
     b.contact_points = 0;
   }
+  // A remote body enters the broadphase only near an owned one (NearOwned): the pairs of two
+  // remote bodies are not tested, and one far from every owned body has no pairs to test.
+  if (std::any_of(bodies_.begin(), bodies_.end(), [](const Body& b) { return !b.owned; }))
+    MarkOwnedRegion();
+  stats_.remote_near = stats_.remote_active = 0;
   for (int i = 0; i < body_count(); ++i) {
-    const Body& b = bodies_[i];
+    Body& b = bodies_[i];
+    bool in = true;
+    if (!b.owned) {
+      const bool active = b.status == BodyStatus::kActive;
+      stats_.remote_active += active;
+      in = active && NearOwned(b);
+      if (in) {
+        ++stats_.remote_near;
+        EnsureField(b);
+      }
+    }
+    if (in_broadphase_[i] != in) {
+      broadphase_->SetActive(i, in);
+      in_broadphase_[i] = in;
+    }
+    if (!in) continue;
     const double pad = 0.5 * b.model->sample_spacing();
     broadphase_->SetBox(i, b.box_min.array() - pad, b.box_max.array() + pad);
   }
   broadphase_->Pairs(&pairs_);
+  stats_.broadphase_s = Seconds(t0, Clock::now());
   // A pair's time runs from the end of the previous one (CostTimer: the CPU time of the
   // pairs' and the floor contacts' computation, read per group).
   cost_timer_.Start();
@@ -603,11 +726,18 @@ void World::ComputeLoads() {
     if (a.model->fixed() && b.model->fixed()) continue;
     if (!a.owned && !b.owned) continue;
     ++stats_.candidate_pairs;
+    const bool remote = !a.owned || !b.owned;
+    if (remote) stats_.remote_vertex_updates += !bodies_[a.owned ? j : i].vertices_current;
     UpdateVertices(bodies_[i]);
     UpdateVertices(bodies_[j]);
     CollidePair(i, j);
     const double share = a.owned && b.owned ? 0.5 : 1.0;
-    cost_timer_.Item(a.owned ? i : -1, share, b.owned ? j : -1, share);
+    const double dt = cost_timer_.Item(a.owned ? i : -1, share, b.owned ? j : -1, share);
+    stats_.pairs_s += dt;
+    if (remote) {
+      ++stats_.remote_pairs;
+      stats_.remote_pairs_s += dt;
+    }
   }
   if (scene_.has_floor) {
     // As for the pairs, one clock reading per body that reaches the floor; the bodies above it

@@ -51,11 +51,14 @@ struct Body {
   BodyStatus status = BodyStatus::kActive;
   bool owned = true;
   // Derived from the state at the current step. A body that this world does not own (a
-  // remote object, moved by SetState) gets its vertices only when a contact test needs them
-  // (World::UpdateVertices); until then world_vertices is stale and the box is a bound of the
-  // rotated rest box grown by the displacement bound.
+  // remote object, moved by SetState) gets its deformation field, its box and its vertices
+  // only when a step's contact tests need them: its field and box once it is near an owned
+  // body (World::ComputeLoads), its vertices once a pair with it is tested
+  // (World::UpdateVertices). Until then world_vertices is stale and the box is a bound of the
+  // rotated rest box grown by the displacement bound; R_WB is always current.
   Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
   DeformationField field;
+  bool field_current = false;
   bool vertices_current = false;
   Eigen::Matrix3Xd world_vertices;         // 3 x V (m)
   Eigen::Vector3d box_min, box_max;        // world AABB of the vertices, or a bound of it (m)
@@ -89,6 +92,18 @@ struct StepStats {
   double dynamics_s = 0;   // integration and deformed-vertex update
   double collision_s = 0;  // broadphase, narrowphase, contact loads
   double constraints_s = 0;
+  // The cost of the remote bodies (a node's view of its peers' objects), wall clock: the
+  // broadphase (boxes and pairs of every body), the candidate pairs with a remote side (their
+  // vertex updates and contact tests) against all the candidate pairs, and their counts.
+  double broadphase_s = 0;
+  double pairs_s = 0;
+  double remote_pairs_s = 0;
+  int remote_pairs = 0;
+  int remote_vertex_updates = 0;
+  // Remote bodies near an owned one (within the reach of the broadphase), of all the active
+  // remote bodies: only these enter the broadphase and get their fields.
+  int remote_near = 0;
+  int remote_active = 0;
 };
 
 // Counts of numerical trouble (MuJoCo's warning counters), cumulative.
@@ -137,7 +152,8 @@ class World {
   // Brings a body's world_vertices (and exact box) up to date with its state.
   void UpdateVertices(int index) { UpdateVertices(bodies_[index]); }
   // Replaces the state of a body (e.g. a remote body's latest received state) and
-  // recomputes its derived quantities.
+  // recomputes its derived quantities (a body not owned: its rotation now, the rest when a
+  // step's contact tests need them, or on UpdateVertices, WorldPoint, InsideOutsideAt).
   void SetState(int index, const ObjectState& state);
 
   // An external force F (N, world frame) on body point r (B frame) for the steps up to and
@@ -193,7 +209,16 @@ class World {
 
   Body MakeBody(const ObjectConfig& o);
   void UpdateDerived(Body& b);
+  // The field of the body's modes and, for a body not owned, its box (the bound above).
+  void EnsureField(Body& b);
   void UpdateVertices(Body& b);
+  // The owned bodies' broadphase boxes on a grid (near_*), and whether a body not owned may
+  // have a box that overlaps one of them: a box that holds the one EnsureField would give it
+  // (its turned rest box grown by ObjectModel::DisplacementBound, not by the field's bound)
+  // against the grid's cells. Never false for a body whose broadphase box overlaps an owned
+  // body's; the bodies it is false for stay out of the broadphase and keep a stale field.
+  void MarkOwnedRegion();
+  bool NearOwned(const Body& b) const;
   void ComputeLoads();
   void ApplyLoad(Body& b, const Eigen::Vector3d& X, const Eigen::Vector3d& F,
                  const Eigen::Matrix3Xd& W);
@@ -226,6 +251,13 @@ class World {
   std::vector<Constraint> constraints_;
   std::unique_ptr<Broadphase> broadphase_;
   std::vector<std::pair<int, int>> pairs_;
+  // The owned region (MarkOwnedRegion): cells of near_cell_ m from near_origin_, near_dims_
+  // per axis, near_marked_ per cell (x fastest); none marked where nothing is owned.
+  Eigen::Vector3d near_origin_ = Eigen::Vector3d::Zero(), near_lo_, near_hi_;
+  Eigen::Vector3i near_dims_ = Eigen::Vector3i::Zero();
+  double near_cell_ = 1;
+  std::vector<char> near_marked_;
+  std::vector<char> in_broadphase_;  // per body, as last given to the broadphase
   int64_t step_ = 0;
   double predict_s_ = 0;
   StepStats stats_;

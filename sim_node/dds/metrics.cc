@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "balancer/offload_rule.h"
+#include "common/cpu_clock.h"
 #include "common/json_util.h"
 #include "dds/fault_injection.h"
 #include "sim_node/dds/sim_node_impl.h"
@@ -38,6 +39,25 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"migrations_out\":" + std::to_string(migration.counts().migrations_out);
   line += ",\"bytes_sent\":" + std::to_string(written->bytes());
   line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
+  // The cost of distribution, cumulative (sim_node_impl.h, CpuParts; tools/cpu_breakdown.py).
+  const std::pair<const char*, double> cpu[] = {
+      {"cpu_process_s", ProcessCpuS()},
+      {"cpu_thread_s", ThreadCpuS()},
+      {"cpu_receive_s", cpu_parts.receive},
+      {"cpu_apply_remote_s", cpu_parts.apply_remote},
+      {"cpu_predict_s", cpu_parts.predict},
+      {"cpu_correct_s", cpu_parts.correct},
+      {"cpu_publish_s", cpu_parts.publish},
+      {"correct_wall_s", cpu_parts.correct_wall},
+      {"broadphase_wall_s", cpu_parts.broadphase_wall},
+      {"pairs_wall_s", cpu_parts.pairs_wall},
+      {"remote_pairs_wall_s", cpu_parts.remote_pairs_wall}};
+  for (const auto& [key, value] : cpu) {
+    line += std::string(",\"") + key + "\":";
+    AppendJsonNumber(line, value, 9);
+  }
+  line += ",\"remote_pairs\":" + std::to_string(cpu_parts.remote_pairs);
+  line += ",\"remote_vertex_updates\":" + std::to_string(cpu_parts.remote_vertex_updates);
   // Running totals, so that the last record of a killed node still tells what it saw.
   int64_t rejected_total = 0;
   rejected_total += rejected.total();

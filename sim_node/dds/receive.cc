@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 
+#include "common/cpu_clock.h"
 #include "physics/ballistic.h"
 #include "sim_node/dds/sim_node_impl.h"
 #include "wire/wire.h"
@@ -23,6 +24,7 @@ FASTDDS_SEQUENCE(ObjectSpecSeq, ObjectSpec);
 }  // namespace
 
 void SimNode::Impl::ProcessIncoming() {
+  const double cpu0 = ThreadCpuS();
   ProcessTimings();
   ProcessOwnership();
   ProcessSpecs();
@@ -30,6 +32,7 @@ void SimNode::Impl::ProcessIncoming() {
   ProcessCommands();
   ProcessLiveliness();
   ProcessPoses();
+  cpu_parts.receive += ThreadCpuS() - cpu0;
 }
 
 void SimNode::Impl::ProcessStates() {
@@ -156,7 +159,7 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info,
   const bool new_claim =
       rank == ownership::ClaimRank::kNewerEpoch || rank == ownership::ClaimRank::kLowerClaimant;
   ++states_received;
-  RemoteState candidate;
+  RemoteState& candidate = state_scratch;  // its buffers reused: no allocation per state
   candidate.state = world->body(i).state;
   const std::string why =
       wire::FromModalState(m, world->body(i).model->mode_count(), &candidate.state);
@@ -184,7 +187,7 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info,
   candidate.step = m.step();
   candidate.epoch = m.epoch();
   candidate.written_ns = info.source_timestamp.to_ns();
-  r = std::move(candidate);
+  std::swap(r, candidate);
   last_state_heard = Clock::now();
 }
 
@@ -345,7 +348,8 @@ void SimNode::Impl::ApplyRemoteStates() {
   const int64_t now = world->step();
   for (int i = 0; i < world->body_count(); ++i) {
     if (Owns(i) || !remote[i].valid) continue;
-    ObjectState s = remote[i].state;
+    ObjectState& s = state_scratch.state;  // reused: no allocation per body
+    s = remote[i].state;
     Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(remote[i].step)) * scene.dt);
     world->SetState(i, s);
   }

@@ -171,9 +171,12 @@ int SimNode::Impl::Run() {
     const double cpu0 = ThreadCpuS();
     BeginQuotaSample(cpu0);
     world->Predict();
+    const double cpu_predicted = ThreadCpuS();
     PublishOwnedStates(false);
     double compute = Since(t0);
     double cpu = ThreadCpuS() - cpu0;
+    cpu_parts.predict += cpu_predicted - cpu0;
+    cpu_parts.publish += cpu0 + cpu - cpu_predicted;
     if (opt.sync) {
       // Lock-step, but never a deadlock on a lost sample: after kSyncTimeoutS the step goes
       // on with the latest states (extrapolated) and the timeout is counted (StepGate).
@@ -192,15 +195,29 @@ int SimNode::Impl::Run() {
     const auto t1 = Clock::now();
     const double cpu1 = ThreadCpuS();
     ApplyRemoteStates();
+    const double cpu_applied = ThreadCpuS();
+    const auto t_correct = Clock::now();
     world->Correct();
+    cpu_parts.correct_wall += Since(t_correct);
     completed_step = world->step();
     compute += Since(t1);
-    cpu += ThreadCpuS() - cpu1;
+    const double cpu_corrected = ThreadCpuS();
+    cpu += cpu_corrected - cpu1;
+    cpu_parts.apply_remote += cpu_applied - cpu1;
+    cpu_parts.correct += cpu_corrected - cpu_applied;
+    const StepStats& st = world->last_stats();
+    cpu_parts.broadphase_wall += st.broadphase_s;
+    cpu_parts.pairs_wall += st.pairs_s;
+    cpu_parts.remote_pairs_wall += st.remote_pairs_s;
+    cpu_parts.remote_pairs += st.remote_pairs;
+    cpu_parts.remote_vertex_updates += st.remote_vertex_updates;
     last_iter_s = compute;
     last_wait_s = waited;
     MeasureIteration(done == 0, cpu);
     UpdateCosts();
+    const double cpu_timing = ThreadCpuS();
     PublishTiming();
+    cpu_parts.publish += ThreadCpuS() - cpu_timing;
     ++done;
     total_iter += compute;
     total_wait += waited;

@@ -153,7 +153,8 @@ struct SimNode::Impl {
 
   // ---- what the node hears (receive.cc) -----------------------------------------------------
   std::vector<RemoteState> remote;  // per body index
-  dds::RejectCounter rejected;      // "sim_node <id>: rejected <kind> (...)", then counted
+  RemoteState state_scratch;    // a state being checked or applied (HandleState, ApplyRemoteStates)
+  dds::RejectCounter rejected;  // "sim_node <id>: rejected <kind> (...)", then counted
   // What this node's transports delayed and dropped under fault injection: one set of counters
   // for every participant the node has (a node that rejoins gets a new participant), so that
   // several nodes in one process each count their own.
@@ -192,6 +193,18 @@ struct SimNode::Impl {
   Clock::time_point quota_loop_at;
   bool schedstat_missing_logged = false;
   double last_iter_s = 0, last_wait_s = 0;
+  // The cost of distribution: the stepping thread's CPU time by part, cumulative (s; the
+  // metrics' cpu_*_s): taking and checking the readers' samples (receive), moving the remote
+  // states on to the step and into the world (apply_remote), the owned bodies' drift
+  // (predict), the loads (correct: broadphase, pairs, floor, constraints, second kick) and
+  // the writes (publish); and the world's wall time in the pairs with a remote body against
+  // all its pairs' (the pairs' CPU time is correct's, split in this proportion by the tools).
+  struct CpuParts {
+    double receive = 0, apply_remote = 0, predict = 0, correct = 0, publish = 0;
+    double correct_wall = 0, broadphase_wall = 0, pairs_wall = 0, remote_pairs_wall = 0;
+    int64_t remote_pairs = 0, remote_vertex_updates = 0;
+  };
+  CpuParts cpu_parts;
   int64_t completed_step = 0;  // the last step whose Correct() is done
   std::ofstream metrics;
   Clock::time_point last_metrics_flush;
