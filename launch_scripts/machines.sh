@@ -1,0 +1,112 @@
+#!/usr/bin/env bash
+# Scaling on emulated machines (thesis figs. 2-4, 2-5): each sim_node in its own CPU cgroup with
+# a quota of --quota of a core (period --period-us), so that N nodes are N machines of one set
+# speed and the 1-machine run at the same quota is the baseline. Every N of --nodes, each mode
+# of --modes, each scene, --runs times interleaved (round k runs every configuration once).
+# What the emulation does not model: the machines share the host's caches, memory bandwidth and
+# kernel (a quota is time on a core, not a core of one's own: on a host with fewer cores than
+# the quotas add up to, the quotas are not all met), the network is loopback (--delay adds a
+# delay, not a bandwidth), and the DDS threads of a node count against its machine's quota.
+# Usage: launch_scripts/machines.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 3 4 6 8"]
+#        [--modes "async sync"] [--scenes "scenes/bench_25.yaml scenes/bench_400.yaml"]
+#        [--steps 300] [--from-step 50] [--balance on|off] [--delay MEAN_MS,JITTER_MS]
+#        [--runs 5] [--out DIR] [--domain D]
+# Prints one JSON object per run ({"scene","mode","nodes","quota","steps_per_s","wait_fraction",
+# "cpu_ms_per_world_step","objects_ok",...}), then a summary: medians over the runs and the
+# speedup over the 1-machine run of the same scene and mode; plots speedup against machines
+# beside the ideal line in DIR/speedup_<scene>.png (gnuplot).
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+quota=0.25 period_us=5000 nodes_list="1 2 3 4 6 8" modes="async sync" steps=300 from_step=50
+balance=off delay="" runs=5 out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
+scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quota) quota=$2; shift 2 ;;
+    --period-us) period_us=$2; shift 2 ;;
+    --nodes) nodes_list=$2; shift 2 ;;
+    --modes) modes=$2; shift 2 ;;
+    --scenes) scenes=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --from-step) from_step=$2; shift 2 ;;
+    --balance) balance=$2; shift 2 ;;
+    --delay) delay=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --domain) domain=$2; shift 2 ;;
+    -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
+    *) echo "machines.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$balance" in on|off) ;; *) echo "machines.sh: --balance must be on or off" >&2; exit 2 ;; esac
+dsim_ensure_binaries sim_node
+if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
+  cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
+elif [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw cpu /sys/fs/cgroup/cgroup.controllers && [ -w /sys/fs/cgroup ]; then
+  cg_kind=v2 cg_root=/sys/fs/cgroup
+else
+  echo "machines.sh: no writable CPU cgroup (/sys/fs/cgroup/cpu or cgroup v2 cpu.max); run as root" >&2
+  exit 1
+fi
+acct_root=""
+[ "$cg_kind" = v1 ] && [ -w /sys/fs/cgroup/cpuacct ] && [ "$(stat -c %i /sys/fs/cgroup/cpuacct)" != "$(stat -c %i /sys/fs/cgroup/cpu)" ] &&
+  acct_root=/sys/fs/cgroup/cpuacct
+mkdir -p "$out"
+work=$(mktemp -d)
+groups=()
+remove_groups() {
+  for g in "${groups[@]}"; do
+    for _ in 1 2 3 4 5 6 7 8 9 10; do
+      rmdir "$g" 2>/dev/null && break
+      while read -r p; do kill -KILL "$p" 2>/dev/null || true; done <"$g/cgroup.procs"
+      sleep 0.1
+    done
+  done
+  groups=()
+}
+cleanup() { dsim_stop_children; remove_groups; rm -rf "$work"; }
+pids=()
+trap cleanup EXIT INT TERM
+q_us=$(python3 -c "print(max(1000, round($quota * $period_us)))")
+make_groups() {  # make_groups N: a machine per node; node k's groups are machine$k (cpu, cpuacct)
+  local n=$1 k g
+  for k in $(seq 1 "$n"); do
+    g=$cg_root/dsim_machine_$$_$k
+    mkdir "$g"
+    groups+=("$g")
+    if [ "$cg_kind" = v1 ]; then
+      echo "$period_us" >"$g/cpu.cfs_period_us"; echo "$q_us" >"$g/cpu.cfs_quota_us"; echo 262144 >"$g/cpu.shares"
+    else
+      grep -qw cpu "$cg_root/cgroup.subtree_control" || echo +cpu >"$cg_root/cgroup.subtree_control"
+      echo "$q_us $period_us" >"$g/cpu.max"; echo 10000 >"$g/cpu.weight"
+    fi
+    if [ -n "$acct_root" ]; then mkdir "$acct_root/dsim_machine_$$_$k"; groups+=("$acct_root/dsim_machine_$$_$k"); fi
+  done
+}
+results=$out/runs.jsonl
+: >"$results"
+for r in $(seq 1 "$runs"); do
+  for scene in $scenes; do
+    for mode in $modes; do
+      for n in $nodes_list; do
+        rm -f "$work"/m*.jsonl
+        make_groups "$n"
+        for k in $(seq 1 "$n"); do
+          acct=""
+          [ -n "$acct_root" ] && acct=$acct_root/dsim_machine_$$_$k
+          DSIM_INJECT_DELAY="$delay" sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } && shift && exec "$@"' \
+            "$cg_root/dsim_machine_$$_$k" "$acct" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
+            --mode "$mode" --steps "$steps" --domain "$domain" --balance "$balance" --metrics "$work/m$k.jsonl" 2>"$work/e$k.log" &
+          pids+=($!)
+        done
+        for p in "${pids[@]}"; do wait "$p" || { echo "machines.sh: a node failed:" >&2; cat "$work"/e*.log >&2; exit 1; }; done
+        pids=()
+        remove_groups
+        python3 "$DSIM_ROOT/tools/machines_run.py" --from-step "$from_step" --scene "$(basename "$scene" .yaml)" \
+          --mode "$mode" --quota "$quota" --round "$r" --delay "$delay" --balance "$balance" "$work"/m*.jsonl | tee -a "$results"
+        domain=$(( (domain + 1) % 230 ))
+      done
+    done
+  done
+done
+python3 "$DSIM_ROOT/tools/machines_run.py" --summary "$results" --plot-dir "$out" | tee "$out/summary.json"
