@@ -88,3 +88,7 @@ add_test(NAME soak_two_minutes
   COMMAND bash ${PROJECT_SOURCE_DIR}/launch_scripts/soak.sh --minutes 2 --out ${CMAKE_BINARY_DIR}/test_tmp/soak)
 set_tests_properties(soak_two_minutes PROPERTIES LABELS "integration;soak" TIMEOUT 300 RUN_SERIAL TRUE
   ENVIRONMENT "DSIM_BUILD_DIR=${CMAKE_BINARY_DIR};DSIM_SKIP_INSTALL=1")
+
+# The balance report's wait-based judgement on synthetic metrics (tools/balance_report_test.py).
+add_test(NAME BalanceReport.WaitJudgementOnSyntheticMetrics
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/balance_report_test.py)

@@ -22,6 +22,61 @@ import sys
 TARGETS = {"steps_to_balance": 10, "steps_to_rebalance": 20}
 
 
+# Balance judged by who waits: a node whose peers wait on it is the slow one, whatever its T.
+WAIT_LIMIT = 0.10   # every node's wait fraction at or below this is balanced
+WAIT_WINDOW = 5     # steps over which a node's wait fraction is taken
+
+
+def windowed_waits(per_step, nodes, steps, window=WAIT_WINDOW):
+    """step -> node -> the node's wait over its iteration and wait, over the last `window`
+    steps up to that one (per_step: step -> node -> record with iter_s and wait_s)."""
+    out = {}
+    for k, s in enumerate(steps):
+        recent = steps[max(0, k - window + 1):k + 1]
+        out[s] = {}
+        for n in nodes:
+            it = sum(per_step[t][n]["iter_s"] for t in recent)
+            wt = sum(per_step[t][n]["wait_s"] for t in recent)
+            out[s][n] = wt / (it + wt) if it + wt > 0 else 0.0
+    return out
+
+
+def settle_waits(waits, steps, after, until=-1, limit=WAIT_LIMIT, hold=10):
+    """Steps after `after` until every node's wait fraction is within `limit` for `hold` steps
+    running (counted to the first of them); -1: never before `until`."""
+    run = 0
+    for s in steps:
+        if s <= after or (until >= 0 and s >= until):
+            continue
+        run = run + 1 if max(waits[s].values()) <= limit else 0
+        if run == hold:
+            return s - hold + 1 - after
+    return -1
+
+
+def world_rate(per_step, nodes, steps, lo, hi):
+    """The world's steps per second from step lo to hi (the slowest node's records)."""
+    span = [s for s in steps if lo <= s <= hi]
+    if len(span) < 2:
+        return None
+    t0 = max(per_step[span[0]][n]["time_unix_s"] for n in nodes)
+    t1 = max(per_step[span[-1]][n]["time_unix_s"] for n in nodes)
+    return (span[-1] - span[0]) / (t1 - t0) if t1 > t0 else None
+
+
+def slow_node_agreement(per_step, waits, nodes, steps):
+    """The share of steps where the node with the largest T is the one that waits least (the
+    one its peers wait on): 1 where the rule's load signal names the slow node every step."""
+    if len(nodes) < 2 or not steps:
+        return None
+    agree = 0
+    for s in steps:
+        by_t = max(nodes, key=lambda n: per_step[s][n]["smoothed_iter_s"])
+        by_wait = min(nodes, key=lambda n: waits[s][n])
+        agree += by_t == by_wait
+    return agree / len(steps)
+
+
 def median(values):
     values = [v for v in values if v is not None]
     return statistics.median(values) if values else None
@@ -33,7 +88,8 @@ def within(v, limit):
 
 def aggregate(paths):
     runs = [json.load(open(p)) for p in paths]
-    keys = ["steps_to_balance", "spread_median_balanced", "migrations", "returned_moves",
+    keys = ["steps_to_balance", "steps_to_wait_balance", "wait_fraction_max_balanced",
+            "slow_node_agreement", "world_steps_per_s_before_load", "spread_median_balanced", "migrations", "returned_moves",
             "back_and_forth_after_balance", "work_ms_median", "speed_factor_median"]
     out = {"runs": len(runs), "rule": runs[0].get("rule") if runs else None,
            "isolation": runs[0].get("isolation") if runs else None,
@@ -54,9 +110,12 @@ def aggregate(paths):
             k: median([p[k] for p in phases]) for k in ("before_load", "under_load", "after_load")}
     loads = [r["load"] for r in runs if "load" in r]
     if loads:
-        for k in ["steps_to_rebalance", "steps_to_rebalance_after"]:
+        for k in ["steps_to_rebalance", "steps_to_rebalance_after", "steps_to_wait_balance",
+                  "steps_to_wait_balance_after"]:
             m = median([steps(l.get(k)) for l in loads])
-            out["median"][k] = -1 if m == float("inf") else m
+            out["median"]["load_" + k if k.startswith("steps_to_wait") else k] = \
+                -1 if m == float("inf") else m
+        out["median"]["load_world_steps_per_s"] = median([l.get("world_steps_per_s") for l in loads])
     out["objects_per_step"] = {"min": min(r["objects_per_step"]["min"] for r in runs),
                                "max": max(r["objects_per_step"]["max"] for r in runs)}
     out["objects_duplicated"] = sum(r["objects_duplicated"] for r in runs)
@@ -71,6 +130,15 @@ def aggregate(paths):
                 "median": within(out["median"]["steps_to_rebalance"], TARGETS["steps_to_rebalance"]),
                 "every_run": all(within(l["steps_to_rebalance"], TARGETS["steps_to_rebalance"])
                                  for l in loads)}
+        t["wait_balance_within_10_steps"] = {
+            "median": within(out["median"]["steps_to_wait_balance"], 10),
+            "every_run": all(within(r.get("steps_to_wait_balance"), 10) for r in runs)}
+        if loads:
+            t["wait_balance_under_and_after_load_within_20_steps"] = {
+                "median": within(out["median"]["load_steps_to_wait_balance"], 20) and
+                within(out["median"]["load_steps_to_wait_balance_after"], 20),
+                "every_run": all(within(l.get("steps_to_wait_balance"), 20) and
+                                 within(l.get("steps_to_wait_balance_after"), 20) for l in loads)}
         t["no_returns"] = {"median": (out["median"]["returned_moves"] or 0) == 0,
                            "every_run": all(r.get("returned_moves", 0) == 0 for r in runs)}
         if all("back_and_forth_after_balance" in r for r in runs):
@@ -187,6 +255,7 @@ def main():
                 return s - 9 - after
         return -1
 
+    waits = windowed_waits(per_step, nodes, steps)
     balanced = [v for s, v in spread.items() if s > a.start + 20 and (a.load_from < 0 or s < a.load_from)]
     work = [per_step[s][n].get("work_s") for s in steps for n in nodes if per_step[s][n].get("work_s")]
     speed = [per_step[s][n].get("speed_factor") for s in steps for n in nodes
@@ -211,6 +280,15 @@ def main():
         "spread_median_balanced": sorted(balanced)[len(balanced) // 2] if balanced else None,
         "work_ms_median": 1e3 * statistics.median(work) if work else None,
         "speed_factor_median": statistics.median(speed) if speed else None,
+        # Judged by waiting (WAIT_LIMIT over WAIT_WINDOW steps, every node), T beside it.
+        "steps_to_wait_balance": settle_waits(waits, steps, a.start,
+                                              a.load_from if a.load_from >= 0 else -1),
+        "wait_fraction_max_balanced": median(
+            [max(waits[s].values()) for s in steps
+             if s > a.start + 20 and (a.load_from < 0 or s < a.load_from)]),
+        "slow_node_agreement": slow_node_agreement(per_step, waits, nodes, steps),
+        "world_steps_per_s_before_load": world_rate(
+            per_step, nodes, steps, a.start + 20, a.load_from if a.load_from >= 0 else a.steps),
     }
     def rebalance(after, until):
         """Steps from `after` until balance again, counted from `after` but only once the load
@@ -233,7 +311,12 @@ def main():
             "after_load": sum(1 for s, *_ in returns if s >= a.load_until)}
         result["load"] = {"from": a.load_from, "until": a.load_until,
                           "steps_to_rebalance": rebalance(a.load_from, a.load_until),
-                          "steps_to_rebalance_after": rebalance(a.load_until, -1)}
+                          "steps_to_rebalance_after": rebalance(a.load_until, -1),
+                          "steps_to_wait_balance": settle_waits(waits, steps, a.load_from,
+                                                                a.load_until),
+                          "steps_to_wait_balance_after": settle_waits(waits, steps, a.load_until),
+                          "world_steps_per_s": world_rate(per_step, nodes, steps, a.load_from,
+                                                          a.load_until)}
     # Oscillation after balance: an object that went back to the node it had left, both moves
     # while nothing changed and the nodes were balanced (from the balance to the load's start,
     # from the balance under the load to its end; without the load, from the balance on).
