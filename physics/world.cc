@@ -492,6 +492,14 @@ double World::PointStiffness(const Body& sampled, const Body* other, double m_ef
   return k;
 }
 
+// Whether every point of A is farther from B's centre than any point inside B: CollideOneWay's
+// first test, shared so that a pair can be skipped before its vertices are computed.
+static bool OutOfReach(const Body& A, const Body& B) {
+  const double R = B.model->implicit_radius() + B.field.displacement_bound + 1e-9;
+  return (A.state.p_WB - B.state.p_WB).norm() >
+         R + A.model->bounding_radius() + A.max_vertex_displacement;
+}
+
 void World::CollideOneWay(int ia, int ib, bool* touching) {
   Body& A = bodies_[ia];
   Body& B = bodies_[ib];
@@ -513,8 +521,7 @@ void World::CollideOneWay(int ia, int ib, bool* touching) {
   // Every point inside B is within R of B's centre.
   const double R = mB.implicit_radius() + B.field.displacement_bound + 1e-9;
   const double R2 = R * R;
-  if ((A.state.p_WB - B.state.p_WB).norm() > R + mA.bounding_radius() + A.max_vertex_displacement)
-    return;
+  if (OutOfReach(A, B)) return;
   // The same bound on F = G^(2/e1), which costs one power less per sample.
   const double e1 = mB.shape().e1;
   const double F_margin = e1 == 1.0 ? G_margin * G_margin : std::pow(G_margin, 2.0 / e1);
@@ -727,6 +734,16 @@ void World::ComputeLoads() {
     if (!a.owned && !b.owned) continue;
     ++stats_.candidate_pairs;
     const bool remote = !a.owned || !b.owned;
+    // A pair whose centres are out of reach both ways has nothing to test (CollideOneWay would
+    // return at once): a remote body's vertices are not computed for it.
+    if (remote && OutOfReach(a, b) && OutOfReach(b, a)) {
+      const double share = a.owned && b.owned ? 0.5 : 1.0;
+      const double dt = cost_timer_.Item(a.owned ? i : -1, share, b.owned ? j : -1, share);
+      stats_.pairs_s += dt;
+      stats_.remote_pairs_s += dt;
+      ++stats_.remote_pairs;
+      continue;
+    }
     if (remote) stats_.remote_vertex_updates += !bodies_[a.owned ? j : i].vertices_current;
     UpdateVertices(bodies_[i]);
     UpdateVertices(bodies_[j]);
