@@ -37,13 +37,7 @@ measure() {
   DSIM_QOS_FILE=$qos "$DSIM_BIN/dsim" bridge --domain "$domain" --port 0 > "$work/bridge.out" 2> "$work/bridge.log" &
   bridge=$!
   pids+=($bridge)
-  for _ in $(seq 1 300); do
-    [ -s "$work/bridge.out" ] && break
-    kill -0 "$bridge" 2>/dev/null || { cat "$work/bridge.log" >&2; exit 1; }
-    sleep 0.1
-  done
-  port=$(head -1 "$work/bridge.out" | jq -r .port)
-  [ -n "$port" ] && [ "$port" != "null" ] || { echo "bridge_bench.sh: the bridge did not listen" >&2; cat "$work/bridge.log" >&2; exit 1; }
+  port=$(dsim_bridge_port "$bridge" "$work/bridge.out" "$work/bridge.log")
   client=$(timeout $((duration + 120)) "$DSIM_BIN/bridge_bench_client" --port "$port" --warmup 3 --duration "$duration" \
     --bridge-pid "$bridge" 2> "$work/client.log") || { cat "$work/client.log" "$work/bridge.log" >&2; exit 1; }
   kill -TERM "$bridge"

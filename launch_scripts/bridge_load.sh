@@ -48,13 +48,7 @@ measure() {
   "$DSIM_BIN/dsim" bridge --domain "$domain" --port 0 --send-buffer "$send_buffer" > "$work/bridge.out" 2> "$work/bridge.log" &
   bridge=$!
   pids+=($bridge)
-  for _ in $(seq 1 300); do
-    [ -s "$work/bridge.out" ] && break
-    kill -0 "$bridge" 2>/dev/null || { cat "$work/bridge.log" >&2; exit 1; }
-    sleep 0.1
-  done
-  port=$(head -1 "$work/bridge.out" | jq -r .port)
-  [ -n "$port" ] && [ "$port" != "null" ] || { echo "bridge_load.sh: the bridge did not listen" >&2; exit 1; }
+  port=$(dsim_bridge_port "$bridge" "$work/bridge.out" "$work/bridge.log")
   for k in $(seq 1 "$clients"); do
     "$DSIM_BIN/bridge_bench_client" --port "$port" --warmup 3 --duration "$((duration + 2))" > "$work/client_$k.json" 2> "$work/client_$k.log" &
     client_pids+=($!) pids+=($!)

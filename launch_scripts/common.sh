@@ -36,6 +36,21 @@ dsim_ensure_binaries() {
   done
 }
 
+# The port of a `dsim bridge` started in the background (pid $1) with its stdout in file $2
+# and its stderr in file $3, once it listens (at most 30 s); exits the script, showing the
+# bridge's log, if it stops or does not listen.
+dsim_bridge_port() {
+  local pid=$1 out=$2 log=$3 port
+  for _ in $(seq 1 300); do
+    [ -s "$out" ] && break
+    kill -0 "$pid" 2>/dev/null || { cat "$log" >&2; exit 1; }
+    sleep 0.1
+  done
+  port=$(head -1 "$out" | jq -r .port)
+  [ -n "$port" ] && [ "$port" != "null" ] || { echo "$(basename "$0"): the bridge did not listen" >&2; cat "$log" >&2; exit 1; }
+  echo "$port"
+}
+
 # Stops what the script started: on exit, Ctrl-C or SIGTERM every pid in the array `pids`
 # (append each background child to it) is killed and waited for, and the folders given here
 # are removed. Sets pids=().
