@@ -38,6 +38,9 @@ std::string Text(sqlite3_stmt* s, int col) {
   return t ? reinterpret_cast<const char*>(t) : "";
 }
 
+// How long a connection waits for another's lock before it reports the file busy.
+constexpr int kBusyTimeoutMs = 5000;
+
 }  // namespace
 
 RecordWriter::RecordWriter(const std::string& path,
@@ -52,6 +55,9 @@ RecordWriter::RecordWriter(const std::string& path,
     db_ = nullptr;
     throw RecordError("cannot create " + path + ": " + msg);
   }
+  // A reader that opens the file while it is being set up (a tool or test polling for the
+  // recording) holds a lock for a moment: wait for it rather than fail with "database is locked".
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);
   try {
     Exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL;", path);
     Exec(
@@ -138,6 +144,7 @@ RecordReader::RecordReader(const std::string& path) {
     db_ = nullptr;
     throw RecordError("cannot open " + path + ": " + msg);
   }
+  sqlite3_busy_timeout(db_, kBusyTimeoutMs);  // a recorder setting the file up holds it briefly
   // Not an SQLite file, or one without our tables: sqlite3_open succeeds on anything and
   // the first query tells.
   std::map<std::string, std::string> meta;
