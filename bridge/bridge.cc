@@ -254,10 +254,14 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
   // 4 MiB (half a second of bench_400 at 100 steps/s); every client a send buffer of the rest.
   const size_t handoff_limit = std::min(o.memory_budget_bytes / 4, size_t{4} << 20);
   if (o.memory_budget_bytes < handoff_limit + o.send_buffer_bytes) {
+    // The smallest budget B with B - min(B / 4, 4 MiB) >= the send buffer.
+    const size_t least = o.send_buffer_bytes * 4 / 3 + 1 <= (size_t{16} << 20)
+                             ? o.send_buffer_bytes * 4 / 3 + 1
+                             : o.send_buffer_bytes + (size_t{4} << 20);
     throw std::invalid_argument("--memory-budget " + std::to_string(o.memory_budget_bytes) +
                                 " leaves no room for one client's --send-buffer of " +
                                 std::to_string(o.send_buffer_bytes) + " bytes; give at least " +
-                                std::to_string(o.send_buffer_bytes * 4 / 3 + 1) + " bytes");
+                                std::to_string(least) + " bytes");
   }
   const size_t max_clients = (o.memory_budget_bytes - handoff_limit) / o.send_buffer_bytes;
   for (const std::string& t : o.topics) topics::Get(t);  // throws naming the known topics

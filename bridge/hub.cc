@@ -310,7 +310,7 @@ bool Hub::Enqueue(ConnectionId id, Session& s, Frame frame) {
         " bytes) for this client so far, oldest first; it reads slower than the data comes";
     if (!s.queue.Push(
             Frame{false, false, StatusJson(StatusLevel::kWarning, msg, "dsim.send_buffer")},
-            transport_->Held(id))) {
+            held)) {  // nothing was sent since: the socket holds what it did
       s.closing = true;
       transport_->Close(id, kClosePolicyViolation, "send buffer limit reached by replies");
       return false;
