@@ -6,9 +6,9 @@ dsim_add_library(NAME dsim_ownership ALIAS ownership
     claim_table.cc membership.cc adoption_rule.cc migration.cc step_gate.cc freeze_guard.cc world_checker.cc
     startup_claims.cc
   HEADERS
-    claim_order.h claim_table.h membership.h adoption_rule.h migration.h step_gate.h freeze_guard.h
+    claim_table.h membership.h adoption_rule.h migration.h step_gate.h freeze_guard.h
     world_checker.h startup_claims.h
-  PUBLIC_LIBS Eigen3::Eigen dsim::balancer)
+  PUBLIC_LIBS Eigen3::Eigen dsim::common dsim::balancer)
 
 dsim_add_test(NAME ownership_test
   SOURCES

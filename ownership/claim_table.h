@@ -2,9 +2,9 @@
 // ClaimTable: the claim (owner, epoch) on every object of the world as one node knows it, and
 // the hand-overs to that node that wait for their step (hand-over holds).
 //
-// Claims are ordered by claim_order.h: a higher epoch supersedes a lower one; under one epoch
-// claimed by two nodes the lower node id holds, on every node alike. A hand-over to this node
-// is installed between steps only (its state is after the sender's step H, the receiver
+// Claims are ordered by common/claim_order.h: a higher epoch supersedes a lower one; under one
+// epoch claimed by two nodes the lower node id holds, on every node alike. A hand-over to this
+// node is installed between steps only (its state is after the sender's step H, the receiver
 // integrates from H + 1); until then it is a hold, and it counts as this node's claim whenever
 // it supersedes the claim known (Current): a state of the sender under the old epoch is stale,
 // and a second claim of the hand-over's epoch by a higher node loses to it.
@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "ownership/claim_order.h"
+#include "common/claim_order.h"
 
 namespace dsim::ownership {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ownership/claim_order.h"
+#include "common/claim_order.h"
 
 namespace dsim {
 

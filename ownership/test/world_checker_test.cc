@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "ownership/claim_order.h"
+#include "common/claim_order.h"
 
 namespace dsim {
 namespace {
