@@ -1,3 +1,13 @@
+# The node's components that need no DDS: each a class with its unit test in test/.
+dsim_add_library(NAME dsim_sim_components ALIAS sim_components
+  SOURCES music_agent.cc
+  HEADERS music_agent.h
+  PUBLIC_LIBS dsim::musicworld dsim::physics dsim::wire dsim::idl)
+
+dsim_add_test(NAME sim_components_test
+  SOURCES test/music_agent_test.cc
+  LIBS dsim::sim_components)
+
 # DDS glue of the physics: the node (the physics is dsim::physics, in physics/; the
 # participant seam is dsim::dds, in dds/).
 dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
@@ -5,7 +15,7 @@ dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
     dds/sim_node.cc dds/endpoints.cc dds/publish.cc dds/receive.cc dds/ownership_glue.cc
     dds/commands.cc dds/lifecycle.cc dds/metrics.cc dds/musicworld_glue.cc
   HEADERS dds/sim_node.h
-  PUBLIC_LIBS dsim::dds dsim::ownership dsim::physics dsim::wire dsim::idl nlohmann_json::nlohmann_json
+  PUBLIC_LIBS dsim::sim_components dsim::dds dsim::ownership dsim::physics dsim::wire dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS dsim::balancer dsim::musicworld spdlog::spdlog)
 
 dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc

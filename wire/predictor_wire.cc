@@ -41,6 +41,19 @@ std::string ValidateSensorSample(const SensorSample& s) {
   return "";
 }
 
+std::string ValidatePredictedPose(const PredictedPose& p) {
+  bool finite = true;
+  for (double x : p.position()) finite = finite && std::isfinite(x);
+  for (double x : p.velocity()) finite = finite && std::isfinite(x);
+  for (double x : p.orientation()) finite = finite && std::isfinite(x);
+  if (!finite) return "non-finite value";
+  const auto& q = p.orientation();
+  if (p.has_orientation() &&
+      std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) > 1e-3)
+    return "orientation is not a unit quaternion";
+  return "";
+}
+
 std::string ValidatePredictionEvent(const PredictionEvent& e) {
   if (e.kind() < PREDICTION_MODEL_SWITCH || e.kind() > PREDICTION_BRAKING)
     return "unknown kind " + std::to_string(e.kind()) + " (PREDICTION_* are 1..4)";

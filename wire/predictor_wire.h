@@ -20,6 +20,11 @@ int64_t RealtimeNowNs();
 // Empty if the sample is usable; else why not (non-finite values, a non-unit quaternion).
 std::string ValidateSensorSample(const SensorSample& s);
 
+// Empty if a predicted pose is usable; else why not (a non-finite position, velocity,
+// orientation or target time; with has_orientation, an orientation that is not a unit
+// quaternion within 1e-3).
+std::string ValidatePredictedPose(const PredictedPose& p);
+
 // Empty if the alarm is usable; else why not (an unknown kind, a nis or lead that is negative
 // or not finite).
 std::string ValidatePredictionEvent(const PredictionEvent& e);

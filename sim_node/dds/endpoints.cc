@@ -46,11 +46,11 @@ void SimNode::Impl::OpenDds() {
   own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
                                     dds::qos::kCommand, &wake);
-  if (stick_of.empty()) return;
+  if (!music->has_sticks()) return;
   pose_r = participant->CreateReader(
       participant->GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
       dds::qos::kSensorStream, &wake);
-  if (instrument_of.empty()) return;
+  if (!music->has_instruments()) return;
   alarm_r = participant->CreateReader(
       participant->GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
       dds::qos::kEventLog, &wake);

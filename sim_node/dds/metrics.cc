@@ -125,8 +125,8 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
       migration.counts().offers_refused;  // by the receivers of this node's offers
   j["offers_declined"] = migration.counts().offers_declined;  // offers to this node it did not take
   j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
-  j["sounds_scheduled"] = sounds_scheduled;
-  j["sounds_cancelled"] = sounds_cancelled;
+  j["sounds_scheduled"] = music->sounds_scheduled();
+  j["sounds_cancelled"] = music->sounds_cancelled();
   j["commands_applied"] = commands_applied;
   int seen = 0;
   for (const auto& r : remote) seen += r.valid;

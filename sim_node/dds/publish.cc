@@ -47,7 +47,7 @@ void SimNode::Impl::PublishOwnedStates(bool all) {
     if (!Owns(i)) continue;
     if (world->body(i).status == BodyStatus::kRemoved) continue;
     const bool fixed = world->body(i).model->fixed();
-    if (all || !fixed || world->step() % fixed_publish_period == 0 || IsStick(i)) {
+    if (all || !fixed || world->step() % fixed_publish_period == 0 || music->IsStick(i)) {
       step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
                                                static_cast<uint64_t>(world->step())));
     }
@@ -145,13 +145,6 @@ double SimNode::Impl::OwnedCost() const {
     if (Owns(i)) c += object_costs[static_cast<size_t>(i)].cost_s();
   }
   return c;
-}
-
-bool SimNode::Impl::IsStick(int i) const {
-  for (const auto& [sensor, body] : stick_of) {
-    if (body == i) return true;
-  }
-  return false;
 }
 
 int SimNode::Impl::OwnedCount() const {

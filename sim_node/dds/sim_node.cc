@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/cpu_clock.h"
+#include "common/realtime.h"
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {
@@ -133,7 +134,9 @@ void SimNode::Impl::Configure() {
     metrics.open(opt.metrics_path);
     if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
   }
-  ConfigureMusic();
+  music = std::make_unique<MusicWorldAgent>(
+      me, scene, world.get(), [this](int i) { return Owns(i); },
+      [this](const SoundEvent& e) { sound_w.Write(e); });
   OpenDds();
 }
 
@@ -166,7 +169,7 @@ int SimNode::Impl::Run() {
     ApplyPendingAdds();
     ApplyArrivals();
     MaybeDropJoinReader();
-    MoveSticks();
+    music->MoveSticks(RealtimeNowNs());
     const auto t0 = Clock::now();
     const double cpu0 = ThreadCpuS();
     BeginQuotaSample(cpu0);

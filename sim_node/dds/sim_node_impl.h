@@ -11,7 +11,7 @@
 //   commands.cc        operator commands
 //   lifecycle.cc       start-up, joining a running world, leaving
 //   metrics.cc         the metrics records and summary
-//   musicworld_glue.cc the MusicWorld block below
+//   musicworld_glue.cc the poses and alarms for the MusicWorld agent
 // Private to sim_node/dds: it includes Fast DDS and the generated IDL types.
 #include <CommandPubSubTypes.h>
 #include <ModalStateBatchPubSubTypes.h>
@@ -48,7 +48,6 @@
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
 #include "dds/writer.h"
-#include "musicworld/strike_policy.h"
 #include "ownership/adoption_rule.h"
 #include "ownership/claim_table.h"
 #include "ownership/freeze_guard.h"
@@ -60,6 +59,7 @@
 #include "physics/world.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/dds/wake.h"
+#include "sim_node/music_agent.h"
 
 namespace dsim {
 
@@ -272,7 +272,6 @@ struct SimNode::Impl {
   double OwnedCost() const;
   // The work NodeTiming.cost_s carries: 0 where it tells nothing of the node's speed.
   double PublishedWork() const;
-  bool IsStick(int i) const;
   std::vector<balancer::NodeLoad> Loads() const;
   void Reject(const std::string& kind, const std::string& detail);
 
@@ -347,59 +346,13 @@ struct SimNode::Impl {
   void WriteSummary(int64_t steps_done, double total_iter_s, double total_wait_s,
                     const nlohmann::json& final_states);
 
-  // ---- MusicWorld (musicworld_glue.cc) ------------------------------------------------------
-  // The fields and methods below are the MusicWorld glue; they stay together in this block.
-  // MusicWorld (thesis 3.3-3.4): sticks bound to tracked sensors follow their predicted poses;
-  // the strikes, cancellations and re-arms are musicworld::StrikePolicy's (the rules, their
-  // tolerances and their reasons are in musicworld/strike_policy.h): a stick tip predicted
-  // (lead ~1/15 s) to enter an instrument this node owns schedules a SoundEvent for the
-  // predicted time, cancelled before its release on a PredictionEvent (CheckCancellations) or
-  // at the last estimates of now (CheckArrivals).
-  struct SensorPoses {
-    PredictedPose render, sound;  // leads nearest 1/30 s and 1/15 s
-    bool has_render = false, has_sound = false;
-  };
-  // The instruments as the strike policy sees them: this node's world.
-  struct WorldInstruments : musicworld::InstrumentGeometry {
-    explicit WorldInstruments(const Impl* n) : node(n) {}
-    bool Inside(int body, const Eigen::Vector3d& x) const override;
-    Eigen::Vector3d Outward(int body, const Eigen::Vector3d& x) const override;
-    const Impl* node;
-  };
-  std::map<uint32_t, int> stick_of;       // sensor id -> stick body index
-  std::map<int, uint32_t> instrument_of;  // body index -> INSTRUMENT_*
-  std::map<uint32_t, SensorPoses> poses;
-  WorldInstruments instruments_seen{this};
-  // Its sound ids 1, 2, ... are the low bits of this node's SoundEvent ids.
-  musicworld::StrikePolicy strike_policy{instruments_seen};
-  std::map<uint64_t, SoundEvent> sounds_pending;  // by the policy's sound id, until their release
-  int64_t sounds_scheduled = 0, sounds_cancelled = 0;
-  DataReader* pose_r = nullptr;
-  DataReader* alarm_r = nullptr;
+  // ---- MusicWorld (sim_node/music_agent.h; its samples taken in musicworld_glue.cc) -------
+  std::unique_ptr<MusicWorldAgent> music;
+  DataReader* pose_r = nullptr;   // PredictedPose, where the scene binds sensors to sticks
+  DataReader* alarm_r = nullptr;  // PredictionEvent, where it has instruments
   dds::Writer<SoundEvent> sound_w;
-  static constexpr double kRenderLeadS = 1.0 / 30, kSoundLeadS = 1.0 / 15;
-
-  void ConfigureMusic();
-  static bool FinitePose(const PredictedPose& p);
+  // The poses and alarms taken from the readers, handed to `music`.
   void ProcessPoses();
-  static musicworld::TipPose TipOf(const PredictedPose& p);
-  // The tip predicted at p (position at p.target_t_ns) against the instruments this node owns.
-  void DetectStrikes(uint32_t sensor, const PredictedPose& p);
-  // An alarm of the predictor (validated): the policy's cancellations (StrikePolicy::OnAlarm).
-  void CheckCancellations(const PredictionEvent& e);
-  // The SoundEvent code (CANCEL_*) of a cancellation's reason.
-  static uint32_t CancelCode(musicworld::CancelReason r);
-  // The unit outward normal from an inside-outside gradient (up where it vanishes).
-  static Eigen::Vector3d Outward(const Eigen::Vector3d& grad);
-  // Publishes the cancellations of pending sounds that the policy decided, with their evidence.
-  void CancelSounds(const musicworld::Decisions& d);
-  // The bank's estimate of where the sensor is now and how fast it moves (p, at lead 0): the
-  // policy's check at the last two estimates before a sound's release
-  // (StrikePolicy::OnEstimateNow).
-  void CheckArrivals(uint32_t sensor, const PredictedPose& p);
-  // Sticks this node owns follow their sensors' poses predicted for rendering (kinematic:
-  // fixed bodies whose state is set, not integrated).
-  void MoveSticks();
 };
 
 }  // namespace dsim
