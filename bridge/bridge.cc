@@ -33,7 +33,7 @@
 #include "idl/topic_types.h"
 #include "physics/scene.h"
 #include "sound/synth.h"
-#include "wire/wire.h"
+#include "wire/remote_world.h"
 
 namespace dsim {
 namespace {
@@ -392,36 +392,34 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                KitJson(scene_config.get(), o.client_sensors).dump(), "kit");
 
   // The scene: models from ObjectSpec, states from ModalState (both read whether advertised
-  // or not). Rejected samples are forwarded on their channels as they came, but not drawn.
+  // or not), as a subscriber's world holds them (wire::RemoteWorld: validated, each object's
+  // states in the order of the claims). Rejected samples are forwarded on their channels as
+  // they came, but not drawn; nor is a state older than the one drawn, or one that came before
+  // its object's ObjectSpec (counted in the summary).
   bridge::SceneChannels scene(o.vertex_tolerance_m);
+  wire::RemoteWorld world;
   dds::RejectCounter rejected("dsim bridge");
-  std::map<int, int> mode_count;  // object id -> its model's modes
   std::vector<bridge::Outgoing> batch;
   auto on_spec = [&](const ObjectSpec& spec, uint64_t ts) {
-    ObjectDescription d;
-    std::string why = spec.object_id() < 1 ? "object id 0" : wire::FromObjectSpec(spec, &d);
-    if (why.empty()) {
-      d.id = static_cast<int>(spec.object_id());
-      why = scene.SetModel(d);
-    }
+    const std::string why = world.OnSpec(spec);
     if (!why.empty()) {
       rejected.Reject("ObjectSpec", "object " + std::to_string(spec.object_id()) + ": " + why);
       return;
     }
-    mode_count[d.id] = d.modes;
-    batch.push_back(
-        {model_ch, ts, scene.ObjectModelJson(d.id), std::to_string(d.id), false, false});
+    const int id = static_cast<int>(spec.object_id());
+    scene.SetModel(id, world.Find(spec.object_id())->model);
+    batch.push_back({model_ch, ts, scene.ObjectModelJson(id), std::to_string(id), false, false});
   };
   auto on_state = [&](const ModalState& m, uint64_t ts) {
-    const auto mc = mode_count.find(static_cast<int>(m.object_id()));
-    ObjectState st;
-    const std::string why = wire::FromModalState(
-        m, mc == mode_count.end() ? wire::kWireModes : std::min(mc->second, wire::kWireModes), &st);
-    if (!why.empty()) {
-      rejected.Reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + why);
+    const wire::Admission a = world.OnState(m, static_cast<int64_t>(ts));
+    if (a.kind == wire::Admission::kInvalid) {
+      rejected.Reject("ModalState", "object " + std::to_string(m.object_id()) + ": " + a.why);
       return;
     }
-    scene.SetState(static_cast<int>(m.object_id()), st.p_WB, st.q_WB, st.modes, m.owner_node(), ts);
+    if (a.kind != wire::Admission::kAccepted) return;
+    const wire::RemoteWorld::Object& held = *world.Find(m.object_id());
+    scene.SetState(static_cast<int>(m.object_id()), held.state.p_WB, held.state.q_WB,
+                   held.state.modes, held.owner, ts);
   };
 
   std::atomic<bool> failed{false};
@@ -630,7 +628,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                              {"published", published},
                              {"connections", connections},
                              {"objects", scene.object_count()},
-                             {"models", scene.model_count()},
+                             {"models", world.model_count()},
+                             {"states_older", world.states_older()},
+                             {"states_before_spec", world.states_before_spec()},
                              {"http_requests", server.http_requests()},
                              {"unauthorized", server.unauthorized()},
                              {"client_publish",

@@ -4,7 +4,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 #include "common/json_util.h"
@@ -86,17 +85,6 @@ std::array<double, 3> OwnerColor(uint32_t owner) {
   return {kColors[k][0], kColors[k][1], kColors[k][2]};
 }
 
-// Models are shared by bodies with equal descriptions (the id aside): the key is every field.
-std::string ModelKey(const ObjectDescription& d) {
-  char buf[512];
-  std::snprintf(buf, sizeof(buf), "%a %a %a %a %a|%a %a %a %a %a|%d %d %d %a %d", d.shape.size.x(),
-                d.shape.size.y(), d.shape.size.z(), d.shape.e1, d.shape.e2, d.material.density,
-                d.material.youngs_modulus, d.material.poisson_ratio, d.material.rayleigh_alpha,
-                d.material.rayleigh_beta, d.modes, d.mesh_vertices, d.spike_count, d.spike_height,
-                d.fixed ? 1 : 0);
-  return buf;
-}
-
 // The modes a client can drive from ModalState.
 int WireModes(const ObjectModel& m) { return std::min(m.mode_count(), kModalStateModes); }
 
@@ -112,24 +100,14 @@ SceneChannels::SceneChannels(double vertex_tolerance_m) : tolerance_(vertex_tole
   if (!(vertex_tolerance_m >= 0)) throw std::invalid_argument("vertex tolerance must be >= 0 m");
 }
 
-std::string SceneChannels::SetModel(const ObjectDescription& d) {
-  const std::string key = ModelKey(d);
-  auto m = models_.find(key);
-  if (m == models_.end()) {
-    try {
-      m = models_.emplace(key, std::make_shared<const ObjectModel>(d)).first;
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-  }
-  Object& o = objects_[d.id];
-  if (o.model != m->second) {
-    o.model = m->second;
-    o.is_fixed = d.fixed;
+void SceneChannels::SetModel(int id, std::shared_ptr<const ObjectModel> model) {
+  if (!model) throw std::invalid_argument("object " + std::to_string(id) + ": no model");
+  Object& o = objects_[id];
+  if (o.model != model) {
+    o.model = std::move(model);
     o.mesh_sent = false;
     if (o.has_state) o.new_state = true;
   }
-  return "";
 }
 
 bool SceneChannels::HasModel(int id) const {
@@ -162,7 +140,7 @@ std::string SceneChannels::ObjectModelJson(int id) const {
     out += "]";
   }
   out += "],\"is_fixed\":";
-  out += it->second.is_fixed ? "true" : "false";
+  out += m.fixed() ? "true" : "false";
   out += "}";
   return out;
 }

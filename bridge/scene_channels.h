@@ -38,9 +38,9 @@ class SceneChannels {
   // vertex_tolerance_m: a displacement change below this at every vertex resends no mesh.
   explicit SceneChannels(double vertex_tolerance_m = 1e-4);
 
-  // The model of object d.id (built once per distinct description). Returns "" or why the
-  // description builds no model. A new model for an object resends its mesh.
-  std::string SetModel(const ObjectDescription& d);
+  // The model of object `id` (not null; wire::RemoteWorld builds it from the object's
+  // ObjectSpec, once per distinct description). A new model for an object resends its mesh.
+  void SetModel(int id, std::shared_ptr<const ObjectModel> model);
   bool HasModel(int id) const;
   int object_count() const { return static_cast<int>(objects_.size()); }
 
@@ -66,13 +66,9 @@ class SceneChannels {
   // subscribes to them): an object's mesh then goes out at its first state after that changes.
   Tick Advance(bool with_entities = true);
 
-  // The number of distinct models built (bodies with equal descriptions share one).
-  int model_count() const { return static_cast<int>(models_.size()); }
-
  private:
   struct Object {
     std::shared_ptr<const ObjectModel> model;
-    bool is_fixed = false;
     bool has_state = false;
     bool new_state = false;
     bool mesh_sent = false;
@@ -87,7 +83,6 @@ class SceneChannels {
   std::string EntityJson(int id, const Object& o, const Eigen::VectorXd& displacement) const;
 
   double tolerance_;
-  std::map<std::string, std::shared_ptr<const ObjectModel>> models_;
   std::map<int, Object> objects_;
 };
 

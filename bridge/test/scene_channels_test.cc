@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace dsim::bridge {
 namespace {
@@ -17,6 +19,10 @@ ObjectDescription Description(int id, int modes) {
   return d;
 }
 
+std::shared_ptr<const ObjectModel> Model(int id, int modes) {
+  return std::make_shared<const ObjectModel>(Description(id, modes));
+}
+
 // Object `id`'s entity in a SceneUpdate.
 const json* Entity(const json& update, int id) {
   for (const json& e : update["entities"]) {
@@ -27,7 +33,7 @@ const json* Entity(const json& update, int id) {
 
 TEST(SceneChannels, ObjectModelHoldsTheMeshAndEveryWireModePerVertex) {
   SceneChannels s;
-  ASSERT_EQ(s.SetModel(Description(3, 14)), "");
+  s.SetModel(3, Model(3, 14));
   const ObjectModel model(Description(3, 14));
   const json j = json::parse(s.ObjectModelJson(3));
   const int V = model.vertex_count();
@@ -46,16 +52,13 @@ TEST(SceneChannels, ObjectModelHoldsTheMeshAndEveryWireModePerVertex) {
     }
   }
   EXPECT_EQ(j["indices"][4].get<int>(), model.mesh().triangles[1][1]);
-  EXPECT_EQ(s.SetModel(Description(4, 14)), "");
-  EXPECT_EQ(s.model_count(), 1);  // equal descriptions share a model
-  ObjectDescription bad = Description(5, 12);
-  bad.shape.size.x() = -1;
-  EXPECT_NE(s.SetModel(bad), "");
+  EXPECT_THROW(s.ObjectModelJson(4), std::logic_error);  // no model
+  EXPECT_THROW(s.SetModel(4, nullptr), std::invalid_argument);
 }
 
 TEST(SceneChannels, MeshesGoOutWhenTheModesMoveAVertexTransformsWithEveryState) {
   SceneChannels s(1e-4);
-  ASSERT_EQ(s.SetModel(Description(1, 12)), "");
+  s.SetModel(1, Model(1, 12));
   const ObjectModel model(Description(1, 12));
   Eigen::VectorXd q = Eigen::VectorXd::Zero(12);
   const Eigen::Quaterniond rot(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
@@ -131,7 +134,7 @@ TEST(SceneChannels, AStateBeforeItsModelGetsItsMeshWhenTheModelComes) {
   SceneChannels::Tick t = s.Advance();
   EXPECT_FALSE(t.transforms.empty());
   EXPECT_TRUE(t.update.empty());
-  ASSERT_EQ(s.SetModel(Description(8, 12)), "");
+  s.SetModel(8, Model(8, 12));
   t = s.Advance();
   EXPECT_FALSE(t.update.empty());
 }
