@@ -139,7 +139,7 @@ bool SimNode::Impl::AddObject(const Command& c) {
   }
   claims.Add({owner, 1});
   remote.emplace_back();
-  object_costs.emplace_back();
+  meter.AddObject();
   world->SetOwned(i, owner == me);
   if (owner == me) {
     PublishSpec(i);

@@ -25,11 +25,11 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"iter_s\":";
   AppendJsonNumber(line, iter_s, 6);
   line += ",\"smoothed_iter_s\":";
-  AppendJsonNumber(line, load.iteration_s(), 6);
+  AppendJsonNumber(line, meter.load().iteration_s(), 6);
   line += ",\"work_s\":";
-  AppendJsonNumber(line, load.work_s(), 6);
+  AppendJsonNumber(line, meter.load().work_s(), 6);
   line += ",\"speed_factor\":";
-  AppendJsonNumber(line, load.speed_factor(), 4);
+  AppendJsonNumber(line, meter.load().speed_factor(), 4);
   line += ",\"wait_s\":";
   AppendJsonNumber(line, wait_s, 6);
   line += ",\"objects\":" + std::to_string(OwnedCount());

@@ -21,7 +21,7 @@ void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
   if (claims.Move(i, owner, epoch)) {
     world->SetOwned(i, false);
     migration.Released(i);
-    restart_smoothing = true;
+    meter.RestartSmoothing();
     ++released;
     spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me,
                  world->body(i).id, owner, epoch);
@@ -29,8 +29,8 @@ void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
 }
 
 void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
-  restart_smoothing = true;
-  object_costs[static_cast<size_t>(i)].Clear();
+  meter.RestartSmoothing();
+  meter.ClearObjectCost(i);
   migration.Taken(i);
   world->SetState(i, s);
   claims.Set(i, {me, epoch});
@@ -216,7 +216,7 @@ void SimNode::Impl::ApplyMigrations() {
     RememberHandedOver(i, epoch);
     UnregisterState(i, epoch);
     world->SetOwned(i, false);
-    restart_smoothing = true;
+    meter.RestartSmoothing();
     spdlog::info("sim_node {}: migrated object {} to node {} after step {}", me, world->body(i).id,
                  d.to, now);
   }
@@ -245,11 +245,12 @@ void SimNode::Impl::MaybeOffer() {
   double measured = 0;
   for (int i = 0; i < world->body_count(); ++i) {
     if (Owns(i) && world->body(i).status == BodyStatus::kActive) {
-      mine.push_back({i, object_costs[static_cast<size_t>(i)].cost_s()});
+      mine.push_back({i, meter.cost(i).cost_s()});
       measured += mine.back().cost_s;
     }
   }
-  const double scale = measured > 0 && load.iteration_s() > 0 ? load.iteration_s() / measured : 1;
+  const double scale =
+      measured > 0 && meter.load().iteration_s() > 0 ? meter.load().iteration_s() / measured : 1;
   for (auto& o : mine) o.cost_s *= scale;
   const uint64_t hand_over_at = ownership::Migration::HandOverStep(world->step(), gate.bound());
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
@@ -258,7 +259,7 @@ void SimNode::Impl::MaybeOffer() {
     for (int i : t.objects) {
       migration.Offered(i, t.to, hand_over_at, Clock::now());
       PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at,
-                         object_costs[static_cast<size_t>(i)].cost_s() * scale);
+                         meter.cost(i).cost_s() * scale);
     }
   }
 }

@@ -96,7 +96,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.node_id(me);
   t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
   t.iter_s(last_iter_s);
-  t.smoothed_iter_s(load.iteration_s());
+  t.smoothed_iter_s(meter.load().iteration_s());
   t.wait_s(last_wait_s);
   t.objects(static_cast<uint32_t>(OwnedCount()));
   t.cost_s(PublishedWork());
@@ -135,14 +135,14 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
 // that factor means nothing: a node without objects computes a few us per step among its DDS
 // threads, too little to tell its speed by, unless a CPU quota gives it.
 double SimNode::Impl::PublishedWork() const {
-  return OwnedCount() > 0 || load.speed_from_quota() ? load.work_s() : 0.0;
+  return OwnedCount() > 0 || meter.load().speed_from_quota() ? meter.load().work_s() : 0.0;
 }
 
 // The measured cost of the owned objects per step (s), as the balancer weighs them.
 double SimNode::Impl::OwnedCost() const {
   double c = 0;
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i)) c += object_costs[static_cast<size_t>(i)].cost_s();
+    if (Owns(i)) c += meter.cost(i).cost_s();
   }
   return c;
 }
@@ -159,8 +159,8 @@ std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   // Like the peers' (from their NodeTiming, PublishedWork): the work per object and T / work,
   // unknown (0) where the published work is 0. Every node sees the same loads.
   const double work = PublishedWork();
-  v.push_back({me, load.iteration_s(), n, !stop, n ? load.work_s() / n : 0.0,
-               work > 0 ? load.speed_factor() : 0.0});
+  v.push_back({me, meter.load().iteration_s(), n, !stop, n ? meter.load().work_s() / n : 0.0,
+               work > 0 ? meter.load().speed_factor() : 0.0});
   for (const auto& [id, p] : members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,

@@ -331,7 +331,7 @@ void SimNode::Impl::ApplyArrivals() {
     }
     claims.Add({0, 0});
     remote.emplace_back();
-    object_costs.emplace_back();
+    meter.AddObject();
     world->SetOwned(i, false);
     HandleState(m, it->second.info);  // validated as any state: takes the owner and epoch
     spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id,

@@ -1,13 +1,10 @@
 #include "sim_node/dds/sim_node.h"
 
-#include <fcntl.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -17,35 +14,6 @@
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {
-
-namespace {
-
-// The calling thread's time on a CPU and waiting runnable (s) since it started, from the
-// scheduler's statistics (/proc/thread-self/schedstat: ns on a CPU, ns waiting runnable,
-// timeslices). false where the kernel does not keep them. The file is opened once per thread
-// and read again from its start each call (a read renews its contents): an open per step cost
-// about 2 % of a node's step on bench_400.
-bool ThreadSchedstat(double* on_cpu_s, double* runnable_wait_s) {
-  struct File {
-    int fd = ::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
-    ~File() {
-      if (fd >= 0) ::close(fd);
-    }
-  };
-  thread_local const File file;
-  if (file.fd < 0) return false;
-  char buf[128];
-  const ssize_t n = ::pread(file.fd, buf, sizeof buf - 1, 0);
-  if (n <= 0) return false;
-  buf[n] = '\0';
-  unsigned long long on_ns = 0, wait_ns = 0;
-  if (std::sscanf(buf, "%llu %llu", &on_ns, &wait_ns) != 2) return false;
-  *on_cpu_s = 1e-9 * static_cast<double>(on_ns);
-  *runnable_wait_s = 1e-9 * static_cast<double>(wait_ns);
-  return true;
-}
-
-}  // namespace
 
 OwnSpec ParseOwn(const std::string& text) {
   OwnSpec o;
@@ -129,7 +97,7 @@ void SimNode::Impl::Configure() {
   migration = ownership::Migration(me, balance);
   gate = ownership::StepGate(opt.async_bound, opt.sync);
   if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
-  object_costs.assign(n, {});
+  meter.ResizeObjects(static_cast<size_t>(n));
   if (!opt.metrics_path.empty()) {
     metrics.open(opt.metrics_path);
     if (!metrics) throw std::invalid_argument("cannot write --metrics " + opt.metrics_path);
@@ -144,9 +112,9 @@ void SimNode::Impl::Configure() {
 int SimNode::Impl::Run() {
   StartUp();
   running = true;
-  if (opt.balance && cpu_quota.Share() > 0)
+  if (opt.balance && meter.QuotaShare() > 0)
     spdlog::info("sim_node {}: the speed factor counts the CPU quota of {} ({:.3g} of a core)", me,
-                 cpu_quota.description(), cpu_quota.Share());
+                 meter.quota().description(), meter.QuotaShare());
   orphan_watch_from = Clock::now();
   int64_t done = 0;
   double total_iter = 0, total_wait = 0;
@@ -172,7 +140,7 @@ int SimNode::Impl::Run() {
     music->MoveSticks(RealtimeNowNs());
     const auto t0 = Clock::now();
     const double cpu0 = ThreadCpuS();
-    BeginQuotaSample(cpu0);
+    meter.BeginComputation(cpu0);
     world->Predict();
     const double cpu_predicted = ThreadCpuS();
     PublishOwnedStates(false);
@@ -216,8 +184,10 @@ int SimNode::Impl::Run() {
     cpu_parts.remote_vertex_updates += st.remote_vertex_updates;
     last_iter_s = compute;
     last_wait_s = waited;
-    MeasureIteration(done == 0, cpu);
-    UpdateCosts();
+    meter.EndIteration(done == 0, cpu);
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) meter.AddObjectCost(i, world->body(i).cost_s);
+    }
     const double cpu_timing = ThreadCpuS();
     PublishTiming();
     cpu_parts.publish += ThreadCpuS() - cpu_timing;
@@ -237,69 +207,6 @@ int SimNode::Impl::Run() {
   WriteSummary(done, total_iter, total_wait, final_states);
   spdlog::info("sim_node {}: stopped at step {} after {} steps", me, world->step(), done);
   return 0;
-}
-
-void SimNode::Impl::MeasureIteration(bool first, double cpu) {
-  // The speed: the stepping thread's time on a CPU and waiting runnable over the whole loop
-  // since the last iteration (waits at the gate are blocked time, in neither). Without
-  // schedstat, the time on a CPU of the compute and no wait: speed factor 1, T the CPU time.
-  double on_cpu = 0, wait = 0;
-  if (ThreadSchedstat(&on_cpu, &wait)) {
-    const double d_on = first ? cpu : on_cpu - sched_on_cpu_s;
-    const double d_wait = first ? 0.0 : wait - sched_wait_s;
-    sched_on_cpu_s = on_cpu;
-    sched_wait_s = wait;
-    on_cpu = d_on;
-    wait = d_wait;
-  } else {
-    if (!schedstat_missing_logged) {
-      spdlog::warn("sim_node {}: no /proc/thread-self/schedstat; the speed factor stays 1", me);
-      schedstat_missing_logged = true;
-    }
-    on_cpu = cpu;
-    wait = 0;
-  }
-  // The quota: what the group used besides the stepping thread during the computation
-  // (BeginQuotaSample), while the thread competed for it.
-  balancer::QuotaSample quota;
-  if (quota_share > 0) {
-    const double group = cpu_quota.GroupCpuS(), thread = ThreadCpuS();
-    if (group >= 0 && quota_group_cpu_s >= 0) {
-      quota.share = quota_share;
-      quota.others_compute_s = (group - quota_group_cpu_s) - (thread - quota_thread_cpu_s);
-      quota.thread_compute_s = thread - quota_thread_cpu_s;
-      if (quota_loop_group_cpu_s >= 0) {
-        quota.others_loop_s = (group - quota_loop_group_cpu_s) - (thread - quota_loop_thread_cpu_s);
-        quota.loop_s = Since(quota_loop_at);
-      }
-    }
-    quota_loop_group_cpu_s = group;
-    quota_loop_thread_cpu_s = thread;
-    quota_loop_at = Clock::now();
-  }
-  load.Add(cpu, on_cpu, wait, first || restart_smoothing, quota);
-  restart_smoothing = false;
-}
-
-void SimNode::Impl::BeginQuotaSample(double thread_cpu_s) {
-  // The quota's files are read again every 0.1 s (a quota changed while the node runs), not
-  // every step: two reads of a few us each would be a few % of a small scene's step.
-  const Clock::time_point now = Clock::now();
-  if (!quota_checked || now - quota_checked_at > std::chrono::milliseconds(100)) {
-    quota_share = cpu_quota.Share();
-    quota_checked = true;
-    quota_checked_at = now;
-  }
-  if (quota_share <= 0) return;
-  quota_group_cpu_s = cpu_quota.GroupCpuS();
-  quota_thread_cpu_s = thread_cpu_s;
-}
-
-void SimNode::Impl::UpdateCosts() {
-  for (int i = 0; i < world->body_count(); ++i) {
-    if (!Owns(i)) continue;
-    object_costs[static_cast<size_t>(i)].Add(world->body(i).cost_s);
-  }
 }
 
 SimNode::SimNode(const SimNodeOptions& options) : impl_(std::make_unique<Impl>(options)) {

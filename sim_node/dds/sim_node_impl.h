@@ -40,10 +40,8 @@
 #include <utility>
 #include <vector>
 
-#include "balancer/load_estimator.h"
-#include "balancer/object_cost.h"
+#include "balancer/load_meter.h"
 #include "balancer/offload_rule.h"
-#include "common/cpu_quota.h"
 #include "dds/fault_injection.h"
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
@@ -177,21 +175,8 @@ struct SimNode::Impl {
   std::set<std::pair<std::string, uint64_t>> seen_commands;  // (writer, command_id)
   std::vector<Command> scheduled;                            // commands for a later step
 
-  // ---- load measurement (sim_node.cc) and metrics (metrics.cc) ------------------------------
-  std::vector<balancer::ObjectCostWindow> object_costs;  // per body index: its measured cost
-  bool restart_smoothing = false;               // the owned set changed: restart the work times
-  balancer::LoadEstimator load;                 // the balancer's T = work_s x speed_factor
-  double sched_on_cpu_s = 0, sched_wait_s = 0;  // the stepping thread's schedstat, last read
-  CpuQuota cpu_quota;                           // this process's CPU cgroup
-  // At the start of the iteration's computation: the quota's share (read when last checked),
-  // the group's CPU time and the stepping thread's.
-  double quota_share = 0, quota_group_cpu_s = -1, quota_thread_cpu_s = 0;
-  bool quota_checked = false;
-  Clock::time_point quota_checked_at;
-  // ... and at the end of the last iteration.
-  double quota_loop_group_cpu_s = -1, quota_loop_thread_cpu_s = 0;
-  Clock::time_point quota_loop_at;
-  bool schedstat_missing_logged = false;
+  // ---- load measurement (balancer/load_meter.h) and metrics (metrics.cc) -------------------
+  balancer::LoadMeter meter;  // the balancer's T = work_s x speed_factor, the objects' costs
   double last_iter_s = 0, last_wait_s = 0;
   // The cost of distribution: the stepping thread's CPU time by part, cumulative (s; the
   // metrics' cpu_*_s): taking and checking the readers' samples (receive), moving the remote
@@ -217,7 +202,8 @@ struct SimNode::Impl {
         written(std::make_shared<dds::WriteCounters>("sim_node " + std::to_string(o.node_id))),
         claims(me),
         migration(me, balancer::BalancerConfig()),
-        rejected("sim_node " + std::to_string(o.node_id)) {}
+        rejected("sim_node " + std::to_string(o.node_id)),
+        meter("sim_node " + std::to_string(o.node_id)) {}
   // The participant (and its readers, whose listener is `wake`) goes first: DDS threads may
   // still call the listener while peers leave at the same moment.
   ~Impl() { participant.reset(); }
@@ -225,16 +211,6 @@ struct SimNode::Impl {
   // sim_node.cc
   void Configure();
   int Run();
-  // The balancer's T after an iteration of `cpu_s` CPU seconds of computation (the work; the
-  // speed comes from the thread's schedstat).
-  void MeasureIteration(bool first, double cpu_s);
-  // Reads the CPU cgroup's quota and usage before the computation: MeasureIteration counts
-  // what the rest of the group used while the stepping thread computed, the share a co-tenant
-  // takes while the node competes with it (over the whole loop, a busy co-tenant also takes
-  // the quota the node leaves while it waits at the gate, and the node looked up to 2x slower).
-  // thread_cpu_s: the stepping thread's CPU time now (ThreadCpuS).
-  void BeginQuotaSample(double thread_cpu_s);
-  void UpdateCosts();
 
   // endpoints.cc
   void OpenDds();
