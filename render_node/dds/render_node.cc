@@ -16,7 +16,6 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <thread>
 
 #include "common/json_util.h"
@@ -28,7 +27,7 @@
 #include "physics/ballistic.h"
 #include "physics/object_model.h"
 #include "render_node/offline.h"
-#include "wire/wire.h"
+#include "wire/remote_world.h"
 
 namespace dsim {
 namespace {
@@ -44,27 +43,6 @@ int64_t SourceNs(const SampleInfo& info) {
   return static_cast<int64_t>(info.source_timestamp.seconds()) * 1000000000LL +
          info.source_timestamp.nanosec();
 }
-
-// A model depends on the description without its id: equal descriptions share one.
-std::string ModelKey(const ObjectDescription& d) {
-  std::ostringstream os;
-  os.precision(17);
-  os << d.shape.size.transpose() << ' ' << d.shape.e1 << ' ' << d.shape.e2 << ' '
-     << d.material.density << ' ' << d.material.youngs_modulus << ' ' << d.material.poisson_ratio
-     << ' ' << d.material.rayleigh_alpha << ' ' << d.material.rayleigh_beta << ' ' << d.modes << ' '
-     << d.mesh_vertices << ' ' << d.spike_count << ' ' << d.spike_height << ' ' << d.fixed;
-  return os.str();
-}
-
-struct Object {
-  std::shared_ptr<const ObjectModel> model;
-  bool has_state = false;
-  uint32_t owner = 0, epoch = 0;
-  uint64_t step = 0;
-  int64_t source_ns = 0;
-  ObjectState state;
-  std::map<uint64_t, ObjectState> history;  // sim-time rendering: recent states by step
-};
 
 struct Sensor {
   int64_t target_ns = 0;  // the time the pose is predicted for
@@ -86,11 +64,12 @@ struct RenderNode::Impl {
   DataReader* state_r = nullptr;  // reliable, transient-local: the world as it is when we join
   DataReader* live_r = nullptr;   // best-effort: the running stream
   DataReader* pose_r = nullptr;
-  std::map<uint32_t, Object> objects;
-  std::map<std::string, std::shared_ptr<const ObjectModel>> models;
+  wire::RemoteWorld world;  // models and latest states, validated and in claim order
+  // Sim-time rendering: each object's recent states by step.
+  std::map<uint32_t, std::map<uint64_t, ObjectState>> history;
   std::map<uint32_t, Sensor> sensors;
   dds::RejectCounter rejected{"render_node"};
-  int64_t states_received = 0, states_before_spec = 0, poses_received = 0;
+  int64_t states_received = 0, poses_received = 0;
   Clock::time_point first_live;
   bool camera_set = false;
 
@@ -101,29 +80,9 @@ struct RenderNode::Impl {
     SampleInfo info;
     while (spec_r->take_next_sample(&spec, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      ObjectDescription d;
-      const std::string why = spec.object_id() < 1 ? "object id 0" : wire::FromObjectSpec(spec, &d);
-      if (!why.empty()) {
+      const std::string why = world.OnSpec(spec);
+      if (!why.empty())
         Reject("ObjectSpec.invalid", "object " + std::to_string(spec.object_id()) + ": " + why);
-        continue;
-      }
-      d.id = static_cast<int>(spec.object_id());
-      const std::string key = ModelKey(d);
-      auto m = models.find(key);
-      if (m == models.end()) {
-        try {
-          m = models.emplace(key, std::make_shared<const ObjectModel>(d)).first;
-        } catch (const std::exception& e) {
-          Reject("ObjectSpec.invalid",
-                 "object " + std::to_string(spec.object_id()) + ": " + e.what());
-          continue;
-        }
-      }
-      Object& o = objects[spec.object_id()];
-      if (o.model != m->second) {
-        o.model = m->second;
-        o.has_state = false;  // a state for another model's mode count is not this one's
-      }
     }
   }
 
@@ -141,36 +100,24 @@ struct RenderNode::Impl {
   }
 
   void HandleState(const ModalState& m, const SampleInfo& info) {
-    auto it = objects.find(m.object_id());
-    if (it == objects.end() || !it->second.model) {
-      // Its spec (transient-local) may still be on its way; states come every step.
-      ++states_before_spec;
-      return;
-    }
-    Object& o = it->second;
-    const bool older =
-        o.has_state && (m.epoch() < o.epoch || (m.epoch() == o.epoch && m.step() <= o.step));
-    if (older && opt.sim_dt <= 0) return;
     ObjectState s;
-    s.modes = Eigen::VectorXd::Zero(o.model->mode_count());
-    const std::string why = wire::FromModalState(m, o.model->mode_count(), &s);
-    if (!why.empty()) {
-      Reject("ModalState.invalid", "object " + std::to_string(m.object_id()) + ": " + why);
+    const wire::Admission a = world.OnState(m, SourceNs(info), opt.sim_dt > 0 ? &s : nullptr);
+    // Before its spec (transient-local, may still be on its way; states come every step): counted
+    // by the world as states_before_spec.
+    if (a.kind == wire::Admission::kNoSpec) return;
+    if (a.kind == wire::Admission::kInvalid) {
+      Reject("ModalState.invalid", "object " + std::to_string(m.object_id()) + ": " + a.why);
       return;
     }
+    if (a.kind == wire::Admission::kOlder && opt.sim_dt <= 0) return;
     ++states_received;
     if (opt.sim_dt > 0) {
-      // Every step's state, for the frame of that step (a state delivered late still counts).
-      o.history[m.step()] = s;
-      while (o.history.size() > kHistorySteps) o.history.erase(o.history.begin());
-      if (older) return;
+      // Every step's state, for the frame of that step (a state delivered late, or superseded
+      // by the one held, still counts).
+      std::map<uint64_t, ObjectState>& h = history[m.object_id()];
+      h[m.step()] = std::move(s);
+      while (h.size() > kHistorySteps) h.erase(h.begin());
     }
-    o.state = std::move(s);
-    o.has_state = true;
-    o.owner = m.owner_node();
-    o.epoch = m.epoch();
-    o.step = m.step();
-    o.source_ns = SourceNs(info);
   }
 
   void ProcessPoses() {
@@ -236,8 +183,8 @@ struct RenderNode::Impl {
   // (fixed objects are published twice a second and do not move: their latest state does).
   bool PublishedUpTo(uint64_t step) const {
     bool any = false;
-    for (const auto& [id, o] : objects) {
-      if (!o.model || !o.has_state) continue;
+    for (const auto& [id, o] : world.objects()) {
+      if (!o.has_state) continue;
       any = true;
       if (!o.model->fixed() && o.step < step) return false;
     }
@@ -248,13 +195,14 @@ struct RenderNode::Impl {
   // (moved ballistically over the steps in between), or its earliest one.
   render::Frame BuildSimFrame(uint64_t step) {
     render::Frame f;
-    for (const auto& [id, o] : objects) {
-      if (!o.model || !o.has_state) continue;
+    for (const auto& [id, o] : world.objects()) {
+      if (!o.has_state) continue;
       const ObjectState* s = &o.state;
       double dt = 0;
-      if (!o.history.empty()) {
-        auto it = o.history.upper_bound(step);
-        if (it != o.history.begin()) --it;
+      const auto h = history.find(id);
+      if (h != history.end() && !h->second.empty()) {
+        auto it = h->second.upper_bound(step);
+        if (it != h->second.begin()) --it;
         s = &it->second;
         dt = it->first < step && !o.model->fixed()
                  ? static_cast<double>(step - it->first) * opt.sim_dt
@@ -266,7 +214,8 @@ struct RenderNode::Impl {
     return f;
   }
 
-  render::DrawObject Draw(uint32_t id, const Object& o, const ObjectState& s, double dt) const {
+  render::DrawObject Draw(uint32_t id, const wire::RemoteWorld::Object& o, const ObjectState& s,
+                          double dt) const {
     render::DrawObject d;
     d.model = o.model;
     ObjectState moved = s;
@@ -283,8 +232,8 @@ struct RenderNode::Impl {
   // when it was published, by at most kMaxExtrapolationS.
   render::Frame BuildFrame(int64_t at_ns) {
     render::Frame f;
-    for (const auto& [id, o] : objects) {
-      if (!o.model || !o.has_state) continue;
+    for (const auto& [id, o] : world.objects()) {
+      if (!o.has_state) continue;
       f.objects.push_back(
           Draw(id, o, o.state, std::clamp((at_ns - o.source_ns) * 1e-9, 0.0, kMaxExtrapolationS)));
     }
@@ -452,7 +401,7 @@ int RenderNode::Run() {
   }
   const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   int drawn = 0;
-  for (const auto& [id, o] : g.objects) drawn += o.model && o.has_state;
+  for (const auto& [id, o] : g.world.objects()) drawn += o.has_state;
   nlohmann::json stats = {
       {"frames", frames},
       {"fps", wall_s > 0 ? frames / wall_s : 0.0},
@@ -468,7 +417,7 @@ int RenderNode::Run() {
       {"sensors", g.sensors.size()},
       {"meshes_uploaded", g.renderer->stats().meshes_uploaded},
       {"states_received", g.states_received},
-      {"states_before_spec", g.states_before_spec},
+      {"states_before_spec", g.world.states_before_spec()},
       {"poses_received", g.poses_received},
       {"rejected", g.rejected.counts()},
   };

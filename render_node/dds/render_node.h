@@ -2,12 +2,12 @@
 // The render_node process as a class (configure in the constructor, Run(), Stop()).
 //
 // Subscribes to ObjectSpec (each object's model, built once per distinct description),
-// ModalState (the latest state of every object, by (epoch, step)) and PredictedPose (the
-// tracked sensors), and renders the shared world as it will be when the frame is seen: each
-// object's latest state extrapolated from its source timestamp to render time + lead
-// (ballistic, modes held; at most kMaxExtrapolationS), each sensor's prediction closest to
-// the lead, moved by its predicted velocity to the same instant. Frames are written as
-// OUT/frame_000001.png, ... at --fps frames per second of wall-clock time; a frame that ends
+// ModalState (the latest state of every object, in claim order: wire::RemoteWorld) and
+// PredictedPose (the tracked sensors), and renders the shared world as it will be when the
+// frame is seen: each object's latest state extrapolated from its source timestamp to render
+// time + lead (ballistic, modes held; at most kMaxExtrapolationS), each sensor's prediction
+// closest to the lead, moved by its predicted velocity to the same instant. Frames are written
+// as OUT/frame_000001.png, ... at --fps frames per second of wall-clock time; a frame that ends
 // after the next one is due is late (counted; the schedule is kept); with sim_dt the frames
 // are on sim time instead (RenderNodeOptions::sim_dt). At the end OUT/stats.json
 // holds frames, fps, frame time p50/p99, late frames and what was rejected from the wire.
