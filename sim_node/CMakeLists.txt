@@ -18,5 +18,10 @@ dsim_add_library(NAME dsim_sim_dds ALIAS sim_dds
   PUBLIC_LIBS dsim::sim_components dsim::dds dsim::ownership dsim::physics dsim::wire dsim::idl nlohmann_json::nlohmann_json
   PRIVATE_LIBS dsim::balancer dsim::musicworld spdlog::spdlog)
 
+# The endpoints open a participant on a domain of the test's own.
+dsim_add_test(NAME sim_endpoints_test
+  SOURCES test/endpoints_test.cc
+  LIBS dsim::sim_dds dsim_test_util)
+
 dsim_add_executable(NAME sim_node SOURCES sim_node_main.cc
   LIBS dsim::sim_dds dsim::dds_process spdlog::spdlog)

@@ -17,7 +17,7 @@ namespace dsim {
 void SimNode::Impl::ProcessCommands() {
   Command c;
   SampleInfo info;
-  while (cmd_r->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+  while (io.cmd_r->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     std::ostringstream writer;
     writer << info.sample_identity.writer_guid();
@@ -164,7 +164,7 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
       if (Owns(i)) {
         ModalState m = wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
                                           static_cast<uint64_t>(world->step()));
-        state_w.Dispose(m);
+        io.state_w.Dispose(m);
       }
       world->RemoveBody(i);
       ++commands_applied["remove_object"];

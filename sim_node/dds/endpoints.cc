@@ -1,4 +1,6 @@
 // The node's participant, readers and writers, and who wrote a sample.
+#include "sim_node/dds/endpoints.h"
+
 #include <CommandPubSubTypes.h>
 #include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
@@ -17,10 +19,15 @@ namespace dsim {
 // The participant and every reader and writer of this node. Called again, with a new
 // participant, when the node joins anew after a freeze (RejoinAfterFreeze).
 void SimNode::Impl::OpenDds() {
-  const std::string qos = dds::ResolveQosFile(opt.qos_file);
-  dds::DiscoveryOptions discovery{opt.peers, opt.discovery_server, opt.identity_dir};
-  participant = std::make_unique<dds::Participant>(opt.domain, "sim_node." + std::to_string(me),
-                                                   qos, nullptr, discovery, faults);
+  io.Open({me, opt.domain, opt.qos_file,
+           dds::DiscoveryOptions{opt.peers, opt.discovery_server, opt.identity_dir},
+           music->has_sticks(), music->has_instruments()});
+}
+
+void NodeEndpoints::Open(const EndpointsConfig& c) {
+  const std::string qos = dds::ResolveQosFile(c.qos_file);
+  participant = std::make_unique<dds::Participant>(
+      c.domain, "sim_node." + std::to_string(c.node_id), qos, nullptr, c.discovery, faults);
   auto* spec_t = participant->GetTopic<ObjectSpecPubSubType>(topics::kObjectSpec);
   auto* state_t = participant->GetTopic<ModalStatePubSubType>(topics::kModalState);
   auto* batch_t = participant->GetTopic<ModalStateBatchPubSubType>(topics::kModalStateBatch);
@@ -46,11 +53,11 @@ void SimNode::Impl::OpenDds() {
   own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
                                     dds::qos::kCommand, &wake);
-  if (!music->has_sticks()) return;
+  if (!c.poses) return;
   pose_r = participant->CreateReader(
       participant->GetTopic<PredictedPosePubSubType>(topics::kPredictedPose),
       dds::qos::kSensorStream, &wake);
-  if (!music->has_instruments()) return;
+  if (!c.sounds) return;
   alarm_r = participant->CreateReader(
       participant->GetTopic<PredictionEventPubSubType>(topics::kPredictionEvent),
       dds::qos::kEventLog, &wake);
@@ -58,7 +65,7 @@ void SimNode::Impl::OpenDds() {
                                                             dds::qos::kEventLog, written);
 }
 
-void SimNode::Impl::CloseDds() {
+void NodeEndpoints::Close() {
   // The writers keep their topics and counters: a call until OpenDds is counted as failed.
   spec_w.Reset();
   state_w.Reset();
@@ -72,13 +79,13 @@ void SimNode::Impl::CloseDds() {
 }
 
 // Samples of this participant's own writers also reach its readers; skip them.
-bool SimNode::Impl::FromMe(const SampleInfo& info) const {
+bool NodeEndpoints::FromMe(const SampleInfo& info) const {
   return info.sample_identity.writer_guid().guidPrefix == participant->get()->guid().guidPrefix;
 }
 
 // The writer's participant as text: its GUID prefix, 12 bytes in hex separated by dots (as
 // Fast DDS prints it). Formatted by hand: called for every state received.
-std::string SimNode::Impl::ParticipantOf(const SampleInfo& info) {
+std::string NodeEndpoints::ParticipantOf(const SampleInfo& info) {
   static constexpr char kHex[] = "0123456789abcdef";
   const auto& prefix = info.sample_identity.writer_guid().guidPrefix;
   std::string s;
@@ -96,22 +103,35 @@ std::string SimNode::Impl::ParticipantOf(const SampleInfo& info) {
 // batch reader (discovery matches the two readers at different times, through a discovery
 // server hundreds of milliseconds apart; until then the joining reader carries the states).
 void SimNode::Impl::MaybeDropJoinReader() {
-  if (!state_r) return;
+  if (!io.state_r) return;
   for (const auto& [id, p] : members.peers()) {
     if (p.seen && p.alive && !p.leaving && p.objects > 0 && !p.live_states) return;
   }
   ProcessStates();
+  io.DropJoinReader();
+}
+
+void NodeEndpoints::DropJoinReader() {
+  if (!state_r) return;
   participant->DeleteReader(state_r);
   state_r = nullptr;
 }
 
+int32_t NodeEndpoints::StateReaders() const {
+  eprosima::fastdds::dds::PublicationMatchedStatus status;
+  if (!state_w || state_w.get()->get_publication_matched_status(status) !=
+                      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    return 0;
+  return status.current_count;
+}
+
 void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
-  wake.WaitFor(timeout_s);
+  io.wake.WaitFor(timeout_s);
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)
   // gets every state now, not at the next step.
-  if (running && StateReaders() > state_readers) PublishOwnedStates(true);
+  if (running && io.StateReaders() > state_readers) PublishOwnedStates(true);
   if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1)
     PublishTiming();
   *waited += Since(t0);

@@ -87,7 +87,7 @@ void SimNode::Impl::StartWithClaims() {
         // Leaving voids its claims on every starting peer (a claim counts while its node is
         // live); a running peer that counted them adopts its objects as a dead node's.
         PublishTiming(true);
-        timing_w.WaitForAcknowledgments(1);
+        io.timing_w.WaitForAcknowledgments(1);
         for (int i = 0; i < world->body_count(); ++i) world->SetOwned(i, false);
         throw dds::DdsError(
             "object " + std::to_string(d.lost_object) + " is claimed at start by this node (" +
@@ -205,8 +205,8 @@ void SimNode::Impl::Leave() {
     world->SetOwned(i, false);
   }
   PublishTiming(true);
-  own_w.WaitForAcknowledgments(2);
-  timing_w.WaitForAcknowledgments(1);
+  io.own_w.WaitForAcknowledgments(2);
+  io.timing_w.WaitForAcknowledgments(1);
   if (handed_over)
     spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, handed_over,
                  targets.size());

@@ -37,7 +37,7 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   AppendJsonNumber(line, OwnedCost(), 6);
   line += ",\"migrations_in\":" + std::to_string(migration.counts().migrations_in);
   line += ",\"migrations_out\":" + std::to_string(migration.counts().migrations_out);
-  line += ",\"bytes_sent\":" + std::to_string(written->bytes());
+  line += ",\"bytes_sent\":" + std::to_string(io.written->bytes());
   line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
   // The cost of distribution, cumulative (sim_node_impl.h, CpuParts; tools/cpu_breakdown.py).
   const std::pair<const char*, double> cpu[] = {
@@ -62,8 +62,8 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   int64_t rejected_total = 0;
   rejected_total += rejected.total();
   line += ",\"rejected_total\":" + std::to_string(rejected_total);
-  line += ",\"dropped_messages\":" + std::to_string(faults->dropped.load());
-  line += ",\"delayed_messages\":" + std::to_string(faults->delayed.load());
+  line += ",\"dropped_messages\":" + std::to_string(io.faults->dropped.load());
+  line += ",\"delayed_messages\":" + std::to_string(io.faults->delayed.load());
   line += ",\"freezes\":" + std::to_string(freeze.freezes_survived());
   line += ",\"owned_ids\":[";
   bool first = true;
@@ -106,8 +106,8 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["mean_iter_s"] = steps_done ? total_iter_s / steps_done : 0.0;
   j["wait_fraction"] =
       (total_iter_s + total_wait_s) > 0 ? total_wait_s / (total_iter_s + total_wait_s) : 0.0;
-  j["bytes_sent"] = written->bytes();
-  j["samples_written"] = written->samples_by_topic();  // by topic, SoundEvent included
+  j["bytes_sent"] = io.written->bytes();
+  j["samples_written"] = io.written->samples_by_topic();  // by topic, SoundEvent included
   j["rejected"] = rejected.counts();
   j["adopted"] = adopted;
   j["handed_over"] = handed_over;
@@ -135,9 +135,9 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["stale_dropped"] = stale_dropped;
   j["ownership_history_skipped"] = ownership_history_skipped;
   j["sync_timeouts"] = sync_timeouts;
-  j["delayed_messages"] = faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed
-  j["dropped_messages"] = faults->dropped.load();  // by DSIM_INJECT_LOSS, counted where dropped
-  j["publish_failures"] = written->failures();     // by operation and topic (dds::Writer)
+  j["delayed_messages"] = io.faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed
+  j["dropped_messages"] = io.faults->dropped.load();  // by DSIM_INJECT_LOSS, counted where dropped
+  j["publish_failures"] = io.written->failures();     // by operation and topic (dds::Writer)
   j["final_states"] = final_states;
   metrics << DumpJsonLine(j) << "\n";
   metrics.flush();

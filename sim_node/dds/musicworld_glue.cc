@@ -7,18 +7,18 @@
 namespace dsim {
 
 void SimNode::Impl::ProcessPoses() {
-  if (!pose_r) return;
+  if (!io.pose_r) return;
   PredictedPose p;
   SampleInfo info;
-  while (pose_r->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
+  while (io.pose_r->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     const std::string why = music->OnPose(p, RealtimeNowNs());
     if (!why.empty())
       Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": " + why);
   }
-  if (!alarm_r) return;
+  if (!io.alarm_r) return;
   PredictionEvent e;
-  while (alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
+  while (io.alarm_r->take_next_sample(&e, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     const std::string why = wire::ValidatePredictionEvent(e);
     if (!why.empty()) {

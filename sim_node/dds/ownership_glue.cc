@@ -55,8 +55,8 @@ void SimNode::Impl::RememberHandedOver(int i, uint32_t epoch) {
 void SimNode::Impl::ProcessOwnership() {
   Ownership o;
   SampleInfo info;
-  while (own_r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || FromMe(info)) continue;
+  while (io.own_r->take_next_sample(&o, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || io.FromMe(info)) continue;
     const int i = world->IndexOf(static_cast<int>(o.object_id()));
     if (i < 0) {
       Reject("Ownership.unknown_object", "object " + std::to_string(o.object_id()));
@@ -144,7 +144,7 @@ void SimNode::Impl::HandleClaim(const Ownership& o, const SampleInfo& info, int 
   r.epoch = 1;
   r.written_ns = info.source_timestamp.to_ns();
   // Counted once the claimant's NodeTiming is known from the same participant (Decide).
-  startup->OnClaim(o.to_node(), ParticipantOf(info), o.object_id());
+  startup->OnClaim(o.to_node(), NodeEndpoints::ParticipantOf(info), o.object_id());
   claimed_states[i][o.to_node()] = r;
 }
 
@@ -376,13 +376,13 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
     case ownership::WakeOutcome::kStarting:
       return;
     case ownership::WakeOutcome::kNoPeers:
-      wake.TakeLost();
+      io.wake.TakeLost();
       spdlog::warn(
           "sim_node {}: did not run for {:.2f} s; no peer to adopt its objects, it goes on", me,
           slept);
       return;
     case ownership::WakeOutcome::kSilent:
-      wake.TakeLost();
+      io.wake.TakeLost();
       migration.DropOffers();
       spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted",
                    me, slept, OwnedCount());
@@ -428,13 +428,13 @@ void SimNode::Impl::RejoinAfterFreeze() {
   migration.Clear();
   claims.ClearHolds();
   hand_over_states.clear();
-  CloseDds();
+  io.Close();
   for (auto& [id, p] : members.peers()) {
     p.live_states = false;
     p.heard_after_wake = false;
   }
   OpenDds();
-  wake.TakeLost();
+  io.wake.TakeLost();
   ++rejoins;
   JoinRunningWorld();
 }

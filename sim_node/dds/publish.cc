@@ -18,28 +18,21 @@ void SimNode::Impl::PublishSpec(int i) {
   if (Frozen()) return;
   ObjectSpec spec = wire::ToObjectSpec(world->body(i).model->description());
   spec.object_id(static_cast<uint32_t>(world->body(i).id));
-  spec_w.Write(spec);
-}
-
-int32_t SimNode::Impl::StateReaders() const {
-  eprosima::fastdds::dds::PublicationMatchedStatus status;
-  if (!state_w || state_w.get()->get_publication_matched_status(status) != ReturnCode_t::RETCODE_OK)
-    return 0;
-  return status.current_count;
+  io.spec_w.Write(spec);
 }
 
 void SimNode::Impl::PublishState(int i) {
   step_states.clear();
   step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
                                            static_cast<uint64_t>(world->step())));
-  PublishStepStates(StateReaders());
+  PublishStepStates(io.StateReaders());
 }
 
 void SimNode::Impl::PublishOwnedStates(bool all) {
   // A reader that matched ModalState since the last step (a viewer, a joining node) gets every
   // object's state at once, fixed ones included: while the topic had no reader its history
   // was not kept up to date.
-  const int32_t readers = StateReaders();
+  const int32_t readers = io.StateReaders();
   if (readers > state_readers) all = true;
   state_readers = readers;
   step_states.clear();
@@ -67,8 +60,8 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
   // Per object only while some subscriber reads ModalState: the sim_nodes read the batches,
   // and a write with no reader would only fill the history (which PublishOwnedStates renews
   // for the next reader that matches).
-  if (!state_w || readers > 0) {
-    for (const ModalState& m : step_states) state_w.Write(m);
+  if (!io.state_w || readers > 0) {
+    for (const ModalState& m : step_states) io.state_w.Write(m);
   }
   batch.node_id(me);
   batch.step(step_states.front().step());
@@ -78,14 +71,14 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
     batch.chunk(chunk);
     batch.states().assign(step_states.begin() + static_cast<std::ptrdiff_t>(k),
                           step_states.begin() + static_cast<std::ptrdiff_t>(end));
-    batch_w.Write(batch);
+    io.batch_w.Write(batch);
   }
 }
 
 void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
   ModalState m =
       wire::ToModalState(world->body(i), me, epoch, static_cast<uint64_t>(world->step()));
-  state_w.Unregister(m);
+  io.state_w.Unregister(m);
 }
 
 void SimNode::Impl::PublishTiming(bool leaving) {
@@ -101,7 +94,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.objects(static_cast<uint32_t>(OwnedCount()));
   t.cost_s(PublishedWork());
   t.leaving(leaving);
-  timing_w.Write(t);
+  io.timing_w.Write(t);
   last_timing_publish = Clock::now();
 }
 
@@ -110,7 +103,7 @@ void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32
   if (Frozen()) return;
   Ownership o = wire::ToOwnership(world->body(i), kind, from, to, epoch,
                                   static_cast<uint64_t>(world->step()));
-  own_w.Write(o);
+  io.own_w.Write(o);
 }
 
 // ---- migration ------------------------------------------------------------------------
@@ -127,7 +120,7 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
   o.q_WB({1, 0, 0, 0});
   o.mode_count(static_cast<uint32_t>(world->body(i).model->mode_count()));
   o.cost_s(cost_s);
-  own_w.Write(o);
+  io.own_w.Write(o);
 }
 
 // The node's work (CPU time of its step's computation) as NodeTiming carries it: T / work is its

@@ -36,7 +36,7 @@ void SimNode::Impl::ProcessIncoming() {
 }
 
 void SimNode::Impl::ProcessStates() {
-  if (state_r) ProcessStates(state_r);
+  if (io.state_r) ProcessStates(io.state_r);
   ProcessBatches();
   RetryHeldStates();
 }
@@ -65,7 +65,7 @@ void SimNode::Impl::ProcessStates(DataReader* reader) {
   SampleInfoSeq infos;
   while (reader->take(data, infos, 512) == ReturnCode_t::RETCODE_OK) {
     for (ModalStateSeq::size_type k = 0; k < data.length(); ++k) {
-      if (!infos[k].valid_data || FromMe(infos[k])) continue;
+      if (!infos[k].valid_data || io.FromMe(infos[k])) continue;
       HandleState(data[k], infos[k]);
     }
     reader->return_loan(data, infos);
@@ -75,12 +75,12 @@ void SimNode::Impl::ProcessStates(DataReader* reader) {
 // A peer's states of a step. Every state in a batch must be in the batch's node's name; each is
 // then checked as a ModalState sample of the batch's writer (HandleState).
 void SimNode::Impl::ProcessBatches() {
-  if (!batch_r) return;
+  if (!io.batch_r) return;
   ModalStateBatchSeq data;
   SampleInfoSeq infos;
-  while (batch_r->take(data, infos, 64) == ReturnCode_t::RETCODE_OK) {
+  while (io.batch_r->take(data, infos, 64) == ReturnCode_t::RETCODE_OK) {
     for (ModalStateBatchSeq::size_type k = 0; k < data.length(); ++k) {
-      if (!infos[k].valid_data || FromMe(infos[k])) continue;
+      if (!infos[k].valid_data || io.FromMe(infos[k])) continue;
       const ModalStateBatch& b = data[k];
       // One writer and one owner for all its states: whose participant wrote it, asked once.
       const bool from_owner = FromNode(infos[k], b.node_id());
@@ -98,7 +98,7 @@ void SimNode::Impl::ProcessBatches() {
         HandleState(m, infos[k], &from_owner);
       }
     }
-    batch_r->return_loan(data, infos);
+    io.batch_r->return_loan(data, infos);
   }
 }
 
@@ -194,8 +194,8 @@ void SimNode::Impl::HandleState(const ModalState& m, const SampleInfo& info,
 void SimNode::Impl::ProcessTimings() {
   NodeTiming t;
   SampleInfo info;
-  while (timing_r->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
-    if (!info.valid_data || FromMe(info)) continue;
+  while (io.timing_r->take_next_sample(&t, &info) == ReturnCode_t::RETCODE_OK) {
+    if (!info.valid_data || io.FromMe(info)) continue;
     const std::string why = wire::ValidateNodeTiming(t);
     if (!why.empty()) {
       Reject("NodeTiming.invalid", why);
@@ -206,8 +206,9 @@ void SimNode::Impl::ProcessTimings() {
              "another participant publishes as node " + std::to_string(me));
       continue;
     }
-    const ownership::TimingSample sample{t.node_id(),         ParticipantOf(info), t.step(),
-                                         t.smoothed_iter_s(), t.objects(),         t.cost_s(),
+    const ownership::TimingSample sample{t.node_id(), NodeEndpoints::ParticipantOf(info),
+                                         t.step(),    t.smoothed_iter_s(),
+                                         t.objects(), t.cost_s(),
                                          t.leaving()};
     const ownership::TimingOutcome outcome = members.OnTiming(sample, Clock::now(), running);
     if (outcome.duplicate_node_id) {
@@ -216,13 +217,13 @@ void SimNode::Impl::ProcessTimings() {
       continue;
     }
     if (outcome.restarted)
-      spdlog::info("sim_node {}: node {} restarted (new participant)", me, t.node_id());
+      spdlog::info("sim_node {}: node {} restarted (new io.participant)", me, t.node_id());
     if (outcome.revived) {
       spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me,
                    t.node_id());
     }
     freeze.OnPeerTiming(members.Find(t.node_id()), info.source_timestamp.to_ns(), t.step());
-    writer_to_node[info.publication_handle] = t.node_id();
+    io.writer_to_node[info.publication_handle] = t.node_id();
   }
 }
 
@@ -242,10 +243,10 @@ void SimNode::Impl::ProcessLiveliness() {
   // A silent node judges no one: it is the one that was gone.
   if (Frozen()) return;
   const auto now = Clock::now();
-  const std::vector<InstanceHandle_t> lost = wake.TakeLost();
+  const std::vector<InstanceHandle_t> lost = io.wake.TakeLost();
   for (const auto& h : lost) {
-    auto it = writer_to_node.find(h);
-    if (it != writer_to_node.end()) members.MarkSuspect(it->second);
+    auto it = io.writer_to_node.find(h);
+    if (it != io.writer_to_node.end()) members.MarkSuspect(it->second);
   }
   // After a freeze, a node that has heard no peer again is the one cut off: it judges no one
   // until it hears someone (or kSilenceUnheardS have passed).
@@ -262,9 +263,9 @@ void SimNode::Impl::ProcessLiveliness() {
 void SimNode::Impl::ProcessSpecs() {
   ObjectSpecSeq data;
   SampleInfoSeq infos;
-  while (spec_r->take(data, infos, 256) == ReturnCode_t::RETCODE_OK) {
+  while (io.spec_r->take(data, infos, 256) == ReturnCode_t::RETCODE_OK) {
     for (ObjectSpecSeq::size_type k = 0; k < data.length(); ++k) {
-      if (!infos[k].valid_data || FromMe(infos[k])) continue;
+      if (!infos[k].valid_data || io.FromMe(infos[k])) continue;
       const ObjectSpec& spec = data[k];
       if (world->IndexOf(static_cast<int>(spec.object_id())) >= 0)
         continue;  // known (the scene, a command)
@@ -277,7 +278,7 @@ void SimNode::Impl::ProcessSpecs() {
       if (spec_of.size() < kMaxArriving || spec_of.count(spec.object_id()))
         spec_of[spec.object_id()] = spec;
     }
-    spec_r->return_loan(data, infos);
+    io.spec_r->return_loan(data, infos);
   }
 }
 

@@ -104,7 +104,7 @@ void SimNode::Impl::Configure() {
   }
   music = std::make_unique<MusicWorldAgent>(
       me, scene, world.get(), [this](int i) { return Owns(i); },
-      [this](const SoundEvent& e) { sound_w.Write(e); });
+      [this](const SoundEvent& e) { io.sound_w.Write(e); });
   OpenDds();
 }
 

@@ -42,10 +42,7 @@
 
 #include "balancer/load_meter.h"
 #include "balancer/offload_rule.h"
-#include "dds/fault_injection.h"
-#include "dds/participant.h"
 #include "dds/reject_counter.h"
-#include "dds/writer.h"
 #include "ownership/adoption_rule.h"
 #include "ownership/claim_table.h"
 #include "ownership/freeze_guard.h"
@@ -55,8 +52,8 @@
 #include "ownership/step_gate.h"
 #include "physics/scene.h"
 #include "physics/world.h"
+#include "sim_node/dds/endpoints.h"
 #include "sim_node/dds/sim_node.h"
-#include "sim_node/dds/wake.h"
 #include "sim_node/music_agent.h"
 
 namespace dsim {
@@ -99,26 +96,8 @@ struct SimNode::Impl {
   const uint32_t me;
   int fixed_publish_period = 1;
 
-  // ---- endpoints (endpoints.cc) -----------------------------------------------------------
-  std::unique_ptr<dds::Participant> participant;
-  WakeListener wake;
-  // Every write, dispose and unregister of the node is checked and counted in `written`
-  // (samples and bytes by topic, failures by kind, for the metrics), across the participants
-  // it has; a failure is logged once per kind, never thrown: the protocol recovers as from a
-  // lost sample (the next state, the peers' time-outs).
-  std::shared_ptr<dds::WriteCounters> written;
-  dds::Writer<ObjectSpec> spec_w;
-  dds::Writer<ModalState> state_w;       // per object: for every other subscriber
-  dds::Writer<ModalStateBatch> batch_w;  // the step's states to the other sim_nodes
-  dds::Writer<NodeTiming> timing_w;
-  dds::Writer<Ownership> own_w;
-  DataReader* spec_r = nullptr;   // reliable, transient-local: objects added to a running world
-  DataReader* state_r = nullptr;  // reliable, transient-local: joining; deleted once running
-  DataReader* batch_r = nullptr;  // best-effort ModalStateBatch: the running node's state stream
-  DataReader* timing_r = nullptr;
-  DataReader* own_r = nullptr;
-  DataReader* cmd_r = nullptr;
-  std::map<InstanceHandle_t, uint32_t> writer_to_node;  // NodeTiming writers, for lost liveliness
+  // ---- endpoints (endpoints.h) -------------------------------------------------------------
+  NodeEndpoints io{me};
 
   // ---- the ownership protocol (ownership/; ownership_glue.cc) ------------------------------
   ownership::ClaimTable claims;                 // per body index
@@ -153,10 +132,6 @@ struct SimNode::Impl {
   std::vector<RemoteState> remote;  // per body index
   RemoteState state_scratch;    // a state being checked or applied (HandleState, ApplyRemoteStates)
   dds::RejectCounter rejected;  // "sim_node <id>: rejected <kind> (...)", then counted
-  // What this node's transports delayed and dropped under fault injection: one set of counters
-  // for every participant the node has (a node that rejoins gets a new participant), so that
-  // several nodes in one process each count their own.
-  std::shared_ptr<dds::FaultCounters> faults = std::make_shared<dds::FaultCounters>();
   // Objects added to the world while this node was not there: their specs (from their
   // owners, transient-local) and latest states, joined at a step boundary. Bounded, so that
   // a foreign participant cannot grow them without end.
@@ -199,14 +174,10 @@ struct SimNode::Impl {
   explicit Impl(const SimNodeOptions& o)
       : opt(o),
         me(static_cast<uint32_t>(o.node_id)),
-        written(std::make_shared<dds::WriteCounters>("sim_node " + std::to_string(o.node_id))),
         claims(me),
         migration(me, balancer::BalancerConfig()),
         rejected("sim_node " + std::to_string(o.node_id)),
         meter("sim_node " + std::to_string(o.node_id)) {}
-  // The participant (and its readers, whose listener is `wake`) goes first: DDS threads may
-  // still call the listener while peers leave at the same moment.
-  ~Impl() { participant.reset(); }
 
   // sim_node.cc
   void Configure();
@@ -214,14 +185,9 @@ struct SimNode::Impl {
 
   // endpoints.cc
   void OpenDds();
-  // Drops the participant and every endpoint (joining anew with a new one).
-  void CloseDds();
-  // Samples of this participant's own writers also reach its readers; skip them.
-  bool FromMe(const SampleInfo& info) const;
-  static std::string ParticipantOf(const SampleInfo& info);
   // Whether the sample was written by the participant that publishes node n's NodeTiming.
   bool FromNode(const SampleInfo& info, uint32_t n) const {
-    return members.IsParticipantOf(n, ParticipantOf(info));
+    return members.IsParticipantOf(n, NodeEndpoints::ParticipantOf(info));
   }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
@@ -234,8 +200,6 @@ struct SimNode::Impl {
   // Publishes step_states: one ModalState per state when that topic has `readers` (> 0), and
   // ModalStateBatch chunks of at most MODAL_STATE_BATCH_MAX states.
   void PublishStepStates(int32_t readers);
-  // The readers ModalState's writer is matched with now (its own participant's included).
-  int32_t StateReaders() const;
   void PublishTiming(bool leaving = false);
   void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch);
   void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step,
@@ -324,9 +288,6 @@ struct SimNode::Impl {
 
   // ---- MusicWorld (sim_node/music_agent.h; its samples taken in musicworld_glue.cc) -------
   std::unique_ptr<MusicWorldAgent> music;
-  DataReader* pose_r = nullptr;   // PredictedPose, where the scene binds sensors to sticks
-  DataReader* alarm_r = nullptr;  // PredictionEvent, where it has instruments
-  dds::Writer<SoundEvent> sound_w;
   // The poses and alarms taken from the readers, handed to `music`.
   void ProcessPoses();
 };
