@@ -75,7 +75,7 @@ std::string SimNode::Impl::ValidateCommand(const Command& c) const {
     case COMMAND_ADD_OBJECT: {
       // An object that reached this node from its owner before the command did is this
       // command's object, not a clash.
-      const bool arrived = arrived_ids.count(c.spec().object_id()) > 0;
+      const bool arrived = remote.arrived().count(c.spec().object_id()) > 0;
       if (c.spec().object_id() < 1 ||
           (world->IndexOf(static_cast<int>(c.spec().object_id())) >= 0 && !arrived))
         return "add_object needs a new object id >= 1, got " + std::to_string(c.spec().object_id());
@@ -138,7 +138,7 @@ bool SimNode::Impl::AddObject(const Command& c) {
     return false;
   }
   claims.Add({owner, 1});
-  remote.emplace_back();
+  remote.Resize(static_cast<size_t>(world->body_count()));
   meter.AddObject();
   world->SetOwned(i, owner == me);
   if (owner == me) {

@@ -127,11 +127,11 @@ void SimNode::Impl::InstallStartupOwners(const ownership::StartupDecision& d) {
     // The claim's state (step 0) is the object's until its owner's states come, and the
     // evidence that it lives there should that owner die at once; a state that came from
     // that owner meanwhile is newer.
-    if (owner == 0 || remote[i].valid) continue;
+    if (owner == 0 || remote.at(i).valid) continue;
     auto by_node = claimed_states.find(i);
     if (by_node == claimed_states.end()) continue;
     auto s = by_node->second.find(owner);
-    if (s != by_node->second.end()) remote[i] = s->second;
+    if (s != by_node->second.end()) remote.at(i) = s->second;
   }
   for (uint32_t id : d.adopted) {
     const int i = world->IndexOf(static_cast<int>(id));
@@ -171,7 +171,7 @@ void SimNode::Impl::JoinRunningWorld() {
     bool all =
         members.LiveNodes(me, false).empty() ||
         ownership::StepGate::SlowestPeerStep(members, Clock::now()) != ownership::StepGate::kNoPeer;
-    for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote[i].valid);
+    for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote.at(i).valid);
     if (all) break;
     WaitStep(&waited);
   }

@@ -129,10 +129,10 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["sounds_cancelled"] = music->sounds_cancelled();
   j["commands_applied"] = commands_applied;
   int seen = 0;
-  for (const auto& r : remote) seen += r.valid;
+  for (size_t i = 0; i < remote.size(); ++i) seen += remote.at(static_cast<int>(i)).valid;
   j["remote_states_held"] = seen;
-  j["states_received"] = states_received;
-  j["stale_dropped"] = stale_dropped;
+  j["states_received"] = remote.states_received();
+  j["stale_dropped"] = remote.stale_dropped();
   j["ownership_history_skipped"] = ownership_history_skipped;
   j["sync_timeouts"] = sync_timeouts;
   j["delayed_messages"] = io.faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed

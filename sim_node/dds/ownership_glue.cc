@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "common/realtime.h"
+#include "physics/ballistic.h"
 #include "sim_node/dds/sim_node_impl.h"
 #include "wire/wire.h"
 
@@ -35,7 +36,7 @@ void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
   world->SetState(i, s);
   claims.Set(i, {me, epoch});
   world->SetOwned(i, true);
-  remote[i].valid = false;
+  remote.at(i).valid = false;
   PublishSpec(i);
   PublishState(i);
 }
@@ -44,7 +45,7 @@ void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
 // owner publishes: if that owner dies at once, it is what the adopter starts from (and the
 // evidence that the object lived there).
 void SimNode::Impl::RememberHandedOver(int i, uint32_t epoch) {
-  RemoteState& r = remote[i];
+  RemoteState& r = remote.at(i);
   r.valid = true;
   r.step = static_cast<uint64_t>(world->step());
   r.epoch = epoch;
@@ -113,7 +114,7 @@ void SimNode::Impl::ProcessOwnership() {
                    o.object_id(), o.step());
     } else {
       Take(o.to_node(), i, o.epoch());
-      RemoteState& r = remote[i];
+      RemoteState& r = remote.at(i);
       r.valid = true;
       r.step = o.step();
       r.epoch = o.epoch();
@@ -164,7 +165,7 @@ void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
   ObjectState s = state;
   const int64_t now = world->step();
   if (static_cast<int64_t>(h.step) < now) {
-    Extrapolate(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
+    MoveBallistically(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
     skipped_steps += now - static_cast<int64_t>(h.step);
   }
   migration.Installed(i, now);
@@ -287,20 +288,20 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
       continue;
     }
     // Only what the dead node was seen to simulate lately (AdoptionRule::SeenLately).
-    if (!AdoptionRule::SeenLately(remote[i].valid, remote[i].epoch, claims.Known(i).epoch,
-                                  last_heard_ns, remote[i].written_ns)) {
+    if (!AdoptionRule::SeenLately(remote.at(i).valid, remote.at(i).epoch, claims.Known(i).epoch,
+                                  last_heard_ns, remote.at(i).written_ns)) {
       spdlog::info(
           "sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
           world->body(i).id, dead);
       continue;
     }
     ObjectState s = world->body(i).state;
-    if (remote[i].valid) {
-      s = remote[i].state;
-      Extrapolate(
-          &s, std::min(static_cast<double>(world->step() - static_cast<int64_t>(remote[i].step)) *
-                           scene.dt,
-                       AdoptionRule::kMaxExtrapolationS));
+    if (remote.at(i).valid) {
+      s = remote.at(i).state;
+      MoveBallistically(&s, std::min(static_cast<double>(world->step() -
+                                                         static_cast<int64_t>(remote.at(i).step)) *
+                                         scene.dt,
+                                     AdoptionRule::kMaxExtrapolationS));
     }
     TakeOwnership(i, s, epoch);
     ++adopted;
@@ -313,21 +314,21 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
 void SimNode::Impl::AdoptOrphans() {
   const bool active = running && !paused && !freeze.silent() && !joining && !stop;
   if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true),
-                                    Since(orphan_watch_from), Since(last_state_heard))) {
+                                    Since(orphan_watch_from), Since(remote.last_state_heard()))) {
     return;
   }
   const int64_t now_ns = RealtimeNowNs();
   for (int i = 0; i < world->body_count(); ++i) {
-    if (Owns(i) || world->body(i).status == BodyStatus::kRemoved || !remote[i].valid) continue;
+    if (Owns(i) || world->body(i).status == BodyStatus::kRemoved || !remote.at(i).valid) continue;
     const bool fixed = world->body(i).model->fixed();
-    const double age = static_cast<double>(now_ns - remote[i].written_ns) * 1e-9;
-    const int64_t behind = completed_step - static_cast<int64_t>(remote[i].step);
+    const double age = static_cast<double>(now_ns - remote.at(i).written_ns) * 1e-9;
+    const int64_t behind = completed_step - static_cast<int64_t>(remote.at(i).step);
     if (!AdoptionRule::IsOrphan(age, behind, fixed, gate.bound(), fixed_publish_period)) continue;
     const uint32_t from = claims.Known(i).owner;
-    const uint32_t epoch = AdoptionRule::OrphanEpoch(claims.Known(i).epoch, remote[i].epoch);
-    ObjectState st = remote[i].state;
-    Extrapolate(&st,
-                std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
+    const uint32_t epoch = AdoptionRule::OrphanEpoch(claims.Known(i).epoch, remote.at(i).epoch);
+    ObjectState st = remote.at(i).state;
+    MoveBallistically(
+        &st, std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
     spdlog::warn(
         "sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan",
         me, world->body(i).id, from, claims.Known(i).epoch, age);
@@ -351,8 +352,8 @@ bool SimNode::Impl::HaveAllRemoteStates() const {
     const uint32_t owner = claims.Known(i).owner;
     const ownership::Peer* p = members.Find(owner);
     const bool owner_live = owner != 0 && p && p->alive && !p->leaving;
-    if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote[i].valid,
-                                               remote[i].step))
+    if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote.at(i).valid,
+                                               remote.at(i).step))
       return false;
   }
   return true;
@@ -401,7 +402,7 @@ void SimNode::Impl::MaybeEndSilence() {
     case ownership::SilenceEnd::kRejoin:
       spdlog::info("sim_node {}: its objects were adopted while it did not run; it joins anew", me);
       for (int i = 0; i < world->body_count(); ++i) {
-        if (Owns(i)) remote[i].valid = false;  // the adopter's state replaces it
+        if (Owns(i)) remote.at(i).valid = false;  // the adopter's state replaces it
       }
       RejoinAfterFreeze();
       return;

@@ -55,7 +55,8 @@ void SimNode::Impl::Configure() {
   world = std::make_unique<World>(scene);
   const int n = world->body_count();
   for (int i = 0; i < n; ++i) claims.Add({});
-  remote.resize(n);
+  remote = RemoteStates(me, world.get(), &claims, &members);
+  remote.Resize(static_cast<size_t>(n));
   fixed_publish_period = std::max(1, static_cast<int>(std::floor(0.5 / scene.dt)));
   const OwnSpec own = ParseOwn(opt.own);
   std::set<int> listed(own.ids.begin(), own.ids.end());

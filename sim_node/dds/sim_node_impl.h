@@ -55,6 +55,7 @@
 #include "sim_node/dds/endpoints.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/music_agent.h"
+#include "sim_node/remote_states.h"
 
 namespace dsim {
 
@@ -71,22 +72,6 @@ struct SimNode::Impl {
   static double Since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
   }
-
-  // The latest accepted ModalState of a remote object.
-  struct RemoteState {
-    bool valid = false;
-    uint64_t step = 0;
-    uint32_t epoch = 0;
-    int64_t written_ns = 0;  // CLOCK_REALTIME when its owner wrote it (the sample's source time)
-    ObjectState state;
-  };
-  // The latest state of an object this node does not have yet (added to the running world
-  // while this node was not there), held until its ObjectSpec is known.
-  struct Arrival {
-    ModalState state;
-    SampleInfo info;
-    Clock::time_point first_seen;
-  };
 
   // ---- configuration (sim_node.cc) --------------------------------------------------------
   SimNodeOptions opt;
@@ -117,7 +102,6 @@ struct SimNode::Impl {
   bool joining = false;                 // in JoinRunningWorld, or a joiner starting up
   Clock::time_point joined_at;          // when this node last became part of the world
   Clock::time_point orphan_watch_from;  // no orphan is judged before kOrphanS after this
-  Clock::time_point last_state_heard;   // the last remote state accepted
   int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
   int64_t rejoins = 0;  // of the freezes survived, times it joined anew (declared dead)
   int64_t orphans_adopted = 0;
@@ -129,19 +113,11 @@ struct SimNode::Impl {
   ModalStateBatch batch;
 
   // ---- what the node hears (receive.cc) -----------------------------------------------------
-  std::vector<RemoteState> remote;  // per body index
-  RemoteState state_scratch;    // a state being checked or applied (HandleState, ApplyRemoteStates)
+  // The remote objects' latest states, arrivals and held states, and the admission of every
+  // state received (sim_node/remote_states.h).
+  RemoteStates remote{me, nullptr, &claims, &members};  // of `world` once configured
   dds::RejectCounter rejected;  // "sim_node <id>: rejected <kind> (...)", then counted
-  // Objects added to the world while this node was not there: their specs (from their
-  // owners, transient-local) and latest states, joined at a step boundary. Bounded, so that
-  // a foreign participant cannot grow them without end.
-  std::map<uint32_t, ObjectSpec> spec_of;
-  std::map<uint32_t, Arrival> arriving;
-  std::set<uint32_t> arrived_ids;      // objects that joined through their owner's state and spec
-  std::map<int, Arrival> held_states;  // body index -> newest state of an owner not known yet
-  static constexpr double kHoldS = 2.0;
-  static constexpr size_t kMaxArriving = 4096;
-  int64_t states_received = 0, stale_dropped = 0, sync_timeouts = 0, ownership_history_skipped = 0;
+  int64_t sync_timeouts = 0, ownership_history_skipped = 0;
 
   // ---- commands (commands.cc) ---------------------------------------------------------------
   bool paused = false;
@@ -224,7 +200,10 @@ struct SimNode::Impl {
   void RetryHeldStates();
   // `from_owner`, where the caller knows it: whether info's writer is m's owner's participant
   // (FromNode), the same for every state of a batch.
-  void HandleState(const ModalState& m, const SampleInfo& info, const bool* from_owner = nullptr);
+  void HandleState(const ModalState& m, const StateSource& source,
+                   const bool* from_owner = nullptr);
+  // Where a sample came from, as RemoteStates and the membership know writers.
+  static StateSource Source(const SampleInfo& info);
   void ProcessTimings();
   void ProcessSpecs();
   void ProcessLiveliness();
@@ -233,8 +212,6 @@ struct SimNode::Impl {
   // remote objects at their owner's latest state. A state whose spec never comes is rejected.
   void ApplyArrivals();
   void ApplyRemoteStates();
-  // Ballistic extrapolation of a remote state over dt_s seconds (modes held).
-  static void Extrapolate(ObjectState* s, double dt_s);
 
   // ownership_glue.cc
   // Ownership of body i moved to `owner` under `epoch` (a state or an Ownership message).
