@@ -127,7 +127,7 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
   j["sounds_scheduled"] = music->sounds_scheduled();
   j["sounds_cancelled"] = music->sounds_cancelled();
-  j["commands_applied"] = commands_applied;
+  j["commands_applied"] = commands.applied();
   int seen = 0;
   for (size_t i = 0; i < remote.size(); ++i) seen += remote.at(static_cast<int>(i)).valid;
   j["remote_states_held"] = seen;

@@ -312,7 +312,7 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
 }
 
 void SimNode::Impl::AdoptOrphans() {
-  const bool active = running && !paused && !freeze.silent() && !joining && !stop;
+  const bool active = running && !commands.paused() && !freeze.silent() && !joining && !stop;
   if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true),
                                     Since(orphan_watch_from), Since(remote.last_state_heard()))) {
     return;

@@ -190,21 +190,13 @@ void SimNode::Impl::ProcessSpecs() {
   }
 }
 
-bool SimNode::Impl::AddCommandDue(uint32_t id) const {
-  auto names = [id](const Command& c) {
-    return c.kind() == COMMAND_ADD_OBJECT && c.spec().object_id() == id;
-  };
-  return std::any_of(pending_adds.begin(), pending_adds.end(), names) ||
-         std::any_of(scheduled.begin(), scheduled.end(), names);
-}
-
 // Between steps: objects of live peers that this node did not have join the world, as
 // remote objects at their owner's latest state. A state whose spec never comes is rejected.
 void SimNode::Impl::ApplyArrivals() {
   std::vector<KeptState> again, expired;
   std::vector<RemoteStates::Ready> ready;
   remote.TakeArrivals(
-      Clock::now(), [this](uint32_t id) { return AddCommandDue(id); }, &again, &ready, &expired);
+      Clock::now(), [this](uint32_t id) { return commands.AddDue(id); }, &again, &ready, &expired);
   for (const KeptState& k : again) HandleState(k.state, k.source);
   for (const KeptState& k : expired) {
     Reject("ModalState.unknown_object",

@@ -128,7 +128,7 @@ int SimNode::Impl::Run() {
       ApplyMigrations();
       ApplyPendingHandOvers();
     }
-    while (!stop && (freeze.silent() || paused || !GateOpen() || AwaitingHandOver())) {
+    while (!stop && (freeze.silent() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
       WaitStep(&waited);
       MaybeEndSilence();
       if (!freeze.silent()) ApplyMigrations();

@@ -52,6 +52,7 @@
 #include "ownership/step_gate.h"
 #include "physics/scene.h"
 #include "physics/world.h"
+#include "sim_node/command_book.h"
 #include "sim_node/dds/endpoints.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/music_agent.h"
@@ -120,11 +121,7 @@ struct SimNode::Impl {
   int64_t sync_timeouts = 0, ownership_history_skipped = 0;
 
   // ---- commands (commands.cc) ---------------------------------------------------------------
-  bool paused = false;
-  std::vector<Command> pending_adds;  // add-object commands due, applied at the step boundary
-  std::map<std::string, int64_t> commands_applied;
-  std::set<std::pair<std::string, uint64_t>> seen_commands;  // (writer, command_id)
-  std::vector<Command> scheduled;                            // commands for a later step
+  CommandBook commands;  // sim_node/command_book.h
 
   // ---- load measurement (balancer/load_meter.h) and metrics (metrics.cc) -------------------
   balancer::LoadMeter meter;  // the balancer's T = work_s x speed_factor, the objects' costs
@@ -207,7 +204,6 @@ struct SimNode::Impl {
   void ProcessTimings();
   void ProcessSpecs();
   void ProcessLiveliness();
-  bool AddCommandDue(uint32_t id) const;
   // Between steps: objects of live peers that this node did not have join the world, as
   // remote objects at their owner's latest state. A state whose spec never comes is rejected.
   void ApplyArrivals();
@@ -239,7 +235,6 @@ struct SimNode::Impl {
 
   // commands.cc
   void ProcessCommands();
-  std::string ValidateCommand(const Command& c) const;
   void ApplyPendingAdds();
   bool AddObject(const Command& c);
   void ApplyCommand(const Command& c);
