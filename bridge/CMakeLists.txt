@@ -27,9 +27,10 @@ dsim_add_test(NAME bridge_test
     test/scene_channels_test.cc
   LIBS dsim_bridge_protocol nlohmann_json::nlohmann_json)
 
-# Client publishing's checks of SensorSample and Command (no DDS writers).
+# Client publishing's checks of SensorSample and Command, and its counted writes on a domain
+# of the test's own.
 dsim_add_test(NAME bridge_client_publisher_test SOURCES test/client_publisher_test.cc
-  LIBS dsim_bridge dsim::idl dsim::wire)
+  LIBS dsim_bridge dsim::dds dsim::idl dsim::wire)
 
 # websocketpp's memory per held frame, against the overhead the send budget counts.
 dsim_add_test(NAME bridge_socket_memory_test SOURCES test/socket_frame_memory_test.cc

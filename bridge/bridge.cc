@@ -30,6 +30,7 @@
 #include "common/latency_histogram.h"
 #include "common/realtime.h"
 #include "dds/reject_counter.h"
+#include "dds/writer.h"
 #include "idl/topic_types.h"
 #include "physics/scene.h"
 #include "sound/synth.h"
@@ -624,6 +625,14 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                            {"client_rejected", s.client_rejected},
                            {"client_rate_limited", s.client_rate_limited}});
   }
+  // The client publisher's writes (dds::Writer): samples by topic, failures by
+  // "<operation>.<topic>".
+  nlohmann::json written_by_topic = nlohmann::json::object();
+  nlohmann::json write_failures_by_kind = nlohmann::json::object();
+  if (publisher) {
+    written_by_topic = publisher->write_counters().samples_by_topic();
+    write_failures_by_kind = publisher->write_counters().failures();
+  }
   std::cout << DumpJsonLine({{"event", "summary"},
                              {"published", published},
                              {"connections", connections},
@@ -638,7 +647,9 @@ int RunBridge(const BridgeOptions& o, const std::atomic<bool>& stop) {
                                {"rejected", hub.client_counts().rejected},
                                {"rate_limited", hub.client_counts().rate_limited},
                                {"written", publisher ? publisher->written() : 0},
-                               {"write_failures", publisher ? publisher->write_failures() : 0}}},
+                               {"write_failures", publisher ? publisher->write_failures() : 0},
+                               {"samples_written", written_by_topic},
+                               {"write_failures_by_kind", write_failures_by_kind}}},
                              {"memory_budget",
                               {{"budget_bytes", o.memory_budget_bytes},
                                {"send_buffer_bytes", o.send_buffer_bytes},

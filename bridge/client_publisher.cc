@@ -10,9 +10,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <memory>
 
 #include "dds/participant.h"
+#include "dds/writer.h"
 #include "idl/topics.h"
 #include "wire/predictor_wire.h"
 
@@ -55,20 +56,35 @@ bool AllFinite(const double* v, size_t n) {
 
 }  // namespace
 
+// Without a participant a topic's Writer is empty, and nothing is written (nor counted).
+struct ClientPublisher::Writers {
+  dds::Writer<SensorSample> sensor;
+  dds::Writer<Command> command;
+};
+
 ClientPublisher::ClientPublisher(ClientPublishOptions options, dds::Participant* sensors,
                                  dds::Participant* commands, std::function<int64_t()> now_ns)
-    : options_(std::move(options)), now_ns_(std::move(now_ns)) {
+    : options_(std::move(options)),
+      now_ns_(std::move(now_ns)),
+      counters_(std::make_shared<dds::WriteCounters>("dsim bridge client_publish")),
+      writers_(std::make_unique<Writers>()) {
   if (!options_.sensors.empty() && sensors != nullptr) {
-    sensor_writer_ = sensors->CreateWriter(
-        sensors->GetTopic<SensorSamplePubSubType>(topics::kSensorSample), dds::qos::kSensorStream);
+    writers_->sensor = sensors->CreateWriter<SensorSamplePubSubType>(
+        topics::kSensorSample, dds::qos::kSensorStream, counters_);
   }
   if (options_.command && commands != nullptr) {
-    command_writer_ = commands->CreateWriter(
-        commands->GetTopic<CommandPubSubType>(topics::kCommandTopic), dds::qos::kCommand);
+    writers_->command = commands->CreateWriter<CommandPubSubType>(topics::kCommandTopic,
+                                                                  dds::qos::kCommand, counters_);
   }
 }
 
 ClientPublisher::~ClientPublisher() = default;
+
+uint64_t ClientPublisher::written() const { return counters_->samples(); }
+
+uint64_t ClientPublisher::write_failures() const {
+  return static_cast<uint64_t>(counters_->failed());
+}
 
 std::vector<bridge::ClientTopic> ClientPublisher::topics() const {
   std::vector<bridge::ClientTopic> t;
@@ -92,13 +108,8 @@ ClientVerdict ClientPublisher::TakeSensorSample(bridge::ConnectionId id, const c
     return {"malformed", "SensorSample of " + why};
   ClientVerdict v = Check(id, s, now_ns_());
   if (!v.kind.empty()) return v;
-  if (sensor_writer_ != nullptr) {
-    if (sensor_writer_->write(&s)) {
-      ++written_;
-    } else {
-      ++write_failures_;
-    }
-  }
+  // A failure is counted (and logged once) by the Writer; the client's sample was valid.
+  if (writers_->sensor) writers_->sensor.Write(s);
   return {};
 }
 
@@ -161,13 +172,7 @@ ClientVerdict ClientPublisher::TakeCommand(const char* payload, size_t size) {
       !std::isfinite(c.duration_s()) || !AllFinite(c.position().data(), 3) ||
       !AllFinite(c.orientation().data(), 4) || !AllFinite(c.velocity().data(), 3))
     return {"invalid", "Command with a non-finite number"};
-  if (command_writer_ != nullptr) {
-    if (command_writer_->write(&c)) {
-      ++written_;
-    } else {
-      ++write_failures_;
-    }
-  }
+  if (writers_->command) writers_->command.Write(c);
   return {};
 }
 

@@ -14,20 +14,19 @@
 //   sensor_in_use   another connection published that sensor within the last second.
 // Command (only with `command`): the Command's CDR bytes, refused when malformed or of an
 // unknown kind; the sim_nodes validate the rest as they do any Command.
-// Everything taken is written at once (best-effort for SensorSample, as sensor_source writes):
-// nothing is queued here. Event loop only.
+// Everything taken is written at once (best-effort for SensorSample, as sensor_source writes)
+// through a dds::Writer (dds/writer.h): each write checked, counted by topic in the publisher's
+// WriteCounters, a failure counted by kind and logged the first time; nothing is queued here.
+// Event loop only.
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "bridge/hub.h"
-
-namespace eprosima::fastdds::dds {
-class DataWriter;
-}
 
 namespace dsim {
 
@@ -35,7 +34,8 @@ class SensorSample;
 
 namespace dds {
 class Participant;
-}
+class WriteCounters;
+}  // namespace dds
 
 struct ClientPublishOptions {
   std::vector<uint32_t> sensors;  // sensor ids clients may publish SensorSample for
@@ -66,8 +66,11 @@ class ClientPublisher : public bridge::ClientSink {
   // connection's last time and number for the sensor move on.
   bridge::ClientVerdict Check(bridge::ConnectionId id, const SensorSample& s, int64_t now_ns);
 
-  uint64_t written() const { return written_; }
-  uint64_t write_failures() const { return write_failures_; }
+  // Samples written to DDS, every topic; writes that failed, every kind.
+  uint64_t written() const;
+  uint64_t write_failures() const;
+  // The counts of the writes: samples and bytes by topic, failures by kind.
+  const dds::WriteCounters& write_counters() const { return *counters_; }
 
  private:
   struct Last {
@@ -81,14 +84,14 @@ class ClientPublisher : public bridge::ClientSink {
   bridge::ClientVerdict TakeSensorSample(bridge::ConnectionId id, const char* payload, size_t size);
   bridge::ClientVerdict TakeCommand(const char* payload, size_t size);
 
+  struct Writers;  // the dds::Writer of each topic (client_publisher.cc: they include Fast DDS)
+
   ClientPublishOptions options_;
   std::function<int64_t()> now_ns_;
-  eprosima::fastdds::dds::DataWriter* sensor_writer_ = nullptr;
-  eprosima::fastdds::dds::DataWriter* command_writer_ = nullptr;
+  std::shared_ptr<dds::WriteCounters> counters_;
+  std::unique_ptr<Writers> writers_;
   std::map<bridge::ConnectionId, std::map<uint32_t, Last>> last_;
   std::map<uint32_t, Holder> holder_;  // sensor -> the connection publishing it
-  uint64_t written_ = 0;
-  uint64_t write_failures_ = 0;
 };
 
 }  // namespace dsim

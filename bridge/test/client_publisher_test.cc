@@ -1,10 +1,19 @@
 #include "bridge/client_publisher.h"
 
 #include <Command.h>
+#include <CommandPubSubTypes.h>
 #include <SensorSample.h>
 #include <SensorSamplePubSubTypes.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <map>
+#include <string>
+
+#include "dds/participant.h"
+#include "dds/writer.h"
+#include "idl/topics.h"
 
 namespace dsim {
 namespace {
@@ -22,12 +31,18 @@ SensorSample Sample(uint32_t sensor, int64_t t_ns, uint64_t n, double z = 1.0) {
   return s;
 }
 
-std::string Cdr(SensorSample s) {
-  SensorSamplePubSubType type;
+template <class PubSubType, class T>
+std::string CdrOf(T s) {
+  PubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t p(type.getSerializedSizeProvider(&s)());
   EXPECT_TRUE(type.serialize(&s, &p));
   return std::string(reinterpret_cast<const char*>(p.data), p.length);
 }
+
+std::string Cdr(SensorSample s) { return CdrOf<SensorSamplePubSubType>(std::move(s)); }
+
+// A domain of this test process alone (as Fast DDS's blackbox tests choose theirs).
+int Domain() { return 10 + static_cast<int>(::getpid() % 211); }
 
 ClientPublishOptions Options() {
   ClientPublishOptions o;
@@ -88,6 +103,47 @@ TEST(ClientPublisher, OffersCommandOnlyWhenAskedAndChecksItsKind) {
   ClientPublisher with(o, nullptr, nullptr, [] { return kNow; });
   EXPECT_EQ(with.topics().size(), 2u);
   EXPECT_EQ(with.Take(1, command, "\0\x01\0\0", 4).kind, "malformed");
+}
+
+TEST(ClientPublisher, WritesWhatItTakesThroughCountedWriters) {
+  dds::Participant participant(Domain(), "client_publisher_test", dds::ResolveQosFile(""));
+  ClientPublishOptions o = Options();
+  o.command = true;
+  ClientPublisher p(o, &participant, &participant, [] { return kNow; });
+  auto take = [&](const bridge::ClientChannel& channel, const std::string& bytes) {
+    return p.Take(1, channel, bytes.data(), bytes.size()).kind;
+  };
+  EXPECT_EQ(take(kSensorChannel, Cdr(Sample(3, kNow, 1))), "");
+  EXPECT_EQ(take(kSensorChannel, Cdr(Sample(3, kNow + 1000, 2))), "");
+  // Refused samples are not written.
+  EXPECT_EQ(take(kSensorChannel, Cdr(Sample(1, kNow + 2000, 3))), "foreign_sensor");
+  EXPECT_EQ(take(kSensorChannel, Cdr(Sample(3, kNow + 2000, 3, 7.0))), "out_of_range");
+  Command c;
+  c.command_id(1);
+  c.kind(COMMAND_PAUSE);
+  const bridge::ClientChannel command{2, "Command", "cdr", "dsim::Command"};
+  EXPECT_EQ(take(command, CdrOf<CommandPubSubType>(c)), "");
+  c.kind(99);
+  EXPECT_EQ(take(command, CdrOf<CommandPubSubType>(c)), "invalid");
+
+  EXPECT_EQ(p.written(), 3u);
+  EXPECT_EQ(p.write_failures(), 0u);
+  EXPECT_EQ(
+      p.write_counters().samples_by_topic(),
+      (std::map<std::string, uint64_t>{{topics::kCommandTopic, 1}, {topics::kSensorSample, 2}}));
+  EXPECT_TRUE(p.write_counters().failures().empty());
+  EXPECT_GT(p.write_counters().bytes(), 0u);
+}
+
+TEST(ClientPublisher, WithoutParticipantsWritesNothing) {
+  ClientPublisher p(Options(), nullptr, nullptr, [] { return kNow; });
+  EXPECT_EQ(
+      p.Take(1, kSensorChannel, Cdr(Sample(3, kNow, 1)).data(), Cdr(Sample(3, kNow, 1)).size())
+          .kind,
+      "");
+  EXPECT_EQ(p.written(), 0u);
+  EXPECT_EQ(p.write_failures(), 0u);
+  EXPECT_TRUE(p.write_counters().samples_by_topic().empty());
 }
 
 }  // namespace
