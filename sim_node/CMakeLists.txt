@@ -1,11 +1,12 @@
 # The node's components that need no DDS: each a class with its unit test in test/.
 dsim_add_library(NAME dsim_sim_components ALIAS sim_components
-  SOURCES music_agent.cc remote_states.cc command_book.cc
-  HEADERS music_agent.h remote_states.h command_book.h
-  PUBLIC_LIBS dsim::musicworld dsim::ownership dsim::physics dsim::wire dsim::idl)
+  SOURCES music_agent.cc remote_states.cc command_book.cc ownership_agent.cc
+  HEADERS music_agent.h remote_states.h command_book.h ownership_agent.h
+  PUBLIC_LIBS dsim::musicworld dsim::ownership dsim::balancer dsim::physics dsim::wire dsim::idl)
 
 dsim_add_test(NAME sim_components_test
   SOURCES test/music_agent_test.cc test/command_book_test.cc test/remote_states_test.cc
+    test/ownership_agent_test.cc
   LIBS dsim::sim_components)
 
 # DDS glue of the physics: the node (the physics is dsim::physics, in physics/; the

@@ -25,7 +25,7 @@ void SimNode::Impl::ProcessCommands() {
     const std::string why = ValidateCommand(
         c, *world, me,
         [this](uint32_t n) {
-          const ownership::Peer* p = members.Find(n);
+          const ownership::Peer* p = agent.members.Find(n);
           return p && p->seen && p->alive;
         },
         remote.arrived());
@@ -62,7 +62,7 @@ bool SimNode::Impl::AddObject(const Command& c) {
   uint32_t owner = c.owner_node();
   if (owner == 0) {
     owner = me;
-    for (const auto& [id, p] : members.peers()) {
+    for (const auto& [id, p] : agent.members.peers()) {
       if (p.seen && p.alive && !p.leaving) owner = std::min(owner, id);
     }
   }
@@ -75,7 +75,7 @@ bool SimNode::Impl::AddObject(const Command& c) {
     Reject("Command.invalid", std::string("add_object: ") + e.what());
     return false;
   }
-  claims.Add({owner, 1});
+  agent.claims.Add({owner, 1});
   remote.Resize(static_cast<size_t>(world->body_count()));
   meter.AddObject();
   world->SetOwned(i, owner == me);
@@ -100,7 +100,7 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
     case COMMAND_REMOVE_OBJECT: {
       const int i = world->IndexOf(static_cast<int>(c.object_id()));
       if (Owns(i)) {
-        ModalState m = wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+        ModalState m = wire::ToModalState(world->body(i), me, agent.claims.Known(i).epoch,
                                           static_cast<uint64_t>(world->step()));
         io.state_w.Dispose(m);
       }
@@ -114,12 +114,12 @@ void SimNode::Impl::ApplyCommand(const Command& c) {
       break;
     case COMMAND_PAUSE:
       commands.Pause();
-      orphan_watch_from = Clock::now();
+      agent.orphan_watch_from = Clock::now();
       commands.Count(COMMAND_PAUSE);
       break;
     case COMMAND_RESUME:
       commands.Resume();
-      orphan_watch_from = Clock::now();
+      agent.orphan_watch_from = Clock::now();
       commands.Count(COMMAND_RESUME);
       break;
     case COMMAND_ADD_OBJECT:

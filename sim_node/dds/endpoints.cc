@@ -104,7 +104,7 @@ std::string NodeEndpoints::ParticipantOf(const SampleInfo& info) {
 // server hundreds of milliseconds apart; until then the joining reader carries the states).
 void SimNode::Impl::MaybeDropJoinReader() {
   if (!io.state_r) return;
-  for (const auto& [id, p] : members.peers()) {
+  for (const auto& [id, p] : agent.members.peers()) {
     if (p.seen && p.alive && !p.leaving && p.objects > 0 && !p.live_states) return;
   }
   ProcessStates();
@@ -131,7 +131,7 @@ void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)
   // gets every state now, not at the next step.
-  if (running && io.StateReaders() > state_readers) PublishOwnedStates(true);
+  if (agent.running && io.StateReaders() > state_readers) PublishOwnedStates(true);
   if (std::chrono::duration<double>(Clock::now() - last_timing_publish).count() > 0.1)
     PublishTiming();
   *waited += Since(t0);

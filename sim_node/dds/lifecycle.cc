@@ -17,17 +17,17 @@ void SimNode::Impl::StartUp() {
     return;
   }
   // A node that owns nothing joins whatever world is running (or one still at step 0).
-  joining = true;
+  agent.joining = true;
   PublishTiming();
   const auto deadline = Clock::now() + std::chrono::duration<double>(opt.startup_timeout_s);
   double waited = 0;
   while (!stop) {
     ProcessIncoming();
     bool running_world = false;
-    for (const auto& [id, p] : members.peers())
+    for (const auto& [id, p] : agent.members.peers())
       running_world = running_world || (p.seen && p.step > 0);
     if (running_world) break;
-    if (!members.peers().empty() && Since(start_time) > 2.0) break;  // a world at step 0
+    if (!agent.members.peers().empty() && Since(start_time) > 2.0) break;  // a world at step 0
     if (Clock::now() > deadline)
       throw dds::DdsError("no running world found within " + std::to_string(opt.startup_timeout_s) +
                           " s on domain " + std::to_string(opt.domain));
@@ -48,7 +48,7 @@ void SimNode::Impl::StartWithClaims() {
     ids.push_back(id);
     if (Owns(i)) mine.insert(id);
   }
-  startup = std::make_unique<ownership::StartupClaims>(me, ids, mine);
+  agent.startup = std::make_unique<ownership::StartupClaims>(me, ids, mine);
   for (int i = 0; i < world->body_count(); ++i) {
     if (!Owns(i)) continue;
     PublishSpec(i);
@@ -56,22 +56,22 @@ void SimNode::Impl::StartWithClaims() {
   }
   PublishTiming();
   // Part of the world from the start, as its peers (all starting too) see it (Survivors).
-  joined_at = Clock::time_point::min();
-  const uint64_t well_past = gate.WellPastStart();
+  agent.joined_at = Clock::time_point::min();
+  const uint64_t well_past = agent.gate.WellPastStart();
   const bool list = ParseOwn(opt.own).kind == OwnSpec::kList;
   double waited = 0;
   while (!stop) {
     ProcessIncoming();
     const bool window_over = Since(start_time) > opt.startup_timeout_s;
-    const ownership::StartupDecision d = startup->Decide(members, well_past, window_over, list);
+    const ownership::StartupDecision d =
+        agent.startup->Decide(agent.members, well_past, window_over, list);
     switch (d.verdict) {
       case ownership::StartupVerdict::kWait:
         WaitStep(&waited);
         continue;
       case ownership::StartupVerdict::kRun:
         InstallStartupOwners(d);
-        startup.reset();
-        claimed_states.clear();
+        agent.EndStartup();
         return;
       case ownership::StartupVerdict::kYield:
         // Its claims were never part of that world: no running node takes an initial claim.
@@ -79,8 +79,7 @@ void SimNode::Impl::StartWithClaims() {
             "sim_node {}: node {} is at step {}, past the start: the world runs without this "
             "node's initial claims; it joins with no objects",
             me, d.running_peer, d.running_step);
-        startup.reset();
-        claimed_states.clear();
+        agent.EndStartup();
         JoinRunningWorld();
         return;
       case ownership::StartupVerdict::kLostClaim: {
@@ -97,8 +96,9 @@ void SimNode::Impl::StartWithClaims() {
       }
       case ownership::StartupVerdict::kMissing: {
         std::string list_text;
-        for (uint32_t n : partition_peers) {
-          if (!members.Live(n)) list_text += (list_text.empty() ? "" : ", ") + std::to_string(n);
+        for (uint32_t n : agent.partition_peers) {
+          if (!agent.members.Live(n))
+            list_text += (list_text.empty() ? "" : ", ") + std::to_string(n);
         }
         if (list_text.empty())
           list_text = "claiming objects " + std::to_string(d.unclaimed.front());
@@ -121,25 +121,22 @@ void SimNode::Impl::InstallStartupOwners(const ownership::StartupDecision& d) {
     const int i = world->IndexOf(static_cast<int>(id));
     // A claim newer than the initial ones (a state of a peer that runs already, taken as any
     // state while this node waited) stays.
-    if (owner == me || claims.Known(i).epoch > 1) continue;
-    claims.Set(i, owner ? Claim{owner, 1} : Claim{0, 0});
+    if (owner == me || agent.claims.Known(i).epoch > 1) continue;
+    agent.claims.Set(i, owner ? Claim{owner, 1} : Claim{0, 0});
     world->SetOwned(i, false);
     // The claim's state (step 0) is the object's until its owner's states come, and the
     // evidence that it lives there should that owner die at once; a state that came from
     // that owner meanwhile is newer.
     if (owner == 0 || remote.at(i).valid) continue;
-    auto by_node = claimed_states.find(i);
-    if (by_node == claimed_states.end()) continue;
-    auto s = by_node->second.find(owner);
-    if (s != by_node->second.end()) remote.at(i) = s->second;
+    if (const RemoteState* claimed = agent.ClaimedState(i, owner)) remote.at(i) = *claimed;
   }
   for (uint32_t id : d.adopted) {
     const int i = world->IndexOf(static_cast<int>(id));
     spdlog::warn(
         "sim_node {}: object {} was claimed by no node within --startup-timeout ({} s); this node "
         "adopts it (object id mod the {} live nodes)",
-        me, id, opt.startup_timeout_s, members.LiveNodes(me, true).size());
-    claims.Set(i, {me, 1});
+        me, id, opt.startup_timeout_s, agent.members.LiveNodes(me, true).size());
+    agent.claims.Set(i, {me, 1});
     world->SetOwned(i, true);
     PublishSpec(i);
     PublishOwnership(i, OWNERSHIP_CLAIM, 0, me, 1);
@@ -152,12 +149,12 @@ void SimNode::Impl::InstallStartupOwners(const ownership::StartupDecision& d) {
 void SimNode::Impl::JoinRunningWorld() {
   // A node joining a running world starts with no objects (the balancer may give it
   // some) at the slowest live node's step, from the latest published states.
-  joining = true;
+  agent.joining = true;
   for (int i = 0; i < world->body_count(); ++i) {
     if (Owns(i)) {
       // Owner unknown, epoch kept: an old claim in the history a new participant receives
       // (a hand-over to this node before a freeze) is then no news; the owner's states tell.
-      claims.Set(i, {0, claims.Known(i).epoch});
+      agent.claims.Set(i, {0, agent.claims.Known(i).epoch});
       world->SetOwned(i, false);
     }
   }
@@ -168,47 +165,47 @@ void SimNode::Impl::JoinRunningWorld() {
     ApplyArrivals();
     // Every object's state, and the step of the world from a live peer's timing (after a
     // freeze the old timings do not count: SlowestPeerStep).
-    bool all =
-        members.LiveNodes(me, false).empty() ||
-        ownership::StepGate::SlowestPeerStep(members, Clock::now()) != ownership::StepGate::kNoPeer;
+    bool all = agent.members.LiveNodes(me, false).empty() ||
+               ownership::StepGate::SlowestPeerStep(agent.members, Clock::now()) !=
+                   ownership::StepGate::kNoPeer;
     for (int i = 0; i < world->body_count(); ++i) all = all && (Owns(i) || remote.at(i).valid);
     if (all) break;
     WaitStep(&waited);
   }
-  const uint64_t slowest = ownership::StepGate::SlowestPeerStep(members, Clock::now());
+  const uint64_t slowest = ownership::StepGate::SlowestPeerStep(agent.members, Clock::now());
   world->SetStep(slowest == ownership::StepGate::kNoPeer ? world->step()
                                                          : static_cast<int64_t>(slowest));
   completed_step = world->step();
   ApplyRemoteStates();
   spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
-  joining = false;
-  joined_at = Clock::now();
-  orphan_watch_from = Clock::now();
+  agent.joining = false;
+  agent.joined_at = Clock::now();
+  agent.orphan_watch_from = Clock::now();
   PublishTiming();
 }
 
 // ---- leaving ---------------------------------------------------------------------------
 void SimNode::Impl::Leave() {
   ProcessIncoming();
-  const std::vector<uint32_t> targets = members.LiveNodes(me, false);
+  const std::vector<uint32_t> targets = agent.members.LiveNodes(me, false);
   int k = 0;
   for (int i = 0; i < world->body_count(); ++i) {
     if (!Owns(i)) continue;
     if (!targets.empty()) {
       const uint32_t to = targets[k++ % targets.size()];
-      const uint32_t epoch = claims.Known(i).epoch + 1;
+      const uint32_t epoch = agent.claims.Known(i).epoch + 1;
       PublishOwnership(i, OWNERSHIP_HANDOVER, me, to, epoch);
-      claims.Set(i, {to, epoch});
-      ++handed_over;
+      agent.claims.Set(i, {to, epoch});
+      ++agent.counts.handed_over;
     }
-    UnregisterState(i, claims.Known(i).epoch);
+    UnregisterState(i, agent.claims.Known(i).epoch);
     world->SetOwned(i, false);
   }
   PublishTiming(true);
   io.own_w.WaitForAcknowledgments(2);
   io.timing_w.WaitForAcknowledgments(1);
-  if (handed_over)
-    spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, handed_over,
+  if (agent.counts.handed_over)
+    spdlog::info("sim_node {}: handed {} objects over to {} nodes", me, agent.counts.handed_over,
                  targets.size());
 }
 

@@ -35,8 +35,8 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"objects\":" + std::to_string(OwnedCount());
   line += ",\"cost_s\":";
   AppendJsonNumber(line, OwnedCost(), 6);
-  line += ",\"migrations_in\":" + std::to_string(migration.counts().migrations_in);
-  line += ",\"migrations_out\":" + std::to_string(migration.counts().migrations_out);
+  line += ",\"migrations_in\":" + std::to_string(agent.migration.counts().migrations_in);
+  line += ",\"migrations_out\":" + std::to_string(agent.migration.counts().migrations_out);
   line += ",\"bytes_sent\":" + std::to_string(io.written->bytes());
   line += ",\"contacts\":" + std::to_string(world->last_stats().contact_pairs);
   // The cost of distribution, cumulative (sim_node_impl.h, CpuParts; tools/cpu_breakdown.py).
@@ -64,7 +64,7 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
   line += ",\"rejected_total\":" + std::to_string(rejected_total);
   line += ",\"dropped_messages\":" + std::to_string(io.faults->dropped.load());
   line += ",\"delayed_messages\":" + std::to_string(io.faults->delayed.load());
-  line += ",\"freezes\":" + std::to_string(freeze.freezes_survived());
+  line += ",\"freezes\":" + std::to_string(agent.freeze.freezes_survived());
   line += ",\"owned_ids\":[";
   bool first = true;
   for (int i = 0; i < world->body_count(); ++i) {
@@ -109,22 +109,23 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["bytes_sent"] = io.written->bytes();
   j["samples_written"] = io.written->samples_by_topic();  // by topic, SoundEvent included
   j["rejected"] = rejected.counts();
-  j["adopted"] = adopted;
-  j["handed_over"] = handed_over;
-  j["taken_over"] = taken_over;
-  j["released"] = released;
-  j["freezes"] = freeze.freezes_survived();
-  j["rejoins"] = rejoins;
-  j["orphans_adopted"] = orphans_adopted;
-  j["silenced_states"] = silenced_states;
-  j["skipped_steps"] = skipped_steps;
-  j["migrations_in"] = migration.counts().migrations_in;
-  j["migrations_out"] = migration.counts().migrations_out;
-  j["offers_sent"] = migration.counts().offers_sent;
+  j["adopted"] = agent.counts.adopted;
+  j["handed_over"] = agent.counts.handed_over;
+  j["taken_over"] = agent.counts.taken_over;
+  j["released"] = agent.counts.released;
+  j["freezes"] = agent.freeze.freezes_survived();
+  j["rejoins"] = agent.counts.rejoins;
+  j["orphans_adopted"] = agent.counts.orphans_adopted;
+  j["silenced_states"] = agent.counts.silenced_states;
+  j["skipped_steps"] = agent.counts.skipped_steps;
+  j["migrations_in"] = agent.migration.counts().migrations_in;
+  j["migrations_out"] = agent.migration.counts().migrations_out;
+  j["offers_sent"] = agent.migration.counts().offers_sent;
   j["offers_refused"] =
-      migration.counts().offers_refused;  // by the receivers of this node's offers
-  j["offers_declined"] = migration.counts().offers_declined;  // offers to this node it did not take
-  j["balance_rule"] = opt.balance ? balancer::RuleName(balance.rule) : "off";
+      agent.migration.counts().offers_refused;  // by the receivers of this node's offers
+  j["offers_declined"] =
+      agent.migration.counts().offers_declined;  // offers to this node it did not take
+  j["balance_rule"] = opt.balance ? balancer::RuleName(agent.balance.rule) : "off";
   j["sounds_scheduled"] = music->sounds_scheduled();
   j["sounds_cancelled"] = music->sounds_cancelled();
   j["commands_applied"] = commands.applied();
@@ -133,8 +134,8 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["remote_states_held"] = seen;
   j["states_received"] = remote.states_received();
   j["stale_dropped"] = remote.stale_dropped();
-  j["ownership_history_skipped"] = ownership_history_skipped;
-  j["sync_timeouts"] = sync_timeouts;
+  j["ownership_history_skipped"] = agent.counts.history_skipped;
+  j["sync_timeouts"] = agent.counts.sync_timeouts;
   j["delayed_messages"] = io.faults->delayed.load();  // by DSIM_INJECT_DELAY, counted where delayed
   j["dropped_messages"] = io.faults->dropped.load();  // by DSIM_INJECT_LOSS, counted where dropped
   j["publish_failures"] = io.written->failures();     // by operation and topic (dds::Writer)

@@ -19,11 +19,9 @@ using ownership::AdoptionRule;
 
 // ---- claims -----------------------------------------------------------------------------
 void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
-  if (claims.Move(i, owner, epoch)) {
+  if (agent.Take(owner, i, epoch)) {
     world->SetOwned(i, false);
-    migration.Released(i);
     meter.RestartSmoothing();
-    ++released;
     spdlog::info("sim_node {}: object {} now belongs to node {} (epoch {}); releasing it", me,
                  world->body(i).id, owner, epoch);
   }
@@ -32,9 +30,8 @@ void SimNode::Impl::Take(uint32_t owner, int i, uint32_t epoch) {
 void SimNode::Impl::TakeOwnership(int i, const ObjectState& s, uint32_t epoch) {
   meter.RestartSmoothing();
   meter.ClearObjectCost(i);
-  migration.Taken(i);
+  agent.Took(i, epoch);
   world->SetState(i, s);
-  claims.Set(i, {me, epoch});
   world->SetOwned(i, true);
   remote.at(i).valid = false;
   PublishSpec(i);
@@ -72,31 +69,14 @@ void SimNode::Impl::ProcessOwnership() {
       HandleClaim(o, info, i);
       continue;
     }
-    // Stale, already known (our own too), or a second claim under the epoch known that
-    // loses to it (claim_order.h: the lower node id's holds).
-    const Claim c = claims.Current(i);
-    if (!ClaimSupersedes(o.epoch(), o.to_node(), c.epoch, c.owner)) continue;
-    if (o.kind() != OWNERSHIP_HANDOVER && o.kind() != OWNERSHIP_ADOPT) continue;
-    // A hand-over comes from the object's current owner; an adoption names a known node
-    // and takes the object from its owner. Claims from anyone else are refused.
-    auto known = [&](uint32_t n) { return n == me || members.Known(n); };
-    // From the owner this node knows, or two or more epochs ahead of it: then the claimant
-    // held the epoch in between (a chain of hand-overs whose first link is still on its way).
-    // Or a lower node's claim under the epoch known, which was raised from the same owner.
-    const Claim& k = claims.Known(i);
-    const bool from_owner =
-        o.from_node() == k.owner || o.epoch() > k.epoch + 1 || o.epoch() == c.epoch;
-    const uint32_t claimant = o.kind() == OWNERSHIP_HANDOVER ? o.from_node() : o.to_node();
-    if (!from_owner || !known(o.to_node()) || (o.from_node() != me && !known(o.from_node())) ||
-        !FromNode(info, claimant)) {
-      if (!running || joining) {
-        // The history a joining node receives: moves it learns from the states instead.
-        ++ownership_history_skipped;
-        continue;
-      }
-      Reject("Ownership.not_the_owner", "object " + std::to_string(o.object_id()) + " from node " +
-                                            std::to_string(o.from_node()) + " to " +
-                                            std::to_string(o.to_node()));
+    const TransferVerdict v = agent.JudgeTransfer(o, i, NodeEndpoints::ParticipantOf(info));
+    if (v.kind == TransferVerdict::kIgnore) continue;
+    if (v.kind == TransferVerdict::kHistory) {
+      ++agent.counts.history_skipped;  // moves a joining node learns from the states instead
+      continue;
+    }
+    if (v.kind == TransferVerdict::kRefuse) {
+      Reject("Ownership.not_the_owner", v.detail);
       continue;
     }
     ObjectState s = world->body(i).state;
@@ -105,11 +85,9 @@ void SimNode::Impl::ProcessOwnership() {
       Reject("Ownership.invalid", why);
       continue;
     }
-    if (o.to_node() == me) {
-      if (o.kind() == OWNERSHIP_ADOPT) continue;  // an adoption in our name we did not make
+    if (v.kind == TransferVerdict::kToMe) {
       // Installed between steps (ApplyPendingHandOvers), never in the middle of one.
-      claims.Hold(i, {o.step(), o.epoch()});
-      hand_over_states[i] = s;
+      agent.HoldHandOver(i, o.step(), o.epoch(), s);
       spdlog::info("sim_node {}: node {} hands over object {} after step {}", me, o.from_node(),
                    o.object_id(), o.step());
     } else {
@@ -127,37 +105,28 @@ void SimNode::Impl::ProcessOwnership() {
 // Initial claims count while this node starts with claims of its own (StartupClaims); a
 // running node, or one joining, takes none: a claim never moves an object of a running world.
 void SimNode::Impl::HandleClaim(const Ownership& o, const SampleInfo& info, int i) {
-  if (!startup || running) {
-    ++ownership_history_skipped;
+  if (!agent.TakesClaims()) {
+    ++agent.counts.history_skipped;
     return;
   }
   RemoteState r;
   r.state = world->body(i).state;
   std::string why = wire::FromOwnership(o, world->body(i).model->mode_count(), &r.state);
-  if (why.empty() && (o.epoch() != 1 || o.from_node() != 0 || o.step() != 0))
-    why = "an initial claim is of epoch 1, from node 0, at step 0";
-  if (!why.empty()) {
-    Reject("Ownership.invalid", "claim of object " + std::to_string(o.object_id()) + ": " + why);
-    return;
-  }
   r.valid = true;
   r.step = 0;
   r.epoch = 1;
   r.written_ns = info.source_timestamp.to_ns();
-  // Counted once the claimant's NodeTiming is known from the same participant (Decide).
-  startup->OnClaim(o.to_node(), NodeEndpoints::ParticipantOf(info), o.object_id());
-  claimed_states[i][o.to_node()] = r;
+  if (why.empty()) why = agent.OnClaim(o, i, NodeEndpoints::ParticipantOf(info), r);
+  if (!why.empty())
+    Reject("Ownership.invalid", "claim of object " + std::to_string(o.object_id()) + ": " + why);
 }
 
 // Hand-overs carry the state after the sender's step h; the receiver integrates the object
 // from step h+1 on. Called between steps only. A receiver already past h extrapolates the
 // state to its step (counted as skipped steps); one still before h waits.
 void SimNode::Impl::ApplyPendingHandOvers() {
-  for (const auto& [i, h] : claims.TakeDue(world->step())) {
-    auto s = hand_over_states.find(i);
-    ApplyHandOver(i, h, s->second);
-    hand_over_states.erase(s);
-  }
+  for (const OwnershipAgent::DueHandOver& d : agent.TakeDueHandOvers(world->step()))
+    ApplyHandOver(d.body, d.hold, d.state);
 }
 
 void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
@@ -166,11 +135,11 @@ void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
   const int64_t now = world->step();
   if (static_cast<int64_t>(h.step) < now) {
     MoveBallistically(&s, static_cast<double>(now - static_cast<int64_t>(h.step)) * scene.dt);
-    skipped_steps += now - static_cast<int64_t>(h.step);
+    agent.counts.skipped_steps += now - static_cast<int64_t>(h.step);
   }
-  migration.Installed(i, now);
+  agent.migration.Installed(i, now);
   TakeOwnership(i, s, h.epoch);
-  ++taken_over;
+  ++agent.counts.taken_over;
 }
 
 // ---- migration --------------------------------------------------------------------------
@@ -179,10 +148,10 @@ void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
 void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info, int i) {
   if (o.kind() == OWNERSHIP_OFFER) {
     const ownership::OfferIn offer{o.from_node(), o.to_node(), o.epoch(), o.step(), o.cost_s()};
-    const bool willing = opt.balance && !stop && !freeze.silent();
-    switch (migration.OnOffer(i, offer, claims.Known(i), FromNode(info, o.from_node()),
-                              running && !joining, willing, world->step(), Clock::now(),
-                              [this] { return Loads(); })) {
+    const bool willing = opt.balance && !stop && !agent.freeze.silent();
+    switch (agent.migration.OnOffer(i, offer, agent.claims.Known(i), FromNode(info, o.from_node()),
+                                    agent.running && !agent.joining, willing, world->step(),
+                                    Clock::now(), [this] { return Loads(); })) {
       case ownership::OfferVerdict::kIgnore:
         return;
       case ownership::OfferVerdict::kReject:
@@ -191,7 +160,7 @@ void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info
         return;
       case ownership::OfferVerdict::kDecline:
         PublishNegotiation(i, OWNERSHIP_REFUSE, o.from_node(), me, o.step(),
-                           o.epoch() != claims.Known(i).epoch ? 0.0 : o.cost_s());
+                           o.epoch() != agent.claims.Known(i).epoch ? 0.0 : o.cost_s());
         return;
       case ownership::OfferVerdict::kAccept:
         PublishNegotiation(i, OWNERSHIP_ACCEPT, o.from_node(), me, o.step(), o.cost_s());
@@ -200,8 +169,8 @@ void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info
     return;
   }
   // ACCEPT / REFUSE of our offer.
-  migration.OnAnswer(i, o.kind() == OWNERSHIP_ACCEPT, o.from_node(), o.to_node(),
-                     FromNode(info, o.to_node()));
+  agent.migration.OnAnswer(i, o.kind() == OWNERSHIP_ACCEPT, o.from_node(), o.to_node(),
+                           FromNode(info, o.to_node()));
 }
 
 // Between steps: hand over the accepted objects whose hand-over step has come; forget
@@ -209,11 +178,12 @@ void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info
 void SimNode::Impl::ApplyMigrations() {
   const uint64_t now = static_cast<uint64_t>(world->step());
   std::vector<ownership::Migration::Overdue> overdue;
-  for (const auto& d : migration.Tick(world->step(), Clock::now(), claims, members, &overdue)) {
+  for (const auto& d :
+       agent.migration.Tick(world->step(), Clock::now(), agent.claims, agent.members, &overdue)) {
     const int i = d.object;
-    const uint32_t epoch = claims.Known(i).epoch + 1;
+    const uint32_t epoch = agent.claims.Known(i).epoch + 1;
     PublishOwnership(i, OWNERSHIP_HANDOVER, me, d.to, epoch);
-    claims.Set(i, {d.to, epoch});
+    agent.claims.Set(i, {d.to, epoch});
     RememberHandedOver(i, epoch);
     UnregisterState(i, epoch);
     world->SetOwned(i, false);
@@ -233,7 +203,7 @@ void SimNode::Impl::ApplyMigrations() {
 // way: the rule's offers.
 void SimNode::Impl::MaybeOffer() {
   if (!opt.balance || stop || world->step() < opt.balance_start ||
-      !migration.MayOffer(world->step(), claims.AnyHold())) {
+      !agent.migration.MayOffer(world->step(), agent.claims.AnyHold())) {
     return;
   }
   // The rule weighs objects in this node's T, which they make up together: each object's
@@ -253,12 +223,13 @@ void SimNode::Impl::MaybeOffer() {
   const double scale =
       measured > 0 && meter.load().iteration_s() > 0 ? meter.load().iteration_s() / measured : 1;
   for (auto& o : mine) o.cost_s *= scale;
-  const uint64_t hand_over_at = ownership::Migration::HandOverStep(world->step(), gate.bound());
-  for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, balance)) {
+  const uint64_t hand_over_at =
+      ownership::Migration::HandOverStep(world->step(), agent.gate.bound());
+  for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, agent.balance)) {
     spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
                  t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
     for (int i : t.objects) {
-      migration.Offered(i, t.to, hand_over_at, Clock::now());
+      agent.migration.Offered(i, t.to, hand_over_at, Clock::now());
       PublishNegotiation(i, OWNERSHIP_OFFER, me, t.to, hand_over_at,
                          meter.cost(i).cost_s() * scale);
     }
@@ -269,27 +240,28 @@ void SimNode::Impl::MaybeOffer() {
 void SimNode::Impl::AdoptFrom(uint32_t dead) {
   // A node that is leaving, or not yet part of the world (starting, joining: its peers do
   // not count it among the survivors), adopts nothing; it only learns who does.
-  const bool me_in = !stop && running && !joining;
+  const bool me_in = !stop && agent.running && !agent.joining;
   const std::vector<uint32_t> survivors =
-      AdoptionRule::Survivors(members, dead, me, me_in, joined_at);
+      AdoptionRule::Survivors(agent.members, dead, me, me_in, agent.joined_at);
   if (survivors.empty()) return;
   // When the dead node was last heard (its timings; a stalled world publishes no states).
   const int64_t last_heard_ns =
-      RealtimeNowNs() - static_cast<int64_t>(Since(members.Find(dead)->last_heard) * 1e9);
+      RealtimeNowNs() - static_cast<int64_t>(Since(agent.members.Find(dead)->last_heard) * 1e9);
   for (int i = 0; i < world->body_count(); ++i) {
     // An object whose hand-over from the dead node to this one waits for its step is this
     // node's: it was handed over before the death.
-    if (claims.Current(i).owner != dead) continue;
+    if (agent.claims.Current(i).owner != dead) continue;
     const uint32_t adopter =
         AdoptionRule::Adopter(static_cast<uint32_t>(world->body(i).id), survivors);
-    const uint32_t epoch = claims.Known(i).epoch + 1;
+    const uint32_t epoch = agent.claims.Known(i).epoch + 1;
     if (adopter != me) {
-      claims.Set(i, {adopter, epoch});
+      agent.claims.Set(i, {adopter, epoch});
       continue;
     }
     // Only what the dead node was seen to simulate lately (AdoptionRule::SeenLately).
-    if (!AdoptionRule::SeenLately(remote.at(i).valid, remote.at(i).epoch, claims.Known(i).epoch,
-                                  last_heard_ns, remote.at(i).written_ns)) {
+    if (!AdoptionRule::SeenLately(remote.at(i).valid, remote.at(i).epoch,
+                                  agent.claims.Known(i).epoch, last_heard_ns,
+                                  remote.at(i).written_ns)) {
       spdlog::info(
           "sim_node {}: object {} of node {} not adopted: no recent state of it from that node", me,
           world->body(i).id, dead);
@@ -304,7 +276,7 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
                                      AdoptionRule::kMaxExtrapolationS));
     }
     TakeOwnership(i, s, epoch);
-    ++adopted;
+    ++agent.counts.adopted;
     PublishOwnership(i, OWNERSHIP_ADOPT, dead, me, epoch);
     spdlog::info("sim_node {}: adopted object {} of node {} (epoch {})", me, world->body(i).id,
                  dead, epoch);
@@ -312,9 +284,11 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
 }
 
 void SimNode::Impl::AdoptOrphans() {
-  const bool active = running && !commands.paused() && !freeze.silent() && !joining && !stop;
-  if (!AdoptionRule::WatchesOrphans(active, me, members.LiveNodes(me, true),
-                                    Since(orphan_watch_from), Since(remote.last_state_heard()))) {
+  const bool active =
+      agent.running && !commands.paused() && !agent.freeze.silent() && !agent.joining && !stop;
+  if (!AdoptionRule::WatchesOrphans(active, me, agent.members.LiveNodes(me, true),
+                                    Since(agent.orphan_watch_from),
+                                    Since(remote.last_state_heard()))) {
     return;
   }
   const int64_t now_ns = RealtimeNowNs();
@@ -323,25 +297,25 @@ void SimNode::Impl::AdoptOrphans() {
     const bool fixed = world->body(i).model->fixed();
     const double age = static_cast<double>(now_ns - remote.at(i).written_ns) * 1e-9;
     const int64_t behind = completed_step - static_cast<int64_t>(remote.at(i).step);
-    if (!AdoptionRule::IsOrphan(age, behind, fixed, gate.bound(), fixed_publish_period)) continue;
-    const uint32_t from = claims.Known(i).owner;
-    const uint32_t epoch = AdoptionRule::OrphanEpoch(claims.Known(i).epoch, remote.at(i).epoch);
+    if (!AdoptionRule::IsOrphan(age, behind, fixed, agent.gate.bound(), fixed_publish_period))
+      continue;
+    const uint32_t from = agent.claims.Known(i).owner;
+    const uint32_t epoch =
+        AdoptionRule::OrphanEpoch(agent.claims.Known(i).epoch, remote.at(i).epoch);
     ObjectState st = remote.at(i).state;
     MoveBallistically(
         &st, std::min(static_cast<double>(behind) * scene.dt, AdoptionRule::kMaxExtrapolationS));
     spdlog::warn(
         "sim_node {}: object {} (node {}, epoch {}) unpublished for {:.1f} s; adopted as an orphan",
-        me, world->body(i).id, from, claims.Known(i).epoch, age);
+        me, world->body(i).id, from, agent.claims.Known(i).epoch, age);
     TakeOwnership(i, st, epoch);
-    ++orphans_adopted;
+    ++agent.counts.orphans_adopted;
     PublishOwnership(i, OWNERSHIP_ADOPT, from, me, epoch);
   }
 }
 
 // ---- pacing -------------------------------------------------------------------------------
-bool SimNode::Impl::GateOpen() const {
-  return gate.Open(world->step(), ownership::StepGate::SlowestPeerStep(members, Clock::now()));
-}
+bool SimNode::Impl::GateOpen() const { return agent.GateOpen(world->step(), Clock::now()); }
 
 // Sync: every remote moving object has its state of exactly this step (or its owner is
 // gone, leaving or unknown).
@@ -349,8 +323,8 @@ bool SimNode::Impl::HaveAllRemoteStates() const {
   for (int i = 0; i < world->body_count(); ++i) {
     if (Owns(i) || world->body(i).model->fixed() || world->body(i).status == BodyStatus::kRemoved)
       continue;
-    const uint32_t owner = claims.Known(i).owner;
-    const ownership::Peer* p = members.Find(owner);
+    const uint32_t owner = agent.claims.Known(i).owner;
+    const ownership::Peer* p = agent.members.Find(owner);
     const bool owner_live = owner != 0 && p && p->alive && !p->leaving;
     if (!ownership::StepGate::RemoteStateReady(world->step(), owner_live, remote.at(i).valid,
                                                remote.at(i).step))
@@ -366,14 +340,14 @@ bool SimNode::Impl::HaveAllRemoteStates() const {
 bool SimNode::Impl::Frozen() {
   const auto now = Clock::now();
   Clock::time_point froze_at;
-  if (freeze.Ran(now, &froze_at)) OnWake(froze_at, now);
-  return freeze.silent();
+  if (agent.freeze.Ran(now, &froze_at)) OnWake(froze_at, now);
+  return agent.freeze.silent();
 }
 
 // This process did not run from froze_at to now (FreezeGuard).
 void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
   const double slept = std::chrono::duration<double>(now - froze_at).count();
-  switch (freeze.OnWake(froze_at, now, RealtimeNowNs(), running, &members)) {
+  switch (agent.freeze.OnWake(froze_at, now, RealtimeNowNs(), agent.running, &agent.members)) {
     case ownership::WakeOutcome::kStarting:
       return;
     case ownership::WakeOutcome::kNoPeers:
@@ -384,7 +358,7 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
       return;
     case ownership::WakeOutcome::kSilent:
       io.wake.TakeLost();
-      migration.DropOffers();
+      agent.migration.DropOffers();
       spdlog::warn("sim_node {}: did not run for {:.2f} s; silent until its {} objects are adopted",
                    me, slept, OwnedCount());
       return;
@@ -393,9 +367,9 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
 
 // Ends the silence after a freeze (FreezeGuard::EndSilence).
 void SimNode::Impl::MaybeEndSilence() {
-  if (!freeze.silent()) return;
+  if (!agent.freeze.silent()) return;
   const int owned = OwnedCount();
-  switch (freeze.EndSilence(members, owned, completed_step, gate, Clock::now())) {
+  switch (agent.freeze.EndSilence(agent.members, owned, completed_step, agent.gate, Clock::now())) {
     case ownership::SilenceEnd::kNotSilent:
     case ownership::SilenceEnd::kStay:
       return;
@@ -426,17 +400,15 @@ void SimNode::Impl::MaybeEndSilence() {
 // restarted process is. Migrations under way before the freeze are void: the peers that
 // declared this node dead dropped them (an accepted hand-over would hold it back forever).
 void SimNode::Impl::RejoinAfterFreeze() {
-  migration.Clear();
-  claims.ClearHolds();
-  hand_over_states.clear();
+  agent.ForgetMigrations();
   io.Close();
-  for (auto& [id, p] : members.peers()) {
+  for (auto& [id, p] : agent.members.peers()) {
     p.live_states = false;
     p.heard_after_wake = false;
   }
   OpenDds();
   io.wake.TakeLost();
-  ++rejoins;
+  ++agent.counts.rejoins;
   JoinRunningWorld();
 }
 

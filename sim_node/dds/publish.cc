@@ -23,7 +23,7 @@ void SimNode::Impl::PublishSpec(int i) {
 
 void SimNode::Impl::PublishState(int i) {
   step_states.clear();
-  step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+  step_states.push_back(wire::ToModalState(world->body(i), me, agent.claims.Known(i).epoch,
                                            static_cast<uint64_t>(world->step())));
   PublishStepStates(io.StateReaders());
 }
@@ -41,7 +41,7 @@ void SimNode::Impl::PublishOwnedStates(bool all) {
     if (world->body(i).status == BodyStatus::kRemoved) continue;
     const bool fixed = world->body(i).model->fixed();
     if (all || !fixed || world->step() % fixed_publish_period == 0 || music->IsStick(i)) {
-      step_states.push_back(wire::ToModalState(world->body(i), me, claims.Known(i).epoch,
+      step_states.push_back(wire::ToModalState(world->body(i), me, agent.claims.Known(i).epoch,
                                                static_cast<uint64_t>(world->step())));
     }
   }
@@ -54,7 +54,7 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
   // check and the writes lets one step through after the wake, and the conversion of 75
   // modes is most of the time spent here.
   if (Frozen()) {
-    silenced_states += static_cast<int64_t>(step_states.size());
+    agent.counts.silenced_states += static_cast<int64_t>(step_states.size());
     return;
   }
   // Per object only while some subscriber reads ModalState: the sim_nodes read the batches,
@@ -84,7 +84,7 @@ void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
 void SimNode::Impl::PublishTiming(bool leaving) {
   // A joining node is not part of the world yet: a timing of its step 0 would hold the
   // running nodes back (bounded asynchrony) while it waits for their states.
-  if (Frozen() || joining) return;
+  if (Frozen() || agent.joining) return;
   NodeTiming t;
   t.node_id(me);
   t.step(static_cast<uint64_t>(completed_step));  // never a step still in progress
@@ -115,7 +115,7 @@ void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint
   o.kind(kind);
   o.from_node(from);
   o.to_node(to);
-  o.epoch(claims.Known(i).epoch);
+  o.epoch(agent.claims.Known(i).epoch);
   o.step(step);
   o.q_WB({1, 0, 0, 0});
   o.mode_count(static_cast<uint32_t>(world->body(i).model->mode_count()));
@@ -140,12 +140,6 @@ double SimNode::Impl::OwnedCost() const {
   return c;
 }
 
-int SimNode::Impl::OwnedCount() const {
-  int n = 0;
-  for (int i = 0; i < world->body_count(); ++i) n += Owns(i);
-  return n;
-}
-
 std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   std::vector<balancer::NodeLoad> v;
   const int n = OwnedCount();
@@ -154,7 +148,7 @@ std::vector<balancer::NodeLoad> SimNode::Impl::Loads() const {
   const double work = PublishedWork();
   v.push_back({me, meter.load().iteration_s(), n, !stop, n ? meter.load().work_s() / n : 0.0,
                work > 0 ? meter.load().speed_factor() : 0.0});
-  for (const auto& [id, p] : members.peers()) {
+  for (const auto& [id, p] : agent.members.peers()) {
     if (!p.seen || !p.alive || p.leaving) continue;
     v.push_back({id, p.smoothed_iter_s, static_cast<int>(p.objects), true,
                  p.objects ? p.cost_s / p.objects : 0.0,

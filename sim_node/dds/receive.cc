@@ -77,8 +77,8 @@ void SimNode::Impl::ProcessBatches() {
       const ModalStateBatch& b = data[k];
       // One writer and one owner for all its states: whose participant wrote it, asked once.
       const StateSource source = Source(infos[k]);
-      const bool from_owner = members.IsParticipantOf(b.node_id(), source.participant);
-      ownership::Peer* p = members.Find(b.node_id());
+      const bool from_owner = agent.members.IsParticipantOf(b.node_id(), source.participant);
+      ownership::Peer* p = agent.members.Find(b.node_id());
       if (p && from_owner) p->live_states = true;
       for (const ModalState& m : b.states()) {
         if (m.owner_node() != b.node_id() || m.step() != b.step()) {
@@ -126,7 +126,8 @@ void SimNode::Impl::ProcessTimings() {
                                          t.step(),    t.smoothed_iter_s(),
                                          t.objects(), t.cost_s(),
                                          t.leaving()};
-    const ownership::TimingOutcome outcome = members.OnTiming(sample, Clock::now(), running);
+    const ownership::TimingOutcome outcome =
+        agent.members.OnTiming(sample, Clock::now(), agent.running);
     if (outcome.duplicate_node_id) {
       Reject("NodeTiming.duplicate_node_id",
              "two participants publish as node " + std::to_string(t.node_id()));
@@ -138,7 +139,8 @@ void SimNode::Impl::ProcessTimings() {
       spdlog::warn("sim_node {}: node {} is publishing again after it was declared dead", me,
                    t.node_id());
     }
-    freeze.OnPeerTiming(members.Find(t.node_id()), info.source_timestamp.to_ns(), t.step());
+    agent.freeze.OnPeerTiming(agent.members.Find(t.node_id()), info.source_timestamp.to_ns(),
+                              t.step());
     io.writer_to_node[info.publication_handle] = t.node_id();
   }
 }
@@ -162,17 +164,18 @@ void SimNode::Impl::ProcessLiveliness() {
   const std::vector<InstanceHandle_t> lost = io.wake.TakeLost();
   for (const auto& h : lost) {
     auto it = io.writer_to_node.find(h);
-    if (it != io.writer_to_node.end()) members.MarkSuspect(it->second);
+    if (it != io.writer_to_node.end()) agent.members.MarkSuspect(it->second);
   }
   // After a freeze, a node that has heard no peer again is the one cut off: it judges no one
   // until it hears someone (or kSilenceUnheardS have passed).
-  if (!freeze.MayJudge(members, now)) return;
-  members.JudgeDeaths(now, freeze.InWakeGrace(now), freeze.SparesUnheard(now),
-                      [&](uint32_t id, double silent) {
-                        spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}", me, id,
-                                     silent, members.Find(id)->leaving ? " after leaving" : "");
-                        AdoptFrom(id);
-                      });
+  if (!agent.freeze.MayJudge(agent.members, now)) return;
+  agent.members.JudgeDeaths(now, agent.freeze.InWakeGrace(now), agent.freeze.SparesUnheard(now),
+                            [&](uint32_t id, double silent) {
+                              spdlog::warn("sim_node {}: node {} is gone (silent for {:.2f} s){}",
+                                           me, id, silent,
+                                           agent.members.Find(id)->leaving ? " after leaving" : "");
+                              AdoptFrom(id);
+                            });
   AdoptOrphans();
 }
 
@@ -219,13 +222,13 @@ void SimNode::Impl::ApplyArrivals() {
       Reject("ObjectSpec.invalid", "object " + std::to_string(id) + ": " + e.what());
       continue;
     }
-    claims.Add({0, 0});
+    agent.claims.Add({0, 0});
     remote.Resize(static_cast<size_t>(world->body_count()));
     meter.AddObject();
     world->SetOwned(i, false);
     HandleState(m, r.kept.source);  // validated as any state: takes the owner and epoch
     spdlog::info("sim_node {}: object {} of node {} joined this node's world at step {}", me, id,
-                 claims.Known(i).owner, world->step());
+                 agent.claims.Known(i).owner, world->step());
     remote.MarkArrived(id);
   }
 }

@@ -54,8 +54,8 @@ void SimNode::Impl::Configure() {
   }
   world = std::make_unique<World>(scene);
   const int n = world->body_count();
-  for (int i = 0; i < n; ++i) claims.Add({});
-  remote = RemoteStates(me, world.get(), &claims, &members);
+  for (int i = 0; i < n; ++i) agent.claims.Add({});
+  remote = RemoteStates(me, world.get(), &agent.claims, &agent.members);
   remote.Resize(static_cast<size_t>(n));
   fixed_publish_period = std::max(1, static_cast<int>(std::floor(0.5 / scene.dt)));
   const OwnSpec own = ParseOwn(opt.own);
@@ -74,7 +74,7 @@ void SimNode::Impl::Configure() {
     switch (own.kind) {
       case OwnSpec::kSpread:
         mine = block == me;
-        if (!mine) partition_peers.insert(block);
+        if (!mine) agent.partition_peers.insert(block);
         break;
       case OwnSpec::kAll:
         mine = true;
@@ -88,15 +88,14 @@ void SimNode::Impl::Configure() {
     // Only this node's own initial claims: the others' owners it learns from their announced
     // claims (StartUp) or, joining a running world, from their states. A guessed owner under
     // epoch 1 would make it refuse the real owner's states as a losing claim of that epoch.
-    claims.Set(i, mine ? Claim{me, 1} : Claim{0, 0});
+    agent.claims.Set(i, mine ? Claim{me, 1} : Claim{0, 0});
     world->SetOwned(i, mine);
   }
+  balancer::BalancerConfig balance;
   balance.rule = balancer::ParseRule(opt.balance_rule);
   balance.dead_band = opt.balance_dead_band;
   balance.cooldown_steps = opt.balance_cooldown;
-  balance.Validate();
-  migration = ownership::Migration(me, balance);
-  gate = ownership::StepGate(opt.async_bound, opt.sync);
+  agent.Configure(balance, opt.async_bound, opt.sync);
   if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
   meter.ResizeObjects(static_cast<size_t>(n));
   if (!opt.metrics_path.empty()) {
@@ -112,11 +111,11 @@ void SimNode::Impl::Configure() {
 // ---- the loop --------------------------------------------------------------------------
 int SimNode::Impl::Run() {
   StartUp();
-  running = true;
+  agent.running = true;
   if (opt.balance && meter.QuotaShare() > 0)
     spdlog::info("sim_node {}: the speed factor counts the CPU quota of {} ({:.3g} of a core)", me,
                  meter.quota().description(), meter.QuotaShare());
-  orphan_watch_from = Clock::now();
+  agent.orphan_watch_from = Clock::now();
   int64_t done = 0;
   double total_iter = 0, total_wait = 0;
   const auto pace_start = Clock::now();
@@ -124,14 +123,15 @@ int SimNode::Impl::Run() {
     double waited = 0;
     ProcessIncoming();
     MaybeEndSilence();
-    if (!freeze.silent()) {
+    if (!agent.freeze.silent()) {
       ApplyMigrations();
       ApplyPendingHandOvers();
     }
-    while (!stop && (freeze.silent() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
+    while (!stop &&
+           (agent.freeze.silent() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
       WaitStep(&waited);
       MaybeEndSilence();
-      if (!freeze.silent()) ApplyMigrations();
+      if (!agent.freeze.silent()) ApplyMigrations();
     }
     if (stop) break;
     ApplyPendingHandOvers();
@@ -155,7 +155,7 @@ int SimNode::Impl::Run() {
       const auto sync_start = Clock::now();
       while (!stop && !HaveAllRemoteStates()) {
         if (Since(sync_start) > ownership::StepGate::kSyncTimeoutS) {
-          if (sync_timeouts++ == 0)
+          if (agent.counts.sync_timeouts++ == 0)
             spdlog::warn("sim_node {}: lock-step wait timed out at step {}", me, world->step());
           break;
         }

@@ -1,9 +1,15 @@
 #pragma once
-// SimNode::Impl: the node's state and the steps of its protocol, shared by the files that
-// define its methods. The protocol's decisions are made by the classes of ownership/ (claims,
-// membership, adoption, migration, the step gate, the freeze guard); the Impl turns samples
-// into their inputs and their outputs into samples.
-//   sim_node.cc        configuration, the step loop and the load measurement
+// SimNode::Impl: the node composed of its components, and the glue between them and DDS. The
+// components hold the state and make the decisions, each with its unit test:
+//   OwnershipAgent (sim_node/ownership_agent.h)  claims, membership, migrations, the gate, freezes
+//   RemoteStates (sim_node/remote_states.h)      what the node takes of the states it receives
+//   CommandBook (sim_node/command_book.h)        operator commands
+//   MusicWorldAgent (sim_node/music_agent.h)     sticks and sounds
+//   balancer::LoadMeter (balancer/load_meter.h)  the node's T and the objects' costs
+//   NodeEndpoints (sim_node/dds/endpoints.h)     the participant, readers and writers
+// The Impl takes the samples from the readers, hands them to the components, and turns their
+// verdicts into integrated objects and published samples:
+//   sim_node.cc        configuration and the step loop
 //   endpoints.cc       the participant, its readers and writers, who wrote a sample
 //   publish.cc         what the node publishes (through its dds::Writers, checked and counted)
 //   receive.cc         states, specs, timings and liveliness taken from the readers
@@ -56,6 +62,7 @@
 #include "sim_node/dds/endpoints.h"
 #include "sim_node/dds/sim_node.h"
 #include "sim_node/music_agent.h"
+#include "sim_node/ownership_agent.h"
 #include "sim_node/remote_states.h"
 
 namespace dsim {
@@ -85,28 +92,8 @@ struct SimNode::Impl {
   // ---- endpoints (endpoints.h) -------------------------------------------------------------
   NodeEndpoints io{me};
 
-  // ---- the ownership protocol (ownership/; ownership_glue.cc) ------------------------------
-  ownership::ClaimTable claims;                 // per body index
-  std::map<int, ObjectState> hand_over_states;  // the states of the claims' hand-over holds
-  ownership::Membership members;
-  ownership::Migration migration;
-  ownership::StepGate gate{1, false};
-  ownership::FreezeGuard freeze;
-  // While a node with initial claims starts (StartUp): the claims it announced and heard, the
-  // states the peers' claims carry (body index -> claimant -> state), and for the default
-  // partition the nodes whose blocks it waits for (named when they do not come).
-  std::unique_ptr<ownership::StartupClaims> startup;
-  std::map<int, std::map<uint32_t, RemoteState>> claimed_states;
-  std::set<uint32_t> partition_peers;
-  balancer::BalancerConfig balance;     // load balancing (thesis 2.4; balancer/offload_rule.h)
-  bool running = false;                 // past start-up (joined the world's step)
-  bool joining = false;                 // in JoinRunningWorld, or a joiner starting up
-  Clock::time_point joined_at;          // when this node last became part of the world
-  Clock::time_point orphan_watch_from;  // no orphan is judged before kOrphanS after this
-  int64_t adopted = 0, handed_over = 0, taken_over = 0, skipped_steps = 0, released = 0;
-  int64_t rejoins = 0;  // of the freezes survived, times it joined anew (declared dead)
-  int64_t orphans_adopted = 0;
-  int64_t silenced_states = 0;  // owned states not published while silent
+  // ---- the ownership protocol (sim_node/ownership_agent.h; ownership_glue.cc, lifecycle.cc)
+  OwnershipAgent agent{me};
   // Readers of the per-object ModalState at the last step (a reader more: every state is
   // published at once) and the states being published (reused: the step allocates nothing).
   int32_t state_readers = 0;
@@ -116,9 +103,8 @@ struct SimNode::Impl {
   // ---- what the node hears (receive.cc) -----------------------------------------------------
   // The remote objects' latest states, arrivals and held states, and the admission of every
   // state received (sim_node/remote_states.h).
-  RemoteStates remote{me, nullptr, &claims, &members};  // of `world` once configured
+  RemoteStates remote{me, nullptr, &agent.claims, &agent.members};  // of `world` once configured
   dds::RejectCounter rejected;  // "sim_node <id>: rejected <kind> (...)", then counted
-  int64_t sync_timeouts = 0, ownership_history_skipped = 0;
 
   // ---- commands (commands.cc) ---------------------------------------------------------------
   CommandBook commands;  // sim_node/command_book.h
@@ -147,8 +133,6 @@ struct SimNode::Impl {
   explicit Impl(const SimNodeOptions& o)
       : opt(o),
         me(static_cast<uint32_t>(o.node_id)),
-        claims(me),
-        migration(me, balancer::BalancerConfig()),
         rejected("sim_node " + std::to_string(o.node_id)),
         meter("sim_node " + std::to_string(o.node_id)) {}
 
@@ -160,7 +144,7 @@ struct SimNode::Impl {
   void OpenDds();
   // Whether the sample was written by the participant that publishes node n's NodeTiming.
   bool FromNode(const SampleInfo& info, uint32_t n) const {
-    return members.IsParticipantOf(n, NodeEndpoints::ParticipantOf(info));
+    return agent.members.IsParticipantOf(n, NodeEndpoints::ParticipantOf(info));
   }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
@@ -179,8 +163,8 @@ struct SimNode::Impl {
                           double cost_s);
   // Stops publishing body i's state (it left this node) under `epoch`.
   void UnregisterState(int i, uint32_t epoch);
-  bool Owns(int i) const { return claims.Owns(i); }
-  int OwnedCount() const;
+  bool Owns(int i) const { return agent.Owns(i); }
+  int OwnedCount() const { return agent.OwnedCount(); }
   // The measured cost of the owned objects per step (s), as the balancer weighs them.
   double OwnedCost() const;
   // The work NodeTiming.cost_s carries: 0 where it tells nothing of the node's speed.
@@ -220,7 +204,7 @@ struct SimNode::Impl {
   // An offer to this node, or the answer to one of ours.
   void HandleNegotiation(const Ownership& o, const SampleInfo& info, int i);
   void ApplyMigrations();
-  bool AwaitingHandOver() const { return migration.AwaitingHandOver(world->step(), claims); }
+  bool AwaitingHandOver() const { return agent.AwaitingHandOver(world->step()); }
   void MaybeOffer();
   void ApplyPendingHandOvers();
   void ApplyHandOver(int i, const ownership::HandOverHold& h, const ObjectState& state);
