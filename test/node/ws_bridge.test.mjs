@@ -572,7 +572,9 @@ test("a bridge beyond loopback refuses to start without --token; with one, a cli
   const bridge = await startBridge(domain, ["--address", "0.0.0.0", "--token", tokenFile]);
   t.after(async () => stop(bridge));
   // Without the token, or with a wrong one: 401 to the handshake and to every file.
-  for (const q of ["", "?token=" + token.slice(0, -1) + "0"]) {
+  // A wrong token: the right one with its last digit changed (never the same digit).
+  const wrong = token.slice(0, -1) + (token.endsWith("0") ? "1" : "0");
+  for (const q of ["", "?token=" + wrong]) {
     const ws = new WebSocket(`ws://127.0.0.1:${bridge.port}/${q}`, ["foxglove.websocket.v1"]);
     const status = await new Promise((res) => ws.on("unexpected-response", (_req, resp) => res(resp.statusCode)).on("open", () => res("open")).on("error", () => {}));
     assert.equal(status, 401);
