@@ -24,14 +24,13 @@ import json
 import os
 import shutil
 import signal
-import subprocess
 import sys
 import tempfile
 import time
 
+from browser_support import CHROMEDRIVER, CHROMIUM, Failure, Processes, bridge_listening, chromium, wait_for
+
 SKIP = 77
-CHROMIUM = '/usr/bin/chromium'
-CHROMEDRIVER = '/usr/bin/chromedriver'
 PERCEPTUAL_MS = 20.0
 
 try:
@@ -40,21 +39,6 @@ try:
 except ImportError:
     print('drum_test: skipped: python3-selenium is not installed')
     sys.exit(SKIP)
-
-
-class Failure(Exception):
-    pass
-
-
-def wait_for(what, condition, timeout_s, interval_s=0.1):
-    deadline = time.monotonic() + timeout_s
-    last = None
-    while time.monotonic() < deadline:
-        last = condition()
-        if last:
-            return last
-        time.sleep(interval_s)
-    raise Failure(f'timed out after {timeout_s} s waiting for {what} (last: {last!r})')
 
 
 def log(text):
@@ -100,36 +84,6 @@ const timer = setInterval(() => {
 '''
 
 
-class Processes:
-    def __init__(self, work):
-        self.work = work
-        self.procs = {}
-
-    def start(self, name, argv):
-        out = open(os.path.join(self.work, f'{name}.out'), 'w')
-        err = open(os.path.join(self.work, f'{name}.log'), 'w')
-        self.procs[name] = subprocess.Popen(argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
-        return self.procs[name]
-
-    def output(self, name):
-        with open(os.path.join(self.work, f'{name}.out')) as f:
-            return f.read()
-
-    def stop(self, name):
-        p = self.procs[name]
-        if p.poll() is None:
-            p.send_signal(signal.SIGTERM)
-            try:
-                p.wait(10)
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
-
-    def stop_all(self):
-        for name in list(self.procs):
-            self.stop(name)
-
-
 def median(xs):
     s = sorted(xs)
     return s[len(s) // 2] if len(s) % 2 else (s[len(s) // 2 - 1] + s[len(s) // 2]) / 2
@@ -146,26 +100,12 @@ def run(args, procs, state):
     for s in sensors:
         procs.start(f'predictor_{s}', [b('predictor_node'), '--sensor-id', str(s), '--model', 'kalman',
                                        '--leads', '0.0333,0.0667'] + common)
-    bridge = procs.start('bridge', [b('dsim'), 'bridge', '--port', '0', '--scene', args.scene,
+    procs.start('bridge', [b('dsim'), 'bridge', '--port', '0', '--scene', args.scene,
                                     '--client-sensors', '3'] + common)
 
-    def listening():
-        if bridge.poll() is not None:
-            raise Failure(f'dsim bridge exited with {bridge.returncode}')
-        for line in procs.output('bridge').split('\n')[:-1]:
-            if line.startswith('{') and json.loads(line).get('event') == 'listening':
-                return json.loads(line)
-        return None
-    ev = wait_for('dsim bridge to listen', listening, 60)
+    ev = bridge_listening(procs, 'bridge', 60)
     url = f'http://127.0.0.1:{ev["port"]}/'
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    for a in ['--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-              '--disable-sync', '--no-first-run', '--enable-unsafe-swiftshader', '--disable-dev-shm-usage',
-              '--autoplay-policy=no-user-gesture-required', f'--user-data-dir={state["profile"]}',
-              '--window-size=960,600']:
-        opts.add_argument(a)
-    driver = webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+    driver = chromium(webdriver, Service, state['profile'], '960,600', ['--autoplay-policy=no-user-gesture-required'])
     state['driver'] = driver
     driver.set_script_timeout(args.seconds + 60)
     driver.get(url)

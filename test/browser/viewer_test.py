@@ -17,23 +17,21 @@ when given (docs/images for the README and docs/bridge.md). Every process is sto
 Exit 77 (skipped) when Chromium, chromedriver or Selenium is missing.
 """
 import argparse
-import json
 import os
 import re
 import shutil
 import signal
 import struct
-import subprocess
 import sys
 import tempfile
 import time
 import urllib.request
 import zlib
 
+from browser_support import CHROMEDRIVER, CHROMIUM, Failure, Processes, bridge_listening, chromium, wait_for
+
 SKIP = 77
 T0 = time.monotonic()
-CHROMIUM = '/usr/bin/chromium'
-CHROMEDRIVER = '/usr/bin/chromedriver'
 NODES = 3
 ADOPTION_DEADLINE_S = 3.0
 # Steps per second of each node: the world moves (bench_25 falls and settles), and 3 nodes, the
@@ -52,22 +50,6 @@ try:
     from selenium.webdriver.common.by import By
 except ImportError:
     skip('python3-selenium is not installed (apt-get install python3-selenium)')
-
-
-class Failure(Exception):
-    pass
-
-
-def wait_for(what, condition, timeout_s, interval_s=0.1):
-    """Polls condition() until it returns a truthy value; fails with `what` after timeout_s."""
-    deadline = time.monotonic() + timeout_s
-    last = None
-    while time.monotonic() < deadline:
-        last = condition()
-        if last:
-            return last
-        time.sleep(interval_s)
-    raise Failure(f'timed out after {timeout_s} s waiting for {what} (last: {last!r})')
 
 
 def scene_object_ids(path):
@@ -132,37 +114,6 @@ def canvas_colours(png):
     return len(colours), saturated / (width * height), hues
 
 
-class Processes:
-    """Started processes, each with its log; stop_all() ends every one still running."""
-
-    def __init__(self, work):
-        self.work = work
-        self.procs = {}
-
-    def start(self, name, argv):
-        out = open(os.path.join(self.work, f'{name}.out'), 'w')
-        err = open(os.path.join(self.work, f'{name}.log'), 'w')
-        p = subprocess.Popen(argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
-        self.procs[name] = p
-        return p
-
-    def output(self, name):
-        with open(os.path.join(self.work, f'{name}.out')) as f:
-            return f.read()
-
-    def stop_all(self):
-        for p in self.procs.values():
-            if p.poll() is None:
-                p.send_signal(signal.SIGTERM)
-        deadline = time.monotonic() + 10
-        for p in self.procs.values():
-            try:
-                p.wait(max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
-                p.kill()
-                p.wait()
-
-
 def save(png, name, dirs):
     for d in dirs:
         if d:
@@ -193,33 +144,17 @@ def run(args, procs, state):
         procs.start(f'node_{k}', [os.path.join(args.bin, 'sim_node'), '--node-id', str(k), '--nodes', str(NODES),
                                   '--scene', args.scene, '--domain', str(domain), '--steps', '1000000', '--rate', str(RATE),
                                   '--metrics', os.path.join(args.work, f'node_{k}.jsonl')] + node_flags)
-    bridge = procs.start('bridge', [os.path.join(args.bin, 'dsim'), 'bridge', '--domain', str(domain),
+    procs.start('bridge', [os.path.join(args.bin, 'dsim'), 'bridge', '--domain', str(domain),
                                     '--port', '0'] + node_flags)
 
-    def listening():
-        if bridge.poll() is not None:
-            raise Failure(f'dsim bridge exited with {bridge.returncode}: {open(os.path.join(args.work, "bridge.log")).read()[-2000:]}')
-        for line in procs.output('bridge').split('\n')[:-1]:  # whole lines only
-            if not line.startswith('{'):
-                continue
-            ev = json.loads(line)
-            if ev.get('event') == 'listening':
-                return ev
-        return None
-    ev = wait_for('dsim bridge to listen', listening, 30)
+    ev = bridge_listening(procs, 'bridge', 30)
     url = f'http://127.0.0.1:{ev["port"]}/'
     with urllib.request.urlopen(url, timeout=5) as r:
         page = r.read().decode()
     if 'importmap' not in page:
         raise Failure(f'{url} is not the viewer page: {page[:200]!r}')
 
-    opts = webdriver.ChromeOptions()
-    opts.binary_location = CHROMIUM
-    for a in ['--headless', '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-              '--disable-sync', '--no-first-run', '--enable-unsafe-swiftshader', '--disable-dev-shm-usage',
-              f'--user-data-dir={state["profile"]}', '--window-size=1280,800']:
-        opts.add_argument(a)
-    driver = webdriver.Chrome(service=Service(executable_path=CHROMEDRIVER), options=opts)
+    driver = chromium(webdriver, Service, state['profile'], '1280,800')
     state['driver'] = driver
     driver.set_script_timeout(60)
     driver.get(url)
