@@ -38,13 +38,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"on", "off"}));
   app.add_option("--balance-start", o.balance_start, "step at which balancing starts")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--balance-rule", o.balance_rule,
-                 "balancing rule: thesis (eq. 2.31/2.32) or spread")
+  std::string balance_rule = "thesis";
+  app.add_option("--balance-rule", balance_rule, "balancing rule: thesis (eq. 2.31/2.32) or spread")
       ->check(CLI::IsMember({"thesis", "spread"}));
-  app.add_option("--balance-dead-band", o.balance_dead_band,
+  app.add_option("--balance-dead-band", o.balancer.dead_band,
                  "offer work only above (1 + this) x the average iteration time")
       ->check(CLI::Range(0.0, 0.99));
-  app.add_option("--balance-cooldown", o.balance_cooldown,
+  app.add_option("--balance-cooldown", o.balancer.cooldown_steps,
                  "steps between a migration and the next offer")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--metrics", o.metrics_path, "JSON lines: one record per iteration and a summary");
@@ -57,11 +57,9 @@ int main(int argc, char** argv) {
         o.balance = balance == "on";
         o.domain = process.flags().domain;
         o.qos_file = process.flags().qos;
+        o.balancer.rule = dsim::balancer::ParseRule(balance_rule);
         try {
-          const dsim::dds::DiscoveryOptions discovery = process.flags().discovery();
-          o.peers = discovery.peers;
-          o.discovery_server = discovery.discovery_server;
-          o.identity_dir = discovery.identity_dir;
+          o.discovery = process.flags().discovery();
         } catch (const std::exception& e) {
           return process.Usage(e.what());  // a bad --peers is a usage error here
         }

@@ -19,9 +19,8 @@ namespace dsim {
 // The participant and every reader and writer of this node. Called again, with a new
 // participant, when the node joins anew after a freeze (RejoinAfterFreeze).
 void SimNode::Impl::OpenDds() {
-  io.Open({me, opt.domain, opt.qos_file,
-           dds::DiscoveryOptions{opt.peers, opt.discovery_server, opt.identity_dir},
-           music->has_sticks(), music->has_instruments()});
+  io.Open(
+      {me, opt.domain, opt.qos_file, opt.discovery, music->has_sticks(), music->has_instruments()});
 }
 
 void NodeEndpoints::Open(const EndpointsConfig& c) {

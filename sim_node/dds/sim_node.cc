@@ -44,7 +44,6 @@ void SimNode::Impl::Configure() {
   if (opt.node_id < 1 || opt.node_id > 255)
     throw std::invalid_argument("--node-id must be in 1..255");
   if (opt.nodes < 1 || opt.nodes > 255) throw std::invalid_argument("--nodes must be in 1..255");
-  if (opt.async_bound < 1) throw std::invalid_argument("--async-bound must be >= 1");
   if (opt.rate_hz < 0 || !std::isfinite(opt.rate_hz))
     throw std::invalid_argument("--rate must be >= 0");
   scene = LoadSceneFile(opt.scene_path);
@@ -91,11 +90,7 @@ void SimNode::Impl::Configure() {
     agent.claims.Set(i, mine ? Claim{me, 1} : Claim{0, 0});
     world->SetOwned(i, mine);
   }
-  balancer::BalancerConfig balance;
-  balance.rule = balancer::ParseRule(opt.balance_rule);
-  balance.dead_band = opt.balance_dead_band;
-  balance.cooldown_steps = opt.balance_cooldown;
-  agent.Configure(balance, opt.async_bound, opt.sync);
+  agent.Configure(opt.balancer, opt.async_bound, opt.sync);
   if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
   meter.ResizeObjects(static_cast<size_t>(n));
   if (!opt.metrics_path.empty()) {

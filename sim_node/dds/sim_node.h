@@ -36,6 +36,9 @@
 #include <string>
 #include <vector>
 
+#include "balancer/offload_rule.h"
+#include "dds/discovery_options.h"
+
 namespace dsim {
 
 struct SimNodeOptions {
@@ -50,18 +53,15 @@ struct SimNodeOptions {
   double rate_hz = 0;        // pace to this many steps per second (0: as fast as possible)
   std::string metrics_path;  // JSON lines, one per iteration and a summary
   int domain = 0;
-  std::string qos_file;            // "" : the shipped profiles
-  std::vector<std::string> peers;  // unicast peers (IPv4) for networks without multicast
-  std::string discovery_server;    // IP:PORT of a Fast DDS discovery server
-  std::string identity_dir;        // DDS Security identity (dds::IdentityDir); empty: not secured
-  double startup_timeout_s = 30;   // how long to wait for the expected peers
+  std::string qos_file;             // "" : the shipped profiles
+  dds::DiscoveryOptions discovery;  // unicast peers, a discovery server, a Security identity
+  double startup_timeout_s = 30;    // how long to wait for the expected peers
   // Agoric load balancing (balancer/offload_rule.h): from step balance_start on, every node
   // applies the rule to the NodeTimings it sees and migrates objects over Ownership.
+  // The rule and its tolerances are the balancer's own (validated by BalancerConfig::Validate).
   bool balance = false;
   int64_t balance_start = 0;
-  std::string balance_rule = "thesis";  // thesis | spread
-  double balance_dead_band = 0.10;      // BalancerConfig::dead_band
-  int64_t balance_cooldown = 10;        // BalancerConfig::cooldown_steps
+  balancer::BalancerConfig balancer;
 };
 
 class SimNode {
