@@ -27,6 +27,7 @@
 #include "physics/ballistic.h"
 #include "physics/object_model.h"
 #include "render_node/offline.h"
+#include "wire/predictor_wire.h"
 #include "wire/remote_world.h"
 
 namespace dsim {
@@ -125,20 +126,9 @@ struct RenderNode::Impl {
     SampleInfo info;
     while (pose_r->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
-      bool finite = std::isfinite(static_cast<double>(p.target_t_ns()));
-      for (double x : p.position()) finite = finite && std::isfinite(x);
-      for (double x : p.velocity()) finite = finite && std::isfinite(x);
-      for (double x : p.orientation()) finite = finite && std::isfinite(x);
-      if (!finite) {
-        Reject("PredictedPose.invalid",
-               "sensor " + std::to_string(p.sensor_id()) + ": non-finite value");
-        continue;
-      }
-      const auto& q = p.orientation();
-      if (p.has_orientation() &&
-          std::abs(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - 1) > 1e-3) {
-        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) +
-                                            ": orientation is not a unit quaternion");
+      const std::string why = wire::ValidatePredictedPose(p);
+      if (!why.empty()) {
+        Reject("PredictedPose.invalid", "sensor " + std::to_string(p.sensor_id()) + ": " + why);
         continue;
       }
       ++poses_received;
@@ -156,6 +146,7 @@ struct RenderNode::Impl {
       s.p = {p.position()[0], p.position()[1], p.position()[2]};
       s.v = {p.velocity()[0], p.velocity()[1], p.velocity()[2]};
       s.has_orientation = p.has_orientation();
+      const auto& q = p.orientation();
       s.q = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized();
     }
   }
