@@ -11,8 +11,13 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
+#include <sstream>
+#include <type_traits>
+#include <utility>
 
+#include "cli/history_log.h"
 #include "common/json_util.h"
 #include "common/realtime.h"
 #include "common/stats.h"
@@ -29,6 +34,42 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 double Seconds(int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
+std::string GuidPrefixText(const SampleInfo& info) {
+  std::ostringstream out;
+  out << info.sample_identity.writer_guid().guidPrefix;
+  return out.str();
+}
+
+// NodeTiming's `yielded` and `hears` (the quorum rule's fields), where the generated type has
+// them: the history then holds them, and null where it does not.
+template <typename T, typename = void>
+struct HasYielded : std::false_type {};
+template <typename T>
+struct HasYielded<T, std::void_t<decltype(std::declval<const T&>().yielded())>> : std::true_type {};
+template <typename T, typename = void>
+struct HasHears : std::false_type {};
+template <typename T>
+struct HasHears<T, std::void_t<decltype(std::declval<const T&>().hears())>> : std::true_type {};
+
+template <typename T>
+std::optional<bool> YieldedOf(const T& timing) {
+  if constexpr (HasYielded<T>::value) {
+    return static_cast<bool>(timing.yielded());
+  } else {
+    return std::nullopt;
+  }
+}
+
+template <typename T>
+std::optional<std::vector<uint32_t>> HearsOf(const T& timing) {
+  if constexpr (HasHears<T>::value) {
+    const auto& h = timing.hears();
+    return std::vector<uint32_t>(h.begin(), h.end());
+  } else {
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
 int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
@@ -44,6 +85,9 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
     ids.push_back(static_cast<uint32_t>(obj.description.id));
     modes_of[static_cast<uint32_t>(obj.description.id)] = obj.description.modes;
   }
+
+  std::unique_ptr<HistoryLog> history;  // opened first: a bad path fails before DDS starts
+  if (!o.history.empty()) history = std::make_unique<HistoryLog>(o.history);
 
   dds::DataAvailable notify;  // outlives the participant whose readers call it
   dds::Participant p(o.domain, "dsim.check", dds::ResolveQosFile(o.qos_file), nullptr, o.discovery);
@@ -96,16 +140,42 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
       s.finite = why.empty();
       if (!why.empty()) ++rejected["ModalState: " + why];
       checker->OnState(s);
+      if (history) {
+        history->Write(HistoryState{t, s.source_t, s.object_id, s.owner, s.epoch, s.step});
+      }
     }
     while (own_r->take_next_sample(&own, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || !checker) continue;
+      if (!info.valid_data) continue;
+      const double t = Seconds(RealtimeNowNs());
+      if (history) {
+        history->Write(HistoryOwnership{t, Seconds(info.source_timestamp.to_ns()), own.kind(),
+                                        own.object_id(), own.from_node(), own.to_node(),
+                                        own.epoch(), own.step()});
+      }
+      if (!checker) continue;
       checker->OnOwnership(own.object_id(), own.kind(), own.from_node(), own.to_node(), own.epoch(),
-                           Seconds(RealtimeNowNs()));
+                           t);
     }
     while (timing_r->take_next_sample(&timing, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data && wire::ValidateNodeTiming(timing).empty())
-        nodes_seen.insert(timing.node_id());
+      if (!info.valid_data) continue;
+      const std::string why = wire::ValidateNodeTiming(timing);
+      if (why.empty()) nodes_seen.insert(timing.node_id());
+      if (history) {
+        HistoryTiming h;
+        h.recv_t = Seconds(RealtimeNowNs());
+        h.src_t = Seconds(info.source_timestamp.to_ns());
+        h.node = timing.node_id();
+        h.step = timing.step();
+        h.objects = timing.objects();
+        h.leaving = timing.leaving();
+        h.yielded = YieldedOf(timing);
+        h.hears = HearsOf(timing);
+        h.guid = GuidPrefixText(info);
+        h.invalid = why;
+        history->Write(h);
+      }
     }
+    if (history) history->MaybeFlush(now);
     if (checker && now - last_tick > 0.05) {
       checker->Tick(now);
       last_tick = now;
@@ -120,6 +190,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
           r.duplicated.size());
     }
   }
+  if (history) history->Flush();
   if (!checker) {
     std::fprintf(stderr, "dsim check: stopped before any ModalState arrived\n");
     return 1;
@@ -145,6 +216,10 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
   j["findings"] = r.findings;
   j["claim_conflicts"] = r.claim_conflicts;
   j["conflicts"] = r.conflicts;
+  if (history) {
+    j["history"] = {{"file", history->path()}, {"lines", history->lines()}};
+    if (!history->error().empty()) j["history"]["error"] = history->error();
+  }
   if (o.json) {
     std::cout << DumpJsonLine(j) << std::endl;
   } else {
@@ -156,7 +231,11 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
     for (const auto& f : r.findings) std::fprintf(stderr, "  %s\n", f.c_str());
     for (const auto& f : r.conflicts) std::fprintf(stderr, "  resolved: %s\n", f.c_str());
   }
-  const bool clean = r.lost.empty() && r.duplicated.empty() && r.states_invalid == 0;
+  if (history && !history->error().empty()) {
+    std::fprintf(stderr, "dsim check: the history is incomplete: %s\n", history->error().c_str());
+  }
+  const bool clean = r.lost.empty() && r.duplicated.empty() && r.states_invalid == 0 &&
+                     (!history || history->error().empty());
   return clean ? 0 : 1;
 }
 

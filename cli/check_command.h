@@ -4,7 +4,8 @@
 // object has exactly one current owner, none goes unpublished for longer than the adoption
 // time, no state is NaN or out of the scene's bounds. Prints the report at the end (on
 // --duration or SIGINT/SIGTERM); exits 1 if an object was lost or duplicated or a state was
-// invalid.
+// invalid. With --history FILE it also writes every state, Ownership message and NodeTiming it
+// takes to FILE, one JSON line each (cli/history_log.h), for an analysis after the run.
 #include <atomic>
 #include <string>
 
@@ -19,6 +20,7 @@ struct CheckOptions {
   double stale_grace_s = 0.5;
   double start_timeout_s = 30;  // fail if no state arrives within this
   bool json = false;
+  std::string history;  // --history FILE: the observations as JSON lines; empty: none
   int domain = 0;
   std::string qos_file;
   dds::DiscoveryOptions discovery;

@@ -16,7 +16,7 @@
 //   dsim musicworld-eval --trace F [--drum-height H] [--json]
 //   dsim musicworld-eval --trace LEFT --trace RIGHT --hits HITS [--lag S] [--json]
 //       drum sounds on time, false, missed
-//   dsim check --scene F [--duration S] [--json]
+//   dsim check --scene F [--duration S] [--json] [--history FILE]
 //       a running world's invariants
 //   dsim status [--duration S] [--watch] [--json]
 //       the live nodes, like a top
@@ -403,6 +403,9 @@ int main(int argc, char** argv) {
                    "fail if no state arrives within S seconds")
       ->check(CLI::PositiveNumber);
   check_cmd->add_flag("--json", check.json, "print the report as one JSON line on stdout");
+  check_cmd->add_option("--history", check.history,
+                        "write every state, Ownership message and NodeTiming taken to FILE, one "
+                        "JSON line each (times: seconds of CLOCK_REALTIME)");
 
   dsim::StatusOptions status;
   CLI::App* status_cmd = app.add_subcommand(

@@ -294,8 +294,8 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   const std::vector<std::string> udp = {"--rate", "250", "--qos",
                                         std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
   const std::string domain = std::to_string(Domain());
-  Child check(
-      {Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9", "--json"});
+  Child check({Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "9",
+               "--json", "--history", dir + "/history.jsonl"});
   std::vector<std::unique_ptr<Child>> nodes;
   for (int k : {1, 3}) {
     nodes.push_back(
@@ -317,6 +317,27 @@ TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicate
   EXPECT_EQ(report["objects_duplicated"], 0) << report.dump();
   EXPECT_EQ(report["objects_lost"], 0) << report.dump();
   EXPECT_EQ(report["adoption_s"]["count"], 8) << report.dump();  // node 2's share of 25
+  // The history holds what the checker saw: every state, the adoptions of node 2's objects,
+  // and node 2's timings under two participants (it rejoined under a new one).
+  std::map<std::string, int> kinds;
+  std::set<std::string> guids_of_2;
+  std::set<int> adopted;
+  int history_lines = 0;
+  for (const auto& line : ReadLines(dir + "/history.jsonl")) {
+    const json h = json::parse(line);
+    ++history_lines;
+    ++kinds[h["k"].get<std::string>()];
+    ASSERT_GT(h["recv_t"].get<double>(), 1e9) << line;  // seconds of CLOCK_REALTIME
+    ASSERT_LT(std::abs(h["recv_t"].get<double>() - h["src_t"].get<double>()), 5.0) << line;
+    if (h["k"] == "timing" && h["node"] == 2) guids_of_2.insert(h["guid"].get<std::string>());
+    if (h["k"] == "ownership" && h["kind"] == "adopt" && h["from"] == 2)
+      adopted.insert(h["object"].get<int>());
+  }
+  EXPECT_EQ(report["history"]["lines"], history_lines) << report.dump();
+  EXPECT_GE(kinds["state"], report["states_checked"].get<int>());
+  EXPECT_GT(kinds["timing"], 100);
+  EXPECT_EQ(adopted.size(), 8u);
+  EXPECT_EQ(guids_of_2.size(), 2u);
   const Metrics m2 = ReadMetrics(dir + "/m2");
   EXPECT_EQ(m2.summary["freezes"], 1);
   EXPECT_EQ(m2.summary["rejoins"], 1);  // declared dead: it joined anew, with a new participant

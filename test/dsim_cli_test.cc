@@ -84,6 +84,8 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
       {Bin("dsim"), "frobnicate", "--help"},
       {Bin("dsim"), "--domain", "5", "frobnicate", "--scene", kBench},
       {Bin("dsim"), "run", "--scene", kBench, "--steps", "5", "--domain", "999"},
+      {Bin("dsim"), "check", "--scene", kBench, "--duration", "1", "--history",
+       dir + "/no_such_dir/history.jsonl"},
   };
   for (const auto& argv : cases) {
     const auto r = RunProcess(argv);
@@ -96,6 +98,13 @@ TEST(DsimCli, BadInputExitsNonZeroWithOneLine) {
             std::string::npos)
       << u.err;
   EXPECT_EQ(u.out, "");
+  const auto h = RunProcess({Bin("dsim"), "check", "--scene", kBench, "--duration", "1",
+                             "--history", dir + "/no_such_dir/history.jsonl"});
+  EXPECT_NE(h.err.find("--history " + dir +
+                       "/no_such_dir/history.jsonl: cannot open for writing (No such file or "
+                       "directory)"),
+            std::string::npos)
+      << h.err;
   const auto r = RunProcess({Bin("dsim"), "run", "--scene", dir + "/bad.yaml", "--steps", "5"});
   EXPECT_NE(r.err.find("bad.yaml: objects[0] (id 1): shape.size[1] must be > 0 m, got -1"),
             std::string::npos)
