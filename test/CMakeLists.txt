@@ -92,3 +92,34 @@ set_tests_properties(soak_two_minutes PROPERTIES LABELS "integration;soak" TIMEO
 # The balance report's wait-based judgement on synthetic metrics (tools/balance_report_test.py).
 add_test(NAME BalanceReport.WaitJudgementOnSyntheticMetrics
          COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/balance_report_test.py)
+
+# The partition history checker's properties on synthetic histories (tools/partition_check_test.py).
+add_test(NAME PartitionCheck.PropertiesOnSyntheticHistories
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/tools/partition_check_test.py)
+set_tests_properties(PartitionCheck.PropertiesOnSyntheticHistories PROPERTIES LABELS unit)
+
+# Network partitions of a world of 4 sim_nodes in network namespaces, checked from a history
+# (test/partition/partition_test.py; needs root and ip netns, skipped otherwise).
+foreach(scenario two_two three_one one_one_two one_way flapping during_migration heal_after_adoption)
+  string(REPLACE "_" ";" words ${scenario})
+  set(name "")
+  foreach(w ${words})
+    string(SUBSTRING ${w} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${w} 1 -1 rest)
+    string(APPEND name ${first}${rest})
+  endforeach()
+  add_test(NAME Partition.${name}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/partition/partition_test.py
+             --bin ${CMAKE_BINARY_DIR}/bin --scenario ${scenario}
+             --work ${CMAKE_BINARY_DIR}/test_tmp/partition/${scenario})
+  set_tests_properties(Partition.${name} PROPERTIES LABELS integration RESOURCE_LOCK sim_nodes
+                       TIMEOUT 150 SKIP_RETURN_CODE 77)
+endforeach()
+# The wrapper for people (launch_scripts/partition.sh), once on one scenario.
+add_test(NAME PartitionScript.RunsOneScenarioAndPrintsItsReport
+  COMMAND bash ${PROJECT_SOURCE_DIR}/launch_scripts/partition.sh --scenario three_one --runs 1
+    --out ${CMAKE_BINARY_DIR}/test_tmp/partition_script)
+set_tests_properties(PartitionScript.RunsOneScenarioAndPrintsItsReport PROPERTIES
+  LABELS integration RESOURCE_LOCK sim_nodes TIMEOUT 150 SKIP_RETURN_CODE 77
+  ENVIRONMENT "DSIM_BUILD_DIR=${CMAKE_BINARY_DIR};DSIM_SKIP_INSTALL=1")
