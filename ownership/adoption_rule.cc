@@ -7,11 +7,14 @@ namespace dsim::ownership {
 std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_t dead, uint32_t me,
                                               bool me_in, Time joined_at) {
   const Peer* d = members.Find(dead);
-  const Time cutoff = d ? After(d->last_heard, -kEstablishedS) : Time::min();
+  // A yielded node is gone from the moment it yielded (it has published nothing since).
+  const Time gone = d && d->yielded ? d->yield_heard_from : d ? d->last_heard : Time::min();
+  const Time cutoff = d ? After(gone, -kEstablishedS) : Time::min();
   std::vector<uint32_t> out;
   if (me_in && joined_at <= cutoff) out.push_back(me);
   for (const auto& [id, p] : members.peers()) {
-    if (id != dead && p.seen && p.alive && !p.leaving && p.first_heard <= cutoff) out.push_back(id);
+    if (id != dead && p.seen && p.alive && !p.leaving && !p.yielded && p.first_heard <= cutoff)
+      out.push_back(id);
   }
   if (out.empty()) return members.LiveNodes(me, me_in);
   std::sort(out.begin(), out.end());

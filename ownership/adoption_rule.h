@@ -46,8 +46,10 @@ class AdoptionRule {
   // heard of the dead node last, and when it first heard a node that joined a running world,
   // differ by the network's delay only; the nodes a node found when it started count as there
   // from the beginning (so do the nodes of the initial partition for each other). Falls back
-  // to every live node when none qualifies. `me_in`: this node is part of the world (running,
-  // not joining, not leaving); `joined_at`: since when (Time::min() for the initial partition).
+  // to every live node when none qualifies. A yielded peer adopts nothing (QuorumGuard), and
+  // a yielded dead node was last heard when it yielded. `me_in`: this node is part of the world
+  // (running, not joining, not leaving); `joined_at`: since when (Time::min() for the initial
+  // partition).
   static std::vector<uint32_t> Survivors(const Membership& members, uint32_t dead, uint32_t me,
                                          bool me_in, Time joined_at);
   // The adopter of object `object_id` among `survivors` (not empty, node-id order).

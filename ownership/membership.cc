@@ -14,6 +14,21 @@ TimingOutcome Membership::OnTiming(const TimingSample& t, Time now, bool running
     }
     outcome.restarted = true;
   }
+  const bool same = p.seen && p.participant == t.participant;
+  if (t.yielded && (!same || !p.yielded)) {
+    p.yield_heard_from = now;
+    p.yield_watched_from = now;
+    p.yielded_ns = t.written_ns;
+  }
+  p.yielded = t.yielded;
+  p.hears = t.hears;
+  p.members = t.members;
+  // A yielded node declared dead stays dead: it publishes nothing of its objects, and it
+  // comes back as a new participant or, when nobody ran on without it, un-yielded.
+  if (same && !p.alive && t.yielded) {
+    p.last_heard = now;
+    return outcome;
+  }
   if (!p.seen || !p.alive || p.participant != t.participant)
     p.first_heard = running ? now : Time::min();
   p.participant = t.participant;
@@ -43,7 +58,10 @@ std::vector<uint32_t> Membership::JudgeDeaths(
     // more than 5 s here at times): the others judge it; this node does only much later.
     if (!p.heard_after_wake && spare_unheard_after_wake) continue;
     const double silent = SecondsBetween(p.last_heard, now);
-    if ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) {
+    const bool silent_dead =
+        ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) && !HeardByConnected(id, now);
+    const bool yield_dead = p.yielded && SecondsBetween(p.yield_watched_from, now) > kYieldAdoptS;
+    if (silent_dead || yield_dead) {
       p.alive = false;
       p.suspect = false;
       dead.push_back(id);
@@ -61,6 +79,39 @@ std::vector<uint32_t> Membership::LiveNodes(uint32_t me, bool include_me) const 
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+bool Membership::Hears(uint32_t n, Time now) const {
+  const Peer* p = Find(n);
+  return p && p->seen && SecondsBetween(p->last_heard, now) < kHearS;
+}
+
+std::vector<uint32_t> Membership::HeardNow(Time now) const {
+  std::vector<uint32_t> out;
+  for (const auto& [id, p] : peers_) {
+    if (Hears(id, now)) out.push_back(id);
+  }
+  return out;
+}
+
+static bool Lists(const std::vector<uint32_t>& ids, uint32_t n) {
+  return std::binary_search(ids.begin(), ids.end(), n);
+}
+
+bool Membership::Connected(uint32_t n, Time now) const {
+  return me_ != 0 && Hears(n, now) && Lists(Find(n)->hears, me_);
+}
+
+bool Membership::HeardByConnected(uint32_t n, Time now) const {
+  for (const auto& [id, p] : peers_) {
+    if (id != n && p.alive && Connected(id, now) && Lists(p.hears, n) && Lists(p.members, n))
+      return true;
+  }
+  return false;
+}
+
+void Membership::RestartYieldWatch(Time now) {
+  for (auto& [id, p] : peers_) p.yield_watched_from = now;
 }
 
 bool Membership::Known(uint32_t n) const {

@@ -47,6 +47,14 @@ struct Peer {
   // to tell whether it declared this node dead (-1: none yet; see FreezeGuard::EndSilence).
   int64_t step_after_wake = -1;
   bool heard_after_wake = true;  // a NodeTiming written after this node's last freeze came
+  // What its latest NodeTiming says of the world (QuorumGuard): whether it yielded, the nodes
+  // it hears and the nodes it counts in the world (node-id order).
+  bool yielded = false;
+  std::vector<uint32_t> hears;
+  std::vector<uint32_t> members;
+  Time yield_heard_from;    // its first yielded timing since it last ran (this node's clock)
+  Time yield_watched_from;  // since when this node, running, has watched it yielded
+  int64_t yielded_ns = 0;   // the source time of that first yielded timing (CLOCK_REALTIME)
 };
 
 // What a peer's NodeTiming says, with the participant that wrote it.
@@ -58,6 +66,10 @@ struct TimingSample {
   uint32_t objects = 0;
   double cost_s = 0;
   bool leaving = false;
+  bool yielded = false;
+  std::vector<uint32_t> hears;
+  std::vector<uint32_t> members;
+  int64_t written_ns = 0;  // its source time (CLOCK_REALTIME)
 };
 
 // What a NodeTiming did to the peer.
@@ -71,6 +83,16 @@ class Membership {
  public:
   // The NodeTiming liveliness lease of the profiles.
   static constexpr double kLeaseS = 1.0;
+  // A peer heard within this long is heard now (it publishes its NodeTiming at least every
+  // 100 ms): what a node lists in its NodeTiming's `hears`.
+  static constexpr double kHearS = 0.5;
+  // A peer heard yielded this long, while this node ran, is dead to the world: its objects
+  // are adopted (it publishes none of them while yielded).
+  static constexpr double kYieldAdoptS = kLeaseS;
+
+  // `me`: this node's id (0 in tests of what does not depend on it: no peer is then
+  // connected, and a silent peer is never spared, see JudgeDeaths).
+  explicit Membership(uint32_t me = 0) : me_(me) {}
 
   // A peer's NodeTiming heard at `now`. `running`: this node is past its start-up; a peer
   // heard while it was still starting counts as in the world from the beginning (first_heard
@@ -83,13 +105,29 @@ class Membership {
   // passed to on_death (with how long it was silent) before the next is judged, so that what
   // on_death does (adopting the dead node's objects) sees the peers not judged yet as live.
   // No peer is judged while `in_wake_grace`; a peer not heard since this node's freeze is not
-  // judged while `spare_unheard_after_wake` (it may not be rediscovered yet). Returns the dead.
+  // judged while `spare_unheard_after_wake` (it may not be rediscovered yet). A silent peer
+  // that some connected peer (Connected) still hears and counts in the world is spared: the
+  // link between the two is cut, not the peer (QuorumGuard makes one of the two yield). A
+  // yielded peer is dead once watched yielded for kYieldAdoptS. Returns the dead.
   std::vector<uint32_t> JudgeDeaths(
       Time now, bool in_wake_grace, bool spare_unheard_after_wake,
       const std::function<void(uint32_t node, double silent_s)>& on_death = {});
 
   // The live nodes (seen, alive, not leaving), `me` first if include_me, in node-id order.
   std::vector<uint32_t> LiveNodes(uint32_t me, bool include_me) const;
+  // Whether peer n's NodeTiming came within kHearS.
+  bool Hears(uint32_t n, Time now) const;
+  // The peers heard now, in node-id order (seen, any state).
+  std::vector<uint32_t> HeardNow(Time now) const;
+  // Whether this node and peer n hear each other: n is heard now and its latest NodeTiming
+  // lists this node among those it hears.
+  bool Connected(uint32_t n, Time now) const;
+  // Whether a connected peer other than n hears n and counts it in the world.
+  bool HeardByConnected(uint32_t n, Time now) const;
+  // Restarts the watch of every yielded peer at `now` (this node did not run meanwhile).
+  void RestartYieldWatch(Time now);
+  uint32_t me() const { return me_; }
+
   // Whether node n's timing has been heard (its participant is known).
   bool Known(uint32_t n) const;
   // Known, alive and not leaving.
@@ -103,6 +141,7 @@ class Membership {
   std::map<uint32_t, Peer>& peers() { return peers_; }
 
  private:
+  uint32_t me_ = 0;
   std::map<uint32_t, Peer> peers_;
 };
 

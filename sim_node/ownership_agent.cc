@@ -5,7 +5,7 @@
 namespace dsim {
 
 OwnershipAgent::OwnershipAgent(uint32_t me)
-    : claims(me), migration(me, balancer::BalancerConfig()), me_(me) {}
+    : claims(me), members(me), migration(me, balancer::BalancerConfig()), me_(me) {}
 
 void OwnershipAgent::Configure(const balancer::BalancerConfig& b, int async_bound, bool sync) {
   b.Validate();

@@ -23,6 +23,7 @@
 #include "ownership/freeze_guard.h"
 #include "ownership/membership.h"
 #include "ownership/migration.h"
+#include "ownership/quorum_guard.h"
 #include "ownership/startup_claims.h"
 #include "ownership/step_gate.h"
 #include "physics/world.h"
@@ -59,6 +60,8 @@ class OwnershipAgent {
     int64_t history_skipped = 0;  // Ownership messages of the history, not acted on
     int64_t silenced_states = 0;  // owned states not published while silent after a freeze
     int64_t sync_timeouts = 0;    // lock-step waits that timed out (StepGate::kSyncTimeoutS)
+    int64_t yield_go_ons = 0;     // yields ended with the objects kept (nobody adopted them)
+    int64_t yield_rejoins = 0;    // yields ended by joining anew (declared dead meanwhile)
   };
 
   explicit OwnershipAgent(uint32_t me);
@@ -69,6 +72,9 @@ class OwnershipAgent {
   uint32_t me() const { return me_; }
   bool Owns(int i) const { return claims.Owns(i); }
   int OwnedCount() const;
+  // Whether the node holds still: silent after a freeze, or yielded for want of a quorum.
+  // It then simulates and publishes nothing of its objects.
+  bool Held() const { return freeze.silent() || quorum.yielded(); }
   // Whether this node may compute `step` now: no peer of the world is more than the bound
   // behind it (StepGate).
   bool GateOpen(int64_t step, Clock::time_point now) const;
@@ -118,6 +124,8 @@ class OwnershipAgent {
   ownership::Migration migration;
   ownership::StepGate gate{1, false};
   ownership::FreezeGuard freeze;
+  ownership::QuorumGuard quorum;
+  bool rejoin_due = false;           // a yield ended with this node declared dead: it joins anew
   balancer::BalancerConfig balance;  // load balancing (thesis 2.4; balancer/offload_rule.h)
   // While a node with initial claims starts: the claims announced and heard, and for the
   // default partition the nodes whose blocks it waits for (named when they do not come).

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   process.set_usage_hint("see sim_node --help");
   CLI::App& app = process.app();
   dsim::SimNodeOptions o;
-  std::string mode = "async", balance = "off";
+  std::string mode = "async", balance = "off", quorum = "majority";
   app.add_option("--node-id", o.node_id, "this node's id (1..255)")
       ->required()
       ->check(CLI::Range(1, 255));
@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
   app.add_option("--balance-cooldown", o.balancer.cooldown_steps,
                  "steps between a migration and the next offer")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--quorum", quorum,
+                 "majority: a node that sees no quorum of the world yields (no split brain while "
+                 "the network is cut); off: it never does (two nodes survive either's crash)")
+      ->check(CLI::IsMember({"majority", "off"}));
   app.add_option("--metrics", o.metrics_path, "JSON lines: one record per iteration and a summary");
   app.add_option("--startup-timeout", o.startup_timeout_s, "seconds to wait for the initial peers")
       ->check(CLI::PositiveNumber);
@@ -55,6 +59,7 @@ int main(int argc, char** argv) {
       [&] {
         o.sync = mode == "sync";
         o.balance = balance == "on";
+        o.quorum = quorum == "majority";
         o.domain = process.flags().domain;
         o.qos_file = process.flags().qos;
         o.balancer.rule = dsim::balancer::ParseRule(balance_rule);

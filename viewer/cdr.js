@@ -65,6 +65,12 @@ export class CdrReader {
   f64() { return this.view.getFloat64(this.take(8), this.littleEndian); }
   f32s(n) { return Array.from({ length: n }, () => this.f32()); }
   f64s(n) { return Array.from({ length: n }, () => this.f64()); }
+  // A bounded sequence<unsigned long, max>: its length, then the elements.
+  u32seq(max) {
+    const n = this.u32();
+    if (n > max) throw new CdrError(`${this.typeName}: sequence of ${n} elements at ${this.offset - 4}, at most ${max}`);
+    return Array.from({ length: n }, () => this.u32());
+  }
 
   // Checks that the data is used up, but for the padding the header announces (and what
   // aligns the end to 4 bytes, which some writers add without announcing it).
@@ -129,6 +135,9 @@ export function decodeNodeTiming(bytes) {
     objects: r.u32(),
     cost_s: r.f64(),
     leaving: r.bool(),
+    yielded: r.bool(),
+    hears: r.u32seq(255),
+    members: r.u32seq(255),
   };
   r.end();
   return m;

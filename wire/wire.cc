@@ -1,5 +1,6 @@
 #include "wire/wire.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dsim::wire {
@@ -169,6 +170,18 @@ std::string ValidateNodeTiming(const NodeTiming& t) {
       t.smoothed_iter_s() < 0 || t.wait_s() < 0 || t.cost_s() < 0) {
     return "non-finite or negative time";
   }
+  // Node ids in ascending order, each once: the sender's sorted sets.
+  auto ids_ok = [](const std::vector<uint32_t>& ids) {
+    for (size_t k = 0; k < ids.size(); ++k) {
+      if (ids[k] == 0 || ids[k] > 255 || (k > 0 && ids[k] <= ids[k - 1])) return false;
+    }
+    return true;
+  };
+  if (!ids_ok(t.hears())) return "hears: node ids not in 1..255, ascending, each once";
+  if (!ids_ok(t.members())) return "members: node ids not in 1..255, ascending, each once";
+  if (!std::binary_search(t.members().begin(), t.members().end(), t.node_id()) &&
+      !t.members().empty())
+    return "members does not hold the sender";
   return "";
 }
 

@@ -50,7 +50,9 @@ nlohmann::json ToJson(const NodeTiming& s) {
   return {{"node_id", s.node_id()}, {"step", s.step()},
           {"iter_s", s.iter_s()},   {"smoothed_iter_s", s.smoothed_iter_s()},
           {"wait_s", s.wait_s()},   {"objects", s.objects()},
-          {"cost_s", s.cost_s()},   {"leaving", s.leaving()}};
+          {"cost_s", s.cost_s()},   {"leaving", s.leaving()},
+          {"yielded", s.yielded()}, {"hears", s.hears()},
+          {"members", s.members()}};
 }
 
 nlohmann::json ToJson(const Ownership& s) {

@@ -179,6 +179,7 @@ void SimNode::Impl::JoinRunningWorld() {
   ApplyRemoteStates();
   spdlog::info("sim_node {}: joined a running world at step {}", me, world->step());
   agent.joining = false;
+  agent.quorum.Defer(ownership::After(Clock::now(), ownership::Membership::kHearS));
   agent.joined_at = Clock::now();
   agent.orphan_watch_from = Clock::now();
   PublishTiming();

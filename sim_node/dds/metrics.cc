@@ -115,6 +115,9 @@ void SimNode::Impl::WriteSummary(int64_t steps_done, double total_iter_s, double
   j["released"] = agent.counts.released;
   j["freezes"] = agent.freeze.freezes_survived();
   j["rejoins"] = agent.counts.rejoins;
+  j["quorum_yields"] = agent.quorum.yields();
+  j["yield_go_ons"] = agent.counts.yield_go_ons;
+  j["yield_rejoins"] = agent.counts.yield_rejoins;
   j["orphans_adopted"] = agent.counts.orphans_adopted;
   j["silenced_states"] = agent.counts.silenced_states;
   j["skipped_steps"] = agent.counts.skipped_steps;

@@ -148,7 +148,7 @@ void SimNode::Impl::ApplyHandOver(int i, const ownership::HandOverHold& h,
 void SimNode::Impl::HandleNegotiation(const Ownership& o, const SampleInfo& info, int i) {
   if (o.kind() == OWNERSHIP_OFFER) {
     const ownership::OfferIn offer{o.from_node(), o.to_node(), o.epoch(), o.step(), o.cost_s()};
-    const bool willing = opt.balance && !stop && !agent.freeze.silent();
+    const bool willing = opt.balance && !stop && !agent.Held();
     switch (agent.migration.OnOffer(i, offer, agent.claims.Known(i), FromNode(info, o.from_node()),
                                     agent.running && !agent.joining, willing, world->step(),
                                     Clock::now(), [this] { return Loads(); })) {
@@ -244,18 +244,28 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
   const std::vector<uint32_t> survivors =
       AdoptionRule::Survivors(agent.members, dead, me, me_in, agent.joined_at);
   if (survivors.empty()) return;
-  // When the dead node was last heard (its timings; a stalled world publishes no states).
+  // When the dead node was last heard (its timings; a stalled world publishes no states), or
+  // when it yielded (it has published no state since).
+  const ownership::Peer* d = agent.members.Find(dead);
   const int64_t last_heard_ns =
-      RealtimeNowNs() - static_cast<int64_t>(Since(agent.members.Find(dead)->last_heard) * 1e9);
+      d->yielded ? d->yielded_ns
+                 : RealtimeNowNs() - static_cast<int64_t>(Since(d->last_heard) * 1e9);
   for (int i = 0; i < world->body_count(); ++i) {
     // An object whose hand-over from the dead node to this one waits for its step is this
     // node's: it was handed over before the death.
     if (agent.claims.Current(i).owner != dead) continue;
     const uint32_t adopter =
         AdoptionRule::Adopter(static_cast<uint32_t>(world->body(i).id), survivors);
-    const uint32_t epoch = agent.claims.Known(i).epoch + 1;
+    // Two epochs on: a hand-over the dead node may have made just before (its epoch + 1, cut
+    // off on its way) loses to the adoption wherever it arrives.
+    const uint32_t old_epoch = agent.claims.Known(i).epoch;
+    const uint32_t epoch = old_epoch + 2;
     if (adopter != me) {
       agent.claims.Set(i, {adopter, epoch});
+      // The dead node's last state is the latest the world has of the object until the adopter
+      // publishes: if the adopter is gone too (a cut that took both), it is what the next
+      // adopter starts from, and the evidence that the object lived.
+      if (remote.at(i).valid && remote.at(i).epoch == old_epoch) remote.at(i).epoch = epoch;
       continue;
     }
     // Only what the dead node was seen to simulate lately (AdoptionRule::SeenLately).
@@ -285,7 +295,7 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
 
 void SimNode::Impl::AdoptOrphans() {
   const bool active =
-      agent.running && !commands.paused() && !agent.freeze.silent() && !agent.joining && !stop;
+      agent.running && !commands.paused() && !agent.Held() && !agent.joining && !stop;
   if (!AdoptionRule::WatchesOrphans(active, me, agent.members.LiveNodes(me, true),
                                     Since(agent.orphan_watch_from),
                                     Since(remote.last_state_heard()))) {
@@ -365,8 +375,17 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
   }
 }
 
-// Ends the silence after a freeze (FreezeGuard::EndSilence).
+// Ends the silence after a freeze (FreezeGuard::EndSilence), or a yield whose node was declared
+// dead meanwhile (QuorumGuard: it joins anew).
 void SimNode::Impl::MaybeEndSilence() {
+  if (agent.rejoin_due) {
+    agent.rejoin_due = false;
+    for (int i = 0; i < world->body_count(); ++i) {
+      if (Owns(i)) remote.at(i).valid = false;  // the adopter's state replaces it
+    }
+    RejoinAfterFreeze();
+    return;
+  }
   if (!agent.freeze.silent()) return;
   const int owned = OwnedCount();
   switch (agent.freeze.EndSilence(agent.members, owned, completed_step, agent.gate, Clock::now())) {
@@ -383,6 +402,7 @@ void SimNode::Impl::MaybeEndSilence() {
     case ownership::SilenceEnd::kGoOn:
       spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me,
                    owned);
+      agent.quorum.Defer(ownership::After(Clock::now(), ownership::Membership::kHearS));
       return;
     case ownership::SilenceEnd::kGoOnUnheard:
       spdlog::warn(
@@ -401,6 +421,7 @@ void SimNode::Impl::MaybeEndSilence() {
 // declared this node dead dropped them (an accepted hand-over would hold it back forever).
 void SimNode::Impl::RejoinAfterFreeze() {
   agent.ForgetMigrations();
+  agent.quorum.Reset();
   io.Close();
   for (auto& [id, p] : agent.members.peers()) {
     p.live_states = false;

@@ -122,10 +122,17 @@ void SimNode::Impl::ProcessTimings() {
              "another participant publishes as node " + std::to_string(me));
       continue;
     }
-    const ownership::TimingSample sample{t.node_id(), NodeEndpoints::ParticipantOf(info),
-                                         t.step(),    t.smoothed_iter_s(),
-                                         t.objects(), t.cost_s(),
-                                         t.leaving()};
+    const ownership::TimingSample sample{t.node_id(),
+                                         NodeEndpoints::ParticipantOf(info),
+                                         t.step(),
+                                         t.smoothed_iter_s(),
+                                         t.objects(),
+                                         t.cost_s(),
+                                         t.leaving(),
+                                         t.yielded(),
+                                         t.hears(),
+                                         t.members(),
+                                         info.source_timestamp.to_ns()};
     const ownership::TimingOutcome outcome =
         agent.members.OnTiming(sample, Clock::now(), agent.running);
     if (outcome.duplicate_node_id) {
@@ -166,6 +173,8 @@ void SimNode::Impl::ProcessLiveliness() {
     auto it = io.writer_to_node.find(h);
     if (it != io.writer_to_node.end()) agent.members.MarkSuspect(it->second);
   }
+  // Without a quorum of the world it yields, and judges no one (QuorumGuard).
+  if (!CheckQuorum(now)) return;
   // After a freeze, a node that has heard no peer again is the one cut off: it judges no one
   // until it hears someone (or kSilenceUnheardS have passed).
   if (!agent.freeze.MayJudge(agent.members, now)) return;
@@ -177,6 +186,60 @@ void SimNode::Impl::ProcessLiveliness() {
                               AdoptFrom(id);
                             });
   AdoptOrphans();
+}
+
+// The quorum check of a running node (ownership/quorum_guard.h): false while it yields.
+bool SimNode::Impl::CheckQuorum(Clock::time_point now) {
+  if (!agent.running || agent.joining || stop) return true;
+  if (agent.rejoin_due) return false;  // joins anew between steps
+  const ownership::QuorumVerdict v =
+      agent.quorum.Check(&agent.members, now, completed_step, agent.gate);
+  const ownership::QuorumView& view = agent.quorum.last_view();
+  auto ids = [](const std::vector<uint32_t>& list) {
+    std::string s;
+    for (uint32_t n : list) s += (s.empty() ? "" : ",") + std::to_string(n);
+    return s;
+  };
+  switch (v) {
+    case ownership::QuorumVerdict::kHold:
+    case ownership::QuorumVerdict::kDisabled:
+      return true;
+    case ownership::QuorumVerdict::kYield:
+      agent.migration.DropOffers();
+      if (view.cut_from_lower != 0) {
+        spdlog::warn(
+            "sim_node {}: cut from node {}, which its peers still hear; yields (the higher node "
+            "of the two): simulates and publishes none of its {} objects",
+            me, view.cut_from_lower, OwnedCount());
+      } else {
+        spdlog::warn(
+            "sim_node {}: sees {} of the world's {} nodes ({} of {}), no quorum; yields: "
+            "simulates and publishes none of its {} objects until it sees one",
+            me, view.connected.size(), view.members.size(), ids(view.connected), ids(view.members),
+            OwnedCount());
+      }
+      PublishTiming();
+      return false;
+    case ownership::QuorumVerdict::kStay:
+      return false;
+    case ownership::QuorumVerdict::kGoOn:
+      ++agent.counts.yield_go_ons;
+      spdlog::info(
+          "sim_node {}: sees a quorum again ({} of {}); nobody adopted its objects, it goes on "
+          "with its {} objects",
+          me, ids(view.connected), ids(view.members), OwnedCount());
+      PublishTiming();
+      return true;
+    case ownership::QuorumVerdict::kRejoin:
+      ++agent.counts.yield_rejoins;
+      spdlog::info(
+          "sim_node {}: sees a quorum again ({} of {}); it was declared dead meanwhile and joins "
+          "anew",
+          me, ids(view.connected), ids(view.members));
+      agent.rejoin_due = true;  // between steps (MaybeEndSilence)
+      return false;
+  }
+  return true;
 }
 
 void SimNode::Impl::ProcessSpecs() {

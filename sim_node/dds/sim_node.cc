@@ -91,6 +91,7 @@ void SimNode::Impl::Configure() {
     world->SetOwned(i, mine);
   }
   agent.Configure(opt.balancer, opt.async_bound, opt.sync);
+  agent.quorum.Enable(opt.quorum);
   if (opt.balance_start < 0) throw std::invalid_argument("--balance-start must be >= 0");
   meter.ResizeObjects(static_cast<size_t>(n));
   if (!opt.metrics_path.empty()) {
@@ -111,6 +112,7 @@ int SimNode::Impl::Run() {
     spdlog::info("sim_node {}: the speed factor counts the CPU quota of {} ({:.3g} of a core)", me,
                  meter.quota().description(), meter.QuotaShare());
   agent.orphan_watch_from = Clock::now();
+  agent.quorum.Defer(ownership::After(Clock::now(), ownership::Membership::kHearS));
   int64_t done = 0;
   double total_iter = 0, total_wait = 0;
   const auto pace_start = Clock::now();
@@ -118,15 +120,14 @@ int SimNode::Impl::Run() {
     double waited = 0;
     ProcessIncoming();
     MaybeEndSilence();
-    if (!agent.freeze.silent()) {
+    if (!agent.Held()) {
       ApplyMigrations();
       ApplyPendingHandOvers();
     }
-    while (!stop &&
-           (agent.freeze.silent() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
+    while (!stop && (agent.Held() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
       WaitStep(&waited);
       MaybeEndSilence();
-      if (!agent.freeze.silent()) ApplyMigrations();
+      if (!agent.Held()) ApplyMigrations();
     }
     if (stop) break;
     ApplyPendingHandOvers();

@@ -62,6 +62,10 @@ struct SimNodeOptions {
   bool balance = false;
   int64_t balance_start = 0;
   balancer::BalancerConfig balancer;
+  // A node that sees no quorum of the world yields (ownership/quorum_guard.h); false: it never
+  // does (a split brain while the network is cut, but a world of two nodes survives the crash
+  // of the lower one).
+  bool quorum = true;
 };
 
 class SimNode {

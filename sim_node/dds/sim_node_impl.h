@@ -208,6 +208,7 @@ struct SimNode::Impl {
   void MaybeOffer();
   void ApplyPendingHandOvers();
   void ApplyHandOver(int i, const ownership::HandOverHold& h, const ObjectState& state);
+  bool CheckQuorum(Clock::time_point now);
   void AdoptFrom(uint32_t dead);
   void AdoptOrphans();
   bool GateOpen() const;

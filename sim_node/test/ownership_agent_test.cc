@@ -23,7 +23,11 @@ struct OwnershipAgentTest : ::testing::Test {
     agent.running = true;
   }
   void Hear(uint32_t n, uint64_t step) {
-    agent.members.OnTiming({n, "p" + std::to_string(n), step}, Clock::now(), true);
+    ownership::TimingSample t;
+    t.node = n;
+    t.participant = "p" + std::to_string(n);
+    t.step = step;
+    agent.members.OnTiming(t, Clock::now(), true);
   }
   static Ownership Message(uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch,
                            uint32_t object = 7) {

@@ -28,7 +28,13 @@ struct RemoteStatesTest : ::testing::Test {
     Hear(2);
   }
   // Node n's NodeTiming from participant "p<n>".
-  void Hear(uint32_t n) { members.OnTiming({n, Participant(n), 1}, Clock::now(), true); }
+  void Hear(uint32_t n) {
+    ownership::TimingSample t;
+    t.node = n;
+    t.participant = Participant(n);
+    t.step = 1;
+    members.OnTiming(t, Clock::now(), true);
+  }
   static std::string Participant(uint32_t n) { return "p" + std::to_string(n); }
   ModalState State(int body, uint32_t owner, uint32_t epoch, uint64_t step) const {
     return wire::ToModalState(world.body(body), owner, epoch, step);

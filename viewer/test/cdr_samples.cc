@@ -131,6 +131,9 @@ int main() {
     t.objects(9);
     t.cost_s(D(4));
     t.leaving(leaving);
+    t.yielded(leaving);
+    t.hears(leaving ? std::vector<uint32_t>{} : std::vector<uint32_t>{1, 3, 200});
+    t.members({1, 2, 3});
     samples.push_back(Sample("NodeTiming", Hex<dsim::NodeTimingPubSubType>(t),
                              {{"node_id", t.node_id()},
                               {"step", S(t.step())},
@@ -139,7 +142,10 @@ int main() {
                               {"wait_s", t.wait_s()},
                               {"objects", t.objects()},
                               {"cost_s", t.cost_s()},
-                              {"leaving", t.leaving()}}));
+                              {"leaving", t.leaving()},
+                              {"yielded", t.yielded()},
+                              {"hears", t.hears()},
+                              {"members", t.members()}}));
   }
   {
     dsim::Ownership o;

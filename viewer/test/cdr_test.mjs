@@ -22,11 +22,12 @@ function plain(value) {
 
 // Bytes of data after the header, from the IDL by the CDR alignment rules (each primitive at a
 // multiple of its size): e.g. NodeTiming u32 @0, u64 @8, 3 x f64 @16..40, u32 @40, f64 @48,
-// boolean @56 = 57; Ownership 5 x u32, u64 @24, 13 + 150 f64 @32..1336, u32 @1336, f64 @1344;
+// 2 booleans @56, then two sequences of u32 (a u32 length and the elements) @60: 68 + 4 per
+// element; Ownership 5 x u32, u64 @24, 13 + 150 f64 @32..1336, u32 @1336, f64 @1344;
 // SoundEvent u64, 5 x u32 @8..28, i64 @32, f64 @40, 3 x u32 @48..60, f64 @64 = 72;
 // PredictionEvent u32, u64 @8, i64 @16, 3 x u32 @24..36, 2 x f64 @40..56.
 const DATA_BYTES = {
-  ModalState: 120, ObjectSpec: 164, NodeTiming: 57, Ownership: 1352, PredictedPose: 196, SoundEvent: 72,
+  ModalState: 120, ObjectSpec: 164, NodeTiming: (t) => 68 + 4 * (t.hears.length + t.members.length), Ownership: 1352, PredictedPose: 196, SoundEvent: 72,
   PredictionEvent: 56,
 };
 
@@ -53,7 +54,8 @@ for (const [index, sample] of samples.entries()) {
 
   test(`${sample.type} #${index}: the data is as long as the IDL says; one byte less is refused`, () => {
     const bytes = fromHex(sample.payload_hex);
-    const size = DATA_BYTES[sample.type];
+    const known = DATA_BYTES[sample.type];
+    const size = typeof known === 'function' ? known(sample.expected) : known;
     // The writer may pad the data to a multiple of 4 bytes.
     assert.ok(bytes.length - 4 >= size && bytes.length - 4 <= Math.ceil(size / 4) * 4,
       `${bytes.length - 4} bytes of data, the IDL gives ${size}`);
@@ -73,8 +75,9 @@ test('ModalState is 120 bytes of data after the 4-byte header, little-endian CDR
 
 test('a big-endian payload decodes alike', () => {
   // NodeTiming written big-endian by hand: node_id @0, step @8, iter_s @16, smoothed @24,
-  // wait @32, objects @40, cost @48, leaving @56 (offsets after the header).
-  const bytes = new Uint8Array(4 + 57);
+  // wait @32, objects @40, cost @48, leaving @56, yielded @57, hears @60 (none), members @64
+  // (one: 7 @68) (offsets after the header).
+  const bytes = new Uint8Array(4 + 72);
   const v = new DataView(bytes.buffer, 4);
   v.setUint32(0, 7);
   v.setBigUint64(8, 2n ** 60n + 1n);
@@ -84,10 +87,13 @@ test('a big-endian payload decodes alike', () => {
   v.setUint32(40, 12);
   v.setFloat64(48, 0.003);
   v.setUint8(56, 1);
+  v.setUint32(60, 0);
+  v.setUint32(64, 1);
+  v.setUint32(68, 7);
   const t = decodeNodeTiming(bytes);
   assert.deepEqual(plain(t), {
     node_id: 7, step: (2n ** 60n + 1n).toString(), iter_s: 0.004, smoothed_iter_s: 0.005,
-    wait_s: 0.25, objects: 12, cost_s: 0.003, leaving: true,
+    wait_s: 0.25, objects: 12, cost_s: 0.003, leaving: true, yielded: false, hears: [], members: [7],
   });
 });
 
@@ -106,5 +112,9 @@ test('bad payloads get a clear error', () => {
   const nt = fromHex(samples.find((s) => s.type === 'NodeTiming').payload_hex);
   nt[4 + 56] = 2;
   assert.throws(() => decodeNodeTiming(nt), /NodeTiming: boolean byte 2 at 56/);
+  nt[4 + 56] = 0;
+  nt[4 + 60] = 0;  // hears: a length above the IDL's bound (little-endian 256 + the rest)
+  nt[4 + 61] = 1;
+  assert.throws(() => decodeNodeTiming(nt), /NodeTiming: sequence of \d+ elements at 60, at most 255/);
   assert.throws(() => decodeModalState('not bytes'), /ModalState: payload must be a Uint8Array/);
 });

@@ -1,0 +1,61 @@
+#include "ownership/quorum_guard.h"
+
+#include <algorithm>
+
+namespace dsim::ownership {
+
+bool QuorumGuard::IsQuorum(const std::vector<uint32_t>& members,
+                           const std::vector<uint32_t>& connected) {
+  if (members.empty() || connected.empty()) return false;
+  const size_t twice = 2 * connected.size();
+  if (twice > members.size()) return true;
+  return twice == members.size() && connected.front() == members.front();
+}
+
+QuorumView QuorumGuard::Look(const Membership& m, Time now) {
+  QuorumView v;
+  v.members = Members(m);
+  for (uint32_t n : v.members) {
+    if (n == m.me() || m.Connected(n, now)) v.connected.push_back(n);
+  }
+  v.quorum = IsQuorum(v.members, v.connected);
+  for (uint32_t n : v.members) {
+    if (n >= m.me()) break;
+    if (std::binary_search(v.connected.begin(), v.connected.end(), n)) continue;
+    const Peer* p = m.Find(n);
+    // A lower member that yielded holds nothing against this node.
+    if (p && !p->yielded && m.HeardByConnected(n, now)) {
+      v.cut_from_lower = n;
+      break;
+    }
+  }
+  return v;
+}
+
+QuorumVerdict QuorumGuard::Check(Membership* m, Time now, int64_t completed, const StepGate& gate) {
+  if (!enabled_) return QuorumVerdict::kDisabled;
+  view_ = Look(*m, now);
+  const bool ok = view_.quorum && view_.cut_from_lower == 0;
+  if (!yielded_) {
+    if (ok || now < defer_until_) return QuorumVerdict::kHold;
+    yielded_ = true;
+    yielded_at_ = now;
+    ++yields_;
+    return QuorumVerdict::kYield;
+  }
+  if (!ok) return QuorumVerdict::kStay;
+  // The peers' yields watched while this node was yielded do not count: it judged no one.
+  m->RestartYieldWatch(now);
+  for (uint32_t n : view_.connected) {
+    const Peer* p = n == m->me() ? nullptr : m->Find(n);
+    if (!p || p->yielded) continue;
+    const bool counts_me = std::binary_search(p->members.begin(), p->members.end(), m->me());
+    // Still yielded until the caller has dropped its objects and Reset() the guard.
+    if (!counts_me || gate.RanAhead(static_cast<int64_t>(p->step), completed))
+      return QuorumVerdict::kRejoin;
+  }
+  yielded_ = false;
+  return QuorumVerdict::kGoOn;
+}
+
+}  // namespace dsim::ownership

@@ -1,0 +1,92 @@
+#pragma once
+// QuorumGuard: no object simulated by two nodes at once while the network is cut.
+//
+// The members of the world, as this node sees them (Members): itself and every peer it has not
+// declared dead and that is not leaving. The membership changes only by a join (a peer heard),
+// a leave (its NodeTiming says so) and a death declared by a node that holds a quorum; a node
+// that yields declares no one dead, so its members stay those of the last agreement.
+//
+// A quorum (IsQuorum) is more than half of the members connected to each other, or exactly
+// half when it holds the lowest member id (so in an even split exactly one side has it, and
+// each side can tell alone). Connected: this node and the peer hear each other's NodeTiming
+// (Membership::Connected, within Membership::kHearS; each NodeTiming lists what its node hears).
+//
+// A running node without a quorum yields: within kHearS of the cut it stops simulating and
+// publishing its objects (it keeps publishing its NodeTiming, `yielded`) and judges no one.
+// So does a node that is cut from a lower member which its connected peers still hear (a
+// one-way or single-link cut): the higher of the two yields, so that two nodes that cannot
+// hear each other never both simulate. The side with a quorum declares a silent node dead
+// after its lease (Membership::JudgeDeaths: at least kLeaseS > kHearS of silence, and no
+// connected peer still hears it) or a yielded one after kYieldAdoptS, and adopts its objects.
+//
+// A yielded node that sees a quorum again (and no such lower member) ends its yield
+// (EndYield): if a running connected peer declared it dead (its members leave this node out,
+// or it ran more than the async bound ahead, which a peer that waits for this node cannot),
+// it joins anew with no objects; else nobody adopted its objects (every node was yielded, or
+// the cut healed before the lease) and it goes on with them. Times: the caller's steady clock.
+// No DDS here.
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "ownership/membership.h"
+#include "ownership/step_gate.h"
+
+namespace dsim::ownership {
+
+enum class QuorumVerdict {
+  kHold,      // running with a quorum
+  kYield,     // lost it: yields now
+  kStay,      // yielded, no quorum yet
+  kGoOn,      // yielded, quorum back, nobody adopted its objects: goes on with them
+  kRejoin,    // yielded, quorum back, declared dead meanwhile: joins anew with no objects
+  kDisabled,  // --quorum off
+};
+
+struct QuorumView {
+  std::vector<uint32_t> members;    // node-id order, this node included
+  std::vector<uint32_t> connected;  // the members connected to this node, itself included
+  bool quorum = false;
+  uint32_t cut_from_lower = 0;  // a lower member cut from this node that its peers hear (0: none)
+};
+
+class QuorumGuard {
+ public:
+  // Whether `connected` (a subset of `members`, both in node-id order, not empty) is a quorum.
+  static bool IsQuorum(const std::vector<uint32_t>& members,
+                       const std::vector<uint32_t>& connected);
+  // This node's members (Membership::LiveNodes with itself: yielded peers count until they
+  // are declared dead).
+  static std::vector<uint32_t> Members(const Membership& m) { return m.LiveNodes(m.me(), true); }
+  // What this node sees at `now`.
+  static QuorumView Look(const Membership& m, Time now);
+
+  // off: a node never yields (a world of two nodes that must survive the lower one's crash,
+  // at the price of a split brain while the network is cut).
+  void Enable(bool on) { enabled_ = on; }
+  bool enabled() const { return enabled_; }
+  // Once per liveliness check while the node runs (not starting, joining, leaving or silent
+  // after a freeze). `completed`: its last completed step. After kRejoin the node stays
+  // yielded until Reset().
+  QuorumVerdict Check(Membership* m, Time now, int64_t completed, const StepGate& gate);
+  // No yield before `until` (the node has just started to run, joined or gone on after a
+  // freeze: its peers' NodeTimings do not list it yet).
+  void Defer(Time until) { defer_until_ = std::max(defer_until_, until); }
+  // Forgets a yield (the node joins anew).
+  void Reset() { yielded_ = false; }
+
+  bool yielded() const { return yielded_; }
+  Time yielded_at() const { return yielded_at_; }
+  const QuorumView& last_view() const { return view_; }
+  int64_t yields() const { return yields_; }
+
+ private:
+  bool enabled_ = true;
+  bool yielded_ = false;
+  Time yielded_at_;
+  Time defer_until_;
+  QuorumView view_;
+  int64_t yields_ = 0;
+};
+
+}  // namespace dsim::ownership
