@@ -40,8 +40,8 @@ std::string GuidPrefixText(const SampleInfo& info) {
   return out.str();
 }
 
-// NodeTiming's `yielded` and `hears` (the quorum rule's fields), where the generated type has
-// them: the history then holds them, and null where it does not.
+// NodeTiming's `yielded`, `hears` and `members` (the quorum rule's fields), where the generated
+// type has them: the history then holds them, and null where it does not.
 template <typename T, typename = void>
 struct HasYielded : std::false_type {};
 template <typename T>
@@ -50,6 +50,11 @@ template <typename T, typename = void>
 struct HasHears : std::false_type {};
 template <typename T>
 struct HasHears<T, std::void_t<decltype(std::declval<const T&>().hears())>> : std::true_type {};
+
+template <typename T, typename = void>
+struct HasMembers : std::false_type {};
+template <typename T>
+struct HasMembers<T, std::void_t<decltype(std::declval<const T&>().members())>> : std::true_type {};
 
 template <typename T>
 std::optional<bool> YieldedOf(const T& timing) {
@@ -65,6 +70,16 @@ std::optional<std::vector<uint32_t>> HearsOf(const T& timing) {
   if constexpr (HasHears<T>::value) {
     const auto& h = timing.hears();
     return std::vector<uint32_t>(h.begin(), h.end());
+  } else {
+    return std::nullopt;
+  }
+}
+
+template <typename T>
+std::optional<std::vector<uint32_t>> MembersOf(const T& timing) {
+  if constexpr (HasMembers<T>::value) {
+    const auto& m = timing.members();
+    return std::vector<uint32_t>(m.begin(), m.end());
   } else {
     return std::nullopt;
   }
@@ -170,6 +185,7 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
         h.leaving = timing.leaving();
         h.yielded = YieldedOf(timing);
         h.hears = HearsOf(timing);
+        h.members = MembersOf(timing);
         h.guid = GuidPrefixText(info);
         h.invalid = why;
         history->Write(h);

@@ -51,12 +51,13 @@ std::string HistoryLine(const HistoryOwnership& o) {
 }
 
 std::string HistoryLine(const HistoryTiming& t) {
-  nlohmann::json j = {{"k", "timing"},      {"recv_t", t.recv_t}, {"src_t", t.src_t},
-                      {"node", t.node},     {"step", t.step},     {"leaving", t.leaving},
-                      {"yielded", nullptr}, {"hears", nullptr},   {"objects", t.objects},
-                      {"guid", t.guid}};
+  nlohmann::json j = {{"k", "timing"},        {"recv_t", t.recv_t}, {"src_t", t.src_t},
+                      {"node", t.node},       {"step", t.step},     {"leaving", t.leaving},
+                      {"yielded", nullptr},   {"hears", nullptr},   {"members", nullptr},
+                      {"objects", t.objects}, {"guid", t.guid}};
   if (t.yielded) j["yielded"] = *t.yielded;
   if (t.hears) j["hears"] = *t.hears;
+  if (t.members) j["members"] = *t.members;
   if (!t.invalid.empty()) j["invalid"] = t.invalid;
   return DumpJsonLine(j);
 }

@@ -6,10 +6,11 @@
 //   state:     recv_t, src_t, object, owner, epoch, step
 //   ownership: recv_t, src_t, kind (offer|accept|refuse|handover|adopt|claim, or the number
 //              of an unknown kind), object, from, to, epoch, step
-//   timing:    recv_t, src_t, node, step, leaving, yielded, hears, objects, guid (the
-//              writer's participant GUID prefix: a node that rejoins under a new participant
-//              shows a new one); yielded and hears are null where the NodeTiming type has no
-//              such field, invalid the validator's reason where the sample is refused
+//   timing:    recv_t, src_t, node, step, leaving, yielded, hears, members, objects, guid
+//              (the writer's participant GUID prefix: a node that rejoins under a new
+//              participant shows a new one); yielded, hears and members are null where the
+//              NodeTiming type has no such field, invalid the validator's reason where the
+//              sample is refused
 // The file is flushed every flush_every_s seconds of the caller's clock and on Flush(), so a
 // run that is killed leaves all but its last fraction of a second.
 #include <cstdint>
@@ -37,10 +38,11 @@ struct HistoryTiming {
   uint32_t node = 0, objects = 0;
   uint64_t step = 0;
   bool leaving = false;
-  std::optional<bool> yielded;                 // absent: the type has no such field
-  std::optional<std::vector<uint32_t>> hears;  // absent: the type has no such field
-  std::string guid;                            // participant GUID prefix, as text
-  std::string invalid;                         // the validator's reason, empty when valid
+  std::optional<bool> yielded;                   // absent: the type has no such field
+  std::optional<std::vector<uint32_t>> hears;    // absent: the type has no such field
+  std::optional<std::vector<uint32_t>> members;  // absent: the type has no such field
+  std::string guid;                              // participant GUID prefix, as text
+  std::string invalid;                           // the validator's reason, empty when valid
 };
 
 // The text of an Ownership kind (idl/Ownership.idl), or its number for an unknown one.

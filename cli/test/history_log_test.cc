@@ -64,14 +64,17 @@ TEST(HistoryLog, TimingLineHasNullQuorumFieldsWhenTheTypeLacksThem) {
   EXPECT_EQ(j["leaving"], false);
   EXPECT_TRUE(j["yielded"].is_null());
   EXPECT_TRUE(j["hears"].is_null());
+  EXPECT_TRUE(j["members"].is_null());
   EXPECT_EQ(j["guid"], "01.0f.aa.bb");
   EXPECT_FALSE(j.contains("invalid"));
   t.yielded = true;
   t.hears = std::vector<uint32_t>{1, 3};
+  t.members = std::vector<uint32_t>{1, 2, 3, 4};
   t.invalid = "step went backwards";
   j = json::parse(HistoryLine(t));
   EXPECT_EQ(j["yielded"], true);
   EXPECT_EQ(j["hears"], json::array({1, 3}));
+  EXPECT_EQ(j["members"], json::array({1, 2, 3, 4}));
   EXPECT_EQ(j["invalid"], "step went backwards");
 }
 
