@@ -35,7 +35,13 @@ QuorumView QuorumGuard::Look(const Membership& m, Time now) {
 QuorumVerdict QuorumGuard::Check(Membership* m, Time now, int64_t completed, const StepGate& gate) {
   if (!enabled_) return QuorumVerdict::kDisabled;
   view_ = Look(*m, now);
-  const bool ok = view_.quorum && view_.cut_from_lower == 0;
+  if (view_.cut_from_lower == 0) {
+    cut_since_ = Time();
+  } else if (cut_since_ == Time()) {
+    cut_since_ = now;
+  }
+  const bool cut = view_.cut_from_lower != 0 && SecondsBetween(cut_since_, now) >= kCutPersistS;
+  const bool ok = view_.quorum && !cut;
   if (!yielded_) {
     if (ok || now < defer_until_) return QuorumVerdict::kHold;
     yielded_ = true;

@@ -14,9 +14,9 @@
 // A running node without a quorum yields: within kHearS of the cut it stops simulating and
 // publishing its objects (it keeps publishing its NodeTiming, `yielded`) and judges no one.
 // So does a node that is cut from a lower member which its connected peers still hear (a
-// one-way or single-link cut): the higher of the two yields, so that two nodes that cannot
-// hear each other never both simulate. The side with a quorum declares a silent node dead
-// after its lease (Membership::JudgeDeaths: at least kLeaseS > kHearS of silence, and no
+// one-way or single-link cut) for kCutPersistS: the higher of the two yields, so that two nodes
+// that cannot hear each other never both simulate. The side with a quorum declares a silent node
+// dead after its lease (Membership::JudgeDeaths: at least kLeaseS > kHearS of silence, and no
 // connected peer still hears it) or a yielded one after kYieldAdoptS, and adopts its objects.
 //
 // A yielded node that sees a quorum again (and no such lower member) ends its yield
@@ -52,6 +52,11 @@ struct QuorumView {
 
 class QuorumGuard {
  public:
+  // How long a lower member must look cut from this node, and heard by its peers, before it
+  // yields for that: a peer that died or froze drops out of the others' NodeTimings within
+  // their period (0.1 s) and a delivery; a cut persists.
+  static constexpr double kCutPersistS = 0.3;
+
   // Whether `connected` (a subset of `members`, both in node-id order, not empty) is a quorum.
   static bool IsQuorum(const std::vector<uint32_t>& members,
                        const std::vector<uint32_t>& connected);
@@ -85,6 +90,7 @@ class QuorumGuard {
   bool yielded_ = false;
   Time yielded_at_;
   Time defer_until_;
+  Time cut_since_;  // since when a lower member looks cut (Time() when none does)
   QuorumView view_;
   int64_t yields_ = 0;
 };

@@ -103,12 +103,35 @@ TEST(QuorumGuard, TheHigherNodeOfAOneWayCutYieldsAndTheLowerGoesOn) {
     net.Publish(kT0);
     net.Cut(1, 3);
     net.Publish(After(kT0, 0.6));
-    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.6), 100, gate);
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.6), 100, gate), QuorumVerdict::kHold) << me;
+    net.Publish(After(kT0, 0.7));
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7), 100, gate), QuorumVerdict::kHold) << me;
+    net.Publish(After(kT0, 0.9));
+    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.9), 100, gate);
     EXPECT_EQ(v, me == 3 ? QuorumVerdict::kYield : QuorumVerdict::kHold) << me;
     if (me == 3) {
       EXPECT_EQ(g.last_view().cut_from_lower, 1u);
     }
   }
+}
+
+TEST(QuorumGuard, ALowerPeerThatDiedIsNoCutEvenWhileTheOthersStillListIt) {
+  // Node 1 stops; node 3's peers list it in their NodeTimings for up to a period longer.
+  Net net(3, 4);
+  QuorumGuard g;
+  StepGate gate(2, false);
+  net.Publish(kT0);
+  net.Cut(3, 1);  // node 3 hears node 1 no more ...
+  for (double t = 0.1; t <= 0.5 + 1e-9; t += 0.1) net.Publish(After(kT0, t));
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.55), 100, gate), QuorumVerdict::kHold);
+  EXPECT_EQ(g.last_view().cut_from_lower, 1u);
+  net.Cut(2, 1);  // ... and the others not either, a period later: it is gone
+  net.Cut(4, 1);
+  net.Publish(After(kT0, 0.65));
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7), 100, gate), QuorumVerdict::kHold);
+  EXPECT_EQ(g.last_view().cut_from_lower, 0u);
+  net.Publish(After(kT0, 1.15));
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 1.2), 100, gate), QuorumVerdict::kHold);
 }
 
 TEST(QuorumGuard, AYieldEndsByGoingOnWhenNobodyRanAheadAndByRejoiningWhenDeclaredDead) {
