@@ -57,7 +57,7 @@ std::vector<uint32_t> Membership::JudgeDeaths(
     // A peer not heard again since the freeze may just not be rediscovered yet (that took
     // more than 5 s here at times): the others judge it; this node does only much later.
     if (!p.heard_after_wake && spare_unheard_after_wake) continue;
-    const double silent = SecondsBetween(p.last_heard, now);
+    const double silent = SecondsBetween(std::max(p.last_heard, watch_from_), now);
     const bool silent_dead =
         ((p.suspect && silent > kLeaseS) || silent > 2 * kLeaseS) && !HeardByConnected(id, now);
     const bool yield_dead = p.yielded && SecondsBetween(p.yield_watched_from, now) > kYieldAdoptS;
@@ -110,8 +110,12 @@ bool Membership::HeardByConnected(uint32_t n, Time now) const {
   return false;
 }
 
-void Membership::RestartYieldWatch(Time now) {
-  for (auto& [id, p] : peers_) p.yield_watched_from = now;
+void Membership::RestartWatch(Time now) {
+  watch_from_ = now;
+  for (auto& [id, p] : peers_) {
+    p.yield_watched_from = now;
+    p.suspect = false;
+  }
 }
 
 bool Membership::Known(uint32_t n) const {

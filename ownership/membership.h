@@ -124,8 +124,10 @@ class Membership {
   bool Connected(uint32_t n, Time now) const;
   // Whether a connected peer other than n hears n and counts it in the world.
   bool HeardByConnected(uint32_t n, Time now) const;
-  // Restarts the watch of every yielded peer at `now` (this node did not run meanwhile).
-  void RestartYieldWatch(Time now);
+  // Restarts the watch of every peer at `now`: this node judged no one meanwhile (it was
+  // yielded), so the silence and the yields it saw until now count for nothing. A peer still
+  // cut is declared dead a lease later (2 leases: liveliness was lost long ago).
+  void RestartWatch(Time now);
   uint32_t me() const { return me_; }
 
   // Whether node n's timing has been heard (its participant is known).
@@ -142,6 +144,7 @@ class Membership {
 
  private:
   uint32_t me_ = 0;
+  Time watch_from_;  // silence is counted from here at the earliest (RestartWatch)
   std::map<uint32_t, Peer> peers_;
 };
 

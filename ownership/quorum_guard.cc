@@ -50,8 +50,10 @@ QuorumVerdict QuorumGuard::Check(Membership* m, Time now, int64_t completed, con
     return QuorumVerdict::kYield;
   }
   if (!ok) return QuorumVerdict::kStay;
-  // The peers' yields watched while this node was yielded do not count: it judged no one.
-  m->RestartYieldWatch(now);
+  // What this node saw of its peers while yielded does not count: it judged no one. (When
+  // the links heal one after another, a node that sees a quorum again before it hears the
+  // rest gives them a lease to be heard: they may have been yielded all along.)
+  m->RestartWatch(now);
   for (uint32_t n : view_.connected) {
     const Peer* p = n == m->me() ? nullptr : m->Find(n);
     if (!p || p->yielded) continue;

@@ -207,6 +207,19 @@ TEST(Membership, ASilentPeerThatAConnectedPeerStillHearsIsNotDead) {
   EXPECT_EQ(net.m().JudgeDeaths(After(kT0, 3.1), false, false), std::vector<uint32_t>{3});
 }
 
+TEST(Membership, SilenceSeenWhileYieldedCountsForNothing) {
+  Net net(1, 3);
+  net.Publish(kT0);
+  net.CutBoth(1, 3);
+  net.CutBoth(2, 3);
+  net.Publish(After(kT0, 10));
+  net.m().RestartWatch(After(kT0, 10));  // this node was yielded until now
+  EXPECT_TRUE(net.m().JudgeDeaths(After(kT0, 10.5), false, false).empty());
+  EXPECT_TRUE(net.m().JudgeDeaths(After(kT0, 11.9), false, false).empty());
+  net.Publish(After(kT0, 11.9));
+  EXPECT_EQ(net.m().JudgeDeaths(After(kT0, 12.1), false, false), std::vector<uint32_t>{3});
+}
+
 TEST(Membership, AYieldedPeerIsDeadAfterItWasWatchedYieldedForALease) {
   Net net(1, 3);
   net.Publish(kT0);
