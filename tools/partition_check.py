@@ -59,6 +59,12 @@ Properties (a failing one makes the exit status 1, except unpublished_s, a repor
   unpublished_s: per object, the longest gap between its written states (and from the last
     one to the end of the history), not counting the time inside cuts with no majority
     anywhere (nobody may publish then). A report, not a failure.
+  spurious_yields: the yields a node began (a NodeTiming with yielded true after one without)
+    while no cut was in force, or while it was inside the majority group of the cut in force
+    (cuts taken to begin STAGING_S before their event's time, while their routes go in); a
+    one-way cut is left out (the higher node of the pair yields by design). A report, not a
+    failure: such a yield is harmless for the properties above but makes a node drop its
+    objects or stall.
 """
 import argparse
 import json
@@ -71,6 +77,7 @@ RECENT_S = 2.0
 AFTER_HEAL_S = 3.0
 BACK_AFTER_HEAL_S = 3.0
 MAX_EXAMPLES = 5
+STAGING_S = 0.1
 
 
 class BadInput(Exception):
@@ -449,6 +456,46 @@ def check_unpublished(by_object, objects, windows, end_t):
     }
 
 
+def check_spurious_yields(timings, events, windows):
+    starts = []  # (node, t, lasted_s)
+    by_node = {}
+    for t in timings:
+        by_node.setdefault(t["node"], []).append(t)
+    for node, ts in sorted(by_node.items()):
+        ts.sort(key=lambda t: t["src_t"])
+        began = None
+        for prev, cur in zip([None] + ts[:-1], ts):
+            was = prev is not None and prev["yielded"] is True
+            if cur["yielded"] is True and not was and prev is not None:
+                began = cur["src_t"]
+            if cur["yielded"] is not True and was and began is not None:
+                starts.append((node, began, cur["src_t"] - began))
+                began = None
+        if began is not None:
+            starts.append((node, began, None))
+    found, per_node = [], {}
+    for node, t, lasted in starts:
+        in_force = None
+        for w in windows:
+            if w["t0"] - STAGING_S <= t < w["t1"]:
+                in_force = w
+        if in_force is not None:
+            e = in_force["event"]
+            if "groups" not in e:
+                continue
+            major = majority_group(e["groups"])
+            if major is None or node not in major:
+                continue
+        before = [e for e in events if e["t"] <= t]
+        last = before[-1] if before else None
+        per_node[str(node)] = per_node.get(str(node), 0) + 1
+        found.append({"node": node, "t": t,
+                      "after": last["what"] if last else "start",
+                      "since_s": round(t - last["t"], 3) if last else None,
+                      "lasted_s": None if lasted is None else round(lasted, 3)})
+    return {"count": len(found), "per_node": per_node, "examples": found[:MAX_EXAMPLES]}
+
+
 def analyse(history_path, events_path, lease, objects_arg=None):
     states, ownership, timings, skipped = read_history(history_path)
     events = read_events(events_path)
@@ -471,6 +518,7 @@ def analyse(history_path, events_path, lease, objects_arg=None):
         "adoption_s": check_adoption(by_object, windows, lease),
         "back_after_heal_s": check_back_after_heal(timings, last_heal, end_t),
         "unpublished_s": check_unpublished(by_object, objects, windows, end_t),
+        "spurious_yields": check_spurious_yields(timings, events, windows),
     }
     failed = [name for name, p in props.items() if p.get("ok") is False]
     adopts = [o for o in ownership if o["kind"] == "adopt"]

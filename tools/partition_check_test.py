@@ -213,6 +213,22 @@ class Properties(Runner):
         self.assertIsNone(b["per_node"]["4"])
         self.assertEqual(r["failed"], ["back_after_heal_s"])
 
+    def test_a_yield_with_no_cut_in_force_is_reported_not_failed(self):
+        w = clean_two_two()
+        w.yielded[2].append((HEAL + 2.0, HEAL + 2.15))  # node 2 yields, healed, for 150 ms
+        rc, r, err = self.check(w.lines(), cut_events())
+        self.assertEqual(rc, 0, err)
+        y = r["properties"]["spurious_yields"]
+        self.assertEqual(y["count"], 1)
+        self.assertEqual(y["per_node"], {"2": 1})
+        ex = y["examples"][0]
+        self.assertEqual(ex["after"], "heal")
+        self.assertAlmostEqual(ex["since_s"], 2.0, delta=0.11)
+        self.assertAlmostEqual(ex["lasted_s"], 0.15, delta=0.11)
+        # The minority's yields during the cut are the rule, not spurious.
+        rc, r, _ = self.check(clean_two_two().lines(), cut_events())
+        self.assertEqual(r["properties"]["spurious_yields"]["count"], 0)
+
     def test_no_majority_anywhere_nobody_adopts_and_nothing_is_lost(self):
         # {1}|{2}|{3,4}: every node yields; after the heal each resumes its own objects.
         w = World()

@@ -32,7 +32,8 @@ Scenarios:
 
 Prints a JSON object (with --json only that, on stdout; without, a summary on stderr as
 well): the scenario, the events, partition_check.py's report, dsim check's report, per node
-its exit status and the count of its log lines naming offers, adoptions, yields and rejoins.
+its exit status and the count of its log lines naming offers, adoptions (orphans among them),
+yields, ends of a yield (joins anew, goes on) and peers back after they were declared dead.
 Exit status: partition_check.py's (0 all properties hold, 1 one fails), 1 as well when a node
 exited before it was stopped or the world did not start; 2 on bad arguments; 77 when the test
 cannot run here (not root, no `ip netns`): ctest's SKIP_RETURN_CODE.
@@ -464,16 +465,24 @@ class Test:
 
     # --- the whole run ---
     def log_counts(self, k):
-        counts = {"offers": 0, "adopted": 0, "yield": 0, "rejoin": 0, "errors": 0}
+        """Lines of node k's log, by what they say (the wording of sim_node's messages)."""
+        patterns = {
+            "offers": " offers ",
+            "adopted": "adopted object",
+            "orphans": "adopted as an orphan",
+            "yields": "yields",
+            "joins_anew": "joins anew",
+            "goes_on": "it goes on",
+            "rejoins": "rejoin",
+            "back_after_dead": "publishing again after it was declared dead",
+            "errors": "[error]",
+        }
+        counts = {name: 0 for name in patterns}
         try:
             with open(os.path.join(self.work, f"node{k}.log"), errors="replace") as f:
                 for line in f:
-                    low = line.lower()
-                    counts["offers"] += " offers " in low
-                    counts["adopted"] += "adopted object" in low
-                    counts["yield"] += "yield" in low
-                    counts["rejoin"] += "rejoin" in low
-                    counts["errors"] += "[error]" in low or "[critical]" in low
+                    for name, text in patterns.items():
+                        counts[name] += text in line
         except OSError:
             pass
         return counts
