@@ -5,7 +5,7 @@
 namespace dsim::ownership {
 
 std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_t dead, uint32_t me,
-                                              bool me_in, Time joined_at) {
+                                              bool me_in, Time joined_at, Time now) {
   const Peer* d = members.Find(dead);
   // A yielded node is gone from the moment it yielded (it has published nothing since).
   const Time gone = d && d->yielded ? d->yield_heard_from : d ? d->last_heard : Time::min();
@@ -13,7 +13,8 @@ std::vector<uint32_t> AdoptionRule::Survivors(const Membership& members, uint32_
   std::vector<uint32_t> out;
   if (me_in && joined_at <= cutoff) out.push_back(me);
   for (const auto& [id, p] : members.peers()) {
-    if (id != dead && p.seen && p.alive && !p.leaving && !p.yielded && p.first_heard <= cutoff)
+    if (id != dead && p.seen && p.alive && !p.leaving && !p.yielded && p.first_heard <= cutoff &&
+        members.Hears(id, now))
       out.push_back(id);
   }
   if (out.empty()) return members.LiveNodes(me, me_in);

@@ -50,8 +50,11 @@ class AdoptionRule {
   // a yielded dead node was last heard when it yielded. `me_in`: this node is part of the world
   // (running, not joining, not leaving); `joined_at`: since when (Time::min() for the initial
   // partition).
+  // Peers not heard at `now` (Membership::Hears) are left out: silent too, they are about to
+  // be declared dead (a cut that took several nodes), and whether one of them is judged a
+  // moment before or after `dead` must not change the list.
   static std::vector<uint32_t> Survivors(const Membership& members, uint32_t dead, uint32_t me,
-                                         bool me_in, Time joined_at);
+                                         bool me_in, Time joined_at, Time now);
   // The adopter of object `object_id` among `survivors` (not empty, node-id order).
   static uint32_t Adopter(uint32_t object_id, const std::vector<uint32_t>& survivors) {
     return survivors[object_id % survivors.size()];

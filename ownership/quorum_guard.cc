@@ -32,7 +32,7 @@ QuorumView QuorumGuard::Look(const Membership& m, Time now) {
   return v;
 }
 
-QuorumVerdict QuorumGuard::Check(Membership* m, Time now, int64_t completed, const StepGate& gate) {
+QuorumVerdict QuorumGuard::Check(Membership* m, Time now) {
   if (!enabled_) return QuorumVerdict::kDisabled;
   view_ = Look(*m, now);
   if (view_.cut_from_lower == 0) {
@@ -57,9 +57,8 @@ QuorumVerdict QuorumGuard::Check(Membership* m, Time now, int64_t completed, con
   for (uint32_t n : view_.connected) {
     const Peer* p = n == m->me() ? nullptr : m->Find(n);
     if (!p || p->yielded) continue;
-    const bool counts_me = std::binary_search(p->members.begin(), p->members.end(), m->me());
     // Still yielded until the caller has dropped its objects and Reset() the guard.
-    if (!counts_me || gate.RanAhead(static_cast<int64_t>(p->step), completed))
+    if (!std::binary_search(p->members.begin(), p->members.end(), m->me()))
       return QuorumVerdict::kRejoin;
   }
   yielded_ = false;

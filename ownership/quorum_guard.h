@@ -19,18 +19,17 @@
 // dead after its lease (Membership::JudgeDeaths: at least kLeaseS > kHearS of silence, and no
 // connected peer still hears it) or a yielded one after kYieldAdoptS, and adopts its objects.
 //
-// A yielded node that sees a quorum again (and no such lower member) ends its yield
-// (EndYield): if a running connected peer declared it dead (its members leave this node out,
-// or it ran more than the async bound ahead, which a peer that waits for this node cannot),
-// it joins anew with no objects; else nobody adopted its objects (every node was yielded, or
-// the cut healed before the lease) and it goes on with them. Times: the caller's steady clock.
-// No DDS here.
+// A yielded node that sees a quorum again (and no such lower member) ends its yield: if a
+// running connected peer declared it dead (its members leave this node out), it joins anew
+// with no objects; else nobody adopted its objects (every node was yielded, or the cut healed
+// before the lease) and it goes on with them. (How far the peers ran meanwhile tells nothing:
+// the step gate waits only for peers heard within a lease.) A connected peer hears it, so none
+// declares it dead by silence from then on. Times: the caller's steady clock. No DDS here.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "ownership/membership.h"
-#include "ownership/step_gate.h"
 
 namespace dsim::ownership {
 
@@ -71,9 +70,8 @@ class QuorumGuard {
   void Enable(bool on) { enabled_ = on; }
   bool enabled() const { return enabled_; }
   // Once per liveliness check while the node runs (not starting, joining, leaving or silent
-  // after a freeze). `completed`: its last completed step. After kRejoin the node stays
-  // yielded until Reset().
-  QuorumVerdict Check(Membership* m, Time now, int64_t completed, const StepGate& gate);
+  // after a freeze). After kRejoin the node stays yielded until Reset().
+  QuorumVerdict Check(Membership* m, Time now);
   // No yield before `until` (the node has just started to run, joined or gone on after a
   // freeze: its peers' NodeTimings do not list it yet).
   void Defer(Time until) { defer_until_ = std::max(defer_until_, until); }

@@ -24,18 +24,26 @@ Membership View(double delay, double joiner_first_heard, double dead_last_heard)
   Hear(&m, 6, After(kT0, joiner_first_heard + delay), true);
   Hear(&m, 2, After(kT0, dead_last_heard + delay), true);
   Hear(&m, 4, After(kT0, dead_last_heard + delay), true);
+  // Nodes 2 and 6 are heard on; node 4 is judged dead a lease and more later.
+  Hear(&m, 2, After(kT0, dead_last_heard + 1.5 + delay), true);
+  Hear(&m, 6, After(kT0, dead_last_heard + 1.5 + delay), true);
   return m;
 }
+
+// When the dead node of View(...) is judged.
+Time Judged(double dead_last_heard) { return After(kT0, dead_last_heard + 1.6); }
 
 TEST(AdoptionRule, TheSurvivorsAreTheNodesInTheWorldBeforeTheDeadWasLastHeard) {
   // Node 4 last heard at 20 s: the cutoff is 19 s. Node 6 joined at 10 s: a survivor.
   const Membership m = View(0, 10, 20);
-  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, Time::min()), (std::vector<uint32_t>{1, 2, 6}));
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, Time::min(), Judged(20)),
+            (std::vector<uint32_t>{1, 2, 6}));
   // This node joined at 19.5 s, after the cutoff: it does not adopt.
-  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 19.5)),
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 19.5), Judged(20)),
             (std::vector<uint32_t>{2, 6}));
   // This node is leaving (or joining): not among them.
-  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, false, Time::min()), (std::vector<uint32_t>{2, 6}));
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, false, Time::min(), Judged(20)),
+            (std::vector<uint32_t>{2, 6}));
 }
 
 TEST(AdoptionRule, ANodeThatJoinedWithinTheNetworkDelayOfTheCutoffIsCountedAlikeByEverySurvivor) {
@@ -46,8 +54,8 @@ TEST(AdoptionRule, ANodeThatJoinedWithinTheNetworkDelayOfTheCutoffIsCountedAlike
     const double joined = 20 - AdoptionRule::kEstablishedS + margin;
     const Membership near = View(0, joined, 20);
     const Membership far = View(0.040, joined, 20);
-    const auto a = AdoptionRule::Survivors(near, 4, 1, true, Time::min());
-    const auto b = AdoptionRule::Survivors(far, 4, 1, true, Time::min());
+    const auto a = AdoptionRule::Survivors(near, 4, 1, true, Time::min(), Judged(20));
+    const auto b = AdoptionRule::Survivors(far, 4, 1, true, Time::min(), Judged(20.04));
     EXPECT_EQ(a, b) << "margin " << margin;
     const bool six_in = std::find(a.begin(), a.end(), 6u) != a.end();
     EXPECT_EQ(six_in, margin < 0) << "margin " << margin;
@@ -57,6 +65,20 @@ TEST(AdoptionRule, ANodeThatJoinedWithinTheNetworkDelayOfTheCutoffIsCountedAlike
   }
 }
 
+TEST(AdoptionRule, APeerSilentTooIsNoSurvivorWhicheverDeathIsJudgedFirst) {
+  // A cut takes nodes 3 and 4 at 20 s; this node (1) and node 2 remain. Node 4 is judged a
+  // moment before node 3 on one node and after it on another: the survivors of each are 1, 2.
+  Membership m;
+  for (uint32_t n : {2u, 3u, 4u}) Hear(&m, n, kT0, false);
+  for (uint32_t n : {2u, 3u, 4u}) Hear(&m, n, After(kT0, 20), true);
+  Hear(&m, 2, After(kT0, 21.2), true);
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, Time::min(), After(kT0, 21.2)),
+            (std::vector<uint32_t>{1, 2}));
+  m.Find(4)->alive = false;
+  EXPECT_EQ(AdoptionRule::Survivors(m, 3, 1, true, Time::min(), After(kT0, 21.21)),
+            (std::vector<uint32_t>{1, 2}));
+}
+
 TEST(AdoptionRule, FallsBackToEveryLiveNodeWhenNoneIsEstablished) {
   Membership m;
   Hear(&m, 4, kT0, true);
@@ -64,7 +86,8 @@ TEST(AdoptionRule, FallsBackToEveryLiveNodeWhenNoneIsEstablished) {
   Hear(&m, 4, After(kT0, 0.6), true);
   m.Find(4)->alive = false;  // declared dead
   // Cutoff -0.4 s: nobody was there (this node joined at 0.1 s).
-  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 0.1)), (std::vector<uint32_t>{1, 6}));
+  EXPECT_EQ(AdoptionRule::Survivors(m, 4, 1, true, After(kT0, 0.1), After(kT0, 0.7)),
+            (std::vector<uint32_t>{1, 6}));
 }
 
 TEST(AdoptionRule, TheAdopterIsTheObjectIdModuloTheSurvivors) {

@@ -79,16 +79,15 @@ TEST(QuorumGuard, TheMinoritySideOfATwoTwoCutYieldsWithinTheHearingWindow) {
   for (uint32_t me : {1u, 2u, 3u, 4u}) {
     Net net(me, 4);
     QuorumGuard g;
-    StepGate gate(2, false);
     net.Publish(kT0);
-    ASSERT_EQ(g.Check(&net.m(), kT0, 100, gate), QuorumVerdict::kHold) << me;
+    ASSERT_EQ(g.Check(&net.m(), kT0), QuorumVerdict::kHold) << me;
     for (uint32_t a : {1u, 2u})
       for (uint32_t b : {3u, 4u}) net.CutBoth(a, b);
     // Timings every 100 ms; the other side's stop coming.
     for (double t = 0.1; t <= 0.4 + 1e-9; t += 0.1) net.Publish(After(kT0, t));
-    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.45), 100, gate), QuorumVerdict::kHold) << me;
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.45)), QuorumVerdict::kHold) << me;
     net.Publish(After(kT0, 0.5));
-    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.55), 100, gate);
+    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.55));
     EXPECT_EQ(v, me <= 2 ? QuorumVerdict::kHold : QuorumVerdict::kYield) << me;
     EXPECT_EQ(g.yielded(), me > 2);
   }
@@ -99,15 +98,14 @@ TEST(QuorumGuard, TheHigherNodeOfAOneWayCutYieldsAndTheLowerGoesOn) {
   for (uint32_t me : {1u, 3u}) {
     Net net(me, 4);
     QuorumGuard g;
-    StepGate gate(2, false);
     net.Publish(kT0);
     net.Cut(1, 3);
     net.Publish(After(kT0, 0.6));
-    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.6), 100, gate), QuorumVerdict::kHold) << me;
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.6)), QuorumVerdict::kHold) << me;
     net.Publish(After(kT0, 0.7));
-    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7), 100, gate), QuorumVerdict::kHold) << me;
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7)), QuorumVerdict::kHold) << me;
     net.Publish(After(kT0, 0.9));
-    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.9), 100, gate);
+    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 0.9));
     EXPECT_EQ(v, me == 3 ? QuorumVerdict::kYield : QuorumVerdict::kHold) << me;
     if (me == 3) {
       EXPECT_EQ(g.last_view().cut_from_lower, 1u);
@@ -119,44 +117,43 @@ TEST(QuorumGuard, ALowerPeerThatDiedIsNoCutEvenWhileTheOthersStillListIt) {
   // Node 1 stops; node 3's peers list it in their NodeTimings for up to a period longer.
   Net net(3, 4);
   QuorumGuard g;
-  StepGate gate(2, false);
   net.Publish(kT0);
   net.Cut(3, 1);  // node 3 hears node 1 no more ...
   for (double t = 0.1; t <= 0.5 + 1e-9; t += 0.1) net.Publish(After(kT0, t));
-  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.55), 100, gate), QuorumVerdict::kHold);
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.55)), QuorumVerdict::kHold);
   EXPECT_EQ(g.last_view().cut_from_lower, 1u);
   net.Cut(2, 1);  // ... and the others not either, a period later: it is gone
   net.Cut(4, 1);
   net.Publish(After(kT0, 0.65));
-  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7), 100, gate), QuorumVerdict::kHold);
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 0.7)), QuorumVerdict::kHold);
   EXPECT_EQ(g.last_view().cut_from_lower, 0u);
   net.Publish(After(kT0, 1.15));
-  EXPECT_EQ(g.Check(&net.m(), After(kT0, 1.2), 100, gate), QuorumVerdict::kHold);
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 1.2)), QuorumVerdict::kHold);
 }
 
-TEST(QuorumGuard, AYieldEndsByGoingOnWhenNobodyRanAheadAndByRejoiningWhenDeclaredDead) {
-  StepGate gate(2, false);
+TEST(QuorumGuard, AYieldEndsByGoingOnUnlessAPeerLeftItOutOfItsMembers) {
   for (int declared : {0, 1, 2}) {
     Net net(4, 4);
     QuorumGuard g;
     net.Publish(kT0);
     for (uint32_t a : {1u, 2u, 3u}) net.CutBoth(a, 4);
     net.Publish(After(kT0, 0.6));
-    ASSERT_EQ(g.Check(&net.m(), After(kT0, 0.6), 100, gate), QuorumVerdict::kYield);
+    ASSERT_EQ(g.Check(&net.m(), After(kT0, 0.6)), QuorumVerdict::kYield);
     net.Publish(After(kT0, 3));
-    EXPECT_EQ(g.Check(&net.m(), After(kT0, 3), 100, gate), QuorumVerdict::kStay);
+    EXPECT_EQ(g.Check(&net.m(), After(kT0, 3)), QuorumVerdict::kStay);
     net.Heal();
     if (declared == 0) {
       net.Publish(After(kT0, 5), {{1, 101}, {2, 102}, {3, 100}});  // they waited for node 4
     } else if (declared == 1) {
-      net.Publish(After(kT0, 5), {{1, 400}, {2, 400}, {3, 400}});  // they ran on
+      net.Publish(After(kT0, 5), {{1, 400}, {2, 400}, {3, 400}});  // they ran on, counting it
     } else {
       // Its members leave node 4 out (it was declared dead), whatever the steps say.
       net.Publish(After(kT0, 5), {}, {}, {{2, {1, 2, 3}}});
     }
-    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 5), 100, gate);
-    EXPECT_EQ(v, declared ? QuorumVerdict::kRejoin : QuorumVerdict::kGoOn) << declared;
-    EXPECT_EQ(g.yielded(), declared != 0);  // until the node has joined anew
+    const QuorumVerdict v = g.Check(&net.m(), After(kT0, 5));
+    // Running ahead is no evidence (the gate does not wait for a peer it does not hear).
+    EXPECT_EQ(v, declared == 2 ? QuorumVerdict::kRejoin : QuorumVerdict::kGoOn) << declared;
+    EXPECT_EQ(g.yielded(), declared == 2);  // until the node has joined anew
     g.Reset();
     EXPECT_FALSE(g.yielded());
   }
@@ -165,7 +162,6 @@ TEST(QuorumGuard, AYieldEndsByGoingOnWhenNobodyRanAheadAndByRejoiningWhenDeclare
 TEST(QuorumGuard, WhenEveryNodeYieldedTheyAllGoOnAfterTheHeal) {
   // {1} | {2} | {3,4}: nobody holds a quorum, nobody adopts; after the heal every peer is
   // yielded and none ran ahead.
-  StepGate gate(2, false);
   Net net(3, 4);
   QuorumGuard g;
   net.Publish(kT0);
@@ -174,24 +170,23 @@ TEST(QuorumGuard, WhenEveryNodeYieldedTheyAllGoOnAfterTheHeal) {
       if (a != b) net.CutBoth(a, b);
   }
   net.Publish(After(kT0, 0.6), {}, {4});
-  ASSERT_EQ(g.Check(&net.m(), After(kT0, 0.6), 100, gate), QuorumVerdict::kYield);
+  ASSERT_EQ(g.Check(&net.m(), After(kT0, 0.6)), QuorumVerdict::kYield);
   net.Heal();
   net.Publish(After(kT0, 10), {{1, 99}, {2, 101}, {4, 100}}, {1, 2, 4});
-  EXPECT_EQ(g.Check(&net.m(), After(kT0, 10), 100, gate), QuorumVerdict::kGoOn);
+  EXPECT_EQ(g.Check(&net.m(), After(kT0, 10)), QuorumVerdict::kGoOn);
 }
 
 TEST(QuorumGuard, ADeferredCheckDoesNotYieldAndOffNeverDoes) {
-  StepGate gate(2, false);
   Net net(2, 2);
   net.Publish(kT0);
   net.CutBoth(1, 2);
   QuorumGuard deferred;
   deferred.Defer(After(kT0, 2));
-  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 1), 100, gate), QuorumVerdict::kHold);
-  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 2.1), 100, gate), QuorumVerdict::kYield);
+  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 1)), QuorumVerdict::kHold);
+  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 2.1)), QuorumVerdict::kYield);
   QuorumGuard off;
   off.Enable(false);
-  EXPECT_EQ(off.Check(&net.m(), After(kT0, 2.1), 100, gate), QuorumVerdict::kDisabled);
+  EXPECT_EQ(off.Check(&net.m(), After(kT0, 2.1)), QuorumVerdict::kDisabled);
   EXPECT_FALSE(off.yielded());
 }
 

@@ -242,7 +242,7 @@ void SimNode::Impl::AdoptFrom(uint32_t dead) {
   // not count it among the survivors), adopts nothing; it only learns who does.
   const bool me_in = !stop && agent.running && !agent.joining;
   const std::vector<uint32_t> survivors =
-      AdoptionRule::Survivors(agent.members, dead, me, me_in, agent.joined_at);
+      AdoptionRule::Survivors(agent.members, dead, me, me_in, agent.joined_at, Clock::now());
   if (survivors.empty()) return;
   // When the dead node was last heard (its timings; a stalled world publishes no states), or
   // when it yielded (it has published no state since).

@@ -192,8 +192,7 @@ void SimNode::Impl::ProcessLiveliness() {
 bool SimNode::Impl::CheckQuorum(Clock::time_point now) {
   if (!agent.running || agent.joining || stop) return true;
   if (agent.rejoin_due) return false;  // joins anew between steps
-  const ownership::QuorumVerdict v =
-      agent.quorum.Check(&agent.members, now, completed_step, agent.gate);
+  const ownership::QuorumVerdict v = agent.quorum.Check(&agent.members, now);
   const ownership::QuorumView& view = agent.quorum.last_view();
   auto ids = [](const std::vector<uint32_t>& list) {
     std::string s;
