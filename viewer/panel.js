@@ -71,7 +71,10 @@ export class Panel {
       el('td', {}, el('span', { class: 'swatch', style: `background:${css(n.id)}` }), ` ${n.id}`),
       el('td', {}, n.step.toString()),
       el('td', { title: `last ${ms(n.iter_s)} ms, wait ${ms(n.wait_s)} ms` }, ms(n.smoothed_iter_s)),
-      el('td', {}, String(n.objects)),
+      n.yielded
+        ? el('td', { class: 'bad', title: 'sees no quorum of the world: simulates and publishes none of its objects' },
+          `${n.objects} (yielded)`)
+        : el('td', {}, String(n.objects)),
       el('td', {}, n.lag.toString()))));
     const silent = this.world.silentNodes(nowMs);
     this.silent.textContent = silent.length

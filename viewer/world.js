@@ -144,6 +144,7 @@ export class World {
       smoothed_iter_s: n.timing.smoothed_iter_s,
       wait_s: n.timing.wait_s,
       objects: n.timing.objects,
+      yielded: Boolean(n.timing.yielded),  // it sees no quorum of the world: simulates none of them
       lag: n.timing.step - slowest,
     }));
   }

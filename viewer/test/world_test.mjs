@@ -92,6 +92,9 @@ test('live nodes: lag against the slowest; silent after a lease; a leaving node 
   assert.deepEqual(w.silentNodes(LEASE_MS + 1).map((n) => n.id), [1, 2]);
   w.applyNodeTiming(timing(3, 122, 8, true), 600);
   assert.deepEqual(w.liveNodes(700).map((n) => n.id), [1, 2]);
+  // A node without a quorum is live (it publishes its timing) and said to have yielded.
+  w.applyNodeTiming({ ...timing(2, 119, 9), yielded: true, hears: [], members: [1, 2, 3] }, 650);
+  assert.deepEqual(w.liveNodes(700).map((n) => [n.id, n.yielded]), [[1, false], [2, true]]);
 });
 
 test('sounds: due at their time, a cancelled one never', () => {
