@@ -118,6 +118,10 @@ void Membership::RestartWatch(Time now) {
   }
 }
 
+void Membership::HoldYieldWatch(Time now) {
+  for (auto& [id, p] : peers_) p.yield_watched_from = now;
+}
+
 bool Membership::Known(uint32_t n) const {
   auto it = peers_.find(n);
   return it != peers_.end() && it->second.seen;

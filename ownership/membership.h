@@ -128,6 +128,9 @@ class Membership {
   // yielded), so the silence and the yields it saw until now count for nothing. A peer still
   // cut is declared dead a lease later (2 leases: liveliness was lost long ago).
   void RestartWatch(Time now);
+  // Holds the watch of the yielded peers at `now`: this node is not part of the world
+  // (starting, joining, leaving) and may not count a peer's yield against it.
+  void HoldYieldWatch(Time now);
   uint32_t me() const { return me_; }
 
   // Whether node n's timing has been heard (its participant is known).

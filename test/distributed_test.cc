@@ -284,6 +284,56 @@ TEST(Distributed, KilledNodesObjectsAreAdoptedWithinTwoLeases) {
   }
 }
 
+// Crashes one after another: the world shrinks with each death its quorum declares, down to
+// two nodes. The crash of the lower of those two leaves the higher one yielded (it cannot tell
+// a crash from a cut) with its objects kept; a node started again makes a quorum of three
+// with it, the survivor goes on with its objects, adopts the dead node's, and the world holds
+// all 25 objects again with one owner each.
+TEST(Distributed, ARunOfCrashesLeavesAYieldedSurvivorThatANewNodeBringsBack) {
+  const std::string dir = TempDir("crash_run");
+  const std::vector<std::string> udp = {"--rate", "100", "--qos",
+                                        std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"};
+  std::vector<std::unique_ptr<Child>> nodes;
+  for (int k = 1; k <= 3; ++k) {
+    nodes.push_back(
+        std::make_unique<Child>(NodeArgs(k, 3, dir + "/m" + std::to_string(k), -1, udp)));
+  }
+  WaitForLines(dir + "/m3", 150, 60);
+  nodes[0]->Signal(SIGKILL);
+  nodes[0]->Wait(10);
+  ASSERT_TRUE(WaitForText(nodes[2]->err_path(), "node 1 is gone", 10));
+  nodes[1]->Signal(SIGKILL);
+  nodes[1]->Wait(10);
+  // Members {2, 3}: node 3 sees half of them without the lowest id.
+  ASSERT_TRUE(WaitForText(nodes[2]->err_path(), "no quorum; yields", 10));
+  Child joiner(NodeArgs(5, 3, dir + "/m5", -1,
+                        {"--own", "none", "--rate", "100", "--qos",
+                         std::string(DSIM_BINARY_DIR) + "/share/dsim_qos_udp.xml"}));
+  ASSERT_TRUE(WaitForText(nodes[2]->err_path(), "it goes on with its", 30));
+  ASSERT_TRUE(WaitForText(nodes[2]->err_path(), "node 2 is gone", 10));
+  // The survivor and the new node hold every object between them, one owner each.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  bool whole = false;
+  while (!whole && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    const std::vector<Metrics> m = {ReadMetrics(dir + "/m3"), ReadMetrics(dir + "/m5")};
+    for (const auto& [step, ids] : Owners(m)) whole = whole || ids.size() == 25u;
+  }
+  EXPECT_TRUE(whole) << "the survivor and the new node never held all 25 objects";
+  nodes[2]->Signal(SIGTERM);
+  joiner.Signal(SIGTERM);
+  EXPECT_EQ(nodes[2]->Wait(20).exit_code, 0);
+  EXPECT_EQ(joiner.Wait(20).exit_code, 0);
+  const std::vector<Metrics> m = {ReadMetrics(dir + "/m3"), ReadMetrics(dir + "/m5")};
+  EXPECT_EQ(m[0].summary["quorum_yields"], 1);
+  EXPECT_EQ(m[0].summary["yield_go_ons"], 1);
+  EXPECT_EQ(m[0].summary["yield_rejoins"], 0);
+  for (const auto& [step, ids] : Owners(m)) {
+    for (const auto& [id, n] : ids)
+      EXPECT_EQ(n, 1) << "object " << id << " doubled at step " << step;
+  }
+}
+
 TEST(Distributed, FrozenNodeStaysSilentUntilAdoptedAndJoinsAgainWithoutDuplicates) {
   // Node 2 is frozen (SIGSTOP) for 2.5 s, past its 1 s lease: nodes 1 and 3 declare it dead and
   // adopt its objects under a new epoch. On waking it must publish nothing of what it owned

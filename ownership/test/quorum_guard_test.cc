@@ -223,6 +223,14 @@ TEST(Membership, AYieldedPeerIsDeadAfterItWasWatchedYieldedForALease) {
   net.Publish(After(kT0, 1.2), {}, {3});
   EXPECT_EQ(net.m().JudgeDeaths(After(kT0, 1.2), false, false), std::vector<uint32_t>{3});
   // Its yielded timings do not revive it; the members leave it out.
+  EXPECT_FALSE(net.m().Live(3));
+  Net joiner(1, 3);  // a node that is not part of the world yet watches no yield
+  joiner.Publish(kT0, {}, {3});
+  for (double t = 0.5; t <= 3 + 1e-9; t += 0.5) {
+    joiner.Publish(After(kT0, t), {}, {3});
+    joiner.m().HoldYieldWatch(After(kT0, t));
+  }
+  EXPECT_TRUE(joiner.m().JudgeDeaths(After(kT0, 3), false, false).empty());
   net.Publish(After(kT0, 1.3), {}, {3});
   EXPECT_FALSE(net.m().Live(3));
   EXPECT_EQ(QuorumGuard::Members(net.m()), (std::vector<uint32_t>{1, 2}));

@@ -190,7 +190,12 @@ void SimNode::Impl::ProcessLiveliness() {
 
 // The quorum check of a running node (ownership/quorum_guard.h): false while it yields.
 bool SimNode::Impl::CheckQuorum(Clock::time_point now) {
-  if (!agent.running || agent.joining || stop) return true;
+  if (!agent.running || agent.joining || stop) {
+    // Not part of the world: a peer's yield is not this node's to count (a joiner that
+    // adopted nothing would still drop the yielded node from its members).
+    agent.members.HoldYieldWatch(now);
+    return true;
+  }
   if (agent.rejoin_due) return false;  // joins anew between steps
   const ownership::QuorumVerdict v = agent.quorum.Check(&agent.members, now);
   const ownership::QuorumView& view = agent.quorum.last_view();
