@@ -31,7 +31,7 @@ std::vector<NodeTimingSeen> Snapshot(const std::map<uint32_t, Latest>& latest) {
   for (const auto& [id, l] : latest) {
     const NodeTiming& t = l.timing;
     out.push_back({id, t.step(), t.iter_s(), t.smoothed_iter_s(), t.wait_s(), t.cost_s(),
-                   t.objects(), t.leaving(),
+                   t.objects(), t.leaving(), t.yielded(),
                    std::chrono::duration<double>(now - l.received).count()});
   }
   return out;

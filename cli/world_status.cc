@@ -44,7 +44,7 @@ std::string FormatWorldStatus(const WorldStatus& w) {
   for (const NodeStatus& n : w.nodes) {
     const NodeTimingSeen& t = n.timing;
     const std::string lag = n.live ? std::to_string(n.lag_steps) : "-";
-    const char* state = t.leaving ? "leaving" : n.live ? "live" : "silent";
+    const char* state = t.leaving ? "leaving" : !n.live ? "silent" : t.yielded ? "yielded" : "live";
     std::snprintf(line, sizeof line, "%6u %10llu %5s %9.3f %9.3f %9.3f %8u %9.3f  %s", t.node,
                   static_cast<unsigned long long>(t.step), lag.c_str(), t.iter_s * 1e3,
                   t.smoothed_iter_s * 1e3, t.wait_s * 1e3, t.objects, t.cost_s * 1e3, state);
@@ -72,6 +72,7 @@ nlohmann::json WorldStatusJson(const WorldStatus& w) {
                      {"cost_s", t.cost_s},
                      {"live", n.live},
                      {"leaving", t.leaving},
+                     {"yielded", t.yielded},
                      {"age_s", t.age_s}});
   }
   return {{"live_nodes", w.live_nodes},

@@ -5,7 +5,8 @@
 // A node is live when its latest timing is at most `live_s` old (the NodeTiming lease) and
 // it has not announced that it is leaving; only live nodes define the slowest step. A node's
 // lag is how many steps it runs ahead of the slowest live node (0 for the slowest; bounded
-// asynchrony keeps it at most the bound B); a node that is not live has no lag.
+// asynchrony keeps it at most the bound B); a node that is not live has no lag. A live node
+// that yielded (no quorum of the world in sight) is shown so: its objects stand still.
 #include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -19,7 +20,8 @@ struct NodeTimingSeen {
   double iter_s = 0, smoothed_iter_s = 0, wait_s = 0, cost_s = 0;
   uint32_t objects = 0;
   bool leaving = false;
-  double age_s = 0;  // since the observer received it
+  bool yielded = false;  // it sees no quorum of the world: it simulates none of its objects
+  double age_s = 0;      // since the observer received it
 };
 
 struct NodeStatus {

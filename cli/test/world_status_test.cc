@@ -53,6 +53,16 @@ TEST(WorldStatus, SilentAndLeavingNodesAreListedButDoNotCount) {
   EXPECT_EQ(j["live_nodes"], 1);
 }
 
+TEST(WorldStatus, AYieldedNodeIsLiveAndSaidToHaveYielded) {
+  NodeTimingSeen y = Timing(3, 400, 6);
+  y.yielded = true;
+  const WorldStatus w = SummarizeWorld({Timing(1, 401, 10), y});
+  EXPECT_EQ(w.live_nodes, 2);
+  EXPECT_NE(FormatWorldStatus(w).find("yielded"), std::string::npos);
+  EXPECT_EQ(WorldStatusJson(w)["nodes"][1]["yielded"], true);
+  EXPECT_EQ(WorldStatusJson(w)["nodes"][0]["yielded"], false);
+}
+
 TEST(WorldStatus, NoNodesIsAnEmptyWorld) {
   const WorldStatus w = SummarizeWorld({});
   EXPECT_EQ(w.live_nodes, 0);
