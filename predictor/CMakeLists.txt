@@ -9,15 +9,15 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/gen/predictor/default_noise_yaml.h
   "// Generated from predictor/default_noise.yaml at configure time.\n#pragma once\nnamespace dsim::predictor {\ninline constexpr const char* kDefaultNoiseYaml = R\"dsimyaml(${DSIM_DEFAULT_NOISE_YAML})dsimyaml\";\n}\n")
 
 dsim_add_library(NAME dsim_predictor ALIAS predictor
-  SOURCES trace.cc kalman.cc noise_model.cc predictors.cc synthetic.cc evaluate.cc calibrate.cc contact.cc rhythm.cc rhythm_bank.cc hit_eval.cc real_hits.cc lookahead.cc
-  HEADERS trace.h kalman.h noise_model.h predictors.h synthetic.h evaluate.h calibrate.h contact.h rhythm.h rhythm_bank.h hit_eval.h hit_eval_json.h real_hits.h lookahead.h
+  SOURCES trace.cc kalman.cc noise_model.cc predictors.cc synthetic.cc evaluate.cc calibrate.cc contact.cc rhythm.cc rhythm_bank.cc stroke_templates.cc hit_eval.cc real_hits.cc lookahead.cc
+  HEADERS trace.h kalman.h noise_model.h predictors.h synthetic.h evaluate.h calibrate.h contact.h rhythm.h rhythm_bank.h stroke_templates.h hit_eval.h hit_eval_json.h real_hits.h lookahead.h
   PUBLIC_LIBS Eigen3::Eigen dsim::musicworld
   PRIVATE_LIBS yaml-cpp Ceres::ceres)
 target_include_directories(dsim_predictor PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 install(FILES default_noise.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/dsim)
 
 dsim_add_test(NAME predictor_test
-  SOURCES test/kalman_test.cc test/predictors_test.cc test/trace_test.cc test/calibrate_test.cc test/contact_test.cc test/hit_eval_test.cc test/real_hits_test.cc test/lookahead_test.cc test/rhythm_bank_test.cc
+  SOURCES test/kalman_test.cc test/predictors_test.cc test/trace_test.cc test/calibrate_test.cc test/contact_test.cc test/hit_eval_test.cc test/real_hits_test.cc test/lookahead_test.cc test/rhythm_bank_test.cc test/stroke_templates_test.cc
   LIBS dsim::predictor)
 
 # DDS glue and processes: sensor_source -> SensorSample -> predictor_node -> PredictedPose,

@@ -215,6 +215,8 @@ const char* ContactMethodName(ContactMethod m) {
       return "rhythm_bank";
     case ContactMethod::kContactBank:
       return "contact_bank";
+    case ContactMethod::kTemplate:
+      return "contact_template";
   }
   return "?";
 }
@@ -222,7 +224,8 @@ const char* ContactMethodName(ContactMethod m) {
 const std::vector<ContactMethod>& AllContactMethods() {
   static const std::vector<ContactMethod> all = {
       ContactMethod::kContact,     ContactMethod::kRhythm,     ContactMethod::kFused,
-      ContactMethod::kFusedCancel, ContactMethod::kRhythmBank, ContactMethod::kContactBank};
+      ContactMethod::kFusedCancel, ContactMethod::kRhythmBank, ContactMethod::kContactBank,
+      ContactMethod::kTemplate};
   return all;
 }
 
@@ -252,11 +255,24 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   rule.cancel_sigmas = method == ContactMethod::kFusedCancel ? o.cancel_sigmas : 0.0;
   std::map<uint64_t, size_t> sound_of;
   size_t next_hit = 0;
-  const bool uses_kin = method != ContactMethod::kRhythm && method != ContactMethod::kRhythmBank;
-  const bool uses_rhythm = method != ContactMethod::kContact && !banked;
+  const bool templated = method == ContactMethod::kTemplate;
+  if (templated && !o.templates) return sounds;
+  if (templated) rule.max_sigma_s = 1.0;
+  StrokeFeatures shape(templated ? o.templates->options() : TemplateOptions{});
+  std::vector<KnownHitTimes> known;  // the kit's hits known so far (the rhythm features)
+  constexpr size_t kRecentIntervals = 8;
+  std::deque<double> intervals;  // kTemplate: the recent sample intervals (s)
+  double longest = 0;
+  std::vector<double> features;
+  const bool uses_kin =
+      method != ContactMethod::kRhythm && method != ContactMethod::kRhythmBank && !templated;
+  const bool uses_rhythm = method != ContactMethod::kContact && !banked && !templated;
   for (const TraceSample& s : hand.samples) {
     while (next_hit < kit_hits.size() && kit_hits[next_hit].known_t <= s.t) {
       rhythm.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb);
+      if (templated)
+        known.push_back(
+            {kit_hits[next_hit].t, kit_hits[next_hit].limb, kit_hits[next_hit].known_t});
       if (banked)
         bank.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb, kit_hits[next_hit].known_t);
       ++next_hit;
@@ -270,6 +286,28 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     double t_c = 0, var = 0;
     bool have = false;
     ContactForecastFit k;
+    if (templated) {
+      // The next sample may come as late as the longest of the recent intervals: a hit due
+      // within the lead and that interval is decided now (the next sample would be too late).
+      if (&s != &hand.samples.front()) intervals.push_back(s.t - (&s - 1)->t);
+      if (intervals.size() > kRecentIntervals) intervals.pop_front();
+      longest = intervals.empty() ? 0.0 : *std::max_element(intervals.begin(), intervals.end());
+      shape.Add(s.t, s.position.z());
+      double own = 0, any = 0;
+      if (o.templates->options().rhythm_weight > 0)
+        SinceKnownHits(known, limb, s.t, s.t - lag, &own, &any);
+      if (shape.Features(h, own, any, &features)) {
+        // A hit within the lead, the interval to the next sample and the lag (the templates'
+        // times are from the sample's time on the kit's clock).
+        const double window = o.lead_s + longest + std::max(0.0, lag);
+        const TemplateForecast tf = o.templates->Forecast(features, o.exclude_take, window);
+        if (tf.valid && tf.p >= o.template_min_p && std::isfinite(tf.dt)) {
+          have = true;
+          t_c = s.t - lag + tf.dt;
+          var = tf.sigma * tf.sigma;
+        }
+      }
+    }
     if (uses_kin && kin.ready() && std::isfinite(h)) {
       k = kin.Forecast(h);
       if (k.crossing || k.inside) {
@@ -321,7 +359,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     f.contact = have;
     f.contact_t_ns = Ns(t_c);
     f.sigma_s = std::sqrt(var);
-    const int64_t next = Ns(kin.last_interval());
+    const int64_t next = Ns(templated ? longest : kin.last_interval());
     const musicworld::Decisions d = policy.OnContactForecast(kSensor, kHead, f, rule, next);
     for (const auto& c : d.cancelled) {
       ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];

@@ -47,6 +47,7 @@
 #include "predictor/predictors.h"
 #include "predictor/rhythm.h"
 #include "predictor/rhythm_bank.h"
+#include "predictor/stroke_templates.h"
 #include "predictor/trace.h"
 
 namespace dsim::predictor {
@@ -141,7 +142,19 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 //   timed by the bank's candidate nearest to it among those scoring at least
 //   contact_bank_min_score, where that lies within bank_gate_s of it; elsewhere, unless
 //   bank_veto, by the kinematic crossing where it is within max_sigma_s; else none.
-enum class ContactMethod { kContact, kRhythm, kFused, kFusedCancel, kRhythmBank, kContactBank };
+// - kTemplate: the hand's recent shape against the training takes' strokes (StrokeTemplates):
+//   where at least template_min_p of the nearest templates have their hit within the lead (and
+//   the interval to the next sample) of the sample, the sound is scheduled for their median
+//   hit time. Nothing is scheduled without templates.
+enum class ContactMethod {
+  kContact,
+  kRhythm,
+  kFused,
+  kFusedCancel,
+  kRhythmBank,
+  kContactBank,
+  kTemplate
+};
 const char* ContactMethodName(ContactMethod m);
 const std::vector<ContactMethod>& AllContactMethods();
 
@@ -159,6 +172,12 @@ struct ContactScheduleOptions {
   double bank_gate_s = 0.05;            // kContactBank: the bank times a crossing this near
   double contact_bank_min_score = 0.0;  // kContactBank: the candidates that may time it
   bool bank_veto = false;  // kContactBank: no sound where no candidate is near the crossing
+  // kTemplate: the training takes' strokes (not owned; null: kTemplate schedules nothing), the
+  // take whose templates are left out (the scored take's own, when it is a training take), and
+  // the share of the neighbours that must agree on a hit within the lead.
+  const StrokeTemplates* templates = nullptr;
+  int exclude_take = -1;
+  double template_min_p = 0.5;
 };
 
 // One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:

@@ -268,6 +268,7 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
     ContactScheduleOptions co = o.contact;
     co.lead_s = o.hit.lead_s;
     for (ContactMethod m : AllContactMethods()) {
+      if (m == ContactMethod::kTemplate && !co.templates) continue;
       HitScore per_hand[2];
       for (int k = 0; k < 2; ++k) {
         const auto head_at = [&cal, k](double t) { return cal.Head(k, t); };
@@ -278,6 +279,26 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
     }
   }
   return r;
+}
+
+void AddTakeTemplates(int take, const Trace hands[2], const std::vector<MidiHit>& hits,
+                      const TakeEvalOptions& o, StrokeTemplates* templates) {
+  const std::vector<StrokeBottom> bottoms[2] = {StrokeBottoms(hands[0], o.stroke),
+                                                StrokeBottoms(hands[1], o.stroke)};
+  const HandHits h = AssignHits(hits, bottoms);
+  const CausalCalibration cal(h, bottoms, o.lag_prior_s, o.head_quantile, o.lag_warmup_pairs,
+                              o.head_warmup_pairs);
+  const double lag = FitLag(h);
+  std::vector<KnownHitTimes> kit;
+  for (int k = 0; k < 2; ++k)
+    for (size_t i = 0; i < h.midi_t[k].size(); ++i)
+      kit.push_back({h.midi_t[k][i], k, h.known_t[k][i]});
+  for (int k = 0; k < 2; ++k) {
+    std::vector<std::pair<double, double>> t_z;
+    for (const TraceSample& s : hands[k].samples) t_z.emplace_back(s.t, s.position.z());
+    templates->AddHand(
+        take, k, t_z, [&cal, k](double t) { return cal.Head(k, t); }, lag, h.midi_t[k], kit);
+  }
 }
 
 }  // namespace dsim::predictor

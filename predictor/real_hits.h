@@ -36,6 +36,7 @@
 
 #include "predictor/hit_eval.h"
 #include "predictor/predictors.h"
+#include "predictor/stroke_templates.h"
 #include "predictor/trace.h"
 
 namespace dsim::predictor {
@@ -156,5 +157,12 @@ struct TakeScore {
 
 TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
                        const PredictorConfig& config, const TakeEvalOptions& o);
+
+// Adds a training take's strokes to `templates` (the time-to-contact template method): both
+// hands' heights, each hand's head as the methods learn it (CausalCalibration with o's
+// quantile and warm-ups, so that the templates see the heads a scored take will), the hands' hits
+// as assigned, and the take's own lag in hindsight (FitLag; a training take may look ahead).
+void AddTakeTemplates(int take, const Trace hands[2], const std::vector<MidiHit>& hits,
+                      const TakeEvalOptions& o, StrokeTemplates* templates);
 
 }  // namespace dsim::predictor

@@ -1,0 +1,222 @@
+#include "predictor/stroke_templates.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "predictor/hit_eval.h"
+#include "test/support/expect_throws.h"
+
+namespace dsim::predictor {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A drumming hand over a head at H: z = H + A |sin(pi t / T)| (a stick that rebounds at the
+// head: contacts at t = n T, a V at each). With feint_every > 0, every feint_every-th contact
+// (n a multiple of it) is a feint: the hand turns d above the head, z + d (1 - |sin|)^2 (the
+// same stroke from its top, which it leaves smoothly, bent away in its lower part). Sampled at
+// the irregular intervals of a consumer tracker (10-37 ms), starting at `phase`.
+struct Drummer {
+  double H = 0.1, A = 0.3, T = 0.5, d = 0.05;
+  int feint_every = 0;  // 0: no feints
+  // Whether the contact next after t (the stroke t falls in) is a feint.
+  bool Feint(double t) const {
+    const long n = std::lround(std::ceil(t / T));
+    return feint_every > 0 && n % feint_every == 0;
+  }
+  double Z(double t) const {
+    const double s = std::abs(std::sin(kPi * t / T));
+    const long nearest = std::lround(t / T);
+    const bool feint = feint_every > 0 && nearest % feint_every == 0;
+    return H + A * s + (feint ? d * (1 - s) * (1 - s) : 0.0);
+  }
+  // The contacts at t = n T that are not feints, in (0, until].
+  std::vector<double> Hits(double until) const {
+    std::vector<double> h;
+    for (int n = 1; n * T <= until; ++n)
+      if (feint_every == 0 || n % feint_every != 0) h.push_back(n * T);
+    return h;
+  }
+  std::vector<std::pair<double, double>> Samples(double phase, double until) const {
+    const double dt[] = {0.010, 0.037, 0.014, 0.022, 0.013, 0.030, 0.011, 0.019};
+    std::vector<std::pair<double, double>> s;
+    int k = 0;
+    for (double t = phase; t <= until; t += dt[k++ % 8]) s.emplace_back(t, Z(t));
+    return s;
+  }
+};
+
+const auto kHeadAt = [](double) { return 0.1; };
+
+TEST(StrokeFeatures, ALinearFallIsItsSlopeTimesTheGridAtIrregularSamples) {
+  // z = 0.5 - 2 t: linear interpolation is exact, so feature j is 2 j step_s to rounding.
+  TemplateOptions o;
+  o.steps = 4;
+  o.head_weight = 0.5;
+  StrokeFeatures f(o);
+  const double dt[] = {0.010, 0.037, 0.014, 0.022, 0.013};
+  double t = 0;
+  for (int k = 0; k < 5; ++k, t += dt[k % 5]) f.Add(t, 0.5 - 2 * t);
+  std::vector<double> x;
+  ASSERT_TRUE(f.Features(0.1, 0, 0, &x));
+  ASSERT_EQ(x.size(), 5u);
+  for (int j = 1; j <= 4; ++j) EXPECT_NEAR(x[j - 1], 2 * j * o.step_s, 1e-12);
+  EXPECT_NEAR(x[4], 0.5 * (0.5 - 2 * f.last_t() - 0.1), 1e-12);
+}
+
+TEST(StrokeFeatures, NotReadyUntilTheGridIsCoveredNorAcrossAGap) {
+  TemplateOptions o;  // 9 steps of 10 ms: 90 ms of history
+  StrokeFeatures f(o);
+  std::vector<double> x;
+  f.Add(0.0, 0.3);
+  f.Add(0.05, 0.3);
+  EXPECT_FALSE(f.Features(0.1, 0, 0, &x));
+  f.Add(0.09, 0.3);
+  EXPECT_TRUE(f.Features(0.1, 0, 0, &x));
+  EXPECT_FALSE(f.Features(std::numeric_limits<double>::quiet_NaN(), 0, 0, &x));
+  f.Add(0.25, 0.3);  // a gap of 160 ms restarts the stream
+  EXPECT_FALSE(f.Features(0.1, 0, 0, &x));
+}
+
+TEST(StrokeFeatures, BadSamplesAreRefusedWithTheFix) {
+  StrokeFeatures f;
+  f.Add(0.1, 0.2);
+  DSIM_EXPECT_THROWS_MESSAGE(f.Add(0.1, 0.2), std::invalid_argument, "increasing time");
+  DSIM_EXPECT_THROWS_MESSAGE(f.Add(0.2, std::nan("")), std::invalid_argument, "not finite");
+  TemplateOptions bad;
+  bad.k = 0;
+  DSIM_EXPECT_THROWS_MESSAGE(StrokeFeatures{bad}, std::invalid_argument, "k >= 1");
+}
+
+TEST(SinceKnownHits, OnlyTheHitsKnownByNowCount) {
+  const std::vector<KnownHitTimes> kit = {{1.0, 0, 1.0}, {1.2, 1, 1.2}, {1.4, 0, 1.6}};
+  double own = 0, any = 0;
+  SinceKnownHits(kit, 0, 1.5, 1.5, &own, &any);  // the hit at 1.4 is not known before 1.6
+  EXPECT_DOUBLE_EQ(own, 0.5);
+  EXPECT_NEAR(any, 0.3, 1e-12);
+  SinceKnownHits(kit, 1, 1.1, 1.1, &own, &any);
+  EXPECT_TRUE(std::isnan(own));
+  EXPECT_NEAR(any, 0.1, 1e-12);
+}
+
+TEST(StrokeTemplates, TheNearestTemplateTimesTheNextContactOfAnotherlySampledTake) {
+  // Templates from 200 strokes sampled one way; queries on a take sampled from another phase,
+  // on the fall 30-100 ms before each contact. The tolerance from the physics: linear
+  // interpolation of the samples up to 37 ms apart errs by at most max|z''| 37^2 / 8 ms^2
+  // (2 mm here), which at the fall's slowest speed in those 190 ms of grid and lead (1.2 m/s)
+  // shifts the matched phase by 1.7 ms; summed over the grid's points, at most 3 times that,
+  // and the templates' phases lie a fraction of a ms apart (200 strokes' samples, 10-37 ms
+  // apart each).
+  const Drummer drummer;
+  TemplateOptions o;
+  o.k = 1;
+  StrokeTemplates templates(o);
+  templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), {});
+  const double zpp = drummer.A * std::pow(kPi / drummer.T, 2);
+  const double v_min = drummer.A * kPi / drummer.T * std::cos(kPi * 0.19 / drummer.T);
+  const double tol = 3 * (zpp * 0.037 * 0.037 / 8) / v_min + 0.0005;
+  StrokeFeatures stream(o);
+  std::vector<double> f;
+  int queried = 0;
+  for (const auto& [t, z] : drummer.Samples(0.0071, 20.0)) {
+    stream.Add(t, z);
+    const double to_contact = drummer.T * std::ceil(t / drummer.T) - t;
+    if (to_contact < 0.03 || to_contact > 0.1 || !stream.Features(0.1, 0, 0, &f)) continue;
+    const TemplateForecast r = templates.Forecast(f, -1, 0.15);
+    ASSERT_TRUE(r.valid);
+    EXPECT_EQ(r.p, 1.0) << "at " << t;
+    EXPECT_NEAR(r.dt, to_contact, tol) << "at " << t;
+    ++queried;
+  }
+  EXPECT_GT(queried, 40);  // about 3 samples in each of the 40 strokes' 70 ms
+  // The query take's own templates are left out when it is the one excluded.
+  EXPECT_FALSE(templates.Forecast(f, 0, 0.15).valid);
+}
+
+TEST(StrokeTemplates, FeintsAreToldFromHitsByTheirHeightAboveTheHead) {
+  // Every third stroke turns 5 cm above the head: its templates have no hit. At 30-80 ms before
+  // its contact a feint's shape over the 90 ms grid differs from a hit's by d (1 - |sin|)^2
+  // at its latest point less that at its oldest: 12-23 mm, 6 times the interpolation's 2 mm
+  // error at least, so the 4 nearest templates are all of the query's kind.
+  Drummer drummer;
+  drummer.feint_every = 3;
+  TemplateOptions o;
+  o.k = 4;
+  StrokeTemplates templates(o);
+  templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), {});
+  StrokeFeatures stream(o);
+  std::vector<double> f;
+  int hits = 0, feints = 0;
+  for (const auto& [t, z] : drummer.Samples(0.0133, 30.0)) {
+    stream.Add(t, z);
+    const double to_contact = drummer.T * std::ceil(t / drummer.T) - t;
+    if (to_contact < 0.03 || to_contact > 0.08 || !stream.Features(0.1, 0, 0, &f)) continue;
+    const TemplateForecast r = templates.Forecast(f, -1, 0.15);
+    ASSERT_TRUE(r.valid);
+    if (drummer.Feint(t)) {
+      EXPECT_EQ(r.p, 0.0) << "a feint at " << t;
+      ++feints;
+    } else {
+      EXPECT_EQ(r.p, 1.0) << "a hit at " << t;
+      ++hits;
+    }
+  }
+  EXPECT_GT(feints, 10);
+  EXPECT_GT(hits, 2 * feints - 10);
+}
+
+TEST(StrokeTemplates, BadInputIsRefusedWithTheFix) {
+  StrokeTemplates templates;
+  DSIM_EXPECT_THROWS_MESSAGE(templates.AddHand(0, 0, {}, kHeadAt, std::nan(""), {}, {}),
+                             std::invalid_argument, "must be finite");
+  DSIM_EXPECT_THROWS_MESSAGE(templates.AddHand(0, 0, {}, kHeadAt, 0.0, {2.0, 1.0}, {}),
+                             std::invalid_argument, "sort them");
+  DSIM_EXPECT_THROWS_MESSAGE(templates.Neighbours({0.0, 1.0}, -1), std::invalid_argument,
+                             "the templates' is 10");
+}
+
+TEST(ScheduleContactSounds, TheTemplatesSoundEveryHitOfAnotherTakeOnTimeAndNoFeint) {
+  // Templates from one take of a drummer with feints; the schedule on another take sampled
+  // otherwise, a lead of 1/15 s: every hit sounds once within the templates' tolerance above
+  // (the decision comes at most a lead and the longest recent sample interval ahead, so that
+  // the features reach back 0.2 s before the contact at most), and no feint sounds.
+  Drummer drummer;
+  drummer.feint_every = 3;
+  TemplateOptions to;
+  to.k = 4;
+  StrokeTemplates templates(to);
+  templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), {});
+  Trace hand;
+  for (const auto& [t, z] : drummer.Samples(0.0057, 20.0)) {
+    TraceSample s;
+    s.t = t;
+    s.position = {0, 0, z};
+    hand.samples.push_back(s);
+  }
+  ContactScheduleOptions o;
+  o.templates = &templates;
+  o.template_min_p = 0.5;
+  const auto lag = [](double) { return 0.0; };
+  const std::vector<ScheduledSound> sounds =
+      ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplate, o);
+  const std::vector<double> hits = drummer.Hits(hand.samples.back().t + o.lead_s);
+  const double zpp = drummer.A * std::pow(kPi / drummer.T, 2);
+  const double v_min = drummer.A * kPi / drummer.T * std::cos(kPi * 0.2 / drummer.T);
+  const double tol = 3 * (zpp * 0.037 * 0.037 / 8) / v_min + 0.0005;
+  size_t matched = 0;
+  for (const ScheduledSound& s : sounds) {
+    double d = 1e9;
+    for (double h : hits) d = std::min(d, std::abs(s.t - h));
+    EXPECT_LT(d, tol) << "a sound at " << s.t;
+    matched += d < tol;
+  }
+  EXPECT_EQ(matched, hits.size());
+  EXPECT_EQ(sounds.size(), hits.size());
+}
+
+}  // namespace
+}  // namespace dsim::predictor
