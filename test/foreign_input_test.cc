@@ -372,14 +372,19 @@ TEST(ClaimOrder, TwoClaimsOfOneEpochGoToTheLowerNodeOnEveryNode) {
   const std::string dir = TempDir("claim_order");
   const std::string domain = std::to_string(Domain());
   // Node 2 owns the whole world under epoch 1; node 3 joins it and owns nothing (no balancing).
+  // The claim order is what is tested, not the quorum: the foreign nodes 1 and 9 hear no one
+  // (their NodeTimings list nobody) and go together, which the quorum rule would take for a cut
+  // that leaves nodes 2 and 3 half of the world without its lowest id (--quorum off).
   std::vector<std::unique_ptr<Child>> nodes;
-  nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all", "--scene", kBench,
-      "--steps", "1600", "--rate", "100", "--domain", domain, "--metrics", dir + "/m2"}));
+  nodes.push_back(std::make_unique<Child>(
+      std::vector<std::string>{Bin("sim_node"), "--node-id", "2", "--nodes", "3", "--own", "all",
+                               "--scene", kBench, "--steps", "1600", "--rate", "100", "--domain",
+                               domain, "--metrics", dir + "/m2", "--quorum", "off"}));
   WaitForLines(dir + "/m2", 20);
-  nodes.push_back(std::make_unique<Child>(std::vector<std::string>{
-      Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none", "--scene", kBench,
-      "--steps", "1400", "--rate", "100", "--domain", domain, "--metrics", dir + "/m3"}));
+  nodes.push_back(std::make_unique<Child>(
+      std::vector<std::string>{Bin("sim_node"), "--node-id", "3", "--nodes", "3", "--own", "none",
+                               "--scene", kBench, "--steps", "1400", "--rate", "100", "--domain",
+                               domain, "--metrics", dir + "/m3", "--quorum", "off"}));
   Child checker(
       {Bin("dsim"), "check", "--scene", kBench, "--domain", domain, "--duration", "11", "--json"});
   WaitForLines(dir + "/m3", 50);
