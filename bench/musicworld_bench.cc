@@ -15,7 +15,11 @@
 // - whether the cancellation is kept: only where it removes more false hits than it loses hits;
 // - the rhythm bank's prior (each candidate's record on them), the score from which it speaks,
 //   and for the time to contact timed by it the veto, the gate and its score bound, each by its
-//   method's hits on time less its false hits (every value tried is printed under `sweeps`).
+//   method's hits on time less its false hits (every value tried is printed under `sweeps`);
+// - the stroke templates (predictor/stroke_templates.h): the training takes' strokes are the
+//   templates, and their agreement bound, then their shape (history and head weight), then the
+//   bound again are chosen by the same merit, a training take scored by the other training
+//   takes' templates only (its own left out).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
 // ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
@@ -47,6 +51,7 @@ namespace musicworld = dsim::musicworld;
 namespace {
 
 struct Take {
+  int id = 0;  // its index in name order
   std::string name;
   pr::Trace hands[2];
   std::vector<pr::MidiHit> hits;
@@ -63,6 +68,7 @@ std::vector<Take> LoadTakes(const std::string& dir, double units_per_m) {
   std::vector<Take> takes;
   for (const std::string& n : names) {
     Take t;
+    t.id = static_cast<int>(takes.size());
     t.name = n;
     const std::string base = (std::filesystem::path(dir) / n).string();
     t.hands[0] = pr::LoadTraceCsv(base + "_left.csv");
@@ -110,7 +116,9 @@ Totals Evaluate(const std::vector<const Take*>& takes, const pr::PredictorConfig
                 const pr::TakeEvalOptions& o, bool keep_takes) {
   Totals t;
   for (const Take* take : takes) {
-    pr::TakeScore s = pr::EvaluateTake(take->hands, take->hits, config, o);
+    pr::TakeEvalOptions ot = o;
+    ot.contact.exclude_take = take->id;  // a training take is scored by the others' templates
+    pr::TakeScore s = pr::EvaluateTake(take->hands, take->hits, config, ot);
     t.methods["ceiling"] = pr::MergeScores(t.methods["ceiling"], s.ceiling);
     for (const auto& [m, score] : s.methods)
       t.methods[pr::HitMethodName(m)] = pr::MergeScores(t.methods[pr::HitMethodName(m)], score);
@@ -140,6 +148,7 @@ nlohmann::json ScoreJson(const pr::HitScore& s) {
           {"cancelled", s.cancelled},
           {"cancelled_by_reason", CancellationsJson(s)},
           {"timing_error_ms_mean", s.timing_error_ms_mean},
+          {"timing_error_ms_median", s.errors_ms.empty() ? 0.0 : dsim::Percentile(s.errors_ms, 50)},
           {"timing_error_ms_p95", s.timing_error_ms_p95}};
 }
 
@@ -273,11 +282,14 @@ int main(int argc, char** argv) {
       pr::TakeEvalOptions oc = o;
       oc.hit_methods = false;
       nlohmann::json rhythm_records_train, rhythm_records_test;
-      const auto choose = [&](const char* method, const std::vector<double>& values,
-                              const std::function<void(pr::TakeEvalOptions*, double)>& set) {
+      // The value of `values` by which `method` scores best on the training takes, set in oc; the
+      // sweep printed under `sweep_name`.
+      const auto choose_as = [&](const char* sweep_name, const char* method,
+                                 const std::vector<double>& values,
+                                 const std::function<void(pr::TakeEvalOptions*, double)>& set) {
         double best_v = values.front();
         double best = -std::numeric_limits<double>::infinity();
-        nlohmann::json& sweep = chosen["sweeps"][method];
+        nlohmann::json& sweep = chosen["sweeps"][sweep_name];
         for (double v : values) {
           pr::TakeEvalOptions trial = oc;
           set(&trial, v);
@@ -294,6 +306,10 @@ int main(int argc, char** argv) {
         }
         set(&oc, best_v);
         return best_v;
+      };
+      const auto choose = [&](const char* method, const std::vector<double>& values,
+                              const std::function<void(pr::TakeEvalOptions*, double)>& set) {
+        return choose_as(method, method, values, set);
       };
       // Fits: (degree, window) coded as degree * 10 + window.
       const double fit_code =
@@ -354,6 +370,46 @@ int main(int argc, char** argv) {
       const double cb_min =
           choose("contact_bank", {-1, 0, 0.1, 0.2, 0.3, 0.4},
                  [](auto* t, double v) { t->contact.contact_bank_min_score = v; });
+      // The stroke templates: every training take's hands, with the time-to-contact methods'
+      // head quantile; a training take is scored by the other training takes' templates. The
+      // training takes choose the neighbours' agreement bound, then the shape (how many steps
+      // of history, the head's weight), then the bound again.
+      pr::TemplateOptions tpo;
+      pr::StrokeTemplates templates(tpo);
+      const auto build = [&](const pr::TemplateOptions& to) {
+        templates = pr::StrokeTemplates(to);
+        for (const Take* t : train) pr::AddTakeTemplates(t->id, t->hands, t->hits, oc, &templates);
+        oc.contact.templates = &templates;
+      };
+      build(tpo);
+      const std::vector<double> min_ps = {0.4, 0.5, 0.6, 0.7, 0.8};
+      const auto set_p = [](auto* t, double v) { t->contact.template_min_p = v; };
+      choose("contact_template", min_ps, set_p);
+      // Shapes: steps * 10 + the head's weight in tenths.
+      choose_as("contact_template_shape", "contact_template", {62, 65, 92, 95, 122, 125},
+                [&](pr::TakeEvalOptions*, double v) {
+                  pr::TemplateOptions to = tpo;
+                  to.steps = static_cast<int>(v) / 10;
+                  to.head_weight = 0.1 * (static_cast<int>(v) % 10);
+                  build(to);
+                });
+      const double min_p = choose_as("contact_template_min_p", "contact_template", min_ps, set_p);
+      chosen["template_steps"] = templates.options().steps;
+      chosen["template_step_s"] = templates.options().step_s;
+      chosen["template_head_weight"] = templates.options().head_weight;
+      chosen["template_k"] = templates.options().k;
+      chosen["template_min_p"] = min_p;
+      // Beside it, the bound with the most hits on time on the training takes, false hits
+      // whatever they are (contact_template_most_on_time).
+      double min_p_on_time = min_p;
+      int most_on_time = -1;
+      for (const auto& v : chosen["sweeps"]["contact_template_min_p"])
+        if (v["on_time"].get<int>() > most_on_time) {
+          most_on_time = v["on_time"].get<int>();
+          min_p_on_time = v["value"].get<double>();
+        }
+      chosen["template_min_p_most_on_time"] = min_p_on_time;
+      chosen["templates"] = templates.size();
       chosen["bank_veto"] = veto > 0;
       chosen["contact_bank_min_score"] = cb_min;
       chosen["bank_min_score"] = bank_min;
@@ -377,6 +433,10 @@ int main(int argc, char** argv) {
         const Totals contact = Evaluate(set, config, oc, false);
         for (const auto& [name, score] : contact.methods)
           if (name != "ceiling") pose.methods[name] = score;
+        pr::TakeEvalOptions most = oc;
+        most.contact.template_min_p = min_p_on_time;
+        pose.methods["contact_template_most_on_time"] =
+            Evaluate(set, config, most, false).methods.at("contact_template");
         return pose;
       };
       const Totals tr = run(train, false), te = run(test, takes_json);
