@@ -13,10 +13,10 @@
 # Exit status: 0 when every run passed, 1 when one failed, 2 on bad arguments, 77 when no run
 # could start here (needs root and ip netns).
 # Usage: launch_scripts/partition.sh [--scenario NAME|all (default all)] [--runs N (default 1)]
-#        [--out DIR (default partition_out)] [--rate HZ (default 100)]
+#        [--out DIR (default partition_out)] [--rate HZ (default 100)] [--mode async|sync]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
-scenario=all runs=1 out=$DSIM_ROOT/partition_out rate=100
+scenario=all runs=1 out=$DSIM_ROOT/partition_out rate=100 mode=async
 all_scenarios="two_two three_one one_one_two one_way flapping during_migration heal_after_adoption"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -24,11 +24,13 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --rate) rate=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --mode) mode=$2; shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "partition.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$runs" in ''|*[!0-9]*|0) echo "partition.sh: --runs must be a positive integer, got '$runs'" >&2; exit 2 ;; esac
+case "$mode" in async|sync) ;; *) echo "partition.sh: --mode must be async or sync, got '$mode'" >&2; exit 2 ;; esac
 case "$rate" in ''|*[!0-9.]*) echo "partition.sh: --rate must be a positive number, got '$rate'" >&2; exit 2 ;; esac
 if [ "$scenario" = all ]; then
   scenarios=$all_scenarios
@@ -49,7 +51,7 @@ for s in $scenarios; do
     rc=0
     mkdir -p "$out/$s"
     python3 "$DSIM_ROOT/test/partition/partition_test.py" --bin "$DSIM_BIN" --scenario "$s" \
-      --work "$out/$s/$r" --rate "$rate" --json 2>"$out/$s/$r.log" || rc=$?
+      --work "$out/$s/$r" --rate "$rate" --mode "$mode" --json 2>"$out/$s/$r.log" || rc=$?
     case $rc in
       0) ran=$(( ran + 1 )); echo "partition.sh: $s run $r: pass" >&2 ;;
       77) echo "partition.sh: $s run $r: skipped: $(tail -1 "$out/$s/$r.log")" >&2 ;;

@@ -236,7 +236,7 @@ class Test:
         argv = [os.path.join(a.bin, "sim_node"), "--node-id", str(k), "--nodes", str(len(NODES)),
                 "--scene", a.scene, "--domain", str(a.domain), "--qos", a.qos, "--peers", peers,
                 "--rate", str(a.rate), "--balance", "on", "--startup-timeout", "30",
-                "--metrics", os.path.join(self.work, f"m{k}.jsonl")]
+                "--mode", a.mode, "--metrics", os.path.join(self.work, f"m{k}.jsonl")]
         if a.scenario == "during_migration":
             # Objects piled on node 1 so that it offloads from step 50 on.
             own = {1: "1-13", 2: "14-17", 3: "18-21", 4: "22-25"}[k]
@@ -581,6 +581,8 @@ def main(argv):
     ap.add_argument("--qos", help="Fast DDS profiles (default: BIN/../share/dsim_qos_udp.xml)")
     ap.add_argument("--domain", type=int, default=100 + os.getpid() % 100)
     ap.add_argument("--rate", type=float, default=100.0, help="steps per second (default 100)")
+    ap.add_argument("--mode", choices=("async", "sync"), default="async",
+                    help="the nodes' --mode: bounded asynchrony (default) or lock-step")
     ap.add_argument("--settle", type=float, default=8.0,
                     help="seconds the world runs after the last heal (default 8)")
     try:
