@@ -612,12 +612,22 @@ def main(argv):
         return SKIP
     probe = f"dsp{os.getpid() % 100000}probe"
     was_mounted = netns_mounted()
+    # What the test does, tried once: a namespace, entered (`ip -n` mounts in it, which some
+    # containers refuse), with a bridge and its loopback up.
     r = subprocess.run(["ip", "netns", "add", probe], capture_output=True, text=True)
+    if r.returncode == 0:
+        for step in (["ip", "-n", probe, "link", "set", "lo", "up"],
+                     ["ip", "-n", probe, "link", "add", "br0", "type", "bridge"]):
+            r = subprocess.run(step, capture_output=True, text=True)
+            if r.returncode != 0:
+                break
+        subprocess.run(["ip", "netns", "del", probe], capture_output=True)
     if r.returncode != 0:
-        print(f"partition_test: skipped: cannot create network namespaces here "
-              f"({r.stderr.strip()})", file=sys.stderr)
+        print(f"partition_test: skipped: cannot create and enter network namespaces with a "
+              f"bridge here ({r.stderr.strip()})", file=sys.stderr)
+        if not was_mounted and netns_mounted():
+            subprocess.run(["umount", "/run/netns"], capture_output=True)
         return SKIP
-    subprocess.run(["ip", "netns", "del", probe], capture_output=True)
     if not was_mounted and netns_mounted():
         subprocess.run(["umount", "/run/netns"], capture_output=True)
 
