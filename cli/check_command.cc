@@ -11,11 +11,8 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <set>
 #include <sstream>
-#include <type_traits>
-#include <utility>
 
 #include "cli/history_log.h"
 #include "common/json_util.h"
@@ -38,51 +35,6 @@ std::string GuidPrefixText(const SampleInfo& info) {
   std::ostringstream out;
   out << info.sample_identity.writer_guid().guidPrefix;
   return out.str();
-}
-
-// NodeTiming's `yielded`, `hears` and `members` (the quorum rule's fields), where the generated
-// type has them: the history then holds them, and null where it does not.
-template <typename T, typename = void>
-struct HasYielded : std::false_type {};
-template <typename T>
-struct HasYielded<T, std::void_t<decltype(std::declval<const T&>().yielded())>> : std::true_type {};
-template <typename T, typename = void>
-struct HasHears : std::false_type {};
-template <typename T>
-struct HasHears<T, std::void_t<decltype(std::declval<const T&>().hears())>> : std::true_type {};
-
-template <typename T, typename = void>
-struct HasMembers : std::false_type {};
-template <typename T>
-struct HasMembers<T, std::void_t<decltype(std::declval<const T&>().members())>> : std::true_type {};
-
-template <typename T>
-std::optional<bool> YieldedOf(const T& timing) {
-  if constexpr (HasYielded<T>::value) {
-    return static_cast<bool>(timing.yielded());
-  } else {
-    return std::nullopt;
-  }
-}
-
-template <typename T>
-std::optional<std::vector<uint32_t>> HearsOf(const T& timing) {
-  if constexpr (HasHears<T>::value) {
-    const auto& h = timing.hears();
-    return std::vector<uint32_t>(h.begin(), h.end());
-  } else {
-    return std::nullopt;
-  }
-}
-
-template <typename T>
-std::optional<std::vector<uint32_t>> MembersOf(const T& timing) {
-  if constexpr (HasMembers<T>::value) {
-    const auto& m = timing.members();
-    return std::vector<uint32_t>(m.begin(), m.end());
-  } else {
-    return std::nullopt;
-  }
 }
 
 }  // namespace
@@ -183,9 +135,9 @@ int RunCheck(const CheckOptions& o, const std::atomic<bool>& stop) {
         h.step = timing.step();
         h.objects = timing.objects();
         h.leaving = timing.leaving();
-        h.yielded = YieldedOf(timing);
-        h.hears = HearsOf(timing);
-        h.members = MembersOf(timing);
+        h.yielded = timing.yielded();
+        h.hears = timing.hears();
+        h.members = timing.members();
         h.guid = GuidPrefixText(info);
         h.invalid = why;
         history->Write(h);

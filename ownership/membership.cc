@@ -94,10 +94,6 @@ std::vector<uint32_t> Membership::HeardNow(Time now) const {
   return out;
 }
 
-static bool Lists(const std::vector<uint32_t>& ids, uint32_t n) {
-  return std::binary_search(ids.begin(), ids.end(), n);
-}
-
 bool Membership::Connected(uint32_t n, Time now) const {
   return me_ != 0 && Hears(n, now) && Lists(Find(n)->hears, me_);
 }
@@ -112,10 +108,8 @@ bool Membership::HeardByConnected(uint32_t n, Time now) const {
 
 void Membership::RestartWatch(Time now) {
   watch_from_ = now;
-  for (auto& [id, p] : peers_) {
-    p.yield_watched_from = now;
-    p.suspect = false;
-  }
+  HoldYieldWatch(now);
+  for (auto& [id, p] : peers_) p.suspect = false;
 }
 
 void Membership::HoldYieldWatch(Time now) {

@@ -10,6 +10,7 @@
 // or when it has been silent for two leases (it publishes its NodeTiming at least every
 // 100 ms while alive). The cross-check keeps a misattributed or spurious event from killing a
 // live peer. Times are the caller's steady clock; no DDS here.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -28,6 +29,11 @@ inline double SecondsBetween(Time a, Time b) {
 // t plus s seconds.
 inline Time After(Time t, double s) {
   return t + std::chrono::duration_cast<Time::duration>(std::chrono::duration<double>(s));
+}
+
+// Whether the node-id list `ids` (ascending, as a NodeTiming's hears and members) holds n.
+inline bool Lists(const std::vector<uint32_t>& ids, uint32_t n) {
+  return std::binary_search(ids.begin(), ids.end(), n);
 }
 
 struct Peer {

@@ -1,7 +1,5 @@
 #include "ownership/quorum_guard.h"
 
-#include <algorithm>
-
 namespace dsim::ownership {
 
 bool QuorumGuard::IsQuorum(const std::vector<uint32_t>& members,
@@ -21,7 +19,7 @@ QuorumView QuorumGuard::Look(const Membership& m, Time now) {
   v.quorum = IsQuorum(v.members, v.connected);
   for (uint32_t n : v.members) {
     if (n >= m.me()) break;
-    if (std::binary_search(v.connected.begin(), v.connected.end(), n)) continue;
+    if (Lists(v.connected, n)) continue;
     const Peer* p = m.Find(n);
     // A lower member that yielded holds nothing against this node.
     if (p && !p->yielded && m.HeardByConnected(n, now)) {
@@ -45,7 +43,6 @@ QuorumVerdict QuorumGuard::Check(Membership* m, Time now) {
   if (!yielded_) {
     if (ok || now < defer_until_) return QuorumVerdict::kHold;
     yielded_ = true;
-    yielded_at_ = now;
     ++yields_;
     return QuorumVerdict::kYield;
   }
@@ -58,8 +55,7 @@ QuorumVerdict QuorumGuard::Check(Membership* m, Time now) {
     const Peer* p = n == m->me() ? nullptr : m->Find(n);
     if (!p || p->yielded) continue;
     // Still yielded until the caller has dropped its objects and Reset() the guard.
-    if (!std::binary_search(p->members.begin(), p->members.end(), m->me()))
-      return QuorumVerdict::kRejoin;
+    if (!Lists(p->members, m->me())) return QuorumVerdict::kRejoin;
   }
   yielded_ = false;
   return QuorumVerdict::kGoOn;

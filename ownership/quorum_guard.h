@@ -79,14 +79,12 @@ class QuorumGuard {
   void Reset() { yielded_ = false; }
 
   bool yielded() const { return yielded_; }
-  Time yielded_at() const { return yielded_at_; }
   const QuorumView& last_view() const { return view_; }
   int64_t yields() const { return yields_; }
 
  private:
   bool enabled_ = true;
   bool yielded_ = false;
-  Time yielded_at_;
   Time defer_until_;
   Time cut_since_;  // since when a lower member looks cut (Time() when none does)
   QuorumView view_;
