@@ -17,7 +17,7 @@
 namespace dsim {
 
 // The participant and every reader and writer of this node. Called again, with a new
-// participant, when the node joins anew after a freeze (RejoinAfterFreeze).
+// participant, when the node joins anew after a freeze (RejoinAnew).
 void SimNode::Impl::OpenDds() {
   io.Open(
       {me, opt.domain, opt.qos_file, opt.discovery, music->has_sticks(), music->has_instruments()});

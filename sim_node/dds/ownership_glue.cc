@@ -380,10 +380,7 @@ void SimNode::Impl::OnWake(Clock::time_point froze_at, Clock::time_point now) {
 void SimNode::Impl::MaybeEndSilence() {
   if (agent.rejoin_due) {
     agent.rejoin_due = false;
-    for (int i = 0; i < world->body_count(); ++i) {
-      if (Owns(i)) remote.at(i).valid = false;  // the adopter's state replaces it
-    }
-    RejoinAfterFreeze();
+    RejoinAnew();
     return;
   }
   if (!agent.freeze.silent()) return;
@@ -394,10 +391,7 @@ void SimNode::Impl::MaybeEndSilence() {
       return;
     case ownership::SilenceEnd::kRejoin:
       spdlog::info("sim_node {}: its objects were adopted while it did not run; it joins anew", me);
-      for (int i = 0; i < world->body_count(); ++i) {
-        if (Owns(i)) remote.at(i).valid = false;  // the adopter's state replaces it
-      }
-      RejoinAfterFreeze();
+      RejoinAnew();
       return;
     case ownership::SilenceEnd::kGoOn:
       spdlog::info("sim_node {}: its peers waited for it; it goes on with its {} objects", me,
@@ -412,14 +406,18 @@ void SimNode::Impl::MaybeEndSilence() {
   }
 }
 
-// Joins anew after a freeze its peers took for a death, with a new participant. The peers
+// Joins anew, with no objects and a new participant, after a freeze or a yield its peers took
+// for a death; the adopters' states replace what it held of its objects. The peers
 // removed the old one when its lease ran out, and an endpoint of a participant that comes
 // back under the same GUID is not always matched again: the side that did not expire the
 // other keeps what it had acknowledged, the other never gets it again, and states of some
 // peers stopped coming for good. A new participant is a new node to every peer, as a
 // restarted process is. Migrations under way before the freeze are void: the peers that
 // declared this node dead dropped them (an accepted hand-over would hold it back forever).
-void SimNode::Impl::RejoinAfterFreeze() {
+void SimNode::Impl::RejoinAnew() {
+  for (int i = 0; i < world->body_count(); ++i) {
+    if (Owns(i)) remote.at(i).valid = false;
+  }
   agent.ForgetMigrations();
   agent.quorum.Reset();
   io.Close();

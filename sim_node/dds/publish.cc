@@ -1,6 +1,6 @@
 // What the node publishes: every sample goes through a dds::Writer (checked, its bytes counted),
-// nothing while the node is silent after a freeze (Frozen), and nothing but its NodeTiming
-// while it yields for want of a quorum (Held).
+// nothing while the node is silent after a freeze, and nothing but its NodeTiming while it
+// yields for want of a quorum (Quiet).
 #include <CommandPubSubTypes.h>
 #include <ModalStateBatchPubSubTypes.h>
 #include <ModalStatePubSubTypes.h>
@@ -16,7 +16,7 @@ namespace dsim {
 
 // ---- publishing -----------------------------------------------------------------------
 void SimNode::Impl::PublishSpec(int i) {
-  if (Frozen() || agent.quorum.yielded()) return;
+  if (Quiet()) return;
   ObjectSpec spec = wire::ToObjectSpec(world->body(i).model->description());
   spec.object_id(static_cast<uint32_t>(world->body(i).id));
   io.spec_w.Write(spec);
@@ -54,7 +54,7 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
   // Checked after the conversion, right before the writes: a freeze that falls between the
   // check and the writes lets one step through after the wake, and the conversion of 75
   // modes is most of the time spent here.
-  if (Frozen() || agent.quorum.yielded()) {
+  if (Quiet()) {
     agent.counts.silenced_states += static_cast<int64_t>(step_states.size());
     return;
   }
@@ -107,7 +107,7 @@ void SimNode::Impl::PublishTiming(bool leaving) {
 
 void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to,
                                      uint32_t epoch) {
-  if (Frozen() || agent.quorum.yielded()) return;
+  if (Quiet()) return;
   Ownership o = wire::ToOwnership(world->body(i), kind, from, to, epoch,
                                   static_cast<uint64_t>(world->step()));
   io.own_w.Write(o);
@@ -116,7 +116,7 @@ void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32
 // ---- migration ------------------------------------------------------------------------
 void SimNode::Impl::PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to,
                                        uint64_t step, double cost_s) {
-  if (Frozen() || agent.quorum.yielded()) return;
+  if (Quiet()) return;
   Ownership o;
   o.object_id(static_cast<uint32_t>(world->body(i).id));
   o.kind(kind);

@@ -214,9 +214,11 @@ struct SimNode::Impl {
   bool GateOpen() const;
   bool HaveAllRemoteStates() const;
   bool Frozen();
+  // Frozen, or yielded for want of a quorum: nothing of its objects goes out.
+  bool Quiet() { return Frozen() || agent.quorum.yielded(); }
   void OnWake(Clock::time_point froze_at, Clock::time_point now);
   void MaybeEndSilence();
-  void RejoinAfterFreeze();
+  void RejoinAnew();
 
   // commands.cc
   void ProcessCommands();
