@@ -7,6 +7,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)  # dsim record / replay / info
+find_package(ALSA REQUIRED)  # sound_node --play
 # MCAP recordings: zstd and lz4 (frame format) chunk compression
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)

@@ -19,6 +19,8 @@ packages=(
   libosmesa6-dev libpng-dev ffmpeg
   # configuration, command lines, logging, JSON; SQLite for dsim record
   libyaml-cpp-dev libcli11-dev libspdlog-dev nlohmann-json3-dev libsqlite3-dev
+  # sound_node --play: ALSA (the null device for machines without a sound card is alsa-lib's)
+  libasound2-dev
   # MCAP recordings (dsim record --out run.mcap): zstd and lz4 chunk compression
   libzstd-dev liblz4-dev
   # tests and benchmarks

@@ -1,10 +1,17 @@
 #include "sound/player.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace dsim::sound {
 
-Player::Player(int64_t start_ns, int rate_hz) : start_ns_(start_ns), timeline_(rate_hz) {}
+Player::Player(int64_t start_ns, int rate_hz, double release_s)
+    : start_ns_(start_ns), release_s_(release_s), timeline_(rate_hz) {
+  if (!(release_s >= 0 && release_s <= 1))
+    throw std::invalid_argument("the release lead must be in [0, 1] s, got " +
+                                std::to_string(release_s));
+}
 
 std::string Player::Schedule(const SoundRequest& r, int64_t now_ns) {
   if (pending_.count(r.event_id) || done_.count(r.event_id)) return "";  // a repeat: already known
@@ -48,13 +55,15 @@ void Player::Cancel(uint64_t event_id, int64_t now_ns, const nlohmann::json& evi
 void Player::Advance(int64_t now_ns) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     const SoundRequest& r = it->second.request;
-    if (now_ns < r.scheduled_ns - static_cast<int64_t>(kReleaseS * 1e9)) {
+    if (now_ns < r.scheduled_ns - static_cast<int64_t>(std::llround(release_s_ * 1e9))) {
       ++it;
       continue;
     }
-    const double t = (r.scheduled_ns - start_ns_) * 1e-9;
+    const double scheduled_t = (r.scheduled_ns - start_ns_) * 1e-9;
+    const double t = std::max(scheduled_t, floor_s_);
     timeline_.AddStrike(t, r.instrument, r.strike_velocity);
     ++played_;
+    if (t > scheduled_t) ++played_late_;
     log_.push_back({{"event", "played"},
                     {"event_id", r.event_id},
                     {"sensor_id", r.sensor_id},
@@ -64,6 +73,7 @@ void Player::Advance(int64_t now_ns) {
                     {"scheduled_t_ns", r.scheduled_ns},
                     {"released_t_ns", now_ns},
                     {"t_s", t},
+                    {"late_s", t - scheduled_t},
                     {"strike_velocity", r.strike_velocity}});
     done_[r.event_id] = true;
     it = pending_.erase(it);

@@ -1,9 +1,12 @@
 #pragma once
 // What sound_node does with SoundEvents, apart from DDS and clocks (times are given): a
-// scheduled sound is released kReleaseS before its time and then played into the timeline
-// (t = 0 at the player's start); a cancellation that arrives before the release silences it,
-// one that arrives later is too late (logged, the sound stays). Sounds scheduled before the
-// player's start, or more than kMaxAheadS ahead, are refused.
+// scheduled sound is released release_s (kReleaseS unless told) before its time and then played
+// into the timeline (t = 0 at the player's start); a cancellation that arrives before the
+// release silences it, one that arrives later is too late (logged, the sound stays). Sounds
+// scheduled before the player's start, or more than kMaxAheadS ahead, are refused. A real-time
+// output that has already played the timeline up to some time says so (PlayNoEarlierThan): a
+// sound released for an earlier time starts then instead, logged with how late it is.
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -27,7 +30,8 @@ class Player {
   static constexpr double kReleaseS = 0.005;
   static constexpr double kMaxAheadS = 10.0;
 
-  Player(int64_t start_ns, int rate_hz = 44100);
+  // Throws std::invalid_argument for a release_s outside [0, 1] s.
+  Player(int64_t start_ns, int rate_hz = 44100, double release_s = kReleaseS);
   // Returns "" or why the request is refused.
   std::string Schedule(const SoundRequest& r, int64_t now_ns);
   // A cancellation of event_id at now_ns; `evidence` (a JSON object: why the sound was
@@ -37,12 +41,18 @@ class Player {
               const nlohmann::json& evidence = nlohmann::json::object());
   // Releases and plays what is due by now_ns.
   void Advance(int64_t now_ns);
+  // The timeline before t_s (s from the start) has been played: a sound released for an
+  // earlier time starts at t_s.
+  void PlayNoEarlierThan(double t_s) { floor_s_ = std::max(floor_s_, t_s); }
+  double release_s() const { return release_s_; }
 
   const Timeline& timeline() const { return timeline_; }
   Timeline& timeline() { return timeline_; }
   // One JSON object per played, cancelled or too-late event, in order.
   const std::vector<nlohmann::json>& log() const { return log_; }
   int played() const { return played_; }
+  // Of the played sounds, those that started after their time (PlayNoEarlierThan).
+  int played_late() const { return played_late_; }
   int cancelled() const { return cancelled_; }
   int too_late() const { return too_late_; }
 
@@ -52,11 +62,13 @@ class Player {
     bool released = false;
   };
   int64_t start_ns_;
+  double release_s_;
+  double floor_s_ = 0;
   Timeline timeline_;
   std::map<uint64_t, Pending> pending_;
   std::map<uint64_t, bool> done_;  // event id -> played (true) or cancelled (false)
   std::vector<nlohmann::json> log_;
-  int played_ = 0, cancelled_ = 0, too_late_ = 0;
+  int played_ = 0, played_late_ = 0, cancelled_ = 0, too_late_ = 0;
 };
 
 }  // namespace dsim::sound

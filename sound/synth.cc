@@ -56,7 +56,14 @@ Timeline::Timeline(int rate_hz) : rate_(rate_hz) {
 
 void Timeline::ExtendTo(double duration_s) {
   const size_t n = static_cast<size_t>(std::ceil(std::max(0.0, duration_s) * rate_));
-  if (samples_.size() < n) samples_.resize(n, 0.0f);
+  if (end_frame() < n) samples_.resize(n - first_, 0.0f);
+}
+
+void Timeline::DiscardBefore(size_t frame) {
+  if (frame <= first_) return;
+  const size_t n = std::min(frame - first_, samples_.size());
+  samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(n));
+  first_ = frame;
 }
 
 void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
@@ -65,7 +72,8 @@ void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
   const double amp = std::clamp(v / kFullStrikeSpeed, 0.0, 1.0);
   const size_t start = static_cast<size_t>(std::llround(t_s * rate_));
   const size_t n = static_cast<size_t>(kNoteLengthS * rate_);
-  if (samples_.size() < start + n) samples_.resize(start + n, 0.0f);
+  if (start + n <= first_) return;  // all of it before what is held
+  if (end_frame() < start + n) samples_.resize(start + n - first_, 0.0f);
   std::mt19937 rng(static_cast<uint32_t>(start * 2654435761u));
   std::uniform_real_distribution<double> noise(-1.0, 1.0);
   double hp_prev_in = 0, hp_prev_out = 0, phase = 0;
@@ -101,20 +109,22 @@ void Timeline::AddStrike(double t_s, Instrument instrument, double v) {
         break;
       }
     }
-    samples_[start + k] += static_cast<float>(amp * x);
+    if (start + k >= first_) samples_[start + k - first_] += static_cast<float>(amp * x);
   }
 }
 
 double Timeline::Rms(double t0, double t1) const {
-  const size_t a = static_cast<size_t>(std::max(0.0, t0) * rate_);
-  const size_t b = std::min(samples_.size(), static_cast<size_t>(std::max(0.0, t1) * rate_));
+  const size_t a = std::max(first_, static_cast<size_t>(std::max(0.0, t0) * rate_));
+  const size_t b = std::min(end_frame(), static_cast<size_t>(std::max(0.0, t1) * rate_));
   if (b <= a) return 0;
   double s = 0;
-  for (size_t k = a; k < b; ++k) s += static_cast<double>(samples_[k]) * samples_[k];
+  for (size_t k = a; k < b; ++k) s += static_cast<double>(At(k)) * At(k);
   return std::sqrt(s / static_cast<double>(b - a));
 }
 
 std::string WavBytes(const Timeline& timeline) {
+  if (timeline.first_frame() != 0)
+    throw std::runtime_error("a timeline whose start was discarded has no WAV");
   std::string out;
   const auto& s = timeline.samples();
   const uint32_t data_bytes = static_cast<uint32_t>(s.size() * 2);
@@ -131,9 +141,7 @@ std::string WavBytes(const Timeline& timeline) {
   Put16(out, 16);
   out += "data";
   Put32(out, data_bytes);
-  for (float x : s)
-    Put16(out, static_cast<uint16_t>(
-                   static_cast<int16_t>(std::lround(32767.0 * std::clamp(x, -1.0f, 1.0f)))));
+  for (float x : s) Put16(out, static_cast<uint16_t>(Pcm16(x)));
   return out;
 }
 

@@ -8,6 +8,8 @@
 //   bell:   inharmonic partials 1, 2.76, 5.40, 8.93 x 880 Hz (a free bar's modes), tau 900 ms.
 // Loudness follows the strike speed: amplitude = min(1, v / kFullStrikeSpeed).
 // Deterministic: the noise is seeded per strike from its time.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,22 +28,40 @@ class Timeline {
  public:
   explicit Timeline(int rate_hz = 44100);
   int rate() const { return rate_; }
-  // Adds a strike starting at t_s (s from the start of the timeline, >= 0).
+  // Adds a strike starting at t_s (s from the start of the timeline, >= 0); the part of it
+  // before first_frame() is dropped.
   void AddStrike(double t_s, Instrument instrument, double strike_velocity);
   // Extends the timeline with silence to at least duration_s.
   void ExtendTo(double duration_s);
-  double duration() const { return static_cast<double>(samples_.size()) / rate_; }
+  double duration() const { return static_cast<double>(end_frame()) / rate_; }
+  // The samples held: frames first_frame() .. end_frame() - 1.
   const std::vector<float>& samples() const { return samples_; }
   std::vector<float>& mutable_samples() { return samples_; }
-  // Root mean square of the samples in [t0, t1) (s).
+  size_t first_frame() const { return first_; }
+  size_t end_frame() const { return first_ + samples_.size(); }
+  // Frame k's sample, 0 where none is held (before first_frame() or from end_frame()).
+  float At(size_t frame) const {
+    return frame >= first_ && frame < end_frame() ? samples_[frame - first_] : 0.0f;
+  }
+  // Forgets the frames before `frame` (a real-time output that has played them keeps memory
+  // bounded); a timeline so trimmed can no longer be written as a WAV.
+  void DiscardBefore(size_t frame);
+  // Root mean square of the samples in [t0, t1) (s) that are held.
   double Rms(double t0, double t1) const;
 
  private:
   int rate_;
+  size_t first_ = 0;
   std::vector<float> samples_;
 };
 
-// 16-bit PCM mono, clipped to [-1, 1]. Throws std::runtime_error naming the file on failure.
+// A sample as 16-bit PCM, clipped to [-1, 1]: what the WAV file and the audio device get.
+inline int16_t Pcm16(float x) {
+  return static_cast<int16_t>(std::lround(32767.0 * std::clamp(x, -1.0f, 1.0f)));
+}
+
+// 16-bit PCM mono (Pcm16). Throws std::runtime_error naming the file on failure, or when the
+// timeline was trimmed (DiscardBefore).
 void WriteWav(const std::string& path, const Timeline& timeline);
 // The same file's bytes.
 std::string WavBytes(const Timeline& timeline);

@@ -15,6 +15,7 @@
 #include "dds/participant.h"
 #include "dds/reject_counter.h"
 #include "idl/topics.h"
+#include "sound/alsa_output.h"
 #include "sound/player.h"
 #include "wire/predictor_wire.h"
 
@@ -26,8 +27,12 @@ const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
     throw std::invalid_argument("--duration must be in [0, 86400] s, got " +
                                 std::to_string(o.duration_s));
   }
-  std::ofstream probe(o.out_wav);
-  if (!probe) throw std::invalid_argument("cannot write --out " + o.out_wav);
+  if (o.out_wav.empty() && o.play_device.empty())
+    throw std::invalid_argument("nothing to play into: give --out FILE.wav, --play DEVICE or both");
+  if (!o.out_wav.empty()) {
+    std::ofstream probe(o.out_wav);
+    if (!probe) throw std::invalid_argument("cannot write --out " + o.out_wav);
+  }
   return o;
 }
 
@@ -35,7 +40,29 @@ const SoundNodeOptions& Validated(const SoundNodeOptions& o) {
 
 struct SoundNode::Impl {
   explicit Impl(const SoundNodeOptions& o)
-      : opt(Validated(o)), start_ns(RealtimeNowNs()), player(start_ns) {}
+      : opt(Validated(o)),
+        output(opt.play_device.empty() ? nullptr
+                                       : std::make_unique<sound::AlsaOutput>(
+                                             opt.play_device, kRateHz, opt.play_latency_s)),
+        start_ns(RealtimeNowNs()),
+        // With a device, a sound must be in the timeline before its first frame is written.
+        player(start_ns, kRateHz, sound::Player::kReleaseS + (output ? output->latency_s() : 0.0)) {
+  }
+
+  // The device's frames due by now; what it has played is no longer the timeline's to change,
+  // and without a WAV to write it is forgotten.
+  void Play() {
+    if (!output) return;
+    output->Pump(player.timeline(), (RealtimeNowNs() - start_ns) * 1e-9);
+    const int64_t played = output->next_frame();
+    player.PlayNoEarlierThan(static_cast<double>(played) / kRateHz);
+    if (opt.out_wav.empty() && played - static_cast<int64_t>(player.timeline().first_frame()) >
+                                   static_cast<int64_t>(kRateHz)) {
+      player.timeline().DiscardBefore(static_cast<size_t>(played));
+    }
+  }
+
+  static constexpr int kRateHz = 44100;
 
   // Everything that came since the last call, into the player.
   void Take() {
@@ -70,6 +97,7 @@ struct SoundNode::Impl {
   }
 
   SoundNodeOptions opt;
+  std::unique_ptr<sound::AlsaOutput> output;
   int64_t start_ns;
   sound::Player player;
   dds::RejectCounter rejected{"sound_node"};
@@ -86,7 +114,10 @@ SoundNode::SoundNode(const SoundNodeOptions& options) : impl_(std::make_unique<I
   g.reader = g.participant->CreateReader(
       g.participant->GetTopic<SoundEventPubSubType>(topics::kSoundEvent), dds::qos::kEventLog,
       &g.wake);
-  spdlog::info("sound_node: playing SoundEvents of domain {} into {}", g.opt.domain, g.opt.out_wav);
+  spdlog::info("sound_node: playing SoundEvents of domain {} into {}{}{}", g.opt.domain,
+               g.opt.out_wav.empty() ? "" : g.opt.out_wav,
+               g.opt.out_wav.empty() || !g.output ? "" : " and ",
+               g.output ? "audio device '" + g.opt.play_device + "'" : "");
 }
 
 SoundNode::~SoundNode() = default;
@@ -100,29 +131,40 @@ int SoundNode::Run() {
   while (!g.stop && (g.opt.duration_s <= 0 || std::chrono::steady_clock::now() - t0 < duration)) {
     g.Take();
     g.player.Advance(RealtimeNowNs());
+    g.Play();
     // Woken by a new event at once; else every 0.5 ms, a tenth of the release lead, to
-    // release what has come due.
+    // release what has come due (and keep the device's buffer full).
     g.wake.Wait(0.0005);
   }
   g.participant.reset();
   g.player.Advance(RealtimeNowNs());
   g.player.timeline().ExtendTo(std::max(g.opt.duration_s, (RealtimeNowNs() - g.start_ns) * 1e-9));
-  sound::WriteWav(g.opt.out_wav, g.player.timeline());
+  if (g.output) g.output->Finish(g.player.timeline());
+  if (!g.opt.out_wav.empty()) sound::WriteWav(g.opt.out_wav, g.player.timeline());
   if (!g.opt.log_path.empty()) {
     std::ofstream log(g.opt.log_path);
     for (const auto& j : g.player.log()) log << DumpJsonLine(j) << "\n";
   }
-  spdlog::info("sound_node: {} -> {}", DumpJsonLine(summary()), g.opt.out_wav);
+  spdlog::info("sound_node: {}", DumpJsonLine(summary()));
   return 0;
 }
 
 nlohmann::json SoundNode::summary() const {
   const Impl& g = *impl_;
-  return {{"played", g.player.played()},
-          {"cancelled", g.player.cancelled()},
-          {"cancel_too_late", g.player.too_late()},
-          {"rejected", g.rejected.counts()},
-          {"wav_s", g.player.timeline().duration()}};
+  nlohmann::json j = {{"played", g.player.played()},
+                      {"played_late", g.player.played_late()},
+                      {"cancelled", g.player.cancelled()},
+                      {"cancel_too_late", g.player.too_late()},
+                      {"rejected", g.rejected.counts()},
+                      {"wav_s", g.opt.out_wav.empty() ? 0.0 : g.player.timeline().duration()}};
+  if (g.output) {
+    j["play"] = {{"device", g.output->device()},
+                 {"latency_s", g.output->latency_s()},
+                 {"frames_written", g.output->frames_written()},
+                 {"frames_dropped", g.output->frames_dropped()},
+                 {"underruns", g.output->underruns()}};
+  }
+  return j;
 }
 
 }  // namespace dsim

@@ -2,13 +2,18 @@
 // The sound_node process as a class (configure in the constructor, Run(), Stop()), so that a
 // test can run it in-process beside its own writers.
 //
-// Plays the SoundEvents of a world (MusicWorld) into a WAV timeline whose t = 0 is the
-// node's construction: every scheduled sound is released sound::Player::kReleaseS before its
-// time and synthesised at that time; a sound cancelled before its release makes no sound, one
-// cancelled later is logged as too late. An event of an unknown kind or instrument, or one the
-// player refuses (before the start, too far ahead, a bad strike velocity), is dropped,
-// counted per reason and logged once. At the end (duration_s, or Stop()) the WAV is written,
-// at least duration_s long, and the log of what was played, cancelled or cancelled too late.
+// Plays the SoundEvents of a world (MusicWorld) into a timeline whose t = 0 is the node's
+// construction: every scheduled sound is released before its time (sound::Player::kReleaseS,
+// and with an audio device its latency more) and synthesised at that time; a sound cancelled
+// before its release makes no sound, one cancelled later is logged as too late. An event of an
+// unknown kind or instrument, or one the player refuses (before the start, too far ahead, a bad
+// strike velocity), is dropped, counted per reason and logged once.
+//
+// The timeline goes to a WAV file (out_wav), written at the end (duration_s, or Stop()), at
+// least duration_s long, and/or as it is due to an ALSA device (play_device, as
+// sound::AlsaOutput: frame k written k / rate - play_latency_s after the start, heard about
+// then). With a device and no WAV the timeline is forgotten as it is played. At the end the
+// log of what was played, cancelled or cancelled too late is written.
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -19,9 +24,11 @@
 namespace dsim {
 
 struct SoundNodeOptions {
-  std::string out_wav;    // the WAV file to write
-  std::string log_path;   // JSON lines: played, cancelled, cancelled too late ("": none)
-  double duration_s = 0;  // stop after this long (0: at Stop())
+  std::string out_wav;           // the WAV file to write ("": none; then play_device is needed)
+  std::string play_device;       // the ALSA device to play on as it goes ("": none)
+  double play_latency_s = 0.02;  // the device's buffer: how far ahead frames are written
+  std::string log_path;          // JSON lines: played, cancelled, cancelled too late ("": none)
+  double duration_s = 0;         // stop after this long (0: at Stop())
   int domain = 0;
   std::string qos_file;  // "": the shipped profiles
   dds::DiscoveryOptions discovery;
@@ -29,8 +36,10 @@ struct SoundNodeOptions {
 
 class SoundNode {
  public:
-  // Checks that out_wav can be written, starts the timeline and creates the DDS entities.
-  // Throws std::invalid_argument (an unwritable --out, a bad duration) or dds::DdsError.
+  // Checks that out_wav can be written, opens the audio device, starts the timeline and
+  // creates the DDS entities. Throws std::invalid_argument (an unwritable --out, neither --out
+  // nor --play, a bad duration or latency), std::runtime_error (a device that cannot be opened)
+  // or dds::DdsError.
   explicit SoundNode(const SoundNodeOptions& options);
   ~SoundNode();
   SoundNode(const SoundNode&) = delete;
@@ -42,8 +51,9 @@ class SoundNode {
   // Asks Run() to finish (thread- and signal-safe).
   void Stop();
 
-  // played, cancelled, cancel_too_late, rejected (by reason), wav_s. Complete once Run() has
-  // returned.
+  // played, played_late (after their time: released too late for the device), cancelled,
+  // cancel_too_late, rejected (by reason), wav_s, and with a device "play" (device,
+  // latency_s, frames_written, frames_dropped, underruns). Complete once Run() has returned.
   nlohmann::json summary() const;
 
  private:

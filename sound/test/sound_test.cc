@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include "sound/player.h"
 #include "sound/synth.h"
@@ -82,6 +84,46 @@ TEST(Player, CancelBeforeReleaseSilencesAfterIsTooLate) {
             "scheduled more than 10 s ahead");
   EXPECT_EQ(p.Schedule({6, 1, 10, 1, Instrument::kSnare, 5 * kS, NAN}, 0),
             "strike velocity out of range");
+}
+
+TEST(Player, ALongerReleaseLeadAndAPlayedFloorForARealTimeOutput) {
+  Player p(0, 44100, 0.025);  // a device 20 ms ahead: released 25 ms before
+  EXPECT_EQ(p.release_s(), 0.025);
+  EXPECT_EQ(p.Schedule({1, 1, 10, 1, Instrument::kSnare, 1 * kS, 3.0}, 0), "");
+  EXPECT_EQ(p.Schedule({2, 1, 10, 1, Instrument::kTom, 2 * kS, 3.0}, 0), "");
+  p.Advance(1 * kS - 26000000);  // 26 ms before: not yet
+  EXPECT_EQ(p.played(), 0);
+  p.Advance(1 * kS - 24000000);  // 24 ms before: released
+  EXPECT_EQ(p.played(), 1);
+  p.Cancel(1, 1 * kS - 23000000);  // after the release: too late, it sounds
+  EXPECT_EQ(p.too_late(), 1);
+  // The device has played up to 2.01 s when the second sound is released: it starts there.
+  p.PlayNoEarlierThan(2.01);
+  p.Advance(2 * kS);
+  EXPECT_EQ(p.played(), 2);
+  EXPECT_EQ(p.played_late(), 1);
+  EXPECT_DOUBLE_EQ(p.log().back()["t_s"].get<double>(), 2.01);
+  EXPECT_NEAR(p.log().back()["late_s"].get<double>(), 0.01, 1e-12);
+  EXPECT_THROW(Player(0, 44100, -0.1), std::invalid_argument);
+  EXPECT_THROW(Player(0, 44100, NAN), std::invalid_argument);
+}
+
+TEST(Synth, ATrimmedTimelineKeepsItsTimesAndHasNoWav) {
+  Timeline whole, trimmed;
+  whole.AddStrike(0.5, Instrument::kSnare, 3.0);
+  trimmed.AddStrike(0.5, Instrument::kSnare, 3.0);
+  trimmed.DiscardBefore(44100 / 2 + 100);
+  EXPECT_EQ(trimmed.first_frame(), 44100u / 2 + 100);
+  EXPECT_EQ(trimmed.end_frame(), whole.end_frame());
+  EXPECT_DOUBLE_EQ(trimmed.duration(), whole.duration());
+  for (size_t k = 0; k < whole.end_frame(); k += 97)
+    ASSERT_EQ(trimmed.At(k), k < trimmed.first_frame() ? 0.0f : whole.At(k)) << k;
+  // A strike partly before what is held keeps only the rest, at its own place.
+  trimmed.AddStrike(0.5, Instrument::kTom, 3.0);
+  whole.AddStrike(0.5, Instrument::kTom, 3.0);
+  EXPECT_EQ(trimmed.At(44100 / 2 + 200), whole.At(44100 / 2 + 200));
+  EXPECT_NEAR(trimmed.Rms(0.6, 0.7), whole.Rms(0.6, 0.7), 1e-9);
+  EXPECT_THROW(WavBytes(trimmed), std::runtime_error);
 }
 
 }  // namespace

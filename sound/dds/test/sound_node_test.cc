@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 #include <vector>
 
@@ -136,6 +137,82 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
   EXPECT_GT(loud, 0.05);
   // The cancelled feint made no sound: only the hit's tail (tau 80 ms, 0.3 s on) is there.
   EXPECT_LT(wav.Rms(hit_s + 0.3, hit_s + 0.4), 0.2 * loud);
+}
+
+// With an audio device (alsa-lib's file device: the null sink, its frames also written to a
+// file) the device plays what goes into the WAV, as it goes, sample for sample.
+TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
+  const std::string dir =
+      std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_play_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  SoundNodeOptions o;
+  o.out_wav = dir + "/out.wav";
+  o.log_path = dir + "/log.jsonl";
+  o.play_device = "file:'" + dir + "/out.raw',raw";
+  // A long buffer: the node would drop frames only if it stalled for two of them (0.5 s).
+  o.play_latency_s = 0.25;
+  o.duration_s = 1.5;
+  o.domain = Domain() + 1;
+  SoundNode node(o);
+  const int64_t after_ns = RealtimeNowNs();
+  std::thread run([&] { EXPECT_EQ(node.Run(), 0); });
+  struct Join {
+    SoundNode& node;
+    std::thread& t;
+    ~Join() {
+      node.Stop();
+      if (t.joinable()) t.join();
+    }
+  } join{node, run};
+  {
+    dds::Participant p(o.domain, "sound_node_test", dds::ResolveQosFile(""));
+    auto w = p.CreateWriter<SoundEventPubSubType>(topics::kSoundEvent, dds::qos::kEventLog);
+    const int64_t hit = after_ns + 9 * kS / 10, feint = after_ns + 12 * kS / 10;
+    SoundEvent cancel = Event(2, SOUND_CANCELLED, INSTRUMENT_BELL, feint, sound::kFullStrikeSpeed);
+    cancel.cancel_reason(CANCEL_BRAKING);
+    cancel.evidence_model(PREDICTOR_MM_SHORT_MEMORY);
+    cancel.evidence_alarm(PREDICTION_BRAKING);
+    cancel.evidence_sigma(3.0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    eprosima::fastdds::dds::PublicationMatchedStatus matched;
+    while (w.get()->get_publication_matched_status(matched), matched.current_count < 1) {
+      ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    w.Write(Event(1, SOUND_SCHEDULED, INSTRUMENT_TOM, hit, sound::kFullStrikeSpeed));
+    w.Write(Event(2, SOUND_SCHEDULED, INSTRUMENT_BELL, feint, sound::kFullStrikeSpeed));
+    w.Write(cancel);
+    ASSERT_TRUE(w.WaitForAcknowledgments(5));
+  }
+  run.join();
+  const nlohmann::json s = node.summary();
+  EXPECT_EQ(s["played"], 1);
+  EXPECT_EQ(s["played_late"], 0);
+  EXPECT_EQ(s["cancelled"], 1);
+  ASSERT_TRUE(s.contains("play"));
+  EXPECT_EQ(s["play"]["frames_dropped"], 0);
+  EXPECT_EQ(s["play"]["underruns"], 0);
+  const sound::Timeline wav = sound::ReadWav(o.out_wav);
+  EXPECT_EQ(s["play"]["frames_written"].get<int64_t>(), static_cast<int64_t>(wav.end_frame()));
+  std::ifstream in(dir + "/out.raw", std::ios::binary);
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(raw.size(), 2 * wav.end_frame());
+  const std::string wav_bytes = sound::WavBytes(wav);
+  EXPECT_TRUE(raw == wav_bytes.substr(44)) << "the device's frames differ from the WAV's";
+  EXPECT_GT(wav.Rms(0.9, 1.0), 0.05);  // the tom is in both
+}
+
+TEST(SoundNode, RefusesAnAudioDeviceItCannotOpenOrNothingToPlayInto) {
+  SoundNodeOptions o;
+  o.play_device = "hw:97";
+  EXPECT_THROW(SoundNode node(o), std::runtime_error);
+  o.play_device.clear();
+  try {
+    SoundNode node(o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "nothing to play into: give --out FILE.wav, --play DEVICE or both");
+  }
 }
 
 TEST(SoundNode, RefusesAnOutputItCannotWrite) {
