@@ -78,7 +78,13 @@ Admission RemoteStates::Admit(const ModalState& m, const StateSource& src, const
       rank == ownership::ClaimRank::kNewerEpoch || rank == ownership::ClaimRank::kLowerClaimant;
   ++states_received_;
   RemoteState& candidate = scratch_;  // its buffers reused: no allocation per state
-  candidate.state = world_->body(i).state;
+  // FromModalState sets the pose, the velocities, the first kWireModes amplitudes and zero
+  // rates; the amplitudes the wire does not carry stay the body's.
+  const Eigen::VectorXd& body_modes = world_->body(i).state.modes;
+  const Eigen::Index n = body_modes.size();
+  candidate.state.modes.resize(n);
+  if (n > wire::kWireModes)
+    candidate.state.modes.tail(n - wire::kWireModes) = body_modes.tail(n - wire::kWireModes);
   const std::string why =
       wire::FromModalState(m, world_->body(i).model->mode_count(), &candidate.state);
   if (!why.empty()) return Refuse("ModalState.invalid", why);

@@ -45,11 +45,11 @@ void NodeEndpoints::Open(const EndpointsConfig& c) {
   // No listener on the per-object state stream: a listener call per sample costs ~10 us in
   // Fast DDS 2.9, milliseconds per step for hundreds of objects; the joining reader is polled.
   // A peer's batch is one sample per step: its arrival wakes a lock-step wait at once.
-  spec_r = participant->CreateReader(spec_t, dds::qos::kStateStream, nullptr);
-  state_r = participant->CreateReader(state_t, dds::qos::kStateStream, nullptr);
-  batch_r = participant->CreateReader(batch_t, dds::qos::kStateBatch, &wake);
-  timing_r = participant->CreateReader(timing_t, dds::qos::kNodeTiming, &wake);
-  own_r = participant->CreateReader(own_t, dds::qos::kEventLog, &wake);
+  spec_r = KeyedReader(spec_t, dds::qos::kStateStream, nullptr);
+  state_r = KeyedReader(state_t, dds::qos::kStateStream, nullptr);
+  batch_r = KeyedReader(batch_t, dds::qos::kStateBatch, &wake);
+  timing_r = KeyedReader(timing_t, dds::qos::kNodeTiming, &wake);
+  own_r = KeyedReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
                                     dds::qos::kCommand, &wake);
   if (!c.poses) return;
@@ -62,6 +62,18 @@ void NodeEndpoints::Open(const EndpointsConfig& c) {
       dds::qos::kEventLog, &wake);
   sound_w = participant->CreateWriter<SoundEventPubSubType>(topics::kSoundEvent,
                                                             dds::qos::kEventLog, written);
+}
+
+// A reader of a keyed topic that asks its writers for the key hash in every DATA (inline QoS;
+// the profile's QoS otherwise). Fast DDS 2.9 writers send it only to readers that expect inline
+// QoS; without it the reader's receive thread deserializes every sample to compute its key
+// (a whole batch of a hundred states, before the take deserializes it again).
+NodeEndpoints::DataReader* NodeEndpoints::KeyedReader(
+    eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+    eprosima::fastdds::dds::DataReaderListener* l) {
+  eprosima::fastdds::dds::DataReaderQos q = participant->ReaderQos(profile);
+  q.expects_inline_qos(true);
+  return participant->CreateReader(topic, q, l);
 }
 
 void NodeEndpoints::Close() {

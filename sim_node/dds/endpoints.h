@@ -67,6 +67,9 @@ struct NodeEndpoints {
   int32_t StateReaders() const;
   // Deletes the joining reader of per-object states (state_r).
   void DropJoinReader();
+  // A reader of a keyed topic with the profile's QoS, its writers asked for the key hash.
+  DataReader* KeyedReader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
+                          eprosima::fastdds::dds::DataReaderListener* l);
 
   std::unique_ptr<dds::Participant> participant;
   WakeListener wake;
