@@ -128,16 +128,44 @@ void NodeEndpoints::DropJoinReader() {
   state_r = nullptr;
 }
 
-int32_t NodeEndpoints::StateReaders() const {
+namespace {
+template <class W>
+int32_t MatchedReaders(const W& w) {
   eprosima::fastdds::dds::PublicationMatchedStatus status;
-  if (!state_w || state_w.get()->get_publication_matched_status(status) !=
-                      eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+  if (!w || w.get()->get_publication_matched_status(status) !=
+                eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
     return 0;
   return status.current_count;
+}
+}  // namespace
+
+int32_t NodeEndpoints::StateReaders() const { return MatchedReaders(state_w); }
+int32_t NodeEndpoints::TimingReaders() const { return MatchedReaders(timing_w); }
+
+// Whether a peer may be held at its gate by the step this node's peers know it completed:
+// the NodeTiming's, or one less than its latest batch's. A peer P at step c_P waits while c_P
+// + 1 - known > B; a waiting peer writes no batch, so its known step k_P (from its batch of
+// c_P, or its NodeTiming) is at least c_P - 1. Publishing the step completed now frees it
+// where known + B <= c_P < completed + B.
+bool SimNode::Impl::PeerMayWaitForMe() const {
+  const int64_t completed = completed_step;
+  int64_t known = timing_written ? static_cast<int64_t>(last_timing.step()) : -1;
+  if (batch_step > 0) known = std::max(known, batch_step - 1);
+  if (known >= completed) return false;
+  const int64_t b = agent.gate.bound();
+  for (const auto& [id, p] : agent.members.peers()) {
+    if (!p.seen || !p.alive || p.leaving) continue;
+    const int64_t k = static_cast<int64_t>(p.step);
+    if (k + 1 >= known + b && k < completed + b) return true;
+  }
+  return false;
 }
 
 void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
+  // A node about to wait tells its peers the step it completed where one of them may be
+  // waiting for exactly that step (its batches tell it one step late: MaybePublishTiming).
+  if (agent.running && PeerMayWaitForMe()) PublishTiming();
   io.wake.WaitFor(timeout_s);
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)

@@ -65,6 +65,8 @@ struct NodeEndpoints {
   static std::string ParticipantOf(const SampleInfo& info);
   // The readers ModalState's writer is matched with now (its own participant's included).
   int32_t StateReaders() const;
+  // The readers NodeTiming's writer is matched with now (its own participant's included).
+  int32_t TimingReaders() const;
   // Deletes the joining reader of per-object states (state_r).
   void DropJoinReader();
   // A reader of a keyed topic with the profile's QoS, its writers asked for the key hash.

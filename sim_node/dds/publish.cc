@@ -74,6 +74,7 @@ void SimNode::Impl::PublishStepStates(int32_t readers) {
                           step_states.begin() + static_cast<std::ptrdiff_t>(end));
     io.batch_w.Write(batch);
   }
+  batch_step = static_cast<int64_t>(batch.step());
 }
 
 void SimNode::Impl::UnregisterState(int i, uint32_t epoch) {
@@ -102,7 +103,35 @@ void SimNode::Impl::PublishTiming(bool leaving) {
   t.hears(agent.members.HeardNow(now));
   t.members(ownership::QuorumGuard::Members(agent.members));
   io.timing_w.Write(t);
+  last_timing = std::move(t);
+  timing_written = true;
   last_timing_publish = Clock::now();
+}
+
+// The peers read a running node's progress from its batches too (receive.cc, ProcessBatches: a
+// batch of step s means step s - 1 completed), so a NodeTiming at the end of every step would
+// mostly repeat it to them; each one costs a reliable write to every peer, the peers' receive
+// threads and their liveliness timers. It goes out at every step while some other subscriber
+// reads NodeTiming (dsim status, the bridge, a recorder: more readers matched than this node's
+// own and its peers'), as ModalState does. Otherwise only where the batch did not carry the
+// news: no batch at this step (no moving objects, yielded, frozen), lock-step (every node waits
+// for every step), a change in what else it says (objects, yielded, the nodes heard, the
+// members), or kTimingPeriodS since the last one (the load balance, liveliness); a node that
+// waits at its gate while a peer may wait for it publishes its step at once (WaitStep).
+void SimNode::Impl::MaybePublishTiming() {
+  if (opt.sync || !timing_written || batch_step != world->step() ||
+      Since(last_timing_publish) >= kTimingPeriodS ||
+      last_timing.objects() != static_cast<uint32_t>(OwnedCount()) ||
+      last_timing.yielded() != agent.quorum.yielded()) {
+    PublishTiming();
+    return;
+  }
+  int32_t sim_node_readers = 1;  // its own
+  for (const auto& [id, p] : agent.members.peers()) sim_node_readers += p.seen ? 1 : 0;
+  const auto now = Clock::now();
+  if (io.TimingReaders() > sim_node_readers || last_timing.hears() != agent.members.HeardNow(now) ||
+      last_timing.members() != ownership::QuorumGuard::Members(agent.members))
+    PublishTiming();
 }
 
 void SimNode::Impl::PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to,

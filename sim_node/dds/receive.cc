@@ -79,7 +79,12 @@ void SimNode::Impl::ProcessBatches() {
       const StateSource source = Source(infos[k]);
       const bool from_owner = agent.members.IsParticipantOf(b.node_id(), source.participant);
       ownership::Peer* p = agent.members.Find(b.node_id());
-      if (p && from_owner) p->live_states = true;
+      if (p && from_owner) {
+        p->live_states = true;
+        // Its step s is under way: s - 1 is completed, which its NodeTiming, written less
+        // often than every step (MaybePublishTiming), may not have said yet. The gate reads it.
+        if (p->seen && p->alive && b.step() > 0) p->step = std::max(p->step, b.step() - 1);
+      }
       for (const ModalState& m : b.states()) {
         if (m.owner_node() != b.node_id() || m.step() != b.step()) {
           Reject("ModalStateBatch.inconsistent",

@@ -186,7 +186,7 @@ int SimNode::Impl::Run() {
       if (Owns(i)) meter.AddObjectCost(i, world->body(i).cost_s);
     }
     const double cpu_timing = ThreadCpuS();
-    PublishTiming();
+    MaybePublishTiming();
     cpu_parts.publish += ThreadCpuS() - cpu_timing;
     ++done;
     total_iter += compute;

@@ -129,6 +129,14 @@ struct SimNode::Impl {
   Clock::time_point last_metrics_flush;
   Clock::time_point start_time;
   Clock::time_point last_timing_publish;
+  // NodeTiming's cadence (publish.cc, MaybePublishTiming): a running node's batches tell its
+  // peers its progress (a batch of step s: step s - 1 completed), so its NodeTiming goes out
+  // at the end of a step only where they do not: no batch at that step, something else in it
+  // changed, lock-step, before the node waits, or kTimingPeriodS since the last one.
+  static constexpr double kTimingPeriodS = 0.05;
+  int64_t batch_step = -1;  // the step of the latest ModalStateBatch written
+  NodeTiming last_timing;   // the latest NodeTiming written (its step: completed then)
+  bool timing_written = false;
 
   explicit Impl(const SimNodeOptions& o)
       : opt(o),
@@ -148,6 +156,8 @@ struct SimNode::Impl {
   }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
+  // Whether a peer may be waiting at its gate for the step this node completed (WaitStep).
+  bool PeerMayWaitForMe() const;
 
   // publish.cc
   void PublishSpec(int i);
@@ -158,6 +168,8 @@ struct SimNode::Impl {
   // ModalStateBatch chunks of at most MODAL_STATE_BATCH_MAX states.
   void PublishStepStates(int32_t readers);
   void PublishTiming(bool leaving = false);
+  // At the end of a step: PublishTiming where the step's batch did not carry the news.
+  void MaybePublishTiming();
   void PublishOwnership(int i, uint32_t kind, uint32_t from, uint32_t to, uint32_t epoch);
   void PublishNegotiation(int i, uint32_t kind, uint32_t from, uint32_t to, uint64_t step,
                           double cost_s);
