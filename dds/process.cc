@@ -1,20 +1,49 @@
 #include "dds/process.h"
 
+#include <fcntl.h>
+#include <poll.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <mutex>
 
 namespace dsim::dds {
 namespace {
 std::atomic<bool> g_stop_requested{false};
-extern "C" void OnStopSignal(int) { g_stop_requested = true; }
+// A stop request also makes this pipe readable (the handler writes a byte that nobody reads
+// until the next StopSignals), which wakes every StopForwarder at once: they block on it
+// instead of polling the flag.
+int g_stop_pipe[2] = {-1, -1};
+
+void OpenStopPipe() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (::pipe2(g_stop_pipe, O_CLOEXEC | O_NONBLOCK) != 0) g_stop_pipe[0] = g_stop_pipe[1] = -1;
+  });
+}
+
+extern "C" void OnStopSignal(int) {
+  g_stop_requested = true;
+  if (g_stop_pipe[1] >= 0) {
+    const int saved = errno;
+    const char byte = 1;
+    [[maybe_unused]] const ssize_t n = ::write(g_stop_pipe[1], &byte, 1);
+    errno = saved;
+  }
+}
 }  // namespace
 
 StopSignals::StopSignals() {
+  OpenStopPipe();
   g_stop_requested = false;
+  char drain[64];
+  while (g_stop_pipe[0] >= 0 && ::read(g_stop_pipe[0], drain, sizeof drain) > 0) {
+  }
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
 }
@@ -26,16 +55,32 @@ StopSignals::~StopSignals() {
 
 bool StopRequested() { return g_stop_requested; }
 
-StopForwarder::StopForwarder(std::function<void()> stop)
-    : thread_([this, stop = std::move(stop)] {
-        while (!g_stop_requested && !done_)
-          std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        if (g_stop_requested) stop();
-      }) {}
+StopForwarder::StopForwarder(std::function<void()> stop) {
+  OpenStopPipe();
+  if (::pipe2(done_pipe_, O_CLOEXEC | O_NONBLOCK) != 0) done_pipe_[0] = done_pipe_[1] = -1;
+  thread_ = std::thread([this, stop = std::move(stop)] {
+    while (!g_stop_requested && !done_) {
+      if (g_stop_pipe[0] < 0 || done_pipe_[0] < 0) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));  // no pipe: poll the flag
+        continue;
+      }
+      pollfd fds[2] = {{g_stop_pipe[0], POLLIN, 0}, {done_pipe_[0], POLLIN, 0}};
+      ::poll(fds, 2, 1000);
+    }
+    if (g_stop_requested) stop();
+  });
+}
 
 StopForwarder::~StopForwarder() {
   done_ = true;
+  if (done_pipe_[1] >= 0) {
+    const char byte = 1;
+    [[maybe_unused]] const ssize_t n = ::write(done_pipe_[1], &byte, 1);
+  }
   thread_.join();
+  for (int fd : done_pipe_) {
+    if (fd >= 0) ::close(fd);
+  }
 }
 
 Process::Process(std::string name, const std::string& description)

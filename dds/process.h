@@ -49,8 +49,9 @@ class StopSignals {
 // Whether SIGINT or SIGTERM came since a StopSignals was made.
 bool StopRequested();
 
-// Calls `stop` (in its own thread, within 5 ms) once StopRequested(), for a node whose Run()
-// returns on Stop(); joined on destruction, whatever happened.
+// Calls `stop` (in its own thread, as soon as the signal's handler has run) once
+// StopRequested(), for a node whose Run() returns on Stop(); joined on destruction, whatever
+// happened. Its thread sleeps until a stop request or its destruction (no polling).
 class StopForwarder {
  public:
   explicit StopForwarder(std::function<void()> stop);
@@ -60,6 +61,7 @@ class StopForwarder {
 
  private:
   std::atomic<bool> done_{false};
+  int done_pipe_[2] = {-1, -1};  // written on destruction: wakes the thread
   std::thread thread_;
 };
 
