@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # MusicWorld live: the kit of scenes/musicworld_live.yaml on 2 sim_nodes, a predictor_node for the
 # pointer's sensor 3 (and, with --drummers, the two synthetic drummers on sensors 1 and 2 with
-# their predictors), sound_node (the WAV, and with --play the machine's audio device) and
+# their predictors), sound_node (into drums.wav, or with --play DEVICE on that ALSA device as it
+# goes: "default" is the machine's sound, "null" a sink for a machine without a card) and
 # dsim bridge, whose page plays every sound in the browser and turns the pointer over the kit
 # into sensor 3's samples. Prints the page's URL (JSON line {"event":"live","url":...}) and runs
 # until Ctrl-C (or --seconds).
 # Usage: launch_scripts/live.sh [--drummers] [--seconds S] [--port P] [--address A --token FILE]
-#        [--play] [--domain N]
-# Outputs (logs, drums.wav, sounds.jsonl) go to $DSIM_LIVE_OUT (default live_out/).
+#        [--play DEVICE] [--domain N]
+# Outputs (logs, drums.wav without --play, sounds.jsonl) go to $DSIM_LIVE_OUT (default live_out/).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 seconds=0 domain=$(( 20 + $$ % 200 )) port=8765 address=127.0.0.1 drummers=0 play=() token=()
@@ -18,9 +19,10 @@ while [ $# -gt 0 ]; do
     --port) port=$2; shift 2 ;;
     --address) address=$2; shift 2 ;;
     --token) token=(--token "$2"); shift 2 ;;
-    --play) play=(--play); shift ;;
+    --play) [ $# -ge 2 ] || { echo "live.sh: --play needs a device (default, null, hw:0)" >&2; exit 2; }
+      play=(--play "$2"); shift 2 ;;
     --domain) domain=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "live.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,9 +46,13 @@ for s in "${sensors[@]}"; do
 done
 duration=()
 [ "$seconds" != 0 ] && duration=(--duration "$seconds")
-"$DSIM_BIN/sound_node" --out "$out/drums.wav" --log "$out/sounds.jsonl" "${play[@]}" "${duration[@]}" "${common[@]}" \
+# To the device as it goes (nothing kept: a live session may last hours), else into the WAV.
+wav=(--out "$out/drums.wav")
+[ ${#play[@]} -gt 0 ] && wav=()
+"$DSIM_BIN/sound_node" "${wav[@]}" --log "$out/sounds.jsonl" "${play[@]}" "${duration[@]}" "${common[@]}" \
   2>"$out/sound_node.log" &
-pids+=($!)
+sound=$!
+pids+=($sound)
 "$DSIM_BIN/dsim" bridge --port "$port" --address "$address" --scene "$scene" --client-sensors 3 "${token[@]}" \
   "${duration[@]}" "${common[@]}" >"$out/bridge.jsonl" 2>"$out/bridge.log" &
 bridge=$!
@@ -57,6 +63,7 @@ for _ in $(seq 100); do
   sleep 0.1
 done
 grep -q '"event":"listening"' "$out/bridge.jsonl" || { echo "live.sh: dsim bridge did not listen within 60 s" >&2; exit 1; }
+kill -0 "$sound" 2>/dev/null || { echo "live.sh: sound_node exited: $(tail -2 "$out/sound_node.log")" >&2; exit 1; }
 listen_port=$(sed -n 's/.*"event":"listening".*"port":\([0-9]*\).*/\1/p' "$out/bridge.jsonl" | head -1)
 host=$address
 [ "$host" = 0.0.0.0 ] && host=$(hostname -I 2>/dev/null | awk '{print $1}')

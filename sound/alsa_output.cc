@@ -23,7 +23,8 @@ AlsaOutput::AlsaOutput(const std::string& device, int rate_hz, double latency_s)
     throw std::invalid_argument("the audio latency must be in [0.005, 1] s, got " +
                                 std::to_string(latency_s));
   if (device.empty()) throw std::invalid_argument("no audio device named");
-  if (const int err = snd_pcm_open(&pcm_, device.c_str(), SND_PCM_STREAM_PLAYBACK, SND_PCM_NONBLOCK);
+  if (const int err =
+          snd_pcm_open(&pcm_, device.c_str(), SND_PCM_STREAM_PLAYBACK, SND_PCM_NONBLOCK);
       err < 0) {
     pcm_ = nullptr;
     throw AlsaError(device, "cannot open it for playback", err);
@@ -73,12 +74,37 @@ void AlsaOutput::Pump(const Timeline& timeline, double now_s) {
   // More than two latencies behind: the device's clock is slower than the wall clock, or the
   // process was not scheduled; skip what is late so that the next sounds play on time.
   const int64_t late_limit = static_cast<int64_t>(2 * latency_s_ * rate_);
+  if (!started_) {
+    // The device starts at the first call: the frames before it are not the device's to play.
+    started_ = true;
+    next_frame_ = std::max<int64_t>(next_frame_, due - static_cast<int64_t>(latency_s_ * rate_));
+  }
   if (due - next_frame_ > late_limit) {
     const int64_t skip = due - next_frame_ - late_limit / 2;
     dropped_ += skip;
     next_frame_ += skip;
   }
   WriteUpTo(timeline, due);
+}
+
+int64_t AlsaOutput::Rewind(int64_t frame) {
+  const int64_t want = next_frame_ - std::max<int64_t>(frame, 0);
+  if (want <= 0) return next_frame_;
+  const snd_pcm_sframes_t can = snd_pcm_rewindable(pcm_);
+  if (can <= 0) return next_frame_;
+  const snd_pcm_sframes_t got =
+      snd_pcm_rewind(pcm_, static_cast<snd_pcm_uframes_t>(std::min<int64_t>(want, can)));
+  if (got > 0) {
+    next_frame_ -= got;
+    written_ -= got;
+    rewound_ += got;
+  }
+  return next_frame_;
+}
+
+int64_t AlsaOutput::ChangeableFrom() {
+  const snd_pcm_sframes_t can = snd_pcm_rewindable(pcm_);
+  return next_frame_ - std::max<snd_pcm_sframes_t>(can, 0);
 }
 
 void AlsaOutput::Finish(const Timeline& timeline) {

@@ -62,6 +62,7 @@ void Player::Advance(int64_t now_ns) {
     const double scheduled_t = (r.scheduled_ns - start_ns_) * 1e-9;
     const double t = std::max(scheduled_t, floor_s_);
     timeline_.AddStrike(t, r.instrument, r.strike_velocity);
+    earliest_added_s_ = std::min(earliest_added_s_, t);
     ++played_;
     if (t > scheduled_t) ++played_late_;
     log_.push_back({{"event", "played"},

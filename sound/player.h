@@ -4,10 +4,12 @@
 // into the timeline (t = 0 at the player's start); a cancellation that arrives before the
 // release silences it, one that arrives later is too late (logged, the sound stays). Sounds
 // scheduled before the player's start, or more than kMaxAheadS ahead, are refused. A real-time
-// output that has already played the timeline up to some time says so (PlayNoEarlierThan): a
-// sound released for an earlier time starts then instead, logged with how late it is.
+// output learns where the timeline changed (TakeEarliestAdded) and says up to when it can no
+// longer change what is heard (PlayNoEarlierThan): a sound released for an earlier time starts
+// then instead, logged with how late it is.
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -45,6 +47,13 @@ class Player {
   // earlier time starts at t_s.
   void PlayNoEarlierThan(double t_s) { floor_s_ = std::max(floor_s_, t_s); }
   double release_s() const { return release_s_; }
+  // The earliest time (s from the start) at which a sound was put into the timeline since the
+  // last call, +infinity if none: what a real-time output has to write again from.
+  double TakeEarliestAdded() {
+    const double t = earliest_added_s_;
+    earliest_added_s_ = std::numeric_limits<double>::infinity();
+    return t;
+  }
 
   const Timeline& timeline() const { return timeline_; }
   Timeline& timeline() { return timeline_; }
@@ -64,6 +73,7 @@ class Player {
   int64_t start_ns_;
   double release_s_;
   double floor_s_ = 0;
+  double earliest_added_s_ = std::numeric_limits<double>::infinity();
   Timeline timeline_;
   std::map<uint64_t, Pending> pending_;
   std::map<uint64_t, bool> done_;  // event id -> played (true) or cancelled (false)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fstream>
 #include <stdexcept>
@@ -45,20 +46,23 @@ struct SoundNode::Impl {
                                        : std::make_unique<sound::AlsaOutput>(
                                              opt.play_device, kRateHz, opt.play_latency_s)),
         start_ns(RealtimeNowNs()),
-        // With a device, a sound must be in the timeline before its first frame is written.
-        player(start_ns, kRateHz, sound::Player::kReleaseS + (output ? output->latency_s() : 0.0)) {
-  }
+        player(start_ns, kRateHz) {}
 
-  // The device's frames due by now; what it has played is no longer the timeline's to change,
-  // and without a WAV to write it is forgotten.
+  // The device's frames due by now. A sound released since the last call whose frames were
+  // written already (the device is a latency ahead, the release 5 ms) has them taken back and
+  // written again; what the device can no longer take back is no longer the timeline's to
+  // change (a sound released for it starts after it), and without a WAV to write it is
+  // forgotten.
   void Play() {
     if (!output) return;
+    if (const double t = player.TakeEarliestAdded(); std::isfinite(t))
+      output->Rewind(static_cast<int64_t>(std::floor(t * kRateHz)));
     output->Pump(player.timeline(), (RealtimeNowNs() - start_ns) * 1e-9);
-    const int64_t played = output->next_frame();
-    player.PlayNoEarlierThan(static_cast<double>(played) / kRateHz);
-    if (opt.out_wav.empty() && played - static_cast<int64_t>(player.timeline().first_frame()) >
-                                   static_cast<int64_t>(kRateHz)) {
-      player.timeline().DiscardBefore(static_cast<size_t>(played));
+    const int64_t fixed = output->ChangeableFrom();
+    player.PlayNoEarlierThan(static_cast<double>(fixed) / kRateHz);
+    if (opt.out_wav.empty() &&
+        fixed - static_cast<int64_t>(player.timeline().first_frame()) > kRateHz) {
+      player.timeline().DiscardBefore(static_cast<size_t>(fixed));
     }
   }
 
@@ -162,6 +166,7 @@ nlohmann::json SoundNode::summary() const {
                  {"latency_s", g.output->latency_s()},
                  {"frames_written", g.output->frames_written()},
                  {"frames_dropped", g.output->frames_dropped()},
+                 {"frames_rewound", g.output->frames_rewound()},
                  {"underruns", g.output->underruns()}};
   }
   return j;

@@ -3,8 +3,8 @@
 // test can run it in-process beside its own writers.
 //
 // Plays the SoundEvents of a world (MusicWorld) into a timeline whose t = 0 is the node's
-// construction: every scheduled sound is released before its time (sound::Player::kReleaseS,
-// and with an audio device its latency more) and synthesised at that time; a sound cancelled
+// construction: every scheduled sound is released sound::Player::kReleaseS before its time and
+// synthesised at that time; a sound cancelled
 // before its release makes no sound, one cancelled later is logged as too late. An event of an
 // unknown kind or instrument, or one the player refuses (before the start, too far ahead, a bad
 // strike velocity), is dropped, counted per reason and logged once.
@@ -12,8 +12,10 @@
 // The timeline goes to a WAV file (out_wav), written at the end (duration_s, or Stop()), at
 // least duration_s long, and/or as it is due to an ALSA device (play_device, as
 // sound::AlsaOutput: frame k written k / rate - play_latency_s after the start, heard about
-// then). With a device and no WAV the timeline is forgotten as it is played. At the end the
-// log of what was played, cancelled or cancelled too late is written.
+// then; the frames of a sound released after they were written are taken back and written
+// again, where the device allows it, else the sound starts at the first frame it can still
+// change: played_late). With a device and no WAV the timeline is forgotten as it is played. At the
+// end the log of what was played, cancelled or cancelled too late is written.
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -53,7 +55,8 @@ class SoundNode {
 
   // played, played_late (after their time: released too late for the device), cancelled,
   // cancel_too_late, rejected (by reason), wav_s, and with a device "play" (device,
-  // latency_s, frames_written, frames_dropped, underruns). Complete once Run() has returned.
+  // latency_s, frames_written, frames_dropped, frames_rewound, underruns). Complete once Run()
+  // has returned.
   nlohmann::json summary() const;
 
  private:

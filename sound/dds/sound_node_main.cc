@@ -1,12 +1,11 @@
 // sound_node [--out FILE.wav] [--play DEVICE [--play-latency S]] [--log FILE.jsonl]
 //            [--duration S] [--domain N]
 // Plays the SoundEvents of a world (MusicWorld): every scheduled sound is released 5 ms before
-// its time (with --play, the device's latency more) and synthesised into the timeline at that
-// time (t = 0 at start-up); a sound cancelled before its release makes no sound. With --play
-// the timeline goes to the ALSA device as it is due ("default": the machine's sound; "null":
-// none); with --out the WAV is written at the end (--duration, SIGINT or SIGTERM), with the
-// JSON-lines log of what was played, cancelled or cancelled too late; see
-// sound/dds/sound_node.h.
+// its time and synthesised into the timeline at that time (t = 0 at start-up); a sound cancelled
+// before its release makes no sound. With --play the timeline goes to the ALSA device as it is due
+// ("default": the machine's sound; "null": none); with --out the WAV is written at the end
+// (--duration, SIGINT or SIGTERM), with the JSON-lines log of what was played, cancelled or
+// cancelled too late; see sound/dds/sound_node.h.
 #include <CLI/CLI.hpp>
 
 #include "dds/process.h"

@@ -87,6 +87,32 @@ TEST(AlsaOutput, DropsWhatIsMoreThanTwoLatenciesLateSoThatTheRestPlaysOnTime) {
     ASSERT_EQ(got[k], Pcm16(t.At(k - 882 + 44100))) << "frame " << k;
 }
 
+TEST(AlsaOutput, TakesBackFramesNotYetPlayedSoThatALateAdditionSoundsInTime) {
+  const std::string raw = TmpPath("rewound.raw");
+  Timeline t(kRate);
+  t.ExtendTo(0.05);
+  {
+    AlsaOutput out("file:'" + raw + "',raw", kRate, 0.02);
+    out.Pump(t, 0.0);  // frames 0 .. 881: silence
+    EXPECT_EQ(out.next_frame(), 882);
+    // A strike at 10 ms (frame 441), added after its frames went out: taken back from there.
+    EXPECT_LE(out.ChangeableFrom(), 441);
+    t.AddStrike(0.01, Instrument::kSnare, kFullStrikeSpeed);
+    EXPECT_EQ(out.Rewind(441), 441);
+    EXPECT_EQ(out.frames_rewound(), 441);
+    out.Pump(t, 0.0);  // frames 441 .. 881 again, now with the strike
+    EXPECT_EQ(out.next_frame(), 882);
+    // Nothing later than what was written is taken back.
+    EXPECT_EQ(out.Rewind(5000), 882);
+    out.Finish(t);
+  }
+  const std::vector<int16_t> got = ReadRaw(raw);
+  ASSERT_EQ(got.size(), t.end_frame());
+  for (size_t k = 0; k < got.size(); ++k) ASSERT_EQ(got[k], Pcm16(t.At(k))) << "frame " << k;
+  EXPECT_EQ(got[440], 0);
+  EXPECT_NE(got[441 + 20], 0);
+}
+
 TEST(AlsaOutput, FollowsTheWallClockOnTheNullDevice) {
   const Timeline t = TwoStrikes();
   AlsaOutput out("null", kRate, 0.02);

@@ -140,7 +140,9 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
 }
 
 // With an audio device (alsa-lib's file device: the null sink, its frames also written to a
-// file) the device plays what goes into the WAV, as it goes, sample for sample.
+// file) the device plays what goes into the WAV, as it goes, sample for sample: a sound released
+// 5 ms before its time, whose frames went out a latency (here 0.25 s) ahead, has them taken back
+// and written again, so it starts on time; the cancelled one makes no sound.
 TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
   const std::string dir =
       std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_play_" + std::to_string(::getpid());
@@ -149,7 +151,8 @@ TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
   o.out_wav = dir + "/out.wav";
   o.log_path = dir + "/log.jsonl";
   o.play_device = "file:'" + dir + "/out.raw',raw";
-  // A long buffer: the node would drop frames only if it stalled for two of them (0.5 s).
+  // A long buffer: the node would drop frames only if it stalled for two of them (0.5 s); the
+  // hit's frames have gone out when it is released.
   o.play_latency_s = 0.25;
   o.duration_s = 1.5;
   o.domain = Domain() + 1;
@@ -192,13 +195,18 @@ TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
   ASSERT_TRUE(s.contains("play"));
   EXPECT_EQ(s["play"]["frames_dropped"], 0);
   EXPECT_EQ(s["play"]["underruns"], 0);
+  EXPECT_GT(s["play"]["frames_rewound"].get<int64_t>(), 0);
   const sound::Timeline wav = sound::ReadWav(o.out_wav);
-  EXPECT_EQ(s["play"]["frames_written"].get<int64_t>(), static_cast<int64_t>(wav.end_frame()));
   std::ifstream in(dir + "/out.raw", std::ios::binary);
   const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(raw.size(), 2 * wav.end_frame());
+  EXPECT_EQ(s["play"]["frames_written"].get<int64_t>(), static_cast<int64_t>(raw.size() / 2));
+  // The device started with the node's loop, a little after t = 0 (well before the hit): from
+  // there on it has the WAV's frames.
+  ASSERT_LE(raw.size(), 2 * wav.end_frame());
+  const size_t skipped = wav.end_frame() - raw.size() / 2;
+  EXPECT_LT(skipped, static_cast<size_t>(0.5 * 44100));
   const std::string wav_bytes = sound::WavBytes(wav);
-  EXPECT_TRUE(raw == wav_bytes.substr(44)) << "the device's frames differ from the WAV's";
+  EXPECT_TRUE(raw == wav_bytes.substr(44 + 2 * skipped)) << "the device's frames differ";
   EXPECT_GT(wav.Rms(0.9, 1.0), 0.05);  // the tom is in both
 }
 
