@@ -165,5 +165,28 @@ TEST(DemoScript, RunsMusicWorldAndPrintsWhereEverythingIs) {
   EXPECT_EQ(stats["sensors"], 2);
 }
 
+TEST(LiveScript, PlaysTheDrummersOnTheNullAudioDeviceAndPrintsThePagesUrl) {
+  // The live world with the synthetic drummers for 5 s, sound_node on alsa-lib's null device
+  // (a machine without a sound card): the page's URL is printed, the drums are played on the
+  // device as they come and no WAV is kept.
+  const std::string dir = TempDir("live");
+  const std::string cmd =
+      Env() + "DSIM_LIVE_OUT=" + dir + " bash " + Source("launch_scripts/live.sh") +
+      " --drummers --play null --seconds 5 --port 0 --domain " +
+      std::to_string(10 + (::getpid() + 53) % 211) + " > " + dir + "/out.json 2> " + dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
+  EXPECT_EQ(j["event"], "live");
+  EXPECT_EQ(j["url"].get<std::string>().rfind("http://127.0.0.1:", 0), 0u) << j;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/drums.wav"));
+  int played = 0;
+  for (const auto& line : ReadLines(dir + "/sounds.jsonl"))
+    played += nlohmann::json::parse(line)["event"] == "played";
+  // Two drummers at 2-4 strokes a second each, from 1.5 s on.
+  EXPECT_GE(played, 4);
+  const std::string log = ReadFile(dir + "/sound_node.log");
+  EXPECT_NE(log.find("\"device\":\"null\""), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace dsim::test
