@@ -104,11 +104,17 @@ Admission RemoteStates::Admit(const ModalState& m, const StateSource& src, const
     out.kind = Admission::kOlder;
     return out;
   }
-  candidate.valid = true;
-  candidate.step = m.step();
-  candidate.epoch = m.epoch();
-  candidate.written_ns = src.source_ns;
-  std::swap(r, candidate);
+  // The fixed-size parts copied, the amplitudes' buffers exchanged (no allocation).
+  r.valid = true;
+  r.step = m.step();
+  r.epoch = m.epoch();
+  r.written_ns = src.source_ns;
+  r.state.p_WB = candidate.state.p_WB;
+  r.state.q_WB = candidate.state.q_WB;
+  r.state.v_WB = candidate.state.v_WB;
+  r.state.w_WB = candidate.state.w_WB;
+  r.state.modes.swap(candidate.state.modes);
+  r.state.mode_rates.swap(candidate.state.mode_rates);
   last_state_heard_ = Clock::now();
   out.kind = new_claim ? Admission::kNewClaim : Admission::kAccepted;
   return out;
