@@ -94,10 +94,13 @@ export class DrumAudio {
     if (this.entries.length > LOG_MAX) this.entries.shift();
   }
 
-  // A SoundEvent (decoded: event_id BigInt, kind 1 scheduled / 2 cancelled).
-  onSoundEvent(e) {
+  // A SoundEvent (decoded: event_id BigInt, kind 1 scheduled / 2 cancelled) and its writer's
+  // source time (BigInt ns, the Message Data timestamp): the entries carry pathMs, its age here.
+  onSoundEvent(e, timestampNs) {
     const id = e.event_id.toString();
-    if (e.kind === 2) { this.cancel(id); return; }
+    const pathMs = timestampNs !== undefined && this.clock.known
+      ? Number(this.clock.toServerNs(performance.now()) - BigInt(timestampNs)) / 1e6 : null;
+    if (e.kind === 2) { this.cancel(id, pathMs); return; }
     if (e.kind !== 1 || this.known.has(id)) return;
     this.known.add(id);
     if (this.known.size > 4 * LOG_MAX) this.known = new Set([...this.known].slice(-LOG_MAX));
@@ -119,24 +122,28 @@ export class DrumAudio {
     source.connect(gain).connect(this.master);
     source.start(when);
     const entry = { ...base, kind: 'scheduled', when, perfMs: late ? nowPerf : perfMs, scheduledPerfMs: perfMs,
-      aheadMs: perfMs - nowPerf, late, gain: gain.gain.value, ctxNow: this.ctx.currentTime };
+      aheadMs: perfMs - nowPerf, late, gain: gain.gain.value, ctxNow: this.ctx.currentTime, pathMs };
     this.log(entry);
     const p = { source, when, entry };
     source.onended = () => { this.pending.delete(id); };
     this.pending.set(id, p);
   }
 
-  cancel(id) {
+  cancel(id, pathMs = null) {
     const p = this.pending.get(id);
-    if (!p) return;
+    if (!p) {
+      // After its sound ended, or of a sound never played here.
+      if (this.known.has(id)) this.log({ event_id: id, kind: 'cancel_too_late', ended: true, pathMs });
+      return;
+    }
     const now = this.ctx.currentTime;
     if (!p.started && now < p.when) {
       p.source.stop();  // before its start: it never sounds
       p.stopped = true;
       this.pending.delete(id);
-      this.log({ ...p.entry, kind: 'stopped', ctxNow: now, beforeMs: (p.when - now) * 1000 });
+      this.log({ ...p.entry, kind: 'stopped', ctxNow: now, beforeMs: (p.when - now) * 1000, cancelPathMs: pathMs });
     } else {
-      this.log({ ...p.entry, kind: 'cancel_too_late', ctxNow: now });
+      this.log({ ...p.entry, kind: 'cancel_too_late', ctxNow: now, cancelPathMs: pathMs });
     }
   }
 

@@ -28,6 +28,11 @@ export const TOPICS = ['ModalState', 'ObjectSpec', 'NodeTiming', 'Ownership', 'S
 // The view is drawn at most this often: a software renderer's frame takes the thread the
 // sound's messages need.
 const VIEW_MS = 33;
+// A page whose latest state is older than BEHIND_MS when it applies it has fallen behind the
+// messages (a busy machine): it draws only every BEHIND_VIEW_MS until it has caught up, so that
+// the sound's messages are not queued behind frames (seconds, on a loaded 2-core machine).
+const BEHIND_MS = 100;
+const BEHIND_VIEW_MS = 500;
 // A sound of the pointer's stick is timed against the head crossing nearest it within this.
 const MATCH_WINDOW_MS = 150;
 const PANEL_MS = 250;
@@ -50,7 +55,10 @@ let dataAgeMs = NaN;
 
 function onMessage(topic, m, timestampNs) {
   const now = Date.now();
-  if (topic === 'ModalState') dataAgeMs = now - Number(timestampNs / 1000000n);
+  if (topic === 'ModalState') {
+    dataAgeMs = clock.known ? performance.now() - clock.toPerfMs(timestampNs)
+      : now - Number(timestampNs / 1000000n);
+  }
   switch (topic) {
     case 'ModalState': world.applyModalState(m, now); break;
     case 'ObjectSpec': world.applyObjectSpec(m); break;
@@ -59,7 +67,7 @@ function onMessage(topic, m, timestampNs) {
     case 'PredictedPose': world.applyPredictedPose(m); break;
     case 'SoundEvent':
       world.applySoundEvent(m, now);
-      audio.onSoundEvent(m);
+      audio.onSoundEvent(m, timestampNs);
       break;
     case '/dsim/kit':
       kit = m;
@@ -158,9 +166,17 @@ view.canvas.addEventListener('pointerup', (e) => {
 
 let lastPanel = -Infinity;
 let lastView = -Infinity;
+let framesShed = 0;  // frames of VIEW_MS not drawn because the page was behind
+let lastShed = -Infinity;
 function frame() {
   const now = Date.now();
-  if (now - lastView >= VIEW_MS) {
+  const behind = Number.isFinite(dataAgeMs) && dataAgeMs > BEHIND_MS;
+  const viewMs = behind ? BEHIND_VIEW_MS : VIEW_MS;
+  if (behind && now - lastView < viewMs && now - Math.max(lastView, lastShed) >= VIEW_MS) {
+    ++framesShed;
+    lastShed = now;
+  }
+  if (now - lastView >= viewMs) {
     view.update(now, paused);
     lastView = now;
   }
@@ -197,6 +213,7 @@ window.dsimViewer = {
   get connected() { return client.connected; },
   get paused() { return paused; },
   dataAgeMs: () => dataAgeMs,
+  framesShed: () => framesShed,
   messages: () => Object.fromEntries(client.counts),
   errors: () => [...errors, ...audio.errors],
   rejected: () => world.rejected,

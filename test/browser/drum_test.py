@@ -15,9 +15,10 @@ with Web Audio allowed to start (--autoplay-policy=no-user-gesture-required) and
      source started for a sound that was cancelled;
   2. with --drummers S: the two synthetic drummers (sensors 1, 2) and sound_node for S seconds:
      the page starts a source for >= 95 % of the sounds sound_node plays and for none it cancels.
-Prints one JSON line of the figures, with the targets it missed (`targets_missed`): a benchmark,
-it exits 1 only when it could not run, and 77 (skipped) when Chromium, chromedriver or Selenium
-is missing.
+Prints one JSON line of the figures, with the targets it missed (`targets_missed`), per run
+(--runs N: N runs, each with its own processes and browser, then a line {"summary": ...} of the
+figures' medians, least and greatest values): a benchmark, it exits 1 only when it could not run,
+and 77 (skipped) when Chromium, chromedriver or Selenium is missing.
 """
 import argparse
 import json
@@ -127,6 +128,8 @@ def run(args, procs, state):
     lat = js('return dsimViewer.latencies()')
     pad = js('return dsimViewer.padSamples()')
     intervals = drive['intervals']
+    with open(os.path.join(args.work, 'page.json'), 'w') as f:
+        json.dump({'strokes': strokes, 'crossings': crossings, 'audio': audio, 'latencies': lat}, f)
     hits = [s for s in strokes if not s['feint']]
     feints = [s for s in strokes if s['feint']]
     started = [e for e in audio if e['kind'] == 'started' and e['sensor_id'] == 3]
@@ -141,6 +144,7 @@ def run(args, procs, state):
         'latency_ms_median': median(timed) if timed else None,
         'latency_ms_p10_p90': [sorted(timed)[int(0.1 * len(timed))], sorted(timed)[int(0.9 * len(timed))]] if timed else None,
         'sounds_unmatched': sum(1 for l in lat if l['ms'] is None), 'sounds_at_feints': len(near_feint),
+        'frames_shed_behind': js('return dsimViewer.framesShed()'),
     })
     cancelled = {e['event_id'] for e in audio if e['kind'] in ('stopped', 'cancel_too_late')}
     started_ids = {e['event_id'] for e in audio if e['kind'] == 'started'}
@@ -170,6 +174,8 @@ def run(args, procs, state):
         procs.procs['sound_node'].wait(args.drummers + 60)
         time.sleep(0.5)
         audio = js('return dsimViewer.audioLog()')
+        with open(os.path.join(args.work, 'page_drummers.json'), 'w') as f:
+            json.dump({'audio': audio}, f)
         page_started = {e['event_id'] for e in audio if e['kind'] == 'started' and e['sensor_id'] in (1, 2)}
         played, node_cancelled = set(), set()
         with open(os.path.join(args.work, 'sounds.jsonl')) as f:
@@ -195,6 +201,21 @@ def run(args, procs, state):
     print(json.dumps(figures))
     if args.screenshot:
         driver.save_screenshot(args.screenshot)
+    return figures
+
+
+# The figures summarised over the runs (--runs): their medians, least and greatest values.
+SUMMARISED = ['crossings', 'sounded_share', 'within_20ms_share', 'latency_ms_median', 'sounds_at_feints',
+              'cancelled_but_started', 'page_share', 'page_started_cancelled', 'sample_interval_ms_median']
+
+
+def summary(runs):
+    out = {'runs': len(runs), 'runs_meeting_every_target': sum(1 for r in runs if not r['targets_missed'])}
+    for key in SUMMARISED:
+        xs = [r[key] for r in runs if r.get(key) is not None]
+        if xs:
+            out[key] = {'median': median(xs), 'min': min(xs), 'max': max(xs)}
+    return out
 
 
 def main():
@@ -206,30 +227,37 @@ def main():
     ap.add_argument('--drummers', type=float, default=20, help='seconds of synthetic drummers (0: none)')
     ap.add_argument('--screenshot', help='also save the page here (docs/images/viewer_drums.png)')
     ap.add_argument('--domain', type=int)
+    ap.add_argument('--runs', type=int, default=1, help='run it this many times (fresh processes and browser each) '
+                    'and print the medians last')
     args = ap.parse_args()
     for path, pkg in [(CHROMIUM, 'chromium'), (CHROMEDRIVER, 'chromium-driver')]:
         if not os.access(path, os.X_OK):
             print(f'drum_test: skipped: {path} is missing (apt-get install {pkg})')
             return SKIP
-    shutil.rmtree(args.work, ignore_errors=True)
-    os.makedirs(args.work)
-    procs = Processes(args.work)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit('drum_test: terminated'))
-    state = {'profile': tempfile.mkdtemp(prefix='dsim_drum_chromium_'), 'driver': None}
-    try:
-        run(args, procs, state)
-        return 0
-    except Failure as e:
-        print(f'drum_test: FAILED: {e} (logs in {args.work})', file=sys.stderr)
-        return 1
-    finally:
-        if state['driver'] is not None:
-            try:
-                state['driver'].quit()
-            except Exception as e:  # the browser may be gone already
-                print(f'drum_test: closing the browser: {e}', file=sys.stderr)
-        procs.stop_all()
-        shutil.rmtree(state['profile'], ignore_errors=True)
+    work, runs = args.work, []
+    shutil.rmtree(work, ignore_errors=True)
+    for k in range(args.runs):
+        args.work = work if args.runs == 1 else os.path.join(work, f'run_{k + 1}')
+        os.makedirs(args.work)
+        procs = Processes(args.work)
+        state = {'profile': tempfile.mkdtemp(prefix='dsim_drum_chromium_'), 'driver': None}
+        try:
+            runs.append(run(args, procs, state))
+        except Failure as e:
+            print(f'drum_test: FAILED: {e} (logs in {args.work})', file=sys.stderr)
+            return 1
+        finally:
+            if state['driver'] is not None:
+                try:
+                    state['driver'].quit()
+                except Exception as e:  # the browser may be gone already
+                    print(f'drum_test: closing the browser: {e}', file=sys.stderr)
+            procs.stop_all()
+            shutil.rmtree(state['profile'], ignore_errors=True)
+    if args.runs > 1:
+        print(json.dumps({'summary': summary(runs)}))
+    return 0
 
 
 if __name__ == '__main__':
