@@ -9,8 +9,8 @@
 # --bin DIR: a folder with a sim_node binary (default build/bin); several are run in
 # alternating rounds (e.g. the binary before a change and after it), every N in each round.
 # Prints one JSON object per run ({"bin","nodes","round","cpu_ms_per_world_step",...}) and a
-# summary per binary: the medians of the sum of the nodes' process CPU per world step, and
-# the ratio of each N to N = 1.
+# summary per binary: the medians of the sum of the nodes' process CPU per world step, the
+# ratio of each N to N = 1, and the medians of the wall-clock rate (the slowest node's steps/s).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 nodes_list="1 4" scene=$DSIM_ROOT/scenes/bench_400.yaml steps=300 from_step=50 mode=async
@@ -50,7 +50,7 @@ for r in $(seq 1 "$rounds"); do
         python3 -c 'import json,sys; j=json.load(sys.stdin); j.update(bin=sys.argv[1], round=int(sys.argv[2]), scene=sys.argv[3], mode=sys.argv[4]); print(json.dumps(j))' \
           "$bin" "$r" "$(basename "$scene" .yaml)" "$mode")
       echo "$line" | tee -a "$results"
-      domain=$(( domain + 1 ))
+      domain=$(( domain >= 232 ? 100 : domain + 1 ))  # DDS domain ids end at 232
     done
   done
 done
@@ -65,6 +65,12 @@ for b in dict.fromkeys(r["bin"] for r in runs):
             by_n.setdefault(r["nodes"], []).append(r["cpu_ms_per_world_step"])
     med = {n: {k: round(statistics.median(t[k] for t in ts), 4) for k in ts[0]} for n, ts in by_n.items()}
     entry = {"cpu_ms_per_world_step_median": {str(n): m for n, m in sorted(med.items())}}
+    rates = {}
+    for r in runs:
+        if r["bin"] == b and r.get("world_steps_per_s"):
+            rates.setdefault(r["nodes"], []).append(r["world_steps_per_s"])
+    entry["world_steps_per_s_median"] = {
+        str(n): round(statistics.median(v), 1) for n, v in sorted(rates.items())}
     if 1 in med:
         entry["process_cpu_ratio_to_1_node"] = {
             str(n): round(m["process"] / med[1]["process"], 3) for n, m in sorted(med.items())}

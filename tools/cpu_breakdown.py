@@ -14,6 +14,8 @@ fields of the records), per step:
   own          the rest of the drift and the loads: the owned bodies' own work
   publish      the writes (states, timing)
   other        the rest of the stepping thread (the gate, the metrics, the balancer)
+and the wall-clock rate: steps_per_s per node over the same records, world_steps_per_s the
+slowest node's.
 Usage: tools/cpu_breakdown.py [--from-step 50] METRICS...
 """
 import argparse
@@ -70,6 +72,8 @@ def breakdown(recs, from_step):
     out["remote_vertex_updates_per_step"] = round(
         (end["remote_vertex_updates"] - start["remote_vertex_updates"]) / steps, 2)
     out["objects"] = end.get("objects")
+    wall = end.get("wall_s", 0) - start.get("wall_s", 0)
+    out["steps_per_s"] = round(steps / wall, 1) if wall > 0 else None
     return out
 
 
@@ -87,8 +91,10 @@ def summarize(paths, from_step):
     keys = ["process", "thread", "dds_threads", "receive", "apply_remote", "remote_pairs",
             "broadphase", "own", "publish", "other"]
     total = {k: round(sum(n[k] for n in nodes.values()), 4) for k in keys}
+    rates = [n["steps_per_s"] for n in nodes.values() if n.get("steps_per_s")]
     return {"nodes": len(nodes), "from_step": from_step,
             "cpu_ms_per_world_step": total,
+            "world_steps_per_s": min(rates) if rates else None,
             "per_node": {str(k): v for k, v in sorted(nodes.items())}}
 
 
