@@ -11,6 +11,7 @@
 #include <PredictionEventPubSubTypes.h>
 #include <SoundEventPubSubTypes.h>
 
+#include "common/cpu_clock.h"
 #include "idl/topics.h"
 #include "sim_node/dds/sim_node_impl.h"
 
@@ -165,7 +166,11 @@ void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
   // A node about to wait tells its peers the step it completed where one of them may be
   // waiting for exactly that step (its batches tell it one step late: MaybePublishTiming).
-  if (agent.running && PeerMayWaitForMe()) PublishTiming();
+  if (agent.running && PeerMayWaitForMe()) {
+    const double cpu0 = ThreadCpuS();
+    PublishTiming();
+    cpu_parts.publish += ThreadCpuS() - cpu0;
+  }
   io.wake.WaitFor(timeout_s);
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)
