@@ -147,6 +147,16 @@ export class DrumAudio {
     }
   }
 
+  // Milliseconds from performance.now() nowPerf to the next source due to start (Infinity if
+  // none).
+  msToNextStart(nowPerf) {
+    let next = Infinity;
+    for (const p of this.pending.values()) {
+      if (!p.started && p.entry.perfMs >= nowPerf) next = Math.min(next, p.entry.perfMs - nowPerf);
+    }
+    return next;
+  }
+
   // Sources whose time the context has passed, unstopped, have started.
   advance() {
     if (!this.ctx) return;

@@ -33,6 +33,14 @@ const VIEW_MS = 33;
 // the sound's messages are not queued behind frames (seconds, on a loaded 2-core machine).
 const BEHIND_MS = 100;
 const BEHIND_VIEW_MS = 500;
+// A frame holds the thread longer than its script: with a software renderer (headless
+// Chromium's SwiftShader) the page's timers and messages wait 25-45 ms after each frame drawn,
+// 7 ms at most without them. So no frame is begun while a sound is due to start within the
+// thread's measured hold after a frame (the largest of the last 10) plus QUIET_MARGIN_MS: a
+// cancellation, or a pointer sample of the stroke, that comes then is handled at once. At most
+// QUIET_MAX_MS without a frame.
+const QUIET_MARGIN_MS = 10;
+const QUIET_MAX_MS = 250;
 // A sound of the pointer's stick is timed against the head crossing nearest it within this.
 const MATCH_WINDOW_MS = 150;
 const PANEL_MS = 250;
@@ -168,8 +176,17 @@ let lastPanel = -Infinity;
 let lastView = -Infinity;
 let framesShed = 0;  // frames of VIEW_MS not drawn because the page was behind
 let lastShed = -Infinity;
+let framesHeld = 0;  // frames put off for a sound due to start
+const holds = [];  // ms from a frame's start to the next animation frame, latest last
+let drawnAtPerf = null;
 function frame() {
   const now = Date.now();
+  const perfNow = performance.now();
+  if (drawnAtPerf !== null) {
+    holds.push(perfNow - drawnAtPerf);
+    if (holds.length > 10) holds.shift();
+    drawnAtPerf = null;
+  }
   const behind = Number.isFinite(dataAgeMs) && dataAgeMs > BEHIND_MS;
   const viewMs = behind ? BEHIND_VIEW_MS : VIEW_MS;
   if (behind && now - lastView < viewMs && now - Math.max(lastView, lastShed) >= VIEW_MS) {
@@ -177,8 +194,14 @@ function frame() {
     lastShed = now;
   }
   if (now - lastView >= viewMs) {
-    view.update(now, paused);
-    lastView = now;
+    const hold = holds.length ? Math.max(...holds) : VIEW_MS;
+    if (now - lastView < QUIET_MAX_MS && audio.msToNextStart(perfNow) < hold + QUIET_MARGIN_MS) {
+      ++framesHeld;
+    } else {
+      view.update(now, paused);
+      lastView = now;
+      drawnAtPerf = perfNow;
+    }
   }
   if (now - lastPanel >= PANEL_MS) {
     if (!paused) {
@@ -214,6 +237,9 @@ window.dsimViewer = {
   get paused() { return paused; },
   dataAgeMs: () => dataAgeMs,
   framesShed: () => framesShed,
+  framesHeld: () => framesHeld,
+  setPixelRatio: (r) => view.setPixelRatio(r),
+  frameHoldMs: () => (holds.length ? Math.max(...holds) : null),
   messages: () => Object.fromEntries(client.counts),
   errors: () => [...errors, ...audio.errors],
   rejected: () => world.rejected,

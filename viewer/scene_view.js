@@ -10,6 +10,10 @@ import { deformBody } from './world.js';
 
 const FLASH_MS = 180;
 const SOFTWARE_FPS = 8;
+// A software rasterizer draws one pixel per SOFTWARE_PIXEL_RATIO^-2 CSS pixels: a frame of the
+// drum page at 960 x 600 held the page's thread 40-50 ms at one, 17-22 ms at a half (the sound's
+// messages and the pointer's samples wait behind it).
+const SOFTWARE_PIXEL_RATIO = 0.5;
 
 // The WebGL renderer's name says whether the browser draws in software.
 export function isSoftwareRenderer() {
@@ -33,13 +37,13 @@ export class SceneView {
     this.canvas = canvas;
     // On a software rasterizer (SwiftShader, llvmpipe: a machine without a GPU, a headless
     // browser) every pixel costs CPU time that the page's own thread then waits for: no
-    // multisampling, one pixel per CSS pixel, and at most SOFTWARE_FPS frames per second.
+    // multisampling, SOFTWARE_PIXEL_RATIO, and at most SOFTWARE_FPS frames per second.
     this.software = isSoftwareRenderer();
     this.minFrameMs = this.software ? 1000 / SOFTWARE_FPS : 0;
     this.lastRenderMs = -Infinity;
     this.dirty = true;
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software });
-    this.renderer.setPixelRatio(this.software ? 1 : window.devicePixelRatio);
+    this.renderer.setPixelRatio(this.software ? SOFTWARE_PIXEL_RATIO : window.devicePixelRatio);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0x1d2129);
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 100);
@@ -75,6 +79,12 @@ export class SceneView {
     this.raycaster = new THREE.Raycaster();
     this.resize();
     window.addEventListener('resize', () => this.resize());
+  }
+
+  // Device pixels per CSS pixel (e.g. 1 for a sharp screenshot on a software renderer).
+  setPixelRatio(r) {
+    this.renderer.setPixelRatio(r);
+    this.resize();
   }
 
   resize() {

@@ -106,7 +106,7 @@ def run(args, procs, state):
 
     ev = bridge_listening(procs, 'bridge', 60)
     url = f'http://127.0.0.1:{ev["port"]}/'
-    driver = chromium(webdriver, Service, state['profile'], '960,600', ['--autoplay-policy=no-user-gesture-required'])
+    driver = chromium(webdriver, Service, state['profile'], args.window, ['--autoplay-policy=no-user-gesture-required'])
     state['driver'] = driver
     driver.set_script_timeout(args.seconds + 60)
     driver.get(url)
@@ -144,7 +144,10 @@ def run(args, procs, state):
         'latency_ms_median': median(timed) if timed else None,
         'latency_ms_p10_p90': [sorted(timed)[int(0.1 * len(timed))], sorted(timed)[int(0.9 * len(timed))]] if timed else None,
         'sounds_unmatched': sum(1 for l in lat if l['ms'] is None), 'sounds_at_feints': len(near_feint),
-        'frames_shed_behind': js('return dsimViewer.framesShed()'),
+        # (null from a page without these counters)
+        'frames_shed_behind': js('return dsimViewer.framesShed?.() ?? null'),
+        'frames_held_for_sounds': js('return dsimViewer.framesHeld?.() ?? null'),
+        'frame_hold_ms': js('return dsimViewer.frameHoldMs?.() ?? null'),
     })
     cancelled = {e['event_id'] for e in audio if e['kind'] in ('stopped', 'cancel_too_late')}
     started_ids = {e['event_id'] for e in audio if e['kind'] == 'started'}
@@ -200,6 +203,8 @@ def run(args, procs, state):
     figures['targets_missed'] = problems
     print(json.dumps(figures))
     if args.screenshot:
+        js('dsimViewer.setPixelRatio(1)')  # sharp, where a software renderer draws at a half
+        time.sleep(1.0)
         driver.save_screenshot(args.screenshot)
     return figures
 
@@ -226,6 +231,7 @@ def main():
     ap.add_argument('--seconds', type=float, default=20)
     ap.add_argument('--drummers', type=float, default=20, help='seconds of synthetic drummers (0: none)')
     ap.add_argument('--screenshot', help='also save the page here (docs/images/viewer_drums.png)')
+    ap.add_argument('--window', default='960,600', help='the browser window, W,H pixels')
     ap.add_argument('--domain', type=int)
     ap.add_argument('--runs', type=int, default=1, help='run it this many times (fresh processes and browser each) '
                     'and print the medians last')
