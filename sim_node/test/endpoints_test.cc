@@ -57,6 +57,9 @@ TEST(NodeEndpoints, OpensTheNodesEndpointsAndTheMusicOnesOnlyWhenAsked) {
   }
   EXPECT_FALSE(plain.pose_r || plain.alarm_r || plain.sound_w);
   EXPECT_TRUE(music.pose_r && music.alarm_r && music.sound_w);
+  // The keyed readers get the key hash with every sample (no decoding to find the key).
+  for (auto* r : {plain.spec_r, plain.state_r, plain.batch_r, plain.timing_r, plain.own_r})
+    EXPECT_TRUE(r->get_qos().expects_inline_qos()) << r->get_topicdescription()->get_name();
   plain.DropJoinReader();
   EXPECT_EQ(plain.state_r, nullptr);
 }
