@@ -40,6 +40,35 @@ SoundEvent Event(uint64_t id, uint32_t kind, uint32_t instrument, int64_t t_ns, 
   return e;
 }
 
+// The node's Run() on a thread of the test, stopped and joined however the test ends.
+class Running {
+ public:
+  explicit Running(SoundNode& node) : node_(node), thread_([&node] { EXPECT_EQ(node.Run(), 0); }) {}
+  ~Running() {
+    node_.Stop();
+    Join();
+  }
+  void Join() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  SoundNode& node_;
+  std::thread thread_;
+};
+
+// Whether the writer matched a reader (the node's) within timeout_s.
+template <class W>
+bool MatchedWithin(W& w, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  eprosima::fastdds::dds::PublicationMatchedStatus matched;
+  while (w.get()->get_publication_matched_status(matched), matched.current_count < 1) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
 TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
   const std::string dir =
       std::string(DSIM_BINARY_DIR) + "/test_tmp/sound_node_" + std::to_string(::getpid());
@@ -52,15 +81,7 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
   const int64_t before_ns = RealtimeNowNs();
   SoundNode node(o);
   const int64_t after_ns = RealtimeNowNs();  // the timeline's t = 0 is in [before, after]
-  std::thread run([&] { EXPECT_EQ(node.Run(), 0); });
-  struct Join {
-    SoundNode& node;
-    std::thread& t;
-    ~Join() {
-      node.Stop();
-      if (t.joinable()) t.join();
-    }
-  } join{node, run};
+  Running run(node);
 
   {
     // Reliable and transient-local (dsim.event_log): what is written before the node's reader
@@ -86,19 +107,14 @@ TEST(SoundNode, PlaysScheduledSoundsSilencesCancelledOnesAndRefusesBadEvents) {
     SoundEvent odd_instrument = Event(4, SOUND_SCHEDULED, 42, hit, sound::kFullStrikeSpeed);
     SoundEvent too_early =
         Event(5, SOUND_SCHEDULED, INSTRUMENT_TOM, before_ns - kS, sound::kFullStrikeSpeed);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    while (w.get()->get_publication_matched_status(matched), matched.current_count < 1) {
-      ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    ASSERT_TRUE(MatchedWithin(w, 10)) << "the node's reader did not match";
     for (SoundEvent* e : {&a, &b, &b_cancel, &a_cancel_no_reason, &a_cancel_nan, &odd_kind,
                           &odd_instrument, &too_early})
       w.Write(*e);
     // Until every event is acknowledged by the node (its reader is the only one on the domain).
     ASSERT_TRUE(w.WaitForAcknowledgments(1));
   }
-  run.join();
+  run.Join();
 
   const nlohmann::json s = node.summary();
   EXPECT_EQ(s["played"], 1);
@@ -158,15 +174,7 @@ TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
   o.domain = Domain() + 1;
   SoundNode node(o);
   const int64_t after_ns = RealtimeNowNs();
-  std::thread run([&] { EXPECT_EQ(node.Run(), 0); });
-  struct Join {
-    SoundNode& node;
-    std::thread& t;
-    ~Join() {
-      node.Stop();
-      if (t.joinable()) t.join();
-    }
-  } join{node, run};
+  Running run(node);
   {
     dds::Participant p(o.domain, "sound_node_test", dds::ResolveQosFile(""));
     auto w = p.CreateWriter<SoundEventPubSubType>(topics::kSoundEvent, dds::qos::kEventLog);
@@ -176,18 +184,13 @@ TEST(SoundNode, PlaysOnAnAudioDeviceWhatItWritesIntoTheWav) {
     cancel.evidence_model(PREDICTOR_MM_SHORT_MEMORY);
     cancel.evidence_alarm(PREDICTION_BRAKING);
     cancel.evidence_sigma(3.0);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    eprosima::fastdds::dds::PublicationMatchedStatus matched;
-    while (w.get()->get_publication_matched_status(matched), matched.current_count < 1) {
-      ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the node's reader did not match";
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    ASSERT_TRUE(MatchedWithin(w, 10)) << "the node's reader did not match";
     w.Write(Event(1, SOUND_SCHEDULED, INSTRUMENT_TOM, hit, sound::kFullStrikeSpeed));
     w.Write(Event(2, SOUND_SCHEDULED, INSTRUMENT_BELL, feint, sound::kFullStrikeSpeed));
     w.Write(cancel);
     ASSERT_TRUE(w.WaitForAcknowledgments(5));
   }
-  run.join();
+  run.Join();
   const nlohmann::json s = node.summary();
   EXPECT_EQ(s["played"], 1);
   EXPECT_EQ(s["played_late"], 0);
