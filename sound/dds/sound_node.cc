@@ -55,8 +55,7 @@ struct SoundNode::Impl {
   // forgotten.
   void Play() {
     if (!output) return;
-    if (const double t = player.TakeEarliestAdded(); std::isfinite(t))
-      output->Rewind(static_cast<int64_t>(std::floor(t * kRateHz)));
+    RewindToAdded();
     output->Pump(player.timeline(), (RealtimeNowNs() - start_ns) * 1e-9);
     const int64_t fixed = output->ChangeableFrom();
     player.PlayNoEarlierThan(static_cast<double>(fixed) / kRateHz);
@@ -64,6 +63,13 @@ struct SoundNode::Impl {
         fixed - static_cast<int64_t>(player.timeline().first_frame()) > kRateHz) {
       player.timeline().DiscardBefore(static_cast<size_t>(fixed));
     }
+  }
+
+  // Takes back from the device the frames of the sounds put into the timeline since the last
+  // call, as far as it allows.
+  void RewindToAdded() {
+    if (const double t = player.TakeEarliestAdded(); std::isfinite(t))
+      output->Rewind(static_cast<int64_t>(std::floor(t * kRateHz)));
   }
 
   static constexpr int kRateHz = 44100;
@@ -143,7 +149,10 @@ int SoundNode::Run() {
   g.participant.reset();
   g.player.Advance(RealtimeNowNs());
   g.player.timeline().ExtendTo(std::max(g.opt.duration_s, (RealtimeNowNs() - g.start_ns) * 1e-9));
-  if (g.output) g.output->Finish(g.player.timeline());
+  if (g.output) {
+    g.RewindToAdded();  // the sounds of the last release too
+    g.output->Finish(g.player.timeline());
+  }
   if (!g.opt.out_wav.empty()) sound::WriteWav(g.opt.out_wav, g.player.timeline());
   if (!g.opt.log_path.empty()) {
     std::ofstream log(g.opt.log_path);
