@@ -34,8 +34,8 @@ const VIEW_MS = 33;
 const BEHIND_MS = 100;
 const BEHIND_VIEW_MS = 500;
 // A frame holds the thread longer than its script: with a software renderer (headless
-// Chromium's SwiftShader) the page's timers and messages wait 25-45 ms after each frame drawn,
-// 7 ms at most without them. So no frame is begun while a sound is due to start within the
+// Chromium's SwiftShader) the page's timers and messages waited 40-50 ms after a frame drawn at
+// full resolution, about 20 ms at the half it draws at now, 7 ms at most without frames. So no frame is begun while a sound is due to start within the
 // thread's measured hold after a frame (the largest of the last 10) plus QUIET_MARGIN_MS: a
 // cancellation, or a pointer sample of the stroke, that comes then is handled at once. At most
 // QUIET_MAX_MS without a frame.
