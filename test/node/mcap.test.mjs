@@ -119,9 +119,11 @@ for (const [compression, file] of Object.entries(recordings)) {
     assert.ok(!("problems" in expected), info.stdout);
     // 25 objects' states at each of 200 steps, less those sent before the recorder matched the
     // nodes' writers (on a loaded machine discovery can take a good part of the run): most of
-    // them. What this test checks is that both readers count the same.
+    // them; at most one more of each object's for each of the two recorders (a node gives a
+    // reader that matches while it runs every state at once, and this one records the states
+    // the other's match brings too). What this test checks is that both readers count the same.
     assert.ok(expected.topics.ModalState.messages > (25 * STEPS) / 2, info.stdout);
-    assert.ok(expected.topics.ModalState.messages <= 25 * (STEPS + 1), info.stdout);
+    assert.ok(expected.topics.ModalState.messages <= 25 * (STEPS + 1 + 2), info.stdout);
 
     const handle = await fs.promises.open(file, "r");
     try {
