@@ -1,17 +1,10 @@
 #include "sound/player.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 namespace dsim::sound {
 
-Player::Player(int64_t start_ns, int rate_hz, double release_s)
-    : start_ns_(start_ns), release_s_(release_s), timeline_(rate_hz) {
-  if (!(release_s >= 0 && release_s <= 1))
-    throw std::invalid_argument("the release lead must be in [0, 1] s, got " +
-                                std::to_string(release_s));
-}
+Player::Player(int64_t start_ns, int rate_hz) : start_ns_(start_ns), timeline_(rate_hz) {}
 
 std::string Player::Schedule(const SoundRequest& r, int64_t now_ns) {
   if (pending_.count(r.event_id) || done_.count(r.event_id)) return "";  // a repeat: already known
@@ -55,7 +48,7 @@ void Player::Cancel(uint64_t event_id, int64_t now_ns, const nlohmann::json& evi
 void Player::Advance(int64_t now_ns) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     const SoundRequest& r = it->second.request;
-    if (now_ns < r.scheduled_ns - static_cast<int64_t>(std::llround(release_s_ * 1e9))) {
+    if (now_ns < r.scheduled_ns - static_cast<int64_t>(std::llround(kReleaseS * 1e9))) {
       ++it;
       continue;
     }

@@ -1,8 +1,8 @@
 #pragma once
 // What sound_node does with SoundEvents, apart from DDS and clocks (times are given): a
-// scheduled sound is released release_s (kReleaseS unless told) before its time and then played
-// into the timeline (t = 0 at the player's start); a cancellation that arrives before the
-// release silences it, one that arrives later is too late (logged, the sound stays). Sounds
+// scheduled sound is released kReleaseS before its time and then played into the timeline
+// (t = 0 at the player's start); a cancellation that arrives before the release silences it,
+// one that arrives later is too late (logged, the sound stays). Sounds
 // scheduled before the player's start, or more than kMaxAheadS ahead, are refused. A real-time
 // output learns where the timeline changed (TakeEarliestAdded) and says up to when it can no
 // longer change what is heard (PlayNoEarlierThan): a sound released for an earlier time starts
@@ -32,8 +32,7 @@ class Player {
   static constexpr double kReleaseS = 0.005;
   static constexpr double kMaxAheadS = 10.0;
 
-  // Throws std::invalid_argument for a release_s outside [0, 1] s.
-  Player(int64_t start_ns, int rate_hz = 44100, double release_s = kReleaseS);
+  Player(int64_t start_ns, int rate_hz = 44100);
   // Returns "" or why the request is refused.
   std::string Schedule(const SoundRequest& r, int64_t now_ns);
   // A cancellation of event_id at now_ns; `evidence` (a JSON object: why the sound was
@@ -46,7 +45,6 @@ class Player {
   // The timeline before t_s (s from the start) has been played: a sound released for an
   // earlier time starts at t_s.
   void PlayNoEarlierThan(double t_s) { floor_s_ = std::max(floor_s_, t_s); }
-  double release_s() const { return release_s_; }
   // The earliest time (s from the start) at which a sound was put into the timeline since the
   // last call, +infinity if none: what a real-time output has to write again from.
   double TakeEarliestAdded() {
@@ -71,7 +69,6 @@ class Player {
     bool released = false;
   };
   int64_t start_ns_;
-  double release_s_;
   double floor_s_ = 0;
   double earliest_added_s_ = std::numeric_limits<double>::infinity();
   Timeline timeline_;

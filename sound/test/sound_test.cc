@@ -86,17 +86,15 @@ TEST(Player, CancelBeforeReleaseSilencesAfterIsTooLate) {
             "strike velocity out of range");
 }
 
-TEST(Player, ALongerReleaseLeadAndAPlayedFloorForARealTimeOutput) {
-  Player p(0, 44100, 0.025);  // a device 20 ms ahead: released 25 ms before
-  EXPECT_EQ(p.release_s(), 0.025);
+TEST(Player, ARealTimeOutputLearnsWhereTheTimelineChangedAndStartsALateSoundAtItsFloor) {
+  Player p(0);
   EXPECT_EQ(p.Schedule({1, 1, 10, 1, Instrument::kSnare, 1 * kS, 3.0}, 0), "");
   EXPECT_EQ(p.Schedule({2, 1, 10, 1, Instrument::kTom, 2 * kS, 3.0}, 0), "");
-  p.Advance(1 * kS - 26000000);  // 26 ms before: not yet
-  EXPECT_EQ(p.played(), 0);
-  p.Advance(1 * kS - 24000000);  // 24 ms before: released
+  EXPECT_TRUE(std::isinf(p.TakeEarliestAdded()));  // nothing released yet
+  p.Advance(1 * kS - 4000000);                     // 4 ms before: released, at its own time
   EXPECT_EQ(p.played(), 1);
-  p.Cancel(1, 1 * kS - 23000000);  // after the release: too late, it sounds
-  EXPECT_EQ(p.too_late(), 1);
+  EXPECT_DOUBLE_EQ(p.TakeEarliestAdded(), 1.0);
+  EXPECT_TRUE(std::isinf(p.TakeEarliestAdded()));  // taken
   // The device has played up to 2.01 s when the second sound is released: it starts there.
   p.PlayNoEarlierThan(2.01);
   p.Advance(2 * kS);
@@ -104,8 +102,7 @@ TEST(Player, ALongerReleaseLeadAndAPlayedFloorForARealTimeOutput) {
   EXPECT_EQ(p.played_late(), 1);
   EXPECT_DOUBLE_EQ(p.log().back()["t_s"].get<double>(), 2.01);
   EXPECT_NEAR(p.log().back()["late_s"].get<double>(), 0.01, 1e-12);
-  EXPECT_THROW(Player(0, 44100, -0.1), std::invalid_argument);
-  EXPECT_THROW(Player(0, 44100, NAN), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(p.TakeEarliestAdded(), 2.01);
 }
 
 TEST(Synth, ATrimmedTimelineKeepsItsTimesAndHasNoWav) {
