@@ -10,6 +10,15 @@ bool QuorumGuard::IsQuorum(const std::vector<uint32_t>& members,
   return twice == members.size() && connected.front() == members.front();
 }
 
+bool QuorumGuard::HearsQuorum(const Membership& m, Time now) {
+  const std::vector<uint32_t> members = Members(m);
+  std::vector<uint32_t> heard;
+  for (uint32_t n : members) {
+    if (n == m.me() || m.Hears(n, now)) heard.push_back(n);
+  }
+  return IsQuorum(members, heard);
+}
+
 QuorumView QuorumGuard::Look(const Membership& m, Time now) {
   QuorumView v;
   v.members = Members(m);
@@ -17,6 +26,7 @@ QuorumView QuorumGuard::Look(const Membership& m, Time now) {
     if (n == m.me() || m.Connected(n, now)) v.connected.push_back(n);
   }
   v.quorum = IsQuorum(v.members, v.connected);
+  v.hears_quorum = HearsQuorum(m, now);
   for (uint32_t n : v.members) {
     if (n >= m.me()) break;
     if (Lists(v.connected, n)) continue;
@@ -41,7 +51,8 @@ QuorumVerdict QuorumGuard::Check(Membership* m, Time now) {
   const bool cut = view_.cut_from_lower != 0 && SecondsBetween(cut_since_, now) >= kCutPersistS;
   const bool ok = view_.quorum && !cut;
   if (!yielded_) {
-    if (ok || now < defer_until_) return QuorumVerdict::kHold;
+    // Deferred: its peers may not list it yet, but it must hear them.
+    if (ok || (now < defer_until_ && view_.hears_quorum)) return QuorumVerdict::kHold;
     yielded_ = true;
     ++yields_;
     return QuorumVerdict::kYield;

@@ -19,6 +19,14 @@
 // dead after its lease (Membership::JudgeDeaths: at least kLeaseS > kHearS of silence, and no
 // connected peer still hears it) or a yielded one after kYieldAdoptS, and adopts its objects.
 //
+// A node that has just started to run, joined or gone on after a freeze is not listed in its
+// peers' NodeTimings yet (Defer): until then it holds while it hears a quorum of its members
+// (their NodeTimings come within kHearS), whether or not they list it, and yields as soon as it
+// does not (a join that ends in a cut). A node that is not part of the world (joining) runs no
+// check and yields nothing, but declares no peer dead unless it hears a quorum (MayJudge): a
+// join that falls in a cut must not shrink its members to the nodes on its side, which would
+// then be a quorum of what is left.
+//
 // A yielded node that sees a quorum again (and no such lower member) ends its yield: if a
 // running connected peer declared it dead (its members leave this node out), it joins anew
 // with no objects; else nobody adopted its objects (every node was yielded, or the cut healed
@@ -46,6 +54,7 @@ struct QuorumView {
   std::vector<uint32_t> members;    // node-id order, this node included
   std::vector<uint32_t> connected;  // the members connected to this node, itself included
   bool quorum = false;
+  bool hears_quorum = false;    // a quorum of the members this node hears (listed by them or not)
   uint32_t cut_from_lower = 0;  // a lower member cut from this node that its peers hear (0: none)
 };
 
@@ -62,6 +71,9 @@ class QuorumGuard {
   // This node's members (Membership::LiveNodes with itself: yielded peers count until they
   // are declared dead).
   static std::vector<uint32_t> Members(const Membership& m) { return m.LiveNodes(m.me(), true); }
+  // Whether this node hears a quorum of its members at `now` (Membership::Hears, itself
+  // included), whether or not their NodeTimings list it.
+  static bool HearsQuorum(const Membership& m, Time now);
   // What this node sees at `now`.
   static QuorumView Look(const Membership& m, Time now);
 
@@ -72,9 +84,13 @@ class QuorumGuard {
   // Once per liveliness check while the node runs (not starting, joining, leaving or silent
   // after a freeze). After kRejoin the node stays yielded until Reset().
   QuorumVerdict Check(Membership* m, Time now);
-  // No yield before `until` (the node has just started to run, joined or gone on after a
-  // freeze: its peers' NodeTimings do not list it yet).
+  // Until `until`, the node holds while it hears a quorum, listed by its peers or not (it has
+  // just started to run, joined or gone on after a freeze: their NodeTimings do not list it
+  // yet); it yields as soon as it hears none.
   void Defer(Time until) { defer_until_ = std::max(defer_until_, until); }
+  // Whether a node that is not part of the world (joining: it runs no Check) may declare a
+  // peer dead at `now`: only while it hears a quorum of its members (always when off).
+  bool MayJudge(const Membership& m, Time now) const { return !enabled_ || HearsQuorum(m, now); }
   // Forgets a yield (the node joins anew).
   void Reset() { yielded_ = false; }
 

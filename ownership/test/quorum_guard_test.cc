@@ -176,18 +176,47 @@ TEST(QuorumGuard, WhenEveryNodeYieldedTheyAllGoOnAfterTheHeal) {
   EXPECT_EQ(g.Check(&net.m(), After(kT0, 10)), QuorumVerdict::kGoOn);
 }
 
-TEST(QuorumGuard, ADeferredCheckDoesNotYieldAndOffNeverDoes) {
+TEST(QuorumGuard, ADeferredCheckHoldsWhileItHearsAQuorumAndOffNeverYields) {
+  // Node 2 has just joined: node 1 publishes, but its NodeTimings do not list node 2 yet.
   Net net(2, 2);
+  net.Cut(1, 2);
   net.Publish(kT0);
-  net.CutBoth(1, 2);
   QuorumGuard deferred;
   deferred.Defer(After(kT0, 2));
-  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 1)), QuorumVerdict::kHold);
-  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 2.1)), QuorumVerdict::kYield);
+  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 0.1)), QuorumVerdict::kHold);
+  EXPECT_FALSE(deferred.last_view().quorum);
+  EXPECT_TRUE(deferred.last_view().hears_quorum);
+  // Cut both ways: node 2 no longer hears node 1 either; deferred or not, it yields once
+  // node 1 is unheard for kHearS.
+  net.Cut(2, 1);
+  net.Publish(After(kT0, 0.3));
+  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 0.45)), QuorumVerdict::kHold);
+  EXPECT_EQ(deferred.Check(&net.m(), After(kT0, 0.55)), QuorumVerdict::kYield);
   QuorumGuard off;
   off.Enable(false);
   EXPECT_EQ(off.Check(&net.m(), After(kT0, 2.1)), QuorumVerdict::kDisabled);
   EXPECT_FALSE(off.yielded());
+  EXPECT_TRUE(off.MayJudge(net.m(), After(kT0, 2.1)));
+}
+
+TEST(QuorumGuard, ANodeThatJoinsDuringACutYieldsAtOnceAndItsJoinJudgesNoOne) {
+  // {1,2} | {3,4} while node 3 joins anew: it hears node 4 only. Joining, it runs no check,
+  // and may not declare nodes 1 and 2 dead, which their silence alone would: its members
+  // would shrink to {3, 4}, a quorum of what is left, while nodes 1 and 2 run on.
+  Net net(3, 4);
+  QuorumGuard g;
+  net.Publish(kT0);
+  EXPECT_TRUE(g.MayJudge(net.m(), kT0));
+  for (uint32_t a : {1u, 2u})
+    for (uint32_t b : {3u, 4u}) net.CutBoth(a, b);
+  for (double t = 0.1; t <= 2.5 + 1e-9; t += 0.1) net.Publish(After(kT0, t));
+  const Time now = After(kT0, 2.5);
+  EXPECT_FALSE(g.MayJudge(net.m(), now));
+  Membership copy = net.m();
+  EXPECT_EQ(copy.JudgeDeaths(now, false, false), (std::vector<uint32_t>{1, 2}));
+  // Joined (a peer heard, node 4), it holds only while it hears a quorum: it yields at once.
+  g.Defer(After(now, Membership::kHearS));
+  EXPECT_EQ(g.Check(&net.m(), now), QuorumVerdict::kYield);
 }
 
 TEST(Membership, ASilentPeerThatAConnectedPeerStillHearsIsNotDead) {

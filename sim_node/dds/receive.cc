@@ -193,13 +193,16 @@ void SimNode::Impl::ProcessLiveliness() {
   AdoptOrphans();
 }
 
-// The quorum check of a running node (ownership/quorum_guard.h): false while it yields.
+// The quorum check of a running node (ownership/quorum_guard.h): false while it yields, and
+// for a joiner that hears no quorum (it judges no one).
 bool SimNode::Impl::CheckQuorum(Clock::time_point now) {
   if (!agent.running || agent.joining || stop) {
     // Not part of the world: a peer's yield is not this node's to count (a joiner that
     // adopted nothing would still drop the yielded node from its members).
     agent.members.HoldYieldWatch(now);
-    return true;
+    // Nor a silence, unless it hears a quorum: a join that falls in a cut would otherwise
+    // declare the other side dead and run on as a quorum of its own side (QuorumGuard).
+    return !agent.joining || agent.quorum.MayJudge(agent.members, now);
   }
   if (agent.rejoin_due) return false;  // joins anew between steps
   const ownership::QuorumVerdict v = agent.quorum.Check(&agent.members, now);
