@@ -104,7 +104,8 @@ ClusterResult SimulateCluster(const ClusterScenario& s, const BalancerConfig& co
         std::vector<ObjectCost> mine;
         for (size_t o = 0; o < owner.size(); ++o) {
           if (owner[o] == n)
-            mine.push_back({static_cast<int>(o), s.work[o] / speed[static_cast<size_t>(n)]});
+            mine.push_back(
+                {static_cast<int>(o), s.work[o] / speed[static_cast<size_t>(n)], {}, {}});
         }
         for (auto& t : Decide(static_cast<uint32_t>(n + 1), loads, mine, config)) {
           offers_to[static_cast<int>(t.to) - 1].push_back(std::move(t));

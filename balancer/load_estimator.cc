@@ -52,6 +52,7 @@ double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s
   block_wait_s_ += NonNegative(runnable_wait_s);
   if (block_on_cpu_s_ > 0 && block_on_cpu_s_ + block_wait_s_ >= kSpeedBlockS) {
     blocks_.push_back((block_on_cpu_s_ + block_wait_s_) / block_on_cpu_s_);
+    ++speed_blocks_seen_;
     if (blocks_.size() > kSpeedBlocks) blocks_.pop_front();
     block_on_cpu_s_ = block_wait_s_ = 0;
   }
@@ -79,6 +80,7 @@ double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s
               ? share * b.thread_compute_s / (b.thread_compute_s + b.others_compute_s)
               : share - b.others_loop_s / b.loop_s;
       quota_blocks_.push_back(1 / std::max(0.05 * share, mine));
+      ++quota_blocks_seen_;
       if (quota_blocks_.size() > kQuotaBlocks) quota_blocks_.pop_front();
       RestartOnChange(&quota_blocks_);
       b = {};

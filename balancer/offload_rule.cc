@@ -5,9 +5,64 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace dsim::balancer {
 namespace {
+
+// The objects' locality (ObjectCost::near_*) as they go within one round: giving object k to
+// node r puts it among r's objects for its neighbours that stay.
+class Neighbourhood {
+ public:
+  explicit Neighbourhood(const std::vector<ObjectCost>& mine)
+      : near_(mine.size()), on_(mine.size()), here_(mine.size(), 0), gone_(mine.size(), 0) {
+    std::unordered_map<int, size_t> index;
+    for (size_t k = 0; k < mine.size(); ++k) index.emplace(mine[k].id, k);
+    for (size_t k = 0; k < mine.size(); ++k) {
+      for (int id : mine[k].near_mine) {
+        const auto it = index.find(id);
+        if (it == index.end() || it->second == k) continue;
+        near_[k].push_back(it->second);
+      }
+      here_[k] = static_cast<int>(near_[k].size());
+      for (const auto& [node, count] : mine[k].near_nodes) on_[k][node] += count;
+    }
+  }
+  // How good a move of object k to `to` is for locality, larger is better: first whether it
+  // touches what `to` already has, then the pairs it takes off two nodes less those it puts on
+  // two. Touching comes first: the pair count alone prefers a lone object anywhere (one pair
+  // put on two nodes) to one on the edge next to the receiver (two neighbours there, four
+  // here), and would scatter islands over the receiver; growing the receiver's side from its
+  // edge keeps one boundary. A receiver that touches none of the objects here gets the
+  // objects with the fewest neighbours here first, an end, and then grows from it.
+  int Gain(size_t k, uint32_t to) const {
+    const auto it = on_[k].find(to);
+    const int there = it == on_[k].end() ? 0 : it->second;
+    return (there > 0 ? kTouches : 0) + there - here_[k];
+  }
+  void Move(size_t k, uint32_t to) {
+    gone_[k] = 1;
+    for (size_t m : near_[k]) {
+      if (gone_[m]) continue;
+      --here_[m];
+      ++on_[m][to];
+    }
+  }
+
+ private:
+  std::vector<std::vector<size_t>> near_;    // the neighbours among the objects here
+  std::vector<std::map<uint32_t, int>> on_;  // neighbours on each other node
+  std::vector<int> here_;                    // neighbours still here
+  std::vector<char> gone_;
+  static constexpr int kTouches = 1 << 20;  // more than any count of neighbours
+};
+
+// Largest first; the order a round considers objects in at equal locality gain.
+void SortByCost(std::vector<ObjectCost>* objects) {
+  std::sort(objects->begin(), objects->end(), [](const ObjectCost& a, const ObjectCost& b) {
+    return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
+  });
+}
 
 double Average(const std::vector<NodeLoad>& nodes) {
   double sum = 0;
@@ -137,33 +192,41 @@ double ThesisFraction(double T_i, double T_avg, int n_nodes) {
 }
 
 std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s,
-                               int max_objects, double* chosen_cost_s) {
+                               int max_objects, double* chosen_cost_s, uint32_t to) {
   std::vector<ObjectCost> sorted = mine;
-  std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
-    return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
-  });
+  SortByCost(&sorted);
+  Neighbourhood hood(sorted);
   const size_t limit =
       std::min(mine.empty() ? 0 : mine.size() - 1, static_cast<size_t>(std::max(0, max_objects)));
   std::vector<int> out;
   std::vector<bool> taken(sorted.size(), false);
   double sum = 0;
-  // Largest first, every object that still fits under the target ...
-  for (size_t k = 0; k < sorted.size() && out.size() < limit; ++k) {
-    if (sum + sorted[k].cost_s <= target_s) {
-      out.push_back(sorted[k].id);
-      sum += sorted[k].cost_s;
-      taken[k] = true;
+  // By locality gain, then largest first, every object that still fits under the target ...
+  while (out.size() < limit) {
+    int best = -1;
+    for (size_t k = 0; k < sorted.size(); ++k) {
+      if (taken[k] || sum + sorted[k].cost_s > target_s) continue;
+      if (best < 0 || hood.Gain(k, to) > hood.Gain(static_cast<size_t>(best), to))
+        best = static_cast<int>(k);
     }
+    if (best < 0) break;
+    const auto k = static_cast<size_t>(best);
+    out.push_back(sorted[k].id);
+    sum += sorted[k].cost_s;
+    taken[k] = true;
+    hood.Move(k, to);
   }
-  // ... then the one object that brings the sum nearest the target, if any does.
+  // ... then the one object that brings the sum nearest the target, if any does (at equal
+  // gaps, the larger locality gain).
   int best = -1;
   for (size_t k = 0; k < sorted.size() && out.size() < limit; ++k) {
     if (taken[k]) continue;
     const double gap = std::abs(sum + sorted[k].cost_s - target_s);
-    if (gap < std::abs(sum - target_s) &&
-        (best < 0 || gap < std::abs(sum + sorted[static_cast<size_t>(best)].cost_s - target_s))) {
+    if (!(gap < std::abs(sum - target_s))) continue;
+    const auto b = static_cast<size_t>(best);
+    const double best_gap = best < 0 ? 0 : std::abs(sum + sorted[b].cost_s - target_s);
+    if (best < 0 || gap < best_gap || (gap == best_gap && hood.Gain(k, to) > hood.Gain(b, to)))
       best = static_cast<int>(k);
-    }
   }
   if (best >= 0) {
     out.push_back(sorted[static_cast<size_t>(best)].id);
@@ -215,7 +278,7 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
     Transfer t;
     t.to = lowest->node;
     t.target_s = ThesisFraction(self->iter_s, T_avg, static_cast<int>(nodes.size())) * total_cost;
-    t.objects = ChooseObjects(mine, t.target_s, config.max_objects_per_offer, &t.cost_s);
+    t.objects = ChooseObjects(mine, t.target_s, config.max_objects_per_offer, &t.cost_s, t.to);
     if (!t.objects.empty()) out.push_back(std::move(t));
     return out;
   }
@@ -267,17 +330,19 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // not move with them).
   const double cost_per_s = self->iter_s > 0 ? std::min(1.0, total_cost / self->iter_s) : 1.0;
   for (auto& p : plan) p.amount *= config.spread_gain;  // seconds of the receiver's time
-  // Whole objects, largest first. Each goes to the planned receiver with the most room left
-  // among those that can take it: the room is at least half the object (rounding to the
-  // nearest object, not down), or at least a quarter of it and the receiver, with the other
-  // senders' shares, ends no more than half the dead band above the level. Objects are
-  // coarse (on a slow node one object can be a fifth of its time): rounding down would leave
-  // a heavily loaded sender shedding one object a round, and half the dead band keeps the
-  // receiver from becoming a sender. A move must also leave the pair nearer each other.
+  // Whole objects: the move with the largest locality gain (ObjectCost) first, at equal gain the
+  // largest object first, each to the planned receiver with the most room left among those
+  // that can take it: the room is at least half the object (rounding to the nearest object,
+  // not down), or at least a quarter of it and the receiver, with the other senders' shares,
+  // ends no more than half the dead band above the level. Objects are coarse (on a slow node
+  // one object can be a fifth of its time): rounding down would leave a heavily loaded sender
+  // shedding one object a round, and half the dead band keeps the receiver from becoming a
+  // sender. A move must also leave the pair nearer each other. (A move that cannot be made
+  // stays impossible as the round's moves fill the receivers and empty the sender, so with no
+  // locality given this is the largest-first pass over the objects.)
   std::vector<ObjectCost> sorted = mine;
-  std::sort(sorted.begin(), sorted.end(), [](const ObjectCost& a, const ObjectCost& b) {
-    return a.cost_s != b.cost_s ? a.cost_s > b.cost_s : a.id < b.id;
-  });
+  SortByCost(&sorted);
+  Neighbourhood hood(sorted);
   std::map<uint32_t, Transfer> by_receiver;
   std::map<uint32_t, double> receiver_T;  // expected after the objects planned so far
   for (const auto& p : plan) receiver_T[p.node] = Find(nodes, p.node)->iter_s;
@@ -285,53 +350,78 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   const bool marginal = self->iter_s < (1 + 1.5 * config.dead_band) * T_avg;
   double my_T = self->iter_s;
   size_t given = 0;
-  for (const auto& o : sorted) {
-    if (given + 1 >= mine.size() || plan.empty()) break;  // a node keeps at least one object
-    const double here = o.cost_s / cost_per_s;            // with its share of the overhead
+  std::vector<char> moved(sorted.size(), 0);
+  // Whether object o may go to receiver p now, and its cost there.
+  auto may_move = [&](const ObjectCost& o, const Side& p, double* there_out) {
+    const double here = o.cost_s / cost_per_s;  // with its share of the overhead
+    const double there = CostOn(*self, *Find(nodes, p.node), o.cost_s);
+    const double after = receiver_T[p.node] + there;
+    const double after_all = after + others_to[p.node];  // with the other senders' shares
+    const bool rounds_to_it = p.amount >= 0.5 * there;
+    const bool stays_near = p.amount >= 0.25 * there && after_all <= near_limit;
+    if (!rounds_to_it && !stays_near) return false;
+    // The move must lower the pair's larger time even at cost_error times the estimate, and
+    // a sender barely past the dead band (timing noise can put it there) moves only what
+    // keeps the receiver from becoming a sender (ReceiverMayTake): otherwise the noise alone
+    // makes receivers into senders.
+    const double pessimistic =
+        after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
+    if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, marginal, config)) return false;
+    // The move must leave the pair nearer each other than it was: the receiver may end
+    // a little above what the sender keeps (the nearest whole object), never as far above as
+    // it was below. Requiring it to end below the sender kept the last object of a round:
+    // from 30 like objects on a 0.6-core node and two empty 0.45-core ones, 14 / 8 / 8
+    // (1.2 apart at the estimate) where 12 / 9 / 9 was 1.07. A marginal sender, whose excess
+    // may be its timing noise, still leaves the receiver below what it keeps: nearer is not
+    // enough there (bench/balance_sim, seeds 21-300: a balanced run of 35 nodes sent a
+    // receiver past the band 176 rounds on).
+    const bool nearer = marginal ? after < my_T - here
+                                 : std::abs(after - (my_T - here)) < my_T - receiver_T[p.node];
+    if (!nearer) return false;
+    const auto planned = by_receiver.find(p.node);
+    if (planned != by_receiver.end() &&
+        static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer)
+      return false;
+    *there_out = there;
+    return true;
+  };
+  while (given + 1 < mine.size() && !plan.empty()) {  // a node keeps at least one object
+    int best_k = -1;
     Side* best = nullptr;
     double best_there = 0;
-    for (auto& p : plan) {
-      const double there = CostOn(*self, *Find(nodes, p.node), o.cost_s);
-      const double after = receiver_T[p.node] + there;
-      const double after_all = after + others_to[p.node];  // with the other senders' shares
-      const bool rounds_to_it = p.amount >= 0.5 * there;
-      const bool stays_near = p.amount >= 0.25 * there && after_all <= near_limit;
-      if (!rounds_to_it && !stays_near) continue;
-      // The move must lower the pair's larger time even at cost_error times the estimate, and
-      // a sender barely past the dead band (timing noise can put it there) moves only what
-      // keeps the receiver from becoming a sender (ReceiverMayTake): otherwise the noise alone
-      // makes receivers into senders.
-      const double pessimistic =
-          after_all + (CostError(*self, *Find(nodes, p.node), config) - 1) * there;
-      if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, marginal, config)) continue;
-      // The move must leave the pair nearer each other than it was: the receiver may end
-      // a little above what the sender keeps (the nearest whole object), never as far above as
-      // it was below. Requiring it to end below the sender kept the last object of a round:
-      // from 30 like objects on a 0.6-core node and two empty 0.45-core ones, 14 / 8 / 8
-      // (1.2 apart at the estimate) where 12 / 9 / 9 was 1.07. A marginal sender, whose excess
-      // may be its timing noise, still leaves the receiver below what it keeps: nearer is not
-      // enough there (bench/balance_sim, seeds 21-300: a balanced run of 35 nodes sent a
-      // receiver past the band 176 rounds on).
-      const bool nearer = marginal ? after < my_T - here
-                                   : std::abs(after - (my_T - here)) < my_T - receiver_T[p.node];
-      if (!nearer) continue;
-      const auto planned = by_receiver.find(p.node);
-      if (planned != by_receiver.end() &&
-          static_cast<int>(planned->second.objects.size()) >= config.max_objects_per_offer)
-        continue;
-      if (!best || p.amount > best->amount || (p.amount == best->amount && p.node < best->node)) {
-        best = &p;
-        best_there = there;
+    int best_gain = 0;
+    for (size_t k = 0; k < sorted.size(); ++k) {
+      if (moved[k]) continue;
+      for (auto& p : plan) {
+        double there = 0;
+        if (!may_move(sorted[k], p, &there)) continue;
+        const int gain = hood.Gain(k, p.node);
+        // Larger gain, then the larger object (k ascending), then the most room, then the
+        // lower node id.
+        const bool better =
+            !best || gain > best_gain ||
+            (gain == best_gain && static_cast<int>(k) == best_k &&
+             (p.amount > best->amount || (p.amount == best->amount && p.node < best->node)));
+        if (better) {
+          best_k = static_cast<int>(k);
+          best = &p;
+          best_there = there;
+          best_gain = gain;
+        }
       }
     }
-    if (!best) continue;
+    if (!best) break;
+    const auto k = static_cast<size_t>(best_k);
+    const ObjectCost& o = sorted[k];
     Transfer& t = by_receiver[best->node];
     t.to = best->node;
     t.objects.push_back(o.id);
     t.cost_s += o.cost_s;
     best->amount -= best_there;
     receiver_T[best->node] += best_there;
-    my_T -= here;
+    my_T -= o.cost_s / cost_per_s;
+    moved[k] = 1;
+    hood.Move(k, best->node);
     ++given;
   }
   // Nothing fits the plan: the plan matches amounts of time, not objects, and may have given
@@ -347,13 +437,15 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
   // come back. Without it a node just past the dead band stayed there for hundreds of rounds
   // (bench/balance_sim, nodes at random). Choosing the best move, not the largest object that
   // fits, leaves the sender and the receiver nearest each other (fewer random-start seeds of
-  // bench/balance_sim past 10 rounds). Ties: the larger object, then the receiver that comes
-  // first in `nodes`.
+  // bench/balance_sim past 10 rounds). Ties: the larger locality gain, then the larger object,
+  // then the receiver that comes first in `nodes`.
   if (given == 0 && mine.size() > 1) {
     const ObjectCost* best_object = nullptr;
     const NodeLoad* best_receiver = nullptr;
     double best_max = 0;  // the pair's larger time after the move, pessimistic
-    for (const auto& o : sorted) {
+    int best_gain = 0;
+    for (size_t k = 0; k < sorted.size(); ++k) {
+      const ObjectCost& o = sorted[k];
       const double here = o.cost_s / cost_per_s;
       for (const auto& n : nodes) {
         if (n.node == me || !n.can_receive || !(n.iter_s < T_avg)) continue;
@@ -362,10 +454,12 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
         const double pessimistic = after_all + (CostError(*self, n, config) - 1) * there;
         if (!ReceiverMayTake(self->iter_s, T_avg, pessimistic, true, config)) continue;
         const double pair_max = std::max(pessimistic, self->iter_s - here);
-        if (!best_object || pair_max < best_max) {
+        const int gain = hood.Gain(k, n.node);
+        if (!best_object || pair_max < best_max || (pair_max == best_max && gain > best_gain)) {
           best_object = &o;
           best_receiver = &n;
           best_max = pair_max;
+          best_gain = gain;
         }
       }
     }

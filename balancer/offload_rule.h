@@ -32,10 +32,16 @@
 // single-object move that lowers that pair's larger time the most (offload_rule.cc).
 //
 // The thesis rule then chooses the objects whose measured costs best match the amount
-// (ChooseObjects). Parameters that keep it from oscillating are in BalancerConfig, each with its
-// reason.
+// (ChooseObjects). Both rules give first the objects that lie next to the receiver's and least
+// among the sender's own (ObjectCost's locality gain, updated as objects go within a round): a
+// pair of objects on two nodes is tested on both, and a choice by cost alone scattered a
+// strip's objects over the nodes (bench_400 on 4 machines of 0.25 core, 600 steps: the pairs
+// with a remote body took 1.49 ms of CPU per world step by cost alone, 1.14 with locality;
+// docs/balancing.md). Parameters that keep it from oscillating are in BalancerConfig, each with
+// its reason.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dsim::balancer {
@@ -129,10 +135,18 @@ struct NodeLoad {
 // smallest and looks up to 2x faster than it is).
 double CostOn(const NodeLoad& from, const NodeLoad& to, double cost_s);
 
-// One owned object and its measured cost per step (s).
+// One owned object, its measured cost per step (s) and where it lies: its neighbours (the
+// objects its broadphase pairs of the last step join it to) that this node owns, by their ids in
+// the same list, and how many of them each other node owns. Moving it to node r takes the pairs
+// with r's neighbours off the two nodes that both test them and puts those with the neighbours
+// left behind on both: its locality gain for r ranks first the objects next to r's, then by
+// the first count less the second (offload_rule.cc). No neighbours given: every gain is 0, and
+// the objects are chosen by cost alone.
 struct ObjectCost {
   int id = 0;
   double cost_s = 0;
+  std::vector<int> near_mine;
+  std::vector<std::pair<uint32_t, int>> near_nodes;  // (node, neighbours it owns)
 };
 
 // An offer to make this round: these objects to node `to`.
@@ -151,11 +165,12 @@ std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
 // The thesis's W_i (fraction of node i's work to shed), 0 when i is not above the average.
 double ThesisFraction(double T_i, double T_avg, int n_nodes);
 
-// The objects whose summed cost best matches target_s: largest first, every object that still
-// fits under the target, then the one object that brings the sum nearest the target; never
-// all of `mine` (a node keeps at least one object), at most max_objects.
+// The objects for node `to` whose summed cost best matches target_s: by locality gain for `to`
+// (ObjectCost), then largest first, every object that still fits under the target, then the
+// one object that brings the sum nearest the target; never all of `mine` (a node keeps at
+// least one object), at most max_objects.
 std::vector<int> ChooseObjects(const std::vector<ObjectCost>& mine, double target_s,
-                               int max_objects, double* chosen_cost_s = nullptr);
+                               int max_objects, double* chosen_cost_s = nullptr, uint32_t to = 0);
 
 // How much cost (s of node `me`'s own time, see CostOn) node `me` accepts this round: its
 // deficit below the rule's level (T_avg for the thesis rule) times (1 + accept_slack), or the

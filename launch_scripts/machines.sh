@@ -10,7 +10,8 @@
 # Usage: launch_scripts/machines.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 3 4 6 8"]
 #        [--modes "async sync"] [--scenes "scenes/bench_25.yaml scenes/bench_400.yaml"]
 #        [--steps 300] [--from-step 50] [--balance on|off] [--delay MEAN_MS,JITTER_MS]
-#        [--runs 5] [--out DIR] [--domain D]
+#        [--runs 5] [--out DIR] [--domain D] [--keep-metrics]
+# --keep-metrics: every run's node metrics and logs stay in DIR/runs/<scene>_<mode>_<N>_r<round>/.
 # Prints one JSON object per run ({"scene","mode","nodes","quota","steps_per_s","wait_fraction",
 # "cpu_ms_per_world_step","objects_ok",...}), then a summary: medians over the runs and the
 # speedup over the 1-machine run of the same scene and mode; plots speedup against machines
@@ -18,7 +19,7 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 quota=0.25 period_us=5000 nodes_list="1 2 3 4 6 8" modes="async sync" steps=300 from_step=50
-balance=off delay="" runs=5 out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
+balance=off delay="" runs=5 keep=0 out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
 scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -34,6 +35,7 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
+    --keep-metrics) keep=1; shift ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "machines.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -89,7 +91,7 @@ for r in $(seq 1 "$runs"); do
   for scene in $scenes; do
     for mode in $modes; do
       for n in $nodes_list; do
-        rm -f "$work"/m*.jsonl
+        rm -f "$work"/m*.jsonl "$work"/e*.log
         make_groups "$n"
         for k in $(seq 1 "$n"); do
           acct=""
@@ -104,6 +106,10 @@ for r in $(seq 1 "$runs"); do
         remove_groups
         python3 "$DSIM_ROOT/tools/machines_run.py" --from-step "$from_step" --scene "$(basename "$scene" .yaml)" \
           --mode "$mode" --quota "$quota" --round "$r" --delay "$delay" --balance "$balance" "$work"/m*.jsonl | tee -a "$results"
+        if [ "$keep" = 1 ]; then
+          kept=$out/runs/$(basename "$scene" .yaml)_${mode}_${n}_r$r
+          mkdir -p "$kept" && cp "$work"/m*.jsonl "$work"/e*.log "$kept"/
+        fi
         domain=$(( (domain + 1) % 230 ))
       done
     done

@@ -175,6 +175,10 @@ class World {
   static constexpr double kMaxContactSpringNumber = 0.05;
 
   const StepStats& last_stats() const { return stats_; }
+  // The broadphase's pairs of body indices at the last step's loads: every pair of boxes
+  // (padded by half a sample spacing) that overlap, among the owned bodies and the remote ones
+  // near them (two remote bodies are never paired). Where each object's neighbours are.
+  const std::vector<std::pair<int, int>>& broadphase_pairs() const { return pairs_; }
   const WorldWarnings& warnings() const { return warnings_; }
 
   // Kinetic (translational, rotational, modal) + elastic modal + gravitational + constraint

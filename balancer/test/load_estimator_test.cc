@@ -270,6 +270,41 @@ TEST(LoadEstimator, TheSpeedComesFromAQuotaOnlyOnceABlockOfItIsComplete) {
   EXPECT_FALSE(e.speed_from_quota());
 }
 
+TEST(LoadEstimator, SettlesOnFullWindowsAndStaysSettledThroughANewSpeed) {
+  // On a core: kWorkWindow iterations and kSpeedBlocks blocks of 50 ms of runnable time (10 ms
+  // iterations at speed 2.5: 25 ms each, two to a block).
+  LoadEstimator e;
+  int settled_at = -1;
+  for (int i = 0; i < 20 && settled_at < 0; ++i) {
+    e.Add(0.010, 0.010, 0.015, i == 0);
+    if (e.settled()) settled_at = i + 1;
+  }
+  EXPECT_EQ(settled_at, static_cast<int>(std::max<size_t>(LoadEstimator::kWorkWindow,
+                                                          2 * LoadEstimator::kSpeedBlocks)));
+  // A new owned set restarts the work's window: not settled until it is full again.
+  e.Add(0.005, 0.005, 0.0075, true);
+  EXPECT_FALSE(e.settled());
+  for (size_t i = 1; i < LoadEstimator::kWorkWindow; ++i) e.Add(0.005, 0.005, 0.0075, false);
+  EXPECT_TRUE(e.settled());
+  // Under a quota: kQuotaBlocks blocks of 20 ms of loop time (4 ms an iteration: 5 to a
+  // block), counted from the start; a co-tenant's new speed, which restarts the quota's
+  // median, leaves it settled.
+  LoadEstimator q;
+  int quota_settled_at = -1;
+  for (int i = 0; i < 60; ++i) {
+    q.Add(1e-3, 1e-3, 0, i == 0, Quota(0.5, 1, 0, 0));
+    if (quota_settled_at < 0 && q.settled()) quota_settled_at = i + 1;
+  }
+  // (A block's 20 ms may take a sixth iteration of 4 ms in floating point.)
+  EXPECT_GE(quota_settled_at, static_cast<int>(5 * LoadEstimator::kQuotaBlocks));
+  EXPECT_LE(quota_settled_at, static_cast<int>(6 * LoadEstimator::kQuotaBlocks));
+  for (int i = 0; i < 20; ++i) {
+    q.Add(1e-3, 1e-3, 1e-3, false, Quota(0.5, 1, 1, 3));
+    EXPECT_TRUE(q.settled()) << i;
+  }
+  EXPECT_NEAR(q.speed_factor(), 4.0, 1e-9);
+}
+
 TEST(LoadEstimator, BadInputCountsAsZero) {
   LoadEstimator e;
   e.Add(-1, std::numeric_limits<double>::quiet_NaN(), -5, true);

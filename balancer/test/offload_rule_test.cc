@@ -13,7 +13,7 @@ namespace {
 
 std::vector<ObjectCost> Costs(std::vector<double> c) {
   std::vector<ObjectCost> out;
-  for (size_t k = 0; k < c.size(); ++k) out.push_back({static_cast<int>(k + 1), c[k]});
+  for (size_t k = 0; k < c.size(); ++k) out.push_back({static_cast<int>(k + 1), c[k], {}, {}});
   return out;
 }
 
@@ -132,6 +132,70 @@ TEST(ChooseObjects, MatchesTheTargetAndKeepsOneObject) {
   EXPECT_EQ(ids.size(), 3u);  // the offer size cap
   ids = ChooseObjects(Costs({2, 2, 2}), 2.9, 64, &cost);
   EXPECT_DOUBLE_EQ(cost, 2);  // 2 is nearer 2.9 than 4
+}
+
+// A row of n like objects, ids 1..n, each next to the one before and after; the first is next
+// to an object of node `left`, the last to one of node `right` (0: none).
+std::vector<ObjectCost> Row(int n, double cost, uint32_t left, uint32_t right) {
+  std::vector<ObjectCost> out = Costs(std::vector<double>(static_cast<size_t>(n), cost));
+  for (int k = 0; k < n; ++k) {
+    if (k > 0) out[static_cast<size_t>(k)].near_mine.push_back(k);
+    if (k + 1 < n) out[static_cast<size_t>(k)].near_mine.push_back(k + 2);
+  }
+  if (left) out.front().near_nodes.push_back({left, 1});
+  if (right) out.back().near_nodes.push_back({right, 1});
+  return out;
+}
+
+TEST(Locality, TheThesisRuleGivesTheEndOfTheRowNextToTheReceiver) {
+  // 30 like objects in a row; node 3, the lowest, lies past its last. The 0.1 s objects that
+  // make up the rule's amount are the ones nearest node 3, one after the other: two nodes then
+  // test one pair of the row, as before, where a choice by cost alone (ids 1, 2, ...) would
+  // have given the far end and added a second.
+  BalancerConfig c;
+  const auto t = Decide(1, Loads({3, 1.2, 1}), Row(30, 0.1, 2, 3), c);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].to, 3u);
+  const size_t n = t[0].objects.size();
+  ASSERT_GE(n, 5u);
+  std::set<int> given(t[0].objects.begin(), t[0].objects.end());
+  for (size_t k = 0; k < n; ++k) EXPECT_TRUE(given.count(static_cast<int>(30 - k))) << 30 - k;
+  // The amount is unchanged by where the objects lie.
+  const auto by_cost = Decide(1, Loads({3, 1.2, 1}), Costs(std::vector<double>(30, 0.1)), c);
+  ASSERT_EQ(by_cost.size(), 1u);
+  EXPECT_EQ(by_cost[0].objects.size(), n);
+}
+
+TEST(Locality, TheSpreadRuleGivesEachReceiverTheEndNextToIt) {
+  // Node 1 holds a row of 40 between node 2 (before its first object) and node 3 (after its
+  // last): T = (4, 1, 1, 2) plans 1 s to each of 2 and 3. Each gets the objects of its own end,
+  // so that node 1 keeps one run in the middle and the row is cut in two places, as before.
+  BalancerConfig c;
+  c.rule = Rule::kSpread;
+  const auto t = Decide(1, Loads({4, 1, 1, 2}), Row(40, 0.1, 2, 3), c);
+  ASSERT_EQ(t.size(), 2u);
+  std::map<uint32_t, std::set<int>> to;
+  for (const auto& x : t) to[x.to].insert(x.objects.begin(), x.objects.end());
+  ASSERT_EQ(to[2].size(), 10u);
+  ASSERT_EQ(to[3].size(), 10u);
+  EXPECT_EQ(*to[2].begin(), 1);
+  EXPECT_EQ(*to[2].rbegin(), 10);
+  EXPECT_EQ(*to[3].begin(), 31);
+  EXPECT_EQ(*to[3].rbegin(), 40);
+}
+
+TEST(Locality, ARowWithNoNeighbourOnTheReceiverIsCutOnce) {
+  // The receiver is next to none of the row: the objects that go are those with the fewest
+  // neighbours left here, an end of the row and then the next one along it, so that the row
+  // is cut once (a choice by cost alone would cut it anew for every object).
+  BalancerConfig c;
+  const auto t = Decide(1, Loads({3, 1.2, 1}), Row(30, 0.1, 0, 0), c);
+  ASSERT_EQ(t.size(), 1u);
+  std::set<int> given(t[0].objects.begin(), t[0].objects.end());
+  ASSERT_GE(given.size(), 2u);
+  const int lo = *given.begin(), hi = *given.rbegin();
+  EXPECT_EQ(static_cast<size_t>(hi - lo + 1), given.size());  // one run
+  EXPECT_TRUE(lo == 1 || hi == 30);                           // at an end
 }
 
 TEST(AcceptCap, IsTheDeficitWithSlack) {

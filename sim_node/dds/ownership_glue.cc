@@ -203,7 +203,7 @@ void SimNode::Impl::ApplyMigrations() {
 // way: the rule's offers.
 void SimNode::Impl::MaybeOffer() {
   if (!opt.balance || stop || world->step() < opt.balance_start ||
-      !agent.migration.MayOffer(world->step(), agent.claims.AnyHold())) {
+      !agent.migration.MayOffer(world->step(), agent.claims.AnyHold()) || !meter.load().settled()) {
     return;
   }
   // The rule weighs objects in this node's T, which they make up together: each object's
@@ -216,13 +216,40 @@ void SimNode::Impl::MaybeOffer() {
   double measured = 0;
   for (int i = 0; i < world->body_count(); ++i) {
     if (Owns(i) && world->body(i).status == BodyStatus::kActive) {
-      mine.push_back({i, meter.cost(i).cost_s()});
+      mine.push_back({i, meter.cost(i).cost_s(), {}, {}});
       measured += mine.back().cost_s;
     }
   }
   const double scale =
       measured > 0 && meter.load().iteration_s() > 0 ? meter.load().iteration_s() / measured : 1;
   for (auto& o : mine) o.cost_s *= scale;
+  // Where each lies: its broadphase neighbours, this node's by index and the others' counted
+  // by their owner, so that the rule gives the objects next to the receiver's.
+  std::vector<int> slot(static_cast<size_t>(world->body_count()), -1);
+  for (size_t k = 0; k < mine.size(); ++k)
+    slot[static_cast<size_t>(mine[k].id)] = static_cast<int>(k);
+  auto note = [&](int a, int b) {
+    const int k = slot[static_cast<size_t>(a)];
+    if (k < 0) return;
+    balancer::ObjectCost& o = mine[static_cast<size_t>(k)];
+    if (slot[static_cast<size_t>(b)] >= 0) {
+      o.near_mine.push_back(b);
+      return;
+    }
+    if (Owns(b) || world->body(b).status != BodyStatus::kActive) return;
+    const uint32_t owner = agent.claims.Current(b).owner;
+    if (owner == 0 || owner == me) return;
+    auto it = std::find_if(o.near_nodes.begin(), o.near_nodes.end(),
+                           [&](const auto& e) { return e.first == owner; });
+    if (it == o.near_nodes.end())
+      o.near_nodes.emplace_back(owner, 1);
+    else
+      ++it->second;
+  };
+  for (const auto& [a, b] : world->broadphase_pairs()) {
+    note(a, b);
+    note(b, a);
+  }
   const uint64_t hand_over_at =
       ownership::Migration::HandOverStep(world->step(), agent.gate.bound());
   for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, agent.balance)) {
