@@ -10,7 +10,8 @@
 # Usage: launch_scripts/machines.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 3 4 6 8"]
 #        [--modes "async sync"] [--scenes "scenes/bench_25.yaml scenes/bench_400.yaml"]
 #        [--steps 300] [--from-step 50] [--balance on|off] [--delay MEAN_MS,JITTER_MS]
-#        [--runs 5] [--out DIR] [--domain D] [--keep-metrics]
+#        [--runs 5] [--out DIR] [--domain D] [--keep-metrics] [--async-bound B]
+#        [--balance-rule thesis|spread]
 # --keep-metrics: every run's node metrics and logs stay in DIR/runs/<scene>_<mode>_<N>_r<round>/.
 # Prints one JSON object per run ({"scene","mode","nodes","quota","steps_per_s","wait_fraction",
 # "cpu_ms_per_world_step","objects_ok",...}), then a summary: medians over the runs and the
@@ -19,7 +20,7 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 quota=0.25 period_us=5000 nodes_list="1 2 3 4 6 8" modes="async sync" steps=300 from_step=50
-balance=off delay="" runs=5 keep=0 out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
+balance=off delay="" runs=5 keep=0 bound=2 rule=thesis out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
 scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -36,11 +37,14 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --domain) domain=$2; shift 2 ;;
     --keep-metrics) keep=1; shift ;;
+    --async-bound) bound=$2; shift 2 ;;
+    --balance-rule) rule=$2; shift 2 ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "machines.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$balance" in on|off) ;; *) echo "machines.sh: --balance must be on or off" >&2; exit 2 ;; esac
+case "$rule" in thesis|spread) ;; *) echo "machines.sh: --balance-rule must be thesis or spread" >&2; exit 2 ;; esac
 dsim_ensure_binaries sim_node
 if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
   cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
@@ -98,14 +102,15 @@ for r in $(seq 1 "$runs"); do
           [ -n "$acct_root" ] && acct=$acct_root/dsim_machine_$$_$k
           DSIM_INJECT_DELAY="$delay" sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } && shift && exec "$@"' \
             "$cg_root/dsim_machine_$$_$k" "$acct" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
-            --mode "$mode" --steps "$steps" --domain "$domain" --balance "$balance" --metrics "$work/m$k.jsonl" 2>"$work/e$k.log" &
+            --mode "$mode" --async-bound "$bound" --steps "$steps" --domain "$domain" --balance "$balance" --balance-rule "$rule" --metrics "$work/m$k.jsonl" 2>"$work/e$k.log" &
           pids+=($!)
         done
         for p in "${pids[@]}"; do wait "$p" || { echo "machines.sh: a node failed:" >&2; cat "$work"/e*.log >&2; exit 1; }; done
         pids=()
         remove_groups
         python3 "$DSIM_ROOT/tools/machines_run.py" --from-step "$from_step" --scene "$(basename "$scene" .yaml)" \
-          --mode "$mode" --quota "$quota" --round "$r" --delay "$delay" --balance "$balance" "$work"/m*.jsonl | tee -a "$results"
+          --mode "$mode" --quota "$quota" --round "$r" --delay "$delay" --balance "$balance" \
+          --balance-rule "$rule" --async-bound "$bound" "$work"/m*.jsonl | tee -a "$results"
         if [ "$keep" = 1 ]; then
           kept=$out/runs/$(basename "$scene" .yaml)_${mode}_${n}_r$r
           mkdir -p "$kept" && cp "$work"/m*.jsonl "$work"/e*.log "$kept"/

@@ -115,6 +115,8 @@ def main():
     ap.add_argument("--round", type=int, default=1)
     ap.add_argument("--delay", default="")
     ap.add_argument("--balance", default="off")
+    ap.add_argument("--balance-rule", default="thesis")
+    ap.add_argument("--async-bound", type=int, default=2)
     ap.add_argument("--summary")
     ap.add_argument("--plot-dir")
     ap.add_argument("metrics", nargs="*")
@@ -123,7 +125,8 @@ def main():
         print(json.dumps(summary(a.summary, a.plot_dir)))
         return 0
     out = {"scene": a.scene, "mode": a.mode, "nodes": len(a.metrics), "quota": a.quota,
-           "round": a.round, "delay_ms": a.delay, "balance": a.balance}
+           "round": a.round, "delay_ms": a.delay, "balance": a.balance,
+           "balance_rule": a.balance_rule, "async_bound": a.async_bound}
     out.update(run_figures(a.metrics, a.from_step))
     cpu = cpu_breakdown.summarize(a.metrics, a.from_step)
     out["cpu_ms_per_world_step"] = cpu["cpu_ms_per_world_step"] if cpu else None
