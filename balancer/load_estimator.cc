@@ -44,6 +44,7 @@ void RestartOnChange(std::deque<double>* blocks) {
 double LoadEstimator::Add(double work_s, double on_cpu_s, double runnable_wait_s, bool restart,
                           const QuotaSample& quota) {
   if (restart) recent_work_s_.clear();
+  ++iterations_seen_;
   recent_work_s_.push_back(NonNegative(work_s));
   if (recent_work_s_.size() > kWorkWindow) recent_work_s_.pop_front();
   work_s_ = Median(recent_work_s_);

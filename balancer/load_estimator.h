@@ -112,15 +112,15 @@ class LoadEstimator {
   // computes anything (a node without objects), where the run delay of a few us of work per
   // step says nothing.
   bool speed_from_quota() const { return !quota_blocks_.empty(); }
-  // Whether T rests on full windows: kWorkWindow iterations of work since the owned set last
-  // changed, and since the start as many speed blocks as a full median takes (kQuotaBlocks of
-  // the quota's where there is one, else kSpeedBlocks of the run delay's; a restart of the
-  // median on a new speed does not count). Before that, T is a start-up figure: a node's first
-  // iterations are slow (cold caches, the first deliveries) and its first part-block speed factor
-  // read 7 under a quota of 0.25 core; a balancer that acted on it shed 29 of 100 objects at
-  // step 5.
+  // Whether T has left its start-up: since the start, kWorkWindow iterations and as many speed
+  // blocks as a full median takes (kQuotaBlocks of the quota's where there is one, else
+  // kSpeedBlocks of the run delay's). Restarts (a new owned set, a new speed) do not count
+  // against it: after a migration the balancer's cool-down decides when a node offers again.
+  // Before, T is a start-up figure: a node's first iterations are slow (cold caches, the first
+  // deliveries) and its first part-block speed factor read 7 under a quota of 0.25 core; a
+  // balancer that acted on it shed 29 of 100 objects at step 5.
   bool settled() const {
-    return recent_work_s_.size() >= kWorkWindow &&
+    return iterations_seen_ >= kWorkWindow &&
            (speed_from_quota() ? quota_blocks_seen_ >= kQuotaBlocks
                                : speed_blocks_seen_ >= kSpeedBlocks);
   }
@@ -129,8 +129,8 @@ class LoadEstimator {
   std::deque<double> recent_work_s_;
   std::deque<double> blocks_;  // speed factor per completed block
   double block_on_cpu_s_ = 0, block_wait_s_ = 0;
-  std::deque<double> quota_blocks_;                       // the quota's factor per completed block
-  size_t quota_blocks_seen_ = 0, speed_blocks_seen_ = 0;  // since the start
+  std::deque<double> quota_blocks_;  // the quota's factor per completed block
+  size_t iterations_seen_ = 0, quota_blocks_seen_ = 0, speed_blocks_seen_ = 0;  // since the start
   QuotaSample quota_block_;      // the quota block so far: its samples summed
   double run_delay_factor_ = 1;  // the median of blocks_
   double work_s_ = 0;

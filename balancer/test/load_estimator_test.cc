@@ -270,7 +270,7 @@ TEST(LoadEstimator, TheSpeedComesFromAQuotaOnlyOnceABlockOfItIsComplete) {
   EXPECT_FALSE(e.speed_from_quota());
 }
 
-TEST(LoadEstimator, SettlesOnFullWindowsAndStaysSettledThroughANewSpeed) {
+TEST(LoadEstimator, SettlesOnFullWindowsOnceAndStaysSettledThroughRestarts) {
   // On a core: kWorkWindow iterations and kSpeedBlocks blocks of 50 ms of runnable time (10 ms
   // iterations at speed 2.5: 25 ms each, two to a block).
   LoadEstimator e;
@@ -281,10 +281,9 @@ TEST(LoadEstimator, SettlesOnFullWindowsAndStaysSettledThroughANewSpeed) {
   }
   EXPECT_EQ(settled_at, static_cast<int>(std::max<size_t>(LoadEstimator::kWorkWindow,
                                                           2 * LoadEstimator::kSpeedBlocks)));
-  // A new owned set restarts the work's window: not settled until it is full again.
+  // A new owned set restarts the work's window, not the start-up: the balancer's cool-down
+  // says when a node offers after a migration.
   e.Add(0.005, 0.005, 0.0075, true);
-  EXPECT_FALSE(e.settled());
-  for (size_t i = 1; i < LoadEstimator::kWorkWindow; ++i) e.Add(0.005, 0.005, 0.0075, false);
   EXPECT_TRUE(e.settled());
   // Under a quota: kQuotaBlocks blocks of 20 ms of loop time (4 ms an iteration: 5 to a
   // block), counted from the start; a co-tenant's new speed, which restarts the quota's
