@@ -24,6 +24,7 @@ WakeOutcome FreezeGuard::OnWake(Time froze_at, Time now, int64_t now_ns, bool ru
   }
   wake_grace_until_ = After(now, kWakeGraceS);
   woke_at_ = now;
+  rediscovered_ = false;
   woke_ns_ = now_ns;
   if (!have_peers) return WakeOutcome::kNoPeers;
   silent_ = true;
@@ -66,6 +67,15 @@ SilenceEnd FreezeGuard::EndSilence(const Membership& members, int owned, int64_t
   if (!heard_enough && SecondsBetween(woke_at_, now) < kSilenceUnheardS) return SilenceEnd::kStay;
   silent_ = false;
   return heard_enough ? SilenceEnd::kGoOn : SilenceEnd::kGoOnUnheard;
+}
+
+bool FreezeGuard::ShouldRediscover(const Membership& members, Time now) {
+  if (!silent_ || rediscovered_ || SecondsBetween(woke_at_, now) < kRediscoverS) return false;
+  for (const auto& [id, p] : members.peers()) {
+    if (p.seen && p.heard_after_wake) return false;
+  }
+  rediscovered_ = true;
+  return true;
 }
 
 bool FreezeGuard::MayJudge(const Membership& members, Time now) const {

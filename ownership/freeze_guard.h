@@ -39,6 +39,10 @@ class FreezeGuard {
   static constexpr double kLeaseS = Membership::kLeaseS;
   static constexpr double kWakeGraceS = 5.0;
   static constexpr double kSilenceUnheardS = 10;  // longest silence while no peer is heard again
+  // A silent node that has heard no peer again this long after its freeze asks for a new
+  // participant (ShouldRediscover): three leases, past the two in which every peer declares it
+  // dead and drops its participant.
+  static constexpr double kRediscoverS = 3 * kLeaseS;
 
   // This process sees itself running at `now`. Returns true, with *froze_at, when it had not
   // run for more than a lease before (call OnWake then).
@@ -57,6 +61,14 @@ class FreezeGuard {
   SilenceEnd EndSilence(const Membership& members, int owned, int64_t completed_step,
                         const StepGate& gate, Time now);
 
+  // Whether a silent node should open a new participant now: true once per freeze, when no
+  // peer has been heard since the wake kRediscoverS after it. The peers dropped the old
+  // participant when its lease ran out; one that comes back under the same GUID is not always
+  // matched again (the side that did not expire the other keeps what it had acknowledged), and
+  // the node would hear no one until kSilenceUnheardS and then go on alone. A new participant
+  // is a new one to every peer; the node stays silent and decides as before (EndSilence).
+  bool ShouldRediscover(const Membership& members, Time now);
+
   // Whether this node judges peers at all now (it has heard a peer since its last freeze, or
   // the freeze is long past).
   bool MayJudge(const Membership& members, Time now) const;
@@ -71,6 +83,7 @@ class FreezeGuard {
  private:
   Time last_ran_;  // the last time this process saw itself running
   bool silent_ = false;
+  bool rediscovered_ = false;     // a new participant was asked for since the last wake
   Time wake_grace_until_;         // no peer is judged before this, after a freeze
   Time woke_at_;                  // the end of the last freeze
   Time silence_deadline_;         // give up waiting for the adoptions

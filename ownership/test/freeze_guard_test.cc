@@ -114,5 +114,26 @@ TEST(FreezeGuard, ItsObjectsAdoptedMeanItRejoinsAndSilenceHeardByNoOneEnds) {
   EXPECT_EQ(c.g.EndSilence(c.m, 5, 100, c.gate, After(kT0, 15.1)), SilenceEnd::kGoOn);
 }
 
+TEST(FreezeGuard, ANodeThatHearsNoOneAfterItsFreezeAsksOnceForANewParticipant) {
+  Frozen a;
+  const double wake = 13;
+  EXPECT_FALSE(a.g.ShouldRediscover(a.m, After(kT0, wake + FreezeGuard::kRediscoverS - 0.1)));
+  EXPECT_TRUE(a.g.ShouldRediscover(a.m, After(kT0, wake + FreezeGuard::kRediscoverS + 0.1)));
+  EXPECT_FALSE(a.g.ShouldRediscover(a.m, After(kT0, wake + FreezeGuard::kRediscoverS + 0.2)));
+  EXPECT_TRUE(a.g.silent());  // still silent: the peers' timings decide as before
+  // A peer heard again since the wake: no new participant. A timing that waited in the socket
+  // (written before the wake) is no such peer.
+  Frozen b;
+  Hear(&b.m, &b.g, 2, 101, 13.01, 9.95);
+  EXPECT_TRUE(b.g.ShouldRediscover(b.m, After(kT0, wake + FreezeGuard::kRediscoverS + 0.1)));
+  Frozen c;
+  Hear(&c.m, &c.g, 3, 101, 13.2, 13.1);
+  EXPECT_FALSE(c.g.ShouldRediscover(c.m, After(kT0, wake + FreezeGuard::kRediscoverS + 0.1)));
+  // A node that is not silent (no freeze) never asks.
+  FreezeGuard never;
+  Membership m;
+  EXPECT_FALSE(never.ShouldRediscover(m, After(kT0, 100)));
+}
+
 }  // namespace
 }  // namespace dsim::ownership

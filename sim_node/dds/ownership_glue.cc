@@ -411,6 +411,16 @@ void SimNode::Impl::MaybeEndSilence() {
     return;
   }
   if (!agent.freeze.silent()) return;
+  if (agent.freeze.ShouldRediscover(agent.members, Clock::now())) {
+    spdlog::warn(
+        "sim_node {}: heard no peer {:.0f} s after a freeze; it opens a new participant, still "
+        "silent",
+        me, ownership::FreezeGuard::kRediscoverS);
+    io.Close();
+    OpenDds();
+    io.wake.TakeLost();
+    return;
+  }
   const int owned = OwnedCount();
   switch (agent.freeze.EndSilence(agent.members, owned, completed_step, agent.gate, Clock::now())) {
     case ownership::SilenceEnd::kNotSilent:
