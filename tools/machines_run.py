@@ -100,7 +100,7 @@ def summary(path, plot_dir):
             png = os.path.join(plot_dir, "speedup_%s.png" % scene)
             script = ("set terminal png size 640,480; set output '%s'; set key left top;"
                       "set xlabel 'machines'; set ylabel 'speedup over 1 machine';"
-                      "set title '%s'; plot x title 'ideal' lt 0, '%s' index 0 w lp title 'bounded asynchrony',"
+                      "set title '%s' noenhanced; plot x title 'ideal' lt 0, '%s' index 0 w lp title 'bounded asynchrony',"
                       " '%s' index 1 w lp title 'lock-step'" % (png, scene, dat, dat))
             subprocess.run(["gnuplot", "-e", script], check=False)
     return {"summary": rows}
