@@ -255,13 +255,18 @@ double AcceptCap(uint32_t me, const std::vector<NodeLoad>& nodes, const Balancer
   return std::max(deficit * (1 + config.accept_slack), deficit + 0.5 * config.dead_band * level);
 }
 
+bool MayOffer(uint32_t me, const std::vector<NodeLoad>& nodes, size_t objects,
+              const BalancerConfig& config) {
+  const NodeLoad* self = Find(nodes, me);
+  return self && nodes.size() >= 2 && objects >= 2 && Offers(self->iter_s, Average(nodes), config);
+}
+
 std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
                              const std::vector<ObjectCost>& mine_in, const BalancerConfig& config) {
   std::vector<Transfer> out;
+  if (!MayOffer(me, nodes, mine_in.size(), config)) return out;
   const NodeLoad* self = Find(nodes, me);
-  if (!self || nodes.size() < 2 || mine_in.size() < 2) return out;
   const double T_avg = Average(nodes);
-  if (!Offers(self->iter_s, T_avg, config)) return out;
   const std::vector<ObjectCost> mine = Filled(mine_in);
   const double total_cost = std::accumulate(
       mine.begin(), mine.end(), 0.0, [](double s, const ObjectCost& o) { return s + o.cost_s; });

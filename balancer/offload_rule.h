@@ -157,8 +157,14 @@ struct Transfer {
   double target_s = 0;  // the amount the rule asked for
 };
 
+// Whether node `me`, owning `objects` objects, may make an offer this round under the rule: it
+// is live, not alone, owns two or more and is past the offer trigger. Where it is false, Decide
+// returns nothing, so a caller need not gather the objects' locality.
+bool MayOffer(uint32_t me, const std::vector<NodeLoad>& nodes, size_t objects,
+              const BalancerConfig& config);
+
 // The offers node `me` makes this round under the rule (empty when it is within the dead band,
-// alone, or owns nothing). `nodes` holds every live node including `me`.
+// alone, or owns nothing: MayOffer). `nodes` holds every live node including `me`.
 std::vector<Transfer> Decide(uint32_t me, const std::vector<NodeLoad>& nodes,
                              const std::vector<ObjectCost>& mine, const BalancerConfig& config);
 

@@ -69,20 +69,24 @@ SilenceEnd FreezeGuard::EndSilence(const Membership& members, int owned, int64_t
   return heard_enough ? SilenceEnd::kGoOn : SilenceEnd::kGoOnUnheard;
 }
 
-bool FreezeGuard::ShouldRediscover(const Membership& members, Time now) {
-  if (!silent_ || rediscovered_ || SecondsBetween(woke_at_, now) < kRediscoverS) return false;
+bool FreezeGuard::HeardSinceWake(const Membership& members) const {
+  if (woke_at_ == Time()) return true;  // never frozen
   for (const auto& [id, p] : members.peers()) {
-    if (p.seen && p.heard_after_wake) return false;
+    if (p.seen && p.heard_after_wake) return true;
   }
+  return false;
+}
+
+bool FreezeGuard::ShouldRediscover(const Membership& members, Time now) {
+  if (!silent_ || rediscovered_ || SecondsBetween(woke_at_, now) < kRediscoverS ||
+      HeardSinceWake(members))
+    return false;
   rediscovered_ = true;
   return true;
 }
 
 bool FreezeGuard::MayJudge(const Membership& members, Time now) const {
-  bool heard_since_wake = woke_at_ == Time();
-  for (const auto& [id, p] : members.peers())
-    heard_since_wake = heard_since_wake || (p.seen && p.heard_after_wake);
-  return heard_since_wake || SecondsBetween(woke_at_, now) >= kSilenceUnheardS;
+  return HeardSinceWake(members) || SecondsBetween(woke_at_, now) >= kSilenceUnheardS;
 }
 
 }  // namespace dsim::ownership

@@ -81,6 +81,9 @@ class FreezeGuard {
   int64_t freezes_survived() const { return freezes_survived_; }
 
  private:
+  // A peer heard since the last wake (a timing written after it), or no freeze yet.
+  bool HeardSinceWake(const Membership& members) const;
+
   Time last_ran_;  // the last time this process saw itself running
   bool silent_ = false;
   bool rediscovered_ = false;     // a new participant was asked for since the last wake

@@ -223,6 +223,8 @@ void SimNode::Impl::MaybeOffer() {
   const double scale =
       measured > 0 && meter.load().iteration_s() > 0 ? meter.load().iteration_s() / measured : 1;
   for (auto& o : mine) o.cost_s *= scale;
+  const std::vector<balancer::NodeLoad> loads = Loads();
+  if (!balancer::MayOffer(me, loads, mine.size(), agent.balance)) return;
   // Where each lies: its broadphase neighbours, this node's by index and the others' counted
   // by their owner, so that the rule gives the objects next to the receiver's.
   std::vector<int> slot(static_cast<size_t>(world->body_count()), -1);
@@ -252,7 +254,7 @@ void SimNode::Impl::MaybeOffer() {
   }
   const uint64_t hand_over_at =
       ownership::Migration::HandOverStep(world->step(), agent.gate.bound());
-  for (const balancer::Transfer& t : balancer::Decide(me, Loads(), mine, agent.balance)) {
+  for (const balancer::Transfer& t : balancer::Decide(me, loads, mine, agent.balance)) {
     spdlog::info("sim_node {}: offers {} objects ({:.3g} ms) to node {} for after step {}", me,
                  t.objects.size(), t.cost_s * 1e3, t.to, hand_over_at);
     for (int i : t.objects) {
@@ -416,9 +418,7 @@ void SimNode::Impl::MaybeEndSilence() {
         "sim_node {}: heard no peer {:.0f} s after a freeze; it opens a new participant, still "
         "silent",
         me, ownership::FreezeGuard::kRediscoverS);
-    io.Close();
-    OpenDds();
-    io.wake.TakeLost();
+    NewParticipant();
     return;
   }
   const int owned = OwnedCount();
@@ -443,6 +443,14 @@ void SimNode::Impl::MaybeEndSilence() {
   }
 }
 
+// Closes this node's DDS endpoints and opens them again on a new participant, which every peer
+// discovers as a new one; the wake-ups the old readers left are dropped.
+void SimNode::Impl::NewParticipant() {
+  io.Close();
+  OpenDds();
+  io.wake.TakeLost();
+}
+
 // Joins anew, with no objects and a new participant, after a freeze or a yield its peers took
 // for a death; the adopters' states replace what it held of its objects. The peers
 // removed the old one when its lease ran out, and an endpoint of a participant that comes
@@ -457,13 +465,11 @@ void SimNode::Impl::RejoinAnew() {
   }
   agent.ForgetMigrations();
   agent.quorum.Reset();
-  io.Close();
   for (auto& [id, p] : agent.members.peers()) {
     p.live_states = false;
     p.heard_after_wake = false;
   }
-  OpenDds();
-  io.wake.TakeLost();
+  NewParticipant();
   ++agent.counts.rejoins;
   JoinRunningWorld();
 }

@@ -231,6 +231,7 @@ struct SimNode::Impl {
   void OnWake(Clock::time_point froze_at, Clock::time_point now);
   void MaybeEndSilence();
   void RejoinAnew();
+  void NewParticipant();
 
   // commands.cc
   void ProcessCommands();
