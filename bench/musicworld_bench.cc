@@ -284,17 +284,23 @@ int main(int argc, char** argv) {
       nlohmann::json rhythm_records_train, rhythm_records_test;
       // The value of `values` by which `method` scores best on the training takes, set in oc; the
       // sweep printed under `sweep_name`.
-      const auto choose_as = [&](const char* sweep_name, const char* method,
+      // choose_in: the same for the options *into, by `merit`.
+      const auto choose_in = [&](pr::TakeEvalOptions* into,
+                                 const std::function<double(const pr::HitScore&)>& merit,
+                                 const std::string& sweep_name, const std::string& method,
                                  const std::vector<double>& values,
                                  const std::function<void(pr::TakeEvalOptions*, double)>& set) {
         double best_v = values.front();
         double best = -std::numeric_limits<double>::infinity();
         nlohmann::json& sweep = chosen["sweeps"][sweep_name];
         for (double v : values) {
-          pr::TakeEvalOptions trial = oc;
+          pr::TakeEvalOptions trial = *into;
           set(&trial, v);
+          // Only the method chosen for is run (each method schedules on its own).
+          for (pr::ContactMethod cm : pr::AllContactMethods())
+            if (pr::ContactMethodName(cm) == method) trial.contact_only = {cm};
           const pr::HitScore sc = Evaluate(train, config, trial, false).methods.at(method);
-          const double m = Merit(sc);
+          const double m = merit(sc);
           sweep.push_back({{"value", v},
                            {"on_time", sc.hits_on_time},
                            {"false", sc.false_hits},
@@ -304,8 +310,13 @@ int main(int argc, char** argv) {
             best_v = v;
           }
         }
-        set(&oc, best_v);
+        set(into, best_v);
         return best_v;
+      };
+      const auto choose_as = [&](const char* sweep_name, const char* method,
+                                 const std::vector<double>& values,
+                                 const std::function<void(pr::TakeEvalOptions*, double)>& set) {
+        return choose_in(&oc, Merit, sweep_name, method, values, set);
       };
       const auto choose = [&](const char* method, const std::vector<double>& values,
                               const std::function<void(pr::TakeEvalOptions*, double)>& set) {
@@ -410,6 +421,42 @@ int main(int argc, char** argv) {
         }
       chosen["template_min_p_most_on_time"] = min_p_on_time;
       chosen["templates"] = templates.size();
+      // The templates timed by the rhythm bank (contact_template_rhythm): the candidates' score
+      // bound, the gate, the templates' share, the share that sounds without a candidate, and
+      // the share again; once by the merit, once by hits on time alone
+      // (contact_template_rhythm_most_on_time), each from the templates' bound with the most
+      // hits on time.
+      const auto on_time_alone = [](const pr::HitScore& s) { return 1.0 * s.hits_on_time; };
+      pr::TakeEvalOptions tr_merit = oc, tr_on_time = oc;
+      const auto choose_fused = [&](pr::TakeEvalOptions* into,
+                                    const std::function<double(const pr::HitScore&)>& merit,
+                                    const std::string& tag) {
+        into->contact.template_rhythm_min_p = min_p_on_time;
+        const auto name = [&](const char* what) {
+          return "contact_template_rhythm_" + std::string(what) + tag;
+        };
+        const char* m = "contact_template_rhythm";
+        const std::vector<double> shares = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+        const auto set_share = [](auto* t, double v) { t->contact.template_rhythm_min_p = v; };
+        choose_in(into, merit, name("min_score"), m, {-1, 0, 0.1, 0.2, 0.3, 0.4},
+                  [](auto* t, double v) { t->contact.template_rhythm_min_score = v; });
+        choose_in(into, merit, name("gate"), m, {0.005, 0.01, 0.015, 0.02, 0.03, 0.05},
+                  [](auto* t, double v) { t->contact.template_rhythm_gate_s = v; });
+        choose_in(into, merit, name("min_p"), m, shares, set_share);
+        choose_in(into, merit, name("alone_p"), m, {0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 2},
+                  [](auto* t, double v) { t->contact.template_alone_p = v; });
+        choose_in(into, merit, name("min_p_again"), m, shares, set_share);
+        chosen["template_rhythm" + tag] = {{"min_score", into->contact.template_rhythm_min_score},
+                                           {"gate_s", into->contact.template_rhythm_gate_s},
+                                           {"min_p", into->contact.template_rhythm_min_p},
+                                           {"alone_p", into->contact.template_alone_p}};
+      };
+      choose_fused(&tr_merit, Merit, "");
+      choose_fused(&tr_on_time, on_time_alone, "_most_on_time");
+      oc.contact.template_rhythm_min_score = tr_merit.contact.template_rhythm_min_score;
+      oc.contact.template_rhythm_gate_s = tr_merit.contact.template_rhythm_gate_s;
+      oc.contact.template_rhythm_min_p = tr_merit.contact.template_rhythm_min_p;
+      oc.contact.template_alone_p = tr_merit.contact.template_alone_p;
       chosen["bank_veto"] = veto > 0;
       chosen["contact_bank_min_score"] = cb_min;
       chosen["bank_min_score"] = bank_min;
@@ -435,8 +482,13 @@ int main(int argc, char** argv) {
           if (name != "ceiling") pose.methods[name] = score;
         pr::TakeEvalOptions most = oc;
         most.contact.template_min_p = min_p_on_time;
+        most.contact_only = {pr::ContactMethod::kTemplate};
         pose.methods["contact_template_most_on_time"] =
             Evaluate(set, config, most, false).methods.at("contact_template");
+        pr::TakeEvalOptions fused = tr_on_time;
+        fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
+        pose.methods["contact_template_rhythm_most_on_time"] =
+            Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
         return pose;
       };
       const Totals tr = run(train, false), te = run(test, takes_json);

@@ -6,6 +6,8 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "common/stats.h"
@@ -217,15 +219,17 @@ const char* ContactMethodName(ContactMethod m) {
       return "contact_bank";
     case ContactMethod::kTemplate:
       return "contact_template";
+    case ContactMethod::kTemplateRhythm:
+      return "contact_template_rhythm";
   }
   return "?";
 }
 
 const std::vector<ContactMethod>& AllContactMethods() {
   static const std::vector<ContactMethod> all = {
-      ContactMethod::kContact,     ContactMethod::kRhythm,     ContactMethod::kFused,
-      ContactMethod::kFusedCancel, ContactMethod::kRhythmBank, ContactMethod::kContactBank,
-      ContactMethod::kTemplate};
+      ContactMethod::kContact,     ContactMethod::kRhythm,        ContactMethod::kFused,
+      ContactMethod::kFusedCancel, ContactMethod::kRhythmBank,    ContactMethod::kContactBank,
+      ContactMethod::kTemplate,    ContactMethod::kTemplateRhythm};
   return all;
 }
 
@@ -255,7 +259,20 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   rule.cancel_sigmas = method == ContactMethod::kFusedCancel ? o.cancel_sigmas : 0.0;
   std::map<uint64_t, size_t> sound_of;
   size_t next_hit = 0;
-  const bool templated = method == ContactMethod::kTemplate;
+  // kTemplateRhythm: the templates' forecast, timed by the bank's candidates.
+  const bool timed_by_bank = method == ContactMethod::kTemplateRhythm;
+  const bool templated = method == ContactMethod::kTemplate || timed_by_bank;
+  if (timed_by_bank &&
+      (!(o.template_rhythm_gate_s >= 0) || !std::isfinite(o.template_rhythm_gate_s) ||
+       !std::isfinite(o.template_rhythm_min_p) || std::isnan(o.template_rhythm_min_score) ||
+       std::isnan(o.template_alone_p)))
+    throw std::invalid_argument(
+        "ScheduleContactSounds: template_rhythm_gate_s " +
+        std::to_string(o.template_rhythm_gate_s) + ", template_rhythm_min_p " +
+        std::to_string(o.template_rhythm_min_p) + ", template_rhythm_min_score " +
+        std::to_string(o.template_rhythm_min_score) + ", template_alone_p " +
+        std::to_string(o.template_alone_p) +
+        "; the gate must be finite and >= 0, the shares and the score not NaN");
   if (templated && !o.templates) return sounds;
   if (templated) rule.max_sigma_s = 1.0;
   StrokeFeatures shape(templated ? o.templates->options() : TemplateOptions{});
@@ -273,7 +290,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
       if (templated)
         known.push_back(
             {kit_hits[next_hit].t, kit_hits[next_hit].limb, kit_hits[next_hit].known_t});
-      if (banked)
+      if (banked || timed_by_bank)
         bank.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb, kit_hits[next_hit].known_t);
       ++next_hit;
     }
@@ -301,10 +318,29 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
         // times are from the sample's time on the kit's clock).
         const double window = o.lead_s + longest + std::max(0.0, lag);
         const TemplateForecast tf = o.templates->Forecast(features, o.exclude_take, window);
-        if (tf.valid && tf.p >= o.template_min_p && std::isfinite(tf.dt)) {
+        const double t_tpl = s.t - lag + tf.dt;
+        if (!timed_by_bank && tf.valid && tf.p >= o.template_min_p && std::isfinite(tf.dt)) {
           have = true;
-          t_c = s.t - lag + tf.dt;
+          t_c = t_tpl;
           var = tf.sigma * tf.sigma;
+        } else if (timed_by_bank && tf.valid && tf.p >= o.template_rhythm_min_p &&
+                   std::isfinite(tf.dt)) {
+          const double gate = o.template_rhythm_gate_s;
+          std::vector<RhythmBankForecast> all = bank.All(limb, t_tpl - gate);
+          const RhythmBankForecast* near = nullptr;
+          for (const RhythmBankForecast& c : all)
+            if (c.score >= o.template_rhythm_min_score &&
+                (!near || std::abs(c.t - t_tpl) < std::abs(near->t - t_tpl)))
+              near = &c;
+          if (near && std::abs(near->t - t_tpl) <= gate) {
+            have = true;
+            t_c = near->t;
+            var = near->sigma * near->sigma;
+          } else if (tf.p >= o.template_alone_p) {
+            have = true;
+            t_c = t_tpl;
+            var = tf.sigma * tf.sigma;
+          }
         }
       }
     }

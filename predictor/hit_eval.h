@@ -146,6 +146,12 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 //   where at least template_min_p of the nearest templates have their hit within the lead (and
 //   the interval to the next sample) of the sample, the sound is scheduled for their median
 //   hit time. Nothing is scheduled without templates.
+// - kTemplateRhythm: the templates say whether, the rhythm bank when: where at least
+//   template_rhythm_min_p of the nearest templates have their hit within the lead, the sound
+//   is scheduled for the bank's candidate nearest to their median hit time (among those
+//   scoring at least template_rhythm_min_score), where it lies within template_rhythm_gate_s
+//   of it; where none does, for the median itself if the share is at least template_alone_p
+//   (above 1: never), else not at all.
 enum class ContactMethod {
   kContact,
   kRhythm,
@@ -153,7 +159,8 @@ enum class ContactMethod {
   kFusedCancel,
   kRhythmBank,
   kContactBank,
-  kTemplate
+  kTemplate,
+  kTemplateRhythm
 };
 const char* ContactMethodName(ContactMethod m);
 const std::vector<ContactMethod>& AllContactMethods();
@@ -178,6 +185,11 @@ struct ContactScheduleOptions {
   const StrokeTemplates* templates = nullptr;
   int exclude_take = -1;
   double template_min_p = 0.5;
+  // kTemplateRhythm (above).
+  double template_rhythm_min_p = 0.4;
+  double template_rhythm_gate_s = 0.02;
+  double template_rhythm_min_score = -1;
+  double template_alone_p = 2;
 };
 
 // One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:

@@ -268,7 +268,11 @@ TakeScore EvaluateTake(const Trace hands[2], const std::vector<MidiHit>& hits,
     ContactScheduleOptions co = o.contact;
     co.lead_s = o.hit.lead_s;
     for (ContactMethod m : AllContactMethods()) {
-      if (m == ContactMethod::kTemplate && !co.templates) continue;
+      if ((m == ContactMethod::kTemplate || m == ContactMethod::kTemplateRhythm) && !co.templates)
+        continue;
+      if (!o.contact_only.empty() &&
+          std::find(o.contact_only.begin(), o.contact_only.end(), m) == o.contact_only.end())
+        continue;
       HitScore per_hand[2];
       for (int k = 0; k < 2; ++k) {
         const auto head_at = [&cal, k](double t) { return cal.Head(k, t); };

@@ -141,6 +141,8 @@ struct TakeEvalOptions {
   // Which of the methods to run (others are left out of TakeScore).
   bool hit_methods = true;
   bool contact_methods = true;
+  // Of the time-to-contact methods only these (empty: all).
+  std::vector<ContactMethod> contact_only;
 };
 
 struct TakeScore {

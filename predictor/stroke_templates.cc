@@ -91,6 +91,7 @@ void StrokeTemplates::AddHand(int take, int limb, const std::vector<std::pair<do
                               const std::function<double(double)>& head_at, double lag_s,
                               const std::vector<double>& hits,
                               const std::vector<KnownHitTimes>& kit) {
+  answered_.clear();
   if (!std::isfinite(lag_s))
     throw std::invalid_argument("StrokeTemplates::AddHand: take " + std::to_string(take) +
                                 " has lag " + std::to_string(lag_s) + "; it must be finite");
@@ -119,6 +120,10 @@ std::vector<double> StrokeTemplates::Neighbours(const std::vector<double>& f,
     throw std::invalid_argument("StrokeTemplates: a feature vector of size " +
                                 std::to_string(f.size()) + "; the templates' is " +
                                 std::to_string(dim_) + " (steps + 1)");
+  std::string key(reinterpret_cast<const char*>(f.data()), f.size() * sizeof(double));
+  key.append(reinterpret_cast<const char*>(&exclude_take), sizeof(exclude_take));
+  const auto known = answered_.find(key);
+  if (known != answered_.end()) return known->second;
   const size_t k = static_cast<size_t>(o_.k);
   // The k nearest so far as (distance^2, label), a max-heap on the distance.
   std::vector<std::pair<double, double>> best;
@@ -144,6 +149,7 @@ std::vector<double> StrokeTemplates::Neighbours(const std::vector<double>& f,
   std::sort_heap(best.begin(), best.end());
   std::vector<double> out;
   for (const auto& b : best) out.push_back(b.second);
+  answered_.emplace(std::move(key), out);
   return out;
 }
 

@@ -29,6 +29,8 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -97,7 +99,8 @@ class StrokeTemplates {
   const TemplateOptions& options() const { return o_; }
   // The time to the next hit (s) of the k nearest templates not of take exclude_take, nearest
   // first (infinity: none within the horizon). Throws std::invalid_argument when f is not of
-  // the features' size (StrokeFeatures::size).
+  // the features' size (StrokeFeatures::size). The answer is kept for the same query (a take
+  // scored again with other schedule parameters searches once); AddHand forgets them.
   std::vector<double> Neighbours(const std::vector<double>& f, int exclude_take) const;
   // The forecast from those neighbours for a hit within window_s of the sample.
   TemplateForecast Forecast(const std::vector<double>& f, int exclude_take, double window_s) const;
@@ -108,6 +111,7 @@ class StrokeTemplates {
   std::vector<double> features_;  // size() x dim_, row-major
   std::vector<double> labels_;    // s to the next hit, infinity: none
   std::vector<int> takes_;
+  mutable std::unordered_map<std::string, std::vector<double>> answered_;
 };
 
 }  // namespace dsim::predictor

@@ -220,3 +220,93 @@ TEST(ScheduleContactSounds, TheTemplatesSoundEveryHitOfAnotherTakeOnTimeAndNoFei
 
 }  // namespace
 }  // namespace dsim::predictor
+
+namespace dsim::predictor {
+namespace {
+
+// A hand trace of the drummer's samples from `phase` to `until` (z up).
+Trace HandOf(const Drummer& drummer, double phase, double until) {
+  Trace hand;
+  for (const auto& [t, z] : drummer.Samples(phase, until)) {
+    TraceSample s;
+    s.t = t;
+    s.position = {0, 0, z};
+    hand.samples.push_back(s);
+  }
+  return hand;
+}
+
+TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankSoundOnTheKitsHitsWhereTheShapeIsEarly) {
+  // The kit's hits come 12 ms after the hand's contacts the templates learned (a lag the shape
+  // cannot know), each known at its time. The templates alone sound 12 ms early, to within
+  // their tolerance (the test above). Timed by the bank, with a gate wider than 12 ms plus that
+  // tolerance and narrower than half the period: from the third hit on (the kit's grid needs
+  // one interval: its tatum, to floating-point precision) every hit sounds at its own time
+  // exactly, once, and no feint sounds (the templates' share is 0 there, as above); before it
+  // no candidate speaks and, with no share that sounds alone, nothing sounds.
+  Drummer drummer;
+  drummer.feint_every = 3;
+  TemplateOptions to;
+  to.k = 4;
+  StrokeTemplates templates(to);
+  templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), {});
+  const Trace hand = HandOf(drummer, 0.0057, 20.0);
+  constexpr double kLate = 0.012;
+  ContactScheduleOptions o;
+  std::vector<KitHit> kit;
+  std::vector<double> hits;
+  for (double h : drummer.Hits(hand.samples.back().t + o.lead_s)) {
+    kit.push_back({h + kLate, 0, h + kLate});
+    hits.push_back(h + kLate);
+  }
+  const double zpp = drummer.A * std::pow(kPi / drummer.T, 2);
+  const double v_min = drummer.A * kPi / drummer.T * std::cos(kPi * 0.2 / drummer.T);
+  const double tol = 3 * (zpp * 0.037 * 0.037 / 8) / v_min + 0.0005;
+  o.templates = &templates;
+  o.template_min_p = o.template_rhythm_min_p = 0.5;
+  o.template_rhythm_gate_s = kLate + tol + 0.002;
+  ASSERT_LT(o.template_rhythm_gate_s, drummer.T / 2);
+  const auto lag = [](double) { return 0.0; };
+  const auto nearest = [&](double t) {
+    double d = 1e9;
+    for (double h : hits)
+      if (std::abs(t - h) < std::abs(d)) d = t - h;
+    return d;
+  };
+  const std::vector<ScheduledSound> alone =
+      ScheduleContactSounds(hand, kHeadAt, lag, kit, 0, ContactMethod::kTemplate, o);
+  ASSERT_EQ(alone.size(), hits.size());
+  for (const ScheduledSound& s : alone) EXPECT_NEAR(nearest(s.t), -kLate, tol) << s.t;
+  const std::vector<ScheduledSound> fused =
+      ScheduleContactSounds(hand, kHeadAt, lag, kit, 0, ContactMethod::kTemplateRhythm, o);
+  ASSERT_EQ(fused.size(), hits.size() - 2);
+  for (size_t k = 0; k < fused.size(); ++k) EXPECT_NEAR(fused[k].t, hits[k + 2], 1e-9);
+  // Where the share alone may sound, the two hits before the grid sound at the templates' time.
+  o.template_alone_p = 0.5;
+  const std::vector<ScheduledSound> warm =
+      ScheduleContactSounds(hand, kHeadAt, lag, kit, 0, ContactMethod::kTemplateRhythm, o);
+  ASSERT_EQ(warm.size(), hits.size());
+  for (size_t k = 0; k < 2; ++k) EXPECT_NEAR(warm[k].t - hits[k], -kLate, tol);
+  for (size_t k = 2; k < warm.size(); ++k) EXPECT_NEAR(warm[k].t, hits[k], 1e-9);
+}
+
+TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankSoundNothingWithoutTheKitOrTemplates) {
+  Drummer drummer;
+  StrokeTemplates templates;
+  templates.AddHand(0, 0, drummer.Samples(0.0, 20.0), kHeadAt, 0.0, drummer.Hits(21), {});
+  const Trace hand = HandOf(drummer, 0.0057, 10.0);
+  const auto lag = [](double) { return 0.0; };
+  ContactScheduleOptions o;
+  EXPECT_TRUE(ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o)
+                  .empty());  // no templates
+  o.templates = &templates;
+  EXPECT_TRUE(ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o)
+                  .empty());  // no hit of the kit known: no candidate
+  o.template_rhythm_gate_s = -0.01;
+  DSIM_EXPECT_THROWS_MESSAGE(
+      ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o),
+      std::invalid_argument, "the gate must be finite and >= 0");
+}
+
+}  // namespace
+}  // namespace dsim::predictor
