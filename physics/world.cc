@@ -215,7 +215,16 @@ bool World::DeleteConstraint(int i) {
 void World::SetOwned(int index, bool owned) {
   Body& b = bodies_[index];
   b.owned = owned;
+  if (!owned) ClearLoads(b);
   UpdateDerived(b);
+}
+
+void World::ClearLoads(Body& b) {
+  b.force.setZero();
+  b.torque.setZero();
+  b.modal_load.setZero();
+  b.nodal_load.setZero();
+  b.contact_points = 0;
 }
 
 void World::UpdateDerived(Body& b) {
@@ -689,12 +698,11 @@ void World::ComputeLoads() {
   stats_.candidate_pairs = stats_.contact_pairs = stats_.floor_contacts = stats_.contact_points = 0;
   stats_.remote_pairs = stats_.remote_vertex_updates = 0;
   stats_.pairs_s = stats_.remote_pairs_s = 0;
+  // Only owned bodies are loaded (ApplyPatch, the constraints and the external forces skip the
+  // others), and a body's loads are cleared when it stops being owned: a remote body's stay
+  // zero, and a node pays for clearing its own bodies only, not the whole world's.
   for (auto& b : bodies_) {
-    b.force.setZero();
-    b.torque.setZero();
-    b.modal_load.setZero();
-    b.nodal_load.setZero();
-    b.contact_points = 0;
+    if (b.owned) ClearLoads(b);
   }
   // A remote body enters the broadphase only near an owned one (NearOwned): the pairs of two
   // remote bodies are not tested, and one far from every owned body has no pairs to test.
@@ -771,7 +779,7 @@ void World::ComputeLoads() {
   cost_timer_.Finish();
   for (int i = 0; i < body_count(); ++i) bodies_[i].cost_s = cost_timer_.cost_s(i);
   for (auto& b : bodies_) {
-    if (b.model->mode_count() == 0 || b.nodal_load.isZero(0.0)) continue;
+    if (!b.owned || b.model->mode_count() == 0 || b.nodal_load.isZero(0.0)) continue;
     const Eigen::Matrix<double, 3, 27> by_node = b.nodal_load.transpose();  // dof 3 n + a
     b.modal_load.noalias() += b.model->node_modes().transpose() *
                               Eigen::Map<const Eigen::Matrix<double, 81, 1>>(by_node.data());

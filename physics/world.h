@@ -213,6 +213,7 @@ class World {
 
   Body MakeBody(const ObjectConfig& o);
   void UpdateDerived(Body& b);
+  void ClearLoads(Body& b);
   // The field of the body's modes and, for a body not owned, its box (the bound above).
   void EnsureField(Body& b);
   void UpdateVertices(Body& b);
