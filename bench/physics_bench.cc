@@ -3,7 +3,8 @@
 //    second (wall clock, and per second of the thread's CPU time, which other processes on the
 //    core do not inflate) and the split dynamics / collision / constraints (medians over repeats).
 //  - The partition ceiling: the physics speedup that sim_node's default split of bench_400
-//    over 2, 3, 4 nodes allows (per-node physics time with remote states given, no DDS).
+//    over 2, 3, 4 nodes allows (per-node physics time with remote states given, no DDS), for
+//    the scene's own partition or, with --partition-kinds order space, each of them.
 //  - Cost growth at constant density: 25, 100, 400 and 1000 objects (generated piles of the
 //    bench's object, same spacing), time per object per step and steps per second.
 // Pin it to one core for the figures docs/benchmarks.md quotes: taskset -c 0 physics_bench.
@@ -22,6 +23,7 @@
 
 #include "common/cpu_clock.h"
 #include "common/json_util.h"
+#include "physics/partition.h"
 #include "physics/scene.h"
 #include "physics/world.h"
 
@@ -104,24 +106,29 @@ dsim::SceneConfig Pile(int n, const dsim::ObjectConfig& prototype) {
 }
 
 // The physics ceiling of splitting a scene over `nodes` nodes as sim_node's default partition
-// does (contiguous blocks of scene order): each node's world owns its block and, every step,
-// takes the other objects' states from a reference run, as from the wire (no DDS here). Returns
-// {reference ms/step, per-node ms/step, ceiling = reference / slowest node}.
+// does (InitialOwners, by the scene's `partition`): each node's world owns its share and, every
+// step, takes the other objects' states from a reference run, as from the wire (no DDS here).
+// Returns {reference ms/step, per-node ms/step, ceiling = reference / slowest node, the sum of
+// the nodes' time over the reference's}.
 nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int steps) {
   dsim::World reference(scene);
   std::vector<std::unique_ptr<dsim::World>> worlds;
   const int n = static_cast<int>(scene.objects.size());
+  const std::vector<uint32_t> owner = dsim::InitialOwners(scene, nodes);
   for (int k = 1; k <= nodes; ++k) {
     worlds.push_back(std::make_unique<dsim::World>(scene));
     for (int i = 0; i < n; ++i)
-      worlds.back()->SetOwned(i, 1 + (static_cast<int64_t>(i) * nodes) / n == k);
+      worlds.back()->SetOwned(i, owner[static_cast<size_t>(i)] == static_cast<uint32_t>(k));
   }
   double ref_s = 0;
-  std::vector<double> node_s(nodes, 0.0);
+  std::vector<double> node_s(nodes, 0.0), remote_pairs_s(nodes, 0.0), remote_pairs(nodes, 0.0),
+      remote_near(nodes, 0.0), node_pairs(nodes, 0.0);
+  double ref_pairs = 0;
   for (int step = 0; step < steps; ++step) {
     auto t0 = Clock::now();
     reference.Step();
     ref_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    ref_pairs += reference.last_stats().candidate_pairs;
     for (int k = 0; k < nodes; ++k) {
       dsim::World& w = *worlds[k];
       t0 = Clock::now();
@@ -131,6 +138,11 @@ nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int s
       }
       w.Correct();
       node_s[k] += std::chrono::duration<double>(Clock::now() - t0).count();
+      const dsim::StepStats& st = w.last_stats();
+      remote_pairs_s[k] += st.remote_pairs_s;
+      remote_pairs[k] += st.remote_pairs;
+      remote_near[k] += st.remote_near;
+      node_pairs[k] += st.candidate_pairs;
       // Keep the node's own objects on the reference trajectory too, so that every node
       // sees the same world as the reference at every step.
       for (int i = 0; i < n; ++i) {
@@ -138,18 +150,33 @@ nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int s
       }
     }
   }
-  nlohmann::json per_node = nlohmann::json::array();
-  double slowest = 0;
-  for (double t : node_s) {
-    per_node.push_back(1e3 * t / steps);
-    slowest = std::max(slowest, t);
+  nlohmann::json per_node = nlohmann::json::array(), per_node_remote = nlohmann::json::array();
+  double slowest = 0, total = 0, total_remote_s = 0, total_pairs = 0, total_remote_pairs = 0;
+  for (int k = 0; k < nodes; ++k) {
+    per_node.push_back(1e3 * node_s[k] / steps);
+    per_node_remote.push_back({{"remote_pairs_ms", 1e3 * remote_pairs_s[k] / steps},
+                               {"remote_pairs", remote_pairs[k] / steps},
+                               {"remote_near", remote_near[k] / steps}});
+    slowest = std::max(slowest, node_s[k]);
+    total += node_s[k];
+    total_remote_s += remote_pairs_s[k];
+    total_pairs += node_pairs[k];
+    total_remote_pairs += remote_pairs[k];
   }
   return {{"scene", scene.source},
+          {"partition", scene.partition == dsim::PartitionKind::kSpace ? "space" : "order"},
           {"nodes", nodes},
           {"steps", steps},
           {"reference_ms_per_step", 1e3 * ref_s / steps},
           {"node_ms_per_step", per_node},
-          {"ceiling_speedup", ref_s / slowest}};
+          {"node_remote", per_node_remote},
+          {"pairs_per_step",
+           {{"reference", ref_pairs / steps},
+            {"nodes", total_pairs / steps},
+            {"with_a_remote_body", total_remote_pairs / steps}}},
+          {"remote_pairs_ms_per_step", 1e3 * total_remote_s / steps},
+          {"ceiling_speedup", ref_s / slowest},
+          {"nodes_time_over_reference", total / ref_s}};
 }
 
 }  // namespace
@@ -174,6 +201,10 @@ int main(int argc, char** argv) {
   app.add_option("--partition-nodes", partition_nodes, "node counts of the partition ceiling");
   app.add_option("--partition-steps", partition_steps, "steps of the partition ceiling")
       ->check(CLI::PositiveNumber);
+  std::vector<std::string> partition_kinds = {"scene"};
+  app.add_option("--partition-kinds", partition_kinds,
+                 "partitions of the ceiling: scene (the scene's own), order, space")
+      ->check(CLI::IsMember({"scene", "order", "space"}));
   CLI11_PARSE(app, argc, argv);
   try {
     const dsim::SceneConfig scene = dsim::LoadSceneFile(scene_path);
@@ -222,10 +253,16 @@ int main(int argc, char** argv) {
     }
     out["scaling"] = scaling;
     out["targets"] = {{"ratio_at_1000_max", 2.0}, {"steps_per_s_at_1000_min", 120}};
-    const dsim::SceneConfig split_scene = dsim::LoadSceneFile(partition_scene);
+    dsim::SceneConfig split_scene = dsim::LoadSceneFile(partition_scene);
+    const dsim::PartitionKind own_kind = split_scene.partition;
     nlohmann::json partition = nlohmann::json::array();
-    for (int nodes : partition_nodes)
-      partition.push_back(PartitionCeiling(split_scene, nodes, partition_steps));
+    for (const std::string& kind : partition_kinds) {
+      split_scene.partition = kind == "scene"   ? own_kind
+                              : kind == "space" ? dsim::PartitionKind::kSpace
+                                                : dsim::PartitionKind::kOrder;
+      for (int nodes : partition_nodes)
+        partition.push_back(PartitionCeiling(split_scene, nodes, partition_steps));
+    }
     out["partition_ceiling"] = partition;
     std::cout << dsim::DumpJsonLine(out) << std::endl;
   } catch (const std::exception& e) {

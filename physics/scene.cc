@@ -296,8 +296,18 @@ SceneConfig ParseScene(const std::string& text, const std::string& source) {
   try {
     p.CheckKeys(root, "",
                 {"dt", "gravity", "floor", "bounds", "contact", "drag", "objects", "constraints",
-                 "sensors", "name", "description"});
+                 "sensors", "name", "description", "partition"});
     if (root["dt"]) s.dt = p.Scalar(root["dt"], "", "dt");
+    if (const YAML::Node part = root["partition"]) {
+      const std::string kind = part.IsScalar() ? part.Scalar() : "";
+      if (kind == "order") {
+        s.partition = PartitionKind::kOrder;
+      } else if (kind == "space") {
+        s.partition = PartitionKind::kSpace;
+      } else {
+        p.Fail("partition", "must be order or space, got '" + kind + "'");
+      }
+    }
     if (root["gravity"]) s.gravity = p.Vector<3>(root["gravity"], "", "gravity");
     if (const YAML::Node f = root["floor"]) {
       p.CheckKeys(f, "floor", {"height"});

@@ -67,9 +67,17 @@ struct DragConfig {
   double angular = 0.0;
 };
 
+// How the objects are spread over nodes 1..N when a node is given no list of its own
+// (`InitialOwners`, physics/partition.h).
+enum class PartitionKind {
+  kOrder,  // contiguous blocks of the scene's order
+  kSpace,  // compact regions of space, cut across the widest extent in turn
+};
+
 struct SceneConfig {
   std::string source = "<memory>";  // file the scene came from, for messages
-  double dt = 0.002;                // s
+  PartitionKind partition = PartitionKind::kOrder;
+  double dt = 0.002;  // s
   Eigen::Vector3d gravity{0, 0, -9.81};
   bool has_floor = false;
   double floor_height = 0.0;

@@ -11,6 +11,7 @@
 
 #include "common/cpu_clock.h"
 #include "common/realtime.h"
+#include "physics/partition.h"
 #include "sim_node/dds/sim_node_impl.h"
 
 namespace dsim {
@@ -65,10 +66,11 @@ void SimNode::Impl::Configure() {
                                   opt.scene_path);
     }
   }
+  // Default partition (the scene's `partition`: blocks of its order or regions of space) over
+  // nodes 1..--nodes; every node computes the same.
+  const std::vector<uint32_t> initial_owner = InitialOwners(scene, opt.nodes);
   for (int i = 0; i < n; ++i) {
-    // Default partition: objects in scene order, spread evenly (contiguous blocks) over
-    // nodes 1..--nodes; every node computes the same.
-    const uint32_t block = static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * opt.nodes) / n);
+    const uint32_t block = initial_owner[static_cast<size_t>(i)];
     bool mine = false;
     switch (own.kind) {
       case OwnSpec::kSpread:
