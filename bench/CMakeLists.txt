@@ -16,6 +16,8 @@ endif()
 dsim_add_bench(pose_latency LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Fast DDS's own round trip on the same type and QoS (launch_scripts/predictor_latency.sh --peers).
 dsim_add_bench(dds_ping LIBS dsim::predictor_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Fast DDS alone on sim_node's pattern of ModalStateBatch messages (launch_scripts/data_plane.sh).
+dsim_add_bench(dds_mesh LIBS dsim::dds_process dsim::idl dsim::common CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(render_bench LIBS dsim::render dsim::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 dsim_add_bench(balance_sim LIBS dsim::balancer CLI11::CLI11 nlohmann_json::nlohmann_json)
 # MCAP and SQLite write throughput of ModalState recordings (launch_scripts/bridge_bench.sh prints it).

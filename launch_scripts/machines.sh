@@ -19,6 +19,7 @@
 # beside the ideal line in DIR/speedup_<scene>.png (gnuplot).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
+source "$(dirname "$0")/machines_cgroup.sh"
 quota=0.25 period_us=5000 nodes_list="1 2 3 4 6 8" modes="async sync" steps=300 from_step=50
 balance=off delay="" runs=5 keep=0 bound=2 rule=thesis out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
 scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
@@ -46,49 +47,12 @@ done
 case "$balance" in on|off) ;; *) echo "machines.sh: --balance must be on or off" >&2; exit 2 ;; esac
 case "$rule" in thesis|spread) ;; *) echo "machines.sh: --balance-rule must be thesis or spread" >&2; exit 2 ;; esac
 dsim_ensure_binaries sim_node
-if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
-  cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
-elif [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw cpu /sys/fs/cgroup/cgroup.controllers && [ -w /sys/fs/cgroup ]; then
-  cg_kind=v2 cg_root=/sys/fs/cgroup
-else
-  echo "machines.sh: no writable CPU cgroup (/sys/fs/cgroup/cpu or cgroup v2 cpu.max); run as root" >&2
-  exit 1
-fi
-acct_root=""
-[ "$cg_kind" = v1 ] && [ -w /sys/fs/cgroup/cpuacct ] && [ "$(stat -c %i /sys/fs/cgroup/cpuacct)" != "$(stat -c %i /sys/fs/cgroup/cpu)" ] &&
-  acct_root=/sys/fs/cgroup/cpuacct
+dsim_machines_init "$quota" "$period_us"
 mkdir -p "$out"
 work=$(mktemp -d)
-groups=()
-remove_groups() {
-  for g in "${groups[@]}"; do
-    for _ in 1 2 3 4 5 6 7 8 9 10; do
-      rmdir "$g" 2>/dev/null && break
-      while read -r p; do kill -KILL "$p" 2>/dev/null || true; done <"$g/cgroup.procs"
-      sleep 0.1
-    done
-  done
-  groups=()
-}
-cleanup() { dsim_stop_children; remove_groups; rm -rf "$work"; }
+cleanup() { dsim_stop_children; dsim_remove_machines; rm -rf "$work"; }
 pids=()
 trap cleanup EXIT INT TERM
-q_us=$(python3 -c "print(max(1000, round($quota * $period_us)))")
-make_groups() {  # make_groups N: a machine per node; node k's groups are machine$k (cpu, cpuacct)
-  local n=$1 k g
-  for k in $(seq 1 "$n"); do
-    g=$cg_root/dsim_machine_$$_$k
-    mkdir "$g"
-    groups+=("$g")
-    if [ "$cg_kind" = v1 ]; then
-      echo "$period_us" >"$g/cpu.cfs_period_us"; echo "$q_us" >"$g/cpu.cfs_quota_us"; echo 262144 >"$g/cpu.shares"
-    else
-      grep -qw cpu "$cg_root/cgroup.subtree_control" || echo +cpu >"$cg_root/cgroup.subtree_control"
-      echo "$q_us $period_us" >"$g/cpu.max"; echo 10000 >"$g/cpu.weight"
-    fi
-    if [ -n "$acct_root" ]; then mkdir "$acct_root/dsim_machine_$$_$k"; groups+=("$acct_root/dsim_machine_$$_$k"); fi
-  done
-}
 results=$out/runs.jsonl
 : >"$results"
 for r in $(seq 1 "$runs"); do
@@ -96,18 +60,15 @@ for r in $(seq 1 "$runs"); do
     for mode in $modes; do
       for n in $nodes_list; do
         rm -f "$work"/m*.jsonl "$work"/e*.log
-        make_groups "$n"
+        dsim_make_machines "$n"
         for k in $(seq 1 "$n"); do
-          acct=""
-          [ -n "$acct_root" ] && acct=$acct_root/dsim_machine_$$_$k
-          DSIM_INJECT_DELAY="$delay" sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } && shift && exec "$@"' \
-            "$cg_root/dsim_machine_$$_$k" "$acct" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
+          DSIM_INJECT_DELAY="$delay" dsim_in_machine "$k" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
             --mode "$mode" --async-bound "$bound" --steps "$steps" --domain "$domain" --balance "$balance" --balance-rule "$rule" --metrics "$work/m$k.jsonl" 2>"$work/e$k.log" &
           pids+=($!)
         done
         for p in "${pids[@]}"; do wait "$p" || { echo "machines.sh: a node failed:" >&2; cat "$work"/e*.log >&2; exit 1; }; done
         pids=()
-        remove_groups
+        dsim_remove_machines
         python3 "$DSIM_ROOT/tools/machines_run.py" --from-step "$from_step" --scene "$(basename "$scene" .yaml)" \
           --mode "$mode" --quota "$quota" --round "$r" --delay "$delay" --balance "$balance" \
           --balance-rule "$rule" --async-bound "$bound" "$work"/m*.jsonl | tee -a "$results"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -91,6 +92,74 @@ TEST(BalanceExperiment, NoiseFloorTimesFixedWorkAloneAndOnEveryMachineAtOnce) {
   check(j["alone"]);
   for (const auto& r : j["together"]) check(r);
   EXPECT_EQ(j["together"][0]["label"], "machine1");
+}
+
+// Whether launch_scripts/machines_cgroup.sh finds a CPU cgroup tree it may write (root, and a
+// /sys that shows it: `ip netns exec` mounts a sysfs of its own without the cgroups).
+bool CpuCgroupsWritable() {
+  if (::access("/sys/fs/cgroup/cpu/cpu.cfs_quota_us", F_OK) == 0)
+    return ::access("/sys/fs/cgroup/cpu", W_OK) == 0;
+  return ::access("/sys/fs/cgroup/cgroup.controllers", F_OK) == 0 &&
+         ReadFile("/sys/fs/cgroup/cgroup.controllers").find("cpu") != std::string::npos &&
+         ::access("/sys/fs/cgroup", W_OK) == 0;
+}
+
+// Each node in a CPU cgroup of its own (root): the 1- and 2-machine runs of bench_25 report
+// every object owned once at every step and the speedup over one machine.
+TEST(MachinesScript, RunsEachNodeInAMachineOfItsOwnAndReportsTheSpeedup) {
+  if (!CpuCgroupsWritable()) GTEST_SKIP() << "no writable CPU cgroup here";
+  const std::string dir = TempDir("machines");
+  const std::string cmd =
+      Env() + "bash " + Source("launch_scripts/machines.sh") +
+      " --nodes '1 2' --modes async --scenes " + Source("scenes/bench_25.yaml") +
+      " --runs 1 --steps 150 --from-step 30 --quota 0.5 --out " + dir + " --domain " +
+      std::to_string(10 + (::getpid() + 41) % 211) + " > " + dir + "/out.jsonl 2> " + dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto lines = ReadLines(dir + "/out.jsonl");
+  ASSERT_FALSE(lines.empty());
+  const auto summary = nlohmann::json::parse(lines.back())["summary"];
+  ASSERT_EQ(summary.size(), 2u);
+  for (const auto& s : summary) {
+    EXPECT_TRUE(s["objects_ok"].get<bool>()) << s.dump();
+    EXPECT_GT(s["steps_per_s"].get<double>(), 0) << s.dump();
+  }
+  EXPECT_EQ(summary[0]["nodes"], 1);
+  EXPECT_DOUBLE_EQ(summary[0]["speedup"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(summary[1]["speedup"].get<double>(),
+                   std::round(1000 * summary[1]["steps_per_s"].get<double>() /
+                              summary[0]["steps_per_s"].get<double>()) /
+                       1000);
+}
+
+// The transport alone on the same machines: every node receives its peers' states of every
+// step (the other nodes' shares of the objects) and spins its share of the work.
+TEST(DataPlaneScript, RunsTheMeshOnMachinesAndCountsItsWork) {
+  if (!CpuCgroupsWritable()) GTEST_SKIP() << "no writable CPU cgroup here";
+  const std::string dir = TempDir("data_plane");
+  const std::string cmd = Env() + "bash " + Source("launch_scripts/data_plane.sh") +
+                          " --nodes '1 3' --objects 30 --work-ms 0.6 --steps 300 --from-step 50"
+                          " --runs 1 --quota 0.5 --domain " +
+                          std::to_string(10 + (::getpid() + 83) % 211) + " > " + dir +
+                          "/out.jsonl 2> " + dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto lines = ReadLines(dir + "/out.jsonl");
+  ASSERT_EQ(lines.size(), 3u) << ReadFile(dir + "/out.jsonl");
+  for (size_t i = 0; i < 2; ++i) {
+    const auto run = nlohmann::json::parse(lines[i]);
+    EXPECT_EQ(run["states"], 30);
+    EXPECT_NEAR(run["work_ms_per_world_step"].get<double>(), 0.6, 1e-9);
+    // The spun work is CPU time of the nodes' stepping threads, all of it counted.
+    EXPECT_GE(run["cpu_ms_per_world_step"]["process"].get<double>(), 0.6);
+    EXPECT_EQ(run["wait_fraction"].size(), run["nodes"].get<size_t>());
+    // Each node hears the others' shares at every step: (N - 1) x 30 states in all (a batch
+    // or two of the counted stretch's ends may fall outside it).
+    const double expected = 30.0 * (run["nodes"].get<double>() - 1);
+    EXPECT_NEAR(run["states_received_per_step"].get<double>(), expected, 0.03 * expected + 1e-9);
+  }
+  const auto summary = nlohmann::json::parse(lines.back())["summary"];
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[1]["nodes"], 3);
+  EXPECT_GT(summary[1]["speedup"].get<double>(), 0);
 }
 
 TEST(MusicWorldEval, ScoresTheDrummerAndARealTakeAndWritesTheSummary) {
