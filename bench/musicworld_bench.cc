@@ -18,8 +18,13 @@
 //   method's hits on time less its false hits (every value tried is printed under `sweeps`);
 // - the stroke templates (predictor/stroke_templates.h): the training takes' strokes are the
 //   templates, and their agreement bound, then their shape (history and head weight), then the
-//   bound again are chosen by the same merit, a training take scored by the other training
-//   takes' templates only (its own left out).
+//   rhythm features' weight, then the bound again are chosen by the same merit, a training take
+//   scored by the other training takes' templates only (its own left out); beside it the bound
+//   with the most hits on time;
+// - the templates timed by the rhythm bank (contact_template_rhythm): the candidates' score
+//   bound, the gate, the templates' share, the share that sounds without a candidate and the
+//   share again, once by the merit and once by hits on time alone
+//   (contact_template_rhythm_most_on_time).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
 // ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
@@ -404,11 +409,19 @@ int main(int argc, char** argv) {
                   to.head_weight = 0.1 * (static_cast<int>(v) % 10);
                   build(to);
                 });
+      // The rhythm features' weight (m of shape per s since the hand's and the kit's last hits).
+      choose_as("contact_template_rhythm_weight", "contact_template", {0, 0.1, 0.3, 1, 3},
+                [&](pr::TakeEvalOptions*, double v) {
+                  pr::TemplateOptions to = templates.options();
+                  to.rhythm_weight = v;
+                  build(to);
+                });
       const double min_p = choose_as("contact_template_min_p", "contact_template", min_ps, set_p);
       chosen["template_steps"] = templates.options().steps;
       chosen["template_step_s"] = templates.options().step_s;
       chosen["template_head_weight"] = templates.options().head_weight;
       chosen["template_k"] = templates.options().k;
+      chosen["template_rhythm_weight"] = templates.options().rhythm_weight;
       chosen["template_min_p"] = min_p;
       // Beside it, the bound with the most hits on time on the training takes, false hits
       // whatever they are (contact_template_most_on_time).
@@ -440,7 +453,7 @@ int main(int argc, char** argv) {
         const auto set_share = [](auto* t, double v) { t->contact.template_rhythm_min_p = v; };
         choose_in(into, merit, name("min_score"), m, {-1, 0, 0.1, 0.2, 0.3, 0.4},
                   [](auto* t, double v) { t->contact.template_rhythm_min_score = v; });
-        choose_in(into, merit, name("gate"), m, {0.005, 0.01, 0.015, 0.02, 0.03, 0.05},
+        choose_in(into, merit, name("gate"), m, {0.005, 0.01, 0.015, 0.02, 0.03, 0.05, 0.08},
                   [](auto* t, double v) { t->contact.template_rhythm_gate_s = v; });
         choose_in(into, merit, name("min_p"), m, shares, set_share);
         choose_in(into, merit, name("alone_p"), m, {0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 2},

@@ -310,10 +310,10 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
       if (intervals.size() > kRecentIntervals) intervals.pop_front();
       longest = intervals.empty() ? 0.0 : *std::max_element(intervals.begin(), intervals.end());
       shape.Add(s.t, s.position.z());
-      double own = 0, any = 0;
-      if (o.templates->options().rhythm_weight > 0)
-        SinceKnownHits(known, limb, s.t, s.t - lag, &own, &any);
-      if (shape.Features(h, own, any, &features)) {
+      const RhythmFeatures rf = o.templates->options().rhythm_weight > 0
+                                    ? RhythmFeaturesAt(known, limb, s.t, s.t - lag)
+                                    : RhythmFeatures{};
+      if (shape.Features(h, rf, &features)) {
         // A hit within the lead, the interval to the next sample and the lag (the templates'
         // times are from the sample's time on the kit's clock).
         const double window = o.lead_s + longest + std::max(0.0, lag);

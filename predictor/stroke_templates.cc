@@ -26,7 +26,38 @@ void CheckOptions(const TemplateOptions& o) {
 StrokeFeatures::StrokeFeatures(const TemplateOptions& options) : o_(options) { CheckOptions(o_); }
 
 size_t StrokeFeatures::size() const {
-  return static_cast<size_t>(o_.steps) + 1 + (o_.rhythm_weight > 0 ? 2 : 0);
+  return static_cast<size_t>(o_.steps) + 1 + (o_.rhythm_weight > 0 ? 4 : 0);
+}
+
+RhythmFeatures RhythmFeaturesAt(const std::vector<KnownHitTimes>& kit, int limb, double now_t,
+                                double kit_t) {
+  RhythmFeatures r;
+  SinceKnownHits(kit, limb, now_t, kit_t, &r.since_own_s, &r.since_kit_s);
+  constexpr double kChordS = 0.04, kMaxPeriodS = 1.5;
+  constexpr size_t kTatumIntervals = 8;
+  std::vector<double> all, own;
+  for (const KnownHitTimes& h : kit) {
+    if (h.known_t > now_t || h.t > kit_t) continue;
+    all.push_back(h.t);
+    if (h.limb == limb) own.push_back(h.t);
+  }
+  std::sort(all.begin(), all.end());
+  std::sort(own.begin(), own.end());
+  // The first of last + k period (k >= 1) after kit_t, less kit_t.
+  const auto to_next = [kit_t](double last, double period) {
+    return last + std::max(1.0, std::floor((kit_t - last) / period) + 1) * period - kit_t;
+  };
+  std::vector<double> beats, intervals;
+  for (double t : all)
+    if (beats.empty() || t - beats.back() >= kChordS) beats.push_back(t);
+  for (size_t k = beats.size(); k-- > 1 && intervals.size() < kTatumIntervals;)
+    if (beats[k] - beats[k - 1] <= kMaxPeriodS) intervals.push_back(beats[k] - beats[k - 1]);
+  if (!intervals.empty()) r.to_grid_s = to_next(beats.back(), Percentile(intervals, 50));
+  if (own.size() >= 2) {
+    const double period = own.back() - own[own.size() - 2];
+    if (period >= kChordS && period <= kMaxPeriodS) r.to_own_s = to_next(own.back(), period);
+  }
+  return r;
 }
 
 void SinceKnownHits(const std::vector<KnownHitTimes>& kit, int limb, double now_t, double kit_t,
@@ -59,6 +90,13 @@ void StrokeFeatures::Add(double t, double z) {
 
 bool StrokeFeatures::Features(double head, double since_own_s, double since_kit_s,
                               std::vector<double>* f) const {
+  RhythmFeatures r;
+  r.since_own_s = since_own_s;
+  r.since_kit_s = since_kit_s;
+  return Features(head, r, f);
+}
+
+bool StrokeFeatures::Features(double head, const RhythmFeatures& r, std::vector<double>* f) const {
   if (samples_.empty() || !std::isfinite(head)) return false;
   const double t = samples_.back().first, z = samples_.back().second;
   if (samples_.front().first > t - o_.steps * o_.step_s + 1e-12) return false;
@@ -78,8 +116,10 @@ bool StrokeFeatures::Features(double head, double since_own_s, double since_kit_
     const auto capped = [this](double s) {
       return std::isfinite(s) ? std::min(std::max(s, 0.0), o_.max_since_s) : o_.max_since_s;
     };
-    (*f)[o_.steps + 1] = o_.rhythm_weight * capped(since_own_s);
-    (*f)[o_.steps + 2] = o_.rhythm_weight * capped(since_kit_s);
+    (*f)[o_.steps + 1] = o_.rhythm_weight * capped(r.since_own_s);
+    (*f)[o_.steps + 2] = o_.rhythm_weight * capped(r.since_kit_s);
+    (*f)[o_.steps + 3] = o_.rhythm_weight * capped(r.to_grid_s);
+    (*f)[o_.steps + 4] = o_.rhythm_weight * capped(r.to_own_s);
   }
   return true;
 }
@@ -103,9 +143,9 @@ void StrokeTemplates::AddHand(int take, int limb, const std::vector<std::pair<do
   for (const auto& [t, z] : t_z) {
     stream.Add(t, z);
     const double kit_t = t - lag_s;
-    double own = 0, any = 0;
-    if (o_.rhythm_weight > 0) SinceKnownHits(kit, limb, t, kit_t, &own, &any);
-    if (!stream.Features(head_at(t), own, any, &f)) continue;
+    const RhythmFeatures r =
+        o_.rhythm_weight > 0 ? RhythmFeaturesAt(kit, limb, t, kit_t) : RhythmFeatures{};
+    if (!stream.Features(head_at(t), r, &f)) continue;
     const auto next = std::upper_bound(hits.begin(), hits.end(), kit_t);
     const double dt = next == hits.end() ? std::numeric_limits<double>::infinity() : *next - kit_t;
     features_.insert(features_.end(), f.begin(), f.end());

@@ -6,12 +6,16 @@
 // Features (StrokeFeatures), at each sample t of one hand's stream: the heights at
 // t - j step_s (j = 1..steps), interpolated linearly between the samples at their own, irregular
 // times, less the height at t (the stroke's shape, free of the pad's height), and the height at
-// t above the head as known then, times head_weight; with rhythm_weight > 0 two more: the time
-// since this hand's latest known hit and since the kit's (any hand's), on the kit's clock,
-// capped at max_since_s (also where none is known yet), times rhythm_weight (m/s: how many
-// metres of shape a second of rhythm weighs). Undefined (not ready) until the stream covers
-// t - steps step_s without a gap over max_gap_s. (Every sample is compared, rising or falling:
-// at 1/15 s a fifth of the hits' hands are not yet falling a lead before the hit.)
+// t above the head as known then, times head_weight; with rhythm_weight > 0 four more
+// (RhythmFeatures, on the kit's clock, from the hits known at t): the time since this hand's
+// latest known hit and since the kit's (any hand's), and the time to the kit's grid's next beat
+// (its latest beat plus whole tatums, the tatum the median of its last 8 intervals between beats,
+// hits within 40 ms one beat) and to the hand's own next (its latest hit plus whole periods of
+// its last interval), each capped at max_since_s (also where none is known yet), times
+// rhythm_weight (m/s: how many metres of shape a second of rhythm weighs). Undefined (not ready)
+// until the stream covers t - steps step_s without a gap over max_gap_s. (Every sample is compared,
+// rising or falling: at 1/15 s a fifth of the hits' hands are not yet falling a lead before the
+// hit.)
 //
 // Templates (StrokeTemplates): every sample of the training takes' hands with its features and
 // its label: the time from the sample to the hand's next hit, both on the kit's clock (the
@@ -47,6 +51,15 @@ struct TemplateOptions {
   double max_since_s = 1.0;  // the rhythm features' cap (s)
 };
 
+// The rhythm features at kit_t from the hits known by now_t (the header's; NaN: none;
+// RhythmFeaturesAt below).
+struct RhythmFeatures {
+  double since_own_s = std::numeric_limits<double>::quiet_NaN();
+  double since_kit_s = std::numeric_limits<double>::quiet_NaN();
+  double to_grid_s = std::numeric_limits<double>::quiet_NaN();  // to the kit grid's next beat
+  double to_own_s = std::numeric_limits<double>::quiet_NaN();   // to the hand's own next
+};
+
 // One hand's stream of heights and its features at the latest sample.
 class StrokeFeatures {
  public:
@@ -58,7 +71,9 @@ class StrokeFeatures {
   // the times since the hand's and the kit's latest known hits (NaN: none; unused without
   // rhythm features). False: not ready, or the head not finite.
   bool Features(double head, double since_own_s, double since_kit_s, std::vector<double>* f) const;
-  size_t size() const;  // steps + 1, + 2 with rhythm features
+  // The same with every rhythm feature (RhythmFeaturesAt).
+  bool Features(double head, const RhythmFeatures& r, std::vector<double>* f) const;
+  size_t size() const;  // steps + 1, + 4 with rhythm features
   double last_t() const { return samples_.empty() ? 0.0 : samples_.back().first; }
 
  private:
@@ -76,6 +91,9 @@ struct KnownHitTimes {
 // The times since limb's and the kit's latest hits known by now_t, both from kit_t (NaN: none).
 void SinceKnownHits(const std::vector<KnownHitTimes>& kit, int limb, double now_t, double kit_t,
                     double* since_own_s, double* since_kit_s);
+
+RhythmFeatures RhythmFeaturesAt(const std::vector<KnownHitTimes>& kit, int limb, double now_t,
+                                double kit_t);
 
 struct TemplateForecast {
   bool valid = false;  // neighbours found

@@ -103,6 +103,38 @@ TEST(SinceKnownHits, OnlyTheHitsKnownByNowCount) {
   EXPECT_NEAR(any, 0.1, 1e-12);
 }
 
+TEST(RhythmFeaturesAt, TheGridsAndTheHandsNextBeatsFromTheHitsKnownByNow) {
+  // Two hands alternating every 0.25 s (each every 0.5 s); the hit at 1.75 is known at 2.0 only.
+  const std::vector<KnownHitTimes> kit = {
+      {1.0, 0, 1.0}, {1.25, 1, 1.25}, {1.5, 0, 1.5}, {1.75, 1, 2.0}};
+  RhythmFeatures r = RhythmFeaturesAt(kit, 0, 1.8, 1.8);
+  EXPECT_NEAR(r.since_own_s, 0.3, 1e-12);
+  EXPECT_NEAR(r.since_kit_s, 0.3, 1e-12);
+  EXPECT_NEAR(r.to_grid_s, 0.2, 1e-12);    // 1.5 + 2 tatums of 0.25
+  EXPECT_NEAR(r.to_own_s, 0.2, 1e-12);     // 1.5 + its interval 0.5
+  r = RhythmFeaturesAt(kit, 1, 2.0, 1.8);  // now known: the grid's next beat is 2.0 as well
+  EXPECT_NEAR(r.since_kit_s, 0.05, 1e-12);
+  EXPECT_NEAR(r.to_grid_s, 0.2, 1e-12);
+  EXPECT_NEAR(r.to_own_s, 0.45, 1e-12);    // 1.75 + 0.5
+  r = RhythmFeaturesAt(kit, 1, 1.6, 1.6);  // one hit of the hand: no period of its own
+  EXPECT_NEAR(r.since_own_s, 0.35, 1e-12);
+  EXPECT_NEAR(r.to_grid_s, 0.15, 1e-12);
+  EXPECT_TRUE(std::isnan(r.to_own_s));
+  EXPECT_TRUE(std::isnan(RhythmFeaturesAt(kit, 0, 0.5, 0.5).to_grid_s));
+  // As features: capped at max_since_s where none, times rhythm_weight, after the shape.
+  TemplateOptions o;
+  o.steps = 2;
+  o.rhythm_weight = 0.5;
+  StrokeFeatures f(o);
+  for (double t : {0.0, 0.01, 0.02}) f.Add(t, 0.3);
+  std::vector<double> x;
+  ASSERT_TRUE(f.Features(0.1, RhythmFeaturesAt(kit, 1, 1.6, 1.6), &x));
+  ASSERT_EQ(x.size(), 7u);
+  EXPECT_NEAR(x[3], 0.5 * 0.35, 1e-12);
+  EXPECT_NEAR(x[5], 0.5 * 0.15, 1e-12);
+  EXPECT_NEAR(x[6], 0.5 * o.max_since_s, 1e-12);
+}
+
 TEST(StrokeTemplates, TheNearestTemplateTimesTheNextContactOfAnotherlySampledTake) {
   // Templates from 200 strokes sampled one way; queries on a take sampled from another phase,
   // on the fall 30-100 ms before each contact. The tolerance from the physics: linear
@@ -167,6 +199,50 @@ TEST(StrokeTemplates, FeintsAreToldFromHitsByTheirHeightAboveTheHead) {
   }
   EXPECT_GT(feints, 10);
   EXPECT_GT(hits, 2 * feints - 10);
+}
+
+TEST(StrokeTemplates, TheRhythmFeaturesTellAHitFromASilentStrokeOfTheSameShape) {
+  // Every other stroke (even n) is silent and of the same shape as a hit (d = 0): the shape
+  // cannot tell them apart. The rhythm features can: 30-80 ms before a contact the hand's last
+  // hit lies 0.92-0.97 s back before a hit and 0.42-0.47 s before a silent stroke (T = 0.5 s,
+  // hits 2 T apart), 0.5 m apart at 1 m/s, while two strokes' shapes at the same phase differ
+  // by the interpolation's error, a few mm a point; the kit's grid and the hand's own next beat
+  // differ by T as well. So the 4 nearest templates are all of the query's kind.
+  Drummer drummer;
+  drummer.feint_every = 2;
+  drummer.d = 0;
+  TemplateOptions o;
+  o.k = 4;
+  o.rhythm_weight = 1.0;
+  const auto known = [&](double until) {
+    std::vector<KnownHitTimes> kit;
+    for (double h : drummer.Hits(until)) kit.push_back({h, 0, h});
+    return kit;
+  };
+  StrokeTemplates templates(o);
+  templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), known(101));
+  const std::vector<KnownHitTimes> kit = known(31);
+  StrokeFeatures stream(o);
+  std::vector<double> f;
+  int hits = 0, silent = 0;
+  for (const auto& [t, z] : drummer.Samples(0.0133, 30.0)) {
+    stream.Add(t, z);
+    const double to_contact = drummer.T * std::ceil(t / drummer.T) - t;
+    if (t < 2.0 || to_contact < 0.03 || to_contact > 0.08 ||
+        !stream.Features(0.1, RhythmFeaturesAt(kit, 0, t, t), &f))
+      continue;
+    const TemplateForecast r = templates.Forecast(f, -1, 0.15);
+    ASSERT_TRUE(r.valid);
+    if (drummer.Feint(t)) {
+      EXPECT_EQ(r.p, 0.0) << "a silent stroke at " << t;
+      ++silent;
+    } else {
+      EXPECT_EQ(r.p, 1.0) << "a hit at " << t;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 20);
+  EXPECT_GT(silent, 20);
 }
 
 TEST(StrokeTemplates, BadInputIsRefusedWithTheFix) {
