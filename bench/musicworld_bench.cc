@@ -24,7 +24,9 @@
 // - the templates timed by the rhythm bank (contact_template_rhythm): the candidates' score
 //   bound, the gate, the templates' share, the share that sounds without a candidate and the
 //   share again, once by the merit and once by hits on time alone
-//   (contact_template_rhythm_most_on_time).
+//   (contact_template_rhythm_most_on_time); and by hits on time alone with the templates of the
+//   shape alone, without rhythm features (contact_template_shape_only_most_on_time and
+//   contact_template_rhythm_shape_only_most_on_time).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
 // ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
@@ -409,6 +411,8 @@ int main(int argc, char** argv) {
                   to.head_weight = 0.1 * (static_cast<int>(v) % 10);
                   build(to);
                 });
+      // The templates of the shape alone (no rhythm features), kept to be scored beside.
+      const pr::StrokeTemplates shape_only = templates;
       // The rhythm features' weight (m of shape per s since the hand's and the kit's last hits).
       choose_as("contact_template_rhythm_weight", "contact_template", {0, 0.1, 0.3, 1, 3},
                 [&](pr::TakeEvalOptions*, double v) {
@@ -443,8 +447,8 @@ int main(int argc, char** argv) {
       pr::TakeEvalOptions tr_merit = oc, tr_on_time = oc;
       const auto choose_fused = [&](pr::TakeEvalOptions* into,
                                     const std::function<double(const pr::HitScore&)>& merit,
-                                    const std::string& tag) {
-        into->contact.template_rhythm_min_p = min_p_on_time;
+                                    const std::string& tag, double start_p) {
+        into->contact.template_rhythm_min_p = start_p;
         const auto name = [&](const char* what) {
           return "contact_template_rhythm_" + std::string(what) + tag;
         };
@@ -464,8 +468,19 @@ int main(int argc, char** argv) {
                                            {"min_p", into->contact.template_rhythm_min_p},
                                            {"alone_p", into->contact.template_alone_p}};
       };
-      choose_fused(&tr_merit, Merit, "");
-      choose_fused(&tr_on_time, on_time_alone, "_most_on_time");
+      choose_fused(&tr_merit, Merit, "", min_p_on_time);
+      choose_fused(&tr_on_time, on_time_alone, "_most_on_time", min_p_on_time);
+      // The same by hits on time alone with the templates of the shape alone: their bound, then
+      // the fused method on them (contact_template_shape_only_most_on_time,
+      // contact_template_rhythm_shape_only_most_on_time).
+      pr::TakeEvalOptions shape_on_time = oc;
+      shape_on_time.contact.templates = &shape_only;
+      choose_in(&shape_on_time, on_time_alone, "contact_template_shape_only_min_p",
+                "contact_template", min_ps, set_p);
+      chosen["template_shape_only_min_p_most_on_time"] = shape_on_time.contact.template_min_p;
+      pr::TakeEvalOptions shape_fused = shape_on_time;
+      choose_fused(&shape_fused, on_time_alone, "_shape_only_most_on_time",
+                   shape_on_time.contact.template_min_p);
       oc.contact.template_rhythm_min_score = tr_merit.contact.template_rhythm_min_score;
       oc.contact.template_rhythm_gate_s = tr_merit.contact.template_rhythm_gate_s;
       oc.contact.template_rhythm_min_p = tr_merit.contact.template_rhythm_min_p;
@@ -502,6 +517,14 @@ int main(int argc, char** argv) {
         fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
         pose.methods["contact_template_rhythm_most_on_time"] =
             Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
+        pr::TakeEvalOptions shape = shape_on_time;
+        shape.contact_only = {pr::ContactMethod::kTemplate};
+        pose.methods["contact_template_shape_only_most_on_time"] =
+            Evaluate(set, config, shape, false).methods.at("contact_template");
+        shape = shape_fused;
+        shape.contact_only = {pr::ContactMethod::kTemplateRhythm};
+        pose.methods["contact_template_rhythm_shape_only_most_on_time"] =
+            Evaluate(set, config, shape, false).methods.at("contact_template_rhythm");
         return pose;
       };
       const Totals tr = run(train, false), te = run(test, takes_json);
