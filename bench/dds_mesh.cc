@@ -2,16 +2,18 @@
 // of messages, with no physics and none of sim_node's bookkeeping. N processes (--node-id
 // 1..N) each write --states states per step in ModalStateBatch chunks of at most 256, as
 // sim_node does, on its topic and QoS (dsim.state_batch, keyed readers that expect inline
-// QoS), take their peers' batches in
-// the stepping thread as sim_node does (a listener only wakes a waiting loop), and start step s
-// once every peer has written step s - B (--async-bound, bounded asynchrony). --work-us spins
-// the stepping thread that long per step, standing in for the physics (so that a CPU quota
-// throttles the node as often as a sim_node's). Each node prints one JSON object from step
-// --from-step on: {"node_id","nodes","states","steps","steps_per_s","wait_fraction",
-// "cpu_ms_per_step": {"process","thread","dds_threads"},"states_received_per_step"}, CPU per
-// step of the node's process, of its stepping thread and of Fast DDS's threads (process less
-// thread). launch_scripts/data_plane.sh runs it on emulated machines beside sim_node.
-// Exits non-zero only when it cannot run (no peer within --timeout, a DDS error).
+// QoS), take their peers' batches in the stepping thread as sim_node does (a listener only
+// wakes a waiting loop), and start step s once every peer has written step s - B
+// (--async-bound, bounded asynchrony). --work-us spins the stepping thread that long per step,
+// standing in for the physics (so that a CPU quota throttles the node as often as a
+// sim_node's), streaming through --work-mb MiB of memory as the physics streams through its
+// objects (which evicts Fast DDS's data from the caches between messages, as the physics
+// does). Each node prints one JSON object from step --from-step on: {"node_id","nodes",
+// "states","steps","steps_per_s","wait_fraction","cpu_ms_per_step": {"process","thread",
+// "dds_threads"},"states_received_per_step"}, CPU per step of the node's process, of its
+// stepping thread and of Fast DDS's threads (process less thread). launch_scripts/data_plane.sh
+// runs it on emulated machines beside sim_node. Exits non-zero only when it cannot run (no peer
+// within --timeout, a DDS error).
 #include <ModalStateBatchPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
@@ -21,10 +23,10 @@
 #include <condition_variable>
 #include <csignal>
 #include <cstdio>
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -72,11 +74,25 @@ class Wake : public eprosima::fastdds::dds::DataReaderListener {
   std::atomic<bool> dirty_{false}, waiting_{false};
 };
 
-void Spin(double seconds) {
+// Spins the stepping thread for `seconds` of its CPU time, reading and writing `memory` in
+// turn (empty: registers only), as the physics streams through its objects' models and states.
+void Spin(double seconds, std::vector<double>* memory, size_t* cursor) {
   const double until = dsim::ThreadCpuS() + seconds;
   volatile double x = 1.0;
   while (dsim::ThreadCpuS() < until) {
-    for (int i = 0; i < 200; ++i) x = x * 1.0000001 + 1e-9;
+    if (memory->empty()) {
+      for (int i = 0; i < 200; ++i) x = x * 1.0000001 + 1e-9;
+      continue;
+    }
+    // 4 KiB a turn, wrapping around the buffer.
+    double acc = x;
+    for (int i = 0; i < 512; ++i) {
+      double& v = (*memory)[*cursor];
+      acc += v;
+      v = acc * 1e-9;
+      *cursor = *cursor + 1 == memory->size() ? 0 : *cursor + 1;
+    }
+    x = acc;
   }
 }
 
@@ -86,7 +102,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dds_mesh: sim_node's ModalStateBatch pattern alone, N processes"};
   uint32_t node_id = 1, nodes = 2, states = 100;
   int64_t steps = 1000, from_step = 50, bound = 2;
-  double work_us = 0, timeout = 60;
+  double work_us = 0, work_mb = 0, timeout = 60;
   dsim::dds::ProcessFlags flags;
   app.add_option("--node-id", node_id, "this process's node id, 1..N")->check(CLI::Range(1, 255));
   app.add_option("--nodes", nodes, "processes in the mesh")->check(CLI::Range(1, 255));
@@ -98,6 +114,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_option("--work-us", work_us, "CPU time spun per step (us), in place of physics")
       ->check(CLI::Range(0.0, 1e6));
+  app.add_option("--work-mb", work_mb,
+                 "memory the spun work streams through (MiB; 0: none), as physics does")
+      ->check(CLI::Range(0.0, 4096.0));
   app.add_option("--timeout", timeout, "give up after this long (s)")->check(CLI::PositiveNumber);
   dsim::dds::AddProcessFlags(app, flags);
   CLI11_PARSE(app, argc, argv);
@@ -132,8 +151,8 @@ int main(int argc, char** argv) {
           pm.current_count >= static_cast<int32_t>(nodes))
         break;
       if (g_stop || Clock::now() > deadline) {
-        std::fprintf(stderr, "dds_mesh: node %u: %d of %u writers matched within %.0f s\n",
-                     node_id, sm.current_count, nodes, timeout);
+        std::fprintf(stderr, "dds_mesh: node %u: %d of %u writers matched within %.0f s\n", node_id,
+                     sm.current_count, nodes, timeout);
         return 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -174,6 +193,8 @@ int main(int argc, char** argv) {
       m.q_WB()[0] = 1.0f;
       b.states().push_back(m);
     }
+    std::vector<double> memory(static_cast<size_t>(work_mb * (1 << 20) / sizeof(double)), 1.0);
+    size_t cursor = 0;
     double wait_s = 0, cpu0 = 0, thread0 = 0;
     uint64_t received0 = 0;
     Clock::time_point t0 = Clock::now();
@@ -200,7 +221,7 @@ int main(int argc, char** argv) {
         wake.WaitFor(0.05);
       }
       wait_s += std::chrono::duration<double>(Clock::now() - wait0).count();
-      if (work_us > 0) Spin(1e-6 * work_us);
+      if (work_us > 0) Spin(1e-6 * work_us, &memory, &cursor);
       for (dsim::ModalStateBatch& b : chunks) {
         b.step(static_cast<uint64_t>(s));
         for (dsim::ModalState& m : b.states()) {
@@ -227,6 +248,7 @@ int main(int argc, char** argv) {
         {"states", states},
         {"async_bound", bound},
         {"work_us", work_us},
+        {"work_mb", work_mb},
         {"steps", steps - from_step},
         {"steps_per_s", counted / wall},
         {"wait_fraction", wait_s / wall},

@@ -3,12 +3,14 @@
 # ModalStateBatch topic, QoS and gate, no physics, none of sim_node's bookkeeping) in the
 # machines of launch_scripts/machines.sh (each process in a CPU cgroup of --quota of a core). N
 # processes write --objects / N states each per step and spin --work-ms / N ms of CPU per step in
-# place of the physics, so that the quota throttles them as it throttles sim_nodes. What N
-# machines could reach if the nodes' only cost besides their share of the world's work were the
+# place of the physics, so that the quota throttles them as it throttles sim_nodes; --work-mb is
+# the memory that work streams through (split like the objects: it evicts Fast DDS's data from
+# the caches between messages as the physics does; 0 spins in registers only). What N machines
+# could reach if the nodes' only cost besides their share of the world's work were the
 # transport: set beside machines.sh's sim_node figures on the same quota, it tells what sim_node
 # adds (the pairs with remote objects, its own handling of the states, its other topics).
 # Usage: launch_scripts/data_plane.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 4 8"]
-#        [--objects 400] [--work-ms 6] [--steps 1500] [--from-step 100] [--async-bound 2]
+#        [--objects 400] [--work-ms 6] [--work-mb 0] [--steps 1500] [--from-step 100] [--async-bound 2]
 #        [--runs 3] [--domain D]
 # Prints one JSON object per run ({"nodes","round","steps_per_s","wait_fraction",
 # "states_received_per_step" (summed over the nodes: (N - 1) x --objects when none is lost),
@@ -17,7 +19,7 @@
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/machines_cgroup.sh"
-quota=0.25 period_us=5000 nodes_list="1 2 4 8" objects=400 work_ms=6 steps=1500 from_step=100
+quota=0.25 period_us=5000 nodes_list="1 2 4 8" objects=400 work_ms=6 work_mb=0 steps=1500 from_step=100
 bound=2 runs=3 domain=${DSIM_DOMAIN:-$(( 150 + $$ % 40 ))}
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -26,6 +28,7 @@ while [ $# -gt 0 ]; do
     --nodes) nodes_list=$2; shift 2 ;;
     --objects) objects=$2; shift 2 ;;
     --work-ms) work_ms=$2; shift 2 ;;
+    --work-mb) work_mb=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --from-step) from_step=$2; shift 2 ;;
     --async-bound) bound=$2; shift 2 ;;
@@ -51,6 +54,7 @@ for r in $(seq 1 "$runs"); do
       dsim_in_machine "$k" "$DSIM_BIN/dds_mesh" --node-id "$k" --nodes "$n" --states "$share" \
         --steps "$steps" --from-step "$from_step" --async-bound "$bound" --domain "$domain" \
         --work-us "$(python3 -c "print($work_ms * 1000 * $share / $objects)")" \
+        --work-mb "$(python3 -c "print($work_mb * $share / $objects)")" \
         >"$work/n$k.json" 2>"$work/e$k.log" &
       pids+=($!)
     done
