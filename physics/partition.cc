@@ -47,8 +47,8 @@ std::vector<uint32_t> InitialOwners(const SceneConfig& scene, int nodes) {
   switch (scene.partition) {
     case PartitionKind::kOrder:
       for (size_t i = 0; i < n; ++i) {
-        owners[i] = static_cast<uint32_t>(
-            1 + (static_cast<int64_t>(i) * nodes) / static_cast<int64_t>(n));
+        owners[i] =
+            static_cast<uint32_t>(1 + (static_cast<int64_t>(i) * nodes) / static_cast<int64_t>(n));
       }
       break;
     case PartitionKind::kSpace: {
