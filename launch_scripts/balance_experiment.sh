@@ -37,16 +37,11 @@
 # 3, in place of the default partition: the noise floor of a given split, e.g. --speeds
 # 0.6,0.45,0.45 --split 12,9,9 (the quotas' balance) with --load for the pinned cores of the
 # load experiment (read the steps before the load).
-# --cooldown: sim_node's --balance-cooldown, 5 steps here: the work's median restarts at a
-# migration, so that 3 iterations of the new owned set already decide it; with 10 the thesis
-# rule, one receiver a round, could not balance within 10 steps of the start.
-# --dead-band: sim_node's --balance-dead-band, 0.15 here (sim_node's default 0.10): under the
-# load node 1's speed factor reads 2.9-3.8 (10th-90th percentile of a run), a scatter in its
-# T past a band of 10 %, and the rule followed it one object at a time. Interleaved, 12 runs
-# each: 0.15 balanced again under the load in a median 13 steps (0.10: 20-21.5), with 0-1
-# objects moved back after the balance and 0-3 under the load after it (0.10: 0-2 and 1-6),
-# and the same 6 steps to balance. The balanced T's are 0.15-0.16 apart (0.10: 0.10-0.12),
-# inside the 25 % target.
+# --cooldown, --dead-band: sim_node's --balance-cooldown and --balance-dead-band, by default
+# what sim_node ships (10 steps, 0.10), so that the experiment measures the shipped rule. Tried
+# instead (docs/balancing.md): --cooldown 5 --dead-band 0.15, which balanced sooner by T under
+# the load (a median 10 steps against 28, spread rule, 5 runs each) but gave a slower world
+# there (88 against 101 steps/s) and no node's waits lower.
 # --runs K: K runs in DIR/run1..K, then a JSON object with each run's summary and the medians
 # (tools/balance_report.py --aggregate). The plots are those of the last run.
 # Outputs in --out DIR: objects.png (objects per node vs step), iter.png (the balancer's T per
@@ -58,11 +53,11 @@
 # Usage: launch_scripts/balance_experiment.sh [--rule thesis|spread|static] [--steps 500] [--start 50]
 #        [--load-from 150] [--load-until 350] [--no-load|--load] [--rate HZ (0: unpaced)]
 #        [--isolation auto|cgroup|taskset] [--speeds 0.6,0.45,0.45] [--period-us 5000]
-#        [--scene FILE] [--split A,B,C] [--cooldown STEPS (5)] [--dead-band F (0.15)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
+#        [--scene FILE] [--split A,B,C] [--cooldown STEPS (10)] [--dead-band F (0.10)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
-noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=5 dead_band=0.15 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
+noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=10 dead_band=0.10 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
 args=("$@")
 while [ $# -gt 0 ]; do
