@@ -56,6 +56,7 @@
 #        [--scene FILE] [--split A,B,C] [--cooldown STEPS (10)] [--dead-band F (0.10)] [--runs K] [--out DIR] [--domain N] [--noise-floor]
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
+source "$(dirname "$0")/machines_cgroup.sh"
 rule=thesis steps=500 start=50 load_from=150 load_until=350 rate=0 domain=$(( 120 + $$ % 100 ))
 noise_floor=0 split="" load=default load_on_unix="" load_off_unix="" isolation=auto speeds="" period_us=5000 runs=1 cooldown=10 dead_band=0.10 scene=$DSIM_ROOT/scenes/balance_30_steady.yaml
 out=$DSIM_ROOT/balance_out
@@ -121,17 +122,9 @@ rm -f "$out"/m*.jsonl "$out"/*.png "$out"/summary.json
 # ---- the machines -------------------------------------------------------------------------
 groups=()
 acct_groups=()  # v1 with cpuacct mounted apart: a cpuacct group per node beside its cpu group
-cg_kind=""
-cg_root=""
-acct_root=""
+dsim_machine_period_us=$period_us
 if [ "$isolation" != taskset ]; then
-  if [ -w /sys/fs/cgroup/cpu ] && [ -f /sys/fs/cgroup/cpu/cpu.cfs_quota_us ]; then
-    cg_kind=v1 cg_root=/sys/fs/cgroup/cpu
-  elif [ -f /sys/fs/cgroup/cgroup.controllers ] && grep -qw cpu /sys/fs/cgroup/cgroup.controllers &&
-       [ -w /sys/fs/cgroup ]; then
-    cg_kind=v2 cg_root=/sys/fs/cgroup
-  fi
-  if [ -z "$cg_kind" ]; then
+  if ! dsim_cgroups_find; then
     [ "$isolation" = cgroup ] && echo "balance_experiment: no writable CPU cgroup (/sys/fs/cgroup/cpu or cgroup v2 cpu.max); run as root or use --isolation taskset" >&2
     [ "$isolation" = cgroup ] && exit 1
     echo "balance_experiment: CPU cgroups cannot be written here; falling back to taskset" >&2
@@ -140,43 +133,12 @@ if [ "$isolation" != taskset ]; then
     isolation=cgroup
   fi
 fi
-remove_groups() {
-  for g in "${groups[@]}" "${acct_groups[@]}"; do
-    # A group can go once its processes are gone. Only this script put processes there (its
-    # children, killed and waited for by now); any still there are killed.
-    for _ in 1 2 3 4 5 6 7 8 9 10; do
-      rmdir "$g" 2>/dev/null && break
-      while read -r p; do kill -KILL "$p" 2>/dev/null || true; done <"$g/cgroup.procs"
-      sleep 0.1
-    done
-    if [ -d "$g" ]; then echo "balance_experiment: could not remove $g" >&2; fi
-  done
-  groups=() acct_groups=()
-}
 cleanup() {
   dsim_stop_children
-  remove_groups
+  dsim_remove_machines
 }
 pids=()
 trap cleanup EXIT INT TERM
-# make_group NAME CORES: a group with a quota of CORES of a core; prints its path.
-make_group() {
-  local g=$cg_root/$1 quota
-  quota=$(python3 -c "print(max(1000, round($2 * $period_us)))")
-  mkdir "$g"
-  # The quota caps the machine's speed; the weight (the largest there is) makes it get that
-  # much even while other processes keep the machine's cores busy, for a set speed.
-  if [ "$cg_kind" = v1 ]; then
-    echo "$period_us" >"$g/cpu.cfs_period_us"
-    echo "$quota" >"$g/cpu.cfs_quota_us"
-    echo 262144 >"$g/cpu.shares"
-  else
-    grep -qw cpu "$cg_root/cgroup.subtree_control" || echo +cpu >"$cg_root/cgroup.subtree_control"
-    echo "$quota $period_us" >"$g/cpu.max"
-    echo 10000 >"$g/cpu.weight"
-  fi
-  echo "$g"
-}
 # in_machine K CMD...: runs CMD on node K's machine (its group, or its core), in place of the
 # calling (sub)shell, so that `in_machine K CMD &` leaves in $! the pid of CMD itself.
 in_machine() {
@@ -203,19 +165,14 @@ if [ "$isolation" = cgroup ]; then
       core=("${cpu[0]}" "${cpu[1]}" "${cpu[1]}")
     fi
   fi
-  for k in 1 2 3; do groups+=("$(make_group "dsim_balance_$$_node$k" "${speed[$((k - 1))]}")"); done
   # A node's speed factor counts what the rest of its group uses of the quota (its DDS threads,
-  # the outside load): sim_node reads the group's usage, which cgroup v1 keeps in the cpuacct
-  # hierarchy; where that is mounted apart from cpu, each node gets a cpuacct group of its own.
-  if [ "$cg_kind" = v1 ] && [ -w /sys/fs/cgroup/cpuacct ] && [ -f /sys/fs/cgroup/cpuacct/cpuacct.usage ] &&
-     [ ! -f "$cg_root/cpuacct.usage" ]; then
-    acct_root=/sys/fs/cgroup/cpuacct
-    for k in 1 2 3; do
-      mkdir "$acct_root/dsim_balance_$$_node$k"
-      acct_groups+=("$acct_root/dsim_balance_$$_node$k")
-    done
-  fi
-  echo "balance_experiment: cgroup $cg_kind machines of ${speeds} of a core (period ${period_us} us)${core:+, node 1 on core ${core[0]}${core[1]:+, nodes 2 and 3 on cores ${core[1]} and ${core[2]}}}" >&2
+  # the outside load): sim_node reads the group's usage (cgroup v1: in the cpuacct hierarchy).
+  for k in 1 2 3; do
+    dsim_make_machine "dsim_balance_$$_node$k" "${speed[$((k - 1))]}"
+    groups+=("$dsim_machine_cpu")
+    acct_groups+=("$dsim_machine_acct")
+  done
+  echo "balance_experiment: cgroup $dsim_cg_kind machines of ${speeds} of a core (period ${period_us} us)${core:+, node 1 on core ${core[0]}${core[1]:+, nodes 2 and 3 on cores ${core[1]} and ${core[2]}}}" >&2
 else
   if [ "$cores" -ge 4 ]; then
     core=("${cpu[0]}" "${cpu[1]}" "${cpu[2]}")
@@ -303,7 +260,7 @@ if [ "$load" = 1 ]; then
 fi
 for p in "${pids[@]}"; do wait "$p"; done
 pids=()
-remove_groups
+dsim_remove_machines
 python3 "$DSIM_ROOT/tools/balance_report.py" --dir "$out" --steps "$steps" --start "$start" \
   --load-from "$( [ "$load" = 1 ] && echo "$load_from" || echo -1 )" --load-until "$load_until" --rule "$rule" \
   --isolation "$isolation" --speeds "$speeds" \
