@@ -287,6 +287,28 @@ TEST(World, BodiesThatAreNotOwnedAreNeitherIntegratedNorLoaded) {
   EXPECT_LT(w.body(0).state.v_WB.x(), 0.0);
 }
 
+// A body given to another node keeps no loads of the steps it was owned: a node clears only its
+// own bodies' loads at each step.
+TEST(World, ABodyThatStopsBeingOwnedDropsItsLoads) {
+  SceneConfig s = EmptyScene();
+  s.objects = {Sphere(1, 0.1, {0, 0, 1}), Sphere(2, 0.1, {0.15, 0, 1})};
+  World w(s);
+  w.Step();
+  ASSERT_FALSE(w.body(1).force.isZero());  // the two overlap: contact loads on both
+  ASSERT_GT(w.body(1).contact_points, 0);
+  w.SetOwned(1, false);
+  EXPECT_TRUE(w.body(1).force.isZero());
+  EXPECT_TRUE(w.body(1).torque.isZero());
+  EXPECT_TRUE(w.body(1).modal_load.isZero());
+  EXPECT_EQ(w.body(1).contact_points, 0);
+  w.Step();
+  EXPECT_TRUE(w.body(1).force.isZero());
+  EXPECT_FALSE(w.body(0).force.isZero());  // the owned one is still pushed by it
+  w.SetOwned(1, true);
+  w.Step();
+  EXPECT_FALSE(w.body(1).force.isZero());
+}
+
 TEST(World, InsideOutsideOfADeformedBodyIsExactOnItsVertices) {
   SceneConfig s = EmptyScene();
   s.objects.push_back(Sphere(1, 0.1, {0.3, -0.2, 1.0}, 12));
