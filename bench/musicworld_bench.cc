@@ -463,10 +463,13 @@ int main(int argc, char** argv) {
         choose_in(into, merit, name("alone_p"), m, {0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 2},
                   [](auto* t, double v) { t->contact.template_alone_p = v; });
         choose_in(into, merit, name("min_p_again"), m, shares, set_share);
+        choose_in(into, merit, name("cancel_p"), m, {0, 0.05, 0.1, 0.2},
+                  [](auto* t, double v) { t->contact.template_cancel_p = v; });
         chosen["template_rhythm" + tag] = {{"min_score", into->contact.template_rhythm_min_score},
                                            {"gate_s", into->contact.template_rhythm_gate_s},
                                            {"min_p", into->contact.template_rhythm_min_p},
-                                           {"alone_p", into->contact.template_alone_p}};
+                                           {"alone_p", into->contact.template_alone_p},
+                                           {"cancel_p", into->contact.template_cancel_p}};
       };
       choose_fused(&tr_merit, Merit, "", min_p_on_time);
       choose_fused(&tr_on_time, on_time_alone, "_most_on_time", min_p_on_time);
@@ -485,6 +488,7 @@ int main(int argc, char** argv) {
       oc.contact.template_rhythm_gate_s = tr_merit.contact.template_rhythm_gate_s;
       oc.contact.template_rhythm_min_p = tr_merit.contact.template_rhythm_min_p;
       oc.contact.template_alone_p = tr_merit.contact.template_alone_p;
+      oc.contact.template_cancel_p = tr_merit.contact.template_cancel_p;
       chosen["bank_veto"] = veto > 0;
       chosen["contact_bank_min_score"] = cb_min;
       chosen["bank_min_score"] = bank_min;

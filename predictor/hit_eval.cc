@@ -265,13 +265,14 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   if (timed_by_bank &&
       (!(o.template_rhythm_gate_s >= 0) || !std::isfinite(o.template_rhythm_gate_s) ||
        !std::isfinite(o.template_rhythm_min_p) || std::isnan(o.template_rhythm_min_score) ||
-       std::isnan(o.template_alone_p)))
+       std::isnan(o.template_alone_p) || std::isnan(o.template_cancel_p)))
     throw std::invalid_argument(
         "ScheduleContactSounds: template_rhythm_gate_s " +
         std::to_string(o.template_rhythm_gate_s) + ", template_rhythm_min_p " +
         std::to_string(o.template_rhythm_min_p) + ", template_rhythm_min_score " +
         std::to_string(o.template_rhythm_min_score) + ", template_alone_p " +
-        std::to_string(o.template_alone_p) +
+        std::to_string(o.template_alone_p) + ", template_cancel_p " +
+        std::to_string(o.template_cancel_p) +
         "; the gate must be finite and >= 0, the shares and the score not NaN");
   if (templated && !o.templates) return sounds;
   if (templated) rule.max_sigma_s = 1.0;
@@ -303,6 +304,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     double t_c = 0, var = 0;
     bool have = false;
     ContactForecastFit k;
+    bool withdraw = false;  // the templates' share fell below template_cancel_p
     if (templated) {
       // The next sample may come as late as the longest of the recent intervals: a hit due
       // within the lead and that interval is decided now (the next sample would be too late).
@@ -318,6 +320,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
         // times are from the sample's time on the kit's clock).
         const double window = o.lead_s + longest + std::max(0.0, lag);
         const TemplateForecast tf = o.templates->Forecast(features, o.exclude_take, window);
+        withdraw = timed_by_bank && tf.valid && tf.p < o.template_cancel_p;
         const double t_tpl = s.t - lag + tf.dt;
         if (!timed_by_bank && tf.valid && tf.p >= o.template_min_p && std::isfinite(tf.dt)) {
           have = true;
@@ -396,7 +399,17 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     f.contact_t_ns = Ns(t_c);
     f.sigma_s = std::sqrt(var);
     const int64_t next = Ns(templated ? longest : kin.last_interval());
-    const musicworld::Decisions d = policy.OnContactForecast(kSensor, kHead, f, rule, next);
+    musicworld::ContactRule sample_rule = rule;
+    if (timed_by_bank) {
+      // A pending sound is cancelled (the policy's no-contact rule) where the share fell below
+      // template_cancel_p, and only there.
+      sample_rule.cancel_sigmas = withdraw ? 1.0 : 0.0;
+      if (withdraw) {
+        f.contact = false;
+        f.clearance_sigmas = 2.0;  // past the rule's 1
+      }
+    }
+    const musicworld::Decisions d = policy.OnContactForecast(kSensor, kHead, f, sample_rule, next);
     for (const auto& c : d.cancelled) {
       ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
       snd.cancelled = true;

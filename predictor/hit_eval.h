@@ -152,6 +152,9 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 //   scoring at least template_rhythm_min_score), where it lies within template_rhythm_gate_s
 //   of it; where none does, for the median itself if the share is at least template_alone_p
 //   (above 1: never), else not at all.
+//   With template_cancel_p > 0, a pending sound (not yet released) is cancelled at a later
+//   sample where the templates' share falls below template_cancel_p (the stroke no longer looks
+//   like one that ends in a hit: a feint's braking), and the key re-armed.
 enum class ContactMethod {
   kContact,
   kRhythm,
@@ -190,6 +193,7 @@ struct ContactScheduleOptions {
   double template_rhythm_gate_s = 0.02;
   double template_rhythm_min_score = -1;
   double template_alone_p = 2;
+  double template_cancel_p = 0;  // kTemplateRhythm; 0: no cancellation
 };
 
 // One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:

@@ -386,3 +386,79 @@ TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankSoundNothingWithoutTheKitO
 
 }  // namespace
 }  // namespace dsim::predictor
+
+namespace dsim::predictor {
+namespace {
+
+TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankCancelAStrokeThatStopsAfterTheDecision) {
+  // Every third stroke stops 55 ms before its contact and holds its height for 110 ms (then goes
+  // on as before): until then it is a hit's stroke, so a lead ahead the templates' share is 2/3
+  // (of 3 strokes of that shape, 2 hit; the templates come from takes sampled from 5 phases, so
+  // that both kinds are sampled alike and 30 neighbours hold them in that proportion to within
+  // a few) and the hand's last interval (own_interval_1) puts a beat there. After it stops, its
+  // shape (no fall over the latest grid steps, where a hit's falls 15-20 mm a step) is only a
+  // stopped stroke's: share 0, and at least one sample comes between the stop (plus a grid step)
+  // and the release 5 ms before the beat (that window is 40 ms, the samples at most 37 ms apart). A
+  // hit's share stays near 2/3 or above. With template_cancel_p = 0.3 every such sound is cancelled
+  // and every hit from the third on still sounds at its time exactly.
+  const Drummer base;
+  constexpr double kStop = 0.055;
+  const auto z = [&](double t) {
+    const long n = std::lround(t / base.T);
+    const double c = n * base.T;
+    const bool stops = n % 3 == 0;
+    if (stops && std::abs(t - c) < kStop) return base.Z(c - kStop);
+    return base.Z(t);
+  };
+  const auto samples = [&](double phase, double until) {
+    std::vector<std::pair<double, double>> s;
+    for (const auto& [t, zz] : base.Samples(phase, until)) s.emplace_back(t, z(t));
+    return s;
+  };
+  Drummer beats = base;
+  beats.feint_every = 3;  // the contacts that are hits
+  TemplateOptions to;
+  to.k = 30;
+  StrokeTemplates templates(to);
+  // Takes sampled from several phases, so that the strokes of either kind are sampled alike.
+  for (int take = 0; take < 5; ++take)
+    templates.AddHand(take, 0, samples(0.0031 * take, 60.0), kHeadAt, 0.0, beats.Hits(61), {});
+  Trace hand;
+  for (const auto& [t, zz] : samples(0.0057, 20.0)) {
+    TraceSample s;
+    s.t = t;
+    s.position = {0, 0, zz};
+    hand.samples.push_back(s);
+  }
+  ContactScheduleOptions o;
+  std::vector<KitHit> kit;
+  const std::vector<double> hits = beats.Hits(hand.samples.back().t + o.lead_s);
+  for (double h : hits) kit.push_back({h, 0, h});
+  o.templates = &templates;
+  o.template_rhythm_min_p = 0.5;
+  o.template_rhythm_gate_s = 0.03;
+  const auto lag = [](double) { return 0.0; };
+  const auto at_hit = [&](double t) {
+    for (double h : hits)
+      if (std::abs(t - h) < 1e-9) return true;
+    return false;
+  };
+  const auto count = [&](const std::vector<ScheduledSound>& sounds, int* on_hit, int* other) {
+    *on_hit = *other = 0;
+    for (const ScheduledSound& s : sounds)
+      if (!s.cancelled) (at_hit(s.t) ? *on_hit : *other) += 1;
+  };
+  int on_hit = 0, other = 0;
+  count(ScheduleContactSounds(hand, kHeadAt, lag, kit, 0, ContactMethod::kTemplateRhythm, o),
+        &on_hit, &other);
+  EXPECT_GT(other, 5);  // the stopped strokes sound without the cancellation
+  o.template_cancel_p = 0.3;
+  const std::vector<ScheduledSound> cancelled =
+      ScheduleContactSounds(hand, kHeadAt, lag, kit, 0, ContactMethod::kTemplateRhythm, o);
+  count(cancelled, &on_hit, &other);
+  EXPECT_EQ(other, 0);
+  EXPECT_EQ(on_hit, static_cast<int>(hits.size()) - 2);
+}
+
+}  // namespace
+}  // namespace dsim::predictor
