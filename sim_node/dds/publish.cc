@@ -51,23 +51,28 @@ void SimNode::Impl::PublishOwnedStates(bool all) {
 
 void SimNode::Impl::PublishStepStates(int32_t readers) {
   if (step_states.empty()) return;
-  // Checked after the conversion, right before the writes: a freeze that falls between the
-  // check and the writes lets one step through after the wake, and the conversion of 75
-  // modes is most of the time spent here.
-  if (Quiet()) {
-    agent.counts.silenced_states += static_cast<int64_t>(step_states.size());
-    return;
-  }
+  // Checked after the conversion and again before every write (Quiet: a clock reading where
+  // the node is not silent): a freeze that falls among the writes, a step's tens of per-object
+  // writes while a viewer reads ModalState, is noticed before the next one, so that at most the
+  // write under way goes out after the wake. The rest of the step's states are not written.
+  const auto silence_rest = [&](size_t from) {
+    agent.counts.silenced_states += static_cast<int64_t>(step_states.size() - from);
+  };
+  if (Quiet()) return silence_rest(0);
   // Per object only while some subscriber reads ModalState: the sim_nodes read the batches,
   // and a write with no reader would only fill the history (which PublishOwnedStates renews
   // for the next reader that matches).
   if (!io.state_w || readers > 0) {
-    for (const ModalState& m : step_states) io.state_w.Write(m);
+    for (size_t k = 0; k < step_states.size(); ++k) {
+      if (k > 0 && Quiet()) return silence_rest(k);
+      io.state_w.Write(step_states[k]);
+    }
   }
   batch.node_id(me);
   batch.step(step_states.front().step());
   uint32_t chunk = 0;
   for (size_t k = 0; k < step_states.size(); k += MODAL_STATE_BATCH_MAX, ++chunk) {
+    if (Quiet()) return silence_rest(k);
     const size_t end = std::min(step_states.size(), k + MODAL_STATE_BATCH_MAX);
     batch.chunk(chunk);
     batch.states().assign(step_states.begin() + static_cast<std::ptrdiff_t>(k),
