@@ -22,11 +22,12 @@
 //   scored by the other training takes' templates only (its own left out); beside it the bound
 //   with the most hits on time;
 // - the templates timed by the rhythm bank (contact_template_rhythm): the candidates' score
-//   bound, the gate, the templates' share, the share that sounds without a candidate and the
-//   share again, once by the merit and once by hits on time alone
-//   (contact_template_rhythm_most_on_time); and by hits on time alone with the templates of the
-//   shape alone, without rhythm features (contact_template_shape_only_most_on_time and
-//   contact_template_rhythm_shape_only_most_on_time).
+//   bound, the gate, the templates' share, the share that sounds without a candidate, the
+//   share again and the share below which a pending sound is cancelled: by the merit, by hits
+//   on time alone (contact_template_rhythm_most_on_time) and by hits on time less the false
+//   hits beyond 50 % (contact_template_rhythm_false_50); and by hits on time alone with the
+//   templates of the shape alone, without rhythm features
+//   (contact_template_shape_only_most_on_time, contact_template_rhythm_shape_only_most_on_time).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
 // ahead and says so. Prints one JSON object; exits non-zero only when it cannot run.
 //
@@ -473,6 +474,13 @@ int main(int argc, char** argv) {
       };
       choose_fused(&tr_merit, Merit, "", min_p_on_time);
       choose_fused(&tr_on_time, on_time_alone, "_most_on_time", min_p_on_time);
+      // And by hits on time less the false hits beyond 50 % of the hits (a looser bound on them;
+      // contact_template_rhythm_false_50).
+      const auto merit_50 = [](const pr::HitScore& s) {
+        return s.hits_on_time - std::max(0.0, s.false_hits - 0.5 * s.hits_true);
+      };
+      pr::TakeEvalOptions tr_50 = oc;
+      choose_fused(&tr_50, merit_50, "_false_50", min_p_on_time);
       // The same by hits on time alone with the templates of the shape alone: their bound, then
       // the fused method on them (contact_template_shape_only_most_on_time,
       // contact_template_rhythm_shape_only_most_on_time).
@@ -520,6 +528,10 @@ int main(int argc, char** argv) {
         pr::TakeEvalOptions fused = tr_on_time;
         fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
         pose.methods["contact_template_rhythm_most_on_time"] =
+            Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
+        fused = tr_50;
+        fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
+        pose.methods["contact_template_rhythm_false_50"] =
             Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
         pr::TakeEvalOptions shape = shape_on_time;
         shape.contact_only = {pr::ContactMethod::kTemplate};
