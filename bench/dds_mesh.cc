@@ -8,13 +8,16 @@
 // standing in for the physics (so that a CPU quota throttles the node as often as a
 // sim_node's), streaming through --work-mb MiB of memory as the physics streams through its
 // objects (which evicts Fast DDS's data from the caches between messages, as the physics
-// does). Each node prints one JSON object from step --from-step on: {"node_id","nodes",
+// does). --timing adds sim_node's NodeTiming (its topic and QoS: reliable, a 1 s liveliness
+// lease) at its cadence: before a wait at the gate and at least every 50 ms. Each node prints one
+// JSON object from step --from-step on: {"node_id","nodes",
 // "states","steps","steps_per_s","wait_fraction","cpu_ms_per_step": {"process","thread",
 // "dds_threads"},"states_received_per_step"}, CPU per step of the node's process, of its
 // stepping thread and of Fast DDS's threads (process less thread). launch_scripts/data_plane.sh
 // runs it on emulated machines beside sim_node. Exits non-zero only when it cannot run (no peer
 // within --timeout, a DDS error).
 #include <ModalStateBatchPubSubTypes.h>
+#include <NodeTimingPubSubTypes.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
   uint32_t node_id = 1, nodes = 2, states = 100;
   int64_t steps = 1000, from_step = 50, bound = 2;
   double work_us = 0, work_mb = 0, timeout = 60;
+  bool timing = false;
   dsim::dds::ProcessFlags flags;
   app.add_option("--node-id", node_id, "this process's node id, 1..N")->check(CLI::Range(1, 255));
   app.add_option("--nodes", nodes, "processes in the mesh")->check(CLI::Range(1, 255));
@@ -117,6 +121,7 @@ int main(int argc, char** argv) {
   app.add_option("--work-mb", work_mb,
                  "memory the spun work streams through (MiB; 0: none), as physics does")
       ->check(CLI::Range(0.0, 4096.0));
+  app.add_flag("--timing", timing, "also write NodeTiming as sim_node does");
   app.add_option("--timeout", timeout, "give up after this long (s)")->check(CLI::PositiveNumber);
   dsim::dds::AddProcessFlags(app, flags);
   CLI11_PARSE(app, argc, argv);
@@ -141,6 +146,16 @@ int main(int argc, char** argv) {
     rq.expects_inline_qos(true);
     Wake wake;
     auto* r = p.CreateReader(topic, rq, &wake);
+    dsim::dds::Writer<dsim::NodeTiming> timing_w;
+    eprosima::fastdds::dds::DataReader* timing_r = nullptr;
+    if (timing) {
+      timing_w = p.CreateWriter<dsim::NodeTimingPubSubType>(dsim::topics::kNodeTimingTopic,
+                                                            dsim::dds::qos::kNodeTiming);
+      eprosima::fastdds::dds::DataReaderQos tq = p.ReaderQos(dsim::dds::qos::kNodeTiming);
+      tq.expects_inline_qos(true);
+      timing_r = p.CreateReader(
+          p.GetTopic<dsim::NodeTimingPubSubType>(dsim::topics::kNodeTimingTopic), tq, &wake);
+    }
     // Every peer's writer matched (and this node's own), and every peer's reader.
     for (;;) {
       eprosima::fastdds::dds::SubscriptionMatchedStatus sm;
@@ -163,7 +178,22 @@ int main(int argc, char** argv) {
     }
     uint64_t received = 0;
     double checksum = 0;
+    dsim::NodeTiming t;
+    t.node_id(node_id);
+    auto last_timing = Clock::now();
+    auto write_timing = [&](int64_t completed) {
+      t.step(static_cast<uint64_t>(std::max<int64_t>(completed, 0)));
+      t.objects(states);
+      timing_w.Write(t);
+      last_timing = Clock::now();
+    };
     auto take = [&] {
+      if (timing_r) {
+        dsim::NodeTiming in;
+        eprosima::fastdds::dds::SampleInfo info;
+        while (timing_r->take_next_sample(&in, &info) == ReturnCode_t::RETCODE_OK) {
+        }
+      }
       BatchSeq data;
       eprosima::fastdds::dds::SampleInfoSeq infos;
       while (r->take(data, infos, 64) == ReturnCode_t::RETCODE_OK) {
@@ -208,11 +238,17 @@ int main(int argc, char** argv) {
       }
       // The gate: every peer has written s - B.
       const auto wait0 = Clock::now();
+      bool told = false;
       for (;;) {
         take();
         bool go = true;
         for (const auto& [k, last] : peer_step) go = go && last >= s - bound;
         if (go) break;
+        // sim_node tells its peers its step once before it waits (they may wait for it).
+        if (timing && !told) {
+          write_timing(s - 1);
+          told = true;
+        }
         if (g_stop || Clock::now() > deadline) {
           std::fprintf(stderr, "dds_mesh: node %u: no peer progress at step %lld\n", node_id,
                        static_cast<long long>(s));
@@ -231,6 +267,8 @@ int main(int argc, char** argv) {
         }
         w.Write(b);
       }
+      if (timing && std::chrono::duration<double>(Clock::now() - last_timing).count() >= 0.05)
+        write_timing(s);
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     const double cpu = dsim::ProcessCpuS() - cpu0, thread = dsim::ThreadCpuS() - thread0;
@@ -242,6 +280,7 @@ int main(int argc, char** argv) {
       wake.WaitFor(0.05);
     }
     p.DeleteReader(r);
+    if (timing_r) p.DeleteReader(timing_r);
     const nlohmann::json out = {
         {"node_id", node_id},
         {"nodes", nodes},
@@ -249,6 +288,7 @@ int main(int argc, char** argv) {
         {"async_bound", bound},
         {"work_us", work_us},
         {"work_mb", work_mb},
+        {"timing", timing},
         {"steps", steps - from_step},
         {"steps_per_s", counted / wall},
         {"wait_fraction", wait_s / wall},

@@ -11,7 +11,9 @@
 # adds (the pairs with remote objects, its own handling of the states, its other topics).
 # Usage: launch_scripts/data_plane.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 4 8"]
 #        [--objects 400] [--work-ms 6] [--work-mb 0] [--steps 1500] [--from-step 100] [--async-bound 2]
-#        [--runs 3] [--domain D]
+#        [--runs 3] [--domain D] [--timing]
+# --timing: each node also writes NodeTiming as sim_node does (before a wait at the gate, and at
+# least every 50 ms), on its topic and QoS.
 # Prints one JSON object per run ({"nodes","round","steps_per_s","wait_fraction",
 # "states_received_per_step" (summed over the nodes: (N - 1) x --objects when none is lost),
 # "cpu_ms_per_world_step": {"process","dds_threads","thread_less_work"}}) and a summary: the
@@ -20,7 +22,7 @@ set -euo pipefail
 source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/machines_cgroup.sh"
 quota=0.25 period_us=5000 nodes_list="1 2 4 8" objects=400 work_ms=6 work_mb=0 steps=1500 from_step=100
-bound=2 runs=3 domain=${DSIM_DOMAIN:-$(( 150 + $$ % 40 ))}
+bound=2 runs=3 timing="" domain=${DSIM_DOMAIN:-$(( 150 + $$ % 40 ))}
 while [ $# -gt 0 ]; do
   case "$1" in
     --quota) quota=$2; shift 2 ;;
@@ -33,6 +35,7 @@ while [ $# -gt 0 ]; do
     --from-step) from_step=$2; shift 2 ;;
     --async-bound) bound=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
+    --timing) timing=--timing; shift ;;
     --domain) domain=$2; shift 2 ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "data_plane.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
@@ -52,7 +55,7 @@ for r in $(seq 1 "$runs"); do
       # Node k's share of the objects: the counts sim_node's default partition gives.
       share=$(( (k * objects + n - 1) / n - ((k - 1) * objects + n - 1) / n ))
       dsim_in_machine "$k" "$DSIM_BIN/dds_mesh" --node-id "$k" --nodes "$n" --states "$share" \
-        --steps "$steps" --from-step "$from_step" --async-bound "$bound" --domain "$domain" \
+        --steps "$steps" --from-step "$from_step" --async-bound "$bound" --domain "$domain" $timing \
         --work-us "$(python3 -c "print($work_ms * 1000 * $share / $objects)")" \
         --work-mb "$(python3 -c "print($work_mb * $share / $objects)")" \
         >"$work/n$k.json" 2>"$work/e$k.log" &
