@@ -520,27 +520,20 @@ int main(int argc, char** argv) {
         const Totals contact = Evaluate(set, config, oc, false);
         for (const auto& [name, score] : contact.methods)
           if (name != "ceiling") pose.methods[name] = score;
+        // One contact method's score under other options, run alone.
+        const auto alone = [&](pr::TakeEvalOptions opts, bool fused_method) {
+          opts.contact_only = {fused_method ? pr::ContactMethod::kTemplateRhythm
+                                            : pr::ContactMethod::kTemplate};
+          return Evaluate(set, config, opts, false)
+              .methods.at(fused_method ? "contact_template_rhythm" : "contact_template");
+        };
         pr::TakeEvalOptions most = oc;
         most.contact.template_min_p = min_p_on_time;
-        most.contact_only = {pr::ContactMethod::kTemplate};
-        pose.methods["contact_template_most_on_time"] =
-            Evaluate(set, config, most, false).methods.at("contact_template");
-        pr::TakeEvalOptions fused = tr_on_time;
-        fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
-        pose.methods["contact_template_rhythm_most_on_time"] =
-            Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
-        fused = tr_50;
-        fused.contact_only = {pr::ContactMethod::kTemplateRhythm};
-        pose.methods["contact_template_rhythm_false_50"] =
-            Evaluate(set, config, fused, false).methods.at("contact_template_rhythm");
-        pr::TakeEvalOptions shape = shape_on_time;
-        shape.contact_only = {pr::ContactMethod::kTemplate};
-        pose.methods["contact_template_shape_only_most_on_time"] =
-            Evaluate(set, config, shape, false).methods.at("contact_template");
-        shape = shape_fused;
-        shape.contact_only = {pr::ContactMethod::kTemplateRhythm};
-        pose.methods["contact_template_rhythm_shape_only_most_on_time"] =
-            Evaluate(set, config, shape, false).methods.at("contact_template_rhythm");
+        pose.methods["contact_template_most_on_time"] = alone(most, false);
+        pose.methods["contact_template_rhythm_most_on_time"] = alone(tr_on_time, true);
+        pose.methods["contact_template_rhythm_false_50"] = alone(tr_50, true);
+        pose.methods["contact_template_shape_only_most_on_time"] = alone(shape_on_time, false);
+        pose.methods["contact_template_rhythm_shape_only_most_on_time"] = alone(shape_fused, true);
         return pose;
       };
       const Totals tr = run(train, false), te = run(test, takes_json);
