@@ -109,7 +109,8 @@ dsim::SceneConfig Pile(int n, const dsim::ObjectConfig& prototype) {
 // does (InitialOwners, by the scene's `partition`): each node's world owns its share and, every
 // step, takes the other objects' states from a reference run, as from the wire (no DDS here).
 // Returns {reference ms/step, per-node ms/step, ceiling = reference / slowest node, the sum of
-// the nodes' time over the reference's}.
+// the nodes' time over the reference's, the candidate pairs per step of the reference and of
+// the nodes together and those with a remote body, with their time}.
 nlohmann::json PartitionCeiling(const dsim::SceneConfig& scene, int nodes, int steps) {
   dsim::World reference(scene);
   std::vector<std::unique_ptr<dsim::World>> worlds;
