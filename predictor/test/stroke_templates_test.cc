@@ -52,6 +52,23 @@ struct Drummer {
 
 const auto kHeadAt = [](double) { return 0.1; };
 
+// A hand trace of (time, height) samples (z up).
+Trace HandOf(const std::vector<std::pair<double, double>>& samples) {
+  Trace hand;
+  for (const auto& [t, z] : samples) {
+    TraceSample s;
+    s.t = t;
+    s.position = {0, 0, z};
+    hand.samples.push_back(s);
+  }
+  return hand;
+}
+
+// The drummer's hand from `phase` to `until`.
+Trace HandOf(const Drummer& drummer, double phase, double until) {
+  return HandOf(drummer.Samples(phase, until));
+}
+
 TEST(StrokeFeatures, ALinearFallIsItsSlopeTimesTheGridAtIrregularSamples) {
   // z = 0.5 - 2 t: linear interpolation is exact, so feature j is 2 j step_s to rounding.
   TemplateOptions o;
@@ -266,13 +283,7 @@ TEST(ScheduleContactSounds, TheTemplatesSoundEveryHitOfAnotherTakeOnTimeAndNoFei
   to.k = 4;
   StrokeTemplates templates(to);
   templates.AddHand(0, 0, drummer.Samples(0.0, 100.0), kHeadAt, 0.0, drummer.Hits(101), {});
-  Trace hand;
-  for (const auto& [t, z] : drummer.Samples(0.0057, 20.0)) {
-    TraceSample s;
-    s.t = t;
-    s.position = {0, 0, z};
-    hand.samples.push_back(s);
-  }
+  const Trace hand = HandOf(drummer, 0.0057, 20.0);
   ContactScheduleOptions o;
   o.templates = &templates;
   o.template_min_p = 0.5;
@@ -292,24 +303,6 @@ TEST(ScheduleContactSounds, TheTemplatesSoundEveryHitOfAnotherTakeOnTimeAndNoFei
   }
   EXPECT_EQ(matched, hits.size());
   EXPECT_EQ(sounds.size(), hits.size());
-}
-
-}  // namespace
-}  // namespace dsim::predictor
-
-namespace dsim::predictor {
-namespace {
-
-// A hand trace of the drummer's samples from `phase` to `until` (z up).
-Trace HandOf(const Drummer& drummer, double phase, double until) {
-  Trace hand;
-  for (const auto& [t, z] : drummer.Samples(phase, until)) {
-    TraceSample s;
-    s.t = t;
-    s.position = {0, 0, z};
-    hand.samples.push_back(s);
-  }
-  return hand;
 }
 
 TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankSoundOnTheKitsHitsWhereTheShapeIsEarly) {
@@ -423,13 +416,7 @@ TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankCancelAStrokeThatStopsAfte
   // Takes sampled from several phases, so that the strokes of either kind are sampled alike.
   for (int take = 0; take < 5; ++take)
     templates.AddHand(take, 0, samples(0.0031 * take, 60.0), kHeadAt, 0.0, beats.Hits(61), {});
-  Trace hand;
-  for (const auto& [t, zz] : samples(0.0057, 20.0)) {
-    TraceSample s;
-    s.t = t;
-    s.position = {0, 0, zz};
-    hand.samples.push_back(s);
-  }
+  const Trace hand = HandOf(samples(0.0057, 20.0));
   ContactScheduleOptions o;
   std::vector<KitHit> kit;
   const std::vector<double> hits = beats.Hits(hand.samples.back().t + o.lead_s);
