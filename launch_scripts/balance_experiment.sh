@@ -146,8 +146,7 @@ in_machine() {
   if [ "$isolation" = cgroup ]; then
     local pin=()
     [ -n "${core[$((k - 1))]:-}" ] && pin=(taskset -c "${core[$((k - 1))]}")
-    exec sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } &&
-      shift && exec "$@"' "${groups[$((k - 1))]}" "${acct_groups[$((k - 1))]:-}" "${pin[@]}" "$@"
+    dsim_exec_in "${groups[$((k - 1))]}" "${acct_groups[$((k - 1))]:-}" "${pin[@]}" "$@"
   else
     exec taskset -c "${core[$((k - 1))]}" "$@"
   fi

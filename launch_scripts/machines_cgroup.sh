@@ -10,8 +10,9 @@
 #   dsim_make_machine NAME QUOTA      one machine: its groups in $dsim_machine_cpu and
 #                                     $dsim_machine_acct ("" where cpuacct is not apart)
 #   dsim_make_machines N              machines 1..N of the init's quota (dsim_machine_<pid>_<k>)
-#   dsim_in_machine K CMD ARGS...     runs CMD in machine K of dsim_make_machines (exec: the
-#                                     caller's $! is CMD's pid)
+#   dsim_exec_in CPU ACCT CMD ARGS... runs CMD in the groups CPU and ACCT ("": none) in place of
+#                                     the calling (sub)shell: `... &` leaves CMD's pid in $!
+#   dsim_in_machine K CMD ARGS...     the same in machine K of dsim_make_machines
 #   dsim_remove_machines              kills what is left in every machine made and removes them
 dsim_machine_groups=()
 dsim_cgroups_find() {
@@ -64,12 +65,15 @@ dsim_make_machines() {
   for k in $(seq 1 "$1"); do dsim_make_machine "dsim_machine_$$_$k" "$dsim_machine_quota"; done
 }
 
+dsim_exec_in() {
+  exec sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } && shift && exec "$@"' "$@"
+}
+
 dsim_in_machine() {
   local k=$1 acct=""
   shift
   [ -n "$dsim_acct_root" ] && acct=$dsim_acct_root/dsim_machine_$$_$k
-  exec sh -c 'echo $$ > "$0/cgroup.procs" && { [ -z "$1" ] || echo $$ > "$1/cgroup.procs"; } && shift && exec "$@"' \
-    "$dsim_cg_root/dsim_machine_$$_$k" "$acct" "$@"
+  dsim_exec_in "$dsim_cg_root/dsim_machine_$$_$k" "$acct" "$@"
 }
 
 dsim_remove_machines() {
