@@ -265,14 +265,16 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   if (timed_by_bank &&
       (!(o.template_rhythm_gate_s >= 0) || !std::isfinite(o.template_rhythm_gate_s) ||
        !std::isfinite(o.template_rhythm_min_p) || std::isnan(o.template_rhythm_min_score) ||
-       std::isnan(o.template_alone_p) || std::isnan(o.template_cancel_p)))
+       std::isnan(o.template_alone_p) || std::isnan(o.template_cancel_p) ||
+       std::isnan(o.template_retime_s)))
     throw std::invalid_argument(
         "ScheduleContactSounds: template_rhythm_gate_s " +
         std::to_string(o.template_rhythm_gate_s) + ", template_rhythm_min_p " +
         std::to_string(o.template_rhythm_min_p) + ", template_rhythm_min_score " +
         std::to_string(o.template_rhythm_min_score) + ", template_alone_p " +
         std::to_string(o.template_alone_p) + ", template_cancel_p " +
-        std::to_string(o.template_cancel_p) +
+        std::to_string(o.template_cancel_p) + ", template_retime_s " +
+        std::to_string(o.template_retime_s) +
         "; the gate must be finite and >= 0, the shares and the score not NaN");
   if (templated && !o.templates) return sounds;
   if (templated) rule.max_sigma_s = 1.0;
@@ -285,6 +287,8 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   const bool uses_kin =
       method != ContactMethod::kRhythm && method != ContactMethod::kRhythmBank && !templated;
   const bool uses_rhythm = method != ContactMethod::kContact && !banked && !templated;
+  constexpr size_t kNone = static_cast<size_t>(-1);
+  size_t pending = kNone;  // the latest sound scheduled, until released or cancelled
   for (const TraceSample& s : hand.samples) {
     while (next_hit < kit_hits.size() && kit_hits[next_hit].known_t <= s.t) {
       rhythm.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb);
@@ -399,6 +403,31 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     f.contact_t_ns = Ns(t_c);
     f.sigma_s = std::sqrt(var);
     const int64_t next = Ns(templated ? longest : kin.last_interval());
+    // The pending sound re-decided from this sample (template_retime_s > 0): where this
+    // sample's forecast, scheduled now (no earlier than a lead from now), would lie nearer to
+    // the forecast time by more than template_retime_s than the pending sound does, the pending
+    // one is cancelled and the new one scheduled in its place.
+    if (pending != kNone && s.t >= sounds[pending].t - o.release_s) pending = kNone;  // released
+    if (timed_by_bank && o.template_retime_s > 0 && pending != kNone && have && !withdraw &&
+        f.contact_t_ns - f.sample_t_ns <= Ns(o.lead_s) + next) {
+      const double moved = std::max(t_c, s.t + o.lead_s);
+      if (std::abs(moved - t_c) + o.template_retime_s < std::abs(sounds[pending].t - t_c)) {
+        musicworld::ContactForecast none = f;
+        none.contact = false;
+        none.clearance_sigmas = 2.0;
+        musicworld::ContactRule cancel_rule = rule;
+        cancel_rule.cancel_sigmas = 1.0;
+        for (const auto& c :
+             policy.OnContactForecast(kSensor, kHead, none, cancel_rule, next).cancelled) {
+          ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
+          snd.cancelled = true;
+          snd.cancelled_t = s.t;
+          snd.evidence = c.evidence;
+          snd.retimed = true;
+        }
+        pending = kNone;
+      }
+    }
     musicworld::ContactRule sample_rule = rule;
     if (timed_by_bank) {
       // A pending sound is cancelled (the policy's no-contact rule) where the share fell below
@@ -415,6 +444,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
       snd.cancelled = true;
       snd.cancelled_t = s.t;
       snd.evidence = c.evidence;
+      pending = kNone;
     }
     for (const auto& sc : d.scheduled) {
       ScheduledSound snd;
@@ -422,6 +452,7 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
       snd.t = sc.t_ns * 1e-9;
       snd.velocity = sc.strike_speed;
       sound_of[sc.sound_id] = sounds.size();
+      pending = sounds.size();
       sounds.push_back(snd);
     }
     policy.Release(f.sample_t_ns);
@@ -437,6 +468,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   for (const auto& s : sounds) {
     if (s.cancelled) {
       ++r.cancelled;
+      r.retimed += s.retimed;
       r.cancel_sigmas[static_cast<size_t>(s.evidence.reason)].push_back(s.evidence.sigma);
     } else {
       live.push_back(&s);
@@ -488,6 +520,7 @@ HitScore MergeScores(const HitScore& a, const HitScore& b) {
   r.missed = a.missed + b.missed;
   r.sounds = a.sounds + b.sounds;
   r.cancelled = a.cancelled + b.cancelled;
+  r.retimed = a.retimed + b.retimed;
   r.errors_ms = a.errors_ms;
   r.errors_ms.insert(r.errors_ms.end(), b.errors_ms.begin(), b.errors_ms.end());
   for (size_t k = 0; k < r.cancel_sigmas.size(); ++k) {

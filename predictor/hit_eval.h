@@ -85,7 +85,8 @@ struct ScheduledSound {
   bool cancelled = false;
   double cancelled_t = 0;
   musicworld::CancelEvidence evidence;  // why it was cancelled (when cancelled)
-  bool again = false;  // scheduled again after a cancellation by the last-samples check
+  bool again = false;    // scheduled again after a cancellation by the last-samples check
+  bool retimed = false;  // cancelled for a sound re-decided at a later sample in its place
 };
 
 // The cancellations of one reason: how many, and how far outside its noise the evidence was
@@ -103,6 +104,7 @@ struct HitScore {
   int missed = 0;
   int sounds = 0;  // sounded (not cancelled)
   int cancelled = 0;
+  int retimed = 0;  // of the cancelled, those re-decided at a later sample (ScheduledSound)
   // The evidence's sigma of each cancelled sound, by the reason (indexed by
   // musicworld::CancelReason), in the order of the sounds.
   std::array<std::vector<double>, musicworld::kCancelReasons> cancel_sigmas;
@@ -155,6 +157,13 @@ std::vector<ScheduledSound> ScheduleSounds(const Trace& trace, HitMethod method,
 //   With template_cancel_p > 0, a pending sound (not yet released) is cancelled at a later
 //   sample where the templates' share falls below template_cancel_p (the stroke no longer looks
 //   like one that ends in a hit: a feint's braking), and the key re-armed.
+//   With template_retime_s > 0, a pending sound is re-decided at every later sample before its
+//   release: where that sample's forecast (as above) would schedule a sound now, and that
+//   sound, no earlier than a lead after the sample (as every decision), lies nearer to the
+//   forecast's time than the pending one by more than template_retime_s, the pending one is
+//   cancelled (retimed) and the new one scheduled in its place. So a sound decided early can
+//   move later as the stroke's last samples come, and earlier only as far as a lead from the
+//   sample that moves it.
 enum class ContactMethod {
   kContact,
   kRhythm,
@@ -194,6 +203,7 @@ struct ContactScheduleOptions {
   double template_rhythm_min_score = -1;
   double template_alone_p = 2;
   double template_cancel_p = 0;  // kTemplateRhythm; 0: no cancellation
+  double template_retime_s = 0;  // kTemplateRhythm; 0: a sound is never re-decided
 };
 
 // One hand's trace (z up, the tracker's clock) against the head head_at(t) as known at t (NaN:

@@ -449,3 +449,98 @@ TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankCancelAStrokeThatStopsAfte
 
 }  // namespace
 }  // namespace dsim::predictor
+
+namespace dsim::predictor {
+namespace {
+
+TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankReDecideASoundThatTheStrokeShowsLate) {
+  // Every third stroke holds its height for kHold from kHoldAt before its contact and then goes
+  // on (its contact kHold late, the rise after it faster so that the next stroke is on time).
+  // Until the hold, both kinds have one shape: a lead and a sample interval ahead (the decision;
+  // the samples come at most 37 ms apart, so it falls 67-104 ms before the contact, before the
+  // hold) 2/3 of the neighbours hit at the early time, so a late stroke's sound is decided
+  // kHold early. Once the hold shows, its neighbours are late strokes only; a sample comes
+  // between the late hit less a lead and the sample interval and the late hit less a lead (a
+  // window of the longest interval), and there the sound can still be moved to the late hit.
+  // No kit hits: no candidate, so the share alone sounds (at the neighbours' median).
+  const Drummer base;
+  constexpr double kHoldAt = 0.06, kHold = 0.06;
+  const auto late = [&](double t) { return std::lround(t / base.T) % 3 == 0; };
+  const auto z = [&](double t) {
+    const long n = std::lround(t / base.T);
+    const double c = n * base.T;
+    if (n % 3 != 0 || t < c - kHoldAt) return base.Z(t);
+    if (t < c - kHoldAt + kHold) return base.Z(c - kHoldAt);
+    if (t < c + kHold) return base.Z(t - kHold);
+    // The rise, from the late contact to the top at c + T / 2, on a faster clock.
+    const double top = c + base.T / 2;
+    return base.Z(c + (t - c - kHold) * (top - c) / (top - c - kHold));
+  };
+  const auto samples = [&](double phase, double until) {
+    std::vector<std::pair<double, double>> s;
+    for (const auto& [t, zz] : base.Samples(phase, until)) s.emplace_back(t, z(t));
+    return s;
+  };
+  const auto hits_until = [&](double until) {
+    std::vector<double> h;
+    for (int n = 1; n * base.T <= until; ++n) h.push_back(n * base.T + (n % 3 == 0 ? kHold : 0));
+    return h;
+  };
+  TemplateOptions to;
+  to.k = 30;
+  StrokeTemplates templates(to);
+  for (int take = 0; take < 5; ++take)
+    templates.AddHand(take, 0, samples(0.0031 * take, 60.0), kHeadAt, 0.0, hits_until(61), {});
+  const Trace hand = HandOf(samples(0.0057, 20.0));
+  ContactScheduleOptions o;
+  o.templates = &templates;
+  o.template_rhythm_min_p = o.template_alone_p = 0.5;
+  const auto lag = [](double) { return 0.0; };
+  const std::vector<double> hits = hits_until(hand.samples.back().t - 0.3);
+  constexpr double kTol = 0.008;
+  // Of the late and the other hits, how many have a sound within kTol; and the sounds near none.
+  const auto count = [&](const std::vector<ScheduledSound>& sounds, int* late_on, int* other_on,
+                         int* astray) {
+    *late_on = *other_on = *astray = 0;
+    for (double h : hits) {
+      bool on = false;
+      for (const ScheduledSound& s : sounds) on |= !s.cancelled && std::abs(s.t - h) <= kTol;
+      if (on) (late(h - kHold / 2) ? *late_on : *other_on) += 1;
+    }
+    for (const ScheduledSound& s : sounds) {
+      bool near = false;
+      for (double h : hits) near |= std::abs(s.t - h) <= kTol;
+      *astray += !s.cancelled && !near && s.t < hand.samples.back().t - 0.3;
+    }
+  };
+  int late_hits = 0;
+  for (double h : hits) late_hits += late(h - kHold / 2);
+  const int other_hits = static_cast<int>(hits.size()) - late_hits;
+  ASSERT_GT(late_hits, 10);
+  int late_on = 0, other_on = 0, astray = 0;
+  const std::vector<ScheduledSound> fixed =
+      ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o);
+  count(fixed, &late_on, &other_on, &astray);
+  EXPECT_EQ(late_on, 0);  // decided at the early time, and kept there
+  EXPECT_EQ(other_on, other_hits);
+  EXPECT_GE(astray, late_hits - 1);
+  o.template_retime_s = 0.005;
+  const std::vector<ScheduledSound> redecided =
+      ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o);
+  count(redecided, &late_on, &other_on, &astray);
+  EXPECT_EQ(late_on, late_hits);
+  EXPECT_EQ(other_on, other_hits);
+  EXPECT_EQ(astray, 0);
+  int retimed = 0;
+  for (const ScheduledSound& s : redecided) {
+    retimed += s.retimed;
+    // A sound is decided at least a lead before its time, a re-decided one too.
+    if (!s.cancelled) {
+      EXPECT_GE(s.t - s.decided_t, o.lead_s - 1e-9);
+    }
+  }
+  EXPECT_GE(retimed, late_hits);
+}
+
+}  // namespace
+}  // namespace dsim::predictor
