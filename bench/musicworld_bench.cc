@@ -23,9 +23,11 @@
 //   with the most hits on time;
 // - the templates timed by the rhythm bank (contact_template_rhythm): the candidates' score
 //   bound, the gate, the templates' share, the share that sounds without a candidate, the
-//   share again and the share below which a pending sound is cancelled: by the merit, by hits
-//   on time alone (contact_template_rhythm_most_on_time) and by hits on time less the false
-//   hits beyond 50 % (contact_template_rhythm_false_50); and by hits on time alone with the
+//   share again, the share below which a pending sound is cancelled and how much nearer a
+//   later sample's decision must be for a pending sound to be re-decided: by the merit, by hits
+//   on time alone (contact_template_rhythm_most_on_time), by hits on time less the false
+//   hits beyond 50 % (contact_template_rhythm_false_50), by hits on time under a hard bound of
+//   15 % false hits (contact_template_rhythm_false_bound_15); and by hits on time alone with the
 //   templates of the shape alone, without rhythm features
 //   (contact_template_shape_only_most_on_time, contact_template_rhythm_shape_only_most_on_time).
 // The ceiling (the hands' own lowest points in hindsight, with each take's own lag) looks
@@ -154,6 +156,7 @@ nlohmann::json ScoreJson(const pr::HitScore& s) {
           {"false_hits", s.false_hits},
           {"false_fraction", s.false_hits / n},
           {"cancelled", s.cancelled},
+          {"retimed", s.retimed},
           {"cancelled_by_reason", CancellationsJson(s)},
           {"timing_error_ms_mean", s.timing_error_ms_mean},
           {"timing_error_ms_median", s.errors_ms.empty() ? 0.0 : dsim::Percentile(s.errors_ms, 50)},
@@ -466,11 +469,14 @@ int main(int argc, char** argv) {
         choose_in(into, merit, name("min_p_again"), m, shares, set_share);
         choose_in(into, merit, name("cancel_p"), m, {0, 0.05, 0.1, 0.2},
                   [](auto* t, double v) { t->contact.template_cancel_p = v; });
+        choose_in(into, merit, name("retime_s"), m, {0, 0.002, 0.005, 0.01, 0.02},
+                  [](auto* t, double v) { t->contact.template_retime_s = v; });
         chosen["template_rhythm" + tag] = {{"min_score", into->contact.template_rhythm_min_score},
                                            {"gate_s", into->contact.template_rhythm_gate_s},
                                            {"min_p", into->contact.template_rhythm_min_p},
                                            {"alone_p", into->contact.template_alone_p},
-                                           {"cancel_p", into->contact.template_cancel_p}};
+                                           {"cancel_p", into->contact.template_cancel_p},
+                                           {"retime_s", into->contact.template_retime_s}};
       };
       choose_fused(&tr_merit, Merit, "", min_p_on_time);
       choose_fused(&tr_on_time, on_time_alone, "_most_on_time", min_p_on_time);
@@ -481,6 +487,15 @@ int main(int argc, char** argv) {
       };
       pr::TakeEvalOptions tr_50 = oc;
       choose_fused(&tr_50, merit_50, "_false_50", min_p_on_time);
+      // And by hits on time under a hard bound of 15 % false hits (the target's): a choice with
+      // more false hits is worth only less than any within the bound, the fewer the better
+      // (contact_template_rhythm_false_bound_15).
+      const auto merit_bound = [](const pr::HitScore& s) {
+        const double over = s.false_hits - 0.15 * s.hits_true;
+        return over <= 0 ? 1.0 * s.hits_on_time : -over;
+      };
+      pr::TakeEvalOptions tr_bound = oc;
+      choose_fused(&tr_bound, merit_bound, "_false_bound_15", min_p_on_time);
       // The same by hits on time alone with the templates of the shape alone: their bound, then
       // the fused method on them (contact_template_shape_only_most_on_time,
       // contact_template_rhythm_shape_only_most_on_time).
@@ -497,6 +512,7 @@ int main(int argc, char** argv) {
       oc.contact.template_rhythm_min_p = tr_merit.contact.template_rhythm_min_p;
       oc.contact.template_alone_p = tr_merit.contact.template_alone_p;
       oc.contact.template_cancel_p = tr_merit.contact.template_cancel_p;
+      oc.contact.template_retime_s = tr_merit.contact.template_retime_s;
       chosen["bank_veto"] = veto > 0;
       chosen["contact_bank_min_score"] = cb_min;
       chosen["bank_min_score"] = bank_min;
@@ -532,6 +548,7 @@ int main(int argc, char** argv) {
         pose.methods["contact_template_most_on_time"] = alone(most, false);
         pose.methods["contact_template_rhythm_most_on_time"] = alone(tr_on_time, true);
         pose.methods["contact_template_rhythm_false_50"] = alone(tr_50, true);
+        pose.methods["contact_template_rhythm_false_bound_15"] = alone(tr_bound, true);
         pose.methods["contact_template_shape_only_most_on_time"] = alone(shape_on_time, false);
         pose.methods["contact_template_rhythm_shape_only_most_on_time"] = alone(shape_fused, true);
         return pose;
