@@ -547,6 +547,11 @@ int main(int argc, char** argv) {
         most.contact.template_min_p = min_p_on_time;
         pose.methods["contact_template_most_on_time"] = alone(most, false);
         pose.methods["contact_template_rhythm_most_on_time"] = alone(tr_on_time, true);
+        // The same never re-deciding a pending sound (its margin is chosen last, so the other
+        // choices are the same).
+        pr::TakeEvalOptions fixed = tr_on_time;
+        fixed.contact.template_retime_s = 0;
+        pose.methods["contact_template_rhythm_most_on_time_not_redecided"] = alone(fixed, true);
         pose.methods["contact_template_rhythm_false_50"] = alone(tr_50, true);
         pose.methods["contact_template_rhythm_false_bound_15"] = alone(tr_bound, true);
         pose.methods["contact_template_shape_only_most_on_time"] = alone(shape_on_time, false);
