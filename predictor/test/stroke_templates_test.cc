@@ -375,6 +375,11 @@ TEST(ScheduleContactSounds, TheTemplatesTimedByTheBankSoundNothingWithoutTheKitO
   DSIM_EXPECT_THROWS_MESSAGE(
       ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o),
       std::invalid_argument, "the gate must be finite and >= 0");
+  o.template_rhythm_gate_s = 0.02;
+  o.template_retime_s = std::numeric_limits<double>::quiet_NaN();
+  DSIM_EXPECT_THROWS_MESSAGE(
+      ScheduleContactSounds(hand, kHeadAt, lag, {}, 0, ContactMethod::kTemplateRhythm, o),
+      std::invalid_argument, "template_retime_s nan");
 }
 
 }  // namespace
