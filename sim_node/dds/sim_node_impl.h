@@ -164,8 +164,6 @@ struct SimNode::Impl {
   // Whether a peer may be waiting at its gate for the step this node completed (WaitStep), as
   // far as the peers were told by its NodeTiming and, with trust_batch, its latest batch.
   bool PeerMayWaitForMe(bool trust_batch = true) const;
-  // Publishes NodeTiming before a wait, its CPU time counted as publishing.
-  void TellStep();
   // Bounded asynchrony's gate, with the step's batch out: waits until it opens.
   void WaitAtGate(double* waited);
   static constexpr double kRetellS = 0.01;  // two quota periods of machines.sh's machines
