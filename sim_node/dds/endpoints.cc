@@ -148,10 +148,10 @@ int32_t NodeEndpoints::TimingReaders() const { return MatchedReaders(timing_w); 
 // + 1 - known > B; a waiting peer writes no batch, so its known step k_P (from its batch of
 // c_P, or its NodeTiming) is at least c_P - 1. Publishing the step completed now frees it
 // where known + B <= c_P < completed + B.
-bool SimNode::Impl::PeerMayWaitForMe(bool trust_batch) const {
+bool SimNode::Impl::PeerMayWaitForMe() const {
   const int64_t completed = completed_step;
   int64_t known = timing_written ? static_cast<int64_t>(last_timing.step()) : -1;
-  if (trust_batch && batch_step > 0) known = std::max(known, batch_step - 1);
+  if (batch_step > 0) known = std::max(known, batch_step - 1);
   if (known >= completed) return false;
   const int64_t b = agent.gate.bound();
   for (const auto& [id, p] : agent.members.peers()) {
@@ -160,21 +160,6 @@ bool SimNode::Impl::PeerMayWaitForMe(bool trust_batch) const {
     if (k + 1 >= known + b && k < completed + b) return true;
   }
   return false;
-}
-
-// The batch is best effort: where the batch of this step is lost to a peer, that peer may wait
-// for the step it tells until the next NodeTiming. A wait at the gate that lasts kRetellS tells
-// the completed step again on NodeTiming (reliable), where a peer may wait for it.
-void SimNode::Impl::WaitAtGate(double* waited) {
-  const auto t0 = Clock::now();
-  while (!stop && !GateOpen()) {
-    if (agent.running && Since(t0) >= kRetellS && PeerMayWaitForMe(false)) {
-      const double cpu0 = ThreadCpuS();
-      PublishTiming();
-      cpu_parts.publish += ThreadCpuS() - cpu0;
-    }
-    WaitStep(waited);
-  }
 }
 
 void SimNode::Impl::WaitStep(double* waited, double timeout_s) {

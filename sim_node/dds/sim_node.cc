@@ -167,10 +167,9 @@ int SimNode::Impl::Run() {
       // Bounded asynchrony: this step's correction waits until every live peer has completed
       // step s - B. The node waits with its batch of s already out, which tells its peers that
       // s - 1 is completed: a peer that waits for that needs nothing more from it (no
-      // NodeTiming before the wait, unless the wait is long: WaitAtGate), and its states reach
-      // them a wait earlier.
+      // NodeTiming before the wait), and its states reach them a wait earlier.
       ProcessIncoming();
-      WaitAtGate(&waited);
+      while (!stop && !GateOpen()) WaitStep(&waited);
     }
     const auto t1 = Clock::now();
     const double cpu1 = ThreadCpuS();

@@ -161,12 +161,8 @@ struct SimNode::Impl {
   }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
-  // Whether a peer may be waiting at its gate for the step this node completed (WaitStep), as
-  // far as the peers were told by its NodeTiming and, with trust_batch, its latest batch.
-  bool PeerMayWaitForMe(bool trust_batch = true) const;
-  // Bounded asynchrony's gate, with the step's batch out: waits until it opens.
-  void WaitAtGate(double* waited);
-  static constexpr double kRetellS = 0.01;  // two quota periods of machines.sh's machines
+  // Whether a peer may be waiting at its gate for the step this node completed (WaitStep).
+  bool PeerMayWaitForMe() const;
 
   // publish.cc
   void PublishSpec(int i);
