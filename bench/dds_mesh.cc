@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <fastdds/dds/core/LoanableSequence.hpp>
@@ -32,6 +33,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -40,7 +42,6 @@
 #include "common/json_util.h"
 #include "dds/participant.h"
 #include "dds/process_flags.h"
-#include "dds/wait_set.h"
 #include "dds/writer.h"
 #include "idl/topics.h"
 
@@ -52,6 +53,30 @@ FASTDDS_SEQUENCE(BatchSeq, dsim::ModalStateBatch);
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop = true; }
+
+// Wakes the stepping thread only while it waits (as sim_node's listener does).
+class Wake : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    dirty_.store(true);
+    if (waiting_.load()) {
+      std::lock_guard<std::mutex> lock(mu_);
+      cv_.notify_all();
+    }
+  }
+  void WaitFor(double seconds) {
+    std::unique_lock<std::mutex> lock(mu_);
+    waiting_.store(true);
+    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return dirty_.load(); });
+    waiting_.store(false);
+    dirty_.store(false);
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::atomic<bool> dirty_{false}, waiting_{false};
+};
 
 // Spins the stepping thread for `seconds` of its CPU time, reading and writing `memory` in
 // turn (empty: registers only), as the physics streams through its objects' models and states.
@@ -113,9 +138,6 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
   try {
-    // Wakes the stepping thread only while it waits, as sim_node's listener does; declared
-    // before the participant, whose readers call it.
-    dsim::dds::DataAvailable wake;
     dsim::dds::Participant p(flags.domain, "dds_mesh." + std::to_string(node_id),
                              dsim::dds::ResolveQosFile(flags.qos), nullptr, flags.discovery());
     auto* topic = p.GetTopic<dsim::ModalStateBatchPubSubType>(dsim::topics::kModalStateBatch);
@@ -123,6 +145,7 @@ int main(int argc, char** argv) {
                                                              dsim::dds::qos::kStateBatch);
     eprosima::fastdds::dds::DataReaderQos rq = p.ReaderQos(dsim::dds::qos::kStateBatch);
     rq.expects_inline_qos(true);
+    Wake wake;
     auto* r = p.CreateReader(topic, rq, &wake);
     dsim::dds::Writer<dsim::NodeTiming> timing_w;
     eprosima::fastdds::dds::DataReader* timing_r = nullptr;
@@ -235,7 +258,7 @@ int main(int argc, char** argv) {
                        static_cast<long long>(s));
           return 1;
         }
-        wake.Wait(0.05);
+        wake.WaitFor(0.05);
       }
       wait_s += std::chrono::duration<double>(Clock::now() - wait0).count();
       if (work_us > 0) Spin(1e-6 * work_us, &memory, &cursor);
@@ -249,7 +272,7 @@ int main(int argc, char** argv) {
     const auto linger = Clock::now() + std::chrono::milliseconds(500);
     while (!g_stop && Clock::now() < linger) {
       take();
-      wake.Wait(0.05);
+      wake.WaitFor(0.05);
     }
     p.DeleteReader(r);
     if (timing_r) p.DeleteReader(timing_r);

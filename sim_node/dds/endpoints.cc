@@ -173,7 +173,7 @@ void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
     PublishTiming();
     cpu_parts.publish += ThreadCpuS() - cpu0;
   }
-  io.wake.Wait(timeout_s);
+  io.wake.WaitFor(timeout_s);
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)
   // gets every state now, not at the next step.
