@@ -179,8 +179,6 @@ int SimNode::Impl::Run() {
     world->Correct();
     cpu_parts.correct_wall += Since(t_correct);
     completed_step = world->step();
-    completed_unix_s =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     compute += Since(t1);
     const double cpu_corrected = ThreadCpuS();
     cpu += cpu_corrected - cpu1;

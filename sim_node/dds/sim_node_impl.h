@@ -125,10 +125,6 @@ struct SimNode::Impl {
   };
   CpuParts cpu_parts;
   int64_t completed_step = 0;  // the last step whose Correct() is done
-  // The host's clock when it was done (s since the epoch; the metrics' time_unix_s), read
-  // before anything at the step's end is published: a peer that goes on once it hears of this
-  // step completes its own later steps after this time.
-  double completed_unix_s = 0;
   std::ofstream metrics;
   Clock::time_point last_metrics_flush;
   Clock::time_point start_time;
