@@ -3,14 +3,13 @@
 // 1..N) each write --states states per step in ModalStateBatch chunks of at most 256, as
 // sim_node does, on its topic and QoS (dsim.state_batch, keyed readers that expect inline
 // QoS), take their peers' batches in the stepping thread as sim_node does (a listener only
-// wakes a waiting loop), and, as sim_node does, write step s's batch at the step's start and do
-// its work once every peer has completed step s - B (--async-bound, bounded asynchrony), which
-// its batch of s - B + 1 says. --work-us spins the stepping thread that long per step,
+// wakes a waiting loop), and start step s once every peer has written step s - B
+// (--async-bound, bounded asynchrony). --work-us spins the stepping thread that long per step,
 // standing in for the physics (so that a CPU quota throttles the node as often as a
 // sim_node's), streaming through --work-mb MiB of memory as the physics streams through its
 // objects (which evicts Fast DDS's data from the caches between messages, as the physics
 // does). --timing adds sim_node's NodeTiming (its topic and QoS: reliable, a 1 s liveliness
-// lease) at its cadence while it writes a batch every step: every 50 ms. Each node prints one
+// lease) at its cadence: before a wait at the gate and at least every 50 ms. Each node prints one
 // JSON object from step --from-step on: {"node_id","nodes",
 // "states","steps","steps_per_s","wait_fraction","cpu_ms_per_step": {"process","thread",
 // "dds_threads"},"states_received_per_step"}, CPU per step of the node's process, of its
@@ -115,7 +114,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 100000));
   app.add_option("--steps", steps, "steps to run")->check(CLI::PositiveNumber);
   app.add_option("--from-step", from_step, "first step counted")->check(CLI::NonNegativeNumber);
-  app.add_option("--async-bound", bound, "step s's work waits for every peer's batch of s - B + 1")
+  app.add_option("--async-bound", bound, "step s starts once every peer wrote s - B")
       ->check(CLI::Range(1, 1000));
   app.add_option("--work-us", work_us, "CPU time spun per step (us), in place of physics")
       ->check(CLI::Range(0.0, 1e6));
@@ -237,22 +236,19 @@ int main(int argc, char** argv) {
         received0 = received;
         wait_s = 0;
       }
-      for (dsim::ModalStateBatch& b : chunks) {
-        b.step(static_cast<uint64_t>(s));
-        for (dsim::ModalState& m : b.states()) {
-          m.step(static_cast<uint64_t>(s));
-          m.p_WB()[0] = static_cast<float>(s) * 1e-3f;
-          m.modes()[11] = static_cast<float>(m.object_id()) * 1e-6f;
-        }
-        w.Write(b);
-      }
-      // The gate: every peer has completed s - B (written its batch of s - B + 1).
+      // The gate: every peer has written s - B.
       const auto wait0 = Clock::now();
+      bool told = false;
       for (;;) {
         take();
         bool go = true;
-        for (const auto& [k, last] : peer_step) go = go && last >= s - bound + 1;
+        for (const auto& [k, last] : peer_step) go = go && last >= s - bound;
         if (go) break;
+        // sim_node tells its peers its step once before it waits (they may wait for it).
+        if (timing && !told) {
+          write_timing(s - 1);
+          told = true;
+        }
         if (g_stop || Clock::now() > deadline) {
           std::fprintf(stderr, "dds_mesh: node %u: no peer progress at step %lld\n", node_id,
                        static_cast<long long>(s));
@@ -262,6 +258,15 @@ int main(int argc, char** argv) {
       }
       wait_s += std::chrono::duration<double>(Clock::now() - wait0).count();
       if (work_us > 0) Spin(1e-6 * work_us, &memory, &cursor);
+      for (dsim::ModalStateBatch& b : chunks) {
+        b.step(static_cast<uint64_t>(s));
+        for (dsim::ModalState& m : b.states()) {
+          m.step(static_cast<uint64_t>(s));
+          m.p_WB()[0] = static_cast<float>(s) * 1e-3f;
+          m.modes()[11] = static_cast<float>(m.object_id()) * 1e-6f;
+        }
+        w.Write(b);
+      }
       if (timing && std::chrono::duration<double>(Clock::now() - last_timing).count() >= 0.05)
         write_timing(s);
     }

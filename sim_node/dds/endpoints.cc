@@ -165,9 +165,7 @@ bool SimNode::Impl::PeerMayWaitForMe() const {
 void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
   // A node about to wait tells its peers the step it completed where one of them may be
-  // waiting for exactly that step and its batches have not told it (MaybePublishTiming): at the
-  // gate of bounded asynchrony only where this step wrote no batch; lock-step's gate, a pause
-  // and a hand-over wait at a step's start, before its batch.
+  // waiting for exactly that step (its batches tell it one step late: MaybePublishTiming).
   if (agent.running && PeerMayWaitForMe()) {
     const double cpu0 = ThreadCpuS();
     PublishTiming();

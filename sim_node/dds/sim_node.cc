@@ -126,11 +126,7 @@ int SimNode::Impl::Run() {
       ApplyMigrations();
       ApplyPendingHandOvers();
     }
-    // Lock-step's gate is here, before the step's states go out: a peer still correcting step s
-    // must not receive this node's states of s + 1 as if they were of s. Bounded asynchrony's is
-    // after them (below).
-    while (!stop &&
-           (agent.Held() || commands.paused() || (opt.sync && !GateOpen()) || AwaitingHandOver())) {
+    while (!stop && (agent.Held() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
       WaitStep(&waited);
       MaybeEndSilence();
       if (!agent.Held()) ApplyMigrations();
@@ -164,12 +160,7 @@ int SimNode::Impl::Run() {
         WaitStep(&waited, 0.0003);
       }
     } else {
-      // Bounded asynchrony: this step's correction waits until every live peer has completed
-      // step s - B. The node waits with its batch of s already out, which tells its peers that
-      // s - 1 is completed: a peer that waits for that needs nothing more from it (no
-      // NodeTiming before the wait), and its states reach them a wait earlier.
       ProcessIncoming();
-      while (!stop && !GateOpen()) WaitStep(&waited);
     }
     const auto t1 = Clock::now();
     const double cpu1 = ThreadCpuS();

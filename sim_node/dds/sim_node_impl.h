@@ -132,8 +132,7 @@ struct SimNode::Impl {
   // NodeTiming's cadence (publish.cc, MaybePublishTiming): a running node's batches tell its
   // peers its progress (a batch of step s: step s - 1 completed), so its NodeTiming goes out
   // at the end of a step only where they do not: no batch at that step, something else in it
-  // changed, lock-step, before a wait its batch did not announce, or kTimingPeriodS since the
-  // last one.
+  // changed, lock-step, before the node waits, or kTimingPeriodS since the last one.
   static constexpr double kTimingPeriodS = 0.05;
   int64_t batch_step = -1;  // the step of the latest ModalStateBatch written
   NodeTiming last_timing;   // the latest NodeTiming written (its step: completed then)
