@@ -61,6 +61,11 @@ SilenceEnd FreezeGuard::EndSilence(const Membership& members, int owned, int64_t
   }
   if (declared_dead) {
     silent_ = false;
+    // It joins anew on a new participant, whose matches are fresh: the churn of the old one's
+    // rediscovery is not its own, and its peers count it among the adopters of the next node to
+    // die as soon as it has been in the world kEstablishedS (AdoptionRule::Survivors). A grace
+    // would keep it from judging that death, and the objects it is to adopt would wait for it.
+    wake_grace_until_ = now;
     return SilenceEnd::kRejoin;
   }
   const bool heard_enough = any_heard && (all_waited || now > silence_deadline_);

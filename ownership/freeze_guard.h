@@ -7,9 +7,10 @@
 // ownership) until it knows whether that happened (EndSilence): if so it joins the running
 // world as a new joiner, else it goes on. So it never simulates an object adopted while it
 // slept, and never publishes a duplicate as current. Its peers rediscover it meanwhile, with
-// liveliness lost and regained on the way: no peer is judged until kWakeGraceS have passed,
-// and a node that has heard no peer again since the freeze is the one cut off: it judges no
-// one until it hears someone (or kSilenceUnheardS have passed).
+// liveliness lost and regained on the way: no peer is judged until kWakeGraceS have passed
+// (unless it rejoins on a new participant), and a node that has heard no peer again since the
+// freeze is the one cut off: it judges no one until it hears someone (or kSilenceUnheardS have
+// passed).
 //
 // Times: the caller's steady clock, and CLOCK_REALTIME nanoseconds where they are compared
 // with a sample's source time. No DDS here.

@@ -68,14 +68,18 @@ TEST(FreezeGuard, ShortPausesAreNoFreeze) {
   EXPECT_FALSE(g.silent());
 }
 
-TEST(FreezeGuard, APeerThatRanAheadDeclaredTheNodeDeadSoItRejoins) {
+TEST(FreezeGuard, APeerThatRanAheadDeclaredTheNodeDeadSoItRejoinsWithoutAWakeGrace) {
   Frozen f;
   // Declared dead by 10 s + 2 leases; timings written half a second after that, and not
   // before the wake (13 s), decide. One written at 13.1 s shows node 2 at step 140, far past
   // this node's 100 + B.
   Hear(&f.m, &f.g, 2, 140, 13.2, 13.1);
+  EXPECT_TRUE(f.g.InWakeGrace(After(kT0, 13.3)));
   EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.3)), SilenceEnd::kRejoin);
   EXPECT_FALSE(f.g.silent());
+  // It joins anew on a new participant: a peer that dies 2 s later is judged by it as by the
+  // others, who count it among that peer's adopters.
+  EXPECT_FALSE(f.g.InWakeGrace(After(kT0, 13.3)));
 }
 
 TEST(FreezeGuard, AllPeersWaitedSoItGoesOnWithItsObjects) {
@@ -86,6 +90,7 @@ TEST(FreezeGuard, AllPeersWaitedSoItGoesOnWithItsObjects) {
   Hear(&f.m, &f.g, 3, 101, 13.4, 13.3);
   EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.5)), SilenceEnd::kGoOn);
   EXPECT_FALSE(f.g.silent());
+  EXPECT_TRUE(f.g.InWakeGrace(After(kT0, 13.5)));  // on its old participant, still rediscovered
   EXPECT_EQ(f.g.EndSilence(f.m, 5, 100, f.gate, After(kT0, 13.6)), SilenceEnd::kNotSilent);
 }
 
