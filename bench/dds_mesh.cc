@@ -3,13 +3,14 @@
 // 1..N) each write --states states per step in ModalStateBatch chunks of at most 256, as
 // sim_node does, on its topic and QoS (dsim.state_batch, keyed readers that expect inline
 // QoS), take their peers' batches in the stepping thread as sim_node does (a listener only
-// wakes a waiting loop), and start step s once every peer has written step s - B
-// (--async-bound, bounded asynchrony). --work-us spins the stepping thread that long per step,
+// wakes a waiting loop), and, as sim_node does, write step s's batch at the step's start and do
+// its work once every peer has completed step s - B (--async-bound, bounded asynchrony), which
+// its batch of s - B + 1 says. --work-us spins the stepping thread that long per step,
 // standing in for the physics (so that a CPU quota throttles the node as often as a
 // sim_node's), streaming through --work-mb MiB of memory as the physics streams through its
 // objects (which evicts Fast DDS's data from the caches between messages, as the physics
 // does). --timing adds sim_node's NodeTiming (its topic and QoS: reliable, a 1 s liveliness
-// lease) at its cadence: before a wait at the gate and at least every 50 ms. Each node prints one
+// lease) at its cadence while it writes a batch every step: every 50 ms. Each node prints one
 // JSON object from step --from-step on: {"node_id","nodes",
 // "states","steps","steps_per_s","wait_fraction","cpu_ms_per_step": {"process","thread",
 // "dds_threads"},"states_received_per_step"}, CPU per step of the node's process, of its
@@ -23,7 +24,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <fastdds/dds/core/LoanableSequence.hpp>
@@ -32,7 +32,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -41,6 +40,7 @@
 #include "common/json_util.h"
 #include "dds/participant.h"
 #include "dds/process_flags.h"
+#include "dds/wait_set.h"
 #include "dds/writer.h"
 #include "idl/topics.h"
 
@@ -52,30 +52,6 @@ FASTDDS_SEQUENCE(BatchSeq, dsim::ModalStateBatch);
 
 std::atomic<bool> g_stop{false};
 extern "C" void OnSignal(int) { g_stop = true; }
-
-// Wakes the stepping thread only while it waits (as sim_node's listener does).
-class Wake : public eprosima::fastdds::dds::DataReaderListener {
- public:
-  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    dirty_.store(true);
-    if (waiting_.load()) {
-      std::lock_guard<std::mutex> lock(mu_);
-      cv_.notify_all();
-    }
-  }
-  void WaitFor(double seconds) {
-    std::unique_lock<std::mutex> lock(mu_);
-    waiting_.store(true);
-    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return dirty_.load(); });
-    waiting_.store(false);
-    dirty_.store(false);
-  }
-
- private:
-  std::mutex mu_;
-  std::condition_variable cv_;
-  std::atomic<bool> dirty_{false}, waiting_{false};
-};
 
 // Spins the stepping thread for `seconds` of its CPU time, reading and writing `memory` in
 // turn (empty: registers only), as the physics streams through its objects' models and states.
@@ -114,7 +90,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 100000));
   app.add_option("--steps", steps, "steps to run")->check(CLI::PositiveNumber);
   app.add_option("--from-step", from_step, "first step counted")->check(CLI::NonNegativeNumber);
-  app.add_option("--async-bound", bound, "step s starts once every peer wrote s - B")
+  app.add_option("--async-bound", bound, "step s's work waits for every peer's batch of s - B + 1")
       ->check(CLI::Range(1, 1000));
   app.add_option("--work-us", work_us, "CPU time spun per step (us), in place of physics")
       ->check(CLI::Range(0.0, 1e6));
@@ -137,6 +113,9 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, OnSignal);
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout);
   try {
+    // Wakes the stepping thread only while it waits, as sim_node's listener does; declared
+    // before the participant, whose readers call it.
+    dsim::dds::DataAvailable wake;
     dsim::dds::Participant p(flags.domain, "dds_mesh." + std::to_string(node_id),
                              dsim::dds::ResolveQosFile(flags.qos), nullptr, flags.discovery());
     auto* topic = p.GetTopic<dsim::ModalStateBatchPubSubType>(dsim::topics::kModalStateBatch);
@@ -144,7 +123,6 @@ int main(int argc, char** argv) {
                                                              dsim::dds::qos::kStateBatch);
     eprosima::fastdds::dds::DataReaderQos rq = p.ReaderQos(dsim::dds::qos::kStateBatch);
     rq.expects_inline_qos(true);
-    Wake wake;
     auto* r = p.CreateReader(topic, rq, &wake);
     dsim::dds::Writer<dsim::NodeTiming> timing_w;
     eprosima::fastdds::dds::DataReader* timing_r = nullptr;
@@ -236,28 +214,6 @@ int main(int argc, char** argv) {
         received0 = received;
         wait_s = 0;
       }
-      // The gate: every peer has written s - B.
-      const auto wait0 = Clock::now();
-      bool told = false;
-      for (;;) {
-        take();
-        bool go = true;
-        for (const auto& [k, last] : peer_step) go = go && last >= s - bound;
-        if (go) break;
-        // sim_node tells its peers its step once before it waits (they may wait for it).
-        if (timing && !told) {
-          write_timing(s - 1);
-          told = true;
-        }
-        if (g_stop || Clock::now() > deadline) {
-          std::fprintf(stderr, "dds_mesh: node %u: no peer progress at step %lld\n", node_id,
-                       static_cast<long long>(s));
-          return 1;
-        }
-        wake.WaitFor(0.05);
-      }
-      wait_s += std::chrono::duration<double>(Clock::now() - wait0).count();
-      if (work_us > 0) Spin(1e-6 * work_us, &memory, &cursor);
       for (dsim::ModalStateBatch& b : chunks) {
         b.step(static_cast<uint64_t>(s));
         for (dsim::ModalState& m : b.states()) {
@@ -267,6 +223,22 @@ int main(int argc, char** argv) {
         }
         w.Write(b);
       }
+      // The gate: every peer has completed s - B (written its batch of s - B + 1).
+      const auto wait0 = Clock::now();
+      for (;;) {
+        take();
+        bool go = true;
+        for (const auto& [k, last] : peer_step) go = go && last >= s - bound + 1;
+        if (go) break;
+        if (g_stop || Clock::now() > deadline) {
+          std::fprintf(stderr, "dds_mesh: node %u: no peer progress at step %lld\n", node_id,
+                       static_cast<long long>(s));
+          return 1;
+        }
+        wake.Wait(0.05);
+      }
+      wait_s += std::chrono::duration<double>(Clock::now() - wait0).count();
+      if (work_us > 0) Spin(1e-6 * work_us, &memory, &cursor);
       if (timing && std::chrono::duration<double>(Clock::now() - last_timing).count() >= 0.05)
         write_timing(s);
     }
@@ -277,7 +249,7 @@ int main(int argc, char** argv) {
     const auto linger = Clock::now() + std::chrono::milliseconds(500);
     while (!g_stop && Clock::now() < linger) {
       take();
-      wake.WaitFor(0.05);
+      wake.Wait(0.05);
     }
     p.DeleteReader(r);
     if (timing_r) p.DeleteReader(timing_r);

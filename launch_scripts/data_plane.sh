@@ -12,8 +12,8 @@
 # Usage: launch_scripts/data_plane.sh [--quota 0.25] [--period-us 5000] [--nodes "1 2 4 8"]
 #        [--objects 400] [--work-ms 6] [--work-mb 0] [--steps 1500] [--from-step 100] [--async-bound 2]
 #        [--runs 3] [--domain D] [--timing]
-# --timing: each node also writes NodeTiming as sim_node does (before a wait at the gate, and at
-# least every 50 ms), on its topic and QoS.
+# --timing: each node also writes NodeTiming as sim_node does beside a batch every step (every
+# 50 ms), on its topic and QoS.
 # Prints one JSON object per run ({"nodes","round","steps_per_s","wait_fraction",
 # "states_received_per_step" (summed over the nodes: (N - 1) x --objects when none is lost),
 # "cpu_ms_per_world_step": {"process","dds_threads","thread_less_work"}}) and a summary: the

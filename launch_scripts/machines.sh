@@ -11,7 +11,9 @@
 #        [--modes "async sync"] [--scenes "scenes/bench_25.yaml scenes/bench_400.yaml"]
 #        [--steps 300] [--from-step 50] [--balance on|off] [--delay MEAN_MS,JITTER_MS]
 #        [--runs 5] [--out DIR] [--domain D] [--keep-metrics] [--async-bound B]
-#        [--balance-rule thesis|spread]
+#        [--balance-rule thesis|spread] [--pin on|off]
+# --pin on: machine k also keeps to core (k - 1) mod the host's cores (taskset), so that a
+# throttled node comes back on its own core's caches rather than whichever core is free.
 # --keep-metrics: every run's node metrics and logs stay in DIR/runs/<scene>_<mode>_<N>_r<round>/.
 # Prints one JSON object per run ({"scene","mode","nodes","quota","steps_per_s","wait_fraction",
 # "cpu_ms_per_world_step","objects_ok",...}), then a summary: medians over the runs and the
@@ -21,7 +23,7 @@ set -euo pipefail
 source "$(dirname "$0")/common.sh"
 source "$(dirname "$0")/machines_cgroup.sh"
 quota=0.25 period_us=5000 nodes_list="1 2 3 4 6 8" modes="async sync" steps=300 from_step=50
-balance=off delay="" runs=5 keep=0 bound=2 rule=thesis out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
+balance=off delay="" runs=5 keep=0 bound=2 rule=thesis pin=off out=$DSIM_ROOT/machines_out domain=${DSIM_DOMAIN:-$(( 200 + $$ % 20 ))}
 scenes="$DSIM_ROOT/scenes/bench_25.yaml $DSIM_ROOT/scenes/bench_400.yaml"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -40,12 +42,15 @@ while [ $# -gt 0 ]; do
     --keep-metrics) keep=1; shift ;;
     --async-bound) bound=$2; shift 2 ;;
     --balance-rule) rule=$2; shift 2 ;;
+    --pin) pin=$2; shift 2 ;;
     -h|--help) awk 'NR > 1 && !/^#/ {exit} NR > 1' "$0"; exit 0 ;;
     *) echo "machines.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$balance" in on|off) ;; *) echo "machines.sh: --balance must be on or off" >&2; exit 2 ;; esac
 case "$rule" in thesis|spread) ;; *) echo "machines.sh: --balance-rule must be thesis or spread" >&2; exit 2 ;; esac
+case "$pin" in on|off) ;; *) echo "machines.sh: --pin must be on or off" >&2; exit 2 ;; esac
+cores=$(nproc)
 dsim_ensure_binaries sim_node
 dsim_machines_init "$quota" "$period_us"
 mkdir -p "$out"
@@ -62,7 +67,9 @@ for r in $(seq 1 "$runs"); do
         rm -f "$work"/m*.jsonl "$work"/e*.log
         dsim_make_machines "$n"
         for k in $(seq 1 "$n"); do
-          DSIM_INJECT_DELAY="$delay" dsim_in_machine "$k" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
+          pinned=()
+          [ "$pin" = on ] && pinned=(taskset -c $(( (k - 1) % cores )))
+          DSIM_INJECT_DELAY="$delay" dsim_in_machine "$k" "${pinned[@]}" "$DSIM_BIN/sim_node" --node-id "$k" --nodes "$n" --scene "$scene" \
             --mode "$mode" --async-bound "$bound" --steps "$steps" --domain "$domain" --balance "$balance" --balance-rule "$rule" --metrics "$work/m$k.jsonl" 2>"$work/e$k.log" &
           pids+=($!)
         done

@@ -201,6 +201,31 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   // No node ever ran more than B steps ahead of the slowest: the owners table is complete
   // at every step.
   for (const auto& [step, ids] : Owners(m)) EXPECT_EQ(ids.size(), 25u) << step;
+  // The gate seen from outside, on the host's clock: a node completes step s only after every
+  // peer has completed s - B (a peer writes its line of a step before the batch that says so).
+  std::vector<std::map<int64_t, double>> completed_at(m.size());
+  for (size_t k = 0; k < m.size(); ++k) {
+    for (const auto& r : m[k].records)
+      completed_at[k][r["step"].get<int64_t>()] = r["time_unix_s"].get<double>();
+  }
+  int64_t checked = 0, early = 0;
+  std::string first_early;
+  for (size_t a = 0; a < m.size(); ++a) {
+    for (const auto& [s, t] : completed_at[a]) {
+      for (size_t b = 0; b < m.size(); ++b) {
+        const auto peer = completed_at[b].find(s - 2);
+        if (b == a || peer == completed_at[b].end()) continue;
+        ++checked;
+        if (peer->second < t) continue;
+        if (early++ == 0)
+          first_early = "node " + std::to_string(a + 1) + " completed step " + std::to_string(s) +
+                        " before node " + std::to_string(b + 1) + " completed " +
+                        std::to_string(s - 2);
+      }
+    }
+  }
+  EXPECT_GT(checked, 2 * 3 * 400);
+  EXPECT_EQ(early, 0) << first_early;
 }
 
 TEST(Distributed, SigtermedNodeHandsItsObjectsOverWithNoneLost) {

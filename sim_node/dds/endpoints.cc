@@ -145,13 +145,14 @@ int32_t NodeEndpoints::TimingReaders() const { return MatchedReaders(timing_w); 
 
 // Whether a peer may be held at its gate by the step this node's peers know it completed:
 // the NodeTiming's, or one less than its latest batch's. A peer P at step c_P waits while c_P
-// + 1 - known > B; a waiting peer writes no batch, so its known step k_P (from its batch of
-// c_P, or its NodeTiming) is at least c_P - 1. Publishing the step completed now frees it
-// where known + B <= c_P < completed + B.
-bool SimNode::Impl::PeerMayWaitForMe() const {
+// + 1 - known > B; the step this node knows of it, k_P (from its latest batch, or its
+// NodeTiming), is at least c_P - 1 (a peer waiting at a step's start has not written that
+// step's batch). Publishing the step completed now frees it where known + B <= c_P <
+// completed + B.
+bool SimNode::Impl::PeerMayWaitForMe(bool trust_batch) const {
   const int64_t completed = completed_step;
   int64_t known = timing_written ? static_cast<int64_t>(last_timing.step()) : -1;
-  if (batch_step > 0) known = std::max(known, batch_step - 1);
+  if (trust_batch && batch_step > 0) known = std::max(known, batch_step - 1);
   if (known >= completed) return false;
   const int64_t b = agent.gate.bound();
   for (const auto& [id, p] : agent.members.peers()) {
@@ -162,16 +163,31 @@ bool SimNode::Impl::PeerMayWaitForMe() const {
   return false;
 }
 
+// The batch is best effort: where the batch of this step is lost to a peer, that peer may wait
+// for the step it tells until the next NodeTiming. A wait at the gate that lasts kRetellS tells
+// the completed step again on NodeTiming (reliable), where a peer may wait for it.
+void SimNode::Impl::TellStep() {
+  const double cpu0 = ThreadCpuS();
+  PublishTiming();
+  cpu_parts.publish += ThreadCpuS() - cpu0;
+}
+
+void SimNode::Impl::WaitAtGate(double* waited) {
+  const auto t0 = Clock::now();
+  while (!stop && !GateOpen()) {
+    if (agent.running && Since(t0) >= kRetellS && PeerMayWaitForMe(false)) TellStep();
+    WaitStep(waited);
+  }
+}
+
 void SimNode::Impl::WaitStep(double* waited, double timeout_s) {
   const auto t0 = Clock::now();
   // A node about to wait tells its peers the step it completed where one of them may be
-  // waiting for exactly that step (its batches tell it one step late: MaybePublishTiming).
-  if (agent.running && PeerMayWaitForMe()) {
-    const double cpu0 = ThreadCpuS();
-    PublishTiming();
-    cpu_parts.publish += ThreadCpuS() - cpu0;
-  }
-  io.wake.WaitFor(timeout_s);
+  // waiting for exactly that step and its batches have not told it (MaybePublishTiming): at the
+  // gate of bounded asynchrony only where this step wrote no batch; lock-step's gate, a pause
+  // and a hand-over wait at a step's start, before its batch.
+  if (agent.running && PeerMayWaitForMe()) TellStep();
+  io.wake.Wait(timeout_s);
   ProcessIncoming();
   // A subscriber that matches ModalState while the world waits (paused, at the step gate)
   // gets every state now, not at the next step.

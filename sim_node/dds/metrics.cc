@@ -18,10 +18,7 @@ void SimNode::Impl::WriteMetrics(int64_t step, double iter_s, double wait_s) {
       "{\"node\":" + std::to_string(me) + ",\"step\":" + std::to_string(step) + ",\"wall_s\":";
   AppendJsonNumber(line, Since(start_time), 9);
   line += ",\"time_unix_s\":";
-  AppendJsonNumber(
-      line,
-      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(),
-      16);
+  AppendJsonNumber(line, completed_unix_s, 16);
   line += ",\"iter_s\":";
   AppendJsonNumber(line, iter_s, 6);
   line += ",\"smoothed_iter_s\":";

@@ -354,7 +354,9 @@ void SimNode::Impl::AdoptOrphans() {
 }
 
 // ---- pacing -------------------------------------------------------------------------------
-bool SimNode::Impl::GateOpen() const { return agent.GateOpen(world->step(), Clock::now()); }
+// Whether the step after the last completed one may go on: at a step's start (lock-step), or
+// before its correction (bounded asynchrony), where world->step() is already the next.
+bool SimNode::Impl::GateOpen() const { return agent.GateOpen(completed_step, Clock::now()); }
 
 // Sync: every remote moving object has its state of exactly this step (or its owner is
 // gone, leaving or unknown).

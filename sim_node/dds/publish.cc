@@ -122,7 +122,8 @@ void SimNode::Impl::PublishTiming(bool leaving) {
 // news: no batch at this step (no moving objects, yielded, frozen), lock-step (every node waits
 // for every step), a change in what else it says (objects, yielded, the nodes heard, the
 // members), or kTimingPeriodS since the last one (the load balance, liveliness); a node that
-// waits at its gate while a peer may wait for it publishes its step at once (WaitStep).
+// waits while a peer may wait for it, and its batches have not said its step, publishes it at
+// once (WaitStep).
 void SimNode::Impl::MaybePublishTiming() {
   if (opt.sync || !timing_written || batch_step != world->step() ||
       Since(last_timing_publish) >= kTimingPeriodS ||

@@ -126,7 +126,11 @@ int SimNode::Impl::Run() {
       ApplyMigrations();
       ApplyPendingHandOvers();
     }
-    while (!stop && (agent.Held() || commands.paused() || !GateOpen() || AwaitingHandOver())) {
+    // Lock-step's gate is here, before the step's states go out: a peer still correcting step s
+    // must not receive this node's states of s + 1 as if they were of s. Bounded asynchrony's is
+    // after them (below).
+    while (!stop &&
+           (agent.Held() || commands.paused() || (opt.sync && !GateOpen()) || AwaitingHandOver())) {
       WaitStep(&waited);
       MaybeEndSilence();
       if (!agent.Held()) ApplyMigrations();
@@ -160,7 +164,13 @@ int SimNode::Impl::Run() {
         WaitStep(&waited, 0.0003);
       }
     } else {
+      // Bounded asynchrony: this step's correction waits until every live peer has completed
+      // step s - B. The node waits with its batch of s already out, which tells its peers that
+      // s - 1 is completed: a peer that waits for that needs nothing more from it (no
+      // NodeTiming before the wait, unless the wait is long: WaitAtGate), and its states reach
+      // them a wait earlier.
       ProcessIncoming();
+      WaitAtGate(&waited);
     }
     const auto t1 = Clock::now();
     const double cpu1 = ThreadCpuS();
@@ -170,6 +180,8 @@ int SimNode::Impl::Run() {
     world->Correct();
     cpu_parts.correct_wall += Since(t_correct);
     completed_step = world->step();
+    completed_unix_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     compute += Since(t1);
     const double cpu_corrected = ThreadCpuS();
     cpu += cpu_corrected - cpu1;

@@ -125,6 +125,10 @@ struct SimNode::Impl {
   };
   CpuParts cpu_parts;
   int64_t completed_step = 0;  // the last step whose Correct() is done
+  // The host's clock when it was done (s since the epoch; the metrics' time_unix_s), read
+  // before anything at the step's end is published: a peer that goes on once it hears of this
+  // step completes its own later steps after this time.
+  double completed_unix_s = 0;
   std::ofstream metrics;
   Clock::time_point last_metrics_flush;
   Clock::time_point start_time;
@@ -132,7 +136,8 @@ struct SimNode::Impl {
   // NodeTiming's cadence (publish.cc, MaybePublishTiming): a running node's batches tell its
   // peers its progress (a batch of step s: step s - 1 completed), so its NodeTiming goes out
   // at the end of a step only where they do not: no batch at that step, something else in it
-  // changed, lock-step, before the node waits, or kTimingPeriodS since the last one.
+  // changed, lock-step, before a wait its batch did not announce, or kTimingPeriodS since the
+  // last one.
   static constexpr double kTimingPeriodS = 0.05;
   int64_t batch_step = -1;  // the step of the latest ModalStateBatch written
   NodeTiming last_timing;   // the latest NodeTiming written (its step: completed then)
@@ -156,8 +161,14 @@ struct SimNode::Impl {
   }
   void MaybeDropJoinReader();
   void WaitStep(double* waited, double timeout_s = 0.002);
-  // Whether a peer may be waiting at its gate for the step this node completed (WaitStep).
-  bool PeerMayWaitForMe() const;
+  // Whether a peer may be waiting at its gate for the step this node completed (WaitStep), as
+  // far as the peers were told by its NodeTiming and, with trust_batch, its latest batch.
+  bool PeerMayWaitForMe(bool trust_batch = true) const;
+  // Publishes NodeTiming before a wait, its CPU time counted as publishing.
+  void TellStep();
+  // Bounded asynchrony's gate, with the step's batch out: waits until it opens.
+  void WaitAtGate(double* waited);
+  static constexpr double kRetellS = 0.01;  // two quota periods of machines.sh's machines
 
   // publish.cc
   void PublishSpec(int i);
