@@ -202,7 +202,8 @@ TEST(Distributed, AsyncModeStaysWithinTheAsynchronyBoundOfTheReference) {
   // at every step.
   for (const auto& [step, ids] : Owners(m)) EXPECT_EQ(ids.size(), 25u) << step;
   // The gate seen from outside, on the host's clock: a node completes step s only after every
-  // peer has completed s - B (a peer writes its line of a step before the batch that says so).
+  // peer has completed s - B (a record's time is read as the step's correction ends, before the
+  // batch or NodeTiming that tells the peers).
   std::vector<std::map<int64_t, double>> completed_at(m.size());
   for (size_t k = 0; k < m.size(); ++k) {
     for (const auto& r : m[k].records)
