@@ -31,7 +31,9 @@
   Resource limits are explicit: Fast DDS's defaults allow only 10 instances (objects). Ownership
   keeps up to 64 claims per object for late joiners (only the newest epoch matters).
   - NodeTiming: reliable + volatile + keep-last 1, automatic liveliness with a 1 s lease: the
-    latest progress of each node; the reader's liveliness change is the crash signal.
+    latest progress of each node; the reader's liveliness change is the crash signal. A
+    sim_node reads its peers' best effort (the profile's reader with the reliability changed):
+    each writes it at least every 50 ms, and the next replaces a lost one.
   - SensorSample, PredictedPose: dsim.sensor_stream, best-effort + volatile + keep-last: a
     tracker sample or a prediction that comes late is worth nothing, the next one replaces
     it; a retransmission would only add latency. Synchronous publishing, for the lowest delay.

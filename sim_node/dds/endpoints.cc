@@ -49,7 +49,12 @@ void NodeEndpoints::Open(const EndpointsConfig& c) {
   spec_r = KeyedReader(spec_t, dds::qos::kStateStream, nullptr);
   state_r = KeyedReader(state_t, dds::qos::kStateStream, nullptr);
   batch_r = KeyedReader(batch_t, dds::qos::kStateBatch, &wake);
-  timing_r = KeyedReader(timing_t, dds::qos::kNodeTiming, &wake);
+  // The peers' NodeTiming is read best effort (its writer stays reliable, for any other reader
+  // that asks for it): a node writes it at least every 50 ms and the next replaces a lost one,
+  // where a reliable reader acknowledges every sample of every peer. On 8 machines of 0.2 core
+  // that protocol took about 3 of the 9 ms of CPU per world step that Fast DDS's threads used
+  // (docs/benchmarks.md). Liveliness, the crash signal, is the writer's, for either reader.
+  timing_r = KeyedReader(timing_t, dds::qos::kNodeTiming, &wake, /*best_effort=*/true);
   own_r = KeyedReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
                                     dds::qos::kCommand, &wake);
@@ -69,11 +74,13 @@ void NodeEndpoints::Open(const EndpointsConfig& c) {
 // the profile's QoS otherwise). Fast DDS 2.9 writers send it only to readers that expect inline
 // QoS; without it the reader's receive thread deserializes every sample to compute its key
 // (a whole batch of a hundred states, before the take deserializes it again).
-NodeEndpoints::DataReader* NodeEndpoints::KeyedReader(
-    eprosima::fastdds::dds::Topic* topic, const std::string& profile,
-    eprosima::fastdds::dds::DataReaderListener* l) {
+NodeEndpoints::DataReader* NodeEndpoints::KeyedReader(eprosima::fastdds::dds::Topic* topic,
+                                                      const std::string& profile,
+                                                      eprosima::fastdds::dds::DataReaderListener* l,
+                                                      bool best_effort) {
   eprosima::fastdds::dds::DataReaderQos q = participant->ReaderQos(profile);
   q.expects_inline_qos(true);
+  if (best_effort) q.reliability().kind = eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
   return participant->CreateReader(topic, q, l);
 }
 
@@ -165,7 +172,9 @@ bool SimNode::Impl::PeerMayWaitForMe(bool trust_batch) const {
 
 // The batch is best effort: where the batch of this step is lost to a peer, that peer may wait
 // for the step it tells until the next NodeTiming. A wait at the gate that lasts kRetellS tells
-// the completed step again on NodeTiming (reliable), where a peer may wait for it.
+// the completed step again on NodeTiming, where a peer may wait for it. The peers read that
+// best effort too: where both are lost, a wait that goes on tells it again within 0.1 s
+// (WaitStep), and the next step's batch tells the next.
 void SimNode::Impl::TellStep() {
   const double cpu0 = ThreadCpuS();
   PublishTiming();

@@ -69,9 +69,10 @@ struct NodeEndpoints {
   int32_t TimingReaders() const;
   // Deletes the joining reader of per-object states (state_r).
   void DropJoinReader();
-  // A reader of a keyed topic with the profile's QoS, its writers asked for the key hash.
+  // A reader of a keyed topic with the profile's QoS, its writers asked for the key hash;
+  // best effort where `best_effort`.
   DataReader* KeyedReader(eprosima::fastdds::dds::Topic* topic, const std::string& profile,
-                          eprosima::fastdds::dds::DataReaderListener* l);
+                          eprosima::fastdds::dds::DataReaderListener* l, bool best_effort = false);
 
   std::unique_ptr<dds::Participant> participant;
   WakeListener wake;
