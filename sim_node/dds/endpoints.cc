@@ -52,8 +52,8 @@ void NodeEndpoints::Open(const EndpointsConfig& c) {
   // The peers' NodeTiming is read best effort (its writer stays reliable, for any other reader
   // that asks for it): a node writes it at least every 50 ms and the next replaces a lost one,
   // where a reliable reader acknowledges every sample of every peer. On 8 machines of 0.2 core
-  // that protocol took about 3 of the 9 ms of CPU per world step that Fast DDS's threads used
-  // (docs/benchmarks.md). Liveliness, the crash signal, is the writer's, for either reader.
+  // Fast DDS's threads took 3.7-7.0 ms of CPU per world step so, against 5.3-7.3 with reliable
+  // readers (docs/benchmarks.md). Liveliness, the crash signal, is the writer's, for either.
   timing_r = KeyedReader(timing_t, dds::qos::kNodeTiming, &wake, /*best_effort=*/true);
   own_r = KeyedReader(own_t, dds::qos::kEventLog, &wake);
   cmd_r = participant->CreateReader(participant->GetTopic<CommandPubSubType>(topics::kCommandTopic),
