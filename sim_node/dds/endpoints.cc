@@ -170,17 +170,17 @@ bool SimNode::Impl::PeerMayWaitForMe(bool trust_batch) const {
   return false;
 }
 
-// The batch is best effort: where the batch of this step is lost to a peer, that peer may wait
-// for the step it tells until the next NodeTiming. A wait at the gate that lasts kRetellS tells
-// the completed step again on NodeTiming, where a peer may wait for it. The peers read that
-// best effort too: where both are lost, a wait that goes on tells it again within 0.1 s
-// (WaitStep), and the next step's batch tells the next.
 void SimNode::Impl::TellStep() {
   const double cpu0 = ThreadCpuS();
   PublishTiming();
   cpu_parts.publish += ThreadCpuS() - cpu0;
 }
 
+// The batch is best effort: where the batch of this step is lost to a peer, that peer may wait
+// for the step it tells until the next NodeTiming. A wait at the gate that lasts kRetellS tells
+// the completed step again on NodeTiming, where a peer may wait for it. The peers read that
+// best effort too: where both are lost, a wait that goes on tells it again within 0.1 s
+// (WaitStep), and the next step's batch tells the next.
 void SimNode::Impl::WaitAtGate(double* waited) {
   const auto t0 = Clock::now();
   while (!stop && !GateOpen()) {
