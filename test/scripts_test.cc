@@ -94,6 +94,39 @@ TEST(BalanceExperiment, NoiseFloorTimesFixedWorkAloneAndOnEveryMachineAtOnce) {
   EXPECT_EQ(j["together"][0]["label"], "machine1");
 }
 
+TEST(BalanceCeiling, RunsASplitAndReportsEveryNodesWaitAndShareOfItsQuota) {
+  const std::string dir = TempDir("balance_ceiling");
+  const std::string cmd = Env() + "bash " + Source("launch_scripts/balance_ceiling.sh") +
+                          " --splits 12,9,9 --rounds 1 --out " + dir + " > " + dir +
+                          "/out.json 2> " + dir + "/log";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << ReadFile(dir + "/log");
+  const auto j = nlohmann::json::parse(ReadFile(dir + "/out.json"));
+  EXPECT_EQ(j["rounds"], 1);
+  EXPECT_EQ(j["best_by_waits"], "12,9,9");
+  const auto& s = j["splits"]["12,9,9"];
+  EXPECT_EQ(s["objects_lost_or_duplicated"], 0);
+  EXPECT_GT(s["steps_per_s"].get<double>(), 0);
+  EXPECT_GE(s["wait_balanced_share"].get<double>(), 0);
+  EXPECT_LE(s["wait_balanced_share"].get<double>(), 1);
+  ASSERT_EQ(s["nodes"].size(), 3u);
+  for (const auto& n : s["nodes"]) {
+    EXPECT_GE(n["wait_fraction"].get<double>(), 0);
+    EXPECT_LE(n["wait_fraction"].get<double>(), 1);
+    EXPECT_GT(n["cpu_ms_per_step"].get<double>(), 0);
+    // Every node steps at the world's rate: the slowest's wall time per step, within the
+    // bound of the asynchrony over the window.
+    EXPECT_NEAR(n["wall_ms_per_step"].get<double>(), 1e3 / s["steps_per_s"].get<double>(),
+                0.1 * 1e3 / s["steps_per_s"].get<double>());
+  }
+  // The largest wait in the median step is one of the nodes' waits there, so at most 1.
+  EXPECT_LE(s["wait_fraction_max"].get<double>(), 1);
+  // Bad input: a split that is not A,B,C.
+  const std::string bad = Env() + "bash " + Source("launch_scripts/balance_ceiling.sh") +
+                          " --splits 12,9 --out " + dir + "/bad > /dev/null 2> " + dir + "/bad.log";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  EXPECT_NE(ReadFile(dir + "/bad.log").find("a split is A,B,C"), std::string::npos);
+}
+
 // Whether launch_scripts/machines_cgroup.sh finds a CPU cgroup tree it may write (root, and a
 // /sys that shows it: `ip netns exec` mounts a sysfs of its own without the cgroups).
 bool CpuCgroupsWritable() {

@@ -54,6 +54,18 @@ def settle_waits(waits, steps, after, until=-1, limit=WAIT_LIMIT, hold=10):
     return -1
 
 
+def wait_balanced_share(waits, span, limit=WAIT_LIMIT):
+    """Over the steps `span`: the share in which every node's wait fraction is within `limit`,
+    and the longest run of such steps."""
+    ok = [max(waits[s].values()) <= limit for s in span]
+    longest = run = 0
+    for o in ok:
+        run = run + 1 if o else 0
+        longest = max(longest, run)
+    return {"wait_balanced_share_before_load": sum(ok) / len(ok) if ok else None,
+            "wait_balanced_longest_run_before_load": longest}
+
+
 def world_rate(per_step, nodes, steps, lo, hi):
     """The world's steps per second from step lo to hi (the slowest node's records)."""
     span = [s for s in steps if lo <= s <= hi]
@@ -90,7 +102,8 @@ def aggregate(paths):
     runs = [json.load(open(p)) for p in paths]
     keys = ["steps_to_balance", "steps_to_wait_balance", "wait_fraction_max_balanced",
             "slow_node_agreement", "world_steps_per_s_before_load", "spread_median_balanced", "migrations", "returned_moves",
-            "back_and_forth_after_balance", "work_ms_median", "speed_factor_median"]
+            "back_and_forth_after_balance", "work_ms_median", "speed_factor_median",
+            "wait_balanced_share_before_load", "wait_balanced_longest_run_before_load"]
     out = {"runs": len(runs), "rule": runs[0].get("rule") if runs else None,
            "isolation": runs[0].get("isolation") if runs else None,
            "speeds": runs[0].get("speeds") if runs else None, "median": {}}
@@ -287,6 +300,11 @@ def main():
             [max(waits[s].values()) for s in steps
              if s > a.start + 20 and (a.load_from < 0 or s < a.load_from)]),
         "slow_node_agreement": slow_node_agreement(per_step, waits, nodes, steps),
+        # How much of the balanced phase before the load every node's waits are within the
+        # limit, and the longest run of such steps (launch_scripts/balance_ceiling.sh: what a
+        # fixed split of the machines can show at best).
+        **wait_balanced_share(waits, [s for s in steps if s > a.start + 20 and
+                                      (a.load_from < 0 or s < a.load_from)]),
         "world_steps_per_s_before_load": world_rate(
             per_step, nodes, steps, a.start + 20, a.load_from if a.load_from >= 0 else a.steps),
     }

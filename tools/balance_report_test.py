@@ -33,6 +33,18 @@ class WaitJudgement(unittest.TestCase):
         self.assertAlmostEqual(w[10][2], 0.5)
         self.assertEqual(w[10][1], 0.0)
 
+    def test_wait_balanced_share_and_longest_run(self):
+        # Node 2 waits half its time in steps 11-15 and 31-33, nobody otherwise: with the
+        # 5-step window the waits are past 0.10 in steps 11-19 and 31-37.
+        steps = list(range(1, 51))
+        ps = synthetic(steps, lambda s, n: 0.004,
+                       lambda s, n: 0.004 if n == 2 and (11 <= s <= 15 or 31 <= s <= 33) else 0.0)
+        w = br.windowed_waits(ps, [1, 2, 3], steps, window=5)
+        r = br.wait_balanced_share(w, steps)
+        self.assertAlmostEqual(r["wait_balanced_share_before_load"], (50 - 9 - 7) / 50)
+        self.assertEqual(r["wait_balanced_longest_run_before_load"], 50 - 37)
+        self.assertIsNone(br.wait_balanced_share(w, [])["wait_balanced_share_before_load"])
+
     def test_settles_once_no_node_waits(self):
         # Nodes 2 and 3 wait on node 1 until step 30, then nobody waits.
         steps = list(range(1, 101))
