@@ -16,6 +16,16 @@
 namespace dsim::predictor {
 namespace {
 
+// A forecast that withdraws its contact (ScheduleContactSounds: a pending sound re-decided in
+// another's place, or a stroke whose templates no longer end in a hit): none ahead, and the
+// hand clear of the head by more than the no-contact rule's kWithdrawRuleSigmas, so that the
+// policy cancels the pending sound under that rule.
+constexpr double kWithdrawRuleSigmas = 1.0;
+void Withdraw(musicworld::ContactForecast* f) {
+  f->contact = false;
+  f->clearance_sigmas = 2.0;
+}
+
 // The flat drum head at height h, z up: inside at or below it.
 class DrumHead : public musicworld::InstrumentGeometry {
  public:
@@ -289,6 +299,18 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
   const bool uses_rhythm = method != ContactMethod::kContact && !banked && !templated;
   constexpr size_t kNone = static_cast<size_t>(-1);
   size_t pending = kNone;  // the latest sound scheduled, until released or cancelled
+  // The policy's cancellations at time t, on the sounds (retimed: for a sound re-decided in
+  // their place); a cancellation ends the pending sound.
+  auto mark_cancelled = [&](const musicworld::Decisions& d, double t, bool retimed) {
+    for (const auto& c : d.cancelled) {
+      ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
+      snd.cancelled = true;
+      snd.cancelled_t = t;
+      snd.evidence = c.evidence;
+      if (retimed) snd.retimed = true;
+      pending = kNone;
+    }
+  };
   for (const TraceSample& s : hand.samples) {
     while (next_hit < kit_hits.size() && kit_hits[next_hit].known_t <= s.t) {
       rhythm.AddHit(kit_hits[next_hit].t, kit_hits[next_hit].limb);
@@ -413,18 +435,11 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
       const double moved = std::max(t_c, s.t + o.lead_s);
       if (std::abs(moved - t_c) + o.template_retime_s < std::abs(sounds[pending].t - t_c)) {
         musicworld::ContactForecast none = f;
-        none.contact = false;
-        none.clearance_sigmas = 2.0;
+        Withdraw(&none);
         musicworld::ContactRule cancel_rule = rule;
-        cancel_rule.cancel_sigmas = 1.0;
-        for (const auto& c :
-             policy.OnContactForecast(kSensor, kHead, none, cancel_rule, next).cancelled) {
-          ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
-          snd.cancelled = true;
-          snd.cancelled_t = s.t;
-          snd.evidence = c.evidence;
-          snd.retimed = true;
-        }
+        cancel_rule.cancel_sigmas = kWithdrawRuleSigmas;
+        mark_cancelled(policy.OnContactForecast(kSensor, kHead, none, cancel_rule, next), s.t,
+                       true);
         pending = kNone;
       }
     }
@@ -432,20 +447,11 @@ std::vector<ScheduledSound> ScheduleContactSounds(const Trace& hand,
     if (timed_by_bank) {
       // A pending sound is cancelled (the policy's no-contact rule) where the share fell below
       // template_cancel_p, and only there.
-      sample_rule.cancel_sigmas = withdraw ? 1.0 : 0.0;
-      if (withdraw) {
-        f.contact = false;
-        f.clearance_sigmas = 2.0;  // past the rule's 1
-      }
+      sample_rule.cancel_sigmas = withdraw ? kWithdrawRuleSigmas : 0.0;
+      if (withdraw) Withdraw(&f);
     }
     const musicworld::Decisions d = policy.OnContactForecast(kSensor, kHead, f, sample_rule, next);
-    for (const auto& c : d.cancelled) {
-      ScheduledSound& snd = sounds[sound_of.at(c.sound_id)];
-      snd.cancelled = true;
-      snd.cancelled_t = s.t;
-      snd.evidence = c.evidence;
-      pending = kNone;
-    }
+    mark_cancelled(d, s.t, false);
     for (const auto& sc : d.scheduled) {
       ScheduledSound snd;
       snd.decided_t = s.t;
