@@ -501,7 +501,33 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
     errors_ms.push_back(e * 1e3);
     if (e <= o.on_time_s) ++r.hits_on_time;
   }
-  for (bool u : used) r.false_hits += !u;
+  std::vector<bool> hit_matched;
+  for (double hit : true_hits) {
+    bool matched = false;
+    for (size_t k = 0; k < live.size() && !matched; ++k)
+      matched = used[k] && std::abs(live[k]->t - hit) <= o.match_window_s;
+    hit_matched.push_back(matched);
+  }
+  for (size_t k = 0; k < live.size(); ++k) {
+    if (used[k]) continue;
+    ++r.false_hits;
+    // The nearest true hit within kFalseNearS, and whether a sound matched it.
+    double nearest = HitScore::kFalseNearS;
+    int near_hit = -1;
+    for (size_t h = 0; h < true_hits.size(); ++h) {
+      const double d = std::abs(live[k]->t - true_hits[h]);
+      if (d <= nearest) {
+        nearest = d;
+        near_hit = static_cast<int>(h);
+      }
+    }
+    if (near_hit < 0)
+      ++r.false_phantom;
+    else if (hit_matched[static_cast<size_t>(near_hit)])
+      ++r.false_second;
+    else
+      ++r.false_mistimed;
+  }
   r.errors_ms = std::move(errors_ms);
   SummariseErrors(&r);
   return r;
@@ -523,6 +549,9 @@ HitScore MergeScores(const HitScore& a, const HitScore& b) {
   r.hits_true = a.hits_true + b.hits_true;
   r.hits_on_time = a.hits_on_time + b.hits_on_time;
   r.false_hits = a.false_hits + b.false_hits;
+  r.false_second = a.false_second + b.false_second;
+  r.false_mistimed = a.false_mistimed + b.false_mistimed;
+  r.false_phantom = a.false_phantom + b.false_phantom;
   r.missed = a.missed + b.missed;
   r.sounds = a.sounds + b.sounds;
   r.cancelled = a.cancelled + b.cancelled;

@@ -101,6 +101,12 @@ struct HitScore {
   int hits_true = 0;
   int hits_on_time = 0;
   int false_hits = 0;
+  // The false hits by where they lie (kFalseNearS of a true hit): near a hit another sound
+  // matched (a second sound of a stroke that sounded), near a missed hit (a sound too far from
+  // its stroke's contact to match it), or near no hit (a stroke, or a motion, that struck
+  // nothing). They sum to false_hits.
+  int false_second = 0, false_mistimed = 0, false_phantom = 0;
+  static constexpr double kFalseNearS = 0.15;
   int missed = 0;
   int sounds = 0;  // sounded (not cancelled)
   int cancelled = 0;

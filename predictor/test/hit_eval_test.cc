@@ -79,6 +79,33 @@ TEST(ScoreSounds, MatchesTheNearestSoundWithinTheWindowAndCountsTheRest) {
   EXPECT_NEAR(nearest.timing_error_ms_mean, 5.0, 1e-9);
 }
 
+TEST(ScoreSounds, TellsTheFalseHitsByWhereTheyLie) {
+  HitEvalOptions o;
+  std::vector<ScheduledSound> sounds(5);
+  sounds[0].t = 1.002;  // hit 1.0, on time
+  sounds[1].t = 1.12;   // 120 ms after it: a second sound of a hit that sounded
+  sounds[2].t = 2.09;   // 90 ms after hit 2.0, which nothing matched: too far from its contact
+  sounds[3].t = 2.9;    // 300 ms from the nearest hit: near none
+  sounds[4].t = 4.0;    // 1 s from any hit
+  const HitScore r = ScoreSounds(sounds, {1.0, 2.0, 3.2}, o);
+  EXPECT_EQ(r.false_hits, 4);
+  EXPECT_EQ(r.false_second, 1);
+  EXPECT_EQ(r.false_mistimed, 1);
+  EXPECT_EQ(r.false_phantom, 2);
+  EXPECT_EQ(r.missed, 2);
+  // A sound between a sounded and a missed hit goes by the nearer of the two.
+  sounds = std::vector<ScheduledSound>(2);
+  sounds[0].t = 1.0;
+  sounds[1].t = 1.12;  // 120 ms after the sounded hit, 80 ms before the missed one
+  const HitScore between = ScoreSounds(sounds, {1.0, 1.2}, o);
+  EXPECT_EQ(between.false_mistimed, 1);
+  EXPECT_EQ(between.false_second, 0);
+  // Merged per hand, they add up.
+  const HitScore both = MergeScores(r, between);
+  EXPECT_EQ(both.false_second + both.false_mistimed + both.false_phantom, both.false_hits);
+  EXPECT_EQ(both.false_mistimed, 2);
+}
+
 TEST(ScheduleSounds, RawLagsByThePipelineAndPredictionsDoNot) {
   SyntheticOptions so;
   so.duration_s = 20;
