@@ -4,9 +4,10 @@
 # split (the experiment's machines and pinning: quotas 0.6, 0.45, 0.45 of a core, node 1 on
 # core 0 and nodes 2 and 3 on core 1 on this 2-core machine), in --rounds interleaved rounds,
 # 200 steps each, read from step 70 (20 after the start) until the outside load starts (step
-# 170; it only pins the machines as the experiment does). Per split, the medians of: the world's steps per second,
-# the share of steps in which every node's wait fraction (over its last 5 steps) is 0.10 or
-# less, the longest run of such steps, and the largest wait in the median step. A rule that
+# 170; it only pins the machines as the experiment does). Per split, the medians of: the
+# world's steps per second, the share of steps in which every node's wait fraction (over its
+# last 5 steps) is 0.10 or less, the longest run of such steps, and the largest wait in the
+# median step. A rule that
 # moves objects can do no better than the best fixed split between its moves, so the best
 # split's share is the ceiling of the experiment's wait target (every node at 0.10 or less
 # for 10 steps running) on these machines. Per node beside it: the stepping thread's CPU time
@@ -60,6 +61,8 @@ def per_node(d, summary):
         recs = [json.loads(line) for line in open(os.path.join(d, f"m{k}.jsonl"))]
         recs = [x for x in recs if not x.get("summary") and lo <= x["step"] < hi]
         steps = len(recs) - 1
+        if steps < 1:
+            sys.exit(f"balance_ceiling.sh: node {k} of {d} recorded no steps from {lo} to {hi}")
         cpu = (recs[-1]["cpu_thread_s"] - recs[0]["cpu_thread_s"]) / steps
         wall = (recs[-1]["time_unix_s"] - recs[0]["time_unix_s"]) / steps
         it = sum(x["iter_s"] for x in recs[1:])
