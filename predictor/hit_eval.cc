@@ -484,6 +484,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
   std::sort(live.begin(), live.end(),
             [](const ScheduledSound* a, const ScheduledSound* b) { return a->t < b->t; });
   std::vector<bool> used(live.size(), false);
+  std::vector<bool> hit_matched;  // per true hit: a sound matched it
   std::vector<double> errors_ms;
   for (double hit : true_hits) {
     size_t best = live.size();
@@ -492,6 +493,7 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
       if (best == live.size() || std::abs(live[k]->t - hit) < std::abs(live[best]->t - hit))
         best = k;
     }
+    hit_matched.push_back(best != live.size());
     if (best == live.size()) {
       ++r.missed;
       continue;
@@ -500,13 +502,6 @@ HitScore ScoreSounds(const std::vector<ScheduledSound>& sounds,
     const double e = std::abs(live[best]->t - hit);
     errors_ms.push_back(e * 1e3);
     if (e <= o.on_time_s) ++r.hits_on_time;
-  }
-  std::vector<bool> hit_matched;
-  for (double hit : true_hits) {
-    bool matched = false;
-    for (size_t k = 0; k < live.size() && !matched; ++k)
-      matched = used[k] && std::abs(live[k]->t - hit) <= o.match_window_s;
-    hit_matched.push_back(matched);
   }
   for (size_t k = 0; k < live.size(); ++k) {
     if (used[k]) continue;

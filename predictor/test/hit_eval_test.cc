@@ -100,6 +100,14 @@ TEST(ScoreSounds, TellsTheFalseHitsByWhereTheyLie) {
   const HitScore between = ScoreSounds(sounds, {1.0, 1.2}, o);
   EXPECT_EQ(between.false_mistimed, 1);
   EXPECT_EQ(between.false_second, 0);
+  // A missed hit stays missed where the sound of a hit 30 ms before it lies within its window.
+  sounds = std::vector<ScheduledSound>(2);
+  sounds[0].t = 1.0;
+  sounds[1].t = 1.13;  // 100 ms after the missed hit at 1.03
+  const HitScore flam = ScoreSounds(sounds, {1.0, 1.03}, o);
+  EXPECT_EQ(flam.missed, 1);
+  EXPECT_EQ(flam.false_mistimed, 1);
+  EXPECT_EQ(flam.false_second, 0);
   // Merged per hand, they add up.
   const HitScore both = MergeScores(r, between);
   EXPECT_EQ(both.false_second + both.false_mistimed + both.false_phantom, both.false_hits);
