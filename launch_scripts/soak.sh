@@ -9,7 +9,9 @@
 # time, no NaN or out-of-bounds state).
 # Prints one JSON line on stdout: faults_injected (kills and freezes counted where sent,
 # dropped and delayed messages counted by the transports), adoption_s (p50, max), objects_lost,
-# objects_duplicated, samples_rejected (by the nodes and by the checker), and more.
+# objects_duplicated, samples_rejected (by the nodes and by the checker), and more. On a failure
+# it also prints on stderr the faults as sent and every node's log lines that name an object of
+# a finding (the evidence, for a run whose --out folder is gone).
 # Exit status: 0 if nothing was lost or duplicated, no state was invalid and every kind of
 # fault was injected; 1 otherwise; 2 on bad arguments.
 # Usage: launch_scripts/soak.sh [--minutes M (default 2)] [--out DIR] [--domain N] [--seed S]
@@ -25,7 +27,7 @@ while [ $# -gt 0 ]; do
     --seed) seed=$2; shift 2 ;;
     --kill-every) kill_every=$2; shift 2 ;;
     --rate) rate=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "soak.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -153,5 +155,28 @@ with open(os.path.join(out, "report.json"), "w") as f:
 print(json.dumps(report, separators=(",", ":")))
 ok = (report["objects_lost"] == 0 and report["objects_duplicated"] == 0 and report["states_invalid"] == 0
       and all(v > 0 for v in report["faults_injected"].values()))
+if not ok:
+    # The evidence, on stderr, so that a run whose folder is gone (a CI clone) still shows it:
+    # the faults as sent and every node's log lines that name an object of a finding.
+    import re
+    def show(title, lines, limit=150):
+        print(title, file=sys.stderr)
+        for line in lines[-limit:]:
+            print("  " + line, file=sys.stderr)
+    try:
+        with open(os.path.join(out, "faults.log")) as f:
+            show("soak.sh: faults sent:", f.read().splitlines())
+    except OSError:
+        pass
+    named = sorted({int(m) for text in report["findings"] + [str(c) for c in report["conflicts"]]
+                    for m in re.findall(r"object (\d+)", text)})
+    for obj in named:
+        pattern = re.compile(r"\bobject %d\b" % obj)
+        lines = []
+        for path in sorted(glob.glob(os.path.join(out, "node*.log")),
+                           key=lambda p: int(re.sub(r"\D", "", os.path.basename(p)) or 0)):
+            with open(path, errors="replace") as f:
+                lines += ["%s: %s" % (os.path.basename(path), l.rstrip()) for l in f if pattern.search(l)]
+        show("soak.sh: the nodes' log lines that name object %d (%s):" % (obj, out), lines)
 sys.exit(0 if ok else 1)
 EOF
