@@ -168,7 +168,7 @@ if not ok:
             show("soak.sh: faults sent:", f.read().splitlines())
     except OSError:
         pass
-    named = sorted({int(m) for text in report["findings"] + [str(c) for c in report["conflicts"]]
+    named = sorted({int(m) for text in report["findings"] + report["conflicts"]
                     for m in re.findall(r"object (\d+)", text)})
     for obj in named:
         pattern = re.compile(r"\bobject %d\b" % obj)
